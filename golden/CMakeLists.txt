@@ -1,0 +1,15 @@
+add_library(hsvsim_golden
+  algorithm.cpp
+  clipper.cpp
+  counters.cpp
+  delay_stream_encoder.cpp
+  depth_buffer.cpp
+  frame_context.cpp
+  hierarchical_pass.cpp
+  prepared_volume.cpp
+  raster_triangle.cpp
+  shadow_renderer.cpp
+  stencil_rasterizer.cpp
+  tile_tests.cpp
+  triangle_setup.cpp)
+target_link_libraries(hsvsim_golden PUBLIC hsvsim_options glm::glm)

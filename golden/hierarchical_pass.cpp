@@ -1,0 +1,164 @@
+#include "golden/hierarchical_pass.h"
+
+#include <algorithm>
+
+#include "golden/stencil_op.h"
+#include "golden/tile_traversal.h"
+
+namespace hsvsim::golden {
+namespace {
+
+constexpr std::int32_t kClearBlockPixels = 32;
+
+}  // namespace
+
+HierarchicalPass::HierarchicalPass(const TileGrid& grid, bool depth_bounds)
+    : grid_(grid),
+      depth_bounds_(depth_bounds),
+      hstencil_(grid.tileCount()),
+      psv_(grid.tileCount()),
+      touched_(grid.tileCount(), 0),
+      dirty_(grid.tileCount(), 0) {
+  classes_.boundary.assign(grid.tileCount(), 0);
+  classes_.per_pixel.assign(grid.tileCount(), 0);
+  classes_.lowres_shadow.assign(grid.tileCount(), 0);
+  blocks_x_ = (grid.width() + kClearBlockPixels - 1) / kClearBlockPixels;
+  const std::int32_t blocks_y = (grid.height() + kClearBlockPixels - 1) / kClearBlockPixels;
+  clear_block_done_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y, 0);
+}
+
+bool HierarchicalPass::boundsReject(const PreparedVolume& volume, const ShadowPassTarget& target,
+                                    std::int32_t tile) const {
+  if (!depth_bounds_) return false;
+  return target.tile_depth.zmax[tile] < volume.bounds.zmin ||
+         target.tile_depth.zmin[tile] > volume.bounds.zmax;
+}
+
+void HierarchicalPass::touch(std::int32_t tile, Counters& counters) {
+  if (touched_[tile]) return;
+  touched_[tile] = 1;
+  touched_list_.push_back(tile);
+  psv_[tile] = PsvEntry{};
+  // The PSV buffer is cleared lazily, one 32x32-pixel block at a time (Section 5).
+  const std::int32_t tx = tile % grid_.tilesX(), ty = tile / grid_.tilesX();
+  const std::int32_t block = (ty * grid_.tileSize() / kClearBlockPixels) * blocks_x_ +
+                             tx * grid_.tileSize() / kClearBlockPixels;
+  if (!clear_block_done_[block]) {
+    clear_block_done_[block] = 1;
+    cleared_blocks_.push_back(block);
+    ++counters.psv_clears;
+  }
+}
+
+void HierarchicalPass::renderVolume(const PreparedVolume& volume, ShadowPassTarget& target) {
+  stage1(volume, target);
+  stage2(volume, target);
+  finishVolume(target);
+}
+
+void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& target) {
+  Counters& c = target.counters;
+  const bool counts_behind = countsWhenBehind(volume.method);
+  for (const RasterTriangle& t : volume.triangles) {
+    forEachTouchedTile(grid_, t, [&](std::int32_t tile, const PixelRect& rect) {
+      ++c.triangle_tiles_visited;
+      if (boundsReject(volume, target, tile)) {
+        ++c.triangle_tiles_bounds_rejected;
+        return;
+      }
+      touch(tile, c);
+      PsvEntry& e = psv_[tile];
+      ++c.psv_reads;
+      const DepthRelation rel =
+          classifyDepth(t, rect, target.tile_depth.zmin[tile], target.tile_depth.zmax[tile]);
+      const bool counted = rel == (counts_behind ? DepthRelation::Behind : DepthRelation::InFront);
+      if (rel == DepthRelation::Straddles || (counted && openEdgeMayCrossRect(t, rect))) {
+        if (!e.boundary) {
+          e.boundary = true;
+          ++c.psv_writes;
+        }
+      } else if (counted && t.covers(rect.x0, rect.y0)) {
+        // The tile's sample point is the centre of its first pixel.
+        const bool pass = !counts_behind;
+        e.stencil = static_cast<std::uint8_t>(e.stencil +
+                                              stencilDelta(volume.method, t.front_facing, pass));
+        ++c.psv_writes;
+      }
+    });
+  }
+  for (std::int32_t tile : touched_list_) {
+    const PsvEntry& e = psv_[tile];
+    if (e.boundary) {
+      ++c.tiles_boundary;
+      classes_.boundary[tile] = 1;
+    } else if (e.stencil != kStencilClear) {
+      ++c.tiles_shadow;
+    } else {
+      ++c.tiles_lit;
+    }
+    if (e.stencil != kStencilClear) classes_.lowres_shadow[tile] = 1;
+  }
+}
+
+void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& target) {
+  Counters& c = target.counters;
+  const DepthBounds* bounds = depth_bounds_ ? &volume.bounds : nullptr;
+  for (const RasterTriangle& t : volume.triangles) {
+    forEachTouchedTile(grid_, t, [&](std::int32_t tile, const PixelRect& rect) {
+      if (!touched_[tile]) return;  // rejected by depth bounds before Stage 1
+      PsvEntry& e = psv_[tile];
+      ++c.psv_reads;
+      if (e.first) {
+        e.first = false;
+        ++c.psv_writes;
+        hstencil_.full_shadow[tile] = hstencil_.smin[tile] > kStencilClear;
+        if (hstencil_.full_shadow[tile]) ++c.tiles_fs_skipped;
+      }
+      if (hstencil_.full_shadow[tile]) return;
+      if (e.boundary) {
+        const DepthRelation rel =
+            classifyDepth(t, rect, target.tile_depth.zmin[tile], target.tile_depth.zmax[tile]);
+        const bool culled = rel == (countsWhenBehind(volume.method) ? DepthRelation::InFront
+                                                                    : DepthRelation::Behind);
+        if (culled) {
+          ++c.triangle_tiles_zcull;
+          return;
+        }
+        rasterizeStencil(t, rect, volume.method, target.depth, bounds, target.stencil, c);
+        classes_.per_pixel[tile] = 1;
+        if (!dirty_[tile]) {
+          dirty_[tile] = 1;
+          dirty_list_.push_back(tile);
+        }
+      } else if (e.stencil != kStencilClear) {
+        hstencil_.smin[tile] = hstencil_.smax[tile] = e.stencil;
+        hstencil_.full_shadow[tile] = 1;
+      }
+    });
+  }
+}
+
+void HierarchicalPass::finishVolume(ShadowPassTarget& target) {
+  // Smin / Smax of the tiles rasterized per pixel: the hardware updates them on the fly;
+  // they are only read between volumes, so updating them at ESV is equivalent.
+  for (std::int32_t tile : dirty_list_) {
+    const PixelRect r = grid_.tileRect(tile % grid_.tilesX(), tile / grid_.tilesX());
+    std::uint8_t lo = 255, hi = 0;
+    for (std::int32_t py = r.y0; py < r.y1; ++py) {
+      for (std::int32_t px = r.x0; px < r.x1; ++px) {
+        lo = std::min(lo, target.stencil.at(px, py));
+        hi = std::max(hi, target.stencil.at(px, py));
+      }
+    }
+    hstencil_.smin[tile] = lo;
+    hstencil_.smax[tile] = hi;
+    dirty_[tile] = 0;
+  }
+  dirty_list_.clear();
+  for (std::int32_t tile : touched_list_) touched_[tile] = 0;
+  touched_list_.clear();
+  for (std::int32_t block : cleared_blocks_) clear_block_done_[block] = 0;
+  cleared_blocks_.clear();
+}
+
+}  // namespace hsvsim::golden

@@ -1,0 +1,56 @@
+#pragma once
+// The shadow pass of H and H+DB for one volume: Stage 1 classifies tiles into a PSV
+// buffer, Stage 2 uses it with the hierarchical stencil (paper, Appendix A).
+
+#include "golden/hierarchical_stencil.h"
+#include "golden/prepared_volume.h"
+#include "golden/shadow_renderer.h"
+#include "golden/tile_grid.h"
+
+namespace hsvsim::golden {
+
+struct ShadowPassTarget {
+  const DepthBuffer& depth;
+  const TileDepthRange& tile_depth;
+  const TileGrid& grid;
+  StencilBuffer& stencil;
+  Counters& counters;
+};
+
+class HierarchicalPass {
+ public:
+  HierarchicalPass(const TileGrid& grid, bool depth_bounds);
+
+  void renderVolume(const PreparedVolume& volume, ShadowPassTarget& target);
+
+  HierarchicalStencil& stencil() { return hstencil_; }
+  TileClassification& classification() { return classes_; }
+
+ private:
+  struct PsvEntry {
+    std::uint8_t stencil = 0;
+    bool boundary = false;
+    bool first = true;
+  };
+  void stage1(const PreparedVolume& volume, ShadowPassTarget& target);
+  void stage2(const PreparedVolume& volume, ShadowPassTarget& target);
+  bool boundsReject(const PreparedVolume& volume, const ShadowPassTarget& target,
+                    std::int32_t tile) const;
+  void touch(std::int32_t tile, Counters& counters);
+  void finishVolume(ShadowPassTarget& target);
+
+  TileGrid grid_;
+  bool depth_bounds_;
+  HierarchicalStencil hstencil_;
+  TileClassification classes_;
+  std::vector<PsvEntry> psv_;
+  std::vector<std::uint8_t> touched_;
+  std::vector<std::int32_t> touched_list_;
+  std::vector<std::uint8_t> dirty_;
+  std::vector<std::int32_t> dirty_list_;
+  std::vector<std::uint8_t> clear_block_done_;
+  std::vector<std::int32_t> cleared_blocks_;
+  std::int32_t blocks_x_ = 0;
+};
+
+}  // namespace hsvsim::golden

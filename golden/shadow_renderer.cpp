@@ -1,0 +1,113 @@
+#include "golden/shadow_renderer.h"
+
+#include "golden/delay_stream_encoder.h"
+#include "golden/hierarchical_pass.h"
+#include "golden/stencil_op.h"
+#include "golden/tile_traversal.h"
+
+namespace hsvsim::golden {
+namespace {
+
+// BF and DB: every (triangle, tile) pair the zmin/zmax test (and for DB the depth-bounds
+// test) cannot reject is rasterized per pixel.
+void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
+                            ShadowPassTarget& target) {
+  Counters& c = target.counters;
+  const DepthBounds* bounds = depth_bounds ? &volume.bounds : nullptr;
+  const bool counts_behind = countsWhenBehind(volume.method);
+  for (const RasterTriangle& t : volume.triangles) {
+    forEachTouchedTile(target.grid, t, [&](std::int32_t tile, const PixelRect& rect) {
+      ++c.triangle_tiles_visited;
+      const float zmin = target.tile_depth.zmin[tile], zmax = target.tile_depth.zmax[tile];
+      if (bounds && (zmax < bounds->zmin || zmin > bounds->zmax)) {
+        ++c.triangle_tiles_bounds_rejected;
+        return;
+      }
+      const DepthRelation rel = classifyDepth(t, rect, zmin, zmax);
+      if (rel == (counts_behind ? DepthRelation::InFront : DepthRelation::Behind)) {
+        ++c.triangle_tiles_zcull;
+        return;
+      }
+      rasterizeStencil(t, rect, volume.method, target.depth, bounds, target.stencil, c);
+    });
+  }
+}
+
+void countDelayStream(const Frame& frame, Counters& c) {
+  DelayStreamEncoder encoder;
+  for (const ShadowVolume& v : frame.volumes) {
+    std::size_t bytes = encoder.encodeVolumeStart(v.method);
+    for (const ClipTriangle& t : v.triangles) bytes += encoder.encodeTriangle(t);
+    c.delay_stream_bytes_written += bytes;
+    c.delay_stream_bytes_read += bytes;
+  }
+}
+
+// The lighting pass reads the shadow term of every pixel covered by geometry; H takes it
+// from Smin / Smax where a tile is uniform (Section 4.1.2).
+void lightingPass(const DepthBuffer& depth, const TileGrid& grid, const HierarchicalStencil* hs,
+                  FrameResult& result) {
+  Counters& c = result.counters;
+  result.shadow_mask.assign(std::size_t{result.width} * result.height, 0);
+  for (std::int32_t ty = 0; ty < grid.tilesY(); ++ty) {
+    for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
+      const std::int32_t tile = grid.tileIndex(tx, ty);
+      const PixelRect r = grid.tileRect(tx, ty);
+      const bool uniform = hs && hs->uniform(tile);
+      bool any_geometry = false;
+      for (std::int32_t py = r.y0; py < r.y1; ++py) {
+        for (std::int32_t px = r.x0; px < r.x1; ++px) {
+          std::uint8_t& s = result.stencil.at(px, py);
+          if (uniform) s = hs->smin[tile];
+          if (!(depth.at(px, py) < 1.0f)) continue;
+          any_geometry = true;
+          ++c.lighting_pixels;
+          if (!uniform) ++c.lighting_stencil_reads;
+          if (s != kStencilClear) {
+            result.shadow_mask[static_cast<std::size_t>(py) * result.width + px] = 1;
+            ++c.shadowed_pixels;
+          }
+        }
+      }
+      if (uniform && any_geometry) ++c.lighting_tiles_uniform;
+    }
+  }
+}
+
+}  // namespace
+
+FrameResult renderShadows(const FrameContext& ctx, const RenderOptions& options) {
+  const Frame& frame = ctx.frame;
+  FrameResult result;
+  result.options = options;
+  result.width = frame.width;
+  result.height = frame.height;
+  result.stencil = StencilBuffer(frame.width, frame.height);
+  Counters& c = result.counters;
+  c.occluder_triangles = frame.occluders.size();
+  c.sv_volumes = frame.volumes.size();
+  for (const PreparedVolume& v : ctx.volumes) {
+    c.sv_triangles += v.input_triangles;
+    c.sv_triangles_setup += v.triangles.size();
+  }
+
+  const TileGrid grid(frame.width, frame.height, options.tile_size);
+  const TileDepthRange tile_depth = computeTileDepthRange(ctx.depth, grid);
+  ShadowPassTarget target{ctx.depth, tile_depth, grid, result.stencil, c};
+
+  if (isHierarchical(options.algorithm)) {
+    HierarchicalPass pass(grid, usesDepthBounds(options.algorithm));
+    for (const PreparedVolume& v : ctx.volumes) pass.renderVolume(v, target);
+    countDelayStream(frame, c);
+    lightingPass(ctx.depth, grid, &pass.stencil(), result);
+    result.tiles = std::move(pass.classification());
+  } else {
+    for (const PreparedVolume& v : ctx.volumes) {
+      renderBruteForceVolume(v, usesDepthBounds(options.algorithm), target);
+    }
+    lightingPass(ctx.depth, grid, nullptr, result);
+  }
+  return result;
+}
+
+}  // namespace hsvsim::golden

@@ -1,0 +1,38 @@
+#pragma once
+// Renders the shadow mask of a frame with one algorithm: shadow pass over every volume,
+// then the lighting pass that reads the shadow terms back.
+
+#include <cstdint>
+#include <vector>
+
+#include "golden/algorithm.h"
+#include "golden/counters.h"
+#include "golden/frame_context.h"
+#include "golden/stencil_rasterizer.h"
+
+namespace hsvsim::golden {
+
+struct RenderOptions {
+  Algorithm algorithm = Algorithm::BruteForce;
+  std::uint32_t tile_size = 8;
+};
+
+// Per-tile record of the hierarchical algorithm, for the paper's Figure 1.
+struct TileClassification {
+  std::vector<std::uint8_t> boundary;       // boundary for at least one volume
+  std::vector<std::uint8_t> per_pixel;      // rasterized per pixel in Stage 2 at least once
+  std::vector<std::uint8_t> lowres_shadow;  // a volume's sample point ended in shadow
+};
+
+struct FrameResult {
+  RenderOptions options;
+  std::uint32_t width = 0, height = 0;
+  StencilBuffer stencil{0, 0};            // resolved: Smin where a tile is uniform (H)
+  std::vector<std::uint8_t> shadow_mask;  // 1 where in shadow and depth < 1; row 0 bottom
+  Counters counters;
+  TileClassification tiles;  // filled by H and H+DB
+};
+
+FrameResult renderShadows(const FrameContext& ctx, const RenderOptions& options);
+
+}  // namespace hsvsim::golden

@@ -1,0 +1,95 @@
+#include "golden/tile_tests.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hsvsim::golden {
+namespace {
+
+// Rounding slack of the depth plane, in units of its magnitude: the plane coefficients
+// carry about 2 ulp and each evaluation 4 ulp of the term sum (docs/golden.md derives the
+// bound); 36 ulp leaves a wide margin.
+constexpr double kPlaneSlack = 4.0e-15;
+
+struct FixedRect {
+  std::int64_t x0, y0, x1, y1;  // closed, in sub-pixel units
+};
+
+FixedRect centreRect(const PixelRect& r) {
+  return {pixelCentre(r.x0), pixelCentre(r.y0), pixelCentre(r.x1 - 1), pixelCentre(r.y1 - 1)};
+}
+
+bool boxesOverlap(std::int64_t ax0, std::int64_t ay0, std::int64_t ax1, std::int64_t ay1,
+                  const FixedRect& b) {
+  return ax0 <= b.x1 && ax1 >= b.x0 && ay0 <= b.y1 && ay1 >= b.y0;
+}
+
+// Whether every corner of the rectangle lies strictly on the negative side of the line
+// a*X + b*Y + c = 0.
+bool allCornersNegative(std::int64_t a, std::int64_t b, std::int64_t c, const FixedRect& r) {
+  return a * r.x0 + b * r.y0 + c < 0 && a * r.x1 + b * r.y0 + c < 0 &&
+         a * r.x0 + b * r.y1 + c < 0 && a * r.x1 + b * r.y1 + c < 0;
+}
+
+}  // namespace
+
+bool mayIntersectRect(const RasterTriangle& t, const PixelRect& r) {
+  const FixedRect fr = centreRect(r);
+  const auto [xmin, xmax] = std::minmax({t.x[0], t.x[1], t.x[2]});
+  const auto [ymin, ymax] = std::minmax({t.y[0], t.y[1], t.y[2]});
+  if (!boxesOverlap(xmin, ymin, xmax, ymax, fr)) return false;
+  if (t.degenerate) return true;
+  for (int i = 0; i < 3; ++i) {
+    if (allCornersNegative(t.edge_a[i], t.edge_b[i], t.edge_c[i], fr)) return false;
+  }
+  return true;
+}
+
+bool openEdgeMayCrossRect(const RasterTriangle& t, const PixelRect& r) {
+  const FixedRect fr = centreRect(r);
+  for (int i = 0; i < 3; ++i) {
+    if (!t.edge_open[i]) continue;
+    const int j = (i + 1) % 3;
+    const auto [xmin, xmax] = std::minmax(t.x[i], t.x[j]);
+    const auto [ymin, ymax] = std::minmax(t.y[i], t.y[j]);
+    if (!boxesOverlap(xmin, ymin, xmax, ymax, fr)) continue;
+    // The line through the edge, both orientations: the segment misses the rectangle
+    // when all corners lie strictly on one side.
+    const std::int64_t a = -(static_cast<std::int64_t>(t.y[j]) - t.y[i]);
+    const std::int64_t b = static_cast<std::int64_t>(t.x[j]) - t.x[i];
+    const std::int64_t c = -(a * t.x[i] + b * t.y[i]);
+    if (allCornersNegative(a, b, c, fr) || allCornersNegative(-a, -b, -c, fr)) continue;
+    return true;
+  }
+  return false;
+}
+
+DepthRelation classifyDepth(const RasterTriangle& t, const PixelRect& r, float zmin, float zmax) {
+  double lo = t.z_lo, hi = t.z_hi;
+  if (!t.degenerate) {
+    // The plane is linear: its extremes over the rectangle are at the corner centres.
+    double pmin = INFINITY, pmax = -INFINITY, magnitude = t.plane_magnitude;
+    const std::int32_t xs[2] = {r.x0, r.x1 - 1};
+    const std::int32_t ys[2] = {r.y0, r.y1 - 1};
+    for (std::int32_t py : ys) {
+      const double dy = static_cast<double>(py) - t.y_ref;
+      for (std::int32_t px : xs) {
+        const double dx = static_cast<double>(px) - t.x_ref;
+        const double z = (t.z_ref + t.dzdy * dy) + t.dzdx * dx;
+        pmin = std::min(pmin, z);
+        pmax = std::max(pmax, z);
+        magnitude =
+            std::max(magnitude, std::fabs(t.z_ref) + std::fabs(t.dzdy * dy) + std::fabs(t.dzdx * dx));
+      }
+    }
+    const double slack = kPlaneSlack * magnitude;
+    lo = std::clamp(pmin - slack, static_cast<double>(t.z_lo), static_cast<double>(t.z_hi));
+    hi = std::clamp(pmax + slack, static_cast<double>(t.z_lo), static_cast<double>(t.z_hi));
+  }
+  // Rounding to float32 is monotone, so these bounds survive it.
+  if (static_cast<float>(lo) >= zmax) return DepthRelation::Behind;
+  if (static_cast<float>(hi) < zmin) return DepthRelation::InFront;
+  return DepthRelation::Straddles;
+}
+
+}  // namespace hsvsim::golden
