@@ -1,0 +1,240 @@
+#include "stimuli/procedural_stream.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "stimuli/shadow_volume_builder.h"
+
+namespace hsvsim::stimuli {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+// SplitMix64: a tiny generator whose output is fixed by its definition.
+class Random {
+ public:
+  explicit Random(std::uint64_t seed) : state_(seed) {}
+  std::uint64_t next() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+  }
+  float uniform(float lo, float hi) {
+    return lo + (hi - lo) * static_cast<float>(next() >> 40) * (1.0f / 16777216.0f);
+  }
+  int integer(int lo, int hi) {  // inclusive
+    return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1));
+  }
+  bool chance(double p) { return static_cast<double>(next() >> 11) * 0x1.0p-53 < p; }
+
+ private:
+  std::uint64_t state_;
+};
+
+glm::mat4 infinitePerspective(float fovy, float aspect, float near) {
+  const float f = 1.0f / std::tan(0.5f * fovy);
+  glm::mat4 p(0.0f);
+  p[0][0] = f / aspect;
+  p[1][1] = f;
+  p[2][2] = -1.0f;
+  p[2][3] = -1.0f;
+  p[3][2] = -2.0f * near;
+  return p;
+}
+
+golden::ClipTriangle toClip(const glm::mat4& vp, const std::array<glm::vec4, 3>& world) {
+  return {{vp * world[0], vp * world[1], vp * world[2]}};
+}
+
+// Whether every vertex lies strictly in front of the near plane: the volume, a positive
+// combination of its vertices, then never reaches it and Z-pass is safe.
+bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& tris) {
+  for (const auto& t : tris) {
+    for (const auto& v : t.v) {
+      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f)) return false;
+    }
+  }
+  return true;
+}
+
+struct Caster {
+  std::vector<glm::vec3> polygon;
+};
+
+Caster randomCaster(Random& rng, int sides_max) {
+  const int sides = rng.integer(3, std::max(3, sides_max));
+  const glm::vec3 centre(rng.uniform(-7.0f, 7.0f), rng.uniform(0.6f, 4.0f), rng.uniform(-7.0f, 7.0f));
+  const float radius = rng.uniform(0.3f, 1.6f);
+  // A random plane through the centre, tilted at most ~60 degrees from horizontal.
+  const glm::vec3 n = glm::normalize(
+      glm::vec3(rng.uniform(-0.9f, 0.9f), 1.0f, rng.uniform(-0.9f, 0.9f)));
+  const glm::vec3 u = glm::normalize(glm::cross(n, glm::vec3(0.3f, 0.1f, 1.0f)));
+  const glm::vec3 v = glm::cross(n, u);
+  const float phase = rng.uniform(0.0f, 2.0f * kPi);
+  Caster c;
+  for (int i = 0; i < sides; ++i) {
+    const float a = phase + 2.0f * kPi * static_cast<float>(i) / static_cast<float>(sides);
+    c.polygon.push_back(centre + radius * (std::cos(a) * u + std::sin(a) * v));
+  }
+  return c;
+}
+
+void addVolume(golden::Frame& frame, std::vector<golden::ClipTriangle> tris, Random& rng,
+               double zpass_fraction) {
+  golden::ShadowVolume v;
+  v.id = static_cast<std::uint32_t>(frame.volumes.size());
+  v.method = clearOfNearPlane(tris) && rng.chance(zpass_fraction) ? golden::StencilMethod::ZPass
+                                                                  : golden::StencilMethod::ZFail;
+  v.bounds = clippedDepthRange(tris, frame.width, frame.height);
+  v.triangles = std::move(tris);
+  frame.volumes.push_back(std::move(v));
+}
+
+// Window position (pixels, y up) and NDC depth to a clip-space vertex with the given w.
+glm::vec4 windowToClip(const golden::Frame& f, float xw, float yw, float z_ndc, float w) {
+  const float xn = 2.0f * xw / static_cast<float>(f.width) - 1.0f;
+  const float yn = 2.0f * yw / static_cast<float>(f.height) - 1.0f;
+  return {xn * w, yn * w, z_ndc * w, w};
+}
+
+// A window coordinate on a pixel centre, a tile corner (multiple of 4) or anywhere.
+float alignedCoordinate(Random& rng, std::uint32_t extent) {
+  const int kind = rng.integer(0, 2);
+  const float pixel = static_cast<float>(rng.integer(0, static_cast<int>(extent) - 1));
+  if (kind == 0) return pixel + 0.5f;
+  if (kind == 1) return 4.0f * std::floor(pixel / 4.0f);
+  return rng.uniform(-0.25f * static_cast<float>(extent), 1.25f * static_cast<float>(extent));
+}
+
+void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
+  // Occluders with vertices on pixel centres and tile corners.
+  for (int i = rng.integer(1, 4); i > 0; --i) {
+    golden::ClipTriangle t;
+    for (auto& v : t.v) {
+      v = windowToClip(frame, alignedCoordinate(rng, frame.width),
+                       alignedCoordinate(rng, frame.height), rng.uniform(-0.6f, 0.9f),
+                       rng.uniform(0.5f, 3.0f));
+    }
+    frame.occluders.push_back(t);
+  }
+  // Prisms built in window space: edge-aligned, degenerate, edge-on walls, or swept to
+  // infinity (w = 0) where near and far clipping open them.
+  for (int i = rng.integer(1, 4); i > 0; --i) {
+    std::array<glm::vec3, 3> base;
+    for (auto& b : base) {
+      b = {alignedCoordinate(rng, frame.width), alignedCoordinate(rng, frame.height),
+           rng.uniform(-0.9f, 0.9f)};
+    }
+    const int shape = rng.integer(0, 3);
+    if (shape == 0) base[2].y = base[1].y = base[0].y + 0.0f * base[2].y;  // degenerate
+    if (shape == 1) base[1].x = base[0].x;                                 // edge-aligned
+    glm::vec3 offset(rng.uniform(-40.0f, 40.0f), rng.uniform(-40.0f, 40.0f),
+                     rng.uniform(-0.8f, 0.8f));
+    if (rng.chance(0.3)) offset.x = offset.y = 0.0f;  // edge-on walls
+    const bool to_infinity = rng.chance(0.25);
+    // Wind the base counter-clockwise seen from away from the sweep direction.
+    const glm::vec3 n = glm::cross(base[1] - base[0], base[2] - base[0]);
+    if (glm::dot(n, offset) > 0.0f) std::swap(base[1], base[2]);
+    std::vector<glm::vec4> near, far;
+    for (const auto& b : base) {
+      const float w = rng.uniform(0.7f, 2.0f);
+      near.push_back(windowToClip(frame, b.x, b.y, b.z, w));
+      if (to_infinity) {
+        const glm::vec4 d = windowToClip(frame, b.x + offset.x, b.y + offset.y, b.z + offset.z, 1.0f) -
+                            windowToClip(frame, b.x, b.y, b.z, 1.0f);
+        far.push_back({d.x, d.y, d.z, 0.0f});
+      } else {
+        far.push_back(windowToClip(frame, b.x + offset.x, b.y + offset.y,
+                                   std::clamp(b.z + offset.z, -0.95f, 0.95f), w));
+      }
+    }
+    std::vector<golden::ClipTriangle> tris;
+    for (const auto& t : sweptPolygonVolume(near, far)) tris.push_back({t});
+    addVolume(frame, std::move(tris), rng, zpass_fraction);
+  }
+}
+
+}  // namespace
+
+golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
+  Random rng(o.seed * 0x100000001B3ull + 0x2545F4914F6CDD1Dull);
+  golden::Frame frame;
+  frame.index = o.frame_index;
+  frame.width = o.width;
+  frame.height = o.height;
+
+  std::vector<Caster> casters;
+  for (int i = 0; i < o.casters; ++i) casters.push_back(randomCaster(rng, o.caster_sides_max));
+
+  // The light circles over the scene as the frame index advances.
+  const float t = static_cast<float>(o.frame_index) * 0.35f + rng.uniform(0.0f, 2.0f * kPi);
+  if (rng.chance(0.2)) {
+    frame.light = glm::vec4(glm::normalize(glm::vec3(std::cos(t), 2.5f, std::sin(t))), 0.0f);
+  } else {
+    frame.light = {6.0f * std::cos(t), rng.uniform(7.0f, 12.0f), 6.0f * std::sin(t), 1.0f};
+  }
+
+  glm::vec3 eye, target(0.0f, 0.5f, 0.0f);
+  if (!casters.empty() && rng.chance(o.camera_in_shadow_chance)) {
+    // Just below a caster, away from the light: inside its shadow volume.
+    const glm::vec3 c = casters[0].polygon[0] * 0.5f + casters[0].polygon[1] * 0.25f +
+                        casters[0].polygon[2] * 0.25f;
+    const glm::vec3 away = frame.light.w == 0.0f ? -glm::vec3(frame.light)
+                                                 : glm::normalize(c - glm::vec3(frame.light));
+    eye = c + 0.3f * away;
+    target = eye + glm::vec3(rng.uniform(-1.0f, 1.0f), -0.4f, rng.uniform(-1.0f, 1.0f));
+  } else {
+    const float a = rng.uniform(0.0f, 2.0f * kPi), r = rng.uniform(10.0f, 17.0f);
+    eye = {r * std::cos(a), rng.uniform(3.0f, 10.0f), r * std::sin(a)};
+  }
+  const glm::mat4 view = glm::lookAt(eye, target, glm::vec3(0.0f, 1.0f, 0.0f));
+  const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
+  const glm::mat4 vp = infinitePerspective(0.9f, aspect, 0.1f) * view;
+  frame.view_projection = vp;
+
+  // Floor: a 12 x 12 grid of quads.
+  constexpr int kFloorCells = 12;
+  constexpr float kFloorHalf = 16.0f;
+  for (int i = 0; i < kFloorCells; ++i) {
+    for (int j = 0; j < kFloorCells; ++j) {
+      auto corner = [&](int a, int b) {
+        return glm::vec4(-kFloorHalf + 2.0f * kFloorHalf * static_cast<float>(a) / kFloorCells, 0.0f,
+                         -kFloorHalf + 2.0f * kFloorHalf * static_cast<float>(b) / kFloorCells, 1.0f);
+      };
+      frame.occluders.push_back(toClip(vp, {corner(i, j), corner(i, j + 1), corner(i + 1, j + 1)}));
+      frame.occluders.push_back(toClip(vp, {corner(i, j), corner(i + 1, j + 1), corner(i + 1, j)}));
+    }
+  }
+  // Casters are occluders too; their light caps are the same triangles.
+  std::vector<std::vector<golden::ClipTriangle>> volumes;
+  for (const Caster& c : casters) {
+    std::vector<golden::ClipTriangle> tris;
+    for (const auto& w : polygonShadowVolume(c.polygon, frame.light)) tris.push_back(toClip(vp, w));
+    const std::size_t cap = c.polygon.size() - 2;
+    for (std::size_t i = 0; i < cap && i < tris.size(); ++i) frame.occluders.push_back(tris[i]);
+    volumes.push_back(std::move(tris));
+  }
+  if (o.adversarial) addAdversarial(frame, rng, o.zpass_fraction);
+  for (auto& tris : volumes) addVolume(frame, std::move(tris), rng, o.zpass_fraction);
+  return frame;
+}
+
+std::vector<golden::Frame> makeDefaultStream() {
+  std::vector<golden::Frame> frames;
+  for (std::uint32_t i = 0; i < 4; ++i) {
+    ProceduralOptions o;
+    o.seed = 2004;
+    o.frame_index = i;
+    o.casters = 80;
+    o.caster_sides_max = 64;
+    o.camera_in_shadow_chance = 0.0;
+    frames.push_back(makeProceduralFrame(o));
+  }
+  return frames;
+}
+
+}  // namespace hsvsim::stimuli

@@ -1,0 +1,110 @@
+#include "testbench/golden_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <stdexcept>
+
+#include "golden/tile_grid.h"
+#include "stimuli/procedural_stream.h"
+#include "stimuli/stream_error.h"
+#include "stimuli/stream_reader.h"
+#include "testbench/figure1.h"
+#include "testbench/golden_run.h"
+#include "testbench/image_writer.h"
+#include "testbench/output_file.h"
+#include "testbench/stats_writer.h"
+#include "testbench/table_report.h"
+
+namespace hsvsim::testbench {
+namespace {
+
+std::string frameDir(const std::string& out, std::uint32_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame_%04u", index);
+  return out + name;
+}
+
+void writeFrameImages(const std::string& out, const golden::Frame& frame,
+                      const golden::FrameContext& ctx,
+                      const std::vector<golden::FrameResult>& results) {
+  const std::string dir = frameDir(out, frame.index);
+  makeDirectories(dir);
+  writePfm(dir + "/depth.pfm", frame.width, frame.height, ctx.depth.data());
+  const golden::FrameResult* hierarchical = nullptr;
+  for (const auto& r : results) {
+    const std::string alg_dir = dir + "/" + std::string(golden::algorithmKey(r.options.algorithm));
+    makeDirectories(alg_dir);
+    writePgm(alg_dir + "/stencil.pgm", r.width, r.height, r.stencil.value);
+    std::vector<std::uint8_t> mask(r.shadow_mask.size());
+    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = r.shadow_mask[i] ? 255 : 0;
+    writePgm(alg_dir + "/shadow.pgm", r.width, r.height, mask);
+    if (!hierarchical && golden::isHierarchical(r.options.algorithm)) hierarchical = &r;
+  }
+  if (hierarchical) {
+    writePng(dir + "/figure1.png", 4 * frame.width, frame.height,
+             composeFigure1(ctx.depth, *hierarchical));
+  }
+}
+
+}  // namespace
+
+int runGoldenCommand(const GoldenCommandOptions& o) {
+  if (!golden::isSupportedTileSize(o.tile_size)) {
+    std::cerr << "hsvsim: --tile-size " << o.tile_size << " is not one of 4, 8, 16, 32\n";
+    return kExitUsage;
+  }
+  if (!(o.z_compression >= 0.0 && o.z_compression < 1.0)) {
+    std::cerr << "hsvsim: --z-compression " << o.z_compression << " is outside [0, 1)\n";
+    return kExitUsage;
+  }
+  try {
+    makeDirectories(o.out_dir);
+  } catch (const std::exception& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitOutput;
+  }
+
+  GoldenRunner runner(o.algorithms, o.tile_size, o.z_compression,
+                      o.stream.empty() ? "built-in default stream" : o.stream);
+  const FrameSink sink = [&](const golden::Frame& f, const golden::FrameContext& ctx,
+                             const std::vector<golden::FrameResult>& results) {
+    if (o.images) writeFrameImages(o.out_dir, f, ctx, results);
+  };
+  try {
+    if (o.stream.empty()) {
+      for (const golden::Frame& f : stimuli::makeDefaultStream()) runner.addFrame(f, sink);
+    } else {
+      stimuli::StreamReader reader(o.stream);
+      golden::Frame f;
+      while (reader.next(f)) runner.addFrame(f, sink);
+    }
+  } catch (const stimuli::StreamError& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  if (runner.run().frame_indices.empty()) {
+    std::cerr << "hsvsim: " << o.stream << ": the stream holds no frame\n";
+    return kExitUsage;
+  }
+
+  const std::string report = formatTable1Report(runner.run());
+  try {
+    writeFileAtomically(o.out_dir + "/report.txt", report);
+    writeFileAtomically(o.out_dir + "/report.csv", formatTable1Csv(runner.run()));
+    writeFileAtomically(o.out_dir + "/stats.json", formatStatsJson(runner.run()));
+  } catch (const std::runtime_error& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  std::cout << report;
+  if (!runner.run().allMatch()) {
+    std::cerr << "hsvsim: shadow masks differ from BF (see the report)\n";
+    return kExitMismatch;
+  }
+  return kExitOk;
+}
+
+}  // namespace hsvsim::testbench

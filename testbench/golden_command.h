@@ -1,0 +1,33 @@
+#pragma once
+// `hsvsim golden`: a stream (a file or the built-in default) through the golden model,
+// with the report on stdout and images, stats.json and report files under --out.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "golden/algorithm.h"
+
+namespace hsvsim::testbench {
+
+struct GoldenCommandOptions {
+  std::string stream;  // empty: the built-in default stream
+  std::vector<golden::Algorithm> algorithms{golden::kAllAlgorithms.begin(),
+                                            golden::kAllAlgorithms.end()};
+  std::uint32_t tile_size = 8;
+  double z_compression = 0.5;
+  std::string out_dir = "out";
+  bool images = true;
+};
+
+// Exit codes of the command line (docs/cli.md).
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitMismatch = 1,  // an algorithm's shadow mask differs from BF's
+  kExitUsage = 2,     // bad arguments or malformed input
+  kExitOutput = 3,    // an output could not be written
+};
+
+int runGoldenCommand(const GoldenCommandOptions& options);
+
+}  // namespace hsvsim::testbench

@@ -1,0 +1,62 @@
+#include "testbench/golden_run.h"
+
+#include <stdexcept>
+
+namespace hsvsim::testbench {
+
+std::uint64_t AlgorithmRun::totalMismatches() const {
+  std::uint64_t n = 0;
+  for (std::uint64_t m : mask_mismatches) n += m;
+  return n;
+}
+
+bool GoldenRun::allMatch() const {
+  for (const auto& a : algorithms) {
+    if (a.totalMismatches() != 0) return false;
+  }
+  return true;
+}
+
+GoldenRunner::GoldenRunner(std::vector<golden::Algorithm> algorithms, std::uint32_t tile_size,
+                           double z_compression, std::string source) {
+  run_.source = std::move(source);
+  run_.tile_size = tile_size;
+  run_.z_compression = z_compression;
+  for (golden::Algorithm a : algorithms) run_.algorithms.push_back({a, {}, {}, {}});
+}
+
+void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {
+  if (run_.frame_indices.empty()) {
+    run_.width = frame.width;
+    run_.height = frame.height;
+  }
+  run_.frame_indices.push_back(frame.index);
+  const golden::FrameContext ctx(frame);
+  std::vector<golden::FrameResult> results;
+  for (const AlgorithmRun& a : run_.algorithms) {
+    results.push_back(golden::renderShadows(ctx, {a.algorithm, run_.tile_size}));
+  }
+  // BF is the reference; render it for the comparison when it was not asked for.
+  const golden::FrameResult* reference = nullptr;
+  golden::FrameResult bf;
+  for (const auto& r : results) {
+    if (r.options.algorithm == golden::Algorithm::BruteForce) reference = &r;
+  }
+  if (!reference) {
+    bf = golden::renderShadows(ctx, {golden::Algorithm::BruteForce, run_.tile_size});
+    reference = &bf;
+  }
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    std::uint64_t differing = 0;
+    for (std::size_t p = 0; p < results[i].shadow_mask.size(); ++p) {
+      differing += results[i].shadow_mask[p] != reference->shadow_mask[p] ? 1 : 0;
+    }
+    AlgorithmRun& a = run_.algorithms[i];
+    a.per_frame.push_back(results[i].counters);
+    a.mask_mismatches.push_back(differing);
+    a.total += results[i].counters;
+  }
+  if (sink) sink(frame, ctx, results);
+}
+
+}  // namespace hsvsim::testbench

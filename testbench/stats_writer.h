@@ -1,0 +1,13 @@
+#pragma once
+// stats.json: every counter of every algorithm with its unit, description, total and
+// per-frame values (DESIGN 4.3).
+
+#include <string>
+
+#include "testbench/golden_run.h"
+
+namespace hsvsim::testbench {
+
+std::string formatStatsJson(const GoldenRun& run);
+
+}  // namespace hsvsim::testbench
