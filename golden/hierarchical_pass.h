@@ -21,23 +21,29 @@ class HierarchicalPass {
  public:
   HierarchicalPass(const TileGrid& grid, bool depth_bounds);
 
-  void renderVolume(const PreparedVolume& volume, ShadowPassTarget& target);
-
-  HierarchicalStencil& stencil() { return hstencil_; }
-  TileClassification& classification() { return classes_; }
-
- private:
   struct PsvEntry {
     std::uint8_t stencil = 0;
     bool boundary = false;
     bool first = true;
   };
+
+  void renderVolume(const PreparedVolume& volume, ShadowPassTarget& target);
+
+  // The steps renderVolume takes, for tests that inspect the PSV buffer between them.
   void stage1(const PreparedVolume& volume, ShadowPassTarget& target);
   void stage2(const PreparedVolume& volume, ShadowPassTarget& target);
+  void finishVolume(ShadowPassTarget& target);
+  // Valid between stage1 and finishVolume: whether Stage 1 classified the tile, and how.
+  bool classified(std::int32_t tile) const { return touched_[tile] != 0; }
+  const PsvEntry& psvEntry(std::int32_t tile) const { return psv_[tile]; }
+
+  HierarchicalStencil& stencil() { return hstencil_; }
+  TileClassification& classification() { return classes_; }
+
+ private:
   bool boundsReject(const PreparedVolume& volume, const ShadowPassTarget& target,
                     std::int32_t tile) const;
   void touch(std::int32_t tile, Counters& counters);
-  void finishVolume(ShadowPassTarget& target);
 
   TileGrid grid_;
   bool depth_bounds_;

@@ -32,7 +32,8 @@ WindowVertex toWindow(const glm::vec4& clip, std::uint32_t width, std::uint32_t 
   WindowVertex out;
   out.x = snap((clip.x * inv_w) * half_w + half_w);
   out.y = snap((clip.y * inv_w) * half_h + half_h);
-  out.z = 0.5f * (clip.z * inv_w) + 0.5f;
+  // Clipping leaves z / w within [-1, 1] up to rounding; keep depth in the depth range.
+  out.z = std::clamp(0.5f * (clip.z * inv_w) + 0.5f, 0.0f, 1.0f);
   return out;
 }
 
@@ -77,6 +78,13 @@ RasterTriangle setupTriangle(const std::array<WindowVertex, 3>& v, const std::ar
                                        floorDiv(xmax, kSubpixelOne) + 1);
   t.bounds.y1 = std::min<std::int32_t>(static_cast<std::int32_t>(height),
                                        floorDiv(ymax, kSubpixelOne) + 1);
+
+  t.touch_bounds.x0 = std::max<std::int32_t>(0, floorDiv(xmin, kSubpixelOne));
+  t.touch_bounds.y0 = std::max<std::int32_t>(0, floorDiv(ymin, kSubpixelOne));
+  t.touch_bounds.x1 = std::min<std::int32_t>(static_cast<std::int32_t>(width),
+                                             -floorDiv(-static_cast<std::int64_t>(xmax), kSubpixelOne) + 1);
+  t.touch_bounds.y1 = std::min<std::int32_t>(static_cast<std::int32_t>(height),
+                                             -floorDiv(-static_cast<std::int64_t>(ymax), kSubpixelOne) + 1);
 
   const auto [zlo, zhi] = std::minmax({t.z[0], t.z[1], t.z[2]});
   t.z_lo = zlo;

@@ -41,6 +41,10 @@ struct RasterTriangle {
   double plane_magnitude = 0;
   // Pixels whose centres may be covered, clipped to the viewport.
   PixelRect bounds;
+  // Pixels whose centres lie in or next to the triangle's bounding box, clipped to the
+  // viewport: every tile whose pixel-centre rectangle the triangle can touch has one. A
+  // degenerate triangle between two pixel rows has an empty `bounds` but not this.
+  PixelRect touch_bounds;
 
   // Depth of the triangle at a pixel centre: the single definition every rasterizer uses.
   float depthAt(std::int32_t px, std::int32_t py) const {

@@ -11,7 +11,7 @@ namespace hsvsim::golden {
 // intersect. Degenerate triangles are visited too: they take part in Stage 1's tests.
 template <typename Fn>
 inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn&& fn) {
-  const PixelRect tiles = grid.tilesCovering(t.bounds);
+  const PixelRect tiles = grid.tilesCovering(t.touch_bounds);
   for (std::int32_t ty = tiles.y0; ty < tiles.y1; ++ty) {
     for (std::int32_t tx = tiles.x0; tx < tiles.x1; ++tx) {
       const PixelRect rect = grid.tileRect(tx, ty);

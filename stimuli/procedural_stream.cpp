@@ -127,29 +127,38 @@ void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
     std::array<glm::vec3, 3> base;
     for (auto& b : base) {
       b = {alignedCoordinate(rng, frame.width), alignedCoordinate(rng, frame.height),
-           rng.uniform(-0.9f, 0.9f)};
+           rng.uniform(-0.6f, 0.6f)};
     }
     const int shape = rng.integer(0, 3);
     if (shape == 0) base[2].y = base[1].y = base[0].y + 0.0f * base[2].y;  // degenerate
     if (shape == 1) base[1].x = base[0].x;                                 // edge-aligned
     glm::vec3 offset(rng.uniform(-40.0f, 40.0f), rng.uniform(-40.0f, 40.0f),
-                     rng.uniform(-0.8f, 0.8f));
-    if (rng.chance(0.3)) offset.x = offset.y = 0.0f;  // edge-on walls
+                     rng.uniform(-0.3f, 0.3f));
     const bool to_infinity = rng.chance(0.25);
-    // Wind the base counter-clockwise seen from away from the sweep direction.
+    // A sweep to infinity stays at constant depth: a point at infinity with z != 0 lies
+    // beyond the near or the far plane, and a far-clipped volume is not closed, which no
+    // algorithm but BF can render correctly (docs/golden.md).
+    if (to_infinity) {
+      offset.z = 0.0f;
+    } else if (rng.chance(0.3)) {
+      offset.x = offset.y = 0.0f;  // edge-on walls
+    }
+    // Wind the base counter-clockwise seen from away from the sweep direction. Window
+    // space (x right, y up, depth away from the eye) is left-handed, which flips the sign
+    // of the right-handed cross product.
     const glm::vec3 n = glm::cross(base[1] - base[0], base[2] - base[0]);
-    if (glm::dot(n, offset) > 0.0f) std::swap(base[1], base[2]);
+    if (glm::dot(n, offset) < 0.0f) std::swap(base[1], base[2]);
     std::vector<glm::vec4> near, far;
     for (const auto& b : base) {
       const float w = rng.uniform(0.7f, 2.0f);
       near.push_back(windowToClip(frame, b.x, b.y, b.z, w));
       if (to_infinity) {
-        const glm::vec4 d = windowToClip(frame, b.x + offset.x, b.y + offset.y, b.z + offset.z, 1.0f) -
+        const glm::vec4 d = windowToClip(frame, b.x + offset.x, b.y + offset.y, b.z, 1.0f) -
                             windowToClip(frame, b.x, b.y, b.z, 1.0f);
-        far.push_back({d.x, d.y, d.z, 0.0f});
+        far.push_back({d.x, d.y, 0.0f, 0.0f});
       } else {
-        far.push_back(windowToClip(frame, b.x + offset.x, b.y + offset.y,
-                                   std::clamp(b.z + offset.z, -0.95f, 0.95f), w));
+        // A translate of the base: the sides stay planar and the prism untwisted.
+        far.push_back(windowToClip(frame, b.x + offset.x, b.y + offset.y, b.z + offset.z, w));
       }
     }
     std::vector<golden::ClipTriangle> tris;

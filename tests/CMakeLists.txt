@@ -1,1 +1,33 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One executable per test file (one elaboration per process once SystemC is in), each
+# test with a timeout.
+function(hsvsim_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} hsvsim_test_support GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_library(hsvsim_test_support STATIC support/test_frames.cpp)
+target_link_libraries(hsvsim_test_support PUBLIC hsvsim_stimuli GTest::gtest)
+target_include_directories(hsvsim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+hsvsim_add_test(rasterization_test SOURCES golden/rasterization_test.cpp LIBS hsvsim_golden)
+hsvsim_add_test(clipping_test SOURCES golden/clipping_test.cpp LIBS hsvsim_golden)
+hsvsim_add_test(tile_tests_test SOURCES golden/tile_tests_test.cpp LIBS hsvsim_golden)
+hsvsim_add_test(exactness_test SOURCES golden/exactness_test.cpp LIBS hsvsim_golden TIMEOUT 600)
+hsvsim_add_test(stream_reader_test SOURCES stimuli/stream_reader_test.cpp LIBS hsvsim_stimuli)
+
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+hsvsim_add_test(opengl_conformance_test
+  SOURCES golden/opengl_conformance_test.cpp support/osmesa_stencil_renderer.cpp
+  LIBS hsvsim_golden PkgConfig::OSMESA TIMEOUT 600)
+
+hsvsim_add_test(cli_test SOURCES testbench/cli_test.cpp LIBS hsvsim_report)
+target_compile_definitions(cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
+add_dependencies(cli_test hsvsim)

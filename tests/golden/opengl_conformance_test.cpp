@@ -1,0 +1,45 @@
+// The golden BF model against an external OpenGL implementation: Mesa's llvmpipe through
+// OSMesa renders the same clip-space streams. docs/golden.md explains the classes of
+// pixels that may still differ; this test bounds them.
+
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "golden/shadow_renderer.h"
+#include "support/osmesa_stencil_renderer.h"
+#include "support/test_frames.h"
+
+namespace hsvsim::golden {
+namespace {
+
+TEST(OpenGlConformance, StencilAndDepthMatchLlvmpipe) {
+  setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+  test::OsmesaStencilRenderer gl;
+  ASSERT_NE(gl.rendererName().find("llvmpipe"), std::string::npos) << gl.rendererName();
+  std::uint64_t pixels = 0, stencil_diff = 0, depth_diff = 0, covered = 0;
+  for (std::uint64_t seed = 1; seed <= 400; ++seed) {
+    const Frame f = test::randomFrame(seed, 64 + seed % 67, 48 + seed % 41);
+    const FrameContext ctx(f);
+    const FrameResult bf = renderShadows(ctx, {Algorithm::BruteForce, 8});
+    const test::GlFrameResult ref = gl.render(f);
+    for (std::size_t p = 0; p < ref.stencil.size(); ++p) {
+      ++pixels;
+      covered += ref.depth[p] < 1.0f ? 1 : 0;
+      stencil_diff += ref.stencil[p] != bf.stencil.value[p] ? 1 : 0;
+      depth_diff += ref.depth[p] != ctx.depth.data()[p] ? 1 : 0;
+    }
+  }
+  RecordProperty("pixels", std::to_string(pixels));
+  RecordProperty("stencil_differences", std::to_string(stencil_diff));
+  RecordProperty("depth_differences", std::to_string(depth_diff));
+  std::printf("pixels %llu, covered %llu, stencil differs %llu, depth differs %llu\n",
+              static_cast<unsigned long long>(pixels), static_cast<unsigned long long>(covered),
+              static_cast<unsigned long long>(stencil_diff),
+              static_cast<unsigned long long>(depth_diff));
+  EXPECT_GT(covered, pixels / 2);
+  EXPECT_LE(stencil_diff, pixels / 1000) << "more than 0.1% of the stencil differs from llvmpipe";
+}
+
+}  // namespace
+}  // namespace hsvsim::golden

@@ -1,0 +1,23 @@
+#pragma once
+// Frames and helpers the golden tests share.
+
+#include <cstdint>
+#include <vector>
+
+#include "golden/frame.h"
+#include "golden/raster_triangle.h"
+
+namespace hsvsim::test {
+
+// A clip-space vertex (w = 1) at window position (x, y) of a width x height viewport.
+glm::vec4 windowPoint(double x, double y, std::uint32_t width, std::uint32_t height,
+                      float z_ndc = 0.0f);
+
+// Per-pixel number of triangles covering each pixel centre (row 0 at the bottom).
+std::vector<int> coverageCount(const std::vector<golden::ClipTriangle>& tris, std::uint32_t width,
+                               std::uint32_t height);
+
+// A small random frame for property tests: adversarial procedural scene.
+golden::Frame randomFrame(std::uint64_t seed, std::uint32_t width, std::uint32_t height);
+
+}  // namespace hsvsim::test

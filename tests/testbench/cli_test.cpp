@@ -1,0 +1,100 @@
+// The hsvsim command line: the default job, the golden command on a stream file, and bad
+// arguments that must fail cleanly with no partial output.
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "stimuli/stream_writer.h"
+#include "support/test_frames.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code;
+  std::string out, err;
+};
+
+Result run(const std::string& args) {
+  const fs::path dir = fs::temp_directory_path() / ("hsvsim_cli_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
+  const std::string cmd = std::string(HSVSIM_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  auto slurp = [](const std::string& p) {
+    std::stringstream s;
+    s << std::ifstream(p).rdbuf();
+    return s.str();
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("hsvsim_cli_" + std::to_string(::getpid())) / name;
+  fs::remove_all(p);
+  return p;
+}
+
+TEST(Cli, GoldenOnAStreamWritesReportsImagesAndMatches) {
+  const fs::path dir = scratch("golden");
+  fs::create_directories(dir);
+  const std::string stream = (dir / "s.hsvb").string();
+  hsvsim::stimuli::writeStream(stream, {hsvsim::test::randomFrame(5, 96, 64),
+                                        hsvsim::test::randomFrame(6, 96, 64)});
+  const Result r = run("golden --stream " + stream + " --tile-size 16 --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Shadow mask vs BF"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("px off"), std::string::npos) << r.out;
+  for (const char* f : {"report.txt", "report.csv", "stats.json"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / f)) << f;
+  }
+  const auto frame = hsvsim::test::randomFrame(5, 96, 64).index;
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04u", frame);
+  for (const char* f : {"depth.pfm", "figure1.png", "bf/stencil.pgm", "bf/shadow.pgm", "h/stencil.pgm",
+                        "hdb/shadow.pgm"}) {
+    EXPECT_TRUE(fs::exists(dir / "out" / name / f)) << f;
+  }
+  std::ifstream js(dir / "out" / "stats.json");
+  const auto stats = nlohmann::json::parse(js);
+  EXPECT_EQ(stats["tile_size"], 16);
+  EXPECT_EQ(stats["algorithms"]["h"]["counters"]["shadow_pixels_processed"]["per_frame"].size(), 2u);
+  EXPECT_EQ(stats["algorithms"]["bf"]["counters"]["shadow_pixels_processed"]["unit"], "pixels");
+}
+
+TEST(Cli, BadArgumentsFailWithClearErrors) {
+  const fs::path dir = scratch("bad");
+  Result r = run("golden --tile-size 12 --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--tile-size 12"), std::string::npos) << r.err;
+  r = run("golden --algorithm zz --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'zz'"), std::string::npos) << r.err;
+  r = run("golden --stream /nonexistent.hsvs --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent.hsvs: cannot open"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "report.txt"));
+  r = run("golden --out /proc/hsvsim_cannot_write_here");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("/proc/hsvsim_cannot_write_here"), std::string::npos) << r.err;
+}
+
+TEST(Cli, MalformedStreamNamesTheLine) {
+  const fs::path dir = scratch("malformed");
+  fs::create_directories(dir);
+  const std::string stream = (dir / "bad.hsvs").string();
+  std::ofstream(stream) << "hsvs 1\nframe 0 32 32\nsv 0 0 0 1 1 0 0 1 0 1 0 1\nend_frame\n";
+  const Result r = run("golden --stream " + stream + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(stream + ":3: 'sv' outside"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "report.txt"));
+}
+
+}  // namespace
