@@ -2,6 +2,8 @@
 // OSMesa renders the same clip-space streams. docs/golden.md explains the classes of
 // pixels that may still differ; this test bounds them.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 #include <gtest/gtest.h>
@@ -18,6 +20,7 @@ TEST(OpenGlConformance, StencilAndDepthMatchLlvmpipe) {
   test::OsmesaStencilRenderer gl;
   ASSERT_NE(gl.rendererName().find("llvmpipe"), std::string::npos) << gl.rendererName();
   std::uint64_t pixels = 0, stencil_diff = 0, depth_diff = 0, covered = 0;
+  std::uint64_t depth_far_off = 0;  // differing by more than rounding
   for (std::uint64_t seed = 1; seed <= 400; ++seed) {
     const Frame f = test::randomFrame(seed, 64 + seed % 67, 48 + seed % 41);
     const FrameContext ctx(f);
@@ -28,17 +31,24 @@ TEST(OpenGlConformance, StencilAndDepthMatchLlvmpipe) {
       covered += ref.depth[p] < 1.0f ? 1 : 0;
       stencil_diff += ref.stencil[p] != bf.stencil.value[p] ? 1 : 0;
       depth_diff += ref.depth[p] != ctx.depth.data()[p] ? 1 : 0;
+      depth_far_off +=
+          std::fabs(static_cast<double>(ref.depth[p]) - ctx.depth.data()[p]) > 1e-5 ? 1 : 0;
     }
   }
   RecordProperty("pixels", std::to_string(pixels));
   RecordProperty("stencil_differences", std::to_string(stencil_diff));
   RecordProperty("depth_differences", std::to_string(depth_diff));
-  std::printf("pixels %llu, covered %llu, stencil differs %llu, depth differs %llu\n",
+  RecordProperty("depth_differences_above_1e-5", std::to_string(depth_far_off));
+  std::printf("pixels %llu, covered %llu, stencil differs %llu, depth differs %llu (%llu by more than 1e-5)\n",
               static_cast<unsigned long long>(pixels), static_cast<unsigned long long>(covered),
               static_cast<unsigned long long>(stencil_diff),
-              static_cast<unsigned long long>(depth_diff));
+              static_cast<unsigned long long>(depth_diff),
+              static_cast<unsigned long long>(depth_far_off));
   EXPECT_GT(covered, pixels / 2);
-  EXPECT_LE(stencil_diff, pixels / 1000) << "more than 0.1% of the stencil differs from llvmpipe";
+  // The stencil is what the model must reproduce. Depth is evaluated differently (double
+  // plane against llvmpipe's float interpolation, docs/golden.md); it is reported, and it
+  // flips the depth test only where a volume face and an occluder nearly touch.
+  EXPECT_LE(stencil_diff, pixels / 10000) << "more than 0.01% of the stencil differs";
 }
 
 }  // namespace
