@@ -238,8 +238,8 @@ std::vector<golden::Frame> makeDefaultStream() {
     ProceduralOptions o;
     o.seed = 2004;
     o.frame_index = i;
-    o.casters = 80;
-    o.caster_sides_max = 64;
+    o.casters = 120;
+    o.caster_sides_max = 96;
     o.camera_in_shadow_chance = 0.0;
     frames.push_back(makeProceduralFrame(o));
   }

@@ -29,7 +29,7 @@ struct ProceduralOptions {
 golden::Frame makeProceduralFrame(const ProceduralOptions& options);
 
 // The built-in default stream `hsvsim` runs with no input files: 4 frames of a light
-// circling over 80 casters at 1280x1024, about 20k shadow-volume triangles per frame.
+// circling over 120 casters at 1280x1024, at least 20k shadow-volume triangles per frame.
 std::vector<golden::Frame> makeDefaultStream();
 
 }  // namespace hsvsim::stimuli

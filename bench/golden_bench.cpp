@@ -1,0 +1,48 @@
+// Golden model throughput on frame 0 of the built-in default stream (1280x1024, about
+// 24.6k shadow-volume triangles): per-pixel stencil operations per second and ns per
+// processed pixel, single-threaded. Run: build/bench/golden_bench
+
+#include <benchmark/benchmark.h>
+
+#include "golden/shadow_renderer.h"
+#include "stimuli/procedural_stream.h"
+
+namespace {
+
+const hsvsim::golden::Frame& defaultFrame() {
+  static const hsvsim::golden::Frame frame = hsvsim::stimuli::makeDefaultStream().front();
+  return frame;
+}
+
+void BM_ShadowPass(benchmark::State& state, hsvsim::golden::Algorithm algorithm) {
+  const hsvsim::golden::FrameContext ctx(defaultFrame());
+  std::uint64_t pixels = 0, triangles = 0;
+  for (auto _ : state) {
+    const auto r = hsvsim::golden::renderShadows(ctx, {algorithm, 8});
+    pixels += r.counters.shadow_pixels_processed;
+    triangles += r.counters.sv_triangles;
+    benchmark::DoNotOptimize(r.shadow_mask.data());
+  }
+  state.counters["stencil_px_per_s"] =
+      benchmark::Counter(static_cast<double>(pixels), benchmark::Counter::kIsRate);
+  state.counters["ns_per_px"] = benchmark::Counter(
+      static_cast<double>(pixels) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["sv_triangles"] = static_cast<double>(triangles) / state.iterations();
+}
+
+void BM_FrameSetup(benchmark::State& state) {
+  for (auto _ : state) {
+    const hsvsim::golden::FrameContext ctx(defaultFrame());
+    benchmark::DoNotOptimize(ctx.depth.data().data());
+  }
+}
+
+BENCHMARK_CAPTURE(BM_ShadowPass, BF, hsvsim::golden::Algorithm::BruteForce)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShadowPass, DB, hsvsim::golden::Algorithm::DepthBounds)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShadowPass, H, hsvsim::golden::Algorithm::Hierarchical)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShadowPass, HDB, hsvsim::golden::Algorithm::HierarchicalBounds)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrameSetup)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
