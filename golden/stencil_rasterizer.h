@@ -20,6 +20,7 @@ struct StencilBuffer {
   std::uint8_t at(std::int32_t px, std::int32_t py) const {
     return value[static_cast<std::size_t>(py) * width + static_cast<std::size_t>(px)];
   }
+  std::uint8_t* row(std::int32_t py) { return &value[static_cast<std::size_t>(py) * width]; }
   std::uint32_t width, height;
   std::vector<std::uint8_t> value;  // row 0 at the bottom
 };
