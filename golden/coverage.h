@@ -10,20 +10,48 @@ namespace hsvsim::golden {
 
 enum class RectCoverage : std::uint8_t { None, Partial, Full };
 
-// Conservative-exact summary of the coverage of rect (non-empty) from the edge values at
-// its corner pixel centres: None and Full are exact, Partial may still cover nothing.
-inline RectCoverage rectCoverage(const RasterTriangle& t, const PixelRect& r) {
-  if (t.degenerate) return RectCoverage::None;
-  bool full = true;
+// One look at a triangle against a rectangle of pixel centres (non-empty), from the edge
+// values at its four corners: whether the closed triangle may intersect the closed
+// rectangle (false only when provably disjoint; degenerate triangles by their bounding
+// box), and how much of it the triangle covers (None and Full exact, Partial may still
+// cover nothing).
+struct RectTest {
+  bool may_intersect = false;
+  RectCoverage coverage = RectCoverage::None;
+};
+
+inline RectTest testRect(const RasterTriangle& t, const PixelRect& r) {
+  const std::int64_t x0 = pixelCentre(r.x0), x1 = pixelCentre(r.x1 - 1);
+  const std::int64_t y0 = pixelCentre(r.y0), y1 = pixelCentre(r.y1 - 1);
+  const std::int64_t tx0 = t.x[0] < t.x[1] ? (t.x[0] < t.x[2] ? t.x[0] : t.x[2]) : (t.x[1] < t.x[2] ? t.x[1] : t.x[2]);
+  const std::int64_t tx1 = t.x[0] > t.x[1] ? (t.x[0] > t.x[2] ? t.x[0] : t.x[2]) : (t.x[1] > t.x[2] ? t.x[1] : t.x[2]);
+  const std::int64_t ty0 = t.y[0] < t.y[1] ? (t.y[0] < t.y[2] ? t.y[0] : t.y[2]) : (t.y[1] < t.y[2] ? t.y[1] : t.y[2]);
+  const std::int64_t ty1 = t.y[0] > t.y[1] ? (t.y[0] > t.y[2] ? t.y[0] : t.y[2]) : (t.y[1] > t.y[2] ? t.y[1] : t.y[2]);
+  RectTest out;
+  if (tx0 > x1 || tx1 < x0 || ty0 > y1 || ty1 < y0) return out;
+  out.may_intersect = true;
+  if (t.degenerate) return out;
+  bool full = true, none = false;
   for (int i = 0; i < 3; ++i) {
-    const std::int64_t e00 = t.edgeAt(i, r.x0, r.y0);
-    const std::int64_t e10 = t.edgeAt(i, r.x1 - 1, r.y0);
-    const std::int64_t e01 = t.edgeAt(i, r.x0, r.y1 - 1);
-    const std::int64_t e11 = t.edgeAt(i, r.x1 - 1, r.y1 - 1);
-    if (e00 <= 0 && e10 <= 0 && e01 <= 0 && e11 <= 0) return RectCoverage::None;
+    const std::int64_t e00 = t.edge_a[i] * x0 + t.edge_b[i] * y0 + t.edge_c[i];
+    const std::int64_t e10 = t.edge_a[i] * x1 + t.edge_b[i] * y0 + t.edge_c[i];
+    const std::int64_t e01 = t.edge_a[i] * x0 + t.edge_b[i] * y1 + t.edge_c[i];
+    const std::int64_t e11 = t.edge_a[i] * x1 + t.edge_b[i] * y1 + t.edge_c[i];
+    // The tie-break bias is in edge_c: a corner strictly outside the closed triangle has
+    // a biased value below 0 whatever the edge.
+    if (e00 < 0 && e10 < 0 && e01 < 0 && e11 < 0) {
+      out.may_intersect = false;
+      return out;
+    }
+    if (e00 <= 0 && e10 <= 0 && e01 <= 0 && e11 <= 0) none = true;
     if (e00 <= 0 || e10 <= 0 || e01 <= 0 || e11 <= 0) full = false;
   }
-  return full ? RectCoverage::Full : RectCoverage::Partial;
+  out.coverage = none ? RectCoverage::None : (full ? RectCoverage::Full : RectCoverage::Partial);
+  return out;
+}
+
+inline RectCoverage rectCoverage(const RasterTriangle& t, const PixelRect& r) {
+  return testRect(t, r).coverage;
 }
 
 // Calls fn(px, py) for every pixel centre of rect covered by t, row by row.

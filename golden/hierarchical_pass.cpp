@@ -60,7 +60,8 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
   Counters& c = target.counters;
   const bool counts_behind = countsWhenBehind(volume.method);
   for (const RasterTriangle& t : volume.triangles) {
-    forEachTouchedTile(grid_, t, [&](std::int32_t tile, const PixelRect& rect) {
+    forEachTouchedTile(grid_, t, [&](std::int32_t tile, const PixelRect& rect,
+                                      RectCoverage coverage) {
       ++c.triangle_tiles_visited;
       if (boundsReject(volume, target, tile)) {
         ++c.triangle_tiles_bounds_rejected;
@@ -104,7 +105,8 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
   Counters& c = target.counters;
   const DepthBounds* bounds = depth_bounds_ ? &volume.bounds : nullptr;
   for (const RasterTriangle& t : volume.triangles) {
-    forEachTouchedTile(grid_, t, [&](std::int32_t tile, const PixelRect& rect) {
+    forEachTouchedTile(grid_, t, [&](std::int32_t tile, const PixelRect& rect,
+                                      RectCoverage coverage) {
       if (!touched_[tile]) return;  // rejected by depth bounds before Stage 1
       PsvEntry& e = psv_[tile];
       ++c.psv_reads;
@@ -124,7 +126,7 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
           ++c.triangle_tiles_zcull;
           return;
         }
-        rasterizeStencil(t, rect, volume.method, target.depth, bounds, target.stencil, c);
+        rasterizeStencil(t, rect, coverage, volume.method, target.depth, bounds, target.stencil, c);
         classes_.per_pixel[tile] = 1;
         if (!dirty_[tile]) {
           dirty_[tile] = 1;

@@ -30,8 +30,12 @@ WindowVertex toWindow(const glm::vec4& clip, std::uint32_t width, std::uint32_t 
   const float half_h = 0.5f * static_cast<float>(height);
   const float inv_w = 1.0f / clip.w;
   WindowVertex out;
-  out.x = snap((clip.x * inv_w) * half_w + half_w);
-  out.y = snap((clip.y * inv_w) * half_h + half_h);
+  const float xw = (clip.x * inv_w) * half_w + half_w;
+  const float yw = (clip.y * inv_w) * half_h + half_h;
+  out.x = snap(xw);
+  out.y = snap(yw);
+  out.fx = xw - 0.5f;
+  out.fy = yw - 0.5f;
   // Clipping leaves z / w within [-1, 1] up to rounding; keep depth in the depth range.
   out.z = std::clamp(0.5f * (clip.z * inv_w) + 0.5f, 0.0f, 1.0f);
   return out;
@@ -53,10 +57,13 @@ RasterTriangle setupTriangle(const std::array<WindowVertex, 3>& v, const std::ar
     order = {0, 2, 1};
     edge_open = {open[2], open[1], open[0]};
   }
+  std::array<double, 3> fx{}, fy{};
   for (int i = 0; i < 3; ++i) {
     t.x[i] = v[order[i]].x;
     t.y[i] = v[order[i]].y;
     t.z[i] = v[order[i]].z;
+    fx[i] = v[order[i]].fx;
+    fy[i] = v[order[i]].fy;
   }
   t.edge_open = edge_open;
 
@@ -90,24 +97,27 @@ RasterTriangle setupTriangle(const std::array<WindowVertex, 3>& v, const std::ar
   t.z_lo = zlo;
   t.z_hi = zhi;
 
-  // Depth plane through the snapped vertices. Coordinate differences and the products
-  // below are exact in double; only the final subtraction and division round.
-  constexpr double kInvOne = 1.0 / kSubpixelOne;
-  t.x_ref = t.x[0] * kInvOne;
-  t.y_ref = t.y[0] * kInvOne;
+  // Depth plane through the unsnapped vertices. Differences of float32 values and their
+  // products are exact in double; only the final subtraction and division round.
+  t.x_ref = fx[0];
+  t.y_ref = fy[0];
   t.z_ref = t.z[0];
   if (!t.degenerate) {
-    const double dx1 = (t.x[1] - t.x[0]) * kInvOne, dy1 = (t.y[1] - t.y[0]) * kInvOne;
-    const double dx2 = (t.x[2] - t.x[0]) * kInvOne, dy2 = (t.y[2] - t.y[0]) * kInvOne;
+    const double dx1 = fx[1] - fx[0], dy1 = fy[1] - fy[0];
+    const double dx2 = fx[2] - fx[0], dy2 = fy[2] - fy[0];
     const double dz1 = static_cast<double>(t.z[1]) - t.z[0];
     const double dz2 = static_cast<double>(t.z[2]) - t.z[0];
     const double area = dx1 * dy2 - dx2 * dy1;
-    t.dzdx = (dz1 * dy2 - dz2 * dy1) / area;
-    t.dzdy = (dx1 * dz2 - dx2 * dz1) / area;
+    // Snapping can leave a triangle with area whose float positions are collinear.
+    if (area != 0.0) {
+      t.dzdx = (dz1 * dy2 - dz2 * dy1) / area;
+      t.dzdy = (dx1 * dz2 - dx2 * dz1) / area;
+      t.has_plane = true;
+    }
   }
   for (int i = 0; i < 3; ++i) {
-    const double m = std::fabs(t.z_ref) + std::fabs(t.dzdx * (t.x[i] * kInvOne - t.x_ref)) +
-                     std::fabs(t.dzdy * (t.y[i] * kInvOne - t.y_ref));
+    const double m = std::fabs(t.z_ref) + std::fabs(t.dzdx * (fx[i] - t.x_ref)) +
+                     std::fabs(t.dzdy * (fy[i] - t.y_ref));
     t.plane_magnitude = std::max(t.plane_magnitude, m);
   }
   return t;

@@ -34,11 +34,15 @@ struct RasterTriangle {
   // edges and open mesh edges), by the index above.
   std::array<bool, 3> edge_open{};
   // Depth plane z(px, py) = z_ref + dzdy * (py - y_ref) + dzdx * (px - x_ref) in pixel
-  // units relative to pixel centres, clamped to [z_lo, z_hi], rounded to float32.
+  // units relative to pixel centres, through the unsnapped vertex positions, clamped to
+  // [z_lo, z_hi], rounded to float32.
   double x_ref = 0, y_ref = 0, z_ref = 0, dzdx = 0, dzdy = 0;
   double z_lo = 0, z_hi = 0;
   // Largest |term| sum of the plane evaluation at the vertices: scales rounding slack.
   double plane_magnitude = 0;
+  // False when the unsnapped positions are collinear (no plane through them): depth is
+  // then z_ref, and tile tests bound it by the vertex range alone.
+  bool has_plane = false;
   // Pixels whose centres may be covered, clipped to the viewport.
   PixelRect bounds;
   // Pixels whose centres lie in or next to the triangle's bounding box, clipped to the
@@ -46,13 +50,20 @@ struct RasterTriangle {
   // degenerate triangle between two pixel rows has an empty `bounds` but not this.
   PixelRect touch_bounds;
 
-  // Depth of the triangle at a pixel centre: the single definition every rasterizer uses.
-  float depthAt(std::int32_t px, std::int32_t py) const {
-    const double row = z_ref + dzdy * (static_cast<double>(py) - y_ref);
-    double zd = row + dzdx * (static_cast<double>(px) - x_ref);
-    zd = zd < z_lo ? z_lo : (zd > z_hi ? z_hi : zd);
-    return static_cast<float>(zd);
+  // The depth plane along one pixel row, as values a rasterizer keeps in registers.
+  struct DepthRow {
+    double row, dzdx, x_ref, z_lo, z_hi;
+    float at(std::int32_t px) const {
+      double zd = row + dzdx * (static_cast<double>(px) - x_ref);
+      zd = zd < z_lo ? z_lo : (zd > z_hi ? z_hi : zd);
+      return static_cast<float>(zd);
+    }
+  };
+  DepthRow depthRow(std::int32_t py) const {
+    return {z_ref + dzdy * (static_cast<double>(py) - y_ref), dzdx, x_ref, z_lo, z_hi};
   }
+  // Depth of the triangle at a pixel centre: the single definition every rasterizer uses.
+  float depthAt(std::int32_t px, std::int32_t py) const { return depthRow(py).at(px); }
 
   std::int64_t edgeAt(int i, std::int32_t px, std::int32_t py) const {
     return edge_a[i] * pixelCentre(px) + edge_b[i] * pixelCentre(py) + edge_c[i];
@@ -72,6 +83,9 @@ bool isInclusiveEdge(std::int64_t dx, std::int64_t dy);
 struct WindowVertex {
   std::int32_t x = 0, y = 0;  // snapped, relative to pixel centres
   float z = 0.0f;
+  // Unsnapped position relative to pixel centres: the depth plane goes through these,
+  // as in Mesa's llvmpipe, so that depth does not move with the sub-pixel snapping.
+  float fx = 0.0f, fy = 0.0f;
 };
 
 WindowVertex toWindow(const glm::vec4& clip, std::uint32_t width, std::uint32_t height);

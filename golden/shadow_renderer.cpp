@@ -16,7 +16,8 @@ void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
   const DepthBounds* bounds = depth_bounds ? &volume.bounds : nullptr;
   const bool counts_behind = countsWhenBehind(volume.method);
   for (const RasterTriangle& t : volume.triangles) {
-    forEachTouchedTile(target.grid, t, [&](std::int32_t tile, const PixelRect& rect) {
+    forEachTouchedTile(target.grid, t, [&](std::int32_t tile, const PixelRect& rect,
+                                           RectCoverage coverage) {
       ++c.triangle_tiles_visited;
       const float zmin = target.tile_depth.zmin[tile], zmax = target.tile_depth.zmax[tile];
       if (bounds && (zmax < bounds->zmin || zmin > bounds->zmax)) {
@@ -28,7 +29,7 @@ void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
         ++c.triangle_tiles_zcull;
         return;
       }
-      rasterizeStencil(t, rect, volume.method, target.depth, bounds, target.stencil, c);
+      rasterizeStencil(t, rect, coverage, volume.method, target.depth, bounds, target.stencil, c);
     });
   }
 }

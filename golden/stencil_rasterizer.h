@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "golden/counters.h"
+#include "golden/coverage.h"
 #include "golden/depth_buffer.h"
 #include "golden/frame.h"
 #include "golden/raster_triangle.h"
@@ -30,5 +31,9 @@ struct StencilBuffer {
 void rasterizeStencil(const RasterTriangle& t, const PixelRect& rect, StencilMethod method,
                       const DepthBuffer& depth, const DepthBounds* bounds, StencilBuffer& stencil,
                       Counters& counters);
+// The same with the triangle's coverage of rect already known (tile traversal).
+void rasterizeStencil(const RasterTriangle& t, const PixelRect& rect, RectCoverage coverage,
+                      StencilMethod method, const DepthBuffer& depth, const DepthBounds* bounds,
+                      StencilBuffer& stencil, Counters& counters);
 
 }  // namespace hsvsim::golden

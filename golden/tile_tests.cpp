@@ -1,5 +1,7 @@
 #include "golden/tile_tests.h"
 
+#include "golden/coverage.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -34,15 +36,7 @@ bool allCornersNegative(std::int64_t a, std::int64_t b, std::int64_t c, const Fi
 }  // namespace
 
 bool mayIntersectRect(const RasterTriangle& t, const PixelRect& r) {
-  const FixedRect fr = centreRect(r);
-  const auto [xmin, xmax] = std::minmax({t.x[0], t.x[1], t.x[2]});
-  const auto [ymin, ymax] = std::minmax({t.y[0], t.y[1], t.y[2]});
-  if (!boxesOverlap(xmin, ymin, xmax, ymax, fr)) return false;
-  if (t.degenerate) return true;
-  for (int i = 0; i < 3; ++i) {
-    if (allCornersNegative(t.edge_a[i], t.edge_b[i], t.edge_c[i], fr)) return false;
-  }
-  return true;
+  return testRect(t, r).may_intersect;
 }
 
 bool openEdgeMayCrossRect(const RasterTriangle& t, const PixelRect& r) {
@@ -66,15 +60,20 @@ bool openEdgeMayCrossRect(const RasterTriangle& t, const PixelRect& r) {
 
 DepthRelation classifyDepth(const RasterTriangle& t, const PixelRect& r, float zmin, float zmax) {
   double lo = t.z_lo, hi = t.z_hi;
-  if (!t.degenerate) {
-    // The plane is linear: its extremes over the rectangle are at the corner centres.
+  if (t.has_plane) {
+    // The plane is linear: its extremes over a rectangle are at the corners. The plane
+    // goes through the unsnapped vertices, and an edge a triangle shares with another
+    // runs up to half a sub-pixel step from its snapped image; the rectangle is widened
+    // by a full step so that the point where two planes meet on a shared edge crossing
+    // the tile lies inside it (docs/golden.md).
+    constexpr double kWiden = 1.0 / kSubpixelOne;
     double pmin = INFINITY, pmax = -INFINITY, magnitude = t.plane_magnitude;
-    const std::int32_t xs[2] = {r.x0, r.x1 - 1};
-    const std::int32_t ys[2] = {r.y0, r.y1 - 1};
-    for (std::int32_t py : ys) {
-      const double dy = static_cast<double>(py) - t.y_ref;
-      for (std::int32_t px : xs) {
-        const double dx = static_cast<double>(px) - t.x_ref;
+    const double xs[2] = {r.x0 - kWiden, r.x1 - 1 + kWiden};
+    const double ys[2] = {r.y0 - kWiden, r.y1 - 1 + kWiden};
+    for (double py : ys) {
+      const double dy = py - t.y_ref;
+      for (double px : xs) {
+        const double dx = px - t.x_ref;
         const double z = (t.z_ref + t.dzdy * dy) + t.dzdx * dx;
         pmin = std::min(pmin, z);
         pmax = std::max(pmax, z);

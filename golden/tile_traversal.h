@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "golden/coverage.h"
 #include "golden/raster_triangle.h"
 #include "golden/tile_grid.h"
 #include "golden/tile_tests.h"
@@ -37,8 +38,8 @@ inline bool slabExtent(const RasterTriangle& t, double y0, double y1, double& xm
   return true;
 }
 
-// Calls fn(tile_index, rect) for every tile whose pixel-centre rectangle the triangle may
-// intersect (mayIntersectRect). Degenerate triangles are visited too: they take part in
+// Calls fn(tile_index, rect, coverage) for every tile whose pixel-centre rectangle the
+// triangle may intersect (testRect), with the triangle's coverage of the tile. Degenerate triangles are visited too: they take part in
 // Stage 1's tests. Each tile row only looks at the tiles under the triangle's span there.
 template <typename Fn>
 inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn&& fn) {
@@ -57,7 +58,8 @@ inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn
         tiles.x1 - 1, static_cast<std::int32_t>(std::floor(px_max / ts)));
     for (std::int32_t tx = tx0; tx <= tx1; ++tx) {
       const PixelRect rect = grid.tileRect(tx, ty);
-      if (mayIntersectRect(t, rect)) fn(grid.tileIndex(tx, ty), rect);
+      const RectTest test = testRect(t, rect);
+      if (test.may_intersect) fn(grid.tileIndex(tx, ty), rect, test.coverage);
     }
   }
 }

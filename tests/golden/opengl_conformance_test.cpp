@@ -45,10 +45,11 @@ TEST(OpenGlConformance, StencilAndDepthMatchLlvmpipe) {
               static_cast<unsigned long long>(depth_diff),
               static_cast<unsigned long long>(depth_far_off));
   EXPECT_GT(covered, pixels / 2);
-  // The stencil is what the model must reproduce. Depth is evaluated differently (double
-  // plane against llvmpipe's float interpolation, docs/golden.md); it is reported, and it
-  // flips the depth test only where a volume face and an occluder nearly touch.
-  EXPECT_LE(stencil_diff, pixels / 10000) << "more than 0.01% of the stencil differs";
+  // Coverage follows the same rule; depth is evaluated differently (a double plane through
+  // the unsnapped vertices against llvmpipe's float32 interpolation, docs/golden.md), which
+  // flips the depth test where a volume face and an occluder nearly touch.
+  EXPECT_LE(stencil_diff, pixels / 50000) << "more than 0.002% of the stencil differs";
+  EXPECT_LE(depth_far_off, pixels / 20000) << "more than 0.005% of the depth differs by > 1e-5";
 }
 
 }  // namespace

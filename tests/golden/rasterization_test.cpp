@@ -139,7 +139,7 @@ TEST(Rasterization, FacingFollowsWindowSpaceWinding) {
 TEST(Rasterization, DepthPlaneInterpolatesVertexDepths) {
   // z = x / 16 over the viewport; at pixel centres exactly representable.
   const std::array<WindowVertex, 3> v = {
-      {{0, 0, 0.0f}, {16 * 256, 0, 1.0f}, {0, 16 * 256, 0.0f}}};
+      {{0, 0, 0.0f, 0.0f, 0.0f}, {16 * 256, 0, 1.0f, 16.0f, 0.0f}, {0, 16 * 256, 0.0f, 0.0f, 16.0f}}};
   const RasterTriangle t = setupTriangle(v, {}, 32, 32);
   EXPECT_EQ(t.depthAt(0, 3), 0.0f);
   EXPECT_EQ(t.depthAt(8, 3), 0.5f);

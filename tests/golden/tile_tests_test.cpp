@@ -103,7 +103,7 @@ TEST(TileTraversal, VisitsDegenerateTriangleBetweenPixelRows) {
   EXPECT_TRUE(t.bounds.empty());
   const TileGrid grid(113, 73, 8);
   bool visited = false;
-  forEachTouchedTile(grid, t, [&](std::int32_t tile, const PixelRect&) {
+  forEachTouchedTile(grid, t, [&](std::int32_t tile, const PixelRect&, RectCoverage) {
     visited = visited || tile == grid.tileIndex(4, 7);
   });
   EXPECT_TRUE(visited);
