@@ -10,31 +10,25 @@ struct RowCounts {
   std::uint64_t processed = 0, writes = 0, rejected = 0;
 };
 
-// Depth-tests and stencil-updates pixels [x0, x1) of row py for which covered(px) holds.
-// Written as a plain loop over row pointers: this is the model's innermost loop.
-template <bool kBounds, typename Covered>
-inline void stencilRow(const RasterTriangle::DepthRow z, std::int32_t x0, std::int32_t x1,
-                       const float* depth_row, std::uint8_t* stencil_row, std::int8_t delta_pass,
-                       std::int8_t delta_fail, const DepthBounds bounds, Covered&& covered,
-                       RowCounts& n) {
-  // Everything the loop reads is a local: stores through the uint8_t row may alias
-  // anything, which would otherwise reload the triangle from memory at every pixel.
-  RowCounts local = n;
+// Depth-tests and stencil-updates pixels [x0, x1) of one row, all covered. Branch-free
+// so that the compiler can vectorize it: this is the model's innermost loop. Everything
+// it reads is a local, since stores through the uint8_t row may alias anything.
+template <bool kBounds>
+inline void stencilSpan(const RasterTriangle::DepthRow z, std::int32_t x0, std::int32_t x1,
+                        const float* depth_row, std::uint8_t* stencil_row, std::int8_t delta_pass,
+                        std::int8_t delta_fail, const DepthBounds bounds, RowCounts& n) {
+  std::uint64_t processed = 0, writes = 0;
   for (std::int32_t px = x0; px < x1; ++px) {
-    if (!covered(px)) continue;
     const float stored = depth_row[px];
-    if constexpr (kBounds) {
-      if (!(stored >= bounds.zmin && stored <= bounds.zmax)) {
-        ++local.rejected;
-        continue;
-      }
-    }
-    ++local.processed;
-    const std::int8_t d = z.at(px) < stored ? delta_pass : delta_fail;
-    local.writes += d != 0 ? 1 : 0;
+    const bool inside = !kBounds || (stored >= bounds.zmin && stored <= bounds.zmax);
+    const std::int8_t d = inside ? (z.at(px) < stored ? delta_pass : delta_fail) : 0;
+    processed += inside ? 1 : 0;
+    writes += d != 0 ? 1 : 0;
     stencil_row[px] = static_cast<std::uint8_t>(stencil_row[px] + d);
   }
-  n = local;
+  n.processed += processed;
+  n.writes += writes;
+  n.rejected += static_cast<std::uint64_t>(x1 - x0) - processed;
 }
 
 template <bool kBounds>
@@ -48,26 +42,25 @@ void rasterize(const RasterTriangle& t, const PixelRect& rect, RectCoverage cove
   const std::int64_t step1 = t.edge_a[1] * kSubpixelOne;
   const std::int64_t step2 = t.edge_a[2] * kSubpixelOne;
   for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
-    const float* depth_row = depth.row(py);
-    std::uint8_t* stencil_row = stencil.row(py);
-    if (coverage == RectCoverage::Full) {
-      stencilRow<kBounds>(t.depthRow(py), rect.x0, rect.x1, depth_row, stencil_row, delta_pass,
-                          delta_fail, bounds, [](std::int32_t) { return true; }, n);
-      continue;
+    std::int32_t x0 = rect.x0, x1 = rect.x1;
+    if (coverage == RectCoverage::Partial) {
+      // A triangle covers one contiguous span of each row: find its ends.
+      std::int64_t e0 = t.edgeAt(0, rect.x0, py);
+      std::int64_t e1 = t.edgeAt(1, rect.x0, py);
+      std::int64_t e2 = t.edgeAt(2, rect.x0, py);
+      auto inside = [&] { return e0 > 0 && e1 > 0 && e2 > 0; };
+      auto step = [&] {
+        e0 += step0;
+        e1 += step1;
+        e2 += step2;
+      };
+      while (x0 < rect.x1 && !inside()) ++x0, step();
+      x1 = x0;
+      while (x1 < rect.x1 && inside()) ++x1, step();
+      if (x0 == x1) continue;
     }
-    // Edge values at x0 of this row; covered(px) is only ever asked in increasing px.
-    std::int64_t e0 = t.edgeAt(0, rect.x0, py) - step0;
-    std::int64_t e1 = t.edgeAt(1, rect.x0, py) - step1;
-    std::int64_t e2 = t.edgeAt(2, rect.x0, py) - step2;
-    stencilRow<kBounds>(t.depthRow(py), rect.x0, rect.x1, depth_row, stencil_row, delta_pass,
-                        delta_fail, bounds,
-                        [&](std::int32_t) {
-                          e0 += step0;
-                          e1 += step1;
-                          e2 += step2;
-                          return (e0 > 0) & (e1 > 0) & (e2 > 0);
-                        },
-                        n);
+    stencilSpan<kBounds>(t.depthRow(py), x0, x1, depth.row(py), stencil.row(py), delta_pass,
+                         delta_fail, bounds, n);
   }
 }
 
