@@ -29,13 +29,15 @@ HierarchicalPass::HierarchicalPass(const TileGrid& grid, bool depth_bounds)
 
 bool HierarchicalPass::boundsReject(const PreparedVolume& volume, const ShadowPassTarget& target,
                                     std::int32_t tile) const {
-  if (!depth_bounds_) return false;
+  if (!depth_bounds_)
+    return false;
   return target.tile_depth.zmax[tile] < volume.bounds.zmin ||
          target.tile_depth.zmin[tile] > volume.bounds.zmax;
 }
 
 void HierarchicalPass::touch(std::int32_t tile, Counters& counters) {
-  if (touched_[tile]) return;
+  if (touched_[tile])
+    return;
   touched_[tile] = 1;
   touched_list_.push_back(tile);
   psv_[tile] = PsvEntry{};
@@ -59,33 +61,37 @@ void HierarchicalPass::renderVolume(const PreparedVolume& volume, ShadowPassTarg
 void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& target) {
   Counters& c = target.counters;
   const bool counts_behind = countsWhenBehind(volume.method);
-  for (const RasterTriangle& t : volume.triangles) {
-    forEachTouchedTile(grid_, t, [&](std::int32_t tile, const PixelRect& rect,
-                                      RectCoverage coverage) {
-      ++c.triangle_tiles_visited;
-      if (boundsReject(volume, target, tile)) {
-        ++c.triangle_tiles_bounds_rejected;
-        return;
-      }
-      touch(tile, c);
-      PsvEntry& e = psv_[tile];
-      ++c.psv_reads;
-      const DepthRelation rel =
-          classifyDepth(t, rect, target.tile_depth.zmin[tile], target.tile_depth.zmax[tile]);
-      const bool counted = rel == (counts_behind ? DepthRelation::Behind : DepthRelation::InFront);
-      if (rel == DepthRelation::Straddles || (counted && openEdgeMayCrossRect(t, rect))) {
-        if (!e.boundary) {
-          e.boundary = true;
-          ++c.psv_writes;
-        }
-      } else if (counted && t.covers(rect.x0, rect.y0)) {
-        // The tile's sample point is the centre of its first pixel.
-        const bool pass = !counts_behind;
-        e.stencil = static_cast<std::uint8_t>(e.stencil +
-                                              stencilDelta(volume.method, t.front_facing, pass));
-        ++c.psv_writes;
-      }
-    });
+  visits_.clear();
+  for (std::size_t i = 0; i < volume.triangles.size(); ++i) {
+    const RasterTriangle& t = volume.triangles[i];
+    forEachTouchedTile(
+        grid_, t, [&](std::int32_t tile, const PixelRect& rect, RectCoverage coverage) {
+          ++c.triangle_tiles_visited;
+          if (boundsReject(volume, target, tile)) {
+            ++c.triangle_tiles_bounds_rejected;
+            return;
+          }
+          touch(tile, c);
+          PsvEntry& e = psv_[tile];
+          ++c.psv_reads;
+          const DepthRelation rel =
+              classifyDepth(t, rect, target.tile_depth.zmin[tile], target.tile_depth.zmax[tile]);
+          visits_.push_back({static_cast<std::uint32_t>(i), tile, coverage, rel});
+          const bool counted =
+              rel == (counts_behind ? DepthRelation::Behind : DepthRelation::InFront);
+          if (rel == DepthRelation::Straddles || (counted && openEdgeMayCrossRect(t, rect))) {
+            if (!e.boundary) {
+              e.boundary = true;
+              ++c.psv_writes;
+            }
+          } else if (counted && t.covers(rect.x0, rect.y0)) {
+            // The tile's sample point is the centre of its first pixel.
+            const bool pass = !counts_behind;
+            e.stencil = static_cast<std::uint8_t>(
+                e.stencil + stencilDelta(volume.method, t.front_facing, pass));
+            ++c.psv_writes;
+          }
+        });
   }
   for (std::int32_t tile : touched_list_) {
     const PsvEntry& e = psv_[tile];
@@ -97,46 +103,45 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
     } else {
       ++c.tiles_lit;
     }
-    if (e.stencil != kStencilClear) classes_.lowres_shadow[tile] = 1;
+    if (e.stencil != kStencilClear)
+      classes_.lowres_shadow[tile] = 1;
   }
 }
 
 void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& target) {
   Counters& c = target.counters;
   const DepthBounds* bounds = depth_bounds_ ? &volume.bounds : nullptr;
-  for (const RasterTriangle& t : volume.triangles) {
-    forEachTouchedTile(grid_, t, [&](std::int32_t tile, const PixelRect& rect,
-                                      RectCoverage coverage) {
-      if (!touched_[tile]) return;  // rejected by depth bounds before Stage 1
-      PsvEntry& e = psv_[tile];
-      ++c.psv_reads;
-      if (e.first) {
-        e.first = false;
-        ++c.psv_writes;
-        hstencil_.full_shadow[tile] = hstencil_.smin[tile] > kStencilClear;
-        if (hstencil_.full_shadow[tile]) ++c.tiles_fs_skipped;
+  const bool counts_behind = countsWhenBehind(volume.method);
+  for (const TileVisit& v : visits_) {
+    const std::int32_t tile = v.tile;
+    PsvEntry& e = psv_[tile];
+    ++c.psv_reads;
+    if (e.first) {
+      e.first = false;
+      ++c.psv_writes;
+      hstencil_.full_shadow[tile] = hstencil_.smin[tile] > kStencilClear;
+      if (hstencil_.full_shadow[tile])
+        ++c.tiles_fs_skipped;
+    }
+    if (hstencil_.full_shadow[tile])
+      continue;
+    if (e.boundary) {
+      if (v.relation == (counts_behind ? DepthRelation::InFront : DepthRelation::Behind)) {
+        ++c.triangle_tiles_zcull;
+        continue;
       }
-      if (hstencil_.full_shadow[tile]) return;
-      if (e.boundary) {
-        const DepthRelation rel =
-            classifyDepth(t, rect, target.tile_depth.zmin[tile], target.tile_depth.zmax[tile]);
-        const bool culled = rel == (countsWhenBehind(volume.method) ? DepthRelation::InFront
-                                                                    : DepthRelation::Behind);
-        if (culled) {
-          ++c.triangle_tiles_zcull;
-          return;
-        }
-        rasterizeStencil(t, rect, coverage, volume.method, target.depth, bounds, target.stencil, c);
-        classes_.per_pixel[tile] = 1;
-        if (!dirty_[tile]) {
-          dirty_[tile] = 1;
-          dirty_list_.push_back(tile);
-        }
-      } else if (e.stencil != kStencilClear) {
-        hstencil_.smin[tile] = hstencil_.smax[tile] = e.stencil;
-        hstencil_.full_shadow[tile] = 1;
+      const PixelRect rect = grid_.tileRect(tile % grid_.tilesX(), tile / grid_.tilesX());
+      rasterizeStencil(volume.triangles[v.triangle], rect, v.coverage, volume.method, target.depth,
+                       bounds, target.stencil, c);
+      classes_.per_pixel[tile] = 1;
+      if (!dirty_[tile]) {
+        dirty_[tile] = 1;
+        dirty_list_.push_back(tile);
       }
-    });
+    } else if (e.stencil != kStencilClear) {
+      hstencil_.smin[tile] = hstencil_.smax[tile] = e.stencil;
+      hstencil_.full_shadow[tile] = 1;
+    }
   }
 }
 
@@ -157,9 +162,11 @@ void HierarchicalPass::finishVolume(ShadowPassTarget& target) {
     dirty_[tile] = 0;
   }
   dirty_list_.clear();
-  for (std::int32_t tile : touched_list_) touched_[tile] = 0;
+  for (std::int32_t tile : touched_list_)
+    touched_[tile] = 0;
   touched_list_.clear();
-  for (std::int32_t block : cleared_blocks_) clear_block_done_[block] = 0;
+  for (std::int32_t block : cleared_blocks_)
+    clear_block_done_[block] = 0;
   cleared_blocks_.clear();
 }
 

@@ -2,10 +2,12 @@
 // The shadow pass of H and H+DB for one volume: Stage 1 classifies tiles into a PSV
 // buffer, Stage 2 uses it with the hierarchical stencil (paper, Appendix A).
 
+#include "golden/coverage.h"
 #include "golden/hierarchical_stencil.h"
 #include "golden/prepared_volume.h"
 #include "golden/shadow_renderer.h"
 #include "golden/tile_grid.h"
+#include "golden/tile_tests.h"
 
 namespace hsvsim::golden {
 
@@ -44,6 +46,17 @@ class HierarchicalPass {
   bool boundsReject(const PreparedVolume& volume, const ShadowPassTarget& target,
                     std::int32_t tile) const;
   void touch(std::int32_t tile, Counters& counters);
+
+  // A (triangle, tile) pair Stage 1 classified. Stage 2 in hardware rasterizes the same
+  // triangles again at low resolution and gets the same answers; the golden model keeps
+  // Stage 1's instead of recomputing them.
+  struct TileVisit {
+    std::uint32_t triangle;
+    std::int32_t tile;
+    RectCoverage coverage;
+    DepthRelation relation;
+  };
+  std::vector<TileVisit> visits_;
 
   TileGrid grid_;
   bool depth_bounds_;
