@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "golden/raster_triangle.h"
+#include "golden/row_spans.h"
 
 namespace hsvsim::golden {
 
@@ -57,28 +58,9 @@ inline RectCoverage rectCoverage(const RasterTriangle& t, const PixelRect& r) {
 // Calls fn(px, py) for every pixel centre of rect covered by t, row by row.
 template <typename Fn>
 inline void forEachCoveredPixel(const RasterTriangle& t, const PixelRect& r, Fn&& fn) {
-  const RectCoverage c = rectCoverage(t, r);
-  if (c == RectCoverage::None) return;
-  if (c == RectCoverage::Full) {
-    for (std::int32_t py = r.y0; py < r.y1; ++py) {
-      for (std::int32_t px = r.x0; px < r.x1; ++px) fn(px, py);
-    }
-    return;
-  }
-  const std::int64_t step0 = t.edge_a[0] * kSubpixelOne;
-  const std::int64_t step1 = t.edge_a[1] * kSubpixelOne;
-  const std::int64_t step2 = t.edge_a[2] * kSubpixelOne;
-  for (std::int32_t py = r.y0; py < r.y1; ++py) {
-    std::int64_t e0 = t.edgeAt(0, r.x0, py);
-    std::int64_t e1 = t.edgeAt(1, r.x0, py);
-    std::int64_t e2 = t.edgeAt(2, r.x0, py);
-    for (std::int32_t px = r.x0; px < r.x1; ++px) {
-      if ((e0 > 0) & (e1 > 0) & (e2 > 0)) fn(px, py);
-      e0 += step0;
-      e1 += step1;
-      e2 += step2;
-    }
-  }
+  forEachRowSpan(t, r, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
+    for (std::int32_t px = x0; px < x1; ++px) fn(px, py);
+  });
 }
 
 }  // namespace hsvsim::golden

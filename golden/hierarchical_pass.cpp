@@ -112,36 +112,47 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
   Counters& c = target.counters;
   const DepthBounds* bounds = depth_bounds_ ? &volume.bounds : nullptr;
   const bool counts_behind = countsWhenBehind(volume.method);
-  for (const TileVisit& v : visits_) {
-    const std::int32_t tile = v.tile;
-    PsvEntry& e = psv_[tile];
-    ++c.psv_reads;
-    if (e.first) {
-      e.first = false;
-      ++c.psv_writes;
-      hstencil_.full_shadow[tile] = hstencil_.smin[tile] > kStencilClear;
-      if (hstencil_.full_shadow[tile])
-        ++c.tiles_fs_skipped;
-    }
-    if (hstencil_.full_shadow[tile])
-      continue;
-    if (e.boundary) {
-      if (v.relation == (counts_behind ? DepthRelation::InFront : DepthRelation::Behind)) {
-        ++c.triangle_tiles_zcull;
-        continue;
+  TileSelection selection;
+  // Visits come grouped by triangle, in submission order.
+  for (std::size_t begin = 0; begin < visits_.size();) {
+    const std::uint32_t triangle = visits_[begin].triangle;
+    const RasterTriangle& t = volume.triangles[triangle];
+    selection.reset(grid_.tilesCovering(t.touch_bounds), grid_.tileSize());
+    std::size_t end = begin;
+    for (; end < visits_.size() && visits_[end].triangle == triangle; ++end) {
+      const TileVisit& v = visits_[end];
+      const std::int32_t tile = v.tile;
+      PsvEntry& e = psv_[tile];
+      ++c.psv_reads;
+      if (e.first) {
+        e.first = false;
+        ++c.psv_writes;
+        hstencil_.full_shadow[tile] = hstencil_.smin[tile] > kStencilClear;
+        if (hstencil_.full_shadow[tile]) ++c.tiles_fs_skipped;
       }
-      const PixelRect rect = grid_.tileRect(tile % grid_.tilesX(), tile / grid_.tilesX());
-      rasterizeStencil(volume.triangles[v.triangle], rect, v.coverage, volume.method, target.depth,
-                       bounds, target.stencil, c);
-      classes_.per_pixel[tile] = 1;
-      if (!dirty_[tile]) {
-        dirty_[tile] = 1;
-        dirty_list_.push_back(tile);
+      if (hstencil_.full_shadow[tile]) continue;
+      if (e.boundary) {
+        if (v.relation == (counts_behind ? DepthRelation::InFront : DepthRelation::Behind)) {
+          ++c.triangle_tiles_zcull;
+          continue;
+        }
+        classes_.per_pixel[tile] = 1;
+        if (!dirty_[tile]) {
+          dirty_[tile] = 1;
+          dirty_list_.push_back(tile);
+        }
+        if (v.coverage != RectCoverage::None) {
+          selection.select(tile % grid_.tilesX(), tile / grid_.tilesX());
+        }
+      } else if (e.stencil != kStencilClear) {
+        hstencil_.smin[tile] = hstencil_.smax[tile] = e.stencil;
+        hstencil_.full_shadow[tile] = 1;
       }
-    } else if (e.stencil != kStencilClear) {
-      hstencil_.smin[tile] = hstencil_.smax[tile] = e.stencil;
-      hstencil_.full_shadow[tile] = 1;
     }
+    // Per-pixel work of one triangle touches only its own boundary tiles, and no tile
+    // decision depends on it: rasterizing after the triangle's tile loop is equivalent.
+    rasterizeStencil(t, selection, volume.method, target.depth, bounds, target.stencil, c);
+    begin = end;
   }
 }
 

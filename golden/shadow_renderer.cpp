@@ -15,22 +15,26 @@ void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
   Counters& c = target.counters;
   const DepthBounds* bounds = depth_bounds ? &volume.bounds : nullptr;
   const bool counts_behind = countsWhenBehind(volume.method);
+  const TileGrid& grid = target.grid;
+  TileSelection selection;
   for (const RasterTriangle& t : volume.triangles) {
-    forEachTouchedTile(target.grid, t, [&](std::int32_t tile, const PixelRect& rect,
-                                           RectCoverage coverage) {
+    selection.reset(grid.tilesCovering(t.touch_bounds), grid.tileSize());
+    forEachTouchedTile(grid, t, [&](std::int32_t tile, const PixelRect&, RectCoverage coverage) {
       ++c.triangle_tiles_visited;
       const float zmin = target.tile_depth.zmin[tile], zmax = target.tile_depth.zmax[tile];
       if (bounds && (zmax < bounds->zmin || zmin > bounds->zmax)) {
         ++c.triangle_tiles_bounds_rejected;
         return;
       }
+      const PixelRect rect = grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX());
       const DepthRelation rel = classifyDepth(t, rect, zmin, zmax);
       if (rel == (counts_behind ? DepthRelation::InFront : DepthRelation::Behind)) {
         ++c.triangle_tiles_zcull;
         return;
       }
-      rasterizeStencil(t, rect, coverage, volume.method, target.depth, bounds, target.stencil, c);
+      if (coverage != RectCoverage::None) selection.select(tile % grid.tilesX(), tile / grid.tilesX());
     });
+    rasterizeStencil(t, selection, volume.method, target.depth, bounds, target.stencil, c);
   }
 }
 

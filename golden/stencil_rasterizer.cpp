@@ -1,6 +1,13 @@
 #include "golden/stencil_rasterizer.h"
 
-#include "golden/coverage.h"
+#include <algorithm>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+#include "golden/row_spans.h"
 #include "golden/stencil_op.h"
 
 namespace hsvsim::golden {
@@ -10,15 +17,55 @@ struct RowCounts {
   std::uint64_t processed = 0, writes = 0, rejected = 0;
 };
 
-// Depth-tests and stencil-updates pixels [x0, x1) of one row, all covered. Branch-free
-// so that the compiler can vectorize it: this is the model's innermost loop. Everything
-// it reads is a local, since stores through the uint8_t row may alias anything.
+// Depth-tests and stencil-updates pixels [x0, x1) of one row, all covered: the model's
+// innermost loop. Everything it reads is a local, since stores through the uint8_t row
+// may alias anything. With SSE2, four pixels at a time: the same IEEE operations in the
+// same order as RasterTriangle::DepthRow::at (clamping as max then min is the same for
+// z_lo <= z_hi), so the results are bit-identical to the scalar loop, which does the tail.
 template <bool kBounds>
 inline void stencilSpan(const RasterTriangle::DepthRow z, std::int32_t x0, std::int32_t x1,
                         const float* depth_row, std::uint8_t* stencil_row, std::int8_t delta_pass,
                         std::int8_t delta_fail, const DepthBounds bounds, RowCounts& n) {
   std::uint64_t processed = 0, writes = 0;
-  for (std::int32_t px = x0; px < x1; ++px) {
+  std::int32_t px = x0;
+#if defined(__SSE2__)
+  const __m128d row = _mm_set1_pd(z.row), dzdx = _mm_set1_pd(z.dzdx);
+  const __m128d x_ref = _mm_set1_pd(z.x_ref), lo = _mm_set1_pd(z.z_lo), hi = _mm_set1_pd(z.z_hi);
+  const __m128i d_pass = _mm_set1_epi32(delta_pass), d_fail = _mm_set1_epi32(delta_fail);
+  const __m128 b_min = _mm_set1_ps(bounds.zmin), b_max = _mm_set1_ps(bounds.zmax);
+  const __m128i zero = _mm_setzero_si128();
+  for (; px + 4 <= x1; px += 4) {
+    const __m128i xs = _mm_add_epi32(_mm_set1_epi32(px), _mm_setr_epi32(0, 1, 2, 3));
+    const __m128d x01 = _mm_cvtepi32_pd(xs);
+    const __m128d x23 = _mm_cvtepi32_pd(_mm_srli_si128(xs, 8));
+    auto depth = [&](__m128d x) {
+      const __m128d zd = _mm_add_pd(row, _mm_mul_pd(dzdx, _mm_sub_pd(x, x_ref)));
+      return _mm_cvtpd_ps(_mm_min_pd(_mm_max_pd(zd, lo), hi));
+    };
+    const __m128 zf = _mm_movelh_ps(depth(x01), depth(x23));
+    const __m128 stored = _mm_loadu_ps(depth_row + px);
+    const __m128i pass = _mm_castps_si128(_mm_cmplt_ps(zf, stored));
+    __m128i d = _mm_or_si128(_mm_and_si128(pass, d_pass), _mm_andnot_si128(pass, d_fail));
+    if constexpr (kBounds) {
+      const __m128i inside = _mm_castps_si128(
+          _mm_and_ps(_mm_cmpge_ps(stored, b_min), _mm_cmple_ps(stored, b_max)));
+      d = _mm_and_si128(d, inside);
+      processed += static_cast<std::uint64_t>(
+          __builtin_popcount(static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(inside)))));
+    } else {
+      processed += 4;
+    }
+    const int nonzero = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(d, zero))) ^ 0xF;
+    writes += static_cast<std::uint64_t>(__builtin_popcount(static_cast<unsigned>(nonzero)));
+    std::int32_t old_bytes;
+    std::memcpy(&old_bytes, stencil_row + px, 4);
+    const __m128i bytes = _mm_packs_epi16(_mm_packs_epi32(d, zero), zero);
+    const std::int32_t updated =
+        _mm_cvtsi128_si32(_mm_add_epi8(_mm_cvtsi32_si128(old_bytes), bytes));
+    std::memcpy(stencil_row + px, &updated, 4);
+  }
+#endif
+  for (; px < x1; ++px) {
     const float stored = depth_row[px];
     const bool inside = !kBounds || (stored >= bounds.zmin && stored <= bounds.zmax);
     const std::int8_t d = inside ? (z.at(px) < stored ? delta_pass : delta_fail) : 0;
@@ -32,49 +79,44 @@ inline void stencilSpan(const RasterTriangle::DepthRow z, std::int32_t x0, std::
 }
 
 template <bool kBounds>
-void rasterize(const RasterTriangle& t, const PixelRect& rect, RectCoverage coverage,
-               StencilMethod method, const DepthBuffer& depth, const DepthBounds bounds,
-               StencilBuffer& stencil, RowCounts& n) {
-  if (coverage == RectCoverage::None) return;
+void rasterize(const RasterTriangle& t, const PixelRect& rect, StencilMethod method,
+               const DepthBuffer& depth, const DepthBounds bounds, StencilBuffer& stencil,
+               RowCounts& n) {
   const std::int8_t delta_pass = stencilDelta(method, t.front_facing, true);
   const std::int8_t delta_fail = stencilDelta(method, t.front_facing, false);
-  const std::int64_t step0 = t.edge_a[0] * kSubpixelOne;
-  const std::int64_t step1 = t.edge_a[1] * kSubpixelOne;
-  const std::int64_t step2 = t.edge_a[2] * kSubpixelOne;
-  for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
-    std::int32_t x0 = rect.x0, x1 = rect.x1;
-    if (coverage == RectCoverage::Partial) {
-      // A triangle covers one contiguous span of each row: find its ends.
-      std::int64_t e0 = t.edgeAt(0, rect.x0, py);
-      std::int64_t e1 = t.edgeAt(1, rect.x0, py);
-      std::int64_t e2 = t.edgeAt(2, rect.x0, py);
-      auto inside = [&] { return e0 > 0 && e1 > 0 && e2 > 0; };
-      auto step = [&] {
-        e0 += step0;
-        e1 += step1;
-        e2 += step2;
-      };
-      while (x0 < rect.x1 && !inside()) ++x0, step();
-      x1 = x0;
-      while (x1 < rect.x1 && inside()) ++x1, step();
-      if (x0 == x1) continue;
-    }
+  forEachRowSpan(t, rect, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
     stencilSpan<kBounds>(t.depthRow(py), x0, x1, depth.row(py), stencil.row(py), delta_pass,
                          delta_fail, bounds, n);
-  }
+  });
 }
 
-}  // namespace
+template <bool kBounds>
+void rasterizeSelected(const RasterTriangle& t, const TileSelection& tiles, StencilMethod method,
+                       const DepthBuffer& depth, const DepthBounds bounds, StencilBuffer& stencil,
+                       RowCounts& n) {
+  const std::int8_t delta_pass = stencilDelta(method, t.front_facing, true);
+  const std::int8_t delta_fail = stencilDelta(method, t.front_facing, false);
+  const std::int32_t ts = tiles.tile_size;
+  const PixelRect rows{t.bounds.x0, std::max(t.bounds.y0, tiles.tiles.y0 * ts), t.bounds.x1,
+                       std::min(t.bounds.y1, tiles.tiles.y1 * ts)};
+  forEachRowSpan(t, rows, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
+    const RasterTriangle::DepthRow z = t.depthRow(py);
+    const float* depth_row = depth.row(py);
+    std::uint8_t* stencil_row = stencil.row(py);
+    const std::int32_t ty = py / ts;
+    // Split the span at tile boundaries; only selected tiles are rasterized.
+    for (std::int32_t a = x0; a < x1;) {
+      const std::int32_t tx = a / ts;
+      const std::int32_t b = std::min(x1, (tx + 1) * ts);
+      if (tiles.selected(tx, ty)) {
+        stencilSpan<kBounds>(z, a, b, depth_row, stencil_row, delta_pass, delta_fail, bounds, n);
+      }
+      a = b;
+    }
+  });
+}
 
-void rasterizeStencil(const RasterTriangle& t, const PixelRect& rect, RectCoverage coverage,
-                      StencilMethod method, const DepthBuffer& depth, const DepthBounds* bounds,
-                      StencilBuffer& stencil, Counters& counters) {
-  RowCounts n;
-  if (bounds) {
-    rasterize<true>(t, rect, coverage, method, depth, *bounds, stencil, n);
-  } else {
-    rasterize<false>(t, rect, coverage, method, depth, DepthBounds{}, stencil, n);
-  }
+void addCounts(const RowCounts& n, Counters& counters) {
   // The depth-bounds test reads the stored depth of every covered pixel it examines.
   counters.shadow_z_reads += n.processed + n.rejected;
   counters.shadow_pixels_processed += n.processed;
@@ -83,10 +125,31 @@ void rasterizeStencil(const RasterTriangle& t, const PixelRect& rect, RectCovera
   counters.shadow_pixels_bounds_rejected += n.rejected;
 }
 
+}  // namespace
+
 void rasterizeStencil(const RasterTriangle& t, const PixelRect& rect, StencilMethod method,
                       const DepthBuffer& depth, const DepthBounds* bounds, StencilBuffer& stencil,
                       Counters& counters) {
-  rasterizeStencil(t, rect, rectCoverage(t, rect), method, depth, bounds, stencil, counters);
+  RowCounts n;
+  if (bounds) {
+    rasterize<true>(t, rect, method, depth, *bounds, stencil, n);
+  } else {
+    rasterize<false>(t, rect, method, depth, DepthBounds{}, stencil, n);
+  }
+  addCounts(n, counters);
+}
+
+void rasterizeStencil(const RasterTriangle& t, const TileSelection& tiles, StencilMethod method,
+                      const DepthBuffer& depth, const DepthBounds* bounds, StencilBuffer& stencil,
+                      Counters& counters) {
+  if (tiles.empty()) return;
+  RowCounts n;
+  if (bounds) {
+    rasterizeSelected<true>(t, tiles, method, depth, *bounds, stencil, n);
+  } else {
+    rasterizeSelected<false>(t, tiles, method, depth, DepthBounds{}, stencil, n);
+  }
+  addCounts(n, counters);
 }
 
 }  // namespace hsvsim::golden

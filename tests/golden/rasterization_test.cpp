@@ -9,6 +9,7 @@
 
 #include "golden/depth_buffer.h"
 #include "golden/raster_triangle.h"
+#include "golden/row_spans.h"
 #include "support/test_frames.h"
 
 namespace hsvsim::golden {
@@ -107,6 +108,34 @@ TEST(Rasterization, CoverageAndDepthIndependentOfOrderRotationAndWinding) {
     const DepthBuffer shuffled = renderDepthPrepass(g);
     EXPECT_EQ(reference.data(), shuffled.data()) << "seed " << seed;
     EXPECT_EQ(ref_counts, coverageCount(g.occluders, kW, kH)) << "seed " << seed;
+  }
+}
+
+TEST(Rasterization, RowSpansAgreeWithTheEdgeFunctionsAtEveryPixel) {
+  std::mt19937 rng(21);
+  std::uniform_int_distribution<std::int32_t> coord(-3000, 40 * 256);
+  std::uniform_int_distribution<int> snap(0, 3);
+  for (int i = 0; i < 20000; ++i) {
+    std::array<WindowVertex, 3> v;
+    for (auto& w : v) {
+      w = {coord(rng), coord(rng), 0.5f};
+      // Many vertices on pixel centres, rows and columns: the tie cases.
+      if (snap(rng) == 0) w.x = (w.x / 256) * 256;
+      if (snap(rng) == 0) w.y = (w.y / 256) * 256;
+      if (snap(rng) == 0) w.y = v[0].y;
+    }
+    const RasterTriangle t = setupTriangle(v, {}, 40, 40);
+    const PixelRect rect{0, 0, 40, 40};
+    std::vector<int> by_span(40 * 40, 0);
+    forEachRowSpan(t, rect, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
+      for (std::int32_t px = x0; px < x1; ++px) ++by_span[static_cast<std::size_t>(py) * 40 + px];
+    });
+    for (std::int32_t py = 0; py < 40; ++py) {
+      for (std::int32_t px = 0; px < 40; ++px) {
+        ASSERT_EQ(by_span[static_cast<std::size_t>(py) * 40 + px], t.covers(px, py) ? 1 : 0)
+            << "case " << i << " pixel (" << px << ", " << py << ")";
+      }
+    }
   }
 }
 
