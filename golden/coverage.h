@@ -24,28 +24,25 @@ struct RectTest {
 inline RectTest testRect(const RasterTriangle& t, const PixelRect& r) {
   const std::int64_t x0 = pixelCentre(r.x0), x1 = pixelCentre(r.x1 - 1);
   const std::int64_t y0 = pixelCentre(r.y0), y1 = pixelCentre(r.y1 - 1);
-  const std::int64_t tx0 = t.x[0] < t.x[1] ? (t.x[0] < t.x[2] ? t.x[0] : t.x[2]) : (t.x[1] < t.x[2] ? t.x[1] : t.x[2]);
-  const std::int64_t tx1 = t.x[0] > t.x[1] ? (t.x[0] > t.x[2] ? t.x[0] : t.x[2]) : (t.x[1] > t.x[2] ? t.x[1] : t.x[2]);
-  const std::int64_t ty0 = t.y[0] < t.y[1] ? (t.y[0] < t.y[2] ? t.y[0] : t.y[2]) : (t.y[1] < t.y[2] ? t.y[1] : t.y[2]);
-  const std::int64_t ty1 = t.y[0] > t.y[1] ? (t.y[0] > t.y[2] ? t.y[0] : t.y[2]) : (t.y[1] > t.y[2] ? t.y[1] : t.y[2]);
   RectTest out;
-  if (tx0 > x1 || tx1 < x0 || ty0 > y1 || ty1 < y0) return out;
+  if (t.box_x0 > x1 || t.box_x1 < x0 || t.box_y0 > y1 || t.box_y1 < y0) return out;
   out.may_intersect = true;
   if (t.degenerate) return out;
   bool full = true, none = false;
   for (int i = 0; i < 3; ++i) {
-    const std::int64_t e00 = t.edge_a[i] * x0 + t.edge_b[i] * y0 + t.edge_c[i];
-    const std::int64_t e10 = t.edge_a[i] * x1 + t.edge_b[i] * y0 + t.edge_c[i];
-    const std::int64_t e01 = t.edge_a[i] * x0 + t.edge_b[i] * y1 + t.edge_c[i];
-    const std::int64_t e11 = t.edge_a[i] * x1 + t.edge_b[i] * y1 + t.edge_c[i];
+    // A linear function's extremes over the rectangle are at the corners its
+    // coefficients' signs pick.
+    const std::int64_t a = t.edge_a[i], b = t.edge_b[i], c = t.edge_c[i];
+    const std::int64_t e_max = a * (a > 0 ? x1 : x0) + b * (b > 0 ? y1 : y0) + c;
+    const std::int64_t e_min = a * (a > 0 ? x0 : x1) + b * (b > 0 ? y0 : y1) + c;
     // The tie-break bias is in edge_c: a corner strictly outside the closed triangle has
     // a biased value below 0 whatever the edge.
-    if (e00 < 0 && e10 < 0 && e01 < 0 && e11 < 0) {
+    if (e_max < 0) {
       out.may_intersect = false;
       return out;
     }
-    if (e00 <= 0 && e10 <= 0 && e01 <= 0 && e11 <= 0) none = true;
-    if (e00 <= 0 || e10 <= 0 || e01 <= 0 || e11 <= 0) full = false;
+    if (e_max <= 0) none = true;
+    if (e_min <= 0) full = false;
   }
   out.coverage = none ? RectCoverage::None : (full ? RectCoverage::Full : RectCoverage::Partial);
   return out;

@@ -79,6 +79,10 @@ RasterTriangle setupTriangle(const std::array<WindowVertex, 3>& v, const std::ar
 
   const auto [xmin, xmax] = std::minmax({t.x[0], t.x[1], t.x[2]});
   const auto [ymin, ymax] = std::minmax({t.y[0], t.y[1], t.y[2]});
+  t.box_x0 = xmin;
+  t.box_x1 = xmax;
+  t.box_y0 = ymin;
+  t.box_y1 = ymax;
   t.bounds.x0 = std::max<std::int32_t>(0, -floorDiv(-static_cast<std::int64_t>(xmin), kSubpixelOne));
   t.bounds.y0 = std::max<std::int32_t>(0, -floorDiv(-static_cast<std::int64_t>(ymin), kSubpixelOne));
   t.bounds.x1 = std::min<std::int32_t>(static_cast<std::int32_t>(width),

@@ -43,6 +43,8 @@ struct RasterTriangle {
   // False when the unsnapped positions are collinear (no plane through them): depth is
   // then z_ref, and tile tests bound it by the vertex range alone.
   bool has_plane = false;
+  // Bounding box of the snapped vertices, in sub-pixel units.
+  std::int64_t box_x0 = 0, box_y0 = 0, box_x1 = 0, box_y1 = 0;
   // Pixels whose centres may be covered, clipped to the viewport.
   PixelRect bounds;
   // Pixels whose centres lie in or next to the triangle's bounding box, clipped to the

@@ -97,23 +97,34 @@ void rasterizeSelected(const RasterTriangle& t, const TileSelection& tiles, Sten
   const std::int8_t delta_pass = stencilDelta(method, t.front_facing, true);
   const std::int8_t delta_fail = stencilDelta(method, t.front_facing, false);
   const std::int32_t ts = tiles.tile_size;
-  const PixelRect rows{t.bounds.x0, std::max(t.bounds.y0, tiles.tiles.y0 * ts), t.bounds.x1,
-                       std::min(t.bounds.y1, tiles.tiles.y1 * ts)};
-  forEachRowSpan(t, rows, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
-    const RasterTriangle::DepthRow z = t.depthRow(py);
-    const float* depth_row = depth.row(py);
-    std::uint8_t* stencil_row = stencil.row(py);
-    const std::int32_t ty = py / ts;
-    // Split the span at tile boundaries; only selected tiles are rasterized.
-    for (std::int32_t a = x0; a < x1;) {
-      const std::int32_t tx = a / ts;
-      const std::int32_t b = std::min(x1, (tx + 1) * ts);
+  // One scanline pass per tile row that has selected tiles, over the columns between its
+  // first and last selected tile.
+  for (std::int32_t ty = tiles.tiles.y0; ty < tiles.tiles.y1; ++ty) {
+    std::int32_t first = tiles.tiles.x1, last = tiles.tiles.x0 - 1;
+    for (std::int32_t tx = tiles.tiles.x0; tx < tiles.tiles.x1; ++tx) {
       if (tiles.selected(tx, ty)) {
-        stencilSpan<kBounds>(z, a, b, depth_row, stencil_row, delta_pass, delta_fail, bounds, n);
+        first = std::min(first, tx);
+        last = tx;
       }
-      a = b;
     }
-  });
+    if (last < first) continue;
+    const PixelRect band{std::max(t.bounds.x0, first * ts), std::max(t.bounds.y0, ty * ts),
+                         std::min(t.bounds.x1, (last + 1) * ts), std::min(t.bounds.y1, (ty + 1) * ts)};
+    forEachRowSpan(t, band, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
+      const RasterTriangle::DepthRow z = t.depthRow(py);
+      const float* depth_row = depth.row(py);
+      std::uint8_t* stencil_row = stencil.row(py);
+      // Split the span at tile boundaries; only selected tiles are rasterized.
+      for (std::int32_t a = x0; a < x1;) {
+        const std::int32_t tx = a / ts;
+        const std::int32_t b = std::min(x1, (tx + 1) * ts);
+        if (tiles.selected(tx, ty)) {
+          stencilSpan<kBounds>(z, a, b, depth_row, stencil_row, delta_pass, delta_fail, bounds, n);
+        }
+        a = b;
+      }
+    });
+  }
 }
 
 void addCounts(const RowCounts& n, Counters& counters) {

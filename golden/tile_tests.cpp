@@ -67,20 +67,17 @@ DepthRelation classifyDepth(const RasterTriangle& t, const PixelRect& r, float z
     // by a full step so that the point where two planes meet on a shared edge crossing
     // the tile lies inside it (docs/golden.md).
     constexpr double kWiden = 1.0 / kSubpixelOne;
-    double pmin = INFINITY, pmax = -INFINITY, magnitude = t.plane_magnitude;
-    const double xs[2] = {r.x0 - kWiden, r.x1 - 1 + kWiden};
-    const double ys[2] = {r.y0 - kWiden, r.y1 - 1 + kWiden};
-    for (double py : ys) {
-      const double dy = py - t.y_ref;
-      for (double px : xs) {
-        const double dx = px - t.x_ref;
-        const double z = (t.z_ref + t.dzdy * dy) + t.dzdx * dx;
-        pmin = std::min(pmin, z);
-        pmax = std::max(pmax, z);
-        magnitude =
-            std::max(magnitude, std::fabs(t.z_ref) + std::fabs(t.dzdy * dy) + std::fabs(t.dzdx * dx));
-      }
-    }
+    // The evaluation below rounds monotonically in each coordinate, so its extremes over
+    // the corners are at the corners the gradient's signs pick.
+    const double x_lo = r.x0 - kWiden - t.x_ref, x_hi = r.x1 - 1 + kWiden - t.x_ref;
+    const double y_lo = r.y0 - kWiden - t.y_ref, y_hi = r.y1 - 1 + kWiden - t.y_ref;
+    const bool up_x = t.dzdx >= 0, up_y = t.dzdy >= 0;
+    const double pmin = (t.z_ref + t.dzdy * (up_y ? y_lo : y_hi)) + t.dzdx * (up_x ? x_lo : x_hi);
+    const double pmax = (t.z_ref + t.dzdy * (up_y ? y_hi : y_lo)) + t.dzdx * (up_x ? x_hi : x_lo);
+    const double magnitude = std::max(
+        t.plane_magnitude,
+        std::fabs(t.z_ref) + std::max(std::fabs(t.dzdy * y_lo), std::fabs(t.dzdy * y_hi)) +
+            std::max(std::fabs(t.dzdx * x_lo), std::fabs(t.dzdx * x_hi)));
     const double slack = kPlaneSlack * magnitude;
     lo = std::clamp(pmin - slack, static_cast<double>(t.z_lo), static_cast<double>(t.z_hi));
     hi = std::clamp(pmax + slack, static_cast<double>(t.z_lo), static_cast<double>(t.z_hi));
