@@ -1,3 +1,7 @@
 find_package(benchmark REQUIRED)
-add_executable(golden_bench golden_bench.cpp)
-target_link_libraries(golden_bench PRIVATE hsvsim_stimuli benchmark::benchmark)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+
+# The OpenGL reference renderer of the conformance test doubles as the speed reference.
+add_executable(golden_bench golden_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/osmesa_stencil_renderer.cpp)
+target_include_directories(golden_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(golden_bench PRIVATE hsvsim_stimuli benchmark::benchmark PkgConfig::OSMESA)

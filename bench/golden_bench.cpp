@@ -1,11 +1,16 @@
 // Golden model throughput on frame 0 of the built-in default stream (1280x1024, about
 // 24.6k shadow-volume triangles): per-pixel stencil operations per second and ns per
-// processed pixel, single-threaded. Run: build/bench/golden_bench
+// processed pixel, single-threaded, next to Mesa's llvmpipe (through OSMesa, one thread)
+// rendering the same frame's depth pre-pass and stencil shadow pass.
+// Run: build/bench/golden_bench
+
+#include <cstdlib>
 
 #include <benchmark/benchmark.h>
 
 #include "golden/shadow_renderer.h"
 #include "stimuli/procedural_stream.h"
+#include "support/osmesa_stencil_renderer.h"
 
 namespace {
 
@@ -30,6 +35,23 @@ void BM_ShadowPass(benchmark::State& state, hsvsim::golden::Algorithm algorithm)
   state.counters["sv_triangles"] = static_cast<double>(triangles) / state.iterations();
 }
 
+// The whole frame (depth pre-pass and shadow pass) through llvmpipe, single-threaded.
+void BM_Llvmpipe(benchmark::State& state) {
+  setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+  setenv("LP_NUM_THREADS", "0", 1);
+  hsvsim::test::OsmesaStencilRenderer gl;
+  const hsvsim::golden::FrameContext ctx(defaultFrame());
+  const auto bf = hsvsim::golden::renderShadows(ctx, {hsvsim::golden::Algorithm::BruteForce, 8});
+  for (auto _ : state) {
+    const auto r = gl.render(defaultFrame());
+    benchmark::DoNotOptimize(r.stencil.data());
+  }
+  // llvmpipe has no zmin/zmax culling counter; report the pixels BF processes for scale.
+  state.counters["bf_stencil_px_per_s"] = benchmark::Counter(
+      static_cast<double>(bf.counters.shadow_pixels_processed) * state.iterations(),
+      benchmark::Counter::kIsRate);
+}
+
 void BM_FrameSetup(benchmark::State& state) {
   for (auto _ : state) {
     const hsvsim::golden::FrameContext ctx(defaultFrame());
@@ -42,6 +64,7 @@ BENCHMARK_CAPTURE(BM_ShadowPass, DB, hsvsim::golden::Algorithm::DepthBounds)->Un
 BENCHMARK_CAPTURE(BM_ShadowPass, H, hsvsim::golden::Algorithm::Hierarchical)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ShadowPass, HDB, hsvsim::golden::Algorithm::HierarchicalBounds)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrameSetup)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Llvmpipe)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
