@@ -112,12 +112,12 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
   Counters& c = target.counters;
   const DepthBounds* bounds = depth_bounds_ ? &volume.bounds : nullptr;
   const bool counts_behind = countsWhenBehind(volume.method);
-  TileSelection selection;
+  TileSelection& selection = target.selection;
   // Visits come grouped by triangle, in submission order.
   for (std::size_t begin = 0; begin < visits_.size();) {
     const std::uint32_t triangle = visits_[begin].triangle;
     const RasterTriangle& t = volume.triangles[triangle];
-    selection.reset(grid_.tilesCovering(t.touch_bounds), grid_.tileSize());
+    selection.clear();
     std::size_t end = begin;
     for (; end < visits_.size() && visits_[end].triangle == triangle; ++end) {
       const TileVisit& v = visits_[end];

@@ -17,6 +17,7 @@ struct ShadowPassTarget {
   const TileGrid& grid;
   StencilBuffer& stencil;
   Counters& counters;
+  TileSelection& selection;  // scratch for the per-triangle rasterization
 };
 
 class HierarchicalPass {

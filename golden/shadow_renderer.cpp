@@ -16,9 +16,9 @@ void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
   const DepthBounds* bounds = depth_bounds ? &volume.bounds : nullptr;
   const bool counts_behind = countsWhenBehind(volume.method);
   const TileGrid& grid = target.grid;
-  TileSelection selection;
+  TileSelection& selection = target.selection;
   for (const RasterTriangle& t : volume.triangles) {
-    selection.reset(grid.tilesCovering(t.touch_bounds), grid.tileSize());
+    selection.clear();
     forEachTouchedTile(grid, t, [&](std::int32_t tile, const PixelRect&, RectCoverage coverage) {
       ++c.triangle_tiles_visited;
       const float zmin = target.tile_depth.zmin[tile], zmax = target.tile_depth.zmax[tile];
@@ -98,7 +98,8 @@ FrameResult renderShadows(const FrameContext& ctx, const RenderOptions& options)
 
   const TileGrid grid(frame.width, frame.height, options.tile_size);
   const TileDepthRange tile_depth = computeTileDepthRange(ctx.depth, grid);
-  ShadowPassTarget target{ctx.depth, tile_depth, grid, result.stencil, c};
+  TileSelection selection(grid.tilesX(), grid.tilesY(), grid.tileSize());
+  ShadowPassTarget target{ctx.depth, tile_depth, grid, result.stencil, c, selection};
 
   if (isHierarchical(options.algorithm)) {
     HierarchicalPass pass(grid, usesDepthBounds(options.algorithm));

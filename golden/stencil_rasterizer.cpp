@@ -96,20 +96,14 @@ void rasterizeSelected(const RasterTriangle& t, const TileSelection& tiles, Sten
                        RowCounts& n) {
   const std::int8_t delta_pass = stencilDelta(method, t.front_facing, true);
   const std::int8_t delta_fail = stencilDelta(method, t.front_facing, false);
-  const std::int32_t ts = tiles.tile_size;
+  const std::int32_t ts = tiles.tileSize();
   // One scanline pass per tile row that has selected tiles, over the columns between its
   // first and last selected tile.
-  for (std::int32_t ty = tiles.tiles.y0; ty < tiles.tiles.y1; ++ty) {
-    std::int32_t first = tiles.tiles.x1, last = tiles.tiles.x0 - 1;
-    for (std::int32_t tx = tiles.tiles.x0; tx < tiles.tiles.x1; ++tx) {
-      if (tiles.selected(tx, ty)) {
-        first = std::min(first, tx);
-        last = tx;
-      }
-    }
-    if (last < first) continue;
-    const PixelRect band{std::max(t.bounds.x0, first * ts), std::max(t.bounds.y0, ty * ts),
-                         std::min(t.bounds.x1, (last + 1) * ts), std::min(t.bounds.y1, (ty + 1) * ts)};
+  for (std::int32_t ty : tiles.rows()) {
+    const PixelRect band{std::max(t.bounds.x0, tiles.firstInRow(ty) * ts),
+                         std::max(t.bounds.y0, ty * ts),
+                         std::min(t.bounds.x1, (tiles.lastInRow(ty) + 1) * ts),
+                         std::min(t.bounds.y1, (ty + 1) * ts)};
     forEachRowSpan(t, band, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
       const RasterTriangle::DepthRow z = t.depthRow(py);
       const float* depth_row = depth.row(py);

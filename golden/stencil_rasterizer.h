@@ -2,6 +2,7 @@
 // Per-pixel stencil rasterization of one shadow-volume triangle inside one tile: the
 // work BF and DB do everywhere and H does only in boundary tiles.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -25,30 +26,49 @@ struct StencilBuffer {
   std::vector<std::uint8_t> value;  // row 0 at the bottom
 };
 
-// A set of tiles within a rectangle of tile indices: the tiles of one triangle that the
-// tile-level tests sent to per-pixel rasterization.
-struct TileSelection {
-  void reset(const PixelRect& tile_rect, std::int32_t size) {
-    tiles = tile_rect;
-    tile_size = size;
-    stride = tile_rect.x1 - tile_rect.x0;
-    bits.assign(tile_rect.empty() ? 0 : static_cast<std::size_t>(stride) * (tile_rect.y1 - tile_rect.y0), 0);
-    count = 0;
-  }
+// The tiles of one triangle that the tile-level tests sent to per-pixel rasterization.
+// Sized for the whole grid once; clear() costs only what the last triangle selected.
+class TileSelection {
+ public:
+  TileSelection(std::int32_t tiles_x, std::int32_t tiles_y, std::int32_t tile_size)
+      : tiles_x_(tiles_x),
+        tile_size_(tile_size),
+        bits_(static_cast<std::size_t>(tiles_x) * tiles_y, 0),
+        row_first_(tiles_y, tiles_x),
+        row_last_(tiles_y, -1) {}
+
   void select(std::int32_t tx, std::int32_t ty) {
-    std::uint8_t& b = bits[static_cast<std::size_t>(ty - tiles.y0) * stride + (tx - tiles.x0)];
-    count += b ? 0 : 1;
+    std::uint8_t& b = bits_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
+    if (b) return;
     b = 1;
+    selected_.push_back(ty * tiles_x_ + tx);
+    if (row_last_[ty] < 0) rows_.push_back(ty);
+    row_first_[ty] = std::min(row_first_[ty], tx);
+    row_last_[ty] = std::max(row_last_[ty], tx);
+  }
+  void clear() {
+    for (std::int32_t tile : selected_) bits_[tile] = 0;
+    for (std::int32_t ty : rows_) {
+      row_first_[ty] = tiles_x_;
+      row_last_[ty] = -1;
+    }
+    selected_.clear();
+    rows_.clear();
   }
   bool selected(std::int32_t tx, std::int32_t ty) const {
-    return bits[static_cast<std::size_t>(ty - tiles.y0) * stride + (tx - tiles.x0)] != 0;
+    return bits_[static_cast<std::size_t>(ty) * tiles_x_ + tx] != 0;
   }
-  bool empty() const { return count == 0; }
+  bool empty() const { return selected_.empty(); }
+  std::int32_t tileSize() const { return tile_size_; }
+  // Tile rows with a selected tile, and the first and last selected column of each.
+  const std::vector<std::int32_t>& rows() const { return rows_; }
+  std::int32_t firstInRow(std::int32_t ty) const { return row_first_[ty]; }
+  std::int32_t lastInRow(std::int32_t ty) const { return row_last_[ty]; }
 
-  PixelRect tiles;
-  std::int32_t tile_size = 8, stride = 0;
-  std::vector<std::uint8_t> bits;
-  std::size_t count = 0;
+ private:
+  std::int32_t tiles_x_, tile_size_;
+  std::vector<std::uint8_t> bits_;
+  std::vector<std::int32_t> row_first_, row_last_, selected_, rows_;
 };
 
 // Depth-tests and stencil-updates every pixel of rect covered by t. With bounds, a pixel

@@ -60,7 +60,8 @@ TEST(Stage1Classification, NonUniformTilesAreBoundaryAndOthersHoldTheTileValue) 
       const StencilBuffer exact = singleVolumeStencil(v, ctx.depth);
       StencilBuffer scratch(f.width, f.height);
       Counters c;
-      ShadowPassTarget target{ctx.depth, range, grid, scratch, c};
+      TileSelection selection(grid.tilesX(), grid.tilesY(), grid.tileSize());
+      ShadowPassTarget target{ctx.depth, range, grid, scratch, c, selection};
       HierarchicalPass pass(grid, false);
       pass.stage1(v, target);
       for (std::int32_t ty = 0; ty < grid.tilesY(); ++ty) {
