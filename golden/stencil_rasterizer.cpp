@@ -29,40 +29,43 @@ inline void stencilSpan(const RasterTriangle::DepthRow z, std::int32_t x0, std::
   std::uint64_t processed = 0, writes = 0;
   std::int32_t px = x0;
 #if defined(__SSE2__)
-  const __m128d row = _mm_set1_pd(z.row), dzdx = _mm_set1_pd(z.dzdx);
-  const __m128d x_ref = _mm_set1_pd(z.x_ref), lo = _mm_set1_pd(z.z_lo), hi = _mm_set1_pd(z.z_hi);
-  const __m128i d_pass = _mm_set1_epi32(delta_pass), d_fail = _mm_set1_epi32(delta_fail);
-  const __m128 b_min = _mm_set1_ps(bounds.zmin), b_max = _mm_set1_ps(bounds.zmax);
-  const __m128i zero = _mm_setzero_si128();
-  for (; px + 4 <= x1; px += 4) {
-    const __m128i xs = _mm_add_epi32(_mm_set1_epi32(px), _mm_setr_epi32(0, 1, 2, 3));
-    const __m128d x01 = _mm_cvtepi32_pd(xs);
-    const __m128d x23 = _mm_cvtepi32_pd(_mm_srli_si128(xs, 8));
-    auto depth = [&](__m128d x) {
-      const __m128d zd = _mm_add_pd(row, _mm_mul_pd(dzdx, _mm_sub_pd(x, x_ref)));
-      return _mm_cvtpd_ps(_mm_min_pd(_mm_max_pd(zd, lo), hi));
-    };
-    const __m128 zf = _mm_movelh_ps(depth(x01), depth(x23));
-    const __m128 stored = _mm_loadu_ps(depth_row + px);
-    const __m128i pass = _mm_castps_si128(_mm_cmplt_ps(zf, stored));
-    __m128i d = _mm_or_si128(_mm_and_si128(pass, d_pass), _mm_andnot_si128(pass, d_fail));
-    if constexpr (kBounds) {
-      const __m128i inside = _mm_castps_si128(
-          _mm_and_ps(_mm_cmpge_ps(stored, b_min), _mm_cmple_ps(stored, b_max)));
-      d = _mm_and_si128(d, inside);
-      processed += static_cast<std::uint64_t>(
-          __builtin_popcount(static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(inside)))));
-    } else {
-      processed += 4;
+  if (x1 - x0 >= 4) {
+    // Set bits of a 4-bit mask; the baseline x86-64 target has no popcnt instruction.
+    constexpr std::uint8_t kBits[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
+    const __m128d row = _mm_set1_pd(z.row), dzdx = _mm_set1_pd(z.dzdx);
+    const __m128d x_ref = _mm_set1_pd(z.x_ref), lo = _mm_set1_pd(z.z_lo), hi = _mm_set1_pd(z.z_hi);
+    const __m128i d_pass = _mm_set1_epi32(delta_pass), d_fail = _mm_set1_epi32(delta_fail);
+    const __m128 b_min = _mm_set1_ps(bounds.zmin), b_max = _mm_set1_ps(bounds.zmax);
+    const __m128i zero = _mm_setzero_si128();
+    for (; px + 4 <= x1; px += 4) {
+      const __m128i xs = _mm_add_epi32(_mm_set1_epi32(px), _mm_setr_epi32(0, 1, 2, 3));
+      const __m128d x01 = _mm_cvtepi32_pd(xs);
+      const __m128d x23 = _mm_cvtepi32_pd(_mm_srli_si128(xs, 8));
+      auto depth = [&](__m128d x) {
+        const __m128d zd = _mm_add_pd(row, _mm_mul_pd(dzdx, _mm_sub_pd(x, x_ref)));
+        return _mm_cvtpd_ps(_mm_min_pd(_mm_max_pd(zd, lo), hi));
+      };
+      const __m128 zf = _mm_movelh_ps(depth(x01), depth(x23));
+      const __m128 stored = _mm_loadu_ps(depth_row + px);
+      const __m128i pass = _mm_castps_si128(_mm_cmplt_ps(zf, stored));
+      __m128i d = _mm_or_si128(_mm_and_si128(pass, d_pass), _mm_andnot_si128(pass, d_fail));
+      if constexpr (kBounds) {
+        const __m128i inside =
+            _mm_castps_si128(_mm_and_ps(_mm_cmpge_ps(stored, b_min), _mm_cmple_ps(stored, b_max)));
+        d = _mm_and_si128(d, inside);
+        processed += kBits[_mm_movemask_ps(_mm_castsi128_ps(inside))];
+      } else {
+        processed += 4;
+      }
+      const int nonzero = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(d, zero))) ^ 0xF;
+      writes += kBits[nonzero];
+      std::int32_t old_bytes;
+      std::memcpy(&old_bytes, stencil_row + px, 4);
+      const __m128i bytes = _mm_packs_epi16(_mm_packs_epi32(d, zero), zero);
+      const std::int32_t updated =
+          _mm_cvtsi128_si32(_mm_add_epi8(_mm_cvtsi32_si128(old_bytes), bytes));
+      std::memcpy(stencil_row + px, &updated, 4);
     }
-    const int nonzero = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(d, zero))) ^ 0xF;
-    writes += static_cast<std::uint64_t>(__builtin_popcount(static_cast<unsigned>(nonzero)));
-    std::int32_t old_bytes;
-    std::memcpy(&old_bytes, stencil_row + px, 4);
-    const __m128i bytes = _mm_packs_epi16(_mm_packs_epi32(d, zero), zero);
-    const std::int32_t updated =
-        _mm_cvtsi128_si32(_mm_add_epi8(_mm_cvtsi32_si128(old_bytes), bytes));
-    std::memcpy(stencil_row + px, &updated, 4);
   }
 #endif
   for (; px < x1; ++px) {
@@ -147,7 +150,8 @@ void rasterizeStencil(const RasterTriangle& t, const PixelRect& rect, StencilMet
 void rasterizeStencil(const RasterTriangle& t, const TileSelection& tiles, StencilMethod method,
                       const DepthBuffer& depth, const DepthBounds* bounds, StencilBuffer& stencil,
                       Counters& counters) {
-  if (tiles.empty()) return;
+  if (tiles.empty())
+    return;
   RowCounts n;
   if (bounds) {
     rasterizeSelected<true>(t, tiles, method, depth, *bounds, stencil, n);
