@@ -1,6 +1,6 @@
 // Golden model throughput on frame 0 of the built-in default stream (1280x1024, about
-// 24.6k shadow-volume triangles): per-pixel stencil operations per second and ns per
-// processed pixel, single-threaded, next to Mesa's llvmpipe (through OSMesa, one thread)
+// 24.6k shadow-volume triangles): per-pixel stencil operations per second (ns per pixel
+// is 1e9 over it), single-threaded, next to Mesa's llvmpipe (through OSMesa, one thread)
 // rendering the same frame's depth pre-pass and stencil shadow pass.
 // Run: build/bench/golden_bench
 
@@ -30,9 +30,24 @@ void BM_ShadowPass(benchmark::State& state, hsvsim::golden::Algorithm algorithm)
   }
   state.counters["stencil_px_per_s"] =
       benchmark::Counter(static_cast<double>(pixels), benchmark::Counter::kIsRate);
-  state.counters["ns_per_px"] = benchmark::Counter(
-      static_cast<double>(pixels) * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["sv_triangles"] = static_cast<double>(triangles) / state.iterations();
+}
+
+// The default stream's scene at other resolutions (width in the argument, 5:4 aspect):
+// pixels grow with the area, (triangle, tile) pairs with the perimeter.
+void BM_ShadowPassAtWidth(benchmark::State& state, hsvsim::golden::Algorithm algorithm) {
+  hsvsim::stimuli::ProceduralOptions o = hsvsim::stimuli::defaultStreamOptions(0);
+  o.width = static_cast<std::uint32_t>(state.range(0));
+  o.height = o.width * 4 / 5;
+  const hsvsim::golden::Frame frame = hsvsim::stimuli::makeProceduralFrame(o);
+  const hsvsim::golden::FrameContext ctx(frame);
+  std::uint64_t pixels = 0;
+  for (auto _ : state) {
+    const auto r = hsvsim::golden::renderShadows(ctx, {algorithm, 8});
+    pixels += r.counters.shadow_pixels_processed;
+    benchmark::DoNotOptimize(r.shadow_mask.data());
+  }
+  state.counters["pixels"] = static_cast<double>(pixels) / state.iterations();
 }
 
 // The whole frame (depth pre-pass and shadow pass) through llvmpipe, single-threaded.
@@ -64,6 +79,10 @@ BENCHMARK_CAPTURE(BM_ShadowPass, DB, hsvsim::golden::Algorithm::DepthBounds)->Un
 BENCHMARK_CAPTURE(BM_ShadowPass, H, hsvsim::golden::Algorithm::Hierarchical)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ShadowPass, HDB, hsvsim::golden::Algorithm::HierarchicalBounds)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrameSetup)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShadowPassAtWidth, BF, hsvsim::golden::Algorithm::BruteForce)
+    ->Arg(320)->Arg(640)->Arg(1280)->Arg(2560)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShadowPassAtWidth, H, hsvsim::golden::Algorithm::Hierarchical)
+    ->Arg(320)->Arg(640)->Arg(1280)->Arg(2560)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Llvmpipe)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -232,17 +232,19 @@ golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
   return frame;
 }
 
+ProceduralOptions defaultStreamOptions(std::uint32_t index) {
+  ProceduralOptions o;
+  o.seed = 2004;
+  o.frame_index = index;
+  o.casters = 120;
+  o.caster_sides_max = 96;
+  o.camera_in_shadow_chance = 0.0;
+  return o;
+}
+
 std::vector<golden::Frame> makeDefaultStream() {
   std::vector<golden::Frame> frames;
-  for (std::uint32_t i = 0; i < 4; ++i) {
-    ProceduralOptions o;
-    o.seed = 2004;
-    o.frame_index = i;
-    o.casters = 120;
-    o.caster_sides_max = 96;
-    o.camera_in_shadow_chance = 0.0;
-    frames.push_back(makeProceduralFrame(o));
-  }
+  for (std::uint32_t i = 0; i < 4; ++i) frames.push_back(makeProceduralFrame(defaultStreamOptions(i)));
   return frames;
 }
 
