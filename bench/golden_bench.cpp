@@ -30,7 +30,8 @@ void BM_ShadowPass(benchmark::State& state, hsvsim::golden::Algorithm algorithm)
   }
   state.counters["stencil_px_per_s"] =
       benchmark::Counter(static_cast<double>(pixels), benchmark::Counter::kIsRate);
-  state.counters["sv_triangles"] = static_cast<double>(triangles) / state.iterations();
+  state.counters["sv_triangles"] =
+      static_cast<double>(triangles) / static_cast<double>(state.iterations());
 }
 
 // The default stream's scene at other resolutions (width in the argument, 5:4 aspect):
@@ -47,7 +48,7 @@ void BM_ShadowPassAtWidth(benchmark::State& state, hsvsim::golden::Algorithm alg
     pixels += r.counters.shadow_pixels_processed;
     benchmark::DoNotOptimize(r.shadow_mask.data());
   }
-  state.counters["pixels"] = static_cast<double>(pixels) / state.iterations();
+  state.counters["pixels"] = static_cast<double>(pixels) / static_cast<double>(state.iterations());
 }
 
 // The whole frame (depth pre-pass and shadow pass) through llvmpipe, single-threaded.
@@ -62,9 +63,10 @@ void BM_Llvmpipe(benchmark::State& state) {
     benchmark::DoNotOptimize(r.stencil.data());
   }
   // llvmpipe has no zmin/zmax culling counter; report the pixels BF processes for scale.
-  state.counters["bf_stencil_px_per_s"] = benchmark::Counter(
-      static_cast<double>(bf.counters.shadow_pixels_processed) * state.iterations(),
-      benchmark::Counter::kIsRate);
+  state.counters["bf_stencil_px_per_s"] =
+      benchmark::Counter(static_cast<double>(bf.counters.shadow_pixels_processed) *
+                             static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
 }
 
 void BM_FrameSetup(benchmark::State& state) {
@@ -74,15 +76,27 @@ void BM_FrameSetup(benchmark::State& state) {
   }
 }
 
-BENCHMARK_CAPTURE(BM_ShadowPass, BF, hsvsim::golden::Algorithm::BruteForce)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ShadowPass, DB, hsvsim::golden::Algorithm::DepthBounds)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ShadowPass, H, hsvsim::golden::Algorithm::Hierarchical)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ShadowPass, HDB, hsvsim::golden::Algorithm::HierarchicalBounds)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShadowPass, BF, hsvsim::golden::Algorithm::BruteForce)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShadowPass, DB, hsvsim::golden::Algorithm::DepthBounds)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShadowPass, H, hsvsim::golden::Algorithm::Hierarchical)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShadowPass, HDB, hsvsim::golden::Algorithm::HierarchicalBounds)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrameSetup)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ShadowPassAtWidth, BF, hsvsim::golden::Algorithm::BruteForce)
-    ->Arg(320)->Arg(640)->Arg(1280)->Arg(2560)->Unit(benchmark::kMillisecond);
+    ->Arg(320)
+    ->Arg(640)
+    ->Arg(1280)
+    ->Arg(2560)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ShadowPassAtWidth, H, hsvsim::golden::Algorithm::Hierarchical)
-    ->Arg(320)->Arg(640)->Arg(1280)->Arg(2560)->Unit(benchmark::kMillisecond);
+    ->Arg(320)
+    ->Arg(640)
+    ->Arg(1280)
+    ->Arg(2560)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Llvmpipe)->Unit(benchmark::kMillisecond);
 
 }  // namespace

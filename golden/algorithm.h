@@ -9,10 +9,10 @@
 namespace hsvsim::golden {
 
 enum class Algorithm : std::uint8_t {
-  BruteForce,           // BF: per-pixel stencil with zmin/zmax culling
-  DepthBounds,          // DB: BF plus the per-volume depth-bounds test (UltraShadow)
-  Hierarchical,         // H: two-stage tile classification, Smin/Smax, FS
-  HierarchicalBounds,   // H+DB: depth-bounds rejection of tiles before Stage 1
+  BruteForce,          // BF: per-pixel stencil with zmin/zmax culling
+  DepthBounds,         // DB: BF plus the per-volume depth-bounds test (UltraShadow)
+  Hierarchical,        // H: two-stage tile classification, Smin/Smax, FS
+  HierarchicalBounds,  // H+DB: depth-bounds rejection of tiles before Stage 1
 };
 
 inline constexpr std::array<Algorithm, 4> kAllAlgorithms = {

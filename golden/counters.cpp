@@ -7,13 +7,11 @@ Counters& Counters::operator+=(const Counters& o) {
   // Walk both structs in step: the field list lives in forEachCounter only.
   std::uint64_t* fields[64];
   int n = 0;
-  forEachCounter(self, [&](const char*, CounterUnit, const char*, std::uint64_t& v) {
-    fields[n++] = &v;
-  });
+  forEachCounter(
+      self, [&](const char*, CounterUnit, const char*, std::uint64_t& v) { fields[n++] = &v; });
   int i = 0;
-  forEachCounter(o, [&](const char*, CounterUnit, const char*, const std::uint64_t& v) {
-    *fields[i++] += v;
-  });
+  forEachCounter(
+      o, [&](const char*, CounterUnit, const char*, const std::uint64_t& v) { *fields[i++] += v; });
   return *this;
 }
 

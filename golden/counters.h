@@ -48,7 +48,8 @@ const char* unitName(CounterUnit u);
 
 template <typename C, typename Fn>
 void forEachCounter(C& c, Fn&& fn) {
-  fn("occluder_triangles", CounterUnit::Count, "occluder triangles in the stream", c.occluder_triangles);
+  fn("occluder_triangles", CounterUnit::Count, "occluder triangles in the stream",
+     c.occluder_triangles);
   fn("sv_volumes", CounterUnit::Count, "shadow volumes in the stream", c.sv_volumes);
   fn("sv_triangles", CounterUnit::Count, "shadow-volume triangles in the stream", c.sv_triangles);
   fn("sv_triangles_setup", CounterUnit::Count,
@@ -76,8 +77,8 @@ void forEachCounter(C& c, Fn&& fn) {
      c.tiles_boundary);
   fn("tiles_lit", CounterUnit::Tiles, "(volume, tile) pairs Stage 1 classified fully lit",
      c.tiles_lit);
-  fn("tiles_shadow", CounterUnit::Tiles,
-     "(volume, tile) pairs Stage 1 classified fully in shadow", c.tiles_shadow);
+  fn("tiles_shadow", CounterUnit::Tiles, "(volume, tile) pairs Stage 1 classified fully in shadow",
+     c.tiles_shadow);
   fn("tiles_fs_skipped", CounterUnit::Tiles,
      "(volume, tile) pairs Stage 2 skipped because the FS bit was set", c.tiles_fs_skipped);
   fn("psv_reads", CounterUnit::Accesses, "PSV-buffer entry reads (Stage 1 and Stage 2)",
@@ -87,7 +88,8 @@ void forEachCounter(C& c, Fn&& fn) {
   fn("psv_clears", CounterUnit::Count, "32x32-pixel PSV clear blocks cleared on first touch",
      c.psv_clears);
   fn("delay_stream_bytes_written", CounterUnit::Bytes,
-     "bytes Stage 1 wrote to the delay stream (compressed positions)", c.delay_stream_bytes_written);
+     "bytes Stage 1 wrote to the delay stream (compressed positions)",
+     c.delay_stream_bytes_written);
   fn("delay_stream_bytes_read", CounterUnit::Bytes, "bytes Stage 2 read from the delay stream",
      c.delay_stream_bytes_read);
   fn("lighting_pixels", CounterUnit::Pixels, "pixels covered by geometry in the lighting pass",

@@ -25,9 +25,11 @@ inline RectTest testRect(const RasterTriangle& t, const PixelRect& r) {
   const std::int64_t x0 = pixelCentre(r.x0), x1 = pixelCentre(r.x1 - 1);
   const std::int64_t y0 = pixelCentre(r.y0), y1 = pixelCentre(r.y1 - 1);
   RectTest out;
-  if (t.box_x0 > x1 || t.box_x1 < x0 || t.box_y0 > y1 || t.box_y1 < y0) return out;
+  if (t.box_x0 > x1 || t.box_x1 < x0 || t.box_y0 > y1 || t.box_y1 < y0)
+    return out;
   out.may_intersect = true;
-  if (t.degenerate) return out;
+  if (t.degenerate)
+    return out;
   bool full = true, none = false;
   for (int i = 0; i < 3; ++i) {
     // A linear function's extremes over the rectangle are at the corners its
@@ -41,8 +43,10 @@ inline RectTest testRect(const RasterTriangle& t, const PixelRect& r) {
       out.may_intersect = false;
       return out;
     }
-    if (e_max <= 0) none = true;
-    if (e_min <= 0) full = false;
+    if (e_max <= 0)
+      none = true;
+    if (e_min <= 0)
+      full = false;
   }
   out.coverage = none ? RectCoverage::None : (full ? RectCoverage::Full : RectCoverage::Partial);
   return out;
@@ -56,7 +60,8 @@ inline RectCoverage rectCoverage(const RasterTriangle& t, const PixelRect& r) {
 template <typename Fn>
 inline void forEachCoveredPixel(const RasterTriangle& t, const PixelRect& r, Fn&& fn) {
   forEachRowSpan(t, r, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
-    for (std::int32_t px = x0; px < x1; ++px) fn(px, py);
+    for (std::int32_t px = x0; px < x1; ++px)
+      fn(px, py);
   });
 }
 

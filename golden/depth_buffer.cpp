@@ -28,7 +28,8 @@ DepthBuffer renderDepthPrepass(const Frame& frame, DepthPrepassCounters* counter
       });
     }
   }
-  if (counters) *counters = local;
+  if (counters)
+    *counters = local;
   return depth;
 }
 

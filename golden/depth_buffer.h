@@ -36,9 +36,9 @@ struct TileDepthRange {
 };
 
 struct DepthPrepassCounters {
-  std::uint64_t triangles = 0;         // occluder triangles in the stream
-  std::uint64_t pixels_tested = 0;     // covered pixels depth-tested
-  std::uint64_t pixels_written = 0;    // pixels that passed LESS and were written
+  std::uint64_t triangles = 0;       // occluder triangles in the stream
+  std::uint64_t pixels_tested = 0;   // covered pixels depth-tested
+  std::uint64_t pixels_written = 0;  // pixels that passed LESS and were written
 };
 
 DepthBuffer renderDepthPrepass(const Frame& frame, DepthPrepassCounters* counters = nullptr);

@@ -128,9 +128,11 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
         e.first = false;
         ++c.psv_writes;
         hstencil_.full_shadow[tile] = hstencil_.smin[tile] > kStencilClear;
-        if (hstencil_.full_shadow[tile]) ++c.tiles_fs_skipped;
+        if (hstencil_.full_shadow[tile])
+          ++c.tiles_fs_skipped;
       }
-      if (hstencil_.full_shadow[tile]) continue;
+      if (hstencil_.full_shadow[tile])
+        continue;
       if (e.boundary) {
         if (v.relation == (counts_behind ? DepthRelation::InFront : DepthRelation::Behind)) {
           ++c.triangle_tiles_zcull;

@@ -8,7 +8,8 @@ namespace {
 
 std::int32_t floorDiv(std::int64_t a, std::int64_t b) {
   std::int64_t q = a / b;
-  if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+  if ((a % b != 0) && ((a < 0) != (b < 0)))
+    --q;
   return static_cast<std::int32_t>(q);
 }
 
@@ -83,19 +84,23 @@ RasterTriangle setupTriangle(const std::array<WindowVertex, 3>& v, const std::ar
   t.box_x1 = xmax;
   t.box_y0 = ymin;
   t.box_y1 = ymax;
-  t.bounds.x0 = std::max<std::int32_t>(0, -floorDiv(-static_cast<std::int64_t>(xmin), kSubpixelOne));
-  t.bounds.y0 = std::max<std::int32_t>(0, -floorDiv(-static_cast<std::int64_t>(ymin), kSubpixelOne));
-  t.bounds.x1 = std::min<std::int32_t>(static_cast<std::int32_t>(width),
-                                       floorDiv(xmax, kSubpixelOne) + 1);
-  t.bounds.y1 = std::min<std::int32_t>(static_cast<std::int32_t>(height),
-                                       floorDiv(ymax, kSubpixelOne) + 1);
+  t.bounds.x0 =
+      std::max<std::int32_t>(0, -floorDiv(-static_cast<std::int64_t>(xmin), kSubpixelOne));
+  t.bounds.y0 =
+      std::max<std::int32_t>(0, -floorDiv(-static_cast<std::int64_t>(ymin), kSubpixelOne));
+  t.bounds.x1 =
+      std::min<std::int32_t>(static_cast<std::int32_t>(width), floorDiv(xmax, kSubpixelOne) + 1);
+  t.bounds.y1 =
+      std::min<std::int32_t>(static_cast<std::int32_t>(height), floorDiv(ymax, kSubpixelOne) + 1);
 
   t.touch_bounds.x0 = std::max<std::int32_t>(0, floorDiv(xmin, kSubpixelOne));
   t.touch_bounds.y0 = std::max<std::int32_t>(0, floorDiv(ymin, kSubpixelOne));
-  t.touch_bounds.x1 = std::min<std::int32_t>(static_cast<std::int32_t>(width),
-                                             -floorDiv(-static_cast<std::int64_t>(xmax), kSubpixelOne) + 1);
-  t.touch_bounds.y1 = std::min<std::int32_t>(static_cast<std::int32_t>(height),
-                                             -floorDiv(-static_cast<std::int64_t>(ymax), kSubpixelOne) + 1);
+  t.touch_bounds.x1 =
+      std::min<std::int32_t>(static_cast<std::int32_t>(width),
+                             -floorDiv(-static_cast<std::int64_t>(xmax), kSubpixelOne) + 1);
+  t.touch_bounds.y1 =
+      std::min<std::int32_t>(static_cast<std::int32_t>(height),
+                             -floorDiv(-static_cast<std::int64_t>(ymax), kSubpixelOne) + 1);
 
   const auto [zlo, zhi] = std::minmax({t.z[0], t.z[1], t.z[2]});
   t.z_lo = zlo;

@@ -72,8 +72,7 @@ struct RasterTriangle {
   }
 
   bool covers(std::int32_t px, std::int32_t py) const {
-    return !degenerate && edgeAt(0, px, py) > 0 && edgeAt(1, px, py) > 0 &&
-           edgeAt(2, px, py) > 0;
+    return !degenerate && edgeAt(0, px, py) > 0 && edgeAt(1, px, py) > 0 && edgeAt(2, px, py) > 0;
   }
 };
 

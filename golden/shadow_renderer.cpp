@@ -32,7 +32,8 @@ void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
         ++c.triangle_tiles_zcull;
         return;
       }
-      if (coverage != RectCoverage::None) selection.select(tile % grid.tilesX(), tile / grid.tilesX());
+      if (coverage != RectCoverage::None)
+        selection.select(tile % grid.tilesX(), tile / grid.tilesX());
     });
     rasterizeStencil(t, selection, volume.method, target.depth, bounds, target.stencil, c);
   }
@@ -42,7 +43,8 @@ void countDelayStream(const Frame& frame, Counters& c) {
   DelayStreamEncoder encoder;
   for (const ShadowVolume& v : frame.volumes) {
     std::size_t bytes = encoder.encodeVolumeStart(v.method);
-    for (const ClipTriangle& t : v.triangles) bytes += encoder.encodeTriangle(t);
+    for (const ClipTriangle& t : v.triangles)
+      bytes += encoder.encodeTriangle(t);
     c.delay_stream_bytes_written += bytes;
     c.delay_stream_bytes_read += bytes;
   }
@@ -63,18 +65,22 @@ void lightingPass(const DepthBuffer& depth, const TileGrid& grid, const Hierarch
       for (std::int32_t py = r.y0; py < r.y1; ++py) {
         for (std::int32_t px = r.x0; px < r.x1; ++px) {
           std::uint8_t& s = result.stencil.at(px, py);
-          if (uniform) s = hs->smin[tile];
-          if (!(depth.at(px, py) < 1.0f)) continue;
+          if (uniform)
+            s = hs->smin[tile];
+          if (!(depth.at(px, py) < 1.0f))
+            continue;
           any_geometry = true;
           ++c.lighting_pixels;
-          if (!uniform) ++c.lighting_stencil_reads;
+          if (!uniform)
+            ++c.lighting_stencil_reads;
           if (s != kStencilClear) {
             result.shadow_mask[static_cast<std::size_t>(py) * result.width + px] = 1;
             ++c.shadowed_pixels;
           }
         }
       }
-      if (uniform && any_geometry) ++c.lighting_tiles_uniform;
+      if (uniform && any_geometry)
+        ++c.lighting_tiles_uniform;
     }
   }
 }
@@ -103,7 +109,8 @@ FrameResult renderShadows(const FrameContext& ctx, const RenderOptions& options)
 
   if (isHierarchical(options.algorithm)) {
     HierarchicalPass pass(grid, usesDepthBounds(options.algorithm));
-    for (const PreparedVolume& v : ctx.volumes) pass.renderVolume(v, target);
+    for (const PreparedVolume& v : ctx.volumes)
+      pass.renderVolume(v, target);
     countDelayStream(frame, c);
     lightingPass(ctx.depth, grid, &pass.stencil(), result);
     result.tiles = std::move(pass.classification());

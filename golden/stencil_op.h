@@ -18,7 +18,9 @@ constexpr std::int8_t stencilDelta(StencilMethod m, bool front_facing, bool dept
 
 // Whether a triangle whose fragments all fail (behind) or all pass (in front) the depth
 // test of a tile changes the stencil there: the triangles Stage 1 counts at the sample.
-constexpr bool countsWhenBehind(StencilMethod m) { return m == StencilMethod::ZFail; }
+constexpr bool countsWhenBehind(StencilMethod m) {
+  return m == StencilMethod::ZFail;
+}
 
 constexpr std::uint8_t kStencilClear = 0;
 

@@ -14,7 +14,8 @@
 namespace hsvsim::golden {
 
 struct StencilBuffer {
-  StencilBuffer(std::uint32_t w, std::uint32_t h) : width(w), height(h), value(std::size_t{w} * h, 0) {}
+  StencilBuffer(std::uint32_t w, std::uint32_t h)
+      : width(w), height(h), value(std::size_t{w} * h, 0) {}
   std::uint8_t& at(std::int32_t px, std::int32_t py) {
     return value[static_cast<std::size_t>(py) * width + static_cast<std::size_t>(px)];
   }
@@ -39,15 +40,18 @@ class TileSelection {
 
   void select(std::int32_t tx, std::int32_t ty) {
     std::uint8_t& b = bits_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
-    if (b) return;
+    if (b)
+      return;
     b = 1;
     selected_.push_back(ty * tiles_x_ + tx);
-    if (row_last_[ty] < 0) rows_.push_back(ty);
+    if (row_last_[ty] < 0)
+      rows_.push_back(ty);
     row_first_[ty] = std::min(row_first_[ty], tx);
     row_last_[ty] = std::max(row_last_[ty], tx);
   }
   void clear() {
-    for (std::int32_t tile : selected_) bits_[tile] = 0;
+    for (std::int32_t tile : selected_)
+      bits_[tile] = 0;
     for (std::int32_t ty : rows_) {
       row_first_[ty] = tiles_x_;
       row_last_[ty] = -1;

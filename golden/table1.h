@@ -7,10 +7,10 @@
 namespace hsvsim::golden {
 
 struct AccessSizes {
-  double stencil_bytes = 1.0;       // 8-bit stencil
-  double depth_bytes = 4.0;         // 32-bit depth
-  double z_compression = 0.5;       // fraction of Z traffic lossless compression saves
-  double psv_entry_bytes = 2.0;     // 8-bit stencil + boundary + first, padded
+  double stencil_bytes = 1.0;    // 8-bit stencil
+  double depth_bytes = 4.0;      // 32-bit depth
+  double z_compression = 0.5;    // fraction of Z traffic lossless compression saves
+  double psv_entry_bytes = 2.0;  // 8-bit stencil + boundary + first, padded
 };
 
 struct Table1Row {

@@ -42,17 +42,20 @@ bool mayIntersectRect(const RasterTriangle& t, const PixelRect& r) {
 bool openEdgeMayCrossRect(const RasterTriangle& t, const PixelRect& r) {
   const FixedRect fr = centreRect(r);
   for (int i = 0; i < 3; ++i) {
-    if (!t.edge_open[i]) continue;
+    if (!t.edge_open[i])
+      continue;
     const int j = (i + 1) % 3;
     const auto [xmin, xmax] = std::minmax(t.x[i], t.x[j]);
     const auto [ymin, ymax] = std::minmax(t.y[i], t.y[j]);
-    if (!boxesOverlap(xmin, ymin, xmax, ymax, fr)) continue;
+    if (!boxesOverlap(xmin, ymin, xmax, ymax, fr))
+      continue;
     // The line through the edge, both orientations: the segment misses the rectangle
     // when all corners lie strictly on one side.
     const std::int64_t a = -(static_cast<std::int64_t>(t.y[j]) - t.y[i]);
     const std::int64_t b = static_cast<std::int64_t>(t.x[j]) - t.x[i];
     const std::int64_t c = -(a * t.x[i] + b * t.y[i]);
-    if (allCornersNegative(a, b, c, fr) || allCornersNegative(-a, -b, -c, fr)) continue;
+    if (allCornersNegative(a, b, c, fr) || allCornersNegative(-a, -b, -c, fr))
+      continue;
     return true;
   }
   return false;
@@ -74,17 +77,19 @@ DepthRelation classifyDepth(const RasterTriangle& t, const PixelRect& r, float z
     const bool up_x = t.dzdx >= 0, up_y = t.dzdy >= 0;
     const double pmin = (t.z_ref + t.dzdy * (up_y ? y_lo : y_hi)) + t.dzdx * (up_x ? x_lo : x_hi);
     const double pmax = (t.z_ref + t.dzdy * (up_y ? y_hi : y_lo)) + t.dzdx * (up_x ? x_hi : x_lo);
-    const double magnitude = std::max(
-        t.plane_magnitude,
-        std::fabs(t.z_ref) + std::max(std::fabs(t.dzdy * y_lo), std::fabs(t.dzdy * y_hi)) +
-            std::max(std::fabs(t.dzdx * x_lo), std::fabs(t.dzdx * x_hi)));
+    const double magnitude =
+        std::max(t.plane_magnitude,
+                 std::fabs(t.z_ref) + std::max(std::fabs(t.dzdy * y_lo), std::fabs(t.dzdy * y_hi)) +
+                     std::max(std::fabs(t.dzdx * x_lo), std::fabs(t.dzdx * x_hi)));
     const double slack = kPlaneSlack * magnitude;
     lo = std::clamp(pmin - slack, static_cast<double>(t.z_lo), static_cast<double>(t.z_hi));
     hi = std::clamp(pmax + slack, static_cast<double>(t.z_lo), static_cast<double>(t.z_hi));
   }
   // Rounding to float32 is monotone, so these bounds survive it.
-  if (static_cast<float>(lo) >= zmax) return DepthRelation::Behind;
-  if (static_cast<float>(hi) < zmin) return DepthRelation::InFront;
+  if (static_cast<float>(lo) >= zmax)
+    return DepthRelation::Behind;
+  if (static_cast<float>(hi) < zmin)
+    return DepthRelation::InFront;
   return DepthRelation::Straddles;
 }
 

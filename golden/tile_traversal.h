@@ -20,27 +20,33 @@ inline bool slabExtent(const RasterTriangle& t, double y0, double y1, double& xm
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;
     double ax = t.x[i], ay = t.y[i], bx = t.x[j], by = t.y[j];
-    if (ay > by) std::swap(ax, bx), std::swap(ay, by);
-    if (by < y0 || ay > y1) continue;
+    if (ay > by)
+      std::swap(ax, bx), std::swap(ay, by);
+    if (by < y0 || ay > y1)
+      continue;
     // Clip the edge to the slab; a horizontal edge keeps both ends.
     double lo_x = ax, hi_x = bx;
     if (by > ay) {
       const double slope = (bx - ax) / (by - ay);
-      if (ay < y0) lo_x = ax + (y0 - ay) * slope;
-      if (by > y1) hi_x = ax + (y1 - ay) * slope;
+      if (ay < y0)
+        lo_x = ax + (y0 - ay) * slope;
+      if (by > y1)
+        hi_x = ax + (y1 - ay) * slope;
     }
     xmin = std::min({xmin, lo_x, hi_x});
     xmax = std::max({xmax, lo_x, hi_x});
   }
-  if (xmin > xmax) return false;
+  if (xmin > xmax)
+    return false;
   xmin -= kSubpixelOne;
   xmax += kSubpixelOne;
   return true;
 }
 
 // Calls fn(tile_index, rect, coverage) for every tile whose pixel-centre rectangle the
-// triangle may intersect (testRect), with the triangle's coverage of the tile. Degenerate triangles are visited too: they take part in
-// Stage 1's tests. Each tile row only looks at the tiles under the triangle's span there.
+// triangle may intersect (testRect), with the triangle's coverage of the tile. Degenerate triangles
+// are visited too: they take part in Stage 1's tests. Each tile row only looks at the tiles under
+// the triangle's span there.
 template <typename Fn>
 inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn&& fn) {
   const PixelRect tiles = grid.tilesCovering(t.touch_bounds);
@@ -49,17 +55,19 @@ inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn
     const double slab_y0 = static_cast<double>(pixelCentre(ty * ts));
     const double slab_y1 = static_cast<double>(pixelCentre(ty * ts + ts - 1));
     double xmin, xmax;
-    if (!slabExtent(t, slab_y0, slab_y1, xmin, xmax)) continue;
+    if (!slabExtent(t, slab_y0, slab_y1, xmin, xmax))
+      continue;
     // Tile tx spans centres [tx*ts, tx*ts + ts - 1] pixels.
     const double px_min = xmin / kSubpixelOne, px_max = xmax / kSubpixelOne;
     const std::int32_t tx0 = std::max<std::int32_t>(
         tiles.x0, static_cast<std::int32_t>(std::floor((px_min - (ts - 1)) / ts)));
-    const std::int32_t tx1 = std::min<std::int32_t>(
-        tiles.x1 - 1, static_cast<std::int32_t>(std::floor(px_max / ts)));
+    const std::int32_t tx1 =
+        std::min<std::int32_t>(tiles.x1 - 1, static_cast<std::int32_t>(std::floor(px_max / ts)));
     for (std::int32_t tx = tx0; tx <= tx1; ++tx) {
       const PixelRect rect = grid.tileRect(tx, ty);
       const RectTest test = testRect(t, rect);
-      if (test.may_intersect) fn(grid.tileIndex(tx, ty), rect, test.coverage);
+      if (test.may_intersect)
+        fn(grid.tileIndex(tx, ty), rect, test.coverage);
     }
   }
 }

@@ -5,13 +5,17 @@
 namespace hsvsim::golden {
 
 TriangleSetup::TriangleSetup(std::uint32_t width, std::uint32_t height)
-    : width_(width), height_(height), guard_x_(guardBandNdc(width)), guard_y_(guardBandNdc(height)) {}
+    : width_(width),
+      height_(height),
+      guard_x_(guardBandNdc(width)),
+      guard_y_(guardBandNdc(height)) {}
 
 std::size_t TriangleSetup::append(const ClipTriangle& tri,
                                   const std::array<bool, 3>& input_edge_open,
                                   std::vector<RasterTriangle>& out) const {
   const ClippedPolygon poly = clipTriangle(tri, guard_x_, guard_y_);
-  if (poly.count < 3) return 0;
+  if (poly.count < 3)
+    return 0;
 
   auto isOpen = [&](EdgeOrigin o) {
     switch (o) {
@@ -30,7 +34,8 @@ std::size_t TriangleSetup::append(const ClipTriangle& tri,
   };
 
   std::array<WindowVertex, kMaxClippedVertices> win{};
-  for (int i = 0; i < poly.count; ++i) win[i] = toWindow(poly.v[i], width_, height_);
+  for (int i = 0; i < poly.count; ++i)
+    win[i] = toWindow(poly.v[i], width_, height_);
 
   // Fan (v0, vk, vk+1): its first and last edges are diagonals except at the ends.
   for (int k = 1; k + 1 < poly.count; ++k) {

@@ -55,7 +55,8 @@ golden::ClipTriangle toClip(const glm::mat4& vp, const std::array<glm::vec4, 3>&
 bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& tris) {
   for (const auto& t : tris) {
     for (const auto& v : t.v) {
-      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f)) return false;
+      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f))
+        return false;
     }
   }
   return true;
@@ -67,11 +68,12 @@ struct Caster {
 
 Caster randomCaster(Random& rng, int sides_max) {
   const int sides = rng.integer(3, std::max(3, sides_max));
-  const glm::vec3 centre(rng.uniform(-7.0f, 7.0f), rng.uniform(0.6f, 4.0f), rng.uniform(-7.0f, 7.0f));
+  const glm::vec3 centre(rng.uniform(-7.0f, 7.0f), rng.uniform(0.6f, 4.0f),
+                         rng.uniform(-7.0f, 7.0f));
   const float radius = rng.uniform(0.3f, 1.6f);
   // A random plane through the centre, tilted at most ~60 degrees from horizontal.
-  const glm::vec3 n = glm::normalize(
-      glm::vec3(rng.uniform(-0.9f, 0.9f), 1.0f, rng.uniform(-0.9f, 0.9f)));
+  const glm::vec3 n =
+      glm::normalize(glm::vec3(rng.uniform(-0.9f, 0.9f), 1.0f, rng.uniform(-0.9f, 0.9f)));
   const glm::vec3 u = glm::normalize(glm::cross(n, glm::vec3(0.3f, 0.1f, 1.0f)));
   const glm::vec3 v = glm::cross(n, u);
   const float phase = rng.uniform(0.0f, 2.0f * kPi);
@@ -105,8 +107,10 @@ glm::vec4 windowToClip(const golden::Frame& f, float xw, float yw, float z_ndc, 
 float alignedCoordinate(Random& rng, std::uint32_t extent) {
   const int kind = rng.integer(0, 2);
   const float pixel = static_cast<float>(rng.integer(0, static_cast<int>(extent) - 1));
-  if (kind == 0) return pixel + 0.5f;
-  if (kind == 1) return 4.0f * std::floor(pixel / 4.0f);
+  if (kind == 0)
+    return pixel + 0.5f;
+  if (kind == 1)
+    return 4.0f * std::floor(pixel / 4.0f);
   return rng.uniform(-0.25f * static_cast<float>(extent), 1.25f * static_cast<float>(extent));
 }
 
@@ -130,8 +134,10 @@ void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
            rng.uniform(-0.6f, 0.6f)};
     }
     const int shape = rng.integer(0, 3);
-    if (shape == 0) base[2].y = base[1].y = base[0].y + 0.0f * base[2].y;  // degenerate
-    if (shape == 1) base[1].x = base[0].x;                                 // edge-aligned
+    if (shape == 0)
+      base[2].y = base[1].y = base[0].y + 0.0f * base[2].y;  // degenerate
+    if (shape == 1)
+      base[1].x = base[0].x;  // edge-aligned
     glm::vec3 offset(rng.uniform(-40.0f, 40.0f), rng.uniform(-40.0f, 40.0f),
                      rng.uniform(-0.3f, 0.3f));
     const bool to_infinity = rng.chance(0.25);
@@ -147,7 +153,8 @@ void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
     // space (x right, y up, depth away from the eye) is left-handed, which flips the sign
     // of the right-handed cross product.
     const glm::vec3 n = glm::cross(base[1] - base[0], base[2] - base[0]);
-    if (glm::dot(n, offset) < 0.0f) std::swap(base[1], base[2]);
+    if (glm::dot(n, offset) < 0.0f)
+      std::swap(base[1], base[2]);
     std::vector<glm::vec4> near, far;
     for (const auto& b : base) {
       const float w = rng.uniform(0.7f, 2.0f);
@@ -162,7 +169,8 @@ void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
       }
     }
     std::vector<golden::ClipTriangle> tris;
-    for (const auto& t : sweptPolygonVolume(near, far)) tris.push_back({t});
+    for (const auto& t : sweptPolygonVolume(near, far))
+      tris.push_back({t});
     addVolume(frame, std::move(tris), rng, zpass_fraction);
   }
 }
@@ -177,7 +185,8 @@ golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
   frame.height = o.height;
 
   std::vector<Caster> casters;
-  for (int i = 0; i < o.casters; ++i) casters.push_back(randomCaster(rng, o.caster_sides_max));
+  for (int i = 0; i < o.casters; ++i)
+    casters.push_back(randomCaster(rng, o.caster_sides_max));
 
   // The light circles over the scene as the frame index advances.
   const float t = static_cast<float>(o.frame_index) * 0.35f + rng.uniform(0.0f, 2.0f * kPi);
@@ -211,8 +220,9 @@ golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
   for (int i = 0; i < kFloorCells; ++i) {
     for (int j = 0; j < kFloorCells; ++j) {
       auto corner = [&](int a, int b) {
-        return glm::vec4(-kFloorHalf + 2.0f * kFloorHalf * static_cast<float>(a) / kFloorCells, 0.0f,
-                         -kFloorHalf + 2.0f * kFloorHalf * static_cast<float>(b) / kFloorCells, 1.0f);
+        return glm::vec4(
+            -kFloorHalf + 2.0f * kFloorHalf * static_cast<float>(a) / kFloorCells, 0.0f,
+            -kFloorHalf + 2.0f * kFloorHalf * static_cast<float>(b) / kFloorCells, 1.0f);
       };
       frame.occluders.push_back(toClip(vp, {corner(i, j), corner(i, j + 1), corner(i + 1, j + 1)}));
       frame.occluders.push_back(toClip(vp, {corner(i, j), corner(i + 1, j + 1), corner(i + 1, j)}));
@@ -222,13 +232,17 @@ golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
   std::vector<std::vector<golden::ClipTriangle>> volumes;
   for (const Caster& c : casters) {
     std::vector<golden::ClipTriangle> tris;
-    for (const auto& w : polygonShadowVolume(c.polygon, frame.light)) tris.push_back(toClip(vp, w));
+    for (const auto& w : polygonShadowVolume(c.polygon, frame.light))
+      tris.push_back(toClip(vp, w));
     const std::size_t cap = c.polygon.size() - 2;
-    for (std::size_t i = 0; i < cap && i < tris.size(); ++i) frame.occluders.push_back(tris[i]);
+    for (std::size_t i = 0; i < cap && i < tris.size(); ++i)
+      frame.occluders.push_back(tris[i]);
     volumes.push_back(std::move(tris));
   }
-  if (o.adversarial) addAdversarial(frame, rng, o.zpass_fraction);
-  for (auto& tris : volumes) addVolume(frame, std::move(tris), rng, o.zpass_fraction);
+  if (o.adversarial)
+    addAdversarial(frame, rng, o.zpass_fraction);
+  for (auto& tris : volumes)
+    addVolume(frame, std::move(tris), rng, o.zpass_fraction);
   return frame;
 }
 
@@ -244,7 +258,8 @@ ProceduralOptions defaultStreamOptions(std::uint32_t index) {
 
 std::vector<golden::Frame> makeDefaultStream() {
   std::vector<golden::Frame> frames;
-  for (std::uint32_t i = 0; i < 4; ++i) frames.push_back(makeProceduralFrame(defaultStreamOptions(i)));
+  for (std::uint32_t i = 0; i < 4; ++i)
+    frames.push_back(makeProceduralFrame(defaultStreamOptions(i)));
   return frames;
 }
 

@@ -9,7 +9,6 @@ namespace hsvsim::stimuli {
 
 inline constexpr char kBinaryMagic[4] = {'H', 'S', 'V', 'B'};
 
-
 inline std::uint32_t loadU32(const unsigned char* p) {
   return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
          static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;

@@ -14,13 +14,17 @@ namespace {
 std::vector<std::string_view> splitFields(std::string_view line) {
   std::vector<std::string_view> fields;
   const std::size_t hash = line.find('#');
-  if (hash != std::string_view::npos) line = line.substr(0, hash);
+  if (hash != std::string_view::npos)
+    line = line.substr(0, hash);
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
+      ++i;
     const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
-    if (i > start) fields.push_back(line.substr(start, i - start));
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
+      ++i;
+    if (i > start)
+      fields.push_back(line.substr(start, i - start));
   }
   return fields;
 }
@@ -30,7 +34,8 @@ std::vector<std::string_view> splitFields(std::string_view line) {
 class StreamReader::Impl {
  public:
   explicit Impl(const std::string& path) : path_(path), in_(path, std::ios::binary) {
-    if (!in_) throw StreamError(path + ": cannot open for reading");
+    if (!in_)
+      throw StreamError(path + ": cannot open for reading");
     char magic[4] = {};
     in_.read(magic, 4);
     const std::streamsize got = in_.gcount();
@@ -38,12 +43,11 @@ class StreamReader::Impl {
     in_.clear();
     in_.seekg(0);
     offset_ = 0;
-    if (binary_) readBinaryHeader();
+    if (binary_)
+      readBinaryHeader();
   }
 
-  bool next(golden::Frame& frame) {
-    return binary_ ? nextBinary(frame) : nextText(frame);
-  }
+  bool next(golden::Frame& frame) { return binary_ ? nextBinary(frame) : nextText(frame); }
 
   bool binary_ = false;
 
@@ -58,7 +62,8 @@ class StreamReader::Impl {
         in_.read(buf_, sizeof buf_);
         len_ = static_cast<std::size_t>(in_.gcount());
         pos_ = 0;
-        if (len_ == 0) return any;
+        if (len_ == 0)
+          return any;
       }
       any = true;
       const char* start = buf_ + pos_;
@@ -84,7 +89,8 @@ class StreamReader::Impl {
     T value{};
     const char* first = s.data();
     if constexpr (std::is_floating_point_v<T>) {
-      if (!s.empty() && s[0] == '+') ++first;
+      if (!s.empty() && s[0] == '+')
+        ++first;
     }
     const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), value);
     if (ec == std::errc::result_out_of_range) {
@@ -105,17 +111,20 @@ class StreamReader::Impl {
 
   void parseFloats(const std::vector<std::string_view>& f, std::size_t from, int count,
                    StreamRecord& r, const std::string& w) {
-    for (int i = 0; i < count; ++i) r.floats[i] = parseNumber<float>(f[from + i], w, "value");
+    for (int i = 0; i < count; ++i)
+      r.floats[i] = parseNumber<float>(f[from + i], w, "value");
   }
 
   bool nextText(golden::Frame& frame) {
     while (readLine()) {
       ++line_no_;
       const auto f = splitFields(line_);
-      if (f.empty()) continue;
+      if (f.empty())
+        continue;
       const std::string w = where(line_no_);
       if (!seen_header_) {
-        if (f[0] != "hsvs") throw StreamError(w + ": expected header 'hsvs 1'");
+        if (f[0] != "hsvs")
+          throw StreamError(w + ": expected header 'hsvs 1'");
         expectFields(f, 2, w);
         if (f[1] != "1") {
           throw StreamError(w + ": unsupported stream version '" + std::string(f[1]) + "'");
@@ -128,7 +137,8 @@ class StreamReader::Impl {
       if (key == "frame") {
         expectFields(f, 4, w);
         r.kind = RecordKind::Frame;
-        for (int i = 0; i < 3; ++i) r.ints[i] = parseNumber<std::uint64_t>(f[1 + i], w, "integer");
+        for (int i = 0; i < 3; ++i)
+          r.ints[i] = parseNumber<std::uint64_t>(f[1 + i], w, "integer");
       } else if (key == "camera") {
         expectFields(f, 17, w);
         r.kind = RecordKind::Camera;
@@ -174,7 +184,8 @@ class StreamReader::Impl {
         return true;
       }
     }
-    if (!seen_header_) throw StreamError(where(line_no_) + ": empty stream (no 'hsvs 1' header)");
+    if (!seen_header_)
+      throw StreamError(where(line_no_) + ": empty stream (no 'hsvs 1' header)");
     assembler_.finish(where(line_no_));
     return false;
   }
@@ -194,7 +205,8 @@ class StreamReader::Impl {
 
   void readBinaryHeader() {
     unsigned char header[8];
-    if (!readBytes(header, 8)) throw StreamError(path_ + ": truncated binary header");
+    if (!readBytes(header, 8))
+      throw StreamError(path_ + ": truncated binary header");
     const std::uint32_t version = loadU32(header + 4);
     if (version != 1) {
       throw StreamError(path_ + ": unsupported binary stream version " + std::to_string(version));
@@ -202,11 +214,13 @@ class StreamReader::Impl {
   }
 
   void readPayload(unsigned char* p, std::size_t n) {
-    if (!readBytes(p, n)) throw StreamError(recordWhere() + ": truncated record");
+    if (!readBytes(p, n))
+      throw StreamError(recordWhere() + ": truncated record");
   }
 
   void loadFloats(const unsigned char* p, int count, StreamRecord& r) {
-    for (int i = 0; i < count; ++i) r.floats[i] = loadF32(p + 4 * i);
+    for (int i = 0; i < count; ++i)
+      r.floats[i] = loadF32(p + 4 * i);
   }
 
   bool nextBinary(golden::Frame& frame) {
@@ -224,7 +238,8 @@ class StreamReader::Impl {
         case RecordKind::Frame:
           readPayload(p, 12);
           r.kind = RecordKind::Frame;
-          for (int i = 0; i < 3; ++i) r.ints[i] = loadU32(p + 4 * i);
+          for (int i = 0; i < 3; ++i)
+            r.ints[i] = loadU32(p + 4 * i);
           break;
         case RecordKind::Camera:
           readPayload(p, 64);
@@ -246,9 +261,13 @@ class StreamReader::Impl {
           readPayload(p, 6);
           r.kind = RecordKind::BeginVolume;
           r.ints[0] = loadU32(p);
-          if (p[4] > 1) throw StreamError(recordWhere() + ": stencil method " + std::to_string(p[4]) + " unknown");
+          if (p[4] > 1)
+            throw StreamError(recordWhere() + ": stencil method " + std::to_string(p[4]) +
+                              " unknown");
           r.method = p[4] == 0 ? golden::StencilMethod::ZFail : golden::StencilMethod::ZPass;
-          if (p[5] > 1) throw StreamError(recordWhere() + ": bounds flag " + std::to_string(p[5]) + " is not 0 or 1");
+          if (p[5] > 1)
+            throw StreamError(recordWhere() + ": bounds flag " + std::to_string(p[5]) +
+                              " is not 0 or 1");
           r.has_bounds = p[5] == 1;
           if (r.has_bounds) {
             readPayload(p, 8);
@@ -284,14 +303,19 @@ class StreamReader::Impl {
 
 StreamReader::StreamReader(const std::string& path) : impl_(std::make_unique<Impl>(path)) {}
 StreamReader::~StreamReader() = default;
-bool StreamReader::next(golden::Frame& frame) { return impl_->next(frame); }
-bool StreamReader::isBinary() const { return impl_->binary_; }
+bool StreamReader::next(golden::Frame& frame) {
+  return impl_->next(frame);
+}
+bool StreamReader::isBinary() const {
+  return impl_->binary_;
+}
 
 std::vector<golden::Frame> readStream(const std::string& path) {
   StreamReader reader(path);
   std::vector<golden::Frame> frames;
   golden::Frame f;
-  while (reader.next(f)) frames.push_back(std::move(f));
+  while (reader.next(f))
+    frames.push_back(std::move(f));
   return frames;
 }
 

@@ -20,7 +20,8 @@ void appendFloat(std::string& out, float f) {
 
 void appendTriangle(std::string& out, const golden::ClipTriangle& t) {
   for (const glm::vec4& v : t.v) {
-    for (int i = 0; i < 4; ++i) appendFloat(out, v[i]);
+    for (int i = 0; i < 4; ++i)
+      appendFloat(out, v[i]);
   }
 }
 
@@ -35,7 +36,8 @@ StreamEncoding encodingForPath(const std::string& path) {
 StreamWriter::StreamWriter(const std::string& path, StreamEncoding encoding)
     : path_(path), temp_path_(path + ".partial"), encoding_(encoding) {
   file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (!file_) throw std::runtime_error(path + ": cannot open for writing");
+  if (!file_)
+    throw std::runtime_error(path + ": cannot open for writing");
   if (encoding_ == StreamEncoding::Text) {
     put("hsvs 1\n", 7);
   } else {
@@ -47,12 +49,15 @@ StreamWriter::StreamWriter(const std::string& path, StreamEncoding encoding)
 }
 
 StreamWriter::~StreamWriter() {
-  if (file_) std::fclose(file_);
-  if (!committed_) std::remove(temp_path_.c_str());
+  if (file_)
+    std::fclose(file_);
+  if (!committed_)
+    std::remove(temp_path_.c_str());
 }
 
 void StreamWriter::put(const void* data, std::size_t n) {
-  if (std::fwrite(data, 1, n, file_) != n) throw std::runtime_error(path_ + ": write failed");
+  if (std::fwrite(data, 1, n, file_) != n)
+    throw std::runtime_error(path_ + ": write failed");
 }
 
 void StreamWriter::write(const golden::Frame& frame) {
@@ -66,9 +71,11 @@ void StreamWriter::write(const golden::Frame& frame) {
 void StreamWriter::writeText(const golden::Frame& frame) {
   std::string out = "frame " + std::to_string(frame.index) + " " + std::to_string(frame.width) +
                     " " + std::to_string(frame.height) + "\ncamera";
-  for (int i = 0; i < 16; ++i) appendFloat(out, frame.view_projection[i / 4][i % 4]);
+  for (int i = 0; i < 16; ++i)
+    appendFloat(out, frame.view_projection[i / 4][i % 4]);
   out += "\nlight";
-  for (int i = 0; i < 4; ++i) appendFloat(out, frame.light[i]);
+  for (int i = 0; i < 4; ++i)
+    appendFloat(out, frame.light[i]);
   out += "\n";
   for (const auto& t : frame.occluders) {
     out += "occluder";
@@ -111,7 +118,8 @@ void StreamWriter::writeBinary(const golden::Frame& frame) {
   };
   auto triangle = [&](const golden::ClipTriangle& t) {
     for (const glm::vec4& v : t.v) {
-      for (int i = 0; i < 4; ++i) f32(v[i]);
+      for (int i = 0; i < 4; ++i)
+        f32(v[i]);
     }
   };
   tag(RecordKind::Frame);
@@ -119,9 +127,11 @@ void StreamWriter::writeBinary(const golden::Frame& frame) {
   u32(frame.width);
   u32(frame.height);
   tag(RecordKind::Camera);
-  for (int i = 0; i < 16; ++i) f32(frame.view_projection[i / 4][i % 4]);
+  for (int i = 0; i < 16; ++i)
+    f32(frame.view_projection[i / 4][i % 4]);
   tag(RecordKind::Light);
-  for (int i = 0; i < 4; ++i) f32(frame.light[i]);
+  for (int i = 0; i < 4; ++i)
+    f32(frame.light[i]);
   for (const auto& t : frame.occluders) {
     tag(RecordKind::Occluder);
     triangle(t);
@@ -159,7 +169,8 @@ void StreamWriter::commit() {
 
 void writeStream(const std::string& path, const std::vector<golden::Frame>& frames) {
   StreamWriter w(path, encodingForPath(path));
-  for (const auto& f : frames) w.write(f);
+  for (const auto& f : frames)
+    w.write(f);
   w.commit();
 }
 

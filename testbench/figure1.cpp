@@ -22,7 +22,8 @@ std::vector<float> sceneShade(const golden::DepthBuffer& depth) {
   const float range = hi > lo ? hi - lo : 1.0f;
   for (std::size_t i = 0; i < shade.size(); ++i) {
     const float d = depth.data()[i];
-    if (d < 1.0f) shade[i] = 0.35f + 0.65f * std::sqrt(1.0f - (d - lo) / range);
+    if (d < 1.0f)
+      shade[i] = 0.35f + 0.65f * std::sqrt(1.0f - (d - lo) / range);
   }
   return shade;
 }
@@ -53,7 +54,8 @@ std::vector<std::uint8_t> composeFigure1(const golden::DepthBuffer& depth,
   const std::vector<float> shade = sceneShade(depth);
   const golden::TileGrid grid(w, ht, h.options.tile_size);
   auto asFloat = [](const std::uint8_t c[3], float out[3]) {
-    for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(c[i]) / 255.0f;
+    for (int i = 0; i < 3; ++i)
+      out[i] = static_cast<float>(c[i]) / 255.0f;
   };
   for (std::uint32_t y = 0; y < ht; ++y) {
     for (std::uint32_t x = 0; x < w; ++x) {

@@ -36,9 +36,11 @@ void writeFrameImages(const std::string& out, const golden::Frame& frame,
     makeDirectories(alg_dir);
     writePgm(alg_dir + "/stencil.pgm", r.width, r.height, r.stencil.value);
     std::vector<std::uint8_t> mask(r.shadow_mask.size());
-    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = r.shadow_mask[i] ? 255 : 0;
+    for (std::size_t i = 0; i < mask.size(); ++i)
+      mask[i] = r.shadow_mask[i] ? 255 : 0;
     writePgm(alg_dir + "/shadow.pgm", r.width, r.height, mask);
-    if (!hierarchical && golden::isHierarchical(r.options.algorithm)) hierarchical = &r;
+    if (!hierarchical && golden::isHierarchical(r.options.algorithm))
+      hierarchical = &r;
   }
   if (hierarchical) {
     writePng(dir + "/figure1.png", 4 * frame.width, frame.height,
@@ -68,15 +70,18 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
                       o.stream.empty() ? "built-in default stream" : o.stream);
   const FrameSink sink = [&](const golden::Frame& f, const golden::FrameContext& ctx,
                              const std::vector<golden::FrameResult>& results) {
-    if (o.images) writeFrameImages(o.out_dir, f, ctx, results);
+    if (o.images)
+      writeFrameImages(o.out_dir, f, ctx, results);
   };
   try {
     if (o.stream.empty()) {
-      for (const golden::Frame& f : stimuli::makeDefaultStream()) runner.addFrame(f, sink);
+      for (const golden::Frame& f : stimuli::makeDefaultStream())
+        runner.addFrame(f, sink);
     } else {
       stimuli::StreamReader reader(o.stream);
       golden::Frame f;
-      while (reader.next(f)) runner.addFrame(f, sink);
+      while (reader.next(f))
+        runner.addFrame(f, sink);
     }
   } catch (const stimuli::StreamError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";

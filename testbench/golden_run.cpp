@@ -6,13 +6,15 @@ namespace hsvsim::testbench {
 
 std::uint64_t AlgorithmRun::totalMismatches() const {
   std::uint64_t n = 0;
-  for (std::uint64_t m : mask_mismatches) n += m;
+  for (std::uint64_t m : mask_mismatches)
+    n += m;
   return n;
 }
 
 bool GoldenRun::allMatch() const {
   for (const auto& a : algorithms) {
-    if (a.totalMismatches() != 0) return false;
+    if (a.totalMismatches() != 0)
+      return false;
   }
   return true;
 }
@@ -22,7 +24,8 @@ GoldenRunner::GoldenRunner(std::vector<golden::Algorithm> algorithms, std::uint3
   run_.source = std::move(source);
   run_.tile_size = tile_size;
   run_.z_compression = z_compression;
-  for (golden::Algorithm a : algorithms) run_.algorithms.push_back({a, {}, {}, {}});
+  for (golden::Algorithm a : algorithms)
+    run_.algorithms.push_back({a, {}, {}, {}});
 }
 
 void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {
@@ -40,7 +43,8 @@ void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {
   const golden::FrameResult* reference = nullptr;
   golden::FrameResult bf;
   for (const auto& r : results) {
-    if (r.options.algorithm == golden::Algorithm::BruteForce) reference = &r;
+    if (r.options.algorithm == golden::Algorithm::BruteForce)
+      reference = &r;
   }
   if (!reference) {
     bf = golden::renderShadows(ctx, {golden::Algorithm::BruteForce, run_.tile_size});
@@ -56,7 +60,8 @@ void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {
     a.mask_mismatches.push_back(differing);
     a.total += results[i].counters;
   }
-  if (sink) sink(frame, ctx, results);
+  if (sink)
+    sink(frame, ctx, results);
 }
 
 }  // namespace hsvsim::testbench

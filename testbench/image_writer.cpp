@@ -11,7 +11,8 @@ namespace hsvsim::testbench {
 namespace {
 
 void checkSize(const std::string& path, std::size_t have, std::size_t want) {
-  if (have != want) throw std::runtime_error(path + ": image buffer has the wrong size");
+  if (have != want)
+    throw std::runtime_error(path + ": image buffer has the wrong size");
 }
 
 }  // namespace
@@ -39,7 +40,8 @@ void writePfm(const std::string& path, std::uint32_t width, std::uint32_t height
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     std::uint32_t bits;
     std::memcpy(&bits, &pixels[i], 4);
-    for (int b = 0; b < 4; ++b) out[header + 4 * i + b] = static_cast<char>(bits >> (8 * b));
+    for (int b = 0; b < 4; ++b)
+      out[header + 4 * i + b] = static_cast<char>(bits >> (8 * b));
   }
   writeFileAtomically(path, out);
 }
@@ -55,8 +57,8 @@ void writePng(const std::string& path, std::uint32_t width, std::uint32_t height
   // stb writes top row first from a pointer and a stride; start at our top row.
   const int stride = static_cast<int>(width * 3);
   const std::uint8_t* top = rgb.data() + std::size_t{height - 1} * width * 3;
-  if (!stbi_write_png_to_func(sink, &out, static_cast<int>(width), static_cast<int>(height), 3,
-                              top, -stride)) {
+  if (!stbi_write_png_to_func(sink, &out, static_cast<int>(width), static_cast<int>(height), 3, top,
+                              -stride)) {
     throw std::runtime_error(path + ": PNG encoding failed");
   }
   writeFileAtomically(path, out);

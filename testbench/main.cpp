@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> algorithm_keys{"all"};
   bool no_images = false;
   CLI::App* golden_cmd = app.add_subcommand("golden", "Run a stream through the golden model");
-  golden_cmd->add_option("--stream", golden.stream, "Stream file (.hsvs or .hsvb); default: built-in");
+  golden_cmd->add_option("--stream", golden.stream,
+                         "Stream file (.hsvs or .hsvb); default: built-in");
   golden_cmd->add_option("--algorithm", algorithm_keys, "bf, db, h, hdb or all")->delimiter(',');
   golden_cmd->add_option("--tile-size", golden.tile_size, "Tile size in pixels: 4, 8, 16 or 32");
   golden_cmd->add_option("--z-compression", golden.z_compression,
@@ -77,7 +78,8 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   if (*golden_cmd) {
-    if (!parseAlgorithms(algorithm_keys, golden.algorithms)) return kExitUsage;
+    if (!parseAlgorithms(algorithm_keys, golden.algorithms))
+      return kExitUsage;
     golden.images = !no_images;
   }
   // With no subcommand: the default stream through every algorithm.

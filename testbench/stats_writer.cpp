@@ -26,10 +26,10 @@ std::string formatStatsJson(const GoldenRun& run) {
       counters[name] = std::move(entry);
     });
     for (golden::Counters frame : a.per_frame) {
-      golden::forEachCounter(frame, [&](const char* name, golden::CounterUnit, const char*,
-                                        std::uint64_t& value) {
-        counters[name]["per_frame"].push_back(value);
-      });
+      golden::forEachCounter(
+          frame, [&](const char* name, golden::CounterUnit, const char*, std::uint64_t& value) {
+            counters[name]["per_frame"].push_back(value);
+          });
     }
     nlohmann::ordered_json alg;
     alg["label"] = golden::algorithmLabel(a.algorithm);

@@ -28,8 +28,8 @@ const std::vector<RowDef>& rows() {
        [](const auto& r, const auto&) { return r.psv_bytes; }, 1e6},
       {"Delay stream BW (MB)", "delay_stream_mb",
        [](const auto& r, const auto&) { return r.delay_stream_bytes; }, 1e6},
-      {"Total bandwidth (MB)", "total_mb",
-       [](const auto& r, const auto&) { return r.total_bytes; }, 1e6},
+      {"Total bandwidth (MB)", "total_mb", [](const auto& r, const auto&) { return r.total_bytes; },
+       1e6},
       {"#Pixels in shadow pass (M)", "pixels_m",
        [](const auto& r, const auto&) { return r.pixels_processed; }, 1e6},
       {"Boundary tiles", "tiles_boundary",
@@ -72,13 +72,15 @@ golden::Counters averageCounters(const GoldenRun& run, const AlgorithmRun& a) {
 
 const AlgorithmRun* find(const GoldenRun& run, golden::Algorithm alg) {
   for (const auto& a : run.algorithms) {
-    if (a.algorithm == alg) return &a;
+    if (a.algorithm == alg)
+      return &a;
   }
   return nullptr;
 }
 
 std::string ratio(double reference, double value) {
-  if (value <= 0.0) return "-";
+  if (value <= 0.0)
+    return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f:1", reference / value);
   return buf;
@@ -101,16 +103,18 @@ std::string formatValue(double v) {
 std::string formatTable1Report(const GoldenRun& run) {
   std::string out;
   char line[256];
-  std::snprintf(line, sizeof line,
-                "hsvsim golden model: %s\n%zu frame(s) at %ux%u, %ux%u tiles, Z compression %.0f%%\n"
-                "Per-frame averages; MB = 10^6 bytes.\n\n",
-                run.source.c_str(), run.frame_indices.size(), run.width, run.height, run.tile_size,
-                run.tile_size, run.z_compression * 100.0);
+  std::snprintf(
+      line, sizeof line,
+      "hsvsim golden model: %s\n%zu frame(s) at %ux%u, %ux%u tiles, Z compression %.0f%%\n"
+      "Per-frame averages; MB = 10^6 bytes.\n\n",
+      run.source.c_str(), run.frame_indices.size(), run.width, run.height, run.tile_size,
+      run.tile_size, run.z_compression * 100.0);
   out += line;
   std::snprintf(line, sizeof line, "%-34s", "Algorithm");
   out += line;
   for (const auto& a : run.algorithms) {
-    std::snprintf(line, sizeof line, "%12s", std::string(golden::algorithmLabel(a.algorithm)).c_str());
+    std::snprintf(line, sizeof line, "%12s",
+                  std::string(golden::algorithmLabel(a.algorithm)).c_str());
     out += line;
   }
   out += "\n";
@@ -127,7 +131,8 @@ std::string formatTable1Report(const GoldenRun& run) {
   const AlgorithmRun* bf = find(run, golden::Algorithm::BruteForce);
   const AlgorithmRun* db = find(run, golden::Algorithm::DepthBounds);
   auto ratioRow = [&](const char* label, const AlgorithmRun* ref, bool pixels) {
-    if (!ref) return;
+    if (!ref)
+      return;
     std::snprintf(line, sizeof line, "%-34s", label);
     out += line;
     const auto r = averageRow(run, *ref);
@@ -159,7 +164,8 @@ std::string formatTable1Report(const GoldenRun& run) {
 
 std::string formatTable1Csv(const GoldenRun& run) {
   std::string out = "algorithm,frames";
-  for (const RowDef& row : rows()) out += std::string(",") + row.csv_key;
+  for (const RowDef& row : rows())
+    out += std::string(",") + row.csv_key;
   out += ",mask_mismatches\n";
   for (const auto& a : run.algorithms) {
     out += std::string(golden::algorithmKey(a.algorithm)) + "," +

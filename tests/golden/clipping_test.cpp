@@ -32,7 +32,8 @@ int rayCastInside(const ClipTriangle& t, int px, int py, double margin) {
   const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
                      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                      m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  if (std::fabs(det) < 1e-12) return -1;  // ray in the triangle's plane: undecided
+  if (std::fabs(det) < 1e-12)
+    return -1;  // ray in the triangle's plane: undecided
   // Cramer's rule with right-hand side (0, 0, 1).
   const double a = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / det;
   const double b = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / det;
@@ -48,7 +49,8 @@ int rayCastInside(const ClipTriangle& t, int px, int py, double margin) {
   const double sa = s * a, sb = s * b, sc = s * c, sw = s * w, sz = s * z;
   const double lo = std::min({sa, sb, sc});
   const double total = std::fabs(sa) + std::fabs(sb) + std::fabs(sc);
-  if (sw <= 0) return 0;
+  if (sw <= 0)
+    return 0;
   if (std::fabs(lo) < margin * total || std::fabs(sz + sw) < margin * sw ||
       std::fabs(sw - sz) < margin * sw)
     return -1;  // too close to an edge or a clip plane to call
@@ -61,7 +63,8 @@ void expectMatchesRayCast(const ClipTriangle& t, const char* what, int case_no) 
   for (int py = 0; py < static_cast<int>(kH); ++py) {
     for (int px = 0; px < static_cast<int>(kW); ++px) {
       const int expect = rayCastInside(t, px, py, 2e-3);
-      if (expect < 0) continue;
+      if (expect < 0)
+        continue;
       ++checked;
       ASSERT_EQ(counts[static_cast<std::size_t>(py) * kW + px], expect)
           << what << " case " << case_no << " pixel (" << px << ", " << py << ")";
@@ -83,7 +86,8 @@ TEST(Clipping, VerticesAtInfinityRasterizeAsTheProjectiveTriangle) {
                     randomVertex(rng, 0.5f, 2.0f)}};
     // Extrude one or two vertices to infinity, like a shadow volume's side.
     std::uniform_real_distribution<float> d(-1.0f, 1.0f);
-    for (int k = 0; k < 1 + i % 2; ++k) t.v[k] = {d(rng), d(rng), d(rng) * 0.2f, 0.0f};
+    for (int k = 0; k < 1 + i % 2; ++k)
+      t.v[k] = {d(rng), d(rng), d(rng) * 0.2f, 0.0f};
     expectMatchesRayCast(t, "w = 0", i);
   }
 }
@@ -103,9 +107,11 @@ TEST(Clipping, TriangleWhollyBehindTheEyeCoversNothing) {
   for (int i = 0; i < 200; ++i) {
     ClipTriangle t{{randomVertex(rng, -3.0f, -0.1f), randomVertex(rng, -3.0f, -0.1f),
                     randomVertex(rng, -3.0f, -0.1f)}};
-    for (auto& v : t.v) v.z = std::fabs(v.w) * 0.5f;  // z > -w: only w < 0 excludes it
+    for (auto& v : t.v)
+      v.z = std::fabs(v.w) * 0.5f;  // z > -w: only w < 0 excludes it
     const auto counts = test::coverageCount({t}, kW, kH);
-    for (int c : counts) ASSERT_EQ(c, 0) << "case " << i;
+    for (int c : counts)
+      ASSERT_EQ(c, 0) << "case " << i;
   }
 }
 
@@ -132,7 +138,8 @@ TEST(Clipping, ClippedPolygonLiesInsideTheClipVolume) {
     // Interpolation rounds relative to the magnitude of the input coordinates.
     float magnitude = 0.0f;
     for (const auto& v : t.v) {
-      for (int i = 0; i < 4; ++i) magnitude = std::max(magnitude, std::fabs(v[i]));
+      for (int c = 0; c < 4; ++c)
+        magnitude = std::max(magnitude, std::fabs(v[c]));
     }
     const float tol = 1e-6f * magnitude;
     for (int k = 0; k < p.count; ++k) {

@@ -19,13 +19,16 @@ struct Tally {
 
 void checkFrames(std::uint64_t first_seed, std::uint64_t count, Tally& tally) {
   for (std::uint64_t seed = first_seed; seed < first_seed + count; ++seed) {
-    const Frame f = test::randomFrame(seed, 48 + seed % 53, 40 + seed % 31);
+    const Frame f = test::randomFrame(seed, static_cast<std::uint32_t>(48 + seed % 53),
+                                      static_cast<std::uint32_t>(40 + seed % 31));
     const FrameContext ctx(f);
-    for (const auto& v : f.volumes) (v.method == StencilMethod::ZFail ? tally.zfail : tally.zpass)++;
+    for (const auto& v : f.volumes)
+      (v.method == StencilMethod::ZFail ? tally.zfail : tally.zpass)++;
     const std::uint32_t ts = kSizes[seed % 4];
     const FrameResult bf = renderShadows(ctx, {Algorithm::BruteForce, ts});
     tally.shadowed += bf.counters.shadowed_pixels;
-    for (Algorithm a : {Algorithm::DepthBounds, Algorithm::Hierarchical, Algorithm::HierarchicalBounds}) {
+    for (Algorithm a :
+         {Algorithm::DepthBounds, Algorithm::Hierarchical, Algorithm::HierarchicalBounds}) {
       const FrameResult r = renderShadows(ctx, {a, ts});
       tally.boundary += r.counters.tiles_boundary;
       tally.fs += r.counters.tiles_fs_skipped;

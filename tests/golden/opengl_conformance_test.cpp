@@ -22,7 +22,8 @@ TEST(OpenGlConformance, StencilAndDepthMatchLlvmpipe) {
   std::uint64_t pixels = 0, stencil_diff = 0, depth_diff = 0, covered = 0;
   std::uint64_t depth_far_off = 0;  // differing by more than rounding
   for (std::uint64_t seed = 1; seed <= 400; ++seed) {
-    const Frame f = test::randomFrame(seed, 64 + seed % 67, 48 + seed % 41);
+    const Frame f = test::randomFrame(seed, static_cast<std::uint32_t>(64 + seed % 67),
+                                      static_cast<std::uint32_t>(48 + seed % 41));
     const FrameContext ctx(f);
     const FrameResult bf = renderShadows(ctx, {Algorithm::BruteForce, 8});
     const test::GlFrameResult ref = gl.render(f);
@@ -39,11 +40,12 @@ TEST(OpenGlConformance, StencilAndDepthMatchLlvmpipe) {
   RecordProperty("stencil_differences", std::to_string(stencil_diff));
   RecordProperty("depth_differences", std::to_string(depth_diff));
   RecordProperty("depth_differences_above_1e-5", std::to_string(depth_far_off));
-  std::printf("pixels %llu, covered %llu, stencil differs %llu, depth differs %llu (%llu by more than 1e-5)\n",
-              static_cast<unsigned long long>(pixels), static_cast<unsigned long long>(covered),
-              static_cast<unsigned long long>(stencil_diff),
-              static_cast<unsigned long long>(depth_diff),
-              static_cast<unsigned long long>(depth_far_off));
+  std::printf(
+      "pixels %llu, covered %llu, stencil differs %llu, depth differs %llu (%llu by more than "
+      "1e-5)\n",
+      static_cast<unsigned long long>(pixels), static_cast<unsigned long long>(covered),
+      static_cast<unsigned long long>(stencil_diff), static_cast<unsigned long long>(depth_diff),
+      static_cast<unsigned long long>(depth_far_off));
   EXPECT_GT(covered, pixels / 2);
   // Coverage follows the same rule; depth is evaluated differently (a double plane through
   // the unsnapped vertices against llvmpipe's float32 interpolation, docs/golden.md), which

@@ -20,7 +20,9 @@ using test::windowPoint;
 
 constexpr std::uint32_t kW = 64, kH = 48;
 
-ClipTriangle tri(glm::vec4 a, glm::vec4 b, glm::vec4 c) { return {{a, b, c}}; }
+ClipTriangle tri(glm::vec4 a, glm::vec4 b, glm::vec4 c) {
+  return {{a, b, c}};
+}
 
 // Fixed-seed jittered grid of quads beyond the viewport, each split along a random
 // diagonal; some vertices land exactly on pixel centres or tile corners.
@@ -33,10 +35,14 @@ std::vector<ClipTriangle> jitteredGrid(std::uint32_t seed, int cells) {
     for (int j = 0; j <= cells; ++j) {
       double x = -4.0 + i * step_x + jitter(rng) * step_x;
       double y = -4.0 + j * step_y + jitter(rng) * step_y;
-      if (rng() % 3 == 0) x = std::floor(x) + 0.5, y = std::floor(y) + 0.5;  // pixel centre
-      if (rng() % 5 == 0) x = 4.0 * std::round(x / 4.0), y = 4.0 * std::round(y / 4.0);
-      if (i == 0 || i == cells) x = -4.0 + i * step_x;
-      if (j == 0 || j == cells) y = -4.0 + j * step_y;
+      if (rng() % 3 == 0)
+        x = std::floor(x) + 0.5, y = std::floor(y) + 0.5;  // pixel centre
+      if (rng() % 5 == 0)
+        x = 4.0 * std::round(x / 4.0), y = 4.0 * std::round(y / 4.0);
+      if (i == 0 || i == cells)
+        x = -4.0 + i * step_x;
+      if (j == 0 || j == cells)
+        y = -4.0 + j * step_y;
       p[i][j] = windowPoint(x, y, kW, kH, static_cast<float>(jitter(rng)));
     }
   }
@@ -72,13 +78,16 @@ TEST(Rasterization, FanAroundPixelCentreCoversInteriorExactlyOnce) {
       const double a = 2.0 * M_PI * i / sides + 0.1 * sides;
       // Every other ring vertex snapped to a pixel centre.
       double x = cx + r * std::cos(a), y = cy + r * std::sin(a);
-      if (i % 2 == 0) x = std::floor(x) + 0.5, y = std::floor(y) + 0.5;
+      if (i % 2 == 0)
+        x = std::floor(x) + 0.5, y = std::floor(y) + 0.5;
       ring.push_back(windowPoint(x, y, kW, kH));
     }
     std::vector<ClipTriangle> fan, other_fan;
     const glm::vec4 centre = windowPoint(cx, cy, kW, kH);
-    for (int i = 0; i < sides; ++i) fan.push_back(tri(centre, ring[i], ring[(i + 1) % sides]));
-    for (int i = 1; i + 1 < sides; ++i) other_fan.push_back(tri(ring[0], ring[i], ring[i + 1]));
+    for (int i = 0; i < sides; ++i)
+      fan.push_back(tri(centre, ring[i], ring[(i + 1) % sides]));
+    for (int i = 1; i + 1 < sides; ++i)
+      other_fan.push_back(tri(ring[0], ring[i], ring[i + 1]));
     const auto a = coverageCount(fan, kW, kH);
     const auto b = coverageCount(other_fan, kW, kH);
     EXPECT_EQ(a, b) << sides << " sides: two triangulations of one polygon cover different pixels";
@@ -103,7 +112,8 @@ TEST(Rasterization, CoverageAndDepthIndependentOfOrderRotationAndWinding) {
     std::shuffle(g.occluders.begin(), g.occluders.end(), rng);
     for (auto& t : g.occluders) {
       std::rotate(t.v.begin(), t.v.begin() + rng() % 3, t.v.end());
-      if (rng() % 2) std::swap(t.v[1], t.v[2]);
+      if (rng() % 2)
+        std::swap(t.v[1], t.v[2]);
     }
     const DepthBuffer shuffled = renderDepthPrepass(g);
     EXPECT_EQ(reference.data(), shuffled.data()) << "seed " << seed;
@@ -120,15 +130,19 @@ TEST(Rasterization, RowSpansAgreeWithTheEdgeFunctionsAtEveryPixel) {
     for (auto& w : v) {
       w = {coord(rng), coord(rng), 0.5f};
       // Many vertices on pixel centres, rows and columns: the tie cases.
-      if (snap(rng) == 0) w.x = (w.x / 256) * 256;
-      if (snap(rng) == 0) w.y = (w.y / 256) * 256;
-      if (snap(rng) == 0) w.y = v[0].y;
+      if (snap(rng) == 0)
+        w.x = (w.x / 256) * 256;
+      if (snap(rng) == 0)
+        w.y = (w.y / 256) * 256;
+      if (snap(rng) == 0)
+        w.y = v[0].y;
     }
     const RasterTriangle t = setupTriangle(v, {}, 40, 40);
     const PixelRect rect{0, 0, 40, 40};
     std::vector<int> by_span(40 * 40, 0);
     forEachRowSpan(t, rect, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
-      for (std::int32_t px = x0; px < x1; ++px) ++by_span[static_cast<std::size_t>(py) * 40 + px];
+      for (std::int32_t px = x0; px < x1; ++px)
+        ++by_span[static_cast<std::size_t>(py) * 40 + px];
     });
     for (std::int32_t py = 0; py < 40; ++py) {
       for (std::int32_t px = 0; px < 40; ++px) {
@@ -143,9 +157,10 @@ TEST(Rasterization, RowSpansAgreeWithTheEdgeFunctionsAtEveryPixel) {
 // pixel centre on a left or bottom edge is covered, on a right or top edge it is not.
 TEST(Rasterization, TieBreakRuleIncludesLeftAndBottomEdges) {
   auto covered = [](std::array<double, 6> w, int px, int py) {
-    const auto c = coverageCount({tri(windowPoint(w[0], w[1], 16, 16), windowPoint(w[2], w[3], 16, 16),
-                                      windowPoint(w[4], w[5], 16, 16))},
-                                 16, 16);
+    const auto c =
+        coverageCount({tri(windowPoint(w[0], w[1], 16, 16), windowPoint(w[2], w[3], 16, 16),
+                           windowPoint(w[4], w[5], 16, 16))},
+                      16, 16);
     return c[static_cast<std::size_t>(py) * 16 + px];
   };
   EXPECT_EQ(covered({4.5, 2.3, 12.3, 7.1, 4.5, 12.2}, 4, 5), 1);    // left edge
@@ -167,8 +182,9 @@ TEST(Rasterization, FacingFollowsWindowSpaceWinding) {
 
 TEST(Rasterization, DepthPlaneInterpolatesVertexDepths) {
   // z = x / 16 over the viewport; at pixel centres exactly representable.
-  const std::array<WindowVertex, 3> v = {
-      {{0, 0, 0.0f, 0.0f, 0.0f}, {16 * 256, 0, 1.0f, 16.0f, 0.0f}, {0, 16 * 256, 0.0f, 0.0f, 16.0f}}};
+  const std::array<WindowVertex, 3> v = {{{0, 0, 0.0f, 0.0f, 0.0f},
+                                          {16 * 256, 0, 1.0f, 16.0f, 0.0f},
+                                          {0, 16 * 256, 0.0f, 0.0f, 16.0f}}};
   const RasterTriangle t = setupTriangle(v, {}, 32, 32);
   EXPECT_EQ(t.depthAt(0, 3), 0.0f);
   EXPECT_EQ(t.depthAt(8, 3), 0.5f);

@@ -17,7 +17,8 @@ constexpr std::uint32_t kSizes[] = {4, 8, 16, 32};
 
 TEST(TileDepthRange, EqualsMinAndMaxOfStoredDepths) {
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    const Frame f = test::randomFrame(seed, 100 + seed % 37, 70 + seed % 29);
+    const Frame f = test::randomFrame(seed, static_cast<std::uint32_t>(100 + seed % 37),
+                                      static_cast<std::uint32_t>(70 + seed % 29));
     const DepthBuffer depth = renderDepthPrepass(f);
     for (std::uint32_t ts : kSizes) {
       const TileGrid grid(f.width, f.height, ts);
@@ -27,11 +28,14 @@ TEST(TileDepthRange, EqualsMinAndMaxOfStoredDepths) {
           const PixelRect r = grid.tileRect(tx, ty);
           std::vector<float> values;
           for (std::int32_t py = r.y0; py < r.y1; ++py) {
-            for (std::int32_t px = r.x0; px < r.x1; ++px) values.push_back(depth.at(px, py));
+            for (std::int32_t px = r.x0; px < r.x1; ++px)
+              values.push_back(depth.at(px, py));
           }
           const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-          ASSERT_EQ(range.zmin[grid.tileIndex(tx, ty)], *lo) << "seed " << seed << " tile " << tx << "," << ty;
-          ASSERT_EQ(range.zmax[grid.tileIndex(tx, ty)], *hi) << "seed " << seed << " tile " << tx << "," << ty;
+          ASSERT_EQ(range.zmin[grid.tileIndex(tx, ty)], *lo)
+              << "seed " << seed << " tile " << tx << "," << ty;
+          ASSERT_EQ(range.zmax[grid.tileIndex(tx, ty)], *hi)
+              << "seed " << seed << " tile " << tx << "," << ty;
         }
       }
     }
@@ -51,7 +55,8 @@ StencilBuffer singleVolumeStencil(const PreparedVolume& v, const DepthBuffer& de
 TEST(Stage1Classification, NonUniformTilesAreBoundaryAndOthersHoldTheTileValue) {
   std::uint64_t boundary_tiles = 0, proven_tiles = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
-    const Frame f = test::randomFrame(seed, 80 + seed % 41, 60 + seed % 23);
+    const Frame f = test::randomFrame(seed, static_cast<std::uint32_t>(80 + seed % 41),
+                                      static_cast<std::uint32_t>(60 + seed % 23));
     const FrameContext ctx(f);
     const std::uint32_t ts = kSizes[seed % 4];
     const TileGrid grid(f.width, f.height, ts);
@@ -79,8 +84,8 @@ TEST(Stage1Classification, NonUniformTilesAreBoundaryAndOthersHoldTheTileValue) 
           for (std::int32_t py = r.y0; py < r.y1; ++py) {
             for (std::int32_t px = r.x0; px < r.x1; ++px) {
               ASSERT_EQ(exact.at(px, py), tile_value)
-                  << "seed " << seed << " volume " << v.id << " tile size " << ts << " tile ("
-                  << tx << ", " << ty << ") pixel (" << px << ", " << py << ")";
+                  << "seed " << seed << " volume " << v.id << " tile size " << ts << " tile (" << tx
+                  << ", " << ty << ") pixel (" << px << ", " << py << ")";
             }
           }
         }

@@ -1,12 +1,12 @@
 // The stream format: text and binary round trips, and one test per malformed-input class,
 // each asserting that the error names the file and line (or record).
 
+#include <unistd.h>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -57,7 +57,8 @@ void expectRejected(const std::string& name, const std::string& content, int lin
 }
 
 bool sameFrames(const std::vector<golden::Frame>& a, const std::vector<golden::Frame>& b) {
-  if (a.size() != b.size()) return false;
+  if (a.size() != b.size())
+    return false;
   auto bits = [](float f) {
     std::uint32_t u;
     std::memcpy(&u, &f, 4);
@@ -66,29 +67,39 @@ bool sameFrames(const std::vector<golden::Frame>& a, const std::vector<golden::F
   auto sameTri = [&](const golden::ClipTriangle& x, const golden::ClipTriangle& y) {
     for (int v = 0; v < 3; ++v) {
       for (int i = 0; i < 4; ++i) {
-        if (bits(x.v[v][i]) != bits(y.v[v][i])) return false;
+        if (bits(x.v[v][i]) != bits(y.v[v][i]))
+          return false;
       }
     }
     return true;
   };
   for (std::size_t f = 0; f < a.size(); ++f) {
     const auto &x = a[f], &y = b[f];
-    if (x.index != y.index || x.width != y.width || x.height != y.height) return false;
-    if (x.occluders.size() != y.occluders.size() || x.volumes.size() != y.volumes.size()) return false;
+    if (x.index != y.index || x.width != y.width || x.height != y.height)
+      return false;
+    if (x.occluders.size() != y.occluders.size() || x.volumes.size() != y.volumes.size())
+      return false;
     for (std::size_t i = 0; i < x.occluders.size(); ++i) {
-      if (!sameTri(x.occluders[i], y.occluders[i])) return false;
+      if (!sameTri(x.occluders[i], y.occluders[i]))
+        return false;
     }
     for (std::size_t v = 0; v < x.volumes.size(); ++v) {
       const auto &p = x.volumes[v], &q = y.volumes[v];
-      if (p.id != q.id || p.method != q.method || p.bounds.has_value() != q.bounds.has_value()) return false;
-      if (p.bounds && (bits(p.bounds->zmin) != bits(q.bounds->zmin) || bits(p.bounds->zmax) != bits(q.bounds->zmax))) return false;
-      if (p.triangles.size() != q.triangles.size()) return false;
+      if (p.id != q.id || p.method != q.method || p.bounds.has_value() != q.bounds.has_value())
+        return false;
+      if (p.bounds && (bits(p.bounds->zmin) != bits(q.bounds->zmin) ||
+                       bits(p.bounds->zmax) != bits(q.bounds->zmax)))
+        return false;
+      if (p.triangles.size() != q.triangles.size())
+        return false;
       for (std::size_t i = 0; i < p.triangles.size(); ++i) {
-        if (!sameTri(p.triangles[i], q.triangles[i])) return false;
+        if (!sameTri(p.triangles[i], q.triangles[i]))
+          return false;
       }
     }
     for (int i = 0; i < 16; ++i) {
-      if (bits(x.view_projection[i / 4][i % 4]) != bits(y.view_projection[i / 4][i % 4])) return false;
+      if (bits(x.view_projection[i / 4][i % 4]) != bits(y.view_projection[i / 4][i % 4]))
+        return false;
     }
   }
   return true;
@@ -96,7 +107,8 @@ bool sameFrames(const std::vector<golden::Frame>& a, const std::vector<golden::F
 
 TEST(StreamFormat, TextAndBinaryRoundTripsAreBitExact) {
   std::vector<golden::Frame> frames;
-  for (std::uint64_t s = 1; s <= 5; ++s) frames.push_back(test::randomFrame(s, 96, 64));
+  for (std::uint64_t s = 1; s <= 5; ++s)
+    frames.push_back(test::randomFrame(s, 96, 64));
   frames[1].volumes[0].bounds.reset();
   for (const char* ext : {".hsvs", ".hsvb"}) {
     const std::string path = tempPath(std::string("roundtrip") + ext);
@@ -109,10 +121,12 @@ TEST(StreamFormat, TextAndBinaryRoundTripsAreBitExact) {
 }
 
 TEST(StreamFormat, CommentsAndBlankLinesAreIgnored) {
-  const std::string path = writeText("comments", "# a stream\nhsvs 1 # header\n\nframe 3 64 48\n"
-                                                 "occluder" + std::string(kTriangle) +
-                                                 "bsv 7 zpass bounds 0.25 0.5\nsv" + kTriangle +
-                                                 "esv\nend_frame\n");
+  const std::string path =
+      writeText("comments",
+                "# a stream\nhsvs 1 # header\n\nframe 3 64 48\n"
+                "occluder" +
+                    std::string(kTriangle) + "bsv 7 zpass bounds 0.25 0.5\nsv" + kTriangle +
+                    "esv\nend_frame\n");
   const auto frames = readStream(path);
   ASSERT_EQ(frames.size(), 1u);
   EXPECT_EQ(frames[0].index, 3u);
@@ -143,7 +157,8 @@ TEST(StreamFormat, RejectsWrongFieldCounts) {
 }
 
 TEST(StreamFormat, RejectsNonNumbers) {
-  expectRejected("word", frameWith("occluder 0 0 0 1 1 0 0 1 0 one 0 1\n"), 3, "'one' is not a number");
+  expectRejected("word", frameWith("occluder 0 0 0 1 1 0 0 1 0 one 0 1\n"), 3,
+                 "'one' is not a number");
   expectRejected("width_word", "hsvs 1\nframe 0 wide 48\n", 2, "is not a number");
   expectRejected("method", frameWith("bsv 1 zmaybe\n"), 3, "neither 'zfail' nor 'zpass'");
 }
@@ -172,7 +187,8 @@ TEST(StreamFormat, RejectsNestedAndUnclosedVolumes) {
 TEST(StreamFormat, RejectsFramesWithoutEndFrame) {
   expectRejected("no_end", "hsvs 1\nframe 0 64 48\n", 2, "missing 'end_frame'");
   expectRejected("two_frames", "hsvs 1\nframe 0 64 48\nframe 1 64 48\n", 3, "missing 'end_frame'");
-  expectRejected("outside_frame", std::string("hsvs 1\noccluder") + kTriangle, 2, "outside a frame");
+  expectRejected("outside_frame", std::string("hsvs 1\noccluder") + kTriangle, 2,
+                 "outside a frame");
 }
 
 TEST(StreamFormat, RejectsBadSizes) {
@@ -183,8 +199,8 @@ TEST(StreamFormat, RejectsBadSizes) {
 }
 
 TEST(StreamFormat, RejectsOrderViolations) {
-  expectRejected("late_occluder", frameWith(std::string("bsv 1 zfail\nesv\noccluder") + kTriangle), 5,
-                 "after the first 'bsv'");
+  expectRejected("late_occluder", frameWith(std::string("bsv 1 zfail\nesv\noccluder") + kTriangle),
+                 5, "after the first 'bsv'");
   expectRejected("two_lights", frameWith("light 0 1 0 0\nlight 0 1 0 0\n"), 4, "second 'light'");
   expectRejected("bounds_order", frameWith("bsv 1 zfail bounds 0.7 0.2\n"), 3, "zmin > zmax");
   expectRejected("bounds_word", frameWith("bsv 1 zfail range 0.1 0.2\n"), 3, "expected 'bounds'");
@@ -196,7 +212,8 @@ TEST(StreamFormat, RejectsHugeLineWithoutReadingItAll) {
     std::ofstream out(path, std::ios::binary);
     out << "hsvs 1\nframe 0 64 48\n# ";
     const std::string chunk(1 << 20, 'x');
-    for (int i = 0; i < 100; ++i) out << chunk;  // a 100 MB comment line
+    for (int i = 0; i < 100; ++i)
+      out << chunk;  // a 100 MB comment line
     out << "\nend_frame\n";
   }
   const std::string err = readError(path);
@@ -214,20 +231,24 @@ TEST(StreamFormat, RejectsTruncatedAndCorruptBinary) {
   // Every truncation point is an error naming a record, never a crash or a clean read.
   // Cutting right after the header leaves a valid stream of no frames.
   for (std::size_t cut = 0; cut < size; cut += 1 + cut / 64) {
-    if (cut == 8) continue;
-    std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(cut));
+    if (cut == 8)
+      continue;
+    std::ofstream(path, std::ios::binary | std::ios::trunc)
+        .write(bytes.data(), static_cast<std::streamsize>(cut));
     const std::string err = readError(path);
     EXPECT_FALSE(err.empty()) << "truncated at " << cut;
     EXPECT_NE(err.find(path + ":"), std::string::npos) << err;
   }
   std::string corrupt = bytes;
   corrupt[8] = 42;  // the first record's tag
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(corrupt.data(), static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(corrupt.data(), static_cast<std::streamsize>(size));
   EXPECT_NE(readError(path).find("record 1 at byte 8: unknown record tag 42"), std::string::npos)
       << readError(path);
   std::string big = bytes;
   big[9 + 4] = '\xff', big[9 + 5] = '\xff', big[9 + 6] = '\xff', big[9 + 7] = '\x7f';  // width
-  std::ofstream(path, std::ios::binary | std::ios::trunc).write(big.data(), static_cast<std::streamsize>(size));
+  std::ofstream(path, std::ios::binary | std::ios::trunc)
+      .write(big.data(), static_cast<std::streamsize>(size));
   EXPECT_NE(readError(path).find("outside 1..16384"), std::string::npos) << readError(path);
   std::remove(path.c_str());
 }

@@ -6,8 +6,7 @@
 
 namespace hsvsim::test {
 
-glm::vec4 windowPoint(double x, double y, std::uint32_t width, std::uint32_t height,
-                      float z_ndc) {
+glm::vec4 windowPoint(double x, double y, std::uint32_t width, std::uint32_t height, float z_ndc) {
   return {static_cast<float>(2.0 * x / width - 1.0), static_cast<float>(2.0 * y / height - 1.0),
           z_ndc, 1.0f};
 }
@@ -17,7 +16,8 @@ std::vector<int> coverageCount(const std::vector<golden::ClipTriangle>& tris, st
   std::vector<int> count(std::size_t{width} * height, 0);
   const golden::TriangleSetup setup(width, height);
   std::vector<golden::RasterTriangle> pieces;
-  for (const auto& t : tris) setup.append(t, {false, false, false}, pieces);
+  for (const auto& t : tris)
+    setup.append(t, {false, false, false}, pieces);
   for (const auto& p : pieces) {
     golden::forEachCoveredPixel(p, p.bounds, [&](std::int32_t px, std::int32_t py) {
       ++count[static_cast<std::size_t>(py) * width + px];

@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "stimuli/stream_writer.h"
 #include "support/test_frames.h"
@@ -37,7 +37,8 @@ Result run(const std::string& args) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("hsvsim_cli_" + std::to_string(::getpid())) / name;
+  const fs::path p =
+      fs::temp_directory_path() / ("hsvsim_cli_" + std::to_string(::getpid())) / name;
   fs::remove_all(p);
   return p;
 }
@@ -46,9 +47,10 @@ TEST(Cli, GoldenOnAStreamWritesReportsImagesAndMatches) {
   const fs::path dir = scratch("golden");
   fs::create_directories(dir);
   const std::string stream = (dir / "s.hsvb").string();
-  hsvsim::stimuli::writeStream(stream, {hsvsim::test::randomFrame(5, 96, 64),
-                                        hsvsim::test::randomFrame(6, 96, 64)});
-  const Result r = run("golden --stream " + stream + " --tile-size 16 --out " + (dir / "out").string());
+  hsvsim::stimuli::writeStream(
+      stream, {hsvsim::test::randomFrame(5, 96, 64), hsvsim::test::randomFrame(6, 96, 64)});
+  const Result r =
+      run("golden --stream " + stream + " --tile-size 16 --out " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Shadow mask vs BF"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("px off"), std::string::npos) << r.out;
@@ -58,14 +60,15 @@ TEST(Cli, GoldenOnAStreamWritesReportsImagesAndMatches) {
   const auto frame = hsvsim::test::randomFrame(5, 96, 64).index;
   char name[32];
   std::snprintf(name, sizeof name, "frame_%04u", frame);
-  for (const char* f : {"depth.pfm", "figure1.png", "bf/stencil.pgm", "bf/shadow.pgm", "h/stencil.pgm",
-                        "hdb/shadow.pgm"}) {
+  for (const char* f : {"depth.pfm", "figure1.png", "bf/stencil.pgm", "bf/shadow.pgm",
+                        "h/stencil.pgm", "hdb/shadow.pgm"}) {
     EXPECT_TRUE(fs::exists(dir / "out" / name / f)) << f;
   }
   std::ifstream js(dir / "out" / "stats.json");
   const auto stats = nlohmann::json::parse(js);
   EXPECT_EQ(stats["tile_size"], 16);
-  EXPECT_EQ(stats["algorithms"]["h"]["counters"]["shadow_pixels_processed"]["per_frame"].size(), 2u);
+  EXPECT_EQ(stats["algorithms"]["h"]["counters"]["shadow_pixels_processed"]["per_frame"].size(),
+            2u);
   EXPECT_EQ(stats["algorithms"]["bf"]["counters"]["shadow_pixels_processed"]["unit"], "pixels");
 }
 
