@@ -21,35 +21,57 @@ struct RectTest {
   RectCoverage coverage = RectCoverage::None;
 };
 
-inline RectTest testRect(const RasterTriangle& t, const PixelRect& r) {
-  const std::int64_t x0 = pixelCentre(r.x0), x1 = pixelCentre(r.x1 - 1);
-  const std::int64_t y0 = pixelCentre(r.y0), y1 = pixelCentre(r.y1 - 1);
-  RectTest out;
-  if (t.box_x0 > x1 || t.box_x1 < x0 || t.box_y0 > y1 || t.box_y1 < y0)
-    return out;
-  out.may_intersect = true;
-  if (t.degenerate)
-    return out;
-  bool full = true, none = false;
-  for (int i = 0; i < 3; ++i) {
-    // A linear function's extremes over the rectangle are at the corners its
-    // coefficients' signs pick.
-    const std::int64_t a = t.edge_a[i], b = t.edge_b[i], c = t.edge_c[i];
-    const std::int64_t e_max = a * (a > 0 ? x1 : x0) + b * (b > 0 ? y1 : y0) + c;
-    const std::int64_t e_min = a * (a > 0 ? x0 : x1) + b * (b > 0 ? y0 : y1) + c;
-    // The tie-break bias is in edge_c: a corner strictly outside the closed triangle has
-    // a biased value below 0 whatever the edge.
-    if (e_max < 0) {
-      out.may_intersect = false;
-      return out;
+// testRect for the rectangles of one row of pixels [y0, y1]: the part of each edge
+// function the row's rectangles share is computed once.
+class RectRowTest {
+ public:
+  RectRowTest(const RasterTriangle& t, std::int32_t y0, std::int32_t y1)
+      : y0_(pixelCentre(y0)), y1_(pixelCentre(y1)) {
+    for (int i = 0; i < 3; ++i) {
+      const std::int64_t b = t.edge_b[i], c = t.edge_c[i];
+      row_max_[i] = b * (b > 0 ? y1_ : y0_) + c;
+      row_min_[i] = b * (b > 0 ? y0_ : y1_) + c;
     }
-    if (e_max <= 0)
-      none = true;
-    if (e_min <= 0)
-      full = false;
   }
-  out.coverage = none ? RectCoverage::None : (full ? RectCoverage::Full : RectCoverage::Partial);
-  return out;
+
+  // The test for pixel columns [x0, x1] of the row.
+  RectTest test(const RasterTriangle& t, std::int32_t x0, std::int32_t x1) const {
+    const std::int64_t fx0 = pixelCentre(x0), fx1 = pixelCentre(x1);
+    RectTest out;
+    if (t.box_x0 > fx1 || t.box_x1 < fx0 || t.box_y0 > y1_ || t.box_y1 < y0_)
+      return out;
+    out.may_intersect = true;
+    if (t.degenerate)
+      return out;
+    bool full = true, none = false;
+    for (int i = 0; i < 3; ++i) {
+      // A linear function's extremes over the rectangle are at the corners its
+      // coefficients' signs pick.
+      const std::int64_t a = t.edge_a[i];
+      const std::int64_t e_max = a * (a > 0 ? fx1 : fx0) + row_max_[i];
+      const std::int64_t e_min = a * (a > 0 ? fx0 : fx1) + row_min_[i];
+      // The tie-break bias is in edge_c: a corner strictly outside the closed triangle
+      // has a biased value below 0 whatever the edge.
+      if (e_max < 0) {
+        out.may_intersect = false;
+        return out;
+      }
+      if (e_max <= 0)
+        none = true;
+      if (e_min <= 0)
+        full = false;
+    }
+    out.coverage = none ? RectCoverage::None : (full ? RectCoverage::Full : RectCoverage::Partial);
+    return out;
+  }
+
+ private:
+  std::int64_t y0_, y1_;
+  std::int64_t row_max_[3], row_min_[3];
+};
+
+inline RectTest testRect(const RasterTriangle& t, const PixelRect& r) {
+  return RectRowTest(t, r.y0, r.y1 - 1).test(t, r.x0, r.x1 - 1);
 }
 
 inline RectCoverage rectCoverage(const RasterTriangle& t, const PixelRect& r) {

@@ -64,34 +64,34 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
   visits_.clear();
   for (std::size_t i = 0; i < volume.triangles.size(); ++i) {
     const RasterTriangle& t = volume.triangles[i];
-    forEachTouchedTile(
-        grid_, t, [&](std::int32_t tile, const PixelRect& rect, RectCoverage coverage) {
-          ++c.triangle_tiles_visited;
-          if (boundsReject(volume, target, tile)) {
-            ++c.triangle_tiles_bounds_rejected;
-            return;
-          }
-          touch(tile, c);
-          PsvEntry& e = psv_[tile];
-          ++c.psv_reads;
-          const DepthRelation rel =
-              classifyDepth(t, rect, target.tile_depth.zmin[tile], target.tile_depth.zmax[tile]);
-          visits_.push_back({static_cast<std::uint32_t>(i), tile, coverage, rel});
-          const bool counted =
-              rel == (counts_behind ? DepthRelation::Behind : DepthRelation::InFront);
-          if (rel == DepthRelation::Straddles || (counted && openEdgeMayCrossRect(t, rect))) {
-            if (!e.boundary) {
-              e.boundary = true;
-              ++c.psv_writes;
-            }
-          } else if (counted && t.covers(rect.x0, rect.y0)) {
-            // The tile's sample point is the centre of its first pixel.
-            const bool pass = !counts_behind;
-            e.stencil = static_cast<std::uint8_t>(
-                e.stencil + stencilDelta(volume.method, t.front_facing, pass));
-            ++c.psv_writes;
-          }
-        });
+    forEachTouchedTile(grid_, t, [&](const TouchedTile& touched) {
+      const std::int32_t tile = touched.index;
+      const PixelRect& rect = touched.rect;
+      ++c.triangle_tiles_visited;
+      if (boundsReject(volume, target, tile)) {
+        ++c.triangle_tiles_bounds_rejected;
+        return;
+      }
+      touch(tile, c);
+      PsvEntry& e = psv_[tile];
+      ++c.psv_reads;
+      const DepthRelation rel =
+          touched.classify(t, target.tile_depth.zmin[tile], target.tile_depth.zmax[tile]);
+      visits_.push_back({static_cast<std::uint32_t>(i), tile, touched.coverage, rel});
+      const bool counted = rel == (counts_behind ? DepthRelation::Behind : DepthRelation::InFront);
+      if (rel == DepthRelation::Straddles || (counted && openEdgeMayCrossRect(t, rect))) {
+        if (!e.boundary) {
+          e.boundary = true;
+          ++c.psv_writes;
+        }
+      } else if (counted && t.covers(rect.x0, rect.y0)) {
+        // The tile's sample point is the centre of its first pixel.
+        const bool pass = !counts_behind;
+        e.stencil = static_cast<std::uint8_t>(e.stencil +
+                                              stencilDelta(volume.method, t.front_facing, pass));
+        ++c.psv_writes;
+      }
+    });
   }
   for (std::int32_t tile : touched_list_) {
     const PsvEntry& e = psv_[tile];

@@ -19,21 +19,22 @@ void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
   TileSelection& selection = target.selection;
   for (const RasterTriangle& t : volume.triangles) {
     selection.clear();
-    forEachTouchedTile(grid, t, [&](std::int32_t tile, const PixelRect&, RectCoverage coverage) {
+    forEachTouchedTile(grid, t, [&](const TouchedTile& touched) {
+      const std::int32_t tile = touched.index;
       ++c.triangle_tiles_visited;
       const float zmin = target.tile_depth.zmin[tile], zmax = target.tile_depth.zmax[tile];
       if (bounds && (zmax < bounds->zmin || zmin > bounds->zmax)) {
         ++c.triangle_tiles_bounds_rejected;
         return;
       }
-      const PixelRect rect = grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX());
-      const DepthRelation rel = classifyDepth(t, rect, zmin, zmax);
+      const DepthRelation rel = touched.classify(t, zmin, zmax);
       if (rel == (counts_behind ? DepthRelation::InFront : DepthRelation::Behind)) {
         ++c.triangle_tiles_zcull;
         return;
       }
-      if (coverage != RectCoverage::None)
+      if (touched.coverage != RectCoverage::None) {
         selection.select(tile % grid.tilesX(), tile / grid.tilesX());
+      }
     });
     rasterizeStencil(t, selection, volume.method, target.depth, bounds, target.stencil, c);
   }

@@ -8,11 +8,6 @@
 namespace hsvsim::golden {
 namespace {
 
-// Rounding slack of the depth plane, in units of its magnitude: the plane coefficients
-// carry about 2 ulp and each evaluation 4 ulp of the term sum (docs/golden.md derives the
-// bound); 36 ulp leaves a wide margin.
-constexpr double kPlaneSlack = 4.0e-15;
-
 struct FixedRect {
   std::int64_t x0, y0, x1, y1;  // closed, in sub-pixel units
 };
@@ -59,38 +54,6 @@ bool openEdgeMayCrossRect(const RasterTriangle& t, const PixelRect& r) {
     return true;
   }
   return false;
-}
-
-DepthRelation classifyDepth(const RasterTriangle& t, const PixelRect& r, float zmin, float zmax) {
-  double lo = t.z_lo, hi = t.z_hi;
-  if (t.has_plane) {
-    // The plane is linear: its extremes over a rectangle are at the corners. The plane
-    // goes through the unsnapped vertices, and an edge a triangle shares with another
-    // runs up to half a sub-pixel step from its snapped image; the rectangle is widened
-    // by a full step so that the point where two planes meet on a shared edge crossing
-    // the tile lies inside it (docs/golden.md).
-    constexpr double kWiden = 1.0 / kSubpixelOne;
-    // The evaluation below rounds monotonically in each coordinate, so its extremes over
-    // the corners are at the corners the gradient's signs pick.
-    const double x_lo = r.x0 - kWiden - t.x_ref, x_hi = r.x1 - 1 + kWiden - t.x_ref;
-    const double y_lo = r.y0 - kWiden - t.y_ref, y_hi = r.y1 - 1 + kWiden - t.y_ref;
-    const bool up_x = t.dzdx >= 0, up_y = t.dzdy >= 0;
-    const double pmin = (t.z_ref + t.dzdy * (up_y ? y_lo : y_hi)) + t.dzdx * (up_x ? x_lo : x_hi);
-    const double pmax = (t.z_ref + t.dzdy * (up_y ? y_hi : y_lo)) + t.dzdx * (up_x ? x_hi : x_lo);
-    const double magnitude =
-        std::max(t.plane_magnitude,
-                 std::fabs(t.z_ref) + std::max(std::fabs(t.dzdy * y_lo), std::fabs(t.dzdy * y_hi)) +
-                     std::max(std::fabs(t.dzdx * x_lo), std::fabs(t.dzdx * x_hi)));
-    const double slack = kPlaneSlack * magnitude;
-    lo = std::clamp(pmin - slack, static_cast<double>(t.z_lo), static_cast<double>(t.z_hi));
-    hi = std::clamp(pmax + slack, static_cast<double>(t.z_lo), static_cast<double>(t.z_hi));
-  }
-  // Rounding to float32 is monotone, so these bounds survive it.
-  if (static_cast<float>(lo) >= zmax)
-    return DepthRelation::Behind;
-  if (static_cast<float>(hi) < zmin)
-    return DepthRelation::InFront;
-  return DepthRelation::Straddles;
 }
 
 }  // namespace hsvsim::golden

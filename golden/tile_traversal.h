@@ -43,10 +43,22 @@ inline bool slabExtent(const RasterTriangle& t, double y0, double y1, double& xm
   return true;
 }
 
-// Calls fn(tile_index, rect, coverage) for every tile whose pixel-centre rectangle the
-// triangle may intersect (testRect), with the triangle's coverage of the tile. Degenerate triangles
-// are visited too: they take part in Stage 1's tests. Each tile row only looks at the tiles under
-// the triangle's span there.
+// A tile the traversal found the triangle may touch.
+struct TouchedTile {
+  std::int32_t index;
+  PixelRect rect;
+  RectCoverage coverage;
+  const DepthRowBound* depth_row;  // classifyDepth's part shared by the tile row
+
+  DepthRelation classify(const RasterTriangle& t, float zmin, float zmax) const {
+    return classifyDepth(t, *depth_row, rect.x0, rect.x1 - 1, zmin, zmax);
+  }
+};
+
+// Calls fn(const TouchedTile&) for every tile whose pixel-centre rectangle the triangle
+// may intersect (testRect), with the triangle's coverage of it. Degenerate triangles are
+// visited too: they take part in Stage 1's tests. Each tile row only looks at the tiles
+// under the triangle's span there, and computes what its tiles share once.
 template <typename Fn>
 inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn&& fn) {
   const PixelRect tiles = grid.tilesCovering(t.touch_bounds);
@@ -63,11 +75,16 @@ inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn
         tiles.x0, static_cast<std::int32_t>(std::floor((px_min - (ts - 1)) / ts)));
     const std::int32_t tx1 =
         std::min<std::int32_t>(tiles.x1 - 1, static_cast<std::int32_t>(std::floor(px_max / ts)));
+    if (tx0 > tx1)
+      continue;
+    const PixelRect first = grid.tileRect(tx0, ty);
+    const RectRowTest row_test(t, first.y0, first.y1 - 1);
+    const DepthRowBound depth_row = depthRowBound(t, first.y0, first.y1 - 1);
     for (std::int32_t tx = tx0; tx <= tx1; ++tx) {
       const PixelRect rect = grid.tileRect(tx, ty);
-      const RectTest test = testRect(t, rect);
+      const RectTest test = row_test.test(t, rect.x0, rect.x1 - 1);
       if (test.may_intersect)
-        fn(grid.tileIndex(tx, ty), rect, test.coverage);
+        fn(TouchedTile{grid.tileIndex(tx, ty), rect, test.coverage, &depth_row});
     }
   }
 }

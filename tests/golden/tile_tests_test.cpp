@@ -109,8 +109,8 @@ TEST(TileTraversal, VisitsDegenerateTriangleBetweenPixelRows) {
   EXPECT_TRUE(t.bounds.empty());
   const TileGrid grid(113, 73, 8);
   bool visited = false;
-  forEachTouchedTile(grid, t, [&](std::int32_t tile, const PixelRect&, RectCoverage) {
-    visited = visited || tile == grid.tileIndex(4, 7);
+  forEachTouchedTile(grid, t, [&](const TouchedTile& touched) {
+    visited = visited || touched.index == grid.tileIndex(4, 7);
   });
   EXPECT_TRUE(visited);
   EXPECT_EQ(classifyDepth(t, grid.tileRect(4, 7), 0.632285833f, 0.726180673f),
