@@ -51,6 +51,41 @@ void BM_ShadowPassAtWidth(benchmark::State& state, hsvsim::golden::Algorithm alg
   state.counters["pixels"] = static_cast<double>(pixels) / static_cast<double>(state.iterations());
 }
 
+// A fill-bound frame: 8 large casters, so that shadow-volume triangles cover many pixels
+// each and the per-pixel work dominates (the regime of llvmpipe's quoted fill rate).
+const hsvsim::golden::Frame& fillBoundFrame() {
+  static const hsvsim::golden::Frame frame = [] {
+    hsvsim::stimuli::ProceduralOptions o = hsvsim::stimuli::defaultStreamOptions(0);
+    o.casters = 8;
+    o.caster_sides_max = 6;
+    o.caster_radius_scale = 3.0f;
+    return hsvsim::stimuli::makeProceduralFrame(o);
+  }();
+  return frame;
+}
+
+void BM_FillBound(benchmark::State& state, hsvsim::golden::Algorithm algorithm) {
+  const hsvsim::golden::FrameContext ctx(fillBoundFrame());
+  std::uint64_t pixels = 0;
+  for (auto _ : state) {
+    const auto r = hsvsim::golden::renderShadows(ctx, {algorithm, 8});
+    pixels += r.counters.shadow_pixels_processed;
+    benchmark::DoNotOptimize(r.shadow_mask.data());
+  }
+  state.counters["stencil_px_per_s"] =
+      benchmark::Counter(static_cast<double>(pixels), benchmark::Counter::kIsRate);
+}
+
+void BM_FillBoundLlvmpipe(benchmark::State& state) {
+  setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+  setenv("LP_NUM_THREADS", "0", 1);
+  hsvsim::test::OsmesaStencilRenderer gl;
+  for (auto _ : state) {
+    const auto r = gl.render(fillBoundFrame());
+    benchmark::DoNotOptimize(r.stencil.data());
+  }
+}
+
 // The whole frame (depth pre-pass and shadow pass) through llvmpipe, single-threaded.
 void BM_Llvmpipe(benchmark::State& state) {
   setenv("GALLIUM_DRIVER", "llvmpipe", 1);
@@ -98,6 +133,11 @@ BENCHMARK_CAPTURE(BM_ShadowPassAtWidth, H, hsvsim::golden::Algorithm::Hierarchic
     ->Arg(2560)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Llvmpipe)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FillBound, BF, hsvsim::golden::Algorithm::BruteForce)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FillBound, H, hsvsim::golden::Algorithm::Hierarchical)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FillBoundLlvmpipe)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

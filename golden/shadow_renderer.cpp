@@ -1,5 +1,7 @@
 #include "golden/shadow_renderer.h"
 
+#include <algorithm>
+
 #include "golden/delay_stream_encoder.h"
 #include "golden/hierarchical_pass.h"
 #include "golden/stencil_op.h"
@@ -51,36 +53,59 @@ void countDelayStream(const Frame& frame, Counters& c) {
   }
 }
 
+// Shadow terms of pixels [x0, x1) of one row: in shadow where covered by geometry and the
+// stencil is not clear. Returns the number of covered pixels and adds the shadowed ones.
+std::uint64_t shadeSpan(const float* depth_row, const std::uint8_t* stencil_row,
+                        std::uint8_t* mask_row, std::int32_t x0, std::int32_t x1,
+                        std::uint64_t& shadowed) {
+  std::uint64_t covered = 0, in_shadow = 0;
+  for (std::int32_t px = x0; px < x1; ++px) {
+    const bool geometry = depth_row[px] < 1.0f;
+    const bool shadow = geometry && stencil_row[px] != kStencilClear;
+    mask_row[px] = shadow ? 1 : 0;
+    covered += geometry ? 1 : 0;
+    in_shadow += shadow ? 1 : 0;
+  }
+  shadowed += in_shadow;
+  return covered;
+}
+
 // The lighting pass reads the shadow term of every pixel covered by geometry; H takes it
-// from Smin / Smax where a tile is uniform (Section 4.1.2).
+// from Smin / Smax where a tile is uniform (Section 4.1.2), and the resolved stencil
+// buffer holds Smin there.
 void lightingPass(const DepthBuffer& depth, const TileGrid& grid, const HierarchicalStencil* hs,
                   FrameResult& result) {
   Counters& c = result.counters;
   result.shadow_mask.assign(std::size_t{result.width} * result.height, 0);
+  auto maskRow = [&](std::int32_t py) {
+    return &result.shadow_mask[static_cast<std::size_t>(py) * result.width];
+  };
+  if (!hs) {
+    for (std::int32_t py = 0; py < grid.height(); ++py) {
+      const std::uint64_t covered = shadeSpan(depth.row(py), result.stencil.row(py), maskRow(py), 0,
+                                              grid.width(), c.shadowed_pixels);
+      c.lighting_pixels += covered;
+      c.lighting_stencil_reads += covered;
+    }
+    return;
+  }
   for (std::int32_t ty = 0; ty < grid.tilesY(); ++ty) {
     for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
       const std::int32_t tile = grid.tileIndex(tx, ty);
       const PixelRect r = grid.tileRect(tx, ty);
-      const bool uniform = hs && hs->uniform(tile);
-      bool any_geometry = false;
+      const bool uniform = hs->uniform(tile);
+      std::uint64_t covered = 0;
       for (std::int32_t py = r.y0; py < r.y1; ++py) {
-        for (std::int32_t px = r.x0; px < r.x1; ++px) {
-          std::uint8_t& s = result.stencil.at(px, py);
-          if (uniform)
-            s = hs->smin[tile];
-          if (!(depth.at(px, py) < 1.0f))
-            continue;
-          any_geometry = true;
-          ++c.lighting_pixels;
-          if (!uniform)
-            ++c.lighting_stencil_reads;
-          if (s != kStencilClear) {
-            result.shadow_mask[static_cast<std::size_t>(py) * result.width + px] = 1;
-            ++c.shadowed_pixels;
-          }
-        }
+        std::uint8_t* stencil_row = result.stencil.row(py);
+        if (uniform)
+          std::fill(stencil_row + r.x0, stencil_row + r.x1, hs->smin[tile]);
+        covered +=
+            shadeSpan(depth.row(py), stencil_row, maskRow(py), r.x0, r.x1, c.shadowed_pixels);
       }
-      if (uniform && any_geometry)
+      c.lighting_pixels += covered;
+      if (!uniform)
+        c.lighting_stencil_reads += covered;
+      if (uniform && covered > 0)
         ++c.lighting_tiles_uniform;
     }
   }

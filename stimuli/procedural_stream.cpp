@@ -66,11 +66,11 @@ struct Caster {
   std::vector<glm::vec3> polygon;
 };
 
-Caster randomCaster(Random& rng, int sides_max) {
+Caster randomCaster(Random& rng, int sides_max, float radius_scale) {
   const int sides = rng.integer(3, std::max(3, sides_max));
   const glm::vec3 centre(rng.uniform(-7.0f, 7.0f), rng.uniform(0.6f, 4.0f),
                          rng.uniform(-7.0f, 7.0f));
-  const float radius = rng.uniform(0.3f, 1.6f);
+  const float radius = radius_scale * rng.uniform(0.3f, 1.6f);
   // A random plane through the centre, tilted at most ~60 degrees from horizontal.
   const glm::vec3 n =
       glm::normalize(glm::vec3(rng.uniform(-0.9f, 0.9f), 1.0f, rng.uniform(-0.9f, 0.9f)));
@@ -186,7 +186,7 @@ golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
 
   std::vector<Caster> casters;
   for (int i = 0; i < o.casters; ++i)
-    casters.push_back(randomCaster(rng, o.caster_sides_max));
+    casters.push_back(randomCaster(rng, o.caster_sides_max, o.caster_radius_scale));
 
   // The light circles over the scene as the frame index advances.
   const float t = static_cast<float>(o.frame_index) * 0.35f + rng.uniform(0.0f, 2.0f * kPi);

@@ -19,8 +19,9 @@ struct ProceduralOptions {
   std::uint32_t width = 1280;
   std::uint32_t height = 1024;
   int casters = 40;
-  int caster_sides_max = 8;     // casters are 3..caster_sides_max-gons
-  double zpass_fraction = 0.3;  // of the volumes that may use Z-pass
+  int caster_sides_max = 8;          // casters are 3..caster_sides_max-gons
+  float caster_radius_scale = 1.0f;  // caster radii are 0.3..1.6 times this
+  double zpass_fraction = 0.3;       // of the volumes that may use Z-pass
   bool adversarial = false;
   // Chance that the camera is placed inside the shadow of a caster (Z-fail territory).
   double camera_in_shadow_chance = 0.15;
