@@ -25,6 +25,14 @@ HierarchicalPass::HierarchicalPass(const TileGrid& grid, bool depth_bounds)
   blocks_x_ = (grid.width() + kClearBlockPixels - 1) / kClearBlockPixels;
   const std::int32_t blocks_y = (grid.height() + kClearBlockPixels - 1) / kClearBlockPixels;
   clear_block_done_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y, 0);
+  clear_block_of_tile_.resize(grid.tileCount());
+  for (std::int32_t ty = 0; ty < grid.tilesY(); ++ty) {
+    for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
+      clear_block_of_tile_[grid.tileIndex(tx, ty)] =
+          (ty * grid.tileSize() / kClearBlockPixels) * blocks_x_ +
+          tx * grid.tileSize() / kClearBlockPixels;
+    }
+  }
 }
 
 bool HierarchicalPass::boundsReject(const PreparedVolume& volume, const ShadowPassTarget& target,
@@ -42,9 +50,7 @@ void HierarchicalPass::touch(std::int32_t tile, Counters& counters) {
   touched_list_.push_back(tile);
   psv_[tile] = PsvEntry{};
   // The PSV buffer is cleared lazily, one 32x32-pixel block at a time (Section 5).
-  const std::int32_t tx = tile % grid_.tilesX(), ty = tile / grid_.tilesX();
-  const std::int32_t block = (ty * grid_.tileSize() / kClearBlockPixels) * blocks_x_ +
-                             tx * grid_.tileSize() / kClearBlockPixels;
+  const std::int32_t block = clear_block_of_tile_[tile];
   if (!clear_block_done_[block]) {
     clear_block_done_[block] = 1;
     cleared_blocks_.push_back(block);
@@ -79,7 +85,8 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
           touched.classify(t, target.tile_depth.zmin[tile], target.tile_depth.zmax[tile]);
       visits_.push_back({static_cast<std::uint32_t>(i), tile, touched.coverage, rel});
       const bool counted = rel == (counts_behind ? DepthRelation::Behind : DepthRelation::InFront);
-      if (rel == DepthRelation::Straddles || (counted && openEdgeMayCrossRect(t, rect))) {
+      if (rel == DepthRelation::Straddles ||
+          (counted && t.has_open_edge && openEdgeMayCrossRect(t, rect))) {
         if (!e.boundary) {
           e.boundary = true;
           ++c.psv_writes;

@@ -69,6 +69,7 @@ class HierarchicalPass {
   std::vector<std::uint8_t> dirty_;
   std::vector<std::int32_t> dirty_list_;
   std::vector<std::uint8_t> clear_block_done_;
+  std::vector<std::int32_t> clear_block_of_tile_;
   std::vector<std::int32_t> cleared_blocks_;
   std::int32_t blocks_x_ = 0;
 };

@@ -67,6 +67,7 @@ RasterTriangle setupTriangle(const std::array<WindowVertex, 3>& v, const std::ar
     fy[i] = v[order[i]].fy;
   }
   t.edge_open = edge_open;
+  t.has_open_edge = edge_open[0] || edge_open[1] || edge_open[2];
 
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3;

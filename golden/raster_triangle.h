@@ -33,6 +33,7 @@ struct RasterTriangle {
   // Edges that do not close against another triangle of the same volume (clip-plane
   // edges and open mesh edges), by the index above.
   std::array<bool, 3> edge_open{};
+  bool has_open_edge = false;
   // Depth plane z(px, py) = z_ref + dzdy * (py - y_ref) + dzdx * (px - x_ref) in pixel
   // units relative to pixel centres, through the unsnapped vertex positions, clamped to
   // [z_lo, z_hi], rounded to float32.
