@@ -11,37 +11,49 @@
 
 namespace hsvsim::golden {
 
-// The x-extent, in sub-pixel units, of the triangle's part within the horizontal slab
-// y0 <= y <= y1 (sub-pixel units), widened by one pixel against rounding; false when the
-// triangle misses the slab.
-inline bool slabExtent(const RasterTriangle& t, double y0, double y1, double& xmin, double& xmax) {
-  xmin = INFINITY;
-  xmax = -INFINITY;
-  for (int i = 0; i < 3; ++i) {
-    const int j = (i + 1) % 3;
-    double ax = t.x[i], ay = t.y[i], bx = t.x[j], by = t.y[j];
-    if (ay > by)
-      std::swap(ax, bx), std::swap(ay, by);
-    if (by < y0 || ay > y1)
-      continue;
-    // Clip the edge to the slab; a horizontal edge keeps both ends.
-    double lo_x = ax, hi_x = bx;
-    if (by > ay) {
-      const double slope = (bx - ax) / (by - ay);
-      if (ay < y0)
-        lo_x = ax + (y0 - ay) * slope;
-      if (by > y1)
-        hi_x = ax + (y1 - ay) * slope;
+// The triangle's edges as segments running upwards, with their slopes, for the x-extent
+// of the triangle within horizontal slabs.
+class SlabExtents {
+ public:
+  explicit SlabExtents(const RasterTriangle& t) {
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      Edge& e = edges_[i];
+      e.ax = t.x[i], e.ay = t.y[i], e.bx = t.x[j], e.by = t.y[j];
+      if (e.ay > e.by)
+        std::swap(e.ax, e.bx), std::swap(e.ay, e.by);
+      e.slope = e.by > e.ay ? (e.bx - e.ax) / (e.by - e.ay) : 0.0;
     }
-    xmin = std::min({xmin, lo_x, hi_x});
-    xmax = std::max({xmax, lo_x, hi_x});
   }
-  if (xmin > xmax)
-    return false;
-  xmin -= kSubpixelOne;
-  xmax += kSubpixelOne;
-  return true;
-}
+
+  // The x-extent, in sub-pixel units, of the triangle's part within the slab
+  // y0 <= y <= y1 (sub-pixel units), widened by one pixel against rounding; false when
+  // the triangle misses the slab.
+  bool extent(double y0, double y1, double& xmin, double& xmax) const {
+    xmin = INFINITY;
+    xmax = -INFINITY;
+    for (const Edge& e : edges_) {
+      if (e.by < y0 || e.ay > y1)
+        continue;
+      // Clip the edge to the slab; a horizontal edge keeps both ends.
+      const double lo_x = e.ay < y0 ? e.ax + (y0 - e.ay) * e.slope : e.ax;
+      const double hi_x = e.by > y1 ? e.ax + (y1 - e.ay) * e.slope : e.bx;
+      xmin = std::min({xmin, lo_x, hi_x});
+      xmax = std::max({xmax, lo_x, hi_x});
+    }
+    if (xmin > xmax)
+      return false;
+    xmin -= kSubpixelOne;
+    xmax += kSubpixelOne;
+    return true;
+  }
+
+ private:
+  struct Edge {
+    double ax, ay, bx, by, slope;
+  };
+  Edge edges_[3];
+};
 
 // A tile the traversal found the triangle may touch.
 struct TouchedTile {
@@ -63,11 +75,12 @@ template <typename Fn>
 inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn&& fn) {
   const PixelRect tiles = grid.tilesCovering(t.touch_bounds);
   const std::int32_t ts = grid.tileSize();
+  const SlabExtents slabs(t);
   for (std::int32_t ty = tiles.y0; ty < tiles.y1; ++ty) {
     const double slab_y0 = static_cast<double>(pixelCentre(ty * ts));
     const double slab_y1 = static_cast<double>(pixelCentre(ty * ts + ts - 1));
     double xmin, xmax;
-    if (!slabExtent(t, slab_y0, slab_y1, xmin, xmax))
+    if (!slabs.extent(slab_y0, slab_y1, xmin, xmax))
       continue;
     // Tile tx spans centres [tx*ts, tx*ts + ts - 1] pixels.
     const double px_min = xmin / kSubpixelOne, px_max = xmax / kSubpixelOne;
