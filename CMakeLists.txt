@@ -33,9 +33,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 
 add_subdirectory(golden)
 add_subdirectory(stimuli)
+add_subdirectory(tlm)
 add_subdirectory(testbench)
 
 if(HSVSIM_BUILD_TESTS)

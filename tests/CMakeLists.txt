@@ -31,3 +31,5 @@ hsvsim_add_test(opengl_conformance_test
 hsvsim_add_test(cli_test SOURCES testbench/cli_test.cpp LIBS hsvsim_report)
 target_compile_definitions(cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
 add_dependencies(cli_test hsvsim)
+
+hsvsim_add_test(dram_timing_model_test SOURCES tlm/dram_timing_model_test.cpp LIBS hsvsim_tlm)

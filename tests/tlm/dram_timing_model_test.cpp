@@ -1,0 +1,200 @@
+// DramTimingModel: exact cycles of row hits, misses and conflicts on every preset,
+// computed here from the preset's timings; refresh; tFAW; streaming bandwidth against the
+// analytic expectation; contention and determinism.
+
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "tlm/dram_timing_model.h"
+
+namespace hsvsim::mem {
+namespace {
+
+DramConfig preset(const std::string& name) {
+  auto c = dramPreset(name);
+  EXPECT_TRUE(c.has_value()) << name;
+  return *c;
+}
+
+// The address of (row, bank, channel, column) under the documented mapping.
+std::uint64_t addressOf(const DramConfig& c, std::uint64_t row, std::uint32_t bank,
+                        std::uint32_t channel, std::uint32_t column) {
+  return ((row * c.banks + bank) * c.channels + channel) * c.row_bytes +
+         std::uint64_t{column} * c.burstBytes();
+}
+
+class DramPresetTest : public testing::TestWithParam<std::string> {};
+
+TEST_P(DramPresetTest, PresetIsValidAndMatchesItsPeakBandwidth) {
+  const DramConfig c = preset(GetParam());
+  EXPECT_TRUE(validate(c).empty());
+  EXPECT_FALSE(c.source.empty());
+  EXPECT_DOUBLE_EQ(c.peakBytesPerSecond(),
+                   c.channels * (c.bus_bits / 8.0) * c.data_rate * c.clock_mhz * 1e6);
+}
+
+TEST_P(DramPresetTest, DecodeFollowsTheDocumentedMapping) {
+  const DramConfig c = preset(GetParam());
+  const DramTimingModel m(c);
+  const DramAddress a = m.decode(addressOf(c, 5, c.banks - 1, c.channels - 1, 3) + 7);
+  EXPECT_EQ(a.row, 5u);
+  EXPECT_EQ(a.bank, c.banks - 1);
+  EXPECT_EQ(a.channel, c.channels - 1);
+  EXPECT_EQ(a.column, 3u);
+}
+
+TEST_P(DramPresetTest, RowMissHitAndConflictTakeTheirTimings) {
+  const DramConfig c = preset(GetParam());
+  const DramTimings& t = c.t;
+  const std::uint64_t burst = c.burstCycles();
+  DramTimingModel m(c);
+
+  // Miss on an idle bank: ACT at 0, read CAS at tRCD, data after tCL for one burst.
+  const std::uint64_t miss = t.tRCD + t.tCL + burst;
+  EXPECT_EQ(m.access(0, addressOf(c, 0, 0, 0, 0), c.burstBytes(), false), miss);
+
+  // Hit in the open row, arriving when the first burst ends: CAS at once.
+  EXPECT_EQ(m.access(miss, addressOf(c, 0, 0, 0, 1), c.burstBytes(), false), miss + t.tCL + burst);
+
+  // Conflict: another row of the same bank. PRE waits for tRAS from the ACT at 0 (and for
+  // the last read burst), ACT tRP later, then tRCD and tCL.
+  const std::uint64_t arrival = miss + t.tCL + burst;
+  const std::uint64_t last_read_cas = miss;
+  const std::uint64_t pre = std::max<std::uint64_t>({arrival, t.tRAS, last_read_cas + burst});
+  EXPECT_EQ(m.access(arrival, addressOf(c, 1, 0, 0, 0), c.burstBytes(), false),
+            pre + t.tRP + t.tRCD + t.tCL + burst);
+
+  const DramChannelStats s = m.totals();
+  EXPECT_EQ(s.row_misses, 1u);
+  EXPECT_EQ(s.row_hits, 1u);
+  EXPECT_EQ(s.row_conflicts, 1u);
+}
+
+TEST_P(DramPresetTest, BackToBackBurstsOfOneRowStream) {
+  const DramConfig c = preset(GetParam());
+  DramTimingModel m(c);
+  // A whole row of one channel in one request: the bursts follow each other on the bus.
+  const std::uint64_t bursts = c.row_bytes / c.burstBytes();
+  EXPECT_EQ(m.access(0, 0, c.row_bytes, false), c.t.tRCD + c.t.tCL + bursts * c.burstCycles());
+}
+
+TEST_P(DramPresetTest, WriteThenReadPaysTheTurnaround) {
+  const DramConfig c = preset(GetParam());
+  const DramTimings& t = c.t;
+  DramTimingModel m(c);
+  const std::uint64_t write_end = m.access(0, 0, c.burstBytes(), true);
+  EXPECT_EQ(write_end, t.tRCD + t.tCWL + c.burstCycles());
+  // A read of the same row, issued when the write ends: CAS waits tWTR.
+  EXPECT_EQ(m.access(write_end, c.burstBytes(), c.burstBytes(), false),
+            write_end + t.tWTR + t.tCL + c.burstCycles());
+}
+
+TEST_P(DramPresetTest, RefreshClosesRowsAndBlocksTheChannel) {
+  const DramConfig c = preset(GetParam());
+  const DramTimings& t = c.t;
+  DramTimingModel m(c);
+  m.access(0, 0, c.burstBytes(), false);
+  // At the first refresh the open row is closed: a miss after tRFC.
+  EXPECT_EQ(m.access(t.tREFI, c.burstBytes(), c.burstBytes(), false),
+            t.tREFI + t.tRFC + t.tRCD + t.tCL + c.burstCycles());
+  EXPECT_EQ(m.totals().refreshes, 1u);
+  EXPECT_EQ(m.totals().row_misses, 2u);
+}
+
+TEST_P(DramPresetTest, SequentialStreamReachesPeakLessRowSwitchesAndRefresh) {
+  const DramConfig c = preset(GetParam());
+  DramTimingModel m(c);
+  // Requests of one row in every channel and bank, issued back to back by one in-order
+  // initiator. Analytic expectation: each request moves banks * channels rows in
+  // R = row_bytes / burst_bytes * burst_cycles data cycles per channel per row, after the
+  // first ACT's tRCD + tCL (later rows' ACTs overlap earlier data), so
+  //   efficiency = banks * R / (banks * R + tRCD + tCL),
+  // less the refresh share tRFC / tREFI (and the row switches it forces).
+  const std::uint64_t request = std::uint64_t{c.row_bytes} * c.channels * c.banks;
+  const double R = static_cast<double>(c.row_bytes / c.burstBytes() * c.burstCycles());
+  const double expected = c.banks * R / (c.banks * R + c.t.tRCD + c.t.tCL);
+  const double refresh_share = static_cast<double>(c.t.tRFC) / c.t.tREFI;
+  std::uint64_t now = 0, bytes = 0;
+  while (now < 40ull * c.t.tREFI) {
+    now = m.access(now, bytes % c.capacity_bytes, request, false);
+    bytes += request;
+  }
+  const double achieved = static_cast<double>(bytes) / (now * c.clockPeriodPs() * 1e-12);
+  const double efficiency = achieved / c.peakBytesPerSecond();
+  EXPECT_LE(efficiency, expected + 1e-9);
+  EXPECT_GE(efficiency, expected - 2.0 * refresh_share - 0.01)
+      << "expected " << expected << " less refresh " << refresh_share;
+}
+
+TEST_P(DramPresetTest, RandomStreamIsSlowerThanSequential) {
+  const DramConfig c = preset(GetParam());
+  DramTimingModel sequential(c), random(c);
+  std::mt19937_64 rng(3);
+  std::uint64_t t_seq = 0, t_rand = 0;
+  for (std::uint64_t i = 0; i < 20000; ++i) {
+    t_seq = sequential.access(t_seq, i * c.burstBytes(), c.burstBytes(), false);
+    t_rand = random.access(t_rand, (rng() % (c.capacity_bytes / c.burstBytes())) * c.burstBytes(),
+                           c.burstBytes(), false);
+  }
+  EXPECT_GT(t_rand, t_seq * 2);
+  EXPECT_GT(random.totals().row_conflicts, sequential.totals().row_conflicts);
+}
+
+TEST_P(DramPresetTest, TwoRequestersOnOneBankTakeLongerThanEitherAlone) {
+  const DramConfig c = preset(GetParam());
+  const std::uint64_t a = addressOf(c, 0, 0, 0, 0), b = addressOf(c, 7, 0, 0, 0);
+  DramTimingModel alone_a(c), alone_b(c), both(c);
+  const std::uint64_t ta = alone_a.access(0, a, 256, false);
+  const std::uint64_t tb = alone_b.access(0, b, 256, false);
+  both.access(0, a, 256, false);
+  const std::uint64_t tboth = both.access(0, b, 256, false);
+  EXPECT_EQ(ta, tb);
+  EXPECT_GT(tboth, ta);
+  EXPECT_EQ(both.totals().row_conflicts, 1u);
+}
+
+TEST_P(DramPresetTest, SameTrafficSameTimes) {
+  const DramConfig c = preset(GetParam());
+  DramTimingModel x(c), y(c);
+  std::mt19937_64 r1(9), r2(9);
+  for (int i = 0; i < 5000; ++i) {
+    const std::uint64_t a1 = r1() % c.capacity_bytes, a2 = r2() % c.capacity_bytes;
+    ASSERT_EQ(x.access(static_cast<std::uint64_t>(i) * 5, a1 - a1 % 64, 64, i % 3 == 0),
+              y.access(static_cast<std::uint64_t>(i) * 5, a2 - a2 % 64, 64, i % 3 == 0));
+  }
+  EXPECT_EQ(x.totals().row_hits, y.totals().row_hits);
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, DramPresetTest, testing::Values("ddr-2004", "gddr3", "gddr6"));
+
+TEST(DramTimingModel, FourActivationWindowLimitsActs) {
+  DramConfig c = *dramPreset("gddr6");
+  c.t.tRRD = 1;
+  DramTimingModel m(c);
+  // Five activations on one channel at once: the fifth waits for tFAW after the first.
+  for (std::uint32_t bank = 0; bank < 4; ++bank) m.access(0, addressOf(c, 0, bank, 0, 0), 32, false);
+  const std::uint64_t fifth = m.access(0, addressOf(c, 0, 4, 0, 0), 32, false);
+  EXPECT_GE(fifth, c.t.tFAW + c.t.tRCD + c.t.tCL + c.burstCycles());
+}
+
+TEST(DramConfig, ValidationNamesTheKey) {
+  DramConfig c = *dramPreset("ddr-2004");
+  c.banks = 3;
+  c.bus_bits = 12;
+  const auto problems = validate(c);
+  auto names = [&](const std::string& key) {
+    for (const auto& p : problems) {
+      if (p.rfind(key + ":", 0) == 0) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(names("dram.banks"));
+  EXPECT_TRUE(names("dram.bus_bits"));
+  EXPECT_TRUE(names("dram.capacity_bytes")) << "3 banks no longer divide the capacity";
+  EXPECT_EQ(problems.size(), 3u);
+  EXPECT_FALSE(dramPreset("ddr9").has_value());
+}
+
+}  // namespace
+}  // namespace hsvsim::mem

@@ -1,0 +1,7 @@
+add_library(hsvsim_tlm
+  dram.cpp
+  dram_config.cpp
+  dram_timing_model.cpp
+  payload_pool.cpp
+  sparse_memory.cpp)
+target_link_libraries(hsvsim_tlm PUBLIC hsvsim_options PkgConfig::SYSTEMC)

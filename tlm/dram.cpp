@@ -1,0 +1,117 @@
+#include "tlm/dram.h"
+
+#include <cmath>
+#include <string>
+
+#include "tlm/traffic_extension.h"
+
+namespace hsvsim::mem {
+
+Dram::Dram(const sc_core::sc_module_name& name, const DramConfig& config)
+    : sc_core::sc_module(name),
+      target_socket("target_socket"),
+      config_(config),
+      timing_(config),
+      memory_(config.capacity_bytes) {
+  target_socket.register_b_transport(this, &Dram::b_transport);
+  target_socket.register_transport_dbg(this, &Dram::transport_dbg);
+  target_socket.register_get_direct_mem_ptr(this, &Dram::get_direct_mem_ptr);
+}
+
+sc_core::sc_time Dram::cyclesToTime(std::uint64_t cycles) const {
+  return sc_core::sc_time(static_cast<double>(cycles) * config_.clockPeriodPs(), sc_core::SC_PS);
+}
+
+std::uint64_t Dram::cycleAt(const sc_core::sc_time& t) const {
+  // Within half a picosecond of a clock edge counts as on it: times this target annotated
+  // are cycle counts rounded to the picosecond.
+  const double cycles = std::ceil((t.to_seconds() * 1e12 - 0.5) / config_.clockPeriodPs());
+  return cycles <= 0.0 ? 0 : static_cast<std::uint64_t>(cycles);
+}
+
+bool Dram::accept(::tlm::tlm_generic_payload& p) {
+  const char* what = nullptr;
+  ::tlm::tlm_response_status status = ::tlm::TLM_OK_RESPONSE;
+  const std::uint64_t address = p.get_address();
+  const std::uint64_t length = p.get_data_length();
+  if (!p.is_read() && !p.is_write()) {
+    what = "command other than read or write";
+    status = ::tlm::TLM_COMMAND_ERROR_RESPONSE;
+  } else if (length == 0 || p.get_data_ptr() == nullptr) {
+    what = "no data (length 0 or null data pointer)";
+    status = ::tlm::TLM_GENERIC_ERROR_RESPONSE;
+  } else if (address >= config_.capacity_bytes || length > config_.capacity_bytes - address) {
+    what = "address range outside the DRAM";
+    status = ::tlm::TLM_ADDRESS_ERROR_RESPONSE;
+  } else if (p.get_byte_enable_ptr() != nullptr) {
+    what = "byte enables are not supported";
+    status = ::tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE;
+  } else if (p.get_streaming_width() < length) {
+    what = "streaming (streaming width below the data length) is not supported";
+    status = ::tlm::TLM_BURST_ERROR_RESPONSE;
+  }
+  if (!what) return true;
+  p.set_response_status(status);
+  ++refusals_;
+  SC_REPORT_WARNING(name(), (std::string("refused ") + what + " at address 0x" +
+                             [&] {
+                               char buf[24];
+                               std::snprintf(buf, sizeof buf, "%llx",
+                                             static_cast<unsigned long long>(address));
+                               return std::string(buf);
+                             }() +
+                             ", length " + std::to_string(length))
+                                .c_str());
+  return false;
+}
+
+void Dram::copyData(::tlm::tlm_generic_payload& p) {
+  if (p.is_read()) {
+    memory_.read(p.get_address(), p.get_data_ptr(), p.get_data_length());
+  } else {
+    memory_.write(p.get_address(), p.get_data_ptr(), p.get_data_length());
+  }
+}
+
+void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
+  if (!accept(p)) return;
+  copyData(p);
+  const std::size_t c = static_cast<std::size_t>(trafficClassOf(p));
+  (p.is_read() ? bytes_read_ : bytes_written_)[c] += p.get_data_length();
+  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  const std::uint64_t arrival = cycleAt(now + delay);
+  const std::uint64_t done =
+      timing_.access(arrival, p.get_address(), p.get_data_length(), p.is_write());
+  delay = cyclesToTime(done) - now;
+  p.set_dmi_allowed(true);
+  p.set_response_status(::tlm::TLM_OK_RESPONSE);
+}
+
+unsigned int Dram::transport_dbg(::tlm::tlm_generic_payload& p) {
+  if (!accept(p)) return 0;
+  copyData(p);
+  p.set_response_status(::tlm::TLM_OK_RESPONSE);
+  return p.get_data_length();
+}
+
+bool Dram::get_direct_mem_ptr(::tlm::tlm_generic_payload& p, ::tlm::tlm_dmi& dmi) {
+  const std::uint64_t address = p.get_address();
+  if (address >= config_.capacity_bytes) return false;
+  // One page of the sparse store is contiguous host memory.
+  const std::uint64_t start = address - address % SparseMemory::kPageBytes;
+  dmi.set_dmi_ptr(memory_.page(start));
+  dmi.set_start_address(start);
+  dmi.set_end_address(start + SparseMemory::kPageBytes - 1);
+  dmi.allow_read_write();
+  // A row-miss access: the latency an access through DMI stands for.
+  dmi.set_read_latency(cyclesToTime(config_.t.tRCD + config_.t.tCL + config_.burstCycles()));
+  dmi.set_write_latency(cyclesToTime(config_.t.tRCD + config_.t.tCWL + config_.burstCycles()));
+  return true;
+}
+
+void Dram::releaseMemory() {
+  memory_ = SparseMemory(config_.capacity_bytes);
+  target_socket->invalidate_direct_mem_ptr(0, ~sc_dt::uint64{0});
+}
+
+}  // namespace hsvsim::mem

@@ -1,0 +1,60 @@
+#pragma once
+// The DRAM as a TLM-2.0 target: loosely-timed b_transport with the annotated delay of
+// DramTimingModel, transport_dbg without time, and DMI into the sparse backing store with
+// read and write latencies. Unsupported requests get the proper TLM error response and a
+// warning (SC_REPORT_WARNING with the module's name as message type).
+
+#include <array>
+#include <cstdint>
+
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include "tlm/dram_config.h"
+#include "tlm/dram_timing_model.h"
+#include "tlm/sparse_memory.h"
+#include "tlm/traffic_class.h"
+
+namespace hsvsim::mem {
+
+class Dram : public sc_core::sc_module {
+ public:
+  tlm_utils::simple_target_socket<Dram> target_socket;
+
+  Dram(const sc_core::sc_module_name& name, const DramConfig& config);
+  Dram(const Dram&) = delete;
+  Dram& operator=(const Dram&) = delete;
+
+  // The simulated time of a cycle count of the command clock, as the target annotates it.
+  sc_core::sc_time cyclesToTime(std::uint64_t cycles) const;
+  // The first command-clock cycle at or after t.
+  std::uint64_t cycleAt(const sc_core::sc_time& t) const;
+
+  // Drops every page of the backing store and invalidates all DMI pointers granted.
+  void releaseMemory();
+
+  const DramTimingModel& timing() const { return timing_; }
+  const SparseMemory& memory() const { return memory_; }
+  std::uint64_t bytesRead(TrafficClass c) const { return bytes_read_[static_cast<std::size_t>(c)]; }
+  std::uint64_t bytesWritten(TrafficClass c) const {
+    return bytes_written_[static_cast<std::size_t>(c)];
+  }
+  std::uint64_t refusals() const { return refusals_; }
+
+ private:
+  void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
+  unsigned int transport_dbg(::tlm::tlm_generic_payload& payload);
+  bool get_direct_mem_ptr(::tlm::tlm_generic_payload& payload, ::tlm::tlm_dmi& dmi);
+  // Sets the error response and reports it when the target cannot serve the payload.
+  bool accept(::tlm::tlm_generic_payload& payload);
+  void copyData(::tlm::tlm_generic_payload& payload);
+
+  DramConfig config_;
+  DramTimingModel timing_;
+  SparseMemory memory_;
+  std::array<std::uint64_t, kTrafficClassCount> bytes_read_{}, bytes_written_{};
+  std::uint64_t refusals_ = 0;
+};
+
+}  // namespace hsvsim::mem

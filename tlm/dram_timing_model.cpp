@@ -1,0 +1,131 @@
+#include "tlm/dram_timing_model.h"
+
+#include <algorithm>
+
+namespace hsvsim::mem {
+
+DramTimingModel::DramTimingModel(const DramConfig& config)
+    : config_(config), channels_(config.channels), stats_(config.channels) {
+  for (Channel& ch : channels_) {
+    ch.banks.resize(config.banks);
+    ch.next_refresh = config.t.tREFI;
+  }
+}
+
+DramAddress DramTimingModel::decode(std::uint64_t address) const {
+  const std::uint64_t burst_index = address / config_.burstBytes();
+  const std::uint64_t bursts_per_row = config_.row_bytes / config_.burstBytes();
+  const std::uint64_t row_chunk = burst_index / bursts_per_row;
+  DramAddress a;
+  a.column = static_cast<std::uint32_t>(burst_index % bursts_per_row);
+  a.channel = static_cast<std::uint32_t>(row_chunk % config_.channels);
+  a.bank = static_cast<std::uint32_t>((row_chunk / config_.channels) % config_.banks);
+  a.row = row_chunk / config_.channels / config_.banks;
+  return a;
+}
+
+DramChannelStats DramTimingModel::totals() const {
+  DramChannelStats t;
+  for (const DramChannelStats& s : stats_) {
+    t.bursts_read += s.bursts_read;
+    t.bursts_written += s.bursts_written;
+    t.row_hits += s.row_hits;
+    t.row_misses += s.row_misses;
+    t.row_conflicts += s.row_conflicts;
+    t.refreshes += s.refreshes;
+    t.data_busy_cycles += s.data_busy_cycles;
+  }
+  return t;
+}
+
+void DramTimingModel::refreshUntil(Channel& ch, DramChannelStats& st, std::uint64_t cycle) {
+  const DramTimings& t = config_.t;
+  if (t.tREFI == 0) return;
+  while (ch.next_refresh <= cycle) {
+    const std::uint64_t end = ch.next_refresh + t.tRFC;
+    for (Bank& b : ch.banks) {
+      b.open = false;
+      b.act_ready = std::max(b.act_ready, end);
+    }
+    ++st.refreshes;
+    ch.next_refresh += t.tREFI;
+  }
+}
+
+std::uint64_t DramTimingModel::activationSlot(const Channel& ch, std::uint64_t earliest) const {
+  const DramTimings& t = config_.t;
+  std::uint64_t slot = earliest;
+  if (ch.any_act) slot = std::max(slot, ch.last_act + t.tRRD);
+  if (t.tFAW != 0 && ch.recent_acts.size() == 4) slot = std::max(slot, ch.recent_acts.front() + t.tFAW);
+  return slot;
+}
+
+std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a, bool write) {
+  const DramTimings& t = config_.t;
+  Channel& ch = channels_[a.channel];
+  DramChannelStats& st = stats_[a.channel];
+  // A refresh that is due before the request is served closes the rows first.
+  refreshUntil(ch, st, arrival);
+  Bank& bank = ch.banks[a.bank];
+
+  std::uint64_t cas;
+  if (bank.open && bank.row == a.row) {
+    ++st.row_hits;
+    cas = std::max(arrival, bank.cas_ready);
+  } else {
+    std::uint64_t act_earliest = std::max(arrival, bank.act_ready);
+    if (bank.open) {
+      ++st.row_conflicts;
+      const std::uint64_t pre = std::max(arrival, bank.pre_ready);
+      act_earliest = std::max(act_earliest, pre + t.tRP);
+    } else {
+      ++st.row_misses;
+    }
+    const std::uint64_t act = activationSlot(ch, act_earliest);
+    ch.last_act = act;
+    ch.any_act = true;
+    ch.recent_acts.push_back(act);
+    if (ch.recent_acts.size() > 4) ch.recent_acts.pop_front();
+    bank.open = true;
+    bank.row = a.row;
+    bank.pre_ready = act + t.tRAS;
+    cas = std::max(act + t.tRCD, bank.cas_ready);
+  }
+
+  const std::uint64_t latency = write ? t.tCWL : t.tCL;
+  // The data bus must be free when this burst's data would start.
+  if (ch.bus_free > cas + latency) cas = ch.bus_free - latency;
+  // Write-to-read turnaround.
+  if (!write && ch.write_data_end != 0) cas = std::max(cas, ch.write_data_end + t.tWTR);
+  const std::uint64_t data_start = cas + latency;
+  const std::uint64_t data_end = data_start + config_.burstCycles();
+
+  ch.bus_free = data_end;
+  bank.cas_ready = cas + config_.burstCycles();
+  st.data_busy_cycles += config_.burstCycles();
+  if (write) {
+    ch.write_data_end = data_end;
+    bank.pre_ready = std::max(bank.pre_ready, data_end + t.tWR);
+    ++st.bursts_written;
+  } else {
+    // A row is closed only after its last read command has had its burst (read to
+    // precharge).
+    bank.pre_ready = std::max(bank.pre_ready, cas + config_.burstCycles());
+    ++st.bursts_read;
+  }
+  return data_end;
+}
+
+std::uint64_t DramTimingModel::access(std::uint64_t arrival, std::uint64_t address,
+                                      std::uint64_t bytes, bool write) {
+  const std::uint64_t burst_bytes = config_.burstBytes();
+  const std::uint64_t first = address / burst_bytes;
+  const std::uint64_t last = (address + std::max<std::uint64_t>(bytes, 1) - 1) / burst_bytes;
+  std::uint64_t done = arrival;
+  for (std::uint64_t b = first; b <= last; ++b) {
+    done = std::max(done, burst(arrival, decode(b * burst_bytes), write));
+  }
+  return done;
+}
+
+}  // namespace hsvsim::mem

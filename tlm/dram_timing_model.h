@@ -1,0 +1,78 @@
+#pragma once
+// When a DRAM serves an access: per-bank row-buffer state with an open-page policy,
+// activation limits (tRRD, tFAW), data-bus occupancy per channel, read-write turnaround
+// and refresh, all in cycles of the command clock. Plain C++ (no SystemC), so that it can
+// be tested against delays computed by hand; the TLM target (dram.h) wraps it.
+//
+// Simplifications, documented in docs/configuration.md: the command bus never conflicts;
+// accesses of one channel are served in arrival order; a refresh starts at its scheduled
+// time k * tREFI and closes every row of the channel.
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include "tlm/dram_config.h"
+
+namespace hsvsim::mem {
+
+struct DramAddress {
+  std::uint32_t channel = 0, bank = 0;
+  std::uint64_t row = 0;
+  std::uint32_t column = 0;  // burst within the row
+};
+
+enum class RowOutcome : std::uint8_t { Hit, Miss, Conflict };
+
+struct DramChannelStats {
+  std::uint64_t bursts_read = 0, bursts_written = 0;
+  std::uint64_t row_hits = 0, row_misses = 0, row_conflicts = 0;
+  std::uint64_t refreshes = 0;
+  std::uint64_t data_busy_cycles = 0;
+};
+
+class DramTimingModel {
+ public:
+  explicit DramTimingModel(const DramConfig& config);
+
+  // Address mapping, low to high: byte in burst, burst in row (column), channel, bank, row.
+  DramAddress decode(std::uint64_t address) const;
+
+  // Serves `bytes` bytes from `address` (they may span bursts, rows and channels) for a
+  // request arriving at `arrival`; returns the cycle at which its last data beat ends.
+  std::uint64_t access(std::uint64_t arrival, std::uint64_t address, std::uint64_t bytes,
+                       bool write);
+
+  const DramConfig& config() const { return config_; }
+  const std::vector<DramChannelStats>& channelStats() const { return stats_; }
+  DramChannelStats totals() const;
+
+ private:
+  struct Bank {
+    bool open = false;
+    std::uint64_t row = 0;
+    std::uint64_t act_ready = 0;  // earliest ACT
+    std::uint64_t cas_ready = 0;  // earliest CAS
+    std::uint64_t pre_ready = 0;  // earliest PRE
+  };
+  struct Channel {
+    std::vector<Bank> banks;
+    std::uint64_t bus_free = 0;        // data bus idle from here
+    std::uint64_t write_data_end = 0;  // end of the last write burst
+    std::uint64_t last_act = 0;
+    bool any_act = false;
+    std::deque<std::uint64_t> recent_acts;  // the last four ACTs, for tFAW
+    std::uint64_t next_refresh = 0;
+  };
+
+  std::uint64_t burst(std::uint64_t arrival, const DramAddress& a, bool write);
+  void refreshUntil(Channel& ch, DramChannelStats& st, std::uint64_t cycle);
+  std::uint64_t activationSlot(const Channel& ch, std::uint64_t earliest) const;
+
+  DramConfig config_;
+  std::vector<Channel> channels_;
+  std::vector<DramChannelStats> stats_;
+};
+
+}  // namespace hsvsim::mem

@@ -1,0 +1,31 @@
+#pragma once
+// A memory manager that recycles generic payloads (and their traffic extension), so that
+// issuing a transaction allocates nothing once the pool has warmed up.
+
+#include <vector>
+
+#include <tlm>
+
+#include "tlm/traffic_extension.h"
+
+namespace hsvsim::mem {
+
+class PayloadPool : public ::tlm::tlm_mm_interface {
+ public:
+  PayloadPool() = default;
+  PayloadPool(const PayloadPool&) = delete;
+  PayloadPool& operator=(const PayloadPool&) = delete;
+  ~PayloadPool() override;
+
+  // A payload with reference count 1 and a traffic extension set to (traffic, requester).
+  ::tlm::tlm_generic_payload* acquire(TrafficClass traffic, std::uint32_t requester);
+  void free(::tlm::tlm_generic_payload* payload) override;
+
+  std::size_t allocated() const { return all_.size(); }
+  std::size_t available() const { return free_.size(); }
+
+ private:
+  std::vector<::tlm::tlm_generic_payload*> all_, free_;
+};
+
+}  // namespace hsvsim::mem

@@ -1,0 +1,28 @@
+#pragma once
+// What a memory transaction is for, so that bandwidth is counted where it happens
+// (DESIGN 6 and 7).
+
+#include <array>
+#include <cstdint>
+#include <string_view>
+
+namespace hsvsim::mem {
+
+enum class TrafficClass : std::uint8_t {
+  Stencil,
+  Depth,
+  Psv,
+  DelayStream,
+  Lighting,
+  Other,
+};
+
+inline constexpr std::size_t kTrafficClassCount = 6;
+
+constexpr std::string_view trafficClassName(TrafficClass c) {
+  constexpr std::array<std::string_view, kTrafficClassCount> names = {
+      "stencil", "z", "psv", "delay_stream", "lighting", "other"};
+  return names[static_cast<std::size_t>(c)];
+}
+
+}  // namespace hsvsim::mem

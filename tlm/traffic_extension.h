@@ -1,0 +1,33 @@
+#pragma once
+// TLM-2.0 payload extension naming a transaction's traffic class and requester.
+
+#include <cstdint>
+
+#include <tlm>
+
+#include "tlm/traffic_class.h"
+
+namespace hsvsim::mem {
+
+class TrafficExtension : public ::tlm::tlm_extension<TrafficExtension> {
+ public:
+  TrafficExtension() = default;
+  TrafficExtension(TrafficClass traffic, std::uint32_t requester)
+      : traffic_class(traffic), requester_id(requester) {}
+
+  ::tlm::tlm_extension_base* clone() const override { return new TrafficExtension(*this); }
+  void copy_from(const ::tlm::tlm_extension_base& other) override {
+    *this = static_cast<const TrafficExtension&>(other);
+  }
+
+  TrafficClass traffic_class = TrafficClass::Other;
+  std::uint32_t requester_id = 0;
+};
+
+// The class of a payload: its extension's, or Other without one.
+inline TrafficClass trafficClassOf(const ::tlm::tlm_generic_payload& p) {
+  const TrafficExtension* e = p.get_extension<TrafficExtension>();
+  return e ? e->traffic_class : TrafficClass::Other;
+}
+
+}  // namespace hsvsim::mem
