@@ -33,3 +33,16 @@ target_compile_definitions(cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>
 add_dependencies(cli_test hsvsim)
 
 hsvsim_add_test(dram_timing_model_test SOURCES tlm/dram_timing_model_test.cpp LIBS hsvsim_tlm)
+
+# SystemC tests: sc_main from the harness runs GoogleTest; one test per process via CTest.
+function(hsvsim_add_systemc_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${ARG_SOURCES} support/systemc_test_main.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} hsvsim_test_support GTest::gtest)
+  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hsvsim_add_systemc_test(dram_test SOURCES tlm/dram_test.cpp LIBS hsvsim_tlm)

@@ -1,7 +1,7 @@
 #include "tlm/dram.h"
 
 #include <cmath>
-#include <string>
+#include <cstdio>
 
 #include "tlm/traffic_extension.h"
 
@@ -50,18 +50,14 @@ bool Dram::accept(::tlm::tlm_generic_payload& p) {
     what = "streaming (streaming width below the data length) is not supported";
     status = ::tlm::TLM_BURST_ERROR_RESPONSE;
   }
-  if (!what) return true;
+  if (!what)
+    return true;
   p.set_response_status(status);
   ++refusals_;
-  SC_REPORT_WARNING(name(), (std::string("refused ") + what + " at address 0x" +
-                             [&] {
-                               char buf[24];
-                               std::snprintf(buf, sizeof buf, "%llx",
-                                             static_cast<unsigned long long>(address));
-                               return std::string(buf);
-                             }() +
-                             ", length " + std::to_string(length))
-                                .c_str());
+  char message[160];
+  std::snprintf(message, sizeof message, "refused %s at address 0x%llx, length %llu", what,
+                static_cast<unsigned long long>(address), static_cast<unsigned long long>(length));
+  SC_REPORT_WARNING(name(), message);
   return false;
 }
 
@@ -74,7 +70,8 @@ void Dram::copyData(::tlm::tlm_generic_payload& p) {
 }
 
 void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
-  if (!accept(p)) return;
+  if (!accept(p))
+    return;
   copyData(p);
   const std::size_t c = static_cast<std::size_t>(trafficClassOf(p));
   (p.is_read() ? bytes_read_ : bytes_written_)[c] += p.get_data_length();
@@ -88,7 +85,8 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
 }
 
 unsigned int Dram::transport_dbg(::tlm::tlm_generic_payload& p) {
-  if (!accept(p)) return 0;
+  if (!accept(p))
+    return 0;
   copyData(p);
   p.set_response_status(::tlm::TLM_OK_RESPONSE);
   return p.get_data_length();
@@ -96,7 +94,8 @@ unsigned int Dram::transport_dbg(::tlm::tlm_generic_payload& p) {
 
 bool Dram::get_direct_mem_ptr(::tlm::tlm_generic_payload& p, ::tlm::tlm_dmi& dmi) {
   const std::uint64_t address = p.get_address();
-  if (address >= config_.capacity_bytes) return false;
+  if (address >= config_.capacity_bytes)
+    return false;
   // One page of the sparse store is contiguous host memory.
   const std::uint64_t start = address - address % SparseMemory::kPageBytes;
   dmi.set_dmi_ptr(memory_.page(start));

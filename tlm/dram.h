@@ -7,9 +7,9 @@
 #include <array>
 #include <cstdint>
 
+#include <tlm_utils/simple_target_socket.h>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 
 #include "tlm/dram_config.h"
 #include "tlm/dram_timing_model.h"

@@ -65,33 +65,40 @@ DramConfig gddr6() {
 }  // namespace
 
 std::optional<DramConfig> dramPreset(std::string_view name) {
-  if (name == "ddr-2004") return ddr2004();
-  if (name == "gddr3") return gddr3();
-  if (name == "gddr6") return gddr6();
+  if (name == "ddr-2004")
+    return ddr2004();
+  if (name == "gddr3")
+    return gddr3();
+  if (name == "gddr6")
+    return gddr6();
   return std::nullopt;
 }
 
-std::vector<std::string> dramPresetNames() { return {"ddr-2004", "gddr3", "gddr6"}; }
+std::vector<std::string> dramPresetNames() {
+  return {"ddr-2004", "gddr3", "gddr6"};
+}
 
 std::vector<std::string> validate(const DramConfig& c) {
   std::vector<std::string> problems;
   auto require = [&](bool ok, const char* key, const char* what) {
-    if (!ok) problems.push_back(std::string("dram.") + key + ": " + what);
+    if (!ok)
+      problems.push_back(std::string("dram.") + key + ": " + what);
   };
   auto powerOfTwo = [](std::uint64_t v) { return v != 0 && (v & (v - 1)) == 0; };
   require(c.channels >= 1 && c.channels <= 64, "channels", "must be 1..64");
   require(powerOfTwo(c.banks) && c.banks <= 64, "banks", "must be a power of two up to 64");
   require(c.bus_bits % 8 == 0 && c.bus_bits >= 8 && c.bus_bits <= 1024, "bus_bits",
           "must be a multiple of 8 in 8..1024");
-  require(c.data_rate == 1 || c.data_rate == 2 || c.data_rate == 4 || c.data_rate == 8,
-          "data_rate", "must be 1, 2, 4 or 8 beats per clock");
-  require(c.burst_length >= c.data_rate && c.burst_length % c.data_rate == 0 &&
-              c.burst_length <= 64,
-          "burst_length", "must be a multiple of data_rate, at most 64");
+  require(c.data_rate == 1 || c.data_rate == 2 || c.data_rate == 4 || c.data_rate == 8, "data_rate",
+          "must be 1, 2, 4 or 8 beats per clock");
+  require(
+      c.burst_length >= c.data_rate && c.burst_length % c.data_rate == 0 && c.burst_length <= 64,
+      "burst_length", "must be a multiple of data_rate, at most 64");
   require(powerOfTwo(c.row_bytes) && c.row_bytes >= c.burstBytes() && c.row_bytes <= (1u << 20),
           "row_bytes", "must be a power of two, at least one burst and at most 1 MiB");
   require(c.clock_mhz > 0.0 && c.clock_mhz <= 10000.0, "clock_mhz", "must be in (0, 10000]");
-  require(c.capacity_bytes > 0 && c.capacity_bytes % (std::uint64_t{c.row_bytes} * c.channels * c.banks) == 0,
+  require(c.capacity_bytes > 0 &&
+              c.capacity_bytes % (std::uint64_t{c.row_bytes} * c.channels * c.banks) == 0,
           "capacity_bytes", "must be a positive multiple of row_bytes * channels * banks");
   require(c.t.tRCD >= 1 && c.t.tCL >= 1 && c.t.tRP >= 1 && c.t.tRAS >= 1, "t",
           "tRCD, tCL, tRP and tRAS must be at least one cycle");

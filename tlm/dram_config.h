@@ -12,31 +12,31 @@
 namespace hsvsim::mem {
 
 struct DramTimings {
-  std::uint32_t tRCD = 0;  // ACT to CAS
-  std::uint32_t tCL = 0;   // read CAS to first data
-  std::uint32_t tCWL = 0;  // write CAS to first data
-  std::uint32_t tRP = 0;   // PRE to ACT
-  std::uint32_t tRAS = 0;  // ACT to PRE
-  std::uint32_t tWR = 0;   // end of write data to PRE
-  std::uint32_t tWTR = 0;  // end of write data to read CAS
-  std::uint32_t tRRD = 0;  // ACT to ACT, different banks
-  std::uint32_t tFAW = 0;  // window holding at most four ACTs (0: no limit)
-  std::uint32_t tREFI = 0; // refresh interval (0: no refresh)
-  std::uint32_t tRFC = 0;  // refresh duration
+  std::uint32_t tRCD = 0;   // ACT to CAS
+  std::uint32_t tCL = 0;    // read CAS to first data
+  std::uint32_t tCWL = 0;   // write CAS to first data
+  std::uint32_t tRP = 0;    // PRE to ACT
+  std::uint32_t tRAS = 0;   // ACT to PRE
+  std::uint32_t tWR = 0;    // end of write data to PRE
+  std::uint32_t tWTR = 0;   // end of write data to read CAS
+  std::uint32_t tRRD = 0;   // ACT to ACT, different banks
+  std::uint32_t tFAW = 0;   // window holding at most four ACTs (0: no limit)
+  std::uint32_t tREFI = 0;  // refresh interval (0: no refresh)
+  std::uint32_t tRFC = 0;   // refresh duration
 };
 
 struct DramConfig {
   std::string name;
   std::uint32_t channels = 1;
-  std::uint32_t banks = 4;            // per channel
-  std::uint32_t row_bytes = 2048;     // row buffer (page) size per bank
-  std::uint32_t bus_bits = 64;        // data bus width per channel
-  std::uint32_t burst_length = 4;     // beats per burst
-  std::uint32_t data_rate = 2;        // beats per command-clock cycle (2: DDR)
-  double clock_mhz = 365.0;           // command clock
+  std::uint32_t banks = 4;         // per channel
+  std::uint32_t row_bytes = 2048;  // row buffer (page) size per bank
+  std::uint32_t bus_bits = 64;     // data bus width per channel
+  std::uint32_t burst_length = 4;  // beats per burst
+  std::uint32_t data_rate = 2;     // beats per command-clock cycle (2: DDR)
+  double clock_mhz = 365.0;        // command clock
   std::uint64_t capacity_bytes = 256ull << 20;
   DramTimings t;
-  std::string source;                 // where the numbers come from
+  std::string source;  // where the numbers come from
 
   std::uint32_t burstBytes() const { return bus_bits / 8 * burst_length; }
   // Cycles one burst occupies the data bus.

@@ -28,8 +28,9 @@ void handleReport(const sc_core::sc_report& report, const sc_core::sc_actions& a
     }
   }
   if (report.get_severity() >= sc_core::SC_WARNING) {
-    ADD_FAILURE() << "SystemC " << (report.get_severity() == sc_core::SC_WARNING ? "warning" : "error")
-                  << " [" << report.get_msg_type() << "] " << report.get_msg();
+    ADD_FAILURE() << "SystemC "
+                  << (report.get_severity() == sc_core::SC_WARNING ? "warning" : "error") << " ["
+                  << report.get_msg_type() << "] " << report.get_msg();
   }
   // Errors and fatals still stop the simulation as SystemC would.
   if (report.get_severity() >= sc_core::SC_ERROR) {

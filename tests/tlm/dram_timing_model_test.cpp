@@ -173,7 +173,8 @@ TEST(DramTimingModel, FourActivationWindowLimitsActs) {
   c.t.tRRD = 1;
   DramTimingModel m(c);
   // Five activations on one channel at once: the fifth waits for tFAW after the first.
-  for (std::uint32_t bank = 0; bank < 4; ++bank) m.access(0, addressOf(c, 0, bank, 0, 0), 32, false);
+  for (std::uint32_t bank = 0; bank < 4; ++bank)
+    m.access(0, addressOf(c, 0, bank, 0, 0), 32, false);
   const std::uint64_t fifth = m.access(0, addressOf(c, 0, 4, 0, 0), 32, false);
   EXPECT_GE(fifth, c.t.tFAW + c.t.tRCD + c.t.tCL + c.burstCycles());
 }
@@ -185,7 +186,8 @@ TEST(DramConfig, ValidationNamesTheKey) {
   const auto problems = validate(c);
   auto names = [&](const std::string& key) {
     for (const auto& p : problems) {
-      if (p.rfind(key + ":", 0) == 0) return true;
+      if (p.rfind(key + ":", 0) == 0)
+        return true;
     }
     return false;
   };
