@@ -46,3 +46,5 @@ function(hsvsim_add_systemc_test name)
 endfunction()
 
 hsvsim_add_systemc_test(dram_test SOURCES tlm/dram_test.cpp LIBS hsvsim_tlm)
+hsvsim_add_systemc_test(router_test SOURCES tlm/router_test.cpp LIBS hsvsim_tlm)
+hsvsim_add_systemc_test(cache_test SOURCES tlm/cache_test.cpp LIBS hsvsim_tlm)

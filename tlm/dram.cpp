@@ -1,8 +1,8 @@
 #include "tlm/dram.h"
 
 #include <cmath>
-#include <cstdio>
 
+#include "tlm/payload_checks.h"
 #include "tlm/traffic_extension.h"
 
 namespace hsvsim::mem {
@@ -30,34 +30,17 @@ std::uint64_t Dram::cycleAt(const sc_core::sc_time& t) const {
 }
 
 bool Dram::accept(::tlm::tlm_generic_payload& p) {
-  const char* what = nullptr;
-  ::tlm::tlm_response_status status = ::tlm::TLM_OK_RESPONSE;
   const std::uint64_t address = p.get_address();
   const std::uint64_t length = p.get_data_length();
-  if (!p.is_read() && !p.is_write()) {
-    what = "command other than read or write";
-    status = ::tlm::TLM_COMMAND_ERROR_RESPONSE;
-  } else if (length == 0 || p.get_data_ptr() == nullptr) {
-    what = "no data (length 0 or null data pointer)";
-    status = ::tlm::TLM_GENERIC_ERROR_RESPONSE;
-  } else if (address >= config_.capacity_bytes || length > config_.capacity_bytes - address) {
-    what = "address range outside the DRAM";
-    status = ::tlm::TLM_ADDRESS_ERROR_RESPONSE;
-  } else if (p.get_byte_enable_ptr() != nullptr) {
-    what = "byte enables are not supported";
-    status = ::tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE;
-  } else if (p.get_streaming_width() < length) {
-    what = "streaming (streaming width below the data length) is not supported";
-    status = ::tlm::TLM_BURST_ERROR_RESPONSE;
+  PayloadCheck check = checkPayloadShape(p);
+  if (!check.reason &&
+      (address >= config_.capacity_bytes || length > config_.capacity_bytes - address)) {
+    check = {::tlm::TLM_ADDRESS_ERROR_RESPONSE, "address range outside the DRAM"};
   }
-  if (!what)
+  if (!check.reason)
     return true;
-  p.set_response_status(status);
   ++refusals_;
-  char message[160];
-  std::snprintf(message, sizeof message, "refused %s at address 0x%llx, length %llu", what,
-                static_cast<unsigned long long>(address), static_cast<unsigned long long>(length));
-  SC_REPORT_WARNING(name(), message);
+  refuse(name(), p, check);
   return false;
 }
 

@@ -120,7 +120,8 @@ TEST_P(DramPresetTest, SequentialStreamReachesPeakLessRowSwitchesAndRefresh) {
     now = m.access(now, bytes % c.capacity_bytes, request, false);
     bytes += request;
   }
-  const double achieved = static_cast<double>(bytes) / (static_cast<double>(now) * c.clockPeriodPs() * 1e-12);
+  const double achieved =
+      static_cast<double>(bytes) / (static_cast<double>(now) * c.clockPeriodPs() * 1e-12);
   const double efficiency = achieved / c.peakBytesPerSecond();
   EXPECT_LE(efficiency, expected + 1e-9);
   EXPECT_GE(efficiency, expected - 2.0 * refresh_share - 0.01)

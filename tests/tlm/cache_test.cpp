@@ -1,0 +1,218 @@
+// The cache: hit, miss and write-back sequences for direct-mapped and set-associative
+// configurations, LRU replacement, write-through and no-write-allocate, flush reaching the
+// DRAM, debug transport seeing dirty lines, hit timing, refusals.
+
+#include <gtest/gtest.h>
+
+#include "support/scripted_initiator.h"
+#include "support/systemc_test_main.h"
+#include "tlm/cache.h"
+#include "tlm/dram.h"
+#include "tlm/router.h"
+
+namespace hsvsim::mem {
+namespace {
+
+using test::ScriptedInitiator;
+
+struct Bench {
+  Bench(const CacheConfig& config, ScriptedInitiator::Script script)
+      : cache("cache", config),
+        dram("dram", *dramPreset("ddr-2004")),
+        cpu("cpu", std::move(script)) {
+    cpu.socket.bind(cache.target_socket);
+    cache.initiator_socket.bind(dram.target_socket);
+  }
+  Cache cache;
+  Dram dram;
+  ScriptedInitiator cpu;
+};
+
+CacheConfig directMapped() {
+  CacheConfig c;
+  c.size_bytes = 256;  // 4 sets of one 64-byte line
+  c.line_bytes = 64;
+  c.ways = 1;
+  return c;
+}
+
+void read(ScriptedInitiator& c, std::uint64_t address, unsigned length = 4) {
+  std::vector<unsigned char> x(length);
+  ASSERT_EQ(c.transact(::tlm::TLM_READ_COMMAND, address, x).status, ::tlm::TLM_OK_RESPONSE);
+}
+
+void write(ScriptedInitiator& c, std::uint64_t address, unsigned char value, unsigned length = 4) {
+  std::vector<unsigned char> x(length, value);
+  ASSERT_EQ(c.transact(::tlm::TLM_WRITE_COMMAND, address, x).status, ::tlm::TLM_OK_RESPONSE);
+}
+
+TEST(Cache, DirectMappedHitMissWritebackSequence) {
+  Bench b(directMapped(), [](ScriptedInitiator& c) {
+    read(c, 0x000);      // miss, fill
+    read(c, 0x004);      // hit
+    read(c, 0x100);      // same set: miss, evicts the clean line
+    write(c, 0x104, 7);  // hit, dirty
+    read(c, 0x008);      // miss: writes 0x100 back, fills 0x000
+    write(c, 0x040, 9);  // other set: miss, fill, dirty
+  });
+  sc_core::sc_start();
+  const CacheStats& s = b.cache.stats();
+  EXPECT_EQ(s.read_hits, 1u);
+  EXPECT_EQ(s.read_misses, 3u);
+  EXPECT_EQ(s.write_hits, 1u);
+  EXPECT_EQ(s.write_misses, 1u);
+  EXPECT_EQ(s.fills, 4u);
+  EXPECT_EQ(s.writebacks, 1u);
+  EXPECT_EQ(s.memory_bytes_read, 4u * 64);
+  EXPECT_EQ(s.memory_bytes_written, 64u);
+  unsigned char byte = 0;
+  b.dram.memory().read(0x104, &byte, 1);
+  EXPECT_EQ(byte, 7) << "the written-back line reached the DRAM";
+  b.dram.memory().read(0x040, &byte, 1);
+  EXPECT_EQ(byte, 0) << "the dirty line is still only in the cache";
+}
+
+TEST(Cache, TwoWayLruEvictsTheLeastRecentlyUsed) {
+  CacheConfig c = directMapped();
+  c.ways = 2;  // 2 sets of 2 ways
+  Bench b(c, [](ScriptedInitiator& i) {
+    read(i, 0x000);  // A -> set 0
+    read(i, 0x080);  // B -> set 0
+    read(i, 0x000);  // A hit: B is now least recently used
+    read(i, 0x100);  // C -> set 0, evicts B
+    read(i, 0x000);  // A hit
+    read(i, 0x080);  // B miss
+  });
+  sc_core::sc_start();
+  EXPECT_EQ(b.cache.stats().read_hits, 2u);
+  EXPECT_EQ(b.cache.stats().read_misses, 4u);
+}
+
+TEST(Cache, FlushedDataReadsBackThroughDebugTransportAtTheDram) {
+  // The cache and a debug initiator share the DRAM through a router, so that the debug
+  // reads reach the DRAM directly.
+  MemoryMap map;
+  map.add({"all", 0, 1 << 20, 0});
+  Router router("router", map);
+  Cache cache("cache", directMapped());
+  Dram dram("dram", *dramPreset("ddr-2004"));
+  std::vector<unsigned char> before(16), after(16);
+  auto dbgRead = [](ScriptedInitiator& i, std::vector<unsigned char>& out) {
+    ::tlm::tlm_generic_payload p;
+    p.set_read();
+    p.set_address(0x10);
+    p.set_data_ptr(out.data());
+    p.set_data_length(16);
+    p.set_streaming_width(16);
+    EXPECT_EQ(i.socket->transport_dbg(p), 16u);
+  };
+  ScriptedInitiator cpu("cpu", [&](ScriptedInitiator& i) { write(i, 0x10, 0x5A, 16); });
+  ScriptedInitiator debug("debug", [&](ScriptedInitiator& i) {
+    sc_core::wait(sc_core::sc_time(1, sc_core::SC_US));
+    dbgRead(i, before);
+    sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+    cache.flush(delay);
+    EXPECT_GT(delay, sc_core::SC_ZERO_TIME);
+    dbgRead(i, after);
+  });
+  cpu.socket.bind(cache.target_socket);
+  cache.initiator_socket.bind(router.target_socket);
+  debug.socket.bind(router.target_socket);
+  router.initiator_socket.bind(dram.target_socket);
+  sc_core::sc_start();
+  for (unsigned char v : before)
+    EXPECT_EQ(v, 0) << "not yet written back";
+  for (unsigned char v : after)
+    EXPECT_EQ(v, 0x5A);
+  EXPECT_EQ(cache.stats().writebacks, 1u);
+}
+
+TEST(Cache, DebugTransportSeesDirtyLinesAndUpdatesThem) {
+  std::vector<unsigned char> seen(8);
+  Bench b(directMapped(), [&](ScriptedInitiator& i) {
+    write(i, 0x20, 0x33, 8);
+    ::tlm::tlm_generic_payload p;
+    p.set_read();
+    p.set_address(0x20);
+    p.set_data_ptr(seen.data());
+    p.set_data_length(8);
+    p.set_streaming_width(8);
+    i.socket->transport_dbg(p);
+    unsigned char four[4] = {1, 2, 3, 4};
+    p.set_write();
+    p.set_data_ptr(four);
+    p.set_data_length(4);
+    p.set_streaming_width(4);
+    i.socket->transport_dbg(p);
+    read(i, 0x20);
+  });
+  sc_core::sc_start();
+  for (unsigned char v : seen)
+    EXPECT_EQ(v, 0x33);
+  unsigned char byte = 0;
+  b.dram.memory().read(0x21, &byte, 1);
+  EXPECT_EQ(byte, 2) << "debug writes go through to memory";
+  sc_core::sc_time delay;
+  b.cache.flush(delay);
+  b.dram.memory().read(0x21, &byte, 1);
+  EXPECT_EQ(byte, 2) << "and update the cached copy, which the flush writes back";
+}
+
+TEST(Cache, WriteThroughNoAllocateSendsWritesToMemory) {
+  CacheConfig c = directMapped();
+  c.write_back = false;
+  c.write_allocate = false;
+  Bench b(c, [](ScriptedInitiator& i) {
+    write(i, 0x000, 1);  // miss, not allocated: straight to memory
+    read(i, 0x000);      // miss, fill
+    write(i, 0x000, 2);  // hit: cache and memory
+  });
+  sc_core::sc_start();
+  EXPECT_EQ(b.cache.stats().fills, 1u);
+  EXPECT_EQ(b.cache.stats().memory_bytes_written, 8u);
+  unsigned char byte = 0;
+  b.dram.memory().read(0x000, &byte, 1);
+  EXPECT_EQ(byte, 2);
+}
+
+TEST(Cache, HitCostsItsCyclesAndAMissAddsTheFill) {
+  sc_core::sc_time miss, hit;
+  Bench b(directMapped(), [&](ScriptedInitiator& i) {
+    std::vector<unsigned char> x(4);
+    miss = i.transact(::tlm::TLM_READ_COMMAND, 0, x).delay;
+    hit = i.transact(::tlm::TLM_READ_COMMAND, 4, x).delay;
+  });
+  sc_core::sc_start();
+  const DramConfig d = *dramPreset("ddr-2004");
+  EXPECT_EQ(hit, b.cache.cyclesToTime(1));
+  // A row miss of a 64-byte line: two bursts.
+  EXPECT_EQ(miss, b.dram.cyclesToTime(b.dram.cycleAt(b.cache.cyclesToTime(1)) + d.t.tRCD + d.t.tCL +
+                                      2 * d.burstCycles()));
+}
+
+TEST(Cache, RefusesByteEnables) {
+  ::tlm::tlm_response_status status = ::tlm::TLM_OK_RESPONSE;
+  test::ExpectedReports expected("cache", sc_core::SC_WARNING);
+  Bench b(directMapped(), [&](ScriptedInitiator& i) {
+    static unsigned char enables[4] = {0xFF, 0, 0, 0};
+    i.customize = [](auto& p) {
+      p.set_byte_enable_ptr(enables);
+      p.set_byte_enable_length(4);
+    };
+    std::vector<unsigned char> x(4);
+    status = i.transact(::tlm::TLM_WRITE_COMMAND, 0, x).status;
+  });
+  sc_core::sc_start();
+  EXPECT_EQ(status, ::tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+}
+
+TEST(CacheConfig, ValidationNamesTheKey) {
+  CacheConfig c;
+  c.size_bytes = 3000;
+  const auto problems = validate(c, "cache.psv");
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].rfind("cache.psv.size_bytes:", 0), 0u);
+}
+
+}  // namespace
+}  // namespace hsvsim::mem

@@ -1,0 +1,216 @@
+#include "tlm/cache.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "tlm/payload_checks.h"
+#include "tlm/traffic_extension.h"
+
+namespace hsvsim::mem {
+
+std::vector<std::string> validate(const CacheConfig& c, const std::string& prefix) {
+  std::vector<std::string> problems;
+  auto require = [&](bool ok, const char* key, const char* what) {
+    if (!ok)
+      problems.push_back(prefix + "." + key + ": " + what);
+  };
+  auto powerOfTwo = [](std::uint64_t v) { return v != 0 && (v & (v - 1)) == 0; };
+  require(powerOfTwo(c.line_bytes) && c.line_bytes >= 4 && c.line_bytes <= 4096, "line_bytes",
+          "must be a power of two in 4..4096");
+  require(c.ways >= 1 && c.ways <= 64, "ways", "must be 1..64");
+  require(c.size_bytes >= c.line_bytes * c.ways && c.size_bytes % (c.line_bytes * c.ways) == 0 &&
+              powerOfTwo(c.size_bytes / (c.line_bytes * c.ways)),
+          "size_bytes", "must be a power-of-two number of sets of ways * line_bytes");
+  require(c.clock_mhz > 0.0 && c.clock_mhz <= 10000.0, "clock_mhz", "must be in (0, 10000]");
+  return problems;
+}
+
+Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config)
+    : sc_core::sc_module(name),
+      target_socket("target_socket"),
+      initiator_socket("initiator_socket"),
+      config_(config),
+      sets_(config.size_bytes / (config.line_bytes * config.ways)),
+      lines_(std::size_t{sets_} * config.ways),
+      data_(std::size_t{config.size_bytes}, 0) {
+  target_socket.register_b_transport(this, &Cache::b_transport);
+  target_socket.register_transport_dbg(this, &Cache::transport_dbg);
+  target_socket.register_get_direct_mem_ptr(this, &Cache::get_direct_mem_ptr);
+}
+
+sc_core::sc_time Cache::cyclesToTime(std::uint64_t cycles) const {
+  return sc_core::sc_time(static_cast<double>(cycles) * 1.0e6 / config_.clock_mhz, sc_core::SC_PS);
+}
+
+bool Cache::memoryTransfer(bool write, std::uint64_t address, unsigned char* data,
+                           std::uint32_t length, TrafficClass traffic, sc_core::sc_time& delay,
+                           ::tlm::tlm_response_status& status) {
+  ::tlm::tlm_generic_payload* p = pool_.acquire(traffic, 0);
+  p->set_command(write ? ::tlm::TLM_WRITE_COMMAND : ::tlm::TLM_READ_COMMAND);
+  p->set_address(address);
+  p->set_data_ptr(data);
+  p->set_data_length(length);
+  p->set_streaming_width(length);
+  initiator_socket->b_transport(*p, delay);
+  status = p->get_response_status();
+  p->release();
+  if (status != ::tlm::TLM_OK_RESPONSE)
+    return false;
+  (write ? stats_.memory_bytes_written : stats_.memory_bytes_read) += length;
+  return true;
+}
+
+bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t length, bool write,
+                       TrafficClass traffic, sc_core::sc_time& delay,
+                       ::tlm::tlm_response_status& status) {
+  const std::uint64_t line_number = address / config_.line_bytes;
+  const std::uint32_t offset = static_cast<std::uint32_t>(address % config_.line_bytes);
+  const std::size_t set = line_number % sets_;
+  const std::uint64_t tag = line_number / sets_;
+  delay += cyclesToTime(config_.hit_cycles);
+
+  std::size_t index = lines_.size();
+  for (std::size_t way = 0; way < config_.ways; ++way) {
+    const Line& l = lines_[lineIndex(set, way)];
+    if (l.valid && l.tag == tag)
+      index = lineIndex(set, way);
+  }
+  const bool hit = index != lines_.size();
+  if (write) {
+    ++(hit ? stats_.write_hits : stats_.write_misses);
+  } else {
+    ++(hit ? stats_.read_hits : stats_.read_misses);
+  }
+
+  if (!hit) {
+    if (write && !config_.write_allocate) {
+      return memoryTransfer(true, address, data, length, traffic, delay, status);
+    }
+    // Victim: an invalid way, else the least recently used.
+    index = lineIndex(set, 0);
+    for (std::size_t way = 0; way < config_.ways; ++way) {
+      const std::size_t i = lineIndex(set, way);
+      if (!lines_[i].valid) {
+        index = i;
+        break;
+      }
+      if (lines_[i].last_use < lines_[index].last_use)
+        index = i;
+    }
+    Line& victim = lines_[index];
+    const std::uint64_t line_base = line_number * config_.line_bytes;
+    if (victim.valid && victim.dirty) {
+      const std::uint64_t victim_base = (victim.tag * sets_ + set) * config_.line_bytes;
+      ++stats_.writebacks;
+      if (!memoryTransfer(true, victim_base, lineData(index), config_.line_bytes, victim.traffic,
+                          delay, status)) {
+        return false;
+      }
+    }
+    victim = Line{};
+    // A write that covers the whole line needs no fill.
+    if (!(write && length == config_.line_bytes)) {
+      ++stats_.fills;
+      if (!memoryTransfer(false, line_base, lineData(index), config_.line_bytes, traffic, delay,
+                          status)) {
+        return false;
+      }
+    }
+    victim.valid = true;
+    victim.tag = tag;
+    victim.traffic = traffic;
+  }
+
+  Line& line = lines_[index];
+  line.last_use = ++use_clock_;
+  if (write) {
+    std::memcpy(lineData(index) + offset, data, length);
+    if (config_.write_back) {
+      line.dirty = true;
+    } else if (!memoryTransfer(true, address, data, length, traffic, delay, status)) {
+      return false;
+    }
+  } else {
+    std::memcpy(data, lineData(index) + offset, length);
+  }
+  return true;
+}
+
+void Cache::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
+  const PayloadCheck check = checkPayloadShape(p);
+  if (check.reason) {
+    refuse(name(), p, check);
+    return;
+  }
+  const TrafficClass traffic = trafficClassOf(p);
+  const bool write = p.is_write();
+  std::uint64_t address = p.get_address();
+  unsigned char* data = p.get_data_ptr();
+  std::uint32_t remaining = p.get_data_length();
+  ::tlm::tlm_response_status status = ::tlm::TLM_OK_RESPONSE;
+  while (remaining > 0) {
+    const std::uint32_t in_line =
+        config_.line_bytes - static_cast<std::uint32_t>(address % config_.line_bytes);
+    const std::uint32_t n = std::min(remaining, in_line);
+    if (!accessLine(address, data, n, write, traffic, delay, status)) {
+      p.set_response_status(status);
+      return;
+    }
+    address += n;
+    data += n;
+    remaining -= n;
+  }
+  (write ? stats_.bytes_written : stats_.bytes_read)[static_cast<std::size_t>(traffic)] +=
+      p.get_data_length();
+  p.set_response_status(::tlm::TLM_OK_RESPONSE);
+}
+
+unsigned int Cache::transport_dbg(::tlm::tlm_generic_payload& p) {
+  const unsigned int n = initiator_socket->transport_dbg(p);
+  if (p.get_response_status() != ::tlm::TLM_OK_RESPONSE)
+    return n;
+  // Cached lines hold the latest data: overlay them on reads, update them on writes.
+  const std::uint64_t begin = p.get_address(), end = begin + p.get_data_length();
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    const Line& l = lines_[i];
+    if (!l.valid)
+      continue;
+    const std::size_t set = i / config_.ways;
+    const std::uint64_t base = (l.tag * sets_ + set) * config_.line_bytes;
+    const std::uint64_t lo = std::max(begin, base), hi = std::min(end, base + config_.line_bytes);
+    if (lo >= hi)
+      continue;
+    unsigned char* cached = lineData(i) + (lo - base);
+    unsigned char* payload = p.get_data_ptr() + (lo - begin);
+    if (p.is_read()) {
+      std::memcpy(payload, cached, hi - lo);
+    } else {
+      std::memcpy(cached, payload, hi - lo);
+    }
+  }
+  return n;
+}
+
+void Cache::flush(sc_core::sc_time& delay) {
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    Line& l = lines_[i];
+    if (!l.valid || !l.dirty)
+      continue;
+    const std::size_t set = i / config_.ways;
+    const std::uint64_t base = (l.tag * sets_ + set) * config_.line_bytes;
+    ::tlm::tlm_response_status status;
+    ++stats_.writebacks;
+    if (!memoryTransfer(true, base, lineData(i), config_.line_bytes, l.traffic, delay, status)) {
+      SC_REPORT_ERROR(name(), "memory refused a write-back during flush");
+      return;
+    }
+    l.dirty = false;
+  }
+}
+
+void Cache::invalidate() {
+  for (Line& l : lines_)
+    l = Line{};
+}
+
+}  // namespace hsvsim::mem

@@ -1,0 +1,88 @@
+#include "tlm/router.h"
+
+#include <algorithm>
+#include <string>
+
+#include "tlm/payload_checks.h"
+
+namespace hsvsim::mem {
+
+Router::Router(const sc_core::sc_module_name& name, MemoryMap map)
+    : sc_core::sc_module(name),
+      target_socket("target_socket"),
+      initiator_socket("initiator_socket"),
+      map_(std::move(map)) {
+  target_socket.register_b_transport(this, &Router::b_transport);
+  target_socket.register_transport_dbg(this, &Router::transport_dbg);
+  target_socket.register_get_direct_mem_ptr(this, &Router::get_direct_mem_ptr);
+  initiator_socket.register_invalidate_direct_mem_ptr(this, &Router::invalidate_direct_mem_ptr);
+}
+
+void Router::end_of_elaboration() {
+  transactions_.assign(static_cast<std::size_t>(target_socket.size()), 0);
+  for (const MemoryRegion& r : map_.regions()) {
+    if (r.target >= static_cast<unsigned>(initiator_socket.size())) {
+      SC_REPORT_ERROR(name(), ("memory_map." + r.name + ": target " + std::to_string(r.target) +
+                               " is not bound")
+                                  .c_str());
+    }
+  }
+}
+
+std::uint64_t Router::transactions(unsigned initiator) const {
+  return initiator < transactions_.size() ? transactions_[initiator] : 0;
+}
+
+const MemoryRegion* Router::decode(::tlm::tlm_generic_payload& p) {
+  const MemoryRegion* region = map_.find(p.get_address());
+  if (!region) {
+    ++decode_errors_;
+    refuse(name(), p, {::tlm::TLM_ADDRESS_ERROR_RESPONSE, "address in no region"});
+    return nullptr;
+  }
+  if (p.get_data_length() > region->end() - p.get_address()) {
+    ++decode_errors_;
+    refuse(name(), p,
+           {::tlm::TLM_BURST_ERROR_RESPONSE, "transaction crossing the end of its region"});
+    return nullptr;
+  }
+  return region;
+}
+
+void Router::b_transport(int id, ::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
+  ++transactions_[static_cast<std::size_t>(id)];
+  const MemoryRegion* region = decode(p);
+  if (!region)
+    return;
+  initiator_socket[static_cast<int>(region->target)]->b_transport(p, delay);
+}
+
+unsigned int Router::transport_dbg(int, ::tlm::tlm_generic_payload& p) {
+  const MemoryRegion* region = decode(p);
+  if (!region)
+    return 0;
+  return initiator_socket[static_cast<int>(region->target)]->transport_dbg(p);
+}
+
+bool Router::get_direct_mem_ptr(int, ::tlm::tlm_generic_payload& p, ::tlm::tlm_dmi& dmi) {
+  const MemoryRegion* region = map_.find(p.get_address());
+  if (!region)
+    return false;
+  const bool granted =
+      initiator_socket[static_cast<int>(region->target)]->get_direct_mem_ptr(p, dmi);
+  // The grant may not reach beyond the region: clip it, moving the pointer along.
+  if (dmi.get_start_address() < region->base) {
+    dmi.set_dmi_ptr(dmi.get_dmi_ptr() + (region->base - dmi.get_start_address()));
+    dmi.set_start_address(region->base);
+  }
+  dmi.set_end_address(std::min<sc_dt::uint64>(dmi.get_end_address(), region->end() - 1));
+  return granted;
+}
+
+void Router::invalidate_direct_mem_ptr(int, sc_dt::uint64 start, sc_dt::uint64 end) {
+  for (int i = 0; i < static_cast<int>(target_socket.size()); ++i) {
+    target_socket[i]->invalidate_direct_mem_ptr(start, end);
+  }
+}
+
+}  // namespace hsvsim::mem

@@ -1,0 +1,47 @@
+#pragma once
+// Interconnect between the units (any number of initiators) and the memory-side targets
+// (caches, the DRAM), decoding addresses with a MemoryMap. Targets see the global address.
+// A decode miss gets TLM_ADDRESS_ERROR_RESPONSE, a transaction crossing the end of its
+// region TLM_BURST_ERROR_RESPONSE, both with a warning. DMI ranges are clipped to the
+// region, and invalidations from any target reach every initiator.
+
+#include <cstdint>
+#include <vector>
+
+#include <tlm_utils/multi_passthrough_initiator_socket.h>
+#include <tlm_utils/multi_passthrough_target_socket.h>
+#include <systemc>
+#include <tlm>
+
+#include "tlm/memory_map.h"
+
+namespace hsvsim::mem {
+
+class Router : public sc_core::sc_module {
+ public:
+  tlm_utils::multi_passthrough_target_socket<Router> target_socket;        // from units
+  tlm_utils::multi_passthrough_initiator_socket<Router> initiator_socket;  // to memory
+
+  Router(const sc_core::sc_module_name& name, MemoryMap map);
+  Router(const Router&) = delete;
+  Router& operator=(const Router&) = delete;
+
+  const MemoryMap& memoryMap() const { return map_; }
+  std::uint64_t transactions(unsigned initiator) const;
+  std::uint64_t decodeErrors() const { return decode_errors_; }
+
+ private:
+  void b_transport(int id, ::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
+  unsigned int transport_dbg(int id, ::tlm::tlm_generic_payload& payload);
+  bool get_direct_mem_ptr(int id, ::tlm::tlm_generic_payload& payload, ::tlm::tlm_dmi& dmi);
+  void invalidate_direct_mem_ptr(int id, sc_dt::uint64 start, sc_dt::uint64 end);
+  void end_of_elaboration() override;
+  // The region serving the payload, or null after setting the error response.
+  const MemoryRegion* decode(::tlm::tlm_generic_payload& payload);
+
+  MemoryMap map_;
+  std::vector<std::uint64_t> transactions_;
+  std::uint64_t decode_errors_ = 0;
+};
+
+}  // namespace hsvsim::mem
