@@ -1,8 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per test file (one elaboration per process once SystemC is in), each
-# test with a timeout.
+# One executable per test file, each test with a timeout. CTest runs every test in a
+# process of its own, which also keeps to SystemC's one elaboration per process.
 function(hsvsim_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_TIMEOUT)
@@ -13,10 +13,23 @@ function(hsvsim_add_test name)
   gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Tests that link SystemC: sc_main from the harness runs GoogleTest and turns SystemC
+# warnings and errors into failures.
+function(hsvsim_add_systemc_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 120)
+  endif()
+  add_executable(${name} ${ARG_SOURCES} support/systemc_test_main.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} hsvsim_test_support GTest::gtest)
+  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 60)
+endfunction()
+
 add_library(hsvsim_test_support STATIC support/test_frames.cpp)
 target_link_libraries(hsvsim_test_support PUBLIC hsvsim_stimuli GTest::gtest)
 target_include_directories(hsvsim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
+# Golden model and stimuli
 hsvsim_add_test(rasterization_test SOURCES golden/rasterization_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(clipping_test SOURCES golden/clipping_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(tile_tests_test SOURCES golden/tile_tests_test.cpp LIBS hsvsim_golden)
@@ -32,19 +45,9 @@ hsvsim_add_test(cli_test SOURCES testbench/cli_test.cpp LIBS hsvsim_report)
 target_compile_definitions(cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
 add_dependencies(cli_test hsvsim)
 
-hsvsim_add_test(dram_timing_model_test SOURCES tlm/dram_timing_model_test.cpp LIBS hsvsim_tlm)
-
-# SystemC tests: sc_main from the harness runs GoogleTest; one test per process via CTest.
-function(hsvsim_add_systemc_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
-  if(NOT ARG_TIMEOUT)
-    set(ARG_TIMEOUT 120)
-  endif()
-  add_executable(${name} ${ARG_SOURCES} support/systemc_test_main.cpp)
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} hsvsim_test_support GTest::gtest)
-  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 60)
-endfunction()
-
+# TLM memory system
+hsvsim_add_systemc_test(dram_timing_model_test SOURCES tlm/dram_timing_model_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(dram_test SOURCES tlm/dram_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(router_test SOURCES tlm/router_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(cache_test SOURCES tlm/cache_test.cpp LIBS hsvsim_tlm)
+hsvsim_add_systemc_test(memory_config_test SOURCES tlm/memory_config_test.cpp LIBS hsvsim_tlm)

@@ -3,8 +3,10 @@ add_library(hsvsim_tlm
   dram_config.cpp
   cache.cpp
   dram_timing_model.cpp
+  memory_config.cpp
   memory_map.cpp
   router.cpp
   payload_pool.cpp
-  sparse_memory.cpp)
-target_link_libraries(hsvsim_tlm PUBLIC hsvsim_options PkgConfig::SYSTEMC)
+  sparse_memory.cpp
+  statistics.cpp)
+target_link_libraries(hsvsim_tlm PUBLIC hsvsim_options PkgConfig::SYSTEMC nlohmann_json::nlohmann_json)

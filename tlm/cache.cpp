@@ -208,6 +208,29 @@ void Cache::flush(sc_core::sc_time& delay) {
   }
 }
 
+std::vector<Statistic> Cache::statistics() const {
+  std::vector<Statistic> out;
+  for (std::size_t c = 0; c < kTrafficClassCount; ++c) {
+    const std::string cls(trafficClassName(static_cast<TrafficClass>(c)));
+    out.push_back({"bytes_read." + cls, "bytes", "bytes the units read for " + cls + " traffic",
+                   static_cast<double>(stats_.bytes_read[c])});
+    out.push_back({"bytes_written." + cls, "bytes", "bytes the units wrote for " + cls + " traffic",
+                   static_cast<double>(stats_.bytes_written[c])});
+  }
+  auto add = [&](const char* name, const char* unit, const char* what, std::uint64_t v) {
+    out.push_back({name, unit, what, static_cast<double>(v)});
+  };
+  add("read_hits", "accesses", "line accesses of reads that hit", stats_.read_hits);
+  add("read_misses", "accesses", "line accesses of reads that missed", stats_.read_misses);
+  add("write_hits", "accesses", "line accesses of writes that hit", stats_.write_hits);
+  add("write_misses", "accesses", "line accesses of writes that missed", stats_.write_misses);
+  add("fills", "lines", "lines read from memory", stats_.fills);
+  add("writebacks", "lines", "dirty lines written back to memory", stats_.writebacks);
+  add("memory_bytes_read", "bytes", "bytes read from memory", stats_.memory_bytes_read);
+  add("memory_bytes_written", "bytes", "bytes written to memory", stats_.memory_bytes_written);
+  return out;
+}
+
 void Cache::invalidate() {
   for (Line& l : lines_)
     l = Line{};

@@ -16,6 +16,7 @@
 #include <tlm>
 
 #include "tlm/payload_pool.h"
+#include "tlm/statistics.h"
 #include "tlm/traffic_class.h"
 
 namespace hsvsim::mem {
@@ -40,7 +41,7 @@ struct CacheStats {
   std::uint64_t memory_bytes_read = 0, memory_bytes_written = 0;                // downstream
 };
 
-class Cache : public sc_core::sc_module {
+class Cache : public sc_core::sc_module, public StatisticsSource {
  public:
   tlm_utils::simple_target_socket<Cache> target_socket;
   tlm_utils::simple_initiator_socket<Cache> initiator_socket;
@@ -57,6 +58,7 @@ class Cache : public sc_core::sc_module {
   const CacheConfig& config() const { return config_; }
   const CacheStats& stats() const { return stats_; }
   sc_core::sc_time cyclesToTime(std::uint64_t cycles) const;
+  std::vector<Statistic> statistics() const override;
 
  private:
   struct Line {

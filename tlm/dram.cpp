@@ -91,6 +91,39 @@ bool Dram::get_direct_mem_ptr(::tlm::tlm_generic_payload& p, ::tlm::tlm_dmi& dmi
   return true;
 }
 
+std::vector<Statistic> Dram::statistics() const {
+  std::vector<Statistic> out;
+  std::uint64_t total = 0;
+  for (std::size_t c = 0; c < kTrafficClassCount; ++c) {
+    const std::string cls(trafficClassName(static_cast<TrafficClass>(c)));
+    out.push_back({"bytes_read." + cls, "bytes", "bytes read for " + cls + " traffic",
+                   static_cast<double>(bytes_read_[c])});
+    out.push_back({"bytes_written." + cls, "bytes", "bytes written for " + cls + " traffic",
+                   static_cast<double>(bytes_written_[c])});
+    total += bytes_read_[c] + bytes_written_[c];
+  }
+  const DramChannelStats t = timing_.totals();
+  out.push_back(
+      {"row_hits", "bursts", "bursts served from an open row", static_cast<double>(t.row_hits)});
+  out.push_back({"row_misses", "bursts", "bursts that activated a row in an idle bank",
+                 static_cast<double>(t.row_misses)});
+  out.push_back({"row_conflicts", "bursts", "bursts that closed another open row first",
+                 static_cast<double>(t.row_conflicts)});
+  out.push_back({"refreshes", "count", "refresh operations, summed over channels",
+                 static_cast<double>(t.refreshes)});
+  const double busy_s = cyclesToTime(t.data_busy_cycles).to_seconds();
+  out.push_back({"data_bus_busy", "s", "data-bus busy time summed over channels", busy_s});
+  const double elapsed = sc_core::sc_time_stamp().to_seconds();
+  const double achieved = elapsed > 0.0 ? static_cast<double>(total) / elapsed : 0.0;
+  out.push_back(
+      {"bandwidth_achieved", "bytes/s", "bytes moved over simulated time so far", achieved});
+  out.push_back({"bandwidth_peak", "bytes/s", "peak bandwidth of all channels",
+                 config_.peakBytesPerSecond()});
+  out.push_back({"refusals", "count", "transactions refused with an error response",
+                 static_cast<double>(refusals_)});
+  return out;
+}
+
 void Dram::releaseMemory() {
   memory_ = SparseMemory(config_.capacity_bytes);
   target_socket->invalidate_direct_mem_ptr(0, ~sc_dt::uint64{0});

@@ -14,11 +14,12 @@
 #include "tlm/dram_config.h"
 #include "tlm/dram_timing_model.h"
 #include "tlm/sparse_memory.h"
+#include "tlm/statistics.h"
 #include "tlm/traffic_class.h"
 
 namespace hsvsim::mem {
 
-class Dram : public sc_core::sc_module {
+class Dram : public sc_core::sc_module, public StatisticsSource {
  public:
   tlm_utils::simple_target_socket<Dram> target_socket;
 
@@ -41,6 +42,10 @@ class Dram : public sc_core::sc_module {
     return bytes_written_[static_cast<std::size_t>(c)];
   }
   std::uint64_t refusals() const { return refusals_; }
+
+  // Bytes per traffic class, row hits / misses / conflicts, refreshes, data-bus busy time
+  // and the bandwidth achieved up to now against the peak.
+  std::vector<Statistic> statistics() const override;
 
  private:
   void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);

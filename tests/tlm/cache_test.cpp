@@ -9,6 +9,7 @@
 #include "tlm/cache.h"
 #include "tlm/dram.h"
 #include "tlm/router.h"
+#include "tlm/statistics.h"
 
 namespace hsvsim::mem {
 namespace {
@@ -204,6 +205,39 @@ TEST(Cache, RefusesByteEnables) {
   });
   sc_core::sc_start();
   EXPECT_EQ(status, ::tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE);
+}
+
+TEST(Cache, StatisticsCountBytesPerClassAtTheCacheAndTheDram) {
+  Bench b(directMapped(), [](ScriptedInitiator& i) {
+    std::vector<unsigned char> x(16);
+    i.transact(::tlm::TLM_READ_COMMAND, 0x000, x, sc_core::SC_ZERO_TIME, TrafficClass::Psv);
+    i.transact(::tlm::TLM_WRITE_COMMAND, 0x100, x, sc_core::SC_ZERO_TIME, TrafficClass::Psv);
+  });
+  sc_core::sc_start();
+  const auto stats = collectStatistics();
+  auto value = [&](const std::string& module, const std::string& name) {
+    for (const auto& m : stats) {
+      if (m.module != module)
+        continue;
+      for (const auto& s : m.entries) {
+        if (s.name == name)
+          return s.value;
+      }
+    }
+    ADD_FAILURE() << module << " has no statistic " << name;
+    return -1.0;
+  };
+  EXPECT_EQ(value("cache", "bytes_read.psv"), 16.0);
+  EXPECT_EQ(value("cache", "bytes_written.psv"), 16.0);
+  // The cache filled two lines (the write allocates) with psv traffic.
+  EXPECT_EQ(value("dram", "bytes_read.psv"), 128.0);
+  // Four 32-byte bursts in one DRAM row: the first opens it.
+  EXPECT_EQ(value("dram", "row_misses"), 1.0);
+  EXPECT_EQ(value("dram", "row_hits"), 3.0);
+  EXPECT_GT(value("dram", "bandwidth_peak"), 2.3e10);
+  const auto json = statisticsJson(stats);
+  EXPECT_EQ(json["dram"]["row_hits"]["unit"], "bursts");
+  EXPECT_FALSE(json["cache"]["fills"]["description"].get<std::string>().empty());
 }
 
 TEST(CacheConfig, ValidationNamesTheKey) {
