@@ -5,3 +5,6 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_executable(golden_bench golden_bench.cpp ${PROJECT_SOURCE_DIR}/tests/support/osmesa_stencil_renderer.cpp)
 target_include_directories(golden_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(golden_bench PRIVATE hsvsim_stimuli benchmark::benchmark PkgConfig::OSMESA)
+
+add_executable(tlm_bench tlm_bench.cpp)
+target_link_libraries(tlm_bench PRIVATE hsvsim_tlm benchmark::benchmark)
