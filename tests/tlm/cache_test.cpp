@@ -240,6 +240,42 @@ TEST(Cache, StatisticsCountBytesPerClassAtTheCacheAndTheDram) {
   EXPECT_FALSE(json["cache"]["fills"]["description"].get<std::string>().empty());
 }
 
+TEST(Cache, InvalidateDropsLinesWithoutWritingThemBack) {
+  Bench b(directMapped(), [](ScriptedInitiator& i) { write(i, 0x0, 0x77); });
+  sc_core::sc_start();
+  b.cache.invalidate();
+  sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+  b.cache.flush(delay);
+  EXPECT_EQ(b.cache.stats().writebacks, 0u);
+  EXPECT_EQ(delay, sc_core::SC_ZERO_TIME);
+  unsigned char byte = 1;
+  b.dram.memory().read(0x0, &byte, 1);
+  EXPECT_EQ(byte, 0);
+}
+
+TEST(PayloadPool, RecyclesPayloadsAndTheirExtension) {
+  PayloadPool pool;
+  ::tlm::tlm_generic_payload* first = pool.acquire(TrafficClass::Stencil, 3);
+  EXPECT_EQ(trafficClassOf(*first), TrafficClass::Stencil);
+  EXPECT_EQ(first->get_extension<TrafficExtension>()->requester_id, 3u);
+  first->release();
+  for (int i = 0; i < 1000; ++i) {
+    ::tlm::tlm_generic_payload* p = pool.acquire(TrafficClass::Depth, 1);
+    EXPECT_EQ(p, first);
+    EXPECT_EQ(trafficClassOf(*p), TrafficClass::Depth);
+    EXPECT_EQ(p->get_response_status(), ::tlm::TLM_INCOMPLETE_RESPONSE);
+    p->release();
+  }
+  EXPECT_EQ(pool.allocated(), 1u);
+  ::tlm::tlm_generic_payload* a = pool.acquire(TrafficClass::Psv, 0);
+  ::tlm::tlm_generic_payload* b = pool.acquire(TrafficClass::Psv, 0);
+  EXPECT_NE(a, b);
+  a->release();
+  b->release();
+  EXPECT_EQ(pool.allocated(), 2u);
+  EXPECT_EQ(pool.available(), 2u);
+}
+
 TEST(CacheConfig, ValidationNamesTheKey) {
   CacheConfig c;
   c.size_bytes = 3000;
