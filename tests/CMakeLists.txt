@@ -22,7 +22,10 @@ function(hsvsim_add_systemc_test name)
   endif()
   add_executable(${name} ${ARG_SOURCES} support/systemc_test_main.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} hsvsim_test_support GTest::gtest)
-  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 60)
+  # LeakSanitizer crashes scanning SystemC's coroutine stacks at exit; AddressSanitizer
+  # and UBSan still check these tests in the sanitizer build.
+  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT
+                       "ASAN_OPTIONS=detect_leaks=0" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_library(hsvsim_test_support STATIC support/test_frames.cpp)
