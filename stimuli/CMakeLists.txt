@@ -1,7 +1,8 @@
 add_library(hsvsim_stimuli
   frame_assembler.cpp
+  gltf_model.cpp
   procedural_stream.cpp
   shadow_volume_builder.cpp
   stream_reader.cpp
   stream_writer.cpp)
-target_link_libraries(hsvsim_stimuli PUBLIC hsvsim_golden)
+target_link_libraries(hsvsim_stimuli PUBLIC hsvsim_golden PRIVATE TinyGLTF::TinyGLTF)
