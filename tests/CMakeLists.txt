@@ -54,3 +54,6 @@ hsvsim_add_systemc_test(dram_test SOURCES tlm/dram_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(router_test SOURCES tlm/router_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(cache_test SOURCES tlm/cache_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(memory_config_test SOURCES tlm/memory_config_test.cpp LIBS hsvsim_tlm)
+
+hsvsim_add_test(gltf_model_test SOURCES stimuli/gltf_model_test.cpp LIBS hsvsim_stimuli)
+target_compile_definitions(gltf_model_test PRIVATE HSVSIM_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")
