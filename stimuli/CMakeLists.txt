@@ -1,6 +1,8 @@
 add_library(hsvsim_stimuli
   frame_assembler.cpp
   gltf_model.cpp
+  frame_builder.cpp
+  mesh_shadow_volume.cpp
   procedural_stream.cpp
   shadow_volume_builder.cpp
   stream_reader.cpp

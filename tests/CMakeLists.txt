@@ -57,3 +57,5 @@ hsvsim_add_systemc_test(memory_config_test SOURCES tlm/memory_config_test.cpp LI
 
 hsvsim_add_test(gltf_model_test SOURCES stimuli/gltf_model_test.cpp LIBS hsvsim_stimuli)
 target_compile_definitions(gltf_model_test PRIVATE HSVSIM_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")
+hsvsim_add_test(mesh_shadow_volume_test SOURCES stimuli/mesh_shadow_volume_test.cpp LIBS hsvsim_stimuli TIMEOUT 300)
+target_compile_definitions(mesh_shadow_volume_test PRIVATE HSVSIM_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")

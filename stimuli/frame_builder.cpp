@@ -1,0 +1,84 @@
+#include "stimuli/frame_builder.h"
+
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "stimuli/mesh_shadow_volume.h"
+#include "stimuli/shadow_volume_builder.h"
+
+namespace hsvsim::stimuli {
+namespace {
+
+bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& tris) {
+  for (const auto& t : tris) {
+    for (const auto& v : t.v) {
+      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f))
+        return false;
+    }
+  }
+  return true;
+}
+
+std::vector<golden::ClipTriangle> toClip(const glm::mat4& vp,
+                                         const std::vector<std::array<glm::vec4, 3>>& world) {
+  std::vector<golden::ClipTriangle> out;
+  out.reserve(world.size());
+  for (const auto& t : world)
+    out.push_back({{vp * t[0], vp * t[1], vp * t[2]}});
+  return out;
+}
+
+}  // namespace
+
+glm::mat4 Camera::viewProjection(float aspect) const {
+  const float f = 1.0f / std::tan(0.5f * fovy_radians);
+  glm::mat4 p(0.0f);
+  p[0][0] = f / aspect;
+  p[1][1] = f;
+  p[2][2] = -1.0f;
+  p[2][3] = -1.0f;
+  p[3][2] = -2.0f * near;
+  return p * glm::lookAt(eye, target, up);
+}
+
+golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& camera,
+                         const glm::vec4& light, std::uint32_t width, std::uint32_t height,
+                         std::uint32_t index, VolumeMethod method) {
+  golden::Frame frame;
+  frame.index = index;
+  frame.width = width;
+  frame.height = height;
+  frame.light = light;
+  const glm::mat4 vp =
+      camera.viewProjection(static_cast<float>(width) / static_cast<float>(height));
+  frame.view_projection = vp;
+  for (const SceneMesh& m : meshes) {
+    for (const auto& t : m.mesh.triangles) {
+      frame.occluders.push_back({{vp * glm::vec4(m.mesh.positions[t[0]], 1.0f),
+                                  vp * glm::vec4(m.mesh.positions[t[1]], 1.0f),
+                                  vp * glm::vec4(m.mesh.positions[t[2]], 1.0f)}});
+    }
+  }
+  for (const SceneMesh& m : meshes) {
+    if (!m.casts)
+      continue;
+    // Decide on the capped volume, which bounds the uncapped one.
+    std::vector<golden::ClipTriangle> capped =
+        toClip(vp, meshShadowVolume(m.mesh, light, true).triangles);
+    if (capped.empty())
+      continue;
+    const bool zpass = method == VolumeMethod::ZPass ||
+                       (method == VolumeMethod::Automatic && clearOfNearPlane(capped));
+    golden::ShadowVolume v;
+    v.id = static_cast<std::uint32_t>(frame.volumes.size());
+    v.method = zpass ? golden::StencilMethod::ZPass : golden::StencilMethod::ZFail;
+    v.triangles =
+        zpass ? toClip(vp, meshShadowVolume(m.mesh, light, false).triangles) : std::move(capped);
+    v.bounds = clippedDepthRange(v.triangles, width, height);
+    frame.volumes.push_back(std::move(v));
+  }
+  return frame;
+}
+
+}  // namespace hsvsim::stimuli

@@ -1,0 +1,38 @@
+#pragma once
+// From world-space meshes, a camera and a light to a frame of the stream: every mesh is
+// an occluder, each caster gets its shadow volume, with Z-fail or Z-pass chosen per volume
+// (Z-pass only where the volume stays clear of the near plane) and depth bounds the golden
+// model's depth-bounds test can trust.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "golden/frame.h"
+#include "stimuli/gltf_model.h"
+
+namespace hsvsim::stimuli {
+
+enum class VolumeMethod { Automatic, ZFail, ZPass };
+
+struct Camera {
+  glm::vec3 eye{0.0f, 2.0f, 6.0f}, target{0.0f}, up{0.0f, 1.0f, 0.0f};
+  float fovy_radians = 0.9f;
+  float near = 0.1f;
+  // The view-projection with an infinite far plane (Everitt and Kilgard 2002).
+  glm::mat4 viewProjection(float aspect) const;
+};
+
+struct SceneMesh {
+  PosedMesh mesh;
+  bool casts = true;
+};
+
+golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& camera,
+                         const glm::vec4& light, std::uint32_t width, std::uint32_t height,
+                         std::uint32_t index, VolumeMethod method = VolumeMethod::Automatic);
+
+}  // namespace hsvsim::stimuli

@@ -1,0 +1,110 @@
+#include "stimuli/mesh_shadow_volume.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
+
+namespace hsvsim::stimuli {
+namespace {
+
+struct PositionKey {
+  std::array<std::uint32_t, 3> bits;
+  bool operator==(const PositionKey& o) const { return bits == o.bits; }
+};
+struct PositionHash {
+  std::size_t operator()(const PositionKey& k) const {
+    std::uint64_t h = 1469598103934665603ull;
+    for (std::uint32_t b : k.bits)
+      h = (h ^ b) * 1099511628211ull;
+    return static_cast<std::size_t>(h);
+  }
+};
+
+PositionKey keyOf(const glm::vec3& p) {
+  PositionKey k{};
+  for (int i = 0; i < 3; ++i) {
+    const float f = p[i] == 0.0f ? 0.0f : p[i];  // fold -0 into +0
+    std::memcpy(&k.bits[i], &f, 4);
+  }
+  return k;
+}
+
+// Away from the light, at infinity.
+glm::vec4 extrude(const glm::vec3& p, const glm::vec4& light) {
+  return light.w == 0.0f ? glm::vec4(-glm::vec3(light), 0.0f)
+                         : glm::vec4(p - glm::vec3(light) / light.w, 0.0f);
+}
+
+}  // namespace
+
+MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool caps) {
+  // Weld by exact position: the silhouette must not see seams of split normals or UVs.
+  std::unordered_map<PositionKey, std::uint32_t, PositionHash> ids;
+  std::vector<glm::vec3> welded;
+  std::vector<std::uint32_t> remap(mesh.positions.size());
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const auto [it, inserted] =
+        ids.emplace(keyOf(mesh.positions[i]), static_cast<std::uint32_t>(welded.size()));
+    if (inserted)
+      welded.push_back(mesh.positions[i]);
+    remap[i] = it->second;
+  }
+
+  MeshVolume out;
+  // Signed multiplicity of each undirected edge over the light-facing triangles: +1 for
+  // a use a->b with a < b, -1 for b->a.
+  std::unordered_map<std::uint64_t, int> multiplicity;
+  for (const auto& t : mesh.triangles) {
+    const std::uint32_t v[3] = {remap[t[0]], remap[t[1]], remap[t[2]]};
+    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2])
+      continue;
+    const glm::vec3 a = welded[v[0]], b = welded[v[1]], c = welded[v[2]];
+    const glm::vec3 normal = glm::cross(b - a, c - a);
+    const glm::vec3 to_light = light.w == 0.0f ? glm::vec3(light) : glm::vec3(light) / light.w - a;
+    const float facing = glm::dot(normal, to_light);
+    // Triangles facing away or edge-on add nothing: the light-facing ones bound the
+    // shadow (paper Section 2: the light cap is the caster itself).
+    if (!(facing > 0.0f))
+      continue;
+    if (caps) {
+      out.triangles.push_back({glm::vec4(a, 1.0f), glm::vec4(b, 1.0f), glm::vec4(c, 1.0f)});
+      ++out.light_cap;
+      if (light.w != 0.0f) {
+        out.triangles.push_back({extrude(a, light), extrude(c, light), extrude(b, light)});
+        ++out.dark_cap;
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t p = v[k], q = v[(k + 1) % 3];
+      const std::uint64_t key = p < q ? (std::uint64_t{p} << 32 | q) : (std::uint64_t{q} << 32 | p);
+      multiplicity[key] += p < q ? 1 : -1;
+    }
+  }
+  // Side quads, in a fixed order so that the same mesh gives the same stream.
+  std::vector<std::pair<std::uint64_t, int>> edges(multiplicity.begin(), multiplicity.end());
+  std::sort(edges.begin(), edges.end());
+  for (const auto& [key, m] : edges) {
+    if (m == 0)
+      continue;
+    std::uint32_t p = static_cast<std::uint32_t>(key >> 32), q = static_cast<std::uint32_t>(key);
+    if (m < 0)
+      std::swap(p, q);  // the light-facing triangles use the edge as p->q
+    for (int n = 0; n < std::abs(m); ++n) {
+      // As in sweptPolygonVolume: the side of edge p->q is (q, p, P') and (q, P', Q').
+      const glm::vec4 P(welded[p], 1.0f), Q(welded[q], 1.0f);
+      const glm::vec4 Pi = extrude(welded[p], light), Qi = extrude(welded[q], light);
+      out.triangles.push_back({Q, P, Pi});
+      ++out.sides;
+      if (light.w != 0.0f) {
+        out.triangles.push_back({Q, Pi, Qi});
+        ++out.sides;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace hsvsim::stimuli
