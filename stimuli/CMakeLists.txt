@@ -4,7 +4,11 @@ add_library(hsvsim_stimuli
   frame_builder.cpp
   mesh_shadow_volume.cpp
   procedural_stream.cpp
+  scene_description.cpp
   shadow_volume_builder.cpp
   stream_reader.cpp
-  stream_writer.cpp)
+  stream_writer.cpp
+  walkthrough.cpp)
 target_link_libraries(hsvsim_stimuli PUBLIC hsvsim_golden PRIVATE TinyGLTF::TinyGLTF)
+
+target_compile_definitions(hsvsim_stimuli PRIVATE HSVSIM_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

@@ -36,9 +36,9 @@ glm::mat4 Camera::viewProjection(float aspect) const {
   glm::mat4 p(0.0f);
   p[0][0] = f / aspect;
   p[1][1] = f;
-  p[2][2] = -1.0f;
+  p[2][2] = far_epsilon - 1.0f;
   p[2][3] = -1.0f;
-  p[3][2] = -2.0f * near;
+  p[3][2] = (far_epsilon - 2.0f) * near;
   return p * glm::lookAt(eye, target, up);
 }
 

@@ -22,7 +22,10 @@ struct Camera {
   glm::vec3 eye{0.0f, 2.0f, 6.0f}, target{0.0f}, up{0.0f, 1.0f, 0.0f};
   float fovy_radians = 0.9f;
   float near = 0.1f;
-  // The view-projection with an infinite far plane (Everitt and Kilgard 2002).
+  // 0: infinite far plane; a small epsilon (2.4e-7) nudges points at infinity just inside
+  // it (Everitt and Kilgard 2002), for depth buffers that cannot hold exactly 1.
+  float far_epsilon = 0.0f;
+  // The view-projection with an infinite (or nudged-infinite) far plane.
   glm::mat4 viewProjection(float aspect) const;
 };
 

@@ -8,6 +8,7 @@
 #include "stimuli/procedural_stream.h"
 #include "stimuli/stream_error.h"
 #include "stimuli/stream_reader.h"
+#include "stimuli/walkthrough.h"
 #include "testbench/figure1.h"
 #include "testbench/golden_run.h"
 #include "testbench/image_writer.h"
@@ -50,6 +51,29 @@ void writeFrameImages(const std::string& out, const golden::Frame& frame,
 
 }  // namespace
 
+bool parseFrameRange(const std::string& text, FrameRange& out) {
+  const auto dots = text.find("..");
+  auto parse = [](const std::string& s, std::uint32_t& v) {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) {
+      return false;
+    }
+    v = static_cast<std::uint32_t>(std::stoul(s));
+    return true;
+  };
+  bool ok;
+  if (dots == std::string::npos) {
+    ok = parse(text, out.first);
+    out.last = out.first;
+  } else {
+    ok = parse(text.substr(0, dots), out.first) && parse(text.substr(dots + 2), out.last);
+  }
+  if (!ok || out.last < out.first) {
+    std::cerr << "hsvsim: --frames '" << text << "' is not a range A..B with A <= B\n";
+    return false;
+  }
+  return true;
+}
+
 int runGoldenCommand(const GoldenCommandOptions& o) {
   if (!golden::isSupportedTileSize(o.tile_size)) {
     std::cerr << "hsvsim: --tile-size " << o.tile_size << " is not one of 4, 8, 16, 32\n";
@@ -66,15 +90,32 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
     return kExitOutput;
   }
 
-  GoldenRunner runner(o.algorithms, o.tile_size, o.z_compression,
-                      o.stream.empty() ? "built-in default stream" : o.stream);
+  const std::string source = !o.scene.empty()   ? "scene " + o.scene
+                             : o.stream.empty() ? "built-in default stream"
+                                                : o.stream;
+  GoldenRunner runner(o.algorithms, o.tile_size, o.z_compression, source);
   const FrameSink sink = [&](const golden::Frame& f, const golden::FrameContext& ctx,
                              const std::vector<golden::FrameResult>& results) {
     if (o.images)
       writeFrameImages(o.out_dir, f, ctx, results);
   };
   try {
-    if (o.stream.empty()) {
+    if (!o.scene.empty()) {
+      const stimuli::Walkthrough walk(stimuli::resolveScene(o.scene));
+      for (const std::string& w : walk.warnings())
+        std::cerr << "hsvsim: warning: " << w << "\n";
+      FrameRange range{0, walk.frameCount() - 1};
+      if (o.has_frames) {
+        if (o.frames.last >= walk.frameCount()) {
+          std::cerr << "hsvsim: --frames " << o.frames.first << ".." << o.frames.last << ": scene "
+                    << o.scene << " has frames 0.." << walk.frameCount() - 1 << "\n";
+          return kExitUsage;
+        }
+        range = o.frames;
+      }
+      for (std::uint32_t i = range.first; i <= range.last; ++i)
+        runner.addFrame(walk.frame(i), sink);
+    } else if (o.stream.empty()) {
       for (const golden::Frame& f : stimuli::makeDefaultStream())
         runner.addFrame(f, sink);
     } else {
@@ -84,6 +125,12 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
         runner.addFrame(f, sink);
     }
   } catch (const stimuli::StreamError& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const stimuli::SceneError& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const stimuli::GltfError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
   } catch (const std::runtime_error& e) {

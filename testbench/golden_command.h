@@ -10,8 +10,19 @@
 
 namespace hsvsim::testbench {
 
+// An inclusive range of frame indices, "A..B" on the command line.
+struct FrameRange {
+  std::uint32_t first = 0, last = 0;
+};
+
+// Parses "A..B" or "A"; false with a message on stderr otherwise.
+bool parseFrameRange(const std::string& text, FrameRange& out);
+
 struct GoldenCommandOptions {
   std::string stream;  // empty: the built-in default stream
+  std::string scene;   // a scene file or built-in scene name, instead of a stream
+  bool has_frames = false;
+  FrameRange frames;
   std::vector<golden::Algorithm> algorithms{golden::kAllAlgorithms.begin(),
                                             golden::kAllAlgorithms.end()};
   std::uint32_t tile_size = 8;

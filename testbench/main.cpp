@@ -7,8 +7,11 @@
 #include <CLI/CLI.hpp>
 
 #include "golden/algorithm.h"
+#include "stimuli/gltf_model.h"
 #include "stimuli/procedural_stream.h"
+#include "stimuli/scene_description.h"
 #include "stimuli/stream_writer.h"
+#include "stimuli/walkthrough.h"
 #include "testbench/golden_command.h"
 
 namespace {
@@ -36,6 +39,55 @@ bool parseAlgorithms(const std::vector<std::string>& keys,
   return true;
 }
 
+// `hsvsim stimuli`: a scene's frames, or the built-in default stream, to a stream file.
+int writeStimuli(const std::string& scene, const std::string& frames, const std::string& out) {
+  try {
+    std::vector<hsvsim::golden::Frame> built_in;
+    std::unique_ptr<hsvsim::stimuli::Walkthrough> walk;
+    hsvsim::testbench::FrameRange range;
+    if (scene.empty()) {
+      if (!frames.empty()) {
+        std::cerr << "hsvsim: --frames needs --scene\n";
+        return kExitUsage;
+      }
+    } else {
+      walk = std::make_unique<hsvsim::stimuli::Walkthrough>(hsvsim::stimuli::resolveScene(scene));
+      for (const std::string& w : walk->warnings())
+        std::cerr << "hsvsim: warning: " << w << "\n";
+      range = {0, walk->frameCount() - 1};
+      if (!frames.empty()) {
+        if (!hsvsim::testbench::parseFrameRange(frames, range))
+          return kExitUsage;
+        if (range.last >= walk->frameCount()) {
+          std::cerr << "hsvsim: --frames " << frames << ": scene " << scene << " has frames 0.."
+                    << walk->frameCount() - 1 << "\n";
+          return kExitUsage;
+        }
+      }
+    }
+    // Only now, with every argument checked, is the output opened.
+    hsvsim::stimuli::StreamWriter writer(out, hsvsim::stimuli::encodingForPath(out));
+    if (walk) {
+      for (std::uint32_t i = range.first; i <= range.last; ++i)
+        writer.write(walk->frame(i));
+    } else {
+      for (const auto& f : hsvsim::stimuli::makeDefaultStream())
+        writer.write(f);
+    }
+    writer.commit();
+  } catch (const hsvsim::stimuli::SceneError& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const hsvsim::stimuli::GltfError& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -44,10 +96,13 @@ int main(int argc, char** argv) {
 
   hsvsim::testbench::GoldenCommandOptions golden;
   std::vector<std::string> algorithm_keys{"all"};
+  std::string golden_frames;
   bool no_images = false;
-  CLI::App* golden_cmd = app.add_subcommand("golden", "Run a stream through the golden model");
-  golden_cmd->add_option("--stream", golden.stream,
-                         "Stream file (.hsvs or .hsvb); default: built-in");
+  CLI::App* golden_cmd =
+      app.add_subcommand("golden", "Run a stream or a scene through the golden model");
+  golden_cmd->add_option("--stream", golden.stream, "Stream file (.hsvs or .hsvb)");
+  golden_cmd->add_option("--scene", golden.scene, "Scene file or built-in scene name");
+  golden_cmd->add_option("--frames", golden_frames, "Frames A..B of the scene");
   golden_cmd->add_option("--algorithm", algorithm_keys, "bf, db, h, hdb or all")->delimiter(',');
   golden_cmd->add_option("--tile-size", golden.tile_size, "Tile size in pixels: 4, 8, 16 or 32");
   golden_cmd->add_option("--z-compression", golden.z_compression,
@@ -55,11 +110,13 @@ int main(int argc, char** argv) {
   golden_cmd->add_option("--out", golden.out_dir, "Output directory");
   golden_cmd->add_flag("--no-images", no_images, "Write no per-frame images");
 
-  std::string stimuli_out;
-  CLI::App* stimuli_cmd =
-      app.add_subcommand("stimuli", "Write the built-in default stream to a file");
+  std::string stimuli_out, stimuli_scene, stimuli_frames;
+  CLI::App* stimuli_cmd = app.add_subcommand(
+      "stimuli", "Write a scene's frames (or the built-in default stream) as a stream file");
   stimuli_cmd->add_option("-o,--output", stimuli_out, "Output stream (.hsvs text, .hsvb binary)")
       ->required();
+  stimuli_cmd->add_option("--scene", stimuli_scene, "Scene file or built-in scene name");
+  stimuli_cmd->add_option("--frames", stimuli_frames, "Frames A..B of the scene");
 
   try {
     app.parse(argc, argv);
@@ -68,19 +125,25 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitUsage;
   }
 
-  if (*stimuli_cmd) {
-    try {
-      hsvsim::stimuli::writeStream(stimuli_out, hsvsim::stimuli::makeDefaultStream());
-    } catch (const std::exception& e) {
-      std::cerr << "hsvsim: " << e.what() << "\n";
-      return kExitOutput;
-    }
-    return kExitOk;
-  }
+  if (*stimuli_cmd)
+    return writeStimuli(stimuli_scene, stimuli_frames, stimuli_out);
   if (*golden_cmd) {
     if (!parseAlgorithms(algorithm_keys, golden.algorithms))
       return kExitUsage;
     golden.images = !no_images;
+    if (!golden.scene.empty() && !golden.stream.empty()) {
+      std::cerr << "hsvsim: --scene and --stream exclude each other\n";
+      return kExitUsage;
+    }
+    if (!golden_frames.empty()) {
+      if (golden.scene.empty()) {
+        std::cerr << "hsvsim: --frames needs --scene\n";
+        return kExitUsage;
+      }
+      if (!hsvsim::testbench::parseFrameRange(golden_frames, golden.frames))
+        return kExitUsage;
+      golden.has_frames = true;
+    }
   }
   // With no subcommand: the default stream through every algorithm.
   return hsvsim::testbench::runGoldenCommand(golden);

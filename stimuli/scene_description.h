@@ -1,0 +1,79 @@
+#pragma once
+// Scene descriptions (docs/scene-format.md): glTF models placed by transforms and
+// procedural objects, camera and light paths, frame count, resolution and shadow options.
+// Parsing rejects unknown keys and bad values with errors that name the key.
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+
+#include "stimuli/frame_builder.h"
+
+namespace hsvsim::stimuli {
+
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CameraKey {
+  double time = 0.0;
+  glm::vec3 eye{0.0f, 2.0f, 6.0f}, target{0.0f}, up{0.0f, 1.0f, 0.0f};
+};
+
+struct LightKey {
+  double time = 0.0;
+  glm::vec3 value{0.0f, 10.0f, 0.0f};  // position (point) or direction towards the light
+};
+
+enum class ProceduralKind { None, Floor, Tiers, Boxes };
+
+struct SceneObject {
+  std::string model;  // path relative to the scene file's directory; empty for procedural
+  ProceduralKind procedural = ProceduralKind::None;
+  // Procedural parameters (see docs/scene-format.md for each kind).
+  float size = 10.0f;
+  int cells = 8;
+  int rings = 4, segments = 24;
+  float inner_radius = 4.0f, step_height = 0.4f, step_depth = 0.8f;
+  int count = 100;
+  std::uint64_t seed = 1;
+  float min_height = 0.5f, max_height = 3.0f;
+  // Placement
+  glm::vec3 position{0.0f};
+  float rotate_y_degrees = 0.0f;
+  float scale = 1.0f;
+  bool normalize = false;  // scale the model to unit height, standing on y = 0
+  // Animation
+  int animation = 0;
+  double time_offset = 0.0;
+  bool casts = true;
+};
+
+struct SceneDescription {
+  std::string name;
+  std::string directory;  // for model paths
+  std::uint32_t width = 1280, height = 1024;
+  std::uint32_t frames = 8;
+  double frame_time = 0.1;  // seconds of scene time between frames
+  float fovy_degrees = 50.0f;
+  float near = 0.1f;
+  bool nudged_far = false;
+  std::vector<CameraKey> camera_path;
+  bool directional_light = false;
+  std::vector<LightKey> light_path;
+  VolumeMethod method = VolumeMethod::Automatic;
+  std::vector<SceneObject> objects;
+};
+
+// `where` names the source in messages (a file name).
+SceneDescription parseSceneDescription(const nlohmann::json& document, const std::string& where,
+                                       const std::string& directory);
+SceneDescription loadSceneDescription(const std::string& path);
+
+}  // namespace hsvsim::stimuli

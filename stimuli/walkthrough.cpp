@@ -1,0 +1,222 @@
+#include "stimuli/walkthrough.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <glm/common.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace hsvsim::stimuli {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+std::uint64_t splitmix(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+float uniform(std::uint64_t& state, float lo, float hi) {
+  return lo + (hi - lo) * static_cast<float>(splitmix(state) >> 40) * (1.0f / 16777216.0f);
+}
+
+// A closed box from its 8 corners: lo and hi.
+void addBox(PosedMesh& m, const glm::vec3& lo, const glm::vec3& hi) {
+  const std::uint32_t b = static_cast<std::uint32_t>(m.positions.size());
+  for (int i = 0; i < 8; ++i) {
+    m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
+  }
+  // Outward, counter-clockwise faces.
+  const std::uint32_t f[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                                  {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  for (const auto& t : f) m.triangles.push_back({b + t[0], b + t[1], b + t[2]});
+}
+
+// A box as a prism between two quads of corners a (bottom) and a + height.
+void addPrism(PosedMesh& m, const std::array<glm::vec3, 4>& base, float height) {
+  const std::uint32_t b = static_cast<std::uint32_t>(m.positions.size());
+  for (const auto& p : base) m.positions.push_back(p);
+  for (const auto& p : base) m.positions.push_back(p + glm::vec3(0.0f, height, 0.0f));
+  // base is counter-clockwise seen from above.
+  m.triangles.push_back({b + 0, b + 2, b + 1});
+  m.triangles.push_back({b + 0, b + 3, b + 2});
+  m.triangles.push_back({b + 4, b + 5, b + 6});
+  m.triangles.push_back({b + 4, b + 6, b + 7});
+  for (std::uint32_t i = 0; i < 4; ++i) {
+    const std::uint32_t j = (i + 1) % 4;
+    m.triangles.push_back({b + i, b + j, b + 4 + j});
+    m.triangles.push_back({b + i, b + 4 + j, b + 4 + i});
+  }
+}
+
+PosedMesh makeProcedural(const SceneObject& o) {
+  PosedMesh m;
+  switch (o.procedural) {
+    case ProceduralKind::Floor: {
+      m.name = "floor";
+      const int n = o.cells;
+      for (int j = 0; j <= n; ++j) {
+        for (int i = 0; i <= n; ++i) {
+          m.positions.push_back({o.size * (static_cast<float>(i) / static_cast<float>(n) - 0.5f), 0.0f,
+                                 o.size * (static_cast<float>(j) / static_cast<float>(n) - 0.5f)});
+        }
+      }
+      for (int j = 0; j < n; ++j) {
+        for (int i = 0; i < n; ++i) {
+          const std::uint32_t a = static_cast<std::uint32_t>(j * (n + 1) + i);
+          const std::uint32_t row = static_cast<std::uint32_t>(n + 1);
+          // Counter-clockwise seen from above (+y).
+          m.triangles.push_back({a, a + row, a + row + 1});
+          m.triangles.push_back({a, a + row + 1, a + 1});
+        }
+      }
+      break;
+    }
+    case ProceduralKind::Tiers: {
+      m.name = "tiers";
+      for (int r = 0; r < o.rings; ++r) {
+        const float r0 = o.inner_radius + static_cast<float>(r) * o.step_depth, r1 = r0 + o.step_depth;
+        for (int s = 0; s < o.segments; ++s) {
+          // A half ring of seats facing the centre.
+          const float a0 = kPi * static_cast<float>(s) / static_cast<float>(o.segments);
+          const float a1 = kPi * static_cast<float>(s + 1) / static_cast<float>(o.segments);
+          const std::array<glm::vec3, 4> base = {
+              glm::vec3(r0 * std::cos(a0), 0.0f, -r0 * std::sin(a0)),
+              glm::vec3(r1 * std::cos(a0), 0.0f, -r1 * std::sin(a0)),
+              glm::vec3(r1 * std::cos(a1), 0.0f, -r1 * std::sin(a1)),
+              glm::vec3(r0 * std::cos(a1), 0.0f, -r0 * std::sin(a1))};
+          addPrism(m, base, static_cast<float>(r + 1) * o.step_height);
+        }
+      }
+      break;
+    }
+    case ProceduralKind::Boxes: {
+      m.name = "boxes";
+      std::uint64_t state = o.seed;
+      for (int i = 0; i < o.count; ++i) {
+        const float x = uniform(state, -0.5f, 0.5f) * o.size, z = uniform(state, -0.5f, 0.5f) * o.size;
+        const float w = uniform(state, 0.1f, 0.6f), d = uniform(state, 0.1f, 0.6f);
+        const float h = uniform(state, o.min_height, o.max_height);
+        const float lift = uniform(state, 0.0f, 1.0f) < 0.3f ? uniform(state, 0.2f, 2.0f) : 0.0f;
+        addBox(m, {x, lift, z}, {x + w, lift + h, z + d});
+      }
+      break;
+    }
+    case ProceduralKind::None:
+      break;
+  }
+  return m;
+}
+
+template <typename Key, typename Value>
+Value interpolate(const std::vector<Key>& path, double t, Value Key::*member) {
+  if (t <= path.front().time) return path.front().*member;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    if (t < path[i + 1].time) {
+      const float u = static_cast<float>((t - path[i].time) / (path[i + 1].time - path[i].time));
+      return path[i].*member + u * (path[i + 1].*member - path[i].*member);
+    }
+  }
+  return path.back().*member;
+}
+
+std::string scenesDirectory() { return HSVSIM_SCENES_DIR; }
+
+}  // namespace
+
+Walkthrough::Walkthrough(SceneDescription scene) : scene_(std::move(scene)) {
+  for (const SceneObject& o : scene_.objects) {
+    procedural_.push_back(makeProcedural(o));
+    if (o.model.empty() || models_.count(o.model)) continue;
+    const std::string path = (std::filesystem::path(scene_.directory) / o.model).string();
+    auto model = std::make_shared<GltfModel>(GltfModel::load(path));
+    warnings_.insert(warnings_.end(), model->warnings().begin(), model->warnings().end());
+    models_[o.model] = std::move(model);
+  }
+}
+
+std::vector<SceneMesh> Walkthrough::meshes(std::uint32_t index) const {
+  std::vector<SceneMesh> out;
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+    const SceneObject& o = scene_.objects[i];
+    std::vector<PosedMesh> parts;
+    float normalize = 1.0f;
+    glm::vec3 lift(0.0f);
+    if (o.model.empty()) {
+      parts.push_back(procedural_[i]);
+    } else {
+      const GltfModel& model = *models_.at(o.model);
+      const double duration = model.animationDuration(o.animation);
+      double t = o.time_offset + time(index);
+      if (duration > 0.0) t = std::fmod(std::fmod(t, duration) + duration, duration);
+      parts = model.pose(t, o.animation);
+      if (o.normalize) {
+        // Unit height standing on y = 0, from the bind pose so that animation keeps scale.
+        glm::vec3 lo(1e30f), hi(-1e30f);
+        for (const auto& m : model.pose(0.0, o.animation)) {
+          for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        }
+        normalize = hi.y > lo.y ? 1.0f / (hi.y - lo.y) : 1.0f;
+        lift = glm::vec3(-0.5f * (lo.x + hi.x), -lo.y, -0.5f * (lo.z + hi.z));
+      }
+    }
+    const glm::mat4 place = glm::translate(glm::mat4(1.0f), o.position) *
+                            glm::rotate(glm::mat4(1.0f), glm::radians(o.rotate_y_degrees),
+                                        glm::vec3(0.0f, 1.0f, 0.0f)) *
+                            glm::scale(glm::mat4(1.0f), glm::vec3(o.scale * normalize)) *
+                            glm::translate(glm::mat4(1.0f), lift);
+    for (PosedMesh& m : parts) {
+      for (auto& p : m.positions) p = glm::vec3(place * glm::vec4(p, 1.0f));
+      out.push_back({std::move(m), o.casts});
+    }
+  }
+  return out;
+}
+
+Camera Walkthrough::camera(std::uint32_t index) const {
+  Camera c;
+  const double t = time(index);
+  c.eye = interpolate(scene_.camera_path, t, &CameraKey::eye);
+  c.target = interpolate(scene_.camera_path, t, &CameraKey::target);
+  c.up = interpolate(scene_.camera_path, t, &CameraKey::up);
+  c.fovy_radians = scene_.fovy_degrees * kPi / 180.0f;
+  c.near = scene_.near;
+  c.far_epsilon = scene_.nudged_far ? 2.4e-7f : 0.0f;
+  return c;
+}
+
+glm::vec4 Walkthrough::light(std::uint32_t index) const {
+  const glm::vec3 v = interpolate(scene_.light_path, time(index), &LightKey::value);
+  return scene_.directional_light ? glm::vec4(glm::normalize(v), 0.0f) : glm::vec4(v, 1.0f);
+}
+
+golden::Frame Walkthrough::frame(std::uint32_t index) const {
+  return buildFrame(meshes(index), camera(index), light(index), scene_.width, scene_.height, index,
+                    scene_.method);
+}
+
+std::vector<std::string> builtInSceneNames() {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(scenesDirectory())) {
+    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+SceneDescription resolveScene(const std::string& file_or_name) {
+  if (std::filesystem::exists(file_or_name) && !std::filesystem::is_directory(file_or_name)) {
+    return loadSceneDescription(file_or_name);
+  }
+  const std::string builtin = scenesDirectory() + "/" + file_or_name + ".json";
+  if (file_or_name.find('/') == std::string::npos && std::filesystem::exists(builtin)) {
+    return loadSceneDescription(builtin);
+  }
+  std::string names;
+  for (const auto& n : builtInSceneNames()) names += (names.empty() ? "" : ", ") + n;
+  throw SceneError(file_or_name + ": no such scene file or built-in scene (built-in: " + names + ")");
+}
+
+}  // namespace hsvsim::stimuli
