@@ -17,12 +17,16 @@ class Parser {
     throw SceneError(where_ + ": " + key + ": " + what);
   }
 
-  void keys(const Json& j, const std::string& path, std::initializer_list<const char*> known) const {
-    if (!j.is_object()) fail(path.empty() ? "scene" : path, "expected an object");
+  void keys(const Json& j, const std::string& path,
+            std::initializer_list<const char*> known) const {
+    if (!j.is_object())
+      fail(path.empty() ? "scene" : path, "expected an object");
     for (const auto& [key, value] : j.items()) {
       bool ok = false;
-      for (const char* k : known) ok = ok || key == k;
-      if (!ok) fail(join(path, key), "unknown key");
+      for (const char* k : known)
+        ok = ok || key == k;
+      if (!ok)
+        fail(join(path, key), "unknown key");
     }
   }
 
@@ -31,7 +35,8 @@ class Parser {
   }
 
   double number(const Json& j, const std::string& key, double lo, double hi) const {
-    if (!j.is_number()) fail(key, "expected a number");
+    if (!j.is_number())
+      fail(key, "expected a number");
     const double v = j.get<double>();
     if (!std::isfinite(v) || v < lo || v > hi) {
       fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
@@ -39,27 +44,34 @@ class Parser {
     return v;
   }
 
-  std::int64_t integer(const Json& j, const std::string& key, std::int64_t lo, std::int64_t hi) const {
-    if (!j.is_number_integer()) fail(key, "expected an integer");
+  std::int64_t integer(const Json& j, const std::string& key, std::int64_t lo,
+                       std::int64_t hi) const {
+    if (!j.is_number_integer())
+      fail(key, "expected an integer");
     const std::int64_t v = j.get<std::int64_t>();
-    if (v < lo || v > hi) fail(key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+    if (v < lo || v > hi)
+      fail(key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
     return v;
   }
 
   glm::vec3 vec3(const Json& j, const std::string& key) const {
-    if (!j.is_array() || j.size() != 3) fail(key, "expected [x, y, z]");
+    if (!j.is_array() || j.size() != 3)
+      fail(key, "expected [x, y, z]");
     glm::vec3 v;
-    for (int i = 0; i < 3; ++i) v[i] = static_cast<float>(number(j[i], key, -1e6, 1e6));
+    for (int i = 0; i < 3; ++i)
+      v[i] = static_cast<float>(number(j[i], key, -1e6, 1e6));
     return v;
   }
 
   bool boolean(const Json& j, const std::string& key) const {
-    if (!j.is_boolean()) fail(key, "expected true or false");
+    if (!j.is_boolean())
+      fail(key, "expected true or false");
     return j.get<bool>();
   }
 
   std::string string(const Json& j, const std::string& key) const {
-    if (!j.is_string()) fail(key, "expected a string");
+    if (!j.is_string())
+      fail(key, "expected a string");
     return j.get<std::string>();
   }
 
@@ -72,27 +84,37 @@ class Parser {
 SceneDescription parseSceneDescription(const Json& j, const std::string& where,
                                        const std::string& directory) {
   const Parser p(where);
-  p.keys(j, "", {"name", "resolution", "frames", "frame_time", "camera", "light", "shadows", "objects"});
+  p.keys(j, "",
+         {"name", "resolution", "frames", "frame_time", "camera", "light", "shadows", "objects"});
   SceneDescription s;
   s.directory = directory;
-  if (j.contains("name")) s.name = p.string(j["name"], "name");
+  if (j.contains("name"))
+    s.name = p.string(j["name"], "name");
   if (j.contains("resolution")) {
     const Json& r = j["resolution"];
-    if (!r.is_array() || r.size() != 2) p.fail("resolution", "expected [width, height]");
+    if (!r.is_array() || r.size() != 2)
+      p.fail("resolution", "expected [width, height]");
     s.width = static_cast<std::uint32_t>(p.integer(r[0], "resolution", 1, 16384));
     s.height = static_cast<std::uint32_t>(p.integer(r[1], "resolution", 1, 16384));
   }
-  if (j.contains("frames")) s.frames = static_cast<std::uint32_t>(p.integer(j["frames"], "frames", 1, 100000));
-  if (j.contains("frame_time")) s.frame_time = p.number(j["frame_time"], "frame_time", 0.0, 3600.0);
+  if (j.contains("frames"))
+    s.frames = static_cast<std::uint32_t>(p.integer(j["frames"], "frames", 1, 100000));
+  if (j.contains("frame_time"))
+    s.frame_time = p.number(j["frame_time"], "frame_time", 0.0, 3600.0);
 
-  if (!j.contains("camera")) p.fail("camera", "missing");
+  if (!j.contains("camera"))
+    p.fail("camera", "missing");
   const Json& cam = j["camera"];
   p.keys(cam, "camera", {"fovy_degrees", "near", "far", "path"});
-  if (cam.contains("fovy_degrees")) s.fovy_degrees = static_cast<float>(p.number(cam["fovy_degrees"], "camera.fovy_degrees", 1.0, 170.0));
-  if (cam.contains("near")) s.near = static_cast<float>(p.number(cam["near"], "camera.near", 1e-4, 1e4));
+  if (cam.contains("fovy_degrees"))
+    s.fovy_degrees =
+        static_cast<float>(p.number(cam["fovy_degrees"], "camera.fovy_degrees", 1.0, 170.0));
+  if (cam.contains("near"))
+    s.near = static_cast<float>(p.number(cam["near"], "camera.near", 1e-4, 1e4));
   if (cam.contains("far")) {
     const std::string far = p.string(cam["far"], "camera.far");
-    if (far != "infinite" && far != "nudged") p.fail("camera.far", "expected \"infinite\" or \"nudged\"");
+    if (far != "infinite" && far != "nudged")
+      p.fail("camera.far", "expected \"infinite\" or \"nudged\"");
     s.nudged_far = far == "nudged";
   }
   if (!cam.contains("path") || !cam["path"].is_array() || cam["path"].empty()) {
@@ -103,22 +125,29 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     const Json& k = cam["path"][i];
     p.keys(k, key, {"time", "eye", "target", "up"});
     CameraKey c;
-    if (k.contains("time")) c.time = p.number(k["time"], key + ".time", 0.0, 1e6);
-    if (!k.contains("eye") || !k.contains("target")) p.fail(key, "needs eye and target");
+    if (k.contains("time"))
+      c.time = p.number(k["time"], key + ".time", 0.0, 1e6);
+    if (!k.contains("eye") || !k.contains("target"))
+      p.fail(key, "needs eye and target");
     c.eye = p.vec3(k["eye"], key + ".eye");
     c.target = p.vec3(k["target"], key + ".target");
-    if (k.contains("up")) c.up = p.vec3(k["up"], key + ".up");
-    if (c.eye == c.target) p.fail(key, "eye and target coincide");
-    if (!s.camera_path.empty() && c.time <= s.camera_path.back().time) p.fail(key + ".time", "must increase");
+    if (k.contains("up"))
+      c.up = p.vec3(k["up"], key + ".up");
+    if (c.eye == c.target)
+      p.fail(key, "eye and target coincide");
+    if (!s.camera_path.empty() && c.time <= s.camera_path.back().time)
+      p.fail(key + ".time", "must increase");
     s.camera_path.push_back(c);
   }
 
-  if (!j.contains("light")) p.fail("light", "missing");
+  if (!j.contains("light"))
+    p.fail("light", "missing");
   const Json& light = j["light"];
   p.keys(light, "light", {"type", "path"});
   if (light.contains("type")) {
     const std::string type = p.string(light["type"], "light.type");
-    if (type != "point" && type != "directional") p.fail("light.type", "expected \"point\" or \"directional\"");
+    if (type != "point" && type != "directional")
+      p.fail("light.type", "expected \"point\" or \"directional\"");
     s.directional_light = type == "directional";
   }
   if (!light.contains("path") || !light["path"].is_array() || light["path"].empty()) {
@@ -130,11 +159,15 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     const char* value_key = s.directional_light ? "direction" : "position";
     p.keys(k, key, {"time", value_key});
     LightKey l;
-    if (k.contains("time")) l.time = p.number(k["time"], key + ".time", 0.0, 1e6);
-    if (!k.contains(value_key)) p.fail(key, std::string("needs ") + value_key);
+    if (k.contains("time"))
+      l.time = p.number(k["time"], key + ".time", 0.0, 1e6);
+    if (!k.contains(value_key))
+      p.fail(key, std::string("needs ") + value_key);
     l.value = p.vec3(k[value_key], key + "." + value_key);
-    if (s.directional_light && l.value == glm::vec3(0.0f)) p.fail(key + ".direction", "must not be zero");
-    if (!s.light_path.empty() && l.time <= s.light_path.back().time) p.fail(key + ".time", "must increase");
+    if (s.directional_light && l.value == glm::vec3(0.0f))
+      p.fail(key + ".direction", "must not be zero");
+    if (!s.light_path.empty() && l.time <= s.light_path.back().time)
+      p.fail(key + ".time", "must increase");
     s.light_path.push_back(l);
   }
 
@@ -154,55 +187,84 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     }
   }
 
-  if (!j.contains("objects") || !j["objects"].is_array()) p.fail("objects", "expected an array");
+  if (!j.contains("objects") || !j["objects"].is_array())
+    p.fail("objects", "expected an array");
   for (std::size_t i = 0; i < j["objects"].size(); ++i) {
     const std::string key = "objects[" + std::to_string(i) + "]";
     const Json& o = j["objects"][i];
-    p.keys(o, key, {"model", "floor", "tiers", "boxes", "position", "rotate_y_degrees", "scale",
-                    "normalize", "animation", "time_offset", "casts"});
+    p.keys(o, key,
+           {"model", "floor", "tiers", "boxes", "position", "rotate_y_degrees", "scale",
+            "normalize", "split", "animation", "time_offset", "casts"});
     SceneObject obj;
-    const int kinds = o.contains("model") + o.contains("floor") + o.contains("tiers") + o.contains("boxes");
-    if (kinds != 1) p.fail(key, "needs exactly one of model, floor, tiers, boxes");
+    const int kinds =
+        o.contains("model") + o.contains("floor") + o.contains("tiers") + o.contains("boxes");
+    if (kinds != 1)
+      p.fail(key, "needs exactly one of model, floor, tiers, boxes");
     if (o.contains("model")) {
       obj.model = p.string(o["model"], key + ".model");
     } else if (o.contains("floor")) {
       obj.procedural = ProceduralKind::Floor;
       const Json& f = o["floor"];
       p.keys(f, key + ".floor", {"size", "cells"});
-      if (f.contains("size")) obj.size = static_cast<float>(p.number(f["size"], key + ".floor.size", 0.01, 1e5));
-      if (f.contains("cells")) obj.cells = static_cast<int>(p.integer(f["cells"], key + ".floor.cells", 1, 1000));
+      if (f.contains("size"))
+        obj.size = static_cast<float>(p.number(f["size"], key + ".floor.size", 0.01, 1e5));
+      if (f.contains("cells"))
+        obj.cells = static_cast<int>(p.integer(f["cells"], key + ".floor.cells", 1, 1000));
     } else if (o.contains("tiers")) {
       obj.procedural = ProceduralKind::Tiers;
       const Json& t = o["tiers"];
       const std::string k = key + ".tiers";
       p.keys(t, k, {"rings", "segments", "inner_radius", "step_height", "step_depth"});
-      if (t.contains("rings")) obj.rings = static_cast<int>(p.integer(t["rings"], k + ".rings", 1, 100));
-      if (t.contains("segments")) obj.segments = static_cast<int>(p.integer(t["segments"], k + ".segments", 3, 1000));
-      if (t.contains("inner_radius")) obj.inner_radius = static_cast<float>(p.number(t["inner_radius"], k + ".inner_radius", 0.01, 1e4));
-      if (t.contains("step_height")) obj.step_height = static_cast<float>(p.number(t["step_height"], k + ".step_height", 0.001, 1e3));
-      if (t.contains("step_depth")) obj.step_depth = static_cast<float>(p.number(t["step_depth"], k + ".step_depth", 0.001, 1e3));
+      if (t.contains("rings"))
+        obj.rings = static_cast<int>(p.integer(t["rings"], k + ".rings", 1, 100));
+      if (t.contains("segments"))
+        obj.segments = static_cast<int>(p.integer(t["segments"], k + ".segments", 3, 1000));
+      if (t.contains("inner_radius"))
+        obj.inner_radius =
+            static_cast<float>(p.number(t["inner_radius"], k + ".inner_radius", 0.01, 1e4));
+      if (t.contains("step_height"))
+        obj.step_height =
+            static_cast<float>(p.number(t["step_height"], k + ".step_height", 0.001, 1e3));
+      if (t.contains("step_depth"))
+        obj.step_depth =
+            static_cast<float>(p.number(t["step_depth"], k + ".step_depth", 0.001, 1e3));
     } else {
       obj.procedural = ProceduralKind::Boxes;
       const Json& b = o["boxes"];
       const std::string k = key + ".boxes";
       p.keys(b, k, {"count", "seed", "area", "height"});
-      if (b.contains("count")) obj.count = static_cast<int>(p.integer(b["count"], k + ".count", 1, 1000000));
-      if (b.contains("seed")) obj.seed = static_cast<std::uint64_t>(p.integer(b["seed"], k + ".seed", 0, INT64_MAX));
-      if (b.contains("area")) obj.size = static_cast<float>(p.number(b["area"], k + ".area", 0.01, 1e5));
+      if (b.contains("count"))
+        obj.count = static_cast<int>(p.integer(b["count"], k + ".count", 1, 1000000));
+      if (b.contains("seed"))
+        obj.seed = static_cast<std::uint64_t>(p.integer(b["seed"], k + ".seed", 0, INT64_MAX));
+      if (b.contains("area"))
+        obj.size = static_cast<float>(p.number(b["area"], k + ".area", 0.01, 1e5));
       if (b.contains("height")) {
-        if (!b["height"].is_array() || b["height"].size() != 2) p.fail(k + ".height", "expected [min, max]");
+        if (!b["height"].is_array() || b["height"].size() != 2)
+          p.fail(k + ".height", "expected [min, max]");
         obj.min_height = static_cast<float>(p.number(b["height"][0], k + ".height", 0.001, 1e4));
         obj.max_height = static_cast<float>(p.number(b["height"][1], k + ".height", 0.001, 1e4));
-        if (obj.max_height < obj.min_height) p.fail(k + ".height", "max below min");
+        if (obj.max_height < obj.min_height)
+          p.fail(k + ".height", "max below min");
       }
     }
-    if (o.contains("position")) obj.position = p.vec3(o["position"], key + ".position");
-    if (o.contains("rotate_y_degrees")) obj.rotate_y_degrees = static_cast<float>(p.number(o["rotate_y_degrees"], key + ".rotate_y_degrees", -3600, 3600));
-    if (o.contains("scale")) obj.scale = static_cast<float>(p.number(o["scale"], key + ".scale", 1e-6, 1e6));
-    if (o.contains("normalize")) obj.normalize = p.boolean(o["normalize"], key + ".normalize");
-    if (o.contains("animation")) obj.animation = static_cast<int>(p.integer(o["animation"], key + ".animation", 0, 1000));
-    if (o.contains("time_offset")) obj.time_offset = p.number(o["time_offset"], key + ".time_offset", -1e6, 1e6);
-    if (o.contains("casts")) obj.casts = p.boolean(o["casts"], key + ".casts");
+    if (o.contains("position"))
+      obj.position = p.vec3(o["position"], key + ".position");
+    if (o.contains("rotate_y_degrees"))
+      obj.rotate_y_degrees = static_cast<float>(
+          p.number(o["rotate_y_degrees"], key + ".rotate_y_degrees", -3600, 3600));
+    if (o.contains("scale"))
+      obj.scale = static_cast<float>(p.number(o["scale"], key + ".scale", 1e-6, 1e6));
+    if (o.contains("normalize"))
+      obj.normalize = p.boolean(o["normalize"], key + ".normalize");
+    if (o.contains("split"))
+      obj.split = static_cast<int>(p.integer(o["split"], key + ".split", 1, 64));
+    if (o.contains("animation"))
+      obj.animation = static_cast<int>(p.integer(o["animation"], key + ".animation", 0, 1000));
+    if (o.contains("time_offset"))
+      obj.time_offset = p.number(o["time_offset"], key + ".time_offset", -1e6, 1e6);
+    if (o.contains("casts"))
+      obj.casts = p.boolean(o["casts"], key + ".casts");
     s.objects.push_back(obj);
   }
   return s;
@@ -210,7 +272,8 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
 
 SceneDescription loadSceneDescription(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw SceneError(path + ": cannot open for reading");
+  if (!in)
+    throw SceneError(path + ": cannot open for reading");
   Json j;
   try {
     j = Json::parse(in);

@@ -49,6 +49,7 @@ struct SceneObject {
   float rotate_y_degrees = 0.0f;
   float scale = 1.0f;
   bool normalize = false;  // scale the model to unit height, standing on y = 0
+  int split = 1;           // cast split x split volumes, one per xz cell of the mesh
   // Animation
   int animation = 0;
   double time_offset = 0.0;

@@ -31,14 +31,17 @@ void addBox(PosedMesh& m, const glm::vec3& lo, const glm::vec3& hi) {
   // Outward, counter-clockwise faces.
   const std::uint32_t f[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
                                   {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  for (const auto& t : f) m.triangles.push_back({b + t[0], b + t[1], b + t[2]});
+  for (const auto& t : f)
+    m.triangles.push_back({b + t[0], b + t[1], b + t[2]});
 }
 
 // A box as a prism between two quads of corners a (bottom) and a + height.
 void addPrism(PosedMesh& m, const std::array<glm::vec3, 4>& base, float height) {
   const std::uint32_t b = static_cast<std::uint32_t>(m.positions.size());
-  for (const auto& p : base) m.positions.push_back(p);
-  for (const auto& p : base) m.positions.push_back(p + glm::vec3(0.0f, height, 0.0f));
+  for (const auto& p : base)
+    m.positions.push_back(p);
+  for (const auto& p : base)
+    m.positions.push_back(p + glm::vec3(0.0f, height, 0.0f));
   // base is counter-clockwise seen from above.
   m.triangles.push_back({b + 0, b + 2, b + 1});
   m.triangles.push_back({b + 0, b + 3, b + 2});
@@ -51,7 +54,9 @@ void addPrism(PosedMesh& m, const std::array<glm::vec3, 4>& base, float height) 
   }
 }
 
-PosedMesh makeProcedural(const SceneObject& o) {
+// Procedural geometry; boxes come one mesh per box, so that each casts its own volume.
+std::vector<PosedMesh> makeProcedural(const SceneObject& o) {
+  std::vector<PosedMesh> out;
   PosedMesh m;
   switch (o.procedural) {
     case ProceduralKind::Floor: {
@@ -59,7 +64,8 @@ PosedMesh makeProcedural(const SceneObject& o) {
       const int n = o.cells;
       for (int j = 0; j <= n; ++j) {
         for (int i = 0; i <= n; ++i) {
-          m.positions.push_back({o.size * (static_cast<float>(i) / static_cast<float>(n) - 0.5f), 0.0f,
+          m.positions.push_back({o.size * (static_cast<float>(i) / static_cast<float>(n) - 0.5f),
+                                 0.0f,
                                  o.size * (static_cast<float>(j) / static_cast<float>(n) - 0.5f)});
         }
       }
@@ -77,7 +83,8 @@ PosedMesh makeProcedural(const SceneObject& o) {
     case ProceduralKind::Tiers: {
       m.name = "tiers";
       for (int r = 0; r < o.rings; ++r) {
-        const float r0 = o.inner_radius + static_cast<float>(r) * o.step_depth, r1 = r0 + o.step_depth;
+        const float r0 = o.inner_radius + static_cast<float>(r) * o.step_depth,
+                    r1 = r0 + o.step_depth;
         for (int s = 0; s < o.segments; ++s) {
           // A half ring of seats facing the centre.
           const float a0 = kPi * static_cast<float>(s) / static_cast<float>(o.segments);
@@ -96,23 +103,61 @@ PosedMesh makeProcedural(const SceneObject& o) {
       m.name = "boxes";
       std::uint64_t state = o.seed;
       for (int i = 0; i < o.count; ++i) {
-        const float x = uniform(state, -0.5f, 0.5f) * o.size, z = uniform(state, -0.5f, 0.5f) * o.size;
+        const float x = uniform(state, -0.5f, 0.5f) * o.size,
+                    z = uniform(state, -0.5f, 0.5f) * o.size;
         const float w = uniform(state, 0.1f, 0.6f), d = uniform(state, 0.1f, 0.6f);
         const float h = uniform(state, o.min_height, o.max_height);
         const float lift = uniform(state, 0.0f, 1.0f) < 0.3f ? uniform(state, 0.2f, 2.0f) : 0.0f;
-        addBox(m, {x, lift, z}, {x + w, lift + h, z + d});
+        PosedMesh box;
+        box.name = "box" + std::to_string(i);
+        addBox(box, {x, lift, z}, {x + w, lift + h, z + d});
+        out.push_back(std::move(box));
       }
-      break;
+      return out;
     }
     case ProceduralKind::None:
-      break;
+      return out;
   }
-  return m;
+  out.push_back(std::move(m));
+  return out;
+}
+
+// The triangles of `m` split into a grid of split x split cells over its xz extent, by
+// centroid: one mesh (and so one shadow volume) per non-empty cell.
+std::vector<PosedMesh> splitMesh(const PosedMesh& m, int split) {
+  if (split <= 1)
+    return {m};
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const auto& p : m.positions)
+    lo = glm::min(lo, p), hi = glm::max(hi, p);
+  std::vector<PosedMesh> cells(static_cast<std::size_t>(split * split));
+  for (const auto& t : m.triangles) {
+    const glm::vec3 c = (m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3.0f;
+    auto cell = [&](float v, float a, float b) {
+      const int i = b > a ? static_cast<int>((v - a) / (b - a) * static_cast<float>(split)) : 0;
+      return std::clamp(i, 0, split - 1);
+    };
+    PosedMesh& out =
+        cells[static_cast<std::size_t>(cell(c.z, lo.z, hi.z) * split + cell(c.x, lo.x, hi.x))];
+    const std::uint32_t base = static_cast<std::uint32_t>(out.positions.size());
+    for (int k = 0; k < 3; ++k)
+      out.positions.push_back(m.positions[t[k]]);
+    out.triangles.push_back({base, base + 1, base + 2});
+  }
+  std::vector<PosedMesh> out;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (cells[i].triangles.empty())
+      continue;
+    cells[i].name = m.name + ".cell" + std::to_string(i);
+    out.push_back(std::move(cells[i]));
+  }
+  return out;
 }
 
 template <typename Key, typename Value>
 Value interpolate(const std::vector<Key>& path, double t, Value Key::*member) {
-  if (t <= path.front().time) return path.front().*member;
+  if (t <= path.front().time)
+    return path.front().*member;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     if (t < path[i + 1].time) {
       const float u = static_cast<float>((t - path[i].time) / (path[i + 1].time - path[i].time));
@@ -122,14 +167,17 @@ Value interpolate(const std::vector<Key>& path, double t, Value Key::*member) {
   return path.back().*member;
 }
 
-std::string scenesDirectory() { return HSVSIM_SCENES_DIR; }
+std::string scenesDirectory() {
+  return HSVSIM_SCENES_DIR;
+}
 
 }  // namespace
 
 Walkthrough::Walkthrough(SceneDescription scene) : scene_(std::move(scene)) {
   for (const SceneObject& o : scene_.objects) {
     procedural_.push_back(makeProcedural(o));
-    if (o.model.empty() || models_.count(o.model)) continue;
+    if (o.model.empty() || models_.count(o.model))
+      continue;
     const std::string path = (std::filesystem::path(scene_.directory) / o.model).string();
     auto model = std::make_shared<GltfModel>(GltfModel::load(path));
     warnings_.insert(warnings_.end(), model->warnings().begin(), model->warnings().end());
@@ -145,18 +193,20 @@ std::vector<SceneMesh> Walkthrough::meshes(std::uint32_t index) const {
     float normalize = 1.0f;
     glm::vec3 lift(0.0f);
     if (o.model.empty()) {
-      parts.push_back(procedural_[i]);
+      parts = procedural_[i];
     } else {
       const GltfModel& model = *models_.at(o.model);
       const double duration = model.animationDuration(o.animation);
       double t = o.time_offset + time(index);
-      if (duration > 0.0) t = std::fmod(std::fmod(t, duration) + duration, duration);
+      if (duration > 0.0)
+        t = std::fmod(std::fmod(t, duration) + duration, duration);
       parts = model.pose(t, o.animation);
       if (o.normalize) {
         // Unit height standing on y = 0, from the bind pose so that animation keeps scale.
         glm::vec3 lo(1e30f), hi(-1e30f);
         for (const auto& m : model.pose(0.0, o.animation)) {
-          for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+          for (const auto& p : m.positions)
+            lo = glm::min(lo, p), hi = glm::max(hi, p);
         }
         normalize = hi.y > lo.y ? 1.0f / (hi.y - lo.y) : 1.0f;
         lift = glm::vec3(-0.5f * (lo.x + hi.x), -lo.y, -0.5f * (lo.z + hi.z));
@@ -168,8 +218,10 @@ std::vector<SceneMesh> Walkthrough::meshes(std::uint32_t index) const {
                             glm::scale(glm::mat4(1.0f), glm::vec3(o.scale * normalize)) *
                             glm::translate(glm::mat4(1.0f), lift);
     for (PosedMesh& m : parts) {
-      for (auto& p : m.positions) p = glm::vec3(place * glm::vec4(p, 1.0f));
-      out.push_back({std::move(m), o.casts});
+      for (auto& p : m.positions)
+        p = glm::vec3(place * glm::vec4(p, 1.0f));
+      for (PosedMesh& piece : splitMesh(m, o.split))
+        out.push_back({std::move(piece), o.casts});
     }
   }
   return out;
@@ -200,7 +252,8 @@ golden::Frame Walkthrough::frame(std::uint32_t index) const {
 std::vector<std::string> builtInSceneNames() {
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(scenesDirectory())) {
-    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+    if (e.path().extension() == ".json")
+      names.push_back(e.path().stem().string());
   }
   std::sort(names.begin(), names.end());
   return names;
@@ -215,8 +268,10 @@ SceneDescription resolveScene(const std::string& file_or_name) {
     return loadSceneDescription(builtin);
   }
   std::string names;
-  for (const auto& n : builtInSceneNames()) names += (names.empty() ? "" : ", ") + n;
-  throw SceneError(file_or_name + ": no such scene file or built-in scene (built-in: " + names + ")");
+  for (const auto& n : builtInSceneNames())
+    names += (names.empty() ? "" : ", ") + n;
+  throw SceneError(file_or_name + ": no such scene file or built-in scene (built-in: " + names +
+                   ")");
 }
 
 }  // namespace hsvsim::stimuli

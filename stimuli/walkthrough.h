@@ -35,7 +35,7 @@ class Walkthrough {
 
   SceneDescription scene_;
   std::map<std::string, std::shared_ptr<GltfModel>> models_;
-  std::vector<PosedMesh> procedural_;  // by object, empty for models
+  std::vector<std::vector<PosedMesh>> procedural_;  // by object, empty for models
   std::vector<std::string> warnings_;
 };
 
