@@ -6,9 +6,9 @@
 // elaboration, and the benchmarks call the sockets from sc_main (LT targets never wait).
 
 #include <benchmark/benchmark.h>
+#include <tlm_utils/simple_initiator_socket.h>
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_initiator_socket.h>
 
 #include "tlm/cache.h"
 #include "tlm/dram.h"
@@ -26,11 +26,12 @@ struct Initiator : sc_core::sc_module {
 
 struct System {
   System()
-      : router("router", [] {
-          MemoryMap m;
-          m.add({"all", 0, dramPreset("ddr-2004")->capacity_bytes, 0});
-          return m;
-        }()),
+      : router("router",
+               [] {
+                 MemoryMap m;
+                 m.add({"all", 0, dramPreset("ddr-2004")->capacity_bytes, 0});
+                 return m;
+               }()),
         cache("cache", CacheConfig{}),
         dram_behind_cache("dram_behind_cache", *dramPreset("ddr-2004")),
         dram_alone("dram_alone", *dramPreset("ddr-2004")),

@@ -32,8 +32,7 @@ std::string_view algorithmLabel(Algorithm a) {
 
 std::optional<Algorithm> parseAlgorithm(std::string_view key) {
   for (Algorithm a : kAllAlgorithms) {
-    if (algorithmKey(a) == key)
-      return a;
+    if (algorithmKey(a) == key) return a;
   }
   return std::nullopt;
 }

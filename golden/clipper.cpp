@@ -27,8 +27,7 @@ float planeDistance(int p, const glm::vec4& v, float gx, float gy) {
 
 bool lexicographicallyLess(const glm::vec4& a, const glm::vec4& b) {
   for (int i = 0; i < 4; ++i) {
-    if (a[i] != b[i])
-      return a[i] < b[i];
+    if (a[i] != b[i]) return a[i] < b[i];
   }
   return false;
 }
@@ -50,8 +49,7 @@ float guardBandNdc(std::uint32_t viewport_extent) {
 int canonicalFirstVertex(const ClipTriangle& tri) {
   int first = 0;
   for (int i = 1; i < 3; ++i) {
-    if (lexicographicallyLess(tri.v[i], tri.v[first]))
-      first = i;
+    if (lexicographicallyLess(tri.v[i], tri.v[first])) first = i;
   }
   return first;
 }
@@ -76,11 +74,9 @@ ClippedPolygon clipTriangle(const ClipTriangle& tri, float guard_x, float guard_
     for (int i = 0; i < poly.count; ++i) {
       d[i] = planeDistance(p, poly.v[i], guard_x, guard_y);
       // NaN distances cannot occur for finite input; treat them as outside regardless.
-      if (!(d[i] >= 0.0f))
-        any_out = true;
+      if (!(d[i] >= 0.0f)) any_out = true;
     }
-    if (!any_out)
-      continue;
+    if (!any_out) continue;
 
     ClippedPolygon next;
     std::array<EdgeOrigin, kMaxClippedVertices> next_in{};
@@ -105,8 +101,7 @@ ClippedPolygon clipTriangle(const ClipTriangle& tri, float guard_x, float guard_
     poly.v = next.v;
     poly.count = next.count;
     in_edge = next_in;
-    if (poly.count < 3)
-      poly.count = 0;
+    if (poly.count < 3) poly.count = 0;
   }
 
   // Only the homogeneous origin survives clipping with w <= 0; it has no position.

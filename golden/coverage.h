@@ -38,11 +38,9 @@ class RectRowTest {
   RectTest test(const RasterTriangle& t, std::int32_t x0, std::int32_t x1) const {
     const std::int64_t fx0 = pixelCentre(x0), fx1 = pixelCentre(x1);
     RectTest out;
-    if (t.box_x0 > fx1 || t.box_x1 < fx0 || t.box_y0 > y1_ || t.box_y1 < y0_)
-      return out;
+    if (t.box_x0 > fx1 || t.box_x1 < fx0 || t.box_y0 > y1_ || t.box_y1 < y0_) return out;
     out.may_intersect = true;
-    if (t.degenerate)
-      return out;
+    if (t.degenerate) return out;
     bool full = true, none = false;
     for (int i = 0; i < 3; ++i) {
       // A linear function's extremes over the rectangle are at the corners its
@@ -56,10 +54,8 @@ class RectRowTest {
         out.may_intersect = false;
         return out;
       }
-      if (e_max <= 0)
-        none = true;
-      if (e_min <= 0)
-        full = false;
+      if (e_max <= 0) none = true;
+      if (e_min <= 0) full = false;
     }
     out.coverage = none ? RectCoverage::None : (full ? RectCoverage::Full : RectCoverage::Partial);
     return out;

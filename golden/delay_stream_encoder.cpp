@@ -12,20 +12,17 @@ std::size_t DelayStreamEncoder::encodeTriangle(const ClipTriangle& tri) {
     bool hit = false;
     for (int i = 0; i < history_count_ && !hit; ++i)
       hit = history_[i] == bits;
-    if (hit)
-      continue;
+    if (hit) continue;
     bytes += kVertexBytes;
     history_[next_slot_] = bits;
     next_slot_ = (next_slot_ + 1) % kHistorySize;
-    if (history_count_ < kHistorySize)
-      ++history_count_;
+    if (history_count_ < kHistorySize) ++history_count_;
   }
   return bytes;
 }
 
 std::size_t DelayStreamEncoder::encodeVolumeStart(StencilMethod method) {
-  if (has_state_ && state_ == method)
-    return 0;
+  if (has_state_ && state_ == method) return 0;
   has_state_ = true;
   state_ = method;
   return kStateBytes;

@@ -28,8 +28,7 @@ DepthBuffer renderDepthPrepass(const Frame& frame, DepthPrepassCounters* counter
       });
     }
   }
-  if (counters)
-    *counters = local;
+  if (counters) *counters = local;
   return depth;
 }
 

@@ -37,15 +37,13 @@ HierarchicalPass::HierarchicalPass(const TileGrid& grid, bool depth_bounds)
 
 bool HierarchicalPass::boundsReject(const PreparedVolume& volume, const ShadowPassTarget& target,
                                     std::int32_t tile) const {
-  if (!depth_bounds_)
-    return false;
+  if (!depth_bounds_) return false;
   return target.tile_depth.zmax[tile] < volume.bounds.zmin ||
          target.tile_depth.zmin[tile] > volume.bounds.zmax;
 }
 
 void HierarchicalPass::touch(std::int32_t tile, Counters& counters) {
-  if (touched_[tile])
-    return;
+  if (touched_[tile]) return;
   touched_[tile] = 1;
   touched_list_.push_back(tile);
   psv_[tile] = PsvEntry{};
@@ -110,8 +108,7 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
     } else {
       ++c.tiles_lit;
     }
-    if (e.stencil != kStencilClear)
-      classes_.lowres_shadow[tile] = 1;
+    if (e.stencil != kStencilClear) classes_.lowres_shadow[tile] = 1;
   }
 }
 
@@ -135,11 +132,9 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
         e.first = false;
         ++c.psv_writes;
         hstencil_.full_shadow[tile] = hstencil_.smin[tile] > kStencilClear;
-        if (hstencil_.full_shadow[tile])
-          ++c.tiles_fs_skipped;
+        if (hstencil_.full_shadow[tile]) ++c.tiles_fs_skipped;
       }
-      if (hstencil_.full_shadow[tile])
-        continue;
+      if (hstencil_.full_shadow[tile]) continue;
       if (e.boundary) {
         if (v.relation == (counts_behind ? DepthRelation::InFront : DepthRelation::Behind)) {
           ++c.triangle_tiles_zcull;

@@ -53,8 +53,7 @@ std::vector<std::array<bool, 3>> findOpenEdges(const std::vector<ClipTriangle>& 
       keys[t][k] = forward ? EdgeKey{a, b} : EdgeKey{b, a};
       signs[t][k] = forward ? 1 : -1;
       // A collapsed edge (a == b) closes against itself.
-      if (a == b)
-        signs[t][k] = 0;
+      if (a == b) signs[t][k] = 0;
       count[keys[t][k]] += signs[t][k];
     }
   }
@@ -71,8 +70,7 @@ PreparedVolume prepareVolume(const ShadowVolume& volume, const TriangleSetup& se
   pv.id = volume.id;
   pv.method = volume.method;
   pv.has_bounds = volume.bounds.has_value();
-  if (volume.bounds)
-    pv.bounds = *volume.bounds;
+  if (volume.bounds) pv.bounds = *volume.bounds;
   pv.input_triangles = volume.triangles.size();
   const auto open = findOpenEdges(volume.triangles);
   pv.triangles.reserve(volume.triangles.size());

@@ -8,8 +8,7 @@ namespace {
 
 std::int32_t floorDiv(std::int64_t a, std::int64_t b) {
   std::int64_t q = a / b;
-  if ((a % b != 0) && ((a < 0) != (b < 0)))
-    --q;
+  if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
   return static_cast<std::int32_t>(q);
 }
 

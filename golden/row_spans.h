@@ -15,8 +15,7 @@ namespace detail {
 
 inline std::int64_t floorDiv(std::int64_t a, std::int64_t d) {  // d > 0
   std::int64_t q = a / d;
-  if (a % d != 0 && a < 0)
-    --q;
+  if (a % d != 0 && a < 0) --q;
   return q;
 }
 
@@ -46,8 +45,7 @@ struct FloorStepper {
 // rect's columns.
 template <typename Fn>
 inline void forEachRowSpan(const RasterTriangle& t, const PixelRect& rect, Fn&& fn) {
-  if (t.degenerate || rect.empty())
-    return;
+  if (t.degenerate || rect.empty()) return;
   // Edge i at pixel (px, py): A px + B py + C > 0, with A, B in sub-pixel steps.
   // A > 0 bounds the span on the left:  px >= floor((-B py - C) / A) + 1.
   // A < 0 bounds it on the right:       px <  floor((B py + C - 1) / -A) + 1.
@@ -78,8 +76,7 @@ inline void forEachRowSpan(const RasterTriangle& t, const PixelRect& rect, Fn&& 
     bool row_open = true;
     for (int i = 0; i < n_flat; ++i)
       row_open = row_open && flat_value[i] > 0;
-    if (row_open && x0 < x1)
-      fn(py, static_cast<std::int32_t>(x0), static_cast<std::int32_t>(x1));
+    if (row_open && x0 < x1) fn(py, static_cast<std::int32_t>(x0), static_cast<std::int32_t>(x1));
     for (int i = 0; i < n_left; ++i)
       left[i].advance();
     for (int i = 0; i < n_right; ++i)

@@ -97,16 +97,13 @@ void lightingPass(const DepthBuffer& depth, const TileGrid& grid, const Hierarch
       std::uint64_t covered = 0;
       for (std::int32_t py = r.y0; py < r.y1; ++py) {
         std::uint8_t* stencil_row = result.stencil.row(py);
-        if (uniform)
-          std::fill(stencil_row + r.x0, stencil_row + r.x1, hs->smin[tile]);
+        if (uniform) std::fill(stencil_row + r.x0, stencil_row + r.x1, hs->smin[tile]);
         covered +=
             shadeSpan(depth.row(py), stencil_row, maskRow(py), r.x0, r.x1, c.shadowed_pixels);
       }
       c.lighting_pixels += covered;
-      if (!uniform)
-        c.lighting_stencil_reads += covered;
-      if (uniform && covered > 0)
-        ++c.lighting_tiles_uniform;
+      if (!uniform) c.lighting_stencil_reads += covered;
+      if (uniform && covered > 0) ++c.lighting_tiles_uniform;
     }
   }
 }

@@ -150,8 +150,7 @@ void rasterizeStencil(const RasterTriangle& t, const PixelRect& rect, StencilMet
 void rasterizeStencil(const RasterTriangle& t, const TileSelection& tiles, StencilMethod method,
                       const DepthBuffer& depth, const DepthBounds* bounds, StencilBuffer& stencil,
                       Counters& counters) {
-  if (tiles.empty())
-    return;
+  if (tiles.empty()) return;
   RowCounts n;
   if (bounds) {
     rasterizeSelected<true>(t, tiles, method, depth, *bounds, stencil, n);

@@ -40,12 +40,10 @@ class TileSelection {
 
   void select(std::int32_t tx, std::int32_t ty) {
     std::uint8_t& b = bits_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
-    if (b)
-      return;
+    if (b) return;
     b = 1;
     selected_.push_back(ty * tiles_x_ + tx);
-    if (row_last_[ty] < 0)
-      rows_.push_back(ty);
+    if (row_last_[ty] < 0) rows_.push_back(ty);
     row_first_[ty] = std::min(row_first_[ty], tx);
     row_last_[ty] = std::max(row_last_[ty], tx);
   }

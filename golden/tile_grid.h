@@ -37,8 +37,7 @@ class TileGrid {
 
   // Tiles overlapped by a pixel rectangle, as a half-open tile-index rectangle.
   PixelRect tilesCovering(const PixelRect& pixels) const {
-    if (pixels.empty())
-      return {};
+    if (pixels.empty()) return {};
     return {pixels.x0 / tile_size_, pixels.y0 / tile_size_, (pixels.x1 - 1) / tile_size_ + 1,
             (pixels.y1 - 1) / tile_size_ + 1};
   }

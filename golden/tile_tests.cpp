@@ -37,20 +37,17 @@ bool mayIntersectRect(const RasterTriangle& t, const PixelRect& r) {
 bool openEdgeMayCrossRect(const RasterTriangle& t, const PixelRect& r) {
   const FixedRect fr = centreRect(r);
   for (int i = 0; i < 3; ++i) {
-    if (!t.edge_open[i])
-      continue;
+    if (!t.edge_open[i]) continue;
     const int j = (i + 1) % 3;
     const auto [xmin, xmax] = std::minmax(t.x[i], t.x[j]);
     const auto [ymin, ymax] = std::minmax(t.y[i], t.y[j]);
-    if (!boxesOverlap(xmin, ymin, xmax, ymax, fr))
-      continue;
+    if (!boxesOverlap(xmin, ymin, xmax, ymax, fr)) continue;
     // The line through the edge, both orientations: the segment misses the rectangle
     // when all corners lie strictly on one side.
     const std::int64_t a = -(static_cast<std::int64_t>(t.y[j]) - t.y[i]);
     const std::int64_t b = static_cast<std::int64_t>(t.x[j]) - t.x[i];
     const std::int64_t c = -(a * t.x[i] + b * t.y[i]);
-    if (allCornersNegative(a, b, c, fr) || allCornersNegative(-a, -b, -c, fr))
-      continue;
+    if (allCornersNegative(a, b, c, fr) || allCornersNegative(-a, -b, -c, fr)) continue;
     return true;
   }
   return false;

@@ -46,8 +46,7 @@ inline constexpr double kWiden = 1.0 / kSubpixelOne;
 
 inline DepthRowBound depthRowBound(const RasterTriangle& t, std::int32_t y0, std::int32_t y1) {
   DepthRowBound b;
-  if (!t.has_plane)
-    return b;
+  if (!t.has_plane) return b;
   const double y_lo = y0 - detail::kWiden - t.y_ref, y_hi = y1 + detail::kWiden - t.y_ref;
   const bool up_y = t.dzdy >= 0;
   b.zmin_part = t.z_ref + t.dzdy * (up_y ? y_lo : y_hi);
@@ -75,10 +74,8 @@ inline DepthRelation classifyDepth(const RasterTriangle& t, const DepthRowBound&
     hi = std::clamp(pmax + slack, t.z_lo, t.z_hi);
   }
   // Rounding to float32 is monotone, so these bounds survive it.
-  if (static_cast<float>(lo) >= zmax)
-    return DepthRelation::Behind;
-  if (static_cast<float>(hi) < zmin)
-    return DepthRelation::InFront;
+  if (static_cast<float>(lo) >= zmax) return DepthRelation::Behind;
+  if (static_cast<float>(hi) < zmin) return DepthRelation::InFront;
   return DepthRelation::Straddles;
 }
 

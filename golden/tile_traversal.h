@@ -20,8 +20,7 @@ class SlabExtents {
       const int j = (i + 1) % 3;
       Edge& e = edges_[i];
       e.ax = t.x[i], e.ay = t.y[i], e.bx = t.x[j], e.by = t.y[j];
-      if (e.ay > e.by)
-        std::swap(e.ax, e.bx), std::swap(e.ay, e.by);
+      if (e.ay > e.by) std::swap(e.ax, e.bx), std::swap(e.ay, e.by);
       e.slope = e.by > e.ay ? (e.bx - e.ax) / (e.by - e.ay) : 0.0;
     }
   }
@@ -33,16 +32,14 @@ class SlabExtents {
     xmin = INFINITY;
     xmax = -INFINITY;
     for (const Edge& e : edges_) {
-      if (e.by < y0 || e.ay > y1)
-        continue;
+      if (e.by < y0 || e.ay > y1) continue;
       // Clip the edge to the slab; a horizontal edge keeps both ends.
       const double lo_x = e.ay < y0 ? e.ax + (y0 - e.ay) * e.slope : e.ax;
       const double hi_x = e.by > y1 ? e.ax + (y1 - e.ay) * e.slope : e.bx;
       xmin = std::min({xmin, lo_x, hi_x});
       xmax = std::max({xmax, lo_x, hi_x});
     }
-    if (xmin > xmax)
-      return false;
+    if (xmin > xmax) return false;
     xmin -= kSubpixelOne;
     xmax += kSubpixelOne;
     return true;
@@ -80,16 +77,14 @@ inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn
     const double slab_y0 = static_cast<double>(pixelCentre(ty * ts));
     const double slab_y1 = static_cast<double>(pixelCentre(ty * ts + ts - 1));
     double xmin, xmax;
-    if (!slabs.extent(slab_y0, slab_y1, xmin, xmax))
-      continue;
+    if (!slabs.extent(slab_y0, slab_y1, xmin, xmax)) continue;
     // Tile tx spans centres [tx*ts, tx*ts + ts - 1] pixels.
     const double px_min = xmin / kSubpixelOne, px_max = xmax / kSubpixelOne;
     const std::int32_t tx0 = std::max<std::int32_t>(
         tiles.x0, static_cast<std::int32_t>(std::floor((px_min - (ts - 1)) / ts)));
     const std::int32_t tx1 =
         std::min<std::int32_t>(tiles.x1 - 1, static_cast<std::int32_t>(std::floor(px_max / ts)));
-    if (tx0 > tx1)
-      continue;
+    if (tx0 > tx1) continue;
     const PixelRect first = grid.tileRect(tx0, ty);
     const RectRowTest row_test(t, first.y0, first.y1 - 1);
     const DepthRowBound depth_row = depthRowBound(t, first.y0, first.y1 - 1);

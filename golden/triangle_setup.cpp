@@ -14,8 +14,7 @@ std::size_t TriangleSetup::append(const ClipTriangle& tri,
                                   const std::array<bool, 3>& input_edge_open,
                                   std::vector<RasterTriangle>& out) const {
   const ClippedPolygon poly = clipTriangle(tri, guard_x_, guard_y_);
-  if (poly.count < 3)
-    return 0;
+  if (poly.count < 3) return 0;
 
   auto isOpen = [&](EdgeOrigin o) {
     switch (o) {

@@ -21,8 +21,7 @@ golden::ClipTriangle triangleOf(const StreamRecord& r) {
 
 void checkCoordinates(const StreamRecord& r, int count, const std::string& where) {
   for (int i = 0; i < count; ++i) {
-    if (!std::isfinite(r.floats[i]))
-      fail(where, "value is NaN or infinite");
+    if (!std::isfinite(r.floats[i])) fail(where, "value is NaN or infinite");
     if (std::fabs(r.floats[i]) > kMaxStreamCoordinate) {
       fail(where, "coordinate magnitude above 1e18");
     }
@@ -75,8 +74,7 @@ std::optional<golden::Frame> FrameAssembler::add(const StreamRecord& r, const st
         fail(where, "frame size " + std::to_string(w) + "x" + std::to_string(h) + " outside 1.." +
                         std::to_string(golden::kMaxFrameDimension));
       }
-      if (r.ints[0] > UINT32_MAX)
-        fail(where, "frame index above 2^32-1");
+      if (r.ints[0] > UINT32_MAX) fail(where, "frame index above 2^32-1");
       frame_ = golden::Frame{};
       frame_.index = static_cast<std::uint32_t>(r.ints[0]);
       frame_.width = static_cast<std::uint32_t>(w);
@@ -87,40 +85,33 @@ std::optional<golden::Frame> FrameAssembler::add(const StreamRecord& r, const st
       return std::nullopt;
     }
     case RecordKind::Camera:
-      if (has_camera_)
-        fail(where, "second 'camera' in the frame");
-      if (!frame_.volumes.empty())
-        fail(where, "'camera' after the first 'bsv'");
+      if (has_camera_) fail(where, "second 'camera' in the frame");
+      if (!frame_.volumes.empty()) fail(where, "'camera' after the first 'bsv'");
       checkCoordinates(r, 16, where);
       for (int i = 0; i < 16; ++i)
         frame_.view_projection[i / 4][i % 4] = r.floats[i];
       has_camera_ = true;
       return std::nullopt;
     case RecordKind::Light:
-      if (has_light_)
-        fail(where, "second 'light' in the frame");
-      if (!frame_.volumes.empty())
-        fail(where, "'light' after the first 'bsv'");
+      if (has_light_) fail(where, "second 'light' in the frame");
+      if (!frame_.volumes.empty()) fail(where, "'light' after the first 'bsv'");
       checkCoordinates(r, 4, where);
       frame_.light = {r.floats[0], r.floats[1], r.floats[2], r.floats[3]};
       has_light_ = true;
       return std::nullopt;
     case RecordKind::Occluder:
-      if (!frame_.volumes.empty())
-        fail(where, "'occluder' after the first 'bsv'");
+      if (!frame_.volumes.empty()) fail(where, "'occluder' after the first 'bsv'");
       checkCoordinates(r, 12, where);
       frame_.occluders.push_back(triangleOf(r));
       return std::nullopt;
     case RecordKind::BeginVolume: {
-      if (r.ints[0] > UINT32_MAX)
-        fail(where, "volume id above 2^32-1");
+      if (r.ints[0] > UINT32_MAX) fail(where, "volume id above 2^32-1");
       golden::ShadowVolume v;
       v.id = static_cast<std::uint32_t>(r.ints[0]);
       v.method = r.method;
       if (r.has_bounds) {
         checkCoordinates(r, 2, where);
-        if (!(r.floats[0] <= r.floats[1]))
-          fail(where, "depth bounds with zmin > zmax");
+        if (!(r.floats[0] <= r.floats[1])) fail(where, "depth bounds with zmin > zmax");
         v.bounds = golden::DepthBounds{r.floats[0], r.floats[1]};
       }
       frame_.volumes.push_back(std::move(v));
@@ -129,14 +120,12 @@ std::optional<golden::Frame> FrameAssembler::add(const StreamRecord& r, const st
       return std::nullopt;
     }
     case RecordKind::VolumeTriangle:
-      if (state_ != State::InVolume)
-        fail(where, "'sv' outside 'bsv' ... 'esv'");
+      if (state_ != State::InVolume) fail(where, "'sv' outside 'bsv' ... 'esv'");
       checkCoordinates(r, 12, where);
       frame_.volumes.back().triangles.push_back(triangleOf(r));
       return std::nullopt;
     case RecordKind::EndVolume:
-      if (state_ != State::InVolume)
-        fail(where, "'esv' without 'bsv'");
+      if (state_ != State::InVolume) fail(where, "'esv' without 'bsv'");
       state_ = State::InFrame;
       return std::nullopt;
     case RecordKind::EndFrame:

@@ -13,8 +13,7 @@ namespace {
 bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& tris) {
   for (const auto& t : tris) {
     for (const auto& v : t.v) {
-      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f))
-        return false;
+      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f)) return false;
     }
   }
   return true;
@@ -61,13 +60,11 @@ golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& cam
     }
   }
   for (const SceneMesh& m : meshes) {
-    if (!m.casts)
-      continue;
+    if (!m.casts) continue;
     // Decide on the capped volume, which bounds the uncapped one.
     std::vector<golden::ClipTriangle> capped =
         toClip(vp, meshShadowVolume(m.mesh, light, true).triangles);
-    if (capped.empty())
-      continue;
+    if (capped.empty()) continue;
     const bool zpass = method == VolumeMethod::ZPass ||
                        (method == VolumeMethod::Automatic && clearOfNearPlane(capped));
     golden::ShadowVolume v;

@@ -120,8 +120,7 @@ class Reader {
       case TINYGLTF_COMPONENT_TYPE_FLOAT: {
         float f;
         std::memcpy(&f, p, 4);
-        if (!std::isfinite(f))
-          fail("non-finite value in an accessor");
+        if (!std::isfinite(f)) fail("non-finite value in an accessor");
         return f;
       }
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
@@ -156,14 +155,10 @@ glm::mat4 localMatrix(const tinygltf::Node& n, const glm::vec3* t, const glm::qu
     rotation = glm::quat(static_cast<float>(n.rotation[3]), static_cast<float>(n.rotation[0]),
                          static_cast<float>(n.rotation[1]), static_cast<float>(n.rotation[2]));
   }
-  if (n.scale.size() == 3)
-    scale = {n.scale[0], n.scale[1], n.scale[2]};
-  if (t)
-    translation = *t;
-  if (r)
-    rotation = *r;
-  if (s)
-    scale = *s;
+  if (n.scale.size() == 3) scale = {n.scale[0], n.scale[1], n.scale[2]};
+  if (t) translation = *t;
+  if (r) rotation = *r;
+  if (s) scale = *s;
   const glm::mat4 T = glm::translate(glm::mat4(1.0f), translation);
   return T * glm::mat4_cast(rotation) * glm::scale(glm::mat4(1.0f), scale);
 }
@@ -219,14 +214,12 @@ int GltfModel::animationCount() const {
 }
 
 double GltfModel::animationDuration(int animation) const {
-  if (animation < 0 || animation >= animationCount())
-    return 0.0;
+  if (animation < 0 || animation >= animationCount()) return 0.0;
   const Reader reader(*model_, path_);
   double end = 0.0;
   for (const auto& s : model_->animations[static_cast<std::size_t>(animation)].samplers) {
     const auto t = reader.floats(s.input, 1);
-    if (!t.empty())
-      end = std::max(end, static_cast<double>(t.back()));
+    if (!t.empty()) end = std::max(end, static_cast<double>(t.back()));
   }
   return end;
 }
@@ -242,8 +235,7 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
   if (animation >= 0 && animation < animationCount()) {
     const tinygltf::Animation& a = m.animations[static_cast<std::size_t>(animation)];
     for (const tinygltf::AnimationChannel& ch : a.channels) {
-      if (ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= n)
-        continue;
+      if (ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= n) continue;
       if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= a.samplers.size()) {
         reader.fail("animation channel with an invalid sampler");
       }
@@ -320,8 +312,7 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
   std::vector<PosedMesh> out;
   for (std::size_t ni = 0; ni < n; ++ni) {
     const tinygltf::Node& node = m.nodes[ni];
-    if (!visited[ni] || node.mesh < 0)
-      continue;
+    if (!visited[ni] || node.mesh < 0) continue;
     if (static_cast<std::size_t>(node.mesh) >= m.meshes.size())
       reader.fail("node " + std::to_string(ni) + " names a missing mesh");
     const tinygltf::Mesh& mesh = m.meshes[static_cast<std::size_t>(node.mesh)];
@@ -332,8 +323,7 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
         reader.fail("node " + std::to_string(ni) + " names a missing skin");
       const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(node.skin)];
       std::vector<float> ibm;
-      if (skin.inverseBindMatrices >= 0)
-        ibm = reader.floats(skin.inverseBindMatrices, 16);
+      if (skin.inverseBindMatrices >= 0) ibm = reader.floats(skin.inverseBindMatrices, 16);
       if (!ibm.empty() && ibm.size() != skin.joints.size() * 16)
         reader.fail("skin with mismatched inverse bind matrices");
       for (std::size_t j = 0; j < skin.joints.size(); ++j) {
@@ -341,8 +331,7 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
         if (joint < 0 || static_cast<std::size_t>(joint) >= n)
           reader.fail("skin joint " + std::to_string(joint) + " does not exist");
         glm::mat4 inverse_bind(1.0f);
-        if (!ibm.empty())
-          inverse_bind = glm::make_mat4(&ibm[j * 16]);
+        if (!ibm.empty()) inverse_bind = glm::make_mat4(&ibm[j * 16]);
         joints.push_back(global[static_cast<std::size_t>(joint)] * inverse_bind);
       }
     }
@@ -420,8 +409,7 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
           add(idx[0], idx[i], idx[i + 1]);
       }
     }
-    if (!posed.triangles.empty())
-      out.push_back(std::move(posed));
+    if (!posed.triangles.empty()) out.push_back(std::move(posed));
   }
   return out;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cmath>
 #include <cstring>
 #include <unordered_map>
 
@@ -48,27 +49,50 @@ MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool 
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const auto [it, inserted] =
         ids.emplace(keyOf(mesh.positions[i]), static_cast<std::uint32_t>(welded.size()));
-    if (inserted)
-      welded.push_back(mesh.positions[i]);
+    if (inserted) welded.push_back(mesh.positions[i]);
     remap[i] = it->second;
   }
 
+  auto edgeKey = [](std::uint32_t p, std::uint32_t q) {
+    return p < q ? (std::uint64_t{p} << 32 | q) : (std::uint64_t{q} << 32 | p);
+  };
+  // A closed, consistently oriented mesh is bounded by its light-facing triangles alone
+  // (along any ray from the light, facing and back-facing triangles alternate). An open
+  // or non-manifold one is a set of two-sided occluders: its back-facing triangles block
+  // light too and are taken turned towards the light.
+  bool closed = true;
+  {
+    std::unordered_map<std::uint64_t, int> closure;
+    for (const auto& t : mesh.triangles) {
+      const std::uint32_t v[3] = {remap[t[0]], remap[t[1]], remap[t[2]]};
+      if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;
+      for (int k = 0; k < 3; ++k) {
+        const std::uint32_t p = v[k], q = v[(k + 1) % 3];
+        closure[edgeKey(p, q)] += p < q ? 1 : -1;
+      }
+    }
+    for (const auto& [key, m] : closure) closed = closed && m == 0;
+  }
+
   MeshVolume out;
-  // Signed multiplicity of each undirected edge over the light-facing triangles: +1 for
-  // a use a->b with a < b, -1 for b->a.
+  out.two_sided = !closed;
+  // Signed multiplicity of each undirected edge over the occluding triangles: +1 for a
+  // use a->b with a < b, -1 for b->a.
   std::unordered_map<std::uint64_t, int> multiplicity;
   for (const auto& t : mesh.triangles) {
-    const std::uint32_t v[3] = {remap[t[0]], remap[t[1]], remap[t[2]]};
-    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2])
-      continue;
-    const glm::vec3 a = welded[v[0]], b = welded[v[1]], c = welded[v[2]];
-    const glm::vec3 normal = glm::cross(b - a, c - a);
-    const glm::vec3 to_light = light.w == 0.0f ? glm::vec3(light) : glm::vec3(light) / light.w - a;
+    std::uint32_t v[3] = {remap[t[0]], remap[t[1]], remap[t[2]]};
+    if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;
+    const glm::vec3 normal = glm::cross(welded[v[1]] - welded[v[0]], welded[v[2]] - welded[v[0]]);
+    const glm::vec3 to_light =
+        light.w == 0.0f ? glm::vec3(light) : glm::vec3(light) / light.w - welded[v[0]];
     const float facing = glm::dot(normal, to_light);
-    // Triangles facing away or edge-on add nothing: the light-facing ones bound the
-    // shadow (paper Section 2: the light cap is the caster itself).
-    if (!(facing > 0.0f))
-      continue;
+    // Edge-on triangles block no light.
+    if (facing == 0.0f || std::isnan(facing)) continue;
+    if (facing < 0.0f) {
+      if (closed) continue;
+      std::swap(v[1], v[2]);
+    }
+    const glm::vec3 a = welded[v[0]], b = welded[v[1]], c = welded[v[2]];
     if (caps) {
       out.triangles.push_back({glm::vec4(a, 1.0f), glm::vec4(b, 1.0f), glm::vec4(c, 1.0f)});
       ++out.light_cap;
@@ -79,19 +103,16 @@ MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool 
     }
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t p = v[k], q = v[(k + 1) % 3];
-      const std::uint64_t key = p < q ? (std::uint64_t{p} << 32 | q) : (std::uint64_t{q} << 32 | p);
-      multiplicity[key] += p < q ? 1 : -1;
+      multiplicity[edgeKey(p, q)] += p < q ? 1 : -1;
     }
   }
   // Side quads, in a fixed order so that the same mesh gives the same stream.
   std::vector<std::pair<std::uint64_t, int>> edges(multiplicity.begin(), multiplicity.end());
   std::sort(edges.begin(), edges.end());
   for (const auto& [key, m] : edges) {
-    if (m == 0)
-      continue;
+    if (m == 0) continue;
     std::uint32_t p = static_cast<std::uint32_t>(key >> 32), q = static_cast<std::uint32_t>(key);
-    if (m < 0)
-      std::swap(p, q);  // the light-facing triangles use the edge as p->q
+    if (m < 0) std::swap(p, q);  // the light-facing triangles use the edge as p->q
     for (int n = 0; n < std::abs(m); ++n) {
       // As in sweptPolygonVolume: the side of edge p->q is (q, p, P') and (q, P', Q').
       const glm::vec4 P(welded[p], 1.0f), Q(welded[q], 1.0f);

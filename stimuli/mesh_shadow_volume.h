@@ -22,6 +22,7 @@ struct MeshVolume {
   // World-space triangles, counter-clockwise seen from outside the volume.
   std::vector<std::array<glm::vec4, 3>> triangles;
   std::size_t light_cap = 0, dark_cap = 0, sides = 0;  // triangle counts
+  bool two_sided = false;  // the mesh is open or non-manifold: all its triangles occlude
 };
 
 // The volume of `mesh` (world space) from `light` (w = 0: directional). With caps, the

@@ -55,8 +55,7 @@ golden::ClipTriangle toClip(const glm::mat4& vp, const std::array<glm::vec4, 3>&
 bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& tris) {
   for (const auto& t : tris) {
     for (const auto& v : t.v) {
-      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f))
-        return false;
+      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f)) return false;
     }
   }
   return true;
@@ -107,10 +106,8 @@ glm::vec4 windowToClip(const golden::Frame& f, float xw, float yw, float z_ndc, 
 float alignedCoordinate(Random& rng, std::uint32_t extent) {
   const int kind = rng.integer(0, 2);
   const float pixel = static_cast<float>(rng.integer(0, static_cast<int>(extent) - 1));
-  if (kind == 0)
-    return pixel + 0.5f;
-  if (kind == 1)
-    return 4.0f * std::floor(pixel / 4.0f);
+  if (kind == 0) return pixel + 0.5f;
+  if (kind == 1) return 4.0f * std::floor(pixel / 4.0f);
   return rng.uniform(-0.25f * static_cast<float>(extent), 1.25f * static_cast<float>(extent));
 }
 
@@ -134,10 +131,8 @@ void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
            rng.uniform(-0.6f, 0.6f)};
     }
     const int shape = rng.integer(0, 3);
-    if (shape == 0)
-      base[2].y = base[1].y = base[0].y + 0.0f * base[2].y;  // degenerate
-    if (shape == 1)
-      base[1].x = base[0].x;  // edge-aligned
+    if (shape == 0) base[2].y = base[1].y = base[0].y + 0.0f * base[2].y;  // degenerate
+    if (shape == 1) base[1].x = base[0].x;                                 // edge-aligned
     glm::vec3 offset(rng.uniform(-40.0f, 40.0f), rng.uniform(-40.0f, 40.0f),
                      rng.uniform(-0.3f, 0.3f));
     const bool to_infinity = rng.chance(0.25);
@@ -153,8 +148,7 @@ void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
     // space (x right, y up, depth away from the eye) is left-handed, which flips the sign
     // of the right-handed cross product.
     const glm::vec3 n = glm::cross(base[1] - base[0], base[2] - base[0]);
-    if (glm::dot(n, offset) < 0.0f)
-      std::swap(base[1], base[2]);
+    if (glm::dot(n, offset) < 0.0f) std::swap(base[1], base[2]);
     std::vector<glm::vec4> near, far;
     for (const auto& b : base) {
       const float w = rng.uniform(0.7f, 2.0f);
@@ -239,8 +233,7 @@ golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
       frame.occluders.push_back(tris[i]);
     volumes.push_back(std::move(tris));
   }
-  if (o.adversarial)
-    addAdversarial(frame, rng, o.zpass_fraction);
+  if (o.adversarial) addAdversarial(frame, rng, o.zpass_fraction);
   for (auto& tris : volumes)
     addVolume(frame, std::move(tris), rng, o.zpass_fraction);
   return frame;

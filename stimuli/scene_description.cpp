@@ -19,14 +19,12 @@ class Parser {
 
   void keys(const Json& j, const std::string& path,
             std::initializer_list<const char*> known) const {
-    if (!j.is_object())
-      fail(path.empty() ? "scene" : path, "expected an object");
+    if (!j.is_object()) fail(path.empty() ? "scene" : path, "expected an object");
     for (const auto& [key, value] : j.items()) {
       bool ok = false;
       for (const char* k : known)
         ok = ok || key == k;
-      if (!ok)
-        fail(join(path, key), "unknown key");
+      if (!ok) fail(join(path, key), "unknown key");
     }
   }
 
@@ -35,8 +33,7 @@ class Parser {
   }
 
   double number(const Json& j, const std::string& key, double lo, double hi) const {
-    if (!j.is_number())
-      fail(key, "expected a number");
+    if (!j.is_number()) fail(key, "expected a number");
     const double v = j.get<double>();
     if (!std::isfinite(v) || v < lo || v > hi) {
       fail(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
@@ -46,17 +43,14 @@ class Parser {
 
   std::int64_t integer(const Json& j, const std::string& key, std::int64_t lo,
                        std::int64_t hi) const {
-    if (!j.is_number_integer())
-      fail(key, "expected an integer");
+    if (!j.is_number_integer()) fail(key, "expected an integer");
     const std::int64_t v = j.get<std::int64_t>();
-    if (v < lo || v > hi)
-      fail(key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+    if (v < lo || v > hi) fail(key, "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
     return v;
   }
 
   glm::vec3 vec3(const Json& j, const std::string& key) const {
-    if (!j.is_array() || j.size() != 3)
-      fail(key, "expected [x, y, z]");
+    if (!j.is_array() || j.size() != 3) fail(key, "expected [x, y, z]");
     glm::vec3 v;
     for (int i = 0; i < 3; ++i)
       v[i] = static_cast<float>(number(j[i], key, -1e6, 1e6));
@@ -64,14 +58,12 @@ class Parser {
   }
 
   bool boolean(const Json& j, const std::string& key) const {
-    if (!j.is_boolean())
-      fail(key, "expected true or false");
+    if (!j.is_boolean()) fail(key, "expected true or false");
     return j.get<bool>();
   }
 
   std::string string(const Json& j, const std::string& key) const {
-    if (!j.is_string())
-      fail(key, "expected a string");
+    if (!j.is_string()) fail(key, "expected a string");
     return j.get<std::string>();
   }
 
@@ -88,22 +80,18 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
          {"name", "resolution", "frames", "frame_time", "camera", "light", "shadows", "objects"});
   SceneDescription s;
   s.directory = directory;
-  if (j.contains("name"))
-    s.name = p.string(j["name"], "name");
+  if (j.contains("name")) s.name = p.string(j["name"], "name");
   if (j.contains("resolution")) {
     const Json& r = j["resolution"];
-    if (!r.is_array() || r.size() != 2)
-      p.fail("resolution", "expected [width, height]");
+    if (!r.is_array() || r.size() != 2) p.fail("resolution", "expected [width, height]");
     s.width = static_cast<std::uint32_t>(p.integer(r[0], "resolution", 1, 16384));
     s.height = static_cast<std::uint32_t>(p.integer(r[1], "resolution", 1, 16384));
   }
   if (j.contains("frames"))
     s.frames = static_cast<std::uint32_t>(p.integer(j["frames"], "frames", 1, 100000));
-  if (j.contains("frame_time"))
-    s.frame_time = p.number(j["frame_time"], "frame_time", 0.0, 3600.0);
+  if (j.contains("frame_time")) s.frame_time = p.number(j["frame_time"], "frame_time", 0.0, 3600.0);
 
-  if (!j.contains("camera"))
-    p.fail("camera", "missing");
+  if (!j.contains("camera")) p.fail("camera", "missing");
   const Json& cam = j["camera"];
   p.keys(cam, "camera", {"fovy_degrees", "near", "far", "path"});
   if (cam.contains("fovy_degrees"))
@@ -125,23 +113,18 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     const Json& k = cam["path"][i];
     p.keys(k, key, {"time", "eye", "target", "up"});
     CameraKey c;
-    if (k.contains("time"))
-      c.time = p.number(k["time"], key + ".time", 0.0, 1e6);
-    if (!k.contains("eye") || !k.contains("target"))
-      p.fail(key, "needs eye and target");
+    if (k.contains("time")) c.time = p.number(k["time"], key + ".time", 0.0, 1e6);
+    if (!k.contains("eye") || !k.contains("target")) p.fail(key, "needs eye and target");
     c.eye = p.vec3(k["eye"], key + ".eye");
     c.target = p.vec3(k["target"], key + ".target");
-    if (k.contains("up"))
-      c.up = p.vec3(k["up"], key + ".up");
-    if (c.eye == c.target)
-      p.fail(key, "eye and target coincide");
+    if (k.contains("up")) c.up = p.vec3(k["up"], key + ".up");
+    if (c.eye == c.target) p.fail(key, "eye and target coincide");
     if (!s.camera_path.empty() && c.time <= s.camera_path.back().time)
       p.fail(key + ".time", "must increase");
     s.camera_path.push_back(c);
   }
 
-  if (!j.contains("light"))
-    p.fail("light", "missing");
+  if (!j.contains("light")) p.fail("light", "missing");
   const Json& light = j["light"];
   p.keys(light, "light", {"type", "path"});
   if (light.contains("type")) {
@@ -159,10 +142,8 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     const char* value_key = s.directional_light ? "direction" : "position";
     p.keys(k, key, {"time", value_key});
     LightKey l;
-    if (k.contains("time"))
-      l.time = p.number(k["time"], key + ".time", 0.0, 1e6);
-    if (!k.contains(value_key))
-      p.fail(key, std::string("needs ") + value_key);
+    if (k.contains("time")) l.time = p.number(k["time"], key + ".time", 0.0, 1e6);
+    if (!k.contains(value_key)) p.fail(key, std::string("needs ") + value_key);
     l.value = p.vec3(k[value_key], key + "." + value_key);
     if (s.directional_light && l.value == glm::vec3(0.0f))
       p.fail(key + ".direction", "must not be zero");
@@ -187,8 +168,7 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     }
   }
 
-  if (!j.contains("objects") || !j["objects"].is_array())
-    p.fail("objects", "expected an array");
+  if (!j.contains("objects") || !j["objects"].is_array()) p.fail("objects", "expected an array");
   for (std::size_t i = 0; i < j["objects"].size(); ++i) {
     const std::string key = "objects[" + std::to_string(i) + "]";
     const Json& o = j["objects"][i];
@@ -198,8 +178,7 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     SceneObject obj;
     const int kinds =
         o.contains("model") + o.contains("floor") + o.contains("tiers") + o.contains("boxes");
-    if (kinds != 1)
-      p.fail(key, "needs exactly one of model, floor, tiers, boxes");
+    if (kinds != 1) p.fail(key, "needs exactly one of model, floor, tiers, boxes");
     if (o.contains("model")) {
       obj.model = p.string(o["model"], key + ".model");
     } else if (o.contains("floor")) {
@@ -244,27 +223,23 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
           p.fail(k + ".height", "expected [min, max]");
         obj.min_height = static_cast<float>(p.number(b["height"][0], k + ".height", 0.001, 1e4));
         obj.max_height = static_cast<float>(p.number(b["height"][1], k + ".height", 0.001, 1e4));
-        if (obj.max_height < obj.min_height)
-          p.fail(k + ".height", "max below min");
+        if (obj.max_height < obj.min_height) p.fail(k + ".height", "max below min");
       }
     }
-    if (o.contains("position"))
-      obj.position = p.vec3(o["position"], key + ".position");
+    if (o.contains("position")) obj.position = p.vec3(o["position"], key + ".position");
     if (o.contains("rotate_y_degrees"))
       obj.rotate_y_degrees = static_cast<float>(
           p.number(o["rotate_y_degrees"], key + ".rotate_y_degrees", -3600, 3600));
     if (o.contains("scale"))
       obj.scale = static_cast<float>(p.number(o["scale"], key + ".scale", 1e-6, 1e6));
-    if (o.contains("normalize"))
-      obj.normalize = p.boolean(o["normalize"], key + ".normalize");
+    if (o.contains("normalize")) obj.normalize = p.boolean(o["normalize"], key + ".normalize");
     if (o.contains("split"))
       obj.split = static_cast<int>(p.integer(o["split"], key + ".split", 1, 64));
     if (o.contains("animation"))
       obj.animation = static_cast<int>(p.integer(o["animation"], key + ".animation", 0, 1000));
     if (o.contains("time_offset"))
       obj.time_offset = p.number(o["time_offset"], key + ".time_offset", -1e6, 1e6);
-    if (o.contains("casts"))
-      obj.casts = p.boolean(o["casts"], key + ".casts");
+    if (o.contains("casts")) obj.casts = p.boolean(o["casts"], key + ".casts");
     s.objects.push_back(obj);
   }
   return s;
@@ -272,8 +247,7 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
 
 SceneDescription loadSceneDescription(const std::string& path) {
   std::ifstream in(path);
-  if (!in)
-    throw SceneError(path + ": cannot open for reading");
+  if (!in) throw SceneError(path + ": cannot open for reading");
   Json j;
   try {
     j = Json::parse(in);

@@ -12,8 +12,7 @@ std::vector<std::array<glm::vec4, 3>> sweptPolygonVolume(const std::vector<glm::
                                                          const std::vector<glm::vec4>& far) {
   std::vector<std::array<glm::vec4, 3>> out;
   const std::size_t n = near.size();
-  if (n < 3 || far.size() != n)
-    return out;
+  if (n < 3 || far.size() != n) return out;
   const bool far_is_point =
       std::all_of(far.begin(), far.end(), [&](const glm::vec4& f) { return f == far[0]; });
   for (std::size_t i = 1; i + 1 < n; ++i)
@@ -25,21 +24,18 @@ std::vector<std::array<glm::vec4, 3>> sweptPolygonVolume(const std::vector<glm::
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
     out.push_back({near[j], near[i], far[i]});
-    if (!far_is_point)
-      out.push_back({near[j], far[i], far[j]});
+    if (!far_is_point) out.push_back({near[j], far[i], far[j]});
   }
   return out;
 }
 
 std::vector<std::array<glm::vec4, 3>> polygonShadowVolume(std::vector<glm::vec3> c,
                                                           const glm::vec4& light) {
-  if (c.size() < 3)
-    return {};
+  if (c.size() < 3) return {};
   // Orient the polygon counter-clockwise as seen from the light.
   const glm::vec3 normal = glm::cross(c[1] - c[0], c[2] - c[0]);
   const glm::vec3 to_light = light.w == 0.0f ? glm::vec3(light) : glm::vec3(light) / light.w - c[0];
-  if (glm::dot(normal, to_light) < 0.0f)
-    std::reverse(c.begin(), c.end());
+  if (glm::dot(normal, to_light) < 0.0f) std::reverse(c.begin(), c.end());
   std::vector<glm::vec4> cap(c.size()), dark(c.size());
   for (std::size_t i = 0; i < c.size(); ++i) {
     cap[i] = glm::vec4(c[i], 1.0f);
@@ -56,8 +52,7 @@ golden::DepthBounds clippedDepthRange(const std::vector<golden::ClipTriangle>& t
   std::vector<golden::RasterTriangle> pieces;
   for (const auto& t : triangles)
     setup.append(t, {false, false, false}, pieces);
-  if (pieces.empty())
-    return {0.0f, 1.0f};
+  if (pieces.empty()) return {0.0f, 1.0f};
   double lo = 1.0, hi = 0.0;
   for (const auto& p : pieces) {
     lo = std::min(lo, p.z_lo);

@@ -14,8 +14,7 @@ namespace {
 std::vector<std::string_view> splitFields(std::string_view line) {
   std::vector<std::string_view> fields;
   const std::size_t hash = line.find('#');
-  if (hash != std::string_view::npos)
-    line = line.substr(0, hash);
+  if (hash != std::string_view::npos) line = line.substr(0, hash);
   std::size_t i = 0;
   while (i < line.size()) {
     while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
@@ -23,8 +22,7 @@ std::vector<std::string_view> splitFields(std::string_view line) {
     const std::size_t start = i;
     while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
       ++i;
-    if (i > start)
-      fields.push_back(line.substr(start, i - start));
+    if (i > start) fields.push_back(line.substr(start, i - start));
   }
   return fields;
 }
@@ -34,8 +32,7 @@ std::vector<std::string_view> splitFields(std::string_view line) {
 class StreamReader::Impl {
  public:
   explicit Impl(const std::string& path) : path_(path), in_(path, std::ios::binary) {
-    if (!in_)
-      throw StreamError(path + ": cannot open for reading");
+    if (!in_) throw StreamError(path + ": cannot open for reading");
     char magic[4] = {};
     in_.read(magic, 4);
     const std::streamsize got = in_.gcount();
@@ -43,8 +40,7 @@ class StreamReader::Impl {
     in_.clear();
     in_.seekg(0);
     offset_ = 0;
-    if (binary_)
-      readBinaryHeader();
+    if (binary_) readBinaryHeader();
   }
 
   bool next(golden::Frame& frame) { return binary_ ? nextBinary(frame) : nextText(frame); }
@@ -62,8 +58,7 @@ class StreamReader::Impl {
         in_.read(buf_, sizeof buf_);
         len_ = static_cast<std::size_t>(in_.gcount());
         pos_ = 0;
-        if (len_ == 0)
-          return any;
+        if (len_ == 0) return any;
       }
       any = true;
       const char* start = buf_ + pos_;
@@ -89,8 +84,7 @@ class StreamReader::Impl {
     T value{};
     const char* first = s.data();
     if constexpr (std::is_floating_point_v<T>) {
-      if (!s.empty() && s[0] == '+')
-        ++first;
+      if (!s.empty() && s[0] == '+') ++first;
     }
     const auto [ptr, ec] = std::from_chars(first, s.data() + s.size(), value);
     if (ec == std::errc::result_out_of_range) {
@@ -119,12 +113,10 @@ class StreamReader::Impl {
     while (readLine()) {
       ++line_no_;
       const auto f = splitFields(line_);
-      if (f.empty())
-        continue;
+      if (f.empty()) continue;
       const std::string w = where(line_no_);
       if (!seen_header_) {
-        if (f[0] != "hsvs")
-          throw StreamError(w + ": expected header 'hsvs 1'");
+        if (f[0] != "hsvs") throw StreamError(w + ": expected header 'hsvs 1'");
         expectFields(f, 2, w);
         if (f[1] != "1") {
           throw StreamError(w + ": unsupported stream version '" + std::string(f[1]) + "'");
@@ -184,8 +176,7 @@ class StreamReader::Impl {
         return true;
       }
     }
-    if (!seen_header_)
-      throw StreamError(where(line_no_) + ": empty stream (no 'hsvs 1' header)");
+    if (!seen_header_) throw StreamError(where(line_no_) + ": empty stream (no 'hsvs 1' header)");
     assembler_.finish(where(line_no_));
     return false;
   }
@@ -205,8 +196,7 @@ class StreamReader::Impl {
 
   void readBinaryHeader() {
     unsigned char header[8];
-    if (!readBytes(header, 8))
-      throw StreamError(path_ + ": truncated binary header");
+    if (!readBytes(header, 8)) throw StreamError(path_ + ": truncated binary header");
     const std::uint32_t version = loadU32(header + 4);
     if (version != 1) {
       throw StreamError(path_ + ": unsupported binary stream version " + std::to_string(version));
@@ -214,8 +204,7 @@ class StreamReader::Impl {
   }
 
   void readPayload(unsigned char* p, std::size_t n) {
-    if (!readBytes(p, n))
-      throw StreamError(recordWhere() + ": truncated record");
+    if (!readBytes(p, n)) throw StreamError(recordWhere() + ": truncated record");
   }
 
   void loadFloats(const unsigned char* p, int count, StreamRecord& r) {

@@ -36,8 +36,7 @@ StreamEncoding encodingForPath(const std::string& path) {
 StreamWriter::StreamWriter(const std::string& path, StreamEncoding encoding)
     : path_(path), temp_path_(path + ".partial"), encoding_(encoding) {
   file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (!file_)
-    throw std::runtime_error(path + ": cannot open for writing");
+  if (!file_) throw std::runtime_error(path + ": cannot open for writing");
   if (encoding_ == StreamEncoding::Text) {
     put("hsvs 1\n", 7);
   } else {
@@ -49,15 +48,12 @@ StreamWriter::StreamWriter(const std::string& path, StreamEncoding encoding)
 }
 
 StreamWriter::~StreamWriter() {
-  if (file_)
-    std::fclose(file_);
-  if (!committed_)
-    std::remove(temp_path_.c_str());
+  if (file_) std::fclose(file_);
+  if (!committed_) std::remove(temp_path_.c_str());
 }
 
 void StreamWriter::put(const void* data, std::size_t n) {
-  if (std::fwrite(data, 1, n, file_) != n)
-    throw std::runtime_error(path_ + ": write failed");
+  if (std::fwrite(data, 1, n, file_) != n) throw std::runtime_error(path_ + ": write failed");
 }
 
 void StreamWriter::write(const golden::Frame& frame) {

@@ -125,8 +125,7 @@ std::vector<PosedMesh> makeProcedural(const SceneObject& o) {
 // The triangles of `m` split into a grid of split x split cells over its xz extent, by
 // centroid: one mesh (and so one shadow volume) per non-empty cell.
 std::vector<PosedMesh> splitMesh(const PosedMesh& m, int split) {
-  if (split <= 1)
-    return {m};
+  if (split <= 1) return {m};
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const auto& p : m.positions)
     lo = glm::min(lo, p), hi = glm::max(hi, p);
@@ -146,8 +145,7 @@ std::vector<PosedMesh> splitMesh(const PosedMesh& m, int split) {
   }
   std::vector<PosedMesh> out;
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (cells[i].triangles.empty())
-      continue;
+    if (cells[i].triangles.empty()) continue;
     cells[i].name = m.name + ".cell" + std::to_string(i);
     out.push_back(std::move(cells[i]));
   }
@@ -156,8 +154,7 @@ std::vector<PosedMesh> splitMesh(const PosedMesh& m, int split) {
 
 template <typename Key, typename Value>
 Value interpolate(const std::vector<Key>& path, double t, Value Key::*member) {
-  if (t <= path.front().time)
-    return path.front().*member;
+  if (t <= path.front().time) return path.front().*member;
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
     if (t < path[i + 1].time) {
       const float u = static_cast<float>((t - path[i].time) / (path[i + 1].time - path[i].time));
@@ -176,8 +173,7 @@ std::string scenesDirectory() {
 Walkthrough::Walkthrough(SceneDescription scene) : scene_(std::move(scene)) {
   for (const SceneObject& o : scene_.objects) {
     procedural_.push_back(makeProcedural(o));
-    if (o.model.empty() || models_.count(o.model))
-      continue;
+    if (o.model.empty() || models_.count(o.model)) continue;
     const std::string path = (std::filesystem::path(scene_.directory) / o.model).string();
     auto model = std::make_shared<GltfModel>(GltfModel::load(path));
     warnings_.insert(warnings_.end(), model->warnings().begin(), model->warnings().end());
@@ -198,8 +194,7 @@ std::vector<SceneMesh> Walkthrough::meshes(std::uint32_t index) const {
       const GltfModel& model = *models_.at(o.model);
       const double duration = model.animationDuration(o.animation);
       double t = o.time_offset + time(index);
-      if (duration > 0.0)
-        t = std::fmod(std::fmod(t, duration) + duration, duration);
+      if (duration > 0.0) t = std::fmod(std::fmod(t, duration) + duration, duration);
       parts = model.pose(t, o.animation);
       if (o.normalize) {
         // Unit height standing on y = 0, from the bind pose so that animation keeps scale.
@@ -252,8 +247,7 @@ golden::Frame Walkthrough::frame(std::uint32_t index) const {
 std::vector<std::string> builtInSceneNames() {
   std::vector<std::string> names;
   for (const auto& e : std::filesystem::directory_iterator(scenesDirectory())) {
-    if (e.path().extension() == ".json")
-      names.push_back(e.path().stem().string());
+    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
   }
   std::sort(names.begin(), names.end());
   return names;

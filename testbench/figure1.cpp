@@ -22,8 +22,7 @@ std::vector<float> sceneShade(const golden::DepthBuffer& depth) {
   const float range = hi > lo ? hi - lo : 1.0f;
   for (std::size_t i = 0; i < shade.size(); ++i) {
     const float d = depth.data()[i];
-    if (d < 1.0f)
-      shade[i] = 0.35f + 0.65f * std::sqrt(1.0f - (d - lo) / range);
+    if (d < 1.0f) shade[i] = 0.35f + 0.65f * std::sqrt(1.0f - (d - lo) / range);
   }
   return shade;
 }

@@ -40,8 +40,7 @@ void writeFrameImages(const std::string& out, const golden::Frame& frame,
     for (std::size_t i = 0; i < mask.size(); ++i)
       mask[i] = r.shadow_mask[i] ? 255 : 0;
     writePgm(alg_dir + "/shadow.pgm", r.width, r.height, mask);
-    if (!hierarchical && golden::isHierarchical(r.options.algorithm))
-      hierarchical = &r;
+    if (!hierarchical && golden::isHierarchical(r.options.algorithm)) hierarchical = &r;
   }
   if (hierarchical) {
     writePng(dir + "/figure1.png", 4 * frame.width, frame.height,
@@ -96,8 +95,7 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
   GoldenRunner runner(o.algorithms, o.tile_size, o.z_compression, source);
   const FrameSink sink = [&](const golden::Frame& f, const golden::FrameContext& ctx,
                              const std::vector<golden::FrameResult>& results) {
-    if (o.images)
-      writeFrameImages(o.out_dir, f, ctx, results);
+    if (o.images) writeFrameImages(o.out_dir, f, ctx, results);
   };
   try {
     if (!o.scene.empty()) {

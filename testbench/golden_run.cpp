@@ -13,8 +13,7 @@ std::uint64_t AlgorithmRun::totalMismatches() const {
 
 bool GoldenRun::allMatch() const {
   for (const auto& a : algorithms) {
-    if (a.totalMismatches() != 0)
-      return false;
+    if (a.totalMismatches() != 0) return false;
   }
   return true;
 }
@@ -43,8 +42,7 @@ void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {
   const golden::FrameResult* reference = nullptr;
   golden::FrameResult bf;
   for (const auto& r : results) {
-    if (r.options.algorithm == golden::Algorithm::BruteForce)
-      reference = &r;
+    if (r.options.algorithm == golden::Algorithm::BruteForce) reference = &r;
   }
   if (!reference) {
     bf = golden::renderShadows(ctx, {golden::Algorithm::BruteForce, run_.tile_size});
@@ -60,8 +58,7 @@ void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {
     a.mask_mismatches.push_back(differing);
     a.total += results[i].counters;
   }
-  if (sink)
-    sink(frame, ctx, results);
+  if (sink) sink(frame, ctx, results);
 }
 
 }  // namespace hsvsim::testbench

@@ -11,8 +11,7 @@ namespace hsvsim::testbench {
 namespace {
 
 void checkSize(const std::string& path, std::size_t have, std::size_t want) {
-  if (have != want)
-    throw std::runtime_error(path + ": image buffer has the wrong size");
+  if (have != want) throw std::runtime_error(path + ": image buffer has the wrong size");
 }
 
 }  // namespace

@@ -56,8 +56,7 @@ int writeStimuli(const std::string& scene, const std::string& frames, const std:
         std::cerr << "hsvsim: warning: " << w << "\n";
       range = {0, walk->frameCount() - 1};
       if (!frames.empty()) {
-        if (!hsvsim::testbench::parseFrameRange(frames, range))
-          return kExitUsage;
+        if (!hsvsim::testbench::parseFrameRange(frames, range)) return kExitUsage;
         if (range.last >= walk->frameCount()) {
           std::cerr << "hsvsim: --frames " << frames << ": scene " << scene << " has frames 0.."
                     << walk->frameCount() - 1 << "\n";
@@ -125,11 +124,9 @@ int main(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitUsage;
   }
 
-  if (*stimuli_cmd)
-    return writeStimuli(stimuli_scene, stimuli_frames, stimuli_out);
+  if (*stimuli_cmd) return writeStimuli(stimuli_scene, stimuli_frames, stimuli_out);
   if (*golden_cmd) {
-    if (!parseAlgorithms(algorithm_keys, golden.algorithms))
-      return kExitUsage;
+    if (!parseAlgorithms(algorithm_keys, golden.algorithms)) return kExitUsage;
     golden.images = !no_images;
     if (!golden.scene.empty() && !golden.stream.empty()) {
       std::cerr << "hsvsim: --scene and --stream exclude each other\n";
@@ -140,8 +137,7 @@ int main(int argc, char** argv) {
         std::cerr << "hsvsim: --frames needs --scene\n";
         return kExitUsage;
       }
-      if (!hsvsim::testbench::parseFrameRange(golden_frames, golden.frames))
-        return kExitUsage;
+      if (!hsvsim::testbench::parseFrameRange(golden_frames, golden.frames)) return kExitUsage;
       golden.has_frames = true;
     }
   }

@@ -72,15 +72,13 @@ golden::Counters averageCounters(const GoldenRun& run, const AlgorithmRun& a) {
 
 const AlgorithmRun* find(const GoldenRun& run, golden::Algorithm alg) {
   for (const auto& a : run.algorithms) {
-    if (a.algorithm == alg)
-      return &a;
+    if (a.algorithm == alg) return &a;
   }
   return nullptr;
 }
 
 std::string ratio(double reference, double value) {
-  if (value <= 0.0)
-    return "-";
+  if (value <= 0.0) return "-";
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f:1", reference / value);
   return buf;
@@ -131,8 +129,7 @@ std::string formatTable1Report(const GoldenRun& run) {
   const AlgorithmRun* bf = find(run, golden::Algorithm::BruteForce);
   const AlgorithmRun* db = find(run, golden::Algorithm::DepthBounds);
   auto ratioRow = [&](const char* label, const AlgorithmRun* ref, bool pixels) {
-    if (!ref)
-      return;
+    if (!ref) return;
     std::snprintf(line, sizeof line, "%-34s", label);
     out += line;
     const auto r = averageRow(run, *ref);

@@ -59,3 +59,4 @@ hsvsim_add_test(gltf_model_test SOURCES stimuli/gltf_model_test.cpp LIBS hsvsim_
 target_compile_definitions(gltf_model_test PRIVATE HSVSIM_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")
 hsvsim_add_test(mesh_shadow_volume_test SOURCES stimuli/mesh_shadow_volume_test.cpp LIBS hsvsim_stimuli TIMEOUT 300)
 target_compile_definitions(mesh_shadow_volume_test PRIVATE HSVSIM_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")
+hsvsim_add_test(scene_test SOURCES stimuli/scene_test.cpp support/ray_caster.cpp LIBS hsvsim_stimuli TIMEOUT 900)

@@ -11,8 +11,7 @@ namespace hsvsim::mem {
 std::vector<std::string> validate(const CacheConfig& c, const std::string& prefix) {
   std::vector<std::string> problems;
   auto require = [&](bool ok, const char* key, const char* what) {
-    if (!ok)
-      problems.push_back(prefix + "." + key + ": " + what);
+    if (!ok) problems.push_back(prefix + "." + key + ": " + what);
   };
   auto powerOfTwo = [](std::uint64_t v) { return v != 0 && (v & (v - 1)) == 0; };
   require(powerOfTwo(c.line_bytes) && c.line_bytes >= 4 && c.line_bytes <= 4096, "line_bytes",
@@ -54,8 +53,7 @@ bool Cache::memoryTransfer(bool write, std::uint64_t address, unsigned char* dat
   initiator_socket->b_transport(*p, delay);
   status = p->get_response_status();
   p->release();
-  if (status != ::tlm::TLM_OK_RESPONSE)
-    return false;
+  if (status != ::tlm::TLM_OK_RESPONSE) return false;
   (write ? stats_.memory_bytes_written : stats_.memory_bytes_read) += length;
   return true;
 }
@@ -72,8 +70,7 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
   std::size_t index = lines_.size();
   for (std::size_t way = 0; way < config_.ways; ++way) {
     const Line& l = lines_[lineIndex(set, way)];
-    if (l.valid && l.tag == tag)
-      index = lineIndex(set, way);
+    if (l.valid && l.tag == tag) index = lineIndex(set, way);
   }
   const bool hit = index != lines_.size();
   if (write) {
@@ -94,8 +91,7 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
         index = i;
         break;
       }
-      if (lines_[i].last_use < lines_[index].last_use)
-        index = i;
+      if (lines_[i].last_use < lines_[index].last_use) index = i;
     }
     Line& victim = lines_[index];
     const std::uint64_t line_base = line_number * config_.line_bytes;
@@ -167,19 +163,16 @@ void Cache::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) 
 
 unsigned int Cache::transport_dbg(::tlm::tlm_generic_payload& p) {
   const unsigned int n = initiator_socket->transport_dbg(p);
-  if (p.get_response_status() != ::tlm::TLM_OK_RESPONSE)
-    return n;
+  if (p.get_response_status() != ::tlm::TLM_OK_RESPONSE) return n;
   // Cached lines hold the latest data: overlay them on reads, update them on writes.
   const std::uint64_t begin = p.get_address(), end = begin + p.get_data_length();
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     const Line& l = lines_[i];
-    if (!l.valid)
-      continue;
+    if (!l.valid) continue;
     const std::size_t set = i / config_.ways;
     const std::uint64_t base = (l.tag * sets_ + set) * config_.line_bytes;
     const std::uint64_t lo = std::max(begin, base), hi = std::min(end, base + config_.line_bytes);
-    if (lo >= hi)
-      continue;
+    if (lo >= hi) continue;
     unsigned char* cached = lineData(i) + (lo - base);
     unsigned char* payload = p.get_data_ptr() + (lo - begin);
     if (p.is_read()) {
@@ -194,8 +187,7 @@ unsigned int Cache::transport_dbg(::tlm::tlm_generic_payload& p) {
 void Cache::flush(sc_core::sc_time& delay) {
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     Line& l = lines_[i];
-    if (!l.valid || !l.dirty)
-      continue;
+    if (!l.valid || !l.dirty) continue;
     const std::size_t set = i / config_.ways;
     const std::uint64_t base = (l.tag * sets_ + set) * config_.line_bytes;
     ::tlm::tlm_response_status status;

@@ -37,8 +37,7 @@ bool Dram::accept(::tlm::tlm_generic_payload& p) {
       (address >= config_.capacity_bytes || length > config_.capacity_bytes - address)) {
     check = {::tlm::TLM_ADDRESS_ERROR_RESPONSE, "address range outside the DRAM"};
   }
-  if (!check.reason)
-    return true;
+  if (!check.reason) return true;
   ++refusals_;
   refuse(name(), p, check);
   return false;
@@ -53,8 +52,7 @@ void Dram::copyData(::tlm::tlm_generic_payload& p) {
 }
 
 void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
-  if (!accept(p))
-    return;
+  if (!accept(p)) return;
   copyData(p);
   const std::size_t c = static_cast<std::size_t>(trafficClassOf(p));
   (p.is_read() ? bytes_read_ : bytes_written_)[c] += p.get_data_length();
@@ -68,8 +66,7 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
 }
 
 unsigned int Dram::transport_dbg(::tlm::tlm_generic_payload& p) {
-  if (!accept(p))
-    return 0;
+  if (!accept(p)) return 0;
   copyData(p);
   p.set_response_status(::tlm::TLM_OK_RESPONSE);
   return p.get_data_length();
@@ -77,8 +74,7 @@ unsigned int Dram::transport_dbg(::tlm::tlm_generic_payload& p) {
 
 bool Dram::get_direct_mem_ptr(::tlm::tlm_generic_payload& p, ::tlm::tlm_dmi& dmi) {
   const std::uint64_t address = p.get_address();
-  if (address >= config_.capacity_bytes)
-    return false;
+  if (address >= config_.capacity_bytes) return false;
   // One page of the sparse store is contiguous host memory.
   const std::uint64_t start = address - address % SparseMemory::kPageBytes;
   dmi.set_dmi_ptr(memory_.page(start));

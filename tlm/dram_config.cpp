@@ -65,12 +65,9 @@ DramConfig gddr6() {
 }  // namespace
 
 std::optional<DramConfig> dramPreset(std::string_view name) {
-  if (name == "ddr-2004")
-    return ddr2004();
-  if (name == "gddr3")
-    return gddr3();
-  if (name == "gddr6")
-    return gddr6();
+  if (name == "ddr-2004") return ddr2004();
+  if (name == "gddr3") return gddr3();
+  if (name == "gddr6") return gddr6();
   return std::nullopt;
 }
 
@@ -81,8 +78,7 @@ std::vector<std::string> dramPresetNames() {
 std::vector<std::string> validate(const DramConfig& c) {
   std::vector<std::string> problems;
   auto require = [&](bool ok, const char* key, const char* what) {
-    if (!ok)
-      problems.push_back(std::string("dram.") + key + ": " + what);
+    if (!ok) problems.push_back(std::string("dram.") + key + ": " + what);
   };
   auto powerOfTwo = [](std::uint64_t v) { return v != 0 && (v & (v - 1)) == 0; };
   require(c.channels >= 1 && c.channels <= 64, "channels", "must be 1..64");

@@ -40,8 +40,7 @@ DramChannelStats DramTimingModel::totals() const {
 
 void DramTimingModel::refreshUntil(Channel& ch, DramChannelStats& st, std::uint64_t cycle) {
   const DramTimings& t = config_.t;
-  if (t.tREFI == 0)
-    return;
+  if (t.tREFI == 0) return;
   while (ch.next_refresh <= cycle) {
     const std::uint64_t end = ch.next_refresh + t.tRFC;
     for (Bank& b : ch.banks) {
@@ -56,8 +55,7 @@ void DramTimingModel::refreshUntil(Channel& ch, DramChannelStats& st, std::uint6
 std::uint64_t DramTimingModel::activationSlot(const Channel& ch, std::uint64_t earliest) const {
   const DramTimings& t = config_.t;
   std::uint64_t slot = earliest;
-  if (ch.any_act)
-    slot = std::max(slot, ch.last_act + t.tRRD);
+  if (ch.any_act) slot = std::max(slot, ch.last_act + t.tRRD);
   if (t.tFAW != 0 && ch.recent_acts.size() == 4)
     slot = std::max(slot, ch.recent_acts.front() + t.tFAW);
   return slot;
@@ -88,8 +86,7 @@ std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a
     ch.last_act = act;
     ch.any_act = true;
     ch.recent_acts.push_back(act);
-    if (ch.recent_acts.size() > 4)
-      ch.recent_acts.pop_front();
+    if (ch.recent_acts.size() > 4) ch.recent_acts.pop_front();
     bank.open = true;
     bank.row = a.row;
     bank.pre_ready = act + t.tRAS;
@@ -98,11 +95,9 @@ std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a
 
   const std::uint64_t latency = write ? t.tCWL : t.tCL;
   // The data bus must be free when this burst's data would start.
-  if (ch.bus_free > cas + latency)
-    cas = ch.bus_free - latency;
+  if (ch.bus_free > cas + latency) cas = ch.bus_free - latency;
   // Write-to-read turnaround.
-  if (!write && ch.write_data_end != 0)
-    cas = std::max(cas, ch.write_data_end + t.tWTR);
+  if (!write && ch.write_data_end != 0) cas = std::max(cas, ch.write_data_end + t.tWTR);
   const std::uint64_t data_start = cas + latency;
   const std::uint64_t data_end = data_start + config_.burstCycles();
 

@@ -13,22 +13,19 @@ using Json = nlohmann::json;
 
 void checkKeys(const Json& object, const std::string& path,
                std::initializer_list<const char*> known) {
-  if (!object.is_object())
-    fail(path, "expected an object");
+  if (!object.is_object()) fail(path, "expected an object");
   for (const auto& [key, value] : object.items()) {
     bool found = false;
     for (const char* k : known)
       found = found || key == k;
-    if (!found)
-      fail(path + "." + key, "unknown key");
+    if (!found) fail(path + "." + key, "unknown key");
   }
 }
 
 template <typename T>
 void readUnsigned(const Json& object, const std::string& path, const char* key, T& out) {
   const auto it = object.find(key);
-  if (it == object.end())
-    return;
+  if (it == object.end()) return;
   if (!it->is_number_unsigned() ||
       it->get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<T>::max())) {
     fail(path + "." + key, "expected an unsigned integer");
@@ -38,19 +35,15 @@ void readUnsigned(const Json& object, const std::string& path, const char* key, 
 
 void readDouble(const Json& object, const std::string& path, const char* key, double& out) {
   const auto it = object.find(key);
-  if (it == object.end())
-    return;
-  if (!it->is_number())
-    fail(path + "." + key, "expected a number");
+  if (it == object.end()) return;
+  if (!it->is_number()) fail(path + "." + key, "expected a number");
   out = it->get<double>();
 }
 
 void readBool(const Json& object, const std::string& path, const char* key, bool& out) {
   const auto it = object.find(key);
-  if (it == object.end())
-    return;
-  if (!it->is_boolean())
-    fail(path + "." + key, "expected true or false");
+  if (it == object.end()) return;
+  if (!it->is_boolean()) fail(path + "." + key, "expected true or false");
   out = it->get<bool>();
 }
 
@@ -60,8 +53,7 @@ DramConfig readDram(const Json& j) {
              "clock_mhz", "capacity_bytes", "t"});
   DramConfig c = *dramPreset("ddr-2004");
   if (const auto it = j.find("preset"); it != j.end()) {
-    if (!it->is_string())
-      fail("dram.preset", "expected a string");
+    if (!it->is_string()) fail("dram.preset", "expected a string");
     const auto preset = dramPreset(it->get<std::string>());
     if (!preset) {
       std::string names;
@@ -116,11 +108,9 @@ CacheConfig readCache(const Json& j, const std::string& path, CacheConfig c) {
 }  // namespace
 
 MemoryConfig loadMemoryConfig(const Json& document) {
-  if (!document.is_object())
-    throw ConfigError("configuration: expected a JSON object");
+  if (!document.is_object()) throw ConfigError("configuration: expected a JSON object");
   MemoryConfig config;
-  if (const auto it = document.find("dram"); it != document.end())
-    config.dram = readDram(*it);
+  if (const auto it = document.find("dram"); it != document.end()) config.dram = readDram(*it);
   if (const auto it = document.find("cache"); it != document.end()) {
     checkKeys(*it, "cache", {"psv", "z", "stencil"});
     for (const auto& [unit, value] : it->items()) {
@@ -162,19 +152,16 @@ void applySetting(Json& document, const std::string& setting) {
   }
   const std::string key = setting.substr(0, eq), text = setting.substr(eq + 1);
   Json value = Json::parse(text, nullptr, false);
-  if (value.is_discarded() || value.is_object() || value.is_array())
-    value = text;
+  if (value.is_discarded() || value.is_object() || value.is_array()) value = text;
   Json* node = &document;
   std::size_t start = 0;
   for (;;) {
     const auto dot = key.find('.', start);
     const std::string part =
         key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (part.empty())
-      throw ConfigError("--set '" + setting + "': empty key component");
+    if (part.empty()) throw ConfigError("--set '" + setting + "': empty key component");
     if (!node->is_object()) {
-      if (!node->is_null())
-        throw ConfigError("--set " + key + ": " + part + " is not a section");
+      if (!node->is_null()) throw ConfigError("--set " + key + ": " + part + " is not a section");
       *node = Json::object();
     }
     if (dot == std::string::npos) {

@@ -28,16 +28,14 @@ void MemoryMap::add(MemoryRegion region) {
 const MemoryRegion* MemoryMap::find(std::uint64_t address) const {
   // Few regions: a linear scan is the fastest lookup.
   for (const MemoryRegion& r : regions_) {
-    if (r.contains(address))
-      return &r;
+    if (r.contains(address)) return &r;
   }
   return nullptr;
 }
 
 const MemoryRegion* MemoryMap::find(const std::string& name) const {
   for (const MemoryRegion& r : regions_) {
-    if (r.name == name)
-      return &r;
+    if (r.name == name) return &r;
   }
   return nullptr;
 }

@@ -52,22 +52,19 @@ const MemoryRegion* Router::decode(::tlm::tlm_generic_payload& p) {
 void Router::b_transport(int id, ::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
   ++transactions_[static_cast<std::size_t>(id)];
   const MemoryRegion* region = decode(p);
-  if (!region)
-    return;
+  if (!region) return;
   initiator_socket[static_cast<int>(region->target)]->b_transport(p, delay);
 }
 
 unsigned int Router::transport_dbg(int, ::tlm::tlm_generic_payload& p) {
   const MemoryRegion* region = decode(p);
-  if (!region)
-    return 0;
+  if (!region) return 0;
   return initiator_socket[static_cast<int>(region->target)]->transport_dbg(p);
 }
 
 bool Router::get_direct_mem_ptr(int, ::tlm::tlm_generic_payload& p, ::tlm::tlm_dmi& dmi) {
   const MemoryRegion* region = map_.find(p.get_address());
-  if (!region)
-    return false;
+  if (!region) return false;
   const bool granted =
       initiator_socket[static_cast<int>(region->target)]->get_direct_mem_ptr(p, dmi);
   // The grant may not reach beyond the region: clip it, moving the pointer along.

@@ -23,8 +23,7 @@ void SparseMemory::read(std::uint64_t address, unsigned char* out, std::uint64_t
 
 unsigned char* SparseMemory::page(std::uint64_t address) {
   auto& p = pages_[address / kPageBytes];
-  if (!p)
-    p = std::make_unique<unsigned char[]>(kPageBytes);  // value-initialized: zero
+  if (!p) p = std::make_unique<unsigned char[]>(kPageBytes);  // value-initialized: zero
   return p.get();
 }
 

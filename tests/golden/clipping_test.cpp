@@ -32,8 +32,7 @@ int rayCastInside(const ClipTriangle& t, int px, int py, double margin) {
   const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
                      m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
                      m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-  if (std::fabs(det) < 1e-12)
-    return -1;  // ray in the triangle's plane: undecided
+  if (std::fabs(det) < 1e-12) return -1;  // ray in the triangle's plane: undecided
   // Cramer's rule with right-hand side (0, 0, 1).
   const double a = (m[0][1] * m[1][2] - m[0][2] * m[1][1]) / det;
   const double b = (m[0][2] * m[1][0] - m[0][0] * m[1][2]) / det;
@@ -49,8 +48,7 @@ int rayCastInside(const ClipTriangle& t, int px, int py, double margin) {
   const double sa = s * a, sb = s * b, sc = s * c, sw = s * w, sz = s * z;
   const double lo = std::min({sa, sb, sc});
   const double total = std::fabs(sa) + std::fabs(sb) + std::fabs(sc);
-  if (sw <= 0)
-    return 0;
+  if (sw <= 0) return 0;
   if (std::fabs(lo) < margin * total || std::fabs(sz + sw) < margin * sw ||
       std::fabs(sw - sz) < margin * sw)
     return -1;  // too close to an edge or a clip plane to call
@@ -63,8 +61,7 @@ void expectMatchesRayCast(const ClipTriangle& t, const char* what, int case_no) 
   for (int py = 0; py < static_cast<int>(kH); ++py) {
     for (int px = 0; px < static_cast<int>(kW); ++px) {
       const int expect = rayCastInside(t, px, py, 2e-3);
-      if (expect < 0)
-        continue;
+      if (expect < 0) continue;
       ++checked;
       ASSERT_EQ(counts[static_cast<std::size_t>(py) * kW + px], expect)
           << what << " case " << case_no << " pixel (" << px << ", " << py << ")";

@@ -35,14 +35,10 @@ std::vector<ClipTriangle> jitteredGrid(std::uint32_t seed, int cells) {
     for (int j = 0; j <= cells; ++j) {
       double x = -4.0 + i * step_x + jitter(rng) * step_x;
       double y = -4.0 + j * step_y + jitter(rng) * step_y;
-      if (rng() % 3 == 0)
-        x = std::floor(x) + 0.5, y = std::floor(y) + 0.5;  // pixel centre
-      if (rng() % 5 == 0)
-        x = 4.0 * std::round(x / 4.0), y = 4.0 * std::round(y / 4.0);
-      if (i == 0 || i == cells)
-        x = -4.0 + i * step_x;
-      if (j == 0 || j == cells)
-        y = -4.0 + j * step_y;
+      if (rng() % 3 == 0) x = std::floor(x) + 0.5, y = std::floor(y) + 0.5;  // pixel centre
+      if (rng() % 5 == 0) x = 4.0 * std::round(x / 4.0), y = 4.0 * std::round(y / 4.0);
+      if (i == 0 || i == cells) x = -4.0 + i * step_x;
+      if (j == 0 || j == cells) y = -4.0 + j * step_y;
       p[i][j] = windowPoint(x, y, kW, kH, static_cast<float>(jitter(rng)));
     }
   }
@@ -78,8 +74,7 @@ TEST(Rasterization, FanAroundPixelCentreCoversInteriorExactlyOnce) {
       const double a = 2.0 * M_PI * i / sides + 0.1 * sides;
       // Every other ring vertex snapped to a pixel centre.
       double x = cx + r * std::cos(a), y = cy + r * std::sin(a);
-      if (i % 2 == 0)
-        x = std::floor(x) + 0.5, y = std::floor(y) + 0.5;
+      if (i % 2 == 0) x = std::floor(x) + 0.5, y = std::floor(y) + 0.5;
       ring.push_back(windowPoint(x, y, kW, kH));
     }
     std::vector<ClipTriangle> fan, other_fan;
@@ -112,8 +107,7 @@ TEST(Rasterization, CoverageAndDepthIndependentOfOrderRotationAndWinding) {
     std::shuffle(g.occluders.begin(), g.occluders.end(), rng);
     for (auto& t : g.occluders) {
       std::rotate(t.v.begin(), t.v.begin() + rng() % 3, t.v.end());
-      if (rng() % 2)
-        std::swap(t.v[1], t.v[2]);
+      if (rng() % 2) std::swap(t.v[1], t.v[2]);
     }
     const DepthBuffer shuffled = renderDepthPrepass(g);
     EXPECT_EQ(reference.data(), shuffled.data()) << "seed " << seed;
@@ -130,12 +124,9 @@ TEST(Rasterization, RowSpansAgreeWithTheEdgeFunctionsAtEveryPixel) {
     for (auto& w : v) {
       w = {coord(rng), coord(rng), 0.5f};
       // Many vertices on pixel centres, rows and columns: the tie cases.
-      if (snap(rng) == 0)
-        w.x = (w.x / 256) * 256;
-      if (snap(rng) == 0)
-        w.y = (w.y / 256) * 256;
-      if (snap(rng) == 0)
-        w.y = v[0].y;
+      if (snap(rng) == 0) w.x = (w.x / 256) * 256;
+      if (snap(rng) == 0) w.y = (w.y / 256) * 256;
+      if (snap(rng) == 0) w.y = v[0].y;
     }
     const RasterTriangle t = setupTriangle(v, {}, 40, 40);
     const PixelRect rect{0, 0, 40, 40};

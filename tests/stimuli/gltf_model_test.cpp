@@ -56,8 +56,7 @@ struct Builder {
               {"componentType", component_type},
               {"count", values.size() / static_cast<std::size_t>(components)},
               {"type", type}};
-    if (normalized)
-      a["normalized"] = true;
+    if (normalized) a["normalized"] = true;
     doc["accessors"].push_back(a);
     return static_cast<int>(doc["accessors"].size() - 1);
   }

@@ -57,8 +57,7 @@ void expectRejected(const std::string& name, const std::string& content, int lin
 }
 
 bool sameFrames(const std::vector<golden::Frame>& a, const std::vector<golden::Frame>& b) {
-  if (a.size() != b.size())
-    return false;
+  if (a.size() != b.size()) return false;
   auto bits = [](float f) {
     std::uint32_t u;
     std::memcpy(&u, &f, 4);
@@ -67,21 +66,18 @@ bool sameFrames(const std::vector<golden::Frame>& a, const std::vector<golden::F
   auto sameTri = [&](const golden::ClipTriangle& x, const golden::ClipTriangle& y) {
     for (int v = 0; v < 3; ++v) {
       for (int i = 0; i < 4; ++i) {
-        if (bits(x.v[v][i]) != bits(y.v[v][i]))
-          return false;
+        if (bits(x.v[v][i]) != bits(y.v[v][i])) return false;
       }
     }
     return true;
   };
   for (std::size_t f = 0; f < a.size(); ++f) {
     const auto &x = a[f], &y = b[f];
-    if (x.index != y.index || x.width != y.width || x.height != y.height)
-      return false;
+    if (x.index != y.index || x.width != y.width || x.height != y.height) return false;
     if (x.occluders.size() != y.occluders.size() || x.volumes.size() != y.volumes.size())
       return false;
     for (std::size_t i = 0; i < x.occluders.size(); ++i) {
-      if (!sameTri(x.occluders[i], y.occluders[i]))
-        return false;
+      if (!sameTri(x.occluders[i], y.occluders[i])) return false;
     }
     for (std::size_t v = 0; v < x.volumes.size(); ++v) {
       const auto &p = x.volumes[v], &q = y.volumes[v];
@@ -90,11 +86,9 @@ bool sameFrames(const std::vector<golden::Frame>& a, const std::vector<golden::F
       if (p.bounds && (bits(p.bounds->zmin) != bits(q.bounds->zmin) ||
                        bits(p.bounds->zmax) != bits(q.bounds->zmax)))
         return false;
-      if (p.triangles.size() != q.triangles.size())
-        return false;
+      if (p.triangles.size() != q.triangles.size()) return false;
       for (std::size_t i = 0; i < p.triangles.size(); ++i) {
-        if (!sameTri(p.triangles[i], q.triangles[i]))
-          return false;
+        if (!sameTri(p.triangles[i], q.triangles[i])) return false;
       }
     }
     for (int i = 0; i < 16; ++i) {
@@ -231,8 +225,7 @@ TEST(StreamFormat, RejectsTruncatedAndCorruptBinary) {
   // Every truncation point is an error naming a record, never a crash or a clean read.
   // Cutting right after the header leaves a valid stream of no frames.
   for (std::size_t cut = 0; cut < size; cut += 1 + cut / 64) {
-    if (cut == 8)
-      continue;
+    if (cut == 8) continue;
     std::ofstream(path, std::ios::binary | std::ios::trunc)
         .write(bytes.data(), static_cast<std::streamsize>(cut));
     const std::string err = readError(path);

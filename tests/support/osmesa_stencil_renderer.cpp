@@ -24,14 +24,12 @@ GLuint compile(GLenum kind, const char* source) {
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok)
-    throw std::runtime_error("OSMesa: shader does not compile");
+  if (!ok) throw std::runtime_error("OSMesa: shader does not compile");
   return s;
 }
 
 void draw(const std::vector<golden::ClipTriangle>& tris) {
-  if (tris.empty())
-    return;
+  if (tris.empty()) return;
   glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(tris.size() * sizeof(golden::ClipTriangle)),
                tris.data(), GL_STREAM_DRAW);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(tris.size() * 3));
@@ -54,8 +52,7 @@ OsmesaStencilRenderer::OsmesaStencilRenderer() : state_(std::make_unique<State>(
                          3,
                          0};
   state_->context = OSMesaCreateContextAttribs(attribs, nullptr);
-  if (!state_->context)
-    throw std::runtime_error("OSMesa: cannot create a GL 3.3 core context");
+  if (!state_->context) throw std::runtime_error("OSMesa: cannot create a GL 3.3 core context");
   if (!OSMesaMakeCurrent(state_->context, state_->window.data(), GL_UNSIGNED_BYTE, 8, 8)) {
     throw std::runtime_error("OSMesa: cannot make the context current");
   }
@@ -81,8 +78,7 @@ OsmesaStencilRenderer::OsmesaStencilRenderer() : state_(std::make_unique<State>(
 }
 
 OsmesaStencilRenderer::~OsmesaStencilRenderer() {
-  if (state_->context)
-    OSMesaDestroyContext(state_->context);
+  if (state_->context) OSMesaDestroyContext(state_->context);
 }
 
 std::string OsmesaStencilRenderer::rendererName() const {
@@ -144,8 +140,7 @@ GlFrameResult OsmesaStencilRenderer::render(const golden::Frame& frame) {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, r.stencil.data());
   glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, r.depth.data());
-  if (glGetError() != GL_NO_ERROR)
-    throw std::runtime_error("OSMesa: GL error while rendering");
+  if (glGetError() != GL_NO_ERROR) throw std::runtime_error("OSMesa: GL error while rendering");
   return r;
 }
 

@@ -217,11 +217,9 @@ TEST(Cache, StatisticsCountBytesPerClassAtTheCacheAndTheDram) {
   const auto stats = collectStatistics();
   auto value = [&](const std::string& module, const std::string& name) {
     for (const auto& m : stats) {
-      if (m.module != module)
-        continue;
+      if (m.module != module) continue;
       for (const auto& s : m.entries) {
-        if (s.name == name)
-          return s.value;
+        if (s.name == name) return s.value;
       }
     }
     ADD_FAILURE() << module << " has no statistic " << name;

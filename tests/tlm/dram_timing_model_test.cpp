@@ -187,8 +187,7 @@ TEST(DramConfig, ValidationNamesTheKey) {
   const auto problems = validate(c);
   auto names = [&](const std::string& key) {
     for (const auto& p : problems) {
-      if (p.rfind(key + ":", 0) == 0)
-        return true;
+      if (p.rfind(key + ":", 0) == 0) return true;
     }
     return false;
   };
