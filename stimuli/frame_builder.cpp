@@ -28,6 +28,19 @@ std::vector<golden::ClipTriangle> toClip(const glm::mat4& vp,
   return out;
 }
 
+// The caster's axis-aligned bounding box as a closed mesh.
+PosedMesh boundingBox(const PosedMesh& m) {
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (const auto& p : m.positions)
+    lo = glm::min(lo, p), hi = glm::max(hi, p);
+  PosedMesh box;
+  for (int i = 0; i < 8; ++i)
+    box.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
+  box.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
+                   {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  return box;
+}
+
 }  // namespace
 
 glm::mat4 Camera::viewProjection(float aspect) const {
@@ -43,7 +56,7 @@ glm::mat4 Camera::viewProjection(float aspect) const {
 
 golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& camera,
                          const glm::vec4& light, std::uint32_t width, std::uint32_t height,
-                         std::uint32_t index, VolumeMethod method) {
+                         std::uint32_t index, VolumeMethod method, float light_range) {
   golden::Frame frame;
   frame.index = index;
   frame.width = width;
@@ -63,16 +76,21 @@ golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& cam
     if (!m.casts) continue;
     // Decide on the capped volume, which bounds the uncapped one.
     std::vector<golden::ClipTriangle> capped =
-        toClip(vp, meshShadowVolume(m.mesh, light, true).triangles);
+        toClip(vp, meshShadowVolume(m.mesh, light, true, light_range).triangles);
     if (capped.empty()) continue;
-    const bool zpass = method == VolumeMethod::ZPass ||
-                       (method == VolumeMethod::Automatic && clearOfNearPlane(capped));
+    const VolumeMethod chosen = method == VolumeMethod::Automatic ? m.method : method;
+    const bool zpass = chosen == VolumeMethod::ZPass ||
+                       (chosen == VolumeMethod::Automatic && clearOfNearPlane(capped));
     golden::ShadowVolume v;
     v.id = static_cast<std::uint32_t>(frame.volumes.size());
     v.method = zpass ? golden::StencilMethod::ZPass : golden::StencilMethod::ZFail;
-    v.triangles =
-        zpass ? toClip(vp, meshShadowVolume(m.mesh, light, false).triangles) : std::move(capped);
-    v.bounds = clippedDepthRange(v.triangles, width, height);
+    v.triangles = zpass ? toClip(vp, meshShadowVolume(m.mesh, light, false, light_range).triangles)
+                        : std::move(capped);
+    const golden::DepthBounds own = clippedDepthRange(v.triangles, width, height);
+    const golden::DepthBounds box = clippedDepthRange(
+        toClip(vp, meshShadowVolume(boundingBox(m.mesh), light, true, light_range).triangles),
+        width, height);
+    v.bounds = golden::DepthBounds{std::min(own.zmin, box.zmin), std::max(own.zmax, box.zmax)};
     frame.volumes.push_back(std::move(v));
   }
   return frame;

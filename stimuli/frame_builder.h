@@ -32,10 +32,17 @@ struct Camera {
 struct SceneMesh {
   PosedMesh mesh;
   bool casts = true;
+  VolumeMethod method = VolumeMethod::Automatic;  // used when the frame's is Automatic
 };
 
+// `light_range` > 0 extrudes volumes of a point light to that distance instead of to
+// infinity. Depth bounds follow the paper's Section 6: the caster's bounding box extended
+// by the part of the view frustum inside the shadow volume of that box (the depth range
+// of that box volume, clipped to the frustum), joined with the volume's own clipped range
+// so that they are conservative to the last bit.
 golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& camera,
                          const glm::vec4& light, std::uint32_t width, std::uint32_t height,
-                         std::uint32_t index, VolumeMethod method = VolumeMethod::Automatic);
+                         std::uint32_t index, VolumeMethod method = VolumeMethod::Automatic,
+                         float light_range = 0.0f);
 
 }  // namespace hsvsim::stimuli

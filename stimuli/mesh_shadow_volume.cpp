@@ -1,8 +1,8 @@
 #include "stimuli/mesh_shadow_volume.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <unordered_map>
 
@@ -33,15 +33,20 @@ PositionKey keyOf(const glm::vec3& p) {
   return k;
 }
 
-// Away from the light, at infinity.
-glm::vec4 extrude(const glm::vec3& p, const glm::vec4& light) {
-  return light.w == 0.0f ? glm::vec4(-glm::vec3(light), 0.0f)
-                         : glm::vec4(p - glm::vec3(light) / light.w, 0.0f);
+// Away from the light: at infinity (range 0), or to distance `range` from a point light.
+glm::vec4 extrude(const glm::vec3& p, const glm::vec4& light, float range) {
+  if (light.w == 0.0f) return glm::vec4(-glm::vec3(light), 0.0f);
+  const glm::vec3 l = glm::vec3(light) / light.w;
+  if (range <= 0.0f) return glm::vec4(p - l, 0.0f);
+  const glm::vec3 d = p - l;
+  const float len = glm::length(d);
+  // A vertex beyond the range stays where it is: its side quad degenerates.
+  return glm::vec4(len < range && len > 0.0f ? l + d * (range / len) : p, 1.0f);
 }
 
 }  // namespace
 
-MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool caps) {
+MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool caps, float range) {
   // Weld by exact position: the silhouette must not see seams of split normals or UVs.
   std::unordered_map<PositionKey, std::uint32_t, PositionHash> ids;
   std::vector<glm::vec3> welded;
@@ -71,7 +76,8 @@ MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool 
         closure[edgeKey(p, q)] += p < q ? 1 : -1;
       }
     }
-    for (const auto& [key, m] : closure) closed = closed && m == 0;
+    for (const auto& [key, m] : closure)
+      closed = closed && m == 0;
   }
 
   MeshVolume out;
@@ -97,7 +103,8 @@ MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool 
       out.triangles.push_back({glm::vec4(a, 1.0f), glm::vec4(b, 1.0f), glm::vec4(c, 1.0f)});
       ++out.light_cap;
       if (light.w != 0.0f) {
-        out.triangles.push_back({extrude(a, light), extrude(c, light), extrude(b, light)});
+        out.triangles.push_back(
+            {extrude(a, light, range), extrude(c, light, range), extrude(b, light, range)});
         ++out.dark_cap;
       }
     }
@@ -116,7 +123,7 @@ MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool 
     for (int n = 0; n < std::abs(m); ++n) {
       // As in sweptPolygonVolume: the side of edge p->q is (q, p, P') and (q, P', Q').
       const glm::vec4 P(welded[p], 1.0f), Q(welded[q], 1.0f);
-      const glm::vec4 Pi = extrude(welded[p], light), Qi = extrude(welded[q], light);
+      const glm::vec4 Pi = extrude(welded[p], light, range), Qi = extrude(welded[q], light, range);
       out.triangles.push_back({Q, P, Pi});
       ++out.sides;
       if (light.w != 0.0f) {

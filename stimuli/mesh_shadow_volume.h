@@ -26,8 +26,11 @@ struct MeshVolume {
 };
 
 // The volume of `mesh` (world space) from `light` (w = 0: directional). With caps, the
-// light cap (the light-facing triangles) and the dark cap at infinity are included, as
-// Z-fail needs; without, only the side quads (Z-pass with the eye outside the volume).
-MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool caps);
+// light cap (the occluding triangles) and the dark cap are included, as Z-fail needs;
+// without, only the side quads (Z-pass with the eye outside the volume). The dark cap is
+// at infinity, or for a point light with `range` > 0 at that distance from the light (the
+// attenuation range; parts of the caster beyond it cast no shadow there).
+MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool caps,
+                            float range = 0.0f);
 
 }  // namespace hsvsim::stimuli

@@ -126,12 +126,16 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
 
   if (!j.contains("light")) p.fail("light", "missing");
   const Json& light = j["light"];
-  p.keys(light, "light", {"type", "path"});
+  p.keys(light, "light", {"type", "path", "range"});
   if (light.contains("type")) {
     const std::string type = p.string(light["type"], "light.type");
     if (type != "point" && type != "directional")
       p.fail("light.type", "expected \"point\" or \"directional\"");
     s.directional_light = type == "directional";
+  }
+  if (light.contains("range")) {
+    if (s.directional_light) p.fail("light.range", "a directional light has no range");
+    s.light_range = static_cast<float>(p.number(light["range"], "light.range", 1e-3, 1e6));
   }
   if (!light.contains("path") || !light["path"].is_array() || light["path"].empty()) {
     p.fail("light.path", "expected a non-empty array of keyframes");
@@ -152,20 +156,17 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     s.light_path.push_back(l);
   }
 
+  auto method = [&](const Json& value, const std::string& key) {
+    const std::string m = p.string(value, key);
+    if (m == "auto") return VolumeMethod::Automatic;
+    if (m == "zfail") return VolumeMethod::ZFail;
+    if (m == "zpass") return VolumeMethod::ZPass;
+    p.fail(key, "expected \"auto\", \"zfail\" or \"zpass\"");
+  };
   if (j.contains("shadows")) {
     p.keys(j["shadows"], "shadows", {"method"});
-    if (j["shadows"].contains("method")) {
-      const std::string m = p.string(j["shadows"]["method"], "shadows.method");
-      if (m == "auto") {
-        s.method = VolumeMethod::Automatic;
-      } else if (m == "zfail") {
-        s.method = VolumeMethod::ZFail;
-      } else if (m == "zpass") {
-        s.method = VolumeMethod::ZPass;
-      } else {
-        p.fail("shadows.method", "expected \"auto\", \"zfail\" or \"zpass\"");
-      }
-    }
+    if (j["shadows"].contains("method"))
+      s.method = method(j["shadows"]["method"], "shadows.method");
   }
 
   if (!j.contains("objects") || !j["objects"].is_array()) p.fail("objects", "expected an array");
@@ -174,7 +175,7 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     const Json& o = j["objects"][i];
     p.keys(o, key,
            {"model", "floor", "tiers", "boxes", "position", "rotate_y_degrees", "scale",
-            "normalize", "split", "animation", "time_offset", "casts"});
+            "normalize", "split", "animation", "time_offset", "casts", "method"});
     SceneObject obj;
     const int kinds =
         o.contains("model") + o.contains("floor") + o.contains("tiers") + o.contains("boxes");
@@ -240,6 +241,7 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     if (o.contains("time_offset"))
       obj.time_offset = p.number(o["time_offset"], key + ".time_offset", -1e6, 1e6);
     if (o.contains("casts")) obj.casts = p.boolean(o["casts"], key + ".casts");
+    if (o.contains("method")) obj.method = method(o["method"], key + ".method");
     s.objects.push_back(obj);
   }
   return s;

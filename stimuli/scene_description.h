@@ -54,6 +54,7 @@ struct SceneObject {
   int animation = 0;
   double time_offset = 0.0;
   bool casts = true;
+  VolumeMethod method = VolumeMethod::Automatic;  // when the scene's is automatic
 };
 
 struct SceneDescription {
@@ -67,6 +68,7 @@ struct SceneDescription {
   bool nudged_far = false;
   std::vector<CameraKey> camera_path;
   bool directional_light = false;
+  float light_range = 0.0f;  // attenuation range of a point light; 0: extrude to infinity
   std::vector<LightKey> light_path;
   VolumeMethod method = VolumeMethod::Automatic;
   std::vector<SceneObject> objects;

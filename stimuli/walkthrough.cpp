@@ -215,8 +215,9 @@ std::vector<SceneMesh> Walkthrough::meshes(std::uint32_t index) const {
     for (PosedMesh& m : parts) {
       for (auto& p : m.positions)
         p = glm::vec3(place * glm::vec4(p, 1.0f));
-      for (PosedMesh& piece : splitMesh(m, o.split))
-        out.push_back({std::move(piece), o.casts});
+      for (PosedMesh& piece : splitMesh(m, o.split)) {
+        out.push_back({std::move(piece), o.casts, o.method});
+      }
     }
   }
   return out;
@@ -241,7 +242,7 @@ glm::vec4 Walkthrough::light(std::uint32_t index) const {
 
 golden::Frame Walkthrough::frame(std::uint32_t index) const {
   return buildFrame(meshes(index), camera(index), light(index), scene_.width, scene_.height, index,
-                    scene_.method);
+                    scene_.method, scene_.light_range);
 }
 
 std::vector<std::string> builtInSceneNames() {

@@ -105,6 +105,33 @@ INSTANTIATE_TEST_SUITE_P(CheckedIn, ModelVolume, testing::ValuesIn(models()),
                            return param.param.substr(0, param.param.find('/'));
                          });
 
+TEST(MeshShadowVolume, FiniteRangeVolumesAreClosedAndRenderExactly) {
+  const GltfModel model = GltfModel::load(kScenes + "/Duck/Duck.gltf");
+  const PosedMesh duck = normalized(model.pose()[0]);
+  const glm::vec4 light(0.5f, 2.5f, 0.8f, 1.0f);
+  const MeshVolume v = meshShadowVolume(duck, light, true, 3.0f);
+  std::vector<golden::ClipTriangle> tris;
+  for (const auto& t : v.triangles) {
+    tris.push_back({{t[0], t[1], t[2]}});
+    for (const auto& p : t)
+      EXPECT_EQ(p.w, 1.0f) << "extruded to the range, not to infinity";
+  }
+  std::size_t open = 0;
+  for (const auto& e : golden::findOpenEdges(tris))
+    open += e[0] + e[1] + e[2];
+  EXPECT_EQ(open, 0u);
+  const golden::Frame f = buildFrame({{duck, true}, {floorMesh(), false}},
+                                     Camera{{0.0f, 1.5f, 2.5f}, {0.0f, 0.4f, 0.0f}}, light, 160,
+                                     120, 0, VolumeMethod::ZFail, 3.0f);
+  const golden::FrameContext ctx(f);
+  const auto bf = golden::renderShadows(ctx, {golden::Algorithm::BruteForce, 8});
+  EXPECT_GT(bf.counters.shadowed_pixels, 0u);
+  for (golden::Algorithm a : {golden::Algorithm::DepthBounds, golden::Algorithm::Hierarchical}) {
+    EXPECT_EQ(golden::renderShadows(ctx, {a, 8}).shadow_mask, bf.shadow_mask)
+        << golden::algorithmLabel(a);
+  }
+}
+
 TEST(MeshShadowVolume, SameMeshSameVolume) {
   const GltfModel model = GltfModel::load(kScenes + "/Suzanne/Suzanne.gltf");
   const PosedMesh m = model.pose()[0];

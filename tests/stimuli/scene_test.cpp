@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "golden/prepared_volume.h"
 #include "golden/shadow_renderer.h"
 #include "stimuli/stream_writer.h"
 #include "stimuli/walkthrough.h"
@@ -114,6 +115,13 @@ TEST_P(Scene, AgreesWithRayCastAndRendersExactly) {
   for (std::uint32_t index : {0u, last / 2, last}) {
     const golden::Frame f = walk.frame(index);
     const golden::FrameContext ctx(f);
+    // Capped (Z-fail) volumes are closed in the counting sense: every edge's signed
+    // multiplicity is zero. Z-pass volumes leave their caps out and are open there.
+    for (const auto& v : ctx.volumes) {
+      if (v.method == golden::StencilMethod::ZFail) {
+        EXPECT_EQ(v.open_input_edges, 0u) << GetParam() << " frame " << index << " volume " << v.id;
+      }
+    }
     const auto bf = golden::renderShadows(ctx, {golden::Algorithm::BruteForce, 8});
     for (golden::Algorithm alg : {golden::Algorithm::DepthBounds, golden::Algorithm::Hierarchical,
                                   golden::Algorithm::HierarchicalBounds}) {
