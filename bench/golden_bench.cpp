@@ -15,7 +15,7 @@
 namespace {
 
 const hsvsim::golden::Frame& defaultFrame() {
-  static const hsvsim::golden::Frame frame = hsvsim::stimuli::makeDefaultStream().front();
+  static const hsvsim::golden::Frame frame = hsvsim::stimuli::makeBenchmarkStream().front();
   return frame;
 }
 
@@ -37,7 +37,7 @@ void BM_ShadowPass(benchmark::State& state, hsvsim::golden::Algorithm algorithm)
 // The default stream's scene at other resolutions (width in the argument, 5:4 aspect):
 // pixels grow with the area, (triangle, tile) pairs with the perimeter.
 void BM_ShadowPassAtWidth(benchmark::State& state, hsvsim::golden::Algorithm algorithm) {
-  hsvsim::stimuli::ProceduralOptions o = hsvsim::stimuli::defaultStreamOptions(0);
+  hsvsim::stimuli::ProceduralOptions o = hsvsim::stimuli::benchmarkStreamOptions(0);
   o.width = static_cast<std::uint32_t>(state.range(0));
   o.height = o.width * 4 / 5;
   const hsvsim::golden::Frame frame = hsvsim::stimuli::makeProceduralFrame(o);
@@ -55,7 +55,7 @@ void BM_ShadowPassAtWidth(benchmark::State& state, hsvsim::golden::Algorithm alg
 // each and the per-pixel work dominates (the regime of llvmpipe's quoted fill rate).
 const hsvsim::golden::Frame& fillBoundFrame() {
   static const hsvsim::golden::Frame frame = [] {
-    hsvsim::stimuli::ProceduralOptions o = hsvsim::stimuli::defaultStreamOptions(0);
+    hsvsim::stimuli::ProceduralOptions o = hsvsim::stimuli::benchmarkStreamOptions(0);
     o.casters = 8;
     o.caster_sides_max = 6;
     o.caster_radius_scale = 3.0f;

@@ -239,7 +239,7 @@ golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
   return frame;
 }
 
-ProceduralOptions defaultStreamOptions(std::uint32_t index) {
+ProceduralOptions benchmarkStreamOptions(std::uint32_t index) {
   ProceduralOptions o;
   o.seed = 2004;
   o.frame_index = index;
@@ -249,10 +249,10 @@ ProceduralOptions defaultStreamOptions(std::uint32_t index) {
   return o;
 }
 
-std::vector<golden::Frame> makeDefaultStream() {
+std::vector<golden::Frame> makeBenchmarkStream() {
   std::vector<golden::Frame> frames;
   for (std::uint32_t i = 0; i < 4; ++i)
-    frames.push_back(makeProceduralFrame(defaultStreamOptions(i)));
+    frames.push_back(makeProceduralFrame(benchmarkStreamOptions(i)));
   return frames;
 }
 

@@ -29,11 +29,11 @@ struct ProceduralOptions {
 
 golden::Frame makeProceduralFrame(const ProceduralOptions& options);
 
-// The options of frame `index` of the built-in default stream.
-ProceduralOptions defaultStreamOptions(std::uint32_t index);
+// The options of frame `index` of the benchmark stream.
+ProceduralOptions benchmarkStreamOptions(std::uint32_t index);
 
-// The built-in default stream `hsvsim` runs with no input files: 4 frames of a light
-// circling over 120 casters at 1280x1024, at least 20k shadow-volume triangles per frame.
-std::vector<golden::Frame> makeDefaultStream();
+// The benchmark stream (bench/golden_bench.cpp): 4 frames of a light circling over 120
+// convex casters at 1280x1024, at least 20k shadow-volume triangles per frame.
+std::vector<golden::Frame> makeBenchmarkStream();
 
 }  // namespace hsvsim::stimuli

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "golden/tile_grid.h"
-#include "stimuli/procedural_stream.h"
 #include "stimuli/stream_error.h"
 #include "stimuli/stream_reader.h"
 #include "stimuli/walkthrough.h"
@@ -89,33 +88,30 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
     return kExitOutput;
   }
 
-  const std::string source = !o.scene.empty()   ? "scene " + o.scene
-                             : o.stream.empty() ? "built-in default stream"
-                                                : o.stream;
+  // Without a stream or a scene: the built-in default scene.
+  const std::string scene = o.scene.empty() ? std::string(kDefaultScene) : o.scene;
+  const std::string source = o.stream.empty() ? "scene " + scene : o.stream;
   GoldenRunner runner(o.algorithms, o.tile_size, o.z_compression, source);
   const FrameSink sink = [&](const golden::Frame& f, const golden::FrameContext& ctx,
                              const std::vector<golden::FrameResult>& results) {
     if (o.images) writeFrameImages(o.out_dir, f, ctx, results);
   };
   try {
-    if (!o.scene.empty()) {
-      const stimuli::Walkthrough walk(stimuli::resolveScene(o.scene));
+    if (o.stream.empty()) {
+      const stimuli::Walkthrough walk(stimuli::resolveScene(scene));
       for (const std::string& w : walk.warnings())
         std::cerr << "hsvsim: warning: " << w << "\n";
       FrameRange range{0, walk.frameCount() - 1};
       if (o.has_frames) {
         if (o.frames.last >= walk.frameCount()) {
           std::cerr << "hsvsim: --frames " << o.frames.first << ".." << o.frames.last << ": scene "
-                    << o.scene << " has frames 0.." << walk.frameCount() - 1 << "\n";
+                    << scene << " has frames 0.." << walk.frameCount() - 1 << "\n";
           return kExitUsage;
         }
         range = o.frames;
       }
       for (std::uint32_t i = range.first; i <= range.last; ++i)
         runner.addFrame(walk.frame(i), sink);
-    } else if (o.stream.empty()) {
-      for (const golden::Frame& f : stimuli::makeDefaultStream())
-        runner.addFrame(f, sink);
     } else {
       stimuli::StreamReader reader(o.stream);
       golden::Frame f;

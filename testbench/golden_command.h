@@ -18,9 +18,12 @@ struct FrameRange {
 // Parses "A..B" or "A"; false with a message on stderr otherwise.
 bool parseFrameRange(const std::string& text, FrameRange& out);
 
+// The scene `hsvsim` runs when given neither a stream nor a scene.
+inline constexpr const char* kDefaultScene = "knights";
+
 struct GoldenCommandOptions {
-  std::string stream;  // empty: the built-in default stream
-  std::string scene;   // a scene file or built-in scene name, instead of a stream
+  std::string stream;  // a stream file, instead of a scene
+  std::string scene;   // a scene file or built-in scene name; empty: kDefaultScene
   bool has_frames = false;
   FrameRange frames;
   std::vector<golden::Algorithm> algorithms{golden::kAllAlgorithms.begin(),

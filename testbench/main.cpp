@@ -8,7 +8,6 @@
 
 #include "golden/algorithm.h"
 #include "stimuli/gltf_model.h"
-#include "stimuli/procedural_stream.h"
 #include "stimuli/scene_description.h"
 #include "stimuli/stream_writer.h"
 #include "stimuli/walkthrough.h"
@@ -39,40 +38,26 @@ bool parseAlgorithms(const std::vector<std::string>& keys,
   return true;
 }
 
-// `hsvsim stimuli`: a scene's frames, or the built-in default stream, to a stream file.
-int writeStimuli(const std::string& scene, const std::string& frames, const std::string& out) {
+// `hsvsim stimuli`: a scene's frames (the default scene's without --scene) to a stream file.
+int writeStimuli(const std::string& scene_arg, const std::string& frames, const std::string& out) {
+  const std::string scene = scene_arg.empty() ? hsvsim::testbench::kDefaultScene : scene_arg;
   try {
-    std::vector<hsvsim::golden::Frame> built_in;
-    std::unique_ptr<hsvsim::stimuli::Walkthrough> walk;
-    hsvsim::testbench::FrameRange range;
-    if (scene.empty()) {
-      if (!frames.empty()) {
-        std::cerr << "hsvsim: --frames needs --scene\n";
+    const hsvsim::stimuli::Walkthrough walk(hsvsim::stimuli::resolveScene(scene));
+    for (const std::string& w : walk.warnings())
+      std::cerr << "hsvsim: warning: " << w << "\n";
+    hsvsim::testbench::FrameRange range{0, walk.frameCount() - 1};
+    if (!frames.empty()) {
+      if (!hsvsim::testbench::parseFrameRange(frames, range)) return kExitUsage;
+      if (range.last >= walk.frameCount()) {
+        std::cerr << "hsvsim: --frames " << frames << ": scene " << scene << " has frames 0.."
+                  << walk.frameCount() - 1 << "\n";
         return kExitUsage;
-      }
-    } else {
-      walk = std::make_unique<hsvsim::stimuli::Walkthrough>(hsvsim::stimuli::resolveScene(scene));
-      for (const std::string& w : walk->warnings())
-        std::cerr << "hsvsim: warning: " << w << "\n";
-      range = {0, walk->frameCount() - 1};
-      if (!frames.empty()) {
-        if (!hsvsim::testbench::parseFrameRange(frames, range)) return kExitUsage;
-        if (range.last >= walk->frameCount()) {
-          std::cerr << "hsvsim: --frames " << frames << ": scene " << scene << " has frames 0.."
-                    << walk->frameCount() - 1 << "\n";
-          return kExitUsage;
-        }
       }
     }
     // Only now, with every argument checked, is the output opened.
     hsvsim::stimuli::StreamWriter writer(out, hsvsim::stimuli::encodingForPath(out));
-    if (walk) {
-      for (std::uint32_t i = range.first; i <= range.last; ++i)
-        writer.write(walk->frame(i));
-    } else {
-      for (const auto& f : hsvsim::stimuli::makeDefaultStream())
-        writer.write(f);
-    }
+    for (std::uint32_t i = range.first; i <= range.last; ++i)
+      writer.write(walk.frame(i));
     writer.commit();
   } catch (const hsvsim::stimuli::SceneError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
@@ -100,7 +85,8 @@ int main(int argc, char** argv) {
   CLI::App* golden_cmd =
       app.add_subcommand("golden", "Run a stream or a scene through the golden model");
   golden_cmd->add_option("--stream", golden.stream, "Stream file (.hsvs or .hsvb)");
-  golden_cmd->add_option("--scene", golden.scene, "Scene file or built-in scene name");
+  golden_cmd->add_option("--scene", golden.scene,
+                         "Scene file or built-in scene name (default: knights)");
   golden_cmd->add_option("--frames", golden_frames, "Frames A..B of the scene");
   golden_cmd->add_option("--algorithm", algorithm_keys, "bf, db, h, hdb or all")->delimiter(',');
   golden_cmd->add_option("--tile-size", golden.tile_size, "Tile size in pixels: 4, 8, 16 or 32");
@@ -110,11 +96,11 @@ int main(int argc, char** argv) {
   golden_cmd->add_flag("--no-images", no_images, "Write no per-frame images");
 
   std::string stimuli_out, stimuli_scene, stimuli_frames;
-  CLI::App* stimuli_cmd = app.add_subcommand(
-      "stimuli", "Write a scene's frames (or the built-in default stream) as a stream file");
+  CLI::App* stimuli_cmd = app.add_subcommand("stimuli", "Write a scene's frames as a stream file");
   stimuli_cmd->add_option("-o,--output", stimuli_out, "Output stream (.hsvs text, .hsvb binary)")
       ->required();
-  stimuli_cmd->add_option("--scene", stimuli_scene, "Scene file or built-in scene name");
+  stimuli_cmd->add_option("--scene", stimuli_scene,
+                          "Scene file or built-in scene name (default: knights)");
   stimuli_cmd->add_option("--frames", stimuli_frames, "Frames A..B of the scene");
 
   try {
@@ -133,14 +119,14 @@ int main(int argc, char** argv) {
       return kExitUsage;
     }
     if (!golden_frames.empty()) {
-      if (golden.scene.empty()) {
-        std::cerr << "hsvsim: --frames needs --scene\n";
+      if (!golden.stream.empty()) {
+        std::cerr << "hsvsim: --frames applies to scenes, not to --stream\n";
         return kExitUsage;
       }
       if (!hsvsim::testbench::parseFrameRange(golden_frames, golden.frames)) return kExitUsage;
       golden.has_frames = true;
     }
   }
-  // With no subcommand: the default stream through every algorithm.
+  // With no subcommand: the default scene through every algorithm.
   return hsvsim::testbench::runGoldenCommand(golden);
 }
