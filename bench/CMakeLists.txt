@@ -8,3 +8,6 @@ target_link_libraries(golden_bench PRIVATE hsvsim_stimuli benchmark::benchmark P
 
 add_executable(tlm_bench tlm_bench.cpp)
 target_link_libraries(tlm_bench PRIVATE hsvsim_tlm benchmark::benchmark)
+
+add_executable(stimuli_bench stimuli_bench.cpp)
+target_link_libraries(stimuli_bench PRIVATE hsvsim_stimuli benchmark::benchmark)

@@ -56,8 +56,19 @@ int writeStimuli(const std::string& scene_arg, const std::string& frames, const 
     }
     // Only now, with every argument checked, is the output opened.
     hsvsim::stimuli::StreamWriter writer(out, hsvsim::stimuli::encodingForPath(out));
-    for (std::uint32_t i = range.first; i <= range.last; ++i)
-      writer.write(walk.frame(i));
+    // One line per frame on stdout: what the stream holds.
+    for (std::uint32_t i = range.first; i <= range.last; ++i) {
+      const hsvsim::golden::Frame f = walk.frame(i);
+      std::size_t sv = 0, zfail = 0;
+      for (const auto& v : f.volumes) {
+        sv += v.triangles.size();
+        zfail += v.method == hsvsim::golden::StencilMethod::ZFail ? 1 : 0;
+      }
+      std::cout << "frame " << i << ": " << f.occluders.size() << " occluder triangles, " << sv
+                << " shadow-volume triangles in " << f.volumes.size() << " volumes (" << zfail
+                << " Z-fail, " << f.volumes.size() - zfail << " Z-pass)\n";
+      writer.write(f);
+    }
     writer.commit();
   } catch (const hsvsim::stimuli::SceneError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
