@@ -85,6 +85,7 @@ MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool 
   // Signed multiplicity of each undirected edge over the occluding triangles: +1 for a
   // use a->b with a < b, -1 for b->a.
   std::unordered_map<std::uint64_t, int> multiplicity;
+  std::vector<std::array<glm::vec4, 3>> dark_cap;
   for (const auto& t : mesh.triangles) {
     std::uint32_t v[3] = {remap[t[0]], remap[t[1]], remap[t[2]]};
     if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) continue;
@@ -103,9 +104,8 @@ MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool 
       out.triangles.push_back({glm::vec4(a, 1.0f), glm::vec4(b, 1.0f), glm::vec4(c, 1.0f)});
       ++out.light_cap;
       if (light.w != 0.0f) {
-        out.triangles.push_back(
+        dark_cap.push_back(
             {extrude(a, light, range), extrude(c, light, range), extrude(b, light, range)});
-        ++out.dark_cap;
       }
     }
     for (int k = 0; k < 3; ++k) {
@@ -113,6 +113,8 @@ MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool 
       multiplicity[edgeKey(p, q)] += p < q ? 1 : -1;
     }
   }
+  out.dark_cap = dark_cap.size();
+  out.triangles.insert(out.triangles.end(), dark_cap.begin(), dark_cap.end());
   // Side quads, in a fixed order so that the same mesh gives the same stream.
   std::vector<std::pair<std::uint64_t, int>> edges(multiplicity.begin(), multiplicity.end());
   std::sort(edges.begin(), edges.end());

@@ -19,7 +19,8 @@
 namespace hsvsim::stimuli {
 
 struct MeshVolume {
-  // World-space triangles, counter-clockwise seen from outside the volume.
+  // World-space triangles, counter-clockwise seen from outside the volume: the light cap
+  // first, then the dark cap, then the sides.
   std::vector<std::array<glm::vec4, 3>> triangles;
   std::size_t light_cap = 0, dark_cap = 0, sides = 0;  // triangle counts
   bool two_sided = false;  // the mesh is open or non-manifold: all its triangles occlude

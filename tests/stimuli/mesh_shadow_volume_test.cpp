@@ -2,7 +2,10 @@
 // directional lights, whatever holes and non-manifold edges the meshes have; and frames
 // built from them render with DB, H and H+DB exactly as with BF.
 
+#include <random>
+
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include "golden/prepared_volume.h"
 #include "golden/shadow_renderer.h"
@@ -67,6 +70,64 @@ TEST_P(ModelVolume, IsClosedInTheCountingSense) {
       open += e[0] + e[1] + e[2];
     EXPECT_EQ(open, 0u) << GetParam() << " light w " << light.w;
   }
+}
+
+// Signed crossings of the ray o + t d (t > 0) with the triangles: +1 where the ray leaves
+// through a triangle (along its normal), -1 where it enters. Double precision throughout.
+int netCrossings(const std::vector<std::array<glm::dvec3, 3>>& tris, const glm::dvec3& o,
+                 const glm::dvec3& d, double t_max) {
+  int net = 0;
+  for (const auto& tri : tris) {
+    const glm::dvec3 e1 = tri[1] - tri[0], e2 = tri[2] - tri[0];
+    const glm::dvec3 p = glm::cross(d, e2);
+    const double det = glm::dot(e1, p);
+    if (det == 0.0) continue;
+    const glm::dvec3 s = o - tri[0];
+    const double u = glm::dot(s, p) / det;
+    if (u < 0.0 || u > 1.0) continue;
+    const glm::dvec3 q = glm::cross(s, e1);
+    const double v = glm::dot(d, q) / det;
+    if (v < 0.0 || u + v > 1.0) continue;
+    const double t = glm::dot(e2, q) / det;
+    if (t <= 0.0 || t >= t_max) continue;
+    net += glm::dot(glm::cross(e1, e2), d) > 0.0 ? 1 : -1;
+  }
+  return net;
+}
+
+TEST_P(ModelVolume, RandomRaysCountWhatThePointInVolumeTestSays) {
+  const GltfModel model = GltfModel::load(kScenes + "/" + GetParam());
+  const PosedMesh mesh = normalized(model.pose(0.3)[0]);
+  const glm::dvec3 light(1.5, 3.0, 0.7);
+  // A finite range far beyond the test points keeps every triangle finite.
+  const MeshVolume v = meshShadowVolume(mesh, glm::vec4(glm::vec3(light), 1.0f), true, 200.0f);
+  std::vector<std::array<glm::dvec3, 3>> volume, occluders;
+  for (const auto& t : v.triangles) {
+    volume.push_back({glm::dvec3(t[0]) / double(t[0].w), glm::dvec3(t[1]) / double(t[1].w),
+                      glm::dvec3(t[2]) / double(t[2].w)});
+  }
+  // The light cap is the set of occluding triangles, turned towards the light.
+  occluders.assign(volume.begin(), volume.begin() + static_cast<std::ptrdiff_t>(v.light_cap));
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> box(-1.2, 1.2), unit(-1.0, 1.0);
+  int inside = 0;
+  for (int i = 0; i < 300; ++i) {
+    const glm::dvec3 point(box(rng), 0.6 * box(rng) + 0.5, box(rng));
+    glm::dvec3 dir(unit(rng), unit(rng), unit(rng));
+    dir = glm::normalize(dir);
+    // Point in volume: how many occluders the segment to the light crosses (the number of
+    // prisms holding the point).
+    const glm::dvec3 to_light = light - point;
+    int expected = 0;
+    for (const auto& tri : occluders) {
+      expected += std::abs(netCrossings({tri}, point, to_light, 1.0));
+    }
+    inside += expected > 0;
+    ASSERT_EQ(netCrossings(volume, point, dir, 1e30), expected)
+        << GetParam() << " point " << i << " (" << point.x << ", " << point.y << ", " << point.z
+        << ")";
+  }
+  EXPECT_GT(inside, 0) << "some points must lie in the shadow";
 }
 
 TEST_P(ModelVolume, FramesRenderExactlyAsBruteForce) {

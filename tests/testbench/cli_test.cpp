@@ -89,6 +89,36 @@ TEST(Cli, BadArgumentsFailWithClearErrors) {
   EXPECT_NE(r.err.find("/proc/hsvsim_cannot_write_here"), std::string::npos) << r.err;
 }
 
+TEST(Cli, ScenesRunAndBadSceneArgumentsFailCleanly) {
+  const fs::path dir = scratch("scenes");
+  Result r = run("golden --scene simple --frames 2..3 --no-images --out " + (dir / "ok").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 frame(s) at 1280x1024"), std::string::npos) << r.out;
+  r = run("stimuli --scene box --frames 0..1 -o " + (dir / "box.hsvs").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("frame 1: "), std::string::npos) << r.out;
+  EXPECT_TRUE(fs::exists(dir / "box.hsvs"));
+
+  r = run("golden --scene atlantis --out " + (dir / "bad1").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("atlantis: no such scene"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad1" / "report.txt"));
+  r = run("golden --scene simple --frames 5..9 --out " + (dir / "bad2").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("has frames 0..7"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad2" / "report.txt"));
+  r = run("golden --scene simple --frames 3..1 --out " + (dir / "bad3").string());
+  EXPECT_EQ(r.exit_code, 2);
+  r = run("stimuli --scene simple --frames 0..99 -o " + (dir / "never.hsvs").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir / "never.hsvs"));
+  EXPECT_FALSE(fs::exists(dir / "never.hsvs.partial"));
+  std::ofstream(dir / "broken.json") << R"({"camera": {"path": []}})";
+  r = run("golden --scene " + (dir / "broken.json").string() + " --out " + (dir / "bad4").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("broken.json: camera.path"), std::string::npos) << r.err;
+}
+
 TEST(Cli, MalformedStreamNamesTheLine) {
   const fs::path dir = scratch("malformed");
   fs::create_directories(dir);
