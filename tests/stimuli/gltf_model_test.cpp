@@ -173,7 +173,7 @@ TEST(GltfModel, SkinnedMeshFollowsItsAnimation) {
 }
 
 TEST(GltfModel, CheckedInModelsLoad) {
-  const std::string root = HSVSIM_SHARED_SCENES;
+  const std::string root = HSVSIM_MODELS_DIR;
   const GltfModel box = GltfModel::load(root + "/Box/Box.gltf");
   EXPECT_EQ(box.pose()[0].triangles.size(), 12u);
   EXPECT_TRUE(box.warnings().empty());

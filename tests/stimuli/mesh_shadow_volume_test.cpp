@@ -15,7 +15,7 @@
 namespace hsvsim::stimuli {
 namespace {
 
-const std::string kScenes = HSVSIM_SHARED_SCENES;
+const std::string kScenes = HSVSIM_MODELS_DIR;
 
 const std::vector<std::string>& models() {
   static const std::vector<std::string> m = {"Box/Box.gltf",
