@@ -20,8 +20,9 @@ void BM_GenerateFrame(benchmark::State& state, const char* scene) {
   }
   state.counters["sv_triangles"] = static_cast<double>(sv);
   state.counters["occluder_triangles"] = static_cast<double>(occluders);
-  state.counters["sv_triangles_per_s"] = benchmark::Counter(
-      static_cast<double>(sv) * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["sv_triangles_per_s"] =
+      benchmark::Counter(static_cast<double>(sv) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
 }
 
 BENCHMARK_CAPTURE(BM_GenerateFrame, powerplant, "powerplant")->Unit(benchmark::kMillisecond);

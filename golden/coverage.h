@@ -78,8 +78,7 @@ inline RectCoverage rectCoverage(const RasterTriangle& t, const PixelRect& r) {
 template <typename Fn>
 inline void forEachCoveredPixel(const RasterTriangle& t, const PixelRect& r, Fn&& fn) {
   forEachRowSpan(t, r, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
-    for (std::int32_t px = x0; px < x1; ++px)
-      fn(px, py);
+    for (std::int32_t px = x0; px < x1; ++px) fn(px, py);
   });
 }
 

@@ -10,8 +10,7 @@ std::size_t DelayStreamEncoder::encodeTriangle(const ClipTriangle& tri) {
     std::array<std::uint32_t, 4> bits{};
     std::memcpy(bits.data(), &v[0], sizeof bits);
     bool hit = false;
-    for (int i = 0; i < history_count_ && !hit; ++i)
-      hit = history_[i] == bits;
+    for (int i = 0; i < history_count_ && !hit; ++i) hit = history_[i] == bits;
     if (hit) continue;
     bytes += kVertexBytes;
     history_[next_slot_] = bits;

@@ -177,11 +177,9 @@ void HierarchicalPass::finishVolume(ShadowPassTarget& target) {
     dirty_[tile] = 0;
   }
   dirty_list_.clear();
-  for (std::int32_t tile : touched_list_)
-    touched_[tile] = 0;
+  for (std::int32_t tile : touched_list_) touched_[tile] = 0;
   touched_list_.clear();
-  for (std::int32_t block : cleared_blocks_)
-    clear_block_done_[block] = 0;
+  for (std::int32_t block : cleared_blocks_) clear_block_done_[block] = 0;
   cleared_blocks_.clear();
 }
 

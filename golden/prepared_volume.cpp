@@ -30,10 +30,8 @@ struct EdgeKey {
 struct EdgeKeyHash {
   std::size_t operator()(const EdgeKey& k) const {
     std::uint64_t h = 1469598103934665603ull;
-    for (std::uint32_t w : k.a.bits)
-      h = (h ^ w) * 1099511628211ull;
-    for (std::uint32_t w : k.b.bits)
-      h = (h ^ w) * 1099511628211ull;
+    for (std::uint32_t w : k.a.bits) h = (h ^ w) * 1099511628211ull;
+    for (std::uint32_t w : k.b.bits) h = (h ^ w) * 1099511628211ull;
     return static_cast<std::size_t>(h ^ (h >> 32));
   }
 };
@@ -59,8 +57,7 @@ std::vector<std::array<bool, 3>> findOpenEdges(const std::vector<ClipTriangle>& 
   }
   std::vector<std::array<bool, 3>> open(triangles.size());
   for (std::size_t t = 0; t < triangles.size(); ++t) {
-    for (int k = 0; k < 3; ++k)
-      open[t][k] = count[keys[t][k]] != 0;
+    for (int k = 0; k < 3; ++k) open[t][k] = count[keys[t][k]] != 0;
   }
   return open;
 }
@@ -75,8 +72,7 @@ PreparedVolume prepareVolume(const ShadowVolume& volume, const TriangleSetup& se
   const auto open = findOpenEdges(volume.triangles);
   pv.triangles.reserve(volume.triangles.size());
   for (std::size_t t = 0; t < volume.triangles.size(); ++t) {
-    for (bool o : open[t])
-      pv.open_input_edges += o ? 1 : 0;
+    for (bool o : open[t]) pv.open_input_edges += o ? 1 : 0;
     setup.append(volume.triangles[t], open[t], pv.triangles);
   }
   return pv;

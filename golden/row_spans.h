@@ -69,20 +69,14 @@ inline void forEachRowSpan(const RasterTriangle& t, const PixelRect& rect, Fn&& 
   }
   for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
     std::int64_t x0 = rect.x0, x1 = rect.x1;
-    for (int i = 0; i < n_left; ++i)
-      x0 = std::max(x0, left[i].q + 1);
-    for (int i = 0; i < n_right; ++i)
-      x1 = std::min(x1, right[i].q + 1);
+    for (int i = 0; i < n_left; ++i) x0 = std::max(x0, left[i].q + 1);
+    for (int i = 0; i < n_right; ++i) x1 = std::min(x1, right[i].q + 1);
     bool row_open = true;
-    for (int i = 0; i < n_flat; ++i)
-      row_open = row_open && flat_value[i] > 0;
+    for (int i = 0; i < n_flat; ++i) row_open = row_open && flat_value[i] > 0;
     if (row_open && x0 < x1) fn(py, static_cast<std::int32_t>(x0), static_cast<std::int32_t>(x1));
-    for (int i = 0; i < n_left; ++i)
-      left[i].advance();
-    for (int i = 0; i < n_right; ++i)
-      right[i].advance();
-    for (int i = 0; i < n_flat; ++i)
-      flat_value[i] += flat_step[i];
+    for (int i = 0; i < n_left; ++i) left[i].advance();
+    for (int i = 0; i < n_right; ++i) right[i].advance();
+    for (int i = 0; i < n_flat; ++i) flat_value[i] += flat_step[i];
   }
 }
 

@@ -46,8 +46,7 @@ void countDelayStream(const Frame& frame, Counters& c) {
   DelayStreamEncoder encoder;
   for (const ShadowVolume& v : frame.volumes) {
     std::size_t bytes = encoder.encodeVolumeStart(v.method);
-    for (const ClipTriangle& t : v.triangles)
-      bytes += encoder.encodeTriangle(t);
+    for (const ClipTriangle& t : v.triangles) bytes += encoder.encodeTriangle(t);
     c.delay_stream_bytes_written += bytes;
     c.delay_stream_bytes_read += bytes;
   }
@@ -132,8 +131,7 @@ FrameResult renderShadows(const FrameContext& ctx, const RenderOptions& options)
 
   if (isHierarchical(options.algorithm)) {
     HierarchicalPass pass(grid, usesDepthBounds(options.algorithm));
-    for (const PreparedVolume& v : ctx.volumes)
-      pass.renderVolume(v, target);
+    for (const PreparedVolume& v : ctx.volumes) pass.renderVolume(v, target);
     countDelayStream(frame, c);
     lightingPass(ctx.depth, grid, &pass.stencil(), result);
     result.tiles = std::move(pass.classification());

@@ -48,8 +48,7 @@ class TileSelection {
     row_last_[ty] = std::max(row_last_[ty], tx);
   }
   void clear() {
-    for (std::int32_t tile : selected_)
-      bits_[tile] = 0;
+    for (std::int32_t tile : selected_) bits_[tile] = 0;
     for (std::int32_t ty : rows_) {
       row_first_[ty] = tiles_x_;
       row_last_[ty] = -1;

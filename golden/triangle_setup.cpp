@@ -33,8 +33,7 @@ std::size_t TriangleSetup::append(const ClipTriangle& tri,
   };
 
   std::array<WindowVertex, kMaxClippedVertices> win{};
-  for (int i = 0; i < poly.count; ++i)
-    win[i] = toWindow(poly.v[i], width_, height_);
+  for (int i = 0; i < poly.count; ++i) win[i] = toWindow(poly.v[i], width_, height_);
 
   // Fan (v0, vk, vk+1): its first and last edges are diagonals except at the ends.
   for (int k = 1; k + 1 < poly.count; ++k) {

@@ -88,8 +88,7 @@ std::optional<golden::Frame> FrameAssembler::add(const StreamRecord& r, const st
       if (has_camera_) fail(where, "second 'camera' in the frame");
       if (!frame_.volumes.empty()) fail(where, "'camera' after the first 'bsv'");
       checkCoordinates(r, 16, where);
-      for (int i = 0; i < 16; ++i)
-        frame_.view_projection[i / 4][i % 4] = r.floats[i];
+      for (int i = 0; i < 16; ++i) frame_.view_projection[i / 4][i % 4] = r.floats[i];
       has_camera_ = true;
       return std::nullopt;
     case RecordKind::Light:

@@ -23,16 +23,14 @@ std::vector<golden::ClipTriangle> toClip(const glm::mat4& vp,
                                          const std::vector<std::array<glm::vec4, 3>>& world) {
   std::vector<golden::ClipTriangle> out;
   out.reserve(world.size());
-  for (const auto& t : world)
-    out.push_back({{vp * t[0], vp * t[1], vp * t[2]}});
+  for (const auto& t : world) out.push_back({{vp * t[0], vp * t[1], vp * t[2]}});
   return out;
 }
 
 // The caster's axis-aligned bounding box as a closed mesh.
 PosedMesh boundingBox(const PosedMesh& m) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
-  for (const auto& p : m.positions)
-    lo = glm::min(lo, p), hi = glm::max(hi, p);
+  for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   PosedMesh box;
   for (int i = 0; i < 8; ++i)
     box.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});

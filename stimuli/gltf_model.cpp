@@ -34,8 +34,7 @@ class Reader {
     }
     std::vector<float> out(a.count * static_cast<std::size_t>(components));
     forEachElement(a, index, [&](std::size_t i, const unsigned char* p, int size) {
-      for (int c = 0; c < components; ++c)
-        out[i * components + c] = component(a, p + c * size);
+      for (int c = 0; c < components; ++c) out[i * components + c] = component(a, p + c * size);
     });
     return out;
   }
@@ -111,8 +110,7 @@ class Reader {
                          first + (a.count - 1) * stride + element > view_end))) {
       fail("accessor " + std::to_string(index) + " reaches past the end of its buffer");
     }
-    for (std::size_t i = 0; i < a.count; ++i)
-      fn(i, &data[first + i * stride], size);
+    for (std::size_t i = 0; i < a.count; ++i) fn(i, &data[first + i * stride], size);
   }
 
   float component(const tinygltf::Accessor& a, const unsigned char* p) const {
@@ -143,8 +141,7 @@ glm::mat4 localMatrix(const tinygltf::Node& n, const glm::vec3* t, const glm::qu
                       const glm::vec3* s) {
   if (n.matrix.size() == 16 && !t && !r && !s) {
     glm::mat4 m;
-    for (int i = 0; i < 16; ++i)
-      glm::value_ptr(m)[i] = static_cast<float>(n.matrix[i]);
+    for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = static_cast<float>(n.matrix[i]);
     return m;
   }
   glm::vec3 translation(0.0f), scale(1.0f);
@@ -185,8 +182,7 @@ GltfModel GltfModel::load(const std::string& path) {
     throw GltfError(path + ": " + e.what());
   }
   if (!ok) {
-    while (!err.empty() && (err.back() == '\n' || err.back() == ' '))
-      err.pop_back();
+    while (!err.empty() && (err.back() == '\n' || err.back() == ' ')) err.pop_back();
     throw GltfError(path + ": " + (err.empty() ? "cannot be loaded" : err));
   }
   std::size_t missing_images = 0;
@@ -258,8 +254,7 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
       std::size_t k = 0;
       const float t = static_cast<float>(
           std::clamp(time, static_cast<double>(times.front()), static_cast<double>(times.back())));
-      while (k + 1 < keys && times[k + 1] <= t)
-        ++k;
+      while (k + 1 < keys && times[k + 1] <= t) ++k;
       const std::size_t k1 = std::min(k + 1, keys - 1);
       const float span = times[k1] - times[k];
       const float u = s.interpolation == "STEP" || span <= 0.0f ? 0.0f : (t - times[k]) / span;
@@ -303,11 +298,9 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
             : 0;
     roots = m.scenes[static_cast<std::size_t>(scene)].nodes;
   } else {
-    for (std::size_t i = 0; i < n; ++i)
-      roots.push_back(static_cast<int>(i));
+    for (std::size_t i = 0; i < n; ++i) roots.push_back(static_cast<int>(i));
   }
-  for (int r : roots)
-    visit(r, glm::mat4(1.0f), 0);
+  for (int r : roots) visit(r, glm::mat4(1.0f), 0);
 
   std::vector<PosedMesh> out;
   for (std::size_t ni = 0; ni < n; ++ni) {
@@ -379,8 +372,7 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
         idx = reader.integers(prim.indices);
       } else {
         idx.resize(vertices);
-        for (std::size_t v = 0; v < vertices; ++v)
-          idx[v] = static_cast<std::uint32_t>(v);
+        for (std::size_t v = 0; v < vertices; ++v) idx[v] = static_cast<std::uint32_t>(v);
       }
       for (std::uint32_t i : idx) {
         if (i >= vertices)
@@ -393,8 +385,7 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
         posed.triangles.push_back({base + a, base + b, base + c});
       };
       if (mode == TINYGLTF_MODE_TRIANGLES) {
-        for (std::size_t i = 0; i + 2 < idx.size(); i += 3)
-          add(idx[i], idx[i + 1], idx[i + 2]);
+        for (std::size_t i = 0; i + 2 < idx.size(); i += 3) add(idx[i], idx[i + 1], idx[i + 2]);
       } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
         // Every other triangle swaps two vertices to keep one winding.
         for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
@@ -405,8 +396,7 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
           }
         }
       } else {
-        for (std::size_t i = 1; i + 1 < idx.size(); ++i)
-          add(idx[0], idx[i], idx[i + 1]);
+        for (std::size_t i = 1; i + 1 < idx.size(); ++i) add(idx[0], idx[i], idx[i + 1]);
       }
     }
     if (!posed.triangles.empty()) out.push_back(std::move(posed));

@@ -18,8 +18,7 @@ struct PositionKey {
 struct PositionHash {
   std::size_t operator()(const PositionKey& k) const {
     std::uint64_t h = 1469598103934665603ull;
-    for (std::uint32_t b : k.bits)
-      h = (h ^ b) * 1099511628211ull;
+    for (std::uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
     return static_cast<std::size_t>(h);
   }
 };
@@ -76,8 +75,7 @@ MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool 
         closure[edgeKey(p, q)] += p < q ? 1 : -1;
       }
     }
-    for (const auto& [key, m] : closure)
-      closed = closed && m == 0;
+    for (const auto& [key, m] : closure) closed = closed && m == 0;
   }
 
   MeshVolume out;

@@ -163,8 +163,7 @@ void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
       }
     }
     std::vector<golden::ClipTriangle> tris;
-    for (const auto& t : sweptPolygonVolume(near, far))
-      tris.push_back({t});
+    for (const auto& t : sweptPolygonVolume(near, far)) tris.push_back({t});
     addVolume(frame, std::move(tris), rng, zpass_fraction);
   }
 }
@@ -226,16 +225,13 @@ golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
   std::vector<std::vector<golden::ClipTriangle>> volumes;
   for (const Caster& c : casters) {
     std::vector<golden::ClipTriangle> tris;
-    for (const auto& w : polygonShadowVolume(c.polygon, frame.light))
-      tris.push_back(toClip(vp, w));
+    for (const auto& w : polygonShadowVolume(c.polygon, frame.light)) tris.push_back(toClip(vp, w));
     const std::size_t cap = c.polygon.size() - 2;
-    for (std::size_t i = 0; i < cap && i < tris.size(); ++i)
-      frame.occluders.push_back(tris[i]);
+    for (std::size_t i = 0; i < cap && i < tris.size(); ++i) frame.occluders.push_back(tris[i]);
     volumes.push_back(std::move(tris));
   }
   if (o.adversarial) addAdversarial(frame, rng, o.zpass_fraction);
-  for (auto& tris : volumes)
-    addVolume(frame, std::move(tris), rng, o.zpass_fraction);
+  for (auto& tris : volumes) addVolume(frame, std::move(tris), rng, o.zpass_fraction);
   return frame;
 }
 

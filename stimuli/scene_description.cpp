@@ -22,8 +22,7 @@ class Parser {
     if (!j.is_object()) fail(path.empty() ? "scene" : path, "expected an object");
     for (const auto& [key, value] : j.items()) {
       bool ok = false;
-      for (const char* k : known)
-        ok = ok || key == k;
+      for (const char* k : known) ok = ok || key == k;
       if (!ok) fail(join(path, key), "unknown key");
     }
   }
@@ -52,8 +51,7 @@ class Parser {
   glm::vec3 vec3(const Json& j, const std::string& key) const {
     if (!j.is_array() || j.size() != 3) fail(key, "expected [x, y, z]");
     glm::vec3 v;
-    for (int i = 0; i < 3; ++i)
-      v[i] = static_cast<float>(number(j[i], key, -1e6, 1e6));
+    for (int i = 0; i < 3; ++i) v[i] = static_cast<float>(number(j[i], key, -1e6, 1e6));
     return v;
   }
 

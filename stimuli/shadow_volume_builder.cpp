@@ -15,11 +15,9 @@ std::vector<std::array<glm::vec4, 3>> sweptPolygonVolume(const std::vector<glm::
   if (n < 3 || far.size() != n) return out;
   const bool far_is_point =
       std::all_of(far.begin(), far.end(), [&](const glm::vec4& f) { return f == far[0]; });
-  for (std::size_t i = 1; i + 1 < n; ++i)
-    out.push_back({near[0], near[i], near[i + 1]});
+  for (std::size_t i = 1; i + 1 < n; ++i) out.push_back({near[0], near[i], near[i + 1]});
   if (!far_is_point) {
-    for (std::size_t i = 1; i + 1 < n; ++i)
-      out.push_back({far[0], far[i + 1], far[i]});
+    for (std::size_t i = 1; i + 1 < n; ++i) out.push_back({far[0], far[i + 1], far[i]});
   }
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t j = (i + 1) % n;
@@ -50,8 +48,7 @@ golden::DepthBounds clippedDepthRange(const std::vector<golden::ClipTriangle>& t
                                       std::uint32_t width, std::uint32_t height) {
   const golden::TriangleSetup setup(width, height);
   std::vector<golden::RasterTriangle> pieces;
-  for (const auto& t : triangles)
-    setup.append(t, {false, false, false}, pieces);
+  for (const auto& t : triangles) setup.append(t, {false, false, false}, pieces);
   if (pieces.empty()) return {0.0f, 1.0f};
   double lo = 1.0, hi = 0.0;
   for (const auto& p : pieces) {

@@ -17,11 +17,9 @@ std::vector<std::string_view> splitFields(std::string_view line) {
   if (hash != std::string_view::npos) line = line.substr(0, hash);
   std::size_t i = 0;
   while (i < line.size()) {
-    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r'))
-      ++i;
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
     const std::size_t start = i;
-    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r')
-      ++i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
     if (i > start) fields.push_back(line.substr(start, i - start));
   }
   return fields;
@@ -105,8 +103,7 @@ class StreamReader::Impl {
 
   void parseFloats(const std::vector<std::string_view>& f, std::size_t from, int count,
                    StreamRecord& r, const std::string& w) {
-    for (int i = 0; i < count; ++i)
-      r.floats[i] = parseNumber<float>(f[from + i], w, "value");
+    for (int i = 0; i < count; ++i) r.floats[i] = parseNumber<float>(f[from + i], w, "value");
   }
 
   bool nextText(golden::Frame& frame) {
@@ -129,8 +126,7 @@ class StreamReader::Impl {
       if (key == "frame") {
         expectFields(f, 4, w);
         r.kind = RecordKind::Frame;
-        for (int i = 0; i < 3; ++i)
-          r.ints[i] = parseNumber<std::uint64_t>(f[1 + i], w, "integer");
+        for (int i = 0; i < 3; ++i) r.ints[i] = parseNumber<std::uint64_t>(f[1 + i], w, "integer");
       } else if (key == "camera") {
         expectFields(f, 17, w);
         r.kind = RecordKind::Camera;
@@ -208,8 +204,7 @@ class StreamReader::Impl {
   }
 
   void loadFloats(const unsigned char* p, int count, StreamRecord& r) {
-    for (int i = 0; i < count; ++i)
-      r.floats[i] = loadF32(p + 4 * i);
+    for (int i = 0; i < count; ++i) r.floats[i] = loadF32(p + 4 * i);
   }
 
   bool nextBinary(golden::Frame& frame) {
@@ -227,8 +222,7 @@ class StreamReader::Impl {
         case RecordKind::Frame:
           readPayload(p, 12);
           r.kind = RecordKind::Frame;
-          for (int i = 0; i < 3; ++i)
-            r.ints[i] = loadU32(p + 4 * i);
+          for (int i = 0; i < 3; ++i) r.ints[i] = loadU32(p + 4 * i);
           break;
         case RecordKind::Camera:
           readPayload(p, 64);
@@ -303,8 +297,7 @@ std::vector<golden::Frame> readStream(const std::string& path) {
   StreamReader reader(path);
   std::vector<golden::Frame> frames;
   golden::Frame f;
-  while (reader.next(f))
-    frames.push_back(std::move(f));
+  while (reader.next(f)) frames.push_back(std::move(f));
   return frames;
 }
 

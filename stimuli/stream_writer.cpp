@@ -20,8 +20,7 @@ void appendFloat(std::string& out, float f) {
 
 void appendTriangle(std::string& out, const golden::ClipTriangle& t) {
   for (const glm::vec4& v : t.v) {
-    for (int i = 0; i < 4; ++i)
-      appendFloat(out, v[i]);
+    for (int i = 0; i < 4; ++i) appendFloat(out, v[i]);
   }
 }
 
@@ -67,11 +66,9 @@ void StreamWriter::write(const golden::Frame& frame) {
 void StreamWriter::writeText(const golden::Frame& frame) {
   std::string out = "frame " + std::to_string(frame.index) + " " + std::to_string(frame.width) +
                     " " + std::to_string(frame.height) + "\ncamera";
-  for (int i = 0; i < 16; ++i)
-    appendFloat(out, frame.view_projection[i / 4][i % 4]);
+  for (int i = 0; i < 16; ++i) appendFloat(out, frame.view_projection[i / 4][i % 4]);
   out += "\nlight";
-  for (int i = 0; i < 4; ++i)
-    appendFloat(out, frame.light[i]);
+  for (int i = 0; i < 4; ++i) appendFloat(out, frame.light[i]);
   out += "\n";
   for (const auto& t : frame.occluders) {
     out += "occluder";
@@ -114,8 +111,7 @@ void StreamWriter::writeBinary(const golden::Frame& frame) {
   };
   auto triangle = [&](const golden::ClipTriangle& t) {
     for (const glm::vec4& v : t.v) {
-      for (int i = 0; i < 4; ++i)
-        f32(v[i]);
+      for (int i = 0; i < 4; ++i) f32(v[i]);
     }
   };
   tag(RecordKind::Frame);
@@ -123,11 +119,9 @@ void StreamWriter::writeBinary(const golden::Frame& frame) {
   u32(frame.width);
   u32(frame.height);
   tag(RecordKind::Camera);
-  for (int i = 0; i < 16; ++i)
-    f32(frame.view_projection[i / 4][i % 4]);
+  for (int i = 0; i < 16; ++i) f32(frame.view_projection[i / 4][i % 4]);
   tag(RecordKind::Light);
-  for (int i = 0; i < 4; ++i)
-    f32(frame.light[i]);
+  for (int i = 0; i < 4; ++i) f32(frame.light[i]);
   for (const auto& t : frame.occluders) {
     tag(RecordKind::Occluder);
     triangle(t);
@@ -165,8 +159,7 @@ void StreamWriter::commit() {
 
 void writeStream(const std::string& path, const std::vector<golden::Frame>& frames) {
   StreamWriter w(path, encodingForPath(path));
-  for (const auto& f : frames)
-    w.write(f);
+  for (const auto& f : frames) w.write(f);
   w.commit();
 }
 

@@ -31,17 +31,14 @@ void addBox(PosedMesh& m, const glm::vec3& lo, const glm::vec3& hi) {
   // Outward, counter-clockwise faces.
   const std::uint32_t f[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
                                   {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  for (const auto& t : f)
-    m.triangles.push_back({b + t[0], b + t[1], b + t[2]});
+  for (const auto& t : f) m.triangles.push_back({b + t[0], b + t[1], b + t[2]});
 }
 
 // A box as a prism between two quads of corners a (bottom) and a + height.
 void addPrism(PosedMesh& m, const std::array<glm::vec3, 4>& base, float height) {
   const std::uint32_t b = static_cast<std::uint32_t>(m.positions.size());
-  for (const auto& p : base)
-    m.positions.push_back(p);
-  for (const auto& p : base)
-    m.positions.push_back(p + glm::vec3(0.0f, height, 0.0f));
+  for (const auto& p : base) m.positions.push_back(p);
+  for (const auto& p : base) m.positions.push_back(p + glm::vec3(0.0f, height, 0.0f));
   // base is counter-clockwise seen from above.
   m.triangles.push_back({b + 0, b + 2, b + 1});
   m.triangles.push_back({b + 0, b + 3, b + 2});
@@ -127,8 +124,7 @@ std::vector<PosedMesh> makeProcedural(const SceneObject& o) {
 std::vector<PosedMesh> splitMesh(const PosedMesh& m, int split) {
   if (split <= 1) return {m};
   glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const auto& p : m.positions)
-    lo = glm::min(lo, p), hi = glm::max(hi, p);
+  for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   std::vector<PosedMesh> cells(static_cast<std::size_t>(split * split));
   for (const auto& t : m.triangles) {
     const glm::vec3 c = (m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3.0f;
@@ -137,10 +133,10 @@ std::vector<PosedMesh> splitMesh(const PosedMesh& m, int split) {
       return std::clamp(i, 0, split - 1);
     };
     PosedMesh& out =
-        cells[static_cast<std::size_t>(cell(c.z, lo.z, hi.z) * split + cell(c.x, lo.x, hi.x))];
+        cells[static_cast<std::size_t>(cell(c.z, lo.z, hi.z)) * static_cast<std::size_t>(split) +
+              static_cast<std::size_t>(cell(c.x, lo.x, hi.x))];
     const std::uint32_t base = static_cast<std::uint32_t>(out.positions.size());
-    for (int k = 0; k < 3; ++k)
-      out.positions.push_back(m.positions[t[k]]);
+    for (int k = 0; k < 3; ++k) out.positions.push_back(m.positions[t[k]]);
     out.triangles.push_back({base, base + 1, base + 2});
   }
   std::vector<PosedMesh> out;
@@ -200,8 +196,7 @@ std::vector<SceneMesh> Walkthrough::meshes(std::uint32_t index) const {
         // Unit height standing on y = 0, from the bind pose so that animation keeps scale.
         glm::vec3 lo(1e30f), hi(-1e30f);
         for (const auto& m : model.pose(0.0, o.animation)) {
-          for (const auto& p : m.positions)
-            lo = glm::min(lo, p), hi = glm::max(hi, p);
+          for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
         }
         normalize = hi.y > lo.y ? 1.0f / (hi.y - lo.y) : 1.0f;
         lift = glm::vec3(-0.5f * (lo.x + hi.x), -lo.y, -0.5f * (lo.z + hi.z));
@@ -213,8 +208,7 @@ std::vector<SceneMesh> Walkthrough::meshes(std::uint32_t index) const {
                             glm::scale(glm::mat4(1.0f), glm::vec3(o.scale * normalize)) *
                             glm::translate(glm::mat4(1.0f), lift);
     for (PosedMesh& m : parts) {
-      for (auto& p : m.positions)
-        p = glm::vec3(place * glm::vec4(p, 1.0f));
+      for (auto& p : m.positions) p = glm::vec3(place * glm::vec4(p, 1.0f));
       for (PosedMesh& piece : splitMesh(m, o.split)) {
         out.push_back({std::move(piece), o.casts, o.method});
       }
@@ -263,8 +257,7 @@ SceneDescription resolveScene(const std::string& file_or_name) {
     return loadSceneDescription(builtin);
   }
   std::string names;
-  for (const auto& n : builtInSceneNames())
-    names += (names.empty() ? "" : ", ") + n;
+  for (const auto& n : builtInSceneNames()) names += (names.empty() ? "" : ", ") + n;
   throw SceneError(file_or_name + ": no such scene file or built-in scene (built-in: " + names +
                    ")");
 }

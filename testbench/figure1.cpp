@@ -31,7 +31,7 @@ void put(std::vector<std::uint8_t>& img, std::uint32_t img_width, std::uint32_t 
          const float rgb[3]) {
   const std::size_t at = (std::size_t{y} * img_width + x) * 3;
   for (int c = 0; c < 3; ++c) {
-    img[at + c] = static_cast<std::uint8_t>(std::clamp(rgb[c], 0.0f, 1.0f) * 255.0f + 0.5f);
+    img[at + c] = static_cast<std::uint8_t>(std::lround(std::clamp(rgb[c], 0.0f, 1.0f) * 255.0f));
   }
 }
 
@@ -53,8 +53,7 @@ std::vector<std::uint8_t> composeFigure1(const golden::DepthBuffer& depth,
   const std::vector<float> shade = sceneShade(depth);
   const golden::TileGrid grid(w, ht, h.options.tile_size);
   auto asFloat = [](const std::uint8_t c[3], float out[3]) {
-    for (int i = 0; i < 3; ++i)
-      out[i] = static_cast<float>(c[i]) / 255.0f;
+    for (int i = 0; i < 3; ++i) out[i] = static_cast<float>(c[i]) / 255.0f;
   };
   for (std::uint32_t y = 0; y < ht; ++y) {
     for (std::uint32_t x = 0; x < w; ++x) {

@@ -36,8 +36,7 @@ void writeFrameImages(const std::string& out, const golden::Frame& frame,
     makeDirectories(alg_dir);
     writePgm(alg_dir + "/stencil.pgm", r.width, r.height, r.stencil.value);
     std::vector<std::uint8_t> mask(r.shadow_mask.size());
-    for (std::size_t i = 0; i < mask.size(); ++i)
-      mask[i] = r.shadow_mask[i] ? 255 : 0;
+    for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = r.shadow_mask[i] ? 255 : 0;
     writePgm(alg_dir + "/shadow.pgm", r.width, r.height, mask);
     if (!hierarchical && golden::isHierarchical(r.options.algorithm)) hierarchical = &r;
   }
@@ -99,8 +98,7 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
   try {
     if (o.stream.empty()) {
       const stimuli::Walkthrough walk(stimuli::resolveScene(scene));
-      for (const std::string& w : walk.warnings())
-        std::cerr << "hsvsim: warning: " << w << "\n";
+      for (const std::string& w : walk.warnings()) std::cerr << "hsvsim: warning: " << w << "\n";
       FrameRange range{0, walk.frameCount() - 1};
       if (o.has_frames) {
         if (o.frames.last >= walk.frameCount()) {
@@ -115,8 +113,7 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
     } else {
       stimuli::StreamReader reader(o.stream);
       golden::Frame f;
-      while (reader.next(f))
-        runner.addFrame(f, sink);
+      while (reader.next(f)) runner.addFrame(f, sink);
     }
   } catch (const stimuli::StreamError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";

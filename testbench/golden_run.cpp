@@ -6,8 +6,7 @@ namespace hsvsim::testbench {
 
 std::uint64_t AlgorithmRun::totalMismatches() const {
   std::uint64_t n = 0;
-  for (std::uint64_t m : mask_mismatches)
-    n += m;
+  for (std::uint64_t m : mask_mismatches) n += m;
   return n;
 }
 
@@ -18,13 +17,12 @@ bool GoldenRun::allMatch() const {
   return true;
 }
 
-GoldenRunner::GoldenRunner(std::vector<golden::Algorithm> algorithms, std::uint32_t tile_size,
+GoldenRunner::GoldenRunner(const std::vector<golden::Algorithm>& algorithms, std::uint32_t tile_size,
                            double z_compression, std::string source) {
   run_.source = std::move(source);
   run_.tile_size = tile_size;
   run_.z_compression = z_compression;
-  for (golden::Algorithm a : algorithms)
-    run_.algorithms.push_back({a, {}, {}, {}});
+  for (golden::Algorithm a : algorithms) run_.algorithms.push_back({a, {}, {}, {}});
 }
 
 void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {

@@ -38,7 +38,7 @@ using FrameSink = std::function<void(const golden::Frame&, const golden::FrameCo
 
 class GoldenRunner {
  public:
-  GoldenRunner(std::vector<golden::Algorithm> algorithms, std::uint32_t tile_size,
+  GoldenRunner(const std::vector<golden::Algorithm>& algorithms, std::uint32_t tile_size,
                double z_compression, std::string source);
 
   void addFrame(const golden::Frame& frame, const FrameSink& sink = {});

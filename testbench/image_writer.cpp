@@ -39,8 +39,7 @@ void writePfm(const std::string& path, std::uint32_t width, std::uint32_t height
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     std::uint32_t bits;
     std::memcpy(&bits, &pixels[i], 4);
-    for (int b = 0; b < 4; ++b)
-      out[header + 4 * i + b] = static_cast<char>(bits >> (8 * b));
+    for (int b = 0; b < 4; ++b) out[header + 4 * i + b] = static_cast<char>(bits >> (8 * b));
   }
   writeFileAtomically(path, out);
 }

@@ -43,8 +43,7 @@ int writeStimuli(const std::string& scene_arg, const std::string& frames, const 
   const std::string scene = scene_arg.empty() ? hsvsim::testbench::kDefaultScene : scene_arg;
   try {
     const hsvsim::stimuli::Walkthrough walk(hsvsim::stimuli::resolveScene(scene));
-    for (const std::string& w : walk.warnings())
-      std::cerr << "hsvsim: warning: " << w << "\n";
+    for (const std::string& w : walk.warnings()) std::cerr << "hsvsim: warning: " << w << "\n";
     hsvsim::testbench::FrameRange range{0, walk.frameCount() - 1};
     if (!frames.empty()) {
       if (!hsvsim::testbench::parseFrameRange(frames, range)) return kExitUsage;
@@ -83,9 +82,7 @@ int writeStimuli(const std::string& scene_arg, const std::string& frames, const 
   return kExitOk;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int runCommandLine(int argc, char** argv) {
   CLI::App app{"hsvsim: hierarchical shadow volume hardware model (Aila & Akenine-Moller 2004)"};
   app.require_subcommand(0, 1);
 
@@ -140,4 +137,16 @@ int main(int argc, char** argv) {
   }
   // With no subcommand: the default scene through every algorithm.
   return hsvsim::testbench::runGoldenCommand(golden);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Every expected failure is reported where it happens; this catches the unexpected.
+  try {
+    return runCommandLine(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "hsvsim: internal error: " << e.what() << "\n";
+    return kExitOutput;
+  }
 }

@@ -161,8 +161,7 @@ std::string formatTable1Report(const GoldenRun& run) {
 
 std::string formatTable1Csv(const GoldenRun& run) {
   std::string out = "algorithm,frames";
-  for (const RowDef& row : rows())
-    out += std::string(",") + row.csv_key;
+  for (const RowDef& row : rows()) out += std::string(",") + row.csv_key;
   out += ",mask_mismatches\n";
   for (const auto& a : run.algorithms) {
     out += std::string(golden::algorithmKey(a.algorithm)) + "," +

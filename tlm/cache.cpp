@@ -224,8 +224,7 @@ std::vector<Statistic> Cache::statistics() const {
 }
 
 void Cache::invalidate() {
-  for (Line& l : lines_)
-    l = Line{};
+  for (Line& l : lines_) l = Line{};
 }
 
 }  // namespace hsvsim::mem

@@ -56,7 +56,7 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
   copyData(p);
   const std::size_t c = static_cast<std::size_t>(trafficClassOf(p));
   (p.is_read() ? bytes_read_ : bytes_written_)[c] += p.get_data_length();
-  const sc_core::sc_time now = sc_core::sc_time_stamp();
+  const sc_core::sc_time& now = sc_core::sc_time_stamp();
   const std::uint64_t arrival = cycleAt(now + delay);
   const std::uint64_t done =
       timing_.access(arrival, p.get_address(), p.get_data_length(), p.is_write());

@@ -16,8 +16,7 @@ void checkKeys(const Json& object, const std::string& path,
   if (!object.is_object()) fail(path, "expected an object");
   for (const auto& [key, value] : object.items()) {
     bool found = false;
-    for (const char* k : known)
-      found = found || key == k;
+    for (const char* k : known) found = found || key == k;
     if (!found) fail(path + "." + key, "unknown key");
   }
 }
@@ -57,8 +56,7 @@ DramConfig readDram(const Json& j) {
     const auto preset = dramPreset(it->get<std::string>());
     if (!preset) {
       std::string names;
-      for (const auto& n : dramPresetNames())
-        names += (names.empty() ? "" : ", ") + n;
+      for (const auto& n : dramPresetNames()) names += (names.empty() ? "" : ", ") + n;
       fail("dram.preset", "unknown preset '" + it->get<std::string>() + "' (known: " + names + ")");
     }
     c = *preset;
@@ -138,8 +136,7 @@ MemoryConfig loadMemoryConfig(const Json& document) {
   }
   if (!problems.empty()) {
     std::string all;
-    for (const auto& p : problems)
-      all += (all.empty() ? "" : "; ") + p;
+    for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
     throw ConfigError(all);
   }
   return config;

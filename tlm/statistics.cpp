@@ -7,16 +7,14 @@ void collect(const sc_core::sc_object* object, std::vector<ModuleStatistics>& ou
   if (const auto* source = dynamic_cast<const StatisticsSource*>(object)) {
     out.push_back({object->name(), source->statistics()});
   }
-  for (const sc_core::sc_object* child : object->get_child_objects())
-    collect(child, out);
+  for (const sc_core::sc_object* child : object->get_child_objects()) collect(child, out);
 }
 
 }  // namespace
 
 std::vector<ModuleStatistics> collectStatistics() {
   std::vector<ModuleStatistics> out;
-  for (const sc_core::sc_object* top : sc_core::sc_get_top_level_objects())
-    collect(top, out);
+  for (const sc_core::sc_object* top : sc_core::sc_get_top_level_objects()) collect(top, out);
   return out;
 }
 

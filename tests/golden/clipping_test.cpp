@@ -83,8 +83,7 @@ TEST(Clipping, VerticesAtInfinityRasterizeAsTheProjectiveTriangle) {
                     randomVertex(rng, 0.5f, 2.0f)}};
     // Extrude one or two vertices to infinity, like a shadow volume's side.
     std::uniform_real_distribution<float> d(-1.0f, 1.0f);
-    for (int k = 0; k < 1 + i % 2; ++k)
-      t.v[k] = {d(rng), d(rng), d(rng) * 0.2f, 0.0f};
+    for (int k = 0; k < 1 + i % 2; ++k) t.v[k] = {d(rng), d(rng), d(rng) * 0.2f, 0.0f};
     expectMatchesRayCast(t, "w = 0", i);
   }
 }
@@ -104,11 +103,9 @@ TEST(Clipping, TriangleWhollyBehindTheEyeCoversNothing) {
   for (int i = 0; i < 200; ++i) {
     ClipTriangle t{{randomVertex(rng, -3.0f, -0.1f), randomVertex(rng, -3.0f, -0.1f),
                     randomVertex(rng, -3.0f, -0.1f)}};
-    for (auto& v : t.v)
-      v.z = std::fabs(v.w) * 0.5f;  // z > -w: only w < 0 excludes it
+    for (auto& v : t.v) v.z = std::fabs(v.w) * 0.5f;  // z > -w: only w < 0 excludes it
     const auto counts = test::coverageCount({t}, kW, kH);
-    for (int c : counts)
-      ASSERT_EQ(c, 0) << "case " << i;
+    for (int c : counts) ASSERT_EQ(c, 0) << "case " << i;
   }
 }
 
@@ -135,8 +132,7 @@ TEST(Clipping, ClippedPolygonLiesInsideTheClipVolume) {
     // Interpolation rounds relative to the magnitude of the input coordinates.
     float magnitude = 0.0f;
     for (const auto& v : t.v) {
-      for (int c = 0; c < 4; ++c)
-        magnitude = std::max(magnitude, std::fabs(v[c]));
+      for (int c = 0; c < 4; ++c) magnitude = std::max(magnitude, std::fabs(v[c]));
     }
     const float tol = 1e-6f * magnitude;
     for (int k = 0; k < p.count; ++k) {

@@ -79,10 +79,8 @@ TEST(Rasterization, FanAroundPixelCentreCoversInteriorExactlyOnce) {
     }
     std::vector<ClipTriangle> fan, other_fan;
     const glm::vec4 centre = windowPoint(cx, cy, kW, kH);
-    for (int i = 0; i < sides; ++i)
-      fan.push_back(tri(centre, ring[i], ring[(i + 1) % sides]));
-    for (int i = 1; i + 1 < sides; ++i)
-      other_fan.push_back(tri(ring[0], ring[i], ring[i + 1]));
+    for (int i = 0; i < sides; ++i) fan.push_back(tri(centre, ring[i], ring[(i + 1) % sides]));
+    for (int i = 1; i + 1 < sides; ++i) other_fan.push_back(tri(ring[0], ring[i], ring[i + 1]));
     const auto a = coverageCount(fan, kW, kH);
     const auto b = coverageCount(other_fan, kW, kH);
     EXPECT_EQ(a, b) << sides << " sides: two triangulations of one polygon cover different pixels";
@@ -132,8 +130,7 @@ TEST(Rasterization, RowSpansAgreeWithTheEdgeFunctionsAtEveryPixel) {
     const PixelRect rect{0, 0, 40, 40};
     std::vector<int> by_span(40 * 40, 0);
     forEachRowSpan(t, rect, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
-      for (std::int32_t px = x0; px < x1; ++px)
-        ++by_span[static_cast<std::size_t>(py) * 40 + px];
+      for (std::int32_t px = x0; px < x1; ++px) ++by_span[static_cast<std::size_t>(py) * 40 + px];
     });
     for (std::int32_t py = 0; py < 40; ++py) {
       for (std::int32_t px = 0; px < 40; ++px) {

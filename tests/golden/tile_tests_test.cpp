@@ -28,8 +28,7 @@ TEST(TileDepthRange, EqualsMinAndMaxOfStoredDepths) {
           const PixelRect r = grid.tileRect(tx, ty);
           std::vector<float> values;
           for (std::int32_t py = r.y0; py < r.y1; ++py) {
-            for (std::int32_t px = r.x0; px < r.x1; ++px)
-              values.push_back(depth.at(px, py));
+            for (std::int32_t px = r.x0; px < r.x1; ++px) values.push_back(depth.at(px, py));
           }
           const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
           ASSERT_EQ(range.zmin[grid.tileIndex(tx, ty)], *lo)

@@ -41,8 +41,7 @@ struct Builder {
   template <typename T>
   int accessor(const std::vector<T>& values, int component_type, const char* type,
                bool normalized = false) {
-    while (bin.size() % 4)
-      bin.push_back(0);
+    while (bin.size() % 4) bin.push_back(0);
     const std::size_t offset = bin.size();
     bin.resize(offset + values.size() * sizeof(T));
     std::memcpy(&bin[offset], values.data(), values.size() * sizeof(T));
@@ -202,7 +201,7 @@ TEST(GltfModel, MalformedFilesGiveClearErrors) {
   EXPECT_NE(errorOf((tmp / "absent.gltf").string()).find("absent.gltf"), std::string::npos);
   EXPECT_FALSE(
       errorOf(file("truncated.gltf", R"({"asset": {"version": "2.0"}, "nodes": [)")).empty());
-  EXPECT_FALSE(errorOf(file("truncated.glb", "glTF\x02\x00\x00\x00")).empty());
+  EXPECT_FALSE(errorOf(file("truncated.glb", std::string("glTF\x02\x00\x00\x00", 8))).empty());
   EXPECT_FALSE(errorOf(file("garbage.glb", std::string(200, '\x7f'))).empty());
 
   Builder out_of_range;

@@ -34,8 +34,7 @@ const std::vector<std::string>& models() {
 // The model scaled and moved into a unit-size box standing on y = 0 around the origin.
 PosedMesh normalized(const PosedMesh& m) {
   glm::vec3 lo(1e30f), hi(-1e30f);
-  for (const auto& p : m.positions)
-    lo = glm::min(lo, p), hi = glm::max(hi, p);
+  for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   const float size = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
   PosedMesh out = m;
   for (auto& p : out.positions) {
@@ -63,11 +62,9 @@ TEST_P(ModelVolume, IsClosedInTheCountingSense) {
     const MeshVolume v = meshShadowVolume(mesh, light, true);
     ASSERT_GT(v.triangles.size(), 0u);
     std::vector<golden::ClipTriangle> tris;
-    for (const auto& t : v.triangles)
-      tris.push_back({{t[0], t[1], t[2]}});
+    for (const auto& t : v.triangles) tris.push_back({{t[0], t[1], t[2]}});
     std::size_t open = 0;
-    for (const auto& e : golden::findOpenEdges(tris))
-      open += e[0] + e[1] + e[2];
+    for (const auto& e : golden::findOpenEdges(tris)) open += e[0] + e[1] + e[2];
     EXPECT_EQ(open, 0u) << GetParam() << " light w " << light.w;
   }
 }
@@ -174,12 +171,10 @@ TEST(MeshShadowVolume, FiniteRangeVolumesAreClosedAndRenderExactly) {
   std::vector<golden::ClipTriangle> tris;
   for (const auto& t : v.triangles) {
     tris.push_back({{t[0], t[1], t[2]}});
-    for (const auto& p : t)
-      EXPECT_EQ(p.w, 1.0f) << "extruded to the range, not to infinity";
+    for (const auto& p : t) EXPECT_EQ(p.w, 1.0f) << "extruded to the range, not to infinity";
   }
   std::size_t open = 0;
-  for (const auto& e : golden::findOpenEdges(tris))
-    open += e[0] + e[1] + e[2];
+  for (const auto& e : golden::findOpenEdges(tris)) open += e[0] + e[1] + e[2];
   EXPECT_EQ(open, 0u);
   const golden::Frame f = buildFrame({{duck, true}, {floorMesh(), false}},
                                      Camera{{0.0f, 1.5f, 2.5f}, {0.0f, 0.4f, 0.0f}}, light, 160,
@@ -199,8 +194,7 @@ TEST(MeshShadowVolume, SameMeshSameVolume) {
   const MeshVolume a = meshShadowVolume(m, {1, 3, 2, 1}, true),
                    b = meshShadowVolume(m, {1, 3, 2, 1}, true);
   ASSERT_EQ(a.triangles.size(), b.triangles.size());
-  for (std::size_t i = 0; i < a.triangles.size(); ++i)
-    ASSERT_EQ(a.triangles[i], b.triangles[i]);
+  for (std::size_t i = 0; i < a.triangles.size(); ++i) ASSERT_EQ(a.triangles[i], b.triangles[i]);
 }
 
 TEST(MeshShadowVolume, ClosedBoxHasFourSilhouetteEdgesFromAnOverheadLight) {

@@ -101,8 +101,7 @@ bool sameFrames(const std::vector<golden::Frame>& a, const std::vector<golden::F
 
 TEST(StreamFormat, TextAndBinaryRoundTripsAreBitExact) {
   std::vector<golden::Frame> frames;
-  for (std::uint64_t s = 1; s <= 5; ++s)
-    frames.push_back(test::randomFrame(s, 96, 64));
+  for (std::uint64_t s = 1; s <= 5; ++s) frames.push_back(test::randomFrame(s, 96, 64));
   frames[1].volumes[0].bounds.reset();
   for (const char* ext : {".hsvs", ".hsvb"}) {
     const std::string path = tempPath(std::string("roundtrip") + ext);
@@ -206,8 +205,7 @@ TEST(StreamFormat, RejectsHugeLineWithoutReadingItAll) {
     std::ofstream out(path, std::ios::binary);
     out << "hsvs 1\nframe 0 64 48\n# ";
     const std::string chunk(1 << 20, 'x');
-    for (int i = 0; i < 100; ++i)
-      out << chunk;  // a 100 MB comment line
+    for (int i = 0; i < 100; ++i) out << chunk;  // a 100 MB comment line
     out << "\nend_frame\n";
   }
   const std::string err = readError(path);

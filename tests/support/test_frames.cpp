@@ -16,8 +16,7 @@ std::vector<int> coverageCount(const std::vector<golden::ClipTriangle>& tris, st
   std::vector<int> count(std::size_t{width} * height, 0);
   const golden::TriangleSetup setup(width, height);
   std::vector<golden::RasterTriangle> pieces;
-  for (const auto& t : tris)
-    setup.append(t, {false, false, false}, pieces);
+  for (const auto& t : tris) setup.append(t, {false, false, false}, pieces);
   for (const auto& p : pieces) {
     golden::forEachCoveredPixel(p, p.bounds, [&](std::int32_t px, std::int32_t py) {
       ++count[static_cast<std::size_t>(py) * width + px];

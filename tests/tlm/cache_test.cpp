@@ -121,10 +121,8 @@ TEST(Cache, FlushedDataReadsBackThroughDebugTransportAtTheDram) {
   debug.socket.bind(router.target_socket);
   router.initiator_socket.bind(dram.target_socket);
   sc_core::sc_start();
-  for (unsigned char v : before)
-    EXPECT_EQ(v, 0) << "not yet written back";
-  for (unsigned char v : after)
-    EXPECT_EQ(v, 0x5A);
+  for (unsigned char v : before) EXPECT_EQ(v, 0) << "not yet written back";
+  for (unsigned char v : after) EXPECT_EQ(v, 0x5A);
   EXPECT_EQ(cache.stats().writebacks, 1u);
 }
 
@@ -148,8 +146,7 @@ TEST(Cache, DebugTransportSeesDirtyLinesAndUpdatesThem) {
     read(i, 0x20);
   });
   sc_core::sc_start();
-  for (unsigned char v : seen)
-    EXPECT_EQ(v, 0x33);
+  for (unsigned char v : seen) EXPECT_EQ(v, 0x33);
   unsigned char byte = 0;
   b.dram.memory().read(0x21, &byte, 1);
   EXPECT_EQ(byte, 2) << "debug writes go through to memory";

@@ -51,8 +51,7 @@ TEST(Dram, DataWrittenReadsBackThroughDebugWithoutTime) {
   sc_core::sc_time before, after;
   Bench bench([&](ScriptedInitiator& cpu) {
     std::vector<unsigned char> data(64);
-    for (int i = 0; i < 64; ++i)
-      data[i] = static_cast<unsigned char>(i * 3 + 1);
+    for (int i = 0; i < 64; ++i) data[i] = static_cast<unsigned char>(i * 3 + 1);
     cpu.transact(::tlm::TLM_WRITE_COMMAND, 0x10000 - 32, data, sc_core::SC_ZERO_TIME,
                  TrafficClass::Stencil);
     before = sc_core::sc_time_stamp();
@@ -66,8 +65,7 @@ TEST(Dram, DataWrittenReadsBackThroughDebugWithoutTime) {
     after = sc_core::sc_time_stamp();
   });
   sc_core::sc_start();
-  for (int i = 0; i < 64; ++i)
-    EXPECT_EQ(seen[i], static_cast<unsigned char>(i * 3 + 1)) << i;
+  for (int i = 0; i < 64; ++i) EXPECT_EQ(seen[i], static_cast<unsigned char>(i * 3 + 1)) << i;
   EXPECT_EQ(before, after);
   EXPECT_EQ(bench.dram.bytesWritten(TrafficClass::Stencil), 64u);
   EXPECT_EQ(bench.dram.bytesRead(TrafficClass::Stencil), 0u);
@@ -80,8 +78,7 @@ TEST(Dram, UnwrittenMemoryReadsZeroAndAllocatesNothing) {
   Bench bench(
       [&](ScriptedInitiator& cpu) { cpu.transact(::tlm::TLM_READ_COMMAND, 200u << 20, data); });
   sc_core::sc_start();
-  for (unsigned char b : data)
-    ASSERT_EQ(b, 0);
+  for (unsigned char b : data) ASSERT_EQ(b, 0);
   EXPECT_EQ(bench.dram.memory().pagesAllocated(), 0u);
 }
 

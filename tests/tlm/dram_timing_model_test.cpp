@@ -112,7 +112,9 @@ TEST_P(DramPresetTest, SequentialStreamReachesPeakLessRowSwitchesAndRefresh) {
   //   efficiency = banks * R / (banks * R + tRCD + tCL),
   // less the refresh share tRFC / tREFI (and the row switches it forces).
   const std::uint64_t request = std::uint64_t{c.row_bytes} * c.channels * c.banks;
-  const double R = static_cast<double>(c.row_bytes / c.burstBytes() * c.burstCycles());
+  // Whole bursts per row: the division is exact for every preset.
+  const double R =
+      static_cast<double>(std::uint64_t{c.row_bytes / c.burstBytes()} * c.burstCycles());
   const double expected = c.banks * R / (c.banks * R + c.t.tRCD + c.t.tCL);
   const double refresh_share = static_cast<double>(c.t.tRFC) / c.t.tREFI;
   std::uint64_t now = 0, bytes = 0;

@@ -128,8 +128,7 @@ TEST(MemoryMap, DefaultLayoutHoldsEveryBufferOnPageBoundaries) {
   EXPECT_EQ(m.find("stencil")->base, m.find("z")->end());
   EXPECT_GE(m.find("psv")->size, 4u * 160 * 128 * 2);
   EXPECT_EQ(m.find("delay_stream")->size, 1u << 20);
-  for (const auto& r : m.regions())
-    EXPECT_EQ(r.base % kRegionAlignment, 0u) << r.name;
+  for (const auto& r : m.regions()) EXPECT_EQ(r.base % kRegionAlignment, 0u) << r.name;
   EXPECT_EQ(m.find(m.end()), nullptr);
   MemoryMap bad;
   bad.add({"x", 0, 100, 0});
