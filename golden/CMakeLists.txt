@@ -6,6 +6,7 @@ add_library(hsvsim_golden
   depth_buffer.cpp
   frame_context.cpp
   hierarchical_pass.cpp
+  mask_comparison.cpp
   prepared_volume.cpp
   raster_triangle.cpp
   shadow_renderer.cpp

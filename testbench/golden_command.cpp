@@ -144,7 +144,11 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
   }
   std::cout << report;
   if (!runner.run().allMatch()) {
-    std::cerr << "hsvsim: shadow masks differ from BF (see the report)\n";
+    for (const AlgorithmRun& a : runner.run().algorithms) {
+      if (a.first_mismatch.empty()) continue;
+      std::cerr << "hsvsim: " << golden::algorithmLabel(a.algorithm)
+                << " differs from BF, first at " << a.first_mismatch << "\n";
+    }
     return kExitMismatch;
   }
   return kExitOk;

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "golden/mask_comparison.h"
+
 namespace hsvsim::testbench {
 
 std::uint64_t AlgorithmRun::totalMismatches() const {
@@ -17,8 +19,8 @@ bool GoldenRun::allMatch() const {
   return true;
 }
 
-GoldenRunner::GoldenRunner(const std::vector<golden::Algorithm>& algorithms, std::uint32_t tile_size,
-                           double z_compression, std::string source) {
+GoldenRunner::GoldenRunner(const std::vector<golden::Algorithm>& algorithms,
+                           std::uint32_t tile_size, double z_compression, std::string source) {
   run_.source = std::move(source);
   run_.tile_size = tile_size;
   run_.z_compression = z_compression;
@@ -47,11 +49,14 @@ void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {
     reference = &bf;
   }
   for (std::size_t i = 0; i < results.size(); ++i) {
-    std::uint64_t differing = 0;
-    for (std::size_t p = 0; p < results[i].shadow_mask.size(); ++p) {
-      differing += results[i].shadow_mask[p] != reference->shadow_mask[p] ? 1 : 0;
-    }
     AlgorithmRun& a = run_.algorithms[i];
+    const auto difference = golden::compareMasks(reference->shadow_mask, results[i].shadow_mask,
+                                                 frame.width, run_.tile_size);
+    const std::uint64_t differing = difference ? difference->pixels : 0;
+    if (difference && a.first_mismatch.empty()) {
+      a.first_mismatch =
+          "frame " + std::to_string(frame.index) + ": " + golden::describe(*difference);
+    }
     a.per_frame.push_back(results[i].counters);
     a.mask_mismatches.push_back(differing);
     a.total += results[i].counters;

@@ -18,6 +18,7 @@ struct AlgorithmRun {
   golden::Algorithm algorithm;
   std::vector<golden::Counters> per_frame;
   std::vector<std::uint64_t> mask_mismatches;  // pixels differing from BF, per frame
+  std::string first_mismatch;                  // "frame f: pixel ..." of the first, if any
   golden::Counters total;
   std::uint64_t totalMismatches() const;
 };
