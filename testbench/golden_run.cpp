@@ -24,7 +24,7 @@ GoldenRunner::GoldenRunner(const std::vector<golden::Algorithm>& algorithms,
   run_.source = std::move(source);
   run_.tile_size = tile_size;
   run_.z_compression = z_compression;
-  for (golden::Algorithm a : algorithms) run_.algorithms.push_back({a, {}, {}, {}});
+  for (golden::Algorithm a : algorithms) run_.algorithms.push_back({a, {}, {}, {}, {}});
 }
 
 void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {
