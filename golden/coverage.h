@@ -21,7 +21,7 @@ struct RectTest {
   RectCoverage coverage = RectCoverage::None;
 };
 
-// testRect for the rectangles of one row of pixels [y0, y1]: the part of each edge
+// The test for the rectangles of one row of pixels [y0, y1]: the part of each edge
 // function the row's rectangles share is computed once.
 class RectRowTest {
  public:
@@ -65,14 +65,6 @@ class RectRowTest {
   std::int64_t y0_, y1_;
   std::int64_t row_max_[3], row_min_[3];
 };
-
-inline RectTest testRect(const RasterTriangle& t, const PixelRect& r) {
-  return RectRowTest(t, r.y0, r.y1 - 1).test(t, r.x0, r.x1 - 1);
-}
-
-inline RectCoverage rectCoverage(const RasterTriangle& t, const PixelRect& r) {
-  return testRect(t, r).coverage;
-}
 
 // Calls fn(px, py) for every pixel centre of rect covered by t, row by row.
 template <typename Fn>

@@ -30,10 +30,6 @@ bool allCornersNegative(std::int64_t a, std::int64_t b, std::int64_t c, const Fi
 
 }  // namespace
 
-bool mayIntersectRect(const RasterTriangle& t, const PixelRect& r) {
-  return testRect(t, r).may_intersect;
-}
-
 bool openEdgeMayCrossRect(const RasterTriangle& t, const PixelRect& r) {
   const FixedRect fr = centreRect(r);
   for (int i = 0; i < 3; ++i) {

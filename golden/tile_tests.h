@@ -18,10 +18,6 @@ enum class DepthRelation : std::uint8_t {
   Straddles,  // neither could be proven
 };
 
-// Whether the closed triangle may intersect the closed rectangle spanned by the pixel
-// centres of r (non-empty). False only when they are provably disjoint. Degenerate
-// triangles are tested by their bounding box.
-bool mayIntersectRect(const RasterTriangle& t, const PixelRect& r);
 
 // Whether one of the triangle's open edges may cross the closed rectangle of r.
 bool openEdgeMayCrossRect(const RasterTriangle& t, const PixelRect& r);

@@ -65,7 +65,7 @@ struct TouchedTile {
 };
 
 // Calls fn(const TouchedTile&) for every tile whose pixel-centre rectangle the triangle
-// may intersect (testRect), with the triangle's coverage of it. Degenerate triangles are
+// may intersect (RectRowTest), with the triangle's coverage of it. Degenerate triangles are
 // visited too: they take part in Stage 1's tests. Each tile row only looks at the tiles
 // under the triangle's span there, and computes what its tiles share once.
 template <typename Fn>
