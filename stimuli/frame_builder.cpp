@@ -4,6 +4,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "stimuli/box_mesh.h"
 #include "stimuli/mesh_shadow_volume.h"
 #include "stimuli/shadow_volume_builder.h"
 
@@ -32,10 +33,7 @@ PosedMesh boundingBox(const PosedMesh& m) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   PosedMesh box;
-  for (int i = 0; i < 8; ++i)
-    box.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
-  box.triangles = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                   {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
+  appendBox(box, lo, hi);
   return box;
 }
 

@@ -7,6 +7,8 @@
 #include <glm/common.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "stimuli/box_mesh.h"
+
 namespace hsvsim::stimuli {
 namespace {
 
@@ -20,18 +22,6 @@ std::uint64_t splitmix(std::uint64_t& state) {
 }
 float uniform(std::uint64_t& state, float lo, float hi) {
   return lo + (hi - lo) * static_cast<float>(splitmix(state) >> 40) * (1.0f / 16777216.0f);
-}
-
-// A closed box from its 8 corners: lo and hi.
-void addBox(PosedMesh& m, const glm::vec3& lo, const glm::vec3& hi) {
-  const std::uint32_t b = static_cast<std::uint32_t>(m.positions.size());
-  for (int i = 0; i < 8; ++i) {
-    m.positions.push_back({i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z});
-  }
-  // Outward, counter-clockwise faces.
-  const std::uint32_t f[12][3] = {{0, 2, 3}, {0, 3, 1}, {4, 5, 7}, {4, 7, 6}, {0, 1, 5}, {0, 5, 4},
-                                  {2, 6, 7}, {2, 7, 3}, {0, 4, 6}, {0, 6, 2}, {1, 3, 7}, {1, 7, 5}};
-  for (const auto& t : f) m.triangles.push_back({b + t[0], b + t[1], b + t[2]});
 }
 
 // A box as a prism between two quads of corners a (bottom) and a + height.
@@ -107,7 +97,7 @@ std::vector<PosedMesh> makeProcedural(const SceneObject& o) {
         const float lift = uniform(state, 0.0f, 1.0f) < 0.3f ? uniform(state, 0.2f, 2.0f) : 0.0f;
         PosedMesh box;
         box.name = "box" + std::to_string(i);
-        addBox(box, {x, lift, z}, {x + w, lift + h, z + d});
+        appendBox(box, {x, lift, z}, {x + w, lift + h, z + d});
         out.push_back(std::move(box));
       }
       return out;
