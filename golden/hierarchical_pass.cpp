@@ -65,39 +65,46 @@ void HierarchicalPass::renderVolume(const PreparedVolume& volume, ShadowPassTarg
 void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& target) {
   Counters& c = target.counters;
   const bool counts_behind = countsWhenBehind(volume.method);
+  const DepthRelation counted_relation =
+      counts_behind ? DepthRelation::Behind : DepthRelation::InFront;
+  const float* zmin = target.tile_depth.zmin.data();
+  const float* zmax = target.tile_depth.zmax.data();
+  // Counted locally: the loop body stores through references that could alias them.
+  std::uint64_t visited = 0, bounds_rejected = 0, psv_reads = 0, psv_writes = 0;
   visits_.clear();
   for (std::size_t i = 0; i < volume.triangles.size(); ++i) {
     const RasterTriangle& t = volume.triangles[i];
+    const std::int8_t sample_delta = stencilDelta(volume.method, t.front_facing, !counts_behind);
     forEachTouchedTile(grid_, t, [&](const TouchedTile& touched) {
       const std::int32_t tile = touched.index;
-      const PixelRect& rect = touched.rect;
-      ++c.triangle_tiles_visited;
+      ++visited;
       if (boundsReject(volume, target, tile)) {
-        ++c.triangle_tiles_bounds_rejected;
+        ++bounds_rejected;
         return;
       }
-      touch(tile, c);
+      if (!touched_[tile]) touch(tile, c);
       PsvEntry& e = psv_[tile];
-      ++c.psv_reads;
-      const DepthRelation rel =
-          touched.classify(t, target.tile_depth.zmin[tile], target.tile_depth.zmax[tile]);
+      ++psv_reads;
+      const DepthRelation rel = touched.classify(t, zmin[tile], zmax[tile]);
       visits_.push_back({static_cast<std::uint32_t>(i), tile, touched.coverage, rel});
-      const bool counted = rel == (counts_behind ? DepthRelation::Behind : DepthRelation::InFront);
+      const bool counted = rel == counted_relation;
       if (rel == DepthRelation::Straddles ||
-          (counted && t.has_open_edge && openEdgeMayCrossRect(t, rect))) {
+          (counted && t.has_open_edge && openEdgeMayCrossRect(t, touched.rect))) {
         if (!e.boundary) {
           e.boundary = true;
-          ++c.psv_writes;
+          ++psv_writes;
         }
-      } else if (counted && t.covers(rect.x0, rect.y0)) {
+      } else if (counted && t.covers(touched.rect.x0, touched.rect.y0)) {
         // The tile's sample point is the centre of its first pixel.
-        const bool pass = !counts_behind;
-        e.stencil = static_cast<std::uint8_t>(e.stencil +
-                                              stencilDelta(volume.method, t.front_facing, pass));
-        ++c.psv_writes;
+        e.stencil = static_cast<std::uint8_t>(e.stencil + sample_delta);
+        ++psv_writes;
       }
     });
   }
+  c.triangle_tiles_visited += visited;
+  c.triangle_tiles_bounds_rejected += bounds_rejected;
+  c.psv_reads += psv_reads;
+  c.psv_writes += psv_writes;
   for (std::int32_t tile : touched_list_) {
     const PsvEntry& e = psv_[tile];
     if (e.boundary) {
