@@ -11,15 +11,6 @@
 namespace hsvsim::stimuli {
 namespace {
 
-bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& tris) {
-  for (const auto& t : tris) {
-    for (const auto& v : t.v) {
-      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f)) return false;
-    }
-  }
-  return true;
-}
-
 std::vector<golden::ClipTriangle> toClip(const glm::mat4& vp,
                                          const std::vector<std::array<glm::vec4, 3>>& world) {
   std::vector<golden::ClipTriangle> out;

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "stimuli/frame_builder.h"
 #include "stimuli/shadow_volume_builder.h"
 
 namespace hsvsim::stimuli {
@@ -35,30 +36,8 @@ class Random {
   std::uint64_t state_;
 };
 
-glm::mat4 infinitePerspective(float fovy, float aspect, float near) {
-  const float f = 1.0f / std::tan(0.5f * fovy);
-  glm::mat4 p(0.0f);
-  p[0][0] = f / aspect;
-  p[1][1] = f;
-  p[2][2] = -1.0f;
-  p[2][3] = -1.0f;
-  p[3][2] = -2.0f * near;
-  return p;
-}
-
 golden::ClipTriangle toClip(const glm::mat4& vp, const std::array<glm::vec4, 3>& world) {
   return {{vp * world[0], vp * world[1], vp * world[2]}};
-}
-
-// Whether every vertex lies strictly in front of the near plane: the volume, a positive
-// combination of its vertices, then never reaches it and Z-pass is safe.
-bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& tris) {
-  for (const auto& t : tris) {
-    for (const auto& v : t.v) {
-      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f)) return false;
-    }
-  }
-  return true;
 }
 
 struct Caster {
@@ -202,9 +181,13 @@ golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
     const float a = rng.uniform(0.0f, 2.0f * kPi), r = rng.uniform(10.0f, 17.0f);
     eye = {r * std::cos(a), rng.uniform(3.0f, 10.0f), r * std::sin(a)};
   }
-  const glm::mat4 view = glm::lookAt(eye, target, glm::vec3(0.0f, 1.0f, 0.0f));
-  const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
-  const glm::mat4 vp = infinitePerspective(0.9f, aspect, 0.1f) * view;
+  Camera camera;
+  camera.eye = eye;
+  camera.target = target;
+  camera.fovy_radians = 0.9f;
+  camera.near = 0.1f;
+  const glm::mat4 vp =
+      camera.viewProjection(static_cast<float>(o.width) / static_cast<float>(o.height));
   frame.view_projection = vp;
 
   // Floor: a 12 x 12 grid of quads.

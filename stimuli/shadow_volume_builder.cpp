@@ -1,6 +1,7 @@
 #include "stimuli/shadow_volume_builder.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
@@ -42,6 +43,15 @@ std::vector<std::array<glm::vec4, 3>> polygonShadowVolume(std::vector<glm::vec3>
                               : glm::vec4(c[i] - glm::vec3(light) / light.w, 0.0f);
   }
   return sweptPolygonVolume(cap, dark);
+}
+
+bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& triangles) {
+  for (const auto& t : triangles) {
+    for (const auto& v : t.v) {
+      if (!(v.z + v.w > 1e-4f * std::fabs(v.w) + 1e-6f)) return false;
+    }
+  }
+  return true;
 }
 
 golden::DepthBounds clippedDepthRange(const std::vector<golden::ClipTriangle>& triangles,

@@ -25,6 +25,11 @@ std::vector<std::array<glm::vec4, 3>> sweptPolygonVolume(const std::vector<glm::
 std::vector<std::array<glm::vec4, 3>> polygonShadowVolume(std::vector<glm::vec3> polygon,
                                                           const glm::vec4& light);
 
+// Whether every vertex lies strictly in front of the near plane in clip space: the volume,
+// a positive combination of its vertices, then never reaches the near plane, and Z-pass
+// is safe.
+bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& triangles);
+
 // The window-space depth range the volume covers after clipping, as the golden model
 // rasterizes it: valid depth bounds for DB. Empty volumes get [0, 1].
 golden::DepthBounds clippedDepthRange(const std::vector<golden::ClipTriangle>& triangles,
