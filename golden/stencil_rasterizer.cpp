@@ -81,50 +81,30 @@ inline void stencilSpan(const RasterTriangle::DepthRow z, std::int32_t x0, std::
   n.rejected += static_cast<std::uint64_t>(x1 - x0) - processed;
 }
 
-template <bool kBounds>
-void rasterize(const RasterTriangle& t, const PixelRect& rect, StencilMethod method,
-               const DepthBuffer& depth, const DepthBounds bounds, StencilBuffer& stencil,
-               RowCounts& n) {
+// Every covered span `spans` yields as (py, x0, x1), depth-tested and stencil-updated; the
+// bounds test is compiled in or out.
+template <bool kBounds, typename Spans>
+void rasterizeSpans(const RasterTriangle& t, Spans&& spans, StencilMethod method,
+                    const DepthBuffer& depth, const DepthBounds bounds, StencilBuffer& stencil,
+                    RowCounts& n) {
   const std::int8_t delta_pass = stencilDelta(method, t.front_facing, true);
   const std::int8_t delta_fail = stencilDelta(method, t.front_facing, false);
-  forEachRowSpan(t, rect, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
+  spans([&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
     stencilSpan<kBounds>(t.depthRow(py), x0, x1, depth.row(py), stencil.row(py), delta_pass,
                          delta_fail, bounds, n);
   });
 }
 
-template <bool kBounds>
-void rasterizeSelected(const RasterTriangle& t, const TileSelection& tiles, StencilMethod method,
-                       const DepthBuffer& depth, const DepthBounds bounds, StencilBuffer& stencil,
-                       RowCounts& n) {
-  const std::int8_t delta_pass = stencilDelta(method, t.front_facing, true);
-  const std::int8_t delta_fail = stencilDelta(method, t.front_facing, false);
-  const std::int32_t ts = tiles.tileSize();
-  // One scanline pass per tile row that has selected tiles, over the columns between its
-  // first and last selected tile.
-  for (std::int32_t ty : tiles.rows()) {
-    const PixelRect band{std::max(t.bounds.x0, tiles.firstInRow(ty) * ts),
-                         std::max(t.bounds.y0, ty * ts),
-                         std::min(t.bounds.x1, (tiles.lastInRow(ty) + 1) * ts),
-                         std::min(t.bounds.y1, (ty + 1) * ts)};
-    forEachRowSpan(t, band, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
-      const RasterTriangle::DepthRow z = t.depthRow(py);
-      const float* depth_row = depth.row(py);
-      std::uint8_t* stencil_row = stencil.row(py);
-      // Split the span at tile boundaries; only selected tiles are rasterized.
-      for (std::int32_t a = x0; a < x1;) {
-        const std::int32_t tx = a / ts;
-        const std::int32_t b = std::min(x1, (tx + 1) * ts);
-        if (tiles.selected(tx, ty)) {
-          stencilSpan<kBounds>(z, a, b, depth_row, stencil_row, delta_pass, delta_fail, bounds, n);
-        }
-        a = b;
-      }
-    });
+template <typename Spans>
+void rasterize(const RasterTriangle& t, Spans&& spans, StencilMethod method,
+               const DepthBuffer& depth, const DepthBounds* bounds, StencilBuffer& stencil,
+               Counters& counters) {
+  RowCounts n;
+  if (bounds) {
+    rasterizeSpans<true>(t, spans, method, depth, *bounds, stencil, n);
+  } else {
+    rasterizeSpans<false>(t, spans, method, depth, DepthBounds{}, stencil, n);
   }
-}
-
-void addCounts(const RowCounts& n, Counters& counters) {
   // The depth-bounds test reads the stored depth of every covered pixel it examines.
   counters.shadow_z_reads += n.processed + n.rejected;
   counters.shadow_pixels_processed += n.processed;
@@ -138,26 +118,36 @@ void addCounts(const RowCounts& n, Counters& counters) {
 void rasterizeStencil(const RasterTriangle& t, const PixelRect& rect, StencilMethod method,
                       const DepthBuffer& depth, const DepthBounds* bounds, StencilBuffer& stencil,
                       Counters& counters) {
-  RowCounts n;
-  if (bounds) {
-    rasterize<true>(t, rect, method, depth, *bounds, stencil, n);
-  } else {
-    rasterize<false>(t, rect, method, depth, DepthBounds{}, stencil, n);
-  }
-  addCounts(n, counters);
+  rasterize(
+      t, [&](auto&& span) { forEachRowSpan(t, rect, span); }, method, depth, bounds, stencil,
+      counters);
 }
 
 void rasterizeStencil(const RasterTriangle& t, const TileSelection& tiles, StencilMethod method,
                       const DepthBuffer& depth, const DepthBounds* bounds, StencilBuffer& stencil,
                       Counters& counters) {
   if (tiles.empty()) return;
-  RowCounts n;
-  if (bounds) {
-    rasterizeSelected<true>(t, tiles, method, depth, *bounds, stencil, n);
-  } else {
-    rasterizeSelected<false>(t, tiles, method, depth, DepthBounds{}, stencil, n);
-  }
-  addCounts(n, counters);
+  const std::int32_t ts = tiles.tileSize();
+  // One scanline pass per tile row that has selected tiles, over the columns between its
+  // first and last selected tile; spans are split at tile boundaries and only selected
+  // tiles are rasterized.
+  const auto spans = [&](auto&& span) {
+    for (std::int32_t ty : tiles.rows()) {
+      const PixelRect band{std::max(t.bounds.x0, tiles.firstInRow(ty) * ts),
+                           std::max(t.bounds.y0, ty * ts),
+                           std::min(t.bounds.x1, (tiles.lastInRow(ty) + 1) * ts),
+                           std::min(t.bounds.y1, (ty + 1) * ts)};
+      forEachRowSpan(t, band, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
+        for (std::int32_t a = x0; a < x1;) {
+          const std::int32_t tx = a / ts;
+          const std::int32_t b = std::min(x1, (tx + 1) * ts);
+          if (tiles.selected(tx, ty)) span(py, a, b);
+          a = b;
+        }
+      });
+    }
+  };
+  rasterize(t, spans, method, depth, bounds, stencil, counters);
 }
 
 }  // namespace hsvsim::golden
