@@ -9,8 +9,10 @@
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
+
 #include <string>
 #include <vector>
+#include "stimuli/input_error.h"
 
 #include <glm/vec3.hpp>
 
@@ -20,9 +22,9 @@ class Model;
 
 namespace hsvsim::stimuli {
 
-class GltfError : public std::runtime_error {
+class GltfError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // One mesh instance in the model's space (the root of the glTF scene).

@@ -6,8 +6,10 @@
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
+
 #include <string>
 #include <vector>
+#include "stimuli/input_error.h"
 
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
@@ -16,9 +18,9 @@
 
 namespace hsvsim::stimuli {
 
-class SceneError : public std::runtime_error {
+class SceneError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct CameraKey {

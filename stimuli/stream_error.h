@@ -3,13 +3,15 @@
 // or the record and byte offset (binary).
 
 #include <stdexcept>
+
 #include <string>
+#include "stimuli/input_error.h"
 
 namespace hsvsim::stimuli {
 
-class StreamError : public std::runtime_error {
+class StreamError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 }  // namespace hsvsim::stimuli

@@ -115,13 +115,7 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
       golden::Frame f;
       while (reader.next(f)) runner.addFrame(f, sink);
     }
-  } catch (const stimuli::StreamError& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const stimuli::SceneError& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const stimuli::GltfError& e) {
+  } catch (const stimuli::InputError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
   } catch (const std::runtime_error& e) {

@@ -69,10 +69,7 @@ int writeStimuli(const std::string& scene_arg, const std::string& frames, const 
       writer.write(f);
     }
     writer.commit();
-  } catch (const hsvsim::stimuli::SceneError& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitUsage;
-  } catch (const hsvsim::stimuli::GltfError& e) {
+  } catch (const hsvsim::stimuli::InputError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
   } catch (const std::exception& e) {
