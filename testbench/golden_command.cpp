@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "golden/tile_grid.h"
@@ -80,6 +81,35 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
     std::cerr << "hsvsim: --z-compression " << o.z_compression << " is outside [0, 1)\n";
     return kExitUsage;
   }
+  // Without a stream or a scene: the built-in default scene.
+  const std::string scene = o.scene.empty() ? std::string(kDefaultScene) : o.scene;
+  const std::string source = o.stream.empty() ? "scene " + scene : o.stream;
+
+  // The input is opened before the output directory is made, so that a bad
+  // --scene or --stream leaves nothing behind.
+  std::optional<stimuli::Walkthrough> walk;
+  std::optional<stimuli::StreamReader> reader;
+  FrameRange range{};
+  try {
+    if (o.stream.empty()) {
+      walk.emplace(stimuli::resolveScene(scene));
+      for (const std::string& w : walk->warnings()) std::cerr << "hsvsim: warning: " << w << "\n";
+      range = FrameRange{0, walk->frameCount() - 1};
+      if (o.has_frames) {
+        if (o.frames.last >= walk->frameCount()) {
+          std::cerr << "hsvsim: --frames " << o.frames.first << ".." << o.frames.last << ": scene "
+                    << scene << " has frames 0.." << walk->frameCount() - 1 << "\n";
+          return kExitUsage;
+        }
+        range = o.frames;
+      }
+    } else {
+      reader.emplace(o.stream);
+    }
+  } catch (const stimuli::InputError& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  }
   try {
     makeDirectories(o.out_dir);
   } catch (const std::exception& e) {
@@ -87,33 +117,18 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
     return kExitOutput;
   }
 
-  // Without a stream or a scene: the built-in default scene.
-  const std::string scene = o.scene.empty() ? std::string(kDefaultScene) : o.scene;
-  const std::string source = o.stream.empty() ? "scene " + scene : o.stream;
   GoldenRunner runner(o.algorithms, o.tile_size, o.z_compression, source);
   const FrameSink sink = [&](const golden::Frame& f, const golden::FrameContext& ctx,
                              const std::vector<golden::FrameResult>& results) {
     if (o.images) writeFrameImages(o.out_dir, f, ctx, results);
   };
   try {
-    if (o.stream.empty()) {
-      const stimuli::Walkthrough walk(stimuli::resolveScene(scene));
-      for (const std::string& w : walk.warnings()) std::cerr << "hsvsim: warning: " << w << "\n";
-      FrameRange range{0, walk.frameCount() - 1};
-      if (o.has_frames) {
-        if (o.frames.last >= walk.frameCount()) {
-          std::cerr << "hsvsim: --frames " << o.frames.first << ".." << o.frames.last << ": scene "
-                    << scene << " has frames 0.." << walk.frameCount() - 1 << "\n";
-          return kExitUsage;
-        }
-        range = o.frames;
-      }
+    if (walk) {
       for (std::uint32_t i = range.first; i <= range.last; ++i)
-        runner.addFrame(walk.frame(i), sink);
+        runner.addFrame(walk->frame(i), sink);
     } else {
-      stimuli::StreamReader reader(o.stream);
       golden::Frame f;
-      while (reader.next(f)) runner.addFrame(f, sink);
+      while (reader->next(f)) runner.addFrame(f, sink);
     }
   } catch (const stimuli::InputError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";

@@ -102,11 +102,11 @@ TEST(Cli, ScenesRunAndBadSceneArgumentsFailCleanly) {
   r = run("golden --scene atlantis --out " + (dir / "bad1").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("atlantis: no such scene"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir / "bad1" / "report.txt"));
+  EXPECT_FALSE(fs::exists(dir / "bad1")) << "a bad scene must leave no output directory";
   r = run("golden --scene simple --frames 5..9 --out " + (dir / "bad2").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("has frames 0..7"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(dir / "bad2" / "report.txt"));
+  EXPECT_FALSE(fs::exists(dir / "bad2"));
   r = run("golden --scene simple --frames 3..1 --out " + (dir / "bad3").string());
   EXPECT_EQ(r.exit_code, 2);
   r = run("stimuli --scene simple --frames 0..99 -o " + (dir / "never.hsvs").string());
@@ -117,6 +117,12 @@ TEST(Cli, ScenesRunAndBadSceneArgumentsFailCleanly) {
   r = run("golden --scene " + (dir / "broken.json").string() + " --out " + (dir / "bad4").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("broken.json: camera.path"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad4"));
+  r = run("golden --stream " + (dir / "absent.hsvs").string() + " --out " +
+          (dir / "bad5").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("absent.hsvs: cannot open for reading"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad5"));
 }
 
 TEST(Cli, MalformedStreamNamesTheLine) {
