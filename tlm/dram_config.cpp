@@ -62,17 +62,23 @@ DramConfig gddr6() {
   return c;
 }
 
+// Every preset, in the order listed to users; each carries its own name.
+constexpr DramConfig (*kPresets[])() = {ddr2004, gddr3, gddr6};
+
 }  // namespace
 
 std::optional<DramConfig> dramPreset(std::string_view name) {
-  if (name == "ddr-2004") return ddr2004();
-  if (name == "gddr3") return gddr3();
-  if (name == "gddr6") return gddr6();
+  for (auto preset : kPresets) {
+    DramConfig c = preset();
+    if (c.name == name) return c;
+  }
   return std::nullopt;
 }
 
 std::vector<std::string> dramPresetNames() {
-  return {"ddr-2004", "gddr3", "gddr6"};
+  std::vector<std::string> names;
+  for (auto preset : kPresets) names.push_back(preset().name);
+  return names;
 }
 
 std::vector<std::string> validate(const DramConfig& c) {

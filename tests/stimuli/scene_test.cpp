@@ -164,7 +164,7 @@ INSTANTIATE_TEST_SUITE_P(BuiltIn, Scene, testing::ValuesIn(builtInSceneNames()),
                          [](const testing::TestParamInfo<std::string>& p) { return p.param; });
 
 TEST(SceneDescription, ErrorsNameTheKey) {
-  auto error = [](const char* text) {
+  auto error = [](const std::string& text) {
     try {
       parseSceneDescription(nlohmann::json::parse(text), "test.json", ".");
     } catch (const SceneError& e) {
@@ -172,28 +172,20 @@ TEST(SceneDescription, ErrorsNameTheKey) {
     }
     return std::string();
   };
-  const char* camera = R"("camera": {"path": [{"eye": [0, 1, 5], "target": [0, 0, 0]}]})";
-  const char* light = R"("light": {"path": [{"position": [0, 5, 0]}]})";
+  const std::string camera = R"("camera": {"path": [{"eye": [0, 1, 5], "target": [0, 0, 0]}]})";
+  const std::string light = R"("light": {"path": [{"position": [0, 5, 0]}]})";
+  // A description with a valid camera and light, and `rest` after them.
+  auto described = [&](const std::string& rest) { return "{" + camera + "," + light + rest + "}"; };
   EXPECT_EQ(error(R"({"frames": 2})"), "test.json: camera: missing");
-  EXPECT_EQ(
-      error((std::string("{") + camera + "," + light + R"(, "objects": [], "resolutoin": [1, 1]})")
-                .c_str()),
-      "test.json: resolutoin: unknown key");
-  EXPECT_EQ(error((std::string("{") + camera + "," + light +
-                   R"(, "objects": [{"model": "x", "scale": -1}]})")
-                      .c_str()),
+  EXPECT_EQ(error(described(R"(, "objects": [], "resolutoin": [1, 1])")),
+            "test.json: resolutoin: unknown key");
+  EXPECT_EQ(error(described(R"(, "objects": [{"model": "x", "scale": -1}])")),
             "test.json: objects[0].scale: must be in [0.000001, 1000000.000000]");
-  EXPECT_EQ(
-      error((std::string("{") + camera + "," + light + R"(, "objects": [{"floor": {"cells": 0}}]})")
-                .c_str()),
-      "test.json: objects[0].floor.cells: must be in 1..1000");
-  EXPECT_EQ(error((std::string("{") + camera +
-                   R"(, "light": {"type": "spot", "path": []}, "objects": []})")
-                      .c_str()),
+  EXPECT_EQ(error(described(R"(, "objects": [{"floor": {"cells": 0}}])")),
+            "test.json: objects[0].floor.cells: must be in 1..1000");
+  EXPECT_EQ(error("{" + camera + R"(, "light": {"type": "spot", "path": []}, "objects": []})"),
             "test.json: light.type: expected \"point\" or \"directional\"");
-  EXPECT_EQ(error((std::string("{") + camera + "," + light +
-                   R"(, "objects": [{"floor": {}, "model": "y"}]})")
-                      .c_str()),
+  EXPECT_EQ(error(described(R"(, "objects": [{"floor": {}, "model": "y"}])")),
             "test.json: objects[0]: needs exactly one of model, floor, tiers, boxes");
   EXPECT_NE(
       error(R"({"camera": {"path": [{"eye": [0, 0, 0], "target": [0, 0, 0]}]}})").find("coincide"),

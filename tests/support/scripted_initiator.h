@@ -51,6 +51,18 @@ class ScriptedInitiator : public sc_core::sc_module {
     return {p.get_response_status(), delay};
   }
 
+  // One debug transaction of `data.size()` bytes; returns the bytes the target handled.
+  unsigned int debugTransport(::tlm::tlm_command command, std::uint64_t address,
+                              std::vector<unsigned char>& data) {
+    ::tlm::tlm_generic_payload p;
+    p.set_command(command);
+    p.set_address(address);
+    p.set_data_ptr(data.data());
+    p.set_data_length(static_cast<unsigned int>(data.size()));
+    p.set_streaming_width(static_cast<unsigned int>(data.size()));
+    return socket->transport_dbg(p);
+  }
+
   // Applied to the next payloads before they are sent (for refusal tests).
   std::function<void(::tlm::tlm_generic_payload&)> customize = [](::tlm::tlm_generic_payload&) {};
   std::vector<std::pair<sc_dt::uint64, sc_dt::uint64>> invalidations;

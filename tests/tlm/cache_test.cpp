@@ -99,13 +99,7 @@ TEST(Cache, FlushedDataReadsBackThroughDebugTransportAtTheDram) {
   Dram dram("dram", *dramPreset("ddr-2004"));
   std::vector<unsigned char> before(16), after(16);
   auto dbgRead = [](ScriptedInitiator& i, std::vector<unsigned char>& out) {
-    ::tlm::tlm_generic_payload p;
-    p.set_read();
-    p.set_address(0x10);
-    p.set_data_ptr(out.data());
-    p.set_data_length(16);
-    p.set_streaming_width(16);
-    EXPECT_EQ(i.socket->transport_dbg(p), 16u);
+    EXPECT_EQ(i.debugTransport(::tlm::TLM_READ_COMMAND, 0x10, out), 16u);
   };
   ScriptedInitiator cpu("cpu", [&](ScriptedInitiator& i) { write(i, 0x10, 0x5A, 16); });
   ScriptedInitiator debug("debug", [&](ScriptedInitiator& i) {
@@ -130,19 +124,9 @@ TEST(Cache, DebugTransportSeesDirtyLinesAndUpdatesThem) {
   std::vector<unsigned char> seen(8);
   Bench b(directMapped(), [&](ScriptedInitiator& i) {
     write(i, 0x20, 0x33, 8);
-    ::tlm::tlm_generic_payload p;
-    p.set_read();
-    p.set_address(0x20);
-    p.set_data_ptr(seen.data());
-    p.set_data_length(8);
-    p.set_streaming_width(8);
-    i.socket->transport_dbg(p);
-    unsigned char four[4] = {1, 2, 3, 4};
-    p.set_write();
-    p.set_data_ptr(four);
-    p.set_data_length(4);
-    p.set_streaming_width(4);
-    i.socket->transport_dbg(p);
+    i.debugTransport(::tlm::TLM_READ_COMMAND, 0x20, seen);
+    std::vector<unsigned char> four = {1, 2, 3, 4};
+    i.debugTransport(::tlm::TLM_WRITE_COMMAND, 0x20, four);
     read(i, 0x20);
   });
   sc_core::sc_start();

@@ -55,13 +55,7 @@ TEST(Dram, DataWrittenReadsBackThroughDebugWithoutTime) {
     cpu.transact(::tlm::TLM_WRITE_COMMAND, 0x10000 - 32, data, sc_core::SC_ZERO_TIME,
                  TrafficClass::Stencil);
     before = sc_core::sc_time_stamp();
-    ::tlm::tlm_generic_payload p;
-    p.set_read();
-    p.set_address(0x10000 - 32);
-    p.set_data_ptr(seen.data());
-    p.set_data_length(64);
-    p.set_streaming_width(64);
-    EXPECT_EQ(cpu.socket->transport_dbg(p), 64u);
+    EXPECT_EQ(cpu.debugTransport(::tlm::TLM_READ_COMMAND, 0x10000 - 32, seen), 64u);
     after = sc_core::sc_time_stamp();
   });
   sc_core::sc_start();
