@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "golden/stencil_op.h"
+#include "golden/tile_classifier.h"
 #include "golden/tile_traversal.h"
 
 namespace hsvsim::golden {
@@ -64,9 +65,6 @@ void HierarchicalPass::renderVolume(const PreparedVolume& volume, ShadowPassTarg
 
 void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& target) {
   Counters& c = target.counters;
-  const bool counts_behind = countsWhenBehind(volume.method);
-  const DepthRelation counted_relation =
-      counts_behind ? DepthRelation::Behind : DepthRelation::InFront;
   const float* zmin = target.tile_depth.zmin.data();
   const float* zmax = target.tile_depth.zmax.data();
   // Counted locally: the loop body stores through references that could alias them.
@@ -74,7 +72,7 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
   visits_.clear();
   for (std::size_t i = 0; i < volume.triangles.size(); ++i) {
     const RasterTriangle& t = volume.triangles[i];
-    const std::int8_t sample_delta = stencilDelta(volume.method, t.front_facing, !counts_behind);
+    const std::int8_t sample_delta = sampleDelta(t, volume.method);
     forEachTouchedTile(grid_, t, [&](const TouchedTile& touched) {
       const std::int32_t tile = touched.index;
       ++visited;
@@ -87,17 +85,19 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
       ++psv_reads;
       const DepthRelation rel = touched.classify(t, zmin[tile], zmax[tile]);
       visits_.push_back({static_cast<std::uint32_t>(i), tile, touched.coverage, rel});
-      const bool counted = rel == counted_relation;
-      if (rel == DepthRelation::Straddles ||
-          (counted && t.has_open_edge && openEdgeMayCrossRect(t, touched.rect))) {
-        if (!e.boundary) {
-          e.boundary = true;
+      switch (stage1Outcome(t, touched.rect, volume.method, rel)) {
+        case Stage1Outcome::Boundary:
+          if (!e.boundary) {
+            e.boundary = true;
+            ++psv_writes;
+          }
+          break;
+        case Stage1Outcome::Sample:
+          e.stencil = static_cast<std::uint8_t>(e.stencil + sample_delta);
           ++psv_writes;
-        }
-      } else if (counted && t.covers(touched.rect.x0, touched.rect.y0)) {
-        // The tile's sample point is the centre of its first pixel.
-        e.stencil = static_cast<std::uint8_t>(e.stencil + sample_delta);
-        ++psv_writes;
+          break;
+        case Stage1Outcome::None:
+          break;
       }
     });
   }
@@ -122,7 +122,6 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
 void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& target) {
   Counters& c = target.counters;
   const DepthBounds* bounds = depth_bounds_ ? &volume.bounds : nullptr;
-  const bool counts_behind = countsWhenBehind(volume.method);
   TileSelection& selection = target.selection;
   // Visits come grouped by triangle, in submission order.
   for (std::size_t begin = 0; begin < visits_.size();) {
@@ -143,7 +142,7 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
       }
       if (hstencil_.full_shadow[tile]) continue;
       if (e.boundary) {
-        if (v.relation == (counts_behind ? DepthRelation::InFront : DepthRelation::Behind)) {
+        if (zCulled(volume.method, v.relation)) {
           ++c.triangle_tiles_zcull;
           continue;
         }

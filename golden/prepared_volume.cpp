@@ -71,10 +71,13 @@ PreparedVolume prepareVolume(const ShadowVolume& volume, const TriangleSetup& se
   pv.input_triangles = volume.triangles.size();
   const auto open = findOpenEdges(volume.triangles);
   pv.triangles.reserve(volume.triangles.size());
+  pv.piece_begin.reserve(volume.triangles.size() + 1);
   for (std::size_t t = 0; t < volume.triangles.size(); ++t) {
     for (bool o : open[t]) pv.open_input_edges += o ? 1 : 0;
+    pv.piece_begin.push_back(static_cast<std::uint32_t>(pv.triangles.size()));
     setup.append(volume.triangles[t], open[t], pv.triangles);
   }
+  pv.piece_begin.push_back(static_cast<std::uint32_t>(pv.triangles.size()));
   return pv;
 }
 

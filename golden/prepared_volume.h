@@ -19,6 +19,8 @@ struct PreparedVolume {
   DepthBounds bounds;  // [0, 1] when the stream gives none
   bool has_bounds = false;
   std::vector<RasterTriangle> triangles;
+  // The set-up pieces of input triangle i are triangles[piece_begin[i], piece_begin[i + 1]).
+  std::vector<std::uint32_t> piece_begin;
   std::uint64_t input_triangles = 0;
   std::uint64_t open_input_edges = 0;  // input edges whose signed multiplicity is not zero
 };

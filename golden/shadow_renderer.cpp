@@ -5,6 +5,7 @@
 #include "golden/delay_stream_encoder.h"
 #include "golden/hierarchical_pass.h"
 #include "golden/stencil_op.h"
+#include "golden/tile_classifier.h"
 #include "golden/tile_traversal.h"
 
 namespace hsvsim::golden {
@@ -16,7 +17,6 @@ void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
                             ShadowPassTarget& target) {
   Counters& c = target.counters;
   const DepthBounds* bounds = depth_bounds ? &volume.bounds : nullptr;
-  const bool counts_behind = countsWhenBehind(volume.method);
   const TileGrid& grid = target.grid;
   TileSelection& selection = target.selection;
   for (const RasterTriangle& t : volume.triangles) {
@@ -30,7 +30,7 @@ void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
         return;
       }
       const DepthRelation rel = touched.classify(t, zmin, zmax);
-      if (rel == (counts_behind ? DepthRelation::InFront : DepthRelation::Behind)) {
+      if (zCulled(volume.method, rel)) {
         ++c.triangle_tiles_zcull;
         return;
       }
