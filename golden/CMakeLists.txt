@@ -2,6 +2,7 @@ add_library(hsvsim_golden
   algorithm.cpp
   clipper.cpp
   counters.cpp
+  delay_stream_decoder.cpp
   delay_stream_encoder.cpp
   depth_buffer.cpp
   frame_context.cpp

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "golden/frame.h"
 
@@ -19,10 +20,13 @@ class DelayStreamEncoder {
   static constexpr std::size_t kVertexBytes = 16;         // x, y, z, w as float32
   static constexpr std::size_t kStateBytes = 4;           // one render-state word
 
-  // Bytes one triangle takes in the stream; updates the history.
-  std::size_t encodeTriangle(const ClipTriangle& tri);
-  // Bytes of a render-state change (the stencil method differs from the last volume's).
-  std::size_t encodeVolumeStart(StencilMethod method);
+  // Bytes one triangle takes in the stream; updates the history. With out, appends them:
+  // the header (per vertex, bit 4 a history hit and bits 0..3 its slot, packed from bit 0),
+  // then x, y, z, w of every vertex that missed.
+  std::size_t encodeTriangle(const ClipTriangle& tri, std::vector<std::uint8_t>* out = nullptr);
+  // Bytes of a render-state change (the stencil method differs from the last volume's);
+  // with out, appends the state word (the method in its low byte).
+  std::size_t encodeVolumeStart(StencilMethod method, std::vector<std::uint8_t>* out = nullptr);
   void reset();
 
  private:

@@ -4,6 +4,7 @@
 
 #include "golden/delay_stream_encoder.h"
 #include "golden/hierarchical_pass.h"
+#include "golden/shade_span.h"
 #include "golden/stencil_op.h"
 #include "golden/tile_classifier.h"
 #include "golden/tile_traversal.h"
@@ -50,23 +51,6 @@ void countDelayStream(const Frame& frame, Counters& c) {
     c.delay_stream_bytes_written += bytes;
     c.delay_stream_bytes_read += bytes;
   }
-}
-
-// Shadow terms of pixels [x0, x1) of one row: in shadow where covered by geometry and the
-// stencil is not clear. Returns the number of covered pixels and adds the shadowed ones.
-std::uint64_t shadeSpan(const float* depth_row, const std::uint8_t* stencil_row,
-                        std::uint8_t* mask_row, std::int32_t x0, std::int32_t x1,
-                        std::uint64_t& shadowed) {
-  std::uint64_t covered = 0, in_shadow = 0;
-  for (std::int32_t px = x0; px < x1; ++px) {
-    const bool geometry = depth_row[px] < 1.0f;
-    const bool shadow = geometry && stencil_row[px] != kStencilClear;
-    mask_row[px] = shadow ? 1 : 0;
-    covered += geometry ? 1 : 0;
-    in_shadow += shadow ? 1 : 0;
-  }
-  shadowed += in_shadow;
-  return covered;
 }
 
 // The lighting pass reads the shadow term of every pixel covered by geometry; H takes it

@@ -166,13 +166,9 @@ unsigned int Cache::transport_dbg(::tlm::tlm_generic_payload& p) {
   if (p.get_response_status() != ::tlm::TLM_OK_RESPONSE) return n;
   // Cached lines hold the latest data: overlay them on reads, update them on writes.
   const std::uint64_t begin = p.get_address(), end = begin + p.get_data_length();
-  for (std::size_t i = 0; i < lines_.size(); ++i) {
-    const Line& l = lines_[i];
-    if (!l.valid) continue;
-    const std::size_t set = i / config_.ways;
-    const std::uint64_t base = (l.tag * sets_ + set) * config_.line_bytes;
+  auto overlay = [&](std::size_t i, std::uint64_t base) {
     const std::uint64_t lo = std::max(begin, base), hi = std::min(end, base + config_.line_bytes);
-    if (lo >= hi) continue;
+    if (lo >= hi) return;
     unsigned char* cached = lineData(i) + (lo - base);
     unsigned char* payload = p.get_data_ptr() + (lo - begin);
     if (p.is_read()) {
@@ -180,6 +176,25 @@ unsigned int Cache::transport_dbg(::tlm::tlm_generic_payload& p) {
     } else {
       std::memcpy(cached, payload, hi - lo);
     }
+  };
+  const std::uint64_t first_line = begin / config_.line_bytes;
+  const std::uint64_t last_line = end == begin ? first_line : (end - 1) / config_.line_bytes;
+  if (last_line - first_line + 1 < sets_) {
+    // A short range: look up each of its lines in its set.
+    for (std::uint64_t line = first_line; line <= last_line && end > begin; ++line) {
+      const std::size_t set = line % sets_;
+      for (std::size_t way = 0; way < config_.ways; ++way) {
+        const std::size_t i = lineIndex(set, way);
+        if (lines_[i].valid && lines_[i].tag == line / sets_) overlay(i, line * config_.line_bytes);
+      }
+    }
+    return n;
+  }
+  for (std::size_t i = 0; i < lines_.size(); ++i) {
+    const Line& l = lines_[i];
+    if (!l.valid) continue;
+    const std::size_t set = i / config_.ways;
+    overlay(i, (l.tag * sets_ + set) * config_.line_bytes);
   }
   return n;
 }

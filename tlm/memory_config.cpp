@@ -1,50 +1,16 @@
 #include "tlm/memory_config.h"
 
-#include <limits>
+#include "tlm/config_fields.h"
 
 namespace hsvsim::mem {
 namespace {
 
 using Json = nlohmann::json;
-
-[[noreturn]] void fail(const std::string& key, const std::string& what) {
-  throw ConfigError(key + ": " + what);
-}
-
-void checkKeys(const Json& object, const std::string& path,
-               std::initializer_list<const char*> known) {
-  if (!object.is_object()) fail(path, "expected an object");
-  for (const auto& [key, value] : object.items()) {
-    bool found = false;
-    for (const char* k : known) found = found || key == k;
-    if (!found) fail(path + "." + key, "unknown key");
-  }
-}
-
-template <typename T>
-void readUnsigned(const Json& object, const std::string& path, const char* key, T& out) {
-  const auto it = object.find(key);
-  if (it == object.end()) return;
-  if (!it->is_number_unsigned() ||
-      it->get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<T>::max())) {
-    fail(path + "." + key, "expected an unsigned integer");
-  }
-  out = it->get<T>();
-}
-
-void readDouble(const Json& object, const std::string& path, const char* key, double& out) {
-  const auto it = object.find(key);
-  if (it == object.end()) return;
-  if (!it->is_number()) fail(path + "." + key, "expected a number");
-  out = it->get<double>();
-}
-
-void readBool(const Json& object, const std::string& path, const char* key, bool& out) {
-  const auto it = object.find(key);
-  if (it == object.end()) return;
-  if (!it->is_boolean()) fail(path + "." + key, "expected true or false");
-  out = it->get<bool>();
-}
+using config::checkKeys;
+using config::fail;
+using config::readBool;
+using config::readDouble;
+using config::readUnsigned;
 
 DramConfig readDram(const Json& j) {
   checkKeys(j, "dram",
