@@ -39,6 +39,7 @@ pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 add_subdirectory(golden)
 add_subdirectory(stimuli)
 add_subdirectory(tlm)
+add_subdirectory(modules)
 add_subdirectory(testbench)
 
 if(HSVSIM_BUILD_TESTS)

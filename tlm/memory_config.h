@@ -15,8 +15,17 @@
 namespace hsvsim::mem {
 
 struct MemoryConfig {
+  static CacheConfig tileCache() {
+    CacheConfig c;
+    c.size_bytes = 16384;
+    return c;
+  }
+
   DramConfig dram = *dramPreset("ddr-2004");
-  std::map<std::string, CacheConfig> caches = {{"psv", CacheConfig{}}};  // by unit
+  // By unit: the 2 kB PSV cache of the paper, and Z and stencil caches of 16 kB (our
+  // assumption for the paper's era, docs/configuration.md).
+  std::map<std::string, CacheConfig> caches = {
+      {"psv", CacheConfig{}}, {"z", tileCache()}, {"stencil", tileCache()}};
   std::uint32_t psv_buffers = 4;
   std::uint64_t delay_stream_bytes = 1 << 20;
 };

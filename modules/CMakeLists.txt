@@ -1,0 +1,19 @@
+add_library(hsvsim_modules
+  delay_stream.cpp
+  depth_snapshot.cpp
+  frame_layout.cpp
+  lighting_unit.cpp
+  memory_port.cpp
+  memory_system.cpp
+  pipeline.cpp
+  pipeline_config.cpp
+  pipeline_tokens.cpp
+  psv_pool.cpp
+  setup_unit.cpp
+  stage1.cpp
+  stage2.cpp
+  unit.cpp
+  unit_activity.cpp
+  watchdog.cpp
+  z_unit.cpp)
+target_link_libraries(hsvsim_modules PUBLIC hsvsim_golden hsvsim_tlm)

@@ -1,0 +1,56 @@
+#include "modules/frame_layout.h"
+
+#include <cmath>
+
+namespace hsvsim::hw {
+namespace {
+
+std::uint32_t roundUp(std::int32_t value, std::int32_t multiple) {
+  return static_cast<std::uint32_t>((value + multiple - 1) / multiple * multiple);
+}
+
+}  // namespace
+
+std::uint32_t compressedDepthTileBytes(std::uint32_t tile_pixels, double compression) {
+  return static_cast<std::uint32_t>(std::ceil(tile_pixels * 4.0 * (1.0 - compression)));
+}
+
+FrameLayout::FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers,
+                         std::uint64_t delay_stream_bytes)
+    : grid_(grid),
+      tile_pixels_(static_cast<std::uint32_t>(grid.tileSize() * grid.tileSize())),
+      blocks_x_((grid.width() + kClearBlockPixels - 1) / kClearBlockPixels),
+      blocks_y_((grid.height() + kClearBlockPixels - 1) / kClearBlockPixels),
+      tiles_per_block_side_(kClearBlockPixels / grid.tileSize()),
+      tiles_per_block_(static_cast<std::uint32_t>(tiles_per_block_side_ * tiles_per_block_side_)) {
+  // Every buffer is sized for the screen rounded up to whole clear blocks, which holds
+  // whole tiles of every supported size.
+  mem::FrameMemoryLayout layout;
+  layout.width = roundUp(grid.width(), kClearBlockPixels);
+  layout.height = roundUp(grid.height(), kClearBlockPixels);
+  layout.tile_size = static_cast<std::uint32_t>(grid.tileSize());
+  layout.psv_buffers = psv_buffers;
+  layout.psv_entry_bytes = kPsvEntryBytes;
+  layout.delay_stream_bytes = delay_stream_bytes;
+  map_ = mem::defaultMemoryMap(layout);
+  z_base_ = map_.find("z")->base;
+  stencil_base_ = map_.find("stencil")->base;
+  psv_base_ = map_.find("psv")->base;
+  psv_buffer_bytes_ = map_.find("psv")->size / psv_buffers;
+  ring_base_ = map_.find("delay_stream")->base;
+  ring_bytes_ = delay_stream_bytes;
+}
+
+std::int32_t FrameLayout::clearBlockOf(std::int32_t tile) const {
+  const std::int32_t tx = tile % grid_.tilesX(), ty = tile / grid_.tilesX();
+  return ty / tiles_per_block_side_ * blocks_x_ + tx / tiles_per_block_side_;
+}
+
+std::uint64_t FrameLayout::psvEntry(std::uint32_t buffer, std::int32_t tile) const {
+  const std::int32_t tx = tile % grid_.tilesX(), ty = tile / grid_.tilesX();
+  const std::int32_t local =
+      ty % tiles_per_block_side_ * tiles_per_block_side_ + tx % tiles_per_block_side_;
+  return psvBlock(buffer, clearBlockOf(tile)) + std::uint64_t{kPsvEntryBytes} * local;
+}
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,76 @@
+#pragma once
+// Where the units keep a frame's buffers in memory (docs/memory-map.md): depth and stencil
+// tile by tile, each tile's pixels row by row; the PSV buffers entry by entry in 32x32-pixel
+// clear blocks, so that clearing a block is one write; the delay-stream ring.
+
+#include <cstdint>
+
+#include "golden/tile_grid.h"
+#include "tlm/memory_map.h"
+
+namespace hsvsim::hw {
+
+inline constexpr std::int32_t kClearBlockPixels = 32;
+inline constexpr std::uint32_t kPsvEntryBytes = 2;  // stencil byte, flag byte
+inline constexpr std::uint8_t kPsvBoundaryBit = 0x1;
+inline constexpr std::uint8_t kPsvFirstBit = 0x2;
+
+// Bytes of one tile's depth in memory traffic: tile_pixels x 4 bytes less the share that
+// lossless Z compression saves (the paper assumes 50%).
+std::uint32_t compressedDepthTileBytes(std::uint32_t tile_pixels, double compression);
+
+// Calls fn(px, py, offset) for every on-screen pixel of a tile, offset being the pixel's
+// index in the tile's memory layout (rows of tile_size pixels, bottom row first).
+template <typename Fn>
+void forEachTilePixel(const golden::TileGrid& grid, std::int32_t tile, Fn&& fn) {
+  const std::int32_t ts = grid.tileSize();
+  const golden::PixelRect r = grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX());
+  for (std::int32_t py = r.y0; py < r.y1; ++py) {
+    for (std::int32_t px = r.x0; px < r.x1; ++px) fn(px, py, (py - r.y0) * ts + (px - r.x0));
+  }
+}
+
+class FrameLayout {
+ public:
+  FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers,
+              std::uint64_t delay_stream_bytes);
+
+  const golden::TileGrid& grid() const { return grid_; }
+  // The address map with every region served by router output 0.
+  const mem::MemoryMap& map() const { return map_; }
+
+  std::uint32_t tilePixels() const { return tile_pixels_; }
+  std::uint64_t depthTile(std::int32_t tile) const { return z_base_ + tile * tile_pixels_ * 4ull; }
+  std::uint64_t stencilTile(std::int32_t tile) const {
+    return stencil_base_ + std::uint64_t{tile_pixels_} * static_cast<std::uint64_t>(tile);
+  }
+  std::uint64_t depthRegion() const { return z_base_; }
+  std::uint64_t stencilRegion() const { return stencil_base_; }
+  std::uint64_t stencilBytes() const { return std::uint64_t{tile_pixels_} * grid_.tileCount(); }
+
+  std::int32_t clearBlockOf(std::int32_t tile) const;
+  std::int32_t clearBlocks() const { return blocks_x_ * blocks_y_; }
+  std::uint32_t tilesPerBlock() const { return tiles_per_block_; }
+  std::uint64_t psvEntry(std::uint32_t buffer, std::int32_t tile) const;
+  std::uint64_t psvBlock(std::uint32_t buffer, std::int32_t block) const {
+    return psvBuffer(buffer) + std::uint64_t{tiles_per_block_} * kPsvEntryBytes * block;
+  }
+  std::uint32_t psvBlockBytes() const { return tiles_per_block_ * kPsvEntryBytes; }
+
+  std::uint64_t ringBase() const { return ring_base_; }
+  std::uint64_t ringBytes() const { return ring_bytes_; }
+
+ private:
+  std::uint64_t psvBuffer(std::uint32_t buffer) const {
+    return psv_base_ + psv_buffer_bytes_ * buffer;
+  }
+
+  golden::TileGrid grid_;
+  mem::MemoryMap map_;
+  std::uint32_t tile_pixels_;
+  std::int32_t blocks_x_, blocks_y_, tiles_per_block_side_;
+  std::uint32_t tiles_per_block_;
+  std::uint64_t z_base_, stencil_base_, psv_base_, psv_buffer_bytes_, ring_base_, ring_bytes_;
+};
+
+}  // namespace hsvsim::hw

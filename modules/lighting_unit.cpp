@@ -1,0 +1,95 @@
+#include "modules/lighting_unit.h"
+
+#include "golden/shade_span.h"
+#include "modules/depth_snapshot.h"
+
+namespace hsvsim::hw {
+
+LightingUnit::LightingUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
+                           const FrameLayout& layout, golden::Algorithm algorithm,
+                           std::function<void(sc_core::sc_time&)> end_of_frame)
+    : Unit(name, config, 5),
+      layout_(layout),
+      algorithm_(algorithm),
+      end_of_frame_(std::move(end_of_frame)),
+      tile_bytes_(layout.tilePixels()) {
+  SC_HAS_PROCESS(LightingUnit);
+  SC_THREAD(run);
+}
+
+void LightingUnit::run() {
+  for (;;) {
+    const Token t = receive(*input);
+    if (t.kind != TokenKind::FrameEnd) continue;
+    lightingPass(*t.frame);
+    sc_core::sc_time offset = localOffset();
+    end_of_frame_(offset);
+    waitForMemoryUntil(offset);
+    drainMemory();
+    sync();
+    t.frame->times.lighting_end = localTime();
+    activity_.addWork();
+    send(*done, t.frame);
+  }
+}
+
+void LightingUnit::lightingPass(FrameWork& frame) {
+  const golden::TileGrid& grid = frame.grid;
+  golden::FrameResult& r = frame.result;
+  golden::Counters& c = frame.counters;
+  r.options.algorithm = algorithm_;
+  r.options.tile_size = static_cast<std::uint32_t>(grid.tileSize());
+  r.width = frame.frame->width;
+  r.height = frame.frame->height;
+  r.stencil = golden::StencilBuffer(r.width, r.height);
+  r.shadow_mask.assign(std::size_t{r.width} * r.height, 0);
+  golden::DepthBuffer depth(r.width, r.height);
+  readDepthBuffer(memory, layout_, depth);
+  const bool hierarchical = golden::isHierarchical(algorithm_);
+  std::uint64_t covered_total = 0;
+  for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {
+    const golden::PixelRect rect = grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX());
+    std::uint64_t covered = 0;
+    for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
+      for (std::int32_t px = rect.x0; px < rect.x1; ++px) covered += depth.at(px, py) < 1.0f;
+    }
+    const bool uniform = hierarchical && frame.hstencil.uniform(tile);
+    if (uniform) {
+      ++tiles_uniform_;
+      tile_bytes_.assign(tile_bytes_.size(), frame.hstencil.smin[tile]);
+    } else if (covered > 0) {
+      read(mem::TrafficClass::Lighting, layout_.stencilTile(tile), tile_bytes_.data(),
+           layout_.tilePixels());
+      ++tiles_read_;
+    } else {
+      // No geometry, no shading: the stencil is read only for the output image.
+      memory.peek(layout_.stencilTile(tile), tile_bytes_.data(), layout_.tilePixels());
+    }
+    forEachTilePixel(grid, tile, [&](std::int32_t px, std::int32_t py, std::int32_t offset) {
+      r.stencil.at(px, py) = tile_bytes_[offset];
+    });
+    for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
+      golden::shadeSpan(depth.row(py), r.stencil.row(py),
+                        &r.shadow_mask[static_cast<std::size_t>(py) * r.width], rect.x0, rect.x1,
+                        c.shadowed_pixels);
+    }
+    c.lighting_pixels += covered;
+    if (!uniform) c.lighting_stencil_reads += covered;
+    if (uniform && covered > 0) ++c.lighting_tiles_uniform;
+    covered_total += covered;
+  }
+  spendThroughput(static_cast<std::uint64_t>(grid.tileCount()), config_.lighting_tiles_per_clock);
+  spendThroughput(covered_total, config_.lighting_pixels_per_clock);
+  r.counters = c;
+}
+
+std::vector<mem::Statistic> LightingUnit::statistics() const {
+  std::vector<mem::Statistic> s = Unit::statistics();
+  s.push_back({"stencil_tiles_read", "tiles", "stencil tiles read for shading",
+               static_cast<double>(tiles_read_)});
+  s.push_back({"tiles_uniform", "tiles", "tiles whose shadow term came from Smin / Smax",
+               static_cast<double>(tiles_uniform_)});
+  return s;
+}
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,42 @@
+#pragma once
+// The lighting pass (paper Section 4.1.2): the shadow term of every pixel covered by
+// geometry. H and H+DB take it from Smin / Smax where a tile is uniform and read the
+// stencil tile through the stencil cache only where it is not; BF and DB read every tile
+// with geometry. Writes the frame's resolved stencil buffer and shadow mask, flushes the
+// caches at the end of the frame, and hands the finished frame back.
+
+#include <functional>
+#include <memory>
+
+#include <systemc>
+
+#include "golden/algorithm.h"
+#include "modules/frame_layout.h"
+#include "modules/pipeline_tokens.h"
+#include "modules/unit.h"
+
+namespace hsvsim::hw {
+
+class LightingUnit : public Unit {
+ public:
+  sc_core::sc_fifo<Token>* input = nullptr;
+  sc_core::sc_fifo<std::shared_ptr<FrameWork>>* done = nullptr;
+
+  // end_of_frame writes back and drops the caches' lines, advancing the local offset.
+  LightingUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
+               const FrameLayout& layout, golden::Algorithm algorithm,
+               std::function<void(sc_core::sc_time&)> end_of_frame);
+  std::vector<mem::Statistic> statistics() const override;
+
+ private:
+  void run();
+  void lightingPass(FrameWork& frame);
+
+  const FrameLayout& layout_;
+  golden::Algorithm algorithm_;
+  std::function<void(sc_core::sc_time&)> end_of_frame_;
+  std::vector<std::uint8_t> tile_bytes_;
+  std::uint64_t tiles_read_ = 0, tiles_uniform_ = 0;
+};
+
+}  // namespace hsvsim::hw

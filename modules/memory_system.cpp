@@ -1,0 +1,49 @@
+#include "modules/memory_system.h"
+
+namespace hsvsim::hw {
+namespace {
+
+// Router outputs of the front router.
+enum FrontOutput : unsigned { kDirect = 0, kZCache = 1, kStencilCache = 2, kPsvCache = 3 };
+
+}  // namespace
+
+mem::MemoryMap MemorySystem::frontMap(const FrameLayout& layout) {
+  mem::MemoryMap map;
+  for (mem::MemoryRegion r : layout.map().regions()) {
+    if (r.name == "z") r.target = kZCache;
+    if (r.name == "stencil") r.target = kStencilCache;
+    if (r.name == "psv") r.target = kPsvCache;
+    if (r.name == "delay_stream") r.target = kDirect;
+    map.add(r);
+  }
+  return map;
+}
+
+MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
+                           const FrameLayout& layout)
+    : sc_core::sc_module(name),
+      front_("interconnect", frontMap(layout)),
+      z_cache_(std::make_unique<mem::Cache>("z_cache", config.caches.at("z"))),
+      stencil_cache_(std::make_unique<mem::Cache>("stencil_cache", config.caches.at("stencil"))),
+      psv_cache_(std::make_unique<mem::Cache>("psv_cache", config.caches.at("psv"))),
+      back_("memory_bus", layout.map()),
+      dram_("dram", config.dram) {
+  front_.initiator_socket.bind(back_.target_socket);
+  front_.initiator_socket.bind(z_cache_->target_socket);
+  front_.initiator_socket.bind(stencil_cache_->target_socket);
+  front_.initiator_socket.bind(psv_cache_->target_socket);
+  z_cache_->initiator_socket.bind(back_.target_socket);
+  stencil_cache_->initiator_socket.bind(back_.target_socket);
+  psv_cache_->initiator_socket.bind(back_.target_socket);
+  back_.initiator_socket.bind(dram_.target_socket);
+}
+
+void MemorySystem::flushCaches(sc_core::sc_time& delay) {
+  for (mem::Cache* c : {z_cache_.get(), stencil_cache_.get(), psv_cache_.get()}) {
+    c->flush(delay);
+    c->invalidate();
+  }
+}
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,47 @@
+#pragma once
+// The memory side of one pipeline: the units' interconnect (a router decoding the frame's
+// memory map), the Z, stencil and PSV caches on their regions, the delay stream straight to
+// memory, a second router merging the caches onto the DRAM, and the DRAM.
+//
+//   units ──► front router ─┬─ z ──────► Z cache ───────┐
+//                           ├─ stencil ► stencil cache ──┤
+//                           ├─ psv ────► PSV cache ──────┼─► back router ──► DRAM
+//                           └─ delay_stream ─────────────┘
+
+#include <memory>
+
+#include <systemc>
+
+#include "modules/frame_layout.h"
+#include "tlm/cache.h"
+#include "tlm/dram.h"
+#include "tlm/memory_config.h"
+#include "tlm/router.h"
+
+namespace hsvsim::hw {
+
+class MemorySystem : public sc_core::sc_module {
+ public:
+  MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
+               const FrameLayout& layout);
+
+  // Where the units bind their memory sockets.
+  mem::Router& interconnect() { return front_; }
+  mem::Dram& dram() { return dram_; }
+  mem::Cache& zCache() { return *z_cache_; }
+  mem::Cache& stencilCache() { return *stencil_cache_; }
+  mem::Cache& psvCache() { return *psv_cache_; }
+
+  // Writes back every dirty line and drops all lines: the end of a frame.
+  void flushCaches(sc_core::sc_time& delay);
+
+ private:
+  static mem::MemoryMap frontMap(const FrameLayout& layout);
+
+  mem::Router front_;
+  std::unique_ptr<mem::Cache> z_cache_, stencil_cache_, psv_cache_;
+  mem::Router back_;
+  mem::Dram dram_;
+};
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,88 @@
+#include "modules/pipeline.h"
+
+namespace hsvsim::hw {
+namespace {
+
+golden::TileGrid checkedGrid(const PipelineConfig& config, std::uint32_t width,
+                             std::uint32_t height) {
+  if (width == 0 || height == 0 || width > golden::kMaxFrameDimension ||
+      height > golden::kMaxFrameDimension) {
+    throw mem::ConfigError("frame size " + std::to_string(width) + "x" + std::to_string(height) +
+                           " is outside 1..16384");
+  }
+  return golden::TileGrid(width, height, config.tile_size);
+}
+
+const FrameLayout& checkedLayout(const FrameLayout& layout, const PipelineConfig& config) {
+  if (layout.map().end() > config.memory.dram.capacity_bytes) {
+    throw mem::ConfigError("dram.capacity_bytes: the frame's buffers need " +
+                           std::to_string(layout.map().end()) + " bytes");
+  }
+  return layout;
+}
+
+}  // namespace
+
+Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algorithm,
+                   const PipelineConfig& config, std::uint32_t width, std::uint32_t height)
+    : sc_core::sc_module(name),
+      input("input", static_cast<int>(config.fifo_depth)),
+      done("done", 1),
+      algorithm_(algorithm),
+      config_(config),
+      layout_(checkedGrid(config, width, height), config.memory.psv_buffers,
+              config.memory.delay_stream_bytes),
+      memory_("memory", config_.memory, checkedLayout(layout_, config_)),
+      pool_("psv_pool", config_.memory.psv_buffers),
+      stream_(golden::isHierarchical(algorithm)
+                  ? std::make_unique<DelayStream>("delay_stream", layout_)
+                  : nullptr),
+      z_to_setup_("z_to_setup", static_cast<int>(config.fifo_depth)),
+      setup_out_("setup_out", static_cast<int>(config.fifo_depth)),
+      stage1_to_stage2_("stage1_to_stage2", static_cast<int>(config.fifo_depth)),
+      stage2_to_lighting_("stage2_to_lighting", static_cast<int>(config.fifo_depth)),
+      z_("z_unit", config_, layout_),
+      setup_("setup", config_),
+      stage1_(golden::isHierarchical(algorithm)
+                  ? std::make_unique<Stage1>("stage1", config_, layout_,
+                                             golden::usesDepthBounds(algorithm), pool_, *stream_)
+                  : nullptr),
+      stage2_("stage2", config_, layout_, algorithm, &pool_, stream_.get()),
+      lighting_("lighting", config_, layout_, algorithm,
+                [this](sc_core::sc_time& delay) { memory_.flushCaches(delay); }) {
+  z_.input = &input;
+  z_.output = &z_to_setup_;
+  setup_.input = &z_to_setup_;
+  setup_.output = &setup_out_;
+  if (stage1_) {
+    stage1_->input = &setup_out_;
+    stage1_->markers = &stage1_to_stage2_;
+    stage2_.input = &stage1_to_stage2_;
+  } else {
+    stage2_.input = &setup_out_;
+  }
+  stage2_.output = &stage2_to_lighting_;
+  lighting_.input = &stage2_to_lighting_;
+  lighting_.done = &done;
+
+  mem::Router& bus = memory_.interconnect();
+  z_.memory.socket.bind(bus.target_socket);
+  setup_.memory.socket.bind(bus.target_socket);
+  if (stage1_) stage1_->memory.socket.bind(bus.target_socket);
+  stage2_.memory.socket.bind(bus.target_socket);
+  lighting_.memory.socket.bind(bus.target_socket);
+  if (stream_) {
+    stream_->write_port.socket.bind(bus.target_socket);
+    stream_->read_port.socket.bind(bus.target_socket);
+  }
+}
+
+std::vector<const Unit*> Pipeline::units() const {
+  std::vector<const Unit*> u{&z_, &setup_};
+  if (stage1_) u.push_back(stage1_.get());
+  u.push_back(&stage2_);
+  u.push_back(&lighting_);
+  return u;
+}
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,60 @@
+#pragma once
+// One shadow-volume pipeline for one algorithm (DESIGN 6): Z unit, setup, Stage 1 (H and
+// H+DB only; BF and DB bypass it), the delay stream and the PSV-buffer pool, Stage 2 and
+// the lighting pass, over its own memory system. Frames go in as tokens on `input`
+// (FrameBegin, one Volume per shadow volume, FrameEnd) and come back on `done`.
+
+#include <memory>
+
+#include <systemc>
+
+#include "golden/algorithm.h"
+#include "modules/delay_stream.h"
+#include "modules/frame_layout.h"
+#include "modules/lighting_unit.h"
+#include "modules/memory_system.h"
+#include "modules/pipeline_config.h"
+#include "modules/pipeline_tokens.h"
+#include "modules/psv_pool.h"
+#include "modules/setup_unit.h"
+#include "modules/stage1.h"
+#include "modules/stage2.h"
+#include "modules/z_unit.h"
+
+namespace hsvsim::hw {
+
+class Pipeline : public sc_core::sc_module {
+ public:
+  sc_core::sc_fifo<Token> input;
+  sc_core::sc_fifo<std::shared_ptr<FrameWork>> done;
+
+  // Every frame of the run has width x height pixels. Throws mem::ConfigError when the
+  // frame's buffers do not fit the DRAM.
+  Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algorithm,
+           const PipelineConfig& config, std::uint32_t width, std::uint32_t height);
+
+  golden::Algorithm algorithm() const { return algorithm_; }
+  const PipelineConfig& config() const { return config_; }
+  const FrameLayout& layout() const { return layout_; }
+  MemorySystem& memory() { return memory_; }
+  const DelayStream* delayStream() const { return stream_.get(); }
+  const PsvPool& psvPool() const { return pool_; }
+  // The units in pipeline order (Stage 1 only for H and H+DB).
+  std::vector<const Unit*> units() const;
+
+ private:
+  golden::Algorithm algorithm_;
+  PipelineConfig config_;
+  FrameLayout layout_;
+  MemorySystem memory_;
+  PsvPool pool_;
+  std::unique_ptr<DelayStream> stream_;
+  sc_core::sc_fifo<Token> z_to_setup_, setup_out_, stage1_to_stage2_, stage2_to_lighting_;
+  ZUnit z_;
+  SetupUnit setup_;
+  std::unique_ptr<Stage1> stage1_;
+  Stage2 stage2_;
+  LightingUnit lighting_;
+};
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,44 @@
+#pragma once
+// Parameters of the hardware units (DESIGN 4.4, docs/configuration.md): clocks,
+// throughputs, FIFO depths, the tile size, the hierarchical-stencil encoding, plus the
+// memory system's keys. Defaults model the paper's setup and era (docs/hardware.md).
+
+#include <cstdint>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "tlm/memory_config.h"
+
+namespace hsvsim::hw {
+
+struct PipelineConfig {
+  // pipeline.*
+  double clock_mhz = 412.0;        // core clock of the units (Radeon 9800 XT)
+  std::uint32_t fifo_depth = 16;   // entries of each FIFO between units
+  double quantum_ns = 1000.0;      // temporal-decoupling quantum
+  double watchdog_us = 100000.0;   // simulated time without progress that fails a run
+  // setup.*
+  std::uint32_t setup_cycles_per_triangle = 1;
+  // z.*
+  std::uint32_t z_pixels_per_clock = 8;
+  double z_compression = 0.5;  // fraction of Z traffic lossless compression saves
+  // stage1.*
+  std::uint32_t tile_size = 8;
+  std::uint32_t stage1_tiles_per_clock = 1;
+  // stage2.*
+  std::uint32_t stage2_tiles_per_clock = 1;
+  std::uint32_t stage2_pixels_per_clock = 16;
+  std::uint32_t smin_smax_bits = 8;  // 8, or 1 for the shadow-only encoding of Section 5.1
+  // lighting.*
+  std::uint32_t lighting_tiles_per_clock = 1;
+  std::uint32_t lighting_pixels_per_clock = 8;
+
+  mem::MemoryConfig memory;
+};
+
+// Reads every section of a configuration document (units and memory). Throws
+// mem::ConfigError naming the key on unknown keys, wrong types and out-of-range values.
+PipelineConfig loadPipelineConfig(const nlohmann::json& document);
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,28 @@
+#pragma once
+// Setup / clip: each shadow volume's clip-space triangles clipped, fan-triangulated and set
+// up with the golden model's primitives (so that rasterization is identical), emitted as
+// BSV, one token per input triangle, ESV. Open edges are found over the whole volume, as a
+// driver would mark them (docs/hardware.md).
+
+#include <systemc>
+
+#include "modules/pipeline_tokens.h"
+#include "modules/unit.h"
+
+namespace hsvsim::hw {
+
+class SetupUnit : public Unit {
+ public:
+  sc_core::sc_fifo<Token>* input = nullptr;
+  sc_core::sc_fifo<Token>* output = nullptr;
+
+  SetupUnit(const sc_core::sc_module_name& name, const PipelineConfig& config);
+  std::vector<mem::Statistic> statistics() const override;
+
+ private:
+  void run();
+
+  std::uint64_t triangles_in_ = 0, triangles_out_ = 0;
+};
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,188 @@
+#include "modules/stage1.h"
+
+#include "golden/tile_classifier.h"
+#include "golden/tile_traversal.h"
+
+namespace hsvsim::hw {
+
+Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config,
+               const FrameLayout& layout, bool depth_bounds, PsvPool& pool, DelayStream& stream)
+    : Unit(name, config, 3),
+      layout_(layout),
+      depth_bounds_(depth_bounds),
+      pool_(pool),
+      stream_(stream),
+      clear_bits_(layout.clearBlocks(), 0),
+      touched_(layout.grid().tileCount(), 0) {
+  SC_HAS_PROCESS(Stage1);
+  SC_THREAD(run);
+}
+
+void Stage1::run() {
+  for (;;) {
+    const Token t = receive(*input);
+    switch (t.kind) {
+      case TokenKind::FrameBegin:
+        encoder_.reset();
+        send(*markers, t);
+        break;
+      case TokenKind::VolumeBegin:
+        beginVolume(t);
+        break;
+      case TokenKind::Triangle:
+        classifyTriangle(t);
+        break;
+      case TokenKind::VolumeEnd:
+        endVolume(t);
+        break;
+      default:
+        send(*markers, t);
+        break;
+    }
+  }
+}
+
+void Stage1::pushToStream(RingEntry entry, const std::vector<std::uint8_t>& bytes) {
+  if (!stream_.fits(bytes.size())) {
+    ++stream_waits_;
+    stream_.setWriterWaiting(true);
+    stallUntil(stream_.changed(), "space in the delay stream",
+               [&] { return stream_.fits(bytes.size()); });
+    stream_.setWriterWaiting(false);
+  }
+  // The ring writes are issued in this unit's time.
+  waitForMemoryUntil(stream_.push(std::move(entry), bytes, localOffset()));
+}
+
+void Stage1::beginVolume(const Token& t) {
+  if (!pool_.available()) {
+    pool_.countStall();
+    ++psv_stall_volumes_;
+    stallUntil(pool_.released(), "a free PSV buffer", [&] { return pool_.available(); });
+  }
+  t.volume->psv_buffer = pool_.lock();
+  send(*markers, t);
+  bytes_.clear();
+  if (encoder_.encodeVolumeStart(t.volume->prepared.method, &bytes_) > 0) {
+    t.frame->counters.delay_stream_bytes_written += bytes_.size();
+    RingEntry e;
+    e.volume = t.volume;
+    e.state_change = true;
+    pushToStream(std::move(e), bytes_);
+  }
+}
+
+void Stage1::touch(std::int32_t tile, std::uint32_t buffer, golden::Counters& c) {
+  if (!touched_[tile]) {
+    touched_[tile] = 1;
+    touched_list_.push_back(tile);
+  }
+  const std::int32_t block = layout_.clearBlockOf(tile);
+  if (clear_bits_[block]) return;
+  clear_bits_[block] = 1;
+  cleared_blocks_.push_back(block);
+  ++c.psv_clears;
+  // Every entry of the block: stencil clear, not boundary, `first` set.
+  std::vector<std::uint8_t> cleared(layout_.psvBlockBytes(), 0);
+  for (std::size_t i = 1; i < cleared.size(); i += kPsvEntryBytes) cleared[i] = kPsvFirstBit;
+  write(mem::TrafficClass::Psv, layout_.psvBlock(buffer, block), cleared.data(),
+        layout_.psvBlockBytes());
+}
+
+void Stage1::classifyTriangle(const Token& t) {
+  FrameWork& frame = *t.frame;
+  VolumeWork& v = *t.volume;
+  const golden::PreparedVolume& pv = v.prepared;
+  golden::Counters& c = frame.counters;
+  const float* zmin = frame.tile_depth.zmin.data();
+  const float* zmax = frame.tile_depth.zmax.data();
+  RingEntry entry;
+  entry.volume = t.volume;
+  entry.triangle = t.triangle;
+  std::uint64_t pairs = 0;
+  for (std::uint32_t piece = pv.piece_begin[t.triangle]; piece < pv.piece_begin[t.triangle + 1];
+       ++piece) {
+    const golden::RasterTriangle& tri = pv.triangles[piece];
+    const std::int8_t delta = golden::sampleDelta(tri, pv.method);
+    golden::forEachTouchedTile(frame.grid, tri, [&](const golden::TouchedTile& touched) {
+      const std::int32_t tile = touched.index;
+      ++c.triangle_tiles_visited;
+      ++pairs;
+      if (depth_bounds_ && (zmax[tile] < pv.bounds.zmin || zmin[tile] > pv.bounds.zmax)) {
+        ++c.triangle_tiles_bounds_rejected;
+        return;
+      }
+      touch(tile, v.psv_buffer, c);
+      const std::uint64_t address = layout_.psvEntry(v.psv_buffer, tile);
+      std::uint8_t e[kPsvEntryBytes];
+      read(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+      ++c.psv_reads;
+      const golden::DepthRelation rel = touched.classify(tri, zmin[tile], zmax[tile]);
+      entry.visits.push_back({piece, tile, touched.coverage, rel});
+      switch (golden::stage1Outcome(tri, touched.rect, pv.method, rel)) {
+        case golden::Stage1Outcome::Boundary:
+          if (!(e[1] & kPsvBoundaryBit)) {
+            e[1] = static_cast<std::uint8_t>(e[1] | kPsvBoundaryBit);
+            write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+            ++c.psv_writes;
+          }
+          break;
+        case golden::Stage1Outcome::Sample:
+          e[0] = static_cast<std::uint8_t>(e[0] + delta);
+          write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+          ++c.psv_writes;
+          break;
+        case golden::Stage1Outcome::None:
+          break;
+      }
+    });
+  }
+  pairs_ += pairs;
+  spendThroughput(pairs, config_.stage1_tiles_per_clock);
+  bytes_.clear();
+  encoder_.encodeTriangle(v.source->triangles[t.triangle], &bytes_);
+  c.delay_stream_bytes_written += bytes_.size();
+  activity_.addWork();
+  pushToStream(std::move(entry), bytes_);
+}
+
+void Stage1::endVolume(const Token& t) {
+  FrameWork& frame = *t.frame;
+  golden::Counters& c = frame.counters;
+  // The outcome of each touched tile, for the counters and Figure 1 (instrumentation,
+  // read without time).
+  for (std::int32_t tile : touched_list_) {
+    std::uint8_t e[kPsvEntryBytes];
+    memory.peek(layout_.psvEntry(t.volume->psv_buffer, tile), e, kPsvEntryBytes);
+    if (e[1] & kPsvBoundaryBit) {
+      ++c.tiles_boundary;
+      frame.result.tiles.boundary[tile] = 1;
+    } else if (e[0] != golden::kStencilClear) {
+      ++c.tiles_shadow;
+    } else {
+      ++c.tiles_lit;
+    }
+    if (e[0] != golden::kStencilClear) frame.result.tiles.lowres_shadow[tile] = 1;
+    touched_[tile] = 0;
+  }
+  touched_list_.clear();
+  for (std::int32_t block : cleared_blocks_) clear_bits_[block] = 0;
+  cleared_blocks_.clear();
+  sync();
+  t.volume->classified = true;
+  stream_.notifyClassified();
+  send(*markers, t);
+}
+
+std::vector<mem::Statistic> Stage1::statistics() const {
+  std::vector<mem::Statistic> s = Unit::statistics();
+  s.push_back({"pairs", "tiles", "(triangle, tile) pairs the low-resolution rasterizer visited",
+               static_cast<double>(pairs_)});
+  s.push_back({"psv_stall_volumes", "count", "volumes whose BSV waited for a free PSV buffer",
+               static_cast<double>(psv_stall_volumes_)});
+  s.push_back({"delay_stream_waits", "count", "triangles that waited for delay-stream space",
+               static_cast<double>(stream_waits_)});
+  return s;
+}
+
+}  // namespace hsvsim::hw

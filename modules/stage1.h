@@ -1,0 +1,51 @@
+#pragma once
+// Stage 1 (paper Sections 3.2.1, 5, Appendix A): at BSV it locks a PSV buffer (stalling
+// while none is free); for each triangle the low-resolution rasterizer visits the tiles,
+// the early occlusion test relates the triangle to each tile's zmin / zmax, and the tile
+// classifier updates the tile's PSV entry through the PSV cache (boundary bit, sample-point
+// stencil); a 32x32-pixel block of entries is cleared on its first touch in a volume (clear
+// bits on chip). Each triangle then goes into the delay stream; BSV and ESV go to Stage 2
+// directly.
+
+#include <systemc>
+
+#include "golden/delay_stream_encoder.h"
+#include "modules/delay_stream.h"
+#include "modules/frame_layout.h"
+#include "modules/pipeline_tokens.h"
+#include "modules/psv_pool.h"
+#include "modules/unit.h"
+
+namespace hsvsim::hw {
+
+class Stage1 : public Unit {
+ public:
+  sc_core::sc_fifo<Token>* input = nullptr;
+  sc_core::sc_fifo<Token>* markers = nullptr;  // BSV / ESV / frame markers to Stage 2
+
+  Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config,
+         const FrameLayout& layout, bool depth_bounds, PsvPool& pool, DelayStream& stream);
+  std::vector<mem::Statistic> statistics() const override;
+
+ private:
+  void run();
+  void beginVolume(const Token& t);
+  void classifyTriangle(const Token& t);
+  void endVolume(const Token& t);
+  void touch(std::int32_t tile, std::uint32_t buffer, golden::Counters& c);
+  void pushToStream(RingEntry entry, const std::vector<std::uint8_t>& bytes);
+
+  const FrameLayout& layout_;
+  bool depth_bounds_;
+  PsvPool& pool_;
+  DelayStream& stream_;
+  golden::DelayStreamEncoder encoder_;
+  std::vector<std::uint8_t> clear_bits_;  // per 32x32 block, for the current volume
+  std::vector<std::int32_t> cleared_blocks_;
+  std::vector<std::uint8_t> touched_;  // tiles the current volume touched (instrumentation)
+  std::vector<std::int32_t> touched_list_;
+  std::vector<std::uint8_t> bytes_;
+  std::uint64_t pairs_ = 0, psv_stall_volumes_ = 0, stream_waits_ = 0;
+};
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,310 @@
+#include "modules/stage2.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "golden/stencil_op.h"
+#include "golden/tile_classifier.h"
+#include "golden/tile_traversal.h"
+#include "modules/depth_snapshot.h"
+
+namespace hsvsim::hw {
+
+Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config,
+               const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
+               DelayStream* stream)
+    : Unit(name, config, 4),
+      layout_(layout),
+      algorithm_(algorithm),
+      pool_(pool),
+      stream_(stream),
+      depth_tile_bytes_(compressedDepthTileBytes(layout.tilePixels(), config.z_compression)),
+      depth_(static_cast<std::uint32_t>(layout.grid().width()),
+             static_cast<std::uint32_t>(layout.grid().height())),
+      stencil_(static_cast<std::uint32_t>(layout.grid().width()),
+               static_cast<std::uint32_t>(layout.grid().height())),
+      selection_(layout.grid().tilesX(), layout.grid().tilesY(), layout.grid().tileSize()),
+      tile_bytes_(layout.tilePixels()),
+      depth_bytes_(depth_tile_bytes_),
+      forced_(layout.grid().tileCount(), 0) {
+  SC_HAS_PROCESS(Stage2);
+  SC_THREAD(run);
+}
+
+void Stage2::run() {
+  for (;;) {
+    const Token t = receive(*input);
+    switch (t.kind) {
+      case TokenKind::FrameBegin:
+        beginFrame(*t.frame);
+        break;
+      case TokenKind::VolumeBegin:
+        if (golden::isHierarchical(algorithm_)) delayedVolume(t);
+        break;
+      case TokenKind::Triangle:
+        bruteForceTriangle(t);
+        break;
+      case TokenKind::VolumeEnd:
+        endVolume(t);
+        break;
+      case TokenKind::FrameEnd:
+        drainMemory();
+        t.frame->times.shadow_end = localTime();
+        activity_.addWork();
+        send(*output, t);
+        break;
+      case TokenKind::Volume:
+        SC_REPORT_ERROR(name(), "a volume token that setup did not expand");
+        break;
+    }
+  }
+}
+
+void Stage2::beginFrame(FrameWork& frame) {
+  // Fast stencil clear (no memory traffic, as the clear bits of real stencil buffers).
+  const std::vector<std::uint8_t> zeros(layout_.stencilBytes(), golden::kStencilClear);
+  memory.poke(layout_.stencilRegion(), zeros.data(), static_cast<std::uint32_t>(zeros.size()));
+  readDepthBuffer(memory, layout_, depth_);
+  decoder_.reset();
+  (void)frame;
+}
+
+template <typename Fn>
+void Stage2::forEachSelectedTile(Fn&& fn) const {
+  const golden::TileGrid& grid = layout_.grid();
+  for (std::int32_t ty : selection_.rows()) {
+    for (std::int32_t tx = selection_.firstInRow(ty); tx <= selection_.lastInRow(ty); ++tx) {
+      if (selection_.selected(tx, ty)) fn(grid.tileIndex(tx, ty));
+    }
+  }
+}
+
+void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t,
+                               const golden::PreparedVolume& volume) {
+  if (selection_.empty()) return;
+  const golden::TileGrid& grid = layout_.grid();
+  const std::uint32_t tile_pixels = layout_.tilePixels();
+  // Stage the selected tiles: depth through the Z cache (at the compressed size), stencil
+  // through the stencil cache.
+  staged_.clear();
+  forEachSelectedTile([&](std::int32_t tile) {
+    read(mem::TrafficClass::Depth, layout_.depthTile(tile), depth_bytes_.data(),
+         depth_tile_bytes_);
+    read(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(), tile_pixels);
+    ++tiles_read_;
+    staged_.insert(staged_.end(), tile_bytes_.begin(), tile_bytes_.end());
+    forEachTilePixel(grid, tile, [&](std::int32_t px, std::int32_t py, std::int32_t offset) {
+      stencil_.at(px, py) = tile_bytes_[offset];
+    });
+  });
+  golden::Counters& c = frame.counters;
+  const std::uint64_t before = c.shadow_pixels_processed + c.shadow_pixels_bounds_rejected;
+  const bool bounds = golden::usesDepthBounds(algorithm_);
+  golden::rasterizeStencil(t, selection_, volume.method, depth_, bounds ? &volume.bounds : nullptr,
+                           stencil_, c);
+  spendThroughput(c.shadow_pixels_processed + c.shadow_pixels_bounds_rejected - before,
+                  config_.stage2_pixels_per_clock);
+  // Write back the tiles whose stencil changed, updating Smin / Smax on the way.
+  std::size_t at = 0;
+  forEachSelectedTile([&](std::int32_t tile) {
+    std::copy_n(&staged_[at], tile_pixels, tile_bytes_.begin());
+    forEachTilePixel(grid, tile, [&](std::int32_t px, std::int32_t py, std::int32_t offset) {
+      tile_bytes_[offset] = stencil_.at(px, py);
+    });
+    if (std::memcmp(tile_bytes_.data(), &staged_[at], tile_pixels) != 0) {
+      write(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(),
+            tile_pixels);
+      ++tiles_written_;
+      if (golden::isHierarchical(algorithm_)) updateMinMax(frame, tile, tile_bytes_.data());
+    }
+    at += tile_pixels;
+  });
+}
+
+void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile, const std::uint8_t* values) {
+  std::uint8_t lo = 255, hi = 0;
+  forEachTilePixel(layout_.grid(), tile, [&](std::int32_t, std::int32_t, std::int32_t offset) {
+    const std::uint8_t v = config_.smin_smax_bits == 1 ? (values[offset] != 0) : values[offset];
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  });
+  frame.hstencil.smin[tile] = lo;
+  frame.hstencil.smax[tile] = hi;
+}
+
+void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t stencil) {
+  const std::uint8_t v = config_.smin_smax_bits == 1 ? (stencil != 0) : stencil;
+  frame.hstencil.smin[tile] = frame.hstencil.smax[tile] = v;
+  frame.hstencil.full_shadow[tile] = 1;
+}
+
+void Stage2::bruteForceTriangle(const Token& t) {
+  FrameWork& frame = *t.frame;
+  const golden::PreparedVolume& pv = t.volume->prepared;
+  golden::Counters& c = frame.counters;
+  const bool bounds = golden::usesDepthBounds(algorithm_);
+  std::uint64_t pairs = 0;
+  for (std::uint32_t piece = pv.piece_begin[t.triangle]; piece < pv.piece_begin[t.triangle + 1];
+       ++piece) {
+    const golden::RasterTriangle& tri = pv.triangles[piece];
+    selection_.clear();
+    golden::forEachTouchedTile(frame.grid, tri, [&](const golden::TouchedTile& touched) {
+      const std::int32_t tile = touched.index;
+      ++c.triangle_tiles_visited;
+      ++pairs;
+      const float zmin = frame.tile_depth.zmin[tile], zmax = frame.tile_depth.zmax[tile];
+      if (bounds && (zmax < pv.bounds.zmin || zmin > pv.bounds.zmax)) {
+        ++c.triangle_tiles_bounds_rejected;
+        return;
+      }
+      if (golden::zCulled(pv.method, touched.classify(tri, zmin, zmax))) {
+        ++c.triangle_tiles_zcull;
+        return;
+      }
+      if (touched.coverage != golden::RectCoverage::None) {
+        selection_.select(tile % frame.grid.tilesX(), tile / frame.grid.tilesX());
+      }
+    });
+    spendThroughput(pairs, config_.stage2_tiles_per_clock);
+    pairs_ += pairs;
+    pairs = 0;
+    rasterizeSelected(frame, tri, pv);
+  }
+  activity_.addWork();
+}
+
+void Stage2::delayedVolume(const Token& begin) {
+  FrameWork& frame = *begin.frame;
+  VolumeWork& v = *begin.volume;
+  const auto& volume = begin.volume;
+  // Normally the volume's triangles wait in the delay stream until Stage 1 has classified
+  // all of them; a full stream (Stage 1 waiting for space) starts them early.
+  if (!v.classified && !stream_->writerWaiting()) {
+    sync();
+    activity_.block(UnitState::Idle, "the classification of volume " +
+                                         std::to_string(v.prepared.id));
+    while (!v.classified && !stream_->writerWaiting()) wait(stream_->changed());
+    activity_.resume();
+  }
+  if (!v.classified) {
+    ++volumes_overflowed_;
+    ++frame.volumes_overflowed;
+  }
+  RingEntry entry;
+  for (;;) {
+    if (stream_->empty()) {
+      if (v.classified) break;
+      sync();
+      activity_.block(UnitState::Idle, "delay-stream data of volume " +
+                                           std::to_string(v.prepared.id));
+      while (stream_->empty() && !v.classified) wait(stream_->changed());
+      activity_.resume();
+      continue;
+    }
+    if (stream_->front().volume != volume) break;
+    const bool classified = v.classified;
+    waitForMemoryUntil(stream_->pop(entry, ring_bytes_, localOffset()));
+    frame.counters.delay_stream_bytes_read += ring_bytes_.size();
+    if (entry.state_change) continue;
+    std::size_t consumed = 0;
+    const auto decoded = decoder_.decodeTriangle(ring_bytes_.data(), ring_bytes_.size(), consumed);
+    const golden::ClipTriangle& sent = v.source->triangles[entry.triangle];
+    if (!decoded || consumed != ring_bytes_.size() ||
+        std::memcmp(decoded->v.data(), sent.v.data(), sizeof sent.v) != 0) {
+      SC_REPORT_ERROR(name(), ("triangle " + std::to_string(entry.triangle) + " of volume " +
+                               std::to_string(v.prepared.id) +
+                               " came back from the delay stream different")
+                                  .c_str());
+    }
+    hierarchicalTriangle(frame, v, entry, classified);
+    syncIfNeeded();
+  }
+}
+
+void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEntry& entry,
+                                  bool classified) {
+  const golden::PreparedVolume& pv = v.prepared;
+  golden::Counters& c = frame.counters;
+  golden::HierarchicalStencil& hs = frame.hstencil;
+  const std::int32_t tiles_x = frame.grid.tilesX();
+  if (!classified) pairs_before_classification_ += entry.visits.size();
+  // Visits come grouped by set-up triangle, in order.
+  for (std::size_t begin = 0; begin < entry.visits.size();) {
+    const std::uint32_t piece = entry.visits[begin].piece;
+    selection_.clear();
+    std::size_t end = begin;
+    for (; end < entry.visits.size() && entry.visits[end].piece == piece; ++end) {
+      const PairVisit& visit = entry.visits[end];
+      const std::int32_t tile = visit.tile;
+      const std::uint64_t address = layout_.psvEntry(v.psv_buffer, tile);
+      std::uint8_t e[kPsvEntryBytes];
+      read(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+      ++c.psv_reads;
+      if (e[1] & kPsvFirstBit) {
+        e[1] = static_cast<std::uint8_t>(e[1] & ~kPsvFirstBit);
+        write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+        ++c.psv_writes;
+        hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear;
+        if (hs.full_shadow[tile]) ++c.tiles_fs_skipped;
+      }
+      if (hs.full_shadow[tile]) continue;
+      const bool boundary = (e[1] & kPsvBoundaryBit) != 0;
+      if (!classified) {
+        // Every tile is a boundary tile until the classification is complete.
+        if (!forced_[tile]) {
+          forced_[tile] = 1;
+          forced_list_.push_back(tile);
+        }
+      } else if (!boundary && e[0] != golden::kStencilClear) {
+        // Fully in shadow: Smin / Smax from the PSV stencil, no per-pixel work. This also
+        // replaces the partial per-pixel results of a tile rasterized before the
+        // classification was complete.
+        assignUniform(frame, tile, e[0]);
+        continue;
+      } else if (!boundary && !forced_[tile]) {
+        continue;  // fully lit
+      }
+      // Per pixel: a boundary tile, or a tile rasterized before the classification ended
+      // (whose remaining triangles must then be rasterized too).
+      if (golden::zCulled(pv.method, visit.relation)) {
+        ++c.triangle_tiles_zcull;
+        continue;
+      }
+      frame.result.tiles.per_pixel[tile] = 1;
+      if (visit.coverage != golden::RectCoverage::None) {
+        selection_.select(tile % tiles_x, tile / tiles_x);
+      }
+    }
+    spendThroughput(end - begin, config_.stage2_tiles_per_clock);
+    pairs_ += end - begin;
+    rasterizeSelected(frame, pv.triangles[piece], pv);
+    begin = end;
+  }
+  activity_.addWork();
+}
+
+void Stage2::endVolume(const Token& t) {
+  if (!golden::isHierarchical(algorithm_)) return;
+  for (std::int32_t tile : forced_list_) forced_[tile] = 0;
+  forced_list_.clear();
+  sync();
+  pool_->release(t.volume->psv_buffer);
+}
+
+std::vector<mem::Statistic> Stage2::statistics() const {
+  std::vector<mem::Statistic> s = Unit::statistics();
+  s.push_back({"pairs", "tiles", "(triangle, tile) pairs examined", static_cast<double>(pairs_)});
+  s.push_back({"stencil_tiles_read", "tiles", "stencil tiles read for per-pixel work",
+               static_cast<double>(tiles_read_)});
+  s.push_back({"stencil_tiles_written", "tiles", "stencil tiles written back (changed)",
+               static_cast<double>(tiles_written_)});
+  s.push_back({"volumes_overflowed", "count",
+               "volumes started before Stage 1 finished them (delay stream full)",
+               static_cast<double>(volumes_overflowed_)});
+  s.push_back({"pairs_before_classification", "tiles",
+               "pairs processed as boundary because their volume was not yet classified",
+               static_cast<double>(pairs_before_classification_)});
+  return s;
+}
+
+}  // namespace hsvsim::hw

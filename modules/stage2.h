@@ -1,0 +1,73 @@
+#pragma once
+// Stage 2 (paper Sections 4.1, 4.3.1, 4.3.2, Appendix A). For BF and DB it takes triangles
+// from setup and rasterizes every (triangle, tile) pair zmin / zmax (and for DB the depth
+// bounds) cannot reject. For H and H+DB it takes each volume's triangles from the delay
+// stream once Stage 1 has classified the volume, and keeps the hierarchical stencil on
+// chip: the FS bit per tile (set from Smin at the tile's `first` touch), Smin / Smax (8-bit,
+// or the 1-bit shadow encoding of Section 5.1), per-pixel work only in boundary tiles, and
+// fully shadowed tiles taken from the PSV stencil. When the delay stream overflows it
+// starts early, treats every tile as boundary until the classification is complete, and
+// then takes tiles found fully in shadow from the PSV stencil (Section 4.3.1). Per-pixel
+// work reads and writes each tile's stencil through the stencil cache and its depth
+// through the Z cache.
+
+#include <systemc>
+
+#include "golden/algorithm.h"
+#include "golden/delay_stream_decoder.h"
+#include "golden/stencil_rasterizer.h"
+#include "modules/delay_stream.h"
+#include "modules/frame_layout.h"
+#include "modules/pipeline_tokens.h"
+#include "modules/psv_pool.h"
+#include "modules/unit.h"
+
+namespace hsvsim::hw {
+
+class Stage2 : public Unit {
+ public:
+  sc_core::sc_fifo<Token>* input = nullptr;  // from Stage 1 (H, H+DB) or setup (BF, DB)
+  sc_core::sc_fifo<Token>* output = nullptr;
+
+  // pool and stream are used by H and H+DB only.
+  Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config,
+         const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
+         DelayStream* stream);
+  std::vector<mem::Statistic> statistics() const override;
+
+ private:
+  void run();
+  void beginFrame(FrameWork& frame);
+  void bruteForceTriangle(const Token& t);
+  void delayedVolume(const Token& begin);
+  void hierarchicalTriangle(FrameWork& frame, VolumeWork& volume, const RingEntry& entry,
+                            bool classified);
+  void endVolume(const Token& t);
+  // Sets a tile's Smin / Smax to one value (in the configured encoding) and its FS bit.
+  void assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t stencil);
+  void updateMinMax(FrameWork& frame, std::int32_t tile, const std::uint8_t* values);
+  // The per-pixel work of one triangle over the selected tiles.
+  void rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t,
+                         const golden::PreparedVolume& volume);
+  template <typename Fn>
+  void forEachSelectedTile(Fn&& fn) const;
+
+  const FrameLayout& layout_;
+  golden::Algorithm algorithm_;
+  PsvPool* pool_;
+  DelayStream* stream_;
+  std::uint32_t depth_tile_bytes_;
+  golden::DepthBuffer depth_;      // the depth values, read from memory per frame
+  golden::StencilBuffer stencil_;  // staging for the tiles being rasterized
+  golden::TileSelection selection_;
+  std::vector<std::uint8_t> tile_bytes_, staged_;  // one tile; the staged tiles as read
+  std::vector<std::uint8_t> depth_bytes_;
+  std::vector<std::uint8_t> forced_;  // tiles rasterized per pixel before classification ended
+  std::vector<std::int32_t> forced_list_;
+  golden::DelayStreamDecoder decoder_;
+  std::vector<std::uint8_t> ring_bytes_;
+  std::uint64_t volumes_overflowed_ = 0, pairs_before_classification_ = 0;
+  std::uint64_t tiles_read_ = 0, tiles_written_ = 0, pairs_ = 0;
+};
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,94 @@
+#pragma once
+// What every hardware unit has: a clock, a quantum keeper for temporal decoupling, a
+// memory port, its activity (busy / idle / stalled, for statistics and the watchdog), and
+// FIFO hand-over that synchronises time and records why the unit waits.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+// SystemC before the quantum keeper, which does not include it.
+#include <systemc>
+
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include "modules/memory_port.h"
+#include "modules/pipeline_config.h"
+#include "modules/unit_activity.h"
+#include "tlm/statistics.h"
+
+namespace hsvsim::hw {
+
+class Unit : public sc_core::sc_module, public mem::StatisticsSource {
+ public:
+  MemoryPort memory;
+
+  std::vector<mem::Statistic> statistics() const override;
+  const UnitActivity& activity() const { return activity_; }
+  // The unit's own time: the kernel's plus its local offset.
+  sc_core::sc_time localTime() const { return sc_core::sc_time_stamp() + qk_.get_local_time(); }
+
+ protected:
+  Unit(const sc_core::sc_module_name& name, const PipelineConfig& config, std::uint32_t requester);
+
+  // Busy for a number of clock cycles.
+  void spend(std::uint64_t cycles);
+  // Busy for ceil(items / per_clock) cycles.
+  void spendThroughput(std::uint64_t items, std::uint32_t per_clock) {
+    spend((items + per_clock - 1) / per_clock);
+  }
+  void read(mem::TrafficClass traffic, std::uint64_t address, void* data, std::uint32_t length);
+  void write(mem::TrafficClass traffic, std::uint64_t address, const void* data,
+             std::uint32_t length);
+  // Waits for every memory request in flight.
+  void drainMemory();
+  // The local offset from sc_time_stamp(), for memory accesses made on the unit's behalf.
+  sc_core::sc_time localOffset() const { return qk_.get_local_time(); }
+  // Moves the local time on to `offset` (if later), as time spent waiting for memory.
+  void waitForMemoryUntil(const sc_core::sc_time& offset);
+  void sync() { qk_.sync(); }
+  void syncIfNeeded() {
+    if (qk_.need_sync()) qk_.sync();
+  }
+
+  template <typename T>
+  T receive(sc_core::sc_fifo<T>& fifo) {
+    sync();
+    if (fifo.num_available() == 0) {
+      activity_.block(UnitState::Idle, std::string("input fifo ") + fifo.name());
+      T value = fifo.read();
+      activity_.resume();
+      return value;
+    }
+    return fifo.read();
+  }
+  template <typename T>
+  void send(sc_core::sc_fifo<T>& fifo, const T& value) {
+    sync();
+    if (fifo.num_free() == 0) {
+      activity_.block(UnitState::Stalled, std::string("full fifo ") + fifo.name());
+      fifo.write(value);
+      activity_.resume();
+      return;
+    }
+    fifo.write(value);
+  }
+  // Waits for `e` until ready() holds, recorded as a stall on `reason`.
+  template <typename Ready>
+  void stallUntil(const sc_core::sc_event& e, const std::string& reason, Ready ready) {
+    if (ready()) return;
+    sync();
+    activity_.block(UnitState::Stalled, reason);
+    while (!ready()) wait(e);
+    activity_.resume();
+  }
+
+  const PipelineConfig& config_;
+  UnitActivity activity_;
+
+ private:
+  sc_core::sc_time period_;
+  tlm_utils::tlm_quantumkeeper qk_;
+};
+
+}  // namespace hsvsim::hw

@@ -1,0 +1,57 @@
+#pragma once
+// What a unit is doing over simulated time: busy computing, waiting for memory, idle for
+// want of input, or stalled on a full output or a lock, with what it waits for. Every
+// activity is registered, so that the watchdog can name what blocks a stuck pipeline.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+namespace hsvsim::hw {
+
+enum class UnitState : std::uint8_t { Idle, Busy, Stalled };
+
+class UnitActivity {
+ public:
+  explicit UnitActivity(std::string unit);
+  ~UnitActivity();
+  UnitActivity(const UnitActivity&) = delete;
+  UnitActivity& operator=(const UnitActivity&) = delete;
+
+  // Around a blocking wait: the reason names the FIFO, event or lock.
+  void block(UnitState state, const std::string& reason);
+  void resume();
+  // Work done: time the unit was busy computing or waiting for memory.
+  void addBusy(const sc_core::sc_time& compute, const sc_core::sc_time& memory);
+  void addWork(std::uint64_t items = 1) { items_ += items; }
+
+  const std::string& unit() const { return unit_; }
+  UnitState state() const { return state_; }
+  const std::string& blockedOn() const { return reason_; }
+  bool blocked() const { return !reason_.empty(); }
+  std::uint64_t progress() const { return progress_; }
+  std::uint64_t items() const { return items_; }
+  const sc_core::sc_time& idleTime() const { return idle_; }
+  const sc_core::sc_time& stalledTime() const { return stalled_; }
+  const sc_core::sc_time& computeTime() const { return compute_; }
+  const sc_core::sc_time& memoryTime() const { return memory_; }
+
+  // Every live activity, in construction order.
+  static const std::vector<UnitActivity*>& all();
+
+ private:
+  std::string unit_;
+  UnitState state_ = UnitState::Idle;
+  std::string reason_;
+  sc_core::sc_time blocked_since_;
+  sc_core::sc_time idle_, stalled_, compute_, memory_;
+  std::uint64_t progress_ = 0, items_ = 0;
+};
+
+// "stage1: stalled on a free PSV buffer; stage2: idle on fifo setup_to_stage2" for every
+// blocked activity; empty when none is.
+std::string blockedUnitsReport();
+
+}  // namespace hsvsim::hw
