@@ -1,5 +1,7 @@
 add_library(hsvsim_report
   figure1.cpp
+  frame_images.cpp
+  frame_source.cpp
   golden_command.cpp
   golden_run.cpp
   image_writer.cpp
@@ -10,3 +12,7 @@ target_link_libraries(hsvsim_report PUBLIC hsvsim_stimuli nlohmann_json::nlohman
 
 add_executable(hsvsim main.cpp)
 target_link_libraries(hsvsim PRIVATE hsvsim_report CLI11::CLI11)
+
+# The TLM model's run, stimulus driver and scoreboard.
+add_library(hsvsim_tlm_run scoreboard.cpp stimulus_driver.cpp tlm_run.cpp)
+target_link_libraries(hsvsim_tlm_run PUBLIC hsvsim_modules hsvsim_stimuli)

@@ -7,25 +7,12 @@
 #include <vector>
 
 #include "golden/algorithm.h"
+#include "testbench/frame_source.h"
 
 namespace hsvsim::testbench {
 
-// An inclusive range of frame indices, "A..B" on the command line.
-struct FrameRange {
-  std::uint32_t first = 0, last = 0;
-};
-
-// Parses "A..B" or "A"; false with a message on stderr otherwise.
-bool parseFrameRange(const std::string& text, FrameRange& out);
-
-// The scene `hsvsim` runs when given neither a stream nor a scene.
-inline constexpr const char* kDefaultScene = "knights";
-
 struct GoldenCommandOptions {
-  std::string stream;  // a stream file, instead of a scene
-  std::string scene;   // a scene file or built-in scene name; empty: kDefaultScene
-  bool has_frames = false;
-  FrameRange frames;
+  InputOptions input;
   std::vector<golden::Algorithm> algorithms{golden::kAllAlgorithms.begin(),
                                             golden::kAllAlgorithms.end()};
   std::uint32_t tile_size = 8;

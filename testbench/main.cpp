@@ -89,8 +89,8 @@ int runCommandLine(int argc, char** argv) {
   bool no_images = false;
   CLI::App* golden_cmd =
       app.add_subcommand("golden", "Run a stream or a scene through the golden model");
-  golden_cmd->add_option("--stream", golden.stream, "Stream file (.hsvs or .hsvb)");
-  golden_cmd->add_option("--scene", golden.scene,
+  golden_cmd->add_option("--stream", golden.input.stream, "Stream file (.hsvs or .hsvb)");
+  golden_cmd->add_option("--scene", golden.input.scene,
                          "Scene file or built-in scene name (default: knights)");
   golden_cmd->add_option("--frames", golden_frames, "Frames A..B of the scene");
   golden_cmd->add_option("--algorithm", algorithm_keys, "bf, db, h, hdb or all")->delimiter(',');
@@ -119,17 +119,19 @@ int runCommandLine(int argc, char** argv) {
   if (*golden_cmd) {
     if (!parseAlgorithms(algorithm_keys, golden.algorithms)) return kExitUsage;
     golden.images = !no_images;
-    if (!golden.scene.empty() && !golden.stream.empty()) {
+    if (!golden.input.scene.empty() && !golden.input.stream.empty()) {
       std::cerr << "hsvsim: --scene and --stream exclude each other\n";
       return kExitUsage;
     }
     if (!golden_frames.empty()) {
-      if (!golden.stream.empty()) {
+      if (!golden.input.stream.empty()) {
         std::cerr << "hsvsim: --frames applies to scenes, not to --stream\n";
         return kExitUsage;
       }
-      if (!hsvsim::testbench::parseFrameRange(golden_frames, golden.frames)) return kExitUsage;
-      golden.has_frames = true;
+      if (!hsvsim::testbench::parseFrameRange(golden_frames, golden.input.frames)) {
+        return kExitUsage;
+      }
+      golden.input.has_frames = true;
     }
   }
   // With no subcommand: the default scene through every algorithm.

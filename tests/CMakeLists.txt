@@ -61,3 +61,6 @@ target_compile_definitions(gltf_model_test PRIVATE HSVSIM_MODELS_DIR="${PROJECT_
 hsvsim_add_test(mesh_shadow_volume_test SOURCES stimuli/mesh_shadow_volume_test.cpp LIBS hsvsim_stimuli TIMEOUT 300)
 target_compile_definitions(mesh_shadow_volume_test PRIVATE HSVSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/stimuli/scenes/models")
 hsvsim_add_test(scene_test SOURCES stimuli/scene_test.cpp support/ray_caster.cpp LIBS hsvsim_stimuli TIMEOUT 900)
+
+# Hardware units and the whole pipeline
+hsvsim_add_systemc_test(pipeline_random_test SOURCES modules/pipeline_random_test.cpp LIBS hsvsim_tlm_run TIMEOUT 300)

@@ -1,0 +1,61 @@
+#include "testbench/frame_source.h"
+
+#include <iostream>
+#include <stdexcept>
+
+namespace hsvsim::testbench {
+
+bool parseFrameRange(const std::string& text, FrameRange& out) {
+  const auto dots = text.find("..");
+  auto parse = [](const std::string& s, std::uint32_t& v) {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) {
+      return false;
+    }
+    v = static_cast<std::uint32_t>(std::stoul(s));
+    return true;
+  };
+  bool ok;
+  if (dots == std::string::npos) {
+    ok = parse(text, out.first);
+    out.last = out.first;
+  } else {
+    ok = parse(text.substr(0, dots), out.first) && parse(text.substr(dots + 2), out.last);
+  }
+  if (!ok || out.last < out.first) {
+    std::cerr << "hsvsim: --frames '" << text << "' is not a range A..B with A <= B\n";
+    return false;
+  }
+  return true;
+}
+
+FrameSource::FrameSource(const InputOptions& o) {
+  if (!o.stream.empty()) {
+    description_ = o.stream;
+    reader_.emplace(o.stream);
+    return;
+  }
+  const std::string scene = o.scene.empty() ? std::string(kDefaultScene) : o.scene;
+  description_ = "scene " + scene;
+  walk_.emplace(stimuli::resolveScene(scene));
+  for (const std::string& w : walk_->warnings()) std::cerr << "hsvsim: warning: " << w << "\n";
+  next_index_ = 0;
+  last_index_ = walk_->frameCount() - 1;
+  if (o.has_frames) {
+    if (o.frames.last >= walk_->frameCount()) {
+      throw std::out_of_range("--frames " + std::to_string(o.frames.first) + ".." +
+                              std::to_string(o.frames.last) + ": scene " + scene +
+                              " has frames 0.." + std::to_string(walk_->frameCount() - 1));
+    }
+    next_index_ = o.frames.first;
+    last_index_ = o.frames.last;
+  }
+}
+
+bool FrameSource::next(golden::Frame& frame) {
+  if (reader_) return reader_->next(frame);
+  if (next_index_ > last_index_) return false;
+  frame = walk_->frame(next_index_++);
+  return true;
+}
+
+}  // namespace hsvsim::testbench

@@ -1,0 +1,52 @@
+#pragma once
+// The frames a command runs: a range of a scene's walkthrough, or every frame of a stream
+// file. Opening checks the input (before any output is made); frames then come one at a
+// time.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "golden/frame.h"
+#include "stimuli/stream_reader.h"
+#include "stimuli/walkthrough.h"
+
+namespace hsvsim::testbench {
+
+// An inclusive range of frame indices, "A..B" on the command line.
+struct FrameRange {
+  std::uint32_t first = 0, last = 0;
+};
+
+// Parses "A..B" or "A"; false with a message on stderr otherwise.
+bool parseFrameRange(const std::string& text, FrameRange& out);
+
+// The scene a command runs when given neither a stream nor a scene.
+inline constexpr const char* kDefaultScene = "knights";
+
+struct InputOptions {
+  std::string stream;  // a stream file, instead of a scene
+  std::string scene;   // a scene file or built-in scene name; empty: kDefaultScene
+  bool has_frames = false;
+  FrameRange frames;
+};
+
+class FrameSource {
+ public:
+  // Throws stimuli::InputError for a bad scene or stream, std::out_of_range (with the
+  // message to print) for a frame range outside the walkthrough.
+  explicit FrameSource(const InputOptions& options);
+
+  // The next frame; false at the end. Throws stimuli::InputError on malformed input.
+  bool next(golden::Frame& frame);
+  // "scene knights" or the stream's path.
+  const std::string& description() const { return description_; }
+
+ private:
+  std::string description_;
+  std::optional<stimuli::Walkthrough> walk_;
+  std::optional<stimuli::StreamReader> reader_;
+  std::uint32_t next_index_ = 0, last_index_ = 0;
+};
+
+}  // namespace hsvsim::testbench

@@ -1,0 +1,54 @@
+#pragma once
+// Runs frames through the TLM model: one pipeline per algorithm, all in one elaboration
+// and one simulation (SystemC allows one per process), each with its own memory system.
+// Per frame and algorithm the sink gets the finished frame; the run returns the per-frame
+// times and memory traffic, and every module's statistics at the end.
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "golden/algorithm.h"
+#include "golden/frame.h"
+#include "modules/pipeline_config.h"
+#include "modules/pipeline_tokens.h"
+#include "tlm/statistics.h"
+#include "tlm/traffic_class.h"
+
+namespace hsvsim::testbench {
+
+using TrafficBytes = std::array<std::uint64_t, mem::kTrafficClassCount>;
+
+struct TlmFrame {
+  golden::Counters counters;
+  hw::FrameTimes times;
+  std::uint64_t volumes_overflowed = 0;
+  TrafficBytes dram_read{}, dram_written{};  // bytes at the DRAM, by traffic class
+};
+
+struct TlmAlgorithmRun {
+  golden::Algorithm algorithm;
+  std::vector<TlmFrame> frames;
+};
+
+struct TlmRun {
+  std::vector<TlmAlgorithmRun> algorithms;
+  std::vector<mem::ModuleStatistics> statistics;  // every module, at the end of the run
+  bool completed = false;
+  std::string failure;  // why the run did not complete (watchdog, deadlock)
+  double wall_seconds = 0;
+};
+
+// Called in simulation, per frame and algorithm, with the finished frame.
+using TlmFrameSink =
+    std::function<void(std::size_t frame, golden::Algorithm, const hw::FrameWork&)>;
+
+// Elaborates and simulates; call once per process. Throws mem::ConfigError when the
+// configuration does not fit the frames, std::invalid_argument when frames differ in size.
+TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
+                   const std::vector<golden::Algorithm>& algorithms,
+                   const hw::PipelineConfig& config, const TlmFrameSink& sink = {});
+
+}  // namespace hsvsim::testbench
