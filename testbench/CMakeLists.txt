@@ -10,9 +10,16 @@ add_library(hsvsim_report
   table_report.cpp)
 target_link_libraries(hsvsim_report PUBLIC hsvsim_stimuli nlohmann_json::nlohmann_json PkgConfig::STB)
 
-add_executable(hsvsim main.cpp)
-target_link_libraries(hsvsim PRIVATE hsvsim_report CLI11::CLI11)
 
 # The TLM model's run, stimulus driver and scoreboard.
-add_library(hsvsim_tlm_run scoreboard.cpp stimulus_driver.cpp tlm_run.cpp)
-target_link_libraries(hsvsim_tlm_run PUBLIC hsvsim_modules hsvsim_stimuli)
+add_library(hsvsim_tlm_run
+  run_command.cpp
+  scoreboard.cpp
+  stimulus_driver.cpp
+  tlm_report.cpp
+  tlm_run.cpp)
+target_link_libraries(hsvsim_tlm_run PUBLIC hsvsim_modules hsvsim_report)
+
+# main() comes from SystemC's library and calls sc_main in main.cpp.
+add_executable(hsvsim main.cpp)
+target_link_libraries(hsvsim PRIVATE hsvsim_tlm_run CLI11::CLI11)

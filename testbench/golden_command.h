@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "golden/algorithm.h"
+#include "testbench/exit_code.h"
 #include "testbench/frame_source.h"
 
 namespace hsvsim::testbench {
@@ -19,14 +20,6 @@ struct GoldenCommandOptions {
   double z_compression = 0.5;
   std::string out_dir = "out";
   bool images = true;
-};
-
-// Exit codes of the command line (docs/cli.md).
-enum ExitCode : int {
-  kExitOk = 0,
-  kExitMismatch = 1,  // an algorithm's shadow mask differs from BF's
-  kExitUsage = 2,     // bad arguments or malformed input
-  kExitOutput = 3,    // an output could not be written
 };
 
 int runGoldenCommand(const GoldenCommandOptions& options);

@@ -1,10 +1,12 @@
 // The hsvsim command line (DESIGN 4.1, docs/cli.md).
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <systemc>
 
 #include "golden/algorithm.h"
 #include "stimuli/gltf_model.h"
@@ -12,6 +14,7 @@
 #include "stimuli/stream_writer.h"
 #include "stimuli/walkthrough.h"
 #include "testbench/golden_command.h"
+#include "testbench/run_command.h"
 
 namespace {
 
@@ -79,6 +82,22 @@ int writeStimuli(const std::string& scene_arg, const std::string& frames, const 
   return kExitOk;
 }
 
+// --scene, --stream and --frames together; false with a message otherwise.
+bool checkInput(hsvsim::testbench::InputOptions& input, const std::string& frames) {
+  if (!input.scene.empty() && !input.stream.empty()) {
+    std::cerr << "hsvsim: --scene and --stream exclude each other\n";
+    return false;
+  }
+  if (frames.empty()) return true;
+  if (!input.stream.empty()) {
+    std::cerr << "hsvsim: --frames applies to scenes, not to --stream\n";
+    return false;
+  }
+  if (!hsvsim::testbench::parseFrameRange(frames, input.frames)) return false;
+  input.has_frames = true;
+  return true;
+}
+
 int runCommandLine(int argc, char** argv) {
   CLI::App app{"hsvsim: hierarchical shadow volume hardware model (Aila & Akenine-Moller 2004)"};
   app.require_subcommand(0, 1);
@@ -100,6 +119,34 @@ int runCommandLine(int argc, char** argv) {
   golden_cmd->add_option("--out", golden.out_dir, "Output directory");
   golden_cmd->add_flag("--no-images", no_images, "Write no per-frame images");
 
+  hsvsim::testbench::RunCommandOptions run;
+  std::vector<std::string> run_algorithm_keys{"all"};
+  std::string run_frames;
+  bool run_no_images = false;
+  CLI::App* run_cmd = app.add_subcommand(
+      "run", "Run a scene or a stream through the TLM model, checked against the golden model");
+  run_cmd->add_option("--stream", run.input.stream, "Stream file (.hsvs or .hsvb)");
+  run_cmd->add_option("--scene", run.input.scene,
+                      "Scene file or built-in scene name (default: knights)");
+  run_cmd->add_option("--frames", run_frames, "Frames A..B of the scene");
+  run_cmd->add_option("--config", run.config_file, "Configuration file (JSON)");
+  run_cmd->add_option("--set", run.settings, "Override a configuration key: key=value");
+  run_cmd->add_option("--algorithm", run_algorithm_keys, "bf, db, h, hdb or all")->delimiter(',');
+  run_cmd->add_option("--out", run.out_dir, "Output directory");
+  run_cmd->add_flag("--no-images", run_no_images, "Write no per-frame images");
+
+  hsvsim::testbench::RunCommandOptions check;
+  check.check_only = true;
+  std::vector<std::string> check_algorithm_keys{"all"};
+  CLI::App* check_cmd =
+      app.add_subcommand("check", "TLM model vs golden model; exit code 0 only when bit-exact");
+  check_cmd->add_option("--stream", check.input.stream, "Stream file (.hsvs or .hsvb)")
+      ->required();
+  check_cmd->add_option("--config", check.config_file, "Configuration file (JSON)");
+  check_cmd->add_option("--set", check.settings, "Override a configuration key: key=value");
+  check_cmd->add_option("--algorithm", check_algorithm_keys, "bf, db, h, hdb or all")
+      ->delimiter(',');
+
   std::string stimuli_out, stimuli_scene, stimuli_frames;
   CLI::App* stimuli_cmd = app.add_subcommand("stimuli", "Write a scene's frames as a stream file");
   stimuli_cmd->add_option("-o,--output", stimuli_out, "Output stream (.hsvs text, .hsvb binary)")
@@ -119,28 +166,28 @@ int runCommandLine(int argc, char** argv) {
   if (*golden_cmd) {
     if (!parseAlgorithms(algorithm_keys, golden.algorithms)) return kExitUsage;
     golden.images = !no_images;
-    if (!golden.input.scene.empty() && !golden.input.stream.empty()) {
-      std::cerr << "hsvsim: --scene and --stream exclude each other\n";
-      return kExitUsage;
-    }
-    if (!golden_frames.empty()) {
-      if (!golden.input.stream.empty()) {
-        std::cerr << "hsvsim: --frames applies to scenes, not to --stream\n";
-        return kExitUsage;
-      }
-      if (!hsvsim::testbench::parseFrameRange(golden_frames, golden.input.frames)) {
-        return kExitUsage;
-      }
-      golden.input.has_frames = true;
-    }
+    if (!checkInput(golden.input, golden_frames)) return kExitUsage;
+    return hsvsim::testbench::runGoldenCommand(golden);
   }
-  // With no subcommand: the default scene through every algorithm.
-  return hsvsim::testbench::runGoldenCommand(golden);
+  if (*check_cmd) {
+    if (!parseAlgorithms(check_algorithm_keys, check.algorithms)) return kExitUsage;
+    return hsvsim::testbench::runTlmCommand(check);
+  }
+  // `run`, and with no subcommand the default scene through every algorithm.
+  if (!parseAlgorithms(run_algorithm_keys, run.algorithms)) return kExitUsage;
+  run.images = !run_no_images;
+  if (!checkInput(run.input, run_frames)) return kExitUsage;
+  return hsvsim::testbench::runTlmCommand(run);
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// stdout carries the report: SystemC must not print its banner there. Set before
+// SystemC's main() runs.
+const bool kSystemCQuiet = setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0) == 0;
+
+// SystemC's own main() calls sc_main.
+int sc_main(int argc, char** argv) {
   // Every expected failure is reported where it happens; this catches the unexpected.
   try {
     return runCommandLine(argc, argv);

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "golden/table1.h"
+#include "testbench/report_format.h"
 
 namespace hsvsim::testbench {
 namespace {
@@ -75,25 +76,6 @@ const AlgorithmRun* find(const GoldenRun& run, golden::Algorithm alg) {
     if (a.algorithm == alg) return &a;
   }
   return nullptr;
-}
-
-std::string ratio(double reference, double value) {
-  if (value <= 0.0) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f:1", reference / value);
-  return buf;
-}
-
-std::string formatValue(double v) {
-  char buf[32];
-  if (v >= 100.0) {
-    std::snprintf(buf, sizeof buf, "%.1f", v);
-  } else if (v >= 1.0) {
-    std::snprintf(buf, sizeof buf, "%.2f", v);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.4f", v);
-  }
-  return buf;
 }
 
 }  // namespace

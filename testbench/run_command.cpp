@@ -1,0 +1,192 @@
+#include "testbench/run_command.h"
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "golden/frame_context.h"
+#include "modules/pipeline_config.h"
+#include "stimuli/stream_error.h"
+#include "testbench/frame_images.h"
+#include "testbench/exit_code.h"
+#include "testbench/output_file.h"
+#include "testbench/scoreboard.h"
+#include "testbench/tlm_report.h"
+#include "testbench/tlm_run.h"
+
+namespace hsvsim::testbench {
+namespace {
+
+// The configuration document: the file (if any) with the settings applied.
+hw::PipelineConfig loadConfiguration(const RunCommandOptions& o) {
+  nlohmann::json document = nlohmann::json::object();
+  if (!o.config_file.empty()) {
+    std::ifstream in(o.config_file);
+    if (!in) throw mem::ConfigError(o.config_file + ": cannot be opened");
+    try {
+      document = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::parse_error& e) {
+      throw mem::ConfigError(o.config_file + ": " + e.what());
+    }
+  }
+  for (const std::string& s : o.settings) mem::applySetting(document, s);
+  return hw::loadPipelineConfig(document);
+}
+
+// The first counter that differs, as "frame 3: shadow_pixels_processed 10 vs 12".
+std::string counterDifference(const golden::Frame& frame, golden::Counters expected,
+                              golden::Counters actual) {
+  std::vector<std::uint64_t> values;
+  golden::forEachCounter(actual, [&](const char*, golden::CounterUnit, const char*,
+                                     std::uint64_t& v) { values.push_back(v); });
+  std::string found;
+  std::size_t i = 0;
+  golden::forEachCounter(expected, [&](const char* name, golden::CounterUnit, const char*,
+                                       std::uint64_t& v) {
+    if (found.empty() && values[i] != v) {
+      found = "frame " + std::to_string(frame.index) + ": " + name + " golden " +
+              std::to_string(v) + ", model " + std::to_string(values[i]);
+    }
+    ++i;
+  });
+  return found;
+}
+
+}  // namespace
+
+int runTlmCommand(const RunCommandOptions& o) {
+  hw::PipelineConfig config;
+  try {
+    config = loadConfiguration(o);
+  } catch (const mem::ConfigError& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  // Every input is read before any output is made.
+  std::vector<golden::Frame> frames;
+  std::string description;
+  try {
+    FrameSource source(o.input);
+    description = source.description();
+    golden::Frame f;
+    while (source.next(f)) frames.push_back(std::move(f));
+  } catch (const stimuli::InputError& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::out_of_range& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  if (frames.empty()) {
+    std::cerr << "hsvsim: " << description << ": the stream holds no frame\n";
+    return kExitUsage;
+  }
+  if (!o.check_only) {
+    try {
+      makeDirectories(o.out_dir);
+    } catch (const std::exception& e) {
+      std::cerr << "hsvsim: " << e.what() << "\n";
+      return kExitOutput;
+    }
+  }
+
+  // The scoreboard, in simulation: golden per frame and algorithm, images once a frame
+  // has every algorithm's result.
+  std::vector<AlgorithmVerdict> verdicts(o.algorithms.size());
+  std::map<std::size_t, std::vector<golden::FrameResult>> pending_images;
+  std::string output_error;
+  const bool compare_stencil = config.smin_smax_bits == 8;
+  auto index_of = [&](golden::Algorithm a) {
+    return static_cast<std::size_t>(
+        std::find(o.algorithms.begin(), o.algorithms.end(), a) - o.algorithms.begin());
+  };
+  const TlmFrameSink sink = [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
+    const golden::FrameContext ctx(frames[i]);
+    const golden::FrameResult expected = golden::renderShadows(ctx, {alg, config.tile_size});
+    AlgorithmVerdict& v = verdicts[index_of(alg)];
+    ++v.frames_checked;
+    const FrameCheck check = checkFrame(ctx, expected, work.result, compare_stencil);
+    if (!check.exact) {
+      if (v.frames_differing++ == 0) v.first_difference = check.message;
+    }
+    if (compare_stencil && v.first_counter_difference.empty()) {
+      v.first_counter_difference =
+          counterDifference(frames[i], expected.counters, work.result.counters);
+    }
+    if (o.check_only || !o.images) return;
+    auto& results = pending_images[i];
+    results.push_back(work.result);
+    if (results.size() == o.algorithms.size()) {
+      try {
+        writeFrameImages(o.out_dir, frames[i], ctx.depth, results);
+      } catch (const std::exception& e) {
+        if (output_error.empty()) output_error = e.what();
+      }
+      pending_images.erase(i);
+    }
+  };
+
+  TlmRun run;
+  try {
+    run = runTlmModel(frames, o.algorithms, config, sink);
+  } catch (const mem::ConfigError& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "hsvsim: " << description << ": " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const sc_core::sc_report& e) {
+    std::cerr << "hsvsim: the model stopped: " << e.what() << "\n";
+    return kExitModel;
+  }
+  if (!run.completed) {
+    std::cerr << "hsvsim: the model stopped: " << run.failure << "\n";
+    return kExitModel;
+  }
+  if (!output_error.empty()) {
+    std::cerr << "hsvsim: " << output_error << "\n";
+    return kExitOutput;
+  }
+
+  TlmReportInput report{description, frames[0].width, frames[0].height, &config, &run, verdicts};
+  bool exact = true;
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    const AlgorithmVerdict& v = verdicts[i];
+    const std::string label(golden::algorithmLabel(run.algorithms[i].algorithm));
+    if (!v.exact()) {
+      exact = false;
+      std::cerr << "hsvsim: " << label << " differs from golden: " << v.first_difference << "\n";
+    }
+    if (!v.first_counter_difference.empty()) {
+      std::cerr << "hsvsim: " << label << " counters differ from golden: "
+                << v.first_counter_difference << "\n";
+    }
+  }
+  if (o.check_only) {
+    for (std::size_t i = 0; i < verdicts.size(); ++i) {
+      std::cout << golden::algorithmLabel(run.algorithms[i].algorithm) << ": "
+                << (verdicts[i].exact() ? "bit-exact vs golden" : "MISMATCH vs golden") << " ("
+                << verdicts[i].frames_checked << " frames)\n";
+    }
+    return exact ? kExitOk : kExitMismatch;
+  }
+  const std::string text = formatTlmReport(report);
+  try {
+    writeFileAtomically(o.out_dir + "/report.txt", text);
+    writeFileAtomically(o.out_dir + "/report.csv", formatTlmCsv(report));
+    writeFileAtomically(o.out_dir + "/stats.json", formatTlmStatsJson(report));
+  } catch (const std::runtime_error& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  std::cout << text;
+  return exact ? kExitOk : kExitMismatch;
+}
+
+}  // namespace hsvsim::testbench

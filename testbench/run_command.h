@@ -1,0 +1,29 @@
+#pragma once
+// `hsvsim run` and `hsvsim check` (DESIGN 4.1, docs/cli.md): frames through the TLM model
+// for a set of algorithms, every frame checked against the golden model by the
+// scoreboard. `run` prints the report and writes report.txt, report.csv, stats.json and
+// the frame images under --out; `check` prints the verdicts only. Both exit non-zero
+// unless every frame of every algorithm is bit-exact.
+
+#include <string>
+#include <vector>
+
+#include "golden/algorithm.h"
+#include "testbench/frame_source.h"
+
+namespace hsvsim::testbench {
+
+struct RunCommandOptions {
+  InputOptions input;
+  std::string config_file;            // JSON; empty: defaults
+  std::vector<std::string> settings;  // key=value overrides
+  std::vector<golden::Algorithm> algorithms{golden::kAllAlgorithms.begin(),
+                                            golden::kAllAlgorithms.end()};
+  std::string out_dir = "out";
+  bool images = true;
+  bool check_only = false;
+};
+
+int runTlmCommand(const RunCommandOptions& options);
+
+}  // namespace hsvsim::testbench

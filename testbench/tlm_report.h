@@ -1,0 +1,40 @@
+#pragma once
+// The TLM model's Table-1 style report: per algorithm, per-frame averages of the bytes that
+// crossed the DRAM socket by traffic class (the paper's bandwidth rows), the pixels of the
+// shadow pass, simulated time per frame and pass, what bound the frame, and the verdict
+// against the golden model. Also stats.json with every module's statistics.
+
+#include <string>
+#include <vector>
+
+#include "modules/pipeline_config.h"
+#include "testbench/tlm_run.h"
+
+namespace hsvsim::testbench {
+
+// What the scoreboard found for one algorithm over the run.
+struct AlgorithmVerdict {
+  std::uint64_t frames_checked = 0, frames_differing = 0;
+  std::string first_difference;       // the scoreboard's message for the first, if any
+  std::string first_counter_difference;  // "frame 3: shadow_pixels_processed 10 vs 12"
+  bool exact() const { return frames_differing == 0; }
+};
+
+struct TlmReportInput {
+  std::string source;
+  std::uint32_t width = 0, height = 0;
+  const hw::PipelineConfig* config = nullptr;
+  const TlmRun* run = nullptr;
+  std::vector<AlgorithmVerdict> verdicts;  // by run->algorithms index
+};
+
+std::string formatTlmReport(const TlmReportInput& in);
+std::string formatTlmCsv(const TlmReportInput& in);
+std::string formatTlmStatsJson(const TlmReportInput& in);
+
+// What bound an algorithm's run, from the unit busy longest: "fill" when it mostly
+// computed, "bandwidth" or "memory latency" when it mostly waited for memory (with the DRAM
+// bus at least or less than half busy), "stalls" when it mostly waited on its output.
+std::string boundOf(const TlmReportInput& in, std::size_t algorithm);
+
+}  // namespace hsvsim::testbench
