@@ -63,4 +63,11 @@ target_compile_definitions(mesh_shadow_volume_test PRIVATE HSVSIM_MODELS_DIR="${
 hsvsim_add_test(scene_test SOURCES stimuli/scene_test.cpp support/ray_caster.cpp LIBS hsvsim_stimuli TIMEOUT 900)
 
 # Hardware units and the whole pipeline
-hsvsim_add_systemc_test(pipeline_random_test SOURCES modules/pipeline_random_test.cpp LIBS hsvsim_tlm_run TIMEOUT 300)
+add_library(hsvsim_pipeline_test_support STATIC support/pipeline_check.cpp)
+target_link_libraries(hsvsim_pipeline_test_support PUBLIC hsvsim_tlm_run hsvsim_test_support)
+hsvsim_add_systemc_test(pipeline_random_test SOURCES modules/pipeline_random_test.cpp
+  LIBS hsvsim_pipeline_test_support TIMEOUT 300)
+hsvsim_add_systemc_test(pipeline_scene_test SOURCES modules/pipeline_scene_test.cpp
+  LIBS hsvsim_pipeline_test_support TIMEOUT 300)
+hsvsim_add_systemc_test(pipeline_degraded_test SOURCES modules/pipeline_degraded_test.cpp
+  LIBS hsvsim_pipeline_test_support TIMEOUT 300)

@@ -1,0 +1,106 @@
+// Degraded configurations stay bit-exact against the golden model, and the degradation
+// shows in the statistics: a delay stream too small for the volumes (Stage 2 starts before
+// the classification is complete), a pool of one PSV buffer (Stage 1 stalls at every BSV
+// while Stage 2 holds it), a 64-byte PSV cache (misses on nearly every entry), all three at
+// once, and the 1-bit Smin / Smax encoding.
+
+#include <gtest/gtest.h>
+
+#include "stimuli/walkthrough.h"
+#include "support/pipeline_check.h"
+#include "support/test_frames.h"
+
+namespace hsvsim::test {
+namespace {
+
+std::vector<golden::Frame> frames() {
+  stimuli::SceneDescription s = stimuli::resolveScene("knights");
+  s.width = 320;
+  s.height = 256;
+  std::vector<golden::Frame> f{stimuli::Walkthrough(s).frame(0)};
+  for (std::uint64_t seed = 101; seed <= 108; ++seed) {
+    f.push_back(randomFrame(seed, 320, 256));
+    f.back().index = static_cast<std::uint32_t>(seed);
+  }
+  return f;
+}
+
+std::uint64_t overflowed(const testbench::TlmAlgorithmRun& a) {
+  std::uint64_t n = 0;
+  for (const testbench::TlmFrame& f : a.frames) n += f.volumes_overflowed;
+  return n;
+}
+
+hw::PipelineConfig tinyDelayStream() {
+  hw::PipelineConfig c;
+  c.memory.delay_stream_bytes = 1024;
+  return c;
+}
+
+TEST(PipelineDegraded, OneKilobyteDelayStreamOverflowsAndStaysExact) {
+  const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), tinyDelayStream(), true);
+  ASSERT_TRUE(run.completed) << run.failure;
+  for (const char* key : {"h", "hdb"}) {
+    const std::string stage2 = std::string(key) + ".stage2";
+    EXPECT_GT(statistic(run, stage2, "volumes_overflowed"), 0) << key;
+    EXPECT_GT(statistic(run, stage2, "pairs_before_classification"), 0) << key;
+    EXPECT_GT(statistic(run, std::string(key) + ".delay_stream", "full_waits"), 0) << key;
+    EXPECT_LE(statistic(run, std::string(key) + ".delay_stream", "max_occupancy"), 1024) << key;
+  }
+  for (const auto& a : run.algorithms) {
+    EXPECT_EQ(overflowed(a) > 0, golden::isHierarchical(a.algorithm));
+  }
+}
+
+TEST(PipelineDegraded, OnePsvBufferStallsStage1AndStaysExact) {
+  hw::PipelineConfig c;
+  c.memory.psv_buffers = 1;
+  const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
+  ASSERT_TRUE(run.completed) << run.failure;
+  for (const char* key : {"h", "hdb"}) {
+    EXPECT_GT(statistic(run, std::string(key) + ".psv_pool", "stalls"), 0) << key;
+    EXPECT_EQ(statistic(run, std::string(key) + ".psv_pool", "max_locked"), 1) << key;
+    EXPECT_GT(statistic(run, std::string(key) + ".stage1", "stalled_time"), 0) << key;
+  }
+}
+
+TEST(PipelineDegraded, SixtyFourBytePsvCacheMissesAndStaysExact) {
+  hw::PipelineConfig c;
+  c.memory.caches["psv"].size_bytes = 64;
+  c.memory.caches["psv"].ways = 1;
+  const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
+  ASSERT_TRUE(run.completed) << run.failure;
+  for (const char* key : {"h", "hdb"}) {
+    const std::string cache = std::string(key) + ".memory.psv_cache";
+    const double misses = statistic(run, cache, "read_misses");
+    const double hits = statistic(run, cache, "read_hits");
+    EXPECT_GT(misses, 0) << key;
+    EXPECT_GT(statistic(run, cache, "writebacks"), 0) << key;
+    // One line of 32 entries: most entry reads of a volume's scattered tiles miss.
+    EXPECT_GT(misses / (hits + misses), 0.2) << key;
+  }
+}
+
+TEST(PipelineDegraded, EveryBufferTooSmallStillCompletesExactly) {
+  hw::PipelineConfig c = tinyDelayStream();
+  c.memory.psv_buffers = 1;
+  c.memory.caches["psv"].size_bytes = 64;
+  c.memory.caches["psv"].ways = 1;
+  c.fifo_depth = 1;
+  const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
+  ASSERT_TRUE(run.completed) << run.failure;
+  EXPECT_GT(statistic(run, "h.stage2", "volumes_overflowed"), 0);
+  EXPECT_GT(statistic(run, "h.psv_pool", "stalls"), 0);
+}
+
+TEST(PipelineDegraded, OneBitSminSmaxGivesTheSameShadowMask) {
+  hw::PipelineConfig c;
+  c.smin_smax_bits = 1;
+  // The stencil buffer of uniform tiles resolves to 0 / 1 and the lighting pass reads fewer
+  // tiles; the shadow mask and the shadow pass's work must not change.
+  const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, false, false);
+  ASSERT_TRUE(run.completed) << run.failure;
+}
+
+}  // namespace
+}  // namespace hsvsim::test

@@ -1,0 +1,47 @@
+// The whole pipeline bit-exact against the golden model on the first frame of every
+// checked-in scene, at 320x256 (CI time), for all four algorithms, at tile sizes 8 and 16:
+// stencil buffer, shadow mask and every counter.
+
+#include <gtest/gtest.h>
+
+#include "stimuli/walkthrough.h"
+#include "support/pipeline_check.h"
+
+namespace hsvsim::testbench {
+namespace {
+
+struct SceneCase {
+  std::string scene;
+  std::uint32_t tile_size;
+};
+
+class PipelineScene : public testing::TestWithParam<SceneCase> {};
+
+TEST_P(PipelineScene, AllAlgorithmsMatchGolden) {
+  stimuli::SceneDescription s = stimuli::resolveScene(GetParam().scene);
+  s.width = 320;
+  s.height = 256;
+  const stimuli::Walkthrough walk(s);
+  const std::vector<golden::Frame> frames{walk.frame(0)};
+  hw::PipelineConfig config;
+  config.tile_size = GetParam().tile_size;
+  const TlmRun run = test::runAndCheckAgainstGolden(frames, config, true);
+  ASSERT_TRUE(run.completed) << run.failure;
+}
+
+std::vector<SceneCase> cases() {
+  std::vector<SceneCase> c;
+  for (const std::string& name : stimuli::builtInSceneNames()) {
+    for (std::uint32_t ts : {8u, 16u}) c.push_back({name, ts});
+  }
+  return c;
+}
+
+INSTANTIATE_TEST_SUITE_P(BuiltIn, PipelineScene, testing::ValuesIn(cases()),
+                         [](const testing::TestParamInfo<SceneCase>& param) {
+                           return param.param.scene + "_tile" +
+                                  std::to_string(param.param.tile_size);
+                         });
+
+}  // namespace
+}  // namespace hsvsim::testbench

@@ -1,0 +1,25 @@
+#pragma once
+// Runs frames through the TLM model for all four algorithms and checks every frame against
+// the golden model with the scoreboard: stencil buffer (when compare_stencil), shadow mask,
+// and, when compare_counters, every golden counter (in frames without a delay-stream
+// overflow, which does more per-pixel work than golden by design).
+
+#include <vector>
+
+#include "golden/frame.h"
+#include "modules/pipeline_config.h"
+#include "testbench/tlm_run.h"
+
+namespace hsvsim::test {
+
+testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& frames,
+                                           const hw::PipelineConfig& config,
+                                           bool compare_counters, bool compare_stencil = true);
+
+// Total DRAM bytes (read and written) of one traffic class over a run of one algorithm.
+std::uint64_t dramBytes(const testbench::TlmAlgorithmRun& run, mem::TrafficClass traffic);
+
+// A statistic of a module by hierarchical name, 0 when absent.
+double statistic(const testbench::TlmRun& run, const std::string& module, const std::string& name);
+
+}  // namespace hsvsim::test
