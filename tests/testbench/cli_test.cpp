@@ -1,46 +1,23 @@
 // The hsvsim command line: the default job, the golden command on a stream file, and bad
 // arguments that must fail cleanly with no partial output.
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "stimuli/stream_writer.h"
+#include "support/cli_runner.h"
 #include "support/test_frames.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using hsvsim::test::scratch;
 
-struct Result {
-  int exit_code;
-  std::string out, err;
-};
-
-Result run(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("hsvsim_cli_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string out = (dir / "stdout").string(), err = (dir / "stderr").string();
-  const std::string cmd = std::string(HSVSIM_BINARY) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(cmd.c_str());
-  auto slurp = [](const std::string& p) {
-    std::stringstream s;
-    s << std::ifstream(p).rdbuf();
-    return s.str();
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path p =
-      fs::temp_directory_path() / ("hsvsim_cli_" + std::to_string(::getpid())) / name;
-  fs::remove_all(p);
-  return p;
+hsvsim::test::CliResult run(const std::string& args) {
+  return hsvsim::test::runHsvsim(args);
 }
 
 TEST(Cli, GoldenOnAStreamWritesReportsImagesAndMatches) {
@@ -49,7 +26,7 @@ TEST(Cli, GoldenOnAStreamWritesReportsImagesAndMatches) {
   const std::string stream = (dir / "s.hsvb").string();
   hsvsim::stimuli::writeStream(
       stream, {hsvsim::test::randomFrame(5, 96, 64), hsvsim::test::randomFrame(6, 96, 64)});
-  const Result r =
+  const hsvsim::test::CliResult r =
       run("golden --stream " + stream + " --tile-size 16 --out " + (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Shadow mask vs BF"), std::string::npos) << r.out;
@@ -74,7 +51,7 @@ TEST(Cli, GoldenOnAStreamWritesReportsImagesAndMatches) {
 
 TEST(Cli, BadArgumentsFailWithClearErrors) {
   const fs::path dir = scratch("bad");
-  Result r = run("golden --tile-size 12 --out " + dir.string());
+  hsvsim::test::CliResult r = run("golden --tile-size 12 --out " + dir.string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--tile-size 12"), std::string::npos) << r.err;
   r = run("golden --algorithm zz --out " + dir.string());
@@ -91,7 +68,7 @@ TEST(Cli, BadArgumentsFailWithClearErrors) {
 
 TEST(Cli, ScenesRunAndBadSceneArgumentsFailCleanly) {
   const fs::path dir = scratch("scenes");
-  Result r = run("golden --scene simple --frames 2..3 --no-images --out " + (dir / "ok").string());
+  hsvsim::test::CliResult r = run("golden --scene simple --frames 2..3 --no-images --out " + (dir / "ok").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("2 frame(s) at 1280x1024"), std::string::npos) << r.out;
   r = run("stimuli --scene box --frames 0..1 -o " + (dir / "box.hsvs").string());
@@ -130,7 +107,7 @@ TEST(Cli, MalformedStreamNamesTheLine) {
   fs::create_directories(dir);
   const std::string stream = (dir / "bad.hsvs").string();
   std::ofstream(stream) << "hsvs 1\nframe 0 32 32\nsv 0 0 0 1 1 0 0 1 0 1 0 1\nend_frame\n";
-  const Result r = run("golden --stream " + stream + " --out " + (dir / "out").string());
+  const hsvsim::test::CliResult r = run("golden --stream " + stream + " --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(stream + ":3: 'sv' outside"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "report.txt"));
