@@ -5,7 +5,7 @@
 namespace hsvsim::golden {
 
 std::size_t DelayStreamEncoder::encodeTriangle(const ClipTriangle& tri,
-                                              std::vector<std::uint8_t>* out) {
+                                               std::vector<std::uint8_t>* out) {
   std::size_t bytes = kTriangleHeaderBytes;
   std::uint16_t header = 0;
   const std::size_t header_at = out ? out->size() : 0;
@@ -37,7 +37,7 @@ std::size_t DelayStreamEncoder::encodeTriangle(const ClipTriangle& tri,
 }
 
 std::size_t DelayStreamEncoder::encodeVolumeStart(StencilMethod method,
-                                                 std::vector<std::uint8_t>* out) {
+                                                  std::vector<std::uint8_t>* out) {
   if (has_state_ && state_ == method) return 0;
   has_state_ = true;
   state_ = method;

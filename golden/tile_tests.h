@@ -18,7 +18,6 @@ enum class DepthRelation : std::uint8_t {
   Straddles,  // neither could be proven
 };
 
-
 // Whether one of the triangle's open edges may cross the closed rectangle of r.
 bool openEdgeMayCrossRect(const RasterTriangle& t, const PixelRect& r);
 

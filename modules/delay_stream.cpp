@@ -36,10 +36,11 @@ sc_core::sc_time DelayStream::push(RingEntry entry, const std::vector<std::uint8
                                    const sc_core::sc_time& now) {
   if (!fits(bytes.size())) SC_REPORT_FATAL(name(), "push() of an entry that does not fit");
   sc_core::sc_time t = now;
-  forEachPiece(head_ + used_, bytes.size(), [&](std::uint64_t address, std::uint64_t from,
-                                                std::uint32_t len) {
-    t = write_port.write(mem::TrafficClass::DelayStream, address, bytes.data() + from, len, t);
-  });
+  forEachPiece(head_ + used_, bytes.size(),
+               [&](std::uint64_t address, std::uint64_t from, std::uint32_t len) {
+                 t = write_port.write(mem::TrafficClass::DelayStream, address, bytes.data() + from,
+                                      len, t);
+               });
   used_ += bytes.size();
   bytes_written_ += bytes.size();
   max_used_ = std::max(max_used_, used_);
@@ -56,10 +57,10 @@ sc_core::sc_time DelayStream::pop(RingEntry& entry, std::vector<std::uint8_t>& b
   entries_.pop_front();
   bytes.resize(entry.bytes);
   sc_core::sc_time t = now;
-  forEachPiece(head_, entry.bytes, [&](std::uint64_t address, std::uint64_t from,
-                                       std::uint32_t len) {
-    t = read_port.read(mem::TrafficClass::DelayStream, address, bytes.data() + from, len, t);
-  });
+  forEachPiece(
+      head_, entry.bytes, [&](std::uint64_t address, std::uint64_t from, std::uint32_t len) {
+        t = read_port.read(mem::TrafficClass::DelayStream, address, bytes.data() + from, len, t);
+      });
   head_ = (head_ + entry.bytes) % capacity_;
   used_ -= entry.bytes;
   bytes_read_ += entry.bytes;

@@ -11,8 +11,7 @@ std::string describe(const tlm::tlm_generic_payload& p) {
          std::to_string(p.get_data_length()) + " bytes at 0x" +
          [&] {
            char buf[32];
-           std::snprintf(buf, sizeof buf, "%llx",
-                         static_cast<unsigned long long>(p.get_address()));
+           std::snprintf(buf, sizeof buf, "%llx", static_cast<unsigned long long>(p.get_address()));
            return std::string(buf);
          }() +
          ": " + p.get_response_string();
@@ -94,8 +93,7 @@ void MemoryPort::peek(std::uint64_t address, void* data, std::uint32_t length) {
 }
 
 void MemoryPort::poke(std::uint64_t address, const void* data, std::uint32_t length) {
-  debug(true, address, const_cast<unsigned char*>(static_cast<const unsigned char*>(data)),
-        length);
+  debug(true, address, const_cast<unsigned char*>(static_cast<const unsigned char*>(data)), length);
 }
 
 }  // namespace hsvsim::hw

@@ -26,9 +26,9 @@ void require(std::vector<std::string>& problems, bool ok, const std::string& mes
 
 PipelineConfig loadPipelineConfig(const Json& document) {
   if (!document.is_object()) throw mem::ConfigError("configuration: expected a JSON object");
-  checkKeys(document, "configuration",
-            {"dram", "cache", "memory_map", "pipeline", "setup", "z", "stage1", "stage2",
-             "lighting"});
+  checkKeys(
+      document, "configuration",
+      {"dram", "cache", "memory_map", "pipeline", "setup", "z", "stage1", "stage2", "lighting"});
   PipelineConfig c;
   c.memory = mem::loadMemoryConfig(document);
   if (const Json* s = section(document, "pipeline")) {

@@ -10,8 +10,8 @@
 
 #include <systemc>
 
-#include "golden/coverage.h"
 #include "golden/counters.h"
+#include "golden/coverage.h"
 #include "golden/depth_buffer.h"
 #include "golden/frame.h"
 #include "golden/hierarchical_stencil.h"
@@ -29,9 +29,7 @@ struct FrameTimes {
 
 struct FrameWork {
   FrameWork(const golden::Frame& f, std::uint32_t tile_size)
-      : frame(&f),
-        grid(f.width, f.height, tile_size),
-        hstencil(grid.tileCount()) {
+      : frame(&f), grid(f.width, f.height, tile_size), hstencil(grid.tileCount()) {
     result.tiles.boundary.assign(grid.tileCount(), 0);
     result.tiles.per_pixel.assign(grid.tileCount(), 0);
     result.tiles.lowres_shadow.assign(grid.tileCount(), 0);
@@ -39,7 +37,7 @@ struct FrameWork {
 
   const golden::Frame* frame;
   golden::TileGrid grid;
-  golden::TileDepthRange tile_depth;  // Z unit, on chip
+  golden::TileDepthRange tile_depth;     // Z unit, on chip
   golden::HierarchicalStencil hstencil;  // Stage 2, on chip
   golden::Counters counters;
   golden::FrameResult result;  // the lighting pass's output
@@ -63,7 +61,14 @@ struct PairVisit {
   golden::DepthRelation relation;
 };
 
-enum class TokenKind : std::uint8_t { FrameBegin, Volume, VolumeBegin, Triangle, VolumeEnd, FrameEnd };
+enum class TokenKind : std::uint8_t {
+  FrameBegin,
+  Volume,
+  VolumeBegin,
+  Triangle,
+  VolumeEnd,
+  FrameEnd
+};
 
 struct Token {
   TokenKind kind = TokenKind::FrameBegin;

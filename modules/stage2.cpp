@@ -88,8 +88,7 @@ void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t
   // through the stencil cache.
   staged_.clear();
   forEachSelectedTile([&](std::int32_t tile) {
-    read(mem::TrafficClass::Depth, layout_.depthTile(tile), depth_bytes_.data(),
-         depth_tile_bytes_);
+    read(mem::TrafficClass::Depth, layout_.depthTile(tile), depth_bytes_.data(), depth_tile_bytes_);
     read(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(), tile_pixels);
     ++tiles_read_;
     staged_.insert(staged_.end(), tile_bytes_.begin(), tile_bytes_.end());
@@ -112,8 +111,7 @@ void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t
       tile_bytes_[offset] = stencil_.at(px, py);
     });
     if (std::memcmp(tile_bytes_.data(), &staged_[at], tile_pixels) != 0) {
-      write(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(),
-            tile_pixels);
+      write(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(), tile_pixels);
       ++tiles_written_;
       if (golden::isHierarchical(algorithm_)) updateMinMax(frame, tile, tile_bytes_.data());
     }
@@ -181,8 +179,8 @@ void Stage2::delayedVolume(const Token& begin) {
   // all of them; a full stream (Stage 1 waiting for space) starts them early.
   if (!v.classified && !stream_->writerWaiting()) {
     sync();
-    activity_.block(UnitState::Idle, "the classification of volume " +
-                                         std::to_string(v.prepared.id));
+    activity_.block(UnitState::Idle,
+                    "the classification of volume " + std::to_string(v.prepared.id));
     while (!v.classified && !stream_->writerWaiting()) wait(stream_->changed());
     activity_.resume();
   }
@@ -195,8 +193,8 @@ void Stage2::delayedVolume(const Token& begin) {
     if (stream_->empty()) {
       if (v.classified) break;
       sync();
-      activity_.block(UnitState::Idle, "delay-stream data of volume " +
-                                           std::to_string(v.prepared.id));
+      activity_.block(UnitState::Idle,
+                      "delay-stream data of volume " + std::to_string(v.prepared.id));
       while (stream_->empty() && !v.classified) wait(stream_->changed());
       activity_.resume();
       continue;
@@ -211,10 +209,10 @@ void Stage2::delayedVolume(const Token& begin) {
     const golden::ClipTriangle& sent = v.source->triangles[entry.triangle];
     if (!decoded || consumed != ring_bytes_.size() ||
         std::memcmp(decoded->v.data(), sent.v.data(), sizeof sent.v) != 0) {
-      SC_REPORT_ERROR(name(), ("triangle " + std::to_string(entry.triangle) + " of volume " +
-                               std::to_string(v.prepared.id) +
-                               " came back from the delay stream different")
-                                  .c_str());
+      SC_REPORT_ERROR(name(),
+                      ("triangle " + std::to_string(entry.triangle) + " of volume " +
+                       std::to_string(v.prepared.id) + " came back from the delay stream different")
+                          .c_str());
     }
     hierarchicalTriangle(frame, v, entry, classified);
     syncIfNeeded();

@@ -14,9 +14,7 @@
 #include "testbench/table_report.h"
 
 namespace hsvsim::testbench {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 int runGoldenCommand(const GoldenCommandOptions& o) {
   if (!golden::isSupportedTileSize(o.tile_size)) {

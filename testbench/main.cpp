@@ -140,8 +140,7 @@ int runCommandLine(int argc, char** argv) {
   std::vector<std::string> check_algorithm_keys{"all"};
   CLI::App* check_cmd =
       app.add_subcommand("check", "TLM model vs golden model; exit code 0 only when bit-exact");
-  check_cmd->add_option("--stream", check.input.stream, "Stream file (.hsvs or .hsvb)")
-      ->required();
+  check_cmd->add_option("--stream", check.input.stream, "Stream file (.hsvs or .hsvb)")->required();
   check_cmd->add_option("--config", check.config_file, "Configuration file (JSON)");
   check_cmd->add_option("--set", check.settings, "Override a configuration key: key=value");
   check_cmd->add_option("--algorithm", check_algorithm_keys, "bf, db, h, hdb or all")

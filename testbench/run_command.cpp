@@ -13,8 +13,8 @@
 #include "golden/frame_context.h"
 #include "modules/pipeline_config.h"
 #include "stimuli/stream_error.h"
-#include "testbench/frame_images.h"
 #include "testbench/exit_code.h"
+#include "testbench/frame_images.h"
 #include "testbench/output_file.h"
 #include "testbench/scoreboard.h"
 #include "testbench/tlm_report.h"
@@ -47,14 +47,14 @@ std::string counterDifference(const golden::Frame& frame, golden::Counters expec
                                      std::uint64_t& v) { values.push_back(v); });
   std::string found;
   std::size_t i = 0;
-  golden::forEachCounter(expected, [&](const char* name, golden::CounterUnit, const char*,
-                                       std::uint64_t& v) {
-    if (found.empty() && values[i] != v) {
-      found = "frame " + std::to_string(frame.index) + ": " + name + " golden " +
-              std::to_string(v) + ", model " + std::to_string(values[i]);
-    }
-    ++i;
-  });
+  golden::forEachCounter(
+      expected, [&](const char* name, golden::CounterUnit, const char*, std::uint64_t& v) {
+        if (found.empty() && values[i] != v) {
+          found = "frame " + std::to_string(frame.index) + ": " + name + " golden " +
+                  std::to_string(v) + ", model " + std::to_string(values[i]);
+        }
+        ++i;
+      });
   return found;
 }
 
@@ -103,8 +103,8 @@ int runTlmCommand(const RunCommandOptions& o) {
   std::string output_error;
   const bool compare_stencil = config.smin_smax_bits == 8;
   auto index_of = [&](golden::Algorithm a) {
-    return static_cast<std::size_t>(
-        std::find(o.algorithms.begin(), o.algorithms.end(), a) - o.algorithms.begin());
+    return static_cast<std::size_t>(std::find(o.algorithms.begin(), o.algorithms.end(), a) -
+                                    o.algorithms.begin());
   };
   const TlmFrameSink sink = [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
     const golden::FrameContext ctx(frames[i]);
@@ -164,8 +164,8 @@ int runTlmCommand(const RunCommandOptions& o) {
       std::cerr << "hsvsim: " << label << " differs from golden: " << v.first_difference << "\n";
     }
     if (!v.first_counter_difference.empty()) {
-      std::cerr << "hsvsim: " << label << " counters differ from golden: "
-                << v.first_counter_difference << "\n";
+      std::cerr << "hsvsim: " << label
+                << " counters differ from golden: " << v.first_counter_difference << "\n";
     }
   }
   if (o.check_only) {

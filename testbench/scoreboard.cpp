@@ -23,12 +23,12 @@ FrameCheck checkFrame(const golden::FrameContext& ctx, const golden::FrameResult
                       const golden::FrameResult& actual, bool compare_stencil) {
   FrameCheck check;
   const std::uint32_t ts = expected.options.tile_size;
-  const auto stencil = compare_stencil ? golden::compareMasks(expected.stencil.value,
-                                                              actual.stencil.value,
-                                                              expected.width, ts)
-                                       : std::nullopt;
-  const auto mask = golden::compareMasks(expected.shadow_mask, actual.shadow_mask,
-                                         expected.width, ts);
+  const auto stencil =
+      compare_stencil
+          ? golden::compareMasks(expected.stencil.value, actual.stencil.value, expected.width, ts)
+          : std::nullopt;
+  const auto mask =
+      golden::compareMasks(expected.shadow_mask, actual.shadow_mask, expected.width, ts);
   if (!stencil && !mask) return check;
   check.exact = false;
   check.stencil_pixels = stencil ? stencil->pixels : 0;
@@ -39,11 +39,10 @@ FrameCheck checkFrame(const golden::FrameContext& ctx, const golden::FrameResult
                   std::string(golden::algorithmLabel(expected.options.algorithm)) + ": " + what +
                   " differs at " + std::to_string(d.pixels) + " pixels, first at pixel (" +
                   std::to_string(d.px) + ", " + std::to_string(d.py) + ") in tile (" +
-                  std::to_string(d.tile_x) + ", " + std::to_string(d.tile_y) +
-                  "): expected " + std::to_string(d.expected) + ", got " +
-                  std::to_string(d.actual);
-  if (stencil) check.message += "; shadow mask differs at " + std::to_string(check.mask_pixels) +
-                                " pixels";
+                  std::to_string(d.tile_x) + ", " + std::to_string(d.tile_y) + "): expected " +
+                  std::to_string(d.expected) + ", got " + std::to_string(d.actual);
+  if (stencil)
+    check.message += "; shadow mask differs at " + std::to_string(check.mask_pixels) + " pixels";
   const auto suspects = volumesCovering(ctx, d.px, d.py);
   check.message += "; volumes covering the pixel:";
   if (suspects.empty()) check.message += " none";

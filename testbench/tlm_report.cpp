@@ -90,8 +90,8 @@ std::string boundOf(const TlmReportInput& in, std::size_t index) {
   const double bus = statistic(*in.run, key + ".memory.dram", "data_bus_busy") * 1e9 /
                      (elapsed_ns * in.config->memory.dram.channels);
   const std::string shares = busiest + " computing " + percent(compute / elapsed_ns) +
-                             ", waiting for memory " + percent(memory / elapsed_ns) +
-                             ", stalled " + percent(stalled / elapsed_ns) + " of the time; DRAM bus " +
+                             ", waiting for memory " + percent(memory / elapsed_ns) + ", stalled " +
+                             percent(stalled / elapsed_ns) + " of the time; DRAM bus " +
                              percent(bus) + " busy";
   const char* kind = stalled > compute + memory ? "stalls"
                      : memory > compute         ? (bus >= 0.5 ? "bandwidth" : "memory latency")
@@ -179,13 +179,12 @@ std::string formatTlmCsv(const TlmReportInput& in) {
     const TlmAlgorithmRun& a = in.run->algorithms[i];
     const Averages v = averagesOf(a);
     char buf[512];
-    std::snprintf(buf, sizeof buf,
-                  "%s,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%llu,%d\n",
-                  std::string(golden::algorithmKey(a.algorithm)).c_str(), a.frames.size(),
-                  v.stencil / 1e6, v.z / 1e6, v.lighting / 1e6, v.psv / 1e6, v.delay_stream / 1e6,
-                  v.total / 1e6, v.pixels / 1e6, v.prepass / 1e6, v.frame_ms, v.shadow_ms,
-                  v.lighting_ms, static_cast<unsigned long long>(v.overflows),
-                  in.verdicts[i].exact() ? 1 : 0);
+    std::snprintf(
+        buf, sizeof buf, "%s,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%llu,%d\n",
+        std::string(golden::algorithmKey(a.algorithm)).c_str(), a.frames.size(), v.stencil / 1e6,
+        v.z / 1e6, v.lighting / 1e6, v.psv / 1e6, v.delay_stream / 1e6, v.total / 1e6,
+        v.pixels / 1e6, v.prepass / 1e6, v.frame_ms, v.shadow_ms, v.lighting_ms,
+        static_cast<unsigned long long>(v.overflows), in.verdicts[i].exact() ? 1 : 0);
     out += buf;
   }
   return out;
@@ -209,10 +208,10 @@ std::string formatTlmStatsJson(const TlmReportInput& in) {
     nlohmann::ordered_json frames = nlohmann::ordered_json::array();
     for (const TlmFrame& f : a.frames) {
       nlohmann::ordered_json fj;
-      fj["simulated_ns"] = {{"prepass", (f.times.prepass_end - f.times.begin).to_seconds() * 1e9},
-                            {"shadow", (f.times.shadow_end - f.times.prepass_end).to_seconds() * 1e9},
-                            {"lighting",
-                             (f.times.lighting_end - f.times.shadow_end).to_seconds() * 1e9}};
+      fj["simulated_ns"] = {
+          {"prepass", (f.times.prepass_end - f.times.begin).to_seconds() * 1e9},
+          {"shadow", (f.times.shadow_end - f.times.prepass_end).to_seconds() * 1e9},
+          {"lighting", (f.times.lighting_end - f.times.shadow_end).to_seconds() * 1e9}};
       nlohmann::ordered_json dram = nlohmann::ordered_json::object();
       for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
         dram[std::string(mem::trafficClassName(static_cast<TrafficClass>(c)))] = {
@@ -222,10 +221,8 @@ std::string formatTlmStatsJson(const TlmReportInput& in) {
       fj["volumes_overflowed"] = f.volumes_overflowed;
       golden::Counters c = f.counters;
       nlohmann::ordered_json counters = nlohmann::ordered_json::object();
-      golden::forEachCounter(
-          c, [&](const char* name, golden::CounterUnit, const char*, std::uint64_t& value) {
-            counters[name] = value;
-          });
+      golden::forEachCounter(c, [&](const char* name, golden::CounterUnit, const char*,
+                                    std::uint64_t& value) { counters[name] = value; });
       fj["counters"] = std::move(counters);
       frames.push_back(std::move(fj));
     }

@@ -15,7 +15,7 @@ namespace hsvsim::testbench {
 // What the scoreboard found for one algorithm over the run.
 struct AlgorithmVerdict {
   std::uint64_t frames_checked = 0, frames_differing = 0;
-  std::string first_difference;       // the scoreboard's message for the first, if any
+  std::string first_difference;          // the scoreboard's message for the first, if any
   std::string first_counter_difference;  // "frame 3: shadow_pixels_processed 10 vs 12"
   bool exact() const { return frames_differing == 0; }
 };

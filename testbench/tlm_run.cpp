@@ -38,12 +38,11 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
   if (frames.empty()) throw std::invalid_argument("no frame to run");
   for (const golden::Frame& f : frames) {
     if (f.width != frames[0].width || f.height != frames[0].height) {
-      throw std::invalid_argument("frame " + std::to_string(f.index) + " is " +
-                                  std::to_string(f.width) + "x" + std::to_string(f.height) +
-                                  ", frame " + std::to_string(frames[0].index) + " " +
-                                  std::to_string(frames[0].width) + "x" +
-                                  std::to_string(frames[0].height) +
-                                  ": a run needs frames of one size");
+      throw std::invalid_argument(
+          "frame " + std::to_string(f.index) + " is " + std::to_string(f.width) + "x" +
+          std::to_string(f.height) + ", frame " + std::to_string(frames[0].index) + " " +
+          std::to_string(frames[0].width) + "x" + std::to_string(frames[0].height) +
+          ": a run needs frames of one size");
     }
   }
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(config.quantum_ns, sc_core::SC_NS));
@@ -59,8 +58,8 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
     pipelines.push_back(std::make_unique<hw::Pipeline>(key.c_str(), alg, config, frames[0].width,
                                                        frames[0].height));
     hw::Pipeline* p = pipelines.back().get();
-    auto on_frame = [&run, &sink, &last_read, &last_written, p, a, alg](
-                        std::size_t frame, const hw::FrameWork& work) {
+    auto on_frame = [&run, &sink, &last_read, &last_written, p, a, alg](std::size_t frame,
+                                                                        const hw::FrameWork& work) {
       TlmFrame f;
       f.counters = work.result.counters;
       f.times = work.times;
@@ -110,9 +109,10 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
   run.completed = finished();
   if (!run.completed) {
     const std::string blocked = hw::blockedUnitsReport();
-    run.failure = watchdog.fired() ? "the watchdog stopped the run: " + blocked
-                                   : "deadlock: no event pending with work left: " +
-                                         (blocked.empty() ? std::string("no unit blocked") : blocked);
+    run.failure = watchdog.fired()
+                      ? "the watchdog stopped the run: " + blocked
+                      : "deadlock: no event pending with work left: " +
+                            (blocked.empty() ? std::string("no unit blocked") : blocked);
   }
   run.statistics = mem::collectStatistics();
   return run;

@@ -17,7 +17,7 @@ namespace hsvsim::mem::config {
 }
 
 inline void checkKeys(const nlohmann::json& object, const std::string& path,
-               std::initializer_list<const char*> known) {
+                      std::initializer_list<const char*> known) {
   if (!object.is_object()) fail(path, "expected an object");
   for (const auto& [key, value] : object.items()) {
     bool found = false;
@@ -37,14 +37,16 @@ void readUnsigned(const nlohmann::json& object, const std::string& path, const c
   out = it->get<T>();
 }
 
-inline void readDouble(const nlohmann::json& object, const std::string& path, const char* key, double& out) {
+inline void readDouble(const nlohmann::json& object, const std::string& path, const char* key,
+                       double& out) {
   const auto it = object.find(key);
   if (it == object.end()) return;
   if (!it->is_number()) fail(path + "." + key, "expected a number");
   out = it->get<double>();
 }
 
-inline void readBool(const nlohmann::json& object, const std::string& path, const char* key, bool& out) {
+inline void readBool(const nlohmann::json& object, const std::string& path, const char* key,
+                     bool& out) {
   const auto it = object.find(key);
   if (it == object.end()) return;
   if (!it->is_boolean()) fail(path + "." + key, "expected true or false");

@@ -6,8 +6,8 @@
 
 #include "modules/unit.h"
 #include "modules/watchdog.h"
-#include "tlm/dram.h"
 #include "support/systemc_test_main.h"
+#include "tlm/dram.h"
 
 namespace hsvsim::hw {
 namespace {
@@ -39,8 +39,8 @@ TEST(Watchdog, NamesTheBlockedUnitAndFifo) {
   WaitingUnit unit("stuck_unit", config);
   mem::Dram dram("dram", config.memory.dram);
   unit.memory.socket.bind(dram.target_socket);
-  Watchdog watchdog("watchdog", sc_core::sc_time(1, sc_core::SC_US),
-                    [&] { return unit.finished; }, unit.done);
+  Watchdog watchdog(
+      "watchdog", sc_core::sc_time(1, sc_core::SC_US), [&] { return unit.finished; }, unit.done);
   test::ExpectedReports expected("hsvsim/watchdog", sc_core::SC_ERROR);
   sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_MS));
   EXPECT_TRUE(watchdog.fired());

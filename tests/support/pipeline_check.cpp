@@ -9,8 +9,8 @@
 namespace hsvsim::test {
 
 testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& frames,
-                                           const hw::PipelineConfig& config,
-                                           bool compare_counters, bool compare_stencil) {
+                                           const hw::PipelineConfig& config, bool compare_counters,
+                                           bool compare_stencil) {
   std::uint64_t checked = 0;
   testbench::TlmRun run = testbench::runTlmModel(
       frames, {golden::kAllAlgorithms.begin(), golden::kAllAlgorithms.end()}, config,
@@ -29,11 +29,11 @@ testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& fra
         golden::forEachCounter(act, [&](const char*, golden::CounterUnit, const char*,
                                         std::uint64_t& v) { actual.push_back(v); });
         std::size_t k = 0;
-        golden::forEachCounter(exp, [&](const char* name, golden::CounterUnit, const char*,
-                                        std::uint64_t& v) {
-          EXPECT_EQ(actual[k++], v) << "frame " << frames[i].index << " "
-                                    << golden::algorithmLabel(alg) << " counter " << name;
-        });
+        golden::forEachCounter(
+            exp, [&](const char* name, golden::CounterUnit, const char*, std::uint64_t& v) {
+              EXPECT_EQ(actual[k++], v) << "frame " << frames[i].index << " "
+                                        << golden::algorithmLabel(alg) << " counter " << name;
+            });
       });
   if (run.completed) {
     EXPECT_EQ(checked, frames.size() * golden::kAllAlgorithms.size());
@@ -48,8 +48,7 @@ std::uint64_t dramBytes(const testbench::TlmAlgorithmRun& run, mem::TrafficClass
   return bytes;
 }
 
-double statistic(const testbench::TlmRun& run, const std::string& module,
-                 const std::string& name) {
+double statistic(const testbench::TlmRun& run, const std::string& module, const std::string& name) {
   for (const mem::ModuleStatistics& m : run.statistics) {
     if (m.module != module) continue;
     for (const mem::Statistic& s : m.entries) {

@@ -13,8 +13,8 @@
 namespace hsvsim::test {
 
 testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& frames,
-                                           const hw::PipelineConfig& config,
-                                           bool compare_counters, bool compare_stencil = true);
+                                           const hw::PipelineConfig& config, bool compare_counters,
+                                           bool compare_stencil = true);
 
 // Total DRAM bytes (read and written) of one traffic class over a run of one algorithm.
 std::uint64_t dramBytes(const testbench::TlmAlgorithmRun& run, mem::TrafficClass traffic);

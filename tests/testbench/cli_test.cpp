@@ -68,7 +68,8 @@ TEST(Cli, BadArgumentsFailWithClearErrors) {
 
 TEST(Cli, ScenesRunAndBadSceneArgumentsFailCleanly) {
   const fs::path dir = scratch("scenes");
-  hsvsim::test::CliResult r = run("golden --scene simple --frames 2..3 --no-images --out " + (dir / "ok").string());
+  hsvsim::test::CliResult r =
+      run("golden --scene simple --frames 2..3 --no-images --out " + (dir / "ok").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("2 frame(s) at 1280x1024"), std::string::npos) << r.out;
   r = run("stimuli --scene box --frames 0..1 -o " + (dir / "box.hsvs").string());
@@ -107,7 +108,8 @@ TEST(Cli, MalformedStreamNamesTheLine) {
   fs::create_directories(dir);
   const std::string stream = (dir / "bad.hsvs").string();
   std::ofstream(stream) << "hsvs 1\nframe 0 32 32\nsv 0 0 0 1 1 0 0 1 0 1 0 1\nend_frame\n";
-  const hsvsim::test::CliResult r = run("golden --stream " + stream + " --out " + (dir / "out").string());
+  const hsvsim::test::CliResult r =
+      run("golden --stream " + stream + " --out " + (dir / "out").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(stream + ":3: 'sv' outside"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out" / "report.txt"));

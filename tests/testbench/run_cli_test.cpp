@@ -115,7 +115,8 @@ TEST(RunCli, BadConfigurationNamesTheKeyAndWritesNothing) {
       {"--config " + (dir / "missing.json").string(), "missing.json: cannot be opened"},
   };
   for (const auto& c : cases) {
-    const CliResult r = runHsvsim("run --stream " + stream + " " + c.args + " --out " + out.string());
+    const CliResult r =
+        runHsvsim("run --stream " + stream + " " + c.args + " --out " + out.string());
     EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << ": " << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args;

@@ -1,0 +1,87 @@
+// Stage 2 alone for BF and DB (Stage 1 bypassed): fed set-up volumes with the depth in
+// memory and zmin / zmax on chip, the stencil it leaves in memory and its per-pixel
+// counters equal the golden model's; it hands FrameEnd on to the lighting pass.
+
+#include <gtest/gtest.h>
+
+#include "golden/frame_context.h"
+#include "golden/shadow_renderer.h"
+#include "modules/stage2.h"
+#include "support/test_frames.h"
+#include "support/unit_bench.h"
+
+namespace hsvsim::hw {
+namespace {
+
+void checkStage2(golden::Algorithm algorithm) {
+  const golden::Frame frame = test::randomFrame(44, 176, 144);
+  const golden::FrameContext ctx(frame);
+  PipelineConfig config;
+  test::UnitBench bench("bench", config, frame.width, frame.height);
+  Stage2 stage2("stage2", bench.config, bench.layout, algorithm, nullptr, nullptr);
+  stage2.input = &bench.to_unit;
+  stage2.output = &bench.from_unit;
+  stage2.memory.socket.bind(bench.memory.interconnect().target_socket);
+  auto work = std::make_shared<FrameWork>(frame, config.tile_size);
+  work->tile_depth = golden::computeTileDepthRange(ctx.depth, work->grid);
+  // The depth the Z unit would have written, in memory layout.
+  bench.prepare = [&] {
+    for (std::int32_t tile = 0; tile < work->grid.tileCount(); ++tile) {
+      std::vector<float> values(bench.layout.tilePixels(), 1.0f);
+      forEachTilePixel(work->grid, tile, [&](std::int32_t px, std::int32_t py, std::int32_t o) {
+        values[o] = ctx.depth.at(px, py);
+      });
+      bench.debug.poke(bench.layout.depthTile(tile), values.data(),
+                       static_cast<std::uint32_t>(values.size() * sizeof(float)));
+    }
+  };
+  bench.script.push_back(Token{TokenKind::FrameBegin, work, nullptr, 0});
+  for (std::size_t v = 0; v < frame.volumes.size(); ++v) {
+    auto vw = std::make_shared<VolumeWork>();
+    vw->source = &frame.volumes[v];
+    vw->prepared = ctx.volumes[v];
+    bench.script.push_back(Token{TokenKind::VolumeBegin, work, vw, 0});
+    for (std::uint32_t i = 0; i < frame.volumes[v].triangles.size(); ++i) {
+      bench.script.push_back(Token{TokenKind::Triangle, work, vw, i});
+    }
+    bench.script.push_back(Token{TokenKind::VolumeEnd, work, vw, 0});
+  }
+  bench.script.push_back(Token{TokenKind::FrameEnd, work, nullptr, 0});
+  sc_core::sc_start();
+
+  ASSERT_EQ(bench.received.size(), 1u);
+  EXPECT_EQ(bench.received[0].kind, TokenKind::FrameEnd);
+  const golden::FrameResult expected = golden::renderShadows(ctx, {algorithm, config.tile_size});
+  std::uint64_t differing = 0;
+  for (std::int32_t tile = 0; tile < work->grid.tileCount(); ++tile) {
+    std::vector<std::uint8_t> values(bench.layout.tilePixels());
+    bench.debug.peek(bench.layout.stencilTile(tile), values.data(),
+                     static_cast<std::uint32_t>(values.size()));
+    forEachTilePixel(work->grid, tile, [&](std::int32_t px, std::int32_t py, std::int32_t o) {
+      differing += values[o] != expected.stencil.at(px, py);
+    });
+  }
+  EXPECT_EQ(differing, 0u);
+  const golden::Counters& c = work->counters;
+  const golden::Counters& g = expected.counters;
+  EXPECT_GT(g.shadow_pixels_processed, 0u);
+  EXPECT_EQ(c.shadow_pixels_processed, g.shadow_pixels_processed);
+  EXPECT_EQ(c.shadow_z_reads, g.shadow_z_reads);
+  EXPECT_EQ(c.shadow_stencil_reads, g.shadow_stencil_reads);
+  EXPECT_EQ(c.shadow_stencil_writes, g.shadow_stencil_writes);
+  EXPECT_EQ(c.shadow_pixels_bounds_rejected, g.shadow_pixels_bounds_rejected);
+  EXPECT_EQ(c.triangle_tiles_visited, g.triangle_tiles_visited);
+  EXPECT_EQ(c.triangle_tiles_zcull, g.triangle_tiles_zcull);
+  EXPECT_EQ(c.triangle_tiles_bounds_rejected, g.triangle_tiles_bounds_rejected);
+}
+
+TEST(Stage2, BruteForceStencilMatchesGolden) {
+  checkStage2(golden::Algorithm::BruteForce);
+}
+
+TEST(Stage2, DepthBoundsStencilMatchesGolden) {
+  checkStage2(golden::Algorithm::DepthBounds);
+}
+
+}  // namespace
+}  // namespace hsvsim::hw

@@ -1,0 +1,57 @@
+#pragma once
+// A small testbench for one hardware unit: the frame's memory system, a source thread that
+// writes a script of tokens into the unit's input FIFO, and a sink thread that collects
+// what the unit sends on. Debug reads of memory go through their own port.
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <systemc>
+
+#include "modules/frame_layout.h"
+#include "modules/memory_port.h"
+#include "modules/memory_system.h"
+#include "modules/pipeline_config.h"
+#include "modules/pipeline_tokens.h"
+
+namespace hsvsim::test {
+
+class UnitBench : public sc_core::sc_module {
+ public:
+  sc_core::sc_fifo<hw::Token> to_unit, from_unit;
+  hw::PipelineConfig config;
+  hw::FrameLayout layout;
+  hw::MemorySystem memory;
+  hw::MemoryPort debug;
+  std::vector<hw::Token> script, received;
+  // Runs in the source thread before the script: memory can be written once elaborated.
+  std::function<void()> prepare;
+
+  UnitBench(const sc_core::sc_module_name& name, const hw::PipelineConfig& c, std::uint32_t width,
+            std::uint32_t height)
+      : sc_core::sc_module(name),
+        to_unit("to_unit", 64),
+        from_unit("from_unit", 64),
+        config(c),
+        layout(golden::TileGrid(width, height, c.tile_size), c.memory.psv_buffers,
+               c.memory.delay_stream_bytes),
+        memory("memory", config.memory, layout),
+        debug("debug", 99, 1) {
+    debug.socket.bind(memory.interconnect().target_socket);
+    SC_HAS_PROCESS(UnitBench);
+    SC_THREAD(source);
+    SC_THREAD(sink);
+  }
+
+ private:
+  void source() {
+    if (prepare) prepare();
+    for (const hw::Token& t : script) to_unit.write(t);
+  }
+  void sink() {
+    for (;;) received.push_back(from_unit.read());
+  }
+};
+
+}  // namespace hsvsim::test
