@@ -1,0 +1,79 @@
+// Whole-run benchmark of the TLM model against the golden model (docs/performance.md): the
+// same frames through golden renderShadows and through the TLM pipeline for one algorithm,
+// in one process, single-threaded. Prints wall times, their ratio and the simulated pixels
+// per wall-clock second. One SystemC elaboration per process: run it once per algorithm.
+//
+//   pipeline_bench SCENE ALGORITHM [FIRST [LAST]]
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "golden/frame_context.h"
+#include "golden/shadow_renderer.h"
+#include "stimuli/walkthrough.h"
+#include "testbench/tlm_run.h"
+
+namespace {
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+}  // namespace
+
+int sc_main(int argc, char** argv) {
+  using namespace hsvsim;
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: %s SCENE bf|db|h|hdb [FIRST [LAST]]\n", argv[0]);
+    return 2;
+  }
+  const auto algorithm = golden::parseAlgorithm(argv[2]);
+  if (!algorithm) {
+    std::fprintf(stderr, "unknown algorithm %s\n", argv[2]);
+    return 2;
+  }
+  const stimuli::Walkthrough walk(stimuli::resolveScene(argv[1]));
+  const std::uint32_t first = argc > 3 ? static_cast<std::uint32_t>(std::atoi(argv[3])) : 0;
+  const std::uint32_t last =
+      argc > 4 ? static_cast<std::uint32_t>(std::atoi(argv[4])) : walk.frameCount() - 1;
+  std::vector<golden::Frame> frames;
+  for (std::uint32_t i = first; i <= last; ++i) frames.push_back(walk.frame(i));
+
+  hw::PipelineConfig config;
+  auto start = std::chrono::steady_clock::now();
+  std::uint64_t golden_pixels = 0;
+  for (const golden::Frame& f : frames) {
+    const golden::FrameContext ctx(f);
+    golden_pixels +=
+        golden::renderShadows(ctx, {*algorithm, config.tile_size}).counters.shadow_pixels_processed;
+  }
+  const double golden_s = seconds(start);
+
+  start = std::chrono::steady_clock::now();
+  const testbench::TlmRun run = testbench::runTlmModel(frames, {*algorithm}, config);
+  const double tlm_s = seconds(start);
+  if (!run.completed) {
+    std::fprintf(stderr, "the model stopped: %s\n", run.failure.c_str());
+    return 1;
+  }
+  std::uint64_t pixels = 0;
+  double simulated_s = 0;
+  for (const testbench::TlmFrame& f : run.algorithms[0].frames) {
+    pixels += f.counters.shadow_pixels_processed;
+    simulated_s += (f.times.lighting_end - f.times.begin).to_seconds();
+  }
+  std::printf(
+      "scene %s, %s, frames %u..%u at %ux%u: golden %.3f s, TLM %.3f s, TLM / golden %.2f; "
+      "%.1f M simulated shadow-pass pixels per second; simulated %.3f ms per frame; pixels "
+      "%s golden\n",
+      argv[1], argv[2], first, last, frames[0].width, frames[0].height, golden_s, tlm_s,
+      tlm_s / golden_s, static_cast<double>(pixels) / tlm_s / 1e6,
+      simulated_s * 1e3 / static_cast<double>(frames.size()),
+      pixels == golden_pixels ? "equal to" : "differ from");
+  return 0;
+}

@@ -1,0 +1,91 @@
+// The units' configuration: defaults model the paper's setup (DESIGN 4.4), every key can be
+// set, and unknown keys, wrong types and out-of-range values are errors naming the key.
+
+#include <gtest/gtest.h>
+
+#include "modules/pipeline_config.h"
+
+namespace hsvsim::hw {
+namespace {
+
+using nlohmann::json;
+
+TEST(PipelineConfig, DefaultsModelThePaper) {
+  const PipelineConfig c = loadPipelineConfig(json::object());
+  EXPECT_EQ(c.tile_size, 8u);
+  EXPECT_EQ(c.memory.caches.at("psv").size_bytes, 2048u);
+  EXPECT_EQ(c.memory.delay_stream_bytes, 1u << 20);
+  EXPECT_DOUBLE_EQ(c.z_compression, 0.5);
+  EXPECT_EQ(c.smin_smax_bits, 8u);
+  EXPECT_EQ(c.memory.caches.at("z").size_bytes, 16384u);
+  EXPECT_EQ(c.memory.caches.at("stencil").size_bytes, 16384u);
+  EXPECT_EQ(c.memory.dram.name, "ddr-2004");
+}
+
+TEST(PipelineConfig, EveryUnitKeyIsRead) {
+  json d;
+  mem::applySetting(d, "pipeline.clock_mhz=500");
+  mem::applySetting(d, "pipeline.fifo_depth=4");
+  mem::applySetting(d, "pipeline.quantum_ns=250");
+  mem::applySetting(d, "pipeline.watchdog_us=10");
+  mem::applySetting(d, "setup.cycles_per_triangle=2");
+  mem::applySetting(d, "z.pixels_per_clock=16");
+  mem::applySetting(d, "z.compression=0.25");
+  mem::applySetting(d, "stage1.tile_size=16");
+  mem::applySetting(d, "stage1.tiles_per_clock=2");
+  mem::applySetting(d, "stage2.tiles_per_clock=4");
+  mem::applySetting(d, "stage2.pixels_per_clock=32");
+  mem::applySetting(d, "stage2.smin_smax_bits=1");
+  mem::applySetting(d, "lighting.tiles_per_clock=2");
+  mem::applySetting(d, "lighting.pixels_per_clock=4");
+  mem::applySetting(d, "cache.z.ways=8");
+  const PipelineConfig c = loadPipelineConfig(d);
+  EXPECT_DOUBLE_EQ(c.clock_mhz, 500);
+  EXPECT_EQ(c.fifo_depth, 4u);
+  EXPECT_DOUBLE_EQ(c.quantum_ns, 250);
+  EXPECT_DOUBLE_EQ(c.watchdog_us, 10);
+  EXPECT_EQ(c.setup_cycles_per_triangle, 2u);
+  EXPECT_EQ(c.z_pixels_per_clock, 16u);
+  EXPECT_DOUBLE_EQ(c.z_compression, 0.25);
+  EXPECT_EQ(c.tile_size, 16u);
+  EXPECT_EQ(c.stage1_tiles_per_clock, 2u);
+  EXPECT_EQ(c.stage2_tiles_per_clock, 4u);
+  EXPECT_EQ(c.stage2_pixels_per_clock, 32u);
+  EXPECT_EQ(c.smin_smax_bits, 1u);
+  EXPECT_EQ(c.lighting_tiles_per_clock, 2u);
+  EXPECT_EQ(c.lighting_pixels_per_clock, 4u);
+  // A partial cache section overrides its own defaults only.
+  EXPECT_EQ(c.memory.caches.at("z").ways, 8u);
+  EXPECT_EQ(c.memory.caches.at("z").size_bytes, 16384u);
+}
+
+TEST(PipelineConfig, ErrorsNameTheKey) {
+  const struct {
+    const char* setting;
+    const char* message;
+  } cases[] = {
+      {"stage1.tile_size=12", "stage1.tile_size: must be 4, 8, 16 or 32"},
+      {"stage2.smin_smax_bits=4", "stage2.smin_smax_bits: must be 8 or 1"},
+      {"stage2.pixels_per_clock=0", "stage2.pixels_per_clock: must be >= 1"},
+      {"z.compression=1", "z.compression: must be in [0, 1)"},
+      {"z.compression=lots", "z.compression: expected a number"},
+      {"pipeline.fifo_depth=-1", "pipeline.fifo_depth: expected an unsigned integer"},
+      {"pipeline.speed=1", "pipeline.speed: unknown key"},
+      {"stage9.x=1", "configuration.stage9: unknown key"},
+      {"memory_map.psv_buffers=0", "memory_map.psv_buffers: must be 1..1024"},
+  };
+  for (const auto& c : cases) {
+    json d;
+    mem::applySetting(d, c.setting);
+    try {
+      loadPipelineConfig(d);
+      ADD_FAILURE() << c.setting << " was accepted";
+    } catch (const mem::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
+          << c.setting << ": " << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hsvsim::hw
