@@ -39,18 +39,21 @@ FrameLayout::FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers
   psv_buffer_bytes_ = map_.find("psv")->size / psv_buffers;
   ring_base_ = map_.find("delay_stream")->base;
   ring_bytes_ = delay_stream_bytes;
-}
-
-std::int32_t FrameLayout::clearBlockOf(std::int32_t tile) const {
-  const std::int32_t tx = tile % grid_.tilesX(), ty = tile / grid_.tilesX();
-  return ty / tiles_per_block_side_ * blocks_x_ + tx / tiles_per_block_side_;
-}
-
-std::uint64_t FrameLayout::psvEntry(std::uint32_t buffer, std::int32_t tile) const {
-  const std::int32_t tx = tile % grid_.tilesX(), ty = tile / grid_.tilesX();
-  const std::int32_t local =
-      ty % tiles_per_block_side_ * tiles_per_block_side_ + tx % tiles_per_block_side_;
-  return psvBlock(buffer, clearBlockOf(tile)) + std::uint64_t{kPsvEntryBytes} * local;
+  block_of_tile_.resize(grid.tileCount());
+  entry_offset_.resize(grid.tileCount());
+  for (std::int32_t ty = 0; ty < grid.tilesY(); ++ty) {
+    for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
+      const std::int32_t tile = grid.tileIndex(tx, ty);
+      const std::int32_t block =
+          ty / tiles_per_block_side_ * blocks_x_ + tx / tiles_per_block_side_;
+      const std::int32_t local =
+          ty % tiles_per_block_side_ * tiles_per_block_side_ + tx % tiles_per_block_side_;
+      block_of_tile_[tile] = block;
+      entry_offset_[tile] =
+          (static_cast<std::uint32_t>(block) * tiles_per_block_ + static_cast<std::uint32_t>(local)) *
+          kPsvEntryBytes;
+    }
+  }
 }
 
 }  // namespace hsvsim::hw

@@ -4,6 +4,7 @@
 // clear blocks, so that clearing a block is one write; the delay-stream ring.
 
 #include <cstdint>
+#include <vector>
 
 #include "golden/tile_grid.h"
 #include "tlm/memory_map.h"
@@ -48,10 +49,12 @@ class FrameLayout {
   std::uint64_t stencilRegion() const { return stencil_base_; }
   std::uint64_t stencilBytes() const { return std::uint64_t{tile_pixels_} * grid_.tileCount(); }
 
-  std::int32_t clearBlockOf(std::int32_t tile) const;
+  std::int32_t clearBlockOf(std::int32_t tile) const { return block_of_tile_[tile]; }
   std::int32_t clearBlocks() const { return blocks_x_ * blocks_y_; }
   std::uint32_t tilesPerBlock() const { return tiles_per_block_; }
-  std::uint64_t psvEntry(std::uint32_t buffer, std::int32_t tile) const;
+  std::uint64_t psvEntry(std::uint32_t buffer, std::int32_t tile) const {
+    return psvBuffer(buffer) + entry_offset_[tile];
+  }
   std::uint64_t psvBlock(std::uint32_t buffer, std::int32_t block) const {
     return psvBuffer(buffer) + std::uint64_t{tiles_per_block_} * kPsvEntryBytes * block;
   }
@@ -71,6 +74,8 @@ class FrameLayout {
   std::int32_t blocks_x_, blocks_y_, tiles_per_block_side_;
   std::uint32_t tiles_per_block_;
   std::uint64_t z_base_, stencil_base_, psv_base_, psv_buffer_bytes_, ring_base_, ring_bytes_;
+  std::vector<std::int32_t> block_of_tile_;   // by tile
+  std::vector<std::uint32_t> entry_offset_;  // by tile, within a PSV buffer
 };
 
 }  // namespace hsvsim::hw

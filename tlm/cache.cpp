@@ -35,6 +35,7 @@ Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config)
   target_socket.register_b_transport(this, &Cache::b_transport);
   target_socket.register_transport_dbg(this, &Cache::transport_dbg);
   target_socket.register_get_direct_mem_ptr(this, &Cache::get_direct_mem_ptr);
+  hit_time_ = cyclesToTime(config.hit_cycles);
 }
 
 sc_core::sc_time Cache::cyclesToTime(std::uint64_t cycles) const {
@@ -65,7 +66,7 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
   const std::uint32_t offset = static_cast<std::uint32_t>(address % config_.line_bytes);
   const std::size_t set = line_number % sets_;
   const std::uint64_t tag = line_number / sets_;
-  delay += cyclesToTime(config_.hit_cycles);
+  delay += hit_time_;
 
   std::size_t index = lines_.size();
   for (std::size_t way = 0; way < config_.ways; ++way) {

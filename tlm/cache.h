@@ -86,6 +86,7 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   std::vector<Line> lines_;
   std::vector<unsigned char> data_;
   std::uint64_t use_clock_ = 0;
+  sc_core::sc_time hit_time_;  // hit_cycles, converted once
   PayloadPool pool_;
   CacheStats stats_;
 };
