@@ -75,6 +75,13 @@ struct RasterTriangle {
   bool covers(std::int32_t px, std::int32_t py) const {
     return !degenerate && edgeAt(0, px, py) > 0 && edgeAt(1, px, py) > 0 && edgeAt(2, px, py) > 0;
   }
+  // Coverage of any point (X, Y) in sub-pixel units, by the same rule as pixel centres.
+  bool coversPoint(std::int64_t px, std::int64_t py) const {
+    for (int i = 0; i < 3; ++i) {
+      if (edge_a[i] * px + edge_b[i] * py + edge_c[i] <= 0) return false;
+    }
+    return !degenerate;
+  }
 };
 
 // The tie-break rule: whether a pixel centre exactly on the directed edge (dx, dy) of a

@@ -64,32 +64,64 @@ struct TouchedTile {
   }
 };
 
-// Calls fn(const TouchedTile&) for every tile whose pixel-centre rectangle the triangle
-// may intersect (RectRowTest), with the triangle's coverage of it. Degenerate triangles are
-// visited too: they take part in Stage 1's tests. Each tile row only looks at the tiles
+// How the rectangle a tile is tested over relates to its pixels.
+enum class TileRect : std::uint8_t {
+  Own,                 // the tile's pixel centres
+  GrownToGroupCorner,  // plus the neighbouring pixel column and row toward the corner the
+                       // tile shares with the other three tiles of its 2x2 group
+};
+
+// The rectangle tile (tx, ty) is tested over: its pixels, or with GrownToGroupCorner one
+// pixel more toward its 2x2 group's shared corner (it may reach past the screen's edge).
+inline PixelRect testRect(const TileGrid& grid, std::int32_t tx, std::int32_t ty, TileRect kind) {
+  PixelRect r = grid.tileRect(tx, ty);
+  if (kind == TileRect::Own) return r;
+  if (tx % 2 == 0)
+    ++r.x1;
+  else
+    --r.x0;
+  if (ty % 2 == 0)
+    ++r.y1;
+  else
+    --r.y0;
+  return r;
+}
+
+// Calls fn(const TouchedTile&) for every tile whose test rectangle (pixel-centre rectangle,
+// grown with GrownToGroupCorner) the triangle may intersect (RectRowTest), with the
+// triangle's coverage of it; TouchedTile::rect is that test rectangle. Degenerate triangles
+// are visited too: they take part in Stage 1's tests. Each tile row only looks at the tiles
 // under the triangle's span there, and computes what its tiles share once.
-template <typename Fn>
+template <TileRect kRect = TileRect::Own, typename Fn>
 inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn&& fn) {
-  const PixelRect tiles = grid.tilesCovering(t.touch_bounds);
+  constexpr bool kGrown = kRect == TileRect::GrownToGroupCorner;
+  PixelRect tiles = grid.tilesCovering(t.touch_bounds);
+  if (kGrown) {
+    // A tile's grown rectangle reaches one pixel into its neighbours.
+    tiles = {std::max(0, tiles.x0 - 1), std::max(0, tiles.y0 - 1),
+             std::min(grid.tilesX(), tiles.x1 + 1), std::min(grid.tilesY(), tiles.y1 + 1)};
+  }
   const std::int32_t ts = grid.tileSize();
+  const std::int32_t grow = kGrown ? 1 : 0;
   const SlabExtents slabs(t);
   for (std::int32_t ty = tiles.y0; ty < tiles.y1; ++ty) {
-    const double slab_y0 = static_cast<double>(pixelCentre(ty * ts));
-    const double slab_y1 = static_cast<double>(pixelCentre(ty * ts + ts - 1));
+    const std::int32_t below = kGrown && ty % 2 == 1 ? 1 : 0, above = kGrown && ty % 2 == 0 ? 1 : 0;
+    const double slab_y0 = static_cast<double>(pixelCentre(ty * ts - below));
+    const double slab_y1 = static_cast<double>(pixelCentre(ty * ts + ts - 1 + above));
     double xmin, xmax;
     if (!slabs.extent(slab_y0, slab_y1, xmin, xmax)) continue;
-    // Tile tx spans centres [tx*ts, tx*ts + ts - 1] pixels.
+    // Tile tx spans centres [tx*ts, tx*ts + ts - 1] pixels (one more each way when grown).
     const double px_min = xmin / kSubpixelOne, px_max = xmax / kSubpixelOne;
     const std::int32_t tx0 = std::max<std::int32_t>(
-        tiles.x0, static_cast<std::int32_t>(std::floor((px_min - (ts - 1)) / ts)));
-    const std::int32_t tx1 =
-        std::min<std::int32_t>(tiles.x1 - 1, static_cast<std::int32_t>(std::floor(px_max / ts)));
+        tiles.x0, static_cast<std::int32_t>(std::floor((px_min - (ts - 1) - grow) / ts)));
+    const std::int32_t tx1 = std::min<std::int32_t>(
+        tiles.x1 - 1, static_cast<std::int32_t>(std::floor((px_max + grow) / ts)));
     if (tx0 > tx1) continue;
-    const PixelRect first = grid.tileRect(tx0, ty);
+    const PixelRect first = testRect(grid, tx0, ty, kRect);
     const RectRowTest row_test(t, first.y0, first.y1 - 1);
     const DepthRowBound depth_row = depthRowBound(t, first.y0, first.y1 - 1);
     for (std::int32_t tx = tx0; tx <= tx1; ++tx) {
-      const PixelRect rect = grid.tileRect(tx, ty);
+      const PixelRect rect = testRect(grid, tx, ty, kRect);
       const RectTest test = row_test.test(t, rect.x0, rect.x1 - 1);
       if (test.may_intersect)
         fn(TouchedTile{grid.tileIndex(tx, ty), rect, test.coverage, &depth_row});

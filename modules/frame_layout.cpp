@@ -16,13 +16,12 @@ std::uint32_t compressedDepthTileBytes(std::uint32_t tile_pixels, double compres
 }
 
 FrameLayout::FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers,
-                         std::uint64_t delay_stream_bytes)
+                         std::uint64_t delay_stream_bytes, bool shared_sample)
     : grid_(grid),
       tile_pixels_(static_cast<std::uint32_t>(grid.tileSize() * grid.tileSize())),
       blocks_x_((grid.width() + kClearBlockPixels - 1) / kClearBlockPixels),
       blocks_y_((grid.height() + kClearBlockPixels - 1) / kClearBlockPixels),
-      tiles_per_block_side_(kClearBlockPixels / grid.tileSize()),
-      tiles_per_block_(static_cast<std::uint32_t>(tiles_per_block_side_ * tiles_per_block_side_)) {
+      shared_sample_(shared_sample) {
   // Every buffer is sized for the screen rounded up to whole clear blocks, which holds
   // whole tiles of every supported size.
   mem::FrameMemoryLayout layout;
@@ -39,19 +38,25 @@ FrameLayout::FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers
   psv_buffer_bytes_ = map_.find("psv")->size / psv_buffers;
   ring_base_ = map_.find("delay_stream")->base;
   ring_bytes_ = delay_stream_bytes;
+  // Entries per clear block side: one per tile, or one per 2x2 group of tiles.
+  const std::int32_t tiles_per_block_side = kClearBlockPixels / grid.tileSize();
+  const std::int32_t tiles_per_entry_side = shared_sample ? 2 : 1;
+  const std::int32_t entries_per_block_side = tiles_per_block_side / tiles_per_entry_side;
+  entries_per_block_ = static_cast<std::uint32_t>(entries_per_block_side * entries_per_block_side);
   block_of_tile_.resize(grid.tileCount());
   entry_offset_.resize(grid.tileCount());
+  position_.resize(grid.tileCount());
   for (std::int32_t ty = 0; ty < grid.tilesY(); ++ty) {
     for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
       const std::int32_t tile = grid.tileIndex(tx, ty);
-      const std::int32_t block =
-          ty / tiles_per_block_side_ * blocks_x_ + tx / tiles_per_block_side_;
-      const std::int32_t local =
-          ty % tiles_per_block_side_ * tiles_per_block_side_ + tx % tiles_per_block_side_;
+      const std::int32_t block = ty / tiles_per_block_side * blocks_x_ + tx / tiles_per_block_side;
+      const std::int32_t ex = tx % tiles_per_block_side / tiles_per_entry_side;
+      const std::int32_t ey = ty % tiles_per_block_side / tiles_per_entry_side;
       block_of_tile_[tile] = block;
-      entry_offset_[tile] =
-          (static_cast<std::uint32_t>(block) * tiles_per_block_ + static_cast<std::uint32_t>(local)) *
-          kPsvEntryBytes;
+      entry_offset_[tile] = (static_cast<std::uint32_t>(block) * entries_per_block_ +
+                             static_cast<std::uint32_t>(ey * entries_per_block_side + ex)) *
+                            kPsvEntryBytes;
+      position_[tile] = shared_sample ? static_cast<std::uint8_t>(ty % 2 * 2 + tx % 2) : 0;
     }
   }
 }

@@ -1,7 +1,10 @@
 #pragma once
 // Where the units keep a frame's buffers in memory (docs/memory-map.md): depth and stencil
 // tile by tile, each tile's pixels row by row; the PSV buffers entry by entry in 32x32-pixel
-// clear blocks, so that clearing a block is one write; the delay-stream ring.
+// clear blocks, so that clearing a block is one write; the delay-stream ring. A PSV entry is
+// 2 bytes: a stencil and a flag byte. Per tile, or with the 2x2 shared sample point
+// (modules/shared_sample.h) per group of four tiles, whose flag byte holds each tile's
+// boundary and `first` bits.
 
 #include <cstdint>
 #include <vector>
@@ -13,8 +16,6 @@ namespace hsvsim::hw {
 
 inline constexpr std::int32_t kClearBlockPixels = 32;
 inline constexpr std::uint32_t kPsvEntryBytes = 2;  // stencil byte, flag byte
-inline constexpr std::uint8_t kPsvBoundaryBit = 0x1;
-inline constexpr std::uint8_t kPsvFirstBit = 0x2;
 
 // Bytes of one tile's depth in memory traffic: tile_pixels x 4 bytes less the share that
 // lossless Z compression saves (the paper assumes 50%).
@@ -33,8 +34,9 @@ void forEachTilePixel(const golden::TileGrid& grid, std::int32_t tile, Fn&& fn) 
 
 class FrameLayout {
  public:
+  // shared_sample: one PSV entry per 2x2 group of tiles (tile size 16 or less).
   FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers,
-              std::uint64_t delay_stream_bytes);
+              std::uint64_t delay_stream_bytes, bool shared_sample = false);
 
   const golden::TileGrid& grid() const { return grid_; }
   // The address map with every region served by router output 0.
@@ -51,14 +53,25 @@ class FrameLayout {
 
   std::int32_t clearBlockOf(std::int32_t tile) const { return block_of_tile_[tile]; }
   std::int32_t clearBlocks() const { return blocks_x_ * blocks_y_; }
-  std::uint32_t tilesPerBlock() const { return tiles_per_block_; }
+  bool sharedSample() const { return shared_sample_; }
+  // 0 bottom left, 1 bottom right, 2 top left, 3 top right in its 2x2 group; 0 without.
+  std::uint8_t groupPosition(std::int32_t tile) const { return position_[tile]; }
+  // A tile's bits in its entry's flag byte.
+  std::uint8_t boundaryBit(std::int32_t tile) const {
+    return static_cast<std::uint8_t>(1u << (2 * position_[tile]));
+  }
+  std::uint8_t firstBit(std::int32_t tile) const {
+    return static_cast<std::uint8_t>(2u << (2 * position_[tile]));
+  }
+  // The flag byte of a cleared entry: every tile's `first` bit set.
+  std::uint8_t clearedFlags() const { return shared_sample_ ? 0xaa : 0x02; }
   std::uint64_t psvEntry(std::uint32_t buffer, std::int32_t tile) const {
     return psvBuffer(buffer) + entry_offset_[tile];
   }
   std::uint64_t psvBlock(std::uint32_t buffer, std::int32_t block) const {
-    return psvBuffer(buffer) + std::uint64_t{tiles_per_block_} * kPsvEntryBytes * block;
+    return psvBuffer(buffer) + std::uint64_t{entries_per_block_} * kPsvEntryBytes * block;
   }
-  std::uint32_t psvBlockBytes() const { return tiles_per_block_ * kPsvEntryBytes; }
+  std::uint32_t psvBlockBytes() const { return entries_per_block_ * kPsvEntryBytes; }
 
   std::uint64_t ringBase() const { return ring_base_; }
   std::uint64_t ringBytes() const { return ring_bytes_; }
@@ -71,11 +84,13 @@ class FrameLayout {
   golden::TileGrid grid_;
   mem::MemoryMap map_;
   std::uint32_t tile_pixels_;
-  std::int32_t blocks_x_, blocks_y_, tiles_per_block_side_;
-  std::uint32_t tiles_per_block_;
+  std::int32_t blocks_x_, blocks_y_;
+  bool shared_sample_;
+  std::uint32_t entries_per_block_ = 0;
   std::uint64_t z_base_, stencil_base_, psv_base_, psv_buffer_bytes_, ring_base_, ring_bytes_;
-  std::vector<std::int32_t> block_of_tile_;   // by tile
+  std::vector<std::int32_t> block_of_tile_;  // by tile
   std::vector<std::uint32_t> entry_offset_;  // by tile, within a PSV buffer
+  std::vector<std::uint8_t> position_;       // by tile: 0..3 in its group, 0 without groups
 };
 
 }  // namespace hsvsim::hw

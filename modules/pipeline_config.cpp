@@ -9,6 +9,7 @@ namespace hsvsim::hw {
 namespace {
 
 using mem::config::checkKeys;
+using mem::config::readBool;
 using mem::config::readDouble;
 using mem::config::readUnsigned;
 using Json = nlohmann::json;
@@ -48,9 +49,10 @@ PipelineConfig loadPipelineConfig(const Json& document) {
     readDouble(*s, "z", "compression", c.z_compression);
   }
   if (const Json* s = section(document, "stage1")) {
-    checkKeys(*s, "stage1", {"tile_size", "tiles_per_clock"});
+    checkKeys(*s, "stage1", {"tile_size", "tiles_per_clock", "shared_sample"});
     readUnsigned(*s, "stage1", "tile_size", c.tile_size);
     readUnsigned(*s, "stage1", "tiles_per_clock", c.stage1_tiles_per_clock);
+    readBool(*s, "stage1", "shared_sample", c.shared_sample);
   }
   if (const Json* s = section(document, "stage2")) {
     checkKeys(*s, "stage2", {"tiles_per_clock", "pixels_per_clock", "smin_smax_bits"});
@@ -77,6 +79,9 @@ PipelineConfig loadPipelineConfig(const Json& document) {
   require(problems, golden::isSupportedTileSize(c.tile_size),
           "stage1.tile_size: must be 4, 8, 16 or 32");
   require(problems, c.stage1_tiles_per_clock >= 1, "stage1.tiles_per_clock: must be >= 1");
+  require(problems, !c.shared_sample || c.tile_size <= 16,
+          "stage1.shared_sample: needs a tile size of 16 or less (a 2x2 group within a 32x32 "
+          "clear block)");
   require(problems, c.stage2_tiles_per_clock >= 1, "stage2.tiles_per_clock: must be >= 1");
   require(problems, c.stage2_pixels_per_clock >= 1, "stage2.pixels_per_clock: must be >= 1");
   require(problems, c.smin_smax_bits == 8 || c.smin_smax_bits == 1,

@@ -26,6 +26,7 @@ struct PipelineConfig {
   // stage1.*
   std::uint32_t tile_size = 8;
   std::uint32_t stage1_tiles_per_clock = 1;
+  bool shared_sample = false;  // four tiles in a 2x2 group share one sample (Section 5.1)
   // stage2.*
   std::uint32_t stage2_tiles_per_clock = 1;
   std::uint32_t stage2_pixels_per_clock = 16;

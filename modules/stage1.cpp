@@ -10,6 +10,8 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
     : Unit(name, config, 3),
       layout_(layout),
       depth_bounds_(depth_bounds),
+      shared_(layout.sharedSample()),
+      groups_(layout.grid()),
       pool_(pool),
       stream_(stream),
       clear_bits_(layout.clearBlocks(), 0),
@@ -24,6 +26,7 @@ void Stage1::run() {
     switch (t.kind) {
       case TokenKind::FrameBegin:
         encoder_.reset();
+        if (shared_) groups_.setDepth(t.frame->tile_depth);
         send(*markers, t);
         break;
       case TokenKind::VolumeBegin:
@@ -72,8 +75,8 @@ void Stage1::beginVolume(const Token& t) {
   }
 }
 
-void Stage1::touch(std::int32_t tile, std::uint32_t buffer, golden::Counters& c) {
-  if (!touched_[tile]) {
+void Stage1::touch(std::int32_t tile, std::uint32_t buffer, bool classified, golden::Counters& c) {
+  if (classified && !touched_[tile]) {
     touched_[tile] = 1;
     touched_list_.push_back(tile);
   }
@@ -84,7 +87,9 @@ void Stage1::touch(std::int32_t tile, std::uint32_t buffer, golden::Counters& c)
   ++c.psv_clears;
   // Every entry of the block: stencil clear, not boundary, `first` set.
   std::vector<std::uint8_t> cleared(layout_.psvBlockBytes(), 0);
-  for (std::size_t i = 1; i < cleared.size(); i += kPsvEntryBytes) cleared[i] = kPsvFirstBit;
+  for (std::size_t i = 1; i < cleared.size(); i += kPsvEntryBytes) {
+    cleared[i] = layout_.clearedFlags();
+  }
   write(mem::TrafficClass::Psv, layout_.psvBlock(buffer, block), cleared.data(),
         layout_.psvBlockBytes());
 }
@@ -96,6 +101,7 @@ void Stage1::classifyTriangle(const Token& t) {
   golden::Counters& c = frame.counters;
   const float* zmin = frame.tile_depth.zmin.data();
   const float* zmax = frame.tile_depth.zmax.data();
+  const golden::DepthRelation counted = golden::countedRelation(pv.method);
   RingEntry entry;
   entry.volume = t.volume;
   entry.triangle = t.triangle;
@@ -104,38 +110,77 @@ void Stage1::classifyTriangle(const Token& t) {
        ++piece) {
     const golden::RasterTriangle& tri = pv.triangles[piece];
     const std::int8_t delta = golden::sampleDelta(tri, pv.method);
-    golden::forEachTouchedTile(frame.grid, tri, [&](const golden::TouchedTile& touched) {
+    auto visit = [&](const golden::TouchedTile& touched) {
       const std::int32_t tile = touched.index;
       ++c.triangle_tiles_visited;
       ++pairs;
-      if (depth_bounds_ && (zmax[tile] < pv.bounds.zmin || zmin[tile] > pv.bounds.zmax)) {
+      const bool rejected =
+          depth_bounds_ && (zmax[tile] < pv.bounds.zmin || zmin[tile] > pv.bounds.zmax);
+      // With a shared sample, the group's first tile counts at the shared corner for all
+      // four, whether or not its own pair is rejected by the depth bounds.
+      const std::int32_t group = shared_ ? groups_.groupOf(tile) : 0;
+      const bool counts_group = shared_ && layout_.groupPosition(tile) == 0;
+      if (rejected && !counts_group) {
         ++c.triangle_tiles_bounds_rejected;
         return;
       }
-      touch(tile, v.psv_buffer, c);
+      touch(tile, v.psv_buffer, !rejected, c);
       const std::uint64_t address = layout_.psvEntry(v.psv_buffer, tile);
       std::uint8_t e[kPsvEntryBytes];
       read(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+      bool changed = false;
+      bool corner_covered = false, corner_counted = false;
+      if (shared_ && groups_.complete(group)) {
+        corner_covered = tri.coversPoint(groups_.sampleX(group), groups_.sampleY(group));
+        if (corner_covered) {
+          const std::int32_t cx = groups_.cornerPixelX(group), cy = groups_.cornerPixelY(group);
+          corner_counted =
+              golden::classifyDepth(tri, golden::depthRowBound(tri, cy - 1, cy), cx - 1, cx,
+                                    groups_.zmin(group), groups_.zmax(group)) == counted;
+        }
+        if (counts_group && corner_counted) {
+          e[0] = static_cast<std::uint8_t>(e[0] + delta);
+          changed = true;
+        }
+      }
+      if (rejected) {
+        ++c.triangle_tiles_bounds_rejected;
+        if (changed) write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+        return;
+      }
       ++c.psv_reads;
       const golden::DepthRelation rel = touched.classify(tri, zmin[tile], zmax[tile]);
       entry.visits.push_back({piece, tile, touched.coverage, rel});
-      switch (golden::stage1Outcome(tri, touched.rect, pv.method, rel)) {
-        case golden::Stage1Outcome::Boundary:
-          if (!(e[1] & kPsvBoundaryBit)) {
-            e[1] = static_cast<std::uint8_t>(e[1] | kPsvBoundaryBit);
-            write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
-            ++c.psv_writes;
-          }
-          break;
-        case golden::Stage1Outcome::Sample:
+      bool boundary;
+      if (shared_) {
+        boundary = !groups_.complete(group) || rel == golden::DepthRelation::Straddles ||
+                   (rel == counted && tri.has_open_edge &&
+                    golden::openEdgeMayCrossRect(tri, touched.rect)) ||
+                   (corner_covered && (rel == counted) != corner_counted);
+      } else {
+        const golden::Stage1Outcome outcome =
+            golden::stage1Outcome(tri, touched.rect, pv.method, rel);
+        boundary = outcome == golden::Stage1Outcome::Boundary;
+        if (outcome == golden::Stage1Outcome::Sample) {
           e[0] = static_cast<std::uint8_t>(e[0] + delta);
-          write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
-          ++c.psv_writes;
-          break;
-        case golden::Stage1Outcome::None:
-          break;
+          changed = true;
+        }
       }
-    });
+      const std::uint8_t bit = layout_.boundaryBit(tile);
+      if (boundary && !(e[1] & bit)) {
+        e[1] = static_cast<std::uint8_t>(e[1] | bit);
+        changed = true;
+      }
+      if (changed) {
+        write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+        ++c.psv_writes;
+      }
+    };
+    if (shared_) {
+      golden::forEachTouchedTile<golden::TileRect::GrownToGroupCorner>(frame.grid, tri, visit);
+    } else {
+      golden::forEachTouchedTile(frame.grid, tri, visit);
+    }
   }
   pairs_ += pairs;
   spendThroughput(pairs, config_.stage1_tiles_per_clock);
@@ -154,7 +199,7 @@ void Stage1::endVolume(const Token& t) {
   for (std::int32_t tile : touched_list_) {
     std::uint8_t e[kPsvEntryBytes];
     memory.peek(layout_.psvEntry(t.volume->psv_buffer, tile), e, kPsvEntryBytes);
-    if (e[1] & kPsvBoundaryBit) {
+    if (e[1] & layout_.boundaryBit(tile)) {
       ++c.tiles_boundary;
       frame.result.tiles.boundary[tile] = 1;
     } else if (e[0] != golden::kStencilClear) {

@@ -5,7 +5,8 @@
 // classifier updates the tile's PSV entry through the PSV cache (boundary bit, sample-point
 // stencil); a 32x32-pixel block of entries is cleared on its first touch in a volume (clear
 // bits on chip). Each triangle then goes into the delay stream; BSV and ESV go to Stage 2
-// directly.
+// directly. With the 2x2 shared sample point (stage1.shared_sample) four tiles share one
+// entry and one sample point (modules/shared_sample.h).
 
 #include <systemc>
 
@@ -14,6 +15,7 @@
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
 #include "modules/psv_pool.h"
+#include "modules/shared_sample.h"
 #include "modules/unit.h"
 
 namespace hsvsim::hw {
@@ -32,11 +34,15 @@ class Stage1 : public Unit {
   void beginVolume(const Token& t);
   void classifyTriangle(const Token& t);
   void endVolume(const Token& t);
-  void touch(std::int32_t tile, std::uint32_t buffer, golden::Counters& c);
+  // Clears the tile's clear block on its first touch in the volume; classified: the tile
+  // is classified (not rejected by the depth bounds).
+  void touch(std::int32_t tile, std::uint32_t buffer, bool classified, golden::Counters& c);
   void pushToStream(RingEntry entry, const std::vector<std::uint8_t>& bytes);
 
   const FrameLayout& layout_;
   bool depth_bounds_;
+  bool shared_;                // the 2x2 shared sample point
+  SharedSampleGroups groups_;  // its groups' depth ranges, on chip
   PsvPool& pool_;
   DelayStream& stream_;
   golden::DelayStreamEncoder encoder_;

@@ -238,15 +238,15 @@ void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEnt
       std::uint8_t e[kPsvEntryBytes];
       read(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
       ++c.psv_reads;
-      if (e[1] & kPsvFirstBit) {
-        e[1] = static_cast<std::uint8_t>(e[1] & ~kPsvFirstBit);
+      if (e[1] & layout_.firstBit(tile)) {
+        e[1] = static_cast<std::uint8_t>(e[1] & ~layout_.firstBit(tile));
         write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
         ++c.psv_writes;
         hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear;
         if (hs.full_shadow[tile]) ++c.tiles_fs_skipped;
       }
       if (hs.full_shadow[tile]) continue;
-      const bool boundary = (e[1] & kPsvBoundaryBit) != 0;
+      const bool boundary = (e[1] & layout_.boundaryBit(tile)) != 0;
       if (!classified) {
         // Every tile is a boundary tile until the classification is complete.
         if (!forced_[tile]) {

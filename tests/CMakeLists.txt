@@ -83,3 +83,5 @@ hsvsim_add_systemc_test(stage1_test SOURCES modules/stage1_test.cpp LIBS hsvsim_
 hsvsim_add_systemc_test(stage2_test SOURCES modules/stage2_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(lighting_unit_test SOURCES modules/lighting_unit_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(pipeline_config_test SOURCES modules/pipeline_config_test.cpp LIBS hsvsim_modules)
+hsvsim_add_systemc_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp
+  LIBS hsvsim_pipeline_test_support TIMEOUT 300)

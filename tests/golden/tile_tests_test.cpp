@@ -116,5 +116,66 @@ TEST(TileTraversal, VisitsDegenerateTriangleBetweenPixelRows) {
             DepthRelation::Straddles);
 }
 
+// The traversal over rectangles grown toward the 2x2 group corner (the shared sample point
+// of Section 5.1) visits every tile whose grown rectangle holds a covered pixel centre or
+// whose group corner the triangle covers, and its depth relations hold over the grown
+// rectangle.
+TEST(TileTraversal, GrownRectanglesAreVisitedAndClassifiedConservatively) {
+  std::uint64_t corner_hits = 0;
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    const Frame f = test::randomFrame(seed, static_cast<std::uint32_t>(70 + seed % 37),
+                                      static_cast<std::uint32_t>(50 + seed % 29));
+    const FrameContext ctx(f);
+    const std::uint32_t ts = kSizes[seed % 3];  // 4, 8, 16
+    const TileGrid grid(f.width, f.height, ts);
+    const TileDepthRange range = computeTileDepthRange(ctx.depth, grid);
+    for (const PreparedVolume& v : ctx.volumes) {
+      for (const RasterTriangle& t : v.triangles) {
+        std::vector<std::uint8_t> visited(grid.tileCount(), 0);
+        forEachTouchedTile<TileRect::GrownToGroupCorner>(grid, t, [&](const TouchedTile& tt) {
+          visited[tt.index] = 1;
+          const DepthRelation rel = tt.classify(t, range.zmin[tt.index], range.zmax[tt.index]);
+          for (std::int32_t py = tt.rect.y0; py < tt.rect.y1; ++py) {
+            for (std::int32_t px = tt.rect.x0; px < tt.rect.x1; ++px) {
+              if (!t.covers(px, py)) continue;
+              const float z = t.depthAt(px, py);
+              if (rel == DepthRelation::Behind) {
+                ASSERT_GE(z, range.zmax[tt.index]);
+              }
+              if (rel == DepthRelation::InFront) {
+                ASSERT_LT(z, range.zmin[tt.index]);
+              }
+            }
+          }
+        });
+        for (std::int32_t ty = 0; ty < grid.tilesY(); ++ty) {
+          for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
+            // On screen only: beyond its edge lie only partial groups, which Stage 1 makes
+            // boundary tiles without sampling.
+            PixelRect r = testRect(grid, tx, ty, TileRect::GrownToGroupCorner);
+            r = {std::max(r.x0, 0), std::max(r.y0, 0), std::min(r.x1, grid.width()),
+                 std::min(r.y1, grid.height())};
+            bool touched = false;
+            for (std::int32_t py = r.y0; py < r.y1 && !touched; ++py) {
+              for (std::int32_t px = r.x0; px < r.x1 && !touched; ++px) touched = t.covers(px, py);
+            }
+            const bool complete = tx / 2 * 2 + 1 < grid.tilesX() && ty / 2 * 2 + 1 < grid.tilesY();
+            const std::int32_t cx = (tx / 2 * 2 + 1) * grid.tileSize();
+            const std::int32_t cy = (ty / 2 * 2 + 1) * grid.tileSize();
+            if (complete && t.coversPoint(pixelCentre(cx) - kSubpixelOne / 2,
+                                          pixelCentre(cy) - kSubpixelOne / 2)) {
+              touched = true;
+              ++corner_hits;
+            }
+            ASSERT_TRUE(!touched || visited[grid.tileIndex(tx, ty)])
+                << "seed " << seed << " tile " << tx << "," << ty;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(corner_hits, 1000u);
+}
+
 }  // namespace
 }  // namespace hsvsim::golden

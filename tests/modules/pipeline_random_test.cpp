@@ -37,6 +37,43 @@ TEST(PipelineRandom, AllAlgorithmsMatchGoldenBitForBit) {
   }
 }
 
+// The DRAM bytes of each class against the ideal counts (docs/accounting.md): the delay
+// stream carries exactly the encoded bytes; cache fills and write-backs of the other classes
+// never exceed the units' tile and entry accesses, and are there when those are.
+TEST(PipelineRandom, DramBytesAreConsistentWithTheIdealCounts) {
+  const auto frames = randomFrames();
+  hw::PipelineConfig config;
+  const testbench::TlmRun run = runAndCheckAgainstGolden(frames, config, true);
+  ASSERT_TRUE(run.completed) << run.failure;
+  const double tile_bytes = static_cast<double>(config.tile_size * config.tile_size);
+  const double line = config.memory.caches.at("psv").line_bytes;
+  for (const testbench::TlmAlgorithmRun& a : run.algorithms) {
+    const std::string key(golden::algorithmKey(a.algorithm));
+    golden::Counters total;
+    for (const testbench::TlmFrame& f : a.frames) total += f.counters;
+    EXPECT_EQ(dramBytes(a, mem::TrafficClass::DelayStream),
+              total.delay_stream_bytes_written + total.delay_stream_bytes_read)
+        << key;
+    const double read = statistic(run, key + ".stage2", "stencil_tiles_read");
+    const double written = statistic(run, key + ".stage2", "stencil_tiles_written");
+    EXPECT_GT(read, 0) << key;
+    EXPECT_LE(static_cast<double>(dramBytes(a, mem::TrafficClass::Stencil)),
+              (read + written) * tile_bytes)
+        << key;
+    EXPECT_LE(static_cast<double>(dramBytes(a, mem::TrafficClass::Depth)), read * tile_bytes * 2)
+        << key;
+    EXPECT_LE(static_cast<double>(dramBytes(a, mem::TrafficClass::Lighting)),
+              statistic(run, key + ".lighting", "stencil_tiles_read") * tile_bytes)
+        << key;
+    EXPECT_LE(dramBytes(a, mem::TrafficClass::Psv),
+              static_cast<double>(total.psv_reads + total.psv_writes + total.psv_clears) * line)
+        << key;
+    EXPECT_EQ(static_cast<double>(dramBytes(a, mem::TrafficClass::DepthPrepass)),
+              static_cast<double>(frames.size() * 20 * 16) * tile_bytes * 4 / 2)
+        << key << ": one compressed write per tile of the 160x128 frame";
+  }
+}
+
 TEST(PipelineRandom, TileSize4MatchesGolden) {
   hw::PipelineConfig config;
   config.tile_size = 4;

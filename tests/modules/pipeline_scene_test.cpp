@@ -15,6 +15,10 @@ struct SceneCase {
   std::uint32_t tile_size;
 };
 
+void PrintTo(const SceneCase& c, std::ostream* os) {
+  *os << c.scene << " at tile size " << c.tile_size;
+}
+
 class PipelineScene : public testing::TestWithParam<SceneCase> {};
 
 TEST_P(PipelineScene, AllAlgorithmsMatchGolden) {

@@ -64,8 +64,9 @@ void checkStage1(bool depth_bounds) {
       bench.debug.peek(bench.layout.psvEntry(volumes[v]->psv_buffer, tile), e, kPsvEntryBytes);
       const auto& g = pass.psvEntry(tile);
       EXPECT_EQ(e[0], g.stencil) << "volume " << v << " tile " << tile;
-      EXPECT_EQ((e[1] & kPsvBoundaryBit) != 0, g.boundary) << "volume " << v << " tile " << tile;
-      EXPECT_TRUE(e[1] & kPsvFirstBit);
+      EXPECT_EQ((e[1] & bench.layout.boundaryBit(tile)) != 0, g.boundary)
+          << "volume " << v << " tile " << tile;
+      EXPECT_TRUE(e[1] & bench.layout.firstBit(tile));
       ++compared;
     }
     pass.finishVolume(target);

@@ -35,7 +35,7 @@ class UnitBench : public sc_core::sc_module {
         from_unit("from_unit", 64),
         config(c),
         layout(golden::TileGrid(width, height, c.tile_size), c.memory.psv_buffers,
-               c.memory.delay_stream_bytes),
+               c.memory.delay_stream_bytes, c.shared_sample),
         memory("memory", config.memory, layout),
         debug("debug", 99, 1) {
     debug.socket.bind(memory.interconnect().target_socket);
