@@ -101,7 +101,9 @@ int runTlmCommand(const RunCommandOptions& o) {
   std::vector<AlgorithmVerdict> verdicts(o.algorithms.size());
   std::map<std::size_t, std::vector<golden::FrameResult>> pending_images;
   std::string output_error;
-  const bool compare_stencil = config.smin_smax_bits == 8;
+  // The 1-bit Smin / Smax encoding and the shared sample point keep the shadow mask exact but
+  // not the resolved stencil or the counters (docs/hardware.md).
+  const bool compare_stencil = config.smin_smax_bits == 8 && !config.shared_sample;
   auto index_of = [&](golden::Algorithm a) {
     return static_cast<std::size_t>(std::find(o.algorithms.begin(), o.algorithms.end(), a) -
                                     o.algorithms.begin());
@@ -154,7 +156,8 @@ int runTlmCommand(const RunCommandOptions& o) {
     return kExitOutput;
   }
 
-  TlmReportInput report{description, frames[0].width, frames[0].height, &config, &run, verdicts};
+  TlmReportInput report{description, frames[0].width, frames[0].height, &config,
+                        &run,        verdicts,        compare_stencil};
   bool exact = true;
   for (std::size_t i = 0; i < verdicts.size(); ++i) {
     const AlgorithmVerdict& v = verdicts[i];
@@ -171,8 +174,8 @@ int runTlmCommand(const RunCommandOptions& o) {
   if (o.check_only) {
     for (std::size_t i = 0; i < verdicts.size(); ++i) {
       std::cout << golden::algorithmLabel(run.algorithms[i].algorithm) << ": "
-                << (verdicts[i].exact() ? "bit-exact vs golden" : "MISMATCH vs golden") << " ("
-                << verdicts[i].frames_checked << " frames)\n";
+                << verdictText(verdicts[i], compare_stencil) << " (" << verdicts[i].frames_checked
+                << " frames)\n";
     }
     return exact ? kExitOk : kExitMismatch;
   }

@@ -99,6 +99,14 @@ std::string boundOf(const TlmReportInput& in, std::size_t index) {
   return std::string(kind) + " (" + shares + ")";
 }
 
+std::string verdictText(const AlgorithmVerdict& v, bool stencil_compared) {
+  if (!v.exact()) {
+    return "MISMATCH vs golden in " + std::to_string(v.frames_differing) + " of " +
+           std::to_string(v.frames_checked) + " frames";
+  }
+  return stencil_compared ? "bit-exact vs golden" : "shadow mask bit-exact vs golden";
+}
+
 std::string formatTlmReport(const TlmReportInput& in) {
   const TlmRun& run = *in.run;
   const hw::PipelineConfig& cfg = *in.config;
@@ -160,11 +168,7 @@ std::string formatTlmReport(const TlmReportInput& in) {
     const AlgorithmVerdict& v = in.verdicts[i];
     std::snprintf(line, sizeof line, "%-5s %s; bound by %s\n",
                   std::string(golden::algorithmLabel(run.algorithms[i].algorithm)).c_str(),
-                  v.exact() ? "bit-exact vs golden"
-                            : ("MISMATCH vs golden in " + std::to_string(v.frames_differing) +
-                               " of " + std::to_string(v.frames_checked) + " frames")
-                                  .c_str(),
-                  boundOf(in, i).c_str());
+                  verdictText(v, in.stencil_compared).c_str(), boundOf(in, i).c_str());
     out += line;
   }
   return out;

@@ -26,7 +26,12 @@ struct TlmReportInput {
   const hw::PipelineConfig* config = nullptr;
   const TlmRun* run = nullptr;
   std::vector<AlgorithmVerdict> verdicts;  // by run->algorithms index
+  bool stencil_compared = true;            // false: the verdicts are of the shadow mask alone
 };
+
+// "bit-exact vs golden", "shadow mask bit-exact vs golden" or "MISMATCH vs golden in n of m
+// frames".
+std::string verdictText(const AlgorithmVerdict& v, bool stencil_compared);
 
 std::string formatTlmReport(const TlmReportInput& in);
 std::string formatTlmCsv(const TlmReportInput& in);

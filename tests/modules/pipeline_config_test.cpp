@@ -39,6 +39,7 @@ TEST(PipelineConfig, EveryUnitKeyIsRead) {
   mem::applySetting(d, "lighting.tiles_per_clock=2");
   mem::applySetting(d, "lighting.pixels_per_clock=4");
   mem::applySetting(d, "cache.z.ways=8");
+  mem::applySetting(d, "stage1.shared_sample=true");
   const PipelineConfig c = loadPipelineConfig(d);
   EXPECT_DOUBLE_EQ(c.clock_mhz, 500);
   EXPECT_EQ(c.fifo_depth, 4u);
@@ -49,6 +50,7 @@ TEST(PipelineConfig, EveryUnitKeyIsRead) {
   EXPECT_DOUBLE_EQ(c.z_compression, 0.25);
   EXPECT_EQ(c.tile_size, 16u);
   EXPECT_EQ(c.stage1_tiles_per_clock, 2u);
+  EXPECT_TRUE(c.shared_sample);
   EXPECT_EQ(c.stage2_tiles_per_clock, 4u);
   EXPECT_EQ(c.stage2_pixels_per_clock, 32u);
   EXPECT_EQ(c.smin_smax_bits, 1u);
@@ -73,7 +75,23 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
       {"pipeline.speed=1", "pipeline.speed: unknown key"},
       {"stage9.x=1", "configuration.stage9: unknown key"},
       {"memory_map.psv_buffers=0", "memory_map.psv_buffers: must be 1..1024"},
+      {"stage1.shared_sample=1", "stage1.shared_sample: expected true or false"},
   };
+  json big_tiles;
+  mem::applySetting(big_tiles, "stage1.tile_size=32");
+  mem::applySetting(big_tiles, "stage1.shared_sample=true");
+  EXPECT_THROW(
+      {
+        try {
+          loadPipelineConfig(big_tiles);
+        } catch (const mem::ConfigError& e) {
+          EXPECT_NE(std::string(e.what()).find("stage1.shared_sample: needs a tile size of 16"),
+                    std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      mem::ConfigError);
   for (const auto& c : cases) {
     json d;
     mem::applySetting(d, c.setting);
