@@ -4,9 +4,10 @@
 
 namespace hsvsim::hw {
 
-void readDepthBuffer(MemoryPort& port, const FrameLayout& layout, golden::DepthBuffer& out) {
+void readDepthBuffer(MemoryPort& port, const FrameLayout& layout, golden::DepthBuffer& out,
+                     std::vector<float>& tiled) {
   const golden::TileGrid& grid = layout.grid();
-  std::vector<float> tiled(std::size_t{layout.tilePixels()} * grid.tileCount());
+  tiled.resize(std::size_t{layout.tilePixels()} * grid.tileCount());
   port.peek(layout.depthRegion(), tiled.data(),
             static_cast<std::uint32_t>(tiled.size() * sizeof(float)));
   for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {

@@ -3,12 +3,16 @@
 // the values the per-pixel depth tests of Stage 2 and the lighting pass use. Their timed
 // Z traffic is issued per tile at the compressed size (docs/hardware.md).
 
+#include <vector>
+
 #include "golden/depth_buffer.h"
 #include "modules/frame_layout.h"
 #include "modules/memory_port.h"
 
 namespace hsvsim::hw {
 
-void readDepthBuffer(MemoryPort& port, const FrameLayout& layout, golden::DepthBuffer& out);
+// scratch holds the tiled values between calls, so that a frame allocates nothing.
+void readDepthBuffer(MemoryPort& port, const FrameLayout& layout, golden::DepthBuffer& out,
+                     std::vector<float>& scratch);
 
 }  // namespace hsvsim::hw

@@ -12,7 +12,9 @@ LightingUnit::LightingUnit(const sc_core::sc_module_name& name, const PipelineCo
       layout_(layout),
       algorithm_(algorithm),
       end_of_frame_(std::move(end_of_frame)),
-      tile_bytes_(layout.tilePixels()) {
+      tile_bytes_(layout.tilePixels()),
+      depth_(static_cast<std::uint32_t>(layout.grid().width()),
+             static_cast<std::uint32_t>(layout.grid().height())) {
   SC_HAS_PROCESS(LightingUnit);
   SC_THREAD(run);
 }
@@ -43,8 +45,8 @@ void LightingUnit::lightingPass(FrameWork& frame) {
   r.height = frame.frame->height;
   r.stencil = golden::StencilBuffer(r.width, r.height);
   r.shadow_mask.assign(std::size_t{r.width} * r.height, 0);
-  golden::DepthBuffer depth(r.width, r.height);
-  readDepthBuffer(memory, layout_, depth);
+  readDepthBuffer(memory, layout_, depth_, depth_scratch_);
+  const golden::DepthBuffer& depth = depth_;
   const bool hierarchical = golden::isHierarchical(algorithm_);
   std::uint64_t covered_total = 0;
   for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {

@@ -11,6 +11,7 @@
 #include <systemc>
 
 #include "golden/algorithm.h"
+#include "golden/depth_buffer.h"
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
 #include "modules/unit.h"
@@ -36,6 +37,8 @@ class LightingUnit : public Unit {
   golden::Algorithm algorithm_;
   std::function<void(sc_core::sc_time&)> end_of_frame_;
   std::vector<std::uint8_t> tile_bytes_;
+  golden::DepthBuffer depth_;  // read from memory per frame
+  std::vector<float> depth_scratch_;
   std::uint64_t tiles_read_ = 0, tiles_uniform_ = 0;
 };
 

@@ -12,6 +12,7 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
       depth_bounds_(depth_bounds),
       shared_(layout.sharedSample()),
       groups_(layout.grid()),
+      psv_row_(layout.psvRowBytes()),
       pool_(pool),
       stream_(stream),
       clear_bits_(layout.clearBlocks(), 0),
@@ -94,6 +95,23 @@ void Stage1::touch(std::int32_t tile, std::uint32_t buffer, bool classified, gol
         layout_.psvBlockBytes());
 }
 
+std::uint8_t* Stage1::psvEntry(std::uint64_t address) {
+  return psv_row_.entry(
+      address,
+      [&](std::uint64_t a, std::uint8_t* d, std::uint32_t n) {
+        read(mem::TrafficClass::Psv, a, d, n);
+      },
+      [&](std::uint64_t a, const std::uint8_t* d, std::uint32_t n) {
+        write(mem::TrafficClass::Psv, a, d, n);
+      });
+}
+
+void Stage1::flushPsvRow() {
+  psv_row_.flush([&](std::uint64_t a, const std::uint8_t* d, std::uint32_t n) {
+    write(mem::TrafficClass::Psv, a, d, n);
+  });
+}
+
 void Stage1::classifyTriangle(const Token& t) {
   FrameWork& frame = *t.frame;
   VolumeWork& v = *t.volume;
@@ -125,9 +143,7 @@ void Stage1::classifyTriangle(const Token& t) {
         return;
       }
       touch(tile, v.psv_buffer, !rejected, c);
-      const std::uint64_t address = layout_.psvEntry(v.psv_buffer, tile);
-      std::uint8_t e[kPsvEntryBytes];
-      read(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+      std::uint8_t* e = psvEntry(layout_.psvEntry(v.psv_buffer, tile));
       bool changed = false;
       bool corner_covered = false, corner_counted = false;
       if (shared_ && groups_.complete(group)) {
@@ -145,7 +161,7 @@ void Stage1::classifyTriangle(const Token& t) {
       }
       if (rejected) {
         ++c.triangle_tiles_bounds_rejected;
-        if (changed) write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+        if (changed) psv_row_.markChanged();
         return;
       }
       ++c.psv_reads;
@@ -172,7 +188,7 @@ void Stage1::classifyTriangle(const Token& t) {
         changed = true;
       }
       if (changed) {
-        write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+        psv_row_.markChanged();
         ++c.psv_writes;
       }
     };
@@ -182,6 +198,7 @@ void Stage1::classifyTriangle(const Token& t) {
       golden::forEachTouchedTile(frame.grid, tri, visit);
     }
   }
+  flushPsvRow();
   pairs_ += pairs;
   spendThroughput(pairs, config_.stage1_tiles_per_clock);
   bytes_.clear();

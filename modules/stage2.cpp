@@ -26,7 +26,8 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
       selection_(layout.grid().tilesX(), layout.grid().tilesY(), layout.grid().tileSize()),
       tile_bytes_(layout.tilePixels()),
       depth_bytes_(depth_tile_bytes_),
-      forced_(layout.grid().tileCount(), 0) {
+      forced_(layout.grid().tileCount(), 0),
+      psv_row_(layout.psvRowBytes()) {
   SC_HAS_PROCESS(Stage2);
   SC_THREAD(run);
 }
@@ -62,9 +63,9 @@ void Stage2::run() {
 
 void Stage2::beginFrame(FrameWork& frame) {
   // Fast stencil clear (no memory traffic, as the clear bits of real stencil buffers).
-  const std::vector<std::uint8_t> zeros(layout_.stencilBytes(), golden::kStencilClear);
-  memory.poke(layout_.stencilRegion(), zeros.data(), static_cast<std::uint32_t>(zeros.size()));
-  readDepthBuffer(memory, layout_, depth_);
+  clear_.assign(layout_.stencilBytes(), golden::kStencilClear);
+  memory.poke(layout_.stencilRegion(), clear_.data(), static_cast<std::uint32_t>(clear_.size()));
+  readDepthBuffer(memory, layout_, depth_, depth_scratch_);
   decoder_.reset();
   (void)frame;
 }
@@ -226,6 +227,9 @@ void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEnt
   golden::HierarchicalStencil& hs = frame.hstencil;
   const std::int32_t tiles_x = frame.grid.tilesX();
   if (!classified) pairs_before_classification_ += entry.visits.size();
+  const auto writePsv = [&](std::uint64_t a, const std::uint8_t* d, std::uint32_t n) {
+    write(mem::TrafficClass::Psv, a, d, n);
+  };
   // Visits come grouped by set-up triangle, in order.
   for (std::size_t begin = 0; begin < entry.visits.size();) {
     const std::uint32_t piece = entry.visits[begin].piece;
@@ -234,13 +238,16 @@ void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEnt
     for (; end < entry.visits.size() && entry.visits[end].piece == piece; ++end) {
       const PairVisit& visit = entry.visits[end];
       const std::int32_t tile = visit.tile;
-      const std::uint64_t address = layout_.psvEntry(v.psv_buffer, tile);
-      std::uint8_t e[kPsvEntryBytes];
-      read(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+      std::uint8_t* e = psv_row_.entry(
+          layout_.psvEntry(v.psv_buffer, tile),
+          [&](std::uint64_t a, std::uint8_t* d, std::uint32_t n) {
+            read(mem::TrafficClass::Psv, a, d, n);
+          },
+          writePsv);
       ++c.psv_reads;
       if (e[1] & layout_.firstBit(tile)) {
         e[1] = static_cast<std::uint8_t>(e[1] & ~layout_.firstBit(tile));
-        write(mem::TrafficClass::Psv, address, e, kPsvEntryBytes);
+        psv_row_.markChanged();
         ++c.psv_writes;
         hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear;
         if (hs.full_shadow[tile]) ++c.tiles_fs_skipped;
@@ -273,6 +280,8 @@ void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEnt
         selection_.select(tile % tiles_x, tile / tiles_x);
       }
     }
+    // Written back before anything can wait, so that Stage 1 never sees a stale entry.
+    psv_row_.flush(writePsv);
     spendThroughput(end - begin, config_.stage2_tiles_per_clock);
     pairs_ += end - begin;
     rasterizeSelected(frame, pv.triangles[piece], pv);

@@ -20,6 +20,7 @@
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
 #include "modules/psv_pool.h"
+#include "modules/psv_row_buffer.h"
 #include "modules/unit.h"
 
 namespace hsvsim::hw {
@@ -62,9 +63,12 @@ class Stage2 : public Unit {
   golden::TileSelection selection_;
   std::vector<std::uint8_t> tile_bytes_, staged_;  // one tile; the staged tiles as read
   std::vector<std::uint8_t> depth_bytes_;
+  std::vector<std::uint8_t> clear_;  // a cleared stencil buffer, for the fast clear
+  std::vector<float> depth_scratch_;
   std::vector<std::uint8_t> forced_;  // tiles rasterized per pixel before classification ended
   std::vector<std::int32_t> forced_list_;
   golden::DelayStreamDecoder decoder_;
+  PsvRowBuffer psv_row_;
   std::vector<std::uint8_t> ring_bytes_;
   std::uint64_t volumes_overflowed_ = 0, pairs_before_classification_ = 0;
   std::uint64_t tiles_read_ = 0, tiles_written_ = 0, pairs_ = 0;

@@ -36,6 +36,8 @@ Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config)
   target_socket.register_transport_dbg(this, &Cache::transport_dbg);
   target_socket.register_get_direct_mem_ptr(this, &Cache::get_direct_mem_ptr);
   hit_time_ = cyclesToTime(config.hit_cycles);
+  while ((1u << line_shift_) < config.line_bytes) ++line_shift_;
+  while ((1u << set_shift_) < sets_) ++set_shift_;
 }
 
 sc_core::sc_time Cache::cyclesToTime(std::uint64_t cycles) const {
@@ -62,10 +64,11 @@ bool Cache::memoryTransfer(bool write, std::uint64_t address, unsigned char* dat
 bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t length, bool write,
                        TrafficClass traffic, sc_core::sc_time& delay,
                        ::tlm::tlm_response_status& status) {
-  const std::uint64_t line_number = address / config_.line_bytes;
-  const std::uint32_t offset = static_cast<std::uint32_t>(address % config_.line_bytes);
-  const std::size_t set = line_number % sets_;
-  const std::uint64_t tag = line_number / sets_;
+  // Line size and set count are powers of two (validate): shifts and masks, not divisions.
+  const std::uint64_t line_number = address >> line_shift_;
+  const std::uint32_t offset = static_cast<std::uint32_t>(address & (config_.line_bytes - 1));
+  const std::size_t set = static_cast<std::size_t>(line_number & (sets_ - 1));
+  const std::uint64_t tag = line_number >> set_shift_;
   delay += hit_time_;
 
   std::size_t index = lines_.size();
@@ -147,7 +150,7 @@ void Cache::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) 
   ::tlm::tlm_response_status status = ::tlm::TLM_OK_RESPONSE;
   while (remaining > 0) {
     const std::uint32_t in_line =
-        config_.line_bytes - static_cast<std::uint32_t>(address % config_.line_bytes);
+        config_.line_bytes - static_cast<std::uint32_t>(address & (config_.line_bytes - 1));
     const std::uint32_t n = std::min(remaining, in_line);
     if (!accessLine(address, data, n, write, traffic, delay, status)) {
       p.set_response_status(status);

@@ -86,7 +86,8 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   std::vector<Line> lines_;
   std::vector<unsigned char> data_;
   std::uint64_t use_clock_ = 0;
-  sc_core::sc_time hit_time_;  // hit_cycles, converted once
+  sc_core::sc_time hit_time_;                     // hit_cycles, converted once
+  std::uint32_t line_shift_ = 0, set_shift_ = 0;  // log2 of line_bytes and of sets_
   PayloadPool pool_;
   CacheStats stats_;
 };

@@ -5,15 +5,24 @@
 
 namespace hsvsim::mem {
 
+unsigned char* SparseMemory::findPage(std::uint64_t page_index) const {
+  if (page_index == last_index_) return last_page_;
+  const auto it = pages_.find(page_index);
+  if (it == pages_.end()) return nullptr;
+  last_index_ = page_index;
+  last_page_ = it->second.get();
+  return last_page_;
+}
+
 void SparseMemory::read(std::uint64_t address, unsigned char* out, std::uint64_t bytes) const {
   while (bytes > 0) {
     const std::uint64_t offset = address % kPageBytes;
     const std::uint64_t n = std::min(bytes, kPageBytes - offset);
-    const auto it = pages_.find(address / kPageBytes);
-    if (it == pages_.end()) {
+    const unsigned char* p = findPage(address / kPageBytes);
+    if (!p) {
       std::memset(out, 0, n);
     } else {
-      std::memcpy(out, it->second.get() + offset, n);
+      std::memcpy(out, p + offset, n);
     }
     address += n;
     out += n;
@@ -22,6 +31,7 @@ void SparseMemory::read(std::uint64_t address, unsigned char* out, std::uint64_t
 }
 
 unsigned char* SparseMemory::page(std::uint64_t address) {
+  if (unsigned char* p = findPage(address / kPageBytes)) return p;
   auto& p = pages_[address / kPageBytes];
   if (!p) p = std::make_unique<unsigned char[]>(kPageBytes);  // value-initialized: zero
   return p.get();

@@ -23,8 +23,13 @@ class SparseMemory {
   std::size_t pagesAllocated() const { return pages_.size(); }
 
  private:
+  // The page of the last access: most accesses land in the same page as the one before.
+  unsigned char* findPage(std::uint64_t page_index) const;
+
   std::uint64_t capacity_;
   std::unordered_map<std::uint64_t, std::unique_ptr<unsigned char[]>> pages_;
+  mutable std::uint64_t last_index_ = ~std::uint64_t{0};
+  mutable unsigned char* last_page_ = nullptr;
 };
 
 }  // namespace hsvsim::mem

@@ -32,7 +32,8 @@ TEST(ZUnit, DepthAndTileRangesMatchGoldenInMemoryAndOnChip) {
   EXPECT_EQ(bench.received[1].kind, TokenKind::FrameEnd);
   const golden::DepthBuffer expected = golden::renderDepthPrepass(frame);
   golden::DepthBuffer actual(frame.width, frame.height);
-  readDepthBuffer(bench.debug, bench.layout, actual);
+  std::vector<float> scratch;
+  readDepthBuffer(bench.debug, bench.layout, actual, scratch);
   EXPECT_EQ(actual.data(), expected.data());
   const golden::TileDepthRange range = golden::computeTileDepthRange(expected, work->grid);
   EXPECT_EQ(work->tile_depth.zmin, range.zmin);
