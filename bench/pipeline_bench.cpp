@@ -61,19 +61,21 @@ int sc_main(int argc, char** argv) {
     std::fprintf(stderr, "the model stopped: %s\n", run.failure.c_str());
     return 1;
   }
-  std::uint64_t pixels = 0;
+  std::uint64_t pixels = 0, overflows = 0;
   double simulated_s = 0;
   for (const testbench::TlmFrame& f : run.algorithms[0].frames) {
     pixels += f.counters.shadow_pixels_processed;
+    overflows += f.volumes_overflowed;
     simulated_s += (f.times.lighting_end - f.times.begin).to_seconds();
   }
   std::printf(
       "scene %s, %s, frames %u..%u at %ux%u: golden %.3f s, TLM %.3f s, TLM / golden %.2f; "
       "%.1f M simulated shadow-pass pixels per second; simulated %.3f ms per frame; pixels "
-      "%s golden\n",
+      "%s golden (%llu delay-stream overflows)\n",
       argv[1], argv[2], first, last, frames[0].width, frames[0].height, golden_s, tlm_s,
       tlm_s / golden_s, static_cast<double>(pixels) / tlm_s / 1e6,
       simulated_s * 1e3 / static_cast<double>(frames.size()),
-      pixels == golden_pixels ? "equal to" : "differ from");
+      pixels == golden_pixels ? "equal to" : "differ from",
+      static_cast<unsigned long long>(overflows));
   return 0;
 }
