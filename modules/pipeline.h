@@ -41,6 +41,8 @@ class Pipeline : public sc_core::sc_module {
   const PsvPool& psvPool() const { return pool_; }
   // The units in pipeline order (Stage 1 only for H and H+DB).
   std::vector<const Unit*> units() const;
+  const Stage1* stage1() const { return stage1_.get(); }  // null for BF and DB
+  const Stage2& stage2() const { return stage2_; }
 
  private:
   golden::Algorithm algorithm_;

@@ -14,12 +14,14 @@ std::uint32_t PsvPool::lock() {
   const std::uint32_t b = free_.back();
   free_.pop_back();
   ++locks_;
+  ++locked_;
   max_locked_ = std::max(max_locked_, locked());
   return b;
 }
 
 void PsvPool::release(std::uint32_t buffer) {
   free_.push_back(buffer);
+  --locked_;
   std::sort(free_.rbegin(), free_.rend());
   released_.notify(sc_core::SC_ZERO_TIME);
 }

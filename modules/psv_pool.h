@@ -23,7 +23,8 @@ class PsvPool : public sc_core::sc_object, public mem::StatisticsSource {
   void countStall() { ++stalls_; }
 
   std::uint32_t buffers() const { return buffers_; }
-  std::uint32_t locked() const { return buffers_ - static_cast<std::uint32_t>(free_.size()); }
+  std::uint32_t locked() const { return locked_; }
+  const std::uint32_t& lockedCount() const { return locked_; }  // for waveforms
   std::vector<mem::Statistic> statistics() const override;
   const char* kind() const override { return "hsvsim_psv_pool"; }
 
@@ -32,7 +33,7 @@ class PsvPool : public sc_core::sc_object, public mem::StatisticsSource {
   std::vector<std::uint32_t> free_;  // lowest index on top
   sc_core::sc_event released_;
   std::uint64_t locks_ = 0, stalls_ = 0;
-  std::uint32_t max_locked_ = 0;
+  std::uint32_t max_locked_ = 0, locked_ = 0;
 };
 
 }  // namespace hsvsim::hw

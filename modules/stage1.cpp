@@ -65,6 +65,7 @@ void Stage1::beginVolume(const Token& t) {
     stallUntil(pool_.released(), "a free PSV buffer", [&] { return pool_.available(); });
   }
   t.volume->psv_buffer = pool_.lock();
+  volume_ = static_cast<int>(t.volume->prepared.id);
   send(*markers, t);
   bytes_.clear();
   if (encoder_.encodeVolumeStart(t.volume->prepared.method, &bytes_) > 0) {
@@ -218,11 +219,14 @@ void Stage1::endVolume(const Token& t) {
     memory.peek(layout_.psvEntry(t.volume->psv_buffer, tile), e, kPsvEntryBytes);
     if (e[1] & layout_.boundaryBit(tile)) {
       ++c.tiles_boundary;
+      ++tiles_boundary_;
       frame.result.tiles.boundary[tile] = 1;
     } else if (e[0] != golden::kStencilClear) {
       ++c.tiles_shadow;
+      ++tiles_shadow_;
     } else {
       ++c.tiles_lit;
+      ++tiles_lit_;
     }
     if (e[0] != golden::kStencilClear) frame.result.tiles.lowres_shadow[tile] = 1;
     touched_[tile] = 0;
@@ -232,6 +236,7 @@ void Stage1::endVolume(const Token& t) {
   cleared_blocks_.clear();
   sync();
   t.volume->classified = true;
+  volume_ = -1;
   stream_.notifyClassified();
   send(*markers, t);
 }

@@ -30,6 +30,13 @@ class Stage1 : public Unit {
          const FrameLayout& layout, bool depth_bounds, PsvPool& pool, DelayStream& stream);
   std::vector<mem::Statistic> statistics() const override;
 
+  // For waveforms: the volume being classified (-1 between volumes) and the (volume, tile)
+  // pairs classified so far, by outcome.
+  const int& currentVolume() const { return volume_; }
+  const std::uint64_t& tilesBoundary() const { return tiles_boundary_; }
+  const std::uint64_t& tilesLit() const { return tiles_lit_; }
+  const std::uint64_t& tilesShadow() const { return tiles_shadow_; }
+
  private:
   void run();
   void beginVolume(const Token& t);
@@ -58,6 +65,8 @@ class Stage1 : public Unit {
   std::vector<std::int32_t> touched_list_;
   std::vector<std::uint8_t> bytes_;
   std::uint64_t pairs_ = 0, psv_stall_volumes_ = 0, stream_waits_ = 0;
+  int volume_ = -1;
+  std::uint64_t tiles_boundary_ = 0, tiles_lit_ = 0, tiles_shadow_ = 0;
 };
 
 }  // namespace hsvsim::hw

@@ -40,6 +40,7 @@ void Stage2::run() {
         beginFrame(*t.frame);
         break;
       case TokenKind::VolumeBegin:
+        volume_ = static_cast<int>(t.volume->prepared.id);
         if (golden::isHierarchical(algorithm_)) delayedVolume(t);
         break;
       case TokenKind::Triangle:
@@ -250,7 +251,10 @@ void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEnt
         psv_row_.markChanged();
         ++c.psv_writes;
         hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear;
-        if (hs.full_shadow[tile]) ++c.tiles_fs_skipped;
+        if (hs.full_shadow[tile]) {
+          ++c.tiles_fs_skipped;
+          ++fs_skipped_;
+        }
       }
       if (hs.full_shadow[tile]) continue;
       const bool boundary = (e[1] & layout_.boundaryBit(tile)) != 0;
@@ -291,6 +295,7 @@ void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEnt
 }
 
 void Stage2::endVolume(const Token& t) {
+  volume_ = -1;
   if (!golden::isHierarchical(algorithm_)) return;
   for (std::int32_t tile : forced_list_) forced_[tile] = 0;
   forced_list_.clear();

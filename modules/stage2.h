@@ -36,6 +36,10 @@ class Stage2 : public Unit {
          DelayStream* stream);
   std::vector<mem::Statistic> statistics() const override;
 
+  // For waveforms: the volume being rasterized (-1 between volumes), tiles skipped by FS.
+  const int& currentVolume() const { return volume_; }
+  const std::uint64_t& tilesFsSkipped() const { return fs_skipped_; }
+
  private:
   void run();
   void beginFrame(FrameWork& frame);
@@ -71,7 +75,8 @@ class Stage2 : public Unit {
   PsvRowBuffer psv_row_;
   std::vector<std::uint8_t> ring_bytes_;
   std::uint64_t volumes_overflowed_ = 0, pairs_before_classification_ = 0;
-  std::uint64_t tiles_read_ = 0, tiles_written_ = 0, pairs_ = 0;
+  std::uint64_t tiles_read_ = 0, tiles_written_ = 0, pairs_ = 0, fs_skipped_ = 0;
+  int volume_ = -1;
 };
 
 }  // namespace hsvsim::hw

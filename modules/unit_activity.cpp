@@ -27,6 +27,7 @@ const std::vector<UnitActivity*>& UnitActivity::all() {
 
 void UnitActivity::block(UnitState state, const std::string& reason) {
   state_ = state;
+  state_code_ = static_cast<unsigned char>(state);
   reason_ = reason;
   blocked_since_ = sc_core::sc_time_stamp();
 }
@@ -35,6 +36,7 @@ void UnitActivity::resume() {
   const sc_core::sc_time waited = sc_core::sc_time_stamp() - blocked_since_;
   (state_ == UnitState::Stalled ? stalled_ : idle_) += waited;
   state_ = UnitState::Busy;
+  state_code_ = static_cast<unsigned char>(UnitState::Busy);
   reason_.clear();
   ++progress_;
 }

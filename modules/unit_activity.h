@@ -29,6 +29,8 @@ class UnitActivity {
 
   const std::string& unit() const { return unit_; }
   UnitState state() const { return state_; }
+  // The state as a number for waveforms: 0 idle, 1 busy, 2 stalled.
+  const unsigned char& stateCode() const { return state_code_; }
   const std::string& blockedOn() const { return reason_; }
   bool blocked() const { return !reason_.empty(); }
   std::uint64_t progress() const { return progress_; }
@@ -44,6 +46,7 @@ class UnitActivity {
  private:
   std::string unit_;
   UnitState state_ = UnitState::Idle;
+  unsigned char state_code_ = 0;
   std::string reason_;
   sc_core::sc_time blocked_since_;
   sc_core::sc_time idle_, stalled_, compute_, memory_;

@@ -17,7 +17,8 @@ add_library(hsvsim_tlm_run
   scoreboard.cpp
   stimulus_driver.cpp
   tlm_report.cpp
-  tlm_run.cpp)
+  tlm_run.cpp
+  wave_trace.cpp)
 target_link_libraries(hsvsim_tlm_run PUBLIC hsvsim_modules hsvsim_report)
 
 # main() comes from SystemC's library and calls sc_main in main.cpp.

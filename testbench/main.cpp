@@ -134,6 +134,9 @@ int runCommandLine(int argc, char** argv) {
   run_cmd->add_option("--algorithm", run_algorithm_keys, "bf, db, h, hdb or all")->delimiter(',');
   run_cmd->add_option("--out", run.out_dir, "Output directory");
   run_cmd->add_flag("--no-images", run_no_images, "Write no per-frame images");
+  run_cmd->add_option("--vcd", run.vcd, "Write waveforms of the pipelines to this VCD file");
+  run_cmd->add_option("--vcd-window", run.vcd_window,
+                      "Bound the VCD to simulated times T0..T1 (e.g. 0..2ms)");
 
   hsvsim::testbench::RunCommandOptions check;
   check.check_only = true;
@@ -172,7 +175,8 @@ int runCommandLine(int argc, char** argv) {
     if (!parseAlgorithms(check_algorithm_keys, check.algorithms)) return kExitUsage;
     return hsvsim::testbench::runTlmCommand(check);
   }
-  // `run`, and with no subcommand the default scene through every algorithm.
+  // `run`, and with no subcommand the default scene through every algorithm, with waves.
+  if (!*run_cmd) run.vcd = "waves/hsvsim.vcd";
   if (!parseAlgorithms(run_algorithm_keys, run.algorithms)) return kExitUsage;
   run.images = !run_no_images;
   if (!checkInput(run.input, run_frames)) return kExitUsage;

@@ -1,6 +1,8 @@
 #include "testbench/run_command.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -68,6 +70,20 @@ int runTlmCommand(const RunCommandOptions& o) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
   }
+  WaveOptions waves;
+  waves.vcd = o.vcd;
+  if (!o.vcd_window.empty()) {
+    if (o.vcd.empty()) {
+      std::cerr << "hsvsim: --vcd-window needs --vcd\n";
+      return kExitUsage;
+    }
+    try {
+      waves.window = parseTimeWindow(o.vcd_window);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "hsvsim: " << e.what() << "\n";
+      return kExitUsage;
+    }
+  }
   // Every input is read before any output is made.
   std::vector<golden::Frame> frames;
   std::string description;
@@ -86,6 +102,22 @@ int runTlmCommand(const RunCommandOptions& o) {
   if (frames.empty()) {
     std::cerr << "hsvsim: " << description << ": the stream holds no frame\n";
     return kExitUsage;
+  }
+  if (!o.vcd.empty()) {
+    // The trace goes to "<vcd>.partial.vcd" first: make sure it can, before any output.
+    try {
+      const auto dir = std::filesystem::path(o.vcd).parent_path();
+      if (!dir.empty()) makeDirectories(dir.string());
+    } catch (const std::exception& e) {
+      std::cerr << "hsvsim: " << e.what() << "\n";
+      return kExitOutput;
+    }
+    const std::string probe = o.vcd + ".partial.vcd";
+    if (!std::ofstream(probe)) {
+      std::cerr << "hsvsim: " << o.vcd << ": cannot be written\n";
+      return kExitOutput;
+    }
+    std::remove(probe.c_str());
   }
   if (!o.check_only) {
     try {
@@ -136,7 +168,7 @@ int runTlmCommand(const RunCommandOptions& o) {
 
   TlmRun run;
   try {
-    run = runTlmModel(frames, o.algorithms, config, sink);
+    run = runTlmModel(frames, o.algorithms, config, sink, waves);
   } catch (const mem::ConfigError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
@@ -146,6 +178,9 @@ int runTlmCommand(const RunCommandOptions& o) {
   } catch (const sc_core::sc_report& e) {
     std::cerr << "hsvsim: the model stopped: " << e.what() << "\n";
     return kExitModel;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitOutput;
   }
   if (!run.completed) {
     std::cerr << "hsvsim: the model stopped: " << run.failure << "\n";

@@ -22,6 +22,8 @@ struct RunCommandOptions {
   std::string out_dir = "out";
   bool images = true;
   bool check_only = false;
+  std::string vcd;         // waveform file; empty: none
+  std::string vcd_window;  // "T0..T1"; empty: the whole run
 };
 
 int runTlmCommand(const RunCommandOptions& options);

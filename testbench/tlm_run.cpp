@@ -33,7 +33,8 @@ TrafficBytes minus(const TrafficBytes& a, const TrafficBytes& b) {
 
 TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const std::vector<golden::Algorithm>& algorithms,
-                   const hw::PipelineConfig& config, const TlmFrameSink& sink) {
+                   const hw::PipelineConfig& config, const TlmFrameSink& sink,
+                   const WaveOptions& waves) {
   TlmRun run;
   if (frames.empty()) throw std::invalid_argument("no frame to run");
   for (const golden::Frame& f : frames) {
@@ -102,6 +103,12 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
     sc_core::sc_event& all_done;
   } notifier("done_notifier", drivers, all_done);
 
+  std::unique_ptr<WaveTrace> trace;
+  if (!waves.vcd.empty()) {
+    std::vector<hw::Pipeline*> traced;
+    for (const auto& p : pipelines) traced.push_back(p.get());
+    trace = std::make_unique<WaveTrace>(waves.vcd, traced, waves.window);
+  }
   const auto start = std::chrono::steady_clock::now();
   sc_core::sc_start();
   run.wall_seconds =
@@ -115,6 +122,7 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                             (blocked.empty() ? std::string("no unit blocked") : blocked);
   }
   run.statistics = mem::collectStatistics();
+  if (trace && run.completed) trace->finish();
   return run;
 }
 

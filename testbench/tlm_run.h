@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "golden/frame.h"
 #include "modules/pipeline_config.h"
 #include "modules/pipeline_tokens.h"
+#include "testbench/wave_trace.h"
 #include "tlm/statistics.h"
 #include "tlm/traffic_class.h"
 
@@ -45,10 +47,18 @@ struct TlmRun {
 using TlmFrameSink =
     std::function<void(std::size_t frame, golden::Algorithm, const hw::FrameWork&)>;
 
+// Waveforms of a run (testbench/wave_trace.h): none when vcd is empty.
+struct WaveOptions {
+  std::string vcd;
+  std::optional<TimeWindow> window;
+};
+
 // Elaborates and simulates; call once per process. Throws mem::ConfigError when the
-// configuration does not fit the frames, std::invalid_argument when frames differ in size.
+// configuration does not fit the frames, std::invalid_argument when frames differ in size,
+// std::runtime_error when the VCD cannot be written.
 TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const std::vector<golden::Algorithm>& algorithms,
-                   const hw::PipelineConfig& config, const TlmFrameSink& sink = {});
+                   const hw::PipelineConfig& config, const TlmFrameSink& sink = {},
+                   const WaveOptions& waves = {});
 
 }  // namespace hsvsim::testbench

@@ -85,3 +85,4 @@ hsvsim_add_systemc_test(lighting_unit_test SOURCES modules/lighting_unit_test.cp
 hsvsim_add_systemc_test(pipeline_config_test SOURCES modules/pipeline_config_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp
   LIBS hsvsim_pipeline_test_support TIMEOUT 300)
+hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_tlm_run)

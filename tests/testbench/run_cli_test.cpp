@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -129,6 +131,97 @@ TEST(RunCli, BadConfigurationNamesTheKeyAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// The VCD: a header with every signal declared, an initial value for each, increasing
+// timestamps, the signals docs/waves.md lists, identical across runs, readable by GTKWave's
+// vcd2fst; bounded by --vcd-window.
+TEST(RunCli, VcdIsWellFormedDeterministicAndLoadsInGtkwave) {
+  const fs::path dir = scratch("vcd");
+  const std::string stream = smallStream(dir);
+  std::string vcd[2];
+  for (int i = 0; i < 2; ++i) {
+    const fs::path file = dir / ("w" + std::to_string(i) + ".vcd");
+    const CliResult r = runHsvsim("run --stream " + stream + " --no-images --out " +
+                                  (dir / "out").string() + " --vcd " + file.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    vcd[i] = slurp(file);
+    EXPECT_FALSE(fs::exists(file.string() + ".partial.vcd"));
+  }
+  EXPECT_EQ(vcd[0], vcd[1]) << "two runs must give the same waves";
+  const std::string& v = vcd[0];
+  ASSERT_NE(v.find("$timescale"), std::string::npos);
+  const auto defs_end = v.find("$enddefinitions");
+  ASSERT_NE(defs_end, std::string::npos);
+  std::set<std::string> declared, initial;
+  std::istringstream in(v);
+  std::string line;
+  bool in_dump = false;
+  double last_time = -1;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string w0, width, id;
+    words >> w0;
+    if (w0 == "$var") {
+      words >> width >> width >> id;
+      declared.insert(id);
+    } else if (w0 == "$dumpvars") {
+      in_dump = true;
+    } else if (w0 == "$end") {
+      in_dump = false;
+    } else if (in_dump && !line.empty()) {
+      initial.insert(line[0] == 'b' ? line.substr(line.find(' ') + 1) : line.substr(1));
+    } else if (!line.empty() && line[0] == '#') {
+      const double t = std::stod(line.substr(1));
+      EXPECT_GT(t, last_time) << line;
+      last_time = t;
+    }
+  }
+  EXPECT_GT(declared.size(), 100u);
+  EXPECT_EQ(initial, declared) << "every declared signal has an initial value";
+  for (const char* name : {" state ", " volume ", " occupancy ", " locked ", " read_hits ",
+                           " read_misses ", " row_hits ", " row_misses ", " tiles_boundary ",
+                           " tiles_lit ", " tiles_shadow ", " fs_skipped ", " delay_stream "}) {
+    EXPECT_NE(v.find(name), std::string::npos) << name;
+  }
+  const std::string fst = (dir / "w0.fst").string();
+  EXPECT_EQ(std::system(
+                ("vcd2fst " + (dir / "w0.vcd").string() + " " + fst + " >/dev/null 2>&1").c_str()),
+            0);
+  EXPECT_TRUE(fs::exists(fst));
+
+  // A window keeps the initial values at its start and nothing after its end.
+  const fs::path windowed = dir / "window.vcd";
+  CliResult r =
+      runHsvsim("run --stream " + stream + " --no-images --out " + (dir / "out").string() +
+                " --vcd " + windowed.string() + " --vcd-window 20us..40us");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string wv = slurp(windowed);
+  EXPECT_NE(wv.find("#20000000\n$dumpvars\n"), std::string::npos);
+  EXPECT_LT(wv.size(), v.size());
+  std::istringstream win(wv);
+  while (std::getline(win, line)) {
+    if (!line.empty() && line[0] == '#') {
+      EXPECT_GE(std::stod(line.substr(1)), 20e6) << line;
+      EXPECT_LE(std::stod(line.substr(1)), 40e6) << line;
+    }
+  }
+
+  // Bad windows and paths fail before any output.
+  const fs::path none = dir / "none";
+  for (const std::string& args :
+       {std::string("--vcd ") + (none / "x.vcd").string() + " --vcd-window 2ms..1ms",
+        std::string("--vcd-window 0..1ms")}) {
+    r = runHsvsim("run --stream " + stream + " --out " + (none / "out").string() + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(none / "out")) << args;
+    EXPECT_FALSE(fs::exists(none / "x.vcd")) << args;
+  }
+  EXPECT_NE(r.err.find("--vcd-window needs --vcd"), std::string::npos) << r.err;
+  r = runHsvsim("run --stream " + stream + " --out " + (none / "out").string() +
+                " --vcd /proc/hsvsim_no/x.vcd");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_FALSE(fs::exists(none / "out"));
+}
+
 TEST(RunCli, NoArgumentsRunsTheDefaultSceneOnTheModel) {
   const fs::path dir = scratch("default");
   fs::create_directories(dir);
@@ -138,6 +231,7 @@ TEST(RunCli, NoArgumentsRunsTheDefaultSceneOnTheModel) {
   EXPECT_EQ(count(r.out, "bit-exact vs golden"), 4u) << r.out;
   EXPECT_TRUE(fs::exists(dir / "out" / "stats.json"));
   EXPECT_TRUE(fs::exists(dir / "out" / "frame_0000" / "figure1.png"));
+  EXPECT_TRUE(fs::exists(dir / "waves" / "hsvsim.vcd"));
 }
 
 }  // namespace

@@ -1,0 +1,189 @@
+#include "testbench/wave_trace.h"
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "testbench/output_file.h"
+
+namespace hsvsim::testbench {
+namespace {
+
+sc_core::sc_time parseTime(const std::string& text, const std::string& whole) {
+  static const std::pair<const char*, sc_core::sc_time_unit> kUnits[] = {{"ps", sc_core::SC_PS},
+                                                                         {"ns", sc_core::SC_NS},
+                                                                         {"us", sc_core::SC_US},
+                                                                         {"ms", sc_core::SC_MS},
+                                                                         {"s", sc_core::SC_SEC}};
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  const std::string unit = text.substr(used);
+  if (used == 0 || !(value >= 0) || value > 1e12) {
+    throw std::invalid_argument("--vcd-window '" + whole + "': '" + text + "' is not a time");
+  }
+  if (unit.empty() && value == 0) return sc_core::SC_ZERO_TIME;
+  for (const auto& [name, u] : kUnits) {
+    if (unit == name) return sc_core::sc_time(value, u);
+  }
+  throw std::invalid_argument("--vcd-window '" + whole + "': '" + text +
+                              "' needs a unit (ps, ns, us, ms, s)");
+}
+
+}  // namespace
+
+TimeWindow parseTimeWindow(const std::string& text) {
+  const auto dots = text.find("..");
+  if (dots == std::string::npos) {
+    throw std::invalid_argument("--vcd-window '" + text + "': expected T0..T1");
+  }
+  TimeWindow w{parseTime(text.substr(0, dots), text), parseTime(text.substr(dots + 2), text)};
+  if (w.end < w.begin) {
+    throw std::invalid_argument("--vcd-window '" + text + "': T1 is before T0");
+  }
+  return w;
+}
+
+WaveTrace::WaveTrace(std::string path, const std::vector<hw::Pipeline*>& pipelines,
+                     std::optional<TimeWindow> window)
+    : path_(std::move(path)), partial_(path_ + ".partial"), window_(window) {
+  file_ = sc_core::sc_create_vcd_trace_file(partial_.c_str());
+  if (!file_) throw std::runtime_error(path_ + ": cannot create the trace file");
+  file_->set_time_unit(1.0, sc_core::SC_PS);
+  for (hw::Pipeline* p : pipelines) {
+    const std::string key(golden::algorithmKey(p->algorithm()));
+    for (const hw::Unit* u : p->units()) {
+      sc_core::sc_trace(file_, u->activity().stateCode(), key + "." + u->basename() + ".state", 2);
+    }
+    if (const hw::Stage1* s1 = p->stage1()) {
+      sc_core::sc_trace(file_, s1->currentVolume(), key + ".stage1.volume");
+      sc_core::sc_trace(file_, s1->tilesBoundary(), key + ".stage1.tiles_boundary");
+      sc_core::sc_trace(file_, s1->tilesLit(), key + ".stage1.tiles_lit");
+      sc_core::sc_trace(file_, s1->tilesShadow(), key + ".stage1.tiles_shadow");
+      sc_core::sc_trace(file_, p->delayStream()->occupancyBytes(), key + ".delay_stream.occupancy");
+      sc_core::sc_trace(file_, p->psvPool().lockedCount(), key + ".psv_pool.locked");
+    }
+    sc_core::sc_trace(file_, p->stage2().currentVolume(), key + ".stage2.volume");
+    sc_core::sc_trace(file_, p->stage2().tilesFsSkipped(), key + ".stage2.fs_skipped");
+    hw::MemorySystem& m = p->memory();
+    for (mem::Cache* c : {&m.zCache(), &m.stencilCache(), &m.psvCache()}) {
+      const std::string scope = key + "." + c->basename();
+      sc_core::sc_trace(file_, c->stats().read_hits, scope + ".read_hits");
+      sc_core::sc_trace(file_, c->stats().read_misses, scope + ".read_misses");
+      sc_core::sc_trace(file_, c->stats().write_hits, scope + ".write_hits");
+      sc_core::sc_trace(file_, c->stats().write_misses, scope + ".write_misses");
+    }
+    const mem::Dram& dram = m.dram();
+    for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
+      const std::string cls(mem::trafficClassName(static_cast<mem::TrafficClass>(c)));
+      sc_core::sc_trace(file_, dram.bytesReadByClass()[c], key + ".dram.bytes_read." + cls);
+      sc_core::sc_trace(file_, dram.bytesWrittenByClass()[c], key + ".dram.bytes_written." + cls);
+    }
+    const auto& channels = dram.timing().channelStats();
+    for (std::size_t ch = 0; ch < channels.size(); ++ch) {
+      const std::string scope = key + ".dram.channel" + std::to_string(ch);
+      sc_core::sc_trace(file_, channels[ch].row_hits, scope + ".row_hits");
+      sc_core::sc_trace(file_, channels[ch].row_misses, scope + ".row_misses");
+      sc_core::sc_trace(file_, channels[ch].row_conflicts, scope + ".row_conflicts");
+    }
+  }
+}
+
+WaveTrace::~WaveTrace() {
+  if (file_) {
+    sc_core::sc_close_vcd_trace_file(file_);
+    std::remove((partial_ + ".vcd").c_str());
+  }
+}
+
+void WaveTrace::finish() {
+  sc_core::sc_close_vcd_trace_file(file_);
+  file_ = nullptr;
+  const std::string traced = partial_ + ".vcd";
+  std::ifstream in(traced);
+  if (!in) throw std::runtime_error(path_ + ": the trace was not written");
+  std::stringstream all;
+  all << in.rdbuf();
+  in.close();
+  std::remove(traced.c_str());
+  // No wall-clock date in the file: the same run gives the same waves.
+  std::string vcd = all.str();
+  if (vcd.compare(0, 5, "$date") == 0) {
+    const auto end = vcd.find("$end");
+    if (end != std::string::npos) vcd.erase(0, vcd.find_first_not_of("\n ", end + 4));
+  }
+  writeFileAtomically(path_, window_ ? cropVcd(vcd, *window_) : vcd);
+}
+
+std::string cropVcd(const std::string& vcd, const TimeWindow& window) {
+  const auto definitions = vcd.find("$enddefinitions");
+  const auto header_end =
+      definitions == std::string::npos ? std::string::npos : vcd.find("$end", definitions + 15);
+  if (header_end == std::string::npos) throw std::runtime_error("VCD without $enddefinitions");
+  std::string out = vcd.substr(0, header_end + 4) + "\n";
+  // The timescale: "$timescale\n     1 ps\n$end" as SystemC writes it.
+  double unit_ps = 1;
+  if (const auto ts = vcd.find("$timescale"); ts != std::string::npos) {
+    std::istringstream t(vcd.substr(ts + 10, 40));
+    double n;
+    std::string u;
+    t >> n >> u;
+    const std::map<std::string, double> scale = {{"fs", 1e-3}, {"ps", 1},   {"ns", 1e3},
+                                                 {"us", 1e6},  {"ms", 1e9}, {"s", 1e12}};
+    if (scale.count(u)) unit_ps = n * scale.at(u);
+  }
+  const double begin = window.begin.to_seconds() * 1e12 / unit_ps;
+  const double end = window.end.to_seconds() * 1e12 / unit_ps;
+  std::istringstream body(vcd.substr(header_end + 4));
+  // Values up to the window's start make its initial dump; changes after it follow.
+  std::map<std::string, std::string> current;  // identifier -> its last value change
+  std::vector<std::string> order;
+  bool started = false;
+  auto dumpStart = [&] {
+    out += "#" + std::to_string(static_cast<std::uint64_t>(begin)) + "\n$dumpvars\n";
+    for (const std::string& id : order) out += current[id] + "\n";
+    out += "$end\n";
+    started = true;
+  };
+  auto identifier = [](const std::string& change) {
+    if (change[0] == 'b' || change[0] == 'r') return change.substr(change.find(' ') + 1);
+    return change.substr(1);
+  };
+  std::string line;
+  bool in_comment = false;
+  while (std::getline(body, line)) {
+    if (in_comment) {
+      in_comment = line.find("$end") == std::string::npos;
+      continue;
+    }
+    if (line.compare(0, 8, "$comment") == 0) {
+      in_comment = line.find("$end") == std::string::npos;
+      continue;
+    }
+    if (line.empty() || line[0] == '$') continue;
+    if (line[0] == '#') {
+      const double now = std::stod(line.substr(1));
+      if (now > end) break;
+      if (!started && now > begin) dumpStart();
+      if (started) out += line + "\n";
+      continue;
+    }
+    if (started) {
+      out += line + "\n";
+      continue;
+    }
+    const std::string id = identifier(line);
+    if (!current.count(id)) order.push_back(id);
+    current[id] = line;
+  }
+  if (!started) dumpStart();
+  return out;
+}
+
+}  // namespace hsvsim::testbench
