@@ -137,6 +137,8 @@ int runCommandLine(int argc, char** argv) {
   run_cmd->add_option("--vcd", run.vcd, "Write waveforms of the pipelines to this VCD file");
   run_cmd->add_option("--vcd-window", run.vcd_window,
                       "Bound the VCD to simulated times T0..T1 (e.g. 0..2ms)");
+  std::string vcd_frames;
+  run_cmd->add_option("--vcd-frames", vcd_frames, "Bound the VCD to frames A..B");
 
   hsvsim::testbench::RunCommandOptions check;
   check.check_only = true;
@@ -175,8 +177,17 @@ int runCommandLine(int argc, char** argv) {
     if (!parseAlgorithms(check_algorithm_keys, check.algorithms)) return kExitUsage;
     return hsvsim::testbench::runTlmCommand(check);
   }
-  // `run`, and with no subcommand the default scene through every algorithm, with waves.
-  if (!*run_cmd) run.vcd = "waves/hsvsim.vcd";
+  // `run`, and with no subcommand the default scene through every algorithm, with the
+  // waves of its first frame.
+  if (!*run_cmd) {
+    run.vcd = "waves/hsvsim.vcd";
+    run.has_vcd_frames = true;
+    run.vcd_frames = {0, 0};
+  }
+  if (!vcd_frames.empty()) {
+    if (!hsvsim::testbench::parseFrameRange(vcd_frames, run.vcd_frames)) return kExitUsage;
+    run.has_vcd_frames = true;
+  }
   if (!parseAlgorithms(run_algorithm_keys, run.algorithms)) return kExitUsage;
   run.images = !run_no_images;
   if (!checkInput(run.input, run_frames)) return kExitUsage;

@@ -103,6 +103,23 @@ int runTlmCommand(const RunCommandOptions& o) {
     std::cerr << "hsvsim: " << description << ": the stream holds no frame\n";
     return kExitUsage;
   }
+  if (o.has_vcd_frames) {
+    // Frame indices as the input numbers them, to positions in the run.
+    std::optional<std::size_t> first, last;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (frames[i].index == o.vcd_frames.first) first = i;
+      if (frames[i].index == o.vcd_frames.last) last = i;
+    }
+    if (o.vcd.empty() || waves.window || !first || !last || *last < *first) {
+      std::cerr << "hsvsim: --vcd-frames " << o.vcd_frames.first << ".." << o.vcd_frames.last
+                << (o.vcd.empty()  ? ": needs --vcd"
+                    : waves.window ? ": excludes --vcd-window"
+                                   : ": not frames of the run (" + description + ")")
+                << "\n";
+      return kExitUsage;
+    }
+    waves.frames = std::make_pair(*first, *last);
+  }
   if (!o.vcd.empty()) {
     // The trace goes to "<vcd>.partial.vcd" first: make sure it can, before any output.
     try {

@@ -24,6 +24,8 @@ struct RunCommandOptions {
   bool check_only = false;
   std::string vcd;         // waveform file; empty: none
   std::string vcd_window;  // "T0..T1"; empty: the whole run
+  bool has_vcd_frames = false;
+  FrameRange vcd_frames;  // frame indices of the input
 };
 
 int runTlmCommand(const RunCommandOptions& options);

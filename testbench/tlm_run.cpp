@@ -1,5 +1,6 @@
 #include "testbench/tlm_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <stdexcept>
@@ -122,7 +123,19 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                             (blocked.empty() ? std::string("no unit blocked") : blocked);
   }
   run.statistics = mem::collectStatistics();
-  if (trace && run.completed) trace->finish();
+  if (trace && run.completed) {
+    std::optional<TimeWindow> window;
+    if (waves.frames) {
+      const auto [first, last] = *waves.frames;
+      window = TimeWindow{run.algorithms[0].frames[first].times.begin,
+                          run.algorithms[0].frames[last].times.lighting_end};
+      for (const TlmAlgorithmRun& a : run.algorithms) {
+        window->begin = std::min(window->begin, a.frames[first].times.begin);
+        window->end = std::max(window->end, a.frames[last].times.lighting_end);
+      }
+    }
+    trace->finish(window);
+  }
   return run;
 }
 

@@ -47,10 +47,14 @@ struct TlmRun {
 using TlmFrameSink =
     std::function<void(std::size_t frame, golden::Algorithm, const hw::FrameWork&)>;
 
-// Waveforms of a run (testbench/wave_trace.h): none when vcd is empty.
+// Waveforms of a run (testbench/wave_trace.h): none when vcd is empty. The file covers
+// the whole run, a window of simulated time, or the frames at positions
+// [first_frame, last_frame] of the run (from the first pipeline's start of the first to
+// the last pipeline's end of the last).
 struct WaveOptions {
   std::string vcd;
   std::optional<TimeWindow> window;
+  std::optional<std::pair<std::size_t, std::size_t>> frames;
 };
 
 // Elaborates and simulates; call once per process. Throws mem::ConfigError when the

@@ -102,7 +102,8 @@ WaveTrace::~WaveTrace() {
   }
 }
 
-void WaveTrace::finish() {
+void WaveTrace::finish(const std::optional<TimeWindow>& window) {
+  if (window) window_ = window;
   sc_core::sc_close_vcd_trace_file(file_);
   file_ = nullptr;
   const std::string traced = partial_ + ".vcd";

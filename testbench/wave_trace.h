@@ -34,9 +34,10 @@ class WaveTrace {
   WaveTrace(const WaveTrace&) = delete;
   WaveTrace& operator=(const WaveTrace&) = delete;
 
-  // After the simulation: closes the trace and writes `path` (atomically); throws
-  // std::runtime_error naming the file on failure.
-  void finish();
+  // After the simulation: closes the trace and writes `path` (atomically), cropped to
+  // `window` if given (else to the constructor's); throws std::runtime_error naming the
+  // file on failure.
+  void finish(const std::optional<TimeWindow>& window = std::nullopt);
 
  private:
   std::string path_, partial_;

@@ -2,6 +2,7 @@
 // against golden from the command line, deterministic outputs, and bad stimuli,
 // configurations and arguments failing cleanly with no partial output.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -209,13 +210,14 @@ TEST(RunCli, VcdIsWellFormedDeterministicAndLoadsInGtkwave) {
   const fs::path none = dir / "none";
   for (const std::string& args :
        {std::string("--vcd ") + (none / "x.vcd").string() + " --vcd-window 2ms..1ms",
-        std::string("--vcd-window 0..1ms")}) {
+        std::string("--vcd-window 0..1ms"),
+        std::string("--vcd ") + (none / "x.vcd").string() + " --vcd-frames 5..6"}) {
     r = runHsvsim("run --stream " + stream + " --out " + (none / "out").string() + " " + args);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_FALSE(fs::exists(none / "out")) << args;
     EXPECT_FALSE(fs::exists(none / "x.vcd")) << args;
   }
-  EXPECT_NE(r.err.find("--vcd-window needs --vcd"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--vcd-frames 5..6: not frames of the run"), std::string::npos) << r.err;
   r = runHsvsim("run --stream " + stream + " --out " + (none / "out").string() +
                 " --vcd /proc/hsvsim_no/x.vcd");
   EXPECT_EQ(r.exit_code, 3) << r.err;
@@ -231,7 +233,20 @@ TEST(RunCli, NoArgumentsRunsTheDefaultSceneOnTheModel) {
   EXPECT_EQ(count(r.out, "bit-exact vs golden"), 4u) << r.out;
   EXPECT_TRUE(fs::exists(dir / "out" / "stats.json"));
   EXPECT_TRUE(fs::exists(dir / "out" / "frame_0000" / "figure1.png"));
-  EXPECT_TRUE(fs::exists(dir / "waves" / "hsvsim.vcd"));
+  // The waves of the first frame only: from 0 to the slowest pipeline's end of frame 0.
+  const std::string vcd = slurp(dir / "waves" / "hsvsim.vcd");
+  const auto stats = nlohmann::json::parse(slurp(dir / "out" / "stats.json"));
+  double frame0_end_ps = 0;
+  for (const auto& [key, alg] : stats["algorithms"].items()) {
+    const auto& t = alg["frames"][0]["simulated_ns"];
+    const double end =
+        (t["prepass"].get<double>() + t["shadow"].get<double>() + t["lighting"].get<double>()) *
+        1e3;
+    frame0_end_ps = std::max(frame0_end_ps, end);
+  }
+  const auto last = vcd.rfind("\n#");
+  ASSERT_NE(last, std::string::npos);
+  EXPECT_LE(std::stod(vcd.substr(last + 2)), frame0_end_ps + 1);
 }
 
 }  // namespace
