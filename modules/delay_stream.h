@@ -57,7 +57,6 @@ class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
   const sc_core::sc_event& changed() const { return changed_; }
 
   std::uint64_t occupancy() const { return used_; }
-  const std::uint64_t& occupancyBytes() const { return used_; }  // for waveforms
   std::vector<mem::Statistic> statistics() const override;
 
  private:

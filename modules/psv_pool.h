@@ -24,7 +24,6 @@ class PsvPool : public sc_core::sc_object, public mem::StatisticsSource {
 
   std::uint32_t buffers() const { return buffers_; }
   std::uint32_t locked() const { return locked_; }
-  const std::uint32_t& lockedCount() const { return locked_; }  // for waveforms
   std::vector<mem::Statistic> statistics() const override;
   const char* kind() const override { return "hsvsim_psv_pool"; }
 

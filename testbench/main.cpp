@@ -139,6 +139,8 @@ int runCommandLine(int argc, char** argv) {
                       "Bound the VCD to simulated times T0..T1 (e.g. 0..2ms)");
   std::string vcd_frames;
   run_cmd->add_option("--vcd-frames", vcd_frames, "Bound the VCD to frames A..B");
+  run_cmd->add_option("--vcd-sample", run.vcd_sample,
+                      "Sampling period of the VCD's values (default 10us)");
 
   hsvsim::testbench::RunCommandOptions check;
   check.check_only = true;

@@ -72,6 +72,18 @@ int runTlmCommand(const RunCommandOptions& o) {
   }
   WaveOptions waves;
   waves.vcd = o.vcd;
+  if (!o.vcd_sample.empty()) {
+    try {
+      waves.sample = parseTime(o.vcd_sample, "--vcd-sample");
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "hsvsim: " << e.what() << "\n";
+      return kExitUsage;
+    }
+    if (waves.sample < sc_core::sc_time(1, sc_core::SC_NS)) {
+      std::cerr << "hsvsim: --vcd-sample " << o.vcd_sample << ": must be at least 1ns\n";
+      return kExitUsage;
+    }
+  }
   if (!o.vcd_window.empty()) {
     if (o.vcd.empty()) {
       std::cerr << "hsvsim: --vcd-window needs --vcd\n";

@@ -24,6 +24,7 @@ struct RunCommandOptions {
   bool check_only = false;
   std::string vcd;         // waveform file; empty: none
   std::string vcd_window;  // "T0..T1"; empty: the whole run
+  std::string vcd_sample;  // sampling period, e.g. "1us"; empty: WaveOptions' default
   bool has_vcd_frames = false;
   FrameRange vcd_frames;  // frame indices of the input
 };

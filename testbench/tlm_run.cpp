@@ -108,7 +108,8 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
   if (!waves.vcd.empty()) {
     std::vector<hw::Pipeline*> traced;
     for (const auto& p : pipelines) traced.push_back(p.get());
-    trace = std::make_unique<WaveTrace>(waves.vcd, traced, waves.window);
+    trace = std::make_unique<WaveTrace>("waves", waves.vcd, traced, waves.window, waves.sample,
+                                        finished, all_done);
   }
   const auto start = std::chrono::steady_clock::now();
   sc_core::sc_start();

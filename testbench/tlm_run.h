@@ -53,6 +53,7 @@ using TlmFrameSink =
 // the last pipeline's end of the last).
 struct WaveOptions {
   std::string vcd;
+  sc_core::sc_time sample{10, sc_core::SC_US};  // sampling period of the values
   std::optional<TimeWindow> window;
   std::optional<std::pair<std::size_t, std::size_t>> frames;
 };

@@ -9,9 +9,7 @@
 #include "testbench/output_file.h"
 
 namespace hsvsim::testbench {
-namespace {
-
-sc_core::sc_time parseTime(const std::string& text, const std::string& whole) {
+sc_core::sc_time parseTime(const std::string& text, const std::string& option) {
   static const std::pair<const char*, sc_core::sc_time_unit> kUnits[] = {{"ps", sc_core::SC_PS},
                                                                          {"ns", sc_core::SC_NS},
                                                                          {"us", sc_core::SC_US},
@@ -26,73 +24,110 @@ sc_core::sc_time parseTime(const std::string& text, const std::string& whole) {
   }
   const std::string unit = text.substr(used);
   if (used == 0 || !(value >= 0) || value > 1e12) {
-    throw std::invalid_argument("--vcd-window '" + whole + "': '" + text + "' is not a time");
+    throw std::invalid_argument(option + ": '" + text + "' is not a time");
   }
   if (unit.empty() && value == 0) return sc_core::SC_ZERO_TIME;
   for (const auto& [name, u] : kUnits) {
     if (unit == name) return sc_core::sc_time(value, u);
   }
-  throw std::invalid_argument("--vcd-window '" + whole + "': '" + text +
-                              "' needs a unit (ps, ns, us, ms, s)");
+  throw std::invalid_argument(option + ": '" + text + "' needs a unit (ps, ns, us, ms, s)");
 }
-
-}  // namespace
 
 TimeWindow parseTimeWindow(const std::string& text) {
   const auto dots = text.find("..");
   if (dots == std::string::npos) {
     throw std::invalid_argument("--vcd-window '" + text + "': expected T0..T1");
   }
-  TimeWindow w{parseTime(text.substr(0, dots), text), parseTime(text.substr(dots + 2), text)};
+  const std::string option = "--vcd-window '" + text + "'";
+  TimeWindow w{parseTime(text.substr(0, dots), option), parseTime(text.substr(dots + 2), option)};
   if (w.end < w.begin) {
     throw std::invalid_argument("--vcd-window '" + text + "': T1 is before T0");
   }
   return w;
 }
 
-WaveTrace::WaveTrace(std::string path, const std::vector<hw::Pipeline*>& pipelines,
-                     std::optional<TimeWindow> window)
-    : path_(std::move(path)), partial_(path_ + ".partial"), window_(window) {
+template <typename T>
+void WaveTrace::probe(std::deque<Probe<T>>& probes, const std::string& name,
+                      std::function<T()> source, int width) {
+  probes.push_back({std::move(source), T{}});
+  probes.back().value = probes.back().source();
+  sc_core::sc_trace(file_, probes.back().value, name, width);
+}
+
+WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
+                     const std::vector<hw::Pipeline*>& pipelines, std::optional<TimeWindow> window,
+                     const sc_core::sc_time& sample, std::function<bool()> finished,
+                     const sc_core::sc_event& done)
+    : sc_core::sc_module(name),
+      path_(std::move(path)),
+      partial_(path_ + ".partial"),
+      window_(window),
+      sample_(sample),
+      finished_(std::move(finished)),
+      done_(done) {
   file_ = sc_core::sc_create_vcd_trace_file(partial_.c_str());
   if (!file_) throw std::runtime_error(path_ + ": cannot create the trace file");
   file_->set_time_unit(1.0, sc_core::SC_PS);
   for (hw::Pipeline* p : pipelines) {
     const std::string key(golden::algorithmKey(p->algorithm()));
     for (const hw::Unit* u : p->units()) {
-      sc_core::sc_trace(file_, u->activity().stateCode(), key + "." + u->basename() + ".state", 2);
+      const hw::UnitActivity* a = &u->activity();
+      probe<unsigned char>(
+          states_, key + "." + u->basename() + ".state", [a] { return a->stateCode(); }, 2);
     }
+    auto counter = [&](const std::string& n, std::function<std::uint64_t()> f) {
+      probe<std::uint64_t>(counters_, key + "." + n, std::move(f), 64);
+    };
     if (const hw::Stage1* s1 = p->stage1()) {
-      sc_core::sc_trace(file_, s1->currentVolume(), key + ".stage1.volume");
-      sc_core::sc_trace(file_, s1->tilesBoundary(), key + ".stage1.tiles_boundary");
-      sc_core::sc_trace(file_, s1->tilesLit(), key + ".stage1.tiles_lit");
-      sc_core::sc_trace(file_, s1->tilesShadow(), key + ".stage1.tiles_shadow");
-      sc_core::sc_trace(file_, p->delayStream()->occupancyBytes(), key + ".delay_stream.occupancy");
-      sc_core::sc_trace(file_, p->psvPool().lockedCount(), key + ".psv_pool.locked");
+      probe<int>(
+          ints_, key + ".stage1.volume", [s1] { return s1->currentVolume(); }, 32);
+      counter("stage1.tiles_boundary", [s1] { return s1->tilesBoundary(); });
+      counter("stage1.tiles_lit", [s1] { return s1->tilesLit(); });
+      counter("stage1.tiles_shadow", [s1] { return s1->tilesShadow(); });
+      const hw::DelayStream* ds = p->delayStream();
+      counter("delay_stream.occupancy", [ds] { return ds->occupancy(); });
+      const hw::PsvPool* pool = &p->psvPool();
+      counter("psv_pool.locked", [pool] { return pool->locked(); });
     }
-    sc_core::sc_trace(file_, p->stage2().currentVolume(), key + ".stage2.volume");
-    sc_core::sc_trace(file_, p->stage2().tilesFsSkipped(), key + ".stage2.fs_skipped");
+    const hw::Stage2* s2 = &p->stage2();
+    probe<int>(
+        ints_, key + ".stage2.volume", [s2] { return s2->currentVolume(); }, 32);
+    counter("stage2.fs_skipped", [s2] { return s2->tilesFsSkipped(); });
     hw::MemorySystem& m = p->memory();
-    for (mem::Cache* c : {&m.zCache(), &m.stencilCache(), &m.psvCache()}) {
-      const std::string scope = key + "." + c->basename();
-      sc_core::sc_trace(file_, c->stats().read_hits, scope + ".read_hits");
-      sc_core::sc_trace(file_, c->stats().read_misses, scope + ".read_misses");
-      sc_core::sc_trace(file_, c->stats().write_hits, scope + ".write_hits");
-      sc_core::sc_trace(file_, c->stats().write_misses, scope + ".write_misses");
+    for (const mem::Cache* c : {&m.zCache(), &m.stencilCache(), &m.psvCache()}) {
+      const std::string scope = std::string(c->basename()) + ".";
+      counter(scope + "read_hits", [c] { return c->stats().read_hits; });
+      counter(scope + "read_misses", [c] { return c->stats().read_misses; });
+      counter(scope + "write_hits", [c] { return c->stats().write_hits; });
+      counter(scope + "write_misses", [c] { return c->stats().write_misses; });
     }
-    const mem::Dram& dram = m.dram();
+    const mem::Dram* dram = &m.dram();
     for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
-      const std::string cls(mem::trafficClassName(static_cast<mem::TrafficClass>(c)));
-      sc_core::sc_trace(file_, dram.bytesReadByClass()[c], key + ".dram.bytes_read." + cls);
-      sc_core::sc_trace(file_, dram.bytesWrittenByClass()[c], key + ".dram.bytes_written." + cls);
+      const auto cls = static_cast<mem::TrafficClass>(c);
+      const std::string cls_name(mem::trafficClassName(cls));
+      counter("dram.bytes_read." + cls_name, [dram, cls] { return dram->bytesRead(cls); });
+      counter("dram.bytes_written." + cls_name, [dram, cls] { return dram->bytesWritten(cls); });
     }
-    const auto& channels = dram.timing().channelStats();
-    for (std::size_t ch = 0; ch < channels.size(); ++ch) {
-      const std::string scope = key + ".dram.channel" + std::to_string(ch);
-      sc_core::sc_trace(file_, channels[ch].row_hits, scope + ".row_hits");
-      sc_core::sc_trace(file_, channels[ch].row_misses, scope + ".row_misses");
-      sc_core::sc_trace(file_, channels[ch].row_conflicts, scope + ".row_conflicts");
-    }
+    counter("dram.row_hits", [dram] { return dram->timing().totals().row_hits; });
+    counter("dram.row_misses", [dram] { return dram->timing().totals().row_misses; });
+    counter("dram.row_conflicts", [dram] { return dram->timing().totals().row_conflicts; });
   }
+  SC_HAS_PROCESS(WaveTrace);
+  SC_THREAD(run);
+}
+
+void WaveTrace::sampleAll() {
+  for (auto& p : states_) p.value = p.source();
+  for (auto& p : ints_) p.value = p.source();
+  for (auto& p : counters_) p.value = p.source();
+}
+
+void WaveTrace::run() {
+  while (!finished_()) {
+    sampleAll();
+    wait(sample_, done_);
+  }
+  sampleAll();
 }
 
 WaveTrace::~WaveTrace() {

@@ -42,13 +42,6 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
     return bytes_written_[static_cast<std::size_t>(c)];
   }
   std::uint64_t refusals() const { return refusals_; }
-  // By traffic class, for waveforms.
-  const std::array<std::uint64_t, kTrafficClassCount>& bytesReadByClass() const {
-    return bytes_read_;
-  }
-  const std::array<std::uint64_t, kTrafficClassCount>& bytesWrittenByClass() const {
-    return bytes_written_;
-  }
 
   // Bytes per traffic class, row hits / misses / conflicts, refreshes, data-bus busy time
   // and the bandwidth achieved up to now against the peak.
