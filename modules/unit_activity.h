@@ -45,8 +45,9 @@ class UnitActivity {
 
  private:
   std::string unit_;
-  UnitState state_ = UnitState::Idle;
-  unsigned char state_code_ = 0;
+  // Busy unless it waits: a unit that finds its input ready never blocks.
+  UnitState state_ = UnitState::Busy;
+  unsigned char state_code_ = 1;
   std::string reason_;
   sc_core::sc_time blocked_since_;
   sc_core::sc_time idle_, stalled_, compute_, memory_;

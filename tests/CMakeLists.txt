@@ -73,7 +73,8 @@ hsvsim_add_systemc_test(pipeline_degraded_test SOURCES modules/pipeline_degraded
   LIBS hsvsim_pipeline_test_support TIMEOUT 300)
 hsvsim_add_systemc_test(watchdog_test SOURCES modules/watchdog_test.cpp LIBS hsvsim_modules)
 hsvsim_add_test(run_cli_test SOURCES testbench/run_cli_test.cpp LIBS hsvsim_stimuli TIMEOUT 300)
-target_compile_definitions(run_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
+target_compile_definitions(run_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
+  HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(run_cli_test hsvsim)
 hsvsim_add_systemc_test(z_unit_test SOURCES modules/z_unit_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(delay_stream_test SOURCES modules/delay_stream_test.cpp LIBS hsvsim_modules)

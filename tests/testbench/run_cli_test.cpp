@@ -247,6 +247,33 @@ TEST(RunCli, NoArgumentsRunsTheDefaultSceneOnTheModel) {
   const auto last = vcd.rfind("\n#");
   ASSERT_NE(last, std::string::npos);
   EXPECT_LE(std::stod(vcd.substr(last + 2)), frame0_end_ps + 1);
+
+  // Every signal of the committed GTKWave view exists in these waves.
+  std::set<std::string> names;
+  std::vector<std::string> scope;
+  std::istringstream in(vcd);
+  std::string line;
+  while (std::getline(in, line) && line.find("$enddefinitions") == std::string::npos) {
+    std::istringstream w(line);
+    std::string kind, a, b, c, d;
+    w >> kind >> a >> b >> c >> d;
+    if (kind == "$scope") scope.push_back(b);
+    if (kind == "$upscope") scope.pop_back();
+    if (kind == "$var") {
+      std::string path;
+      for (const std::string& s : scope) path += s + ".";
+      names.insert(path + d);
+    }
+  }
+  std::istringstream view(slurp(fs::path(HSVSIM_SOURCE_DIR) / "waves" / "hsvsim.gtkw"));
+  std::size_t signals = 0;
+  while (std::getline(view, line)) {
+    if (line.empty() || std::string("[@-*").find(line[0]) != std::string::npos) continue;
+    const std::string name = line.substr(0, line.find('['));
+    EXPECT_TRUE(names.count(name)) << "waves/hsvsim.gtkw: " << name << " is not in the VCD";
+    ++signals;
+  }
+  EXPECT_GT(signals, 20u);
 }
 
 }  // namespace
