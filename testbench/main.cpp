@@ -133,7 +133,12 @@ int runCommandLine(int argc, char** argv) {
   run_cmd->add_option("--set", run.settings, "Override a configuration key: key=value");
   run_cmd->add_option("--algorithm", run_algorithm_keys, "bf, db, h, hdb or all")->delimiter(',');
   run_cmd->add_option("--out", run.out_dir, "Output directory");
-  run_cmd->add_flag("--no-images", run_no_images, "Write no per-frame images");
+  run_cmd->add_flag("--no-images", run_no_images, "Write no images");
+  run_cmd
+      ->add_option("--images-frame", run.images_frame,
+                   "Frame whose images are written (default: the middle one)")
+      ->each([&](const std::string&) { run.has_images_frame = true; });
+  run_cmd->add_flag("--quiet", run.quiet, "No progress on stderr");
   run_cmd->add_option("--vcd", run.vcd, "Write waveforms of the pipelines to this VCD file");
   run_cmd->add_option("--vcd-window", run.vcd_window,
                       "Bound the VCD to simulated times T0..T1 (e.g. 0..2ms)");

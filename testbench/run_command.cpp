@@ -1,6 +1,9 @@
 #include "testbench/run_command.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -59,6 +62,36 @@ std::string counterDifference(const golden::Frame& frame, golden::Counters expec
       });
   return found;
 }
+
+// "frame i of N" (frames every algorithm has finished) with elapsed and estimated
+// remaining time on stderr, rewritten in place; only when stderr is a terminal.
+class Progress {
+ public:
+  Progress(std::size_t frames, std::size_t algorithms, bool enabled)
+      : frames_(frames),
+        algorithms_(algorithms),
+        enabled_(enabled && ::isatty(2)),
+        start_(std::chrono::steady_clock::now()) {}
+  void frameDone() {
+    ++done_;
+    if (!enabled_) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const std::size_t total = frames_ * algorithms_;
+    const double left = elapsed * static_cast<double>(total - done_) / static_cast<double>(done_);
+    std::fprintf(stderr, "\rhsvsim: frame %zu of %zu, %.1f s elapsed, about %.1f s left  ",
+                 done_ / algorithms_, frames_, elapsed, left);
+    std::fflush(stderr);
+  }
+  void finish() {
+    if (enabled_ && done_ > 0) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::size_t frames_, algorithms_, done_ = 0;
+  bool enabled_;
+  std::chrono::steady_clock::time_point start_;
+};
 
 }  // namespace
 
@@ -132,6 +165,18 @@ int runTlmCommand(const RunCommandOptions& o) {
     }
     waves.frames = std::make_pair(*first, *last);
   }
+  // The frame whose images are written: --images-frame, else the middle one of the run.
+  std::size_t images_at = frames.size() / 2;
+  if (o.has_images_frame) {
+    const auto it = std::find_if(frames.begin(), frames.end(),
+                                 [&](const golden::Frame& f) { return f.index == o.images_frame; });
+    if (it == frames.end()) {
+      std::cerr << "hsvsim: --images-frame " << o.images_frame << ": not a frame of the run ("
+                << description << ")\n";
+      return kExitUsage;
+    }
+    images_at = static_cast<std::size_t>(it - frames.begin());
+  }
   if (!o.vcd.empty()) {
     // The trace goes to "<vcd>.partial.vcd" first: make sure it can, before any output.
     try {
@@ -157,8 +202,10 @@ int runTlmCommand(const RunCommandOptions& o) {
     }
   }
 
-  // The scoreboard, in simulation: golden per frame and algorithm, images once a frame
-  // has every algorithm's result.
+  Progress progress(frames.size(), o.algorithms.size(), !o.quiet && !o.check_only);
+
+  // The scoreboard, in simulation: golden per frame and algorithm, images once the chosen
+  // frame has every algorithm's result.
   std::vector<AlgorithmVerdict> verdicts(o.algorithms.size());
   std::map<std::size_t, std::vector<golden::FrameResult>> pending_images;
   std::string output_error;
@@ -182,7 +229,8 @@ int runTlmCommand(const RunCommandOptions& o) {
       v.first_counter_difference =
           counterDifference(frames[i], expected.counters, work.result.counters);
     }
-    if (o.check_only || !o.images) return;
+    progress.frameDone();
+    if (o.check_only || !o.images || i != images_at) return;
     auto& results = pending_images[i];
     results.push_back(work.result);
     if (results.size() == o.algorithms.size()) {
@@ -211,6 +259,7 @@ int runTlmCommand(const RunCommandOptions& o) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitOutput;
   }
+  progress.finish();
   if (!run.completed) {
     std::cerr << "hsvsim: the model stopped: " << run.failure << "\n";
     return kExitModel;

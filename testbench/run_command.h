@@ -5,6 +5,7 @@
 // the frame images under --out; `check` prints the verdicts only. Both exit non-zero
 // unless every frame of every algorithm is bit-exact.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,10 @@ struct RunCommandOptions {
                                             golden::kAllAlgorithms.end()};
   std::string out_dir = "out";
   bool images = true;
+  bool has_images_frame = false;
+  std::uint32_t images_frame = 0;  // frame index of the images; default the run's middle one
   bool check_only = false;
+  bool quiet = false;  // no progress on stderr (there is none either when it is no terminal)
   std::string vcd;         // waveform file; empty: none
   std::string vcd_window;  // "T0..T1"; empty: the whole run
   std::string vcd_sample;  // sampling period, e.g. "1us"; empty: WaveOptions' default

@@ -178,18 +178,35 @@ std::string formatTlmCsv(const TlmReportInput& in) {
   std::string out =
       "algorithm,frames,stencil_shadow_mb,z_shadow_mb,stencil_lighting_mb,psv_mb,"
       "delay_stream_mb,total_mb,pixels_m,z_prepass_mb,frame_ms,shadow_ms,lighting_ms,"
-      "overflows,bit_exact\n";
+      "overflows,bit_exact,bandwidth_ratio_vs_bf,pixels_ratio_vs_bf,bandwidth_ratio_vs_db,"
+      "pixels_ratio_vs_db\n";
+  std::vector<Averages> avg;
+  for (const TlmAlgorithmRun& a : in.run->algorithms) avg.push_back(averagesOf(a));
+  // The reference's value over this algorithm's; empty without the reference or a value.
+  auto quotient = [&](golden::Algorithm ref, std::size_t i, double Averages::*field) {
+    for (std::size_t r = 0; r < avg.size(); ++r) {
+      if (in.run->algorithms[r].algorithm != ref || avg[i].*field <= 0) continue;
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%.9g", avg[r].*field / avg[i].*field);
+      return std::string(buf);
+    }
+    return std::string();
+  };
   for (std::size_t i = 0; i < in.run->algorithms.size(); ++i) {
     const TlmAlgorithmRun& a = in.run->algorithms[i];
-    const Averages v = averagesOf(a);
+    const Averages& v = avg[i];
     char buf[512];
     std::snprintf(
-        buf, sizeof buf, "%s,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%llu,%d\n",
+        buf, sizeof buf, "%s,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%llu,%d,",
         std::string(golden::algorithmKey(a.algorithm)).c_str(), a.frames.size(), v.stencil / 1e6,
         v.z / 1e6, v.lighting / 1e6, v.psv / 1e6, v.delay_stream / 1e6, v.total / 1e6,
         v.pixels / 1e6, v.prepass / 1e6, v.frame_ms, v.shadow_ms, v.lighting_ms,
         static_cast<unsigned long long>(v.overflows), in.verdicts[i].exact() ? 1 : 0);
     out += buf;
+    out += quotient(golden::Algorithm::BruteForce, i, &Averages::total) + "," +
+           quotient(golden::Algorithm::BruteForce, i, &Averages::pixels) + "," +
+           quotient(golden::Algorithm::DepthBounds, i, &Averages::total) + "," +
+           quotient(golden::Algorithm::DepthBounds, i, &Averages::pixels) + "\n";
   }
   return out;
 }

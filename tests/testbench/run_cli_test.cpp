@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -48,10 +49,47 @@ TEST(RunCli, RunIsBitExactAndDeterministic) {
     for (const char* f : {"report.txt", "report.csv", "stats.json"}) {
       EXPECT_TRUE(fs::exists(out / f)) << f;
     }
-    char frame[32];
-    std::snprintf(frame, sizeof frame, "frame_%04u", randomFrame(11, 128, 96).index);
+    // Images of the middle frame only (the second of two).
+    char frame[32], other[32];
+    std::snprintf(frame, sizeof frame, "frame_%04u", randomFrame(12, 128, 96).index);
+    std::snprintf(other, sizeof other, "frame_%04u", randomFrame(11, 128, 96).index);
     for (const char* f : {"figure1.png", "depth.pfm", "h/stencil.pgm", "bf/shadow.pgm"}) {
       EXPECT_TRUE(fs::exists(out / frame / f)) << f;
+    }
+    EXPECT_FALSE(fs::exists(out / other));
+    // The ratios of report.csv are the quotients of its values.
+    std::istringstream csv_lines(slurp(out / "report.csv"));
+    std::string header, row;
+    std::getline(csv_lines, header);
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(csv_lines, row)) {
+      std::vector<std::string> cells;
+      std::istringstream cs(row);
+      for (std::string cell; std::getline(cs, cell, ',');) cells.push_back(cell);
+      if (row.back() == ',') cells.emplace_back();
+      rows.push_back(cells);
+    }
+    ASSERT_EQ(rows.size(), 4u);
+    const std::vector<std::string> names = [&] {
+      std::vector<std::string> n;
+      std::istringstream hs(header);
+      for (std::string cell; std::getline(hs, cell, ',');) n.push_back(cell);
+      return n;
+    }();
+    auto column = [&](const std::string& name) {
+      return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+    };
+    for (const auto& cells : rows) {
+      for (const auto& [ref, ratio_col, value_col] :
+           {std::tuple{0, "bandwidth_ratio_vs_bf", "total_mb"},
+            std::tuple{0, "pixels_ratio_vs_bf", "pixels_m"},
+            std::tuple{1, "bandwidth_ratio_vs_db", "total_mb"},
+            std::tuple{1, "pixels_ratio_vs_db", "pixels_m"}}) {
+        const double expected = std::stod(rows[static_cast<std::size_t>(ref)][column(value_col)]) /
+                                std::stod(cells[column(value_col)]);
+        EXPECT_NEAR(std::stod(cells[column(ratio_col)]), expected, 1e-6 * expected)
+            << cells[0] << " " << ratio_col;
+      }
     }
     auto j = nlohmann::json::parse(slurp(out / "stats.json"));
     EXPECT_EQ(j["model"], "tlm");
@@ -63,6 +101,36 @@ TEST(RunCli, RunIsBitExactAndDeterministic) {
   }
   EXPECT_EQ(stats[0], stats[1]) << "two runs must give identical counters and times";
   EXPECT_EQ(csv[0], csv[1]);
+}
+
+// Progress goes to stderr, only when it is a terminal; stdout keeps the report alone.
+TEST(RunCli, ProgressGoesToTheTerminalOnly) {
+  const fs::path dir = scratch("progress");
+  const std::string stream = smallStream(dir);
+  CliResult r = runHsvsim("run --no-images --stream " + stream + " --out " + (dir / "a").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("elapsed"), std::string::npos) << "stderr is no terminal: " << r.err;
+  EXPECT_EQ(r.out.find("elapsed"), std::string::npos);
+  // On a terminal (script gives the command one), with stdout still going to a file.
+  const fs::path tty = dir / "tty.txt", report = dir / "stdout.txt";
+  const std::string command = std::string(HSVSIM_BINARY) + " run --no-images --stream " + stream +
+                              " --out " + (dir / "b").string() + " > " + report.string();
+  ASSERT_EQ(std::system(("script -qec '" + command + "' " + tty.string() + " >/dev/null").c_str()),
+            0);
+  EXPECT_NE(slurp(tty).find("frame 2 of 2"), std::string::npos) << slurp(tty);
+  EXPECT_EQ(slurp(report).find("elapsed"), std::string::npos);
+  EXPECT_NE(slurp(report).find("bit-exact vs golden"), std::string::npos);
+  const std::string quiet_command = std::string(HSVSIM_BINARY) +
+                                    " run --quiet --no-images --stream " + stream + " --out " +
+                                    (dir / "c").string() + " > " + report.string();
+  ASSERT_EQ(
+      std::system(("script -qec '" + quiet_command + "' " + tty.string() + " >/dev/null").c_str()),
+      0);
+  EXPECT_EQ(slurp(tty).find("elapsed"), std::string::npos) << slurp(tty);
+  r = runHsvsim("run --stream " + stream + " --images-frame 99 --out " + (dir / "d").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--images-frame 99: not a frame of the run"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "d"));
 }
 
 TEST(RunCli, CheckExitsZeroOnlyWhenBitExact) {
@@ -232,7 +300,7 @@ TEST(RunCli, NoArgumentsRunsTheDefaultSceneOnTheModel) {
   EXPECT_NE(r.out.find("hsvsim TLM model: scene knights"), std::string::npos) << r.out;
   EXPECT_EQ(count(r.out, "bit-exact vs golden"), 4u) << r.out;
   EXPECT_TRUE(fs::exists(dir / "out" / "stats.json"));
-  EXPECT_TRUE(fs::exists(dir / "out" / "frame_0000" / "figure1.png"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "frame_0004" / "figure1.png")) << "the middle frame";
   // The waves of the first frame only: from 0 to the slowest pipeline's end of frame 0.
   const std::string vcd = slurp(dir / "waves" / "hsvsim.vcd");
   const auto stats = nlohmann::json::parse(slurp(dir / "out" / "stats.json"));
