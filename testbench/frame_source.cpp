@@ -28,6 +28,24 @@ bool parseFrameRange(const std::string& text, FrameRange& out) {
   return true;
 }
 
+bool parseResolution(const std::string& text, InputOptions& options) {
+  const auto x = text.find('x');
+  auto parse = [](const std::string& s, std::uint32_t& v) {
+    if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos) {
+      return false;
+    }
+    v = static_cast<std::uint32_t>(std::stoul(s));
+    return v >= 1 && v <= golden::kMaxFrameDimension;
+  };
+  if (x == std::string::npos || !parse(text.substr(0, x), options.width) ||
+      !parse(text.substr(x + 1), options.height)) {
+    std::cerr << "hsvsim: --resolution '" << text << "' is not WxH with each in 1..16384\n";
+    options.width = options.height = 0;
+    return false;
+  }
+  return true;
+}
+
 FrameSource::FrameSource(const InputOptions& o) {
   if (!o.stream.empty()) {
     description_ = o.stream;
@@ -36,7 +54,12 @@ FrameSource::FrameSource(const InputOptions& o) {
   }
   const std::string scene = o.scene.empty() ? std::string(kDefaultScene) : o.scene;
   description_ = "scene " + scene;
-  walk_.emplace(stimuli::resolveScene(scene));
+  stimuli::SceneDescription description = stimuli::resolveScene(scene);
+  if (o.width > 0) {
+    description.width = o.width;
+    description.height = o.height;
+  }
+  walk_.emplace(std::move(description));
   for (const std::string& w : walk_->warnings()) std::cerr << "hsvsim: warning: " << w << "\n";
   next_index_ = 0;
   last_index_ = walk_->frameCount() - 1;

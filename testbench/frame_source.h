@@ -29,7 +29,11 @@ struct InputOptions {
   std::string scene;   // a scene file or built-in scene name; empty: kDefaultScene
   bool has_frames = false;
   FrameRange frames;
+  std::uint32_t width = 0, height = 0;  // a scene's resolution instead of its own; 0: keep
 };
+
+// Parses "WxH" (each 1..16384) into options; false with a message on stderr otherwise.
+bool parseResolution(const std::string& text, InputOptions& options);
 
 class FrameSource {
  public:

@@ -129,6 +129,9 @@ int runCommandLine(int argc, char** argv) {
   run_cmd->add_option("--scene", run.input.scene,
                       "Scene file or built-in scene name (default: knights)");
   run_cmd->add_option("--frames", run_frames, "Frames A..B of the scene");
+  std::string run_resolution;
+  run_cmd->add_option("--resolution", run_resolution,
+                      "The scene at WxH pixels instead of its own (e.g. 2048x1536)");
   run_cmd->add_option("--config", run.config_file, "Configuration file (JSON)");
   run_cmd->add_option("--set", run.settings, "Override a configuration key: key=value");
   run_cmd->add_option("--algorithm", run_algorithm_keys, "bf, db, h, hdb or all")->delimiter(',');
@@ -198,6 +201,13 @@ int runCommandLine(int argc, char** argv) {
   if (!parseAlgorithms(run_algorithm_keys, run.algorithms)) return kExitUsage;
   run.images = !run_no_images;
   if (!checkInput(run.input, run_frames)) return kExitUsage;
+  if (!run_resolution.empty()) {
+    if (!run.input.stream.empty()) {
+      std::cerr << "hsvsim: --resolution applies to scenes, not to --stream\n";
+      return kExitUsage;
+    }
+    if (!hsvsim::testbench::parseResolution(run_resolution, run.input)) return kExitUsage;
+  }
   return hsvsim::testbench::runTlmCommand(run);
 }
 

@@ -133,6 +133,26 @@ TEST(RunCli, ProgressGoesToTheTerminalOnly) {
   EXPECT_FALSE(fs::exists(dir / "d"));
 }
 
+TEST(RunCli, ResolutionOverridesTheScenes) {
+  const fs::path dir = scratch("resolution");
+  CliResult r = runHsvsim("run --scene simple --frames 1 --resolution 120x80 --no-images --out " +
+                          (dir / "a").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 frame(s) at 120x80"), std::string::npos) << r.out;
+  EXPECT_EQ(count(r.out, "bit-exact vs golden"), 4u) << r.out;
+  for (const char* bad : {"120", "120x0", "x80", "99999x80", "12ax80"}) {
+    r = runHsvsim(std::string("run --scene simple --resolution ") + bad + " --out " +
+                  (dir / "b").string());
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("is not WxH"), std::string::npos) << bad << ": " << r.err;
+  }
+  r = runHsvsim("run --stream " + smallStream(dir) + " --resolution 64x64 --out " +
+                (dir / "b").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--resolution applies to scenes"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "b"));
+}
+
 TEST(RunCli, CheckExitsZeroOnlyWhenBitExact) {
   const fs::path dir = scratch("check");
   const std::string stream = smallStream(dir);
