@@ -6,6 +6,7 @@
 set -eu
 build=${1:-build}
 out=${2:-out/table1}
+mkdir -p "$out"
 header=
 for resolution in 1280x1024 2048x1536; do
   for scene in simple knights amphitheater powerplant sponza; do

@@ -297,7 +297,27 @@ void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEnt
 void Stage2::endVolume(const Token& t) {
   volume_ = -1;
   if (!golden::isHierarchical(algorithm_)) return;
-  for (std::int32_t tile : forced_list_) forced_[tile] = 0;
+  // A tile rasterized per pixel before the classification was complete, and not visited
+  // since, still holds the per-pixel result; if it is fully in shadow, Smin / Smax come from
+  // the PSV stencil as for every other shadow tile (Section 4.3.1).
+  FrameWork& frame = *t.frame;
+  const auto writePsv = [&](std::uint64_t a, const std::uint8_t* d, std::uint32_t n) {
+    write(mem::TrafficClass::Psv, a, d, n);
+  };
+  for (std::int32_t tile : forced_list_) {
+    forced_[tile] = 0;
+    if (frame.hstencil.full_shadow[tile]) continue;
+    const std::uint8_t* e = psv_row_.entry(
+        layout_.psvEntry(t.volume->psv_buffer, tile),
+        [&](std::uint64_t a, std::uint8_t* d, std::uint32_t n) {
+          read(mem::TrafficClass::Psv, a, d, n);
+        },
+        writePsv);
+    if (!(e[1] & layout_.boundaryBit(tile)) && e[0] != golden::kStencilClear) {
+      assignUniform(frame, tile, e[0]);
+    }
+  }
+  psv_row_.flush(writePsv);
   forced_list_.clear();
   sync();
   pool_->release(t.volume->psv_buffer);

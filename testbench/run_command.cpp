@@ -225,7 +225,8 @@ int runTlmCommand(const RunCommandOptions& o) {
     if (!check.exact) {
       if (v.frames_differing++ == 0) v.first_difference = check.message;
     }
-    if (compare_stencil && v.first_counter_difference.empty()) {
+    // After a delay-stream overflow the model does more per-pixel work than golden's ideal.
+    if (compare_stencil && work.volumes_overflowed == 0 && v.first_counter_difference.empty()) {
       v.first_counter_difference =
           counterDifference(frames[i], expected.counters, work.result.counters);
     }

@@ -93,6 +93,20 @@ TEST(PipelineDegraded, EveryBufferTooSmallStillCompletesExactly) {
   EXPECT_GT(statistic(run, "h.psv_pool", "stalls"), 0);
 }
 
+// Regression: in powerplant's frame 4 at 1280x1024 two volumes overflow the 1 MB delay
+// stream. A tile that only triangles before the end of the classification reached kept its
+// per-pixel result (prior stencil + the volume's count) although Stage 1 found it fully in
+// shadow, where golden sets it to the PSV stencil: 89 pixels held 2 instead of 1. Stage 2
+// now takes such tiles from the PSV stencil at ESV.
+TEST(PipelineDegraded, OverflowedShadowTilesTakeThePsvStencil) {
+  const stimuli::Walkthrough walk(stimuli::resolveScene("powerplant"));
+  const std::vector<golden::Frame> f{walk.frame(4)};
+  const testbench::TlmRun run = runAndCheckAgainstGolden(f, hw::PipelineConfig{}, true, true,
+                                                         {golden::Algorithm::Hierarchical});
+  ASSERT_TRUE(run.completed) << run.failure;
+  EXPECT_EQ(statistic(run, "h.stage2", "volumes_overflowed"), 2);
+}
+
 TEST(PipelineDegraded, OneBitSminSmaxGivesTheSameShadowMask) {
   hw::PipelineConfig c;
   c.smin_smax_bits = 1;

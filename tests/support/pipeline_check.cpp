@@ -10,10 +10,11 @@ namespace hsvsim::test {
 
 testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& frames,
                                            const hw::PipelineConfig& config, bool compare_counters,
-                                           bool compare_stencil) {
+                                           bool compare_stencil,
+                                           const std::vector<golden::Algorithm>& algorithms) {
   std::uint64_t checked = 0;
   testbench::TlmRun run = testbench::runTlmModel(
-      frames, {golden::kAllAlgorithms.begin(), golden::kAllAlgorithms.end()}, config,
+      frames, algorithms, config,
       [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
         const golden::FrameContext ctx(frames[i]);
         const golden::FrameResult expected = golden::renderShadows(ctx, {alg, config.tile_size});
@@ -36,7 +37,7 @@ testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& fra
             });
       });
   if (run.completed) {
-    EXPECT_EQ(checked, frames.size() * golden::kAllAlgorithms.size());
+    EXPECT_EQ(checked, frames.size() * algorithms.size());
   }
   return run;
 }

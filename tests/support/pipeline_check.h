@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "golden/algorithm.h"
 #include "golden/frame.h"
 #include "modules/pipeline_config.h"
 #include "testbench/tlm_run.h"
@@ -14,7 +15,10 @@ namespace hsvsim::test {
 
 testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& frames,
                                            const hw::PipelineConfig& config, bool compare_counters,
-                                           bool compare_stencil = true);
+                                           bool compare_stencil = true,
+                                           const std::vector<golden::Algorithm>& algorithms = {
+                                               golden::kAllAlgorithms.begin(),
+                                               golden::kAllAlgorithms.end()});
 
 // Total DRAM bytes (read and written) of one traffic class over a run of one algorithm.
 std::uint64_t dramBytes(const testbench::TlmAlgorithmRun& run, mem::TrafficClass traffic);
