@@ -23,7 +23,10 @@ void Watchdog::run() {
     wait(window_, done_);
     if (finished_()) return;
     const std::uint64_t now = totalProgress();
-    if (now == last) {
+    // A busy unit is computing through a long stretch of its own time: not stuck.
+    bool any_busy = false;
+    for (const UnitActivity* a : UnitActivity::all()) any_busy = any_busy || !a->blocked();
+    if (now == last && !any_busy) {
       fired_ = true;
       const std::string blocked = blockedUnitsReport();
       SC_REPORT_ERROR("hsvsim/watchdog",

@@ -1,8 +1,9 @@
 #pragma once
 // Fails a run whose units stop making progress while work is pending: every `window` of
 // simulated time it compares the progress of every registered unit activity; when none
-// moved and the run is not finished, it reports which unit is blocked on which FIFO, lock
-// or buffer (SC_REPORT_ERROR, message type hsvsim/watchdog) and stops the simulation.
+// moved, every unit waits on a FIFO, a lock or buffer space, and the run is not finished,
+// it reports which unit is blocked on what (SC_REPORT_ERROR, message type hsvsim/watchdog)
+// and stops the simulation. A unit computing through a long stretch is not stuck.
 
 #include <cstdint>
 #include <functional>

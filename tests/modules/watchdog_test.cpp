@@ -53,5 +53,36 @@ TEST(Watchdog, NamesTheBlockedUnitAndFifo) {
   EXPECT_LE(sc_core::sc_time_stamp(), sc_core::sc_time(3, sc_core::SC_US));
 }
 
+// A unit busy for far longer than the window (one long computation) is not a deadlock.
+class SlowUnit : public Unit {
+ public:
+  bool finished = false;
+  sc_core::sc_event done;
+  SlowUnit(const sc_core::sc_module_name& name, const PipelineConfig& config)
+      : Unit(name, config, 0) {
+    SC_HAS_PROCESS(SlowUnit);
+    SC_THREAD(run);
+  }
+
+ private:
+  void run() {
+    spend(412000);  // 1 ms at 412 MHz, in one step
+    finished = true;
+    done.notify(sc_core::SC_ZERO_TIME);
+  }
+};
+
+TEST(Watchdog, LeavesALongComputationAlone) {
+  PipelineConfig config;
+  SlowUnit unit("slow_unit", config);
+  mem::Dram dram("dram", config.memory.dram);
+  unit.memory.socket.bind(dram.target_socket);
+  Watchdog watchdog(
+      "watchdog", sc_core::sc_time(1, sc_core::SC_US), [&] { return unit.finished; }, unit.done);
+  sc_core::sc_start();
+  EXPECT_TRUE(unit.finished);
+  EXPECT_FALSE(watchdog.fired());
+}
+
 }  // namespace
 }  // namespace hsvsim::hw
