@@ -72,7 +72,7 @@ hsvsim_add_systemc_test(pipeline_scene_test SOURCES modules/pipeline_scene_test.
 hsvsim_add_systemc_test(pipeline_degraded_test SOURCES modules/pipeline_degraded_test.cpp
   LIBS hsvsim_pipeline_test_support TIMEOUT 300)
 hsvsim_add_systemc_test(watchdog_test SOURCES modules/watchdog_test.cpp LIBS hsvsim_modules)
-hsvsim_add_test(run_cli_test SOURCES testbench/run_cli_test.cpp LIBS hsvsim_stimuli TIMEOUT 300)
+hsvsim_add_test(run_cli_test SOURCES testbench/run_cli_test.cpp LIBS hsvsim_report TIMEOUT 300)
 target_compile_definitions(run_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(run_cli_test hsvsim)

@@ -13,9 +13,16 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
+
+#include "golden/frame_context.h"
+#include "golden/shadow_renderer.h"
+#include "golden/tile_grid.h"
 #include "stimuli/stream_writer.h"
 #include "support/cli_runner.h"
 #include "support/test_frames.h"
+#include "testbench/figure1.h"
 
 namespace hsvsim::test {
 namespace {
@@ -151,6 +158,93 @@ TEST(RunCli, ResolutionOverridesTheScenes) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--resolution applies to scenes"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "b"));
+}
+
+// Figure 1 from the TLM model: a PNG of 4 W x H whose third panel marks exactly the tiles
+// Stage 1 called boundary for some volume (the golden model's, which Stage 1 matches).
+TEST(RunCli, Figure1MarksExactlyTheBoundaryTiles) {
+  const fs::path dir = scratch("figure1");
+  const std::string stream = smallStream(dir);
+  const CliResult r =
+      runHsvsim("run --stream " + stream + " --algorithm h --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const golden::Frame frame = randomFrame(12, 128, 96);  // the run's middle frame
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%04u", frame.index);
+  int w = 0, h = 0, channels = 0;
+  unsigned char* png =
+      stbi_load((dir / "out" / name / "figure1.png").string().c_str(), &w, &h, &channels, 3);
+  ASSERT_NE(png, nullptr) << stbi_failure_reason();
+  EXPECT_EQ(w, 4 * 128);
+  EXPECT_EQ(h, 96);
+  const golden::FrameContext ctx(frame);
+  const golden::FrameResult expected =
+      golden::renderShadows(ctx, {golden::Algorithm::Hierarchical, 8});
+  const golden::TileGrid grid(128, 96, 8);
+  std::uint64_t marked = 0, wrong = 0;
+  for (int row = 0; row < h; ++row) {
+    const int y = h - 1 - row;  // the file's top row first
+    for (int x = 0; x < 128; ++x) {
+      const unsigned char* px = &png[(static_cast<std::size_t>(row) * w + 2 * 128 + x) * 3];
+      using testbench::Figure1Colors;
+      const bool green = px[0] == Figure1Colors::kBoundary[0] &&
+                         px[1] == Figure1Colors::kBoundary[1] &&
+                         px[2] == Figure1Colors::kBoundary[2];
+      const bool boundary = expected.tiles.boundary[grid.tileIndex(x / 8, y / 8)] != 0;
+      wrong += green != boundary;
+      marked += green;
+    }
+  }
+  stbi_image_free(png);
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_GT(marked, 0u);
+}
+
+// stats.json: every counter of every frame is one docs/accounting.md defines, all of them are
+// there, and every module statistic has a value, a unit and a description.
+TEST(RunCli, StatsJsonHoldsTheDocumentedCounters) {
+  const fs::path dir = scratch("stats");
+  const CliResult r = runHsvsim("run --no-images --stream " + smallStream(dir) + " --out " +
+                                (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string accounting = slurp(fs::path(HSVSIM_SOURCE_DIR) / "docs" / "accounting.md");
+  std::set<std::string> documented;
+  for (auto at = accounting.find('`'); at != std::string::npos;) {
+    const auto end = accounting.find('`', at + 1);
+    if (end == std::string::npos) break;
+    documented.insert(accounting.substr(at + 1, end - at - 1));
+    at = accounting.find('`', end + 1);
+  }
+  const auto stats = nlohmann::json::parse(slurp(dir / "out" / "stats.json"));
+  std::set<std::string> first_counters;
+  for (const auto& [key, alg] : stats["algorithms"].items()) {
+    ASSERT_EQ(alg["frames"].size(), 2u) << key;
+    for (const auto& frame : alg["frames"]) {
+      std::set<std::string> names;
+      for (const auto& [name, value] : frame["counters"].items()) {
+        EXPECT_TRUE(documented.count(name)) << name << " is not in docs/accounting.md";
+        EXPECT_TRUE(value.is_number_unsigned()) << name;
+        names.insert(name);
+      }
+      if (first_counters.empty()) first_counters = names;
+      EXPECT_EQ(names, first_counters) << key;
+    }
+  }
+  std::set<std::string> all;
+  golden::Counters counters;
+  golden::forEachCounter(counters, [&](const char* name, golden::CounterUnit, const char*,
+                                       std::uint64_t&) { all.insert(name); });
+  EXPECT_EQ(first_counters, all) << "every counter of golden/counters.h, and no other";
+  std::size_t statistics = 0;
+  for (const auto& [module, entries] : stats["modules"].items()) {
+    for (const auto& [name, entry] : entries.items()) {
+      EXPECT_TRUE(entry["value"].is_number()) << module << "." << name;
+      EXPECT_FALSE(entry["unit"].get<std::string>().empty()) << module << "." << name;
+      EXPECT_FALSE(entry["description"].get<std::string>().empty()) << module << "." << name;
+      ++statistics;
+    }
+  }
+  EXPECT_GT(statistics, 200u);
 }
 
 TEST(RunCli, CheckExitsZeroOnlyWhenBitExact) {
