@@ -1,5 +1,6 @@
 // The hsvsim command line (DESIGN 4.1, docs/cli.md).
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -22,13 +23,16 @@ using hsvsim::testbench::kExitOk;
 using hsvsim::testbench::kExitOutput;
 using hsvsim::testbench::kExitUsage;
 
-// Accepts bf, db, h, hdb or all, possibly repeated or comma-separated.
+// Accepts bf, db, h, hdb or all, possibly repeated or comma-separated; each algorithm once,
+// in the order first named.
 bool parseAlgorithms(const std::vector<std::string>& keys,
                      std::vector<hsvsim::golden::Algorithm>& out) {
   out.clear();
   for (const std::string& k : keys) {
     if (k == "all") {
-      out.assign(hsvsim::golden::kAllAlgorithms.begin(), hsvsim::golden::kAllAlgorithms.end());
+      for (const auto a : hsvsim::golden::kAllAlgorithms) {
+        if (std::find(out.begin(), out.end(), a) == out.end()) out.push_back(a);
+      }
       continue;
     }
     const auto a = hsvsim::golden::parseAlgorithm(k);
@@ -36,7 +40,7 @@ bool parseAlgorithms(const std::vector<std::string>& keys,
       std::cerr << "hsvsim: --algorithm '" << k << "' is not one of bf, db, h, hdb, all\n";
       return false;
     }
-    out.push_back(*a);
+    if (std::find(out.begin(), out.end(), *a) == out.end()) out.push_back(*a);
   }
   return true;
 }

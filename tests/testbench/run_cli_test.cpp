@@ -259,6 +259,10 @@ TEST(RunCli, CheckExitsZeroOnlyWhenBitExact) {
                 " --set cache.psv.size_bytes=64 --set cache.psv.ways=1 --algorithm h,hdb");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(count(r.out, "bit-exact"), 2u) << r.out;
+  // An algorithm named twice runs once.
+  r = runHsvsim("check --stream " + stream + " --algorithm h,h,hdb,h");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count(r.out, "bit-exact"), 2u) << r.out;
 }
 
 TEST(RunCli, BadStimuliNameTheLine) {
