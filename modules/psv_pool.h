@@ -22,7 +22,6 @@ class PsvPool : public sc_core::sc_object, public mem::StatisticsSource {
   const sc_core::sc_event& released() const { return released_; }
   void countStall() { ++stalls_; }
 
-  std::uint32_t buffers() const { return buffers_; }
   std::uint32_t locked() const { return locked_; }
   std::vector<mem::Statistic> statistics() const override;
   const char* kind() const override { return "hsvsim_psv_pool"; }

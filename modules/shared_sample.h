@@ -33,10 +33,6 @@ class SharedSampleGroups {
   std::int32_t groupOf(std::int32_t tile) const {
     return tile / grid_.tilesX() / 2 * groups_x_ + tile % grid_.tilesX() / 2;
   }
-  // 0 bottom left, 1 bottom right, 2 top left, 3 top right.
-  static std::int32_t positionOf(const golden::TileGrid& grid, std::int32_t tile) {
-    return tile / grid.tilesX() % 2 * 2 + tile % grid.tilesX() % 2;
-  }
   bool complete(std::int32_t group) const {
     const std::int32_t gx = group % groups_x_, gy = group / groups_x_;
     return 2 * gx + 1 < grid_.tilesX() && 2 * gy + 1 < grid_.tilesY();

@@ -32,18 +32,7 @@ void checkStage1(bool depth_bounds) {
   auto work = std::make_shared<FrameWork>(frame, config.tile_size);
   work->tile_depth = golden::computeTileDepthRange(ctx.depth, work->grid);
   bench.script.push_back(Token{TokenKind::FrameBegin, work, nullptr, 0});
-  std::vector<std::shared_ptr<VolumeWork>> volumes;
-  for (std::size_t v = 0; v < frame.volumes.size(); ++v) {
-    auto vw = std::make_shared<VolumeWork>();
-    vw->source = &frame.volumes[v];
-    vw->prepared = ctx.volumes[v];
-    volumes.push_back(vw);
-    bench.script.push_back(Token{TokenKind::VolumeBegin, work, vw, 0});
-    for (std::uint32_t i = 0; i < frame.volumes[v].triangles.size(); ++i) {
-      bench.script.push_back(Token{TokenKind::Triangle, work, vw, i});
-    }
-    bench.script.push_back(Token{TokenKind::VolumeEnd, work, vw, 0});
-  }
+  const auto volumes = bench.scriptVolumes(work, ctx);
   sc_core::sc_start();
 
   // Golden Stage 1 volume by volume, against the entries in each volume's PSV buffer.

@@ -36,16 +36,7 @@ void checkStage2(golden::Algorithm algorithm) {
     }
   };
   bench.script.push_back(Token{TokenKind::FrameBegin, work, nullptr, 0});
-  for (std::size_t v = 0; v < frame.volumes.size(); ++v) {
-    auto vw = std::make_shared<VolumeWork>();
-    vw->source = &frame.volumes[v];
-    vw->prepared = ctx.volumes[v];
-    bench.script.push_back(Token{TokenKind::VolumeBegin, work, vw, 0});
-    for (std::uint32_t i = 0; i < frame.volumes[v].triangles.size(); ++i) {
-      bench.script.push_back(Token{TokenKind::Triangle, work, vw, i});
-    }
-    bench.script.push_back(Token{TokenKind::VolumeEnd, work, vw, 0});
-  }
+  bench.scriptVolumes(work, ctx);
   bench.script.push_back(Token{TokenKind::FrameEnd, work, nullptr, 0});
   sc_core::sc_start();
 

@@ -9,6 +9,7 @@
 
 #include <systemc>
 
+#include "golden/frame_context.h"
 #include "modules/frame_layout.h"
 #include "modules/memory_port.h"
 #include "modules/memory_system.h"
@@ -25,6 +26,25 @@ class UnitBench : public sc_core::sc_module {
   hw::MemorySystem memory;
   hw::MemoryPort debug;
   std::vector<hw::Token> script, received;
+
+  // Appends every volume of the frame, set up as ctx did, as BSV, one token per input
+  // triangle and ESV; returns the volumes in order.
+  std::vector<std::shared_ptr<hw::VolumeWork>> scriptVolumes(
+      const std::shared_ptr<hw::FrameWork>& work, const golden::FrameContext& ctx) {
+    std::vector<std::shared_ptr<hw::VolumeWork>> volumes;
+    for (std::size_t v = 0; v < ctx.frame.volumes.size(); ++v) {
+      auto vw = std::make_shared<hw::VolumeWork>();
+      vw->source = &ctx.frame.volumes[v];
+      vw->prepared = ctx.volumes[v];
+      volumes.push_back(vw);
+      script.push_back(hw::Token{hw::TokenKind::VolumeBegin, work, vw, 0});
+      for (std::uint32_t i = 0; i < ctx.frame.volumes[v].triangles.size(); ++i) {
+        script.push_back(hw::Token{hw::TokenKind::Triangle, work, vw, i});
+      }
+      script.push_back(hw::Token{hw::TokenKind::VolumeEnd, work, vw, 0});
+    }
+    return volumes;
+  }
   // Runs in the source thread before the script: memory can be written once elaborated.
   std::function<void()> prepare;
 
