@@ -1,7 +1,7 @@
 #include "testbench/frame_source.h"
 
 #include <iostream>
-#include <stdexcept>
+#include "stimuli/input_error.h"
 
 namespace hsvsim::testbench {
 
@@ -65,9 +65,9 @@ FrameSource::FrameSource(const InputOptions& o) {
   last_index_ = walk_->frameCount() - 1;
   if (o.has_frames) {
     if (o.frames.last >= walk_->frameCount()) {
-      throw std::out_of_range("--frames " + std::to_string(o.frames.first) + ".." +
-                              std::to_string(o.frames.last) + ": scene " + scene +
-                              " has frames 0.." + std::to_string(walk_->frameCount() - 1));
+      throw stimuli::InputError("--frames " + std::to_string(o.frames.first) + ".." +
+                                std::to_string(o.frames.last) + ": scene " + scene +
+                                " has frames 0.." + std::to_string(walk_->frameCount() - 1));
     }
     next_index_ = o.frames.first;
     last_index_ = o.frames.last;

@@ -37,8 +37,8 @@ bool parseResolution(const std::string& text, InputOptions& options);
 
 class FrameSource {
  public:
-  // Throws stimuli::InputError for a bad scene or stream, std::out_of_range (with the
-  // message to print) for a frame range outside the walkthrough.
+  // Throws stimuli::InputError for a bad scene or stream, or a frame range outside the
+  // walkthrough, with the message to print.
   explicit FrameSource(const InputOptions& options);
 
   // The next frame; false at the end. Throws stimuli::InputError on malformed input.

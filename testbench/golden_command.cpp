@@ -33,9 +33,6 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
   } catch (const stimuli::InputError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
-  } catch (const std::out_of_range& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitUsage;
   }
   try {
     makeDirectories(o.out_dir);

@@ -140,9 +140,6 @@ int runTlmCommand(const RunCommandOptions& o) {
   } catch (const stimuli::InputError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
-  } catch (const std::out_of_range& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitUsage;
   }
   if (frames.empty()) {
     std::cerr << "hsvsim: " << description << ": the stream holds no frame\n";
