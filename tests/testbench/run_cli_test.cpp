@@ -455,7 +455,10 @@ TEST(RunCli, NoArgumentsRunsTheDefaultSceneOnTheModel) {
   std::size_t signals = 0;
   while (std::getline(view, line)) {
     if (line.empty() || std::string("[@-*").find(line[0]) != std::string::npos) continue;
-    const std::string name = line.substr(0, line.find('['));
+    // "+{alias} name" shows the signal under its alias.
+    const auto alias_end = line[0] == '+' ? line.find("} ") : std::string::npos;
+    const std::string trace = alias_end == std::string::npos ? line : line.substr(alias_end + 2);
+    const std::string name = trace.substr(0, trace.find('['));
     EXPECT_TRUE(names.count(name)) << "waves/hsvsim.gtkw: " << name << " is not in the VCD";
     ++signals;
   }
