@@ -42,8 +42,7 @@ FrameLayout::FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers
   const std::int32_t tiles_per_block_side = kClearBlockPixels / grid.tileSize();
   const std::int32_t tiles_per_entry_side = shared_sample ? 2 : 1;
   const std::int32_t entries_per_block_side = tiles_per_block_side / tiles_per_entry_side;
-  entries_per_block_side_ = static_cast<std::uint32_t>(entries_per_block_side);
-  entries_per_block_ = entries_per_block_side_ * entries_per_block_side_;
+  entries_per_block_ = static_cast<std::uint32_t>(entries_per_block_side * entries_per_block_side);
   block_of_tile_.resize(grid.tileCount());
   entry_offset_.resize(grid.tileCount());
   position_.resize(grid.tileCount());

@@ -72,8 +72,6 @@ class FrameLayout {
     return psvBuffer(buffer) + std::uint64_t{entries_per_block_} * kPsvEntryBytes * block;
   }
   std::uint32_t psvBlockBytes() const { return entries_per_block_ * kPsvEntryBytes; }
-  // Bytes of one row of a clear block's entries (aligned: a power of two).
-  std::uint32_t psvRowBytes() const { return entries_per_block_side_ * kPsvEntryBytes; }
 
   std::uint64_t ringBase() const { return ring_base_; }
   std::uint64_t ringBytes() const { return ring_bytes_; }
@@ -88,7 +86,7 @@ class FrameLayout {
   std::uint32_t tile_pixels_;
   std::int32_t blocks_x_, blocks_y_;
   bool shared_sample_;
-  std::uint32_t entries_per_block_ = 0, entries_per_block_side_ = 0;
+  std::uint32_t entries_per_block_ = 0;
   std::uint64_t z_base_, stencil_base_, psv_base_, psv_buffer_bytes_, ring_base_, ring_bytes_;
   std::vector<std::int32_t> block_of_tile_;  // by tile
   std::vector<std::uint32_t> entry_offset_;  // by tile, within a PSV buffer

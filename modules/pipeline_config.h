@@ -36,6 +36,9 @@ struct PipelineConfig {
   std::uint32_t lighting_pixels_per_clock = 8;
 
   mem::MemoryConfig memory;
+
+  // Bytes one PSV-cache access moves: Stage 1's and Stage 2's line register.
+  std::uint32_t psvLineBytes() const { return memory.caches.at("psv").line_bytes; }
 };
 
 // Reads every section of a configuration document (units and memory). Throws

@@ -12,7 +12,11 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
       depth_bounds_(depth_bounds),
       shared_(layout.sharedSample()),
       groups_(layout.grid()),
-      psv_row_(layout.psvRowBytes()),
+      psv_line_(
+          config.psvLineBytes(),
+          [this](bool write, std::uint64_t address, std::uint8_t* data, std::uint32_t length) {
+            transfer(write, mem::TrafficClass::Psv, address, data, length);
+          }),
       pool_(pool),
       stream_(stream),
       clear_bits_(layout.clearBlocks(), 0),
@@ -87,6 +91,8 @@ void Stage1::touch(std::int32_t tile, std::uint32_t buffer, bool classified, gol
   clear_bits_[block] = 1;
   cleared_blocks_.push_back(block);
   ++c.psv_clears;
+  // The clear goes to the cache: the line register must not hold the block's old entries.
+  psv_line_.flush();
   // Every entry of the block: stencil clear, not boundary, `first` set.
   std::vector<std::uint8_t> cleared(layout_.psvBlockBytes(), 0);
   for (std::size_t i = 1; i < cleared.size(); i += kPsvEntryBytes) {
@@ -94,23 +100,6 @@ void Stage1::touch(std::int32_t tile, std::uint32_t buffer, bool classified, gol
   }
   write(mem::TrafficClass::Psv, layout_.psvBlock(buffer, block), cleared.data(),
         layout_.psvBlockBytes());
-}
-
-std::uint8_t* Stage1::psvEntry(std::uint64_t address) {
-  return psv_row_.entry(
-      address,
-      [&](std::uint64_t a, std::uint8_t* d, std::uint32_t n) {
-        read(mem::TrafficClass::Psv, a, d, n);
-      },
-      [&](std::uint64_t a, const std::uint8_t* d, std::uint32_t n) {
-        write(mem::TrafficClass::Psv, a, d, n);
-      });
-}
-
-void Stage1::flushPsvRow() {
-  psv_row_.flush([&](std::uint64_t a, const std::uint8_t* d, std::uint32_t n) {
-    write(mem::TrafficClass::Psv, a, d, n);
-  });
 }
 
 void Stage1::classifyTriangle(const Token& t) {
@@ -144,7 +133,7 @@ void Stage1::classifyTriangle(const Token& t) {
         return;
       }
       touch(tile, v.psv_buffer, !rejected, c);
-      std::uint8_t* e = psvEntry(layout_.psvEntry(v.psv_buffer, tile));
+      std::uint8_t* e = psv_line_.entry(layout_.psvEntry(v.psv_buffer, tile));
       bool changed = false;
       bool corner_covered = false, corner_counted = false;
       if (shared_ && groups_.complete(group)) {
@@ -162,7 +151,7 @@ void Stage1::classifyTriangle(const Token& t) {
       }
       if (rejected) {
         ++c.triangle_tiles_bounds_rejected;
-        if (changed) psv_row_.markChanged();
+        if (changed) psv_line_.markChanged();
         return;
       }
       ++c.psv_reads;
@@ -189,7 +178,7 @@ void Stage1::classifyTriangle(const Token& t) {
         changed = true;
       }
       if (changed) {
-        psv_row_.markChanged();
+        psv_line_.markChanged();
         ++c.psv_writes;
       }
     };
@@ -199,7 +188,7 @@ void Stage1::classifyTriangle(const Token& t) {
       golden::forEachTouchedTile(frame.grid, tri, visit);
     }
   }
-  flushPsvRow();
+  psv_line_.flush();
   pairs_ += pairs;
   spendThroughput(pairs, config_.stage1_tiles_per_clock);
   bytes_.clear();

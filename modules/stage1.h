@@ -15,7 +15,7 @@
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
 #include "modules/psv_pool.h"
-#include "modules/psv_row_buffer.h"
+#include "modules/psv_line_buffer.h"
 #include "modules/shared_sample.h"
 #include "modules/unit.h"
 
@@ -46,16 +46,12 @@ class Stage1 : public Unit {
   // is classified (not rejected by the depth bounds).
   void touch(std::int32_t tile, std::uint32_t buffer, bool classified, golden::Counters& c);
   void pushToStream(RingEntry entry, const std::vector<std::uint8_t>& bytes);
-  // The PSV entry at address, through the row buffer; flushed before any wait, so that
-  // Stage 2 always sees the entries in memory.
-  std::uint8_t* psvEntry(std::uint64_t address);
-  void flushPsvRow();
 
   const FrameLayout& layout_;
   bool depth_bounds_;
   bool shared_;                // the 2x2 shared sample point
   SharedSampleGroups groups_;  // its groups' depth ranges, on chip
-  PsvRowBuffer psv_row_;
+  PsvLineBuffer psv_line_;
   PsvPool& pool_;
   DelayStream& stream_;
   golden::DelayStreamEncoder encoder_;

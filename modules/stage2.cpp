@@ -27,7 +27,10 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
       tile_bytes_(layout.tilePixels()),
       depth_bytes_(depth_tile_bytes_),
       forced_(layout.grid().tileCount(), 0),
-      psv_row_(layout.psvRowBytes()) {
+      psv_line_(config.psvLineBytes(), [this](bool write, std::uint64_t address, std::uint8_t* data,
+                                              std::uint32_t length) {
+        transfer(write, mem::TrafficClass::Psv, address, data, length);
+      }) {
   SC_HAS_PROCESS(Stage2);
   SC_THREAD(run);
 }
@@ -228,9 +231,6 @@ void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEnt
   golden::HierarchicalStencil& hs = frame.hstencil;
   const std::int32_t tiles_x = frame.grid.tilesX();
   if (!classified) pairs_before_classification_ += entry.visits.size();
-  const auto writePsv = [&](std::uint64_t a, const std::uint8_t* d, std::uint32_t n) {
-    write(mem::TrafficClass::Psv, a, d, n);
-  };
   // Visits come grouped by set-up triangle, in order.
   for (std::size_t begin = 0; begin < entry.visits.size();) {
     const std::uint32_t piece = entry.visits[begin].piece;
@@ -239,16 +239,11 @@ void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEnt
     for (; end < entry.visits.size() && entry.visits[end].piece == piece; ++end) {
       const PairVisit& visit = entry.visits[end];
       const std::int32_t tile = visit.tile;
-      std::uint8_t* e = psv_row_.entry(
-          layout_.psvEntry(v.psv_buffer, tile),
-          [&](std::uint64_t a, std::uint8_t* d, std::uint32_t n) {
-            read(mem::TrafficClass::Psv, a, d, n);
-          },
-          writePsv);
+      std::uint8_t* e = psv_line_.entry(layout_.psvEntry(v.psv_buffer, tile));
       ++c.psv_reads;
       if (e[1] & layout_.firstBit(tile)) {
         e[1] = static_cast<std::uint8_t>(e[1] & ~layout_.firstBit(tile));
-        psv_row_.markChanged();
+        psv_line_.markChanged();
         ++c.psv_writes;
         hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear;
         if (hs.full_shadow[tile]) {
@@ -285,7 +280,7 @@ void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEnt
       }
     }
     // Written back before anything can wait, so that Stage 1 never sees a stale entry.
-    psv_row_.flush(writePsv);
+    psv_line_.flush();
     spendThroughput(end - begin, config_.stage2_tiles_per_clock);
     pairs_ += end - begin;
     rasterizeSelected(frame, pv.triangles[piece], pv);
@@ -301,23 +296,15 @@ void Stage2::endVolume(const Token& t) {
   // since, still holds the per-pixel result; if it is fully in shadow, Smin / Smax come from
   // the PSV stencil as for every other shadow tile (Section 4.3.1).
   FrameWork& frame = *t.frame;
-  const auto writePsv = [&](std::uint64_t a, const std::uint8_t* d, std::uint32_t n) {
-    write(mem::TrafficClass::Psv, a, d, n);
-  };
   for (std::int32_t tile : forced_list_) {
     forced_[tile] = 0;
     if (frame.hstencil.full_shadow[tile]) continue;
-    const std::uint8_t* e = psv_row_.entry(
-        layout_.psvEntry(t.volume->psv_buffer, tile),
-        [&](std::uint64_t a, std::uint8_t* d, std::uint32_t n) {
-          read(mem::TrafficClass::Psv, a, d, n);
-        },
-        writePsv);
+    const std::uint8_t* e = psv_line_.entry(layout_.psvEntry(t.volume->psv_buffer, tile));
     if (!(e[1] & layout_.boundaryBit(tile)) && e[0] != golden::kStencilClear) {
       assignUniform(frame, tile, e[0]);
     }
   }
-  psv_row_.flush(writePsv);
+  psv_line_.flush();
   forced_list_.clear();
   sync();
   pool_->release(t.volume->psv_buffer);

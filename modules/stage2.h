@@ -20,7 +20,7 @@
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
 #include "modules/psv_pool.h"
-#include "modules/psv_row_buffer.h"
+#include "modules/psv_line_buffer.h"
 #include "modules/unit.h"
 
 namespace hsvsim::hw {
@@ -72,7 +72,7 @@ class Stage2 : public Unit {
   std::vector<std::uint8_t> forced_;  // tiles rasterized per pixel before classification ended
   std::vector<std::int32_t> forced_list_;
   golden::DelayStreamDecoder decoder_;
-  PsvRowBuffer psv_row_;
+  PsvLineBuffer psv_line_;
   std::vector<std::uint8_t> ring_bytes_;
   std::uint64_t volumes_overflowed_ = 0, pairs_before_classification_ = 0;
   std::uint64_t tiles_read_ = 0, tiles_written_ = 0, pairs_ = 0, fs_skipped_ = 0;

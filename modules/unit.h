@@ -40,6 +40,10 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   void read(mem::TrafficClass traffic, std::uint64_t address, void* data, std::uint32_t length);
   void write(mem::TrafficClass traffic, std::uint64_t address, const void* data,
              std::uint32_t length);
+  void transfer(bool write, mem::TrafficClass traffic, std::uint64_t address, void* data,
+                std::uint32_t length) {
+    write ? this->write(traffic, address, data, length) : read(traffic, address, data, length);
+  }
   // Waits for every memory request in flight.
   void drainMemory();
   // The local offset from sc_time_stamp(), for memory accesses made on the unit's behalf.
