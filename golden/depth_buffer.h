@@ -22,6 +22,7 @@ class DepthBuffer {
   float& at(std::int32_t px, std::int32_t py) { return depth_[index(px, py)]; }
   const std::vector<float>& data() const { return depth_; }
   const float* row(std::int32_t py) const { return &depth_[index(0, py)]; }
+  float* row(std::int32_t py) { return &depth_[index(0, py)]; }
 
  private:
   std::size_t index(std::int32_t px, std::int32_t py) const {

@@ -1,5 +1,6 @@
 #include "modules/depth_snapshot.h"
 
+#include <cstring>
 #include <vector>
 
 namespace hsvsim::hw {
@@ -12,9 +13,11 @@ void readDepthBuffer(MemoryPort& port, const FrameLayout& layout, golden::DepthB
             static_cast<std::uint32_t>(tiled.size() * sizeof(float)));
   for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {
     const float* values = &tiled[std::size_t{layout.tilePixels()} * tile];
-    forEachTilePixel(grid, tile, [&](std::int32_t px, std::int32_t py, std::int32_t offset) {
-      out.at(px, py) = values[offset];
-    });
+    forEachTileRow(grid, tile,
+                   [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
+                     std::memcpy(out.row(py) + x0, values + offset,
+                                 sizeof(float) * static_cast<std::size_t>(count));
+                   });
   }
 }
 

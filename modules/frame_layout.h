@@ -21,15 +21,23 @@ inline constexpr std::uint32_t kPsvEntryBytes = 2;  // stencil byte, flag byte
 // lossless Z compression saves (the paper assumes 50%).
 std::uint32_t compressedDepthTileBytes(std::uint32_t tile_pixels, double compression);
 
-// Calls fn(px, py, offset) for every on-screen pixel of a tile, offset being the pixel's
-// index in the tile's memory layout (rows of tile_size pixels, bottom row first).
+// Calls fn(x0, py, offset, count) for every on-screen row of a tile: pixels x0 .. x0 + count - 1
+// of row py, offset being the first one's index in the tile's memory layout (rows of
+// tile_size pixels, bottom row first).
 template <typename Fn>
-void forEachTilePixel(const golden::TileGrid& grid, std::int32_t tile, Fn&& fn) {
+void forEachTileRow(const golden::TileGrid& grid, std::int32_t tile, Fn&& fn) {
   const std::int32_t ts = grid.tileSize();
   const golden::PixelRect r = grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX());
-  for (std::int32_t py = r.y0; py < r.y1; ++py) {
-    for (std::int32_t px = r.x0; px < r.x1; ++px) fn(px, py, (py - r.y0) * ts + (px - r.x0));
-  }
+  for (std::int32_t py = r.y0; py < r.y1; ++py) fn(r.x0, py, (py - r.y0) * ts, r.x1 - r.x0);
+}
+
+// Calls fn(px, py, offset) for every on-screen pixel of a tile, offset as above.
+template <typename Fn>
+void forEachTilePixel(const golden::TileGrid& grid, std::int32_t tile, Fn&& fn) {
+  forEachTileRow(grid, tile,
+                 [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
+                   for (std::int32_t i = 0; i < count; ++i) fn(x0 + i, py, offset + i);
+                 });
 }
 
 class FrameLayout {

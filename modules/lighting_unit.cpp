@@ -1,5 +1,7 @@
 #include "modules/lighting_unit.h"
 
+#include <cstring>
+
 #include "golden/shade_span.h"
 #include "modules/depth_snapshot.h"
 
@@ -67,9 +69,11 @@ void LightingUnit::lightingPass(FrameWork& frame) {
       // No geometry, no shading: the stencil is read only for the output image.
       memory.peek(layout_.stencilTile(tile), tile_bytes_.data(), layout_.tilePixels());
     }
-    forEachTilePixel(grid, tile, [&](std::int32_t px, std::int32_t py, std::int32_t offset) {
-      r.stencil.at(px, py) = tile_bytes_[offset];
-    });
+    forEachTileRow(grid, tile,
+                   [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
+                     std::memcpy(r.stencil.row(py) + x0, &tile_bytes_[offset],
+                                 static_cast<std::size_t>(count));
+                   });
     for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
       golden::shadeSpan(depth.row(py), r.stencil.row(py),
                         &r.shadow_mask[static_cast<std::size_t>(py) * r.width], rect.x0, rect.x1,

@@ -97,9 +97,10 @@ void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t
     read(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(), tile_pixels);
     ++tiles_read_;
     staged_.insert(staged_.end(), tile_bytes_.begin(), tile_bytes_.end());
-    forEachTilePixel(grid, tile, [&](std::int32_t px, std::int32_t py, std::int32_t offset) {
-      stencil_.at(px, py) = tile_bytes_[offset];
-    });
+    forEachTileRow(
+        grid, tile, [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
+          std::memcpy(stencil_.row(py) + x0, &tile_bytes_[offset], static_cast<std::size_t>(count));
+        });
   });
   golden::Counters& c = frame.counters;
   const std::uint64_t before = c.shadow_pixels_processed + c.shadow_pixels_bounds_rejected;
@@ -112,9 +113,10 @@ void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t
   std::size_t at = 0;
   forEachSelectedTile([&](std::int32_t tile) {
     std::copy_n(&staged_[at], tile_pixels, tile_bytes_.begin());
-    forEachTilePixel(grid, tile, [&](std::int32_t px, std::int32_t py, std::int32_t offset) {
-      tile_bytes_[offset] = stencil_.at(px, py);
-    });
+    forEachTileRow(
+        grid, tile, [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
+          std::memcpy(&tile_bytes_[offset], stencil_.row(py) + x0, static_cast<std::size_t>(count));
+        });
     if (std::memcmp(tile_bytes_.data(), &staged_[at], tile_pixels) != 0) {
       write(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(), tile_pixels);
       ++tiles_written_;
@@ -126,11 +128,17 @@ void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t
 
 void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile, const std::uint8_t* values) {
   std::uint8_t lo = 255, hi = 0;
-  forEachTilePixel(layout_.grid(), tile, [&](std::int32_t, std::int32_t, std::int32_t offset) {
-    const std::uint8_t v = config_.smin_smax_bits == 1 ? (values[offset] != 0) : values[offset];
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  });
+  forEachTileRow(layout_.grid(), tile,
+                 [&](std::int32_t, std::int32_t, std::int32_t offset, std::int32_t count) {
+                   const auto [row_lo, row_hi] =
+                       std::minmax_element(values + offset, values + offset + count);
+                   lo = std::min(lo, *row_lo);
+                   hi = std::max(hi, *row_hi);
+                 });
+  if (config_.smin_smax_bits == 1) {
+    lo = lo != 0;
+    hi = hi != 0;
+  }
   frame.hstencil.smin[tile] = lo;
   frame.hstencil.smax[tile] = hi;
 }

@@ -1,5 +1,7 @@
 #include "modules/z_unit.h"
 
+#include <cstring>
+
 namespace hsvsim::hw {
 
 ZUnit::ZUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
@@ -39,9 +41,11 @@ void ZUnit::depthPrepass(FrameWork& work) {
   tiled_.assign(std::size_t{layout_.tilePixels()} * grid.tileCount(), 1.0f);
   for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {
     float* values = &tiled_[std::size_t{layout_.tilePixels()} * tile];
-    forEachTilePixel(grid, tile, [&](std::int32_t px, std::int32_t py, std::int32_t offset) {
-      values[offset] = depth.at(px, py);
-    });
+    forEachTileRow(grid, tile,
+                   [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
+                     std::memcpy(values + offset, depth.row(py) + x0,
+                                 sizeof(float) * static_cast<std::size_t>(count));
+                   });
   }
   memory.poke(layout_.depthRegion(), tiled_.data(),
               static_cast<std::uint32_t>(tiled_.size() * sizeof(float)));
