@@ -5,7 +5,13 @@
 namespace hsvsim::mem {
 
 DramTimingModel::DramTimingModel(const DramConfig& config)
-    : config_(config), channels_(config.channels), stats_(config.channels) {
+    : config_(config),
+      burst_bytes_(config.burstBytes()),
+      bursts_per_row_(config.row_bytes / config.burstBytes()),
+      channel_count_(config.channels),
+      bank_count_(config.banks),
+      channels_(config.channels),
+      stats_(config.channels) {
   for (Channel& ch : channels_) {
     ch.banks.resize(config.banks);
     ch.next_refresh = config.t.tREFI;
@@ -13,14 +19,14 @@ DramTimingModel::DramTimingModel(const DramConfig& config)
 }
 
 DramAddress DramTimingModel::decode(std::uint64_t address) const {
-  const std::uint64_t burst_index = address / config_.burstBytes();
-  const std::uint64_t bursts_per_row = config_.row_bytes / config_.burstBytes();
-  const std::uint64_t row_chunk = burst_index / bursts_per_row;
+  const std::uint64_t burst_index = burst_bytes_.quotient(address);
+  const std::uint64_t row_chunk = bursts_per_row_.quotient(burst_index);
+  const std::uint64_t bank_chunk = channel_count_.quotient(row_chunk);
   DramAddress a;
-  a.column = static_cast<std::uint32_t>(burst_index % bursts_per_row);
-  a.channel = static_cast<std::uint32_t>(row_chunk % config_.channels);
-  a.bank = static_cast<std::uint32_t>((row_chunk / config_.channels) % config_.banks);
-  a.row = row_chunk / config_.channels / config_.banks;
+  a.column = static_cast<std::uint32_t>(bursts_per_row_.remainder(burst_index));
+  a.channel = static_cast<std::uint32_t>(channel_count_.remainder(row_chunk));
+  a.bank = static_cast<std::uint32_t>(bank_count_.remainder(bank_chunk));
+  a.row = bank_count_.quotient(bank_chunk);
   return a;
 }
 
@@ -119,12 +125,11 @@ std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a
 
 std::uint64_t DramTimingModel::access(std::uint64_t arrival, std::uint64_t address,
                                       std::uint64_t bytes, bool write) {
-  const std::uint64_t burst_bytes = config_.burstBytes();
-  const std::uint64_t first = address / burst_bytes;
-  const std::uint64_t last = (address + std::max<std::uint64_t>(bytes, 1) - 1) / burst_bytes;
+  const std::uint64_t first = burst_bytes_.quotient(address);
+  const std::uint64_t last = burst_bytes_.quotient(address + std::max<std::uint64_t>(bytes, 1) - 1);
   std::uint64_t done = arrival;
   for (std::uint64_t b = first; b <= last; ++b) {
-    done = std::max(done, burst(arrival, decode(b * burst_bytes), write));
+    done = std::max(done, burst(arrival, decode(b * config_.burstBytes()), write));
   }
   return done;
 }

@@ -66,11 +66,28 @@ class DramTimingModel {
     std::uint64_t next_refresh = 0;
   };
 
+  // Division by a constant of the configuration: a shift and a mask when it is a power of
+  // two (burst sizes, rows and banks usually are), so that decoding costs no divisions.
+  class Divisor {
+   public:
+    explicit Divisor(std::uint64_t d) : d_(d), power_of_two_((d & (d - 1)) == 0) {
+      while ((std::uint64_t{1} << shift_) < d) ++shift_;
+    }
+    std::uint64_t quotient(std::uint64_t x) const { return power_of_two_ ? x >> shift_ : x / d_; }
+    std::uint64_t remainder(std::uint64_t x) const { return power_of_two_ ? x & (d_ - 1) : x % d_; }
+
+   private:
+    std::uint64_t d_;
+    bool power_of_two_;
+    unsigned shift_ = 0;
+  };
+
   std::uint64_t burst(std::uint64_t arrival, const DramAddress& a, bool write);
   void refreshUntil(Channel& ch, DramChannelStats& st, std::uint64_t cycle);
   std::uint64_t activationSlot(const Channel& ch, std::uint64_t earliest) const;
 
   DramConfig config_;
+  Divisor burst_bytes_, bursts_per_row_, channel_count_, bank_count_;
   std::vector<Channel> channels_;
   std::vector<DramChannelStats> stats_;
 };
