@@ -20,7 +20,15 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
       pool_(pool),
       stream_(stream),
       clear_bits_(layout.clearBlocks(), 0),
+      cleared_block_(layout.psvBlockBytes(), 0),
+      instrumentation_line_(config.psvLineBytes(),
+                            [this](bool, std::uint64_t address, std::uint8_t* data,
+                                   std::uint32_t length) { memory.peek(address, data, length); }),
       touched_(layout.grid().tileCount(), 0) {
+  // Every entry of a cleared block: stencil clear, not boundary, `first` set.
+  for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {
+    cleared_block_[i] = layout_.clearedFlags();
+  }
   SC_HAS_PROCESS(Stage1);
   SC_THREAD(run);
 }
@@ -93,12 +101,7 @@ void Stage1::touch(std::int32_t tile, std::uint32_t buffer, bool classified, gol
   ++c.psv_clears;
   // The clear goes to the cache: the line register must not hold the block's old entries.
   psv_line_.flush();
-  // Every entry of the block: stencil clear, not boundary, `first` set.
-  std::vector<std::uint8_t> cleared(layout_.psvBlockBytes(), 0);
-  for (std::size_t i = 1; i < cleared.size(); i += kPsvEntryBytes) {
-    cleared[i] = layout_.clearedFlags();
-  }
-  write(mem::TrafficClass::Psv, layout_.psvBlock(buffer, block), cleared.data(),
+  write(mem::TrafficClass::Psv, layout_.psvBlock(buffer, block), cleared_block_.data(),
         layout_.psvBlockBytes());
 }
 
@@ -204,8 +207,8 @@ void Stage1::endVolume(const Token& t) {
   // The outcome of each touched tile, for the counters and Figure 1 (instrumentation,
   // read without time).
   for (std::int32_t tile : touched_list_) {
-    std::uint8_t e[kPsvEntryBytes];
-    memory.peek(layout_.psvEntry(t.volume->psv_buffer, tile), e, kPsvEntryBytes);
+    const std::uint8_t* e =
+        instrumentation_line_.entry(layout_.psvEntry(t.volume->psv_buffer, tile));
     if (e[1] & layout_.boundaryBit(tile)) {
       ++c.tiles_boundary;
       ++tiles_boundary_;
@@ -221,6 +224,7 @@ void Stage1::endVolume(const Token& t) {
     touched_[tile] = 0;
   }
   touched_list_.clear();
+  instrumentation_line_.flush();
   for (std::int32_t block : cleared_blocks_) clear_bits_[block] = 0;
   cleared_blocks_.clear();
   sync();

@@ -14,8 +14,8 @@
 #include "modules/delay_stream.h"
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
-#include "modules/psv_pool.h"
 #include "modules/psv_line_buffer.h"
+#include "modules/psv_pool.h"
 #include "modules/shared_sample.h"
 #include "modules/unit.h"
 
@@ -57,7 +57,9 @@ class Stage1 : public Unit {
   golden::DelayStreamEncoder encoder_;
   std::vector<std::uint8_t> clear_bits_;  // per 32x32 block, for the current volume
   std::vector<std::int32_t> cleared_blocks_;
-  std::vector<std::uint8_t> touched_;  // tiles the current volume touched (instrumentation)
+  std::vector<std::uint8_t> cleared_block_;  // the entries of a cleared block
+  PsvLineBuffer instrumentation_line_;       // reads lines without time, for the counters
+  std::vector<std::uint8_t> touched_;        // tiles the current volume touched (instrumentation)
   std::vector<std::int32_t> touched_list_;
   std::vector<std::uint8_t> bytes_;
   std::uint64_t pairs_ = 0, psv_stall_volumes_ = 0, stream_waits_ = 0;
