@@ -1,5 +1,7 @@
 #include "modules/stage1.h"
 
+#include <algorithm>
+
 #include "golden/tile_classifier.h"
 #include "golden/tile_traversal.h"
 
@@ -121,7 +123,11 @@ void Stage1::classifyTriangle(const Token& t) {
        ++piece) {
     const golden::RasterTriangle& tri = pv.triangles[piece];
     const std::int8_t delta = golden::sampleDelta(tri, pv.method);
-    auto visit = [&](const golden::TouchedTile& touched) {
+    // The low-resolution rasterizer walks the triangle's tiles in the PSV layout's order,
+    // so that the pairs of one PSV line follow each other: the traversal's tiles (row
+    // spans) are collected, with their depth relation, and sorted by entry address.
+    pending_.clear();
+    auto collect = [&](const golden::TouchedTile& touched) {
       const std::int32_t tile = touched.index;
       ++c.triangle_tiles_visited;
       ++pairs;
@@ -129,14 +135,29 @@ void Stage1::classifyTriangle(const Token& t) {
           depth_bounds_ && (zmax[tile] < pv.bounds.zmin || zmin[tile] > pv.bounds.zmax);
       // With a shared sample, the group's first tile counts at the shared corner for all
       // four, whether or not its own pair is rejected by the depth bounds.
-      const std::int32_t group = shared_ ? groups_.groupOf(tile) : 0;
-      const bool counts_group = shared_ && layout_.groupPosition(tile) == 0;
-      if (rejected && !counts_group) {
+      if (rejected && !(shared_ && layout_.groupPosition(tile) == 0)) {
         ++c.triangle_tiles_bounds_rejected;
         return;
       }
-      touch(tile, v.psv_buffer, !rejected, c);
-      std::uint8_t* e = psv_line_.entry(layout_.psvEntry(v.psv_buffer, tile));
+      pending_.push_back({layout_.psvEntry(v.psv_buffer, tile), tile, touched.rect,
+                          touched.coverage,
+                          rejected ? golden::DepthRelation::Straddles
+                                   : touched.classify(tri, zmin[tile], zmax[tile]),
+                          rejected});
+    };
+    if (shared_) {
+      golden::forEachTouchedTile<golden::TileRect::GrownToGroupCorner>(frame.grid, tri, collect);
+    } else {
+      golden::forEachTouchedTile(frame.grid, tri, collect);
+    }
+    std::sort(pending_.begin(), pending_.end(),
+              [](const PendingPair& a, const PendingPair& b) { return a.entry < b.entry; });
+    for (const PendingPair& pair : pending_) {
+      const std::int32_t tile = pair.tile;
+      const std::int32_t group = shared_ ? groups_.groupOf(tile) : 0;
+      const bool counts_group = shared_ && layout_.groupPosition(tile) == 0;
+      touch(tile, v.psv_buffer, !pair.rejected, c);
+      std::uint8_t* e = psv_line_.entry(pair.entry);
       bool changed = false;
       bool corner_covered = false, corner_counted = false;
       if (shared_ && groups_.complete(group)) {
@@ -152,23 +173,22 @@ void Stage1::classifyTriangle(const Token& t) {
           changed = true;
         }
       }
-      if (rejected) {
+      if (pair.rejected) {
         ++c.triangle_tiles_bounds_rejected;
         if (changed) psv_line_.markChanged();
-        return;
+        continue;
       }
       ++c.psv_reads;
-      const golden::DepthRelation rel = touched.classify(tri, zmin[tile], zmax[tile]);
-      entry.visits.push_back({piece, tile, touched.coverage, rel});
+      const golden::DepthRelation rel = pair.relation;
+      entry.visits.push_back({piece, tile, pair.coverage, rel});
       bool boundary;
       if (shared_) {
-        boundary = !groups_.complete(group) || rel == golden::DepthRelation::Straddles ||
-                   (rel == counted && tri.has_open_edge &&
-                    golden::openEdgeMayCrossRect(tri, touched.rect)) ||
-                   (corner_covered && (rel == counted) != corner_counted);
+        boundary =
+            !groups_.complete(group) || rel == golden::DepthRelation::Straddles ||
+            (rel == counted && tri.has_open_edge && golden::openEdgeMayCrossRect(tri, pair.rect)) ||
+            (corner_covered && (rel == counted) != corner_counted);
       } else {
-        const golden::Stage1Outcome outcome =
-            golden::stage1Outcome(tri, touched.rect, pv.method, rel);
+        const golden::Stage1Outcome outcome = golden::stage1Outcome(tri, pair.rect, pv.method, rel);
         boundary = outcome == golden::Stage1Outcome::Boundary;
         if (outcome == golden::Stage1Outcome::Sample) {
           e[0] = static_cast<std::uint8_t>(e[0] + delta);
@@ -184,11 +204,6 @@ void Stage1::classifyTriangle(const Token& t) {
         psv_line_.markChanged();
         ++c.psv_writes;
       }
-    };
-    if (shared_) {
-      golden::forEachTouchedTile<golden::TileRect::GrownToGroupCorner>(frame.grid, tri, visit);
-    } else {
-      golden::forEachTouchedTile(frame.grid, tri, visit);
     }
   }
   psv_line_.flush();

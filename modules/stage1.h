@@ -62,6 +62,16 @@ class Stage1 : public Unit {
   std::vector<std::uint8_t> touched_;        // tiles the current volume touched (instrumentation)
   std::vector<std::int32_t> touched_list_;
   std::vector<std::uint8_t> bytes_;
+  // One (triangle, tile) pair between the traversal and its PSV update.
+  struct PendingPair {
+    std::uint64_t entry;  // address of the tile's PSV entry
+    std::int32_t tile;
+    golden::PixelRect rect;
+    golden::RectCoverage coverage;
+    golden::DepthRelation relation;  // of the triangle to the tile's depth range
+    bool rejected;                   // by the depth bounds
+  };
+  std::vector<PendingPair> pending_;
   std::uint64_t pairs_ = 0, psv_stall_volumes_ = 0, stream_waits_ = 0;
   int volume_ = -1;
   std::uint64_t tiles_boundary_ = 0, tiles_lit_ = 0, tiles_shadow_ = 0;
