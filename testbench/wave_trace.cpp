@@ -1,5 +1,7 @@
 #include "testbench/wave_trace.h"
 
+#include <sysc/tracing/sc_tracing_ids.h>
+
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -67,6 +69,10 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
       done_(done) {
   file_ = sc_core::sc_create_vcd_trace_file(partial_.c_str());
   if (!file_) throw std::runtime_error(path_ + ": cannot create the trace file");
+  // The unit is chosen here, not defaulted: SystemC's note saying so would land on stdout,
+  // which carries the report.
+  sc_core::sc_report_handler::set_actions(sc_core::SC_ID_TRACING_TIMESCALE_UNIT_,
+                                          sc_core::SC_DO_NOTHING);
   file_->set_time_unit(1.0, sc_core::SC_PS);
   for (hw::Pipeline* p : pipelines) {
     const std::string key(golden::algorithmKey(p->algorithm()));

@@ -330,6 +330,8 @@ TEST(RunCli, VcdIsWellFormedDeterministicAndLoadsInGtkwave) {
     const CliResult r = runHsvsim("run --stream " + stream + " --no-images --out " +
                                   (dir / "out").string() + " --vcd " + file.string());
     ASSERT_EQ(r.exit_code, 0) << r.err;
+    // stdout is the report alone: no SystemC info line about the trace's time unit.
+    EXPECT_EQ(r.out.rfind("hsvsim TLM model:", 0), 0u) << r.out;
     vcd[i] = slurp(file);
     EXPECT_FALSE(fs::exists(file.string() + ".partial.vcd"));
   }
