@@ -150,8 +150,10 @@ void Stage1::classifyTriangle(const Token& t) {
     } else {
       golden::forEachTouchedTile(frame.grid, tri, collect);
     }
-    std::sort(pending_.begin(), pending_.end(),
-              [](const PendingPair& a, const PendingPair& b) { return a.entry < b.entry; });
+    std::sort(pending_.begin(), pending_.end(), [](const PendingPair& a, const PendingPair& b) {
+      // Tiles of a 2x2 group share an entry with the shared sample.
+      return a.entry != b.entry ? a.entry < b.entry : a.tile < b.tile;
+    });
     for (const PendingPair& pair : pending_) {
       const std::int32_t tile = pair.tile;
       const std::int32_t group = shared_ ? groups_.groupOf(tile) : 0;
