@@ -79,6 +79,8 @@ add_dependencies(run_cli_test hsvsim)
 hsvsim_add_systemc_test(z_unit_test SOURCES modules/z_unit_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(delay_stream_test SOURCES modules/delay_stream_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(psv_pool_test SOURCES modules/psv_pool_test.cpp LIBS hsvsim_modules)
+hsvsim_add_systemc_test(psv_line_buffer_test SOURCES modules/psv_line_buffer_test.cpp
+  LIBS hsvsim_modules)
 hsvsim_add_systemc_test(setup_unit_test SOURCES modules/setup_unit_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(stage1_test SOURCES modules/stage1_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(stage2_test SOURCES modules/stage2_test.cpp LIBS hsvsim_modules)
