@@ -2,7 +2,7 @@
 // shows in the statistics: a delay stream too small for the volumes (Stage 2 starts before
 // the classification is complete), a pool of one PSV buffer (Stage 1 stalls at every BSV
 // while Stage 2 holds it), a 64-byte PSV cache (misses on nearly every entry), all three at
-// once, and the 1-bit Smin / Smax encoding.
+// once, PSV lines of 4 and of 4096 bytes, and the 1-bit Smin / Smax encoding.
 
 #include <gtest/gtest.h>
 
@@ -79,6 +79,37 @@ TEST(PipelineDegraded, SixtyFourBytePsvCacheMissesAndStaysExact) {
     // One line of 32 entries: most entry reads of a volume's scattered tiles miss.
     EXPECT_GT(misses / (hits + misses), 0.2) << key;
   }
+}
+
+// The PSV line registers at the ends of the line sizes, each with the 1 KB delay stream so
+// that Stage 1 and Stage 2 work on the same PSV buffer: 4-byte lines (two entries, about one
+// cache access per pair) and 4096-byte lines (this frame size's whole PSV buffer, 2560
+// bytes, in one line: every clear of a block flushes the register).
+TEST(PipelineDegraded, FourBytePsvLinesStayExact) {
+  hw::PipelineConfig c = tinyDelayStream();
+  c.memory.caches["psv"].line_bytes = 4;
+  const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
+  ASSERT_TRUE(run.completed) << run.failure;
+  EXPECT_GT(statistic(run, "h.stage2", "volumes_overflowed"), 0);
+  const double stage1_pairs = statistic(run, "h.stage1", "pairs");
+  EXPECT_GT(stage1_pairs, 0);
+  // Stage 1 alone reads a line for at least every second pair.
+  EXPECT_GE(statistic(run, "h.memory.psv_cache", "read_hits") +
+                statistic(run, "h.memory.psv_cache", "read_misses"),
+            stage1_pairs / 2);
+}
+
+TEST(PipelineDegraded, WholeBufferPsvLinesStayExact) {
+  hw::PipelineConfig c = tinyDelayStream();
+  c.memory.caches["psv"].line_bytes = 4096;
+  c.memory.caches["psv"].size_bytes = 16384;
+  const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
+  ASSERT_TRUE(run.completed) << run.failure;
+  EXPECT_GT(statistic(run, "h.stage2", "volumes_overflowed"), 0);
+  // Every line access moves 4096 bytes; far fewer accesses than pairs.
+  EXPECT_LT(statistic(run, "h.memory.psv_cache", "read_hits") +
+                statistic(run, "h.memory.psv_cache", "read_misses"),
+            statistic(run, "h.stage1", "pairs") / 4);
 }
 
 TEST(PipelineDegraded, EveryBufferTooSmallStillCompletesExactly) {
