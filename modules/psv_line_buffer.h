@@ -11,13 +11,14 @@
 
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace hsvsim::hw {
 
 class PsvLineBuffer {
  public:
-  // Moves `length` bytes between `data` and memory at `address` (timed, as PSV traffic).
+  // Moves `length` bytes between `data` and memory at `address`: a load when write is false.
   using Transfer = std::function<void(bool write, std::uint64_t address, std::uint8_t* data,
                                       std::uint32_t length)>;
 
