@@ -154,6 +154,7 @@ void Stage1::classifyTriangle(const Token& t) {
       // Tiles of a 2x2 group share an entry with the shared sample.
       return a.entry != b.entry ? a.entry < b.entry : a.tile < b.tile;
     });
+    entry.visits.reserve(entry.visits.size() + pending_.size());
     for (const PendingPair& pair : pending_) {
       const std::int32_t tile = pair.tile;
       const std::int32_t group = shared_ ? groups_.groupOf(tile) : 0;
