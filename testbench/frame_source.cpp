@@ -1,25 +1,33 @@
 #include "testbench/frame_source.h"
 
 #include <iostream>
+
 #include "stimuli/input_error.h"
 
 namespace hsvsim::testbench {
+namespace {
+
+// An unsigned decimal of 1 to max_digits digits, nothing else.
+bool parseDecimal(const std::string& s, std::size_t max_digits, std::uint32_t& v) {
+  if (s.empty() || s.size() > max_digits ||
+      s.find_first_not_of("0123456789") != std::string::npos) {
+    return false;
+  }
+  v = static_cast<std::uint32_t>(std::stoul(s));
+  return true;
+}
+
+}  // namespace
 
 bool parseFrameRange(const std::string& text, FrameRange& out) {
   const auto dots = text.find("..");
-  auto parse = [](const std::string& s, std::uint32_t& v) {
-    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) {
-      return false;
-    }
-    v = static_cast<std::uint32_t>(std::stoul(s));
-    return true;
-  };
   bool ok;
   if (dots == std::string::npos) {
-    ok = parse(text, out.first);
+    ok = parseDecimal(text, 9, out.first);
     out.last = out.first;
   } else {
-    ok = parse(text.substr(0, dots), out.first) && parse(text.substr(dots + 2), out.last);
+    ok = parseDecimal(text.substr(0, dots), 9, out.first) &&
+         parseDecimal(text.substr(dots + 2), 9, out.last);
   }
   if (!ok || out.last < out.first) {
     std::cerr << "hsvsim: --frames '" << text << "' is not a range A..B with A <= B\n";
@@ -31,11 +39,7 @@ bool parseFrameRange(const std::string& text, FrameRange& out) {
 bool parseResolution(const std::string& text, InputOptions& options) {
   const auto x = text.find('x');
   auto parse = [](const std::string& s, std::uint32_t& v) {
-    if (s.empty() || s.size() > 5 || s.find_first_not_of("0123456789") != std::string::npos) {
-      return false;
-    }
-    v = static_cast<std::uint32_t>(std::stoul(s));
-    return v >= 1 && v <= golden::kMaxFrameDimension;
+    return parseDecimal(s, 5, v) && v >= 1 && v <= golden::kMaxFrameDimension;
   };
   if (x == std::string::npos || !parse(text.substr(0, x), options.width) ||
       !parse(text.substr(x + 1), options.height)) {
