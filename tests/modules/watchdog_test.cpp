@@ -12,39 +12,53 @@
 namespace hsvsim::hw {
 namespace {
 
-// A unit that waits for one token from a FIFO, then finishes.
-class WaitingUnit : public Unit {
+// A unit that computes for a number of cycles in one step, then, if asked to, waits for one
+// token from a FIFO that nobody fills, then finishes.
+class TestUnit : public Unit {
  public:
   sc_core::sc_fifo<int> input{"starved_input", 1};
   bool finished = false;
   sc_core::sc_event done;
 
-  WaitingUnit(const sc_core::sc_module_name& name, const PipelineConfig& config)
-      : Unit(name, config, 0) {
-    SC_HAS_PROCESS(WaitingUnit);
+  TestUnit(const sc_core::sc_module_name& name, const PipelineConfig& config, std::uint64_t cycles,
+           bool waits_for_input)
+      : Unit(name, config, 0), cycles_(cycles), waits_for_input_(waits_for_input) {
+    SC_HAS_PROCESS(TestUnit);
     SC_THREAD(run);
   }
 
  private:
   void run() {
-    spend(10);
-    (void)receive(input);
+    spend(cycles_);
+    if (waits_for_input_) (void)receive(input);
     finished = true;
     done.notify(sc_core::SC_ZERO_TIME);
   }
+
+  std::uint64_t cycles_;
+  bool waits_for_input_;
+};
+
+// The unit on a DRAM, watched with a window of 1 us.
+struct WatchedUnit {
+  WatchedUnit(const char* name, std::uint64_t cycles, bool waits_for_input)
+      : unit(name, config, cycles, waits_for_input) {
+    unit.memory.socket.bind(dram.target_socket);
+  }
+
+  PipelineConfig config;
+  TestUnit unit;
+  mem::Dram dram{"dram", config.memory.dram};
+  Watchdog watchdog{"watchdog", sc_core::sc_time(1, sc_core::SC_US),
+                    [this] { return unit.finished; }, unit.done};
 };
 
 TEST(Watchdog, NamesTheBlockedUnitAndFifo) {
-  PipelineConfig config;
-  WaitingUnit unit("stuck_unit", config);
-  mem::Dram dram("dram", config.memory.dram);
-  unit.memory.socket.bind(dram.target_socket);
-  Watchdog watchdog(
-      "watchdog", sc_core::sc_time(1, sc_core::SC_US), [&] { return unit.finished; }, unit.done);
+  WatchedUnit bench("stuck_unit", 10, true);
   test::ExpectedReports expected("hsvsim/watchdog", sc_core::SC_ERROR);
   sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_MS));
-  EXPECT_TRUE(watchdog.fired());
-  EXPECT_FALSE(unit.finished);
+  EXPECT_TRUE(bench.watchdog.fired());
+  EXPECT_FALSE(bench.unit.finished);
   EXPECT_NE(expected.lastMessage().find("stuck_unit: idle on input fifo"), std::string::npos)
       << expected.lastMessage();
   EXPECT_NE(expected.lastMessage().find("starved_input"), std::string::npos)
@@ -54,34 +68,11 @@ TEST(Watchdog, NamesTheBlockedUnitAndFifo) {
 }
 
 // A unit busy for far longer than the window (one long computation) is not a deadlock.
-class SlowUnit : public Unit {
- public:
-  bool finished = false;
-  sc_core::sc_event done;
-  SlowUnit(const sc_core::sc_module_name& name, const PipelineConfig& config)
-      : Unit(name, config, 0) {
-    SC_HAS_PROCESS(SlowUnit);
-    SC_THREAD(run);
-  }
-
- private:
-  void run() {
-    spend(412000);  // 1 ms at 412 MHz, in one step
-    finished = true;
-    done.notify(sc_core::SC_ZERO_TIME);
-  }
-};
-
 TEST(Watchdog, LeavesALongComputationAlone) {
-  PipelineConfig config;
-  SlowUnit unit("slow_unit", config);
-  mem::Dram dram("dram", config.memory.dram);
-  unit.memory.socket.bind(dram.target_socket);
-  Watchdog watchdog(
-      "watchdog", sc_core::sc_time(1, sc_core::SC_US), [&] { return unit.finished; }, unit.done);
+  WatchedUnit bench("slow_unit", 412000, false);  // 1 ms at 412 MHz, in one step
   sc_core::sc_start();
-  EXPECT_TRUE(unit.finished);
-  EXPECT_FALSE(watchdog.fired());
+  EXPECT_TRUE(bench.unit.finished);
+  EXPECT_FALSE(bench.watchdog.fired());
 }
 
 }  // namespace
