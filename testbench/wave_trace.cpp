@@ -11,6 +11,7 @@
 #include "testbench/output_file.h"
 
 namespace hsvsim::testbench {
+
 sc_core::sc_time parseTime(const std::string& text, const std::string& option) {
   static const std::pair<const char*, sc_core::sc_time_unit> kUnits[] = {{"ps", sc_core::SC_PS},
                                                                          {"ns", sc_core::SC_NS},
