@@ -84,7 +84,12 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
       PsvEntry& e = psv_[tile];
       ++psv_reads;
       const DepthRelation rel = touched.classify(t, zmin[tile], zmax[tile]);
-      visits_.push_back({static_cast<std::uint32_t>(i), tile, touched.coverage, rel});
+      // Field by field: a temporary copied in whole stalls on store forwarding.
+      TileVisit& visit = visits_.emplace_back();
+      visit.triangle = static_cast<std::uint32_t>(i);
+      visit.tile = tile;
+      visit.coverage = touched.coverage;
+      visit.relation = rel;
       switch (stage1Outcome(t, touched.rect, volume.method, rel)) {
         case Stage1Outcome::Boundary:
           if (!e.boundary) {
@@ -173,10 +178,7 @@ void HierarchicalPass::finishVolume(ShadowPassTarget& target) {
     const PixelRect r = grid_.tileRect(tile % grid_.tilesX(), tile / grid_.tilesX());
     std::uint8_t lo = 255, hi = 0;
     for (std::int32_t py = r.y0; py < r.y1; ++py) {
-      for (std::int32_t px = r.x0; px < r.x1; ++px) {
-        lo = std::min(lo, target.stencil.at(px, py));
-        hi = std::max(hi, target.stencil.at(px, py));
-      }
+      widenStencilRange(target.stencil.row(py) + r.x0, r.x1 - r.x0, lo, hi);
     }
     hstencil_.smin[tile] = lo;
     hstencil_.smax[tile] = hi;

@@ -15,4 +15,16 @@ struct HierarchicalStencil {
   std::vector<std::uint8_t> smin, smax, full_shadow;
 };
 
+// Widens [lo, hi] to take in `count` stencil values: Smin / Smax of a tile, a row at a time.
+inline void widenStencilRange(const std::uint8_t* values, std::int32_t count, std::uint8_t& lo,
+                              std::uint8_t& hi) {
+  std::uint8_t l = lo, h = hi;
+  for (std::int32_t i = 0; i < count; ++i) {
+    l = values[i] < l ? values[i] : l;
+    h = values[i] > h ? values[i] : h;
+  }
+  lo = l;
+  hi = h;
+}
+
 }  // namespace hsvsim::golden

@@ -72,23 +72,35 @@ void lightingPass(const DepthBuffer& depth, const TileGrid& grid, const Hierarch
     }
     return;
   }
+  // Pixel row by pixel row through each tile row, for memory order; counts per tile.
+  std::vector<std::uint64_t> covered(grid.tilesX());
+  std::uint64_t shadowed = 0;
   for (std::int32_t ty = 0; ty < grid.tilesY(); ++ty) {
-    for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
-      const std::int32_t tile = grid.tileIndex(tx, ty);
-      const PixelRect r = grid.tileRect(tx, ty);
-      const bool uniform = hs->uniform(tile);
-      std::uint64_t covered = 0;
-      for (std::int32_t py = r.y0; py < r.y1; ++py) {
-        std::uint8_t* stencil_row = result.stencil.row(py);
-        if (uniform) std::fill(stencil_row + r.x0, stencil_row + r.x1, hs->smin[tile]);
-        covered +=
-            shadeSpan(depth.row(py), stencil_row, maskRow(py), r.x0, r.x1, c.shadowed_pixels);
+    std::fill(covered.begin(), covered.end(), 0);
+    const PixelRect band = grid.tileRect(0, ty);
+    for (std::int32_t py = band.y0; py < band.y1; ++py) {
+      std::uint8_t* stencil_row = result.stencil.row(py);
+      for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
+        const std::int32_t tile = grid.tileIndex(tx, ty);
+        const std::int32_t x0 = tx * grid.tileSize();
+        const std::int32_t x1 = std::min(x0 + grid.tileSize(), grid.width());
+        if (hs->uniform(tile)) {
+          std::fill(stencil_row + x0, stencil_row + x1, hs->smin[tile]);
+          covered[tx] +=
+              shadeUniformSpan(depth.row(py), hs->smin[tile], maskRow(py), x0, x1, shadowed);
+        } else {
+          covered[tx] += shadeSpan(depth.row(py), stencil_row, maskRow(py), x0, x1, shadowed);
+        }
       }
-      c.lighting_pixels += covered;
-      if (!uniform) c.lighting_stencil_reads += covered;
-      if (uniform && covered > 0) ++c.lighting_tiles_uniform;
+    }
+    for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
+      const bool uniform = hs->uniform(grid.tileIndex(tx, ty));
+      c.lighting_pixels += covered[tx];
+      if (!uniform) c.lighting_stencil_reads += covered[tx];
+      if (uniform && covered[tx] > 0) ++c.lighting_tiles_uniform;
     }
   }
+  c.shadowed_pixels += shadowed;
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "golden/lane_count.h"
 #include "golden/row_spans.h"
 #include "golden/stencil_op.h"
 
@@ -30,8 +31,6 @@ inline void stencilSpan(const RasterTriangle::DepthRow z, std::int32_t x0, std::
   std::int32_t px = x0;
 #if defined(__SSE2__)
   if (x1 - x0 >= 4) {
-    // Set bits of a 4-bit mask; the baseline x86-64 target has no popcnt instruction.
-    constexpr std::uint8_t kBits[16] = {0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4};
     const __m128d row = _mm_set1_pd(z.row), dzdx = _mm_set1_pd(z.dzdx);
     const __m128d x_ref = _mm_set1_pd(z.x_ref), lo = _mm_set1_pd(z.z_lo), hi = _mm_set1_pd(z.z_hi);
     const __m128i d_pass = _mm_set1_epi32(delta_pass), d_fail = _mm_set1_epi32(delta_fail);
@@ -53,12 +52,12 @@ inline void stencilSpan(const RasterTriangle::DepthRow z, std::int32_t x0, std::
         const __m128i inside =
             _mm_castps_si128(_mm_and_ps(_mm_cmpge_ps(stored, b_min), _mm_cmple_ps(stored, b_max)));
         d = _mm_and_si128(d, inside);
-        processed += kBits[_mm_movemask_ps(_mm_castsi128_ps(inside))];
+        processed += laneCount(_mm_movemask_ps(_mm_castsi128_ps(inside)));
       } else {
         processed += 4;
       }
       const int nonzero = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(d, zero))) ^ 0xF;
-      writes += kBits[nonzero];
+      writes += laneCount(nonzero);
       std::int32_t old_bytes;
       std::memcpy(&old_bytes, stencil_row + px, 4);
       const __m128i bytes = _mm_packs_epi16(_mm_packs_epi32(d, zero), zero);

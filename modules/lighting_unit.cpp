@@ -75,9 +75,14 @@ void LightingUnit::lightingPass(FrameWork& frame) {
                                  static_cast<std::size_t>(count));
                    });
     for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
-      golden::shadeSpan(depth.row(py), r.stencil.row(py),
-                        &r.shadow_mask[static_cast<std::size_t>(py) * r.width], rect.x0, rect.x1,
-                        c.shadowed_pixels);
+      std::uint8_t* mask_row = &r.shadow_mask[static_cast<std::size_t>(py) * r.width];
+      if (uniform) {
+        golden::shadeUniformSpan(depth.row(py), frame.hstencil.smin[tile], mask_row, rect.x0,
+                                 rect.x1, c.shadowed_pixels);
+      } else {
+        golden::shadeSpan(depth.row(py), r.stencil.row(py), mask_row, rect.x0, rect.x1,
+                          c.shadowed_pixels);
+      }
     }
     c.lighting_pixels += covered;
     if (!uniform) c.lighting_stencil_reads += covered;

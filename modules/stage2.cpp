@@ -130,10 +130,7 @@ void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile, const std::uint8_
   std::uint8_t lo = 255, hi = 0;
   forEachTileRow(layout_.grid(), tile,
                  [&](std::int32_t, std::int32_t, std::int32_t offset, std::int32_t count) {
-                   const auto [row_lo, row_hi] =
-                       std::minmax_element(values + offset, values + offset + count);
-                   lo = std::min(lo, *row_lo);
-                   hi = std::max(hi, *row_hi);
+                   golden::widenStencilRange(values + offset, count, lo, hi);
                  });
   if (config_.smin_smax_bits == 1) {
     lo = lo != 0;
