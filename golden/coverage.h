@@ -22,30 +22,38 @@ struct RectTest {
 };
 
 // The test for the rectangles of one row of pixels [y0, y1]: the part of each edge
-// function the row's rectangles share is computed once.
+// function the row's rectangles share is computed once, and so is the row's half of the
+// bounding-box test (missesRow). It keeps what it needs of the triangle, so that a
+// traversal's stores cannot make it reload.
 class RectRowTest {
  public:
   RectRowTest(const RasterTriangle& t, std::int32_t y0, std::int32_t y1)
-      : y0_(pixelCentre(y0)), y1_(pixelCentre(y1)) {
+      : box_x0_(t.box_x0), box_x1_(t.box_x1), degenerate_(t.degenerate) {
+    const std::int64_t fy0 = pixelCentre(y0), fy1 = pixelCentre(y1);
+    misses_row_ = t.box_y0 > fy1 || t.box_y1 < fy0;
     for (int i = 0; i < 3; ++i) {
       const std::int64_t b = t.edge_b[i], c = t.edge_c[i];
-      row_max_[i] = b * (b > 0 ? y1_ : y0_) + c;
-      row_min_[i] = b * (b > 0 ? y0_ : y1_) + c;
+      a_[i] = t.edge_a[i];
+      row_max_[i] = b * (b > 0 ? fy1 : fy0) + c;
+      row_min_[i] = b * (b > 0 ? fy0 : fy1) + c;
     }
   }
 
-  // The test for pixel columns [x0, x1] of the row.
-  RectTest test(const RasterTriangle& t, std::int32_t x0, std::int32_t x1) const {
+  // Whether the triangle's bounding box misses the row: then every test() is disjoint.
+  bool missesRow() const { return misses_row_; }
+
+  // The test for pixel columns [x0, x1] of a row the bounding box does not miss.
+  RectTest test(std::int32_t x0, std::int32_t x1) const {
     const std::int64_t fx0 = pixelCentre(x0), fx1 = pixelCentre(x1);
     RectTest out;
-    if (t.box_x0 > fx1 || t.box_x1 < fx0 || t.box_y0 > y1_ || t.box_y1 < y0_) return out;
+    if (box_x0_ > fx1 || box_x1_ < fx0) return out;
     out.may_intersect = true;
-    if (t.degenerate) return out;
+    if (degenerate_) return out;
     bool full = true, none = false;
     for (int i = 0; i < 3; ++i) {
       // A linear function's extremes over the rectangle are at the corners its
       // coefficients' signs pick.
-      const std::int64_t a = t.edge_a[i];
+      const std::int64_t a = a_[i];
       const std::int64_t e_max = a * (a > 0 ? fx1 : fx0) + row_max_[i];
       const std::int64_t e_min = a * (a > 0 ? fx0 : fx1) + row_min_[i];
       // The tie-break bias is in edge_c: a corner strictly outside the closed triangle
@@ -62,8 +70,9 @@ class RectRowTest {
   }
 
  private:
-  std::int64_t y0_, y1_;
-  std::int64_t row_max_[3], row_min_[3];
+  std::int64_t box_x0_, box_x1_;
+  bool degenerate_, misses_row_;
+  std::int64_t a_[3], row_max_[3], row_min_[3];
 };
 
 // Calls fn(px, py) for every pixel centre of rect covered by t, row by row.

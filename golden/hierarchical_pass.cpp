@@ -67,7 +67,9 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
   Counters& c = target.counters;
   const float* zmin = target.tile_depth.zmin.data();
   const float* zmax = target.tile_depth.zmax.data();
-  // Counted locally: the loop body stores through references that could alias them.
+  // Held locally: the loop body stores through pointers that could alias the members.
+  PsvEntry* const psv = psv_.data();
+  const std::uint8_t* const touched_tiles = touched_.data();
   std::uint64_t visited = 0, bounds_rejected = 0, psv_reads = 0, psv_writes = 0;
   visits_.clear();
   for (std::size_t i = 0; i < volume.triangles.size(); ++i) {
@@ -80,10 +82,10 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
         ++bounds_rejected;
         return;
       }
-      if (!touched_[tile]) touch(tile, c);
-      PsvEntry& e = psv_[tile];
+      if (!touched_tiles[tile]) touch(tile, c);
+      PsvEntry& e = psv[tile];
       ++psv_reads;
-      const DepthRelation rel = touched.classify(t, zmin[tile], zmax[tile]);
+      const DepthRelation rel = touched.classify(zmin[tile], zmax[tile]);
       // Field by field: a temporary copied in whole stalls on store forwarding.
       TileVisit& visit = visits_.emplace_back();
       visit.triangle = static_cast<std::uint32_t>(i);

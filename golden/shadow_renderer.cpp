@@ -30,7 +30,7 @@ void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
         ++c.triangle_tiles_bounds_rejected;
         return;
       }
-      const DepthRelation rel = touched.classify(t, zmin, zmax);
+      const DepthRelation rel = touched.classify(zmin, zmax);
       if (zCulled(volume.method, rel)) {
         ++c.triangle_tiles_zcull;
         return;

@@ -51,4 +51,11 @@ constexpr bool isSupportedTileSize(std::uint32_t n) {
   return n == 4 || n == 8 || n == 16 || n == 32;
 }
 
+// log2 of a supported tile size.
+constexpr int tileSizeShift(std::int32_t tile_size) {
+  int shift = 0;
+  while ((1 << shift) < tile_size) ++shift;
+  return shift;
+}
+
 }  // namespace hsvsim::golden

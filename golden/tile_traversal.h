@@ -36,8 +36,8 @@ class SlabExtents {
       // Clip the edge to the slab; a horizontal edge keeps both ends.
       const double lo_x = e.ay < y0 ? e.ax + (y0 - e.ay) * e.slope : e.ax;
       const double hi_x = e.by > y1 ? e.ax + (y1 - e.ay) * e.slope : e.bx;
-      xmin = std::min({xmin, lo_x, hi_x});
-      xmax = std::max({xmax, lo_x, hi_x});
+      xmin = std::min(xmin, std::min(lo_x, hi_x));
+      xmax = std::max(xmax, std::max(lo_x, hi_x));
     }
     if (xmin > xmax) return false;
     xmin -= kSubpixelOne;
@@ -52,6 +52,13 @@ class SlabExtents {
   Edge edges_[3];
 };
 
+// floor(x) for |x| well inside the int64 range: std::floor without SSE4.1 is a long
+// sequence.
+inline std::int64_t floorToInt(double x) {
+  const auto i = static_cast<std::int64_t>(x);
+  return static_cast<double>(i) > x ? i - 1 : i;
+}
+
 // A tile the traversal found the triangle may touch.
 struct TouchedTile {
   std::int32_t index;
@@ -59,8 +66,8 @@ struct TouchedTile {
   RectCoverage coverage;
   const DepthRowBound* depth_row;  // classifyDepth's part shared by the tile row
 
-  DepthRelation classify(const RasterTriangle& t, float zmin, float zmax) const {
-    return classifyDepth(t, *depth_row, rect.x0, rect.x1 - 1, zmin, zmax);
+  DepthRelation classify(float zmin, float zmax) const {
+    return classifyDepth(*depth_row, rect.x0, rect.x1 - 1, zmin, zmax);
   }
 };
 
@@ -101,8 +108,14 @@ inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn
     tiles = {std::max(0, tiles.x0 - 1), std::max(0, tiles.y0 - 1),
              std::min(grid.tilesX(), tiles.x1 + 1), std::min(grid.tilesY(), tiles.y1 + 1)};
   }
-  const std::int32_t ts = grid.tileSize();
+  const std::int32_t ts = grid.tileSize(), width = grid.width();
   const std::int32_t grow = kGrown ? 1 : 0;
+  // Tile tx's test rectangle spans pixel centres [tx*ts - grow, tx*ts + ts - 1 + grow]
+  // (sub-pixel units: shifted by kSubpixelBits), so floor((x - reach) / span) is the first
+  // tile that can reach x; ts is a power of two, and so is span.
+  const int span_shift = tileSizeShift(ts) + kSubpixelBits;
+  const std::int64_t reach_left = static_cast<std::int64_t>(ts - 1 + grow) << kSubpixelBits;
+  const std::int64_t reach_right = static_cast<std::int64_t>(grow) << kSubpixelBits;
   const SlabExtents slabs(t);
   for (std::int32_t ty = tiles.y0; ty < tiles.y1; ++ty) {
     const std::int32_t below = kGrown && ty % 2 == 1 ? 1 : 0, above = kGrown && ty % 2 == 0 ? 1 : 0;
@@ -110,21 +123,28 @@ inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn
     const double slab_y1 = static_cast<double>(pixelCentre(ty * ts + ts - 1 + above));
     double xmin, xmax;
     if (!slabs.extent(slab_y0, slab_y1, xmin, xmax)) continue;
-    // Tile tx spans centres [tx*ts, tx*ts + ts - 1] pixels (one more each way when grown).
-    const double px_min = xmin / kSubpixelOne, px_max = xmax / kSubpixelOne;
+    // Arithmetic shifts: floor division by the power-of-two span.
     const std::int32_t tx0 = std::max<std::int32_t>(
-        tiles.x0, static_cast<std::int32_t>(std::floor((px_min - (ts - 1) - grow) / ts)));
+        tiles.x0, static_cast<std::int32_t>((floorToInt(xmin) - reach_left) >> span_shift));
     const std::int32_t tx1 = std::min<std::int32_t>(
-        tiles.x1 - 1, static_cast<std::int32_t>(std::floor((px_max + grow) / ts)));
+        tiles.x1 - 1, static_cast<std::int32_t>((floorToInt(xmax) + reach_right) >> span_shift));
     if (tx0 > tx1) continue;
     const PixelRect first = testRect(grid, tx0, ty, kRect);
     const RectRowTest row_test(t, first.y0, first.y1 - 1);
+    if (row_test.missesRow()) continue;
     const DepthRowBound depth_row = depthRowBound(t, first.y0, first.y1 - 1);
+    const std::int32_t row_index = grid.tileIndex(0, ty);
     for (std::int32_t tx = tx0; tx <= tx1; ++tx) {
-      const PixelRect rect = testRect(grid, tx, ty, kRect);
-      const RectTest test = row_test.test(t, rect.x0, rect.x1 - 1);
-      if (test.may_intersect)
-        fn(TouchedTile{grid.tileIndex(tx, ty), rect, test.coverage, &depth_row});
+      // testRect(grid, tx, ty, kRect), with the row's part taken from the first tile.
+      PixelRect rect{tx * ts, first.y0, std::min(tx * ts + ts, width), first.y1};
+      if (kGrown) {
+        if (tx % 2 == 0)
+          ++rect.x1;
+        else
+          --rect.x0;
+      }
+      const RectTest test = row_test.test(rect.x0, rect.x1 - 1);
+      if (test.may_intersect) fn(TouchedTile{row_index + tx, rect, test.coverage, &depth_row});
     }
   }
 }

@@ -139,11 +139,10 @@ void Stage1::classifyTriangle(const Token& t) {
         ++c.triangle_tiles_bounds_rejected;
         return;
       }
-      pending_.push_back({layout_.psvEntry(v.psv_buffer, tile), tile, touched.rect,
-                          touched.coverage,
-                          rejected ? golden::DepthRelation::Straddles
-                                   : touched.classify(tri, zmin[tile], zmax[tile]),
-                          rejected});
+      pending_.push_back(
+          {layout_.psvEntry(v.psv_buffer, tile), tile, touched.rect, touched.coverage,
+           rejected ? golden::DepthRelation::Straddles : touched.classify(zmin[tile], zmax[tile]),
+           rejected});
     };
     if (shared_) {
       golden::forEachTouchedTile<golden::TileRect::GrownToGroupCorner>(frame.grid, tri, collect);
@@ -168,7 +167,7 @@ void Stage1::classifyTriangle(const Token& t) {
         if (corner_covered) {
           const std::int32_t cx = groups_.cornerPixelX(group), cy = groups_.cornerPixelY(group);
           corner_counted =
-              golden::classifyDepth(tri, golden::depthRowBound(tri, cy - 1, cy), cx - 1, cx,
+              golden::classifyDepth(golden::depthRowBound(tri, cy - 1, cy), cx - 1, cx,
                                     groups_.zmin(group), groups_.zmax(group)) == counted;
         }
         if (counts_group && corner_counted) {

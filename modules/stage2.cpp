@@ -165,7 +165,7 @@ void Stage2::bruteForceTriangle(const Token& t) {
         ++c.triangle_tiles_bounds_rejected;
         return;
       }
-      if (golden::zCulled(pv.method, touched.classify(tri, zmin, zmax))) {
+      if (golden::zCulled(pv.method, touched.classify(zmin, zmax))) {
         ++c.triangle_tiles_zcull;
         return;
       }

@@ -134,7 +134,7 @@ TEST(TileTraversal, GrownRectanglesAreVisitedAndClassifiedConservatively) {
         std::vector<std::uint8_t> visited(grid.tileCount(), 0);
         forEachTouchedTile<TileRect::GrownToGroupCorner>(grid, t, [&](const TouchedTile& tt) {
           visited[tt.index] = 1;
-          const DepthRelation rel = tt.classify(t, range.zmin[tt.index], range.zmax[tt.index]);
+          const DepthRelation rel = tt.classify(range.zmin[tt.index], range.zmax[tt.index]);
           for (std::int32_t py = tt.rect.y0; py < tt.rect.y1; ++py) {
             for (std::int32_t px = tt.rect.x0; px < tt.rect.x1; ++px) {
               if (!t.covers(px, py)) continue;
