@@ -42,14 +42,11 @@ class RectRowTest {
   // Whether the triangle's bounding box misses the row: then every test() is disjoint.
   bool missesRow() const { return misses_row_; }
 
-  // The test for pixel columns [x0, x1] of a row the bounding box does not miss.
+  // The test for pixel columns [x0, x1] of a row the bounding box does not miss. Free of
+  // branches but one: which tiles a thin triangle touches is not predictable.
   RectTest test(std::int32_t x0, std::int32_t x1) const {
     const std::int64_t fx0 = pixelCentre(x0), fx1 = pixelCentre(x1);
-    RectTest out;
-    if (box_x0_ > fx1 || box_x1_ < fx0) return out;
-    out.may_intersect = true;
-    if (degenerate_) return out;
-    bool full = true, none = false;
+    bool inside = true, none = false, full = true;
     for (int i = 0; i < 3; ++i) {
       // A linear function's extremes over the rectangle are at the corners its
       // coefficients' signs pick.
@@ -58,14 +55,17 @@ class RectRowTest {
       const std::int64_t e_min = a * (a > 0 ? fx0 : fx1) + row_min_[i];
       // The tie-break bias is in edge_c: a corner strictly outside the closed triangle
       // has a biased value below 0 whatever the edge.
-      if (e_max < 0) {
-        out.may_intersect = false;
-        return out;
-      }
-      if (e_max <= 0) none = true;
-      if (e_min <= 0) full = false;
+      inside &= e_max >= 0;
+      none |= e_max <= 0;
+      full &= e_min > 0;
     }
-    out.coverage = none ? RectCoverage::None : (full ? RectCoverage::Full : RectCoverage::Partial);
+    const bool box = (box_x0_ <= fx1) & (box_x1_ >= fx0);
+    RectTest out;
+    // A degenerate triangle is tested by its bounding box alone and covers nothing.
+    out.may_intersect = box & (inside | degenerate_);
+    out.coverage = (!out.may_intersect | none | degenerate_)
+                       ? RectCoverage::None
+                       : (full ? RectCoverage::Full : RectCoverage::Partial);
     return out;
   }
 

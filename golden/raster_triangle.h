@@ -72,8 +72,10 @@ struct RasterTriangle {
     return edge_a[i] * pixelCentre(px) + edge_b[i] * pixelCentre(py) + edge_c[i];
   }
 
+  // Evaluates all three edges (no short circuit): cheaper than a mispredicted branch.
   bool covers(std::int32_t px, std::int32_t py) const {
-    return !degenerate && edgeAt(0, px, py) > 0 && edgeAt(1, px, py) > 0 && edgeAt(2, px, py) > 0;
+    return !degenerate & (edgeAt(0, px, py) > 0) & (edgeAt(1, px, py) > 0) &
+           (edgeAt(2, px, py) > 0);
   }
   // Coverage of any point (X, Y) in sub-pixel units, by the same rule as pixel centres.
   bool coversPoint(std::int64_t px, std::int64_t py) const {

@@ -29,13 +29,12 @@ struct FloorStepper {
     dq = floorDiv(step, d);
     dr = step - dq * d;
   }
+  // Branch-free: the carry follows the slope's fraction, which no predictor learns.
   void advance() {
-    q += dq;
     r += dr;
-    if (r >= d) {
-      r -= d;
-      ++q;
-    }
+    const std::int64_t carry = r >= d ? 1 : 0;
+    q += dq + carry;
+    r -= carry * d;
   }
 };
 

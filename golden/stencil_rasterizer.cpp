@@ -18,53 +18,57 @@ struct RowCounts {
   std::uint64_t processed = 0, writes = 0, rejected = 0;
 };
 
-// Depth-tests and stencil-updates pixels [x0, x1) of one row, all covered: the model's
-// innermost loop. Everything it reads is a local, since stores through the uint8_t row
-// may alias anything. With SSE2, four pixels at a time: the same IEEE operations in the
-// same order as RasterTriangle::DepthRow::at (clamping as max then min is the same for
-// z_lo <= z_hi), so the results are bit-identical to the scalar loop, which does the tail.
+// Depth-tests and stencil-updates pixels [x0, x1) of one row of row_width pixels, all
+// covered: the model's innermost loop. Everything it reads is a local, since stores
+// through the uint8_t row may alias anything. With SSE2, four pixels at a time: the same
+// IEEE operations in the same order as RasterTriangle::DepthRow::at (clamping as max then
+// min is the same for z_lo <= z_hi), so the results are bit-identical to the scalar loop.
+// The last group of a span is masked rather than finished pixel by pixel (thin triangles
+// make short spans, and a loop of one to three pixels mispredicts): its lanes past x1 read
+// the row and write back the stencil bytes they read. Only a group that would run past
+// the row's end is left to the scalar loop.
 template <bool kBounds>
 inline void stencilSpan(const RasterTriangle::DepthRow z, std::int32_t x0, std::int32_t x1,
-                        const float* depth_row, std::uint8_t* stencil_row, std::int8_t delta_pass,
-                        std::int8_t delta_fail, const DepthBounds bounds, RowCounts& n) {
+                        [[maybe_unused]] std::int32_t row_width, const float* depth_row,
+                        std::uint8_t* stencil_row, std::int8_t delta_pass, std::int8_t delta_fail,
+                        const DepthBounds bounds, RowCounts& n) {
   std::uint64_t processed = 0, writes = 0;
   std::int32_t px = x0;
 #if defined(__SSE2__)
-  if (x1 - x0 >= 4) {
-    const __m128d row = _mm_set1_pd(z.row), dzdx = _mm_set1_pd(z.dzdx);
-    const __m128d x_ref = _mm_set1_pd(z.x_ref), lo = _mm_set1_pd(z.z_lo), hi = _mm_set1_pd(z.z_hi);
-    const __m128i d_pass = _mm_set1_epi32(delta_pass), d_fail = _mm_set1_epi32(delta_fail);
-    const __m128 b_min = _mm_set1_ps(bounds.zmin), b_max = _mm_set1_ps(bounds.zmax);
-    const __m128i zero = _mm_setzero_si128();
-    for (; px + 4 <= x1; px += 4) {
-      const __m128i xs = _mm_add_epi32(_mm_set1_epi32(px), _mm_setr_epi32(0, 1, 2, 3));
-      const __m128d x01 = _mm_cvtepi32_pd(xs);
-      const __m128d x23 = _mm_cvtepi32_pd(_mm_srli_si128(xs, 8));
-      auto depth = [&](__m128d x) {
-        const __m128d zd = _mm_add_pd(row, _mm_mul_pd(dzdx, _mm_sub_pd(x, x_ref)));
-        return _mm_cvtpd_ps(_mm_min_pd(_mm_max_pd(zd, lo), hi));
-      };
-      const __m128 zf = _mm_movelh_ps(depth(x01), depth(x23));
-      const __m128 stored = _mm_loadu_ps(depth_row + px);
-      const __m128i pass = _mm_castps_si128(_mm_cmplt_ps(zf, stored));
-      __m128i d = _mm_or_si128(_mm_and_si128(pass, d_pass), _mm_andnot_si128(pass, d_fail));
-      if constexpr (kBounds) {
-        const __m128i inside =
-            _mm_castps_si128(_mm_and_ps(_mm_cmpge_ps(stored, b_min), _mm_cmple_ps(stored, b_max)));
-        d = _mm_and_si128(d, inside);
-        processed += laneCount(_mm_movemask_ps(_mm_castsi128_ps(inside)));
-      } else {
-        processed += 4;
-      }
-      const int nonzero = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(d, zero))) ^ 0xF;
-      writes += laneCount(nonzero);
-      std::int32_t old_bytes;
-      std::memcpy(&old_bytes, stencil_row + px, 4);
-      const __m128i bytes = _mm_packs_epi16(_mm_packs_epi32(d, zero), zero);
-      const std::int32_t updated =
-          _mm_cvtsi128_si32(_mm_add_epi8(_mm_cvtsi32_si128(old_bytes), bytes));
-      std::memcpy(stencil_row + px, &updated, 4);
+  const __m128d row = _mm_set1_pd(z.row), dzdx = _mm_set1_pd(z.dzdx);
+  const __m128d x_ref = _mm_set1_pd(z.x_ref), lo = _mm_set1_pd(z.z_lo), hi = _mm_set1_pd(z.z_hi);
+  const __m128i d_pass = _mm_set1_epi32(delta_pass), d_fail = _mm_set1_epi32(delta_fail);
+  const __m128 b_min = _mm_set1_ps(bounds.zmin), b_max = _mm_set1_ps(bounds.zmax);
+  const __m128i zero = _mm_setzero_si128(), end = _mm_set1_epi32(x1);
+  for (; px < x1 && px + 4 <= row_width; px += 4) {
+    const __m128i xs = _mm_add_epi32(_mm_set1_epi32(px), _mm_setr_epi32(0, 1, 2, 3));
+    const __m128i active = _mm_cmplt_epi32(xs, end);
+    const __m128d x01 = _mm_cvtepi32_pd(xs);
+    const __m128d x23 = _mm_cvtepi32_pd(_mm_srli_si128(xs, 8));
+    auto depth = [&](__m128d x) {
+      const __m128d zd = _mm_add_pd(row, _mm_mul_pd(dzdx, _mm_sub_pd(x, x_ref)));
+      return _mm_cvtpd_ps(_mm_min_pd(_mm_max_pd(zd, lo), hi));
+    };
+    const __m128 zf = _mm_movelh_ps(depth(x01), depth(x23));
+    const __m128 stored = _mm_loadu_ps(depth_row + px);
+    const __m128i pass = _mm_castps_si128(_mm_cmplt_ps(zf, stored));
+    __m128i d = _mm_or_si128(_mm_and_si128(pass, d_pass), _mm_andnot_si128(pass, d_fail));
+    __m128i counted = active;
+    if constexpr (kBounds) {
+      const __m128i inside =
+          _mm_castps_si128(_mm_and_ps(_mm_cmpge_ps(stored, b_min), _mm_cmple_ps(stored, b_max)));
+      counted = _mm_and_si128(counted, inside);
     }
+    d = _mm_and_si128(d, counted);
+    processed += laneCount(_mm_movemask_ps(_mm_castsi128_ps(counted)));
+    const int nonzero = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(d, zero))) ^ 0xF;
+    writes += laneCount(nonzero);
+    std::int32_t old_bytes;
+    std::memcpy(&old_bytes, stencil_row + px, 4);
+    const __m128i bytes = _mm_packs_epi16(_mm_packs_epi32(d, zero), zero);
+    const std::int32_t updated =
+        _mm_cvtsi128_si32(_mm_add_epi8(_mm_cvtsi32_si128(old_bytes), bytes));
+    std::memcpy(stencil_row + px, &updated, 4);
   }
 #endif
   for (; px < x1; ++px) {
@@ -88,9 +92,10 @@ void rasterizeSpans(const RasterTriangle& t, Spans&& spans, StencilMethod method
                     RowCounts& n) {
   const std::int8_t delta_pass = stencilDelta(method, t.front_facing, true);
   const std::int8_t delta_fail = stencilDelta(method, t.front_facing, false);
+  const auto row_width = static_cast<std::int32_t>(depth.width());
   spans([&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
-    stencilSpan<kBounds>(t.depthRow(py), x0, x1, depth.row(py), stencil.row(py), delta_pass,
-                         delta_fail, bounds, n);
+    stencilSpan<kBounds>(t.depthRow(py), x0, x1, row_width, depth.row(py), stencil.row(py),
+                         delta_pass, delta_fail, bounds, n);
   });
 }
 
