@@ -130,6 +130,19 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
   Counters& c = target.counters;
   const DepthBounds* bounds = depth_bounds_ ? &volume.bounds : nullptr;
   TileSelection& selection = target.selection;
+  std::uint8_t* const full_shadow = hstencil_.full_shadow.data();
+  // The `first` bit: a tile's first visit in Stage 2 takes its FS bit from Smin. Every
+  // classified tile has a visit, and nothing before it changes that tile's Smin, so all
+  // first visits can be taken up front, in one pass without a branch per visit.
+  for (std::int32_t tile : touched_list_) {
+    psv_[tile].first = false;
+    full_shadow[tile] = hstencil_.smin[tile] > kStencilClear;
+    c.tiles_fs_skipped += full_shadow[tile];
+  }
+  c.psv_writes += touched_list_.size();
+  c.psv_reads += visits_.size();
+  const PsvEntry* const psv = psv_.data();
+  std::uint64_t zculled = 0;
   // Visits come grouped by triangle, in submission order.
   for (std::size_t begin = 0; begin < visits_.size();) {
     const std::uint32_t triangle = visits_[begin].triangle;
@@ -139,18 +152,11 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
     for (; end < visits_.size() && visits_[end].triangle == triangle; ++end) {
       const TileVisit& v = visits_[end];
       const std::int32_t tile = v.tile;
-      PsvEntry& e = psv_[tile];
-      ++c.psv_reads;
-      if (e.first) {
-        e.first = false;
-        ++c.psv_writes;
-        hstencil_.full_shadow[tile] = hstencil_.smin[tile] > kStencilClear;
-        if (hstencil_.full_shadow[tile]) ++c.tiles_fs_skipped;
-      }
-      if (hstencil_.full_shadow[tile]) continue;
+      const PsvEntry& e = psv[tile];
+      if (full_shadow[tile]) continue;
       if (e.boundary) {
         if (zCulled(volume.method, v.relation)) {
-          ++c.triangle_tiles_zcull;
+          ++zculled;
           continue;
         }
         classes_.per_pixel[tile] = 1;
@@ -163,7 +169,7 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
         }
       } else if (e.stencil != kStencilClear) {
         hstencil_.smin[tile] = hstencil_.smax[tile] = e.stencil;
-        hstencil_.full_shadow[tile] = 1;
+        full_shadow[tile] = 1;
       }
     }
     // Per-pixel work of one triangle touches only its own boundary tiles, and no tile
@@ -171,6 +177,7 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
     rasterizeStencil(t, selection, volume.method, target.depth, bounds, target.stencil, c);
     begin = end;
   }
+  c.triangle_tiles_zcull += zculled;
 }
 
 void HierarchicalPass::finishVolume(ShadowPassTarget& target) {
