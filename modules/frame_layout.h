@@ -76,6 +76,8 @@ class FrameLayout {
   std::uint64_t psvEntry(std::uint32_t buffer, std::int32_t tile) const {
     return psvBuffer(buffer) + entry_offset_[tile];
   }
+  // The tile's entry within any PSV buffer, in bytes: the order of the PSV layout.
+  std::uint32_t psvEntryOffset(std::int32_t tile) const { return entry_offset_[tile]; }
   std::uint64_t psvBlock(std::uint32_t buffer, std::int32_t block) const {
     return psvBuffer(buffer) + std::uint64_t{entries_per_block_} * kPsvEntryBytes * block;
   }

@@ -149,12 +149,17 @@ void Stage1::classifyTriangle(const Token& t) {
     } else {
       golden::forEachTouchedTile(frame.grid, tri, collect);
     }
-    std::sort(pending_.begin(), pending_.end(), [](const PendingPair& a, const PendingPair& b) {
-      // Tiles of a 2x2 group share an entry with the shared sample.
-      return a.entry != b.entry ? a.entry < b.entry : a.tile < b.tile;
-    });
+    // Sorted as keys: the entry's offset in its buffer, then the pair's index, which is the
+    // tile order (the traversal runs row by row), for the tiles of a 2x2 group that share
+    // an entry with the shared sample.
+    order_.resize(pending_.size());
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      order_[i] = std::uint64_t{layout_.psvEntryOffset(pending_[i].tile)} << 32 | i;
+    }
+    std::sort(order_.begin(), order_.end());
     entry.visits.reserve(entry.visits.size() + pending_.size());
-    for (const PendingPair& pair : pending_) {
+    for (const std::uint64_t key : order_) {
+      const PendingPair& pair = pending_[key & 0xFFFFFFFFu];
       const std::int32_t tile = pair.tile;
       const std::int32_t group = shared_ ? groups_.groupOf(tile) : 0;
       const bool counts_group = shared_ && layout_.groupPosition(tile) == 0;

@@ -72,6 +72,7 @@ class Stage1 : public Unit {
     bool rejected;                   // by the depth bounds
   };
   std::vector<PendingPair> pending_;
+  std::vector<std::uint64_t> order_;  // pending_ in PSV layout order, as sort keys
   std::uint64_t pairs_ = 0, psv_stall_volumes_ = 0, stream_waits_ = 0;
   int volume_ = -1;
   std::uint64_t tiles_boundary_ = 0, tiles_lit_ = 0, tiles_shadow_ = 0;

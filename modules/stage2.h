@@ -19,8 +19,8 @@
 #include "modules/delay_stream.h"
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
-#include "modules/psv_pool.h"
 #include "modules/psv_line_buffer.h"
+#include "modules/psv_pool.h"
 #include "modules/unit.h"
 
 namespace hsvsim::hw {
