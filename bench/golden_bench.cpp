@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include "golden/shadow_renderer.h"
+#include "golden/tile_traversal.h"
 #include "stimuli/procedural_stream.h"
 #include "support/osmesa_stencil_renderer.h"
 
@@ -104,6 +105,34 @@ void BM_Llvmpipe(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
 }
 
+// The per-(triangle, tile) work every algorithm does on the benchmark stream: the tile
+// traversal with each pair's coverage and depth relation to the tile's zmin / zmax, no
+// per-pixel work. BF adds its pixels to this, H its Stage 1 and Stage 2 bookkeeping and the
+// pixels of boundary tiles.
+void BM_TileClassification(benchmark::State& state) {
+  const hsvsim::golden::FrameContext ctx(defaultFrame());
+  const hsvsim::golden::TileGrid grid(ctx.frame.width, ctx.frame.height, 8);
+  const hsvsim::golden::TileDepthRange range =
+      hsvsim::golden::computeTileDepthRange(ctx.depth, grid);
+  std::uint64_t pairs = 0;
+  for (auto _ : state) {
+    std::uint64_t straddling = 0;
+    for (const hsvsim::golden::PreparedVolume& v : ctx.volumes) {
+      for (const hsvsim::golden::RasterTriangle& t : v.triangles) {
+        hsvsim::golden::forEachTouchedTile(grid, t, [&](const hsvsim::golden::TouchedTile& tile) {
+          ++pairs;
+          straddling += tile.classify(range.zmin[tile.index], range.zmax[tile.index]) ==
+                        hsvsim::golden::DepthRelation::Straddles;
+        });
+      }
+    }
+    benchmark::DoNotOptimize(straddling);
+  }
+  state.counters["pairs"] = static_cast<double>(pairs) / static_cast<double>(state.iterations());
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kIsRate);
+}
+
 void BM_FrameSetup(benchmark::State& state) {
   for (auto _ : state) {
     const hsvsim::golden::FrameContext ctx(defaultFrame());
@@ -120,6 +149,7 @@ BENCHMARK_CAPTURE(BM_ShadowPass, H, hsvsim::golden::Algorithm::Hierarchical)
 BENCHMARK_CAPTURE(BM_ShadowPass, HDB, hsvsim::golden::Algorithm::HierarchicalBounds)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrameSetup)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TileClassification)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ShadowPassAtWidth, BF, hsvsim::golden::Algorithm::BruteForce)
     ->Arg(320)
     ->Arg(640)

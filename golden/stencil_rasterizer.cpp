@@ -10,6 +10,7 @@
 #include "golden/lane_count.h"
 #include "golden/row_spans.h"
 #include "golden/stencil_op.h"
+#include "golden/tile_grid.h"
 
 namespace hsvsim::golden {
 namespace {
@@ -131,7 +132,7 @@ void rasterizeStencil(const RasterTriangle& t, const TileSelection& tiles, Stenc
                       const DepthBuffer& depth, const DepthBounds* bounds, StencilBuffer& stencil,
                       Counters& counters) {
   if (tiles.empty()) return;
-  const std::int32_t ts = tiles.tileSize();
+  const std::int32_t ts = tiles.tileSize(), ts_shift = tileSizeShift(ts);
   // One scanline pass per tile row that has selected tiles, over the columns between its
   // first and last selected tile; spans are split at tile boundaries and only selected
   // tiles are rasterized.
@@ -143,7 +144,7 @@ void rasterizeStencil(const RasterTriangle& t, const TileSelection& tiles, Stenc
                            std::min(t.bounds.y1, (ty + 1) * ts)};
       forEachRowSpan(t, band, [&](std::int32_t py, std::int32_t x0, std::int32_t x1) {
         for (std::int32_t a = x0; a < x1;) {
-          const std::int32_t tx = a / ts;
+          const std::int32_t tx = a >> ts_shift;  // a >= 0
           const std::int32_t b = std::min(x1, (tx + 1) * ts);
           if (tiles.selected(tx, ty)) span(py, a, b);
           a = b;
