@@ -185,12 +185,11 @@ void HierarchicalPass::finishVolume(ShadowPassTarget& target) {
   // they are only read between volumes, so updating them at ESV is equivalent.
   for (std::int32_t tile : dirty_list_) {
     const PixelRect r = grid_.tileRect(tile % grid_.tilesX(), tile / grid_.tilesX());
-    std::uint8_t lo = 255, hi = 0;
-    for (std::int32_t py = r.y0; py < r.y1; ++py) {
-      widenStencilRange(target.stencil.row(py) + r.x0, r.x1 - r.x0, lo, hi);
-    }
-    hstencil_.smin[tile] = lo;
-    hstencil_.smax[tile] = hi;
+    StencilRange range;
+    for (std::int32_t py = r.y0; py < r.y1; ++py)
+      range.add(target.stencil.row(py) + r.x0, r.x1 - r.x0);
+    hstencil_.smin[tile] = range.lo();
+    hstencil_.smax[tile] = range.hi();
     dirty_[tile] = 0;
   }
   dirty_list_.clear();

@@ -1,6 +1,7 @@
-// The lighting pass's per-span shadow term and the Smin / Smax range helper against
-// their per-pixel definitions, at every span start and length the SIMD loop can meet.
+// The lighting pass's per-span shadow term and the Smin / Smax range against their
+// per-pixel definitions, at every span start and length the SIMD loop can meet.
 
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -88,22 +89,43 @@ TEST(ShadeSpan, UniformSpanEqualsShadeSpanOverThatValue) {
   }
 }
 
-TEST(WidenStencilRange, TakesInEveryValueAndKeepsTheRangeItWasGiven) {
-  const std::uint8_t values[] = {9, 3, 200, 17, 3, 201};
-  std::uint8_t lo = 255, hi = 0;
-  widenStencilRange(values, 6, lo, hi);
-  EXPECT_EQ(lo, 3);
-  EXPECT_EQ(hi, 201);
-  widenStencilRange(values, 2, lo, hi);  // within the range already
-  EXPECT_EQ(lo, 3);
-  EXPECT_EQ(hi, 201);
-  lo = 50, hi = 60;
-  widenStencilRange(values + 3, 1, lo, hi);
-  EXPECT_EQ(lo, 17);
-  EXPECT_EQ(hi, 60);
-  widenStencilRange(values, 0, lo, hi);
-  EXPECT_EQ(lo, 17);
-  EXPECT_EQ(hi, 60);
+TEST(StencilRange, IsTheMinAndMaxOfEveryValueAddedWhateverTheRowLengths) {
+  std::mt19937 rng(13);
+  for (int trial = 0; trial < 200; ++trial) {
+    StencilRange range;
+    std::uint8_t lo = 255, hi = 0;
+    const int rows = 1 + static_cast<int>(rng() % 8);
+    for (int row = 0; row < rows; ++row) {
+      // Lengths that take the 16-, the 8-value and the scalar paths, alone and together.
+      std::vector<std::uint8_t> values(rng() % 40);
+      for (std::uint8_t& v : values) {
+        v = static_cast<std::uint8_t>(trial % 2 == 0 ? rng() : 100 + rng() % 20);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+      }
+      range.add(values.data(), static_cast<std::int32_t>(values.size()));
+    }
+    ASSERT_EQ(range.lo(), lo) << "trial " << trial;
+    ASSERT_EQ(range.hi(), hi) << "trial " << trial;
+  }
+}
+
+TEST(StencilRange, OfNothingIsTheEmptyRange) {
+  const StencilRange range;
+  EXPECT_EQ(range.lo(), 255);
+  EXPECT_EQ(range.hi(), 0);
+}
+
+TEST(StencilRange, ExtremesInEveryLaneAreFound) {
+  for (std::int32_t at = 0; at < 24; ++at) {
+    std::vector<std::uint8_t> values(24, 50);
+    values[at] = 0;
+    values[(at + 5) % 24] = 255;
+    StencilRange range;
+    range.add(values.data(), 24);
+    EXPECT_EQ(range.lo(), 0) << "at " << at;
+    EXPECT_EQ(range.hi(), 255) << "at " << at;
+  }
 }
 
 }  // namespace
