@@ -35,13 +35,18 @@ void BM_ShadowPass(benchmark::State& state, hsvsim::golden::Algorithm algorithm)
       static_cast<double>(triangles) / static_cast<double>(state.iterations());
 }
 
-// The default stream's scene at other resolutions (width in the argument, 5:4 aspect):
-// pixels grow with the area, (triangle, tile) pairs with the perimeter.
-void BM_ShadowPassAtWidth(benchmark::State& state, hsvsim::golden::Algorithm algorithm) {
+// The default stream's scene at another resolution (5:4 aspect): pixels grow with the
+// area, (triangle, tile) pairs with the perimeter.
+hsvsim::golden::Frame benchmarkFrameAtWidth(std::int64_t width) {
   hsvsim::stimuli::ProceduralOptions o = hsvsim::stimuli::benchmarkStreamOptions(0);
-  o.width = static_cast<std::uint32_t>(state.range(0));
+  o.width = static_cast<std::uint32_t>(width);
   o.height = o.width * 4 / 5;
-  const hsvsim::golden::Frame frame = hsvsim::stimuli::makeProceduralFrame(o);
+  return hsvsim::stimuli::makeProceduralFrame(o);
+}
+
+// The shadow pass at the width in the argument.
+void BM_ShadowPassAtWidth(benchmark::State& state, hsvsim::golden::Algorithm algorithm) {
+  const hsvsim::golden::Frame frame = benchmarkFrameAtWidth(state.range(0));
   const hsvsim::golden::FrameContext ctx(frame);
   std::uint64_t pixels = 0;
   for (auto _ : state) {
@@ -105,13 +110,14 @@ void BM_Llvmpipe(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
 }
 
-// The per-(triangle, tile) work every algorithm does on the benchmark stream: the tile
-// traversal with each pair's coverage and depth relation to the tile's zmin / zmax, no
-// per-pixel work. BF adds its pixels to this, H its Stage 1 and Stage 2 bookkeeping and the
-// pixels of boundary tiles.
+// The per-(triangle, tile) work every algorithm does, at the width in the argument: the
+// tile traversal with each pair's coverage and depth relation to the tile's zmin / zmax,
+// no per-pixel work. BF adds its pixels to this, H its Stage 1 and Stage 2 bookkeeping and
+// the pixels of boundary tiles.
 void BM_TileClassification(benchmark::State& state) {
-  const hsvsim::golden::FrameContext ctx(defaultFrame());
-  const hsvsim::golden::TileGrid grid(ctx.frame.width, ctx.frame.height, 8);
+  const hsvsim::golden::Frame frame = benchmarkFrameAtWidth(state.range(0));
+  const hsvsim::golden::FrameContext ctx(frame);
+  const hsvsim::golden::TileGrid grid(frame.width, frame.height, 8);
   const hsvsim::golden::TileDepthRange range =
       hsvsim::golden::computeTileDepthRange(ctx.depth, grid);
   std::uint64_t pairs = 0;
@@ -149,7 +155,12 @@ BENCHMARK_CAPTURE(BM_ShadowPass, H, hsvsim::golden::Algorithm::Hierarchical)
 BENCHMARK_CAPTURE(BM_ShadowPass, HDB, hsvsim::golden::Algorithm::HierarchicalBounds)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrameSetup)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_TileClassification)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TileClassification)
+    ->Arg(320)
+    ->Arg(640)
+    ->Arg(1280)
+    ->Arg(2560)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ShadowPassAtWidth, BF, hsvsim::golden::Algorithm::BruteForce)
     ->Arg(320)
     ->Arg(640)

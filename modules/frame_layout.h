@@ -73,6 +73,9 @@ class FrameLayout {
   }
   // The flag byte of a cleared entry: every tile's `first` bit set.
   std::uint8_t clearedFlags() const { return shared_sample_ ? 0xaa : 0x02; }
+  std::uint64_t psvBuffer(std::uint32_t buffer) const {
+    return psv_base_ + psv_buffer_bytes_ * buffer;
+  }
   std::uint64_t psvEntry(std::uint32_t buffer, std::int32_t tile) const {
     return psvBuffer(buffer) + entry_offset_[tile];
   }
@@ -87,10 +90,6 @@ class FrameLayout {
   std::uint64_t ringBytes() const { return ring_bytes_; }
 
  private:
-  std::uint64_t psvBuffer(std::uint32_t buffer) const {
-    return psv_base_ + psv_buffer_bytes_ * buffer;
-  }
-
   golden::TileGrid grid_;
   mem::MemoryMap map_;
   std::uint32_t tile_pixels_;

@@ -127,20 +127,25 @@ void Stage1::classifyTriangle(const Token& t) {
     // so that the pairs of one PSV line follow each other: the traversal's tiles (row
     // spans) are collected, with their depth relation, and sorted by entry address.
     pending_.clear();
+    order_.clear();
+    std::uint64_t rejected_early = 0;
     auto collect = [&](const golden::TouchedTile& touched) {
       const std::int32_t tile = touched.index;
-      ++c.triangle_tiles_visited;
       ++pairs;
       const bool rejected =
           depth_bounds_ && (zmax[tile] < pv.bounds.zmin || zmin[tile] > pv.bounds.zmax);
       // With a shared sample, the group's first tile counts at the shared corner for all
       // four, whether or not its own pair is rejected by the depth bounds.
       if (rejected && !(shared_ && layout_.groupPosition(tile) == 0)) {
-        ++c.triangle_tiles_bounds_rejected;
+        ++rejected_early;
         return;
       }
+      // Sorted below as keys: the entry's offset in its buffer, then the pair's index,
+      // which is the tile order (the traversal runs row by row), for the tiles of a 2x2
+      // group that share an entry with the shared sample.
+      order_.push_back(std::uint64_t{layout_.psvEntryOffset(tile)} << 32 | pending_.size());
       pending_.push_back(
-          {layout_.psvEntry(v.psv_buffer, tile), tile, touched.rect, touched.coverage,
+          {tile, touched.rect, touched.coverage,
            rejected ? golden::DepthRelation::Straddles : touched.classify(zmin[tile], zmax[tile]),
            rejected});
     };
@@ -149,22 +154,17 @@ void Stage1::classifyTriangle(const Token& t) {
     } else {
       golden::forEachTouchedTile(frame.grid, tri, collect);
     }
-    // Sorted as keys: the entry's offset in its buffer, then the pair's index, which is the
-    // tile order (the traversal runs row by row), for the tiles of a 2x2 group that share
-    // an entry with the shared sample.
-    order_.resize(pending_.size());
-    for (std::size_t i = 0; i < pending_.size(); ++i) {
-      order_[i] = std::uint64_t{layout_.psvEntryOffset(pending_[i].tile)} << 32 | i;
-    }
+    c.triangle_tiles_bounds_rejected += rejected_early;
     std::sort(order_.begin(), order_.end());
     entry.visits.reserve(entry.visits.size() + pending_.size());
+    const std::uint64_t buffer = layout_.psvBuffer(v.psv_buffer);
     for (const std::uint64_t key : order_) {
       const PendingPair& pair = pending_[key & 0xFFFFFFFFu];
       const std::int32_t tile = pair.tile;
       const std::int32_t group = shared_ ? groups_.groupOf(tile) : 0;
       const bool counts_group = shared_ && layout_.groupPosition(tile) == 0;
       touch(tile, v.psv_buffer, !pair.rejected, c);
-      std::uint8_t* e = psv_line_.entry(pair.entry);
+      std::uint8_t* e = psv_line_.entry(buffer + (key >> 32));
       bool changed = false;
       bool corner_covered = false, corner_counted = false;
       if (shared_ && groups_.complete(group)) {
@@ -214,6 +214,7 @@ void Stage1::classifyTriangle(const Token& t) {
     }
   }
   psv_line_.flush();
+  c.triangle_tiles_visited += pairs;
   pairs_ += pairs;
   spendThroughput(pairs, config_.stage1_tiles_per_clock);
   bytes_.clear();

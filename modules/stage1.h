@@ -64,7 +64,6 @@ class Stage1 : public Unit {
   std::vector<std::uint8_t> bytes_;
   // One (triangle, tile) pair between the traversal and its PSV update.
   struct PendingPair {
-    std::uint64_t entry;  // address of the tile's PSV entry
     std::int32_t tile;
     golden::PixelRect rect;
     golden::RectCoverage coverage;
