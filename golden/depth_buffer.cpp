@@ -39,7 +39,8 @@ DepthBuffer renderDepthPrepass(const Frame& frame, DepthPrepassCounters* counter
 namespace {
 
 // Min and max of the tile's stored depths. With SSE2, four columns at a time: minps(x, lo)
-// is std::min(lo, x) lane by lane, and a min over a set does not depend on the order.
+// is std::min(lo, x) lane by lane, and the minimum of a set does not depend on the order
+// it is taken in (but for which of +0 and -0 comes out, which no comparison tells apart).
 void tileMinMax(const DepthBuffer& depth, const PixelRect& r, float& lo, float& hi) {
   lo = hi = depth.at(r.x0, r.y0);
   std::int32_t vector_end = r.x0;

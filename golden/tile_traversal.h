@@ -78,19 +78,26 @@ enum class TileRect : std::uint8_t {
                        // tile shares with the other three tiles of its 2x2 group
 };
 
+// Pixels [lo, hi) of tile index i along one axis of `extent` pixels, grown by one toward
+// the 2x2 group's shared corner when `grown`.
+inline void testSpan(std::int32_t i, std::int32_t tile_size, std::int32_t extent, bool grown,
+                     std::int32_t& lo, std::int32_t& hi) {
+  lo = i * tile_size;
+  hi = std::min(lo + tile_size, extent);
+  if (!grown) return;
+  if (i % 2 == 0)
+    ++hi;
+  else
+    --lo;
+}
+
 // The rectangle tile (tx, ty) is tested over: its pixels, or with GrownToGroupCorner one
 // pixel more toward its 2x2 group's shared corner (it may reach past the screen's edge).
 inline PixelRect testRect(const TileGrid& grid, std::int32_t tx, std::int32_t ty, TileRect kind) {
-  PixelRect r = grid.tileRect(tx, ty);
-  if (kind == TileRect::Own) return r;
-  if (tx % 2 == 0)
-    ++r.x1;
-  else
-    --r.x0;
-  if (ty % 2 == 0)
-    ++r.y1;
-  else
-    --r.y0;
+  const bool grown = kind == TileRect::GrownToGroupCorner;
+  PixelRect r;
+  testSpan(tx, grid.tileSize(), grid.width(), grown, r.x0, r.x1);
+  testSpan(ty, grid.tileSize(), grid.height(), grown, r.y0, r.y1);
   return r;
 }
 
@@ -123,7 +130,8 @@ inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn
     const double slab_y1 = static_cast<double>(pixelCentre(ty * ts + ts - 1 + above));
     double xmin, xmax;
     if (!slabs.extent(slab_y0, slab_y1, xmin, xmax)) continue;
-    // Arithmetic shifts: floor division by the power-of-two span.
+    // Floor division by the power-of-two span: GCC and Clang shift signed values
+    // arithmetically.
     const std::int32_t tx0 = std::max<std::int32_t>(
         tiles.x0, static_cast<std::int32_t>((floorToInt(xmin) - reach_left) >> span_shift));
     const std::int32_t tx1 = std::min<std::int32_t>(
@@ -136,13 +144,8 @@ inline void forEachTouchedTile(const TileGrid& grid, const RasterTriangle& t, Fn
     const std::int32_t row_index = grid.tileIndex(0, ty);
     for (std::int32_t tx = tx0; tx <= tx1; ++tx) {
       // testRect(grid, tx, ty, kRect), with the row's part taken from the first tile.
-      PixelRect rect{tx * ts, first.y0, std::min(tx * ts + ts, width), first.y1};
-      if (kGrown) {
-        if (tx % 2 == 0)
-          ++rect.x1;
-        else
-          --rect.x0;
-      }
+      PixelRect rect{0, first.y0, 0, first.y1};
+      testSpan(tx, ts, width, kGrown, rect.x0, rect.x1);
       const RectTest test = row_test.test(rect.x0, rect.x1 - 1);
       if (test.may_intersect) fn(TouchedTile{row_index + tx, rect, test.coverage, &depth_row});
     }
