@@ -38,6 +38,7 @@ hsvsim_add_test(clipping_test SOURCES golden/clipping_test.cpp LIBS hsvsim_golde
 hsvsim_add_test(tile_tests_test SOURCES golden/tile_tests_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(mask_comparison_test SOURCES golden/mask_comparison_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(shade_span_test SOURCES golden/shade_span_test.cpp LIBS hsvsim_golden)
+hsvsim_add_test(stencil_rasterizer_test SOURCES golden/stencil_rasterizer_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(exactness_test SOURCES golden/exactness_test.cpp LIBS hsvsim_golden TIMEOUT 600)
 hsvsim_add_test(stream_reader_test SOURCES stimuli/stream_reader_test.cpp LIBS hsvsim_stimuli)
 
