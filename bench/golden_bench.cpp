@@ -1,7 +1,9 @@
 // Golden model throughput on frame 0 of the built-in default stream (1280x1024, about
 // 24.6k shadow-volume triangles): per-pixel stencil operations per second (ns per pixel
 // is 1e9 over it), single-threaded, next to Mesa's llvmpipe (through OSMesa, one thread)
-// rendering the same frame's depth pre-pass and stencil shadow pass.
+// rendering the same frame's depth pre-pass and stencil shadow pass; the same scene at
+// other resolutions, with the per-(triangle, tile) classification every algorithm shares
+// on its own; and a fill-bound frame.
 // Run: build/bench/golden_bench
 
 #include <cstdlib>
