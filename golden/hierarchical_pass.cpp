@@ -135,7 +135,6 @@ void HierarchicalPass::stage2(const PreparedVolume& volume, ShadowPassTarget& ta
   // classified tile has a visit, and nothing before it changes that tile's Smin, so all
   // first visits can be taken up front, in one pass without a branch per visit.
   for (std::int32_t tile : touched_list_) {
-    psv_[tile].first = false;
     full_shadow[tile] = hstencil_.smin[tile] > kStencilClear;
     c.tiles_fs_skipped += full_shadow[tile];
   }

@@ -24,10 +24,11 @@ class HierarchicalPass {
  public:
   HierarchicalPass(const TileGrid& grid, bool depth_bounds);
 
+  // The hardware's `first` bit is not kept: Stage 2 takes every classified tile's first
+  // visit up front (stage2).
   struct PsvEntry {
     std::uint8_t stencil = 0;
     bool boundary = false;
-    bool first = true;
   };
 
   void renderVolume(const PreparedVolume& volume, ShadowPassTarget& target);

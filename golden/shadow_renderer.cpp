@@ -82,8 +82,8 @@ void lightingPass(const DepthBuffer& depth, const TileGrid& grid, const Hierarch
       std::uint8_t* stencil_row = result.stencil.row(py);
       for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
         const std::int32_t tile = grid.tileIndex(tx, ty);
-        const std::int32_t x0 = tx * grid.tileSize();
-        const std::int32_t x1 = std::min(x0 + grid.tileSize(), grid.width());
+        const PixelRect r = grid.tileRect(tx, ty);
+        const std::int32_t x0 = r.x0, x1 = r.x1;
         if (hs->uniform(tile)) {
           std::fill(stencil_row + x0, stencil_row + x1, hs->smin[tile]);
           covered[tx] +=

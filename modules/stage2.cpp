@@ -128,17 +128,10 @@ void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t
 
 void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile, const std::uint8_t* values) {
   golden::StencilRange range;
-  const golden::TileGrid& grid = layout_.grid();
-  const golden::PixelRect r = grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX());
-  if (r.x1 - r.x0 == grid.tileSize() && r.y1 - r.y0 == grid.tileSize()) {
-    // A whole tile's rows lie back to back in the tiled layout.
-    range.add(values, grid.tileSize() * grid.tileSize());
-  } else {
-    forEachTileRow(grid, tile,
-                   [&](std::int32_t, std::int32_t, std::int32_t offset, std::int32_t count) {
-                     range.add(values + offset, count);
-                   });
-  }
+  forEachTileRow(layout_.grid(), tile,
+                 [&](std::int32_t, std::int32_t, std::int32_t offset, std::int32_t count) {
+                   range.add(values + offset, count);
+                 });
   std::uint8_t lo = range.lo(), hi = range.hi();
   if (config_.smin_smax_bits == 1) {
     lo = lo != 0;
