@@ -4,6 +4,7 @@ add_library(hsvsim_golden
   counters.cpp
   delay_stream_decoder.cpp
   delay_stream_encoder.cpp
+  depth_bounds_precondition.cpp
   depth_buffer.cpp
   frame_context.cpp
   hierarchical_pass.cpp

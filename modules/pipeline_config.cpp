@@ -67,27 +67,39 @@ PipelineConfig loadPipelineConfig(const Json& document) {
   }
 
   std::vector<std::string> problems;
-  require(problems, c.clock_mhz > 0 && c.clock_mhz <= 100000, "pipeline.clock_mhz: must be > 0");
+  // Every time and rate has a range that keeps a run finite: a clock of 1e-12 MHz or a
+  // watchdog window of 1e-7 us would take longer than any run can (docs/limits.md).
+  require(problems, c.clock_mhz >= 1 && c.clock_mhz <= 100000,
+          "pipeline.clock_mhz: must be in [1, 100000]");
   require(problems, c.fifo_depth >= 1 && c.fifo_depth <= 65536,
           "pipeline.fifo_depth: must be 1..65536");
-  require(problems, c.quantum_ns > 0, "pipeline.quantum_ns: must be > 0");
-  require(problems, c.watchdog_us > 0, "pipeline.watchdog_us: must be > 0");
-  require(problems, c.setup_cycles_per_triangle >= 1, "setup.cycles_per_triangle: must be >= 1");
-  require(problems, c.z_pixels_per_clock >= 1, "z.pixels_per_clock: must be >= 1");
+  require(problems, c.quantum_ns >= 1 && c.quantum_ns <= 1e9,
+          "pipeline.quantum_ns: must be in [1, 1e9]");
+  require(problems, c.watchdog_us >= 1 && c.watchdog_us <= 1e9,
+          "pipeline.watchdog_us: must be in [1, 1e9]");
+  require(problems, c.setup_cycles_per_triangle >= 1 && c.setup_cycles_per_triangle <= 100000,
+          "setup.cycles_per_triangle: must be 1..100000");
+  require(problems, c.z_pixels_per_clock >= 1 && c.z_pixels_per_clock <= 4096,
+          "z.pixels_per_clock: must be 1..4096");
   require(problems, c.z_compression >= 0 && c.z_compression < 1,
           "z.compression: must be in [0, 1)");
   require(problems, golden::isSupportedTileSize(c.tile_size),
           "stage1.tile_size: must be 4, 8, 16 or 32");
-  require(problems, c.stage1_tiles_per_clock >= 1, "stage1.tiles_per_clock: must be >= 1");
+  require(problems, c.stage1_tiles_per_clock >= 1 && c.stage1_tiles_per_clock <= 4096,
+          "stage1.tiles_per_clock: must be 1..4096");
   require(problems, !c.shared_sample || c.tile_size <= 16,
           "stage1.shared_sample: needs a tile size of 16 or less (a 2x2 group within a 32x32 "
           "clear block)");
-  require(problems, c.stage2_tiles_per_clock >= 1, "stage2.tiles_per_clock: must be >= 1");
-  require(problems, c.stage2_pixels_per_clock >= 1, "stage2.pixels_per_clock: must be >= 1");
+  require(problems, c.stage2_tiles_per_clock >= 1 && c.stage2_tiles_per_clock <= 4096,
+          "stage2.tiles_per_clock: must be 1..4096");
+  require(problems, c.stage2_pixels_per_clock >= 1 && c.stage2_pixels_per_clock <= 4096,
+          "stage2.pixels_per_clock: must be 1..4096");
   require(problems, c.smin_smax_bits == 8 || c.smin_smax_bits == 1,
           "stage2.smin_smax_bits: must be 8 or 1");
-  require(problems, c.lighting_tiles_per_clock >= 1, "lighting.tiles_per_clock: must be >= 1");
-  require(problems, c.lighting_pixels_per_clock >= 1, "lighting.pixels_per_clock: must be >= 1");
+  require(problems, c.lighting_tiles_per_clock >= 1 && c.lighting_tiles_per_clock <= 4096,
+          "lighting.tiles_per_clock: must be 1..4096");
+  require(problems, c.lighting_pixels_per_clock >= 1 && c.lighting_pixels_per_clock <= 4096,
+          "lighting.pixels_per_clock: must be 1..4096");
   if (!problems.empty()) {
     std::string all;
     for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;

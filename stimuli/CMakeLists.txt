@@ -1,9 +1,13 @@
 add_library(hsvsim_stimuli
   frame_assembler.cpp
   gltf_model.cpp
+  gltf_source.cpp
   frame_builder.cpp
   mesh_shadow_volume.cpp
+  output_file.cpp
   procedural_stream.cpp
+  input_file.cpp
+  json_document.cpp
   scene_description.cpp
   shadow_volume_builder.cpp
   stream_reader.cpp

@@ -22,9 +22,7 @@ golden::ClipTriangle triangleOf(const StreamRecord& r) {
 void checkCoordinates(const StreamRecord& r, int count, const std::string& where) {
   for (int i = 0; i < count; ++i) {
     if (!std::isfinite(r.floats[i])) fail(where, "value is NaN or infinite");
-    if (std::fabs(r.floats[i]) > kMaxStreamCoordinate) {
-      fail(where, "coordinate magnitude above 1e18");
-    }
+    if (!isStorableCoordinate(r.floats[i])) fail(where, "coordinate magnitude above 1e18");
   }
 }
 

@@ -5,8 +5,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "stimuli/box_mesh.h"
+#include "stimuli/input_error.h"
 #include "stimuli/mesh_shadow_volume.h"
 #include "stimuli/shadow_volume_builder.h"
+#include "stimuli/stream_record.h"
 
 namespace hsvsim::stimuli {
 namespace {
@@ -17,6 +19,25 @@ std::vector<golden::ClipTriangle> toClip(const glm::mat4& vp,
   out.reserve(world.size());
   for (const auto& t : world) out.push_back({{vp * t[0], vp * t[1], vp * t[2]}});
   return out;
+}
+
+bool storable(const glm::vec4& v) {
+  return isStorableCoordinate(v.x) && isStorableCoordinate(v.y) && isStorableCoordinate(v.z) &&
+         isStorableCoordinate(v.w);
+}
+
+// The clip-space triangles of `mesh` as the stream will carry them, checked first.
+void requireStorable(const std::vector<golden::ClipTriangle>& triangles, const SceneMesh& mesh,
+                     std::uint32_t frame, const char* what) {
+  for (const auto& t : triangles) {
+    for (const glm::vec4& v : t.v) {
+      if (!storable(v)) {
+        throw InputError(mesh.origin + ": frame " + std::to_string(frame) + ": its " + what +
+                         " reach clip-space coordinates no stream can hold (NaN, infinite or "
+                         "of magnitude above 1e18): the object is too large or too far away");
+      }
+    }
+  }
 }
 
 // The caster's axis-aligned bounding box as a closed mesh.
@@ -52,12 +73,22 @@ golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& cam
   const glm::mat4 vp =
       camera.viewProjection(static_cast<float>(width) / static_cast<float>(height));
   frame.view_projection = vp;
+  for (int i = 0; i < 16; ++i) {
+    if (!isStorableCoordinate(vp[i / 4][i % 4])) {
+      throw InputError("frame " + std::to_string(index) +
+                       ": camera: the view is degenerate (up parallel to the view direction)");
+    }
+  }
   for (const SceneMesh& m : meshes) {
+    const std::size_t first = frame.occluders.size();
     for (const auto& t : m.mesh.triangles) {
       frame.occluders.push_back({{vp * glm::vec4(m.mesh.positions[t[0]], 1.0f),
                                   vp * glm::vec4(m.mesh.positions[t[1]], 1.0f),
                                   vp * glm::vec4(m.mesh.positions[t[2]], 1.0f)}});
     }
+    requireStorable(
+        {frame.occluders.begin() + static_cast<std::ptrdiff_t>(first), frame.occluders.end()}, m,
+        index, "triangles");
   }
   for (const SceneMesh& m : meshes) {
     if (!m.casts) continue;
@@ -73,6 +104,7 @@ golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& cam
     v.method = zpass ? golden::StencilMethod::ZPass : golden::StencilMethod::ZFail;
     v.triangles = zpass ? toClip(vp, meshShadowVolume(m.mesh, light, false, light_range).triangles)
                         : std::move(capped);
+    requireStorable(v.triangles, m, index, "shadow-volume triangles");
     const golden::DepthBounds own = clippedDepthRange(v.triangles, width, height);
     const golden::DepthBounds box = clippedDepthRange(
         toClip(vp, meshShadowVolume(boundingBox(m.mesh), light, true, light_range).triangles),

@@ -5,6 +5,7 @@
 // model's depth-bounds test can trust.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/mat4x4.hpp>
@@ -33,13 +34,16 @@ struct SceneMesh {
   PosedMesh mesh;
   bool casts = true;
   VolumeMethod method = VolumeMethod::Automatic;  // used when the frame's is Automatic
+  std::string origin = "a mesh";  // what the scene calls it, for errors: "objects[2] (...)"
 };
 
 // `light_range` > 0 extrudes volumes of a point light to that distance instead of to
 // infinity. Depth bounds follow the paper's Section 6: the caster's bounding box extended
 // by the part of the view frustum inside the shadow volume of that box (the depth range
 // of that box volume, clipped to the frustum), joined with the volume's own clipped range
-// so that they are conservative to the last bit.
+// so that they are conservative to the last bit. Throws InputError naming the frame and the
+// mesh's origin when a clip-space value is one no stream can carry (NaN, infinite, above
+// kMaxStreamCoordinate), and naming the camera when its view is degenerate.
 golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& camera,
                          const glm::vec4& light, std::uint32_t width, std::uint32_t height,
                          std::uint32_t index, VolumeMethod method = VolumeMethod::Automatic,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <functional>
 
 #include <tiny_gltf.h>
@@ -10,8 +11,23 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "stimuli/gltf_source.h"
+#include "stimuli/input_file.h"
+
 namespace hsvsim::stimuli {
 namespace {
+
+// External buffers, read by tinygltf through this: regular files within the model limit.
+bool readBuffer(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+  try {
+    const std::string bytes = readInputFile(path, kMaxModelFileBytes);
+    out->assign(bytes.begin(), bytes.end());
+    return true;
+  } catch (const InputError& e) {
+    if (err) *err = e.what();
+    return false;
+  }
+}
 
 // Geometry only: textures are never decoded.
 bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
@@ -32,10 +48,14 @@ class Reader {
     if (tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type)) != components) {
       fail("accessor " + std::to_string(index) + " has the wrong element type");
     }
+    const Elements e = elements(a, index);
     std::vector<float> out(a.count * static_cast<std::size_t>(components));
-    forEachElement(a, index, [&](std::size_t i, const unsigned char* p, int size) {
-      for (int c = 0; c < components; ++c) out[i * components + c] = component(a, p + c * size);
-    });
+    for (std::size_t i = 0; i < a.count; ++i) {
+      const unsigned char* p = e.first + i * e.stride;
+      for (int c = 0; c < components; ++c) {
+        out[i * components + c] = component(a, index, p + c * e.component_bytes);
+      }
+    }
     return out;
   }
 
@@ -45,10 +65,11 @@ class Reader {
       fail("accessor " + std::to_string(index) + " is not an integer scalar or vec4");
     }
     const int components = a.type == TINYGLTF_TYPE_SCALAR ? 1 : 4;
+    const Elements e = elements(a, index);
     std::vector<std::uint32_t> out(a.count * static_cast<std::size_t>(components));
-    forEachElement(a, index, [&](std::size_t i, const unsigned char* p, int size) {
+    for (std::size_t i = 0; i < a.count; ++i) {
       for (int c = 0; c < components; ++c) {
-        const unsigned char* q = p + c * size;
+        const unsigned char* q = e.first + i * e.stride + c * e.component_bytes;
         switch (a.componentType) {
           case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
             out[i * components + c] = *q;
@@ -69,7 +90,7 @@ class Reader {
             fail("accessor " + std::to_string(index) + ": indices must be unsigned integers");
         }
       }
-    });
+    }
     return out;
   }
 
@@ -81,8 +102,15 @@ class Reader {
   }
 
  private:
-  template <typename Fn>
-  void forEachElement(const tinygltf::Accessor& a, int index, Fn&& fn) const {
+  // Where an accessor's elements lie, checked to end inside its buffer view and buffer
+  // before anything is allocated for them.
+  struct Elements {
+    const unsigned char* first;
+    std::size_t stride;
+    int component_bytes;
+  };
+
+  Elements elements(const tinygltf::Accessor& a, int index) const {
     const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
     const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type));
     if (size <= 0 || components <= 0)
@@ -100,25 +128,34 @@ class Reader {
     const std::size_t element =
         static_cast<std::size_t>(size) * static_cast<std::size_t>(components);
     const std::size_t stride = v.byteStride != 0 ? v.byteStride : element;
-    if (stride < element)
-      fail("buffer view " + std::to_string(a.bufferView) + ": stride below element size");
-    // The last element must end inside both the view and the buffer.
-    const std::size_t view_end = v.byteOffset + v.byteLength;
-    const std::size_t first = v.byteOffset + a.byteOffset;
-    if (view_end > data.size() || view_end < v.byteOffset ||
-        (a.count > 0 && ((a.count - 1) > data.size() / stride ||
-                         first + (a.count - 1) * stride + element > view_end))) {
-      fail("accessor " + std::to_string(index) + " reaches past the end of its buffer");
+    if (stride < element) {
+      fail("buffer view " + std::to_string(a.bufferView) + ": byteStride " +
+           std::to_string(stride) + " is below accessor " + std::to_string(index) +
+           "'s element size of " + std::to_string(element) + " bytes");
     }
-    for (std::size_t i = 0; i < a.count; ++i) fn(i, &data[first + i * stride], size);
+    // The last element must end inside both the view and the buffer; every sum is checked
+    // against the buffer's size before it is formed, so none can wrap.
+    const std::size_t n = data.size();
+    const bool view_fits = v.byteOffset <= n && v.byteLength <= n - v.byteOffset;
+    const std::size_t view_end = view_fits ? v.byteOffset + v.byteLength : 0;
+    const bool first_fits = view_fits && a.byteOffset <= v.byteLength;
+    const std::size_t first = first_fits ? v.byteOffset + a.byteOffset : 0;
+    if (!view_fits || !first_fits ||
+        (a.count > 0 && ((a.count - 1) > (view_end - first) / stride ||
+                         (a.count - 1) * stride + element > view_end - first))) {
+      fail("accessor " + std::to_string(index) + ": " + std::to_string(a.count) +
+           " elements reach past the end of buffer view " + std::to_string(a.bufferView) +
+           " or its buffer");
+    }
+    return {data.data() + first, stride, size};
   }
 
-  float component(const tinygltf::Accessor& a, const unsigned char* p) const {
+  float component(const tinygltf::Accessor& a, int index, const unsigned char* p) const {
     switch (a.componentType) {
       case TINYGLTF_COMPONENT_TYPE_FLOAT: {
         float f;
         std::memcpy(&f, p, 4);
-        if (!std::isfinite(f)) fail("non-finite value in an accessor");
+        if (!std::isfinite(f)) fail("accessor " + std::to_string(index) + ": non-finite value");
         return f;
       }
       case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
@@ -129,7 +166,9 @@ class Reader {
         return a.normalized ? v / 65535.0f : v;
       }
       default:
-        fail("unsupported component type " + std::to_string(a.componentType));
+        fail("accessor " + std::to_string(index) + ": component type " +
+             std::to_string(a.componentType) +
+             " is not supported here (FLOAT, UNSIGNED_BYTE or UNSIGNED_SHORT)");
     }
   }
 
@@ -167,17 +206,25 @@ GltfModel::GltfModel(GltfModel&&) noexcept = default;
 GltfModel& GltfModel::operator=(GltfModel&&) noexcept = default;
 
 GltfModel GltfModel::load(const std::string& path) {
+  const GltfSource source = readGltfSource(path);
   GltfModel g;
   g.path_ = path;
   g.model_ = std::make_unique<tinygltf::Model>();
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skipImage, nullptr);
+  loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &readBuffer,
+                         &tinygltf::WriteWholeFile, nullptr});
+  const std::string base = std::filesystem::path(path).parent_path().string();
   std::string err, warn;
-  const bool binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
   bool ok = false;
   try {
-    ok = binary ? loader.LoadBinaryFromFile(g.model_.get(), &err, &warn, path)
-                : loader.LoadASCIIFromFile(g.model_.get(), &err, &warn, path);
+    ok = source.binary
+             ? loader.LoadBinaryFromMemory(
+                   g.model_.get(), &err, &warn,
+                   reinterpret_cast<const unsigned char*>(source.bytes.data()),
+                   static_cast<unsigned int>(source.bytes.size()), base)
+             : loader.LoadASCIIFromString(g.model_.get(), &err, &warn, source.json.data(),
+                                          static_cast<unsigned int>(source.json.size()), base);
   } catch (const std::exception& e) {
     throw GltfError(path + ": " + e.what());
   }
@@ -366,6 +413,12 @@ std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
           }
         }
         world[v] = glm::vec3(transform * local);
+        if (!std::isfinite(world[v].x) || !std::isfinite(world[v].y) ||
+            !std::isfinite(world[v].z)) {
+          reader.fail("mesh " + posed.name + ": node " + std::to_string(ni) +
+                      "'s transform takes vertex " + std::to_string(v) +
+                      " to a non-finite position (beyond single precision)");
+        }
       }
       std::vector<std::uint32_t> idx;
       if (prim.indices >= 0) {

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+
+#include <glm/geometric.hpp>
+
+#include "stimuli/json_document.h"
 
 namespace hsvsim::stimuli {
 namespace {
@@ -117,6 +120,12 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
     c.target = p.vec3(k["target"], key + ".target");
     if (k.contains("up")) c.up = p.vec3(k["up"], key + ".up");
     if (c.eye == c.target) p.fail(key, "eye and target coincide");
+    // A look-at with up along the view direction has no defined roll: NaN everywhere.
+    const glm::vec3 view = glm::normalize(c.target - c.eye);
+    if (glm::length(c.up) == 0.0f || glm::length(glm::cross(view, glm::normalize(c.up))) < 1e-6f) {
+      p.fail(key + ".up",
+             "parallel to the view direction (eye to target); the default up is [0, 1, 0]");
+    }
     if (!s.camera_path.empty() && c.time <= s.camera_path.back().time)
       p.fail(key + ".time", "must increase");
     s.camera_path.push_back(c);
@@ -212,7 +221,7 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
       const std::string k = key + ".boxes";
       p.keys(b, k, {"count", "seed", "area", "height"});
       if (b.contains("count"))
-        obj.count = static_cast<int>(p.integer(b["count"], k + ".count", 1, 1000000));
+        obj.count = static_cast<int>(p.integer(b["count"], k + ".count", 1, kMaxBoxes));
       if (b.contains("seed"))
         obj.seed = static_cast<std::uint64_t>(p.integer(b["seed"], k + ".seed", 0, INT64_MAX));
       if (b.contains("area"))
@@ -246,15 +255,8 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
 }
 
 SceneDescription loadSceneDescription(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SceneError(path + ": cannot open for reading");
-  Json j;
-  try {
-    j = Json::parse(in);
-  } catch (const Json::parse_error& e) {
-    throw SceneError(path + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-  return parseSceneDescription(j, path, std::filesystem::path(path).parent_path().string());
+  return parseSceneDescription(loadJsonFile(path), path,
+                               std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace hsvsim::stimuli

@@ -18,6 +18,10 @@
 
 namespace hsvsim::stimuli {
 
+// The most boxes one object may hold: 100,000 take 0.6 GB and 5 s a frame in the golden
+// model, 1,000,000 took 5.8 GB (docs/limits.md).
+inline constexpr int kMaxBoxes = 100000;
+
 class SceneError : public InputError {
  public:
   using InputError::InputError;

@@ -34,4 +34,10 @@ struct StreamRecord {
 // of float32 could overflow.
 inline constexpr float kMaxStreamCoordinate = 1.0e18f;
 
+// What a stream can carry: finite and within kMaxStreamCoordinate (the reader's check, and
+// the writer's before it writes).
+inline bool isStorableCoordinate(float v) {
+  return v >= -kMaxStreamCoordinate && v <= kMaxStreamCoordinate;
+}
+
 }  // namespace hsvsim::stimuli

@@ -1,10 +1,13 @@
 #include "stimuli/stream_writer.h"
 
 #include <charconv>
+#include <cstdio>
+#include <cstring>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
 
+#include "stimuli/stream_error.h"
 #include "stimuli/stream_format.h"
 #include "stimuli/stream_record.h"
 
@@ -24,6 +27,37 @@ void appendTriangle(std::string& out, const golden::ClipTriangle& t) {
   }
 }
 
+void checkValues(const float* values, int count, const std::string& where) {
+  for (int i = 0; i < count; ++i) {
+    if (!isStorableCoordinate(values[i])) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", static_cast<double>(values[i]));
+      throw StreamError(where + ": value " + value +
+                        " cannot be stored (NaN, infinite or of magnitude above 1e18)");
+    }
+  }
+}
+
+// Everything the reader checks (frame_assembler.cpp), refused before a byte is written.
+void checkStorable(const golden::Frame& frame, const std::string& path) {
+  const std::string at = path + ": frame " + std::to_string(frame.index);
+  checkValues(&frame.view_projection[0][0], 16, at + " camera");
+  checkValues(&frame.light[0], 4, at + " light");
+  for (std::size_t i = 0; i < frame.occluders.size(); ++i) {
+    checkValues(&frame.occluders[i].v[0][0], 12, at + " occluder " + std::to_string(i));
+  }
+  for (const auto& v : frame.volumes) {
+    const std::string volume = at + " volume " + std::to_string(v.id);
+    if (v.bounds) {
+      const float bounds[2] = {v.bounds->zmin, v.bounds->zmax};
+      checkValues(bounds, 2, volume + " bounds");
+    }
+    for (std::size_t i = 0; i < v.triangles.size(); ++i) {
+      checkValues(&v.triangles[i].v[0][0], 12, volume + " triangle " + std::to_string(i));
+    }
+  }
+}
+
 }  // namespace
 
 StreamEncoding encodingForPath(const std::string& path) {
@@ -33,9 +67,7 @@ StreamEncoding encodingForPath(const std::string& path) {
 }
 
 StreamWriter::StreamWriter(const std::string& path, StreamEncoding encoding)
-    : path_(path), temp_path_(path + ".partial"), encoding_(encoding) {
-  file_ = std::fopen(temp_path_.c_str(), "wb");
-  if (!file_) throw std::runtime_error(path + ": cannot open for writing");
+    : path_(path), encoding_(encoding), out_(path) {
   if (encoding_ == StreamEncoding::Text) {
     put("hsvs 1\n", 7);
   } else {
@@ -46,16 +78,12 @@ StreamWriter::StreamWriter(const std::string& path, StreamEncoding encoding)
   }
 }
 
-StreamWriter::~StreamWriter() {
-  if (file_) std::fclose(file_);
-  if (!committed_) std::remove(temp_path_.c_str());
-}
-
 void StreamWriter::put(const void* data, std::size_t n) {
-  if (std::fwrite(data, 1, n, file_) != n) throw std::runtime_error(path_ + ": write failed");
+  out_.write(data, n);
 }
 
 void StreamWriter::write(const golden::Frame& frame) {
+  checkStorable(frame, path_);
   if (encoding_ == StreamEncoding::Text) {
     writeText(frame);
   } else {
@@ -143,18 +171,6 @@ void StreamWriter::writeBinary(const golden::Frame& frame) {
   }
   tag(RecordKind::EndFrame);
   put(out.data(), out.size());
-}
-
-void StreamWriter::commit() {
-  if (std::fflush(file_) != 0 || std::ferror(file_)) {
-    throw std::runtime_error(path_ + ": write failed");
-  }
-  std::fclose(file_);
-  file_ = nullptr;
-  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
-    throw std::runtime_error(path_ + ": cannot move output into place");
-  }
-  committed_ = true;
 }
 
 void writeStream(const std::string& path, const std::vector<golden::Frame>& frames) {

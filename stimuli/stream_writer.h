@@ -1,13 +1,15 @@
 #pragma once
 // Writes frame streams, text (.hsvs, shortest round-trip decimal floats) or binary
-// (.hsvb). Output goes to a temporary file renamed into place by commit(), so a failed
-// run never leaves a half-written stream behind.
+// (.hsvb), through an OutputFile: a failed run never leaves a half-written stream behind,
+// and a device or FIFO named as the output is written, never replaced. A value the reader
+// would refuse (NaN, infinity, a magnitude above kMaxStreamCoordinate) is refused here
+// with the frame and record named, before it is written.
 
-#include <cstdio>
-#include <memory>
 #include <string>
+#include <vector>
 
 #include "golden/frame.h"
+#include "stimuli/output_file.h"
 
 namespace hsvsim::stimuli {
 
@@ -19,23 +21,21 @@ StreamEncoding encodingForPath(const std::string& path);
 class StreamWriter {
  public:
   StreamWriter(const std::string& path, StreamEncoding encoding);
-  ~StreamWriter();  // discards the output unless commit() was called
-  StreamWriter(const StreamWriter&) = delete;
-  StreamWriter& operator=(const StreamWriter&) = delete;
+  // Discards the output unless commit() was called.
 
+  // Throws StreamError naming the frame and record when a value cannot be stored.
   void write(const golden::Frame& frame);
   // Flushes and moves the output into place; throws std::runtime_error on failure.
-  void commit();
+  void commit() { out_.commit(); }
 
  private:
   void put(const void* data, std::size_t n);
   void writeText(const golden::Frame& frame);
   void writeBinary(const golden::Frame& frame);
 
-  std::string path_, temp_path_;
+  std::string path_;
   StreamEncoding encoding_;
-  std::FILE* file_ = nullptr;
-  bool committed_ = false;
+  OutputFile out_;
 };
 
 // Writes all frames to path in the encoding its extension names.

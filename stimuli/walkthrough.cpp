@@ -161,7 +161,13 @@ Walkthrough::Walkthrough(SceneDescription scene) : scene_(std::move(scene)) {
     procedural_.push_back(makeProcedural(o));
     if (o.model.empty() || models_.count(o.model)) continue;
     const std::string path = (std::filesystem::path(scene_.directory) / o.model).string();
-    auto model = std::make_shared<GltfModel>(GltfModel::load(path));
+    std::shared_ptr<GltfModel> model;
+    try {
+      model = std::make_shared<GltfModel>(GltfModel::load(path));
+    } catch (const InputError& e) {
+      throw GltfError(std::string(e.what()) + " (objects[" +
+                      std::to_string(&o - scene_.objects.data()) + "].model)");
+    }
     warnings_.insert(warnings_.end(), model->warnings().begin(), model->warnings().end());
     models_[o.model] = std::move(model);
   }
@@ -200,7 +206,9 @@ std::vector<SceneMesh> Walkthrough::meshes(std::uint32_t index) const {
     for (PosedMesh& m : parts) {
       for (auto& p : m.positions) p = glm::vec3(place * glm::vec4(p, 1.0f));
       for (PosedMesh& piece : splitMesh(m, o.split)) {
-        out.push_back({std::move(piece), o.casts, o.method});
+        std::string origin = "objects[" + std::to_string(i) + "] (" +
+                             (o.model.empty() ? "" : o.model + ", ") + "mesh " + piece.name + ")";
+        out.push_back({std::move(piece), o.casts, o.method, std::move(origin)});
       }
     }
   }

@@ -6,6 +6,7 @@ add_library(hsvsim_report
   golden_run.cpp
   image_writer.cpp
   output_file.cpp
+  run_status.cpp
   stats_writer.cpp
   table_report.cpp)
 target_link_libraries(hsvsim_report PUBLIC hsvsim_stimuli nlohmann_json::nlohmann_json PkgConfig::STB)

@@ -10,11 +10,11 @@
 #include "testbench/frame_images.h"
 #include "testbench/golden_run.h"
 #include "testbench/output_file.h"
+#include "testbench/run_status.h"
 #include "testbench/stats_writer.h"
 #include "testbench/table_report.h"
 
 namespace hsvsim::testbench {
-namespace {}  // namespace
 
 int runGoldenCommand(const GoldenCommandOptions& o) {
   if (!golden::isSupportedTileSize(o.tile_size)) {
@@ -34,8 +34,11 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
   }
+  // From here on the output directory says whether the run finished (run_status.h).
+  std::optional<RunStatus> status;
   try {
     makeDirectories(o.out_dir);
+    status.emplace(o.out_dir, "golden");
   } catch (const std::exception& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitOutput;
@@ -50,15 +53,12 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
     golden::Frame f;
     while (source->next(f)) runner.addFrame(f, sink);
   } catch (const stimuli::InputError& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitUsage;
+    return status->fail(kExitUsage, e.what());
   } catch (const std::runtime_error& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitOutput;
+    return status->fail(kExitOutput, e.what());
   }
   if (runner.run().frame_indices.empty()) {
-    std::cerr << "hsvsim: " << source->description() << ": the stream holds no frame\n";
-    return kExitUsage;
+    return status->fail(kExitUsage, source->description() + ": the stream holds no frame");
   }
 
   const std::string report = formatTable1Report(runner.run());
@@ -67,8 +67,7 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
     writeFileAtomically(o.out_dir + "/report.csv", formatTable1Csv(runner.run()));
     writeFileAtomically(o.out_dir + "/stats.json", formatStatsJson(runner.run()));
   } catch (const std::runtime_error& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitOutput;
+    return status->fail(kExitOutput, e.what());
   }
   std::cout << report;
   if (!runner.run().allMatch()) {
@@ -77,9 +76,9 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
       std::cerr << "hsvsim: " << golden::algorithmLabel(a.algorithm)
                 << " differs from BF, first at " << a.first_mismatch << "\n";
     }
-    return kExitMismatch;
+    return status->complete(kExitMismatch);
   }
-  return kExitOk;
+  return status->complete(kExitOk);
 }
 
 }  // namespace hsvsim::testbench

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "golden/depth_bounds_precondition.h"
 #include "golden/mask_comparison.h"
 
 namespace hsvsim::testbench {
@@ -56,6 +57,11 @@ void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {
     if (difference && a.first_mismatch.empty()) {
       a.first_mismatch =
           "frame " + std::to_string(frame.index) + ": " + golden::describe(*difference);
+      if (golden::usesDepthBounds(a.algorithm)) {
+        if (const auto why = golden::firstDepthBoundsViolation(frame)) {
+          a.first_mismatch += "; the stream breaks DB's precondition (docs/golden.md): " + *why;
+        }
+      }
     }
     a.per_frame.push_back(results[i].counters);
     a.mask_mismatches.push_back(differing);

@@ -1,6 +1,7 @@
 #pragma once
-// Files written atomically: the content goes to "<path>.partial" and is renamed into
-// place only when complete, so an interrupted or failed run leaves no half-written output.
+// Output files of a run, written through stimuli::OutputFile: "<path>.partial" renamed into
+// place when complete, so an interrupted or failed run leaves no half-written output; a
+// device or FIFO given as the path is written, never replaced.
 
 #include <string>
 #include <string_view>

@@ -15,12 +15,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include "golden/depth_bounds_precondition.h"
 #include "golden/frame_context.h"
 #include "modules/pipeline_config.h"
+#include "stimuli/json_document.h"
 #include "stimuli/stream_error.h"
 #include "testbench/exit_code.h"
 #include "testbench/frame_images.h"
 #include "testbench/output_file.h"
+#include "testbench/run_status.h"
 #include "testbench/scoreboard.h"
 #include "testbench/tlm_report.h"
 #include "testbench/tlm_run.h"
@@ -32,12 +35,10 @@ namespace {
 hw::PipelineConfig loadConfiguration(const RunCommandOptions& o) {
   nlohmann::json document = nlohmann::json::object();
   if (!o.config_file.empty()) {
-    std::ifstream in(o.config_file);
-    if (!in) throw mem::ConfigError(o.config_file + ": cannot be opened");
     try {
-      document = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error& e) {
-      throw mem::ConfigError(o.config_file + ": " + e.what());
+      document = stimuli::loadJsonFile(o.config_file);
+    } catch (const stimuli::InputError& e) {
+      throw mem::ConfigError(e.what());
     }
   }
   for (const std::string& s : o.settings) mem::applySetting(document, s);
@@ -61,6 +62,24 @@ std::string counterDifference(const golden::Frame& frame, golden::Counters expec
         ++i;
       });
   return found;
+}
+
+// DB and H+DB match golden's DB and H+DB on any stream, but differ from BF where a volume
+// breaks DB's precondition: say so once, naming the first such volume.
+void warnOfDepthBoundsViolations(const std::vector<golden::Frame>& frames,
+                                 const std::vector<golden::Algorithm>& algorithms) {
+  if (std::none_of(algorithms.begin(), algorithms.end(), golden::usesDepthBounds)) return;
+  std::size_t breaking = 0;
+  std::string first;
+  for (const golden::Frame& f : frames) {
+    if (const auto why = golden::firstDepthBoundsViolation(f)) {
+      if (breaking++ == 0) first = "frame " + std::to_string(f.index) + ": " + *why;
+    }
+  }
+  if (breaking == 0) return;
+  std::cerr << "hsvsim: warning: " << first << "; " << breaking
+            << " frame(s) break DB's precondition (docs/golden.md), where DB and H+DB "
+               "differ from BF\n";
 }
 
 // "frame i of N" (frames every algorithm has finished) with elapsed and estimated
@@ -145,6 +164,7 @@ int runTlmCommand(const RunCommandOptions& o) {
     std::cerr << "hsvsim: " << description << ": the stream holds no frame\n";
     return kExitUsage;
   }
+  warnOfDepthBoundsViolations(frames, o.algorithms);
   if (o.has_vcd_frames) {
     // Frame indices as the input numbers them, to positions in the run.
     std::optional<std::size_t> first, last;
@@ -175,7 +195,7 @@ int runTlmCommand(const RunCommandOptions& o) {
     images_at = static_cast<std::size_t>(it - frames.begin());
   }
   if (!o.vcd.empty()) {
-    // The trace goes to "<vcd>.partial.vcd" first: make sure it can, before any output.
+    // The trace goes to a scratch file first: make sure it can, before any output.
     try {
       const auto dir = std::filesystem::path(o.vcd).parent_path();
       if (!dir.empty()) makeDirectories(dir.string());
@@ -183,21 +203,29 @@ int runTlmCommand(const RunCommandOptions& o) {
       std::cerr << "hsvsim: " << e.what() << "\n";
       return kExitOutput;
     }
-    const std::string probe = o.vcd + ".partial.vcd";
+    const std::string probe = traceScratchPath(o.vcd) + ".vcd";
     if (!std::ofstream(probe)) {
       std::cerr << "hsvsim: " << o.vcd << ": cannot be written\n";
       return kExitOutput;
     }
     std::remove(probe.c_str());
   }
+  // From here on the output directory says whether the run finished (run_status.h).
+  std::optional<RunStatus> status;
   if (!o.check_only) {
     try {
       makeDirectories(o.out_dir);
+      status.emplace(o.out_dir, "run");
     } catch (const std::exception& e) {
       std::cerr << "hsvsim: " << e.what() << "\n";
       return kExitOutput;
     }
   }
+  auto fail = [&](int exit_code, const std::string& error) {
+    if (status) return status->fail(exit_code, error);
+    std::cerr << "hsvsim: " << error << "\n";
+    return exit_code;
+  };
 
   Progress progress(frames.size(), o.algorithms.size(), !o.quiet && !o.check_only);
 
@@ -245,27 +273,17 @@ int runTlmCommand(const RunCommandOptions& o) {
   try {
     run = runTlmModel(frames, o.algorithms, config, sink, waves);
   } catch (const mem::ConfigError& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitUsage;
+    return fail(kExitUsage, e.what());
   } catch (const std::invalid_argument& e) {
-    std::cerr << "hsvsim: " << description << ": " << e.what() << "\n";
-    return kExitUsage;
+    return fail(kExitUsage, description + ": " + e.what());
   } catch (const sc_core::sc_report& e) {
-    std::cerr << "hsvsim: the model stopped: " << e.what() << "\n";
-    return kExitModel;
+    return fail(kExitModel, std::string("the model stopped: ") + e.what());
   } catch (const std::runtime_error& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitOutput;
+    return fail(kExitOutput, e.what());
   }
   progress.finish();
-  if (!run.completed) {
-    std::cerr << "hsvsim: the model stopped: " << run.failure << "\n";
-    return kExitModel;
-  }
-  if (!output_error.empty()) {
-    std::cerr << "hsvsim: " << output_error << "\n";
-    return kExitOutput;
-  }
+  if (!run.completed) return fail(kExitModel, "the model stopped: " + run.failure);
+  if (!output_error.empty()) return fail(kExitOutput, output_error);
 
   TlmReportInput report{description, frames[0].width, frames[0].height, &config,
                         &run,        verdicts,        compare_stencil};
@@ -296,11 +314,10 @@ int runTlmCommand(const RunCommandOptions& o) {
     writeFileAtomically(o.out_dir + "/report.csv", formatTlmCsv(report));
     writeFileAtomically(o.out_dir + "/stats.json", formatTlmStatsJson(report));
   } catch (const std::runtime_error& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitOutput;
+    return fail(kExitOutput, e.what());
   }
   std::cout << text;
-  return exact ? kExitOk : kExitMismatch;
+  return status->complete(exact ? kExitOk : kExitMismatch);
 }
 
 }  // namespace hsvsim::testbench

@@ -2,12 +2,16 @@
 
 #include <sysc/tracing/sc_tracing_ids.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "stimuli/output_file.h"
 #include "testbench/output_file.h"
 
 namespace hsvsim::testbench {
@@ -34,6 +38,12 @@ sc_core::sc_time parseTime(const std::string& text, const std::string& option) {
     if (unit == name) return sc_core::sc_time(value, u);
   }
   throw std::invalid_argument(option + ": '" + text + "' needs a unit (ps, ns, us, ms, s)");
+}
+
+std::string traceScratchPath(const std::string& path) {
+  if (!stimuli::isSpecialOutputPath(path)) return path + ".partial";
+  return (std::filesystem::temp_directory_path() / ("hsvsim-trace-" + std::to_string(::getpid())))
+      .string();
 }
 
 TimeWindow parseTimeWindow(const std::string& text) {
@@ -63,7 +73,7 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
                      const sc_core::sc_event& done)
     : sc_core::sc_module(name),
       path_(std::move(path)),
-      partial_(path_ + ".partial"),
+      partial_(traceScratchPath(path_)),
       window_(window),
       sample_(sample),
       finished_(std::move(finished)),

@@ -6,8 +6,9 @@
 // tiles classified boundary / lit / shadow, tiles skipped by FS. The values are sampled
 // every `sample` of simulated time (the units run ahead of the kernel by up to a quantum,
 // so finer detail would not be real), which also bounds the file's size. An optional window
-// of simulated time bounds it further: the trace is written to "<path>.partial.vcd" and
-// copied into `path` with only the window's changes (and the values at its start).
+// of simulated time bounds it further: the trace is written to a scratch file
+// (traceScratchPath) and copied into `path` with only the window's changes (and the values
+// at its start).
 
 #include <deque>
 #include <functional>
@@ -30,6 +31,11 @@ struct TimeWindow {
 sc_core::sc_time parseTime(const std::string& text, const std::string& option);
 // Parses "T0..T1" (times as above); T1 must not be below T0.
 TimeWindow parseTimeWindow(const std::string& text);
+
+// Where SystemC writes the raw trace (it appends ".vcd"): "<path>.partial" beside a regular
+// output; in the temporary directory when `path` is a device or FIFO, so that nothing is
+// created beside it.
+std::string traceScratchPath(const std::string& path);
 
 class WaveTrace : public sc_core::sc_module {
  public:

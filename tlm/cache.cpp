@@ -17,10 +17,15 @@ std::vector<std::string> validate(const CacheConfig& c, const std::string& prefi
   require(powerOfTwo(c.line_bytes) && c.line_bytes >= 4 && c.line_bytes <= 4096, "line_bytes",
           "must be a power of two in 4..4096");
   require(c.ways >= 1 && c.ways <= 64, "ways", "must be 1..64");
-  require(c.size_bytes >= c.line_bytes * c.ways && c.size_bytes % (c.line_bytes * c.ways) == 0 &&
-              powerOfTwo(c.size_bytes / (c.line_bytes * c.ways)),
+  // Only with a valid line size and way count is a set count defined (no division by 0).
+  const std::uint64_t set_bytes = std::uint64_t{c.line_bytes} * c.ways;
+  const bool geometry = problems.empty();
+  require(!geometry || (c.size_bytes >= set_bytes && c.size_bytes % set_bytes == 0 &&
+                        powerOfTwo(c.size_bytes / set_bytes)),
           "size_bytes", "must be a power-of-two number of sets of ways * line_bytes");
-  require(c.clock_mhz > 0.0 && c.clock_mhz <= 10000.0, "clock_mhz", "must be in (0, 10000]");
+  require(c.size_bytes <= kMaxCacheBytes, "size_bytes", "must be at most 64 MiB");
+  require(c.hit_cycles <= 1000, "hit_cycles", "must be 0..1000");
+  require(c.clock_mhz >= 1.0 && c.clock_mhz <= 10000.0, "clock_mhz", "must be in [1, 10000]");
   return problems;
 }
 

@@ -31,6 +31,9 @@ struct CacheConfig {
   bool write_allocate = true;
 };
 
+// The largest cache modelled: its data array is allocated whole (docs/limits.md).
+inline constexpr std::uint32_t kMaxCacheBytes = 64u << 20;
+
 // The problems of a cache configuration, each naming its key under `prefix` (cache.psv).
 std::vector<std::string> validate(const CacheConfig& config, const std::string& prefix);
 

@@ -1,5 +1,8 @@
 #include "tlm/dram_config.h"
 
+#include <algorithm>
+#include <iterator>
+
 namespace hsvsim::mem {
 namespace {
 
@@ -98,13 +101,19 @@ std::vector<std::string> validate(const DramConfig& c) {
       "burst_length", "must be a multiple of data_rate, at most 64");
   require(powerOfTwo(c.row_bytes) && c.row_bytes >= c.burstBytes() && c.row_bytes <= (1u << 20),
           "row_bytes", "must be a power of two, at least one burst and at most 1 MiB");
-  require(c.clock_mhz > 0.0 && c.clock_mhz <= 10000.0, "clock_mhz", "must be in (0, 10000]");
+  require(c.clock_mhz >= 1.0 && c.clock_mhz <= 10000.0, "clock_mhz", "must be in [1, 10000]");
   require(c.capacity_bytes > 0 &&
               c.capacity_bytes % (std::uint64_t{c.row_bytes} * c.channels * c.banks) == 0,
           "capacity_bytes", "must be a positive multiple of row_bytes * channels * banks");
   require(c.t.tRCD >= 1 && c.t.tCL >= 1 && c.t.tRP >= 1 && c.t.tRAS >= 1, "t",
           "tRCD, tCL, tRP and tRAS must be at least one cycle");
   require(c.t.tREFI == 0 || c.t.tRFC < c.t.tREFI, "t.tRFC", "must be shorter than tREFI");
+  // Bounds that keep every delay, summed over a run, far inside SystemC's 64-bit time.
+  const std::uint32_t timings[] = {c.t.tRCD, c.t.tCL,  c.t.tCWL, c.t.tRP,  c.t.tRAS,
+                                   c.t.tWR,  c.t.tWTR, c.t.tRRD, c.t.tFAW, c.t.tRFC};
+  require(*std::max_element(std::begin(timings), std::end(timings)) <= 10000, "t",
+          "every timing but tREFI must be at most 10000 cycles");
+  require(c.t.tREFI <= 1000000, "t.tREFI", "must be at most 1000000 cycles");
   return problems;
 }
 

@@ -301,7 +301,17 @@ TEST(RunCli, BadConfigurationNamesTheKeyAndWritesNothing) {
       {"--set stage2.smin_smax_bits=true", "stage2.smin_smax_bits: expected an unsigned integer"},
       {"--set dram.preset=ddr9", "dram.preset: unknown preset 'ddr9'"},
       {"--set stage3.x=1", "configuration.stage3: unknown key"},
-      {"--config " + (dir / "missing.json").string(), "missing.json: cannot be opened"},
+      {"--config " + (dir / "missing.json").string(), "missing.json: cannot open for reading"},
+      {"--config " + dir.string(), "config: is a directory"},
+      // Bad-input campaign: a division by zero, and runs that could never finish.
+      {"--set cache.z.ways=0", "cache.z.ways: must be 1..64"},
+      {"--set cache.psv.line_bytes=0", "cache.psv.line_bytes: must be a power of two"},
+      {"--set pipeline.watchdog_us=1e-7", "pipeline.watchdog_us: must be in [1, 1e9]"},
+      {"--set pipeline.watchdog_us=1e-30", "pipeline.watchdog_us: must be in [1, 1e9]"},
+      {"--set pipeline.clock_mhz=1e-12", "pipeline.clock_mhz: must be in [1, 100000]"},
+      {"--set pipeline.clock_mhz=1e-300", "pipeline.clock_mhz: must be in [1, 100000]"},
+      {"--config " + std::string(HSVSIM_SOURCE_DIR) + "/tests/data/bad_input/config_number_1e400.json",
+       "config_number_1e400.json:3:23: not valid JSON: number overflow parsing '1e400'"},
   };
   for (const auto& c : cases) {
     const CliResult r =
@@ -314,7 +324,7 @@ TEST(RunCli, BadConfigurationNamesTheKeyAndWritesNothing) {
   const CliResult r = runHsvsim("run --stream " + stream + " --config " +
                                 (dir / "broken.json").string() + " --out " + out.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
-  EXPECT_NE(r.err.find("broken.json: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("broken.json:1:12: not valid JSON"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
 }
 
