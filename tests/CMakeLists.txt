@@ -37,6 +37,8 @@ hsvsim_add_test(rasterization_test SOURCES golden/rasterization_test.cpp LIBS hs
 hsvsim_add_test(clipping_test SOURCES golden/clipping_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(tile_tests_test SOURCES golden/tile_tests_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(mask_comparison_test SOURCES golden/mask_comparison_test.cpp LIBS hsvsim_golden)
+hsvsim_add_test(depth_bounds_precondition_test SOURCES golden/depth_bounds_precondition_test.cpp
+  LIBS hsvsim_golden)
 hsvsim_add_test(shade_span_test SOURCES golden/shade_span_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(stencil_rasterizer_test SOURCES golden/stencil_rasterizer_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(exactness_test SOURCES golden/exactness_test.cpp LIBS hsvsim_golden TIMEOUT 600)
@@ -81,6 +83,10 @@ hsvsim_add_test(run_cli_test SOURCES testbench/run_cli_test.cpp LIBS hsvsim_repo
 target_compile_definitions(run_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(run_cli_test hsvsim)
+hsvsim_add_test(output_safety_test SOURCES testbench/output_safety_test.cpp TIMEOUT 300)
+target_compile_definitions(output_safety_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
+  HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(output_safety_test hsvsim)
 hsvsim_add_systemc_test(z_unit_test SOURCES modules/z_unit_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(delay_stream_test SOURCES modules/delay_stream_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(psv_pool_test SOURCES modules/psv_pool_test.cpp LIBS hsvsim_modules)
