@@ -23,12 +23,15 @@ std::optional<std::string> depthBoundsViolation(const ShadowVolume& volume, std:
   const std::string name = "volume " + std::to_string(volume.id);
   const auto triangle = [](std::size_t i) { return " (triangle " + std::to_string(i) + ")"; };
 
-  // Closed: every edge used as often in one direction as in the other.
-  const std::vector<std::array<bool, 3>> open = findOpenEdges(volume.triangles);
+  // Closed: every edge used as often in one direction as in the other. Z-pass volumes are
+  // left uncapped by design (the caster closes them), so only Z-fail ones must be.
+  const std::vector<std::array<bool, 3>> open = volume.method == StencilMethod::ZFail
+                                                    ? findOpenEdges(volume.triangles)
+                                                    : std::vector<std::array<bool, 3>>{};
   for (std::size_t i = 0; i < open.size(); ++i) {
     if (open[i][0] || open[i][1] || open[i][2]) {
-      return name + " is not closed: an edge of its triangle " + std::to_string(i) +
-             " is not matched by an edge running the other way";
+      return name + " is a Z-fail volume that is not closed: an edge of its triangle " +
+             std::to_string(i) + " is not matched by an edge running the other way";
     }
   }
   // Closed after clipping: the far plane must not cut a Z-fail volume, the near plane a

@@ -1,7 +1,8 @@
 #pragma once
 // DB's precondition (docs/golden.md, "Preconditions of DB and FS"), checked per volume: the
-// depth-bounds test is exact only for a volume that is closed after clipping and whose
-// triangles lie inside its declared bounds. A stream that breaks it makes DB and H+DB
+// depth-bounds test is exact only for a volume that is closed after clipping (Z-fail
+// volumes; Z-pass ones are uncapped by design and must stay clear of the near plane) and
+// whose triangles lie inside its declared bounds. A stream that breaks it makes DB and H+DB
 // differ from BF without any fault in either; this says which volume breaks it and how, so
 // that a broken stream can be told from a broken model.
 

@@ -33,8 +33,12 @@ TEST(DepthBoundsPrecondition, OpenVolumeIsNamed) {
   open.triangles.pop_back();
   const auto why = depthBoundsViolation(open, 64, 64);
   ASSERT_TRUE(why);
-  EXPECT_NE(why->find("volume 4 is not closed: an edge of its triangle 0"), std::string::npos)
+  EXPECT_NE(why->find("volume 4 is a Z-fail volume that is not closed: an edge of its triangle 0"),
+            std::string::npos)
       << *why;
+  // Z-pass volumes come without caps.
+  open.method = StencilMethod::ZPass;
+  EXPECT_EQ(depthBoundsViolation(open, 64, 64), std::nullopt);
 }
 
 TEST(DepthBoundsPrecondition, TriangleOutsideItsBoundsIsNamed) {

@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "golden/depth_bounds_precondition.h"
 #include "golden/prepared_volume.h"
 #include "golden/shadow_renderer.h"
 #include "stimuli/stream_writer.h"
@@ -122,6 +123,9 @@ TEST_P(Scene, AgreesWithRayCastAndRendersExactly) {
         EXPECT_EQ(v.open_input_edges, 0u) << GetParam() << " frame " << index << " volume " << v.id;
       }
     }
+    // Which also keeps DB's whole precondition, bounds included (docs/golden.md).
+    EXPECT_EQ(golden::firstDepthBoundsViolation(f), std::nullopt)
+        << GetParam() << " frame " << index;
     const auto bf = golden::renderShadows(ctx, {golden::Algorithm::BruteForce, 8});
     for (golden::Algorithm alg : {golden::Algorithm::DepthBounds, golden::Algorithm::Hierarchical,
                                   golden::Algorithm::HierarchicalBounds}) {

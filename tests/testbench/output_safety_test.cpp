@@ -136,13 +136,15 @@ TEST(OutputSafety, StreamBreakingDbsPreconditionIsExplained) {
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("DB differs from BF, first at frame 0: pixel (8, 8)"), std::string::npos)
       << r.err;
-  EXPECT_NE(r.err.find("the stream breaks DB's precondition (docs/golden.md): volume 0 is not "
-                       "closed: an edge of its triangle 0"),
+  EXPECT_NE(r.err.find("the stream breaks DB's precondition (docs/golden.md): volume 0 is a Z-fail "
+                       "volume that is not closed: an edge of its triangle 0"),
             std::string::npos)
       << r.err;
   r = runHsvsim("check --stream " + stream);
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: frame 0: volume 0 is not closed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning: frame 0: volume 0 is a Z-fail volume that is not closed"),
+            std::string::npos)
+      << r.err;
   r = runHsvsim("check --algorithm bf,h --stream " + stream);
   EXPECT_EQ(r.err.find("warning"), std::string::npos) << "no DB, no warning: " << r.err;
 }
