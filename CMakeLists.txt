@@ -14,6 +14,7 @@ endif()
 option(HSVSIM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HSVSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HSVSIM_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(HSVSIM_FUZZ "Build the libFuzzer targets under fuzz/ (clang only)" OFF)
 
 # Warnings and floating-point determinism for every project target. FMA contraction
 # is off so that depth values do not depend on the compiler or the CPU.
@@ -25,6 +26,15 @@ if(HSVSIM_SANITIZE)
   target_compile_options(hsvsim_options INTERFACE
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(hsvsim_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(HSVSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HSVSIM_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation for libFuzzer in every project library. Branch-free code
+  # uses & on booleans on purpose, which clang would warn of at every include.
+  target_compile_options(hsvsim_options INTERFACE -fsanitize=fuzzer-no-link
+                         -Wno-bitwise-instead-of-logical)
 endif()
 target_include_directories(hsvsim_options INTERFACE ${PROJECT_SOURCE_DIR})
 
@@ -48,4 +58,7 @@ if(HSVSIM_BUILD_TESTS)
 endif()
 if(HSVSIM_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(HSVSIM_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstring>
+#include <filesystem>
 #include <string_view>
 
 #include "stimuli/frame_assembler.h"
@@ -25,12 +26,20 @@ std::vector<std::string_view> splitFields(std::string_view line) {
   return fields;
 }
 
+// A stream is read as it goes, in bounded lines and records, so a pipe serves as well as a
+// file (`--stream <(hsvsim stimuli ...)`); a directory is refused by name.
+std::ifstream openStream(const std::string& path) {
+  if (std::filesystem::is_directory(path)) throw StreamError(path + ": is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw StreamError(path + ": cannot open for reading");
+  return in;
+}
+
 }  // namespace
 
 class StreamReader::Impl {
  public:
-  explicit Impl(const std::string& path) : path_(path), in_(path, std::ios::binary) {
-    if (!in_) throw StreamError(path + ": cannot open for reading");
+  explicit Impl(const std::string& path) : path_(path), in_(openStream(path)) {
     char magic[4] = {};
     in_.read(magic, 4);
     const std::streamsize got = in_.gcount();

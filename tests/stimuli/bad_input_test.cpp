@@ -18,6 +18,7 @@
 #include "stimuli/json_document.h"
 #include "stimuli/scene_description.h"
 #include "stimuli/stream_error.h"
+#include "stimuli/stream_reader.h"
 #include "stimuli/stream_writer.h"
 #include "stimuli/walkthrough.h"
 
@@ -163,6 +164,12 @@ TEST(BadInput, OnlyRegularFilesAreRead) {
   // Refused without waiting for a writer.
   EXPECT_CONTAINS(inputErrorOf([&] { readInputFile(fifo, 1024); }), "is a pipe");
   std::filesystem::remove(fifo);
+}
+
+TEST(BadInput, StreamReaderRefusesDirectoriesAndEndlessDevicesInBoundedTime) {
+  EXPECT_CONTAINS(inputErrorOf([] { readStream(kDir); }), ": is a directory");
+  EXPECT_CONTAINS(inputErrorOf([] { readStream("/dev/zero"); }),
+                  "/dev/zero:1: line longer than 65536 bytes");
 }
 
 TEST(BadInput, StreamWriterRefusesWhatTheReaderRefuses) {

@@ -1,0 +1,14 @@
+# libFuzzer targets for every parser (docs/fuzzing.md). Built only with clang and
+# HSVSIM_FUZZ=ON; the project's libraries are then instrumented for coverage as well.
+function(hsvsim_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+endfunction()
+
+hsvsim_add_fuzzer(stream_reader_fuzz LIBS hsvsim_stimuli)
+hsvsim_add_fuzzer(scene_fuzz LIBS hsvsim_stimuli)
+hsvsim_add_fuzzer(gltf_fuzz LIBS hsvsim_stimuli)
+hsvsim_add_fuzzer(config_fuzz LIBS hsvsim_modules hsvsim_stimuli)
