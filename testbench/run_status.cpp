@@ -17,7 +17,12 @@ RunStatus::RunStatus(std::string out_dir, std::string command)
 }
 
 RunStatus::~RunStatus() {
-  if (!finished_) write("failed", -1, "the run ended without a result");
+  if (finished_) return;
+  // A destructor must not throw; should this write fail, "running" stays, which says as much.
+  try {
+    write("failed", -1, "the run ended without a result");
+  } catch (...) {
+  }
 }
 
 bool RunStatus::write(const std::string& status, int exit_code, const std::string& error) {

@@ -96,14 +96,15 @@ std::vector<std::string> validate(const DramConfig& c) {
           "must be a multiple of 8 in 8..1024");
   require(c.data_rate == 1 || c.data_rate == 2 || c.data_rate == 4 || c.data_rate == 8, "data_rate",
           "must be 1, 2, 4 or 8 beats per clock");
-  require(
-      c.burst_length >= c.data_rate && c.burst_length % c.data_rate == 0 && c.burst_length <= 64,
-      "burst_length", "must be a multiple of data_rate, at most 64");
+  // Each division below only with a divisor already found valid (data_rate 0 divided by 0).
+  require(c.data_rate == 0 || (c.burst_length >= c.data_rate &&
+                               c.burst_length % c.data_rate == 0 && c.burst_length <= 64),
+          "burst_length", "must be a multiple of data_rate, at most 64");
   require(powerOfTwo(c.row_bytes) && c.row_bytes >= c.burstBytes() && c.row_bytes <= (1u << 20),
           "row_bytes", "must be a power of two, at least one burst and at most 1 MiB");
   require(c.clock_mhz >= 1.0 && c.clock_mhz <= 10000.0, "clock_mhz", "must be in [1, 10000]");
-  require(c.capacity_bytes > 0 &&
-              c.capacity_bytes % (std::uint64_t{c.row_bytes} * c.channels * c.banks) == 0,
+  const std::uint64_t all_rows = std::uint64_t{c.row_bytes} * c.channels * c.banks;
+  require(c.capacity_bytes > 0 && (all_rows == 0 || c.capacity_bytes % all_rows == 0),
           "capacity_bytes", "must be a positive multiple of row_bytes * channels * banks");
   require(c.t.tRCD >= 1 && c.t.tCL >= 1 && c.t.tRP >= 1 && c.t.tRAS >= 1, "t",
           "tRCD, tCL, tRP and tRAS must be at least one cycle");

@@ -78,6 +78,11 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
       {"pipeline.quantum_ns=1e-30", "pipeline.quantum_ns: must be in [1, 1e9]"},
       {"pipeline.clock_mhz=1e-12", "pipeline.clock_mhz: must be in [1, 100000]"},
       {"dram.clock_mhz=1e-300", "dram.clock_mhz: must be in [1, 10000]"},
+      // Found by config_fuzz: each a division by zero in the validation itself.
+      {"dram.data_rate=0", "dram.data_rate: must be 1, 2, 4 or 8"},
+      {"dram.row_bytes=0", "dram.row_bytes: must be a power of two"},
+      {"dram.channels=0", "dram.channels: must be 1..64"},
+      {"dram.banks=0", "dram.banks: must be a power of two up to 64"},
       {"dram.t.tRCD=4000000000", "dram.t: every timing but tREFI must be at most 10000 cycles"},
       {"z.compression=1", "z.compression: must be in [0, 1)"},
       {"z.compression=lots", "z.compression: expected a number"},

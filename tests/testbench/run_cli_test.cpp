@@ -312,6 +312,9 @@ TEST(RunCli, BadConfigurationNamesTheKeyAndWritesNothing) {
       {"--set pipeline.clock_mhz=1e-300", "pipeline.clock_mhz: must be in [1, 100000]"},
       {"--config " + std::string(HSVSIM_SOURCE_DIR) + "/tests/data/bad_input/config_number_1e400.json",
        "config_number_1e400.json:3:23: not valid JSON: number overflow parsing '1e400'"},
+      {"--config " + std::string(HSVSIM_SOURCE_DIR) +
+           "/tests/data/bad_input/config_dram_data_rate_0.json",
+       "dram.data_rate: must be 1, 2, 4 or 8 beats per clock"},
   };
   for (const auto& c : cases) {
     const CliResult r =
