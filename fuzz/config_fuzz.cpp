@@ -1,6 +1,7 @@
 // Fuzz target: configuration files and --set, from JSON text to a validated pipeline
 // configuration. An input starting with '{' is a configuration file; otherwise its first
-// line is a --set setting applied over the rest, so both paths are exercised. Every input either loads or gives an error naming the key.
+// line is a --set setting applied over the rest, so both paths are exercised. Every input either
+// loads or gives an error naming the key.
 
 #include <cstdint>
 #include <string>

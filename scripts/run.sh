@@ -5,5 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+# Only what the main job needs; scripts/test.sh builds the tests and benchmarks too.
+cmake --build build -j"$(nproc)" --target hsvsim
 exec build/testbench/hsvsim "$@"

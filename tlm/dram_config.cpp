@@ -97,8 +97,8 @@ std::vector<std::string> validate(const DramConfig& c) {
   require(c.data_rate == 1 || c.data_rate == 2 || c.data_rate == 4 || c.data_rate == 8, "data_rate",
           "must be 1, 2, 4 or 8 beats per clock");
   // Each division below only with a divisor already found valid (data_rate 0 divided by 0).
-  require(c.data_rate == 0 || (c.burst_length >= c.data_rate &&
-                               c.burst_length % c.data_rate == 0 && c.burst_length <= 64),
+  require(c.data_rate == 0 || (c.burst_length >= c.data_rate && c.burst_length % c.data_rate == 0 &&
+                               c.burst_length <= 64),
           "burst_length", "must be a multiple of data_rate, at most 64");
   require(powerOfTwo(c.row_bytes) && c.row_bytes >= c.burstBytes() && c.row_bytes <= (1u << 20),
           "row_bytes", "must be a power of two, at least one burst and at most 1 MiB");

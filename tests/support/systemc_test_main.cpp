@@ -1,5 +1,7 @@
 #include "support/systemc_test_main.h"
 
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 
 namespace hsvsim::test {
@@ -39,6 +41,10 @@ void handleReport(const sc_core::sc_report& report, const sc_core::sc_actions& a
 }
 
 }  // namespace hsvsim::test
+
+// Test discovery runs every test binary at build time: without this SystemC's banner would
+// fill the build output dozens of times. Set before SystemC's main() runs.
+const bool kSystemCQuiet = setenv("SYSTEMC_DISABLE_COPYRIGHT_MESSAGE", "1", 0) == 0;
 
 int sc_main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);

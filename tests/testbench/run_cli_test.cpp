@@ -310,7 +310,8 @@ TEST(RunCli, BadConfigurationNamesTheKeyAndWritesNothing) {
       {"--set pipeline.watchdog_us=1e-30", "pipeline.watchdog_us: must be in [1, 1e9]"},
       {"--set pipeline.clock_mhz=1e-12", "pipeline.clock_mhz: must be in [1, 100000]"},
       {"--set pipeline.clock_mhz=1e-300", "pipeline.clock_mhz: must be in [1, 100000]"},
-      {"--config " + std::string(HSVSIM_SOURCE_DIR) + "/tests/data/bad_input/config_number_1e400.json",
+      {"--config " + std::string(HSVSIM_SOURCE_DIR) +
+           "/tests/data/bad_input/config_number_1e400.json",
        "config_number_1e400.json:3:23: not valid JSON: number overflow parsing '1e400'"},
       {"--config " + std::string(HSVSIM_SOURCE_DIR) +
            "/tests/data/bad_input/config_dram_data_rate_0.json",
