@@ -1,5 +1,5 @@
 #pragma once
-// The four shadow-volume algorithms the model compares (DESIGN 5).
+// The four shadow-volume algorithms the model compares (docs/golden.md).
 
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Sub-pixel fixed point of window coordinates (DESIGN 5): 8 fractional bits. Coordinates
+// Sub-pixel fixed point of window coordinates (docs/golden.md): 8 fractional bits. Coordinates
 // are stored relative to pixel centres: pixel (px, py) has its centre at
 // (px << kSubpixelBits, py << kSubpixelBits).
 

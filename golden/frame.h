@@ -45,7 +45,7 @@ struct Frame {
   std::vector<ShadowVolume> volumes;
 };
 
-// Limits every producer and consumer of frames agrees on (DESIGN 4.2).
+// Limits every producer and consumer of frames agrees on (docs/stream-format.md).
 inline constexpr std::uint32_t kMaxFrameDimension = 16384;
 
 }  // namespace hsvsim::golden

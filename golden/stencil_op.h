@@ -1,5 +1,5 @@
 #pragma once
-// Two-sided stencil operations of the shadow pass (8-bit, wrapping), DESIGN 5.
+// Two-sided stencil operations of the shadow pass (8-bit, wrapping), docs/golden.md.
 
 #include <cstdint>
 

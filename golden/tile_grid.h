@@ -46,7 +46,7 @@ class TileGrid {
   std::int32_t width_, height_, tile_size_, tiles_x_, tiles_y_;
 };
 
-// Tile sizes the model supports (the paper uses 8; DESIGN 5 adds 4, 16 and 32).
+// Tile sizes the model supports (the paper uses 8; the model adds 4, 16 and 32).
 constexpr bool isSupportedTileSize(std::uint32_t n) {
   return n == 4 || n == 8 || n == 16 || n == 32;
 }

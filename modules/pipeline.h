@@ -1,5 +1,5 @@
 #pragma once
-// One shadow-volume pipeline for one algorithm (DESIGN 6): Z unit, setup, Stage 1 (H and
+// One shadow-volume pipeline for one algorithm (docs/hardware.md): Z unit, setup, Stage 1 (H and
 // H+DB only; BF and DB bypass it), the delay stream and the PSV-buffer pool, Stage 2 and
 // the lighting pass, over its own memory system. Frames go in as tokens on `input`
 // (FrameBegin, one Volume per shadow volume, FrameEnd) and come back on `done`.

@@ -1,5 +1,5 @@
 #pragma once
-// Parameters of the hardware units (DESIGN 4.4, docs/configuration.md): clocks,
+// Parameters of the hardware units (docs/configuration.md): clocks,
 // throughputs, FIFO depths, the tile size, the hierarchical-stencil encoding, plus the
 // memory system's keys. Defaults model the paper's setup and era (docs/hardware.md).
 

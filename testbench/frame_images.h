@@ -1,5 +1,5 @@
 #pragma once
-// Per-frame images of DESIGN 4.3 under <out>/frame_NNNN/: depth.pfm, and per algorithm
+// Per-frame images of docs/cli.md under <out>/frame_NNNN/: depth.pfm, and per algorithm
 // <key>/stencil.pgm and <key>/shadow.pgm; figure1.png from the first hierarchical result.
 
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Image outputs of DESIGN 4.3. Buffers are row-major with row 0 at the bottom (window y
+// Image outputs of docs/cli.md. Buffers are row-major with row 0 at the bottom (window y
 // up); every file is written top row first, as displayed.
 
 #include <cstdint>

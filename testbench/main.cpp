@@ -1,4 +1,4 @@
-// The hsvsim command line (DESIGN 4.1, docs/cli.md).
+// The hsvsim command line (docs/cli.md).
 
 #include <algorithm>
 #include <cstdlib>

@@ -1,5 +1,5 @@
 #pragma once
-// `hsvsim run` and `hsvsim check` (DESIGN 4.1, docs/cli.md): frames through the TLM model
+// `hsvsim run` and `hsvsim check` (docs/cli.md): frames through the TLM model
 // for a set of algorithms, every frame checked against the golden model by the
 // scoreboard. `run` prints the report and writes report.txt, report.csv, stats.json and
 // the frame images under --out; `check` prints the verdicts only. Both exit non-zero
@@ -25,7 +25,7 @@ struct RunCommandOptions {
   bool has_images_frame = false;
   std::uint32_t images_frame = 0;  // frame index of the images; default the run's middle one
   bool check_only = false;
-  bool quiet = false;  // no progress on stderr (there is none either when it is no terminal)
+  bool quiet = false;      // no progress on stderr (there is none either when it is no terminal)
   std::string vcd;         // waveform file; empty: none
   std::string vcd_window;  // "T0..T1"; empty: the whole run
   std::string vcd_sample;  // sampling period, e.g. "1us"; empty: WaveOptions' default

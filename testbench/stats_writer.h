@@ -1,6 +1,6 @@
 #pragma once
 // stats.json: every counter of every algorithm with its unit, description, total and
-// per-frame values (DESIGN 4.3).
+// per-frame values (docs/cli.md).
 
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Waveforms of the pipelines (DESIGN 4.3, docs/waves.md): a VCD through SystemC's sc_trace,
+// Waveforms of the pipelines (docs/waves.md): a VCD through SystemC's sc_trace,
 // per pipeline (scope = algorithm key): each unit's state (0 idle, 1 busy, 2 stalled), the
 // volume in Stage 1 and in Stage 2, delay-stream occupancy, PSV buffers locked, hits and
 // misses of every cache, DRAM bytes per traffic class and row hits / misses / conflicts,

@@ -1,6 +1,6 @@
 #pragma once
 // Reading typed fields of a JSON configuration document, with errors that name the key
-// (DESIGN 4.4). Shared by every section's reader.
+// (docs/configuration.md). Shared by every section's reader.
 
 #include <initializer_list>
 #include <limits>

@@ -1,6 +1,6 @@
 #pragma once
 // The memory system's configuration: the dram.*, cache.* and memory_map.* keys of
-// DESIGN 4.4, read from JSON, overridden by key=value settings, validated with messages
+// docs/configuration.md, read from JSON, overridden by key=value settings, validated with messages
 // that name the key (docs/configuration.md).
 
 #include <map>

@@ -1,6 +1,6 @@
 #pragma once
 // Statistics of the memory system's modules: each entry has a name, a unit and a
-// description (DESIGN 4.3). Modules implement StatisticsSource; collectStatistics walks the
+// description (docs/cli.md). Modules implement StatisticsSource; collectStatistics walks the
 // SystemC object tree and gathers every source's entries under its hierarchical name.
 
 #include <string>

@@ -1,6 +1,6 @@
 #pragma once
 // What a memory transaction is for, so that bandwidth is counted where it happens
-// (DESIGN 6 and 7).
+// (docs/hardware.md, docs/accounting.md).
 
 #include <array>
 #include <cstdint>

@@ -1,5 +1,5 @@
-// The units' configuration: defaults model the paper's setup (DESIGN 4.4), every key can be
-// set, and unknown keys, wrong types and out-of-range values are errors naming the key.
+// The units' configuration: defaults model the paper's setup (docs/configuration.md), every key can
+// be set, and unknown keys, wrong types and out-of-range values are errors naming the key.
 
 #include <gtest/gtest.h>
 

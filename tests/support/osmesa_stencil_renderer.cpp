@@ -119,7 +119,7 @@ GlFrameResult OsmesaStencilRenderer::render(const golden::Frame& frame) {
   glDisable(GL_STENCIL_TEST);
   draw(frame.occluders);
 
-  // Shadow pass: two-sided stencil, no depth writes (DESIGN 5).
+  // Shadow pass: two-sided stencil, no depth writes (docs/golden.md).
   glDepthMask(GL_FALSE);
   glEnable(GL_STENCIL_TEST);
   glStencilFunc(GL_ALWAYS, 0, 0xff);
