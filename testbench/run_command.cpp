@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -229,11 +228,11 @@ int runTlmCommand(const RunCommandOptions& o) {
 
   Progress progress(frames.size(), o.algorithms.size(), !o.quiet && !o.check_only);
 
-  // The scoreboard, in simulation: golden per frame and algorithm, images once the chosen
-  // frame has every algorithm's result.
+  // The scoreboard, in simulation: golden per frame and algorithm. The chosen frame's
+  // results are kept for its images, written after the simulation: no file is written (nor
+  // any exception thrown) on a SystemC thread's stack.
   std::vector<AlgorithmVerdict> verdicts(o.algorithms.size());
-  std::map<std::size_t, std::vector<golden::FrameResult>> pending_images;
-  std::string output_error;
+  std::vector<golden::FrameResult> image_results;
   // The 1-bit Smin / Smax encoding and the shared sample point keep the shadow mask exact but
   // not the resolved stencil or the counters (docs/hardware.md).
   const bool compare_stencil = config.smin_smax_bits == 8 && !config.shared_sample;
@@ -256,17 +255,7 @@ int runTlmCommand(const RunCommandOptions& o) {
           counterDifference(frames[i], expected.counters, work.result.counters);
     }
     progress.frameDone();
-    if (o.check_only || !o.images || i != images_at) return;
-    auto& results = pending_images[i];
-    results.push_back(work.result);
-    if (results.size() == o.algorithms.size()) {
-      try {
-        writeFrameImages(o.out_dir, frames[i], ctx.depth, results);
-      } catch (const std::exception& e) {
-        if (output_error.empty()) output_error = e.what();
-      }
-      pending_images.erase(i);
-    }
+    if (!o.check_only && o.images && i == images_at) image_results.push_back(work.result);
   };
 
   TlmRun run;
@@ -283,7 +272,14 @@ int runTlmCommand(const RunCommandOptions& o) {
   }
   progress.finish();
   if (!run.completed) return fail(kExitModel, "the model stopped: " + run.failure);
-  if (!output_error.empty()) return fail(kExitOutput, output_error);
+  if (!image_results.empty()) {
+    try {
+      writeFrameImages(o.out_dir, frames[images_at], golden::FrameContext(frames[images_at]).depth,
+                       image_results);
+    } catch (const std::runtime_error& e) {
+      return fail(kExitOutput, e.what());
+    }
+  }
 
   TlmReportInput report{description, frames[0].width, frames[0].height, &config,
                         &run,        verdicts,        compare_stencil};

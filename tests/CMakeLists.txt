@@ -87,6 +87,9 @@ hsvsim_add_test(output_safety_test SOURCES testbench/output_safety_test.cpp TIME
 target_compile_definitions(output_safety_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(output_safety_test hsvsim)
+if(HSVSIM_SANITIZE)
+  target_compile_definitions(output_safety_test PRIVATE HSVSIM_SANITIZE)
+endif()
 hsvsim_add_systemc_test(z_unit_test SOURCES modules/z_unit_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(delay_stream_test SOURCES modules/delay_stream_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(psv_pool_test SOURCES modules/psv_pool_test.cpp LIBS hsvsim_modules)

@@ -72,7 +72,7 @@ TEST_F(DeviceOutput, WavesWrittenToADeviceLeaveTheDevice) {
                                 (dir / "run").string() + " --vcd " + (dir / "null").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   expectOnlyTheDevices("run");
-  EXPECT_EQ(runStatus(dir / "run")["status"], "complete");
+  EXPECT_EQ(runStatus(dir / "run").at("status"), "complete");
 }
 
 TEST(OutputSafety, FifoAndSymbolicLinkAreWrittenThroughNotReplaced) {
@@ -101,32 +101,53 @@ TEST(OutputSafety, FifoAndSymbolicLinkAreWrittenThroughNotReplaced) {
   EXPECT_EQ(slurp(target).rfind("hsvs 1\n", 0), 0u);
 }
 
-TEST(OutputSafety, RunFailingPartWaySaysSoInItsStatus) {
-  const fs::path out = scratch("full_disk");
-  // A 64 KiB file-size limit, with SIGXFSZ ignored, stands in for a full disk.
+// `command` of hsvsim under a 64 KiB file-size limit with SIGXFSZ ignored, which stands in
+// for a full disk; its exit code.
+int runWithFullDisk(const std::string& command) {
   const std::string cmd = "sh -c \"trap '' XFSZ; ulimit -f 64; " + std::string(HSVSIM_BINARY) +
-                          " run --scene box --frames 0..1 --out " + out.string() +
-                          " >/dev/null 2>&1\"";
+                          " " + command + " >/dev/null 2>&1\"";
   const int code = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(code));
-  EXPECT_EQ(WEXITSTATUS(code), 3);
+  return WIFEXITED(code) ? WEXITSTATUS(code) : -1;
+}
+
+void expectFailedForFullDisk(const fs::path& out) {
   const nlohmann::json s = runStatus(out);
-  EXPECT_EQ(s["status"], "failed");
-  EXPECT_EQ(s["exit_code"], 3);
-  EXPECT_NE(s["error"].get<std::string>().find("File too large"), std::string::npos) << s;
+  EXPECT_EQ(s.at("status"), "failed");
+  EXPECT_EQ(s.at("exit_code"), 3);
+  EXPECT_NE(s.at("error").get<std::string>().find("File too large"), std::string::npos) << s;
+  EXPECT_FALSE(fs::exists(out / "report.txt"));
+}
+
+TEST(OutputSafety, GoldenRunFailingPartWaySaysSoInItsStatus) {
+  const fs::path out = scratch("full_disk_golden");
+  EXPECT_EQ(runWithFullDisk("golden --scene box --frames 0..1 --out " + out.string()), 3);
+  expectFailedForFullDisk(out);
+}
+
+TEST(OutputSafety, ModelRunFailingPartWaySaysSoInItsStatus) {
+#ifdef HSVSIM_SANITIZE
+  // SystemC's coroutines carry no AddressSanitizer fiber annotations: after sc_start ASan
+  // misreads the stack, and the exception of the failed write is reported as a
+  // stack-use-after-scope inside ASan's own __asan_handle_no_return. The golden variant
+  // above checks the same status logic under the sanitizers.
+  GTEST_SKIP() << "false positive of ASan on SystemC's coroutine stacks";
+#endif
+  const fs::path out = scratch("full_disk_run");
+  EXPECT_EQ(runWithFullDisk("run --scene box --frames 0..1 --out " + out.string()), 3);
+  expectFailedForFullDisk(out);
 }
 
 TEST(OutputSafety, FinishedRunsSayCompleteWithTheirExitCode) {
   const fs::path out = scratch("complete");
   CliResult r = runHsvsim("run --scene box --frames 0..0 --algorithm h --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(runStatus(out)["status"], "complete");
-  EXPECT_EQ(runStatus(out)["exit_code"], 0);
+  EXPECT_EQ(runStatus(out).at("status"), "complete");
+  EXPECT_EQ(runStatus(out).at("exit_code"), 0);
   r = runHsvsim("golden --stream " + kBadInput + "/db_open_volume.hsvs --out " + out.string());
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(runStatus(out)["command"], "golden");
-  EXPECT_EQ(runStatus(out)["status"], "complete");
-  EXPECT_EQ(runStatus(out)["exit_code"], 1);
+  EXPECT_EQ(runStatus(out).at("command"), "golden");
+  EXPECT_EQ(runStatus(out).at("status"), "complete");
+  EXPECT_EQ(runStatus(out).at("exit_code"), 1);
 }
 
 TEST(OutputSafety, StreamBreakingDbsPreconditionIsExplained) {
@@ -168,8 +189,8 @@ TEST(OutputSafety, EveryBadSceneExitsTwoNamingItsFileAndLeavesNoFinishedOutput) 
     EXPECT_EQ(g.exit_code, 2) << scene << ": " << g.err;
     EXPECT_EQ(g.err.find("internal error"), std::string::npos) << g.err;
     if (fs::exists(out)) {
-      EXPECT_EQ(runStatus(out)["status"], "failed") << scene;
-      EXPECT_EQ(runStatus(out)["exit_code"], 2) << scene;
+      EXPECT_EQ(runStatus(out).at("status"), "failed") << scene;
+      EXPECT_EQ(runStatus(out).at("exit_code"), 2) << scene;
       EXPECT_FALSE(fs::exists(out / "report.txt")) << scene;
       fs::remove_all(out);
     }
