@@ -23,7 +23,7 @@ LightingUnit::LightingUnit(const sc_core::sc_module_name& name, const PipelineCo
 
 void LightingUnit::run() {
   for (;;) {
-    const Token t = receive(*input);
+    const Token t = receive(input);
     if (t.kind != TokenKind::FrameEnd) continue;
     lightingPass(*t.frame);
     sc_core::sc_time offset = localOffset();
@@ -33,7 +33,7 @@ void LightingUnit::run() {
     sync();
     t.frame->times.lighting_end = localTime();
     activity_.addWork();
-    send(*done, t.frame);
+    send(done, t.frame);
   }
 }
 

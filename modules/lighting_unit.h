@@ -20,8 +20,8 @@ namespace hsvsim::hw {
 
 class LightingUnit : public Unit {
  public:
-  sc_core::sc_fifo<Token>* input = nullptr;
-  sc_core::sc_fifo<std::shared_ptr<FrameWork>>* done = nullptr;
+  FifoIn<Token> input{"input"};
+  FifoOut<std::shared_ptr<FrameWork>> done{"done"};
 
   // end_of_frame writes back and drops the caches' lines, advancing the local offset.
   LightingUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,

@@ -50,20 +50,20 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       stage2_("stage2", config_, layout_, algorithm, &pool_, stream_.get()),
       lighting_("lighting", config_, layout_, algorithm,
                 [this](sc_core::sc_time& delay) { memory_.flushCaches(delay); }) {
-  z_.input = &input;
-  z_.output = &z_to_setup_;
-  setup_.input = &z_to_setup_;
-  setup_.output = &setup_out_;
+  z_.input(input);
+  z_.output(z_to_setup_);
+  setup_.input(z_to_setup_);
+  setup_.output(setup_out_);
   if (stage1_) {
-    stage1_->input = &setup_out_;
-    stage1_->markers = &stage1_to_stage2_;
-    stage2_.input = &stage1_to_stage2_;
+    stage1_->input(setup_out_);
+    stage1_->markers(stage1_to_stage2_);
+    stage2_.input(stage1_to_stage2_);
   } else {
-    stage2_.input = &setup_out_;
+    stage2_.input(setup_out_);
   }
-  stage2_.output = &stage2_to_lighting_;
-  lighting_.input = &stage2_to_lighting_;
-  lighting_.done = &done;
+  stage2_.output(stage2_to_lighting_);
+  lighting_.input(stage2_to_lighting_);
+  lighting_.done(done);
 
   mem::Router& bus = memory_.interconnect();
   z_.memory.socket.bind(bus.target_socket);

@@ -14,12 +14,12 @@ SetupUnit::SetupUnit(const sc_core::sc_module_name& name, const PipelineConfig& 
 
 void SetupUnit::run() {
   for (;;) {
-    Token t = receive(*input);
+    Token t = receive(input);
     if (t.kind == TokenKind::FrameBegin) {
       t.frame->counters.sv_volumes = t.frame->frame->volumes.size();
     }
     if (t.kind != TokenKind::Volume) {
-      send(*output, t);
+      send(output, t);
       continue;
     }
     FrameWork& frame = *t.frame;
@@ -28,16 +28,16 @@ void SetupUnit::run() {
     v.prepared = golden::prepareVolume(*v.source, setup);
     frame.counters.sv_triangles += v.prepared.input_triangles;
     frame.counters.sv_triangles_setup += v.prepared.triangles.size();
-    send(*output, Token{TokenKind::VolumeBegin, t.frame, t.volume, 0});
+    send(output, Token{TokenKind::VolumeBegin, t.frame, t.volume, 0});
     for (std::uint32_t i = 0; i < v.prepared.input_triangles; ++i) {
       const std::uint32_t pieces = v.prepared.piece_begin[i + 1] - v.prepared.piece_begin[i];
       spend(std::uint64_t{config_.setup_cycles_per_triangle} * std::max<std::uint32_t>(1, pieces));
-      send(*output, Token{TokenKind::Triangle, t.frame, t.volume, i});
+      send(output, Token{TokenKind::Triangle, t.frame, t.volume, i});
       triangles_out_ += pieces;
     }
     triangles_in_ += v.prepared.input_triangles;
     activity_.addWork();
-    send(*output, Token{TokenKind::VolumeEnd, t.frame, t.volume, 0});
+    send(output, Token{TokenKind::VolumeEnd, t.frame, t.volume, 0});
   }
 }
 

@@ -13,8 +13,8 @@ namespace hsvsim::hw {
 
 class SetupUnit : public Unit {
  public:
-  sc_core::sc_fifo<Token>* input = nullptr;
-  sc_core::sc_fifo<Token>* output = nullptr;
+  FifoIn<Token> input{"input"};
+  FifoOut<Token> output{"output"};
 
   SetupUnit(const sc_core::sc_module_name& name, const PipelineConfig& config);
   std::vector<mem::Statistic> statistics() const override;

@@ -37,12 +37,12 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
 
 void Stage1::run() {
   for (;;) {
-    const Token t = receive(*input);
+    const Token t = receive(input);
     switch (t.kind) {
       case TokenKind::FrameBegin:
         encoder_.reset();
         if (shared_) groups_.setDepth(t.frame->tile_depth);
-        send(*markers, t);
+        send(markers, t);
         break;
       case TokenKind::VolumeBegin:
         beginVolume(t);
@@ -54,7 +54,7 @@ void Stage1::run() {
         endVolume(t);
         break;
       default:
-        send(*markers, t);
+        send(markers, t);
         break;
     }
   }
@@ -80,7 +80,7 @@ void Stage1::beginVolume(const Token& t) {
   }
   t.volume->psv_buffer = pool_.lock();
   volume_ = static_cast<int>(t.volume->prepared.id);
-  send(*markers, t);
+  send(markers, t);
   bytes_.clear();
   if (encoder_.encodeVolumeStart(t.volume->prepared.method, &bytes_) > 0) {
     t.frame->counters.delay_stream_bytes_written += bytes_.size();
@@ -91,7 +91,8 @@ void Stage1::beginVolume(const Token& t) {
   }
 }
 
-void Stage1::touch(std::int32_t tile, std::uint32_t buffer, bool classified, golden::Counters& c) {
+void Stage1::markTileAndClearBlock(std::int32_t tile, std::uint32_t buffer, bool classified,
+                                   golden::Counters& c) {
   if (classified && !touched_[tile]) {
     touched_[tile] = 1;
     touched_list_.push_back(tile);
@@ -163,7 +164,7 @@ void Stage1::classifyTriangle(const Token& t) {
       const std::int32_t tile = pair.tile;
       const std::int32_t group = shared_ ? groups_.groupOf(tile) : 0;
       const bool counts_group = shared_ && layout_.groupPosition(tile) == 0;
-      touch(tile, v.psv_buffer, !pair.rejected, c);
+      markTileAndClearBlock(tile, v.psv_buffer, !pair.rejected, c);
       std::uint8_t* e = psv_line_.entry(buffer + (key >> 32));
       bool changed = false;
       bool corner_covered = false, corner_counted = false;
@@ -254,7 +255,7 @@ void Stage1::endVolume(const Token& t) {
   t.volume->classified = true;
   volume_ = -1;
   stream_.notifyClassified();
-  send(*markers, t);
+  send(markers, t);
 }
 
 std::vector<mem::Statistic> Stage1::statistics() const {

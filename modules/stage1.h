@@ -23,8 +23,8 @@ namespace hsvsim::hw {
 
 class Stage1 : public Unit {
  public:
-  sc_core::sc_fifo<Token>* input = nullptr;
-  sc_core::sc_fifo<Token>* markers = nullptr;  // BSV / ESV / frame markers to Stage 2
+  FifoIn<Token> input{"input"};
+  FifoOut<Token> markers{"markers"};  // BSV / ESV / frame markers to Stage 2
 
   Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config,
          const FrameLayout& layout, bool depth_bounds, PsvPool& pool, DelayStream& stream);
@@ -42,9 +42,10 @@ class Stage1 : public Unit {
   void beginVolume(const Token& t);
   void classifyTriangle(const Token& t);
   void endVolume(const Token& t);
-  // Clears the tile's clear block on its first touch in the volume; classified: the tile
-  // is classified (not rejected by the depth bounds).
-  void touch(std::int32_t tile, std::uint32_t buffer, bool classified, golden::Counters& c);
+  // Marks the tile as touched by the volume when `classified` (not rejected by the depth
+  // bounds), and issues the timed clear of its clear block on the block's first touch.
+  void markTileAndClearBlock(std::int32_t tile, std::uint32_t buffer, bool classified,
+                             golden::Counters& c);
   void pushToStream(RingEntry entry, const std::vector<std::uint8_t>& bytes);
 
   const FrameLayout& layout_;

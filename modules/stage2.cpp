@@ -37,17 +37,17 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
 
 void Stage2::run() {
   for (;;) {
-    const Token t = receive(*input);
+    const Token t = receive(input);
     switch (t.kind) {
       case TokenKind::FrameBegin:
-        beginFrame(*t.frame);
+        beginFrame();
         break;
       case TokenKind::VolumeBegin:
         volume_ = static_cast<int>(t.volume->prepared.id);
-        if (golden::isHierarchical(algorithm_)) delayedVolume(t);
+        if (golden::isHierarchical(algorithm_)) readVolumeFromDelayStream(t);
         break;
       case TokenKind::Triangle:
-        bruteForceTriangle(t);
+        rasterizeWithoutStage1(t);
         break;
       case TokenKind::VolumeEnd:
         endVolume(t);
@@ -56,7 +56,7 @@ void Stage2::run() {
         drainMemory();
         t.frame->times.shadow_end = localTime();
         activity_.addWork();
-        send(*output, t);
+        send(output, t);
         break;
       case TokenKind::Volume:
         SC_REPORT_ERROR(name(), "a volume token that setup did not expand");
@@ -65,13 +65,12 @@ void Stage2::run() {
   }
 }
 
-void Stage2::beginFrame(FrameWork& frame) {
+void Stage2::beginFrame() {
   // Fast stencil clear (no memory traffic, as the clear bits of real stencil buffers).
   clear_.assign(layout_.stencilBytes(), golden::kStencilClear);
   memory.poke(layout_.stencilRegion(), clear_.data(), static_cast<std::uint32_t>(clear_.size()));
   readDepthBuffer(memory, layout_, depth_, depth_scratch_);
   decoder_.reset();
-  (void)frame;
 }
 
 template <typename Fn>
@@ -147,7 +146,7 @@ void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t ste
   frame.hstencil.full_shadow[tile] = 1;
 }
 
-void Stage2::bruteForceTriangle(const Token& t) {
+void Stage2::rasterizeWithoutStage1(const Token& t) {
   FrameWork& frame = *t.frame;
   const golden::PreparedVolume& pv = t.volume->prepared;
   golden::Counters& c = frame.counters;
@@ -182,7 +181,7 @@ void Stage2::bruteForceTriangle(const Token& t) {
   activity_.addWork();
 }
 
-void Stage2::delayedVolume(const Token& begin) {
+void Stage2::readVolumeFromDelayStream(const Token& begin) {
   FrameWork& frame = *begin.frame;
   VolumeWork& v = *begin.volume;
   const auto& volume = begin.volume;

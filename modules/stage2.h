@@ -27,8 +27,8 @@ namespace hsvsim::hw {
 
 class Stage2 : public Unit {
  public:
-  sc_core::sc_fifo<Token>* input = nullptr;  // from Stage 1 (H, H+DB) or setup (BF, DB)
-  sc_core::sc_fifo<Token>* output = nullptr;
+  FifoIn<Token> input{"input"};  // from Stage 1 (H, H+DB) or setup (BF, DB)
+  FifoOut<Token> output{"output"};
 
   // pool and stream are used by H and H+DB only.
   Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config,
@@ -42,9 +42,11 @@ class Stage2 : public Unit {
 
  private:
   void run();
-  void beginFrame(FrameWork& frame);
-  void bruteForceTriangle(const Token& t);
-  void delayedVolume(const Token& begin);
+  void beginFrame();
+  // BF and DB: the triangle per pixel in every tile zmin / zmax (and DB's bounds) leave.
+  void rasterizeWithoutStage1(const Token& t);
+  // H and H+DB: the volume begun by `begin`, its triangles read back from the delay stream.
+  void readVolumeFromDelayStream(const Token& begin);
   void hierarchicalTriangle(FrameWork& frame, VolumeWork& volume, const RingEntry& entry,
                             bool classified);
   void endVolume(const Token& t);

@@ -19,6 +19,19 @@
 
 namespace hsvsim::hw {
 
+// A unit's FIFO hand-overs, bound at elaboration (SystemC checks that every one is bound)
+// and showing the direction in the unit's header.
+template <typename T>
+using FifoIn = sc_core::sc_port<sc_core::sc_fifo_in_if<T>>;
+template <typename T>
+using FifoOut = sc_core::sc_port<sc_core::sc_fifo_out_if<T>>;
+
+// The name of the channel a port is bound to, for the unit's activity ("pipeline_h.setup_out").
+inline std::string channelName(const sc_core::sc_port_base& port) {
+  const auto* channel = dynamic_cast<const sc_core::sc_object*>(port.get_interface());
+  return channel ? channel->name() : port.name();
+}
+
 class Unit : public sc_core::sc_module, public mem::StatisticsSource {
  public:
   MemoryPort memory;
@@ -56,26 +69,26 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   }
 
   template <typename T>
-  T receive(sc_core::sc_fifo<T>& fifo) {
+  T receive(FifoIn<T>& port) {
     sync();
-    if (fifo.num_available() == 0) {
-      activity_.block(UnitState::Idle, std::string("input fifo ") + fifo.name());
-      T value = fifo.read();
+    if (port->num_available() == 0) {
+      activity_.block(UnitState::Idle, "input fifo " + channelName(port));
+      T value = port->read();
       activity_.resume();
       return value;
     }
-    return fifo.read();
+    return port->read();
   }
   template <typename T>
-  void send(sc_core::sc_fifo<T>& fifo, const T& value) {
+  void send(FifoOut<T>& port, const T& value) {
     sync();
-    if (fifo.num_free() == 0) {
-      activity_.block(UnitState::Stalled, std::string("full fifo ") + fifo.name());
-      fifo.write(value);
+    if (port->num_free() == 0) {
+      activity_.block(UnitState::Stalled, "full fifo " + channelName(port));
+      port->write(value);
       activity_.resume();
       return;
     }
-    fifo.write(value);
+    port->write(value);
   }
   // Waits for `e` until ready() holds, recorded as a stall on `reason`.
   template <typename Ready>

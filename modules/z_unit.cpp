@@ -15,14 +15,14 @@ ZUnit::ZUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
 
 void ZUnit::run() {
   for (;;) {
-    Token t = receive(*input);
+    Token t = receive(input);
     if (t.kind == TokenKind::FrameBegin) {
       t.frame->times.begin = localTime();
       depthPrepass(*t.frame);
       t.frame->times.prepass_end = localTime();
       activity_.addWork();
     }
-    send(*output, t);
+    send(output, t);
   }
 }
 

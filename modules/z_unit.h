@@ -14,8 +14,8 @@ namespace hsvsim::hw {
 
 class ZUnit : public Unit {
  public:
-  sc_core::sc_fifo<Token>* input = nullptr;
-  sc_core::sc_fifo<Token>* output = nullptr;
+  FifoIn<Token> input{"input"};
+  FifoOut<Token> output{"output"};
 
   ZUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
         const FrameLayout& layout);

@@ -26,7 +26,6 @@ class Router : public sc_core::sc_module {
   Router(const Router&) = delete;
   Router& operator=(const Router&) = delete;
 
-  const MemoryMap& memoryMap() const { return map_; }
   std::uint64_t transactions(unsigned initiator) const;
   std::uint64_t decodeErrors() const { return decode_errors_; }
 

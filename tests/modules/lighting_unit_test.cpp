@@ -29,8 +29,8 @@ void checkLighting(golden::Algorithm algorithm) {
   LightingBench bench("bench", config, frame.width, frame.height);
   LightingUnit lighting("lighting", bench.config, bench.layout, algorithm,
                         [&](sc_core::sc_time& d) { bench.memory.flushCaches(d); });
-  lighting.input = &bench.to_unit;
-  lighting.done = &bench.done;
+  lighting.input(bench.to_unit);
+  lighting.done(bench.done);
   lighting.memory.socket.bind(bench.memory.interconnect().target_socket);
   sc_core::sc_spawn([&] { bench.collect(); });
 

@@ -17,8 +17,8 @@ TEST(SetupUnit, EmitsEachVolumeSetUpAsGoldenDoes) {
   ASSERT_GE(frame.volumes.size(), 2u);
   test::UnitBench bench("bench", PipelineConfig{}, frame.width, frame.height);
   SetupUnit setup("setup", bench.config);
-  setup.input = &bench.to_unit;
-  setup.output = &bench.from_unit;
+  setup.input(bench.to_unit);
+  setup.output(bench.from_unit);
   setup.memory.socket.bind(bench.memory.interconnect().target_socket);
   auto work = std::make_shared<FrameWork>(frame, 8);
   bench.script.push_back(Token{TokenKind::FrameBegin, work, nullptr, 0});

@@ -24,8 +24,8 @@ void checkStage1(bool depth_bounds) {
   PsvPool pool("psv_pool", config.memory.psv_buffers);
   DelayStream stream("delay_stream", bench.layout);
   Stage1 stage1("stage1", bench.config, bench.layout, depth_bounds, pool, stream);
-  stage1.input = &bench.to_unit;
-  stage1.markers = &bench.from_unit;
+  stage1.input(bench.to_unit);
+  stage1.markers(bench.from_unit);
   for (MemoryPort* p : {&stage1.memory, &stream.write_port, &stream.read_port}) {
     p->socket.bind(bench.memory.interconnect().target_socket);
   }

@@ -19,8 +19,8 @@ void checkStage2(golden::Algorithm algorithm) {
   PipelineConfig config;
   test::UnitBench bench("bench", config, frame.width, frame.height);
   Stage2 stage2("stage2", bench.config, bench.layout, algorithm, nullptr, nullptr);
-  stage2.input = &bench.to_unit;
-  stage2.output = &bench.from_unit;
+  stage2.input(bench.to_unit);
+  stage2.output(bench.from_unit);
   stage2.memory.socket.bind(bench.memory.interconnect().target_socket);
   auto work = std::make_shared<FrameWork>(frame, config.tile_size);
   work->tile_depth = golden::computeTileDepthRange(ctx.depth, work->grid);

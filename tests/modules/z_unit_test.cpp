@@ -19,8 +19,8 @@ TEST(ZUnit, DepthAndTileRangesMatchGoldenInMemoryAndOnChip) {
   config.tile_size = 16;
   test::UnitBench bench("bench", config, frame.width, frame.height);
   ZUnit z("z_unit", bench.config, bench.layout);
-  z.input = &bench.to_unit;
-  z.output = &bench.from_unit;
+  z.input(bench.to_unit);
+  z.output(bench.from_unit);
   z.memory.socket.bind(bench.memory.interconnect().target_socket);
   auto work = std::make_shared<FrameWork>(frame, config.tile_size);
   bench.script = {Token{TokenKind::FrameBegin, work, nullptr, 0},
