@@ -7,11 +7,6 @@
 #include "golden/tile_traversal.h"
 
 namespace hsvsim::golden {
-namespace {
-
-constexpr std::int32_t kClearBlockPixels = 32;
-
-}  // namespace
 
 HierarchicalPass::HierarchicalPass(const TileGrid& grid, bool depth_bounds)
     : grid_(grid),

@@ -3,14 +3,11 @@
 #include <algorithm>
 
 namespace hsvsim::hw {
-namespace {
-constexpr std::uint32_t kOutstandingRequests = 16;
-}
-
-DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout)
+DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
+                         std::uint32_t requests_in_flight)
     : sc_core::sc_module(name),
-      write_port("write_port", 1, kOutstandingRequests),
-      read_port("read_port", 2, kOutstandingRequests),
+      write_port("write_port", 1, requests_in_flight),
+      read_port("read_port", 2, requests_in_flight),
       base_(layout.ringBase()),
       capacity_(layout.ringBytes()),
       changed_("changed") {}

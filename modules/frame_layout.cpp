@@ -19,14 +19,14 @@ FrameLayout::FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers
                          std::uint64_t delay_stream_bytes, bool shared_sample)
     : grid_(grid),
       tile_pixels_(static_cast<std::uint32_t>(grid.tileSize() * grid.tileSize())),
-      blocks_x_((grid.width() + kClearBlockPixels - 1) / kClearBlockPixels),
-      blocks_y_((grid.height() + kClearBlockPixels - 1) / kClearBlockPixels),
+      blocks_x_((grid.width() + golden::kClearBlockPixels - 1) / golden::kClearBlockPixels),
+      blocks_y_((grid.height() + golden::kClearBlockPixels - 1) / golden::kClearBlockPixels),
       shared_sample_(shared_sample) {
   // Every buffer is sized for the screen rounded up to whole clear blocks, which holds
   // whole tiles of every supported size.
   mem::FrameMemoryLayout layout;
-  layout.width = roundUp(grid.width(), kClearBlockPixels);
-  layout.height = roundUp(grid.height(), kClearBlockPixels);
+  layout.width = roundUp(grid.width(), golden::kClearBlockPixels);
+  layout.height = roundUp(grid.height(), golden::kClearBlockPixels);
   layout.tile_size = static_cast<std::uint32_t>(grid.tileSize());
   layout.psv_buffers = psv_buffers;
   layout.psv_entry_bytes = kPsvEntryBytes;
@@ -39,7 +39,7 @@ FrameLayout::FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers
   ring_base_ = map_.find("delay_stream")->base;
   ring_bytes_ = delay_stream_bytes;
   // Entries per clear block side: one per tile, or one per 2x2 group of tiles.
-  const std::int32_t tiles_per_block_side = kClearBlockPixels / grid.tileSize();
+  const std::int32_t tiles_per_block_side = golden::kClearBlockPixels / grid.tileSize();
   const std::int32_t tiles_per_entry_side = shared_sample ? 2 : 1;
   const std::int32_t entries_per_block_side = tiles_per_block_side / tiles_per_entry_side;
   entries_per_block_ = static_cast<std::uint32_t>(entries_per_block_side * entries_per_block_side);

@@ -14,7 +14,6 @@
 
 namespace hsvsim::hw {
 
-inline constexpr std::int32_t kClearBlockPixels = 32;
 inline constexpr std::uint32_t kPsvEntryBytes = 2;  // stencil byte, flag byte
 
 // Bytes of one tile's depth in memory traffic: tile_pixels x 4 bytes less the share that

@@ -34,9 +34,10 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
               config.memory.delay_stream_bytes, config.shared_sample),
       memory_("memory", config_.memory, checkedLayout(layout_, config_)),
       pool_("psv_pool", config_.memory.psv_buffers),
-      stream_(golden::isHierarchical(algorithm)
-                  ? std::make_unique<DelayStream>("delay_stream", layout_)
-                  : nullptr),
+      stream_(
+          golden::isHierarchical(algorithm)
+              ? std::make_unique<DelayStream>("delay_stream", layout_, config.requests_in_flight)
+              : nullptr),
       z_to_setup_("z_to_setup", static_cast<int>(config.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.fifo_depth)),
       stage1_to_stage2_("stage1_to_stage2", static_cast<int>(config.fifo_depth)),

@@ -33,11 +33,13 @@ PipelineConfig loadPipelineConfig(const Json& document) {
   PipelineConfig c;
   c.memory = mem::loadMemoryConfig(document);
   if (const Json* s = section(document, "pipeline")) {
-    checkKeys(*s, "pipeline", {"clock_mhz", "fifo_depth", "quantum_ns", "watchdog_us"});
+    checkKeys(*s, "pipeline",
+              {"clock_mhz", "fifo_depth", "quantum_ns", "watchdog_us", "requests_in_flight"});
     readDouble(*s, "pipeline", "clock_mhz", c.clock_mhz);
     readUnsigned(*s, "pipeline", "fifo_depth", c.fifo_depth);
     readDouble(*s, "pipeline", "quantum_ns", c.quantum_ns);
     readDouble(*s, "pipeline", "watchdog_us", c.watchdog_us);
+    readUnsigned(*s, "pipeline", "requests_in_flight", c.requests_in_flight);
   }
   if (const Json* s = section(document, "setup")) {
     checkKeys(*s, "setup", {"cycles_per_triangle"});
@@ -77,6 +79,8 @@ PipelineConfig loadPipelineConfig(const Json& document) {
           "pipeline.quantum_ns: must be in [1, 1e9]");
   require(problems, c.watchdog_us >= 1 && c.watchdog_us <= 1e9,
           "pipeline.watchdog_us: must be in [1, 1e9]");
+  require(problems, c.requests_in_flight >= 1 && c.requests_in_flight <= 1024,
+          "pipeline.requests_in_flight: must be 1..1024");
   require(problems, c.setup_cycles_per_triangle >= 1 && c.setup_cycles_per_triangle <= 100000,
           "setup.cycles_per_triangle: must be 1..100000");
   require(problems, c.z_pixels_per_clock >= 1 && c.z_pixels_per_clock <= 4096,

@@ -14,10 +14,11 @@ namespace hsvsim::hw {
 
 struct PipelineConfig {
   // pipeline.*
-  double clock_mhz = 412.0;       // core clock of the units (Radeon 9800 XT)
-  std::uint32_t fifo_depth = 16;  // entries of each FIFO between units
-  double quantum_ns = 1000.0;     // temporal-decoupling quantum
-  double watchdog_us = 100000.0;  // simulated time without progress that fails a run
+  double clock_mhz = 412.0;               // core clock of the units (Radeon 9800 XT)
+  std::uint32_t fifo_depth = 16;          // entries of each FIFO between units
+  double quantum_ns = 1000.0;             // temporal-decoupling quantum
+  double watchdog_us = 100000.0;          // simulated time without progress that fails a run
+  std::uint32_t requests_in_flight = 16;  // memory requests each initiator keeps outstanding
   // setup.*
   std::uint32_t setup_cycles_per_triangle = 1;
   // z.*

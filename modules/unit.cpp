@@ -2,14 +2,10 @@
 
 namespace hsvsim::hw {
 
-namespace {
-constexpr std::uint32_t kOutstandingRequests = 16;
-}
-
 Unit::Unit(const sc_core::sc_module_name& name, const PipelineConfig& config,
            std::uint32_t requester)
     : sc_core::sc_module(name),
-      memory("memory", requester, kOutstandingRequests),
+      memory("memory", requester, config.requests_in_flight),
       config_(config),
       activity_(this->name()),
       period_(1.0e6 / config.clock_mhz, sc_core::SC_PS) {

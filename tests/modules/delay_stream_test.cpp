@@ -24,7 +24,7 @@ class RingTester : public sc_core::sc_module {
         config(c),
         layout(golden::TileGrid(64, 64, 8), 1, c.memory.delay_stream_bytes),
         memory("memory", config.memory, layout),
-        stream("delay_stream", layout) {
+        stream("delay_stream", layout, config.requests_in_flight) {
     stream.write_port.socket.bind(memory.interconnect().target_socket);
     stream.read_port.socket.bind(memory.interconnect().target_socket);
     SC_HAS_PROCESS(RingTester);

@@ -75,6 +75,7 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
       {"cache.psv.hit_cycles=100000", "cache.psv.hit_cycles: must be 0..1000"},
       {"cache.z.clock_mhz=1e-9", "cache.z.clock_mhz: must be in [1, 10000]"},
       {"pipeline.watchdog_us=1e-7", "pipeline.watchdog_us: must be in [1, 1e9]"},
+      {"pipeline.requests_in_flight=0", "pipeline.requests_in_flight: must be 1..1024"},
       {"pipeline.quantum_ns=1e-30", "pipeline.quantum_ns: must be in [1, 1e9]"},
       {"pipeline.clock_mhz=1e-12", "pipeline.clock_mhz: must be in [1, 100000]"},
       {"dram.clock_mhz=1e-300", "dram.clock_mhz: must be in [1, 10000]"},
