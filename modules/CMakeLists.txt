@@ -6,6 +6,8 @@ add_library(hsvsim_modules
   memory_port.cpp
   memory_system.cpp
   pipeline.cpp
+  parameter.cpp
+  parameter_table.cpp
   pipeline_config.cpp
   pipeline_tokens.cpp
   psv_pool.cpp

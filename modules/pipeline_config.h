@@ -24,8 +24,9 @@ struct PipelineConfig {
   // z.*
   std::uint32_t z_pixels_per_clock = 8;
   double z_compression = 0.5;  // fraction of Z traffic lossless compression saves
-  // stage1.*
+  // frame.*
   std::uint32_t tile_size = 8;
+  // stage1.*
   std::uint32_t stage1_tiles_per_clock = 1;
   bool shared_sample = false;  // four tiles in a 2x2 group share one sample (Section 5.1)
   // stage2.*
@@ -42,8 +43,13 @@ struct PipelineConfig {
   std::uint32_t psvLineBytes() const { return memory.caches.at("psv").line_bytes; }
 };
 
-// Reads every section of a configuration document (units and memory). Throws
-// mem::ConfigError naming the key on unknown keys, wrong types and out-of-range values.
+// Reads a configuration document by the parameter table (modules/parameter_table.h): the
+// DRAM preset first, then every other key over it. Throws mem::ConfigError naming the key
+// on unknown keys, keys that moved, wrong types, out-of-range values and broken rules
+// between keys.
 PipelineConfig loadPipelineConfig(const nlohmann::json& document);
+
+// Every parameter's value, as a document loadPipelineConfig reads back to `config`.
+nlohmann::json dumpPipelineConfig(const PipelineConfig& config);
 
 }  // namespace hsvsim::hw

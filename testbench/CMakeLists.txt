@@ -14,6 +14,7 @@ target_link_libraries(hsvsim_report PUBLIC hsvsim_stimuli nlohmann_json::nlohman
 
 # The TLM model's run, stimulus driver and scoreboard.
 add_library(hsvsim_tlm_run
+  config_command.cpp
   run_command.cpp
   scoreboard.cpp
   stimulus_driver.cpp

@@ -14,6 +14,7 @@
 #include "stimuli/scene_description.h"
 #include "stimuli/stream_writer.h"
 #include "stimuli/walkthrough.h"
+#include "testbench/config_command.h"
 #include "testbench/golden_command.h"
 #include "testbench/run_command.h"
 
@@ -165,6 +166,16 @@ int runCommandLine(int argc, char** argv) {
   check_cmd->add_option("--algorithm", check_algorithm_keys, "bf, db, h, hdb or all")
       ->delimiter(',');
 
+  hsvsim::testbench::ConfigCommandOptions config;
+  CLI::App* config_cmd = app.add_subcommand(
+      "config", "Print the resolved configuration (--dump) or the parameter table (--list)");
+  config_cmd->add_flag("--dump", config.dump, "The complete resolved configuration as JSON");
+  config_cmd->add_flag("--list", config.list,
+                       "Every parameter: key, default, unit, allowed values, description");
+  config_cmd->add_flag("--markdown", config.markdown, "With --list: as a Markdown table");
+  config_cmd->add_option("--config", config.config_file, "Configuration file (JSON)");
+  config_cmd->add_option("--set", config.settings, "Override a configuration key: key=value");
+
   std::string stimuli_out, stimuli_scene, stimuli_frames;
   CLI::App* stimuli_cmd = app.add_subcommand("stimuli", "Write a scene's frames as a stream file");
   stimuli_cmd->add_option("-o,--output", stimuli_out, "Output stream (.hsvs text, .hsvb binary)")
@@ -181,6 +192,7 @@ int runCommandLine(int argc, char** argv) {
   }
 
   if (*stimuli_cmd) return writeStimuli(stimuli_scene, stimuli_frames, stimuli_out);
+  if (*config_cmd) return hsvsim::testbench::runConfigCommand(config);
   if (*golden_cmd) {
     if (!parseAlgorithms(algorithm_keys, golden.algorithms)) return kExitUsage;
     golden.images = !no_images;

@@ -17,8 +17,8 @@
 #include "golden/depth_bounds_precondition.h"
 #include "golden/frame_context.h"
 #include "modules/pipeline_config.h"
-#include "stimuli/json_document.h"
 #include "stimuli/stream_error.h"
+#include "testbench/config_command.h"
 #include "testbench/exit_code.h"
 #include "testbench/frame_images.h"
 #include "testbench/output_file.h"
@@ -29,20 +29,6 @@
 
 namespace hsvsim::testbench {
 namespace {
-
-// The configuration document: the file (if any) with the settings applied.
-hw::PipelineConfig loadConfiguration(const RunCommandOptions& o) {
-  nlohmann::json document = nlohmann::json::object();
-  if (!o.config_file.empty()) {
-    try {
-      document = stimuli::loadJsonFile(o.config_file);
-    } catch (const stimuli::InputError& e) {
-      throw mem::ConfigError(e.what());
-    }
-  }
-  for (const std::string& s : o.settings) mem::applySetting(document, s);
-  return hw::loadPipelineConfig(document);
-}
 
 // The first counter that differs, as "frame 3: shadow_pixels_processed 10 vs 12".
 std::string counterDifference(const golden::Frame& frame, golden::Counters expected,
@@ -116,7 +102,7 @@ class Progress {
 int runTlmCommand(const RunCommandOptions& o) {
   hw::PipelineConfig config;
   try {
-    config = loadConfiguration(o);
+    config = loadConfiguration(o.config_file, o.settings);
   } catch (const mem::ConfigError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
@@ -215,6 +201,9 @@ int runTlmCommand(const RunCommandOptions& o) {
     try {
       makeDirectories(o.out_dir);
       status.emplace(o.out_dir, "run");
+      // The whole resolved configuration: `run --config <out>/config.json` repeats the run.
+      writeFileAtomically(o.out_dir + "/config.json",
+                          hw::dumpPipelineConfig(config).dump(2) + "\n");
     } catch (const std::exception& e) {
       std::cerr << "hsvsim: " << e.what() << "\n";
       return kExitOutput;

@@ -58,7 +58,6 @@ hsvsim_add_systemc_test(dram_timing_model_test SOURCES tlm/dram_timing_model_tes
 hsvsim_add_systemc_test(dram_test SOURCES tlm/dram_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(router_test SOURCES tlm/router_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(cache_test SOURCES tlm/cache_test.cpp LIBS hsvsim_tlm)
-hsvsim_add_systemc_test(memory_config_test SOURCES tlm/memory_config_test.cpp LIBS hsvsim_tlm)
 
 hsvsim_add_test(gltf_model_test SOURCES stimuli/gltf_model_test.cpp LIBS hsvsim_stimuli)
 target_compile_definitions(gltf_model_test PRIVATE HSVSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/stimuli/scenes/models")
@@ -83,6 +82,10 @@ hsvsim_add_test(run_cli_test SOURCES testbench/run_cli_test.cpp LIBS hsvsim_repo
 target_compile_definitions(run_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(run_cli_test hsvsim)
+hsvsim_add_test(config_cli_test SOURCES testbench/config_cli_test.cpp TIMEOUT 300)
+target_compile_definitions(config_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
+  HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(config_cli_test hsvsim)
 hsvsim_add_test(output_safety_test SOURCES testbench/output_safety_test.cpp TIMEOUT 300)
 target_compile_definitions(output_safety_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

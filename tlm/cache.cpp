@@ -9,24 +9,10 @@
 namespace hsvsim::mem {
 
 std::vector<std::string> validate(const CacheConfig& c, const std::string& prefix) {
-  std::vector<std::string> problems;
-  auto require = [&](bool ok, const char* key, const char* what) {
-    if (!ok) problems.push_back(prefix + "." + key + ": " + what);
-  };
-  auto powerOfTwo = [](std::uint64_t v) { return v != 0 && (v & (v - 1)) == 0; };
-  require(powerOfTwo(c.line_bytes) && c.line_bytes >= 4 && c.line_bytes <= 4096, "line_bytes",
-          "must be a power of two in 4..4096");
-  require(c.ways >= 1 && c.ways <= 64, "ways", "must be 1..64");
-  // Only with a valid line size and way count is a set count defined (no division by 0).
   const std::uint64_t set_bytes = std::uint64_t{c.line_bytes} * c.ways;
-  const bool geometry = problems.empty();
-  require(!geometry || (c.size_bytes >= set_bytes && c.size_bytes % set_bytes == 0 &&
-                        powerOfTwo(c.size_bytes / set_bytes)),
-          "size_bytes", "must be a power-of-two number of sets of ways * line_bytes");
-  require(c.size_bytes <= kMaxCacheBytes, "size_bytes", "must be at most 64 MiB");
-  require(c.hit_cycles <= 1000, "hit_cycles", "must be 0..1000");
-  require(c.clock_mhz >= 1.0 && c.clock_mhz <= 10000.0, "clock_mhz", "must be in [1, 10000]");
-  return problems;
+  const std::uint64_t sets = set_bytes == 0 ? 0 : c.size_bytes / set_bytes;
+  if (sets != 0 && c.size_bytes % set_bytes == 0 && (sets & (sets - 1)) == 0) return {};
+  return {prefix + ".size_bytes: must be a power-of-two number of sets of ways * line_bytes"};
 }
 
 Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config)

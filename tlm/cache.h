@@ -34,7 +34,8 @@ struct CacheConfig {
 // The largest cache modelled: its data array is allocated whole (docs/limits.md).
 inline constexpr std::uint32_t kMaxCacheBytes = 64u << 20;
 
-// The problems of a cache configuration, each naming its key under `prefix` (cache.psv).
+// The rule between a cache's fields, its size a power-of-two number of sets (each field's
+// own range is the parameter table's); the problem names its key under `prefix`.
 std::vector<std::string> validate(const CacheConfig& config, const std::string& prefix);
 
 struct CacheStats {

@@ -1,8 +1,5 @@
 #include "tlm/dram_config.h"
 
-#include <algorithm>
-#include <iterator>
-
 namespace hsvsim::mem {
 namespace {
 
@@ -89,32 +86,13 @@ std::vector<std::string> validate(const DramConfig& c) {
   auto require = [&](bool ok, const char* key, const char* what) {
     if (!ok) problems.push_back(std::string("dram.") + key + ": " + what);
   };
-  auto powerOfTwo = [](std::uint64_t v) { return v != 0 && (v & (v - 1)) == 0; };
-  require(c.channels >= 1 && c.channels <= 64, "channels", "must be 1..64");
-  require(powerOfTwo(c.banks) && c.banks <= 64, "banks", "must be a power of two up to 64");
-  require(c.bus_bits % 8 == 0 && c.bus_bits >= 8 && c.bus_bits <= 1024, "bus_bits",
-          "must be a multiple of 8 in 8..1024");
-  require(c.data_rate == 1 || c.data_rate == 2 || c.data_rate == 4 || c.data_rate == 8, "data_rate",
-          "must be 1, 2, 4 or 8 beats per clock");
-  // Each division below only with a divisor already found valid (data_rate 0 divided by 0).
-  require(c.data_rate == 0 || (c.burst_length >= c.data_rate && c.burst_length % c.data_rate == 0 &&
-                               c.burst_length <= 64),
-          "burst_length", "must be a multiple of data_rate, at most 64");
-  require(powerOfTwo(c.row_bytes) && c.row_bytes >= c.burstBytes() && c.row_bytes <= (1u << 20),
-          "row_bytes", "must be a power of two, at least one burst and at most 1 MiB");
-  require(c.clock_mhz >= 1.0 && c.clock_mhz <= 10000.0, "clock_mhz", "must be in [1, 10000]");
+  require(c.data_rate != 0 && c.burst_length >= c.data_rate && c.burst_length % c.data_rate == 0,
+          "burst_length", "must be a multiple of data_rate");
+  require(c.row_bytes >= c.burstBytes(), "row_bytes", "must hold at least one burst");
   const std::uint64_t all_rows = std::uint64_t{c.row_bytes} * c.channels * c.banks;
-  require(c.capacity_bytes > 0 && (all_rows == 0 || c.capacity_bytes % all_rows == 0),
-          "capacity_bytes", "must be a positive multiple of row_bytes * channels * banks");
-  require(c.t.tRCD >= 1 && c.t.tCL >= 1 && c.t.tRP >= 1 && c.t.tRAS >= 1, "t",
-          "tRCD, tCL, tRP and tRAS must be at least one cycle");
+  require(all_rows != 0 && c.capacity_bytes % all_rows == 0, "capacity_bytes",
+          "must be a multiple of row_bytes * channels * banks");
   require(c.t.tREFI == 0 || c.t.tRFC < c.t.tREFI, "t.tRFC", "must be shorter than tREFI");
-  // Bounds that keep every delay, summed over a run, far inside SystemC's 64-bit time.
-  const std::uint32_t timings[] = {c.t.tRCD, c.t.tCL,  c.t.tCWL, c.t.tRP,  c.t.tRAS,
-                                   c.t.tWR,  c.t.tWTR, c.t.tRRD, c.t.tFAW, c.t.tRFC};
-  require(*std::max_element(std::begin(timings), std::end(timings)) <= 10000, "t",
-          "every timing but tREFI must be at most 10000 cycles");
-  require(c.t.tREFI <= 1000000, "t.tREFI", "must be at most 1000000 cycles");
   return problems;
 }
 

@@ -52,7 +52,8 @@ struct DramConfig {
 std::optional<DramConfig> dramPreset(std::string_view name);
 std::vector<std::string> dramPresetNames();
 
-// Checks a configuration; returns the problems, each naming the offending field.
+// The rules between a configuration's fields (each field's own range is the parameter
+// table's, modules/parameter_table.cpp); returns the problems, each naming its key.
 std::vector<std::string> validate(const DramConfig& config);
 
 }  // namespace hsvsim::mem

@@ -1,7 +1,7 @@
 #pragma once
-// The memory system's configuration: the dram.*, cache.* and memory_map.* keys of
-// docs/configuration.md, read from JSON, overridden by key=value settings, validated with messages
-// that name the key (docs/configuration.md).
+// The memory system's configuration: the values of the dram.*, cache.* and memory_map.*
+// keys of docs/configuration.md (read and checked by the parameter table of modules/), the
+// error every configuration reader throws, and --set applied to a configuration document.
 
 #include <map>
 #include <string>
@@ -34,11 +34,6 @@ class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-// Reads the memory keys of a configuration document (other top-level sections are left
-// to their owners). Throws ConfigError naming the key on unknown keys, wrong types and
-// out-of-range values.
-MemoryConfig loadMemoryConfig(const nlohmann::json& document);
 
 // Applies "a.b.c=value" to a configuration document; the value is parsed as JSON when it
 // can be (numbers, true, false), as a string otherwise. Throws ConfigError when malformed.

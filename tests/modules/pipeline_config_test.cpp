@@ -1,8 +1,14 @@
-// The units' configuration: defaults model the paper's setup (docs/configuration.md), every key can
-// be set, and unknown keys, wrong types and out-of-range values are errors naming the key.
+// The configuration, read by the parameter table: defaults model the paper's setup
+// (docs/configuration.md), every key can be set, the DRAM preset comes first, unknown keys,
+// moved keys, wrong types and out-of-range values are errors naming the key, and the dump
+// reads back to the same configuration.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
+#include "modules/parameter_table.h"
 #include "modules/pipeline_config.h"
 
 namespace hsvsim::hw {
@@ -31,7 +37,7 @@ TEST(PipelineConfig, EveryUnitKeyIsRead) {
   mem::applySetting(d, "setup.cycles_per_triangle=2");
   mem::applySetting(d, "z.pixels_per_clock=16");
   mem::applySetting(d, "z.compression=0.25");
-  mem::applySetting(d, "stage1.tile_size=16");
+  mem::applySetting(d, "frame.tile_size=16");
   mem::applySetting(d, "stage1.tiles_per_clock=2");
   mem::applySetting(d, "stage2.tiles_per_clock=4");
   mem::applySetting(d, "stage2.pixels_per_clock=32");
@@ -66,25 +72,40 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
     const char* setting;
     const char* message;
   } cases[] = {
-      {"stage1.tile_size=12", "stage1.tile_size: must be 4, 8, 16 or 32"},
+      {"frame.tile_size=12", "frame.tile_size: must be 4, 8, 16 or 32"},
+      {"stage1.tile_size=8", "stage1.tile_size: moved to frame.tile_size"},
       {"stage2.smin_smax_bits=4", "stage2.smin_smax_bits: must be 8 or 1"},
       {"stage2.pixels_per_clock=0", "stage2.pixels_per_clock: must be 1..4096"},
       {"cache.z.ways=0", "cache.z.ways: must be 1..64"},
       {"cache.psv.line_bytes=0", "cache.psv.line_bytes: must be a power of two in 4..4096"},
-      {"cache.stencil.size_bytes=134217728", "cache.stencil.size_bytes: must be at most 64 MiB"},
+      {"cache.stencil.size_bytes=134217728", "cache.stencil.size_bytes: must be 1..67108864"},
       {"cache.psv.hit_cycles=100000", "cache.psv.hit_cycles: must be 0..1000"},
       {"cache.z.clock_mhz=1e-9", "cache.z.clock_mhz: must be in [1, 10000]"},
-      {"pipeline.watchdog_us=1e-7", "pipeline.watchdog_us: must be in [1, 1e9]"},
+      {"pipeline.watchdog_us=1e-7", "pipeline.watchdog_us: must be in [1, 1000000000]"},
       {"pipeline.requests_in_flight=0", "pipeline.requests_in_flight: must be 1..1024"},
-      {"pipeline.quantum_ns=1e-30", "pipeline.quantum_ns: must be in [1, 1e9]"},
+      {"pipeline.quantum_ns=1e-30", "pipeline.quantum_ns: must be in [1, 1000000000]"},
       {"pipeline.clock_mhz=1e-12", "pipeline.clock_mhz: must be in [1, 100000]"},
       {"dram.clock_mhz=1e-300", "dram.clock_mhz: must be in [1, 10000]"},
       // Found by config_fuzz: each a division by zero in the validation itself.
       {"dram.data_rate=0", "dram.data_rate: must be 1, 2, 4 or 8"},
       {"dram.row_bytes=0", "dram.row_bytes: must be a power of two"},
       {"dram.channels=0", "dram.channels: must be 1..64"},
-      {"dram.banks=0", "dram.banks: must be a power of two up to 64"},
-      {"dram.t.tRCD=4000000000", "dram.t: every timing but tREFI must be at most 10000 cycles"},
+      {"dram.banks=0", "dram.banks: must be a power of two in 1..64"},
+      {"dram.t.tRCD=4000000000", "dram.t.tRCD: must be 1..10000"},
+      {"dram.t.tRP=0", "dram.t.tRP: must be 1..10000"},
+      {"dram.t.tREFI=2000000", "dram.t.tREFI: must be 0..1000000"},
+      {"dram.preset=ddr9", "dram.preset: must be ddr-2004, gddr3 or gddr6, not 'ddr9'"},
+      {"dram.bankz=4", "dram.bankz: unknown key"},
+      {"dram.banks=four", "dram.banks: expected an unsigned integer"},
+      {"dram.banks=-4", "dram.banks: expected an unsigned integer"},
+      {"dram.row_bytes=8", "dram.row_bytes: must hold at least one burst"},
+      {"dram.burst_length=3", "dram.burst_length: must be a multiple of data_rate"},
+      {"dram.capacity_bytes=1000", "dram.capacity_bytes: must be a multiple of row_bytes"},
+      {"dram.t.tRFC=3000", "dram.t.tRFC: must be shorter than tREFI"},
+      {"cache.psv.write_back=1", "cache.psv.write_back: expected true or false"},
+      {"cache.l2.size_bytes=1", "cache.l2: unknown key"},
+      {"cache=5", "cache: expected an object"},
+      {"cache.psv.size_bytes=1000", "cache.psv.size_bytes: must be a power-of-two number of sets"},
       {"z.compression=1", "z.compression: must be in [0, 1)"},
       {"z.compression=lots", "z.compression: expected a number"},
       {"pipeline.fifo_depth=-1", "pipeline.fifo_depth: expected an unsigned integer"},
@@ -94,7 +115,7 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
       {"stage1.shared_sample=1", "stage1.shared_sample: expected true or false"},
   };
   json big_tiles;
-  mem::applySetting(big_tiles, "stage1.tile_size=32");
+  mem::applySetting(big_tiles, "frame.tile_size=32");
   mem::applySetting(big_tiles, "stage1.shared_sample=true");
   EXPECT_THROW(
       {
@@ -118,6 +139,71 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
           << c.setting << ": " << e.what();
     }
+  }
+}
+
+TEST(PipelineConfig, PresetThenOverridesWhateverTheOrder) {
+  // The preset is written after the keys it must not override.
+  const PipelineConfig c = loadPipelineConfig(json::parse(R"({
+    "dram": {"banks": 8, "t": {"tRCD": 40}, "preset": "gddr6"},
+    "cache": {"psv": {"size_bytes": 4096}, "z": {"ways": 8, "size_bytes": 16384}},
+    "memory_map": {"psv_buffers": 8}
+  })"));
+  EXPECT_EQ(c.memory.dram.name, "gddr6");
+  EXPECT_EQ(c.memory.dram.banks, 8u);
+  EXPECT_EQ(c.memory.dram.t.tRCD, 40u);
+  EXPECT_EQ(c.memory.dram.t.tCL, mem::dramPreset("gddr6")->t.tCL);
+  EXPECT_EQ(c.memory.dram.channels, mem::dramPreset("gddr6")->channels);
+  EXPECT_EQ(c.memory.caches.at("psv").size_bytes, 4096u);
+  EXPECT_EQ(c.memory.caches.at("z").ways, 8u);
+  EXPECT_EQ(c.memory.psv_buffers, 8u);
+}
+
+TEST(PipelineConfig, SettingsOverrideTheDocument) {
+  json j = json::parse(R"({"dram": {"preset": "gddr3"}})");
+  mem::applySetting(j, "dram.banks=16");
+  mem::applySetting(j, "cache.psv.write_back=false");
+  mem::applySetting(j, "dram.preset=gddr6");
+  const PipelineConfig c = loadPipelineConfig(j);
+  EXPECT_EQ(c.memory.dram.name, "gddr6");
+  EXPECT_EQ(c.memory.dram.banks, 16u);
+  EXPECT_FALSE(c.memory.caches.at("psv").write_back);
+  EXPECT_THROW(mem::applySetting(j, "dram.banks"), mem::ConfigError);
+  EXPECT_THROW(mem::applySetting(j, "=3"), mem::ConfigError);
+  EXPECT_THROW(mem::applySetting(j, "dram..banks=3"), mem::ConfigError);
+  EXPECT_THROW(mem::applySetting(j, "dram.banks.x=3"), mem::ConfigError);
+}
+
+TEST(PipelineConfig, DumpHoldsEveryParameterAndReadsBackToTheSameConfiguration) {
+  json d;
+  mem::applySetting(d, "dram.preset=gddr3");
+  mem::applySetting(d, "dram.t.tRCD=20");
+  mem::applySetting(d, "frame.tile_size=16");
+  mem::applySetting(d, "z.compression=0.3");
+  mem::applySetting(d, "cache.stencil.write_allocate=false");
+  const PipelineConfig c = loadPipelineConfig(d);
+  const json dump = dumpPipelineConfig(c);
+  for (const Parameter& p : parameterTable()) {
+    std::string pointer = "/" + p.key;
+    std::replace(pointer.begin(), pointer.end(), '.', '/');
+    EXPECT_TRUE(dump.contains(json::json_pointer(pointer))) << p.key;
+  }
+  EXPECT_EQ(dump["dram"]["preset"], "gddr3");
+  EXPECT_EQ(dump["dram"]["t"]["tRCD"], 20);
+  EXPECT_EQ(dump["z"]["compression"], 0.3);
+  // Read back, then dumped again: the same document, so the same configuration.
+  EXPECT_EQ(dumpPipelineConfig(loadPipelineConfig(dump)), dump);
+  EXPECT_EQ(dumpPipelineConfig(loadPipelineConfig(json::object())),
+            dumpPipelineConfig(PipelineConfig{}));
+}
+
+TEST(PipelineConfig, EveryParameterIsDeclaredOnceWithUnitOrTypeAndDescription) {
+  std::set<std::string> keys;
+  const PipelineConfig defaults;
+  for (const Parameter& p : parameterTable()) {
+    EXPECT_TRUE(keys.insert(p.key).second) << p.key << " declared twice";
+    EXPECT_FALSE(p.description.empty()) << p.key;
+    EXPECT_EQ(p.problem(defaults), std::nullopt) << p.key << ": the default is not allowed";
   }
 }
 

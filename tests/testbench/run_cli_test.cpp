@@ -296,18 +296,19 @@ TEST(RunCli, BadConfigurationNamesTheKeyAndWritesNothing) {
     std::string args;
     const char* message;
   } cases[] = {
-      {"--set stage1.tile_size=12", "stage1.tile_size: must be 4, 8, 16 or 32"},
+      {"--set frame.tile_size=12", "frame.tile_size: must be 4, 8, 16 or 32"},
+      {"--set stage1.tile_size=16", "stage1.tile_size: moved to frame.tile_size"},
       {"--set cache.l2.size_bytes=1", "cache.l2: unknown key"},
       {"--set stage2.smin_smax_bits=true", "stage2.smin_smax_bits: expected an unsigned integer"},
-      {"--set dram.preset=ddr9", "dram.preset: unknown preset 'ddr9'"},
+      {"--set dram.preset=ddr9", "dram.preset: must be ddr-2004, gddr3 or gddr6, not 'ddr9'"},
       {"--set stage3.x=1", "configuration.stage3: unknown key"},
       {"--config " + (dir / "missing.json").string(), "missing.json: cannot open for reading"},
       {"--config " + dir.string(), "config: is a directory"},
       // Bad-input campaign: a division by zero, and runs that could never finish.
       {"--set cache.z.ways=0", "cache.z.ways: must be 1..64"},
       {"--set cache.psv.line_bytes=0", "cache.psv.line_bytes: must be a power of two"},
-      {"--set pipeline.watchdog_us=1e-7", "pipeline.watchdog_us: must be in [1, 1e9]"},
-      {"--set pipeline.watchdog_us=1e-30", "pipeline.watchdog_us: must be in [1, 1e9]"},
+      {"--set pipeline.watchdog_us=1e-7", "pipeline.watchdog_us: must be in [1, 1000000000]"},
+      {"--set pipeline.watchdog_us=1e-30", "pipeline.watchdog_us: must be in [1, 1000000000]"},
       {"--set pipeline.clock_mhz=1e-12", "pipeline.clock_mhz: must be in [1, 100000]"},
       {"--set pipeline.clock_mhz=1e-300", "pipeline.clock_mhz: must be in [1, 100000]"},
       {"--config " + std::string(HSVSIM_SOURCE_DIR) +

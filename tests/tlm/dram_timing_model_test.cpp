@@ -182,10 +182,13 @@ TEST(DramTimingModel, FourActivationWindowLimitsActs) {
   EXPECT_GE(fifth, c.t.tFAW + c.t.tRCD + c.t.tCL + c.burstCycles());
 }
 
-TEST(DramConfig, ValidationNamesTheKey) {
+TEST(DramConfig, RulesBetweenKeysNameTheKey) {
+  // Each key's own range is the parameter table's (pipeline_config_test); validate() checks
+  // the rules between keys.
   DramConfig c = *dramPreset("ddr-2004");
   c.banks = 3;
-  c.bus_bits = 12;
+  c.burst_length = 3;
+  c.t.tRFC = c.t.tREFI;
   const auto problems = validate(c);
   auto names = [&](const std::string& key) {
     for (const auto& p : problems) {
@@ -193,9 +196,9 @@ TEST(DramConfig, ValidationNamesTheKey) {
     }
     return false;
   };
-  EXPECT_TRUE(names("dram.banks"));
-  EXPECT_TRUE(names("dram.bus_bits"));
+  EXPECT_TRUE(names("dram.burst_length")) << "3 beats are no multiple of DDR's 2";
   EXPECT_TRUE(names("dram.capacity_bytes")) << "3 banks no longer divide the capacity";
+  EXPECT_TRUE(names("dram.t.tRFC"));
   EXPECT_EQ(problems.size(), 3u);
   EXPECT_FALSE(dramPreset("ddr9").has_value());
 }

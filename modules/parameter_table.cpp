@@ -1,0 +1,211 @@
+#include "modules/parameter_table.h"
+
+#include "modules/pipeline_config.h"
+
+namespace hsvsim::hw {
+namespace {
+
+using Json = nlohmann::json;
+
+// The accessor of a field, for the table below.
+#define HSVSIM_FIELD(member) [](PipelineConfig& c) -> ParameterField { return &c.member; }
+
+Parameter number(std::string key, std::string unit, double min, double max,
+                 std::function<ParameterField(PipelineConfig&)> field, std::string description,
+                 NumberRule rule = NumberRule::None) {
+  Parameter p;
+  p.key = std::move(key);
+  p.unit = std::move(unit);
+  p.min = min;
+  p.max = max;
+  p.rule = rule;
+  p.field = std::move(field);
+  p.description = std::move(description);
+  return p;
+}
+
+Parameter choice(std::string key, std::string unit, std::vector<Json> choices,
+                 std::function<ParameterField(PipelineConfig&)> field, std::string description) {
+  Parameter p =
+      number(std::move(key), std::move(unit), 0, 0, std::move(field), std::move(description));
+  p.choices = std::move(choices);
+  return p;
+}
+
+Parameter flag(std::string key, std::function<ParameterField(PipelineConfig&)> field,
+               std::string description) {
+  return number(std::move(key), "", 0, 0, std::move(field), std::move(description));
+}
+
+void addUnits(std::vector<Parameter>& t) {
+  t.push_back(number("pipeline.clock_mhz", "MHz", 1, 100000, HSVSIM_FIELD(clock_mhz),
+                     "core clock of every unit"));
+  t.push_back(number("pipeline.fifo_depth", "tokens", 1, 65536, HSVSIM_FIELD(fifo_depth),
+                     "depth of each FIFO between units"));
+  t.push_back(number("pipeline.quantum_ns", "ns", 1, 1e9, HSVSIM_FIELD(quantum_ns),
+                     "temporal-decoupling quantum"));
+  t.push_back(number("pipeline.watchdog_us", "us", 1, 1e9, HSVSIM_FIELD(watchdog_us),
+                     "simulated time without progress that stops a run"));
+  t.push_back(number("pipeline.requests_in_flight", "requests", 1, 1024,
+                     HSVSIM_FIELD(requests_in_flight),
+                     "memory requests each unit and each delay-stream port keeps outstanding "
+                     "before it waits"));
+  t.push_back(number("frame.tile_size", "pixels", 0, 0, HSVSIM_FIELD(tile_size),
+                     "tile size of every unit and of the golden model it is checked against"));
+  t.back().choices = {4, 8, 16, 32};
+  t.push_back(number("setup.cycles_per_triangle", "cycles", 1, 100000,
+                     HSVSIM_FIELD(setup_cycles_per_triangle), "per set-up triangle"));
+  t.push_back(number("z.pixels_per_clock", "pixels", 1, 4096, HSVSIM_FIELD(z_pixels_per_clock),
+                     "depth pre-pass throughput"));
+  t.push_back(number("z.compression", "", 0, 1, HSVSIM_FIELD(z_compression),
+                     "fraction of Z traffic lossless compression saves"));
+  t.back().max_open = true;
+  t.push_back(number("stage1.tiles_per_clock", "tiles", 1, 4096,
+                     HSVSIM_FIELD(stage1_tiles_per_clock),
+                     "(triangle, tile) pairs Stage 1 classifies per clock"));
+  t.push_back(flag("stage1.shared_sample", HSVSIM_FIELD(shared_sample),
+                   "four tiles in a 2x2 group share one sample point and PSV stencil (paper, "
+                   "Section 5.1; tile size 16 or less; docs/hardware.md)"));
+  t.push_back(number("stage2.tiles_per_clock", "tiles", 1, 4096,
+                     HSVSIM_FIELD(stage2_tiles_per_clock), "pairs Stage 2 examines per clock"));
+  t.push_back(number("stage2.pixels_per_clock", "pixels", 1, 4096,
+                     HSVSIM_FIELD(stage2_pixels_per_clock),
+                     "per-pixel depth tests and stencil operations per clock"));
+  t.push_back(choice("stage2.smin_smax_bits", "bits", {8, 1}, HSVSIM_FIELD(smin_smax_bits),
+                     "Smin / Smax encoding: 8, or 1 for the shadow-only encoding of Section 5.1"));
+  t.push_back(number("lighting.tiles_per_clock", "tiles", 1, 4096,
+                     HSVSIM_FIELD(lighting_tiles_per_clock),
+                     "tiles the lighting pass examines per clock"));
+  t.push_back(number("lighting.pixels_per_clock", "pixels", 1, 4096,
+                     HSVSIM_FIELD(lighting_pixels_per_clock), "shaded pixels per clock"));
+}
+
+void addDram(std::vector<Parameter>& t) {
+  std::vector<Json> presets;
+  for (const std::string& name : mem::dramPresetNames()) presets.emplace_back(name);
+  t.push_back(choice("dram.preset", "", presets, HSVSIM_FIELD(memory.dram.name),
+                     "the base values of every other dram.* key (docs/configuration.md, "
+                     "Presets); read first, whatever its place in the document"));
+  t.push_back(number("dram.channels", "", 1, 64, HSVSIM_FIELD(memory.dram.channels),
+                     "independent channels, each with its own banks and data bus"));
+  t.push_back(number("dram.banks", "", 1, 64, HSVSIM_FIELD(memory.dram.banks), "banks per channel",
+                     NumberRule::PowerOfTwo));
+  t.push_back(number("dram.row_bytes", "bytes", 1, 1 << 20, HSVSIM_FIELD(memory.dram.row_bytes),
+                     "row-buffer (page) size per bank, at least one burst",
+                     NumberRule::PowerOfTwo));
+  t.push_back(number("dram.bus_bits", "bits", 8, 1024, HSVSIM_FIELD(memory.dram.bus_bits),
+                     "data-bus width per channel", NumberRule::MultipleOf8));
+  t.push_back(number("dram.burst_length", "beats", 1, 64, HSVSIM_FIELD(memory.dram.burst_length),
+                     "beats per burst, a multiple of data_rate; one burst is bus_bits / 8 * "
+                     "burst_length bytes"));
+  t.push_back(choice("dram.data_rate", "beats / cycle", {1, 2, 4, 8},
+                     HSVSIM_FIELD(memory.dram.data_rate), "1 SDR, 2 DDR, 4 or 8 (GDDR6-style)"));
+  t.push_back(number("dram.clock_mhz", "MHz", 1, 10000, HSVSIM_FIELD(memory.dram.clock_mhz),
+                     "command clock; every dram.t.* timing is in its cycles"));
+  t.push_back(number("dram.capacity_bytes", "bytes", 1, 1099511627776.0,
+                     HSVSIM_FIELD(memory.dram.capacity_bytes),
+                     "a multiple of row_bytes * channels * banks"));
+  const struct {
+    const char* name;
+    double min, max;
+    std::uint32_t mem::DramTimings::*member;
+    const char* description;
+  } timings[] = {
+      {"tRCD", 1, 10000, &mem::DramTimings::tRCD, "ACT to CAS"},
+      {"tCL", 1, 10000, &mem::DramTimings::tCL, "read CAS to first data"},
+      {"tCWL", 0, 10000, &mem::DramTimings::tCWL, "write CAS to first data"},
+      {"tRP", 1, 10000, &mem::DramTimings::tRP, "PRE to ACT"},
+      {"tRAS", 1, 10000, &mem::DramTimings::tRAS, "ACT to PRE"},
+      {"tWR", 0, 10000, &mem::DramTimings::tWR, "end of write data to PRE"},
+      {"tWTR", 0, 10000, &mem::DramTimings::tWTR, "end of write data to a read CAS"},
+      {"tRRD", 0, 10000, &mem::DramTimings::tRRD, "ACT to ACT in another bank of the channel"},
+      {"tFAW", 0, 10000, &mem::DramTimings::tFAW, "window with at most four ACTs; 0 disables it"},
+      {"tREFI", 0, 1000000, &mem::DramTimings::tREFI, "refresh interval; 0 disables refresh"},
+      {"tRFC", 0, 10000, &mem::DramTimings::tRFC, "refresh duration, shorter than tREFI"},
+  };
+  for (const auto& timing : timings) {
+    const auto member = timing.member;
+    t.push_back(number(
+        std::string("dram.t.") + timing.name, "cycles", timing.min, timing.max,
+        [member](PipelineConfig& c) -> ParameterField { return &(c.memory.dram.t.*member); },
+        timing.description));
+  }
+}
+
+void addCaches(std::vector<Parameter>& t) {
+  const struct {
+    const char* unit;
+    const char* what;
+  } caches[] = {
+      {"psv", "the PSV cache of Stage 1 and Stage 2 (the paper's 2 kB)"},
+      {"z", "the Z cache of the depth pre-pass and the shadow pass"},
+      {"stencil", "the stencil cache of the shadow and lighting passes"},
+  };
+  for (const auto& cache : caches) {
+    const std::string unit = cache.unit, prefix = "cache." + unit + ".";
+    auto member = [unit](auto field) {
+      return [unit, field](PipelineConfig& c) -> ParameterField {
+        return &(c.memory.caches.at(unit).*field);
+      };
+    };
+    t.push_back(number(prefix + "size_bytes", "bytes", 1, mem::kMaxCacheBytes,
+                       member(&mem::CacheConfig::size_bytes),
+                       std::string("capacity of ") + cache.what +
+                           ": a power-of-two number of sets of ways * line_bytes"));
+    t.push_back(number(prefix + "line_bytes", "bytes", 4, 4096,
+                       member(&mem::CacheConfig::line_bytes),
+                       unit == "psv" ? "line size; also the size of Stage 1's and Stage 2's PSV "
+                                       "line registers (docs/hardware.md)"
+                                     : "line size",
+                       NumberRule::PowerOfTwo));
+    t.push_back(number(prefix + "ways", "", 1, 64, member(&mem::CacheConfig::ways),
+                       "associativity (1: direct-mapped), LRU replacement"));
+    t.push_back(number(prefix + "hit_cycles", "cycles", 0, 1000,
+                       member(&mem::CacheConfig::hit_cycles), "latency of each line access"));
+    t.push_back(number(prefix + "clock_mhz", "MHz", 1, 10000, member(&mem::CacheConfig::clock_mhz),
+                       "the cache's clock"));
+    t.push_back(
+        flag(prefix + "write_back", member(&mem::CacheConfig::write_back), "false: write-through"));
+    t.push_back(flag(prefix + "write_allocate", member(&mem::CacheConfig::write_allocate),
+                     "false: write misses go to memory without allocating"));
+  }
+}
+
+void addMemoryMap(std::vector<Parameter>& t) {
+  t.push_back(number("memory_map.psv_buffers", "", 1, 1024, HSVSIM_FIELD(memory.psv_buffers),
+                     "PSV buffers in the pool"));
+  t.push_back(number("memory_map.delay_stream_bytes", "bytes", 64, 4294967296.0,
+                     HSVSIM_FIELD(memory.delay_stream_bytes), "size of the delay-stream ring"));
+}
+
+#undef HSVSIM_FIELD
+
+std::vector<Parameter> makeTable() {
+  std::vector<Parameter> t;
+  addUnits(t);
+  addDram(t);
+  addCaches(t);
+  addMemoryMap(t);
+  return t;
+}
+
+}  // namespace
+
+const std::vector<Parameter>& parameterTable() {
+  static const std::vector<Parameter> table = makeTable();
+  return table;
+}
+
+const Parameter* findParameter(const std::string& key) {
+  for (const Parameter& p : parameterTable()) {
+    if (p.key == key) return &p;
+  }
+  return nullptr;
+}
+
+std::optional<std::string> movedParameter(const std::string& key) {
+  if (key == "stage1.tile_size") return std::string("frame.tile_size");
+  return std::nullopt;
+}
+
+}  // namespace hsvsim::hw

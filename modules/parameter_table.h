@@ -1,0 +1,22 @@
+#pragma once
+// Every configuration parameter of hsvsim, declared once (docs/configuration.md is made
+// from this table and checked against it by a test).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "modules/parameter.h"
+
+namespace hsvsim::hw {
+
+// In the order of docs/configuration.md: units, dram.*, cache.*, memory_map.*.
+const std::vector<Parameter>& parameterTable();
+
+// The parameter named `key`, or null.
+const Parameter* findParameter(const std::string& key);
+
+// Where a key that has moved lives now ("stage1.tile_size" -> "frame.tile_size").
+std::optional<std::string> movedParameter(const std::string& key);
+
+}  // namespace hsvsim::hw
