@@ -16,13 +16,15 @@ namespace {
 // token from a FIFO that nobody fills, then finishes.
 class TestUnit : public Unit {
  public:
-  sc_core::sc_fifo<int> input{"starved_input", 1};
+  sc_core::sc_fifo<int> starved{"starved_input", 1};
+  FifoIn<int> input{"input"};
   bool finished = false;
   sc_core::sc_event done;
 
   TestUnit(const sc_core::sc_module_name& name, const PipelineConfig& config, std::uint64_t cycles,
            bool waits_for_input)
       : Unit(name, config, 0), cycles_(cycles), waits_for_input_(waits_for_input) {
+    input(starved);
     SC_HAS_PROCESS(TestUnit);
     SC_THREAD(run);
   }

@@ -316,7 +316,7 @@ TEST(RunCli, BadConfigurationNamesTheKeyAndWritesNothing) {
        "config_number_1e400.json:3:23: not valid JSON: number overflow parsing '1e400'"},
       {"--config " + std::string(HSVSIM_SOURCE_DIR) +
            "/tests/data/bad_input/config_dram_data_rate_0.json",
-       "dram.data_rate: must be 1, 2, 4 or 8 beats per clock"},
+       "dram.data_rate: must be 1, 2, 4 or 8"},
   };
   for (const auto& c : cases) {
     const CliResult r =
