@@ -9,15 +9,8 @@
 namespace hsvsim::hw {
 namespace {
 
-// A number as users write it: 1, 0.5, 1e9.
 std::string numberText(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.15g", v);
-  return text;
-}
-
-std::string choiceText(const nlohmann::json& choice) {
-  return choice.is_string() ? choice.get<std::string>() : choice.dump();
+  return valueText(nlohmann::json(v));
 }
 
 // "a, b or c".
@@ -25,7 +18,7 @@ std::string listText(const std::vector<nlohmann::json>& choices) {
   std::string out;
   for (std::size_t i = 0; i < choices.size(); ++i) {
     if (i > 0) out += i + 1 == choices.size() ? " or " : ", ";
-    out += choiceText(choices[i]);
+    out += valueText(choices[i]);
   }
   return out;
 }
@@ -41,6 +34,16 @@ bool isPowerOfTwo(double v) {
 }
 
 }  // namespace
+
+std::string valueText(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_float()) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.15g", v.get<double>());
+    return text;
+  }
+  return v.dump();
+}
 
 std::string Parameter::allowed() const {
   PipelineConfig scratch;

@@ -52,4 +52,7 @@ struct Parameter {
   nlohmann::json value(const PipelineConfig& config) const;
 };
 
+// A value as users write it: 412, 0.5, 1000000000, true, ddr-2004.
+std::string valueText(const nlohmann::json& value);
+
 }  // namespace hsvsim::hw

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdio>
 #include <iostream>
 
 #include "modules/parameter_table.h"
@@ -11,20 +10,6 @@
 #include "testbench/exit_code.h"
 
 namespace hsvsim::testbench {
-namespace {
-
-// A default as users write it: 412, 0.5, true, ddr-2004.
-std::string defaultText(const nlohmann::json& v) {
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_number_float()) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.15g", v.get<double>());
-    return text;
-  }
-  return v.dump();
-}
-
-}  // namespace
 
 hw::PipelineConfig loadConfiguration(const std::string& config_file,
                                      const std::vector<std::string>& settings) {
@@ -45,7 +30,7 @@ std::string formatParameterList(bool markdown) {
   std::vector<std::array<std::string, 5>> rows;
   rows.push_back({"key", "default", "unit", "allowed", "description"});
   for (const hw::Parameter& p : hw::parameterTable()) {
-    rows.push_back({p.key, defaultText(p.value(defaults)), p.unit, p.allowed(), p.description});
+    rows.push_back({p.key, hw::valueText(p.value(defaults)), p.unit, p.allowed(), p.description});
   }
   std::string out;
   if (markdown) {
