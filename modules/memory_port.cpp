@@ -40,7 +40,7 @@ sc_core::sc_time MemoryPort::access(bool write, mem::TrafficClass traffic, std::
   }
   p->release();
   ++transactions_;
-  const sc_core::sc_time stamp = sc_core::sc_time_stamp();
+  const sc_core::sc_time& stamp = sc_core::sc_time_stamp();
   in_flight_.push_back(stamp + done);
   sc_core::sc_time go_on = now;
   if (in_flight_.size() > outstanding_) {
@@ -64,7 +64,7 @@ sc_core::sc_time MemoryPort::write(mem::TrafficClass traffic, std::uint64_t addr
 }
 
 sc_core::sc_time MemoryPort::drain(const sc_core::sc_time& now) {
-  const sc_core::sc_time stamp = sc_core::sc_time_stamp();
+  const sc_core::sc_time& stamp = sc_core::sc_time_stamp();
   sc_core::sc_time last = now;
   for (const sc_core::sc_time& t : in_flight_) {
     if (t > stamp + last) last = t - stamp;

@@ -53,7 +53,7 @@ std::string Parameter::allowed() const {
   if (std::holds_alternative<double*>(f)) {
     return "in [" + numberText(min) + ", " + numberText(max) + (max_open ? ")" : "]");
   }
-  const std::string range = numberText(min) + ".." + numberText(max);
+  std::string range = numberText(min) + ".." + numberText(max);
   switch (rule) {
     case NumberRule::PowerOfTwo:
       return "a power of two in " + range;

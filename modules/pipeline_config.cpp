@@ -26,7 +26,9 @@ bool isSection(const std::string& key) {
 // that moved and sections that are not objects are errors naming the key.
 void readSection(const Json& object, const std::string& prefix, PipelineConfig& c) {
   for (const auto& [name, value] : object.items()) {
-    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    std::string key = prefix;
+    if (!key.empty()) key += '.';
+    key += name;
     if (key == "dram.preset") continue;  // read first, by loadPipelineConfig
     if (const Parameter* p = findParameter(key)) {
       p->read(value, c);

@@ -217,8 +217,11 @@ void Stage2::readVolumeFromDelayStream(const Token& begin) {
     std::size_t consumed = 0;
     const auto decoded = decoder_.decodeTriangle(ring_bytes_.data(), ring_bytes_.size(), consumed);
     const golden::ClipTriangle& sent = v.source->triangles[entry.triangle];
-    if (!decoded || consumed != ring_bytes_.size() ||
-        std::memcmp(decoded->v.data(), sent.v.data(), sizeof sent.v) != 0) {
+    // Bit for bit, signed zeros and NaN payloads included: that is what the stream keeps.
+    const bool same = decoded && consumed == ring_bytes_.size() &&
+                      // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+                      std::memcmp(decoded->v.data(), sent.v.data(), sizeof sent.v) == 0;
+    if (!same) {
       SC_REPORT_ERROR(name(),
                       ("triangle " + std::to_string(entry.triangle) + " of volume " +
                        std::to_string(v.prepared.id) + " came back from the delay stream different")

@@ -45,7 +45,7 @@ class WaveTrace : public sc_core::sc_module {
             const std::vector<hw::Pipeline*>& pipelines, std::optional<TimeWindow> window,
             const sc_core::sc_time& sample, std::function<bool()> finished,
             const sc_core::sc_event& done);
-  ~WaveTrace();
+  ~WaveTrace() override;
   WaveTrace(const WaveTrace&) = delete;
   WaveTrace& operator=(const WaveTrace&) = delete;
 
