@@ -59,7 +59,7 @@ std::string_view glbJson(const std::string& bytes, const std::string& path) {
            " is not a multiple of 4");
     }
     if (chunk == 0 && type != kJsonChunk) fail("GLB chunk 0 is not the JSON chunk");
-    if (chunk == 1 && type != kBinChunk) fail("GLB chunk 1 is neither absent nor a BIN chunk");
+    if (chunk == 1 && type != kBinChunk) fail("GLB chunk 1 is not a BIN chunk");
     if (chunk == 0) json = std::string_view(bytes).substr(data, static_cast<std::size_t>(length));
     at = data + static_cast<std::size_t>(length);
   }
