@@ -50,9 +50,8 @@ void addUnits(std::vector<Parameter>& t) {
                      HSVSIM_FIELD(requests_in_flight),
                      "memory requests each unit and each delay-stream port keeps outstanding "
                      "before it waits"));
-  t.push_back(number("frame.tile_size", "pixels", 0, 0, HSVSIM_FIELD(tile_size),
+  t.push_back(choice("frame.tile_size", "pixels", {4, 8, 16, 32}, HSVSIM_FIELD(tile_size),
                      "tile size of every unit and of the golden model it is checked against"));
-  t.back().choices = {4, 8, 16, 32};
   t.push_back(number("setup.cycles_per_triangle", "cycles", 1, 100000,
                      HSVSIM_FIELD(setup_cycles_per_triangle), "per set-up triangle"));
   t.push_back(number("z.pixels_per_clock", "pixels", 1, 4096, HSVSIM_FIELD(z_pixels_per_clock),

@@ -149,7 +149,8 @@ int runTlmCommand(const RunCommandOptions& o) {
     std::cerr << "hsvsim: " << description << ": the stream holds no frame\n";
     return kExitUsage;
   }
-  warnOfDepthBoundsViolations(frames, o.algorithms);
+  // Scenes keep DB's precondition by construction (scene_test); streams may not.
+  if (!o.input.stream.empty()) warnOfDepthBoundsViolations(frames, o.algorithms);
   if (o.has_vcd_frames) {
     // Frame indices as the input numbers them, to positions in the run.
     std::optional<std::size_t> first, last;

@@ -197,7 +197,7 @@ TEST(PipelineConfig, DumpHoldsEveryParameterAndReadsBackToTheSameConfiguration) 
             dumpPipelineConfig(PipelineConfig{}));
 }
 
-TEST(PipelineConfig, EveryParameterIsDeclaredOnceWithUnitOrTypeAndDescription) {
+TEST(PipelineConfig, EveryParameterIsDeclaredOnceWithADescriptionAndAnAllowedDefault) {
   std::set<std::string> keys;
   const PipelineConfig defaults;
   for (const Parameter& p : parameterTable()) {
