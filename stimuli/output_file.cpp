@@ -44,14 +44,13 @@ void OutputFile::write(const void* data, std::size_t bytes) {
 }
 
 void OutputFile::commit() {
+  // The reason of the first step that fails: a full disk shows at the flush.
   const bool flushed = std::fflush(file_) == 0 && !std::ferror(file_);
-  const int error = errno;
+  const std::string flush_reason = flushed ? std::string() : reason();
   const bool closed = std::fclose(file_) == 0;
   file_ = nullptr;
-  if (!flushed || !closed) {
-    errno = flushed ? errno : error;
-    throw std::runtime_error(path_ + ": write failed" + reason());
-  }
+  if (!flushed) throw std::runtime_error(path_ + ": write failed" + flush_reason);
+  if (!closed) throw std::runtime_error(path_ + ": write failed" + reason());
   if (!partial_.empty() && std::rename(partial_.c_str(), path_.c_str()) != 0) {
     throw std::runtime_error(path_ + ": cannot move the output into place" + reason());
   }
