@@ -13,6 +13,7 @@
 #include "tlm/cache.h"
 #include "tlm/dram.h"
 #include "tlm/payload_pool.h"
+#include "tlm/payload_setup.h"
 #include "tlm/router.h"
 
 namespace {
@@ -57,12 +58,8 @@ void run(benchmark::State& state, Initiator& initiator, unsigned bytes) {
   sc_core::sc_time local = sc_core::SC_ZERO_TIME;
   std::uint64_t address = 0;
   for (auto _ : state) {
-    ::tlm::tlm_generic_payload* p = pool.acquire(TrafficClass::Psv, 0);
-    p->set_command(::tlm::TLM_READ_COMMAND);
-    p->set_address(address);
-    p->set_data_ptr(data);
-    p->set_data_length(bytes);
-    p->set_streaming_width(bytes);
+    ::tlm::tlm_generic_payload* p = pool.acquire(TrafficClass::Psv);
+    setUpAccess(*p, false, address, data, bytes);
     initiator.socket->b_transport(*p, local);
     benchmark::DoNotOptimize(p->get_response_status());
     p->release();

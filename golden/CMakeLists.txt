@@ -1,5 +1,6 @@
 add_library(hsvsim_golden
   algorithm.cpp
+  brute_force_tiles.cpp
   clipper.cpp
   counters.cpp
   delay_stream_decoder.cpp

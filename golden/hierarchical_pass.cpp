@@ -4,6 +4,7 @@
 
 #include "golden/stencil_op.h"
 #include "golden/tile_classifier.h"
+#include "golden/tile_stencil_range.h"
 #include "golden/tile_traversal.h"
 
 namespace hsvsim::golden {
@@ -34,8 +35,8 @@ HierarchicalPass::HierarchicalPass(const TileGrid& grid, bool depth_bounds)
 bool HierarchicalPass::boundsReject(const PreparedVolume& volume, const ShadowPassTarget& target,
                                     std::int32_t tile) const {
   if (!depth_bounds_) return false;
-  return target.tile_depth.zmax[tile] < volume.bounds.zmin ||
-         target.tile_depth.zmin[tile] > volume.bounds.zmax;
+  return outsideDepthBounds(volume.bounds, target.tile_depth.zmin[tile],
+                            target.tile_depth.zmax[tile]);
 }
 
 void HierarchicalPass::touch(std::int32_t tile, Counters& counters) {
@@ -108,16 +109,7 @@ void HierarchicalPass::stage1(const PreparedVolume& volume, ShadowPassTarget& ta
   c.psv_reads += psv_reads;
   c.psv_writes += psv_writes;
   for (std::int32_t tile : touched_list_) {
-    const PsvEntry& e = psv_[tile];
-    if (e.boundary) {
-      ++c.tiles_boundary;
-      classes_.boundary[tile] = 1;
-    } else if (e.stencil != kStencilClear) {
-      ++c.tiles_shadow;
-    } else {
-      ++c.tiles_lit;
-    }
-    if (e.stencil != kStencilClear) classes_.lowres_shadow[tile] = 1;
+    recordVolumeTileClass(tile, psv_[tile].boundary, psv_[tile].stencil, c, classes_);
   }
 }
 
@@ -178,10 +170,8 @@ void HierarchicalPass::finishVolume(ShadowPassTarget& target) {
   // Smin / Smax of the tiles rasterized per pixel: the hardware updates them on the fly;
   // they are only read between volumes, so updating them at ESV is equivalent.
   for (std::int32_t tile : dirty_list_) {
-    const PixelRect r = grid_.tileRect(tile % grid_.tilesX(), tile / grid_.tilesX());
-    StencilRange range;
-    for (std::int32_t py = r.y0; py < r.y1; ++py)
-      range.add(target.stencil.row(py) + r.x0, r.x1 - r.x0);
+    const StencilRange range = tileStencilRange(
+        target.stencil, grid_.tileRect(tile % grid_.tilesX(), tile / grid_.tilesX()));
     hstencil_.smin[tile] = range.lo();
     hstencil_.smax[tile] = range.hi();
     dirty_[tile] = 0;

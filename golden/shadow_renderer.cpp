@@ -2,12 +2,11 @@
 
 #include <algorithm>
 
+#include "golden/brute_force_tiles.h"
 #include "golden/delay_stream_encoder.h"
 #include "golden/hierarchical_pass.h"
 #include "golden/shade_span.h"
 #include "golden/stencil_op.h"
-#include "golden/tile_classifier.h"
-#include "golden/tile_traversal.h"
 
 namespace hsvsim::golden {
 namespace {
@@ -16,30 +15,12 @@ namespace {
 // test) cannot reject is rasterized per pixel.
 void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
                             ShadowPassTarget& target) {
-  Counters& c = target.counters;
   const DepthBounds* bounds = depth_bounds ? &volume.bounds : nullptr;
-  const TileGrid& grid = target.grid;
-  TileSelection& selection = target.selection;
   for (const RasterTriangle& t : volume.triangles) {
-    selection.clear();
-    forEachTouchedTile(grid, t, [&](const TouchedTile& touched) {
-      const std::int32_t tile = touched.index;
-      ++c.triangle_tiles_visited;
-      const float zmin = target.tile_depth.zmin[tile], zmax = target.tile_depth.zmax[tile];
-      if (bounds && (zmax < bounds->zmin || zmin > bounds->zmax)) {
-        ++c.triangle_tiles_bounds_rejected;
-        return;
-      }
-      const DepthRelation rel = touched.classify(zmin, zmax);
-      if (zCulled(volume.method, rel)) {
-        ++c.triangle_tiles_zcull;
-        return;
-      }
-      if (touched.coverage != RectCoverage::None) {
-        selection.select(tile % grid.tilesX(), tile / grid.tilesX());
-      }
-    });
-    rasterizeStencil(t, selection, volume.method, target.depth, bounds, target.stencil, c);
+    selectBruteForceTiles(t, volume.method, target.grid, target.tile_depth, bounds,
+                          target.selection, target.counters);
+    rasterizeStencil(t, target.selection, volume.method, target.depth, bounds, target.stencil,
+                     target.counters);
   }
 }
 

@@ -9,19 +9,13 @@
 #include "golden/counters.h"
 #include "golden/frame_context.h"
 #include "golden/stencil_rasterizer.h"
+#include "golden/tile_classification.h"
 
 namespace hsvsim::golden {
 
 struct RenderOptions {
   Algorithm algorithm = Algorithm::BruteForce;
   std::uint32_t tile_size = 8;
-};
-
-// Per-tile record of the hierarchical algorithm, for the paper's Figure 1.
-struct TileClassification {
-  std::vector<std::uint8_t> boundary;       // boundary for at least one volume
-  std::vector<std::uint8_t> per_pixel;      // rasterized per pixel in Stage 2 at least once
-  std::vector<std::uint8_t> lowres_shadow;  // a volume's sample point ended in shadow
 };
 
 struct FrameResult {

@@ -23,6 +23,9 @@ struct StencilBuffer {
     return value[static_cast<std::size_t>(py) * width + static_cast<std::size_t>(px)];
   }
   std::uint8_t* row(std::int32_t py) { return &value[static_cast<std::size_t>(py) * width]; }
+  const std::uint8_t* row(std::int32_t py) const {
+    return &value[static_cast<std::size_t>(py) * width];
+  }
   std::uint32_t width, height;
   std::vector<std::uint8_t> value;  // row 0 at the bottom
 };

@@ -23,6 +23,12 @@ constexpr bool zCulled(StencilMethod m, DepthRelation relation) {
   return relation == (countsWhenBehind(m) ? DepthRelation::InFront : DepthRelation::Behind);
 }
 
+// The depth-bounds test of a tile: its depth range lies wholly outside the volume's
+// bounds, so the volume can shadow none of its pixels (DB, H+DB).
+constexpr bool outsideDepthBounds(const DepthBounds& bounds, float zmin, float zmax) {
+  return zmax < bounds.zmin || zmin > bounds.zmax;
+}
+
 enum class Stage1Outcome : std::uint8_t {
   Boundary,  // the triangle may cut the tile's 3D box (or an open edge crosses it)
   Sample,    // the triangle changes the stencil of the tile's sample point

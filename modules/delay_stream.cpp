@@ -6,8 +6,8 @@ namespace hsvsim::hw {
 DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
                          std::uint32_t requests_in_flight)
     : sc_core::sc_module(name),
-      write_port("write_port", 1, requests_in_flight),
-      read_port("read_port", 2, requests_in_flight),
+      write_port("write_port", requests_in_flight),
+      read_port("read_port", requests_in_flight),
       base_(layout.ringBase()),
       capacity_(layout.ringBytes()),
       changed_("changed") {}

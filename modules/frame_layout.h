@@ -3,7 +3,7 @@
 // tile by tile, each tile's pixels row by row; the PSV buffers entry by entry in 32x32-pixel
 // clear blocks, so that clearing a block is one write; the delay-stream ring. A PSV entry is
 // 2 bytes: a stencil and a flag byte. Per tile, or with the 2x2 shared sample point
-// (modules/shared_sample.h) per group of four tiles, whose flag byte holds each tile's
+// (golden/shared_sample.h) per group of four tiles, whose flag byte holds each tile's
 // boundary and `first` bits.
 
 #include <cstdint>

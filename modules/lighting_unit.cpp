@@ -10,7 +10,7 @@ namespace hsvsim::hw {
 LightingUnit::LightingUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
                            const FrameLayout& layout, golden::Algorithm algorithm,
                            std::function<void(sc_core::sc_time&)> end_of_frame)
-    : Unit(name, config, 5),
+    : Unit(name, config),
       layout_(layout),
       algorithm_(algorithm),
       end_of_frame_(std::move(end_of_frame)),
@@ -47,7 +47,7 @@ void LightingUnit::lightingPass(FrameWork& frame) {
   r.height = frame.frame->height;
   r.stencil = golden::StencilBuffer(r.width, r.height);
   r.shadow_mask.assign(std::size_t{r.width} * r.height, 0);
-  readDepthBuffer(memory, layout_, depth_, depth_scratch_);
+  readDepthBuffer(memory_port, layout_, depth_, depth_scratch_);
   const golden::DepthBuffer& depth = depth_;
   const bool hierarchical = golden::isHierarchical(algorithm_);
   std::uint64_t covered_total = 0;
@@ -67,7 +67,7 @@ void LightingUnit::lightingPass(FrameWork& frame) {
       ++tiles_read_;
     } else {
       // No geometry, no shading: the stencil is read only for the output image.
-      memory.peek(layout_.stencilTile(tile), tile_bytes_.data(), layout_.tilePixels());
+      memory_port.peek(layout_.stencilTile(tile), tile_bytes_.data(), layout_.tilePixels());
     }
     forEachTileRow(grid, tile,
                    [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "tlm/payload_setup.h"
+
 namespace hsvsim::hw {
 namespace {
 
@@ -19,20 +21,14 @@ std::string describe(const tlm::tlm_generic_payload& p) {
 
 }  // namespace
 
-MemoryPort::MemoryPort(const char* name, std::uint32_t requester, std::uint32_t outstanding)
-    : socket(name), requester_(requester), outstanding_(std::max<std::uint32_t>(1, outstanding)) {}
+MemoryPort::MemoryPort(const char* name, std::uint32_t outstanding)
+    : socket(name), outstanding_(std::max<std::uint32_t>(1, outstanding)) {}
 
 sc_core::sc_time MemoryPort::access(bool write, mem::TrafficClass traffic, std::uint64_t address,
                                     unsigned char* data, std::uint32_t length,
                                     const sc_core::sc_time& now) {
-  tlm::tlm_generic_payload* p = pool_.acquire(traffic, requester_);
-  p->set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
-  p->set_address(address);
-  p->set_data_ptr(data);
-  p->set_data_length(length);
-  p->set_streaming_width(length);
-  p->set_byte_enable_ptr(nullptr);
-  p->set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  tlm::tlm_generic_payload* p = pool_.acquire(traffic);
+  mem::setUpAccess(*p, write, address, data, length);
   sc_core::sc_time done = now;
   socket->b_transport(*p, done);
   if (!p->is_response_ok()) {
@@ -76,12 +72,7 @@ sc_core::sc_time MemoryPort::drain(const sc_core::sc_time& now) {
 void MemoryPort::debug(bool write, std::uint64_t address, unsigned char* data,
                        std::uint32_t length) {
   tlm::tlm_generic_payload p;
-  p.set_command(write ? tlm::TLM_WRITE_COMMAND : tlm::TLM_READ_COMMAND);
-  p.set_address(address);
-  p.set_data_ptr(data);
-  p.set_data_length(length);
-  p.set_streaming_width(length);
-  p.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  mem::setUpAccess(p, write, address, data, length);
   const unsigned int n = socket->transport_dbg(p);
   if (n != length || !p.is_response_ok()) {
     SC_REPORT_ERROR(socket.name(), ("debug " + describe(p)).c_str());

@@ -19,7 +19,7 @@ namespace hsvsim::hw {
 
 class MemoryPort {
  public:
-  MemoryPort(const char* name, std::uint32_t requester, std::uint32_t outstanding);
+  MemoryPort(const char* name, std::uint32_t outstanding);
 
   tlm_utils::simple_initiator_socket<MemoryPort> socket;
 
@@ -43,7 +43,7 @@ class MemoryPort {
                           unsigned char* data, std::uint32_t length, const sc_core::sc_time& now);
   void debug(bool write, std::uint64_t address, unsigned char* data, std::uint32_t length);
 
-  std::uint32_t requester_, outstanding_;
+  std::uint32_t outstanding_;
   std::deque<sc_core::sc_time> in_flight_;  // absolute completion times, in issue order
   mem::PayloadPool pool_;
   std::uint64_t transactions_ = 0;

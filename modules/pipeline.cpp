@@ -67,11 +67,11 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
   lighting_.done(done);
 
   mem::Router& bus = memory_.interconnect();
-  z_.memory.socket.bind(bus.target_socket);
-  setup_.memory.socket.bind(bus.target_socket);
-  if (stage1_) stage1_->memory.socket.bind(bus.target_socket);
-  stage2_.memory.socket.bind(bus.target_socket);
-  lighting_.memory.socket.bind(bus.target_socket);
+  z_.memory_port.socket.bind(bus.target_socket);
+  setup_.memory_port.socket.bind(bus.target_socket);
+  if (stage1_) stage1_->memory_port.socket.bind(bus.target_socket);
+  stage2_.memory_port.socket.bind(bus.target_socket);
+  lighting_.memory_port.socket.bind(bus.target_socket);
   if (stream_) {
     stream_->write_port.socket.bind(bus.target_socket);
     stream_->read_port.socket.bind(bus.target_socket);

@@ -7,7 +7,7 @@
 namespace hsvsim::hw {
 
 SetupUnit::SetupUnit(const sc_core::sc_module_name& name, const PipelineConfig& config)
-    : Unit(name, config, 0) {
+    : Unit(name, config) {
   SC_HAS_PROCESS(SetupUnit);
   SC_THREAD(run);
 }

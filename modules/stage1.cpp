@@ -9,7 +9,7 @@ namespace hsvsim::hw {
 
 Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config,
                const FrameLayout& layout, bool depth_bounds, PsvPool& pool, DelayStream& stream)
-    : Unit(name, config, 3),
+    : Unit(name, config),
       layout_(layout),
       depth_bounds_(depth_bounds),
       shared_(layout.sharedSample()),
@@ -23,9 +23,11 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
       stream_(stream),
       clear_bits_(layout.clearBlocks(), 0),
       cleared_block_(layout.psvBlockBytes(), 0),
-      instrumentation_line_(config.psvLineBytes(),
-                            [this](bool, std::uint64_t address, std::uint8_t* data,
-                                   std::uint32_t length) { memory.peek(address, data, length); }),
+      instrumentation_line_(
+          config.psvLineBytes(),
+          [this](bool, std::uint64_t address, std::uint8_t* data, std::uint32_t length) {
+            memory_port.peek(address, data, length);
+          }),
       touched_(layout.grid().tileCount(), 0) {
   // Every entry of a cleared block: stencil clear, not boundary, `first` set.
   for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {
@@ -112,117 +114,118 @@ void Stage1::classifyTriangle(const Token& t) {
   FrameWork& frame = *t.frame;
   VolumeWork& v = *t.volume;
   const golden::PreparedVolume& pv = v.prepared;
-  golden::Counters& c = frame.counters;
-  const float* zmin = frame.tile_depth.zmin.data();
-  const float* zmax = frame.tile_depth.zmax.data();
-  const golden::DepthRelation counted = golden::countedRelation(pv.method);
   RingEntry entry;
   entry.volume = t.volume;
   entry.triangle = t.triangle;
   std::uint64_t pairs = 0;
   for (std::uint32_t piece = pv.piece_begin[t.triangle]; piece < pv.piece_begin[t.triangle + 1];
        ++piece) {
-    const golden::RasterTriangle& tri = pv.triangles[piece];
-    const std::int8_t delta = golden::sampleDelta(tri, pv.method);
-    // The low-resolution rasterizer walks the triangle's tiles in the PSV layout's order,
-    // so that the pairs of one PSV line follow each other: the traversal's tiles (row
-    // spans) are collected, with their depth relation, and sorted by entry address.
-    pending_.clear();
-    order_.clear();
-    std::uint64_t rejected_early = 0;
-    auto collect = [&](const golden::TouchedTile& touched) {
-      const std::int32_t tile = touched.index;
-      ++pairs;
-      const bool rejected =
-          depth_bounds_ && (zmax[tile] < pv.bounds.zmin || zmin[tile] > pv.bounds.zmax);
-      // With a shared sample, the group's first tile counts at the shared corner for all
-      // four, whether or not its own pair is rejected by the depth bounds.
-      if (rejected && !(shared_ && layout_.groupPosition(tile) == 0)) {
-        ++rejected_early;
-        return;
-      }
-      // Sorted below as keys: the entry's offset in its buffer, then the pair's index,
-      // which is the tile order (the traversal runs row by row), for the tiles of a 2x2
-      // group that share an entry with the shared sample.
-      order_.push_back(std::uint64_t{layout_.psvEntryOffset(tile)} << 32 | pending_.size());
-      pending_.push_back(
-          {tile, touched.rect, touched.coverage,
-           rejected ? golden::DepthRelation::Straddles : touched.classify(zmin[tile], zmax[tile]),
-           rejected});
-    };
-    if (shared_) {
-      golden::forEachTouchedTile<golden::TileRect::GrownToGroupCorner>(frame.grid, tri, collect);
-    } else {
-      golden::forEachTouchedTile(frame.grid, tri, collect);
-    }
-    c.triangle_tiles_bounds_rejected += rejected_early;
-    std::sort(order_.begin(), order_.end());
+    pairs += collectPairs(frame, pv, pv.triangles[piece]);
     entry.visits.reserve(entry.visits.size() + pending_.size());
-    const std::uint64_t buffer = layout_.psvBuffer(v.psv_buffer);
     for (const std::uint64_t key : order_) {
-      const PendingPair& pair = pending_[key & 0xFFFFFFFFu];
-      const std::int32_t tile = pair.tile;
-      const std::int32_t group = shared_ ? groups_.groupOf(tile) : 0;
-      const bool counts_group = shared_ && layout_.groupPosition(tile) == 0;
-      markTileAndClearBlock(tile, v.psv_buffer, !pair.rejected, c);
-      std::uint8_t* e = psv_line_.entry(buffer + (key >> 32));
-      bool changed = false;
-      bool corner_covered = false, corner_counted = false;
-      if (shared_ && groups_.complete(group)) {
-        corner_covered = tri.coversPoint(groups_.sampleX(group), groups_.sampleY(group));
-        if (corner_covered) {
-          const std::int32_t cx = groups_.cornerPixelX(group), cy = groups_.cornerPixelY(group);
-          corner_counted =
-              golden::classifyDepth(golden::depthRowBound(tri, cy - 1, cy), cx - 1, cx,
-                                    groups_.zmin(group), groups_.zmax(group)) == counted;
-        }
-        if (counts_group && corner_counted) {
-          e[0] = static_cast<std::uint8_t>(e[0] + delta);
-          changed = true;
-        }
-      }
-      if (pair.rejected) {
-        ++c.triangle_tiles_bounds_rejected;
-        if (changed) psv_line_.markChanged();
-        continue;
-      }
-      ++c.psv_reads;
-      const golden::DepthRelation rel = pair.relation;
-      entry.visits.push_back({piece, tile, pair.coverage, rel});
-      bool boundary;
-      if (shared_) {
-        boundary =
-            !groups_.complete(group) || rel == golden::DepthRelation::Straddles ||
-            (rel == counted && tri.has_open_edge && golden::openEdgeMayCrossRect(tri, pair.rect)) ||
-            (corner_covered && (rel == counted) != corner_counted);
-      } else {
-        const golden::Stage1Outcome outcome = golden::stage1Outcome(tri, pair.rect, pv.method, rel);
-        boundary = outcome == golden::Stage1Outcome::Boundary;
-        if (outcome == golden::Stage1Outcome::Sample) {
-          e[0] = static_cast<std::uint8_t>(e[0] + delta);
-          changed = true;
-        }
-      }
-      const std::uint8_t bit = layout_.boundaryBit(tile);
-      if (boundary && !(e[1] & bit)) {
-        e[1] = static_cast<std::uint8_t>(e[1] | bit);
-        changed = true;
-      }
-      if (changed) {
-        psv_line_.markChanged();
-        ++c.psv_writes;
-      }
+      classifyPair(frame, v, piece, pending_[key & 0xFFFFFFFFu],
+                   static_cast<std::uint32_t>(key >> 32), entry);
     }
   }
   psv_line_.flush();
-  c.triangle_tiles_visited += pairs;
+  frame.counters.triangle_tiles_visited += pairs;
   pairs_ += pairs;
   spendThroughput(pairs, config_.stage1_tiles_per_clock);
   bytes_.clear();
   encoder_.encodeTriangle(v.source->triangles[t.triangle], &bytes_);
-  c.delay_stream_bytes_written += bytes_.size();
+  frame.counters.delay_stream_bytes_written += bytes_.size();
   activity_.addWork();
   pushToStream(std::move(entry), bytes_);
+}
+
+std::uint64_t Stage1::collectPairs(FrameWork& frame, const golden::PreparedVolume& pv,
+                                   const golden::RasterTriangle& tri) {
+  const float* zmin = frame.tile_depth.zmin.data();
+  const float* zmax = frame.tile_depth.zmax.data();
+  // The low-resolution rasterizer walks the triangle's tiles in the PSV layout's order, so
+  // that the pairs of one PSV line follow each other: the traversal's tiles (row spans) are
+  // collected, with their depth relation, and sorted by entry address.
+  pending_.clear();
+  order_.clear();
+  std::uint64_t pairs = 0, rejected_early = 0;
+  auto collect = [&](const golden::TouchedTile& touched) {
+    const std::int32_t tile = touched.index;
+    ++pairs;
+    const bool rejected =
+        depth_bounds_ && golden::outsideDepthBounds(pv.bounds, zmin[tile], zmax[tile]);
+    // With a shared sample, the group's first tile counts at the shared corner for all
+    // four, whether or not its own pair is rejected by the depth bounds.
+    if (rejected && !(shared_ && layout_.groupPosition(tile) == 0)) {
+      ++rejected_early;
+      return;
+    }
+    // Sorted below as keys: the entry's offset in its buffer, then the pair's index, which
+    // is the tile order (the traversal runs row by row), for the tiles of a 2x2 group that
+    // share an entry with the shared sample.
+    order_.push_back(std::uint64_t{layout_.psvEntryOffset(tile)} << 32 | pending_.size());
+    pending_.push_back(
+        {tile, touched.rect, touched.coverage,
+         rejected ? golden::DepthRelation::Straddles : touched.classify(zmin[tile], zmax[tile]),
+         rejected});
+  };
+  if (shared_) {
+    golden::forEachTouchedTile<golden::TileRect::GrownToGroupCorner>(frame.grid, tri, collect);
+  } else {
+    golden::forEachTouchedTile(frame.grid, tri, collect);
+  }
+  frame.counters.triangle_tiles_bounds_rejected += rejected_early;
+  std::sort(order_.begin(), order_.end());
+  return pairs;
+}
+
+void Stage1::classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t piece,
+                          const PendingPair& pair, std::uint32_t entry_offset, RingEntry& entry) {
+  const golden::PreparedVolume& pv = v.prepared;
+  const golden::RasterTriangle& tri = pv.triangles[piece];
+  golden::Counters& c = frame.counters;
+  const std::int32_t tile = pair.tile;
+  markTileAndClearBlock(tile, v.psv_buffer, !pair.rejected, c);
+  std::uint8_t* e = psv_line_.entry(layout_.psvBuffer(v.psv_buffer) + entry_offset);
+  const auto addSample = [&] {
+    e[0] = static_cast<std::uint8_t>(e[0] + golden::sampleDelta(tri, pv.method));
+  };
+  bool changed = false, boundary = false;
+  if (shared_) {
+    const std::int32_t group = groups_.groupOf(tile);
+    const golden::SharedCorner corner = golden::testSharedCorner(tri, pv.method, groups_, group);
+    if (corner.counted && layout_.groupPosition(tile) == 0) {
+      addSample();
+      changed = true;
+    }
+    boundary = golden::sharedSampleBoundary(tri, pair.rect, pv.method, pair.relation,
+                                            groups_.complete(group), corner);
+  } else {
+    const golden::Stage1Outcome outcome =
+        golden::stage1Outcome(tri, pair.rect, pv.method, pair.relation);
+    boundary = outcome == golden::Stage1Outcome::Boundary;
+    if (outcome == golden::Stage1Outcome::Sample) {
+      addSample();
+      changed = true;
+    }
+  }
+  if (pair.rejected) {
+    // Only the shared corner's count reaches here (collectPairs): the pair itself is not
+    // classified.
+    ++c.triangle_tiles_bounds_rejected;
+    if (changed) psv_line_.markChanged();
+    return;
+  }
+  ++c.psv_reads;
+  entry.visits.push_back({piece, tile, pair.coverage, pair.relation});
+  const std::uint8_t bit = layout_.boundaryBit(tile);
+  if (boundary && !(e[1] & bit)) {
+    e[1] = static_cast<std::uint8_t>(e[1] | bit);
+    changed = true;
+  }
+  if (changed) {
+    psv_line_.markChanged();
+    ++c.psv_writes;
+  }
 }
 
 void Stage1::endVolume(const Token& t) {
@@ -233,18 +236,18 @@ void Stage1::endVolume(const Token& t) {
   for (std::int32_t tile : touched_list_) {
     const std::uint8_t* e =
         instrumentation_line_.entry(layout_.psvEntry(t.volume->psv_buffer, tile));
-    if (e[1] & layout_.boundaryBit(tile)) {
-      ++c.tiles_boundary;
-      ++tiles_boundary_;
-      frame.result.tiles.boundary[tile] = 1;
-    } else if (e[0] != golden::kStencilClear) {
-      ++c.tiles_shadow;
-      ++tiles_shadow_;
-    } else {
-      ++c.tiles_lit;
-      ++tiles_lit_;
+    switch (golden::recordVolumeTileClass(tile, (e[1] & layout_.boundaryBit(tile)) != 0, e[0], c,
+                                          frame.result.tiles)) {
+      case golden::VolumeTileClass::Boundary:
+        ++tiles_boundary_;
+        break;
+      case golden::VolumeTileClass::Shadow:
+        ++tiles_shadow_;
+        break;
+      case golden::VolumeTileClass::Lit:
+        ++tiles_lit_;
+        break;
     }
-    if (e[0] != golden::kStencilClear) frame.result.tiles.lowres_shadow[tile] = 1;
     touched_[tile] = 0;
   }
   touched_list_.clear();

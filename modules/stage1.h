@@ -6,17 +6,17 @@
 // stencil); a 32x32-pixel block of entries is cleared on its first touch in a volume (clear
 // bits on chip). Each triangle then goes into the delay stream; BSV and ESV go to Stage 2
 // directly. With the 2x2 shared sample point (stage1.shared_sample) four tiles share one
-// entry and one sample point (modules/shared_sample.h).
+// entry and one sample point (golden/shared_sample.h).
 
 #include <systemc>
 
 #include "golden/delay_stream_encoder.h"
+#include "golden/shared_sample.h"
 #include "modules/delay_stream.h"
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
 #include "modules/psv_line_buffer.h"
 #include "modules/psv_pool.h"
-#include "modules/shared_sample.h"
 #include "modules/unit.h"
 
 namespace hsvsim::hw {
@@ -38,9 +38,26 @@ class Stage1 : public Unit {
   const std::uint64_t& tilesShadow() const { return tiles_shadow_; }
 
  private:
+  // One (triangle, tile) pair between the traversal and its PSV update.
+  struct PendingPair {
+    std::int32_t tile;
+    golden::PixelRect rect;
+    golden::RectCoverage coverage;
+    golden::DepthRelation relation;  // of the triangle to the tile's depth range
+    bool rejected;                   // by the depth bounds
+  };
+
   void run();
   void beginVolume(const Token& t);
   void classifyTriangle(const Token& t);
+  // The low-resolution traversal of one set-up triangle: fills pending_ and order_ (the
+  // pairs in PSV layout order); returns the pairs visited.
+  std::uint64_t collectPairs(FrameWork& frame, const golden::PreparedVolume& pv,
+                             const golden::RasterTriangle& tri);
+  // The tile classifier on one pair: updates the tile's PSV entry and records the visit
+  // for Stage 2 in `entry`.
+  void classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t piece,
+                    const PendingPair& pair, std::uint32_t entry_offset, RingEntry& entry);
   void endVolume(const Token& t);
   // Marks the tile as touched by the volume when `classified` (not rejected by the depth
   // bounds), and issues the timed clear of its clear block on the block's first touch.
@@ -50,8 +67,8 @@ class Stage1 : public Unit {
 
   const FrameLayout& layout_;
   bool depth_bounds_;
-  bool shared_;                // the 2x2 shared sample point
-  SharedSampleGroups groups_;  // its groups' depth ranges, on chip
+  bool shared_;                        // the 2x2 shared sample point
+  golden::SharedSampleGroups groups_;  // its groups' depth ranges, on chip
   PsvLineBuffer psv_line_;
   PsvPool& pool_;
   DelayStream& stream_;
@@ -63,14 +80,6 @@ class Stage1 : public Unit {
   std::vector<std::uint8_t> touched_;        // tiles the current volume touched (instrumentation)
   std::vector<std::int32_t> touched_list_;
   std::vector<std::uint8_t> bytes_;
-  // One (triangle, tile) pair between the traversal and its PSV update.
-  struct PendingPair {
-    std::int32_t tile;
-    golden::PixelRect rect;
-    golden::RectCoverage coverage;
-    golden::DepthRelation relation;  // of the triangle to the tile's depth range
-    bool rejected;                   // by the depth bounds
-  };
   std::vector<PendingPair> pending_;
   std::vector<std::uint64_t> order_;  // pending_ in PSV layout order, as sort keys
   std::uint64_t pairs_ = 0, psv_stall_volumes_ = 0, stream_waits_ = 0;

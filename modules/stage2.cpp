@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cstring>
 
+#include "golden/brute_force_tiles.h"
 #include "golden/stencil_op.h"
 #include "golden/tile_classifier.h"
+#include "golden/tile_stencil_range.h"
 #include "golden/tile_traversal.h"
 #include "modules/depth_snapshot.h"
 
@@ -13,7 +15,7 @@ namespace hsvsim::hw {
 Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config,
                const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
                DelayStream* stream)
-    : Unit(name, config, 4),
+    : Unit(name, config),
       layout_(layout),
       algorithm_(algorithm),
       pool_(pool),
@@ -68,8 +70,9 @@ void Stage2::run() {
 void Stage2::beginFrame() {
   // Fast stencil clear (no memory traffic, as the clear bits of real stencil buffers).
   clear_.assign(layout_.stencilBytes(), golden::kStencilClear);
-  memory.poke(layout_.stencilRegion(), clear_.data(), static_cast<std::uint32_t>(clear_.size()));
-  readDepthBuffer(memory, layout_, depth_, depth_scratch_);
+  memory_port.poke(layout_.stencilRegion(), clear_.data(),
+                   static_cast<std::uint32_t>(clear_.size()));
+  readDepthBuffer(memory_port, layout_, depth_, depth_scratch_);
   decoder_.reset();
 }
 
@@ -119,18 +122,16 @@ void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t
     if (std::memcmp(tile_bytes_.data(), &staged_[at], tile_pixels) != 0) {
       write(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(), tile_pixels);
       ++tiles_written_;
-      if (golden::isHierarchical(algorithm_)) updateMinMax(frame, tile, tile_bytes_.data());
+      if (golden::isHierarchical(algorithm_)) updateMinMax(frame, tile);
     }
     at += tile_pixels;
   });
 }
 
-void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile, const std::uint8_t* values) {
-  golden::StencilRange range;
-  forEachTileRow(layout_.grid(), tile,
-                 [&](std::int32_t, std::int32_t, std::int32_t offset, std::int32_t count) {
-                   range.add(values + offset, count);
-                 });
+void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile) {
+  const golden::TileGrid& grid = layout_.grid();
+  const golden::StencilRange range =
+      golden::tileStencilRange(stencil_, grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX()));
   std::uint8_t lo = range.lo(), hi = range.hi();
   if (config_.smin_smax_bits == 1) {
     lo = lo != 0;
@@ -149,33 +150,14 @@ void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t ste
 void Stage2::rasterizeWithoutStage1(const Token& t) {
   FrameWork& frame = *t.frame;
   const golden::PreparedVolume& pv = t.volume->prepared;
-  golden::Counters& c = frame.counters;
-  const bool bounds = golden::usesDepthBounds(algorithm_);
-  std::uint64_t pairs = 0;
+  const golden::DepthBounds* bounds = golden::usesDepthBounds(algorithm_) ? &pv.bounds : nullptr;
   for (std::uint32_t piece = pv.piece_begin[t.triangle]; piece < pv.piece_begin[t.triangle + 1];
        ++piece) {
     const golden::RasterTriangle& tri = pv.triangles[piece];
-    selection_.clear();
-    golden::forEachTouchedTile(frame.grid, tri, [&](const golden::TouchedTile& touched) {
-      const std::int32_t tile = touched.index;
-      ++c.triangle_tiles_visited;
-      ++pairs;
-      const float zmin = frame.tile_depth.zmin[tile], zmax = frame.tile_depth.zmax[tile];
-      if (bounds && (zmax < pv.bounds.zmin || zmin > pv.bounds.zmax)) {
-        ++c.triangle_tiles_bounds_rejected;
-        return;
-      }
-      if (golden::zCulled(pv.method, touched.classify(zmin, zmax))) {
-        ++c.triangle_tiles_zcull;
-        return;
-      }
-      if (touched.coverage != golden::RectCoverage::None) {
-        selection_.select(tile % frame.grid.tilesX(), tile / frame.grid.tilesX());
-      }
-    });
+    const std::uint64_t pairs = golden::selectBruteForceTiles(
+        tri, pv.method, frame.grid, frame.tile_depth, bounds, selection_, frame.counters);
     spendThroughput(pairs, config_.stage2_tiles_per_clock);
     pairs_ += pairs;
-    pairs = 0;
     rasterizeSelected(frame, tri, pv);
   }
   activity_.addWork();

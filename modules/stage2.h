@@ -52,7 +52,8 @@ class Stage2 : public Unit {
   void endVolume(const Token& t);
   // Sets a tile's Smin / Smax to one value (in the configured encoding) and its FS bit.
   void assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t stencil);
-  void updateMinMax(FrameWork& frame, std::int32_t tile, const std::uint8_t* values);
+  // Smin / Smax of a tile from its staged stencil values, after per-pixel work.
+  void updateMinMax(FrameWork& frame, std::int32_t tile);
   // The per-pixel work of one triangle over the selected tiles.
   void rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t,
                          const golden::PreparedVolume& volume);

@@ -2,10 +2,9 @@
 
 namespace hsvsim::hw {
 
-Unit::Unit(const sc_core::sc_module_name& name, const PipelineConfig& config,
-           std::uint32_t requester)
+Unit::Unit(const sc_core::sc_module_name& name, const PipelineConfig& config)
     : sc_core::sc_module(name),
-      memory("memory", requester, config.requests_in_flight),
+      memory_port("memory", config.requests_in_flight),
       config_(config),
       activity_(this->name()),
       period_(1.0e6 / config.clock_mhz, sc_core::SC_PS) {
@@ -22,7 +21,7 @@ void Unit::spend(std::uint64_t cycles) {
 void Unit::read(mem::TrafficClass traffic, std::uint64_t address, void* data,
                 std::uint32_t length) {
   const sc_core::sc_time before = qk_.get_local_time();
-  const sc_core::sc_time after = memory.read(traffic, address, data, length, before);
+  const sc_core::sc_time after = memory_port.read(traffic, address, data, length, before);
   qk_.set(after);
   activity_.addBusy(sc_core::SC_ZERO_TIME, after - before);
 }
@@ -30,7 +29,7 @@ void Unit::read(mem::TrafficClass traffic, std::uint64_t address, void* data,
 void Unit::write(mem::TrafficClass traffic, std::uint64_t address, const void* data,
                  std::uint32_t length) {
   const sc_core::sc_time before = qk_.get_local_time();
-  const sc_core::sc_time after = memory.write(traffic, address, data, length, before);
+  const sc_core::sc_time after = memory_port.write(traffic, address, data, length, before);
   qk_.set(after);
   activity_.addBusy(sc_core::SC_ZERO_TIME, after - before);
 }
@@ -44,7 +43,7 @@ void Unit::waitForMemoryUntil(const sc_core::sc_time& offset) {
 
 void Unit::drainMemory() {
   const sc_core::sc_time before = qk_.get_local_time();
-  const sc_core::sc_time after = memory.drain(before);
+  const sc_core::sc_time after = memory_port.drain(before);
   qk_.set(after);
   activity_.addBusy(sc_core::SC_ZERO_TIME, after - before);
 }
@@ -62,7 +61,7 @@ std::vector<mem::Statistic> Unit::statistics() const {
       {"items", "count", "work items (triangles, tiles or frames, per unit) processed",
        static_cast<double>(activity_.items())},
       {"memory_transactions", "count", "timed transactions issued to the memory system",
-       static_cast<double>(memory.transactions())},
+       static_cast<double>(memory_port.transactions())},
   };
 }
 

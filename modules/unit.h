@@ -34,7 +34,7 @@ inline std::string channelName(const sc_core::sc_port_base& port) {
 
 class Unit : public sc_core::sc_module, public mem::StatisticsSource {
  public:
-  MemoryPort memory;
+  MemoryPort memory_port;
 
   std::vector<mem::Statistic> statistics() const override;
   const UnitActivity& activity() const { return activity_; }
@@ -42,7 +42,7 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   sc_core::sc_time localTime() const { return sc_core::sc_time_stamp() + qk_.get_local_time(); }
 
  protected:
-  Unit(const sc_core::sc_module_name& name, const PipelineConfig& config, std::uint32_t requester);
+  Unit(const sc_core::sc_module_name& name, const PipelineConfig& config);
 
   // Busy for a number of clock cycles.
   void spend(std::uint64_t cycles);

@@ -6,7 +6,7 @@ namespace hsvsim::hw {
 
 ZUnit::ZUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
              const FrameLayout& layout)
-    : Unit(name, config, 0),
+    : Unit(name, config),
       layout_(layout),
       compressed_tile_bytes_(compressedDepthTileBytes(layout.tilePixels(), config.z_compression)) {
   SC_HAS_PROCESS(ZUnit);
@@ -47,8 +47,8 @@ void ZUnit::depthPrepass(FrameWork& work) {
                                  sizeof(float) * static_cast<std::size_t>(count));
                    });
   }
-  memory.poke(layout_.depthRegion(), tiled_.data(),
-              static_cast<std::uint32_t>(tiled_.size() * sizeof(float)));
+  memory_port.poke(layout_.depthRegion(), tiled_.data(),
+                   static_cast<std::uint32_t>(tiled_.size() * sizeof(float)));
   for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {
     write(mem::TrafficClass::DepthPrepass, layout_.depthTile(tile),
           &tiled_[std::size_t{layout_.tilePixels()} * tile], compressed_tile_bytes_);

@@ -36,6 +36,7 @@ target_include_directories(hsvsim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR
 hsvsim_add_test(rasterization_test SOURCES golden/rasterization_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(clipping_test SOURCES golden/clipping_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(tile_tests_test SOURCES golden/tile_tests_test.cpp LIBS hsvsim_golden)
+hsvsim_add_test(shared_sample_test SOURCES golden/shared_sample_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(mask_comparison_test SOURCES golden/mask_comparison_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(depth_bounds_precondition_test SOURCES golden/depth_bounds_precondition_test.cpp
   LIBS hsvsim_golden)

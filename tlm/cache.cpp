@@ -4,7 +4,9 @@
 #include <cstring>
 
 #include "tlm/payload_checks.h"
+#include "tlm/payload_setup.h"
 #include "tlm/traffic_extension.h"
+#include "tlm/traffic_statistics.h"
 
 namespace hsvsim::mem {
 
@@ -38,12 +40,8 @@ sc_core::sc_time Cache::cyclesToTime(std::uint64_t cycles) const {
 bool Cache::memoryTransfer(bool write, std::uint64_t address, unsigned char* data,
                            std::uint32_t length, TrafficClass traffic, sc_core::sc_time& delay,
                            ::tlm::tlm_response_status& status) {
-  ::tlm::tlm_generic_payload* p = pool_.acquire(traffic, 0);
-  p->set_command(write ? ::tlm::TLM_WRITE_COMMAND : ::tlm::TLM_READ_COMMAND);
-  p->set_address(address);
-  p->set_data_ptr(data);
-  p->set_data_length(length);
-  p->set_streaming_width(length);
+  ::tlm::tlm_generic_payload* p = pool_.acquire(traffic);
+  setUpAccess(*p, write, address, data, length);
   initiator_socket->b_transport(*p, delay);
   status = p->get_response_status();
   p->release();
@@ -212,13 +210,8 @@ void Cache::flush(sc_core::sc_time& delay) {
 
 std::vector<Statistic> Cache::statistics() const {
   std::vector<Statistic> out;
-  for (std::size_t c = 0; c < kTrafficClassCount; ++c) {
-    const std::string cls(trafficClassName(static_cast<TrafficClass>(c)));
-    out.push_back({"bytes_read." + cls, "bytes", "bytes the units read for " + cls + " traffic",
-                   static_cast<double>(stats_.bytes_read[c])});
-    out.push_back({"bytes_written." + cls, "bytes", "bytes the units wrote for " + cls + " traffic",
-                   static_cast<double>(stats_.bytes_written[c])});
-  }
+  appendTrafficBytes(out, stats_.bytes_read, stats_.bytes_written, "bytes the units read",
+                     "bytes the units wrote");
   auto add = [&](const char* name, const char* unit, const char* what, std::uint64_t v) {
     out.push_back({name, unit, what, static_cast<double>(v)});
   };

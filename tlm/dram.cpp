@@ -4,6 +4,7 @@
 
 #include "tlm/payload_checks.h"
 #include "tlm/traffic_extension.h"
+#include "tlm/traffic_statistics.h"
 
 namespace hsvsim::mem {
 
@@ -89,15 +90,9 @@ bool Dram::get_direct_mem_ptr(::tlm::tlm_generic_payload& p, ::tlm::tlm_dmi& dmi
 
 std::vector<Statistic> Dram::statistics() const {
   std::vector<Statistic> out;
+  appendTrafficBytes(out, bytes_read_, bytes_written_, "bytes read", "bytes written");
   std::uint64_t total = 0;
-  for (std::size_t c = 0; c < kTrafficClassCount; ++c) {
-    const std::string cls(trafficClassName(static_cast<TrafficClass>(c)));
-    out.push_back({"bytes_read." + cls, "bytes", "bytes read for " + cls + " traffic",
-                   static_cast<double>(bytes_read_[c])});
-    out.push_back({"bytes_written." + cls, "bytes", "bytes written for " + cls + " traffic",
-                   static_cast<double>(bytes_written_[c])});
-    total += bytes_read_[c] + bytes_written_[c];
-  }
+  for (std::size_t c = 0; c < kTrafficClassCount; ++c) total += bytes_read_[c] + bytes_written_[c];
   const DramChannelStats t = timing_.totals();
   out.push_back(
       {"row_hits", "bursts", "bursts served from an open row", static_cast<double>(t.row_hits)});

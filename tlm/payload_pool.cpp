@@ -10,7 +10,7 @@ PayloadPool::~PayloadPool() {
   }
 }
 
-::tlm::tlm_generic_payload* PayloadPool::acquire(TrafficClass traffic, std::uint32_t requester) {
+::tlm::tlm_generic_payload* PayloadPool::acquire(TrafficClass traffic) {
   ::tlm::tlm_generic_payload* p;
   if (free_.empty()) {
     p = new ::tlm::tlm_generic_payload(this);
@@ -20,9 +20,7 @@ PayloadPool::~PayloadPool() {
     p = free_.back();
     free_.pop_back();
   }
-  TrafficExtension* e = p->get_extension<TrafficExtension>();
-  e->traffic_class = traffic;
-  e->requester_id = requester;
+  p->get_extension<TrafficExtension>()->traffic_class = traffic;
   p->set_response_status(::tlm::TLM_INCOMPLETE_RESPONSE);
   p->set_byte_enable_ptr(nullptr);
   p->set_byte_enable_length(0);

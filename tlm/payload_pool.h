@@ -17,8 +17,8 @@ class PayloadPool : public ::tlm::tlm_mm_interface {
   PayloadPool& operator=(const PayloadPool&) = delete;
   ~PayloadPool() override;
 
-  // A payload with reference count 1 and a traffic extension set to (traffic, requester).
-  ::tlm::tlm_generic_payload* acquire(TrafficClass traffic, std::uint32_t requester);
+  // A payload with reference count 1 and a traffic extension set to `traffic`.
+  ::tlm::tlm_generic_payload* acquire(TrafficClass traffic);
   void free(::tlm::tlm_generic_payload* payload) override;
 
   std::size_t allocated() const { return all_.size(); }

@@ -1,5 +1,5 @@
 #pragma once
-// TLM-2.0 payload extension naming a transaction's traffic class and requester.
+// TLM-2.0 payload extension naming a transaction's traffic class.
 
 #include <cstdint>
 
@@ -12,8 +12,7 @@ namespace hsvsim::mem {
 class TrafficExtension : public ::tlm::tlm_extension<TrafficExtension> {
  public:
   TrafficExtension() = default;
-  TrafficExtension(TrafficClass traffic, std::uint32_t requester)
-      : traffic_class(traffic), requester_id(requester) {}
+  explicit TrafficExtension(TrafficClass traffic) : traffic_class(traffic) {}
 
   ::tlm::tlm_extension_base* clone() const override { return new TrafficExtension(*this); }
   void copy_from(const ::tlm::tlm_extension_base& other) override {
@@ -21,7 +20,6 @@ class TrafficExtension : public ::tlm::tlm_extension<TrafficExtension> {
   }
 
   TrafficClass traffic_class = TrafficClass::Other;
-  std::uint32_t requester_id = 0;
 };
 
 // The class of a payload: its extension's, or Other without one.

@@ -31,7 +31,7 @@ void checkLighting(golden::Algorithm algorithm) {
                         [&](sc_core::sc_time& d) { bench.memory.flushCaches(d); });
   lighting.input(bench.to_unit);
   lighting.done(bench.done);
-  lighting.memory.socket.bind(bench.memory.interconnect().target_socket);
+  lighting.memory_port.socket.bind(bench.memory.interconnect().target_socket);
   sc_core::sc_spawn([&] { bench.collect(); });
 
   // The shadow pass's end state, from the golden passes.

@@ -19,7 +19,7 @@ TEST(SetupUnit, EmitsEachVolumeSetUpAsGoldenDoes) {
   SetupUnit setup("setup", bench.config);
   setup.input(bench.to_unit);
   setup.output(bench.from_unit);
-  setup.memory.socket.bind(bench.memory.interconnect().target_socket);
+  setup.memory_port.socket.bind(bench.memory.interconnect().target_socket);
   auto work = std::make_shared<FrameWork>(frame, 8);
   bench.script.push_back(Token{TokenKind::FrameBegin, work, nullptr, 0});
   std::vector<std::shared_ptr<VolumeWork>> volumes;

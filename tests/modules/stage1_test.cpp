@@ -26,7 +26,7 @@ void checkStage1(bool depth_bounds) {
   Stage1 stage1("stage1", bench.config, bench.layout, depth_bounds, pool, stream);
   stage1.input(bench.to_unit);
   stage1.markers(bench.from_unit);
-  for (MemoryPort* p : {&stage1.memory, &stream.write_port, &stream.read_port}) {
+  for (MemoryPort* p : {&stage1.memory_port, &stream.write_port, &stream.read_port}) {
     p->socket.bind(bench.memory.interconnect().target_socket);
   }
   auto work = std::make_shared<FrameWork>(frame, config.tile_size);

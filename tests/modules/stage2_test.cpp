@@ -21,7 +21,7 @@ void checkStage2(golden::Algorithm algorithm) {
   Stage2 stage2("stage2", bench.config, bench.layout, algorithm, nullptr, nullptr);
   stage2.input(bench.to_unit);
   stage2.output(bench.from_unit);
-  stage2.memory.socket.bind(bench.memory.interconnect().target_socket);
+  stage2.memory_port.socket.bind(bench.memory.interconnect().target_socket);
   auto work = std::make_shared<FrameWork>(frame, config.tile_size);
   work->tile_depth = golden::computeTileDepthRange(ctx.depth, work->grid);
   // The depth the Z unit would have written, in memory layout.

@@ -23,7 +23,7 @@ class TestUnit : public Unit {
 
   TestUnit(const sc_core::sc_module_name& name, const PipelineConfig& config, std::uint64_t cycles,
            bool waits_for_input)
-      : Unit(name, config, 0), cycles_(cycles), waits_for_input_(waits_for_input) {
+      : Unit(name, config), cycles_(cycles), waits_for_input_(waits_for_input) {
     input(starved);
     SC_HAS_PROCESS(TestUnit);
     SC_THREAD(run);
@@ -45,7 +45,7 @@ class TestUnit : public Unit {
 struct WatchedUnit {
   WatchedUnit(const char* name, std::uint64_t cycles, bool waits_for_input)
       : unit(name, config, cycles, waits_for_input) {
-    unit.memory.socket.bind(dram.target_socket);
+    unit.memory_port.socket.bind(dram.target_socket);
   }
 
   PipelineConfig config;

@@ -21,7 +21,7 @@ TEST(ZUnit, DepthAndTileRangesMatchGoldenInMemoryAndOnChip) {
   ZUnit z("z_unit", bench.config, bench.layout);
   z.input(bench.to_unit);
   z.output(bench.from_unit);
-  z.memory.socket.bind(bench.memory.interconnect().target_socket);
+  z.memory_port.socket.bind(bench.memory.interconnect().target_socket);
   auto work = std::make_shared<FrameWork>(frame, config.tile_size);
   bench.script = {Token{TokenKind::FrameBegin, work, nullptr, 0},
                   Token{TokenKind::FrameEnd, work, nullptr, 0}};

@@ -10,6 +10,7 @@
 #include <systemc>
 #include <tlm>
 
+#include "tlm/payload_setup.h"
 #include "tlm/traffic_extension.h"
 
 namespace hsvsim::test {
@@ -37,14 +38,11 @@ class ScriptedInitiator : public sc_core::sc_module {
                   std::vector<unsigned char>& data, sc_core::sc_time delay = sc_core::SC_ZERO_TIME,
                   mem::TrafficClass traffic = mem::TrafficClass::Other) {
     ::tlm::tlm_generic_payload p;
-    mem::TrafficExtension ext(traffic, 1);
+    mem::TrafficExtension ext(traffic);
     p.set_extension(&ext);
-    p.set_command(command);
-    p.set_address(address);
-    p.set_data_ptr(data.data());
-    p.set_data_length(static_cast<unsigned int>(data.size()));
-    p.set_streaming_width(static_cast<unsigned int>(data.size()));
-    p.set_response_status(::tlm::TLM_INCOMPLETE_RESPONSE);
+    mem::setUpAccess(p, command == ::tlm::TLM_WRITE_COMMAND, address, data.data(),
+                     static_cast<std::uint32_t>(data.size()));
+    p.set_command(command);  // tests send other commands too
     customize(p);
     socket->b_transport(p, delay);
     p.clear_extension(&ext);
@@ -55,11 +53,9 @@ class ScriptedInitiator : public sc_core::sc_module {
   unsigned int debugTransport(::tlm::tlm_command command, std::uint64_t address,
                               std::vector<unsigned char>& data) {
     ::tlm::tlm_generic_payload p;
+    mem::setUpAccess(p, command == ::tlm::TLM_WRITE_COMMAND, address, data.data(),
+                     static_cast<std::uint32_t>(data.size()));
     p.set_command(command);
-    p.set_address(address);
-    p.set_data_ptr(data.data());
-    p.set_data_length(static_cast<unsigned int>(data.size()));
-    p.set_streaming_width(static_cast<unsigned int>(data.size()));
     return socket->transport_dbg(p);
   }
 

@@ -57,7 +57,7 @@ class UnitBench : public sc_core::sc_module {
         layout(golden::TileGrid(width, height, c.tile_size), c.memory.psv_buffers,
                c.memory.delay_stream_bytes, c.shared_sample),
         memory("memory", config.memory, layout),
-        debug("debug", 99, 1) {
+        debug("debug", 1) {
     debug.socket.bind(memory.interconnect().target_socket);
     SC_HAS_PROCESS(UnitBench);
     SC_THREAD(source);

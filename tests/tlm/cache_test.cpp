@@ -234,20 +234,19 @@ TEST(Cache, InvalidateDropsLinesWithoutWritingThemBack) {
 
 TEST(PayloadPool, RecyclesPayloadsAndTheirExtension) {
   PayloadPool pool;
-  ::tlm::tlm_generic_payload* first = pool.acquire(TrafficClass::Stencil, 3);
+  ::tlm::tlm_generic_payload* first = pool.acquire(TrafficClass::Stencil);
   EXPECT_EQ(trafficClassOf(*first), TrafficClass::Stencil);
-  EXPECT_EQ(first->get_extension<TrafficExtension>()->requester_id, 3u);
   first->release();
   for (int i = 0; i < 1000; ++i) {
-    ::tlm::tlm_generic_payload* p = pool.acquire(TrafficClass::Depth, 1);
+    ::tlm::tlm_generic_payload* p = pool.acquire(TrafficClass::Depth);
     EXPECT_EQ(p, first);
     EXPECT_EQ(trafficClassOf(*p), TrafficClass::Depth);
     EXPECT_EQ(p->get_response_status(), ::tlm::TLM_INCOMPLETE_RESPONSE);
     p->release();
   }
   EXPECT_EQ(pool.allocated(), 1u);
-  ::tlm::tlm_generic_payload* a = pool.acquire(TrafficClass::Psv, 0);
-  ::tlm::tlm_generic_payload* b = pool.acquire(TrafficClass::Psv, 0);
+  ::tlm::tlm_generic_payload* a = pool.acquire(TrafficClass::Psv);
+  ::tlm::tlm_generic_payload* b = pool.acquire(TrafficClass::Psv);
   EXPECT_NE(a, b);
   a->release();
   b->release();

@@ -10,20 +10,25 @@
 // corner), and makes a tile a boundary tile when a triangle covering the corner lies on the
 // counted side of the tile's own range but not of the group's, or the other way round. A
 // tile whose group lacks a tile (at the right and top screen edges) is always a boundary
-// tile. docs/hardware.md gives the argument.
+// tile. docs/hardware.md gives the argument. Used by the hardware's Stage 1; the golden
+// renderer's H keeps one sample point per tile, which gives the same stencil buffer.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "golden/depth_buffer.h"
 #include "golden/fixed_point.h"
+#include "golden/raster_triangle.h"
+#include "golden/tile_classifier.h"
 #include "golden/tile_grid.h"
+#include "golden/tile_tests.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::golden {
 
 class SharedSampleGroups {
  public:
-  explicit SharedSampleGroups(const golden::TileGrid& grid)
+  explicit SharedSampleGroups(const TileGrid& grid)
       : grid_(grid),
         groups_x_((grid.tilesX() + 1) / 2),
         groups_y_((grid.tilesY() + 1) / 2),
@@ -40,10 +45,10 @@ class SharedSampleGroups {
   // The shared corner, in sub-pixel units relative to pixel centres, and the first of the
   // 2x2 pixels around it (columns cx - 1, cx; rows cy - 1, cy).
   std::int64_t sampleX(std::int32_t group) const {
-    return golden::pixelCentre(cornerPixelX(group)) - golden::kSubpixelOne / 2;
+    return pixelCentre(cornerPixelX(group)) - kSubpixelOne / 2;
   }
   std::int64_t sampleY(std::int32_t group) const {
-    return golden::pixelCentre(cornerPixelY(group)) - golden::kSubpixelOne / 2;
+    return pixelCentre(cornerPixelY(group)) - kSubpixelOne / 2;
   }
   std::int32_t cornerPixelX(std::int32_t group) const {
     return (2 * (group % groups_x_) + 1) * grid_.tileSize();
@@ -53,7 +58,7 @@ class SharedSampleGroups {
   }
 
   // The groups' depth ranges from the tiles' (complete groups only are used).
-  void setDepth(const golden::TileDepthRange& tiles) {
+  void setDepth(const TileDepthRange& tiles) {
     for (std::size_t g = 0; g < zmin_.size(); ++g) {
       zmin_[g] = 1.0f;
       zmax_[g] = 0.0f;
@@ -68,9 +73,43 @@ class SharedSampleGroups {
   float zmax(std::int32_t group) const { return zmax_[group]; }
 
  private:
-  golden::TileGrid grid_;
+  TileGrid grid_;
   std::int32_t groups_x_, groups_y_;
   std::vector<float> zmin_, zmax_;
 };
 
-}  // namespace hsvsim::hw
+// A triangle at a group's shared corner: whether it covers the corner, and whether it lies
+// there on the counted side of the group's depth range (judged over the 2x2 pixel centres
+// around the corner). Both false for an incomplete group.
+struct SharedCorner {
+  bool covered = false;
+  bool counted = false;
+};
+
+inline SharedCorner testSharedCorner(const RasterTriangle& t, StencilMethod method,
+                                     const SharedSampleGroups& groups, std::int32_t group) {
+  SharedCorner corner;
+  if (!groups.complete(group)) return corner;
+  corner.covered = t.coversPoint(groups.sampleX(group), groups.sampleY(group));
+  if (corner.covered) {
+    const std::int32_t cx = groups.cornerPixelX(group), cy = groups.cornerPixelY(group);
+    corner.counted = classifyDepth(depthRowBound(t, cy - 1, cy), cx - 1, cx, groups.zmin(group),
+                                   groups.zmax(group)) == countedRelation(method);
+  }
+  return corner;
+}
+
+// Whether the triangle makes a tile of a group a boundary tile, given its depth relation to
+// the tile's own range over `rect` (the tile grown toward the corner). The group's shared
+// stencil takes the corner's count; a tile whose own range disagrees with the group's about
+// a covering triangle cannot take it.
+inline bool sharedSampleBoundary(const RasterTriangle& t, const PixelRect& rect,
+                                 StencilMethod method, DepthRelation relation, bool group_complete,
+                                 SharedCorner corner) {
+  const bool counted = relation == countedRelation(method);
+  return !group_complete || relation == DepthRelation::Straddles ||
+         (counted && t.has_open_edge && openEdgeMayCrossRect(t, rect)) ||
+         (corner.covered && counted != corner.counted);
+}
+
+}  // namespace hsvsim::golden
