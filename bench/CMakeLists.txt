@@ -14,4 +14,4 @@ target_link_libraries(stimuli_bench PRIVATE hsvsim_stimuli benchmark::benchmark)
 
 # main() comes from SystemC's library and calls sc_main.
 add_executable(pipeline_bench pipeline_bench.cpp)
-target_link_libraries(pipeline_bench PRIVATE hsvsim_tlm_run)
+target_link_libraries(pipeline_bench PRIVATE hsvsim_testbench_tlm)

@@ -48,7 +48,7 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
                   ? std::make_unique<Stage1>("stage1", config_, layout_,
                                              golden::usesDepthBounds(algorithm), pool_, *stream_)
                   : nullptr),
-      stage2_("stage2", config_, layout_, algorithm, &pool_, stream_.get()),
+      stage2_("stage2", config_, layout_, algorithm, stream_ ? &pool_ : nullptr, stream_.get()),
       lighting_("lighting", config_, layout_, algorithm,
                 [this](sc_core::sc_time& delay) { memory_.flushCaches(delay); }) {
   z_.input(input);

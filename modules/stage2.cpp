@@ -33,6 +33,10 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
                                               std::uint32_t length) {
         transfer(write, mem::TrafficClass::Psv, address, data, length);
       }) {
+  if (golden::isHierarchical(algorithm) != (pool && stream)) {
+    SC_REPORT_ERROR(this->name(), "H and H+DB need the PSV pool and the delay stream, BF and DB "
+                                  "neither");
+  }
   SC_HAS_PROCESS(Stage2);
   SC_THREAD(run);
 }

@@ -30,7 +30,8 @@ class Stage2 : public Unit {
   FifoIn<Token> input{"input"};  // from Stage 1 (H, H+DB) or setup (BF, DB)
   FifoOut<Token> output{"output"};
 
-  // pool and stream are used by H and H+DB only.
+  // What a unit cannot work without it takes by reference; pool and stream are what H and
+  // H+DB add, so they are pointers: given for H and H+DB, null for BF and DB.
   Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config,
          const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
          DelayStream* stream);

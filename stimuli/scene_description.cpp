@@ -72,28 +72,7 @@ class Parser {
   std::string where_;
 };
 
-}  // namespace
-
-SceneDescription parseSceneDescription(const Json& j, const std::string& where,
-                                       const std::string& directory) {
-  const Parser p(where);
-  p.keys(j, "",
-         {"name", "resolution", "frames", "frame_time", "camera", "light", "shadows", "objects"});
-  SceneDescription s;
-  s.directory = directory;
-  if (j.contains("name")) s.name = p.string(j["name"], "name");
-  if (j.contains("resolution")) {
-    const Json& r = j["resolution"];
-    if (!r.is_array() || r.size() != 2) p.fail("resolution", "expected [width, height]");
-    s.width = static_cast<std::uint32_t>(p.integer(r[0], "resolution", 1, 16384));
-    s.height = static_cast<std::uint32_t>(p.integer(r[1], "resolution", 1, 16384));
-  }
-  if (j.contains("frames"))
-    s.frames = static_cast<std::uint32_t>(p.integer(j["frames"], "frames", 1, 100000));
-  if (j.contains("frame_time")) s.frame_time = p.number(j["frame_time"], "frame_time", 0.0, 3600.0);
-
-  if (!j.contains("camera")) p.fail("camera", "missing");
-  const Json& cam = j["camera"];
+void parseCamera(const Parser& p, const Json& cam, SceneDescription& s) {
   p.keys(cam, "camera", {"fovy_degrees", "near", "far", "path"});
   if (cam.contains("fovy_degrees"))
     s.fovy_degrees =
@@ -130,9 +109,9 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
       p.fail(key + ".time", "must increase");
     s.camera_path.push_back(c);
   }
+}
 
-  if (!j.contains("light")) p.fail("light", "missing");
-  const Json& light = j["light"];
+void parseLight(const Parser& p, const Json& light, SceneDescription& s) {
   p.keys(light, "light", {"type", "path", "range"});
   if (light.contains("type")) {
     const std::string type = p.string(light["type"], "light.type");
@@ -162,94 +141,131 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
       p.fail(key + ".time", "must increase");
     s.light_path.push_back(l);
   }
+}
 
-  auto method = [&](const Json& value, const std::string& key) {
-    const std::string m = p.string(value, key);
-    if (m == "auto") return VolumeMethod::Automatic;
-    if (m == "zfail") return VolumeMethod::ZFail;
-    if (m == "zpass") return VolumeMethod::ZPass;
-    p.fail(key, "expected \"auto\", \"zfail\" or \"zpass\"");
-  };
+VolumeMethod parseMethod(const Parser& p, const Json& value, const std::string& key) {
+  const std::string m = p.string(value, key);
+  if (m == "auto") return VolumeMethod::Automatic;
+  if (m == "zfail") return VolumeMethod::ZFail;
+  if (m == "zpass") return VolumeMethod::ZPass;
+  p.fail(key, "expected \"auto\", \"zfail\" or \"zpass\"");
+}
+
+void parseFloor(const Parser& p, const Json& f, const std::string& k, SceneObject& obj) {
+  obj.procedural = ProceduralKind::Floor;
+  p.keys(f, k, {"size", "cells"});
+  if (f.contains("size"))
+    obj.size = static_cast<float>(p.number(f["size"], k + ".size", 0.01, 1e5));
+  if (f.contains("cells"))
+    obj.cells = static_cast<int>(p.integer(f["cells"], k + ".cells", 1, 1000));
+}
+
+void parseTiers(const Parser& p, const Json& t, const std::string& k, SceneObject& obj) {
+  obj.procedural = ProceduralKind::Tiers;
+  p.keys(t, k, {"rings", "segments", "inner_radius", "step_height", "step_depth"});
+  if (t.contains("rings"))
+    obj.rings = static_cast<int>(p.integer(t["rings"], k + ".rings", 1, 100));
+  if (t.contains("segments"))
+    obj.segments = static_cast<int>(p.integer(t["segments"], k + ".segments", 3, 1000));
+  if (t.contains("inner_radius"))
+    obj.inner_radius =
+        static_cast<float>(p.number(t["inner_radius"], k + ".inner_radius", 0.01, 1e4));
+  if (t.contains("step_height"))
+    obj.step_height =
+        static_cast<float>(p.number(t["step_height"], k + ".step_height", 0.001, 1e3));
+  if (t.contains("step_depth"))
+    obj.step_depth = static_cast<float>(p.number(t["step_depth"], k + ".step_depth", 0.001, 1e3));
+}
+
+void parseBoxes(const Parser& p, const Json& b, const std::string& k, SceneObject& obj) {
+  obj.procedural = ProceduralKind::Boxes;
+  p.keys(b, k, {"count", "seed", "area", "height"});
+  if (b.contains("count"))
+    obj.count = static_cast<int>(p.integer(b["count"], k + ".count", 1, kMaxBoxes));
+  if (b.contains("seed"))
+    obj.seed = static_cast<std::uint64_t>(p.integer(b["seed"], k + ".seed", 0, INT64_MAX));
+  if (b.contains("area"))
+    obj.size = static_cast<float>(p.number(b["area"], k + ".area", 0.01, 1e5));
+  if (b.contains("height")) {
+    if (!b["height"].is_array() || b["height"].size() != 2)
+      p.fail(k + ".height", "expected [min, max]");
+    obj.min_height = static_cast<float>(p.number(b["height"][0], k + ".height", 0.001, 1e4));
+    obj.max_height = static_cast<float>(p.number(b["height"][1], k + ".height", 0.001, 1e4));
+    if (obj.max_height < obj.min_height) p.fail(k + ".height", "max below min");
+  }
+}
+
+// Placement, animation and shadow casting of an object, whatever its kind.
+void parsePlacement(const Parser& p, const Json& o, const std::string& key, SceneObject& obj) {
+  if (o.contains("position")) obj.position = p.vec3(o["position"], key + ".position");
+  if (o.contains("rotate_y_degrees"))
+    obj.rotate_y_degrees =
+        static_cast<float>(p.number(o["rotate_y_degrees"], key + ".rotate_y_degrees", -3600, 3600));
+  if (o.contains("scale"))
+    obj.scale = static_cast<float>(p.number(o["scale"], key + ".scale", 1e-6, 1e6));
+  if (o.contains("normalize")) obj.normalize = p.boolean(o["normalize"], key + ".normalize");
+  if (o.contains("split"))
+    obj.split = static_cast<int>(p.integer(o["split"], key + ".split", 1, 64));
+  if (o.contains("animation"))
+    obj.animation = static_cast<int>(p.integer(o["animation"], key + ".animation", 0, 1000));
+  if (o.contains("time_offset"))
+    obj.time_offset = p.number(o["time_offset"], key + ".time_offset", -1e6, 1e6);
+  if (o.contains("casts")) obj.casts = p.boolean(o["casts"], key + ".casts");
+  if (o.contains("method")) obj.method = parseMethod(p, o["method"], key + ".method");
+}
+
+SceneObject parseObject(const Parser& p, const Json& o, const std::string& key) {
+  p.keys(o, key,
+         {"model", "floor", "tiers", "boxes", "position", "rotate_y_degrees", "scale", "normalize",
+          "split", "animation", "time_offset", "casts", "method"});
+  SceneObject obj;
+  const int kinds =
+      o.contains("model") + o.contains("floor") + o.contains("tiers") + o.contains("boxes");
+  if (kinds != 1) p.fail(key, "needs exactly one of model, floor, tiers, boxes");
+  if (o.contains("model")) {
+    obj.model = p.string(o["model"], key + ".model");
+  } else if (o.contains("floor")) {
+    parseFloor(p, o["floor"], key + ".floor", obj);
+  } else if (o.contains("tiers")) {
+    parseTiers(p, o["tiers"], key + ".tiers", obj);
+  } else {
+    parseBoxes(p, o["boxes"], key + ".boxes", obj);
+  }
+  parsePlacement(p, o, key, obj);
+  return obj;
+}
+
+}  // namespace
+
+SceneDescription parseSceneDescription(const Json& j, const std::string& where,
+                                       const std::string& directory) {
+  const Parser p(where);
+  p.keys(j, "",
+         {"name", "resolution", "frames", "frame_time", "camera", "light", "shadows", "objects"});
+  SceneDescription s;
+  s.directory = directory;
+  if (j.contains("name")) s.name = p.string(j["name"], "name");
+  if (j.contains("resolution")) {
+    const Json& r = j["resolution"];
+    if (!r.is_array() || r.size() != 2) p.fail("resolution", "expected [width, height]");
+    s.width = static_cast<std::uint32_t>(p.integer(r[0], "resolution", 1, 16384));
+    s.height = static_cast<std::uint32_t>(p.integer(r[1], "resolution", 1, 16384));
+  }
+  if (j.contains("frames"))
+    s.frames = static_cast<std::uint32_t>(p.integer(j["frames"], "frames", 1, 100000));
+  if (j.contains("frame_time")) s.frame_time = p.number(j["frame_time"], "frame_time", 0.0, 3600.0);
+  if (!j.contains("camera")) p.fail("camera", "missing");
+  parseCamera(p, j["camera"], s);
+  if (!j.contains("light")) p.fail("light", "missing");
+  parseLight(p, j["light"], s);
   if (j.contains("shadows")) {
     p.keys(j["shadows"], "shadows", {"method"});
     if (j["shadows"].contains("method"))
-      s.method = method(j["shadows"]["method"], "shadows.method");
+      s.method = parseMethod(p, j["shadows"]["method"], "shadows.method");
   }
-
   if (!j.contains("objects") || !j["objects"].is_array()) p.fail("objects", "expected an array");
   for (std::size_t i = 0; i < j["objects"].size(); ++i) {
-    const std::string key = "objects[" + std::to_string(i) + "]";
-    const Json& o = j["objects"][i];
-    p.keys(o, key,
-           {"model", "floor", "tiers", "boxes", "position", "rotate_y_degrees", "scale",
-            "normalize", "split", "animation", "time_offset", "casts", "method"});
-    SceneObject obj;
-    const int kinds =
-        o.contains("model") + o.contains("floor") + o.contains("tiers") + o.contains("boxes");
-    if (kinds != 1) p.fail(key, "needs exactly one of model, floor, tiers, boxes");
-    if (o.contains("model")) {
-      obj.model = p.string(o["model"], key + ".model");
-    } else if (o.contains("floor")) {
-      obj.procedural = ProceduralKind::Floor;
-      const Json& f = o["floor"];
-      p.keys(f, key + ".floor", {"size", "cells"});
-      if (f.contains("size"))
-        obj.size = static_cast<float>(p.number(f["size"], key + ".floor.size", 0.01, 1e5));
-      if (f.contains("cells"))
-        obj.cells = static_cast<int>(p.integer(f["cells"], key + ".floor.cells", 1, 1000));
-    } else if (o.contains("tiers")) {
-      obj.procedural = ProceduralKind::Tiers;
-      const Json& t = o["tiers"];
-      const std::string k = key + ".tiers";
-      p.keys(t, k, {"rings", "segments", "inner_radius", "step_height", "step_depth"});
-      if (t.contains("rings"))
-        obj.rings = static_cast<int>(p.integer(t["rings"], k + ".rings", 1, 100));
-      if (t.contains("segments"))
-        obj.segments = static_cast<int>(p.integer(t["segments"], k + ".segments", 3, 1000));
-      if (t.contains("inner_radius"))
-        obj.inner_radius =
-            static_cast<float>(p.number(t["inner_radius"], k + ".inner_radius", 0.01, 1e4));
-      if (t.contains("step_height"))
-        obj.step_height =
-            static_cast<float>(p.number(t["step_height"], k + ".step_height", 0.001, 1e3));
-      if (t.contains("step_depth"))
-        obj.step_depth =
-            static_cast<float>(p.number(t["step_depth"], k + ".step_depth", 0.001, 1e3));
-    } else {
-      obj.procedural = ProceduralKind::Boxes;
-      const Json& b = o["boxes"];
-      const std::string k = key + ".boxes";
-      p.keys(b, k, {"count", "seed", "area", "height"});
-      if (b.contains("count"))
-        obj.count = static_cast<int>(p.integer(b["count"], k + ".count", 1, kMaxBoxes));
-      if (b.contains("seed"))
-        obj.seed = static_cast<std::uint64_t>(p.integer(b["seed"], k + ".seed", 0, INT64_MAX));
-      if (b.contains("area"))
-        obj.size = static_cast<float>(p.number(b["area"], k + ".area", 0.01, 1e5));
-      if (b.contains("height")) {
-        if (!b["height"].is_array() || b["height"].size() != 2)
-          p.fail(k + ".height", "expected [min, max]");
-        obj.min_height = static_cast<float>(p.number(b["height"][0], k + ".height", 0.001, 1e4));
-        obj.max_height = static_cast<float>(p.number(b["height"][1], k + ".height", 0.001, 1e4));
-        if (obj.max_height < obj.min_height) p.fail(k + ".height", "max below min");
-      }
-    }
-    if (o.contains("position")) obj.position = p.vec3(o["position"], key + ".position");
-    if (o.contains("rotate_y_degrees"))
-      obj.rotate_y_degrees = static_cast<float>(
-          p.number(o["rotate_y_degrees"], key + ".rotate_y_degrees", -3600, 3600));
-    if (o.contains("scale"))
-      obj.scale = static_cast<float>(p.number(o["scale"], key + ".scale", 1e-6, 1e6));
-    if (o.contains("normalize")) obj.normalize = p.boolean(o["normalize"], key + ".normalize");
-    if (o.contains("split"))
-      obj.split = static_cast<int>(p.integer(o["split"], key + ".split", 1, 64));
-    if (o.contains("animation"))
-      obj.animation = static_cast<int>(p.integer(o["animation"], key + ".animation", 0, 1000));
-    if (o.contains("time_offset"))
-      obj.time_offset = p.number(o["time_offset"], key + ".time_offset", -1e6, 1e6);
-    if (o.contains("casts")) obj.casts = p.boolean(o["casts"], key + ".casts");
-    if (o.contains("method")) obj.method = method(o["method"], key + ".method");
-    s.objects.push_back(obj);
+    s.objects.push_back(parseObject(p, j["objects"][i], "objects[" + std::to_string(i) + "]"));
   }
   return s;
 }

@@ -1,4 +1,6 @@
-add_library(hsvsim_report
+# The testbench without SystemC: frame sources, output files, images, reports and the
+# golden command.
+add_library(hsvsim_testbench_core
   figure1.cpp
   frame_images.cpp
   frame_source.cpp
@@ -9,11 +11,11 @@ add_library(hsvsim_report
   run_status.cpp
   stats_writer.cpp
   table_report.cpp)
-target_link_libraries(hsvsim_report PUBLIC hsvsim_stimuli nlohmann_json::nlohmann_json PkgConfig::STB)
+target_link_libraries(hsvsim_testbench_core PUBLIC hsvsim_stimuli nlohmann_json::nlohmann_json PkgConfig::STB)
 
-
-# The TLM model's run, stimulus driver and scoreboard.
-add_library(hsvsim_tlm_run
+# The testbench of the TLM model: the run and config commands, stimulus driver,
+# scoreboard, waves and its report.
+add_library(hsvsim_testbench_tlm
   config_command.cpp
   run_command.cpp
   scoreboard.cpp
@@ -21,8 +23,8 @@ add_library(hsvsim_tlm_run
   tlm_report.cpp
   tlm_run.cpp
   wave_trace.cpp)
-target_link_libraries(hsvsim_tlm_run PUBLIC hsvsim_modules hsvsim_report)
+target_link_libraries(hsvsim_testbench_tlm PUBLIC hsvsim_modules hsvsim_testbench_core)
 
 # main() comes from SystemC's library and calls sc_main in main.cpp.
 add_executable(hsvsim main.cpp)
-target_link_libraries(hsvsim PRIVATE hsvsim_tlm_run CLI11::CLI11)
+target_link_libraries(hsvsim PRIVATE hsvsim_testbench_tlm CLI11::CLI11)

@@ -103,128 +103,180 @@ bool checkInput(hsvsim::testbench::InputOptions& input, const std::string& frame
   return true;
 }
 
+// Each subcommand: its options registered on the command line, then checked and run.
+class GoldenSubcommand {
+ public:
+  explicit GoldenSubcommand(CLI::App& app)
+      : cmd_(app.add_subcommand("golden", "Run a stream or a scene through the golden model")) {
+    cmd_->add_option("--stream", o_.input.stream, "Stream file (.hsvs or .hsvb)");
+    cmd_->add_option("--scene", o_.input.scene,
+                     "Scene file or built-in scene name (default: knights)");
+    cmd_->add_option("--frames", frames_, "Frames A..B of the scene");
+    cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
+    cmd_->add_option("--tile-size", o_.tile_size, "Tile size in pixels: 4, 8, 16 or 32");
+    cmd_->add_option("--z-compression", o_.z_compression,
+                     "Fraction of Z traffic saved by compression");
+    cmd_->add_option("--out", o_.out_dir, "Output directory");
+    cmd_->add_flag("--no-images", no_images_, "Write no per-frame images");
+  }
+  bool chosen() const { return cmd_->parsed(); }
+  int execute() {
+    if (!parseAlgorithms(algorithms_, o_.algorithms)) return kExitUsage;
+    o_.images = !no_images_;
+    if (!checkInput(o_.input, frames_)) return kExitUsage;
+    return hsvsim::testbench::runGoldenCommand(o_);
+  }
+
+ private:
+  CLI::App* cmd_;
+  hsvsim::testbench::GoldenCommandOptions o_;
+  std::vector<std::string> algorithms_{"all"};
+  std::string frames_;
+  bool no_images_ = false;
+};
+
+class RunSubcommand {
+ public:
+  explicit RunSubcommand(CLI::App& app)
+      : cmd_(app.add_subcommand(
+            "run",
+            "Run a scene or a stream through the TLM model, checked against the golden model")) {
+    cmd_->add_option("--stream", o_.input.stream, "Stream file (.hsvs or .hsvb)");
+    cmd_->add_option("--scene", o_.input.scene,
+                     "Scene file or built-in scene name (default: knights)");
+    cmd_->add_option("--frames", frames_, "Frames A..B of the scene");
+    cmd_->add_option("--resolution", resolution_,
+                     "The scene at WxH pixels instead of its own (e.g. 2048x1536)");
+    cmd_->add_option("--config", o_.config_file, "Configuration file (JSON)");
+    cmd_->add_option("--set", o_.settings, "Override a configuration key: key=value");
+    cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
+    cmd_->add_option("--out", o_.out_dir, "Output directory");
+    cmd_->add_flag("--no-images", no_images_, "Write no images");
+    cmd_->add_option("--images-frame", o_.images_frame,
+                     "Frame whose images are written (default: the middle one)")
+        ->each([this](const std::string&) { o_.has_images_frame = true; });
+    cmd_->add_flag("--quiet", o_.quiet, "No progress on stderr");
+    cmd_->add_option("--vcd", o_.vcd, "Write waveforms of the pipelines to this VCD file");
+    cmd_->add_option("--vcd-window", o_.vcd_window,
+                     "Bound the VCD to simulated times T0..T1 (e.g. 0..2ms)");
+    cmd_->add_option("--vcd-frames", vcd_frames_, "Bound the VCD to frames A..B");
+    cmd_->add_option("--vcd-sample", o_.vcd_sample,
+                     "Sampling period of the VCD's values (default 10us)");
+  }
+  bool chosen() const { return cmd_->parsed(); }
+  // With no subcommand: the default scene through every algorithm, with the waves of its
+  // first frame.
+  void makeDefaultRun() {
+    o_.vcd = "waves/hsvsim.vcd";
+    o_.has_vcd_frames = true;
+    o_.vcd_frames = {0, 0};
+  }
+  int execute() {
+    if (!vcd_frames_.empty()) {
+      if (!hsvsim::testbench::parseFrameRange(vcd_frames_, o_.vcd_frames)) return kExitUsage;
+      o_.has_vcd_frames = true;
+    }
+    if (!parseAlgorithms(algorithms_, o_.algorithms)) return kExitUsage;
+    o_.images = !no_images_;
+    if (!checkInput(o_.input, frames_)) return kExitUsage;
+    if (!resolution_.empty()) {
+      if (!o_.input.stream.empty()) {
+        std::cerr << "hsvsim: --resolution applies to scenes, not to --stream\n";
+        return kExitUsage;
+      }
+      if (!hsvsim::testbench::parseResolution(resolution_, o_.input)) return kExitUsage;
+    }
+    return hsvsim::testbench::runTlmCommand(o_);
+  }
+
+ private:
+  CLI::App* cmd_;
+  hsvsim::testbench::RunCommandOptions o_;
+  std::vector<std::string> algorithms_{"all"};
+  std::string frames_, resolution_, vcd_frames_;
+  bool no_images_ = false;
+};
+
+class CheckSubcommand {
+ public:
+  explicit CheckSubcommand(CLI::App& app)
+      : cmd_(app.add_subcommand("check",
+                                "TLM model vs golden model; exit code 0 only when bit-exact")) {
+    o_.check_only = true;
+    cmd_->add_option("--stream", o_.input.stream, "Stream file (.hsvs or .hsvb)")->required();
+    cmd_->add_option("--config", o_.config_file, "Configuration file (JSON)");
+    cmd_->add_option("--set", o_.settings, "Override a configuration key: key=value");
+    cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
+  }
+  bool chosen() const { return cmd_->parsed(); }
+  int execute() {
+    if (!parseAlgorithms(algorithms_, o_.algorithms)) return kExitUsage;
+    return hsvsim::testbench::runTlmCommand(o_);
+  }
+
+ private:
+  CLI::App* cmd_;
+  hsvsim::testbench::RunCommandOptions o_;
+  std::vector<std::string> algorithms_{"all"};
+};
+
+class ConfigSubcommand {
+ public:
+  explicit ConfigSubcommand(CLI::App& app)
+      : cmd_(app.add_subcommand(
+            "config",
+            "Print the resolved configuration (--dump) or the parameter table (--list)")) {
+    cmd_->add_flag("--dump", o_.dump, "The complete resolved configuration as JSON");
+    cmd_->add_flag("--list", o_.list,
+                   "Every parameter: key, default, unit, allowed values, description");
+    cmd_->add_flag("--markdown", o_.markdown, "With --list: as a Markdown table");
+    cmd_->add_option("--config", o_.config_file, "Configuration file (JSON)");
+    cmd_->add_option("--set", o_.settings, "Override a configuration key: key=value");
+  }
+  bool chosen() const { return cmd_->parsed(); }
+  int execute() { return hsvsim::testbench::runConfigCommand(o_); }
+
+ private:
+  CLI::App* cmd_;
+  hsvsim::testbench::ConfigCommandOptions o_;
+};
+
+class StimuliSubcommand {
+ public:
+  explicit StimuliSubcommand(CLI::App& app)
+      : cmd_(app.add_subcommand("stimuli", "Write a scene's frames as a stream file")) {
+    cmd_->add_option("-o,--output", out_, "Output stream (.hsvs text, .hsvb binary)")->required();
+    cmd_->add_option("--scene", scene_, "Scene file or built-in scene name (default: knights)");
+    cmd_->add_option("--frames", frames_, "Frames A..B of the scene");
+  }
+  bool chosen() const { return cmd_->parsed(); }
+  int execute() { return writeStimuli(scene_, frames_, out_); }
+
+ private:
+  CLI::App* cmd_;
+  std::string out_, scene_, frames_;
+};
+
 int runCommandLine(int argc, char** argv) {
   CLI::App app{"hsvsim: hierarchical shadow volume hardware model (Aila & Akenine-Moller 2004)"};
   app.require_subcommand(0, 1);
-
-  hsvsim::testbench::GoldenCommandOptions golden;
-  std::vector<std::string> algorithm_keys{"all"};
-  std::string golden_frames;
-  bool no_images = false;
-  CLI::App* golden_cmd =
-      app.add_subcommand("golden", "Run a stream or a scene through the golden model");
-  golden_cmd->add_option("--stream", golden.input.stream, "Stream file (.hsvs or .hsvb)");
-  golden_cmd->add_option("--scene", golden.input.scene,
-                         "Scene file or built-in scene name (default: knights)");
-  golden_cmd->add_option("--frames", golden_frames, "Frames A..B of the scene");
-  golden_cmd->add_option("--algorithm", algorithm_keys, "bf, db, h, hdb or all")->delimiter(',');
-  golden_cmd->add_option("--tile-size", golden.tile_size, "Tile size in pixels: 4, 8, 16 or 32");
-  golden_cmd->add_option("--z-compression", golden.z_compression,
-                         "Fraction of Z traffic saved by compression");
-  golden_cmd->add_option("--out", golden.out_dir, "Output directory");
-  golden_cmd->add_flag("--no-images", no_images, "Write no per-frame images");
-
-  hsvsim::testbench::RunCommandOptions run;
-  std::vector<std::string> run_algorithm_keys{"all"};
-  std::string run_frames;
-  bool run_no_images = false;
-  CLI::App* run_cmd = app.add_subcommand(
-      "run", "Run a scene or a stream through the TLM model, checked against the golden model");
-  run_cmd->add_option("--stream", run.input.stream, "Stream file (.hsvs or .hsvb)");
-  run_cmd->add_option("--scene", run.input.scene,
-                      "Scene file or built-in scene name (default: knights)");
-  run_cmd->add_option("--frames", run_frames, "Frames A..B of the scene");
-  std::string run_resolution;
-  run_cmd->add_option("--resolution", run_resolution,
-                      "The scene at WxH pixels instead of its own (e.g. 2048x1536)");
-  run_cmd->add_option("--config", run.config_file, "Configuration file (JSON)");
-  run_cmd->add_option("--set", run.settings, "Override a configuration key: key=value");
-  run_cmd->add_option("--algorithm", run_algorithm_keys, "bf, db, h, hdb or all")->delimiter(',');
-  run_cmd->add_option("--out", run.out_dir, "Output directory");
-  run_cmd->add_flag("--no-images", run_no_images, "Write no images");
-  run_cmd
-      ->add_option("--images-frame", run.images_frame,
-                   "Frame whose images are written (default: the middle one)")
-      ->each([&](const std::string&) { run.has_images_frame = true; });
-  run_cmd->add_flag("--quiet", run.quiet, "No progress on stderr");
-  run_cmd->add_option("--vcd", run.vcd, "Write waveforms of the pipelines to this VCD file");
-  run_cmd->add_option("--vcd-window", run.vcd_window,
-                      "Bound the VCD to simulated times T0..T1 (e.g. 0..2ms)");
-  std::string vcd_frames;
-  run_cmd->add_option("--vcd-frames", vcd_frames, "Bound the VCD to frames A..B");
-  run_cmd->add_option("--vcd-sample", run.vcd_sample,
-                      "Sampling period of the VCD's values (default 10us)");
-
-  hsvsim::testbench::RunCommandOptions check;
-  check.check_only = true;
-  std::vector<std::string> check_algorithm_keys{"all"};
-  CLI::App* check_cmd =
-      app.add_subcommand("check", "TLM model vs golden model; exit code 0 only when bit-exact");
-  check_cmd->add_option("--stream", check.input.stream, "Stream file (.hsvs or .hsvb)")->required();
-  check_cmd->add_option("--config", check.config_file, "Configuration file (JSON)");
-  check_cmd->add_option("--set", check.settings, "Override a configuration key: key=value");
-  check_cmd->add_option("--algorithm", check_algorithm_keys, "bf, db, h, hdb or all")
-      ->delimiter(',');
-
-  hsvsim::testbench::ConfigCommandOptions config;
-  CLI::App* config_cmd = app.add_subcommand(
-      "config", "Print the resolved configuration (--dump) or the parameter table (--list)");
-  config_cmd->add_flag("--dump", config.dump, "The complete resolved configuration as JSON");
-  config_cmd->add_flag("--list", config.list,
-                       "Every parameter: key, default, unit, allowed values, description");
-  config_cmd->add_flag("--markdown", config.markdown, "With --list: as a Markdown table");
-  config_cmd->add_option("--config", config.config_file, "Configuration file (JSON)");
-  config_cmd->add_option("--set", config.settings, "Override a configuration key: key=value");
-
-  std::string stimuli_out, stimuli_scene, stimuli_frames;
-  CLI::App* stimuli_cmd = app.add_subcommand("stimuli", "Write a scene's frames as a stream file");
-  stimuli_cmd->add_option("-o,--output", stimuli_out, "Output stream (.hsvs text, .hsvb binary)")
-      ->required();
-  stimuli_cmd->add_option("--scene", stimuli_scene,
-                          "Scene file or built-in scene name (default: knights)");
-  stimuli_cmd->add_option("--frames", stimuli_frames, "Frames A..B of the scene");
-
+  GoldenSubcommand golden(app);
+  RunSubcommand run(app);
+  CheckSubcommand check(app);
+  ConfigSubcommand config(app);
+  StimuliSubcommand stimuli(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitUsage;
   }
-
-  if (*stimuli_cmd) return writeStimuli(stimuli_scene, stimuli_frames, stimuli_out);
-  if (*config_cmd) return hsvsim::testbench::runConfigCommand(config);
-  if (*golden_cmd) {
-    if (!parseAlgorithms(algorithm_keys, golden.algorithms)) return kExitUsage;
-    golden.images = !no_images;
-    if (!checkInput(golden.input, golden_frames)) return kExitUsage;
-    return hsvsim::testbench::runGoldenCommand(golden);
-  }
-  if (*check_cmd) {
-    if (!parseAlgorithms(check_algorithm_keys, check.algorithms)) return kExitUsage;
-    return hsvsim::testbench::runTlmCommand(check);
-  }
-  // `run`, and with no subcommand the default scene through every algorithm, with the
-  // waves of its first frame.
-  if (!*run_cmd) {
-    run.vcd = "waves/hsvsim.vcd";
-    run.has_vcd_frames = true;
-    run.vcd_frames = {0, 0};
-  }
-  if (!vcd_frames.empty()) {
-    if (!hsvsim::testbench::parseFrameRange(vcd_frames, run.vcd_frames)) return kExitUsage;
-    run.has_vcd_frames = true;
-  }
-  if (!parseAlgorithms(run_algorithm_keys, run.algorithms)) return kExitUsage;
-  run.images = !run_no_images;
-  if (!checkInput(run.input, run_frames)) return kExitUsage;
-  if (!run_resolution.empty()) {
-    if (!run.input.stream.empty()) {
-      std::cerr << "hsvsim: --resolution applies to scenes, not to --stream\n";
-      return kExitUsage;
-    }
-    if (!hsvsim::testbench::parseResolution(run_resolution, run.input)) return kExitUsage;
-  }
-  return hsvsim::testbench::runTlmCommand(run);
+  if (stimuli.chosen()) return stimuli.execute();
+  if (config.chosen()) return config.execute();
+  if (golden.chosen()) return golden.execute();
+  if (check.chosen()) return check.execute();
+  if (!run.chosen()) run.makeDefaultRun();
+  return run.execute();
 }
 
 }  // namespace

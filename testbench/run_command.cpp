@@ -97,182 +97,182 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
-}  // namespace
+// A step of the command that failed, with the exit code it means.
+struct CommandFailure {
+  int exit_code;
+  std::string message;
+};
 
-int runTlmCommand(const RunCommandOptions& o) {
-  hw::PipelineConfig config;
-  try {
-    config = loadConfiguration(o.config_file, o.settings);
-  } catch (const mem::ConfigError& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitUsage;
-  }
+WaveOptions waveOptions(const RunCommandOptions& o) {
   WaveOptions waves;
   waves.vcd = o.vcd;
-  if (!o.vcd_sample.empty()) {
-    try {
-      waves.sample = parseTime(o.vcd_sample, "--vcd-sample");
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "hsvsim: " << e.what() << "\n";
-      return kExitUsage;
-    }
-    if (waves.sample < sc_core::sc_time(1, sc_core::SC_NS)) {
-      std::cerr << "hsvsim: --vcd-sample " << o.vcd_sample << ": must be at least 1ns\n";
-      return kExitUsage;
-    }
-  }
-  if (!o.vcd_window.empty()) {
-    if (o.vcd.empty()) {
-      std::cerr << "hsvsim: --vcd-window needs --vcd\n";
-      return kExitUsage;
-    }
-    try {
-      waves.window = parseTimeWindow(o.vcd_window);
-    } catch (const std::invalid_argument& e) {
-      std::cerr << "hsvsim: " << e.what() << "\n";
-      return kExitUsage;
-    }
-  }
-  // Every input is read before any output is made.
-  std::vector<golden::Frame> frames;
-  std::string description;
   try {
-    FrameSource source(o.input);
+    if (!o.vcd_sample.empty()) {
+      waves.sample = parseTime(o.vcd_sample, "--vcd-sample");
+      if (waves.sample < sc_core::sc_time(1, sc_core::SC_NS)) {
+        throw std::invalid_argument("--vcd-sample " + o.vcd_sample + ": must be at least 1ns");
+      }
+    }
+    if (!o.vcd_window.empty()) {
+      if (o.vcd.empty()) throw std::invalid_argument("--vcd-window needs --vcd");
+      waves.window = parseTimeWindow(o.vcd_window);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw CommandFailure{kExitUsage, e.what()};
+  }
+  return waves;
+}
+
+// Every frame of the input, read before any output is made.
+std::vector<golden::Frame> readFrames(const InputOptions& input, std::string& description) {
+  std::vector<golden::Frame> frames;
+  try {
+    FrameSource source(input);
     description = source.description();
     golden::Frame f;
     while (source.next(f)) frames.push_back(std::move(f));
   } catch (const stimuli::InputError& e) {
-    std::cerr << "hsvsim: " << e.what() << "\n";
-    return kExitUsage;
+    throw CommandFailure{kExitUsage, e.what()};
   }
   if (frames.empty()) {
-    std::cerr << "hsvsim: " << description << ": the stream holds no frame\n";
-    return kExitUsage;
+    throw CommandFailure{kExitUsage, description + ": the stream holds no frame"};
   }
-  // Scenes keep DB's precondition by construction (scene_test); streams may not.
-  if (!o.input.stream.empty()) warnOfDepthBoundsViolations(frames, o.algorithms);
-  if (o.has_vcd_frames) {
-    // Frame indices as the input numbers them, to positions in the run.
-    std::optional<std::size_t> first, last;
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      if (frames[i].index == o.vcd_frames.first) first = i;
-      if (frames[i].index == o.vcd_frames.last) last = i;
-    }
-    if (o.vcd.empty() || waves.window || !first || !last || *last < *first) {
-      std::cerr << "hsvsim: --vcd-frames " << o.vcd_frames.first << ".." << o.vcd_frames.last
-                << (o.vcd.empty()  ? ": needs --vcd"
-                    : waves.window ? ": excludes --vcd-window"
-                                   : ": not frames of the run (" + description + ")")
-                << "\n";
-      return kExitUsage;
-    }
-    waves.frames = std::make_pair(*first, *last);
-  }
-  // The frame whose images are written: --images-frame, else the middle one of the run.
-  std::size_t images_at = frames.size() / 2;
-  if (o.has_images_frame) {
-    const auto it = std::find_if(frames.begin(), frames.end(),
-                                 [&](const golden::Frame& f) { return f.index == o.images_frame; });
-    if (it == frames.end()) {
-      std::cerr << "hsvsim: --images-frame " << o.images_frame << ": not a frame of the run ("
-                << description << ")\n";
-      return kExitUsage;
-    }
-    images_at = static_cast<std::size_t>(it - frames.begin());
-  }
-  if (!o.vcd.empty()) {
-    // The trace goes to a scratch file first: make sure it can, before any output.
-    try {
-      const auto dir = std::filesystem::path(o.vcd).parent_path();
-      if (!dir.empty()) makeDirectories(dir.string());
-    } catch (const std::exception& e) {
-      std::cerr << "hsvsim: " << e.what() << "\n";
-      return kExitOutput;
-    }
-    const std::string probe = traceScratchPath(o.vcd) + ".vcd";
-    if (!std::ofstream(probe)) {
-      std::cerr << "hsvsim: " << o.vcd << ": cannot be written\n";
-      return kExitOutput;
-    }
-    std::remove(probe.c_str());
-  }
-  // From here on the output directory says whether the run finished (run_status.h).
-  std::optional<RunStatus> status;
-  if (!o.check_only) {
-    try {
-      makeDirectories(o.out_dir);
-      status.emplace(o.out_dir, "run");
-      // The whole resolved configuration: `run --config <out>/config.json` repeats the run.
-      writeFileAtomically(o.out_dir + "/config.json",
-                          hw::dumpPipelineConfig(config).dump(2) + "\n");
-    } catch (const std::exception& e) {
-      std::cerr << "hsvsim: " << e.what() << "\n";
-      return kExitOutput;
-    }
-  }
-  auto fail = [&](int exit_code, const std::string& error) {
-    if (status) return status->fail(exit_code, error);
-    std::cerr << "hsvsim: " << error << "\n";
-    return exit_code;
-  };
+  return frames;
+}
 
-  Progress progress(frames.size(), o.algorithms.size(), !o.quiet && !o.check_only);
+// The position in the run of the frame the input numbers `index`.
+std::optional<std::size_t> positionOf(const std::vector<golden::Frame>& frames,
+                                      std::uint32_t index) {
+  const auto it = std::find_if(frames.begin(), frames.end(),
+                               [&](const golden::Frame& f) { return f.index == index; });
+  if (it == frames.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - frames.begin());
+}
 
-  // The scoreboard, in simulation: golden per frame and algorithm. The chosen frame's
-  // results are kept for its images, written after the simulation: no file is written (nor
-  // any exception thrown) on a SystemC thread's stack.
-  std::vector<AlgorithmVerdict> verdicts(o.algorithms.size());
-  std::vector<golden::FrameResult> image_results;
-  // The 1-bit Smin / Smax encoding and the shared sample point keep the shadow mask exact but
-  // not the resolved stencil or the counters (docs/hardware.md).
-  const bool compare_stencil = config.smin_smax_bits == 8 && !config.shared_sample;
-  auto index_of = [&](golden::Algorithm a) {
-    return static_cast<std::size_t>(std::find(o.algorithms.begin(), o.algorithms.end(), a) -
-                                    o.algorithms.begin());
-  };
-  const TlmFrameSink sink = [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
-    const golden::FrameContext ctx(frames[i]);
-    const golden::FrameResult expected = golden::renderShadows(ctx, {alg, config.tile_size});
-    AlgorithmVerdict& v = verdicts[index_of(alg)];
+// --vcd-frames as positions in the run.
+std::pair<std::size_t, std::size_t> vcdFramePositions(const RunCommandOptions& o,
+                                                      const WaveOptions& waves,
+                                                      const std::vector<golden::Frame>& frames,
+                                                      const std::string& description) {
+  const auto first = positionOf(frames, o.vcd_frames.first);
+  const auto last = positionOf(frames, o.vcd_frames.last);
+  if (o.vcd.empty() || waves.window || !first || !last || *last < *first) {
+    throw CommandFailure{kExitUsage,
+                         "--vcd-frames " + std::to_string(o.vcd_frames.first) + ".." +
+                             std::to_string(o.vcd_frames.last) +
+                             (o.vcd.empty()  ? ": needs --vcd"
+                              : waves.window ? ": excludes --vcd-window"
+                                             : ": not frames of the run (" + description + ")")};
+  }
+  return {*first, *last};
+}
+
+// The position of the frame whose images are written: --images-frame, else the middle one.
+std::size_t imagesFramePosition(const RunCommandOptions& o,
+                                const std::vector<golden::Frame>& frames,
+                                const std::string& description) {
+  if (!o.has_images_frame) return frames.size() / 2;
+  const auto at = positionOf(frames, o.images_frame);
+  if (!at) {
+    throw CommandFailure{kExitUsage, "--images-frame " + std::to_string(o.images_frame) +
+                                         ": not a frame of the run (" + description + ")"};
+  }
+  return *at;
+}
+
+// The trace goes to a scratch file beside it first: make sure it can, before any output.
+void checkVcdWritable(const std::string& vcd) {
+  try {
+    const auto dir = std::filesystem::path(vcd).parent_path();
+    if (!dir.empty()) makeDirectories(dir.string());
+  } catch (const std::exception& e) {
+    throw CommandFailure{kExitOutput, e.what()};
+  }
+  const std::string probe = traceScratchPath(vcd) + ".vcd";
+  if (!std::ofstream(probe)) throw CommandFailure{kExitOutput, vcd + ": cannot be written"};
+  std::remove(probe.c_str());
+}
+
+// The scoreboard, in simulation: golden per frame and algorithm. The chosen frame's results
+// are kept for its images, written after the simulation: no file is written (nor any
+// exception thrown) on a SystemC thread's stack.
+class RunScoreboard {
+ public:
+  RunScoreboard(const RunCommandOptions& o, const std::vector<golden::Frame>& frames,
+                const hw::PipelineConfig& config, std::size_t images_at)
+      : options_(o),
+        frames_(frames),
+        tile_size_(config.tile_size),
+        // The 1-bit Smin / Smax encoding and the shared sample point keep the shadow mask
+        // exact but not the resolved stencil or the counters (docs/hardware.md).
+        compare_stencil_(config.smin_smax_bits == 8 && !config.shared_sample),
+        images_at_(images_at),
+        verdicts_(o.algorithms.size()),
+        progress_(frames.size(), o.algorithms.size(), !o.quiet && !o.check_only) {}
+
+  void check(std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
+    const golden::FrameContext ctx(frames_[i]);
+    const golden::FrameResult expected = golden::renderShadows(ctx, {alg, tile_size_});
+    AlgorithmVerdict& v = verdicts_[static_cast<std::size_t>(
+        std::find(options_.algorithms.begin(), options_.algorithms.end(), alg) -
+        options_.algorithms.begin())];
     ++v.frames_checked;
-    const FrameCheck check = checkFrame(ctx, expected, work.result, compare_stencil);
-    if (!check.exact) {
-      if (v.frames_differing++ == 0) v.first_difference = check.message;
-    }
+    const FrameCheck check = checkFrame(ctx, expected, work.result, compare_stencil_);
+    if (!check.exact && v.frames_differing++ == 0) v.first_difference = check.message;
     // After a delay-stream overflow the model does more per-pixel work than golden's ideal.
-    if (compare_stencil && work.volumes_overflowed == 0 && v.first_counter_difference.empty()) {
+    if (compare_stencil_ && work.volumes_overflowed == 0 && v.first_counter_difference.empty()) {
       v.first_counter_difference =
-          counterDifference(frames[i], expected.counters, work.result.counters);
+          counterDifference(frames_[i], expected.counters, work.result.counters);
     }
-    progress.frameDone();
-    if (!o.check_only && o.images && i == images_at) image_results.push_back(work.result);
-  };
+    progress_.frameDone();
+    if (!options_.check_only && options_.images && i == images_at_) {
+      image_results_.push_back(work.result);
+    }
+  }
+  void finish() { progress_.finish(); }
 
+  bool compareStencil() const { return compare_stencil_; }
+  const std::vector<AlgorithmVerdict>& verdicts() const { return verdicts_; }
+  const std::vector<golden::FrameResult>& imageResults() const { return image_results_; }
+
+ private:
+  const RunCommandOptions& options_;
+  const std::vector<golden::Frame>& frames_;
+  std::uint32_t tile_size_;
+  bool compare_stencil_;
+  std::size_t images_at_;
+  std::vector<AlgorithmVerdict> verdicts_;
+  std::vector<golden::FrameResult> image_results_;
+  Progress progress_;
+};
+
+TlmRun simulate(const std::vector<golden::Frame>& frames, const RunCommandOptions& o,
+                const hw::PipelineConfig& config, const WaveOptions& waves,
+                RunScoreboard& scoreboard, const std::string& description) {
   TlmRun run;
   try {
-    run = runTlmModel(frames, o.algorithms, config, sink, waves);
+    run = runTlmModel(
+        frames, o.algorithms, config,
+        [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
+          scoreboard.check(i, alg, work);
+        },
+        waves);
   } catch (const mem::ConfigError& e) {
-    return fail(kExitUsage, e.what());
+    throw CommandFailure{kExitUsage, e.what()};
   } catch (const std::invalid_argument& e) {
-    return fail(kExitUsage, description + ": " + e.what());
+    throw CommandFailure{kExitUsage, description + ": " + e.what()};
   } catch (const sc_core::sc_report& e) {
-    return fail(kExitModel, std::string("the model stopped: ") + e.what());
+    throw CommandFailure{kExitModel, std::string("the model stopped: ") + e.what()};
   } catch (const std::runtime_error& e) {
-    return fail(kExitOutput, e.what());
+    throw CommandFailure{kExitOutput, e.what()};
   }
-  progress.finish();
-  if (!run.completed) return fail(kExitModel, "the model stopped: " + run.failure);
-  if (!image_results.empty()) {
-    try {
-      writeFrameImages(o.out_dir, frames[images_at], golden::FrameContext(frames[images_at]).depth,
-                       image_results);
-    } catch (const std::runtime_error& e) {
-      return fail(kExitOutput, e.what());
-    }
-  }
+  scoreboard.finish();
+  if (!run.completed) throw CommandFailure{kExitModel, "the model stopped: " + run.failure};
+  return run;
+}
 
-  TlmReportInput report{description, frames[0].width, frames[0].height, &config,
-                        &run,        verdicts,        compare_stencil};
+// Says on stderr which algorithms differ from golden; true when none does.
+bool reportDifferences(const TlmRun& run, const std::vector<AlgorithmVerdict>& verdicts) {
   bool exact = true;
   for (std::size_t i = 0; i < verdicts.size(); ++i) {
     const AlgorithmVerdict& v = verdicts[i];
@@ -286,24 +286,90 @@ int runTlmCommand(const RunCommandOptions& o) {
                 << " counters differ from golden: " << v.first_counter_difference << "\n";
     }
   }
+  return exact;
+}
+
+void writeRunOutputs(const std::string& out_dir, const TlmReportInput& report,
+                     const std::string& text) {
+  try {
+    writeFileAtomically(out_dir + "/report.txt", text);
+    writeFileAtomically(out_dir + "/report.csv", formatTlmCsv(report));
+    writeFileAtomically(out_dir + "/stats.json", formatTlmStatsJson(report));
+  } catch (const std::runtime_error& e) {
+    throw CommandFailure{kExitOutput, e.what()};
+  }
+}
+
+// The run once its inputs are read; `status` is set for `run`, empty for `check`.
+int runChecked(const RunCommandOptions& o, const hw::PipelineConfig& config,
+               const WaveOptions& waves, const std::vector<golden::Frame>& frames,
+               const std::string& description, std::size_t images_at,
+               std::optional<RunStatus>& status) {
+  RunScoreboard scoreboard(o, frames, config, images_at);
+  const TlmRun run = simulate(frames, o, config, waves, scoreboard, description);
+  if (!scoreboard.imageResults().empty()) {
+    try {
+      writeFrameImages(o.out_dir, frames[images_at], golden::FrameContext(frames[images_at]).depth,
+                       scoreboard.imageResults());
+    } catch (const std::runtime_error& e) {
+      throw CommandFailure{kExitOutput, e.what()};
+    }
+  }
+  const bool exact = reportDifferences(run, scoreboard.verdicts());
+  const bool compare_stencil = scoreboard.compareStencil();
   if (o.check_only) {
-    for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    for (std::size_t i = 0; i < scoreboard.verdicts().size(); ++i) {
+      const AlgorithmVerdict& v = scoreboard.verdicts()[i];
       std::cout << golden::algorithmLabel(run.algorithms[i].algorithm) << ": "
-                << verdictText(verdicts[i], compare_stencil) << " (" << verdicts[i].frames_checked
-                << " frames)\n";
+                << verdictText(v, compare_stencil) << " (" << v.frames_checked << " frames)\n";
     }
     return exact ? kExitOk : kExitMismatch;
   }
+  const TlmReportInput report{description, frames[0].width,       frames[0].height, &config,
+                              &run,        scoreboard.verdicts(), compare_stencil};
   const std::string text = formatTlmReport(report);
-  try {
-    writeFileAtomically(o.out_dir + "/report.txt", text);
-    writeFileAtomically(o.out_dir + "/report.csv", formatTlmCsv(report));
-    writeFileAtomically(o.out_dir + "/stats.json", formatTlmStatsJson(report));
-  } catch (const std::runtime_error& e) {
-    return fail(kExitOutput, e.what());
-  }
+  writeRunOutputs(o.out_dir, report, text);
   std::cout << text;
   return status->complete(exact ? kExitOk : kExitMismatch);
+}
+
+}  // namespace
+
+int runTlmCommand(const RunCommandOptions& o) {
+  std::optional<RunStatus> status;
+  try {
+    hw::PipelineConfig config;
+    try {
+      config = loadConfiguration(o.config_file, o.settings);
+    } catch (const mem::ConfigError& e) {
+      throw CommandFailure{kExitUsage, e.what()};
+    }
+    WaveOptions waves = waveOptions(o);
+    std::string description;
+    const std::vector<golden::Frame> frames = readFrames(o.input, description);
+    // Scenes keep DB's precondition by construction (scene_test); streams may not.
+    if (!o.input.stream.empty()) warnOfDepthBoundsViolations(frames, o.algorithms);
+    if (o.has_vcd_frames) waves.frames = vcdFramePositions(o, waves, frames, description);
+    const std::size_t images_at = imagesFramePosition(o, frames, description);
+    if (!o.vcd.empty()) checkVcdWritable(o.vcd);
+    // From here on the output directory says whether the run finished (run_status.h).
+    if (!o.check_only) {
+      try {
+        makeDirectories(o.out_dir);
+        status.emplace(o.out_dir, "run");
+        // The whole resolved configuration: `run --config <out>/config.json` repeats the run.
+        writeFileAtomically(o.out_dir + "/config.json",
+                            hw::dumpPipelineConfig(config).dump(2) + "\n");
+      } catch (const std::exception& e) {
+        throw CommandFailure{kExitOutput, e.what()};
+      }
+    }
+    return runChecked(o, config, waves, frames, description, images_at, status);
+  } catch (const CommandFailure& f) {
+    if (status) return status->fail(f.exit_code, f.message);
+    std::cerr << "hsvsim: " << f.message << "\n";
+    return f.exit_code;
+  }
 }
 
 }  // namespace hsvsim::testbench

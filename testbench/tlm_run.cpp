@@ -10,33 +10,19 @@
 #include "modules/pipeline.h"
 #include "modules/unit_activity.h"
 #include "modules/watchdog.h"
+#include "testbench/done_notifier.h"
 #include "testbench/stimulus_driver.h"
 
 namespace hsvsim::testbench {
 namespace {
 
-TrafficBytes dramBytes(const mem::Dram& dram, bool written) {
-  TrafficBytes b{};
-  for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
-    const auto cls = static_cast<mem::TrafficClass>(c);
-    b[c] = written ? dram.bytesWritten(cls) : dram.bytesRead(cls);
-  }
-  return b;
-}
-
-TrafficBytes minus(const TrafficBytes& a, const TrafficBytes& b) {
-  TrafficBytes d{};
+mem::TrafficBytes minus(const mem::TrafficBytes& a, const mem::TrafficBytes& b) {
+  mem::TrafficBytes d{};
   for (std::size_t c = 0; c < d.size(); ++c) d[c] = a[c] - b[c];
   return d;
 }
 
-}  // namespace
-
-TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
-                   const std::vector<golden::Algorithm>& algorithms,
-                   const hw::PipelineConfig& config, const TlmFrameSink& sink,
-                   const WaveOptions& waves) {
-  TlmRun run;
+void checkFrameSizes(const std::vector<golden::Frame>& frames) {
   if (frames.empty()) throw std::invalid_argument("no frame to run");
   for (const golden::Frame& f : frames) {
     if (f.width != frames[0].width || f.height != frames[0].height) {
@@ -47,63 +33,85 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
           ": a run needs frames of one size");
     }
   }
+}
+
+// Records each finished frame of one pipeline in the run, with the DRAM traffic since the
+// frame before, and hands it to the sink.
+class FrameRecorder {
+ public:
+  FrameRecorder(TlmAlgorithmRun& record, hw::Pipeline& pipeline, const TlmFrameSink& sink)
+      : record_(record), pipeline_(pipeline), sink_(sink) {}
+
+  void operator()(std::size_t frame, const hw::FrameWork& work) {
+    TlmFrame f;
+    f.counters = work.result.counters;
+    f.times = work.times;
+    f.volumes_overflowed = work.volumes_overflowed;
+    const mem::Dram& dram = pipeline_.memory().dram();
+    f.dram_read = minus(dram.bytesRead(), read_);
+    f.dram_written = minus(dram.bytesWritten(), written_);
+    read_ = dram.bytesRead();
+    written_ = dram.bytesWritten();
+    record_.frames.push_back(f);
+    if (sink_) sink_(frame, record_.algorithm, work);
+  }
+
+ private:
+  TlmAlgorithmRun& record_;
+  hw::Pipeline& pipeline_;
+  const TlmFrameSink& sink_;
+  mem::TrafficBytes read_{}, written_{};
+};
+
+// Why a run that did not complete stopped.
+std::string failureReport(const hw::Watchdog& watchdog) {
+  const std::string blocked = hw::blockedUnitsReport();
+  return watchdog.fired() ? "the watchdog stopped the run: " + blocked
+                          : "deadlock: no event pending with work left: " +
+                                (blocked.empty() ? std::string("no unit blocked") : blocked);
+}
+
+// The simulated time of frames [first, last] of the run: from the first pipeline's start
+// of the first to the last pipeline's end of the last.
+TimeWindow framesWindow(const TlmRun& run, std::size_t first, std::size_t last) {
+  TimeWindow window{run.algorithms[0].frames[first].times.begin,
+                    run.algorithms[0].frames[last].times.lighting_end};
+  for (const TlmAlgorithmRun& a : run.algorithms) {
+    window.begin = std::min(window.begin, a.frames[first].times.begin);
+    window.end = std::max(window.end, a.frames[last].times.lighting_end);
+  }
+  return window;
+}
+
+}  // namespace
+
+TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
+                   const std::vector<golden::Algorithm>& algorithms,
+                   const hw::PipelineConfig& config, const TlmFrameSink& sink,
+                   const WaveOptions& waves) {
+  checkFrameSizes(frames);
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(config.quantum_ns, sc_core::SC_NS));
 
+  TlmRun run;
+  run.algorithms.resize(algorithms.size());
   std::vector<std::unique_ptr<hw::Pipeline>> pipelines;
   std::vector<std::unique_ptr<StimulusDriver>> drivers;
-  std::vector<TrafficBytes> last_read(algorithms.size()), last_written(algorithms.size());
-  run.algorithms.resize(algorithms.size());
   for (std::size_t a = 0; a < algorithms.size(); ++a) {
-    const golden::Algorithm alg = algorithms[a];
-    run.algorithms[a].algorithm = alg;
-    const std::string key(golden::algorithmKey(alg));
-    pipelines.push_back(std::make_unique<hw::Pipeline>(key.c_str(), alg, config, frames[0].width,
-                                                       frames[0].height));
-    hw::Pipeline* p = pipelines.back().get();
-    auto on_frame = [&run, &sink, &last_read, &last_written, p, a, alg](std::size_t frame,
-                                                                        const hw::FrameWork& work) {
-      TlmFrame f;
-      f.counters = work.result.counters;
-      f.times = work.times;
-      f.volumes_overflowed = work.volumes_overflowed;
-      const TrafficBytes r = dramBytes(p->memory().dram(), false);
-      const TrafficBytes w = dramBytes(p->memory().dram(), true);
-      f.dram_read = minus(r, last_read[a]);
-      f.dram_written = minus(w, last_written[a]);
-      last_read[a] = r;
-      last_written[a] = w;
-      run.algorithms[a].frames.push_back(f);
-      if (sink) sink(frame, alg, work);
-    };
-    drivers.push_back(
-        std::make_unique<StimulusDriver>((key + "_driver").c_str(), *p, frames, on_frame));
+    run.algorithms[a].algorithm = algorithms[a];
+    const std::string key(golden::algorithmKey(algorithms[a]));
+    pipelines.push_back(std::make_unique<hw::Pipeline>(key.c_str(), algorithms[a], config,
+                                                       frames[0].width, frames[0].height));
+    drivers.push_back(std::make_unique<StimulusDriver>(
+        (key + "_driver").c_str(), *pipelines.back(), frames,
+        FrameRecorder(run.algorithms[a], *pipelines.back(), sink)));
   }
-  sc_core::sc_event all_done("all_done");
   auto finished = [&] {
-    for (const auto& d : drivers) {
-      if (!d->finished()) return false;
-    }
-    return true;
+    return std::all_of(drivers.begin(), drivers.end(), [](const auto& d) { return d->finished(); });
   };
+  sc_core::sc_event all_done("all_done");
   hw::Watchdog watchdog("watchdog", sc_core::sc_time(config.watchdog_us, sc_core::SC_US), finished,
                         all_done);
-  struct DoneNotifier : sc_core::sc_module {
-    DoneNotifier(const sc_core::sc_module_name& n, std::vector<std::unique_ptr<StimulusDriver>>& d,
-                 sc_core::sc_event& done)
-        : sc_core::sc_module(n), drivers(d), all_done(done) {
-      SC_HAS_PROCESS(DoneNotifier);
-      SC_THREAD(run);
-    }
-    void run() {
-      for (const auto& d : drivers) {
-        if (!d->finished()) wait(d->finishedEvent());
-      }
-      all_done.notify(sc_core::SC_ZERO_TIME);
-    }
-    std::vector<std::unique_ptr<StimulusDriver>>& drivers;
-    sc_core::sc_event& all_done;
-  } notifier("done_notifier", drivers, all_done);
-
+  DoneNotifier notifier("done_notifier", drivers, all_done);
   std::unique_ptr<WaveTrace> trace;
   if (!waves.vcd.empty()) {
     std::vector<hw::Pipeline*> traced;
@@ -111,30 +119,17 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
     trace = std::make_unique<WaveTrace>("waves", waves.vcd, traced, waves.window, waves.sample,
                                         finished, all_done);
   }
+
   const auto start = std::chrono::steady_clock::now();
   sc_core::sc_start();
   run.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.completed = finished();
-  if (!run.completed) {
-    const std::string blocked = hw::blockedUnitsReport();
-    run.failure = watchdog.fired()
-                      ? "the watchdog stopped the run: " + blocked
-                      : "deadlock: no event pending with work left: " +
-                            (blocked.empty() ? std::string("no unit blocked") : blocked);
-  }
+  if (!run.completed) run.failure = failureReport(watchdog);
   run.statistics = mem::collectStatistics();
   if (trace && run.completed) {
     std::optional<TimeWindow> window;
-    if (waves.frames) {
-      const auto [first, last] = *waves.frames;
-      window = TimeWindow{run.algorithms[0].frames[first].times.begin,
-                          run.algorithms[0].frames[last].times.lighting_end};
-      for (const TlmAlgorithmRun& a : run.algorithms) {
-        window->begin = std::min(window->begin, a.frames[first].times.begin);
-        window->end = std::max(window->end, a.frames[last].times.lighting_end);
-      }
-    }
+    if (waves.frames) window = framesWindow(run, waves.frames->first, waves.frames->second);
     trace->finish(window);
   }
   return run;

@@ -17,17 +17,15 @@
 #include "modules/pipeline_tokens.h"
 #include "testbench/wave_trace.h"
 #include "tlm/statistics.h"
-#include "tlm/traffic_class.h"
+#include "tlm/traffic_statistics.h"
 
 namespace hsvsim::testbench {
-
-using TrafficBytes = std::array<std::uint64_t, mem::kTrafficClassCount>;
 
 struct TlmFrame {
   golden::Counters counters;
   hw::FrameTimes times;
   std::uint64_t volumes_overflowed = 0;
-  TrafficBytes dram_read{}, dram_written{};  // bytes at the DRAM, by traffic class
+  mem::TrafficBytes dram_read{}, dram_written{};  // bytes at the DRAM, by traffic class
 };
 
 struct TlmAlgorithmRun {

@@ -50,7 +50,7 @@ hsvsim_add_test(opengl_conformance_test
   SOURCES golden/opengl_conformance_test.cpp support/osmesa_stencil_renderer.cpp
   LIBS hsvsim_golden PkgConfig::OSMESA TIMEOUT 600)
 
-hsvsim_add_test(cli_test SOURCES testbench/cli_test.cpp LIBS hsvsim_report)
+hsvsim_add_test(cli_test SOURCES testbench/cli_test.cpp LIBS hsvsim_testbench_core)
 target_compile_definitions(cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
 add_dependencies(cli_test hsvsim)
 
@@ -71,7 +71,7 @@ hsvsim_add_test(scene_test SOURCES stimuli/scene_test.cpp support/ray_caster.cpp
 
 # Hardware units and the whole pipeline
 add_library(hsvsim_pipeline_test_support STATIC support/pipeline_check.cpp)
-target_link_libraries(hsvsim_pipeline_test_support PUBLIC hsvsim_tlm_run hsvsim_test_support)
+target_link_libraries(hsvsim_pipeline_test_support PUBLIC hsvsim_testbench_tlm hsvsim_test_support)
 hsvsim_add_systemc_test(pipeline_random_test SOURCES modules/pipeline_random_test.cpp
   LIBS hsvsim_pipeline_test_support TIMEOUT 300)
 hsvsim_add_systemc_test(pipeline_scene_test SOURCES modules/pipeline_scene_test.cpp
@@ -79,7 +79,7 @@ hsvsim_add_systemc_test(pipeline_scene_test SOURCES modules/pipeline_scene_test.
 hsvsim_add_systemc_test(pipeline_degraded_test SOURCES modules/pipeline_degraded_test.cpp
   LIBS hsvsim_pipeline_test_support TIMEOUT 300)
 hsvsim_add_systemc_test(watchdog_test SOURCES modules/watchdog_test.cpp LIBS hsvsim_modules)
-hsvsim_add_test(run_cli_test SOURCES testbench/run_cli_test.cpp LIBS hsvsim_report TIMEOUT 300)
+hsvsim_add_test(run_cli_test SOURCES testbench/run_cli_test.cpp LIBS hsvsim_testbench_core TIMEOUT 300)
 target_compile_definitions(run_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(run_cli_test hsvsim)
@@ -106,4 +106,4 @@ hsvsim_add_systemc_test(lighting_unit_test SOURCES modules/lighting_unit_test.cp
 hsvsim_add_systemc_test(pipeline_config_test SOURCES modules/pipeline_config_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp
   LIBS hsvsim_pipeline_test_support TIMEOUT 300)
-hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_tlm_run)
+hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench_tlm)

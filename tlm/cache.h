@@ -18,6 +18,7 @@
 #include "tlm/payload_pool.h"
 #include "tlm/statistics.h"
 #include "tlm/traffic_class.h"
+#include "tlm/traffic_statistics.h"
 
 namespace hsvsim::mem {
 
@@ -41,7 +42,7 @@ std::vector<std::string> validate(const CacheConfig& config, const std::string& 
 struct CacheStats {
   std::uint64_t read_hits = 0, read_misses = 0, write_hits = 0, write_misses = 0;
   std::uint64_t fills = 0, writebacks = 0;
-  std::array<std::uint64_t, kTrafficClassCount> bytes_read{}, bytes_written{};  // upstream
+  TrafficBytes bytes_read{}, bytes_written{};  // upstream
   std::uint64_t memory_bytes_read = 0, memory_bytes_written = 0;                // downstream
 };
 

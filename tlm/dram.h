@@ -16,6 +16,7 @@
 #include "tlm/sparse_memory.h"
 #include "tlm/statistics.h"
 #include "tlm/traffic_class.h"
+#include "tlm/traffic_statistics.h"
 
 namespace hsvsim::mem {
 
@@ -41,6 +42,8 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   std::uint64_t bytesWritten(TrafficClass c) const {
     return bytes_written_[static_cast<std::size_t>(c)];
   }
+  const TrafficBytes& bytesRead() const { return bytes_read_; }
+  const TrafficBytes& bytesWritten() const { return bytes_written_; }
   std::uint64_t refusals() const { return refusals_; }
 
   // Bytes per traffic class, row hits / misses / conflicts, refreshes, data-bus busy time
@@ -58,7 +61,7 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   DramConfig config_;
   DramTimingModel timing_;
   SparseMemory memory_;
-  std::array<std::uint64_t, kTrafficClassCount> bytes_read_{}, bytes_written_{};
+  TrafficBytes bytes_read_{}, bytes_written_{};
   std::uint64_t refusals_ = 0;
 };
 
