@@ -1,6 +1,6 @@
 #!/bin/sh
 # Compares two trees of run directories (as bench/table1_results.sh or quick_compare
-# writes them) for bit-identical results: every stats.json without its wall times, and
+# writes them) for bit-identical results: every stats.json without its wall times and descriptions, and
 # every report.csv. Prints the differences and exits 1 when there are any.
 # Usage: bench/compare_runs.sh DIR_A DIR_B
 set -eu
@@ -11,7 +11,7 @@ strip() {
   python3 -c 'import json,sys
 def drop(v):
     if isinstance(v, dict):
-        return {k: drop(x) for k, x in v.items() if "wall" not in k}
+        return {k: drop(x) for k, x in v.items() if "wall" not in k and k != "description"}
     if isinstance(v, list):
         return [drop(x) for x in v]
     return v

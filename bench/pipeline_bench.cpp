@@ -49,8 +49,8 @@ int sc_main(int argc, char** argv) {
   std::uint64_t golden_pixels = 0;
   for (const golden::Frame& f : frames) {
     const golden::FrameContext ctx(f);
-    golden_pixels +=
-        golden::renderShadows(ctx, {*algorithm, config.tile_size}).counters.shadow_pixels_processed;
+    golden_pixels += golden::renderShadows(ctx, goldenOptions(config, *algorithm))
+                         .counters.shadow_pixels_processed;
   }
   const double golden_s = seconds(start);
 

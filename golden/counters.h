@@ -85,8 +85,7 @@ void forEachCounter(C& c, Fn&& fn) {
      c.psv_reads);
   fn("psv_writes", CounterUnit::Accesses, "PSV-buffer entry writes (Stage 1 and Stage 2)",
      c.psv_writes);
-  fn("psv_clears", CounterUnit::Count, "32x32-pixel PSV clear blocks cleared on first touch",
-     c.psv_clears);
+  fn("psv_clears", CounterUnit::Count, "PSV clear blocks cleared on first touch", c.psv_clears);
   fn("delay_stream_bytes_written", CounterUnit::Bytes,
      "bytes Stage 1 wrote to the delay stream (compressed positions)",
      c.delay_stream_bytes_written);

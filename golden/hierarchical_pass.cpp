@@ -9,7 +9,8 @@
 
 namespace hsvsim::golden {
 
-HierarchicalPass::HierarchicalPass(const TileGrid& grid, bool depth_bounds)
+HierarchicalPass::HierarchicalPass(const TileGrid& grid, bool depth_bounds,
+                                   std::uint32_t clear_block_pixels)
     : grid_(grid),
       depth_bounds_(depth_bounds),
       hstencil_(grid.tileCount()),
@@ -19,15 +20,15 @@ HierarchicalPass::HierarchicalPass(const TileGrid& grid, bool depth_bounds)
   classes_.boundary.assign(grid.tileCount(), 0);
   classes_.per_pixel.assign(grid.tileCount(), 0);
   classes_.lowres_shadow.assign(grid.tileCount(), 0);
-  blocks_x_ = (grid.width() + kClearBlockPixels - 1) / kClearBlockPixels;
-  const std::int32_t blocks_y = (grid.height() + kClearBlockPixels - 1) / kClearBlockPixels;
+  const auto block = static_cast<std::int32_t>(clear_block_pixels);
+  blocks_x_ = (grid.width() + block - 1) / block;
+  const std::int32_t blocks_y = (grid.height() + block - 1) / block;
   clear_block_done_.assign(static_cast<std::size_t>(blocks_x_) * blocks_y, 0);
   clear_block_of_tile_.resize(grid.tileCount());
   for (std::int32_t ty = 0; ty < grid.tilesY(); ++ty) {
     for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
       clear_block_of_tile_[grid.tileIndex(tx, ty)] =
-          (ty * grid.tileSize() / kClearBlockPixels) * blocks_x_ +
-          tx * grid.tileSize() / kClearBlockPixels;
+          (ty * grid.tileSize() / block) * blocks_x_ + tx * grid.tileSize() / block;
     }
   }
 }
@@ -44,7 +45,7 @@ void HierarchicalPass::touch(std::int32_t tile, Counters& counters) {
   touched_[tile] = 1;
   touched_list_.push_back(tile);
   psv_[tile] = PsvEntry{};
-  // The PSV buffer is cleared lazily, one 32x32-pixel block at a time (Section 5).
+  // The PSV buffer is cleared lazily, one clear block at a time (Section 5).
   const std::int32_t block = clear_block_of_tile_[tile];
   if (!clear_block_done_[block]) {
     clear_block_done_[block] = 1;

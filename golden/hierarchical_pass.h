@@ -22,7 +22,9 @@ struct ShadowPassTarget {
 
 class HierarchicalPass {
  public:
-  HierarchicalPass(const TileGrid& grid, bool depth_bounds);
+  // clear_block_pixels: a power of two, at least the tile size.
+  HierarchicalPass(const TileGrid& grid, bool depth_bounds,
+                   std::uint32_t clear_block_pixels = kDefaultClearBlockPixels);
 
   // The hardware's `first` bit is not kept: Stage 2 takes every classified tile's first
   // visit up front (stage2).

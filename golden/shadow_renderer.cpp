@@ -107,7 +107,7 @@ FrameResult renderShadows(const FrameContext& ctx, const RenderOptions& options)
   ShadowPassTarget target{ctx.depth, tile_depth, grid, result.stencil, c, selection};
 
   if (isHierarchical(options.algorithm)) {
-    HierarchicalPass pass(grid, usesDepthBounds(options.algorithm));
+    HierarchicalPass pass(grid, usesDepthBounds(options.algorithm), options.clear_block_pixels);
     for (const PreparedVolume& v : ctx.volumes) pass.renderVolume(v, target);
     countDelayStream(frame, c);
     lightingPass(ctx.depth, grid, &pass.stencil(), result);

@@ -10,12 +10,14 @@
 #include "golden/frame_context.h"
 #include "golden/stencil_rasterizer.h"
 #include "golden/tile_classification.h"
+#include "golden/tile_grid.h"
 
 namespace hsvsim::golden {
 
 struct RenderOptions {
   Algorithm algorithm = Algorithm::BruteForce;
   std::uint32_t tile_size = 8;
+  std::uint32_t clear_block_pixels = kDefaultClearBlockPixels;  // H and H+DB
 };
 
 struct FrameResult {

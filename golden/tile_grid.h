@@ -46,9 +46,10 @@ class TileGrid {
   std::int32_t width_, height_, tile_size_, tiles_x_, tiles_y_;
 };
 
-// The PSV buffers are cleared lazily, one block of 32x32 pixels at a time, each with a
-// clear bit on chip (paper, Section 5): golden counts the clears, the TLM model makes them.
-inline constexpr std::int32_t kClearBlockPixels = 32;
+// The PSV buffers are cleared lazily, one block of pixels at a time, each with a clear bit
+// on chip (paper, Section 5, which uses 32x32): golden counts the clears, the TLM model makes
+// them. The block is a power of two and holds whole tiles (stage1.clear_block_pixels).
+inline constexpr std::uint32_t kDefaultClearBlockPixels = 32;
 
 // Tile sizes the model supports (the paper uses 8; the model adds 4, 16 and 32).
 constexpr bool isSupportedTileSize(std::uint32_t n) {

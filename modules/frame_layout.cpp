@@ -16,17 +16,21 @@ std::uint32_t compressedDepthTileBytes(std::uint32_t tile_pixels, double compres
 }
 
 FrameLayout::FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers,
-                         std::uint64_t delay_stream_bytes, bool shared_sample)
+                         std::uint64_t delay_stream_bytes, bool shared_sample,
+                         std::uint32_t clear_block_pixels)
     : grid_(grid),
       tile_pixels_(static_cast<std::uint32_t>(grid.tileSize() * grid.tileSize())),
-      blocks_x_((grid.width() + golden::kClearBlockPixels - 1) / golden::kClearBlockPixels),
-      blocks_y_((grid.height() + golden::kClearBlockPixels - 1) / golden::kClearBlockPixels),
+      blocks_x_((grid.width() + static_cast<std::int32_t>(clear_block_pixels) - 1) /
+                static_cast<std::int32_t>(clear_block_pixels)),
+      blocks_y_((grid.height() + static_cast<std::int32_t>(clear_block_pixels) - 1) /
+                static_cast<std::int32_t>(clear_block_pixels)),
       shared_sample_(shared_sample) {
-  // Every buffer is sized for the screen rounded up to whole clear blocks, which holds
-  // whole tiles of every supported size.
+  // Every buffer is sized for the screen rounded up to whole clear blocks, which hold whole
+  // tiles.
+  const auto block_pixels = static_cast<std::int32_t>(clear_block_pixels);
   mem::FrameMemoryLayout layout;
-  layout.width = roundUp(grid.width(), golden::kClearBlockPixels);
-  layout.height = roundUp(grid.height(), golden::kClearBlockPixels);
+  layout.width = roundUp(grid.width(), block_pixels);
+  layout.height = roundUp(grid.height(), block_pixels);
   layout.tile_size = static_cast<std::uint32_t>(grid.tileSize());
   layout.psv_buffers = psv_buffers;
   layout.psv_entry_bytes = kPsvEntryBytes;
@@ -39,7 +43,7 @@ FrameLayout::FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers
   ring_base_ = map_.find("delay_stream")->base;
   ring_bytes_ = delay_stream_bytes;
   // Entries per clear block side: one per tile, or one per 2x2 group of tiles.
-  const std::int32_t tiles_per_block_side = golden::kClearBlockPixels / grid.tileSize();
+  const std::int32_t tiles_per_block_side = block_pixels / grid.tileSize();
   const std::int32_t tiles_per_entry_side = shared_sample ? 2 : 1;
   const std::int32_t entries_per_block_side = tiles_per_block_side / tiles_per_entry_side;
   entries_per_block_ = static_cast<std::uint32_t>(entries_per_block_side * entries_per_block_side);

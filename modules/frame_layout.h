@@ -1,6 +1,6 @@
 #pragma once
 // Where the units keep a frame's buffers in memory (docs/memory-map.md): depth and stencil
-// tile by tile, each tile's pixels row by row; the PSV buffers entry by entry in 32x32-pixel
+// tile by tile, each tile's pixels row by row; the PSV buffers entry by entry in clear-block
 // clear blocks, so that clearing a block is one write; the delay-stream ring. A PSV entry is
 // 2 bytes: a stencil and a flag byte. Per tile, or with the 2x2 shared sample point
 // (golden/shared_sample.h) per group of four tiles, whose flag byte holds each tile's
@@ -41,9 +41,11 @@ void forEachTilePixel(const golden::TileGrid& grid, std::int32_t tile, Fn&& fn) 
 
 class FrameLayout {
  public:
-  // shared_sample: one PSV entry per 2x2 group of tiles (tile size 16 or less).
+  // shared_sample: one PSV entry per 2x2 group of tiles (within one clear block).
+  // clear_block_pixels: a power of two, at least the tile size.
   FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers,
-              std::uint64_t delay_stream_bytes, bool shared_sample = false);
+              std::uint64_t delay_stream_bytes, bool shared_sample = false,
+              std::uint32_t clear_block_pixels = golden::kDefaultClearBlockPixels);
 
   const golden::TileGrid& grid() const { return grid_; }
   // The address map with every region served by router output 0.

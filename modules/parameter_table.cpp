@@ -62,9 +62,14 @@ void addUnits(std::vector<Parameter>& t) {
   t.push_back(number("stage1.tiles_per_clock", "tiles", 1, 4096,
                      HSVSIM_FIELD(stage1_tiles_per_clock),
                      "(triangle, tile) pairs Stage 1 classifies per clock"));
+  t.push_back(number("stage1.clear_block_pixels", "pixels", 4, 256,
+                     HSVSIM_FIELD(clear_block_pixels),
+                     "side of the square pixel block whose PSV entries Stage 1 clears at once, on "
+                     "its first touch in a volume (paper, Section 5: 32)",
+                     NumberRule::PowerOfTwo));
   t.push_back(flag("stage1.shared_sample", HSVSIM_FIELD(shared_sample),
                    "four tiles in a 2x2 group share one sample point and PSV stencil (paper, "
-                   "Section 5.1; tile size 16 or less; docs/hardware.md)"));
+                   "Section 5.1; a group within one clear block; docs/hardware.md)"));
   t.push_back(number("stage2.tiles_per_clock", "tiles", 1, 4096,
                      HSVSIM_FIELD(stage2_tiles_per_clock), "pairs Stage 2 examines per clock"));
   t.push_back(number("stage2.pixels_per_clock", "pixels", 1, 4096,

@@ -31,7 +31,7 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       algorithm_(algorithm),
       config_(config),
       layout_(checkedGrid(config, width, height), config.memory.psv_buffers,
-              config.memory.delay_stream_bytes, config.shared_sample),
+              config.memory.delay_stream_bytes, config.shared_sample, config.clear_block_pixels),
       memory_("memory", config_.memory, checkedLayout(layout_, config_)),
       pool_("psv_pool", config_.memory.psv_buffers),
       stream_(

@@ -61,11 +61,15 @@ std::vector<std::string> crossKeyProblems(const PipelineConfig& c) {
     const auto p = mem::validate(cache, "cache." + unit);
     problems.insert(problems.end(), p.begin(), p.end());
   }
-  if (c.shared_sample && c.tile_size > 16) {
+  if (c.clear_block_pixels < c.tile_size) {
     problems.push_back(
-        "stage1.shared_sample: needs a tile size of 16 or less (a 2x2 group within a 32x32 "
-        "clear block; frame.tile_size is " +
+        "stage1.clear_block_pixels: must hold whole tiles (at least frame.tile_size, " +
         std::to_string(c.tile_size) + ")");
+  } else if (c.shared_sample && c.clear_block_pixels < 2 * c.tile_size) {
+    problems.push_back(
+        "stage1.shared_sample: needs a 2x2 group of tiles within a clear block (frame.tile_size " +
+        std::to_string(c.tile_size) + ", stage1.clear_block_pixels " +
+        std::to_string(c.clear_block_pixels) + ")");
   }
   return problems;
 }

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "golden/shadow_renderer.h"
+#include "golden/tile_grid.h"
 #include "tlm/memory_config.h"
 
 namespace hsvsim::hw {
@@ -29,6 +31,7 @@ struct PipelineConfig {
   // stage1.*
   std::uint32_t stage1_tiles_per_clock = 1;
   bool shared_sample = false;  // four tiles in a 2x2 group share one sample (Section 5.1)
+  std::uint32_t clear_block_pixels = golden::kDefaultClearBlockPixels;
   // stage2.*
   std::uint32_t stage2_tiles_per_clock = 1;
   std::uint32_t stage2_pixels_per_clock = 16;
@@ -51,5 +54,11 @@ PipelineConfig loadPipelineConfig(const nlohmann::json& document);
 
 // Every parameter's value, as a document loadPipelineConfig reads back to `config`.
 nlohmann::json dumpPipelineConfig(const PipelineConfig& config);
+
+// The golden model's options that check a run of this configuration with one algorithm.
+inline golden::RenderOptions goldenOptions(const PipelineConfig& config,
+                                           golden::Algorithm algorithm) {
+  return {algorithm, config.tile_size, config.clear_block_pixels};
+}
 
 }  // namespace hsvsim::hw

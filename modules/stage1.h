@@ -3,9 +3,9 @@
 // while none is free); for each triangle the low-resolution rasterizer visits the tiles,
 // the early occlusion test relates the triangle to each tile's zmin / zmax, and the tile
 // classifier updates the tile's PSV entry through the PSV cache (boundary bit, sample-point
-// stencil); a 32x32-pixel block of entries is cleared on its first touch in a volume (clear
-// bits on chip). Each triangle then goes into the delay stream; BSV and ESV go to Stage 2
-// directly. With the 2x2 shared sample point (stage1.shared_sample) four tiles share one
+// stencil); a clear block of entries (32x32 pixels by default) is cleared on its first touch in a
+// volume (clear bits on chip). Each triangle then goes into the delay stream; BSV and ESV go to
+// Stage 2 directly. With the 2x2 shared sample point (stage1.shared_sample) four tiles share one
 // entry and one sample point (golden/shared_sample.h).
 
 #include <systemc>
@@ -73,7 +73,7 @@ class Stage1 : public Unit {
   PsvPool& pool_;
   DelayStream& stream_;
   golden::DelayStreamEncoder encoder_;
-  std::vector<std::uint8_t> clear_bits_;  // per 32x32 block, for the current volume
+  std::vector<std::uint8_t> clear_bits_;  // per clear block, for the current volume
   std::vector<std::int32_t> cleared_blocks_;
   std::vector<std::uint8_t> cleared_block_;  // the entries of a cleared block
   PsvLineBuffer instrumentation_line_;       // reads lines without time, for the counters

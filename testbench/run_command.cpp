@@ -202,7 +202,7 @@ class RunScoreboard {
                 const hw::PipelineConfig& config, std::size_t images_at)
       : options_(o),
         frames_(frames),
-        tile_size_(config.tile_size),
+        config_(config),
         // The 1-bit Smin / Smax encoding and the shared sample point keep the shadow mask
         // exact but not the resolved stencil or the counters (docs/hardware.md).
         compare_stencil_(config.smin_smax_bits == 8 && !config.shared_sample),
@@ -212,7 +212,8 @@ class RunScoreboard {
 
   void check(std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
     const golden::FrameContext ctx(frames_[i]);
-    const golden::FrameResult expected = golden::renderShadows(ctx, {alg, tile_size_});
+    const golden::FrameResult expected =
+        golden::renderShadows(ctx, hw::goldenOptions(config_, alg));
     AlgorithmVerdict& v = verdicts_[static_cast<std::size_t>(
         std::find(options_.algorithms.begin(), options_.algorithms.end(), alg) -
         options_.algorithms.begin())];
@@ -238,7 +239,7 @@ class RunScoreboard {
  private:
   const RunCommandOptions& options_;
   const std::vector<golden::Frame>& frames_;
-  std::uint32_t tile_size_;
+  const hw::PipelineConfig& config_;
   bool compare_stencil_;
   std::size_t images_at_;
   std::vector<AlgorithmVerdict> verdicts_;

@@ -47,7 +47,7 @@ void checkLighting(golden::Algorithm algorithm) {
     for (const auto& v : ctx.volumes) pass.renderVolume(v, target);
     work->hstencil = pass.stencil();
   } else {
-    stencil = golden::renderShadows(ctx, {algorithm, config.tile_size}).stencil;
+    stencil = golden::renderShadows(ctx, goldenOptions(config, algorithm)).stencil;
   }
   bench.prepare = [&] {
     for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {
@@ -67,7 +67,7 @@ void checkLighting(golden::Algorithm algorithm) {
   sc_core::sc_start();
 
   ASSERT_EQ(bench.finished, work);
-  const golden::FrameResult expected = golden::renderShadows(ctx, {algorithm, config.tile_size});
+  const golden::FrameResult expected = golden::renderShadows(ctx, goldenOptions(config, algorithm));
   EXPECT_EQ(work->result.stencil.value, expected.stencil.value);
   EXPECT_EQ(work->result.shadow_mask, expected.shadow_mask);
   const golden::Counters& c = work->result.counters;

@@ -113,6 +113,9 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
       {"stage9.x=1", "configuration.stage9: unknown key"},
       {"memory_map.psv_buffers=0", "memory_map.psv_buffers: must be 1..1024"},
       {"stage1.shared_sample=1", "stage1.shared_sample: expected true or false"},
+      {"stage1.clear_block_pixels=48",
+       "stage1.clear_block_pixels: must be a power of two in 4..256"},
+      {"stage1.clear_block_pixels=4", "stage1.clear_block_pixels: must hold whole tiles"},
   };
   json big_tiles;
   mem::applySetting(big_tiles, "frame.tile_size=32");
@@ -122,7 +125,8 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
         try {
           loadPipelineConfig(big_tiles);
         } catch (const mem::ConfigError& e) {
-          EXPECT_NE(std::string(e.what()).find("stage1.shared_sample: needs a tile size of 16"),
+          EXPECT_NE(std::string(e.what()).find(
+                        "stage1.shared_sample: needs a 2x2 group of tiles within a clear block"),
                     std::string::npos)
               << e.what();
           throw;

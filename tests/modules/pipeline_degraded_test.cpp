@@ -2,10 +2,13 @@
 // shows in the statistics: a delay stream too small for the volumes (Stage 2 starts before
 // the classification is complete), a pool of one PSV buffer (Stage 1 stalls at every BSV
 // while Stage 2 holds it), a 64-byte PSV cache (misses on nearly every entry), all three at
-// once, PSV lines of 4 and of 4096 bytes, and the 1-bit Smin / Smax encoding.
+// once, PSV lines of 4 and of 4096 bytes, the 1-bit Smin / Smax encoding, and PSV clear
+// blocks of one tile and of 128x128 pixels.
 
 #include <gtest/gtest.h>
 
+#include "golden/frame_context.h"
+#include "golden/shadow_renderer.h"
 #include "stimuli/walkthrough.h"
 #include "support/pipeline_check.h"
 #include "support/test_frames.h"
@@ -145,6 +148,39 @@ TEST(PipelineDegraded, OneBitSminSmaxGivesTheSameShadowMask) {
   // tiles; the shadow mask and the shadow pass's work must not change.
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, false, false);
   ASSERT_TRUE(run.completed) << run.failure;
+}
+
+// The PSV clears the run made, against golden's with 32x32-pixel blocks; the run's own
+// counters are checked against golden with its block size by runAndCheckAgainstGolden.
+void expectClearsAgainstDefaultBlock(std::uint32_t clear_block_pixels, bool more) {
+  hw::PipelineConfig c;
+  c.clear_block_pixels = clear_block_pixels;
+  const std::vector<golden::Frame> f = frames();
+  const testbench::TlmRun run = runAndCheckAgainstGolden(f, c, true);
+  ASSERT_TRUE(run.completed) << run.failure;
+  for (const auto& a : run.algorithms) {
+    if (!golden::isHierarchical(a.algorithm)) continue;
+    std::uint64_t clears = 0, default_clears = 0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      clears += a.frames[i].counters.psv_clears;
+      default_clears +=
+          golden::renderShadows(golden::FrameContext(f[i]), {a.algorithm, 8}).counters.psv_clears;
+    }
+    EXPECT_GT(default_clears, 0u);
+    if (more) {
+      EXPECT_GT(clears, default_clears) << golden::algorithmKey(a.algorithm);
+    } else {
+      EXPECT_LT(clears, default_clears) << golden::algorithmKey(a.algorithm);
+    }
+  }
+}
+
+TEST(PipelineDegraded, ClearBlocksOfOneTileClearMoreAndStayExact) {
+  expectClearsAgainstDefaultBlock(8, true);
+}
+
+TEST(PipelineDegraded, ClearBlocksOf128PixelsClearFewerAndStayExact) {
+  expectClearsAgainstDefaultBlock(128, false);
 }
 
 }  // namespace

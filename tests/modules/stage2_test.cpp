@@ -42,7 +42,7 @@ void checkStage2(golden::Algorithm algorithm) {
 
   ASSERT_EQ(bench.received.size(), 1u);
   EXPECT_EQ(bench.received[0].kind, TokenKind::FrameEnd);
-  const golden::FrameResult expected = golden::renderShadows(ctx, {algorithm, config.tile_size});
+  const golden::FrameResult expected = golden::renderShadows(ctx, goldenOptions(config, algorithm));
   std::uint64_t differing = 0;
   for (std::int32_t tile = 0; tile < work->grid.tileCount(); ++tile) {
     std::vector<std::uint8_t> values(bench.layout.tilePixels());

@@ -17,7 +17,7 @@ testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& fra
       frames, algorithms, config,
       [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
         const golden::FrameContext ctx(frames[i]);
-        const golden::FrameResult expected = golden::renderShadows(ctx, {alg, config.tile_size});
+        const golden::FrameResult expected = golden::renderShadows(ctx, goldenOptions(config, alg));
         const testbench::FrameCheck check =
             testbench::checkFrame(ctx, expected, work.result, compare_stencil);
         EXPECT_TRUE(check.exact) << check.message;
