@@ -157,6 +157,7 @@ golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
   frame.height = o.height;
 
   std::vector<Caster> casters;
+  casters.reserve(static_cast<std::size_t>(std::max(o.casters, 0)));
   for (int i = 0; i < o.casters; ++i)
     casters.push_back(randomCaster(rng, o.caster_sides_max, o.caster_radius_scale));
 

@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "stimuli/output_file.h"
 #include "testbench/output_file.h"
@@ -74,7 +75,7 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
     : sc_core::sc_module(name),
       path_(std::move(path)),
       partial_(traceScratchPath(path_)),
-      window_(window),
+      window_(std::move(window)),
       sample_(sample),
       finished_(std::move(finished)),
       done_(done) {

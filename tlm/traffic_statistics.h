@@ -20,9 +20,10 @@ inline void appendTrafficBytes(std::vector<Statistic>& out, const TrafficBytes& 
                                const std::string& written_phrase) {
   for (std::size_t c = 0; c < kTrafficClassCount; ++c) {
     const std::string cls(trafficClassName(static_cast<TrafficClass>(c)));
-    out.push_back({"bytes_read." + cls, "bytes", read_phrase + " for " + cls + " traffic",
-                   static_cast<double>(read[c])});
-    out.push_back({"bytes_written." + cls, "bytes", written_phrase + " for " + cls + " traffic",
+    const std::string traffic = " for " + cls + " traffic";
+    out.push_back(
+        {"bytes_read." + cls, "bytes", read_phrase + traffic, static_cast<double>(read[c])});
+    out.push_back({"bytes_written." + cls, "bytes", written_phrase + traffic,
                    static_cast<double>(written[c])});
   }
 }

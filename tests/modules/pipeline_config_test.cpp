@@ -1,12 +1,17 @@
 // The configuration, read by the parameter table: defaults model the paper's setup
 // (docs/configuration.md), every key can be set, the DRAM preset comes first, unknown keys,
 // moved keys, wrong types and out-of-range values are errors naming the key, and the dump
-// reads back to the same configuration.
+// reads back to the same configuration; every setting the README and docs/ show is one the
+// table accepts.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
 #include <set>
+#include <sstream>
 
 #include "modules/parameter_table.h"
 #include "modules/pipeline_config.h"
@@ -208,6 +213,39 @@ TEST(PipelineConfig, EveryParameterIsDeclaredOnceWithADescriptionAndAnAllowedDef
     EXPECT_TRUE(keys.insert(p.key).second) << p.key << " declared twice";
     EXPECT_FALSE(p.description.empty()) << p.key;
     EXPECT_EQ(p.problem(defaults), std::nullopt) << p.key << ": the default is not allowed";
+  }
+}
+
+// `key=value` settings as the README and docs/ write them for --set.
+std::vector<std::pair<std::string, std::string>> documentedSettings() {
+  namespace fs = std::filesystem;
+  const fs::path root(HSVSIM_SOURCE_DIR);
+  std::vector<fs::path> files{root / "README.md"};
+  for (const auto& entry : fs::directory_iterator(root / "docs")) {
+    if (entry.path().extension() == ".md") files.push_back(entry.path());
+  }
+  const std::regex setting(
+      R"(\b((?:pipeline|frame|setup|z|stage1|stage2|lighting|dram|cache|memory_map)\.[a-z0-9_.]+=[^ `'"]+))");
+  std::vector<std::pair<std::string, std::string>> found;
+  for (const fs::path& f : files) {
+    std::stringstream text;
+    text << std::ifstream(f).rdbuf();
+    const std::string s = text.str();
+    for (auto it = std::sregex_iterator(s.begin(), s.end(), setting); it != std::sregex_iterator();
+         ++it) {
+      found.emplace_back((*it)[1].str(), f.filename().string());
+    }
+  }
+  return found;
+}
+
+TEST(PipelineConfig, EverySettingTheDocsShowIsAccepted) {
+  const auto settings = documentedSettings();
+  EXPECT_GE(settings.size(), 4u);
+  for (const auto& [setting, file] : settings) {
+    json d;
+    mem::applySetting(d, setting);
+    EXPECT_NO_THROW(loadPipelineConfig(d)) << setting << " in " << file;
   }
 }
 

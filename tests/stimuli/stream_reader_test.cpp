@@ -25,7 +25,7 @@ std::string tempPath(const std::string& name) {
 }
 
 std::string writeText(const std::string& name, const std::string& content) {
-  const std::string path = tempPath(name);
+  std::string path = tempPath(name);
   std::ofstream(path, std::ios::binary) << content;
   return path;
 }

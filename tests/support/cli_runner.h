@@ -26,7 +26,7 @@ inline std::string slurp(const std::filesystem::path& p) {
 
 // A fresh (removed) path under this process's scratch directory.
 inline std::filesystem::path scratch(const std::string& name) {
-  const std::filesystem::path p =
+  std::filesystem::path p =
       std::filesystem::temp_directory_path() / ("hsvsim_cli_" + std::to_string(::getpid())) / name;
   std::filesystem::remove_all(p);
   return p;

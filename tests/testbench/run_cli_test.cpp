@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 
 std::string smallStream(const fs::path& dir) {
   fs::create_directories(dir);
-  const std::string path = (dir / "s.hsvb").string();
+  std::string path = (dir / "s.hsvb").string();
   stimuli::writeStream(path, {randomFrame(11, 128, 96), randomFrame(12, 128, 96)});
   return path;
 }
@@ -415,7 +415,9 @@ TEST(RunCli, VcdIsWellFormedDeterministicAndLoadsInGtkwave) {
        {std::string("--vcd ") + (none / "x.vcd").string() + " --vcd-window 2ms..1ms",
         std::string("--vcd-window 0..1ms"),
         std::string("--vcd ") + (none / "x.vcd").string() + " --vcd-frames 5..6"}) {
-    r = runHsvsim("run --stream " + stream + " --out " + (none / "out").string() + " " + args);
+    std::string command = "run --stream " + stream + " --out " + (none / "out").string() + " ";
+    command += args;
+    r = runHsvsim(command);
     EXPECT_EQ(r.exit_code, 2) << args << ": " << r.err;
     EXPECT_FALSE(fs::exists(none / "out")) << args;
     EXPECT_FALSE(fs::exists(none / "x.vcd")) << args;
