@@ -115,6 +115,7 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
   std::unique_ptr<WaveTrace> trace;
   if (!waves.vcd.empty()) {
     std::vector<hw::Pipeline*> traced;
+    traced.reserve(pipelines.size());
     for (const auto& p : pipelines) traced.push_back(p.get());
     trace = std::make_unique<WaveTrace>("waves", waves.vcd, traced, waves.window, waves.sample,
                                         finished, all_done);

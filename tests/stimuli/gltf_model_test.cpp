@@ -64,9 +64,9 @@ struct Builder {
     doc["buffers"] =
         Json::array({{{"byteLength", bin.size()},
                       {"uri", "data:application/octet-stream;base64," + base64(bin)}}});
-    const std::string path = (std::filesystem::temp_directory_path() /
-                              ("hsvsim_gltf_" + std::to_string(::getpid()) + "_" + name + ".gltf"))
-                                 .string();
+    std::string path = (std::filesystem::temp_directory_path() /
+                        ("hsvsim_gltf_" + std::to_string(::getpid()) + "_" + name + ".gltf"))
+                           .string();
     std::ofstream(path) << doc.dump();
     return path;
   }
@@ -194,7 +194,7 @@ TEST(GltfModel, MalformedFilesGiveClearErrors) {
       std::filesystem::temp_directory_path() / ("hsvsim_gltf_bad_" + std::to_string(::getpid()));
   std::filesystem::create_directories(tmp);
   auto file = [&](const std::string& name, const std::string& content) {
-    const std::string p = (tmp / name).string();
+    std::string p = (tmp / name).string();
     std::ofstream(p, std::ios::binary) << content;
     return p;
   };
