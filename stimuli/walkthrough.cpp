@@ -247,12 +247,16 @@ std::vector<std::string> builtInSceneNames() {
 }
 
 SceneDescription resolveScene(const std::string& file_or_name) {
+  return loadSceneDescription(sceneFilePath(file_or_name));
+}
+
+std::string sceneFilePath(const std::string& file_or_name) {
   if (std::filesystem::exists(file_or_name) && !std::filesystem::is_directory(file_or_name)) {
-    return loadSceneDescription(file_or_name);
+    return file_or_name;
   }
   const std::string builtin = scenesDirectory() + "/" + file_or_name + ".json";
   if (file_or_name.find('/') == std::string::npos && std::filesystem::exists(builtin)) {
-    return loadSceneDescription(builtin);
+    return builtin;
   }
   std::string names;
   for (const auto& n : builtInSceneNames()) names += (names.empty() ? "" : ", ") + n;

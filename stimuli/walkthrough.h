@@ -44,5 +44,7 @@ class Walkthrough {
 std::vector<std::string> builtInSceneNames();
 // A scene file path, or a built-in name, to its description.
 SceneDescription resolveScene(const std::string& file_or_name);
+// The file resolveScene reads; throws SceneError when there is none.
+std::string sceneFilePath(const std::string& file_or_name);
 
 }  // namespace hsvsim::stimuli

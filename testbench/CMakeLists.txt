@@ -1,6 +1,7 @@
-# The testbench without SystemC: frame sources, output files, images, reports and the
-# golden command.
+# The testbench without SystemC: frame sources, output files, images, reports, the golden
+# command, sweep specifications and content hashes.
 add_library(hsvsim_testbench_core
+  content_hash.cpp
   figure1.cpp
   frame_images.cpp
   frame_source.cpp
@@ -10,16 +11,21 @@ add_library(hsvsim_testbench_core
   output_file.cpp
   run_status.cpp
   stats_writer.cpp
+  sweep_spec.cpp
   table_report.cpp)
 target_link_libraries(hsvsim_testbench_core PUBLIC hsvsim_stimuli nlohmann_json::nlohmann_json PkgConfig::STB)
 
-# The testbench of the TLM model: the run and config commands, stimulus driver,
-# scoreboard, waves and its report.
+# The testbench of the TLM model: the run, check, config and sweep commands, stimulus
+# driver, scoreboard, waves and its report.
 add_library(hsvsim_testbench_tlm
+  child_process.cpp
   config_command.cpp
   run_command.cpp
   scoreboard.cpp
   stimulus_driver.cpp
+  sweep_command.cpp
+  sweep_identity.cpp
+  sweep_results.cpp
   tlm_report.cpp
   tlm_run.cpp
   wave_trace.cpp)

@@ -19,34 +19,52 @@ bool parseDecimal(const std::string& s, std::size_t max_digits, std::uint32_t& v
 
 }  // namespace
 
-bool parseFrameRange(const std::string& text, FrameRange& out) {
+std::optional<FrameRange> readFrameRange(const std::string& text) {
+  FrameRange r;
   const auto dots = text.find("..");
   bool ok;
   if (dots == std::string::npos) {
-    ok = parseDecimal(text, 9, out.first);
-    out.last = out.first;
+    ok = parseDecimal(text, 9, r.first);
+    r.last = r.first;
   } else {
-    ok = parseDecimal(text.substr(0, dots), 9, out.first) &&
-         parseDecimal(text.substr(dots + 2), 9, out.last);
+    ok = parseDecimal(text.substr(0, dots), 9, r.first) &&
+         parseDecimal(text.substr(dots + 2), 9, r.last);
   }
-  if (!ok || out.last < out.first) {
-    std::cerr << "hsvsim: --frames '" << text << "' is not a range A..B with A <= B\n";
-    return false;
-  }
-  return true;
+  if (!ok || r.last < r.first) return std::nullopt;
+  return r;
 }
 
-bool parseResolution(const std::string& text, InputOptions& options) {
+std::optional<std::pair<std::uint32_t, std::uint32_t>> readResolution(const std::string& text) {
   const auto x = text.find('x');
   auto parse = [](const std::string& s, std::uint32_t& v) {
     return parseDecimal(s, 5, v) && v >= 1 && v <= golden::kMaxFrameDimension;
   };
-  if (x == std::string::npos || !parse(text.substr(0, x), options.width) ||
-      !parse(text.substr(x + 1), options.height)) {
+  std::uint32_t w = 0, h = 0;
+  if (x == std::string::npos || !parse(text.substr(0, x), w) || !parse(text.substr(x + 1), h)) {
+    return std::nullopt;
+  }
+  return std::make_pair(w, h);
+}
+
+bool parseFrameRange(const std::string& text, FrameRange& out) {
+  const auto r = readFrameRange(text);
+  if (!r) {
+    std::cerr << "hsvsim: --frames '" << text << "' is not a range A..B with A <= B\n";
+    return false;
+  }
+  out = *r;
+  return true;
+}
+
+bool parseResolution(const std::string& text, InputOptions& options) {
+  const auto r = readResolution(text);
+  if (!r) {
     std::cerr << "hsvsim: --resolution '" << text << "' is not WxH with each in 1..16384\n";
     options.width = options.height = 0;
     return false;
   }
+  options.width = r->first;
+  options.height = r->second;
   return true;
 }
 

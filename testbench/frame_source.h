@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "golden/frame.h"
 #include "stimuli/stream_reader.h"
@@ -17,6 +18,11 @@ namespace hsvsim::testbench {
 struct FrameRange {
   std::uint32_t first = 0, last = 0;
 };
+
+// "A..B" or "A" with A <= B; nullopt otherwise.
+std::optional<FrameRange> readFrameRange(const std::string& text);
+// "WxH" with each in 1..16384; nullopt otherwise.
+std::optional<std::pair<std::uint32_t, std::uint32_t>> readResolution(const std::string& text);
 
 // Parses "A..B" or "A"; false with a message on stderr otherwise.
 bool parseFrameRange(const std::string& text, FrameRange& out);

@@ -17,6 +17,7 @@
 #include "testbench/config_command.h"
 #include "testbench/golden_command.h"
 #include "testbench/run_command.h"
+#include "testbench/sweep_command.h"
 
 namespace {
 
@@ -257,6 +258,39 @@ class StimuliSubcommand {
   std::string out_, scene_, frames_;
 };
 
+class SweepSubcommand {
+ public:
+  explicit SweepSubcommand(CLI::App& app)
+      : cmd_(app.add_subcommand("sweep",
+                                "Run every point of a sweep specification through the TLM model")) {
+    cmd_->add_option("spec", o_.spec, "Sweep specification (JSON, docs/exploration.md)");
+    cmd_->add_option("-j,--jobs", o_.jobs, "Points run at once (default 1)");
+    cmd_->add_option("--out", o_.out_dir, "Sweep directory (default out/<spec's name>)");
+    cmd_->add_flag("--resume", o_.resume, "Skip points already done with the same inputs");
+    cmd_->add_option("--launcher", launcher_, "Where points run: local");
+    cmd_->add_option("--point", o_.point, "Run point K of the spec in this process")
+        ->each([this](const std::string&) { o_.has_point = true; });
+    cmd_->add_option("--status", o_.status_dir, "Report the state of the sweep in DIR");
+  }
+  bool chosen() const { return cmd_->parsed(); }
+  int execute() {
+    if (launcher_ != "local") {
+      std::cerr << "hsvsim: --launcher " << launcher_ << ": only local is available\n";
+      return kExitUsage;
+    }
+    if (o_.spec.empty() == o_.status_dir.empty()) {
+      std::cerr << "hsvsim: sweep needs a specification, or --status DIR alone\n";
+      return kExitUsage;
+    }
+    return hsvsim::testbench::runSweepCommand(o_);
+  }
+
+ private:
+  CLI::App* cmd_;
+  hsvsim::testbench::SweepCommandOptions o_;
+  std::string launcher_ = "local";
+};
+
 int runCommandLine(int argc, char** argv) {
   CLI::App app{"hsvsim: hierarchical shadow volume hardware model (Aila & Akenine-Moller 2004)"};
   app.require_subcommand(0, 1);
@@ -265,6 +299,7 @@ int runCommandLine(int argc, char** argv) {
   CheckSubcommand check(app);
   ConfigSubcommand config(app);
   StimuliSubcommand stimuli(app);
+  SweepSubcommand sweep(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -272,6 +307,7 @@ int runCommandLine(int argc, char** argv) {
     return code == 0 ? kExitOk : kExitUsage;
   }
   if (stimuli.chosen()) return stimuli.execute();
+  if (sweep.chosen()) return sweep.execute();
   if (config.chosen()) return config.execute();
   if (golden.chosen()) return golden.execute();
   if (check.chosen()) return check.execute();

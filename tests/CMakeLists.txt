@@ -87,6 +87,12 @@ hsvsim_add_test(config_cli_test SOURCES testbench/config_cli_test.cpp TIMEOUT 30
 target_compile_definitions(config_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(config_cli_test hsvsim)
+hsvsim_add_test(content_hash_test SOURCES testbench/content_hash_test.cpp LIBS hsvsim_testbench_core)
+hsvsim_add_test(sweep_spec_test SOURCES testbench/sweep_spec_test.cpp LIBS hsvsim_testbench_core)
+hsvsim_add_test(sweep_cli_test SOURCES testbench/sweep_cli_test.cpp TIMEOUT 300)
+target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
+  HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sweep_cli_test hsvsim)
 hsvsim_add_test(output_safety_test SOURCES testbench/output_safety_test.cpp TIMEOUT 300)
 target_compile_definitions(output_safety_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,28 @@
+#pragma once
+// Child processes of a command, for running sweep points in parallel: started with their
+// standard output and error in a log file, waited for one at a time.
+
+#include <sys/types.h>
+
+#include <string>
+#include <vector>
+
+namespace hsvsim::testbench {
+
+struct ChildExit {
+  pid_t pid = -1;
+  int exit_code = -1;  // the child's exit status, -1 when a signal ended it
+  int signal = 0;      // the signal that ended it, 0 when it exited
+};
+
+// Starts `args` (args[0] the executable's path) with stdin from /dev/null and stdout and
+// stderr to `log` (truncated). Throws std::runtime_error naming what failed.
+pid_t startChild(const std::vector<std::string>& args, const std::string& log);
+
+// Waits for any child to end.
+ChildExit waitForChild();
+
+// The path of the running executable, for starting copies of it.
+std::string executablePath();
+
+}  // namespace hsvsim::testbench

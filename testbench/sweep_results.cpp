@@ -1,0 +1,107 @@
+#include "testbench/sweep_results.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "golden/counters.h"
+#include "tlm/traffic_class.h"
+
+namespace hsvsim::testbench {
+namespace {
+
+using Json = nlohmann::json;
+
+std::string csvField(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string text(const Json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) return v.get<std::string>();
+  return v.dump();
+}
+
+Json readJson(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) return Json();
+  std::stringstream s;
+  s << in.rdbuf();
+  return Json::parse(s.str(), nullptr, false);
+}
+
+std::vector<std::string> counterNames() {
+  std::vector<std::string> names;
+  golden::Counters c;
+  golden::forEachCounter(c, [&](const char* name, golden::CounterUnit, const char*,
+                                std::uint64_t&) { names.emplace_back(name); });
+  return names;
+}
+
+}  // namespace
+
+std::string formatSweepResults(const std::string& dir, const Json& index) {
+  const std::vector<std::string> counters = counterNames();
+  // Frames and resolution have their own columns, as run, axes or not.
+  std::vector<std::string> axis_keys;
+  for (const Json& k : index["axis_keys"]) {
+    if (k != "frames" && k != "resolution") axis_keys.push_back(k.get<std::string>());
+  }
+  std::string out = "point,id,status,exit_code";
+  for (const std::string& k : axis_keys) out += "," + csvField(k);
+  out +=
+      ",frames,resolution,algorithm,frame,bit_exact,simulated_prepass_ns,simulated_shadow_ns,"
+      "simulated_lighting_ns,volumes_overflowed";
+  for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
+    const std::string cls(mem::trafficClassName(static_cast<mem::TrafficClass>(c)));
+    out += ",dram_" + cls + "_read,dram_" + cls + "_written";
+  }
+  for (const std::string& name : counters) out += "," + name;
+  out += ",error\n";
+
+  for (const Json& p : index["points"]) {
+    const std::filesystem::path point_dir =
+        std::filesystem::path(dir) / "points" / p["id"].get<std::string>();
+    const Json marker = readJson(point_dir / "point.json");
+    const std::string status = marker.is_object() ? text(marker["status"]) : "not run";
+    std::string lead = text(p["index"]) + "," + text(p["id"]) + "," + status + "," +
+                       (marker.is_object() ? text(marker["exit_code"]) : "");
+    for (const std::string& k : axis_keys) lead += "," + csvField(text(p["axes"].value(k, Json())));
+    lead += "," + csvField(text(p["frames"])) + "," + csvField(text(p["resolution"]));
+    const std::string error = marker.is_object() ? csvField(text(marker["error"])) : "";
+    const Json stats = status == "done" ? readJson(point_dir / "stats.json") : Json();
+    if (!stats.is_object()) {
+      out += lead + ",,,,,,,";
+      for (std::size_t c = 0; c < 2 * mem::kTrafficClassCount + counters.size(); ++c) out += ",";
+      out += "," + error + "\n";
+      continue;
+    }
+    const std::uint64_t first_frame = p["first_frame"].get<std::uint64_t>();
+    for (const auto& [algorithm, a] : stats["algorithms"].items()) {
+      const Json& frames = a["frames"];
+      for (std::size_t f = 0; f < frames.size(); ++f) {
+        const Json& fr = frames[f];
+        std::string row = lead + "," + algorithm + "," + std::to_string(first_frame + f) + "," +
+                          (a["bit_exact"].get<bool>() ? "1" : "0");
+        for (const char* phase : {"prepass", "shadow", "lighting"}) {
+          row += "," + text(fr["simulated_ns"][phase]);
+        }
+        row += "," + text(fr["volumes_overflowed"]);
+        for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
+          const Json& bytes =
+              fr["dram_bytes"]
+                [std::string(mem::trafficClassName(static_cast<mem::TrafficClass>(c)))];
+          row += "," + text(bytes["read"]) + "," + text(bytes["written"]);
+        }
+        for (const std::string& name : counters) row += "," + text(fr["counters"][name]);
+        out += row + ",\n";
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace hsvsim::testbench

@@ -1,0 +1,258 @@
+#include "testbench/sweep_spec.h"
+
+#include <filesystem>
+
+#include "stimuli/json_document.h"
+
+namespace hsvsim::testbench {
+namespace {
+
+using Json = nlohmann::json;
+
+// One dimension of the product: several keys whose values change together.
+struct Dimension {
+  std::vector<std::string> keys;
+  std::vector<std::vector<Json>> values;  // values[i][k]: the i-th step of keys[k]
+};
+
+class SpecReader {
+ public:
+  explicit SpecReader(std::string path)
+      : path_(std::move(path)), directory_(std::filesystem::path(path_).parent_path()) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw SweepSpecError(path_ + ": " + key + ": " + what);
+  }
+
+  void checkKeys(const Json& j, const std::string& key,
+                 std::initializer_list<const char*> known) const {
+    if (!j.is_object()) fail(key, "expected an object");
+    for (const auto& [name, value] : j.items()) {
+      bool ok = false;
+      for (const char* k : known) ok = ok || name == k;
+      if (!ok) fail(key.empty() ? name : key + "." + name, "unknown key");
+    }
+  }
+
+  std::string string(const Json& j, const std::string& key) const {
+    if (!j.is_string()) fail(key, "expected a string");
+    return j.get<std::string>();
+  }
+
+  // A file named relative to the spec, or the name as given when no such file exists
+  // (a built-in scene).
+  std::string relative(const std::string& name) const {
+    const std::filesystem::path p = directory_ / name;
+    return std::filesystem::path(name).is_relative() && std::filesystem::exists(p) ? p.string()
+                                                                                   : name;
+  }
+
+  // A scene entry: a name or file, or {"scene", "frames", "resolution"}.
+  std::vector<Json> scene(const Json& j, const std::string& key) const {
+    Json entry = j.is_string() ? Json{{"scene", j}} : j;
+    checkKeys(entry, key, {"scene", "frames", "resolution"});
+    if (!entry.contains("scene")) fail(key, "needs scene");
+    checkAxisValue("frames", entry.value("frames", Json("0")), key + ".frames");
+    checkAxisValue("resolution", entry.value("resolution", Json("1x1")), key + ".resolution");
+    return {Json(relative(string(entry["scene"], key + ".scene"))), entry.value("frames", Json()),
+            entry.value("resolution", Json())};
+  }
+
+  // Values of the axes that are not configuration keys, checked as the spec gives them.
+  void checkAxisValue(const std::string& axis, const Json& v, const std::string& key) const {
+    if (axis == "frames" && !(v.is_string() && readFrameRange(v.get<std::string>()))) {
+      fail(key, "expected frames as \"A..B\"");
+    }
+    if (axis == "resolution" && !(v.is_string() && readResolution(v.get<std::string>()))) {
+      fail(key, "expected a resolution as \"WxH\", each in 1..16384");
+    }
+    if (axis == "algorithm" && !(v.is_string() && golden::parseAlgorithm(v.get<std::string>()))) {
+      fail(key, "expected one of bf, db, h, hdb");
+    }
+  }
+
+  // {"key", "values"}: one key's steps.
+  Dimension axis(const Json& j, const std::string& key) const {
+    checkKeys(j, key, {"key", "values"});
+    if (!j.contains("key") || !j.contains("values")) fail(key, "needs key and values");
+    const std::string name = string(j["key"], key + ".key");
+    if (name == "scene") fail(key + ".key", "scenes are the spec's scenes list");
+    const Json& values = j["values"];
+    if (!values.is_array() || values.empty()) fail(key + ".values", "expected a non-empty array");
+    Dimension d;
+    d.keys.push_back(name);
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const Json& v = values[i];
+      if (v.is_object() || v.is_array() || v.is_null()) {
+        fail(key + ".values[" + std::to_string(i) + "]", "expected a number, string or boolean");
+      }
+      checkAxisValue(name, v, key + ".values[" + std::to_string(i) + "]");
+      d.values.push_back({v});
+    }
+    return d;
+  }
+
+  // {"zip": [axis, axis, ...]}: keys stepping together, with equally many values.
+  Dimension zip(const Json& j, const std::string& key) const {
+    checkKeys(j, key, {"zip"});
+    const Json& parts = j["zip"];
+    if (!parts.is_array() || parts.empty()) fail(key + ".zip", "expected a non-empty array");
+    Dimension d;
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      const std::string part_key = key + ".zip[" + std::to_string(p) + "]";
+      const Dimension one = axis(parts[p], part_key);
+      if (p > 0 && one.values.size() != d.values.size()) {
+        fail(part_key + ".values", "has " + std::to_string(one.values.size()) +
+                                       " values where the zip's first key has " +
+                                       std::to_string(d.values.size()));
+      }
+      d.keys.push_back(one.keys[0]);
+      d.values.resize(one.values.size());
+      for (std::size_t i = 0; i < one.values.size(); ++i) d.values[i].push_back(one.values[i][0]);
+    }
+    return d;
+  }
+
+  Json baseConfig(const Json& spec) const {
+    Json document = Json::object();
+    if (spec.contains("config")) {
+      const std::string file = relative(string(spec["config"], "config"));
+      try {
+        document = stimuli::loadJsonFile(file);
+      } catch (const stimuli::InputError& e) {
+        fail("config", e.what());
+      }
+      if (!document.is_object()) fail("config", file + ": expected a JSON object");
+    }
+    if (spec.contains("set")) {
+      if (!spec["set"].is_object()) fail("set", "expected an object of key: value");
+      for (const auto& [k, v] : spec["set"].items()) setKey(document, k, v);
+    }
+    return document;
+  }
+
+  static void setKey(Json& document, const std::string& key, const Json& value) {
+    std::string pointer = "/" + key;
+    for (char& c : pointer) c = c == '.' ? '/' : c;
+    document[Json::json_pointer(pointer)] = value;
+  }
+
+ private:
+  std::string path_;
+  std::filesystem::path directory_;
+};
+
+std::vector<golden::Algorithm> algorithmsOf(const SpecReader& r, const Json& spec) {
+  if (!spec.contains("algorithms")) {
+    return {golden::kAllAlgorithms.begin(), golden::kAllAlgorithms.end()};
+  }
+  const Json& list = spec["algorithms"];
+  if (!list.is_array() || list.empty()) r.fail("algorithms", "expected a non-empty array");
+  std::vector<golden::Algorithm> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = "algorithms[" + std::to_string(i) + "]";
+    r.checkAxisValue("algorithm", list[i], key);
+    const golden::Algorithm a = *golden::parseAlgorithm(list[i].get<std::string>());
+    if (std::find(out.begin(), out.end(), a) != out.end()) r.fail(key, "named twice");
+    out.push_back(a);
+  }
+  return out;
+}
+
+// Applies one axis value to a point under construction.
+void applyAxisValue(SweepPoint& p, const std::string& key, const Json& v) {
+  p.axis_values.emplace_back(key, v);
+  if (key == "frames") {
+    p.input.has_frames = true;
+    p.input.frames = *readFrameRange(v.get<std::string>());
+  } else if (key == "resolution") {
+    const auto wh = *readResolution(v.get<std::string>());
+    p.input.width = wh.first;
+    p.input.height = wh.second;
+  } else if (key == "algorithm") {
+    p.algorithms = {*golden::parseAlgorithm(v.get<std::string>())};
+  } else {
+    SpecReader::setKey(p.config_document, key, v);
+  }
+}
+
+}  // namespace
+
+SweepSpec loadSweepSpec(const std::string& path) {
+  Json spec;
+  try {
+    spec = stimuli::loadJsonFile(path);
+  } catch (const stimuli::InputError& e) {
+    throw SweepSpecError(e.what());
+  }
+  const SpecReader r(path);
+  r.checkKeys(spec, "", {"config", "set", "scenes", "algorithms", "axes"});
+  SweepPoint base;
+  base.config_document = r.baseConfig(spec);
+  base.algorithms = algorithmsOf(r, spec);
+
+  // The scene list is the first dimension; every axis multiplies it.
+  if (!spec.contains("scenes") || !spec["scenes"].is_array() || spec["scenes"].empty()) {
+    r.fail("scenes", "expected a non-empty array of scenes");
+  }
+  std::vector<Dimension> dims(1);
+  dims[0].keys = {"scene", "frames", "resolution"};
+  for (std::size_t i = 0; i < spec["scenes"].size(); ++i) {
+    dims[0].values.push_back(r.scene(spec["scenes"][i], "scenes[" + std::to_string(i) + "]"));
+  }
+  if (spec.contains("axes")) {
+    const Json& axes = spec["axes"];
+    if (!axes.is_array()) r.fail("axes", "expected an array");
+    for (std::size_t i = 0; i < axes.size(); ++i) {
+      const std::string key = "axes[" + std::to_string(i) + "]";
+      dims.push_back(axes[i].contains("zip") ? r.zip(axes[i], key) : r.axis(axes[i], key));
+    }
+  }
+  SweepSpec out;
+  out.path = path;
+  out.axis_keys = {"scene"};
+  for (std::size_t d = 1; d < dims.size(); ++d) {
+    for (const std::string& k : dims[d].keys) {
+      if (std::find(out.axis_keys.begin(), out.axis_keys.end(), k) != out.axis_keys.end()) {
+        r.fail("axes", "key " + k + " is an axis twice");
+      }
+      out.axis_keys.push_back(k);
+    }
+  }
+  if (spec.contains("algorithms") &&
+      std::find(out.axis_keys.begin(), out.axis_keys.end(), "algorithm") != out.axis_keys.end()) {
+    r.fail("algorithms", "excludes an algorithm axis");
+  }
+  // The product, last axis fastest.
+  std::size_t total = 1;
+  for (const Dimension& d : dims) total *= d.values.size();
+  if (total > 100000)
+    r.fail("axes", "expand to " + std::to_string(total) + " points (at most 100000)");
+  for (std::size_t n = 0; n < total; ++n) {
+    SweepPoint p = base;
+    p.index = n;
+    std::size_t rest = n, stride = total;
+    for (const Dimension& d : dims) {
+      stride /= d.values.size();
+      const std::vector<Json>& step = d.values[rest / stride];
+      rest %= stride;
+      for (std::size_t k = 0; k < d.keys.size(); ++k) {
+        if (&d == &dims[0]) {
+          if (k == 0) {
+            p.input.scene = step[0].get<std::string>();
+            p.axis_values.emplace_back("scene", step[0]);
+          } else if (!step[k].is_null()) {
+            applyAxisValue(p, d.keys[k], step[k]);
+            p.axis_values.pop_back();  // frames and resolution of a scene entry are not axes
+          }
+          continue;
+        }
+        applyAxisValue(p, d.keys[k], step[k]);
+      }
+    }
+    out.points.push_back(std::move(p));
+  }
+  return out;
+}
+
+}  // namespace hsvsim::testbench

@@ -1,0 +1,149 @@
+// `hsvsim sweep`: points in their own processes and directories, results.csv over all of
+// them, resume by content (a point runs again when its inputs change, a rebuilt model
+// included), a failing point recorded while the others go on, and --status.
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support/cli_runner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using hsvsim::test::CliResult;
+using hsvsim::test::runHsvsim;
+using hsvsim::test::scratch;
+using hsvsim::test::slurp;
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::string writeSpec(const fs::path& dir, const std::string& text) {
+  fs::create_directories(dir);
+  const std::string path = (dir / "spec.json").string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+const char* kTwoPoints = R"({
+  "scenes": [{"scene": "simple", "frames": "0", "resolution": "64x48"}],
+  "algorithms": ["h"],
+  "axes": [{"key": "cache.psv.size_bytes", "values": [1024, 4096]}]})";
+
+TEST(SweepCli, EveryPointRunsInItsDirectoryAndResultsHoldEveryRow) {
+  const fs::path dir = scratch("sweep");
+  const std::string spec = writeSpec(dir, kTwoPoints);
+  const CliResult r = runHsvsim("sweep " + spec + " -j 2 --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto index = nlohmann::json::parse(slurp(dir / "out" / "sweep.json"));
+  ASSERT_EQ(index["points"].size(), 2u);
+  for (const auto& p : index["points"]) {
+    const fs::path point = dir / "out" / "points" / p["id"].get<std::string>();
+    for (const char* f : {"config.json", "stats.json", "report.csv", "log.txt", "point.json"}) {
+      EXPECT_TRUE(fs::exists(point / f)) << point / f;
+    }
+    const auto config = nlohmann::json::parse(slurp(point / "config.json"));
+    EXPECT_EQ(config["cache"]["psv"]["size_bytes"], p["axes"]["cache.psv.size_bytes"]);
+  }
+  const auto rows = lines(slurp(dir / "out" / "results.csv"));
+  ASSERT_EQ(rows.size(), 3u);  // header, one frame of one algorithm per point
+  EXPECT_EQ(rows[0].rfind("point,id,status,exit_code,scene,cache.psv.size_bytes,frames,", 0), 0u);
+  EXPECT_EQ(rows[1].rfind("0," + index["points"][0]["id"].get<std::string>() +
+                              ",done,0,simple,1024,0..0,64x48,h,0,1,",
+                          0),
+            0u)
+      << rows[1];
+  EXPECT_NE(index["points"][0]["id"], index["points"][1]["id"]);
+  const CliResult status = runHsvsim("sweep --status " + (dir / "out").string());
+  EXPECT_EQ(status.exit_code, 0) << status.err;
+  EXPECT_NE(status.out.find("2 points, 2 done, 0 failed, 0 not run"), std::string::npos)
+      << status.out;
+}
+
+TEST(SweepCli, ResumeRunsOnlyWhatIsNotDoneWithTheSameInputs) {
+  const fs::path dir = scratch("resume");
+  const std::string spec = writeSpec(dir, kTwoPoints);
+  const std::string out = (dir / "out").string();
+  ASSERT_EQ(runHsvsim("sweep " + spec + " --out " + out).exit_code, 0);
+  CliResult r = runHsvsim("sweep " + spec + " --out " + out + " --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 points, 0 run, 0 failed"), std::string::npos) << r.out;
+  // A point whose run was interrupted has no marker: it runs again, alone.
+  const auto index = nlohmann::json::parse(slurp(dir / "out" / "sweep.json"));
+  fs::remove(dir / "out" / "points" / index["points"][1]["id"].get<std::string>() / "point.json");
+  r = runHsvsim("sweep " + spec + " --out " + out + " --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("2 points, 1 run, 0 failed"), std::string::npos) << r.out;
+  // Without --resume every point runs.
+  r = runHsvsim("sweep " + spec + " --out " + out);
+  EXPECT_NE(r.out.find("2 points, 2 run, 0 failed"), std::string::npos) << r.out;
+}
+
+TEST(SweepCli, ChangedModelBytesRunThePointAgain) {
+  const fs::path dir = scratch("model");
+  const fs::path models = fs::path(HSVSIM_SOURCE_DIR) / "stimuli" / "scenes";
+  fs::create_directories(dir / "models" / "Box");
+  for (const char* f : {"Box.gltf", "Box0.bin"}) {
+    fs::copy_file(models / "models" / "Box" / f, dir / "models" / "Box" / f);
+  }
+  fs::copy_file(models / "box.json", dir / "box.json");
+  const std::string spec = writeSpec(dir, R"({
+    "scenes": [{"scene": "box.json", "frames": "0", "resolution": "64x48"}],
+    "algorithms": ["h"]})");
+  const std::string out = (dir / "out").string();
+  ASSERT_EQ(runHsvsim("sweep " + spec + " --out " + out).exit_code, 0);
+  CliResult r = runHsvsim("sweep " + spec + " --out " + out + " --resume");
+  EXPECT_NE(r.out.find("1 points, 0 run"), std::string::npos) << r.out;
+  // The same geometry in other bytes: the model file is part of the point's identity.
+  auto gltf = nlohmann::json::parse(slurp(dir / "models" / "Box" / "Box.gltf"));
+  gltf["asset"]["generator"] = "rewritten";
+  std::ofstream(dir / "models" / "Box" / "Box.gltf") << gltf.dump(1);
+  r = runHsvsim("sweep " + spec + " --out " + out + " --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 points, 1 run, 0 failed"), std::string::npos) << r.out;
+}
+
+TEST(SweepCli, FailingPointIsRecordedAndTheOthersGoOn) {
+  const fs::path dir = scratch("failing");
+  const std::string spec = writeSpec(dir, R"({
+    "scenes": [{"scene": "simple", "frames": "0", "resolution": "64x48"}],
+    "algorithms": ["h"],
+    "axes": [{"key": "frame.tile_size", "values": [5, 8]}]})");
+  const std::string out = (dir / "out").string();
+  const CliResult r = runHsvsim("sweep " + spec + " --out " + out);
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("2 points, 2 run, 1 failed"), std::string::npos) << r.out;
+  const auto rows = lines(slurp(dir / "out" / "results.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_NE(rows[1].find(",failed,2,simple,5,"), std::string::npos) << rows[1];
+  EXPECT_NE(rows[1].find("\"frame.tile_size: must be 4, 8, 16 or 32\""), std::string::npos)
+      << rows[1];
+  EXPECT_NE(rows[2].find(",done,0,simple,8,"), std::string::npos) << rows[2];
+  const CliResult status = runHsvsim("sweep --status " + out);
+  EXPECT_EQ(status.exit_code, 1);
+  EXPECT_NE(status.out.find("point 0 (simple, frame.tile_size=5): frame.tile_size: must be"),
+            std::string::npos)
+      << status.out;
+}
+
+TEST(SweepCli, BadSpecRunsNothingAndNamesTheKey) {
+  const fs::path dir = scratch("badspec");
+  const std::string spec = writeSpec(dir, R"({"scenes": ["simple"], "axes": [{"key": "x"}]})");
+  const CliResult r = runHsvsim("sweep " + spec + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(spec + ": axes[0]: needs key and values"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_EQ(runHsvsim("sweep").exit_code, 2);
+  EXPECT_EQ(runHsvsim("sweep " + spec + " --launcher cloud").exit_code, 2);
+}
+
+}  // namespace
