@@ -53,7 +53,8 @@ std::string formatSweepResults(const std::string& dir, const Json& index) {
   std::string out = "point,id,status,exit_code";
   for (const std::string& k : axis_keys) out += "," + csvField(k);
   out +=
-      ",frames,resolution,algorithm,frame,bit_exact,simulated_prepass_ns,simulated_shadow_ns,"
+      ",frames,resolution,algorithm,frame,bit_exact,bound_by,simulated_prepass_ns,"
+      "simulated_shadow_ns,"
       "simulated_lighting_ns,volumes_overflowed";
   for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
     const std::string cls(mem::trafficClassName(static_cast<mem::TrafficClass>(c)));
@@ -74,7 +75,7 @@ std::string formatSweepResults(const std::string& dir, const Json& index) {
     const std::string error = marker.is_object() ? csvField(text(marker["error"])) : "";
     const Json stats = status == "done" ? readJson(point_dir / "stats.json") : Json();
     if (!stats.is_object()) {
-      out += lead + ",,,,,,,";
+      out += lead + ",,,,,,,,";
       for (std::size_t c = 0; c < 2 * mem::kTrafficClassCount + counters.size(); ++c) out += ",";
       out += "," + error + "\n";
       continue;
@@ -85,7 +86,8 @@ std::string formatSweepResults(const std::string& dir, const Json& index) {
       for (std::size_t f = 0; f < frames.size(); ++f) {
         const Json& fr = frames[f];
         std::string row = lead + "," + algorithm + "," + std::to_string(first_frame + f) + "," +
-                          (a["bit_exact"].get<bool>() ? "1" : "0");
+                          (a["bit_exact"].get<bool>() ? "1" : "0") + "," +
+                          csvField(text(a["bound_by"]));
         for (const char* phase : {"prepass", "shadow", "lighting"}) {
           row += "," + text(fr["simulated_ns"][phase]);
         }

@@ -66,12 +66,12 @@ std::string percent(double fraction) {
 
 }  // namespace
 
-std::string boundOf(const TlmReportInput& in, std::size_t index) {
+RunBound boundOf(const TlmReportInput& in, std::size_t index) {
   const TlmAlgorithmRun& a = in.run->algorithms[index];
-  if (a.frames.empty()) return "-";
+  if (a.frames.empty()) return {"-", ""};
   const double elapsed_ns =
       (a.frames.back().times.lighting_end - a.frames.front().times.begin).to_seconds() * 1e9;
-  if (elapsed_ns <= 0) return "-";
+  if (elapsed_ns <= 0) return {"-", ""};
   const std::string key(golden::algorithmKey(a.algorithm));
   // The unit busy longest (computing or waiting for memory) sets the pace.
   std::string busiest;
@@ -96,7 +96,7 @@ std::string boundOf(const TlmReportInput& in, std::size_t index) {
   const char* kind = stalled > compute + memory ? "stalls"
                      : memory > compute         ? (bus >= 0.5 ? "bandwidth" : "memory latency")
                                                 : "fill";
-  return std::string(kind) + " (" + shares + ")";
+  return {kind, shares};
 }
 
 std::string verdictText(const AlgorithmVerdict& v, bool stencil_compared) {
@@ -168,7 +168,7 @@ std::string formatTlmReport(const TlmReportInput& in) {
     const AlgorithmVerdict& v = in.verdicts[i];
     std::snprintf(line, sizeof line, "%-5s %s; bound by %s\n",
                   std::string(golden::algorithmLabel(run.algorithms[i].algorithm)).c_str(),
-                  verdictText(v, in.stencil_compared).c_str(), boundOf(in, i).c_str());
+                  verdictText(v, in.stencil_compared).c_str(), boundOf(in, i).text().c_str());
     out += line;
   }
   return out;
@@ -226,6 +226,9 @@ std::string formatTlmStatsJson(const TlmReportInput& in) {
     alg["label"] = golden::algorithmLabel(a.algorithm);
     alg["bit_exact"] = in.verdicts[i].exact();
     if (!in.verdicts[i].exact()) alg["first_difference"] = in.verdicts[i].first_difference;
+    const RunBound bound = boundOf(in, i);
+    alg["bound_by"] = bound.kind;
+    alg["bound_by_detail"] = bound.detail;
     nlohmann::ordered_json frames = nlohmann::ordered_json::array();
     for (const TlmFrame& f : a.frames) {
       nlohmann::ordered_json fj;

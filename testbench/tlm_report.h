@@ -39,7 +39,13 @@ std::string formatTlmStatsJson(const TlmReportInput& in);
 
 // What bound an algorithm's run, from the unit busy longest: "fill" when it mostly
 // computed, "bandwidth" or "memory latency" when it mostly waited for memory (with the DRAM
-// bus at least or less than half busy), "stalls" when it mostly waited on its output.
-std::string boundOf(const TlmReportInput& in, std::size_t algorithm);
+// bus at least or less than half busy), "stalls" when it mostly waited on its output; the
+// detail gives the unit's shares of the time and the DRAM bus's. "-" for an empty run.
+struct RunBound {
+  std::string kind;
+  std::string detail;
+  std::string text() const { return detail.empty() ? kind : kind + " (" + detail + ")"; }
+};
+RunBound boundOf(const TlmReportInput& in, std::size_t algorithm);
 
 }  // namespace hsvsim::testbench

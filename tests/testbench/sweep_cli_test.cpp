@@ -62,6 +62,12 @@ TEST(SweepCli, EveryPointRunsInItsDirectoryAndResultsHoldEveryRow) {
                           0),
             0u)
       << rows[1];
+  // What bound the run, as the point's stats.json says.
+  const auto stats = nlohmann::json::parse(
+      slurp(dir / "out" / "points" / index["points"][0]["id"].get<std::string>() / "stats.json"));
+  const std::string bound = stats["algorithms"]["h"]["bound_by"].get<std::string>();
+  EXPECT_FALSE(bound.empty());
+  EXPECT_NE(rows[1].find(",h,0,1," + bound + ","), std::string::npos) << rows[1];
   EXPECT_NE(index["points"][0]["id"], index["points"][1]["id"]);
   const CliResult status = runHsvsim("sweep --status " + (dir / "out").string());
   EXPECT_EQ(status.exit_code, 0) << status.err;
