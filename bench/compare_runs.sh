@@ -1,23 +1,14 @@
 #!/bin/sh
-# Compares two trees of run directories (as bench/table1_results.sh or quick_compare
-# writes them) for bit-identical results: every stats.json without its wall times and descriptions, and
-# every report.csv. Prints the differences and exits 1 when there are any.
+# Compares two trees of run directories (as bench/table1_results.sh writes them) for
+# bit-identical results: every stats.json without wall times and descriptions, and every
+# report.csv byte for byte. Keys only the second tree has (outputs added since) are listed,
+# not counted as differences; anything the first has that the second lacks or changed is.
 # Usage: bench/compare_runs.sh DIR_A DIR_B
 set -eu
 a=$1
 b=$2
-status=0
-strip() {
-  python3 -c 'import json,sys
-def drop(v):
-    if isinstance(v, dict):
-        return {k: drop(x) for k, x in v.items() if "wall" not in k and k != "description"}
-    if isinstance(v, list):
-        return [drop(x) for x in v]
-    return v
-print(json.dumps(drop(json.load(open(sys.argv[1]))), indent=1, sort_keys=True))' "$1"
-}
 found=0
+status=0
 for stats in $(cd "$a" && find . -name stats.json | sort); do
   found=$((found + 1))
   dir=$(dirname "$stats")
@@ -26,15 +17,35 @@ for stats in $(cd "$a" && find . -name stats.json | sort); do
     status=1
     continue
   fi
-  if ! strip "$a/$stats" > /tmp/compare_runs_a.$$ || ! strip "$b/$stats" > /tmp/compare_runs_b.$$; then
-    status=1
-    continue
-  fi
-  diff -u /tmp/compare_runs_a.$$ /tmp/compare_runs_b.$$ > /dev/null ||
-    { echo "differs: $stats"; diff /tmp/compare_runs_a.$$ /tmp/compare_runs_b.$$ | head -20; status=1; }
+  python3 - "$a/$stats" "$b/$stats" <<'PY' || status=1
+import json, sys
+
+def drop(v):
+    if isinstance(v, dict):
+        return {k: drop(x) for k, x in v.items() if "wall" not in k and k != "description"}
+    if isinstance(v, list):
+        return [drop(x) for x in v]
+    return v
+
+added = []
+
+def same(x, y, path):
+    if isinstance(x, dict) and isinstance(y, dict):
+        added.extend(path + "/" + k for k in y if k not in x)
+        return all(k in y and same(x[k], y[k], path + "/" + k) for k in x)
+    if isinstance(x, list) and isinstance(y, list):
+        return len(x) == len(y) and all(same(p, q, path) for p, q in zip(x, y))
+    if x != y:
+        print("differs: %s %s: %r vs %r" % (sys.argv[1], path, x, y))
+    return x == y
+
+ok = same(drop(json.load(open(sys.argv[1]))), drop(json.load(open(sys.argv[2]))), "")
+for key in sorted(set(k.split("/", 2)[-1] if k.count("/") > 1 else k for k in added))[:5]:
+    print("added in %s: %s" % (sys.argv[2], key))
+sys.exit(0 if ok else 1)
+PY
   cmp -s "$a/$dir/report.csv" "$b/$dir/report.csv" || { echo "differs: $dir/report.csv"; status=1; }
 done
-rm -f /tmp/compare_runs_a.$$ /tmp/compare_runs_b.$$
 [ "$found" -gt 0 ] || { echo "no stats.json under $a"; exit 1; }
 [ "$status" -eq 0 ] && echo "identical: $found runs"
 exit "$status"
