@@ -29,14 +29,13 @@ pid_t startChild(const std::vector<std::string>& args, const std::string& log) {
   return pid;
 }
 
-ChildExit waitForChild() {
+std::optional<ChildExit> waitForChild() {
   int status = 0;
-  pid_t pid;
-  do {
-    pid = ::waitpid(-1, &status, 0);
-  } while (pid < 0 && errno == EINTR);
-  if (pid < 0)
+  const pid_t pid = ::waitpid(-1, &status, 0);
+  if (pid < 0 && errno == EINTR) return std::nullopt;
+  if (pid < 0) {
     throw std::runtime_error(std::string("waiting for a child: ") + std::strerror(errno));
+  }
   ChildExit e;
   e.pid = pid;
   if (WIFEXITED(status)) {
@@ -45,6 +44,34 @@ ChildExit waitForChild() {
     e.signal = WTERMSIG(status);
   }
   return e;
+}
+
+namespace {
+
+constexpr int kTerminationSignals[3] = {SIGINT, SIGTERM, SIGHUP};
+volatile std::sig_atomic_t g_received = 0;
+
+void onTermination(int signal) {
+  g_received = signal;
+}
+
+}  // namespace
+
+TerminationSignals::TerminationSignals() {
+  g_received = 0;
+  struct sigaction action {};
+  action.sa_handler = onTermination;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = 0;  // no SA_RESTART: waitpid returns EINTR
+  for (int i = 0; i < 3; ++i) sigaction(kTerminationSignals[i], &action, &previous_[i]);
+}
+
+TerminationSignals::~TerminationSignals() {
+  for (int i = 0; i < 3; ++i) sigaction(kTerminationSignals[i], &previous_[i], nullptr);
+}
+
+int TerminationSignals::received() const {
+  return g_received;
 }
 
 std::string executablePath() {

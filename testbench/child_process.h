@@ -4,6 +4,8 @@
 
 #include <sys/types.h>
 
+#include <csignal>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,8 +21,22 @@ struct ChildExit {
 // stderr to `log` (truncated). Throws std::runtime_error naming what failed.
 pid_t startChild(const std::vector<std::string>& args, const std::string& log);
 
-// Waits for any child to end.
-ChildExit waitForChild();
+// Waits for any child to end; nullopt when a signal interrupted the wait.
+std::optional<ChildExit> waitForChild();
+
+// Until the object goes: SIGINT, SIGTERM and SIGHUP interrupt waitForChild instead of ending
+// the process, and received() says which came (0: none).
+class TerminationSignals {
+ public:
+  TerminationSignals();
+  ~TerminationSignals();
+  TerminationSignals(const TerminationSignals&) = delete;
+  TerminationSignals& operator=(const TerminationSignals&) = delete;
+  int received() const;
+
+ private:
+  struct sigaction previous_[3];
+};
 
 // The path of the running executable, for starting copies of it.
 std::string executablePath();

@@ -1,5 +1,6 @@
 #include "testbench/sweep_command.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -177,15 +178,28 @@ class SweepProgress {
   Clock::time_point start_ = Clock::now();
 };
 
-// Runs the points in child processes, at most `jobs` at once; returns how many failed.
-std::size_t runPoints(const SweepCommandOptions& o, const std::string& dir, const Json& index,
-                      const std::vector<std::size_t>& todo) {
+struct PointsRun {
+  std::size_t failed = 0;
+  int signal = 0;  // the termination signal that stopped the sweep, 0 when none did
+};
+
+// Runs the points in child processes, at most `jobs` at once. A termination signal stops
+// the sweep: the running points are terminated and recorded as interrupted.
+PointsRun runPoints(const SweepCommandOptions& o, const std::string& dir, const Json& index,
+                    const std::vector<std::size_t>& todo) {
+  const TerminationSignals signals;
   const std::string exe = executablePath();
   const std::string spec = fs::absolute(o.spec).string();
   SweepProgress progress(index, todo.size());
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
-  std::size_t next = 0, failed = 0;
+  std::size_t next = 0;
+  PointsRun result;
   while (next < todo.size() || !running.empty()) {
+    if (signals.received() && !result.signal) {
+      result.signal = signals.received();
+      next = todo.size();
+      for (const auto& [pid, point] : running) ::kill(pid, SIGTERM);
+    }
     while (next < todo.size() && running.size() < o.jobs) {
       const Json& p = index["points"][todo[next]];
       const fs::path out = pointDir(dir, p["id"].get<std::string>());
@@ -197,7 +211,9 @@ std::size_t runPoints(const SweepCommandOptions& o, const std::string& dir, cons
       running[pid] = {todo[next], Clock::now()};
       ++next;
     }
-    const ChildExit e = waitForChild();
+    const std::optional<ChildExit> exit = waitForChild();
+    if (!exit) continue;
+    const ChildExit& e = *exit;
     const auto it = running.find(e.pid);
     if (it == running.end()) continue;
     const Json& p = index["points"][it->second.first];
@@ -207,16 +223,18 @@ std::size_t runPoints(const SweepCommandOptions& o, const std::string& dir, cons
     if (!readJson(out / "point.json").is_object()) {
       // The point died before it could say so.
       writeMarker(out, p, "failed", e.exit_code,
-                  e.signal ? "killed by signal " + std::to_string(e.signal)
-                           : "exited " + std::to_string(e.exit_code) + " without a result",
+                  result.signal
+                      ? "interrupted: the sweep received signal " + std::to_string(result.signal)
+                  : e.signal ? "killed by signal " + std::to_string(e.signal)
+                             : "exited " + std::to_string(e.exit_code) + " without a result",
                   seconds);
     }
     const bool done = isDone(dir, p);
-    failed += done ? 0 : 1;
+    result.failed += done ? 0 : 1;
     progress.pointEnded(p, done, seconds, running.size());
   }
   progress.finish();
-  return failed;
+  return result;
 }
 
 int sweepStatus(const std::string& dir) {
@@ -263,11 +281,16 @@ int drive(const SweepCommandOptions& o) {
     std::cerr << "hsvsim: sweep: " << spec.points.size() - todo.size()
               << " point(s) already done with the same inputs\n";
   }
-  const std::size_t failed = runPoints(o, dir, index, todo);
+  const PointsRun run = runPoints(o, dir, index, todo);
   writeFileAtomically(dir + "/results.csv", formatSweepResults(dir, index));
-  std::cout << dir << ": " << spec.points.size() << " points, " << todo.size() << " run, " << failed
-            << " failed; results in " << dir << "/results.csv\n";
-  return failed == 0 ? kExitOk : kExitMismatch;
+  if (run.signal) {
+    std::cerr << "hsvsim: sweep stopped by signal " << run.signal
+              << "; --resume runs what is not done\n";
+    return 128 + run.signal;
+  }
+  std::cout << dir << ": " << spec.points.size() << " points, " << todo.size() << " run, "
+            << run.failed << " failed; results in " << dir << "/results.csv\n";
+  return run.failed == 0 ? kExitOk : kExitMismatch;
 }
 
 }  // namespace

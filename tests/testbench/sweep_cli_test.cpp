@@ -6,8 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "support/cli_runner.h"
@@ -139,6 +143,51 @@ TEST(SweepCli, FailingPointIsRecordedAndTheOthersGoOn) {
   EXPECT_NE(status.out.find("point 0 (simple, frame.tile_size=5): frame.tile_size: must be"),
             std::string::npos)
       << status.out;
+}
+
+// Whether any process has `text` in its command line.
+bool processMentions(const std::string& text) {
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string cmdline = slurp(entry.path() / "cmdline");
+    if (cmdline.find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(SweepCli, TerminatedSweepStopsItsPointsAndSaysWhatIsNotDone) {
+  const fs::path dir = scratch("terminated");
+  const std::string spec = writeSpec(dir, R"({
+    "scenes": [{"scene": "knights", "frames": "0..7", "resolution": "1280x1024"}],
+    "algorithms": ["h"],
+    "axes": [{"key": "cache.psv.size_bytes", "values": [1024, 2048, 4096]}]})");
+  const fs::path out = dir / "out";
+  const std::string pid_file = (dir / "pid").string();
+  ASSERT_EQ(std::system(("(" + std::string(HSVSIM_BINARY) + " sweep " + spec + " --out " +
+                         out.string() + " > " + (dir / "stdout").string() + " 2>&1 & echo $! > " +
+                         pid_file + ")")
+                            .c_str()),
+            0);
+  const auto wait_until = [](const std::function<bool()>& condition) {
+    for (int i = 0; i < 600 && !condition(); ++i) ::usleep(100000);
+    return condition();
+  };
+  // Terminate the sweep once its first point runs.
+  ASSERT_TRUE(wait_until([&] { return fs::exists(out / "sweep.json"); }));
+  const auto index = nlohmann::json::parse(slurp(out / "sweep.json"));
+  const fs::path first = out / "points" / index["points"][0]["id"].get<std::string>();
+  ASSERT_TRUE(wait_until([&] { return fs::exists(first / "status.json"); }));
+  const pid_t driver = std::stoi(slurp(pid_file));
+  ASSERT_EQ(::kill(driver, SIGTERM), 0);
+  ASSERT_TRUE(wait_until([&] { return ::kill(driver, 0) != 0; }));
+  EXPECT_FALSE(processMentions(out.string())) << "a point outlived its sweep";
+  const auto marker = nlohmann::json::parse(slurp(first / "point.json"));
+  EXPECT_EQ(marker["status"], "failed");
+  EXPECT_EQ(marker["error"], "interrupted: the sweep received signal 15");
+  const CliResult status = runHsvsim("sweep --status " + out.string());
+  EXPECT_EQ(status.exit_code, 1);
+  EXPECT_NE(status.out.find("3 points, 0 done, 1 failed, 2 not run"), std::string::npos)
+      << status.out;
+  EXPECT_NE(slurp(dir / "stdout").find("sweep stopped by signal 15"), std::string::npos);
 }
 
 TEST(SweepCli, BadSpecRunsNothingAndNamesTheKey) {
