@@ -28,14 +28,6 @@ using Json = nlohmann::json;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-Json readJson(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) return Json();
-  std::stringstream s;
-  s << in.rdbuf();
-  return Json::parse(s.str(), nullptr, false);
-}
-
 std::string outDirOf(const SweepCommandOptions& o) {
   return o.out_dir.empty() ? "out/" + fs::path(o.spec).stem().string() : o.out_dir;
 }
@@ -80,7 +72,7 @@ std::string pointLabel(const Json& index, const Json& p) {
 
 // The run's error, from its status file, else the last "hsvsim:" line of its log.
 std::string pointError(const fs::path& dir) {
-  const Json status = readJson(dir / "status.json");
+  const Json status = readSweepFile(dir / "status.json");
   if (status.is_object() && status.contains("error")) return status["error"].get<std::string>();
   std::ifstream log(dir / "log.txt");
   std::string line, last;
@@ -104,14 +96,14 @@ void writeMarker(const fs::path& dir, const Json& point, const std::string& stat
 }
 
 bool isDone(const std::string& dir, const Json& point) {
-  const Json marker = readJson(pointDir(dir, point["id"].get<std::string>()) / "point.json");
+  const Json marker = readSweepFile(pointDir(dir, point["id"].get<std::string>()) / "point.json");
   return marker.is_object() && marker.value("status", "") == "done" && marker["id"] == point["id"];
 }
 
 // One point in this process: the run into its directory, then its marker.
 int runPoint(const SweepCommandOptions& o) {
   const std::string dir = outDirOf(o);
-  const Json index = readJson(fs::path(dir) / "sweep.json");
+  const Json index = readSweepFile(fs::path(dir) / "sweep.json");
   const SweepSpec spec = loadSweepSpec(o.spec);
   if (!index.is_object() || o.point >= spec.points.size() || o.point >= index["points"].size()) {
     std::cerr << "hsvsim: --point " << o.point << ": not a point of " << dir << "/sweep.json\n";
@@ -220,7 +212,7 @@ PointsRun runPoints(const SweepCommandOptions& o, const std::string& dir, const 
     const double seconds = std::chrono::duration<double>(Clock::now() - it->second.second).count();
     running.erase(it);
     const fs::path out = pointDir(dir, p["id"].get<std::string>());
-    if (!readJson(out / "point.json").is_object()) {
+    if (!readSweepFile(out / "point.json").is_object()) {
       // The point died before it could say so.
       writeMarker(out, p, "failed", e.exit_code,
                   result.signal
@@ -238,7 +230,7 @@ PointsRun runPoints(const SweepCommandOptions& o, const std::string& dir, const 
 }
 
 int sweepStatus(const std::string& dir) {
-  const Json index = readJson(fs::path(dir) / "sweep.json");
+  const Json index = readSweepFile(fs::path(dir) / "sweep.json");
   if (!index.is_object()) {
     std::cerr << "hsvsim: --status " << dir << ": no sweep.json there\n";
     return kExitUsage;
@@ -246,7 +238,7 @@ int sweepStatus(const std::string& dir) {
   std::size_t done = 0, failed = 0, missing = 0;
   std::string failures;
   for (const Json& p : index["points"]) {
-    const Json marker = readJson(pointDir(dir, p["id"].get<std::string>()) / "point.json");
+    const Json marker = readSweepFile(pointDir(dir, p["id"].get<std::string>()) / "point.json");
     if (!marker.is_object()) {
       ++missing;
     } else if (marker.value("status", "") == "done") {

@@ -25,14 +25,6 @@ std::string text(const Json& v) {
   return v.dump();
 }
 
-Json readJson(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) return Json();
-  std::stringstream s;
-  s << in.rdbuf();
-  return Json::parse(s.str(), nullptr, false);
-}
-
 std::vector<std::string> counterNames() {
   std::vector<std::string> names;
   golden::Counters c;
@@ -42,6 +34,15 @@ std::vector<std::string> counterNames() {
 }
 
 }  // namespace
+
+Json readSweepFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) return Json();
+  std::stringstream s;
+  s << in.rdbuf();
+  Json j = Json::parse(s.str(), nullptr, false);
+  return j.is_discarded() ? Json() : j;
+}
 
 std::string formatSweepResults(const std::string& dir, const Json& index) {
   const std::vector<std::string> counters = counterNames();
@@ -66,14 +67,14 @@ std::string formatSweepResults(const std::string& dir, const Json& index) {
   for (const Json& p : index["points"]) {
     const std::filesystem::path point_dir =
         std::filesystem::path(dir) / "points" / p["id"].get<std::string>();
-    const Json marker = readJson(point_dir / "point.json");
+    const Json marker = readSweepFile(point_dir / "point.json");
     const std::string status = marker.is_object() ? text(marker["status"]) : "not run";
     std::string lead = text(p["index"]) + "," + text(p["id"]) + "," + status + "," +
                        (marker.is_object() ? text(marker["exit_code"]) : "");
     for (const std::string& k : axis_keys) lead += "," + csvField(text(p["axes"].value(k, Json())));
     lead += "," + csvField(text(p["frames"])) + "," + csvField(text(p["resolution"]));
     const std::string error = marker.is_object() ? csvField(text(marker["error"])) : "";
-    const Json stats = status == "done" ? readJson(point_dir / "stats.json") : Json();
+    const Json stats = status == "done" ? readSweepFile(point_dir / "stats.json") : Json();
     if (!stats.is_object()) {
       out += lead + ",,,,,,,,";
       for (std::size_t c = 0; c < 2 * mem::kTrafficClassCount + counters.size(); ++c) out += ",";
