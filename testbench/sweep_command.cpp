@@ -36,18 +36,23 @@ fs::path pointDir(const std::string& dir, const std::string& id) {
   return fs::path(dir) / "points" / id;
 }
 
+// {"axis key": value} of a point.
+Json axesOf(const SweepPoint& p) {
+  Json axes = Json::object();
+  for (const auto& [k, v] : p.axis_values) axes[k] = v;
+  return axes;
+}
+
 // The sweep's index: every point with its name, its axis values and its frames.
 Json indexOf(const SweepSpec& spec, const std::vector<PointIdentity>& ids) {
   Json points = Json::array();
   for (const SweepPoint& p : spec.points) {
-    Json axes = Json::object();
-    for (const auto& [k, v] : p.axis_values) axes[k] = v;
     Json algorithms = Json::array();
     for (golden::Algorithm a : p.algorithms)
       algorithms.push_back(std::string(golden::algorithmKey(a)));
     points.push_back({{"index", p.index},
                       {"id", ids[p.index].id},
-                      {"axes", axes},
+                      {"axes", axesOf(p)},
                       {"frames", ids[p.index].inputs["frames"]},
                       {"first_frame", p.input.has_frames ? p.input.frames.first : 0},
                       {"resolution", ids[p.index].inputs["resolution"]},
@@ -111,6 +116,11 @@ int runPoint(const SweepCommandOptions& o) {
   }
   const Json& p = index["points"][o.point];
   const SweepPoint& point = spec.points[o.point];
+  if (axesOf(point) != p["axes"]) {
+    std::cerr << "hsvsim: --point " << o.point << ": " << o.spec << " changed since " << dir
+              << "/sweep.json was written; run the sweep again\n";
+    return kExitUsage;
+  }
   const fs::path out = pointDir(dir, p["id"].get<std::string>());
   RunCommandOptions run;
   run.input = point.input;

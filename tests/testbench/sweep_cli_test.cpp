@@ -79,6 +79,20 @@ TEST(SweepCli, EveryPointRunsInItsDirectoryAndResultsHoldEveryRow) {
       << status.out;
 }
 
+TEST(SweepCli, PointOfAChangedSpecIsRefused) {
+  const fs::path dir = scratch("changed");
+  const std::string spec = writeSpec(dir, kTwoPoints);
+  const std::string out = (dir / "out").string();
+  ASSERT_EQ(runHsvsim("sweep " + spec + " --out " + out).exit_code, 0);
+  writeSpec(dir, R"({
+    "scenes": [{"scene": "simple", "frames": "0", "resolution": "64x48"}],
+    "algorithms": ["h"],
+    "axes": [{"key": "cache.psv.size_bytes", "values": [8192, 4096]}]})");
+  const CliResult r = runHsvsim("sweep " + spec + " --out " + out + " --point 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("changed since"), std::string::npos) << r.err;
+}
+
 TEST(SweepCli, ResumeRunsOnlyWhatIsNotDoneWithTheSameInputs) {
   const fs::path dir = scratch("resume");
   const std::string spec = writeSpec(dir, kTwoPoints);
@@ -162,11 +176,11 @@ TEST(SweepCli, TerminatedSweepStopsItsPointsAndSaysWhatIsNotDone) {
     "axes": [{"key": "cache.psv.size_bytes", "values": [1024, 2048, 4096]}]})");
   const fs::path out = dir / "out";
   const std::string pid_file = (dir / "pid").string();
-  ASSERT_EQ(std::system(("(" + std::string(HSVSIM_BINARY) + " sweep " + spec + " --out " +
-                         out.string() + " > " + (dir / "stdout").string() + " 2>&1 & echo $! > " +
-                         pid_file + ")")
-                            .c_str()),
-            0);
+  ASSERT_EQ(
+      std::system(("(" + std::string(HSVSIM_BINARY) + " sweep " + spec + " --out " + out.string() +
+                   " > " + (dir / "stdout").string() + " 2>&1 & echo $! > " + pid_file + ")")
+                      .c_str()),
+      0);
   const auto wait_until = [](const std::function<bool()>& condition) {
     for (int i = 0; i < 600 && !condition(); ++i) ::usleep(100000);
     return condition();
@@ -198,6 +212,8 @@ TEST(SweepCli, BadSpecRunsNothingAndNamesTheKey) {
   EXPECT_NE(r.err.find(spec + ": axes[0]: needs key and values"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
   EXPECT_EQ(runHsvsim("sweep").exit_code, 2);
+  EXPECT_EQ(
+      runHsvsim("sweep " + spec + " --out " + (dir / "none").string() + " --point 0").exit_code, 2);
   EXPECT_EQ(runHsvsim("sweep " + spec + " --launcher cloud").exit_code, 2);
 }
 
