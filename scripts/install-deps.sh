@@ -9,6 +9,7 @@ packages=(
   libsystemc-dev libglm-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev libstb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev gtkwave
+  python3-matplotlib
 )
 
 missing=()

@@ -93,6 +93,9 @@ hsvsim_add_test(sweep_cli_test SOURCES testbench/sweep_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sweep_cli_test hsvsim)
+hsvsim_add_test(sweep_plot_test SOURCES testbench/sweep_plot_test.cpp TIMEOUT 120)
+target_compile_definitions(sweep_plot_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
+  HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hsvsim_add_test(output_safety_test SOURCES testbench/output_safety_test.cpp TIMEOUT 300)
 target_compile_definitions(output_safety_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,137 @@
+#!/usr/bin/python3
+"""Plots a metric of a sweep's results.csv against one of its axes (docs/exploration.md).
+
+One line per algorithm (or per value of --by), the metric averaged over the frames of each
+point, written as PNG and SVG. Debian's python3-matplotlib: run with /usr/bin/python3.
+
+  scripts/plot_sweep.py out/psv-cache-size/results.csv --x cache.psv.size_bytes \
+      --y dram_psv_read --logx --logy
+"""
+
+import argparse
+import csv
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def fail(message):
+    print("plot_sweep: " + message, file=sys.stderr)
+    sys.exit(2)
+
+
+def number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
+def read_rows(path, needed, where):
+    try:
+        with open(path, newline="") as f:
+            reader = csv.DictReader(f)
+            columns = reader.fieldnames or []
+            rows = list(reader)
+    except OSError as e:
+        fail("%s: %s" % (path, e.strerror))
+    for column in needed + [w[0] for w in where]:
+        if column not in columns:
+            fail("%s: no column %s (columns: %s)" % (path, column, ", ".join(columns)))
+    rows = [r for r in rows if r.get("status", "done") == "done"]
+    return [r for r in rows if all(r[c] == v for c, v in where)]
+
+
+def series_points(rows, x, y, by):
+    """{series: [(x, mean of y over the point's frames)]}, x in first-seen order."""
+    sums = {}
+    for r in rows:
+        value = number(r[y])
+        if value is None:
+            fail("%s: %r is not a number" % (y, r[y]))
+        key = (r[by], r[x])
+        total, count = sums.get(key, (0.0, 0))
+        sums[key] = (total + value, count + 1)
+    series = {}
+    for (name, xv), (total, count) in sums.items():
+        series.setdefault(name, []).append((xv, total / count))
+    return series
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("results", help="a sweep's results.csv")
+    parser.add_argument("--x", required=True, help="the axis column")
+    parser.add_argument("--y", required=True, help="the metric column")
+    parser.add_argument("--by", default="algorithm", help="one line per value of this column")
+    parser.add_argument("--where", action="append", default=[],
+                        help="keep rows with column=value (repeatable)")
+    parser.add_argument("--logx", action="store_true")
+    parser.add_argument("--logy", action="store_true")
+    parser.add_argument("--title", default="")
+    parser.add_argument("--out", help="output path without extension "
+                        "(default: <results dir>/<y>-vs-<x>)")
+    parser.add_argument("--print", dest="print_table", action="store_true",
+                        help="also print the plotted values")
+    args = parser.parse_args()
+
+    where = []
+    for w in args.where:
+        if "=" not in w:
+            fail("--where %s: expected column=value" % w)
+        where.append(tuple(w.split("=", 1)))
+    rows = read_rows(args.results, [args.x, args.y, args.by], where)
+    if not rows:
+        fail("%s: no finished rows to plot" % args.results)
+    series = series_points(rows, args.x, args.y, args.by)
+    numeric = all(number(xv) is not None for points in series.values() for xv, _ in points)
+
+    plt.rcParams["svg.fonttype"] = "none"  # text stays text in the SVG
+    fig, ax = plt.subplots(figsize=(6.4, 4.2))
+    order = []
+    for points in series.values():
+        for xv, _ in points:
+            if xv not in order:
+                order.append(xv)
+    for name, points in series.items():
+        if numeric:
+            points = sorted(points, key=lambda p: float(p[0]))
+            xs = [float(xv) for xv, _ in points]
+        else:
+            xs = [order.index(xv) for xv, _ in points]
+        ys = [yv for _, yv in points]
+        ax.plot(xs, ys, marker="o", label=name)
+        if args.print_table:
+            for xv, yv in points:
+                print("%s,%s,%.17g" % (name, xv, yv))
+    if not numeric:
+        ax.set_xticks(range(len(order)))
+        ax.set_xticklabels(order)
+    if args.logx:
+        ax.set_xscale("log", base=2 if numeric else 10)
+    if args.logy:
+        ax.set_yscale("log")
+    ax.set_xlabel(args.x)
+    ax.set_ylabel(args.y + " (mean per frame)")
+    if args.title:
+        ax.set_title(args.title)
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(title=args.by)
+    fig.tight_layout()
+    out = args.out or os.path.join(os.path.dirname(args.results) or ".",
+                                   "%s-vs-%s" % (args.y, args.x))
+    for extension in ("png", "svg"):
+        try:
+            fig.savefig(out + "." + extension)
+        except OSError as e:
+            print("plot_sweep: %s.%s: %s" % (out, extension, e.strerror), file=sys.stderr)
+            sys.exit(3)
+    print(out + ".png", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

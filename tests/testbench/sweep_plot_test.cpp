@@ -1,0 +1,62 @@
+// scripts/plot_sweep.py: the metric averaged over each point's frames, one line per
+// algorithm, written as PNG and SVG; a column the results do not have is an error naming it.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "support/cli_runner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using hsvsim::test::CliResult;
+using hsvsim::test::scratch;
+using hsvsim::test::slurp;
+
+CliResult plot(const std::string& args) {
+  const fs::path io = scratch("plot_io");
+  fs::create_directories(io);
+  const std::string cmd = "/usr/bin/python3 " HSVSIM_SOURCE_DIR "/scripts/plot_sweep.py " + args +
+                          " >" + (io / "out").string() + " 2>" + (io / "err").string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(io / "out"), slurp(io / "err")};
+}
+
+fs::path results(const fs::path& dir) {
+  fs::create_directories(dir);
+  const fs::path csv = dir / "results.csv";
+  std::ofstream(csv) << "point,id,status,cache.psv.size_bytes,algorithm,frame,dram_psv_read\n"
+                        "0,a,done,1024,h,0,100\n"
+                        "0,a,done,1024,h,1,300\n"
+                        "0,a,done,1024,bf,0,0\n"
+                        "1,b,done,4096,h,0,20\n"
+                        "1,b,done,4096,bf,0,0\n"
+                        "2,c,failed,8192,,,\n";
+  return csv;
+}
+
+TEST(SweepPlot, MeansPerPointOneLinePerAlgorithmAsPngAndSvg) {
+  const fs::path dir = scratch("plot");
+  const fs::path csv = results(dir);
+  const CliResult r =
+      plot(csv.string() + " --x cache.psv.size_bytes --y dram_psv_read --logx --print" + " --out " +
+           (dir / "fig").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "h,1024,200\nh,4096,20\nbf,1024,0\nbf,4096,0\n");
+  EXPECT_EQ(slurp(dir / "fig.png").substr(0, 8), "\x89PNG\r\n\x1a\n");
+  const std::string svg = slurp(dir / "fig.svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("cache.psv.size_bytes"), std::string::npos);
+  EXPECT_NE(svg.find(">bf<"), std::string::npos);
+}
+
+TEST(SweepPlot, UnknownColumnIsNamed) {
+  const fs::path csv = results(scratch("plot_bad"));
+  const CliResult r = plot(csv.string() + " --x cache.psv.ways --y dram_psv_read");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no column cache.psv.ways"), std::string::npos) << r.err;
+}
+
+}  // namespace
