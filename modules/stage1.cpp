@@ -117,14 +117,14 @@ void Stage1::classifyTriangle(const Token& t) {
   RingEntry entry;
   entry.volume = t.volume;
   entry.triangle = t.triangle;
+  const std::uint64_t buffer = layout_.psvBuffer(v.psv_buffer);
   std::uint64_t pairs = 0;
   for (std::uint32_t piece = pv.piece_begin[t.triangle]; piece < pv.piece_begin[t.triangle + 1];
        ++piece) {
     pairs += collectPairs(frame, pv, pv.triangles[piece]);
     entry.visits.reserve(entry.visits.size() + pending_.size());
     for (const std::uint64_t key : order_) {
-      classifyPair(frame, v, piece, pending_[key & 0xFFFFFFFFu],
-                   static_cast<std::uint32_t>(key >> 32), entry);
+      classifyPair(frame, v, piece, pending_[key & 0xFFFFFFFFu], buffer + (key >> 32), entry);
     }
   }
   psv_line_.flush();
@@ -179,13 +179,13 @@ std::uint64_t Stage1::collectPairs(FrameWork& frame, const golden::PreparedVolum
 }
 
 void Stage1::classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t piece,
-                          const PendingPair& pair, std::uint32_t entry_offset, RingEntry& entry) {
+                          const PendingPair& pair, std::uint64_t entry_address, RingEntry& entry) {
   const golden::PreparedVolume& pv = v.prepared;
   const golden::RasterTriangle& tri = pv.triangles[piece];
   golden::Counters& c = frame.counters;
   const std::int32_t tile = pair.tile;
   markTileAndClearBlock(tile, v.psv_buffer, !pair.rejected, c);
-  std::uint8_t* e = psv_line_.entry(layout_.psvBuffer(v.psv_buffer) + entry_offset);
+  std::uint8_t* e = psv_line_.entry(entry_address);
   const auto addSample = [&] {
     e[0] = static_cast<std::uint8_t>(e[0] + golden::sampleDelta(tri, pv.method));
   };

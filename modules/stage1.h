@@ -54,10 +54,10 @@ class Stage1 : public Unit {
   // pairs in PSV layout order); returns the pairs visited.
   std::uint64_t collectPairs(FrameWork& frame, const golden::PreparedVolume& pv,
                              const golden::RasterTriangle& tri);
-  // The tile classifier on one pair: updates the tile's PSV entry and records the visit
-  // for Stage 2 in `entry`.
+  // The tile classifier on one pair: updates the tile's PSV entry (at entry_address) and
+  // records the visit for Stage 2 in `entry`.
   void classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t piece,
-                    const PendingPair& pair, std::uint32_t entry_offset, RingEntry& entry);
+                    const PendingPair& pair, std::uint64_t entry_address, RingEntry& entry);
   void endVolume(const Token& t);
   // Marks the tile as touched by the volume when `classified` (not rejected by the depth
   // bounds), and issues the timed clear of its clear block on the block's first touch.

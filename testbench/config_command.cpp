@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <iostream>
+#include <utility>
 
 #include "modules/parameter_table.h"
 #include "stimuli/input_error.h"
@@ -21,6 +22,11 @@ hw::PipelineConfig loadConfiguration(const std::string& config_file,
       throw mem::ConfigError(e.what());
     }
   }
+  return loadConfiguration(std::move(document), settings);
+}
+
+hw::PipelineConfig loadConfiguration(nlohmann::json document,
+                                     const std::vector<std::string>& settings) {
   for (const std::string& s : settings) mem::applySetting(document, s);
   return hw::loadPipelineConfig(document);
 }

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "modules/pipeline_config.h"
 
 namespace hsvsim::testbench {
@@ -22,6 +24,9 @@ int runConfigCommand(const ConfigCommandOptions& options);
 // The configuration file (if any) with the settings applied over it; throws
 // mem::ConfigError naming the file and line, or the key.
 hw::PipelineConfig loadConfiguration(const std::string& config_file,
+                                     const std::vector<std::string>& settings);
+// The same over a configuration document already read.
+hw::PipelineConfig loadConfiguration(nlohmann::json document,
                                      const std::vector<std::string>& settings);
 
 // The parameter table as aligned text, or as a Markdown table.

@@ -341,7 +341,8 @@ int runTlmCommand(const RunCommandOptions& o) {
   try {
     hw::PipelineConfig config;
     try {
-      config = loadConfiguration(o.config_file, o.settings);
+      config = o.config_document.is_null() ? loadConfiguration(o.config_file, o.settings)
+                                           : loadConfiguration(o.config_document, o.settings);
     } catch (const mem::ConfigError& e) {
       throw CommandFailure{kExitUsage, e.what()};
     }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "golden/algorithm.h"
 #include "testbench/frame_source.h"
 
@@ -17,6 +19,7 @@ namespace hsvsim::testbench {
 struct RunCommandOptions {
   InputOptions input;
   std::string config_file;            // JSON; empty: defaults
+  nlohmann::json config_document;     // when not null: the configuration, not config_file
   std::vector<std::string> settings;  // key=value overrides
   std::vector<golden::Algorithm> algorithms{golden::kAllAlgorithms.begin(),
                                             golden::kAllAlgorithms.end()};

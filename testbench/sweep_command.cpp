@@ -128,14 +128,7 @@ int runPoint(const SweepCommandOptions& o) {
   run.out_dir = out.string();
   run.images = false;
   run.quiet = true;
-  // Every leaf as a setting; flatten() makes each empty object a null leaf.
-  const Json settings = point.config_document.flatten();
-  for (const auto& [k, v] : settings.items()) {
-    if (v.is_null()) continue;
-    std::string key = k.substr(1);
-    for (char& c : key) c = c == '/' ? '.' : c;
-    run.settings.push_back(key + "=" + (v.is_string() ? v.get<std::string>() : v.dump()));
-  }
+  run.config_document = point.config_document;
   const auto start = Clock::now();
   const int code = runTlmCommand(run);
   std::cerr.flush();

@@ -52,8 +52,9 @@ class SpecReader {
     Json entry = j.is_string() ? Json{{"scene", j}} : j;
     checkKeys(entry, key, {"scene", "frames", "resolution"});
     if (!entry.contains("scene")) fail(key, "needs scene");
-    checkAxisValue("frames", entry.value("frames", Json("0")), key + ".frames");
-    checkAxisValue("resolution", entry.value("resolution", Json("1x1")), key + ".resolution");
+    for (const char* axis : {"frames", "resolution"}) {
+      if (entry.contains(axis)) checkAxisValue(axis, entry[axis], key + "." + axis);
+    }
     return {Json(relative(string(entry["scene"], key + ".scene"))), entry.value("frames", Json()),
             entry.value("resolution", Json())};
   }
@@ -159,9 +160,8 @@ std::vector<golden::Algorithm> algorithmsOf(const SpecReader& r, const Json& spe
   return out;
 }
 
-// Applies one axis value to a point under construction.
-void applyAxisValue(SweepPoint& p, const std::string& key, const Json& v) {
-  p.axis_values.emplace_back(key, v);
+// Applies the value of one key to a point under construction.
+void applyValue(SweepPoint& p, const std::string& key, const Json& v) {
   if (key == "frames") {
     p.input.has_frames = true;
     p.input.frames = *readFrameRange(v.get<std::string>());
@@ -174,6 +174,15 @@ void applyAxisValue(SweepPoint& p, const std::string& key, const Json& v) {
   } else {
     SpecReader::setKey(p.config_document, key, v);
   }
+}
+
+// A scene entry (scene, frames, resolution): the scene is the first axis; its frames and
+// resolution, when given, are the entry's own, not axes.
+void applySceneEntry(SweepPoint& p, const std::vector<Json>& entry) {
+  p.input.scene = entry[0].get<std::string>();
+  p.axis_values.emplace_back("scene", entry[0]);
+  if (!entry[1].is_null()) applyValue(p, "frames", entry[1]);
+  if (!entry[2].is_null()) applyValue(p, "resolution", entry[2]);
 }
 
 }  // namespace
@@ -236,18 +245,13 @@ SweepSpec loadSweepSpec(const std::string& path) {
       stride /= d.values.size();
       const std::vector<Json>& step = d.values[rest / stride];
       rest %= stride;
+      if (&d == &dims[0]) {
+        applySceneEntry(p, step);
+        continue;
+      }
       for (std::size_t k = 0; k < d.keys.size(); ++k) {
-        if (&d == &dims[0]) {
-          if (k == 0) {
-            p.input.scene = step[0].get<std::string>();
-            p.axis_values.emplace_back("scene", step[0]);
-          } else if (!step[k].is_null()) {
-            applyAxisValue(p, d.keys[k], step[k]);
-            p.axis_values.pop_back();  // frames and resolution of a scene entry are not axes
-          }
-          continue;
-        }
-        applyAxisValue(p, d.keys[k], step[k]);
+        p.axis_values.emplace_back(d.keys[k], step[k]);
+        applyValue(p, d.keys[k], step[k]);
       }
     }
     out.points.push_back(std::move(p));
