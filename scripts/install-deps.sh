@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libosmesa6-dev gtkwave
   python3-matplotlib
+  slurmctld slurmd slurm-client munge
 )
 
 missing=()

@@ -22,6 +22,7 @@ add_library(hsvsim_testbench_tlm
   config_command.cpp
   run_command.cpp
   scoreboard.cpp
+  slurm_launcher.cpp
   stimulus_driver.cpp
   sweep_command.cpp
   sweep_identity.cpp

@@ -11,6 +11,20 @@
 #include <stdexcept>
 
 namespace hsvsim::testbench {
+namespace {
+
+ChildExit exitOf(pid_t pid, int status) {
+  ChildExit e;
+  e.pid = pid;
+  if (WIFEXITED(status)) {
+    e.exit_code = WEXITSTATUS(status);
+  } else if (WIFSIGNALED(status)) {
+    e.signal = WTERMSIG(status);
+  }
+  return e;
+}
+
+}  // namespace
 
 pid_t startChild(const std::vector<std::string>& args, const std::string& log) {
   posix_spawn_file_actions_t actions;
@@ -23,7 +37,7 @@ pid_t startChild(const std::vector<std::string>& args, const std::string& log) {
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   pid_t pid = -1;
-  const int error = posix_spawn(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
+  const int error = posix_spawnp(&pid, args[0].c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) throw std::runtime_error(args[0] + ": cannot start: " + std::strerror(error));
   return pid;
@@ -36,14 +50,18 @@ std::optional<ChildExit> waitForChild() {
   if (pid < 0) {
     throw std::runtime_error(std::string("waiting for a child: ") + std::strerror(errno));
   }
-  ChildExit e;
-  e.pid = pid;
-  if (WIFEXITED(status)) {
-    e.exit_code = WEXITSTATUS(status);
-  } else if (WIFSIGNALED(status)) {
-    e.signal = WTERMSIG(status);
+  return exitOf(pid, status);
+}
+
+ChildExit runChild(const std::vector<std::string>& args, const std::string& log) {
+  const pid_t pid = startChild(args, log);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      throw std::runtime_error(args[0] + ": waiting for it: " + std::strerror(errno));
+    }
   }
-  return e;
+  return exitOf(pid, status);
 }
 
 namespace {

@@ -17,9 +17,13 @@ struct ChildExit {
   int signal = 0;      // the signal that ended it, 0 when it exited
 };
 
-// Starts `args` (args[0] the executable's path) with stdin from /dev/null and stdout and
-// stderr to `log` (truncated). Throws std::runtime_error naming what failed.
+// Starts `args` (args[0] the executable, found on PATH when it has no slash) with stdin from
+// /dev/null and stdout and stderr to `log` (truncated). Throws std::runtime_error naming what
+// failed.
 pid_t startChild(const std::vector<std::string>& args, const std::string& log);
+
+// Runs `args` as startChild does and waits for it to end.
+ChildExit runChild(const std::vector<std::string>& args, const std::string& log);
 
 // Waits for any child to end; nullopt when a signal interrupted the wait.
 std::optional<ChildExit> waitForChild();

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "stimuli/input_error.h"
 #include "testbench/child_process.h"
 #include "testbench/exit_code.h"
 #include "testbench/output_file.h"
@@ -98,6 +99,14 @@ void writeMarker(const fs::path& dir, const Json& point, const std::string& stat
                                                           {"seconds", seconds}}
                                                              .dump(2) +
                                                          "\n");
+}
+
+// A point's directory, emptied of an earlier run, for a run about to start.
+fs::path freshPointDir(const std::string& dir, const Json& point) {
+  fs::path out = pointDir(dir, point["id"].get<std::string>());
+  fs::remove_all(out);
+  makeDirectories(out.string());
+  return out;
 }
 
 bool isDone(const std::string& dir, const Json& point) {
@@ -187,6 +196,7 @@ PointsRun runPoints(const SweepCommandOptions& o, const std::string& dir, const 
   const std::string spec = fs::absolute(o.spec).string();
   SweepProgress progress(index, todo.size());
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  const unsigned jobs = o.jobs == 0 ? 1 : o.jobs;
   std::size_t next = 0;
   PointsRun result;
   while (next < todo.size() || !running.empty()) {
@@ -195,11 +205,8 @@ PointsRun runPoints(const SweepCommandOptions& o, const std::string& dir, const 
       next = todo.size();
       for (const auto& [pid, point] : running) ::kill(pid, SIGTERM);
     }
-    while (next < todo.size() && running.size() < o.jobs) {
-      const Json& p = index["points"][todo[next]];
-      const fs::path out = pointDir(dir, p["id"].get<std::string>());
-      fs::remove_all(out);
-      makeDirectories(out.string());
+    while (next < todo.size() && running.size() < jobs) {
+      const fs::path out = freshPointDir(dir, index["points"][todo[next]]);
       const pid_t pid = startChild({exe, "sweep", spec, "--out", fs::absolute(dir).string(),
                                     "--point", std::to_string(todo[next])},
                                    (out / "log.txt").string());
@@ -232,12 +239,14 @@ PointsRun runPoints(const SweepCommandOptions& o, const std::string& dir, const 
   return result;
 }
 
-int sweepStatus(const std::string& dir) {
-  const Json index = readSweepFile(fs::path(dir) / "sweep.json");
-  if (!index.is_object()) {
-    std::cerr << "hsvsim: --status " << dir << ": no sweep.json there\n";
-    return kExitUsage;
-  }
+// The sweep.json of DIR; throws naming the option when there is none.
+Json sweepIndex(const std::string& option, const std::string& dir) {
+  Json index = readSweepFile(fs::path(dir) / "sweep.json");
+  if (!index.is_object()) throw stimuli::InputError(option + " " + dir + ": no sweep.json there");
+  return index;
+}
+
+int sweepStatus(const std::string& dir, const Json& index) {
   std::size_t done = 0, failed = 0, missing = 0;
   std::string failures;
   for (const Json& p : index["points"]) {
@@ -255,7 +264,46 @@ int sweepStatus(const std::string& dir) {
   std::cout << dir << ": " << index["points"].size() << " points, " << done << " done, " << failed
             << " failed, " << missing << " not run\n"
             << failures;
+  const Json job = readSweepFile(fs::path(dir) / "slurm" / "job.json");
+  if (missing > 0 && job.is_object()) {
+    std::cout << "  submitted as Slurm job " << job["job_id"].get<std::string>()
+              << "; its points not run may still be queued or running\n";
+  }
   return failed + missing == 0 ? kExitOk : kExitMismatch;
+}
+
+int collect(const std::string& dir) {
+  const Json index = sweepIndex("--collect", dir);
+  writeFileAtomically(dir + "/results.csv", formatSweepResults(dir, index));
+  const int code = sweepStatus(dir, index);
+  std::cout << "results in " << dir << "/results.csv\n";
+  return code;
+}
+
+// The points to run as one Slurm job array; the tasks write their own markers.
+int submit(const SweepCommandOptions& o, const std::string& dir, const Json& index,
+           const std::vector<std::size_t>& todo) {
+  if (todo.empty()) return collect(dir);
+  SlurmArray array;
+  array.executable = executablePath();
+  array.spec = fs::absolute(o.spec).string();
+  array.dir = fs::absolute(dir).string();
+  array.name = "hsvsim-" + fs::path(o.spec).stem().string();
+  array.max_running = o.jobs == 0 ? static_cast<unsigned>(todo.size()) : o.jobs;
+  array.options = o.slurm_options;
+  for (std::size_t k : todo) {
+    const Json& p = index["points"][k];
+    freshPointDir(dir, p);
+    array.points.push_back({k, p["id"].get<std::string>()});
+  }
+  fs::remove(fs::path(dir) / "results.csv");
+  const std::string job = submitSlurmArray(array);
+  writeFileAtomically(dir + "/slurm/job.json",
+                      Json{{"job_id", job}, {"points", todo}}.dump(2) + "\n");
+  std::cout << dir << ": " << todo.size() << " point(s) submitted as Slurm job " << job
+            << "; hsvsim sweep --status " << dir << " follows them, hsvsim sweep --collect " << dir
+            << " writes results.csv\n";
+  return kExitOk;
 }
 
 int drive(const SweepCommandOptions& o) {
@@ -276,6 +324,7 @@ int drive(const SweepCommandOptions& o) {
     std::cerr << "hsvsim: sweep: " << spec.points.size() - todo.size()
               << " point(s) already done with the same inputs\n";
   }
+  if (o.slurm) return submit(o, dir, index, todo);
   const PointsRun run = runPoints(o, dir, index, todo);
   writeFileAtomically(dir + "/results.csv", formatSweepResults(dir, index));
   if (run.signal) {
@@ -292,11 +341,9 @@ int drive(const SweepCommandOptions& o) {
 
 int runSweepCommand(const SweepCommandOptions& o) {
   try {
-    if (!o.status_dir.empty()) return sweepStatus(o.status_dir);
-    if (o.jobs < 1) {
-      std::cerr << "hsvsim: -j must be at least 1\n";
-      return kExitUsage;
-    }
+    if (!o.status_dir.empty())
+      return sweepStatus(o.status_dir, sweepIndex("--status", o.status_dir));
+    if (!o.collect_dir.empty()) return collect(o.collect_dir);
     return o.has_point ? runPoint(o) : drive(o);
   } catch (const stimuli::InputError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";

@@ -6,16 +6,21 @@
 #include <cstddef>
 #include <string>
 
+#include "testbench/slurm_launcher.h"
+
 namespace hsvsim::testbench {
 
 struct SweepCommandOptions {
-  std::string spec;        // the specification (JSON)
-  std::string out_dir;     // empty: out/<spec's name>
-  unsigned jobs = 1;       // points run at once
-  bool resume = false;     // skip points already done with the same inputs
+  std::string spec;     // the specification (JSON)
+  std::string out_dir;  // empty: out/<spec's name>
+  unsigned jobs = 0;    // points run at once; 0: one locally, no limit on Slurm
+  bool resume = false;  // skip points already done with the same inputs
+  bool slurm = false;   // submit the points as a Slurm job array instead of running them
+  SlurmOptions slurm_options;
   bool has_point = false;  // run one point of the spec in this process (--point K)
   std::size_t point = 0;
-  std::string status_dir;  // --status DIR: report a sweep's state and run nothing
+  std::string status_dir;   // --status DIR: report a sweep's state and run nothing
+  std::string collect_dir;  // --collect DIR: results.csv from the points' directories
 };
 
 int runSweepCommand(const SweepCommandOptions& options);

@@ -93,6 +93,10 @@ hsvsim_add_test(sweep_cli_test SOURCES testbench/sweep_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sweep_cli_test hsvsim)
+hsvsim_add_test(slurm_sweep_test SOURCES testbench/slurm_sweep_test.cpp TIMEOUT 400)
+target_compile_definitions(slurm_sweep_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
+  HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(slurm_sweep_test hsvsim)
 hsvsim_add_test(sweep_plot_test SOURCES testbench/sweep_plot_test.cpp TIMEOUT 120)
 target_compile_definitions(sweep_plot_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

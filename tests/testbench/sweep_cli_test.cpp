@@ -23,19 +23,13 @@ using hsvsim::test::CliResult;
 using hsvsim::test::runHsvsim;
 using hsvsim::test::scratch;
 using hsvsim::test::slurp;
+using hsvsim::test::writeSpec;
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
   for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
-}
-
-std::string writeSpec(const fs::path& dir, const std::string& text) {
-  fs::create_directories(dir);
-  const std::string path = (dir / "spec.json").string();
-  std::ofstream(path) << text;
-  return path;
 }
 
 const char* kTwoPoints = R"({
@@ -218,3 +212,25 @@ TEST(SweepCli, BadSpecRunsNothingAndNamesTheKey) {
 }
 
 }  // namespace
+
+TEST(SweepCli, SlurmLauncherWithoutSbatchSaysSoAndRunsNothing) {
+  const fs::path dir = scratch("sweep-no-sbatch");
+  const std::string spec = writeSpec(dir, kTwoPoints);
+  const CliResult r =
+      runHsvsim("sweep " + spec + " --launcher slurm --out " + (dir / "out").string(), "",
+                "PATH=/nonexistent");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("sbatch: cannot start"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("needs Slurm's sbatch on PATH"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out" / "slurm" / "job.json"));
+}
+
+TEST(SweepCli, SlurmOptionsNeedTheSlurmLauncher) {
+  const fs::path dir = scratch("sweep-slurm-options");
+  const std::string spec = writeSpec(dir, kTwoPoints);
+  const CliResult r =
+      runHsvsim("sweep " + spec + " --partition gpu --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("need --launcher slurm"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}

@@ -16,12 +16,8 @@ using hsvsim::test::scratch;
 using hsvsim::test::slurp;
 
 CliResult plot(const std::string& args) {
-  const fs::path io = scratch("plot_io");
-  fs::create_directories(io);
-  const std::string cmd = "/usr/bin/python3 " HSVSIM_SOURCE_DIR "/scripts/plot_sweep.py " + args +
-                          " >" + (io / "out").string() + " 2>" + (io / "err").string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(io / "out"), slurp(io / "err")};
+  return hsvsim::test::runShell("/usr/bin/python3 " HSVSIM_SOURCE_DIR "/scripts/plot_sweep.py " +
+                                args);
 }
 
 fs::path results(const fs::path& dir) {
