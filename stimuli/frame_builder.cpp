@@ -49,6 +49,13 @@ PosedMesh boundingBox(const PosedMesh& m) {
   return box;
 }
 
+// From the eye to the centre of the mesh's bounding box.
+float distanceToCentre(const PosedMesh& m, const glm::vec3& eye) {
+  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  return glm::length(0.5f * (lo + hi) - eye);
+}
+
 }  // namespace
 
 glm::mat4 Camera::viewProjection(float aspect) const {
@@ -64,7 +71,11 @@ glm::mat4 Camera::viewProjection(float aspect) const {
 
 golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& camera,
                          const glm::vec4& light, std::uint32_t width, std::uint32_t height,
-                         std::uint32_t index, VolumeMethod method, float light_range) {
+                         std::uint32_t index, const ShadowOptions& shadows) {
+  const float light_range = shadows.light_range;
+  const SideOrder side_order = shadows.order.triangles == TriangleOrder::SilhouetteLoop
+                                   ? SideOrder::SilhouetteLoop
+                                   : SideOrder::ByEdge;
   golden::Frame frame;
   frame.index = index;
   frame.width = width;
@@ -90,20 +101,25 @@ golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& cam
         {frame.occluders.begin() + static_cast<std::ptrdiff_t>(first), frame.occluders.end()}, m,
         index, "triangles");
   }
+  std::vector<float> caster_distance;
   for (const SceneMesh& m : meshes) {
     if (!m.casts) continue;
     // Decide on the capped volume, which bounds the uncapped one.
     std::vector<golden::ClipTriangle> capped =
         toClip(vp, meshShadowVolume(m.mesh, light, true, light_range).triangles);
     if (capped.empty()) continue;
-    const VolumeMethod chosen = method == VolumeMethod::Automatic ? m.method : method;
+    const VolumeMethod chosen =
+        shadows.method == VolumeMethod::Automatic ? m.method : shadows.method;
     const bool zpass = chosen == VolumeMethod::ZPass ||
                        (chosen == VolumeMethod::Automatic && clearOfNearPlane(capped));
     golden::ShadowVolume v;
     v.id = static_cast<std::uint32_t>(frame.volumes.size());
     v.method = zpass ? golden::StencilMethod::ZPass : golden::StencilMethod::ZFail;
-    v.triangles = zpass ? toClip(vp, meshShadowVolume(m.mesh, light, false, light_range).triangles)
-                        : std::move(capped);
+    v.triangles =
+        zpass || side_order != SideOrder::ByEdge
+            ? toClip(vp, meshShadowVolume(m.mesh, light, !zpass, light_range, side_order).triangles)
+            : std::move(capped);
+    if (shadows.order.triangles == TriangleOrder::Morton) sortByScreenMorton(v.triangles);
     requireStorable(v.triangles, m, index, "shadow-volume triangles");
     const golden::DepthBounds own = clippedDepthRange(v.triangles, width, height);
     const golden::DepthBounds box = clippedDepthRange(
@@ -111,7 +127,9 @@ golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& cam
         width, height);
     v.bounds = golden::DepthBounds{std::min(own.zmin, box.zmin), std::max(own.zmax, box.zmax)};
     frame.volumes.push_back(std::move(v));
+    caster_distance.push_back(distanceToCentre(m.mesh, camera.eye));
   }
+  orderVolumes(frame, caster_distance, shadows.order.volumes, shadows.order.seed);
   return frame;
 }
 

@@ -14,6 +14,7 @@
 
 #include "golden/frame.h"
 #include "stimuli/gltf_model.h"
+#include "stimuli/submission_order.h"
 
 namespace hsvsim::stimuli {
 
@@ -37,16 +38,22 @@ struct SceneMesh {
   std::string origin = "a mesh";  // what the scene calls it, for errors: "objects[2] (...)"
 };
 
+struct ShadowOptions {
+  VolumeMethod method = VolumeMethod::Automatic;  // Automatic: each mesh's own
+  float light_range = 0.0f;
+  SubmissionOrder order;
+};
+
 // `light_range` > 0 extrudes volumes of a point light to that distance instead of to
 // infinity. Depth bounds follow the paper's Section 6: the caster's bounding box extended
 // by the part of the view frustum inside the shadow volume of that box (the depth range
 // of that box volume, clipped to the frustum), joined with the volume's own clipped range
 // so that they are conservative to the last bit. Throws InputError naming the frame and the
 // mesh's origin when a clip-space value is one no stream can carry (NaN, infinite, above
-// kMaxStreamCoordinate), and naming the camera when its view is degenerate.
+// kMaxStreamCoordinate), and naming the camera when its view is degenerate. The volumes
+// and their triangles come in the options' submission order.
 golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& camera,
                          const glm::vec4& light, std::uint32_t width, std::uint32_t height,
-                         std::uint32_t index, VolumeMethod method = VolumeMethod::Automatic,
-                         float light_range = 0.0f);
+                         std::uint32_t index, const ShadowOptions& shadows = {});
 
 }  // namespace hsvsim::stimuli

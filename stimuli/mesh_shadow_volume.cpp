@@ -43,9 +43,37 @@ glm::vec4 extrude(const glm::vec3& p, const glm::vec4& light, float range) {
   return glm::vec4(len < range && len > 0.0f ? l + d * (range / len) : p, 1.0f);
 }
 
+struct DirectedEdge {
+  std::uint32_t from, to;
+};
+
+// The silhouette edges chained into loops: from the first edge not yet taken, each next
+// edge starts where the last ended (the first such edge not yet taken), until none does.
+std::vector<DirectedEdge> inLoopOrder(const std::vector<DirectedEdge>& edges) {
+  std::unordered_map<std::uint32_t, std::vector<std::size_t>> starting_at;
+  for (std::size_t i = 0; i < edges.size(); ++i) starting_at[edges[i].from].push_back(i);
+  std::vector<bool> taken(edges.size(), false);
+  std::vector<DirectedEdge> loops;
+  loops.reserve(edges.size());
+  for (std::size_t first = 0; first < edges.size(); ++first) {
+    for (std::size_t e = first; !taken[e];) {
+      taken[e] = true;
+      loops.push_back(edges[e]);
+      for (std::size_t next : starting_at[edges[e].to]) {
+        if (!taken[next]) {
+          e = next;
+          break;
+        }
+      }
+    }
+  }
+  return loops;
+}
+
 }  // namespace
 
-MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool caps, float range) {
+MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool caps, float range,
+                            SideOrder order) {
   // Weld by exact position: the silhouette must not see seams of split normals or UVs.
   std::unordered_map<PositionKey, std::uint32_t, PositionHash> ids;
   std::vector<glm::vec3> welded;
@@ -116,20 +144,22 @@ MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool 
   // Side quads, in a fixed order so that the same mesh gives the same stream.
   std::vector<std::pair<std::uint64_t, int>> edges(multiplicity.begin(), multiplicity.end());
   std::sort(edges.begin(), edges.end());
+  std::vector<DirectedEdge> silhouette;
   for (const auto& [key, m] : edges) {
-    if (m == 0) continue;
     std::uint32_t p = static_cast<std::uint32_t>(key >> 32), q = static_cast<std::uint32_t>(key);
     if (m < 0) std::swap(p, q);  // the light-facing triangles use the edge as p->q
-    for (int n = 0; n < std::abs(m); ++n) {
-      // As in sweptPolygonVolume: the side of edge p->q is (q, p, P') and (q, P', Q').
-      const glm::vec4 P(welded[p], 1.0f), Q(welded[q], 1.0f);
-      const glm::vec4 Pi = extrude(welded[p], light, range), Qi = extrude(welded[q], light, range);
-      out.triangles.push_back({Q, P, Pi});
+    for (int n = 0; n < std::abs(m); ++n) silhouette.push_back({p, q});
+  }
+  if (order == SideOrder::SilhouetteLoop) silhouette = inLoopOrder(silhouette);
+  for (const auto [p, q] : silhouette) {
+    // As in sweptPolygonVolume: the side of edge p->q is (q, p, P') and (q, P', Q').
+    const glm::vec4 P(welded[p], 1.0f), Q(welded[q], 1.0f);
+    const glm::vec4 Pi = extrude(welded[p], light, range), Qi = extrude(welded[q], light, range);
+    out.triangles.push_back({Q, P, Pi});
+    ++out.sides;
+    if (light.w != 0.0f) {
+      out.triangles.push_back({Q, Pi, Qi});
       ++out.sides;
-      if (light.w != 0.0f) {
-        out.triangles.push_back({Q, Pi, Qi});
-        ++out.sides;
-      }
     }
   }
   return out;

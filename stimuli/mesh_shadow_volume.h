@@ -26,12 +26,16 @@ struct MeshVolume {
   bool two_sided = false;  // the mesh is open or non-manifold: all its triangles occlude
 };
 
+// The side quads by edge (the welded vertex ids of each silhouette edge, ascending), or
+// chained along the silhouette's loops, each quad after the one it shares a vertex with.
+enum class SideOrder { ByEdge, SilhouetteLoop };
+
 // The volume of `mesh` (world space) from `light` (w = 0: directional). With caps, the
 // light cap (the occluding triangles) and the dark cap are included, as Z-fail needs;
 // without, only the side quads (Z-pass with the eye outside the volume). The dark cap is
 // at infinity, or for a point light with `range` > 0 at that distance from the light (the
 // attenuation range; parts of the caster beyond it cast no shadow there).
 MeshVolume meshShadowVolume(const PosedMesh& mesh, const glm::vec4& light, bool caps,
-                            float range = 0.0f);
+                            float range = 0.0f, SideOrder order = SideOrder::ByEdge);
 
 }  // namespace hsvsim::stimuli

@@ -151,6 +151,25 @@ VolumeMethod parseMethod(const Parser& p, const Json& value, const std::string& 
   p.fail(key, "expected \"auto\", \"zfail\" or \"zpass\"");
 }
 
+void parseShadows(const Parser& p, const Json& j, SceneDescription& s) {
+  p.keys(j, "shadows", {"method", "volume_order", "triangle_order", "order_seed"});
+  if (j.contains("method")) s.method = parseMethod(p, j["method"], "shadows.method");
+  if (j.contains("volume_order")) {
+    const auto order = parseVolumeOrder(p.string(j["volume_order"], "shadows.volume_order"));
+    if (!order) p.fail("shadows.volume_order", std::string("expected ") + kVolumeOrderNames);
+    s.order.volumes = *order;
+  }
+  if (j.contains("triangle_order")) {
+    const auto order = parseTriangleOrder(p.string(j["triangle_order"], "shadows.triangle_order"));
+    if (!order) p.fail("shadows.triangle_order", std::string("expected ") + kTriangleOrderNames);
+    s.order.triangles = *order;
+  }
+  if (j.contains("order_seed")) {
+    s.order.seed =
+        static_cast<std::uint32_t>(p.integer(j["order_seed"], "shadows.order_seed", 0, 4294967295));
+  }
+}
+
 void parseFloor(const Parser& p, const Json& f, const std::string& k, SceneObject& obj) {
   obj.procedural = ProceduralKind::Floor;
   p.keys(f, k, {"size", "cells"});
@@ -258,11 +277,7 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
   parseCamera(p, j["camera"], s);
   if (!j.contains("light")) p.fail("light", "missing");
   parseLight(p, j["light"], s);
-  if (j.contains("shadows")) {
-    p.keys(j["shadows"], "shadows", {"method"});
-    if (j["shadows"].contains("method"))
-      s.method = parseMethod(p, j["shadows"]["method"], "shadows.method");
-  }
+  if (j.contains("shadows")) parseShadows(p, j["shadows"], s);
   if (!j.contains("objects") || !j["objects"].is_array()) p.fail("objects", "expected an array");
   for (std::size_t i = 0; i < j["objects"].size(); ++i) {
     s.objects.push_back(parseObject(p, j["objects"][i], "objects[" + std::to_string(i) + "]"));

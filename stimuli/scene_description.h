@@ -77,6 +77,7 @@ struct SceneDescription {
   float light_range = 0.0f;  // attenuation range of a point light; 0: extrude to infinity
   std::vector<LightKey> light_path;
   VolumeMethod method = VolumeMethod::Automatic;
+  SubmissionOrder order;  // shadows.volume_order, shadows.triangle_order, shadows.order_seed
   std::vector<SceneObject> objects;
 };
 

@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "golden/fixed_point.h"
 #include "golden/triangle_setup.h"
 
 namespace hsvsim::stimuli {
@@ -54,11 +55,22 @@ bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& triangles) {
   return true;
 }
 
-golden::DepthBounds clippedDepthRange(const std::vector<golden::ClipTriangle>& triangles,
-                                      std::uint32_t width, std::uint32_t height) {
+namespace {
+
+// The volume's triangles clipped and set up in window space, as the golden model has them.
+std::vector<golden::RasterTriangle> clippedPieces(
+    const std::vector<golden::ClipTriangle>& triangles, std::uint32_t width, std::uint32_t height) {
   const golden::TriangleSetup setup(width, height);
   std::vector<golden::RasterTriangle> pieces;
   for (const auto& t : triangles) setup.append(t, {false, false, false}, pieces);
+  return pieces;
+}
+
+}  // namespace
+
+golden::DepthBounds clippedDepthRange(const std::vector<golden::ClipTriangle>& triangles,
+                                      std::uint32_t width, std::uint32_t height) {
+  const std::vector<golden::RasterTriangle> pieces = clippedPieces(triangles, width, height);
   if (pieces.empty()) return {0.0f, 1.0f};
   double lo = 1.0, hi = 0.0;
   for (const auto& p : pieces) {
@@ -66,6 +78,18 @@ golden::DepthBounds clippedDepthRange(const std::vector<golden::ClipTriangle>& t
     hi = std::max(hi, p.z_hi);
   }
   return {static_cast<float>(lo), static_cast<float>(hi)};
+}
+
+double clippedScreenArea(const std::vector<golden::ClipTriangle>& triangles, std::uint32_t width,
+                         std::uint32_t height) {
+  double twice_area = 0.0;
+  for (const golden::RasterTriangle& p : clippedPieces(triangles, width, height)) {
+    const double ax = p.x[1] - p.x[0], ay = p.y[1] - p.y[0];
+    const double bx = p.x[2] - p.x[0], by = p.y[2] - p.y[0];
+    twice_area += std::fabs(ax * by - ay * bx);
+  }
+  const double subpixel = golden::kSubpixelOne;
+  return 0.5 * twice_area / (subpixel * subpixel);
 }
 
 }  // namespace hsvsim::stimuli

@@ -35,4 +35,9 @@ bool clearOfNearPlane(const std::vector<golden::ClipTriangle>& triangles);
 golden::DepthBounds clippedDepthRange(const std::vector<golden::ClipTriangle>& triangles,
                                       std::uint32_t width, std::uint32_t height);
 
+// The window-space area, in pixels, that the volume's triangles cover after clipping,
+// counted once per triangle (a volume seen from outside covers its footprint twice).
+double clippedScreenArea(const std::vector<golden::ClipTriangle>& triangles, std::uint32_t width,
+                         std::uint32_t height);
+
 }  // namespace hsvsim::stimuli

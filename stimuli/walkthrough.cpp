@@ -234,7 +234,7 @@ glm::vec4 Walkthrough::light(std::uint32_t index) const {
 
 golden::Frame Walkthrough::frame(std::uint32_t index) const {
   return buildFrame(meshes(index), camera(index), light(index), scene_.width, scene_.height, index,
-                    scene_.method, scene_.light_range);
+                    {scene_.method, scene_.light_range, scene_.order});
 }
 
 std::vector<std::string> builtInSceneNames() {

@@ -81,6 +81,8 @@ FrameSource::FrameSource(const InputOptions& o) {
     description.width = o.width;
     description.height = o.height;
   }
+  if (o.volume_order) description.order.volumes = *o.volume_order;
+  if (o.triangle_order) description.order.triangles = *o.triangle_order;
   walk_.emplace(std::move(description));
   for (const std::string& w : walk_->warnings()) std::cerr << "hsvsim: warning: " << w << "\n";
   next_index_ = 0;

@@ -36,6 +36,9 @@ struct InputOptions {
   bool has_frames = false;
   FrameRange frames;
   std::uint32_t width = 0, height = 0;  // a scene's resolution instead of its own; 0: keep
+  // A scene's submission order instead of its own (docs/scene-format.md).
+  std::optional<stimuli::VolumeOrder> volume_order;
+  std::optional<stimuli::TriangleOrder> triangle_order;
 };
 
 // Parses "WxH" (each 1..16384) into options; false with a message on stderr otherwise.

@@ -89,30 +89,77 @@ int writeStimuli(const std::string& scene_arg, const std::string& frames, const 
 }
 
 // --scene, --stream and --frames together; false with a message otherwise.
-bool checkInput(hsvsim::testbench::InputOptions& input, const std::string& frames) {
-  if (!input.scene.empty() && !input.stream.empty()) {
-    std::cerr << "hsvsim: --scene and --stream exclude each other\n";
-    return false;
+// The options that choose a command's frames: a stream, or a scene with its frames,
+// resolution and submission order.
+class InputArguments {
+ public:
+  InputArguments(CLI::App& cmd, hsvsim::testbench::InputOptions& input) : input_(input) {
+    cmd.add_option("--stream", input.stream, "Stream file (.hsvs or .hsvb)");
+    cmd.add_option("--scene", input.scene, "Scene file or built-in scene name (default: knights)");
+    cmd.add_option("--frames", frames_, "Frames A..B of the scene");
+    cmd.add_option("--resolution", resolution_,
+                   "The scene at WxH pixels instead of its own (e.g. 2048x1536)");
+    cmd.add_option("--volume-order", volume_order_,
+                   "The scene's volumes in this order: as_built, front_to_back, back_to_front, "
+                   "largest_first or random");
+    cmd.add_option("--triangle-order", triangle_order_,
+                   "The triangles of each volume in this order: as_built, silhouette_loop or "
+                   "morton");
   }
-  if (frames.empty()) return true;
-  if (!input.stream.empty()) {
-    std::cerr << "hsvsim: --frames applies to scenes, not to --stream\n";
-    return false;
+
+  // Checks the options and fills the input; false with a message on stderr.
+  bool apply() {
+    if (!input_.scene.empty() && !input_.stream.empty()) {
+      std::cerr << "hsvsim: --scene and --stream exclude each other\n";
+      return false;
+    }
+    for (const auto& [option, value] :
+         {std::pair<const char*, const std::string&>{"--frames", frames_},
+          {"--resolution", resolution_},
+          {"--volume-order", volume_order_},
+          {"--triangle-order", triangle_order_}}) {
+      if (!value.empty() && !input_.stream.empty()) {
+        std::cerr << "hsvsim: " << option << " applies to scenes, not to --stream\n";
+        return false;
+      }
+    }
+    if (!frames_.empty()) {
+      if (!hsvsim::testbench::parseFrameRange(frames_, input_.frames)) return false;
+      input_.has_frames = true;
+    }
+    if (!resolution_.empty() && !hsvsim::testbench::parseResolution(resolution_, input_)) {
+      return false;
+    }
+    if (!volume_order_.empty()) {
+      input_.volume_order = hsvsim::stimuli::parseVolumeOrder(volume_order_);
+      if (!input_.volume_order) {
+        std::cerr << "hsvsim: --volume-order " << volume_order_ << ": expected "
+                  << hsvsim::stimuli::kVolumeOrderNames << "\n";
+        return false;
+      }
+    }
+    if (!triangle_order_.empty()) {
+      input_.triangle_order = hsvsim::stimuli::parseTriangleOrder(triangle_order_);
+      if (!input_.triangle_order) {
+        std::cerr << "hsvsim: --triangle-order " << triangle_order_ << ": expected "
+                  << hsvsim::stimuli::kTriangleOrderNames << "\n";
+        return false;
+      }
+    }
+    return true;
   }
-  if (!hsvsim::testbench::parseFrameRange(frames, input.frames)) return false;
-  input.has_frames = true;
-  return true;
-}
+
+ private:
+  hsvsim::testbench::InputOptions& input_;
+  std::string frames_, resolution_, volume_order_, triangle_order_;
+};
 
 // Each subcommand: its options registered on the command line, then checked and run.
 class GoldenSubcommand {
  public:
   explicit GoldenSubcommand(CLI::App& app)
-      : cmd_(app.add_subcommand("golden", "Run a stream or a scene through the golden model")) {
-    cmd_->add_option("--stream", o_.input.stream, "Stream file (.hsvs or .hsvb)");
-    cmd_->add_option("--scene", o_.input.scene,
-                     "Scene file or built-in scene name (default: knights)");
-    cmd_->add_option("--frames", frames_, "Frames A..B of the scene");
+      : cmd_(app.add_subcommand("golden", "Run a stream or a scene through the golden model")),
+        input_(*cmd_, o_.input) {
     cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
     cmd_->add_option("--tile-size", o_.tile_size, "Tile size in pixels: 4, 8, 16 or 32");
     cmd_->add_option("--z-compression", o_.z_compression,
@@ -124,15 +171,15 @@ class GoldenSubcommand {
   int execute() {
     if (!parseAlgorithms(algorithms_, o_.algorithms)) return kExitUsage;
     o_.images = !no_images_;
-    if (!checkInput(o_.input, frames_)) return kExitUsage;
+    if (!input_.apply()) return kExitUsage;
     return hsvsim::testbench::runGoldenCommand(o_);
   }
 
  private:
   CLI::App* cmd_;
   hsvsim::testbench::GoldenCommandOptions o_;
+  InputArguments input_;
   std::vector<std::string> algorithms_{"all"};
-  std::string frames_;
   bool no_images_ = false;
 };
 
@@ -141,13 +188,8 @@ class RunSubcommand {
   explicit RunSubcommand(CLI::App& app)
       : cmd_(app.add_subcommand(
             "run",
-            "Run a scene or a stream through the TLM model, checked against the golden model")) {
-    cmd_->add_option("--stream", o_.input.stream, "Stream file (.hsvs or .hsvb)");
-    cmd_->add_option("--scene", o_.input.scene,
-                     "Scene file or built-in scene name (default: knights)");
-    cmd_->add_option("--frames", frames_, "Frames A..B of the scene");
-    cmd_->add_option("--resolution", resolution_,
-                     "The scene at WxH pixels instead of its own (e.g. 2048x1536)");
+            "Run a scene or a stream through the TLM model, checked against the golden model")),
+        input_(*cmd_, o_.input) {
     cmd_->add_option("--config", o_.config_file, "Configuration file (JSON)");
     cmd_->add_option("--set", o_.settings, "Override a configuration key: key=value");
     cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
@@ -179,22 +221,16 @@ class RunSubcommand {
     }
     if (!parseAlgorithms(algorithms_, o_.algorithms)) return kExitUsage;
     o_.images = !no_images_;
-    if (!checkInput(o_.input, frames_)) return kExitUsage;
-    if (!resolution_.empty()) {
-      if (!o_.input.stream.empty()) {
-        std::cerr << "hsvsim: --resolution applies to scenes, not to --stream\n";
-        return kExitUsage;
-      }
-      if (!hsvsim::testbench::parseResolution(resolution_, o_.input)) return kExitUsage;
-    }
+    if (!input_.apply()) return kExitUsage;
     return hsvsim::testbench::runTlmCommand(o_);
   }
 
  private:
   CLI::App* cmd_;
   hsvsim::testbench::RunCommandOptions o_;
+  InputArguments input_;
   std::vector<std::string> algorithms_{"all"};
-  std::string frames_, resolution_, vcd_frames_;
+  std::string vcd_frames_;
   bool no_images_ = false;
 };
 

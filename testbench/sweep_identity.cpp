@@ -76,6 +76,10 @@ PointIdentity PointIdentifier::identify(const SweepPoint& p) {
       {"resolution",
        p.input.width ? Json(std::to_string(p.input.width) + "x" + std::to_string(p.input.height))
                      : Json()},
+      {"volume_order",
+       p.input.volume_order ? Json(stimuli::volumeOrderName(*p.input.volume_order)) : Json()},
+      {"triangle_order",
+       p.input.triangle_order ? Json(stimuli::triangleOrderName(*p.input.triangle_order)) : Json()},
       {"algorithms", algorithms}};
   identity.id = contentHash(identity.inputs.dump()).substr(0, 16);
   return identity;

@@ -70,6 +70,14 @@ class SpecReader {
     if (axis == "algorithm" && !(v.is_string() && golden::parseAlgorithm(v.get<std::string>()))) {
       fail(key, "expected one of bf, db, h, hdb");
     }
+    if (axis == "volume_order" &&
+        !(v.is_string() && stimuli::parseVolumeOrder(v.get<std::string>()))) {
+      fail(key, std::string("expected ") + stimuli::kVolumeOrderNames);
+    }
+    if (axis == "triangle_order" &&
+        !(v.is_string() && stimuli::parseTriangleOrder(v.get<std::string>()))) {
+      fail(key, std::string("expected ") + stimuli::kTriangleOrderNames);
+    }
   }
 
   // {"key", "values"}: one key's steps.
@@ -171,6 +179,10 @@ void applyValue(SweepPoint& p, const std::string& key, const Json& v) {
     p.input.height = wh.second;
   } else if (key == "algorithm") {
     p.algorithms = {*golden::parseAlgorithm(v.get<std::string>())};
+  } else if (key == "volume_order") {
+    p.input.volume_order = stimuli::parseVolumeOrder(v.get<std::string>());
+  } else if (key == "triangle_order") {
+    p.input.triangle_order = stimuli::parseTriangleOrder(v.get<std::string>());
   } else {
     SpecReader::setKey(p.config_document, key, v);
   }

@@ -67,6 +67,8 @@ target_compile_definitions(bad_input_test PRIVATE
   HSVSIM_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_input")
 hsvsim_add_test(mesh_shadow_volume_test SOURCES stimuli/mesh_shadow_volume_test.cpp LIBS hsvsim_stimuli TIMEOUT 300)
 target_compile_definitions(mesh_shadow_volume_test PRIVATE HSVSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/stimuli/scenes/models")
+hsvsim_add_test(submission_order_test SOURCES stimuli/submission_order_test.cpp LIBS hsvsim_stimuli
+  TIMEOUT 300)
 hsvsim_add_test(scene_test SOURCES stimuli/scene_test.cpp support/ray_caster.cpp LIBS hsvsim_stimuli TIMEOUT 900)
 
 # Hardware units and the whole pipeline

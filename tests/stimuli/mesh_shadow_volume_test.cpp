@@ -178,7 +178,7 @@ TEST(MeshShadowVolume, FiniteRangeVolumesAreClosedAndRenderExactly) {
   EXPECT_EQ(open, 0u);
   const golden::Frame f = buildFrame({{duck, true}, {floorMesh(), false}},
                                      Camera{{0.0f, 1.5f, 2.5f}, {0.0f, 0.4f, 0.0f}}, light, 160,
-                                     120, 0, VolumeMethod::ZFail, 3.0f);
+                                     120, 0, {VolumeMethod::ZFail, 3.0f, {}});
   const golden::FrameContext ctx(f);
   const auto bf = golden::renderShadows(ctx, {golden::Algorithm::BruteForce, 8});
   EXPECT_GT(bf.counters.shadowed_pixels, 0u);

@@ -160,6 +160,26 @@ TEST(RunCli, ResolutionOverridesTheScenes) {
   EXPECT_FALSE(fs::exists(dir / "b"));
 }
 
+TEST(RunCli, SubmissionOrderOverridesTheScenesAndKeepsTheModelExact) {
+  const fs::path dir = scratch("order");
+  CliResult r = runHsvsim(
+      "run --scene knights --frames 0 --resolution 160x128 --algorithm bf,h --volume-order "
+      "back_to_front --triangle-order silhouette_loop --no-images --out " +
+      (dir / "a").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count(r.out, "bit-exact vs golden"), 2u) << r.out;
+  r = runHsvsim("run --scene simple --volume-order nearest --out " + (dir / "b").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--volume-order nearest: expected \"as_built\""), std::string::npos)
+      << r.err;
+  r = runHsvsim("golden --stream " + smallStream(dir) + " --triangle-order morton --out " +
+                (dir / "c").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--triangle-order applies to scenes"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "b"));
+  EXPECT_FALSE(fs::exists(dir / "c"));
+}
+
 // Figure 1 from the TLM model: a PNG of 4 W x H whose third panel marks exactly the tiles
 // Stage 1 called boundary for some volume (the golden model's, which Stage 1 matches).
 TEST(RunCli, Figure1MarksExactlyTheBoundaryTiles) {

@@ -60,6 +60,19 @@ TEST(SweepSpec, AlgorithmAxisRunsOneAlgorithmPerPoint) {
             (std::vector<golden::Algorithm>{golden::Algorithm::HierarchicalBounds}));
 }
 
+TEST(SweepSpec, OrderAxesSetTheScenesSubmissionOrder) {
+  const SweepSpec s = loadSweepSpec(writeSpec("order.json", R"({
+    "scenes": ["simple"],
+    "axes": [{"key": "volume_order", "values": ["as_built", "random"]},
+             {"key": "triangle_order", "values": ["morton"]}]})"));
+  ASSERT_EQ(s.points.size(), 2u);
+  EXPECT_EQ(s.points[0].input.volume_order, stimuli::VolumeOrder::AsBuilt);
+  EXPECT_EQ(s.points[1].input.volume_order, stimuli::VolumeOrder::Random);
+  EXPECT_EQ(s.points[1].input.triangle_order, stimuli::TriangleOrder::Morton);
+  const SweepSpec plain = loadSweepSpec(writeSpec("plain.json", R"({"scenes": ["simple"]})"));
+  EXPECT_FALSE(plain.points[0].input.volume_order) << "no axis: the scene's own order";
+}
+
 TEST(SweepSpec, ErrorsNameTheSpecAndTheKey) {
   const struct {
     const char* spec;
@@ -88,6 +101,10 @@ TEST(SweepSpec, ErrorsNameTheSpecAndTheKey) {
       {R"({"scenes": ["simple"], "algorithms": ["h", "x"]})",
        "algorithms[1]: expected one of bf, db, h, hdb"},
       {R"({"scenes": ["simple"], "config": "missing.json"})", "config: "},
+      {R"({"scenes": ["simple"], "axes": [{"key": "volume_order", "values": ["nearest"]}]})",
+       "axes[0].values[0]: expected \"as_built\", \"front_to_back\""},
+      {R"({"scenes": ["simple"], "axes": [{"key": "triangle_order", "values": [1]}]})",
+       "axes[0].values[0]: expected \"as_built\", \"silhouette_loop\" or \"morton\""},
   };
   for (const auto& c : cases) {
     const std::string path = writeSpec("bad.json", c.spec);
