@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "golden/counters.h"
@@ -33,6 +34,19 @@ std::vector<std::string> counterNames() {
   return names;
 }
 
+// Stage 1's waits over the point's run (all its frames): the time it was stalled and the
+// volumes it waited for a free PSV buffer; empty for algorithms without Stage 1.
+constexpr const char* kStage1Columns[] = {"stage1_stalled_ns", "stage1_psv_stall_volumes"};
+
+std::string stage1Columns(const Json& modules, const std::string& algorithm) {
+  const Json stage1 = modules.value(algorithm + ".stage1", Json::object());
+  std::string out;
+  for (const char* stat : {"stalled_time", "psv_stall_volumes"}) {
+    out += "," + (stage1.contains(stat) ? text(stage1[stat]["value"]) : std::string());
+  }
+  return out;
+}
+
 }  // namespace
 
 Json readSweepFile(const std::filesystem::path& path) {
@@ -61,7 +75,9 @@ std::string formatSweepResults(const std::string& dir, const Json& index) {
     const std::string cls(mem::trafficClassName(static_cast<mem::TrafficClass>(c)));
     out += ",dram_" + cls + "_read,dram_" + cls + "_written";
   }
+  out += ",dram_bytes_total";
   for (const std::string& name : counters) out += "," + name;
+  for (const char* name : kStage1Columns) out += std::string(",") + name;
   out += ",error\n";
 
   for (const Json& p : index["points"]) {
@@ -77,7 +93,9 @@ std::string formatSweepResults(const std::string& dir, const Json& index) {
     const Json stats = status == "done" ? readSweepFile(point_dir / "stats.json") : Json();
     if (!stats.is_object()) {
       out += lead + ",,,,,,,,";
-      for (std::size_t c = 0; c < 2 * mem::kTrafficClassCount + counters.size(); ++c) out += ",";
+      const std::size_t columns =
+          2 * mem::kTrafficClassCount + 1 + counters.size() + std::size(kStage1Columns);
+      for (std::size_t c = 0; c < columns; ++c) out += ",";
       out += "," + error + "\n";
       continue;
     }
@@ -93,13 +111,17 @@ std::string formatSweepResults(const std::string& dir, const Json& index) {
           row += "," + text(fr["simulated_ns"][phase]);
         }
         row += "," + text(fr["volumes_overflowed"]);
+        std::uint64_t total = 0;
         for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
           const Json& bytes =
               fr["dram_bytes"]
                 [std::string(mem::trafficClassName(static_cast<mem::TrafficClass>(c)))];
           row += "," + text(bytes["read"]) + "," + text(bytes["written"]);
+          total += bytes["read"].get<std::uint64_t>() + bytes["written"].get<std::uint64_t>();
         }
+        row += "," + std::to_string(total);
         for (const std::string& name : counters) row += "," + text(fr["counters"][name]);
+        row += stage1Columns(stats["modules"], algorithm);
         out += row + ",\n";
       }
     }

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <sstream>
 
 #include "support/cli_runner.h"
@@ -24,6 +25,15 @@ using hsvsim::test::runHsvsim;
 using hsvsim::test::scratch;
 using hsvsim::test::slurp;
 using hsvsim::test::writeSpec;
+
+// A CSV row without quoted fields.
+std::vector<std::string> fields(const std::string& row) {
+  std::vector<std::string> out;
+  std::istringstream in(row);
+  for (std::string field; std::getline(in, field, ',');) out.push_back(field);
+  if (!row.empty() && row.back() == ',') out.emplace_back();
+  return out;
+}
 
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
@@ -66,6 +76,22 @@ TEST(SweepCli, EveryPointRunsInItsDirectoryAndResultsHoldEveryRow) {
   const std::string bound = stats["algorithms"]["h"]["bound_by"].get<std::string>();
   EXPECT_FALSE(bound.empty());
   EXPECT_NE(rows[1].find(",h,0,1," + bound + ","), std::string::npos) << rows[1];
+  // The total is the sum of the classes; Stage 1's waits come from the run's module stats.
+  const std::vector<std::string> header = fields(rows[0]), row = fields(rows[1]);
+  ASSERT_EQ(row.size(), header.size());
+  std::uint64_t sum = 0;
+  std::map<std::string, std::string> value;
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    value[header[i]] = row[i];
+    if (header[i].rfind("dram_", 0) == 0 && header[i] != "dram_bytes_total")
+      sum += std::stoull(row[i]);
+  }
+  EXPECT_GT(sum, 0u);
+  EXPECT_EQ(value["dram_bytes_total"], std::to_string(sum));
+  const double stalled = stats["modules"]["h.stage1"]["stalled_time"]["value"].get<double>();
+  EXPECT_DOUBLE_EQ(std::stod(value["stage1_stalled_ns"]), stalled);
+  EXPECT_EQ(value["stage1_psv_stall_volumes"],
+            stats["modules"]["h.stage1"]["psv_stall_volumes"]["value"].dump());
   EXPECT_NE(index["points"][0]["id"], index["points"][1]["id"]);
   const CliResult status = runHsvsim("sweep --status " + (dir / "out").string());
   EXPECT_EQ(status.exit_code, 0) << status.err;
