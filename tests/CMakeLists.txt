@@ -94,6 +94,7 @@ hsvsim_add_test(sweep_spec_test SOURCES testbench/sweep_spec_test.cpp LIBS hsvsi
 hsvsim_add_test(sweep_cli_test SOURCES testbench/sweep_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(sweep_cli_test PRIVATE util)  # forkpty
 add_dependencies(sweep_cli_test hsvsim)
 hsvsim_add_test(slurm_sweep_test SOURCES testbench/slurm_sweep_test.cpp TIMEOUT 400)
 target_compile_definitions(slurm_sweep_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"

@@ -6,7 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <pty.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -238,6 +240,47 @@ TEST(SweepCli, BadSpecRunsNothingAndNamesTheKey) {
 }
 
 }  // namespace
+
+// Runs hsvsim with stdout and stderr on a pseudo-terminal; what it wrote there.
+std::string runOnTerminal(const std::vector<std::string>& args) {
+  int master = -1;
+  const pid_t pid = ::forkpty(&master, nullptr, nullptr, nullptr);
+  if (pid == 0) {
+    std::vector<char*> argv{const_cast<char*>(HSVSIM_BINARY)};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(HSVSIM_BINARY, argv.data());
+    ::_exit(127);
+  }
+  std::string text;
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(master, buffer, sizeof buffer)) > 0;) text.append(buffer, n);
+  ::close(master);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return text;
+}
+
+TEST(SweepCli, OnATerminalProgressIsOneLineWithWhatIsLeft) {
+  const fs::path dir = scratch("sweep-terminal");
+  const std::string spec = writeSpec(dir, R"({
+    "scenes": [{"scene": "simple", "frames": "0", "resolution": "64x48"}],
+    "algorithms": ["h"],
+    "axes": [{"key": "cache.psv.size_bytes", "values": [1024, 2048, 4096]}]})");
+  const std::string shown = runOnTerminal({"sweep", spec, "--out", (dir / "out").string()});
+  for (const char* step : {"\rhsvsim: sweep 1 of 3 done, 0 running, 0 failed, about ",
+                           "\rhsvsim: sweep 2 of 3 done, 0 running, 0 failed, about ",
+                           "\rhsvsim: sweep 3 of 3 done, 0 running, 0 failed, about 0 s left"}) {
+    EXPECT_NE(shown.find(step), std::string::npos) << step << " in:\n" << shown;
+  }
+  EXPECT_EQ(shown.find("sweep point 0 ("), std::string::npos) << "no per-point lines: " << shown;
+  // Not on a terminal: one plain line per point.
+  const CliResult plain = runHsvsim("sweep " + spec + " --out " + (dir / "plain").string());
+  EXPECT_EQ(plain.err.find('\r'), std::string::npos);
+  EXPECT_NE(plain.err.find("hsvsim: sweep point 2 (simple, cache.psv.size_bytes=4096) done in "),
+            std::string::npos)
+      << plain.err;
+}
 
 TEST(SweepCli, SlurmLauncherWithoutSbatchSaysSoAndRunsNothing) {
   const fs::path dir = scratch("sweep-no-sbatch");
