@@ -46,13 +46,17 @@ def read_rows(path, needed, where):
     return [r for r in rows if all(r[c] == v for c, v in where)]
 
 
-def series_points(rows, x, y, by):
-    """{series: [(x, mean of y over the point's frames)]}, x in first-seen order."""
+def series_points(rows, x, y_columns, by):
+    """{series: [(x, mean of the y columns' sum over the point's frames)]}, x in first-seen
+    order."""
     sums = {}
     for r in rows:
-        value = number(r[y])
-        if value is None:
-            fail("%s: %r is not a number" % (y, r[y]))
+        value = 0.0
+        for y in y_columns:
+            term = number(r[y])
+            if term is None:
+                fail("%s: %r is not a number" % (y, r[y]))
+            value += term
         key = (r[by], r[x])
         total, count = sums.get(key, (0.0, 0))
         sums[key] = (total + value, count + 1)
@@ -66,7 +70,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("results", help="a sweep's results.csv")
     parser.add_argument("--x", required=True, help="the axis column")
-    parser.add_argument("--y", required=True, help="the metric column")
+    parser.add_argument("--y", required=True,
+                        help="the metric column, or columns joined by + to plot their sum")
     parser.add_argument("--by", default="algorithm", help="one line per value of this column")
     parser.add_argument("--where", action="append", default=[],
                         help="keep rows with column=value (repeatable)")
@@ -84,10 +89,11 @@ def main():
         if "=" not in w:
             fail("--where %s: expected column=value" % w)
         where.append(tuple(w.split("=", 1)))
-    rows = read_rows(args.results, [args.x, args.y, args.by], where)
+    y_columns = args.y.split("+")
+    rows = read_rows(args.results, [args.x, args.by] + y_columns, where)
     if not rows:
         fail("%s: no finished rows to plot" % args.results)
-    series = series_points(rows, args.x, args.y, args.by)
+    series = series_points(rows, args.x, y_columns, args.by)
     numeric = all(number(xv) is not None for points in series.values() for xv, _ in points)
 
     plt.rcParams["svg.fonttype"] = "none"  # text stays text in the SVG
@@ -123,7 +129,7 @@ def main():
     ax.legend(title=args.by)
     fig.tight_layout()
     out = args.out or os.path.join(os.path.dirname(args.results) or ".",
-                                   "%s-vs-%s" % (args.y, args.x))
+                                   "%s-vs-%s" % (args.y.replace("+", "-plus-"), args.x))
     for extension in ("png", "svg"):
         try:
             fig.savefig(out + "." + extension)

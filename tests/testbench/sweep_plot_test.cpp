@@ -48,6 +48,19 @@ TEST(SweepPlot, MeansPerPointOneLinePerAlgorithmAsPngAndSvg) {
   EXPECT_NE(svg.find(">bf<"), std::string::npos);
 }
 
+TEST(SweepPlot, ColumnsJoinedByPlusArePlottedAsTheirSum) {
+  const fs::path dir = scratch("plot_sum");
+  const fs::path csv = results(dir);
+  const CliResult r = plot(csv.string() +
+                           " --x cache.psv.size_bytes --y dram_psv_read+frame --where algorithm=h "
+                           "--print --out " +
+                           (dir / "sum").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Frame 0 (100 + 0) and frame 1 (300 + 1) of point 0, averaged; point 1 has frame 0 alone.
+  EXPECT_EQ(r.out, "h,1024,200.5\nh,4096,20\n");
+  EXPECT_TRUE(fs::exists(dir / "sum.png"));
+}
+
 TEST(SweepPlot, UnknownColumnIsNamed) {
   const fs::path csv = results(scratch("plot_bad"));
   const CliResult r = plot(csv.string() + " --x cache.psv.ways --y dram_psv_read");
