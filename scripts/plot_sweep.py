@@ -97,6 +97,7 @@ def main():
     numeric = all(number(xv) is not None for points in series.values() for xv, _ in points)
 
     plt.rcParams["svg.fonttype"] = "none"  # text stays text in the SVG
+    plt.rcParams["svg.hashsalt"] = "hsvsim"  # element ids from the content, not random
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     order = []
     for points in series.values():
@@ -132,7 +133,9 @@ def main():
                                    "%s-vs-%s" % (args.y.replace("+", "-plus-"), args.x))
     for extension in ("png", "svg"):
         try:
-            fig.savefig(out + "." + extension)
+            # No date in the SVG: the same results give the same bytes.
+            metadata = {"Date": None} if extension == "svg" else None
+            fig.savefig(out + "." + extension, metadata=metadata)
         except OSError as e:
             print("plot_sweep: %s.%s: %s" % (out, extension, e.strerror), file=sys.stderr)
             sys.exit(3)

@@ -61,6 +61,19 @@ TEST(SweepPlot, ColumnsJoinedByPlusArePlottedAsTheirSum) {
   EXPECT_TRUE(fs::exists(dir / "sum.png"));
 }
 
+TEST(SweepPlot, SameResultsGiveTheSameBytes) {
+  const fs::path dir = scratch("plot_twice");
+  const fs::path csv = results(dir);
+  for (const char* name : {"first", "second"}) {
+    ASSERT_EQ(plot(csv.string() + " --x cache.psv.size_bytes --y dram_psv_read --out " +
+                   (dir / name).string())
+                  .exit_code,
+              0);
+  }
+  EXPECT_EQ(slurp(dir / "first.svg"), slurp(dir / "second.svg"));
+  EXPECT_EQ(slurp(dir / "first.png"), slurp(dir / "second.png"));
+}
+
 TEST(SweepPlot, UnknownColumnIsNamed) {
   const fs::path csv = results(scratch("plot_bad"));
   const CliResult r = plot(csv.string() + " --x cache.psv.ways --y dram_psv_read");
