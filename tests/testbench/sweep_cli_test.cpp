@@ -190,7 +190,7 @@ bool processMentions(const std::string& text) {
   return false;
 }
 
-TEST(SweepCli, TerminatedSweepStopsItsPointsAndSaysWhatIsNotDone) {
+TEST(SweepCli, TerminatedSweepStopsItsPointsAndResumeFinishesIt) {
   const fs::path dir = scratch("terminated");
   const std::string spec = writeSpec(dir, R"({
     "scenes": [{"scene": "knights", "frames": "0..7", "resolution": "1280x1024"}],
@@ -207,23 +207,34 @@ TEST(SweepCli, TerminatedSweepStopsItsPointsAndSaysWhatIsNotDone) {
     for (int i = 0; i < 600 && !condition(); ++i) ::usleep(100000);
     return condition();
   };
-  // Terminate the sweep once its first point runs.
+  // Terminate the sweep once its first point is done and its second runs.
   ASSERT_TRUE(wait_until([&] { return fs::exists(out / "sweep.json"); }));
   const auto index = nlohmann::json::parse(slurp(out / "sweep.json"));
   const fs::path first = out / "points" / index["points"][0]["id"].get<std::string>();
-  ASSERT_TRUE(wait_until([&] { return fs::exists(first / "status.json"); }));
+  const fs::path second = out / "points" / index["points"][1]["id"].get<std::string>();
+  ASSERT_TRUE(wait_until([&] { return fs::exists(first / "point.json"); }));
+  ASSERT_TRUE(wait_until([&] { return fs::exists(second / "status.json"); }));
   const pid_t driver = std::stoi(slurp(pid_file));
   ASSERT_EQ(::kill(driver, SIGTERM), 0);
   ASSERT_TRUE(wait_until([&] { return ::kill(driver, 0) != 0; }));
   EXPECT_FALSE(processMentions(out.string())) << "a point outlived its sweep";
-  const auto marker = nlohmann::json::parse(slurp(first / "point.json"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(first / "point.json"))["status"], "done");
+  const auto marker = nlohmann::json::parse(slurp(second / "point.json"));
   EXPECT_EQ(marker["status"], "failed");
   EXPECT_EQ(marker["error"], "interrupted: the sweep received signal 15");
   const CliResult status = runHsvsim("sweep --status " + out.string());
   EXPECT_EQ(status.exit_code, 1);
-  EXPECT_NE(status.out.find("3 points, 0 done, 1 failed, 2 not run"), std::string::npos)
+  EXPECT_NE(status.out.find("3 points, 1 done, 1 failed, 1 not run"), std::string::npos)
       << status.out;
   EXPECT_NE(slurp(dir / "stdout").find("sweep stopped by signal 15"), std::string::npos);
+  // --resume runs the interrupted point and the one never started, not the finished one.
+  const CliResult resumed = runHsvsim("sweep " + spec + " --resume --out " + out.string());
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("1 point(s) already done with the same inputs"), std::string::npos)
+      << resumed.err;
+  EXPECT_NE(resumed.out.find("3 points, 2 run, 0 failed"), std::string::npos) << resumed.out;
+  EXPECT_NE(runHsvsim("sweep --status " + out.string()).out.find("3 points, 3 done"),
+            std::string::npos);
 }
 
 TEST(SweepCli, BadSpecRunsNothingAndNamesTheKey) {
