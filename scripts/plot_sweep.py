@@ -78,6 +78,7 @@ def main():
     parser.add_argument("--logx", action="store_true")
     parser.add_argument("--logy", action="store_true")
     parser.add_argument("--title", default="")
+    parser.add_argument("--ylabel", help="the y axis's label (default: the metric)")
     parser.add_argument("--out", help="output path without extension "
                         "(default: <results dir>/<y>-vs-<x>)")
     parser.add_argument("--print", dest="print_table", action="store_true",
@@ -123,7 +124,7 @@ def main():
     if args.logy:
         ax.set_yscale("log")
     ax.set_xlabel(args.x)
-    ax.set_ylabel(args.y + " (mean per frame)")
+    ax.set_ylabel(args.ylabel or args.y + " (mean per frame)")
     if args.title:
         ax.set_title(args.title)
     ax.grid(True, which="both", alpha=0.3)

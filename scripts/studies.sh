@@ -39,17 +39,18 @@ psv-cache() {
   sweep psv-cache-powerplant
   plot out/psv-cache-grid/results.csv --x cache.psv.size_bytes --by cache.psv.line_bytes \
     --where scene=knights --logx --logy --y dram_psv_read+dram_psv_written \
-    --out $images/study-psv-cache-grid-knights --title "PSV traffic, knights frame 4, H (4 ways)"
+    --ylabel "PSV bytes read + written per frame" --out $images/study-psv-cache-grid-knights --title "PSV traffic, knights frame 4, H (4 ways)"
   plot out/psv-cache-grid/results.csv --x cache.psv.size_bytes --by cache.psv.line_bytes \
     --where scene=amphitheater --logx --logy --y dram_psv_read+dram_psv_written \
-    --out $images/study-psv-cache-grid-amphitheater \
+    --ylabel "PSV bytes read + written per frame" --out $images/study-psv-cache-grid-amphitheater \
     --title "PSV traffic, amphitheater frame 4, H (4 ways)"
   plot out/psv-cache-scenes/results.csv --x cache.psv.size_bytes --by scene --logx --logy \
-    --y dram_psv_read+dram_psv_written --out $images/study-psv-cache-scenes \
+    --y dram_psv_read+dram_psv_written --ylabel "PSV bytes read + written per frame" \
+    --out $images/study-psv-cache-scenes \
     --title "PSV traffic per scene, frame 4, H (64-byte lines, 4 ways)"
   plot out/psv-cache-ways/results.csv --x cache.psv.ways --by stage1.shared_sample \
     --where scene=powerplant --logx --y dram_psv_read+dram_psv_written \
-    --out $images/study-psv-cache-ways --title "PSV traffic, powerplant frame 4, H (2 kB)"
+    --ylabel "PSV bytes read + written per frame" --out $images/study-psv-cache-ways --title "PSV traffic, powerplant frame 4, H (2 kB)"
   plot out/psv-cache-powerplant/results.csv --x cache.psv.size_bytes --y dram_bytes_total \
     --out out/psv-cache-powerplant/total
 }
@@ -79,7 +80,7 @@ dram-preset() {
   for scene in knights powerplant; do
     plot out/dram-preset/results.csv --x dram.preset --where scene=$scene --logy \
       --y simulated_prepass_ns+simulated_shadow_ns+simulated_lighting_ns \
-      --out $images/study-dram-preset-$scene --title "Frame time, $scene frame 4 (simulated ns)"
+      --ylabel "frame time (simulated ns)" --out $images/study-dram-preset-$scene --title "Frame time, $scene frame 4 (simulated ns)"
   done
 }
 
@@ -91,7 +92,7 @@ submission-order() {
       --title "Tiles skipped by FS, $scene frame 4, H"
     plot out/submission-order/results.csv --x volume_order --by triangle_order \
       --where scene=$scene --y dram_psv_read+dram_psv_written \
-      --out $images/study-order-psv-$scene --title "PSV traffic, $scene frame 4, H"
+      --ylabel "PSV bytes read + written per frame" --out $images/study-order-psv-$scene --title "PSV traffic, $scene frame 4, H"
   done
   plot out/submission-order/results.csv --x volume_order --by triangle_order \
     --where scene=powerplant --y shadow_pixels_processed --out out/submission-order/pixels
