@@ -48,17 +48,18 @@ TEST(SweepPlot, MeansPerPointOneLinePerAlgorithmAsPngAndSvg) {
   EXPECT_NE(svg.find(">bf<"), std::string::npos);
 }
 
-TEST(SweepPlot, ColumnsJoinedByPlusArePlottedAsTheirSum) {
+TEST(SweepPlot, ColumnsJoinedByPlusArePlottedAsTheirSumUnderTheGivenLabel) {
   const fs::path dir = scratch("plot_sum");
   const fs::path csv = results(dir);
   const CliResult r = plot(csv.string() +
                            " --x cache.psv.size_bytes --y dram_psv_read+frame --where algorithm=h "
-                           "--print --out " +
+                           "--ylabel 'bytes and frames' --print --out " +
                            (dir / "sum").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Frame 0 (100 + 0) and frame 1 (300 + 1) of point 0, averaged; point 1 has frame 0 alone.
   EXPECT_EQ(r.out, "h,1024,200.5\nh,4096,20\n");
   EXPECT_TRUE(fs::exists(dir / "sum.png"));
+  EXPECT_NE(slurp(dir / "sum.svg").find(">bytes and frames<"), std::string::npos);
 }
 
 TEST(SweepPlot, SameResultsGiveTheSameBytes) {
