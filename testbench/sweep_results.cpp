@@ -60,10 +60,12 @@ Json readSweepFile(const std::filesystem::path& path) {
 
 std::string formatSweepResults(const std::string& dir, const Json& index) {
   const std::vector<std::string> counters = counterNames();
-  // Frames and resolution have their own columns, as run, axes or not.
+  // Frames, resolution and algorithm have their own columns, as run, axes or not.
   std::vector<std::string> axis_keys;
   for (const Json& k : index["axis_keys"]) {
-    if (k != "frames" && k != "resolution") axis_keys.push_back(k.get<std::string>());
+    if (k != "frames" && k != "resolution" && k != "algorithm") {
+      axis_keys.push_back(k.get<std::string>());
+    }
   }
   std::string out = "point,id,status,exit_code";
   for (const std::string& k : axis_keys) out += "," + csvField(k);

@@ -293,6 +293,20 @@ TEST(SweepCli, OnATerminalProgressIsOneLineWithWhatIsLeft) {
       << plain.err;
 }
 
+TEST(SweepCli, AnAlgorithmAxisFillsTheAlgorithmColumnOnce) {
+  const fs::path dir = scratch("sweep-algorithm-axis");
+  const std::string spec = writeSpec(dir, R"({
+    "scenes": [{"scene": "simple", "frames": "0", "resolution": "64x48"}],
+    "axes": [{"key": "algorithm", "values": ["bf", "h"]}]})");
+  ASSERT_EQ(runHsvsim("sweep " + spec + " --out " + (dir / "out").string()).exit_code, 0);
+  const auto rows = lines(slurp(dir / "out" / "results.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].rfind("point,id,status,exit_code,scene,frames,resolution,algorithm,frame,", 0),
+            0u)
+      << rows[0];
+  EXPECT_NE(rows[2].find(",simple,0..0,64x48,h,0,1,"), std::string::npos) << rows[2];
+}
+
 TEST(SweepCli, SlurmLauncherWithoutSbatchSaysSoAndRunsNothing) {
   const fs::path dir = scratch("sweep-no-sbatch");
   const std::string spec = writeSpec(dir, kTwoPoints);
