@@ -22,7 +22,7 @@ CliResult plot(const std::string& args) {
 
 fs::path results(const fs::path& dir) {
   fs::create_directories(dir);
-  const fs::path csv = dir / "results.csv";
+  fs::path csv = dir / "results.csv";
   std::ofstream(csv) << "point,id,status,cache.psv.size_bytes,algorithm,frame,dram_psv_read\n"
                         "0,a,done,1024,h,0,100\n"
                         "0,a,done,1024,h,1,300\n"
