@@ -1,6 +1,7 @@
 #include "stimuli/frame_builder.h"
 
 #include <cmath>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -40,10 +41,16 @@ void requireStorable(const std::vector<golden::ClipTriangle>& triangles, const S
   }
 }
 
-// The caster's axis-aligned bounding box as a closed mesh.
-PosedMesh boundingBox(const PosedMesh& m) {
+// The corners of the mesh's axis-aligned bounding box.
+std::pair<glm::vec3, glm::vec3> boundsOf(const PosedMesh& m) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  return {lo, hi};
+}
+
+// The caster's axis-aligned bounding box as a closed mesh.
+PosedMesh boundingBox(const PosedMesh& m) {
+  const auto [lo, hi] = boundsOf(m);
   PosedMesh box;
   appendBox(box, lo, hi);
   return box;
@@ -51,8 +58,7 @@ PosedMesh boundingBox(const PosedMesh& m) {
 
 // From the eye to the centre of the mesh's bounding box.
 float distanceToCentre(const PosedMesh& m, const glm::vec3& eye) {
-  glm::vec3 lo(INFINITY), hi(-INFINITY);
-  for (const auto& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  const auto [lo, hi] = boundsOf(m);
   return glm::length(0.5f * (lo + hi) - eye);
 }
 
@@ -106,7 +112,7 @@ golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& cam
     if (!m.casts) continue;
     // Decide on the capped volume, which bounds the uncapped one.
     std::vector<golden::ClipTriangle> capped =
-        toClip(vp, meshShadowVolume(m.mesh, light, true, light_range).triangles);
+        toClip(vp, meshShadowVolume(m.mesh, light, true, light_range, side_order).triangles);
     if (capped.empty()) continue;
     const VolumeMethod chosen =
         shadows.method == VolumeMethod::Automatic ? m.method : shadows.method;
@@ -116,8 +122,8 @@ golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& cam
     v.id = static_cast<std::uint32_t>(frame.volumes.size());
     v.method = zpass ? golden::StencilMethod::ZPass : golden::StencilMethod::ZFail;
     v.triangles =
-        zpass || side_order != SideOrder::ByEdge
-            ? toClip(vp, meshShadowVolume(m.mesh, light, !zpass, light_range, side_order).triangles)
+        zpass
+            ? toClip(vp, meshShadowVolume(m.mesh, light, false, light_range, side_order).triangles)
             : std::move(capped);
     if (shadows.order.triangles == TriangleOrder::Morton) sortByScreenMorton(v.triangles);
     requireStorable(v.triangles, m, index, "shadow-volume triangles");
