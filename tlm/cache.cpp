@@ -17,20 +17,62 @@ std::vector<std::string> validate(const CacheConfig& c, const std::string& prefi
   return {prefix + ".size_bytes: must be a power-of-two number of sets of ways * line_bytes"};
 }
 
-Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config)
+Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, TimingMode mode)
     : sc_core::sc_module(name),
       target_socket("target_socket"),
       initiator_socket("initiator_socket"),
       config_(config),
       sets_(config.size_bytes / (config.line_bytes * config.ways)),
       lines_(std::size_t{sets_} * config.ways),
-      data_(std::size_t{config.size_bytes}, 0) {
+      data_(std::size_t{config.size_bytes}, 0),
+      done_(this, &Cache::respond),
+      responses_([this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase,
+                        sc_core::sc_time& delay) {
+        return target_socket->nb_transport_bw(p, phase, delay);
+      }),
+      freed_("freed") {
   target_socket.register_b_transport(this, &Cache::b_transport);
   target_socket.register_transport_dbg(this, &Cache::transport_dbg);
   target_socket.register_get_direct_mem_ptr(this, &Cache::get_direct_mem_ptr);
   hit_time_ = cyclesToTime(config.hit_cycles);
   while ((1u << line_shift_) < config.line_bytes) ++line_shift_;
   while ((1u << set_shift_) < sets_) ++set_shift_;
+  if (mode == TimingMode::ApproximatelyTimed) {
+    target_socket.register_nb_transport_fw(this, &Cache::nb_transport_fw);
+    initiator_socket.register_nb_transport_bw(this, &Cache::nb_transport_bw);
+    mshrs_.resize(config.mshrs);
+    for (Mshr& m : mshrs_) {
+      m.fill.resize(config.line_bytes);
+      m.written.resize(config.line_bytes);
+    }
+    write_buffer_.resize(config.write_buffer);
+    for (WriteBufferEntry& w : write_buffer_) w.data.resize(config.line_bytes);
+    memory_requests_ = std::make_unique<RequestSender>(
+        [this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& d) {
+          return initiator_socket->nb_transport_fw(p, phase, d);
+        },
+        [](::tlm::tlm_generic_payload&) {},
+        [this](::tlm::tlm_generic_payload& p) { memoryResponded(p); });
+  }
+}
+
+std::size_t Cache::findLine(std::size_t set, std::uint64_t tag) const {
+  for (std::size_t way = 0; way < config_.ways; ++way) {
+    const Line& l = lines_[lineIndex(set, way)];
+    if ((l.valid || l.filling) && l.tag == tag) return lineIndex(set, way);
+  }
+  return lines_.size();
+}
+
+std::size_t Cache::victimLine(std::size_t set) const {
+  std::size_t victim = lines_.size();
+  for (std::size_t way = 0; way < config_.ways; ++way) {
+    const std::size_t i = lineIndex(set, way);
+    if (lines_[i].filling) continue;
+    if (!lines_[i].valid) return i;
+    if (victim == lines_.size() || lines_[i].last_use < lines_[victim].last_use) victim = i;
+  }
+  return victim;
 }
 
 sc_core::sc_time Cache::cyclesToTime(std::uint64_t cycles) const {
@@ -60,11 +102,7 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
   const std::uint64_t tag = line_number >> set_shift_;
   delay += hit_time_;
 
-  std::size_t index = lines_.size();
-  for (std::size_t way = 0; way < config_.ways; ++way) {
-    const Line& l = lines_[lineIndex(set, way)];
-    if (l.valid && l.tag == tag) index = lineIndex(set, way);
-  }
+  std::size_t index = findLine(set, tag);
   const bool hit = index != lines_.size();
   if (write) {
     ++(hit ? stats_.write_hits : stats_.write_misses);
@@ -76,22 +114,12 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
     if (write && !config_.write_allocate) {
       return memoryTransfer(true, address, data, length, traffic, delay, status);
     }
-    // Victim: an invalid way, else the least recently used.
-    index = lineIndex(set, 0);
-    for (std::size_t way = 0; way < config_.ways; ++way) {
-      const std::size_t i = lineIndex(set, way);
-      if (!lines_[i].valid) {
-        index = i;
-        break;
-      }
-      if (lines_[i].last_use < lines_[index].last_use) index = i;
-    }
+    index = victimLine(set);
     Line& victim = lines_[index];
     const std::uint64_t line_base = line_number * config_.line_bytes;
     if (victim.valid && victim.dirty) {
-      const std::uint64_t victim_base = (victim.tag * sets_ + set) * config_.line_bytes;
       ++stats_.writebacks;
-      if (!memoryTransfer(true, victim_base, lineData(index), config_.line_bytes, victim.traffic,
+      if (!memoryTransfer(true, lineBase(index), lineData(index), config_.line_bytes, victim.traffic,
                           delay, status)) {
         return false;
       }
@@ -164,7 +192,18 @@ unsigned int Cache::transport_dbg(::tlm::tlm_generic_payload& p) {
     if (lo >= hi) return;
     unsigned char* cached = lineData(i) + (lo - base);
     unsigned char* payload = p.get_data_ptr() + (lo - begin);
-    if (p.is_read()) {
+    if (lines_[i].filling) {
+      // Only the bytes written since the fill left are newer than memory's.
+      std::uint8_t* written = &mshrFilling(i).written[lo - base];
+      for (std::uint64_t b = 0; b < hi - lo; ++b) {
+        if (p.is_write()) {
+          cached[b] = payload[b];
+          written[b] = 1;
+        } else if (written[b]) {
+          payload[b] = cached[b];
+        }
+      }
+    } else if (p.is_read()) {
       std::memcpy(payload, cached, hi - lo);
     } else {
       std::memcpy(cached, payload, hi - lo);
@@ -178,16 +217,14 @@ unsigned int Cache::transport_dbg(::tlm::tlm_generic_payload& p) {
       const std::size_t set = line % sets_;
       for (std::size_t way = 0; way < config_.ways; ++way) {
         const std::size_t i = lineIndex(set, way);
-        if (lines_[i].valid && lines_[i].tag == line / sets_) overlay(i, line * config_.line_bytes);
+        const Line& l = lines_[i];
+        if ((l.valid || l.filling) && l.tag == line / sets_) overlay(i, line * config_.line_bytes);
       }
     }
     return n;
   }
   for (std::size_t i = 0; i < lines_.size(); ++i) {
-    const Line& l = lines_[i];
-    if (!l.valid) continue;
-    const std::size_t set = i / config_.ways;
-    overlay(i, (l.tag * sets_ + set) * config_.line_bytes);
+    if (lines_[i].valid || lines_[i].filling) overlay(i, lineBase(i));
   }
   return n;
 }
@@ -196,11 +233,9 @@ void Cache::flush(sc_core::sc_time& delay) {
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     Line& l = lines_[i];
     if (!l.valid || !l.dirty) continue;
-    const std::size_t set = i / config_.ways;
-    const std::uint64_t base = (l.tag * sets_ + set) * config_.line_bytes;
     ::tlm::tlm_response_status status;
     ++stats_.writebacks;
-    if (!memoryTransfer(true, base, lineData(i), config_.line_bytes, l.traffic, delay, status)) {
+    if (!memoryTransfer(true, lineBase(i), lineData(i), config_.line_bytes, l.traffic, delay, status)) {
       SC_REPORT_ERROR(name(), "memory refused a write-back during flush");
       return;
     }
@@ -223,6 +258,13 @@ std::vector<Statistic> Cache::statistics() const {
   add("writebacks", "lines", "dirty lines written back to memory", stats_.writebacks);
   add("memory_bytes_read", "bytes", "bytes read from memory", stats_.memory_bytes_read);
   add("memory_bytes_written", "bytes", "bytes written to memory", stats_.memory_bytes_written);
+  if (!mshrs_.empty()) {
+    add("merged_misses", "accesses", "misses that joined a fill already on its way",
+        stats_.merged_misses);
+    add("requests_delayed", "count",
+        "requests whose END_REQ waited for a miss register, a victim or the write buffer",
+        stats_.requests_delayed);
+  }
   return out;
 }
 

@@ -4,19 +4,34 @@
 // write-through; write-allocate or not; LRU replacement; flush and invalidate.
 // transport_dbg passes through and sees dirty lines; DMI is never granted (it would bypass
 // the cache). This is the PSV cache (2 kB by default) and the Z and stencil caches.
+//
+// Loosely timed (b_transport), a miss fills its line within the call. Approximately timed
+// (nb_transport, cache_at.cpp): a miss takes one of `mshrs` miss registers and the cache
+// goes on (hit under miss); later misses to the same line merge into its register and
+// wait for the same fill; a dirty victim goes to a write buffer of `write_buffer` entries.
+// A request that finds no free register, no victim that is not being filled, or no free
+// write-buffer entry waits for one: its END_REQ is delayed. Writes to a line being filled
+// are applied at once and the fill fills around them; a write behind a waiting read of
+// the same line waits for the fill, so that the read sees the older data.
 
 #include <array>
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <tlm_utils/peq_with_cb_and_phase.h>
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/simple_target_socket.h>
 #include <systemc>
 #include <tlm>
 
 #include "tlm/payload_pool.h"
+#include "tlm/request_sender.h"
+#include "tlm/response_sender.h"
 #include "tlm/statistics.h"
+#include "tlm/timing_mode.h"
 #include "tlm/traffic_class.h"
 #include "tlm/traffic_statistics.h"
 
@@ -30,6 +45,9 @@ struct CacheConfig {
   double clock_mhz = 365.0;
   bool write_back = true;  // false: write-through
   bool write_allocate = true;
+  // Approximately timed only.
+  std::uint32_t mshrs = 4;         // misses in flight
+  std::uint32_t write_buffer = 4;  // write-backs (and write-through writes) in flight
 };
 
 // The largest cache modelled: its data array is allocated whole (docs/limits.md).
@@ -44,6 +62,10 @@ struct CacheStats {
   std::uint64_t fills = 0, writebacks = 0;
   TrafficBytes bytes_read{}, bytes_written{};  // upstream
   std::uint64_t memory_bytes_read = 0, memory_bytes_written = 0;                // downstream
+  // Approximately timed only: misses merged into a fill already on its way (counted as
+  // misses too), and requests whose END_REQ waited for a register, a victim or a
+  // write-buffer entry.
+  std::uint64_t merged_misses = 0, requests_delayed = 0;
 };
 
 class Cache : public sc_core::sc_module, public StatisticsSource {
@@ -51,12 +73,16 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   tlm_utils::simple_target_socket<Cache> target_socket;
   tlm_utils::simple_initiator_socket<Cache> initiator_socket;
 
-  Cache(const sc_core::sc_module_name& name, const CacheConfig& config);
+  Cache(const sc_core::sc_module_name& name, const CacheConfig& config,
+        TimingMode mode = TimingMode::LooselyTimed);
   Cache(const Cache&) = delete;
   Cache& operator=(const Cache&) = delete;
 
-  // Writes every dirty line back, advancing the caller's local time offset.
+  // Writes every dirty line back, advancing the caller's local time offset (loosely timed).
   void flush(sc_core::sc_time& delay);
+  // Writes every dirty line back and returns when memory has them (approximately timed;
+  // from a thread).
+  void flushAndWait();
   // Drops every line, dirty or not: for buffers whose contents are dead.
   void invalidate();
 
@@ -68,8 +94,34 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
  private:
   struct Line {
     bool valid = false, dirty = false;
+    bool filling = false;  // its fill is on its way (valid is false until it arrives)
     std::uint64_t tag = 0, last_use = 0;
     TrafficClass traffic = TrafficClass::Other;  // of the data it holds
+  };
+  // An upstream request being served (approximately timed).
+  struct Access {
+    ::tlm::tlm_generic_payload* payload = nullptr;
+    std::uint64_t address = 0;  // of the next line part to take
+    unsigned char* data = nullptr;
+    std::uint32_t remaining = 0;        // bytes not yet taken
+    std::uint32_t waiting_fills = 0;    // line parts waiting for a fill
+    sc_core::sc_time ready;             // when its taken parts are done
+  };
+  struct Waiter {
+    std::size_t access;  // index into accesses_
+    std::uint32_t offset, length;
+    unsigned char* data;
+  };
+  struct Mshr {
+    bool busy = false;
+    std::size_t line = 0;
+    std::vector<unsigned char> fill;
+    std::vector<std::uint8_t> written;  // per byte: written while the fill was on its way
+    std::vector<Waiter> readers;        // in arrival order
+  };
+  struct WriteBufferEntry {
+    bool busy = false;
+    std::vector<unsigned char> data;
   };
 
   void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
@@ -84,6 +136,37 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
                       TrafficClass traffic, sc_core::sc_time& delay,
                       ::tlm::tlm_response_status& status);
   std::size_t lineIndex(std::size_t set, std::size_t way) const { return set * config_.ways + way; }
+  // The way of `set` holding `tag` (valid or filling), or lines_.size().
+  std::size_t findLine(std::size_t set, std::uint64_t tag) const;
+  // An invalid way of `set`, else its least recently used line not being filled; or
+  // lines_.size() when every way is being filled.
+  std::size_t victimLine(std::size_t set) const;
+  std::uint64_t lineBase(std::size_t index) const {
+    return (lines_[index].tag * sets_ + index / config_.ways) * config_.line_bytes;
+  }
+
+  // Approximately timed (cache_at.cpp).
+  ::tlm::tlm_sync_enum nb_transport_fw(::tlm::tlm_generic_payload& payload,
+                                       ::tlm::tlm_phase& phase, sc_core::sc_time& delay);
+  ::tlm::tlm_sync_enum nb_transport_bw(::tlm::tlm_generic_payload& payload,
+                                       ::tlm::tlm_phase& phase, sc_core::sc_time& delay);
+  // Takes the access's line parts in order; false when one has to wait for resources.
+  bool takeParts(std::size_t access);
+  bool takePart(std::size_t access, std::uint64_t address, unsigned char* data,
+                std::uint32_t length);
+  // Sends a write of `length` bytes from `data` through the write buffer, if it has room.
+  bool bufferWrite(std::uint64_t address, const unsigned char* data, std::uint32_t length,
+                   TrafficClass traffic);
+  void startFill(std::size_t line, TrafficClass traffic);
+  void fillArrived(::tlm::tlm_generic_payload& fill);
+  void memoryResponded(::tlm::tlm_generic_payload& payload);
+  // Responds once every part of the access is done.
+  void finishIfDone(std::size_t access);
+  void respond(::tlm::tlm_generic_payload& payload, const ::tlm::tlm_phase& phase);
+  // Retries the request whose END_REQ waits, after resources were freed.
+  void retryWaiting();
+  bool anyInFlight() const;
+  Mshr& mshrFilling(std::size_t line);
   unsigned char* lineData(std::size_t index) { return &data_[index * config_.line_bytes]; }
 
   CacheConfig config_;
@@ -95,6 +178,17 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   std::uint32_t line_shift_ = 0, set_shift_ = 0;  // log2 of line_bytes and of sets_
   PayloadPool pool_;
   CacheStats stats_;
+  // Approximately timed only.
+  std::vector<Access> accesses_;
+  std::vector<std::size_t> free_accesses_;
+  std::vector<Mshr> mshrs_;
+  std::vector<WriteBufferEntry> write_buffer_;
+  std::optional<std::size_t> waiting_;  // the access whose END_REQ waits
+  bool retrying_ = false;
+  std::unique_ptr<RequestSender> memory_requests_;
+  tlm_utils::peq_with_cb_and_phase<Cache> done_;
+  ResponseSender responses_;
+  sc_core::sc_event freed_;  // a register or write-buffer entry became free
 };
 
 }  // namespace hsvsim::mem

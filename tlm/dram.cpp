@@ -8,15 +8,29 @@
 
 namespace hsvsim::mem {
 
-Dram::Dram(const sc_core::sc_module_name& name, const DramConfig& config)
+Dram::Dram(const sc_core::sc_module_name& name, const DramConfig& config, TimingMode mode)
     : sc_core::sc_module(name),
       target_socket("target_socket"),
       config_(config),
-      timing_(config),
-      memory_(config.capacity_bytes) {
+      timing_(config, mode == TimingMode::ApproximatelyTimed),
+      memory_(config.capacity_bytes),
+      decide_("decide"),
+      completions_(this, &Dram::respond),
+      responses_([this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase,
+                        sc_core::sc_time& delay) {
+        return target_socket->nb_transport_bw(p, phase, delay);
+      }) {
   target_socket.register_b_transport(this, &Dram::b_transport);
   target_socket.register_transport_dbg(this, &Dram::transport_dbg);
   target_socket.register_get_direct_mem_ptr(this, &Dram::get_direct_mem_ptr);
+  if (mode == TimingMode::ApproximatelyTimed) {
+    controller_ = std::make_unique<DramController>(timing_, config_);
+    target_socket.register_nb_transport_fw(this, &Dram::nb_transport_fw);
+    SC_HAS_PROCESS(Dram);
+    SC_METHOD(schedule);
+    sensitive << decide_;
+    dont_initialize();
+  }
 }
 
 sc_core::sc_time Dram::cyclesToTime(std::uint64_t cycles) const {
@@ -52,11 +66,15 @@ void Dram::copyData(::tlm::tlm_generic_payload& p) {
   }
 }
 
+void Dram::count(const ::tlm::tlm_generic_payload& p) {
+  const std::size_t c = static_cast<std::size_t>(trafficClassOf(p));
+  (p.is_read() ? bytes_read_ : bytes_written_)[c] += p.get_data_length();
+}
+
 void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
   if (!accept(p)) return;
   copyData(p);
-  const std::size_t c = static_cast<std::size_t>(trafficClassOf(p));
-  (p.is_read() ? bytes_read_ : bytes_written_)[c] += p.get_data_length();
+  count(p);
   const sc_core::sc_time& now = sc_core::sc_time_stamp();
   const std::uint64_t arrival = cycleAt(now + delay);
   const std::uint64_t done =
@@ -65,6 +83,68 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
   p.set_dmi_allowed(true);
   p.set_response_status(::tlm::TLM_OK_RESPONSE);
 }
+
+::tlm::tlm_sync_enum Dram::nb_transport_fw(::tlm::tlm_generic_payload& p,
+                                           ::tlm::tlm_phase& phase, sc_core::sc_time& delay) {
+  if (phase == ::tlm::END_RESP) {
+    responses_.ended(p);
+    return ::tlm::TLM_COMPLETED;
+  }
+  if (phase != ::tlm::BEGIN_REQ || waiting_) {
+    SC_REPORT_ERROR(name(), "nb_transport_fw: a phase out of the base protocol's order");
+    return ::tlm::TLM_COMPLETED;
+  }
+  if (!accept(p)) return ::tlm::TLM_COMPLETED;  // early completion with the error response
+  const std::uint64_t arrival = cycleAt(sc_core::sc_time_stamp() + delay);
+  if (!controller_->hasRoom(p.get_address(), p.get_data_length())) {
+    // Back-pressure: END_REQ once a queue entry frees.
+    ++requests_delayed_;
+    waiting_ = &p;
+    waiting_arrival_ = arrival;
+    return ::tlm::TLM_ACCEPTED;
+  }
+  take(p, arrival);
+  phase = ::tlm::END_REQ;
+  delay = sc_core::SC_ZERO_TIME;
+  return ::tlm::TLM_UPDATED;
+}
+
+void Dram::take(::tlm::tlm_generic_payload& p, std::uint64_t arrival) {
+  copyData(p);
+  count(p);
+  controller_->enqueue(reinterpret_cast<std::uintptr_t>(&p), p.get_address(), p.get_data_length(),
+                       p.is_write(), arrival);
+  const sc_core::sc_time at = cyclesToTime(arrival), &now = sc_core::sc_time_stamp();
+  decide_.notify(at > now ? at - now : sc_core::SC_ZERO_TIME);
+}
+
+void Dram::schedule() {
+  const sc_core::sc_time& now = sc_core::sc_time_stamp();
+  const std::uint64_t cycle = cycleAt(now);
+  if (cyclesToTime(cycle) > now) {
+    decide_.notify(cyclesToTime(cycle) - now);  // decisions are made on clock edges
+    return;
+  }
+  for (const DramController::Completion& c : controller_->dispatch(cycle)) {
+    auto* p = reinterpret_cast<::tlm::tlm_generic_payload*>(c.tag);
+    p->set_response_status(::tlm::TLM_OK_RESPONSE);
+    ::tlm::tlm_phase phase = ::tlm::BEGIN_RESP;
+    completions_.notify(*p, phase, cyclesToTime(c.done) - now);
+  }
+  if (waiting_ && controller_->hasRoom(waiting_->get_address(), waiting_->get_data_length())) {
+    ::tlm::tlm_generic_payload& p = *waiting_;
+    waiting_ = nullptr;
+    take(p, std::max(waiting_arrival_, cycle));
+    ::tlm::tlm_phase phase = ::tlm::END_REQ;
+    sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
+    target_socket->nb_transport_bw(p, phase, zero);
+  }
+  if (const auto next = controller_->nextDecision(cycle)) {
+    decide_.notify(cyclesToTime(*next) - now);
+  }
+}
+
+void Dram::respond(::tlm::tlm_generic_payload& p, const ::tlm::tlm_phase&) { responses_.send(p); }
 
 unsigned int Dram::transport_dbg(::tlm::tlm_generic_payload& p) {
   if (!accept(p)) return 0;
@@ -112,6 +192,15 @@ std::vector<Statistic> Dram::statistics() const {
                  config_.peakBytesPerSecond()});
   out.push_back({"refusals", "count", "transactions refused with an error response",
                  static_cast<double>(refusals_)});
+  if (controller_) {
+    out.push_back({"requests_delayed", "count",
+                   "requests whose END_REQ waited for room in a channel queue",
+                   static_cast<double>(requests_delayed_)});
+    out.push_back({"parts_reordered", "count", "request parts the scheduler served before an "
+                   "older one of their channel", static_cast<double>(controller_->reordered())});
+    out.push_back({"write_drains", "count", "write drains the scheduler started",
+                   static_cast<double>(controller_->drains())});
+  }
   return out;
 }
 

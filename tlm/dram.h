@@ -1,20 +1,31 @@
 #pragma once
-// The DRAM as a TLM-2.0 target: loosely-timed b_transport with the annotated delay of
-// DramTimingModel, transport_dbg without time, and DMI into the sparse backing store with
-// read and write latencies. Unsupported requests get the proper TLM error response and a
-// warning (SC_REPORT_WARNING with the module's name as message type).
+// The DRAM as a TLM-2.0 target. Loosely timed: b_transport with the annotated delay of
+// DramTimingModel, in arrival order. Approximately timed: nb_transport through the
+// controller of dram_controller.h: a request is taken (END_REQ) when its channels' queues
+// have room, else END_REQ waits (back-pressure); its data moves when it is taken, so that
+// every access sees the ones taken before it whatever order the scheduler serves them in
+// (a controller's write-to-read forwarding); BEGIN_RESP comes when its last data beat ends.
+// Both: transport_dbg without time, and DMI into the sparse backing store with read and
+// write latencies. Unsupported requests get the proper TLM error response and a warning
+// (SC_REPORT_WARNING with the module's name as message type).
 
 #include <array>
 #include <cstdint>
 
+#include <memory>
+
+#include <tlm_utils/peq_with_cb_and_phase.h>
 #include <tlm_utils/simple_target_socket.h>
 #include <systemc>
 #include <tlm>
 
 #include "tlm/dram_config.h"
+#include "tlm/dram_controller.h"
 #include "tlm/dram_timing_model.h"
+#include "tlm/response_sender.h"
 #include "tlm/sparse_memory.h"
 #include "tlm/statistics.h"
+#include "tlm/timing_mode.h"
 #include "tlm/traffic_class.h"
 #include "tlm/traffic_statistics.h"
 
@@ -24,7 +35,8 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
  public:
   tlm_utils::simple_target_socket<Dram> target_socket;
 
-  Dram(const sc_core::sc_module_name& name, const DramConfig& config);
+  Dram(const sc_core::sc_module_name& name, const DramConfig& config,
+       TimingMode mode = TimingMode::LooselyTimed);
   Dram(const Dram&) = delete;
   Dram& operator=(const Dram&) = delete;
 
@@ -45,6 +57,8 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   const TrafficBytes& bytesRead() const { return bytes_read_; }
   const TrafficBytes& bytesWritten() const { return bytes_written_; }
   std::uint64_t refusals() const { return refusals_; }
+  // The approximately-timed controller (null when loosely timed).
+  const DramController* controller() const { return controller_.get(); }
 
   // Bytes per traffic class, row hits / misses / conflicts, refreshes, data-bus busy time
   // and the bandwidth achieved up to now against the peak.
@@ -52,6 +66,14 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
 
  private:
   void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
+  ::tlm::tlm_sync_enum nb_transport_fw(::tlm::tlm_generic_payload& payload,
+                                       ::tlm::tlm_phase& phase, sc_core::sc_time& delay);
+  // Queues a request the controller has room for, moving its data.
+  void take(::tlm::tlm_generic_payload& payload, std::uint64_t arrival);
+  // The controller's decisions at the current time, then the next wake-up.
+  void schedule();
+  void respond(::tlm::tlm_generic_payload& payload, const ::tlm::tlm_phase& phase);
+  void count(const ::tlm::tlm_generic_payload& payload);
   unsigned int transport_dbg(::tlm::tlm_generic_payload& payload);
   bool get_direct_mem_ptr(::tlm::tlm_generic_payload& payload, ::tlm::tlm_dmi& dmi);
   // Sets the error response and reports it when the target cannot serve the payload.
@@ -63,6 +85,14 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   SparseMemory memory_;
   TrafficBytes bytes_read_{}, bytes_written_{};
   std::uint64_t refusals_ = 0;
+  // Approximately timed only.
+  std::unique_ptr<DramController> controller_;
+  ::tlm::tlm_generic_payload* waiting_ = nullptr;  // BEGIN_REQ without room yet
+  std::uint64_t waiting_arrival_ = 0;
+  sc_core::sc_event decide_;
+  tlm_utils::peq_with_cb_and_phase<Dram> completions_;
+  ResponseSender responses_;
+  std::uint64_t requests_delayed_ = 0;
 };
 
 }  // namespace hsvsim::mem

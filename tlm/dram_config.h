@@ -38,6 +38,12 @@ struct DramConfig {
   DramTimings t;
   std::string source;  // where the numbers come from
 
+  // The controller of the approximately-timed mode (docs/dram.md): request-queue entries
+  // per channel, the scheduler, and the write-queue watermarks of FR-FCFS's write drain.
+  std::uint32_t queue_depth = 16;
+  std::string scheduler = "fr-fcfs";  // or "fcfs"
+  std::uint32_t write_drain_high = 12, write_drain_low = 4;
+
   std::uint32_t burstBytes() const { return bus_bits / 8 * burst_length; }
   // Cycles one burst occupies the data bus.
   std::uint32_t burstCycles() const { return burst_length / data_rate; }
@@ -55,5 +61,8 @@ std::vector<std::string> dramPresetNames();
 // The rules between a configuration's fields (each field's own range is the parameter
 // table's, modules/parameter_table.cpp); returns the problems, each naming its key.
 std::vector<std::string> validate(const DramConfig& config);
+
+// The schedulers of dram.scheduler, in the order listed to users.
+std::vector<std::string> dramSchedulerNames();
 
 }  // namespace hsvsim::mem

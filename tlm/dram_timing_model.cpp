@@ -4,8 +4,25 @@
 
 namespace hsvsim::mem {
 
-DramTimingModel::DramTimingModel(const DramConfig& config)
+std::uint64_t DramTimingModel::CommandSlots::take(std::uint64_t earliest) {
+  std::uint64_t cycle = std::max(earliest, base_);
+  while (cycle - base_ < taken_.size() && taken_[cycle - base_]) ++cycle;
+  if (cycle - base_ >= taken_.size()) taken_.resize(cycle - base_ + 1, false);
+  taken_[cycle - base_] = true;
+  return cycle;
+}
+
+void DramTimingModel::CommandSlots::forgetBefore(std::uint64_t cycle) {
+  while (base_ < cycle && !taken_.empty()) {
+    taken_.pop_front();
+    ++base_;
+  }
+  base_ = std::max(base_, cycle);
+}
+
+DramTimingModel::DramTimingModel(const DramConfig& config, bool command_bus)
     : config_(config),
+      command_bus_(command_bus),
       burst_bytes_(config.burstBytes()),
       bursts_per_row_(config.row_bytes / config.burstBytes()),
       channel_count_(config.channels),
@@ -73,6 +90,7 @@ std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a
   DramChannelStats& st = stats_[a.channel];
   // A refresh that is due before the request is served closes the rows first.
   refreshUntil(ch, st, arrival);
+  if (command_bus_) ch.commands.forgetBefore(arrival);
   Bank& bank = ch.banks[a.bank];
 
   std::uint64_t cas;
@@ -83,12 +101,12 @@ std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a
     std::uint64_t act_earliest = std::max(arrival, bank.act_ready);
     if (bank.open) {
       ++st.row_conflicts;
-      const std::uint64_t pre = std::max(arrival, bank.pre_ready);
+      const std::uint64_t pre = command(ch, std::max(arrival, bank.pre_ready));
       act_earliest = std::max(act_earliest, pre + t.tRP);
     } else {
       ++st.row_misses;
     }
-    const std::uint64_t act = activationSlot(ch, act_earliest);
+    const std::uint64_t act = command(ch, activationSlot(ch, act_earliest));
     ch.last_act = act;
     ch.any_act = true;
     ch.recent_acts.push_back(act);
@@ -104,6 +122,8 @@ std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a
   if (ch.bus_free > cas + latency) cas = ch.bus_free - latency;
   // Write-to-read turnaround.
   if (!write && ch.write_data_end != 0) cas = std::max(cas, ch.write_data_end + t.tWTR);
+  cas = command(ch, cas);
+  bank.last_cas = cas;
   const std::uint64_t data_start = cas + latency;
   const std::uint64_t data_end = data_start + config_.burstCycles();
 

@@ -4,9 +4,11 @@
 // and refresh, all in cycles of the command clock. Plain C++ (no SystemC), so that it can
 // be tested against delays computed by hand; the TLM target (dram.h) wraps it.
 //
-// Simplifications, documented in docs/configuration.md: the command bus never conflicts;
-// accesses of one channel are served in arrival order; a refresh starts at its scheduled
-// time k * tREFI and closes every row of the channel.
+// Simplifications, documented in docs/dram.md: without `command_bus` the command bus never
+// conflicts (the loosely-timed mode, whose arrivals are not in time order); accesses are
+// served in the order they are given (the controller of dram_controller.h chooses that
+// order in the approximately-timed mode); a refresh starts at its scheduled time
+// k * tREFI and closes every row of the channel.
 
 #include <array>
 #include <cstdint>
@@ -34,7 +36,9 @@ struct DramChannelStats {
 
 class DramTimingModel {
  public:
-  explicit DramTimingModel(const DramConfig& config);
+  // command_bus: each command (PRE, ACT, RD, WR) takes a command-clock cycle of its
+  // channel's command bus, one command per cycle; accesses must then come in time order.
+  explicit DramTimingModel(const DramConfig& config, bool command_bus = false);
 
   // Address mapping, low to high: byte in burst, burst in row (column), channel, bank, row.
   DramAddress decode(std::uint64_t address) const;
@@ -43,6 +47,16 @@ class DramTimingModel {
   // request arriving at `arrival`; returns the cycle at which its last data beat ends.
   std::uint64_t access(std::uint64_t arrival, std::uint64_t address, std::uint64_t bytes,
                        bool write);
+
+  // Whether an access to `a` now would find its row open (a row hit).
+  bool rowOpen(const DramAddress& a) const {
+    const Bank& b = channels_[a.channel].banks[a.bank];
+    return b.open && b.row == a.row;
+  }
+  // The cycle of the last column command given to the bank (0 before any).
+  std::uint64_t lastColumnCommand(std::uint32_t channel, std::uint32_t bank) const {
+    return channels_[channel].banks[bank].last_cas;
+  }
 
   const DramConfig& config() const { return config_; }
   const std::vector<DramChannelStats>& channelStats() const { return stats_; }
@@ -55,6 +69,19 @@ class DramTimingModel {
     std::uint64_t act_ready = 0;  // earliest ACT
     std::uint64_t cas_ready = 0;  // earliest CAS
     std::uint64_t pre_ready = 0;  // earliest PRE
+    std::uint64_t last_cas = 0;   // the last column command
+  };
+  // The command-bus cycles of one channel taken from the earliest cycle still to come.
+  class CommandSlots {
+   public:
+    // The first free cycle at or after `earliest`, taken.
+    std::uint64_t take(std::uint64_t earliest);
+    // Forgets the cycles before `cycle`: no command is placed there any more.
+    void forgetBefore(std::uint64_t cycle);
+
+   private:
+    std::uint64_t base_ = 0;
+    std::deque<bool> taken_;  // taken_[i]: cycle base_ + i
   };
   struct Channel {
     std::vector<Bank> banks;
@@ -64,6 +91,7 @@ class DramTimingModel {
     bool any_act = false;
     std::deque<std::uint64_t> recent_acts;  // the last four ACTs, for tFAW
     std::uint64_t next_refresh = 0;
+    CommandSlots commands;
   };
 
   // Division by a constant of the configuration: a shift and a mask when it is a power of
@@ -86,7 +114,13 @@ class DramTimingModel {
   void refreshUntil(Channel& ch, DramChannelStats& st, std::uint64_t cycle);
   std::uint64_t activationSlot(const Channel& ch, std::uint64_t earliest) const;
 
+  // A command at `earliest` or the first free command cycle after it.
+  std::uint64_t command(Channel& ch, std::uint64_t earliest) {
+    return command_bus_ ? ch.commands.take(earliest) : earliest;
+  }
+
   DramConfig config_;
+  bool command_bus_;
   Divisor burst_bytes_, bursts_per_row_, channel_count_, bank_count_;
   std::vector<Channel> channels_;
   std::vector<DramChannelStats> stats_;

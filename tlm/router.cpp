@@ -13,6 +13,8 @@ Router::Router(const sc_core::sc_module_name& name, MemoryMap map)
       initiator_socket("initiator_socket"),
       map_(std::move(map)) {
   target_socket.register_b_transport(this, &Router::b_transport);
+  target_socket.register_nb_transport_fw(this, &Router::nb_transport_fw);
+  initiator_socket.register_nb_transport_bw(this, &Router::nb_transport_bw);
   target_socket.register_transport_dbg(this, &Router::transport_dbg);
   target_socket.register_get_direct_mem_ptr(this, &Router::get_direct_mem_ptr);
   initiator_socket.register_invalidate_direct_mem_ptr(this, &Router::invalidate_direct_mem_ptr);
@@ -20,6 +22,14 @@ Router::Router(const sc_core::sc_module_name& name, MemoryMap map)
 
 void Router::end_of_elaboration() {
   transactions_.assign(static_cast<std::size_t>(target_socket.size()), 0);
+  for (int t = 0; t < static_cast<int>(initiator_socket.size()); ++t) {
+    senders_.push_back(std::make_unique<RequestSender>(
+        [this, t](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& d) {
+          return initiator_socket[t]->nb_transport_fw(p, phase, d);
+        },
+        [this](::tlm::tlm_generic_payload& p) { requestTaken(p); },
+        [this](::tlm::tlm_generic_payload& p) { responseArrived(p); }));
+  }
   for (const MemoryRegion& r : map_.regions()) {
     if (r.target >= static_cast<unsigned>(initiator_socket.size())) {
       SC_REPORT_ERROR(name(), ("memory_map." + r.name + ": target " + std::to_string(r.target) +
@@ -54,6 +64,61 @@ void Router::b_transport(int id, ::tlm::tlm_generic_payload& p, sc_core::sc_time
   const MemoryRegion* region = decode(p);
   if (!region) return;
   initiator_socket[static_cast<int>(region->target)]->b_transport(p, delay);
+}
+
+::tlm::tlm_sync_enum Router::nb_transport_fw(int id, ::tlm::tlm_generic_payload& p,
+                                             ::tlm::tlm_phase& phase, sc_core::sc_time&) {
+  if (phase != ::tlm::BEGIN_REQ) {
+    // Responses are ended at once on the target side (RequestSender): no END_RESP is due.
+    SC_REPORT_ERROR(name(), "nb_transport_fw: only BEGIN_REQ is expected");
+    return ::tlm::TLM_COMPLETED;
+  }
+  ++transactions_[static_cast<std::size_t>(id)];
+  const MemoryRegion* region = decode(p);
+  if (!region) return ::tlm::TLM_COMPLETED;  // early completion with the error response
+  origin_[&p] = id;
+  forwarding_ = &p;
+  taken_in_call_ = answered_in_call_ = false;
+  senders_[region->target]->send(p);
+  forwarding_ = nullptr;
+  if (answered_in_call_) {
+    origin_.erase(&p);
+    return ::tlm::TLM_COMPLETED;
+  }
+  if (taken_in_call_) {
+    phase = ::tlm::END_REQ;
+    return ::tlm::TLM_UPDATED;
+  }
+  return ::tlm::TLM_ACCEPTED;
+}
+
+::tlm::tlm_sync_enum Router::nb_transport_bw(int id, ::tlm::tlm_generic_payload& p,
+                                             ::tlm::tlm_phase& phase, sc_core::sc_time& delay) {
+  return senders_[static_cast<std::size_t>(id)]->backward(p, phase, delay);
+}
+
+void Router::requestTaken(::tlm::tlm_generic_payload& p) {
+  if (&p == forwarding_) {
+    taken_in_call_ = true;
+    return;
+  }
+  ::tlm::tlm_phase phase = ::tlm::END_REQ;
+  sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
+  target_socket[origin_.at(&p)]->nb_transport_bw(p, phase, zero);
+}
+
+void Router::responseArrived(::tlm::tlm_generic_payload& p) {
+  if (&p == forwarding_) {
+    answered_in_call_ = true;
+    return;
+  }
+  const int id = origin_.at(&p);
+  origin_.erase(&p);
+  ::tlm::tlm_phase phase = ::tlm::BEGIN_RESP;
+  sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
+  if (target_socket[id]->nb_transport_bw(p, phase, zero) != ::tlm::TLM_COMPLETED) {
+    SC_REPORT_ERROR(name(), "an initiator did not take its response at once");
+  }
 }
 
 unsigned int Router::transport_dbg(int, ::tlm::tlm_generic_payload& p) {

@@ -1,0 +1,132 @@
+#include "tlm/dram_controller.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace hsvsim::mem {
+
+DramScheduler dramScheduler(const std::string& name) {
+  if (name == "fcfs") return DramScheduler::Fcfs;
+  if (name == "fr-fcfs") return DramScheduler::FrFcfs;
+  throw std::invalid_argument("unknown DRAM scheduler " + name);
+}
+
+DramController::DramController(DramTimingModel& timing, const DramConfig& config)
+    : timing_(timing),
+      config_(config),
+      scheduler_(dramScheduler(config.scheduler)),
+      channels_(config.channels) {
+  for (Channel& ch : channels_) ch.ready_at.assign(config.banks, 0);
+}
+
+template <typename Fn>
+void DramController::forEachPart(std::uint64_t address, std::uint64_t bytes, Fn&& fn) const {
+  // Channels interleave at row granularity (DramTimingModel::decode): a part never
+  // crosses a multiple of row_bytes.
+  const std::uint64_t end = address + std::max<std::uint64_t>(bytes, 1);
+  while (address < end) {
+    const std::uint64_t row_end = (address / config_.row_bytes + 1) * config_.row_bytes;
+    const std::uint64_t part_end = std::min(end, row_end);
+    fn(address, part_end - address);
+    address = part_end;
+  }
+}
+
+bool DramController::hasRoom(std::uint64_t address, std::uint64_t bytes) const {
+  std::vector<std::uint32_t> needed(channels_.size(), 0);
+  forEachPart(address, bytes,
+              [&](std::uint64_t a, std::uint64_t) { ++needed[timing_.decode(a).channel]; });
+  for (std::size_t c = 0; c < channels_.size(); ++c) {
+    if (channels_[c].queue.size() + needed[c] > config_.queue_depth) return false;
+  }
+  return true;
+}
+
+void DramController::enqueue(std::uint64_t tag, std::uint64_t address, std::uint64_t bytes,
+                             bool write, std::uint64_t cycle) {
+  Request r{tag, 0, cycle};
+  forEachPart(address, bytes, [&](std::uint64_t a, std::uint64_t n) {
+    const DramAddress at = timing_.decode(a);
+    Channel& ch = channels_[at.channel];
+    ch.queue.push_back({tag, sequence_++, a, n, cycle, at, write});
+    if (write) ++ch.writes;
+    ++r.parts_left;
+  });
+  requests_.push_back(r);
+}
+
+bool DramController::bankReady(const Part& p, std::uint64_t cycle) const {
+  return p.arrival <= cycle && channels_[p.at.channel].ready_at[p.at.bank] <= cycle;
+}
+
+std::optional<std::size_t> DramController::pick(Channel& ch, std::uint64_t cycle) {
+  if (ch.queue.empty()) return std::nullopt;
+  if (scheduler_ == DramScheduler::Fcfs) {
+    if (bankReady(ch.queue.front(), cycle)) return 0;
+    return std::nullopt;
+  }
+  if (!ch.draining && ch.writes >= config_.write_drain_high) {
+    ch.draining = true;
+    ++drains_;
+  } else if (ch.draining && ch.writes <= config_.write_drain_low) {
+    ch.draining = false;
+  }
+  // Lower is better: the class the channel prefers now, then a row hit; then the oldest.
+  auto rank = [&](const Part& p) {
+    return (p.write != ch.draining ? 2 : 0) + (timing_.rowOpen(p.at) ? 0 : 1);
+  };
+  std::optional<std::size_t> best;
+  for (std::size_t i = 0; i < ch.queue.size(); ++i) {
+    if (!bankReady(ch.queue[i], cycle)) continue;
+    if (!best || rank(ch.queue[i]) < rank(ch.queue[*best])) best = i;
+  }
+  return best;
+}
+
+std::vector<DramController::Completion> DramController::dispatch(std::uint64_t cycle) {
+  std::vector<Completion> completed;
+  for (Channel& ch : channels_) {
+    while (const auto index = pick(ch, cycle)) {
+      const Part p = ch.queue[*index];
+      if (*index != 0) ++reordered_;
+      ch.queue.erase(ch.queue.begin() + static_cast<std::ptrdiff_t>(*index));
+      if (p.write) --ch.writes;
+      const std::uint64_t done = timing_.access(cycle, p.address, p.bytes, p.write);
+      ch.ready_at[p.at.bank] = timing_.lastColumnCommand(p.at.channel, p.at.bank) + 1;
+      const auto r = std::find_if(requests_.begin(), requests_.end(),
+                                  [&](const Request& q) { return q.tag == p.tag; });
+      r->done = std::max(r->done, done);
+      if (--r->parts_left == 0) {
+        completed.push_back({r->tag, r->done});
+        requests_.erase(r);
+      }
+    }
+  }
+  return completed;
+}
+
+std::optional<std::uint64_t> DramController::nextDecision(std::uint64_t cycle) const {
+  std::optional<std::uint64_t> next;
+  auto consider = [&](const Part& p) {
+    const std::uint64_t at =
+        std::max({cycle + 1, p.arrival, channels_[p.at.channel].ready_at[p.at.bank]});
+    if (!next || at < *next) next = at;
+  };
+  for (const Channel& ch : channels_) {
+    if (ch.queue.empty()) continue;
+    if (scheduler_ == DramScheduler::Fcfs) {
+      consider(ch.queue.front());
+    } else {
+      for (const Part& p : ch.queue) consider(p);
+    }
+  }
+  return next;
+}
+
+std::size_t DramController::queued() const {
+  std::size_t n = 0;
+  for (const Channel& ch : channels_) n += ch.queue.size();
+  return n;
+}
+
+}  // namespace hsvsim::mem
