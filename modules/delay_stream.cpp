@@ -4,10 +4,10 @@
 
 namespace hsvsim::hw {
 DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
-                         std::uint32_t requests_in_flight)
+                         std::uint32_t outstanding, mem::TimingMode mode)
     : sc_core::sc_module(name),
-      write_port("write_port", requests_in_flight),
-      read_port("read_port", requests_in_flight),
+      write_port("write_port", outstanding, mode),
+      read_port("read_port", outstanding, mode),
       base_(layout.ringBase()),
       capacity_(layout.ringBytes()),
       changed_("changed") {}

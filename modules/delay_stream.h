@@ -32,9 +32,9 @@ class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
   MemoryPort write_port;  // used in Stage 1's thread
   MemoryPort read_port;   // used in Stage 2's thread
 
-  // Each of the two ports keeps up to `requests_in_flight` memory requests outstanding.
+  // Each of the two ports keeps up to `outstanding` memory requests in flight.
   DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
-              std::uint32_t requests_in_flight);
+              std::uint32_t outstanding, mem::TimingMode mode);
 
   std::uint64_t capacity() const { return capacity_; }
   bool fits(std::uint64_t bytes) const { return used_ + bytes <= capacity_; }

@@ -10,7 +10,7 @@ namespace hsvsim::hw {
 LightingUnit::LightingUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
                            const FrameLayout& layout, golden::Algorithm algorithm,
                            std::function<void(sc_core::sc_time&)> end_of_frame)
-    : Unit(name, config),
+    : Unit(name, config, config.lighting_outstanding),
       layout_(layout),
       algorithm_(algorithm),
       end_of_frame_(std::move(end_of_frame)),
@@ -26,6 +26,7 @@ void LightingUnit::run() {
     const Token t = receive(input);
     if (t.kind != TokenKind::FrameEnd) continue;
     lightingPass(*t.frame);
+    syncForMemory();
     sc_core::sc_time offset = localOffset();
     end_of_frame_(offset);
     waitForMemoryUntil(offset);

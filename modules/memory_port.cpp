@@ -1,6 +1,7 @@
 #include "modules/memory_port.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <string>
 
 #include "tlm/payload_setup.h"
@@ -9,63 +10,153 @@ namespace hsvsim::hw {
 namespace {
 
 std::string describe(const tlm::tlm_generic_payload& p) {
+  char address[32];
+  std::snprintf(address, sizeof address, "%llx", static_cast<unsigned long long>(p.get_address()));
   return std::string(p.is_write() ? "write" : "read") + " of " +
-         std::to_string(p.get_data_length()) + " bytes at 0x" +
-         [&] {
-           char buf[32];
-           std::snprintf(buf, sizeof buf, "%llx", static_cast<unsigned long long>(p.get_address()));
-           return std::string(buf);
-         }() +
-         ": " + p.get_response_string();
+         std::to_string(p.get_data_length()) + " bytes at 0x" + address + ": " +
+         p.get_response_string();
 }
 
 }  // namespace
 
-MemoryPort::MemoryPort(const char* name, std::uint32_t outstanding)
-    : socket(name), outstanding_(std::max<std::uint32_t>(1, outstanding)) {}
+MemoryPort::MemoryPort(const char* name, std::uint32_t outstanding, mem::TimingMode mode)
+    : socket(name), outstanding_(std::max<std::uint32_t>(1, outstanding)), mode_(mode) {
+  if (mode_ == mem::TimingMode::ApproximatelyTimed) {
+    socket.register_nb_transport_bw(this, &MemoryPort::nb_transport_bw);
+    sender_ = std::make_unique<mem::RequestSender>(
+        [this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& d) {
+          return socket->nb_transport_fw(p, phase, d);
+        },
+        [this](::tlm::tlm_generic_payload& p) {
+          if (&p == awaiting_end_req_) awaiting_end_req_ = nullptr;
+          accepted_.notify();
+        },
+        [this](::tlm::tlm_generic_payload& p) { responded(p); });
+  }
+}
 
-sc_core::sc_time MemoryPort::access(bool write, mem::TrafficClass traffic, std::uint64_t address,
-                                    unsigned char* data, std::uint32_t length,
-                                    const sc_core::sc_time& now) {
+sc_core::sc_time MemoryPort::accessLooselyTimed(bool write, mem::TrafficClass traffic,
+                                                std::uint64_t address, unsigned char* data,
+                                                std::uint32_t length, const sc_core::sc_time& now) {
   tlm::tlm_generic_payload* p = pool_.acquire(traffic);
   mem::setUpAccess(*p, write, address, data, length);
   sc_core::sc_time done = now;
   socket->b_transport(*p, done);
-  if (!p->is_response_ok()) {
-    SC_REPORT_ERROR(socket.name(), describe(*p).c_str());
-  }
+  if (!p->is_response_ok()) SC_REPORT_ERROR(socket.name(), describe(*p).c_str());
   p->release();
-  ++transactions_;
   const sc_core::sc_time& stamp = sc_core::sc_time_stamp();
-  in_flight_.push_back(stamp + done);
+  in_flight_.push_back({next_sequence_, stamp + done, nullptr});
   sc_core::sc_time go_on = now;
   if (in_flight_.size() > outstanding_) {
-    if (in_flight_.front() > stamp + now) go_on = in_flight_.front() - stamp;
+    if (in_flight_.front().done > stamp + now) go_on = in_flight_.front().done - stamp;
     in_flight_.pop_front();
   }
+  queue_wait_ += go_on - now;
   return go_on;
+}
+
+void MemoryPort::accessApproximatelyTimed(bool write, mem::TrafficClass traffic,
+                                          std::uint64_t address, unsigned char* data,
+                                          std::uint32_t length) {
+  const sc_core::sc_time start = sc_core::sc_time_stamp();
+  while (in_flight_.size() >= outstanding_) sc_core::wait(responded_);
+  tlm::tlm_generic_payload* p = pool_.acquire(traffic);
+  mem::setUpAccess(*p, write, address, data, length);
+  in_flight_.push_back({next_sequence_, sc_core::SC_ZERO_TIME, p});
+  awaiting_end_req_ = p;
+  sender_->send(*p);
+  while (awaiting_end_req_) sc_core::wait(accepted_);
+  queue_wait_ += sc_core::sc_time_stamp() - start;
+}
+
+sc_core::sc_time MemoryPort::access(bool write, mem::TrafficClass traffic, std::uint64_t address,
+                                    unsigned char* data, std::uint32_t length,
+                                    const sc_core::sc_time& now, Ticket& ticket) {
+  ++transactions_;
+  ticket.sequence = next_sequence_;
+  if (mode_ == mem::TimingMode::LooselyTimed) {
+    const sc_core::sc_time go_on = accessLooselyTimed(write, traffic, address, data, length, now);
+    ++next_sequence_;
+    return go_on;
+  }
+  accessApproximatelyTimed(write, traffic, address, data, length);
+  ++next_sequence_;
+  return now;
+}
+
+::tlm::tlm_sync_enum MemoryPort::nb_transport_bw(::tlm::tlm_generic_payload& p,
+                                                 ::tlm::tlm_phase& phase, sc_core::sc_time& delay) {
+  return sender_->backward(p, phase, delay);
+}
+
+void MemoryPort::responded(::tlm::tlm_generic_payload& p) {
+  if (!p.is_response_ok()) SC_REPORT_ERROR(socket.name(), describe(p).c_str());
+  const auto it = std::find_if(in_flight_.begin(), in_flight_.end(),
+                               [&](const InFlight& f) { return f.payload == &p; });
+  if (it != in_flight_.end()) in_flight_.erase(it);
+  p.release();
+  responded_.notify();
+}
+
+bool MemoryPort::inFlight(std::uint64_t sequence) const {
+  return std::any_of(in_flight_.begin(), in_flight_.end(),
+                     [&](const InFlight& f) { return f.sequence == sequence; });
+}
+
+sc_core::sc_time MemoryPort::startRead(mem::TrafficClass traffic, std::uint64_t address,
+                                       void* data, std::uint32_t length,
+                                       const sc_core::sc_time& now, Ticket& ticket) {
+  return access(false, traffic, address, static_cast<unsigned char*>(data), length, now, ticket);
+}
+
+sc_core::sc_time MemoryPort::finishRead(const Ticket& ticket, const sc_core::sc_time& now) {
+  if (mode_ == mem::TimingMode::LooselyTimed) {
+    // A read no longer queued was waited for when the queue was full: its data is here.
+    const sc_core::sc_time& stamp = sc_core::sc_time_stamp();
+    for (const InFlight& f : in_flight_) {
+      if (f.sequence != ticket.sequence) continue;
+      if (f.done <= stamp + now) return now;
+      data_wait_ += f.done - stamp - now;
+      return f.done - stamp;
+    }
+    return now;
+  }
+  const sc_core::sc_time start = sc_core::sc_time_stamp();
+  while (inFlight(ticket.sequence)) sc_core::wait(responded_);
+  data_wait_ += sc_core::sc_time_stamp() - start;
+  return now;
 }
 
 sc_core::sc_time MemoryPort::read(mem::TrafficClass traffic, std::uint64_t address, void* data,
                                   std::uint32_t length, const sc_core::sc_time& now) {
-  return access(false, traffic, address, static_cast<unsigned char*>(data), length, now);
+  Ticket ticket;
+  return finishRead(ticket, startRead(traffic, address, data, length, now, ticket));
 }
 
 sc_core::sc_time MemoryPort::write(mem::TrafficClass traffic, std::uint64_t address,
                                    const void* data, std::uint32_t length,
                                    const sc_core::sc_time& now) {
-  // The target only reads a write's data.
+  // The target only reads a write's data, and has copied it once it ends the request.
+  Ticket ticket;
   return access(true, traffic, address,
-                const_cast<unsigned char*>(static_cast<const unsigned char*>(data)), length, now);
+                const_cast<unsigned char*>(static_cast<const unsigned char*>(data)), length, now,
+                ticket);
 }
 
 sc_core::sc_time MemoryPort::drain(const sc_core::sc_time& now) {
+  if (mode_ == mem::TimingMode::ApproximatelyTimed) {
+    const sc_core::sc_time start = sc_core::sc_time_stamp();
+    while (!in_flight_.empty()) sc_core::wait(responded_);
+    queue_wait_ += sc_core::sc_time_stamp() - start;
+    return now;
+  }
   const sc_core::sc_time& stamp = sc_core::sc_time_stamp();
   sc_core::sc_time last = now;
-  for (const sc_core::sc_time& t : in_flight_) {
-    if (t > stamp + last) last = t - stamp;
+  for (const InFlight& f : in_flight_) {
+    if (f.done > stamp + last) last = f.done - stamp;
   }
   in_flight_.clear();
+  queue_wait_ += last - now;
   return last;
 }
 

@@ -1,33 +1,54 @@
 #pragma once
-// A unit's initiator socket to the memory system. Timed accesses carry their traffic class
-// and go out with the unit's local time (loosely timed, temporal decoupling); up to
-// `outstanding` of them may be in flight, so a unit waits for memory only when that many
-// are, as a unit with a request queue of that depth would (docs/hardware.md). Debug
-// accesses move data without time, for fast clears and instrumentation.
+// A unit's initiator socket to the memory system, in either timing mode
+// (docs/hardware.md). A unit keeps up to `outstanding` requests in flight (its request
+// queue) and waits when the queue is full; a read's data may be used only once its
+// response has arrived, so a unit that wants to hide latency issues reads early
+// (startRead) and waits for them when it needs the data (finishRead); writes are posted.
+//
+// Loosely timed: the accesses go out by b_transport with the unit's local time (temporal
+// decoupling) and the port computes, from their annotated completion times, the local time
+// at which the unit may go on. Approximately timed: the unit has synchronised (its local
+// offset is zero), the port speaks nb_transport's phases and the calls wait in the unit's
+// thread: for a free queue entry and the target's END_REQ, and for a read's BEGIN_RESP.
+// Debug accesses move data without time, for fast clears and instrumentation.
 
 #include <cstdint>
 #include <deque>
+#include <memory>
 
 #include <tlm_utils/simple_initiator_socket.h>
 #include <systemc>
 #include <tlm>
 
 #include "tlm/payload_pool.h"
+#include "tlm/request_sender.h"
+#include "tlm/timing_mode.h"
 #include "tlm/traffic_class.h"
 
 namespace hsvsim::hw {
 
 class MemoryPort {
  public:
-  MemoryPort(const char* name, std::uint32_t outstanding);
+  MemoryPort(const char* name, std::uint32_t outstanding, mem::TimingMode mode);
 
   tlm_utils::simple_initiator_socket<MemoryPort> socket;
 
-  // Times are the unit's local offsets from sc_time_stamp(). Issues the access at `now`
-  // and returns when the unit may go on: now, or the completion of the oldest request
-  // when the queue is full.
+  // A read in flight, for finishRead.
+  struct Ticket {
+    std::uint64_t sequence = 0;
+  };
+
+  // Times are the unit's local offsets from sc_time_stamp() (zero when approximately
+  // timed). Each returns when the unit may go on.
+  // A read whose data the unit uses at once.
   sc_core::sc_time read(mem::TrafficClass traffic, std::uint64_t address, void* data,
                         std::uint32_t length, const sc_core::sc_time& now);
+  // A read whose data the unit uses later, after finishRead; `data` must stay untouched
+  // until then.
+  sc_core::sc_time startRead(mem::TrafficClass traffic, std::uint64_t address, void* data,
+                             std::uint32_t length, const sc_core::sc_time& now, Ticket& ticket);
+  // When the data of the read has arrived.
+  sc_core::sc_time finishRead(const Ticket& ticket, const sc_core::sc_time& now);
   sc_core::sc_time write(mem::TrafficClass traffic, std::uint64_t address, const void* data,
                          std::uint32_t length, const sc_core::sc_time& now);
   // The completion of every request in flight (at least now); empties the queue.
@@ -36,17 +57,43 @@ class MemoryPort {
   void peek(std::uint64_t address, void* data, std::uint32_t length);
   void poke(std::uint64_t address, const void* data, std::uint32_t length);
 
+  mem::TimingMode mode() const { return mode_; }
   std::uint64_t transactions() const { return transactions_; }
+  // Time the unit waited for a free queue entry or the target's END_REQ, and for a
+  // read's data.
+  const sc_core::sc_time& queueWait() const { return queue_wait_; }
+  const sc_core::sc_time& dataWait() const { return data_wait_; }
 
  private:
+  struct InFlight {
+    std::uint64_t sequence;
+    sc_core::sc_time done;                  // loosely timed: absolute completion time
+    ::tlm::tlm_generic_payload* payload;    // approximately timed, until its response
+  };
+
   sc_core::sc_time access(bool write, mem::TrafficClass traffic, std::uint64_t address,
-                          unsigned char* data, std::uint32_t length, const sc_core::sc_time& now);
+                          unsigned char* data, std::uint32_t length, const sc_core::sc_time& now,
+                          Ticket& ticket);
+  sc_core::sc_time accessLooselyTimed(bool write, mem::TrafficClass traffic,
+                                      std::uint64_t address, unsigned char* data,
+                                      std::uint32_t length, const sc_core::sc_time& now);
+  void accessApproximatelyTimed(bool write, mem::TrafficClass traffic, std::uint64_t address,
+                                unsigned char* data, std::uint32_t length);
+  ::tlm::tlm_sync_enum nb_transport_bw(::tlm::tlm_generic_payload& payload,
+                                       ::tlm::tlm_phase& phase, sc_core::sc_time& delay);
+  void responded(::tlm::tlm_generic_payload& payload);
+  bool inFlight(std::uint64_t sequence) const;
   void debug(bool write, std::uint64_t address, unsigned char* data, std::uint32_t length);
 
   std::uint32_t outstanding_;
-  std::deque<sc_core::sc_time> in_flight_;  // absolute completion times, in issue order
+  mem::TimingMode mode_;
+  std::deque<InFlight> in_flight_;  // in issue order
   mem::PayloadPool pool_;
-  std::uint64_t transactions_ = 0;
+  std::unique_ptr<mem::RequestSender> sender_;  // approximately timed
+  const ::tlm::tlm_generic_payload* awaiting_end_req_ = nullptr;
+  sc_core::sc_event accepted_, responded_;
+  std::uint64_t next_sequence_ = 1, transactions_ = 0;
+  sc_core::sc_time queue_wait_, data_wait_;
 };
 
 }  // namespace hsvsim::hw

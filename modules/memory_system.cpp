@@ -21,14 +21,16 @@ mem::MemoryMap MemorySystem::frontMap(const FrameLayout& layout) {
 }
 
 MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
-                           const FrameLayout& layout)
+                           const FrameLayout& layout, mem::TimingMode mode)
     : sc_core::sc_module(name),
       front_("interconnect", frontMap(layout)),
-      z_cache_(std::make_unique<mem::Cache>("z_cache", config.caches.at("z"))),
-      stencil_cache_(std::make_unique<mem::Cache>("stencil_cache", config.caches.at("stencil"))),
-      psv_cache_(std::make_unique<mem::Cache>("psv_cache", config.caches.at("psv"))),
+      z_cache_(std::make_unique<mem::Cache>("z_cache", config.caches.at("z"), mode)),
+      stencil_cache_(
+          std::make_unique<mem::Cache>("stencil_cache", config.caches.at("stencil"), mode)),
+      psv_cache_(std::make_unique<mem::Cache>("psv_cache", config.caches.at("psv"), mode)),
       back_("memory_bus", layout.map()),
-      dram_("dram", config.dram) {
+      dram_("dram", config.dram, mode),
+      mode_(mode) {
   front_.initiator_socket.bind(back_.target_socket);
   front_.initiator_socket.bind(z_cache_->target_socket);
   front_.initiator_socket.bind(stencil_cache_->target_socket);
@@ -41,7 +43,11 @@ MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const mem::Memor
 
 void MemorySystem::flushCaches(sc_core::sc_time& delay) {
   for (mem::Cache* c : {z_cache_.get(), stencil_cache_.get(), psv_cache_.get()}) {
-    c->flush(delay);
+    if (mode_ == mem::TimingMode::ApproximatelyTimed) {
+      c->flushAndWait();
+    } else {
+      c->flush(delay);
+    }
     c->invalidate();
   }
 }

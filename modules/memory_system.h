@@ -17,13 +17,14 @@
 #include "tlm/dram.h"
 #include "tlm/memory_config.h"
 #include "tlm/router.h"
+#include "tlm/timing_mode.h"
 
 namespace hsvsim::hw {
 
 class MemorySystem : public sc_core::sc_module {
  public:
   MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
-               const FrameLayout& layout);
+               const FrameLayout& layout, mem::TimingMode mode);
 
   // Where the units bind their memory sockets.
   mem::Router& interconnect() { return front_; }
@@ -32,7 +33,9 @@ class MemorySystem : public sc_core::sc_module {
   mem::Cache& stencilCache() { return *stencil_cache_; }
   mem::Cache& psvCache() { return *psv_cache_; }
 
-  // Writes back every dirty line and drops all lines: the end of a frame.
+  // Writes back every dirty line and drops all lines: the end of a frame. Loosely timed it
+  // advances the caller's local offset `delay`; approximately timed it waits in the
+  // caller's thread until memory has every line.
   void flushCaches(sc_core::sc_time& delay);
 
  private:
@@ -42,6 +45,7 @@ class MemorySystem : public sc_core::sc_module {
   std::unique_ptr<mem::Cache> z_cache_, stencil_cache_, psv_cache_;
   mem::Router back_;
   mem::Dram dram_;
+  mem::TimingMode mode_;
 };
 
 }  // namespace hsvsim::hw

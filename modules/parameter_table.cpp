@@ -37,6 +37,13 @@ Parameter flag(std::string key, std::function<ParameterField(PipelineConfig&)> f
   return number(std::move(key), "", 0, 0, std::move(field), std::move(description));
 }
 
+// A unit's request queue: the memory requests it keeps in flight before it waits.
+Parameter outstanding(const std::string& unit, std::function<ParameterField(PipelineConfig&)> field,
+                      const std::string& which) {
+  return number(unit + ".outstanding", "requests", 1, 1024, std::move(field),
+                "memory requests " + which + " keeps in flight before it waits");
+}
+
 void addUnits(std::vector<Parameter>& t) {
   t.push_back(number("pipeline.clock_mhz", "MHz", 1, 100000, HSVSIM_FIELD(clock_mhz),
                      "core clock of every unit"));
@@ -46,22 +53,27 @@ void addUnits(std::vector<Parameter>& t) {
                      "temporal-decoupling quantum"));
   t.push_back(number("pipeline.watchdog_us", "us", 1, 1e9, HSVSIM_FIELD(watchdog_us),
                      "simulated time without progress that stops a run"));
-  t.push_back(number("pipeline.requests_in_flight", "requests", 1, 1024,
-                     HSVSIM_FIELD(requests_in_flight),
-                     "memory requests each unit and each delay-stream port keeps outstanding "
-                     "before it waits"));
+  std::vector<Json> modes;
+  for (const std::string& name : mem::timingModeNames()) modes.emplace_back(name);
+  t.push_back(choice("pipeline.timing", "", modes, HSVSIM_FIELD(timing),
+                     "lt: loosely timed (b_transport, temporal decoupling; fast); at: "
+                     "approximately timed (nb_transport's four phases, queues, back-pressure)"));
   t.push_back(choice("frame.tile_size", "pixels", {4, 8, 16, 32}, HSVSIM_FIELD(tile_size),
                      "tile size of every unit and of the golden model it is checked against"));
   t.push_back(number("setup.cycles_per_triangle", "cycles", 1, 100000,
                      HSVSIM_FIELD(setup_cycles_per_triangle), "per set-up triangle"));
   t.push_back(number("z.pixels_per_clock", "pixels", 1, 4096, HSVSIM_FIELD(z_pixels_per_clock),
                      "depth pre-pass throughput"));
+  t.push_back(outstanding("z", HSVSIM_FIELD(z_outstanding), "the Z unit"));
   t.push_back(number("z.compression", "", 0, 1, HSVSIM_FIELD(z_compression),
                      "fraction of Z traffic lossless compression saves"));
   t.back().max_open = true;
   t.push_back(number("stage1.tiles_per_clock", "tiles", 1, 4096,
                      HSVSIM_FIELD(stage1_tiles_per_clock),
                      "(triangle, tile) pairs Stage 1 classifies per clock"));
+  t.push_back(outstanding("stage1", HSVSIM_FIELD(stage1_outstanding), "Stage 1"));
+  t.push_back(outstanding("delay_stream", HSVSIM_FIELD(delay_stream_outstanding),
+                          "each port of the delay-stream controller"));
   t.push_back(number("stage1.clear_block_pixels", "pixels", 4, 256,
                      HSVSIM_FIELD(clear_block_pixels),
                      "side of the square pixel block whose PSV entries Stage 1 clears at once, on "
@@ -75,6 +87,7 @@ void addUnits(std::vector<Parameter>& t) {
   t.push_back(number("stage2.pixels_per_clock", "pixels", 1, 4096,
                      HSVSIM_FIELD(stage2_pixels_per_clock),
                      "per-pixel depth tests and stencil operations per clock"));
+  t.push_back(outstanding("stage2", HSVSIM_FIELD(stage2_outstanding), "Stage 2"));
   t.push_back(choice("stage2.smin_smax_bits", "bits", {8, 1}, HSVSIM_FIELD(smin_smax_bits),
                      "Smin / Smax encoding: 8, or 1 for the shadow-only encoding of Section 5.1"));
   t.push_back(number("lighting.tiles_per_clock", "tiles", 1, 4096,
@@ -82,6 +95,7 @@ void addUnits(std::vector<Parameter>& t) {
                      "tiles the lighting pass examines per clock"));
   t.push_back(number("lighting.pixels_per_clock", "pixels", 1, 4096,
                      HSVSIM_FIELD(lighting_pixels_per_clock), "shaded pixels per clock"));
+  t.push_back(outstanding("lighting", HSVSIM_FIELD(lighting_outstanding), "the lighting pass"));
 }
 
 void addDram(std::vector<Parameter>& t) {
@@ -109,6 +123,20 @@ void addDram(std::vector<Parameter>& t) {
   t.push_back(number("dram.capacity_bytes", "bytes", 1, 1099511627776.0,
                      HSVSIM_FIELD(memory.dram.capacity_bytes),
                      "a multiple of row_bytes * channels * banks"));
+  std::vector<Json> schedulers;
+  for (const std::string& name : mem::dramSchedulerNames()) schedulers.emplace_back(name);
+  t.push_back(number("dram.queue_depth", "requests", 1, 1024,
+                     HSVSIM_FIELD(memory.dram.queue_depth),
+                     "request-queue entries per channel of the controller (at)"));
+  t.push_back(choice("dram.scheduler", "", schedulers, HSVSIM_FIELD(memory.dram.scheduler),
+                     "the controller's scheduler (at): fcfs, or fr-fcfs (row hits first, reads "
+                     "before writes; docs/dram.md)"));
+  t.push_back(number("dram.write_drain_high", "requests", 1, 1024,
+                     HSVSIM_FIELD(memory.dram.write_drain_high),
+                     "queued writes of a channel that start a write drain (fr-fcfs)"));
+  t.push_back(number("dram.write_drain_low", "requests", 0, 1023,
+                     HSVSIM_FIELD(memory.dram.write_drain_low),
+                     "queued writes at which a write drain stops (fr-fcfs)"));
   const struct {
     const char* name;
     double min, max;
@@ -172,6 +200,11 @@ void addCaches(std::vector<Parameter>& t) {
         flag(prefix + "write_back", member(&mem::CacheConfig::write_back), "false: write-through"));
     t.push_back(flag(prefix + "write_allocate", member(&mem::CacheConfig::write_allocate),
                      "false: write misses go to memory without allocating"));
+    t.push_back(number(prefix + "mshrs", "", 1, 256, member(&mem::CacheConfig::mshrs),
+                       "miss registers: line fills in flight (at)"));
+    t.push_back(number(prefix + "write_buffer", "lines", 1, 256,
+                       member(&mem::CacheConfig::write_buffer),
+                       "write-buffer entries: write-backs in flight (at)"));
   }
 }
 
@@ -209,6 +242,10 @@ const Parameter* findParameter(const std::string& key) {
 
 std::optional<std::string> movedParameter(const std::string& key) {
   if (key == "stage1.tile_size") return std::string("frame.tile_size");
+  if (key == "pipeline.requests_in_flight") {
+    return std::string("<unit>.outstanding, one per unit (z, stage1, stage2, lighting, "
+                       "delay_stream)");
+  }
   return std::nullopt;
 }
 

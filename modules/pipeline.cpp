@@ -32,11 +32,13 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       config_(config),
       layout_(checkedGrid(config, width, height), config.memory.psv_buffers,
               config.memory.delay_stream_bytes, config.shared_sample, config.clear_block_pixels),
-      memory_("memory", config_.memory, checkedLayout(layout_, config_)),
+      memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.timingMode()),
       pool_("psv_pool", config_.memory.psv_buffers),
       stream_(
           golden::isHierarchical(algorithm)
-              ? std::make_unique<DelayStream>("delay_stream", layout_, config.requests_in_flight)
+              ? std::make_unique<DelayStream>("delay_stream", layout_,
+                                              config.delay_stream_outstanding,
+                                              config.timingMode())
               : nullptr),
       z_to_setup_("z_to_setup", static_cast<int>(config.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.fifo_depth)),

@@ -11,6 +11,7 @@
 #include "golden/shadow_renderer.h"
 #include "golden/tile_grid.h"
 #include "tlm/memory_config.h"
+#include "tlm/timing_mode.h"
 
 namespace hsvsim::hw {
 
@@ -20,7 +21,10 @@ struct PipelineConfig {
   std::uint32_t fifo_depth = 16;          // entries of each FIFO between units
   double quantum_ns = 1000.0;             // temporal-decoupling quantum
   double watchdog_us = 100000.0;          // simulated time without progress that fails a run
-  std::uint32_t requests_in_flight = 16;  // memory requests each initiator keeps outstanding
+  std::string timing = "lt";              // lt or at (mem::TimingMode)
+  // <unit>.outstanding: the memory requests each unit keeps in flight (docs/hardware.md).
+  std::uint32_t z_outstanding = 16, stage1_outstanding = 16, stage2_outstanding = 16;
+  std::uint32_t lighting_outstanding = 16, delay_stream_outstanding = 16;
   // setup.*
   std::uint32_t setup_cycles_per_triangle = 1;
   // z.*
@@ -41,6 +45,8 @@ struct PipelineConfig {
   std::uint32_t lighting_pixels_per_clock = 8;
 
   mem::MemoryConfig memory;
+
+  mem::TimingMode timingMode() const { return *mem::timingModeNamed(timing); }
 
   // Bytes one PSV-cache access moves: Stage 1's and Stage 2's line register.
   std::uint32_t psvLineBytes() const { return memory.caches.at("psv").line_bytes; }

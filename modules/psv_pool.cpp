@@ -5,7 +5,10 @@
 namespace hsvsim::hw {
 
 PsvPool::PsvPool(const char* name, std::uint32_t buffers)
-    : sc_core::sc_object(name), buffers_(buffers), released_("released") {
+    : sc_core::sc_object(name),
+      buffers_(buffers),
+      released_("released"),
+      line_released_("line_released") {
   for (std::uint32_t b = buffers; b-- > 0;) free_.push_back(b);
 }
 
@@ -24,6 +27,17 @@ void PsvPool::release(std::uint32_t buffer) {
   --locked_;
   std::sort(free_.rbegin(), free_.rend());
   released_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void PsvPool::holdLine(std::uint64_t line, Stage stage) {
+  if (!lineFree(line, stage)) SC_REPORT_FATAL(name(), "holdLine() of a line the other stage holds");
+  held_[stage] = true;
+  line_[stage] = line;
+}
+
+void PsvPool::releaseLine(Stage stage) {
+  held_[stage] = false;
+  line_released_.notify(sc_core::SC_ZERO_TIME);
 }
 
 std::vector<mem::Statistic> PsvPool::statistics() const {

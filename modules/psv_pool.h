@@ -1,12 +1,16 @@
 #pragma once
 // The pool of PSV buffers in memory (paper Section 5): Stage 1 locks one at a volume's BSV
-// and stalls while none is free; Stage 2 releases it after the volume's ESV.
+// and stalls while none is free; Stage 2 releases it after the volume's ESV. With it, the
+// line interlock of the two stages' PSV line registers (psv_line_buffer.h): a stage holds
+// the line it has loaded until it has written it back, and the other waits for that line.
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include <systemc>
 
+#include "modules/psv_line_buffer.h"
 #include "tlm/statistics.h"
 
 namespace hsvsim::hw {
@@ -22,6 +26,16 @@ class PsvPool : public sc_core::sc_object, public mem::StatisticsSource {
   const sc_core::sc_event& released() const { return released_; }
   void countStall() { ++stalls_; }
 
+  // The line interlock; stage is 0 (Stage 1) or 1 (Stage 2).
+  enum Stage : std::size_t { kStage1 = 0, kStage2 = 1 };
+  bool lineFree(std::uint64_t line, Stage stage) const {
+    const std::size_t other = 1 - stage;
+    return !held_[other] || line_[other] != line;
+  }
+  void holdLine(std::uint64_t line, Stage stage);
+  void releaseLine(Stage stage);
+  const sc_core::sc_event& lineReleased() const { return line_released_; }
+
   std::uint32_t locked() const { return locked_; }
   std::vector<mem::Statistic> statistics() const override;
   const char* kind() const override { return "hsvsim_psv_pool"; }
@@ -29,9 +43,25 @@ class PsvPool : public sc_core::sc_object, public mem::StatisticsSource {
  private:
   std::uint32_t buffers_;
   std::vector<std::uint32_t> free_;  // lowest index on top
-  sc_core::sc_event released_;
+  sc_core::sc_event released_, line_released_;
+  std::array<bool, 2> held_{};
+  std::array<std::uint64_t, 2> line_{};
   std::uint64_t locks_ = 0, stalls_ = 0;
   std::uint32_t max_locked_ = 0, locked_ = 0;
 };
+
+// Makes `buffer`, `stage`'s line register, take part in the pool's line interlock;
+// stall(event, reason, ready) waits as the stage's unit waits (Unit::stallUntil).
+template <typename Stall>
+void attachLineInterlock(PsvLineBuffer& buffer, PsvPool& pool, PsvPool::Stage stage,
+                         Stall stall) {
+  buffer.setInterlock(
+      [&pool, stage, stall](std::uint64_t line) {
+        stall(pool.lineReleased(), "a PSV line the other stage holds",
+              [&] { return pool.lineFree(line, stage); });
+        pool.holdLine(line, stage);
+      },
+      [&pool, stage] { pool.releaseLine(stage); });
+}
 
 }  // namespace hsvsim::hw

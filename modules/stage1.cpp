@@ -9,7 +9,7 @@ namespace hsvsim::hw {
 
 Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config,
                const FrameLayout& layout, bool depth_bounds, PsvPool& pool, DelayStream& stream)
-    : Unit(name, config),
+    : Unit(name, config, config.stage1_outstanding),
       layout_(layout),
       depth_bounds_(depth_bounds),
       shared_(layout.sharedSample()),
@@ -32,6 +32,12 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
   // Every entry of a cleared block: stencil clear, not boundary, `first` set.
   for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {
     cleared_block_[i] = layout_.clearedFlags();
+  }
+  if (approximatelyTimed()) {
+    attachLineInterlock(psv_line_, pool_, PsvPool::kStage1,
+                        [this](const sc_core::sc_event& e, const std::string& why, auto ready) {
+                          stallUntil(e, why, ready);
+                        });
   }
   SC_HAS_PROCESS(Stage1);
   SC_THREAD(run);
@@ -71,6 +77,7 @@ void Stage1::pushToStream(RingEntry entry, const std::vector<std::uint8_t>& byte
     stream_.setWriterWaiting(false);
   }
   // The ring writes are issued in this unit's time.
+  syncForMemory();
   waitForMemoryUntil(stream_.push(std::move(entry), bytes, localOffset()));
 }
 

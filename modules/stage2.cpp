@@ -15,7 +15,7 @@ namespace hsvsim::hw {
 Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config,
                const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
                DelayStream* stream)
-    : Unit(name, config),
+    : Unit(name, config, config.stage2_outstanding),
       layout_(layout),
       algorithm_(algorithm),
       pool_(pool),
@@ -36,6 +36,12 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
   if (golden::isHierarchical(algorithm) != (pool && stream)) {
     SC_REPORT_ERROR(this->name(), "H and H+DB need the PSV pool and the delay stream, BF and DB "
                                   "neither");
+  }
+  if (pool_ && approximatelyTimed()) {
+    attachLineInterlock(psv_line_, *pool_, PsvPool::kStage2,
+                        [this](const sc_core::sc_event& e, const std::string& why, auto ready) {
+                          stallUntil(e, why, ready);
+                        });
   }
   SC_HAS_PROCESS(Stage2);
   SC_THREAD(run);
@@ -196,6 +202,7 @@ void Stage2::readVolumeFromDelayStream(const Token& begin) {
       continue;
     }
     if (stream_->front().volume != volume) break;
+    syncForMemory();
     const bool classified = v.classified;
     waitForMemoryUntil(stream_->pop(entry, ring_bytes_, localOffset()));
     frame.counters.delay_stream_bytes_read += ring_bytes_.size();

@@ -2,13 +2,25 @@
 
 namespace hsvsim::hw {
 
-Unit::Unit(const sc_core::sc_module_name& name, const PipelineConfig& config)
+Unit::Unit(const sc_core::sc_module_name& name, const PipelineConfig& config,
+           std::uint32_t outstanding)
     : sc_core::sc_module(name),
-      memory_port("memory", config.requests_in_flight),
+      memory_port("memory", outstanding, config.timingMode()),
       config_(config),
       activity_(this->name()),
-      period_(1.0e6 / config.clock_mhz, sc_core::SC_PS) {
+      period_(1.0e6 / config.clock_mhz, sc_core::SC_PS),
+      approximately_timed_(config.timingMode() == mem::TimingMode::ApproximatelyTimed) {
   qk_.reset();
+}
+
+template <typename Call>
+void Unit::memoryCall(Call&& call) {
+  syncForMemory();
+  // Approximately timed, the call waits in this thread: the wait is kernel time.
+  const sc_core::sc_time before = localTime();
+  const sc_core::sc_time after = sc_core::sc_time_stamp() + call(qk_.get_local_time());
+  qk_.set(after - sc_core::sc_time_stamp());
+  activity_.addBusy(sc_core::SC_ZERO_TIME, after - before);
 }
 
 void Unit::spend(std::uint64_t cycles) {
@@ -20,18 +32,29 @@ void Unit::spend(std::uint64_t cycles) {
 
 void Unit::read(mem::TrafficClass traffic, std::uint64_t address, void* data,
                 std::uint32_t length) {
-  const sc_core::sc_time before = qk_.get_local_time();
-  const sc_core::sc_time after = memory_port.read(traffic, address, data, length, before);
-  qk_.set(after);
-  activity_.addBusy(sc_core::SC_ZERO_TIME, after - before);
+  memoryCall([&](const sc_core::sc_time& now) {
+    return memory_port.read(traffic, address, data, length, now);
+  });
+}
+
+MemoryPort::Ticket Unit::startRead(mem::TrafficClass traffic, std::uint64_t address, void* data,
+                                   std::uint32_t length) {
+  MemoryPort::Ticket ticket;
+  memoryCall([&](const sc_core::sc_time& now) {
+    return memory_port.startRead(traffic, address, data, length, now, ticket);
+  });
+  return ticket;
+}
+
+void Unit::finishRead(const MemoryPort::Ticket& ticket) {
+  memoryCall([&](const sc_core::sc_time& now) { return memory_port.finishRead(ticket, now); });
 }
 
 void Unit::write(mem::TrafficClass traffic, std::uint64_t address, const void* data,
                  std::uint32_t length) {
-  const sc_core::sc_time before = qk_.get_local_time();
-  const sc_core::sc_time after = memory_port.write(traffic, address, data, length, before);
-  qk_.set(after);
-  activity_.addBusy(sc_core::SC_ZERO_TIME, after - before);
+  memoryCall([&](const sc_core::sc_time& now) {
+    return memory_port.write(traffic, address, data, length, now);
+  });
 }
 
 void Unit::waitForMemoryUntil(const sc_core::sc_time& offset) {
@@ -42,10 +65,7 @@ void Unit::waitForMemoryUntil(const sc_core::sc_time& offset) {
 }
 
 void Unit::drainMemory() {
-  const sc_core::sc_time before = qk_.get_local_time();
-  const sc_core::sc_time after = memory_port.drain(before);
-  qk_.set(after);
-  activity_.addBusy(sc_core::SC_ZERO_TIME, after - before);
+  memoryCall([&](const sc_core::sc_time& now) { return memory_port.drain(now); });
 }
 
 std::vector<mem::Statistic> Unit::statistics() const {
@@ -53,8 +73,13 @@ std::vector<mem::Statistic> Unit::statistics() const {
   return {
       {"compute_time", "ns", "time busy computing at the unit's throughput",
        ns(activity_.computeTime())},
-      {"memory_wait_time", "ns", "time waiting for memory with the request queue full",
+      {"memory_wait_time", "ns", "time waiting for memory: both kinds below",
        ns(activity_.memoryTime())},
+      {"memory_queue_wait_time", "ns",
+       "time waiting for a free request-queue entry or the memory's END_REQ (bandwidth)",
+       ns(memory_port.queueWait())},
+      {"memory_data_wait_time", "ns", "time waiting for read data (latency)",
+       ns(memory_port.dataWait())},
       {"idle_time", "ns", "time waiting for input", ns(activity_.idleTime())},
       {"stalled_time", "ns", "time stalled on a full output, a lock or buffer space",
        ns(activity_.stalledTime())},

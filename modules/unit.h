@@ -42,7 +42,9 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   sc_core::sc_time localTime() const { return sc_core::sc_time_stamp() + qk_.get_local_time(); }
 
  protected:
-  Unit(const sc_core::sc_module_name& name, const PipelineConfig& config);
+  // outstanding: the unit's <unit>.outstanding.
+  Unit(const sc_core::sc_module_name& name, const PipelineConfig& config,
+       std::uint32_t outstanding);
 
   // Busy for a number of clock cycles.
   void spend(std::uint64_t cycles);
@@ -50,7 +52,12 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   void spendThroughput(std::uint64_t items, std::uint32_t per_clock) {
     spend((items + per_clock - 1) / per_clock);
   }
+  // A read whose data is used at once: returns when it has arrived.
   void read(mem::TrafficClass traffic, std::uint64_t address, void* data, std::uint32_t length);
+  // A read issued ahead of its use (a prefetch); finishRead waits for its data.
+  MemoryPort::Ticket startRead(mem::TrafficClass traffic, std::uint64_t address, void* data,
+                               std::uint32_t length);
+  void finishRead(const MemoryPort::Ticket& ticket);
   void write(mem::TrafficClass traffic, std::uint64_t address, const void* data,
              std::uint32_t length);
   void transfer(bool write, mem::TrafficClass traffic, std::uint64_t address, void* data,
@@ -63,6 +70,12 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   sc_core::sc_time localOffset() const { return qk_.get_local_time(); }
   // Moves the local time on to `offset` (if later), as time spent waiting for memory.
   void waitForMemoryUntil(const sc_core::sc_time& offset);
+  bool approximatelyTimed() const { return approximately_timed_; }
+  // Before an access in the approximately-timed mode: the request goes out at the unit's
+  // own time.
+  void syncForMemory() {
+    if (approximately_timed_) sync();
+  }
   void sync() { qk_.sync(); }
   void syncIfNeeded() {
     if (qk_.need_sync()) qk_.sync();
@@ -104,7 +117,12 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   UnitActivity activity_;
 
  private:
+  // Runs a memory-port call at the unit's local time and accounts the wait it returns.
+  template <typename Call>
+  void memoryCall(Call&& call);
+
   sc_core::sc_time period_;
+  bool approximately_timed_;
   tlm_utils::tlm_quantumkeeper qk_;
 };
 

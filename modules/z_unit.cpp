@@ -6,7 +6,7 @@ namespace hsvsim::hw {
 
 ZUnit::ZUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
              const FrameLayout& layout)
-    : Unit(name, config),
+    : Unit(name, config, config.z_outstanding),
       layout_(layout),
       compressed_tile_bytes_(compressedDepthTileBytes(layout.tilePixels(), config.z_compression)) {
   SC_HAS_PROCESS(ZUnit);

@@ -23,8 +23,8 @@ class RingTester : public sc_core::sc_module {
       : sc_core::sc_module(name),
         config(c),
         layout(golden::TileGrid(64, 64, 8), 1, c.memory.delay_stream_bytes),
-        memory("memory", config.memory, layout),
-        stream("delay_stream", layout, config.requests_in_flight) {
+        memory("memory", config.memory, layout, config.timingMode()),
+        stream("delay_stream", layout, config.delay_stream_outstanding, config.timingMode()) {
     stream.write_port.socket.bind(memory.interconnect().target_socket);
     stream.read_port.socket.bind(memory.interconnect().target_socket);
     SC_HAS_PROCESS(RingTester);

@@ -22,7 +22,8 @@ void checkStage1(bool depth_bounds) {
   config.memory.psv_buffers = static_cast<std::uint32_t>(frame.volumes.size());
   test::UnitBench bench("bench", config, frame.width, frame.height);
   PsvPool pool("psv_pool", config.memory.psv_buffers);
-  DelayStream stream("delay_stream", bench.layout, bench.config.requests_in_flight);
+  DelayStream stream("delay_stream", bench.layout, bench.config.delay_stream_outstanding,
+                      bench.config.timingMode());
   Stage1 stage1("stage1", bench.config, bench.layout, depth_bounds, pool, stream);
   stage1.input(bench.to_unit);
   stage1.markers(bench.from_unit);

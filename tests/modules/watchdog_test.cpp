@@ -23,7 +23,7 @@ class TestUnit : public Unit {
 
   TestUnit(const sc_core::sc_module_name& name, const PipelineConfig& config, std::uint64_t cycles,
            bool waits_for_input)
-      : Unit(name, config), cycles_(cycles), waits_for_input_(waits_for_input) {
+      : Unit(name, config, 1), cycles_(cycles), waits_for_input_(waits_for_input) {
     input(starved);
     SC_HAS_PROCESS(TestUnit);
     SC_THREAD(run);

@@ -56,8 +56,8 @@ class UnitBench : public sc_core::sc_module {
         config(c),
         layout(golden::TileGrid(width, height, c.tile_size), c.memory.psv_buffers,
                c.memory.delay_stream_bytes, c.shared_sample),
-        memory("memory", config.memory, layout),
-        debug("debug", 1) {
+        memory("memory", config.memory, layout, config.timingMode()),
+        debug("debug", 1, config.timingMode()) {
     debug.socket.bind(memory.interconnect().target_socket);
     SC_HAS_PROCESS(UnitBench);
     SC_THREAD(source);

@@ -63,7 +63,7 @@ TEST(ConfigCli, ListAndDumpNameTheSameParameters) {
   EXPECT_EQ(listed, dumped);
   EXPECT_GT(listed.size(), 50u);
   EXPECT_EQ(listed.count("frame.tile_size"), 1u);
-  EXPECT_EQ(listed.count("pipeline.requests_in_flight"), 1u);
+  EXPECT_EQ(listed.count("stage2.outstanding"), 1u);
 }
 
 TEST(ConfigCli, DumpIsCompleteAndReadsBackToItself) {
