@@ -12,6 +12,7 @@ add_library(hsvsim_modules
   pipeline_tokens.cpp
   psv_pool.cpp
   setup_unit.cpp
+  socket_binder.cpp
   stage1.cpp
   stage2.cpp
   unit.cpp
@@ -19,3 +20,5 @@ add_library(hsvsim_modules
   watchdog.cpp
   z_unit.cpp)
 target_link_libraries(hsvsim_modules PUBLIC hsvsim_golden hsvsim_tlm)
+target_include_directories(hsvsim_modules SYSTEM PRIVATE
+  ${PROJECT_SOURCE_DIR}/third_party/tlm2_base_protocol_checker)

@@ -45,7 +45,7 @@ sc_core::sc_time MemoryPort::accessLooselyTimed(bool write, mem::TrafficClass tr
   if (!p->is_response_ok()) SC_REPORT_ERROR(socket.name(), describe(*p).c_str());
   p->release();
   const sc_core::sc_time& stamp = sc_core::sc_time_stamp();
-  in_flight_.push_back({next_sequence_, stamp + done, nullptr});
+  in_flight_.push_back({next_sequence_, stamp + done, nullptr, {}});
   sc_core::sc_time go_on = now;
   if (in_flight_.size() > outstanding_) {
     if (in_flight_.front().done > stamp + now) go_on = in_flight_.front().done - stamp;
@@ -61,8 +61,18 @@ void MemoryPort::accessApproximatelyTimed(bool write, mem::TrafficClass traffic,
   const sc_core::sc_time start = sc_core::sc_time_stamp();
   while (in_flight_.size() >= outstanding_) sc_core::wait(responded_);
   tlm::tlm_generic_payload* p = pool_.acquire(traffic);
+  InFlight f{next_sequence_, sc_core::SC_ZERO_TIME, p, {}};
+  if (write) {
+    // The unit may reuse its buffer at once; the data must not change until the response.
+    if (!spare_.empty()) {
+      f.written.swap(spare_.back());
+      spare_.pop_back();
+    }
+    f.written.assign(data, data + length);
+    data = f.written.data();
+  }
   mem::setUpAccess(*p, write, address, data, length);
-  in_flight_.push_back({next_sequence_, sc_core::SC_ZERO_TIME, p});
+  in_flight_.push_back(std::move(f));
   awaiting_end_req_ = p;
   sender_->send(*p);
   while (awaiting_end_req_) sc_core::wait(accepted_);
@@ -93,7 +103,10 @@ void MemoryPort::responded(::tlm::tlm_generic_payload& p) {
   if (!p.is_response_ok()) SC_REPORT_ERROR(socket.name(), describe(p).c_str());
   const auto it = std::find_if(in_flight_.begin(), in_flight_.end(),
                                [&](const InFlight& f) { return f.payload == &p; });
-  if (it != in_flight_.end()) in_flight_.erase(it);
+  if (it != in_flight_.end()) {
+    if (!it->written.empty()) spare_.push_back(std::move(it->written));
+    in_flight_.erase(it);
+  }
   p.release();
   responded_.notify();
 }

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <vector>
 
 #include <tlm_utils/simple_initiator_socket.h>
 #include <systemc>
@@ -69,6 +70,7 @@ class MemoryPort {
     std::uint64_t sequence;
     sc_core::sc_time done;                  // loosely timed: absolute completion time
     ::tlm::tlm_generic_payload* payload;    // approximately timed, until its response
+    std::vector<unsigned char> written;     // approximately timed: a write's own data
   };
 
   sc_core::sc_time access(bool write, mem::TrafficClass traffic, std::uint64_t address,
@@ -88,6 +90,7 @@ class MemoryPort {
   std::uint32_t outstanding_;
   mem::TimingMode mode_;
   std::deque<InFlight> in_flight_;  // in issue order
+  std::vector<std::vector<unsigned char>> spare_;  // write buffers to reuse
   mem::PayloadPool pool_;
   std::unique_ptr<mem::RequestSender> sender_;  // approximately timed
   const ::tlm::tlm_generic_payload* awaiting_end_req_ = nullptr;

@@ -21,8 +21,10 @@ mem::MemoryMap MemorySystem::frontMap(const FrameLayout& layout) {
 }
 
 MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
-                           const FrameLayout& layout, mem::TimingMode mode)
+                           const FrameLayout& layout, mem::TimingMode mode,
+                           bool protocol_checks)
     : sc_core::sc_module(name),
+      binder_(protocol_checks),
       front_("interconnect", frontMap(layout)),
       z_cache_(std::make_unique<mem::Cache>("z_cache", config.caches.at("z"), mode)),
       stencil_cache_(
@@ -31,14 +33,15 @@ MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const mem::Memor
       back_("memory_bus", layout.map()),
       dram_("dram", config.dram, mode),
       mode_(mode) {
-  front_.initiator_socket.bind(back_.target_socket);
-  front_.initiator_socket.bind(z_cache_->target_socket);
-  front_.initiator_socket.bind(stencil_cache_->target_socket);
-  front_.initiator_socket.bind(psv_cache_->target_socket);
-  z_cache_->initiator_socket.bind(back_.target_socket);
-  stencil_cache_->initiator_socket.bind(back_.target_socket);
-  psv_cache_->initiator_socket.bind(back_.target_socket);
-  back_.initiator_socket.bind(dram_.target_socket);
+  // Router outputs in FrontOutput order.
+  binder_.bind(front_.initiator_socket, back_.target_socket);
+  binder_.bind(front_.initiator_socket, z_cache_->target_socket);
+  binder_.bind(front_.initiator_socket, stencil_cache_->target_socket);
+  binder_.bind(front_.initiator_socket, psv_cache_->target_socket);
+  binder_.bind(z_cache_->initiator_socket, back_.target_socket);
+  binder_.bind(stencil_cache_->initiator_socket, back_.target_socket);
+  binder_.bind(psv_cache_->initiator_socket, back_.target_socket);
+  binder_.bind(back_.initiator_socket, dram_.target_socket);
 }
 
 void MemorySystem::flushCaches(sc_core::sc_time& delay) {

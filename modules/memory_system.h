@@ -13,6 +13,7 @@
 #include <systemc>
 
 #include "modules/frame_layout.h"
+#include "modules/socket_binder.h"
 #include "tlm/cache.h"
 #include "tlm/dram.h"
 #include "tlm/memory_config.h"
@@ -23,11 +24,17 @@ namespace hsvsim::hw {
 
 class MemorySystem : public sc_core::sc_module {
  public:
+  // protocol_checks: the base-protocol checker on every binding (socket_binder.h).
   MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
-               const FrameLayout& layout, mem::TimingMode mode);
+               const FrameLayout& layout, mem::TimingMode mode, bool protocol_checks = false);
 
-  // Where the units bind their memory sockets.
+  // Binds a unit's memory socket to the interconnect.
+  template <typename Socket>
+  void attach(Socket& socket) {
+    binder_.bind(socket, front_.target_socket);
+  }
   mem::Router& interconnect() { return front_; }
+  std::size_t protocolCheckers() const { return binder_.checkers(); }
   mem::Dram& dram() { return dram_; }
   mem::Cache& zCache() { return *z_cache_; }
   mem::Cache& stencilCache() { return *stencil_cache_; }
@@ -41,6 +48,7 @@ class MemorySystem : public sc_core::sc_module {
  private:
   static mem::MemoryMap frontMap(const FrameLayout& layout);
 
+  SocketBinder binder_;
   mem::Router front_;
   std::unique_ptr<mem::Cache> z_cache_, stencil_cache_, psv_cache_;
   mem::Router back_;

@@ -58,6 +58,9 @@ void addUnits(std::vector<Parameter>& t) {
   t.push_back(choice("pipeline.timing", "", modes, HSVSIM_FIELD(timing),
                      "lt: loosely timed (b_transport, temporal decoupling; fast); at: "
                      "approximately timed (nb_transport's four phases, queues, back-pressure)"));
+  t.push_back(flag("pipeline.protocol_checks", HSVSIM_FIELD(protocol_checks),
+                   "the TLM-2.0 base-protocol checker on every socket binding of the memory "
+                   "system (slower; the test suite runs with it)"));
   t.push_back(choice("frame.tile_size", "pixels", {4, 8, 16, 32}, HSVSIM_FIELD(tile_size),
                      "tile size of every unit and of the golden model it is checked against"));
   t.push_back(number("setup.cycles_per_triangle", "cycles", 1, 100000,

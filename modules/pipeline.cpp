@@ -32,7 +32,8 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       config_(config),
       layout_(checkedGrid(config, width, height), config.memory.psv_buffers,
               config.memory.delay_stream_bytes, config.shared_sample, config.clear_block_pixels),
-      memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.timingMode()),
+      memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.timingMode(),
+              config_.protocol_checks),
       pool_("psv_pool", config_.memory.psv_buffers),
       stream_(
           golden::isHierarchical(algorithm)
@@ -68,15 +69,14 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
   lighting_.input(stage2_to_lighting_);
   lighting_.done(done);
 
-  mem::Router& bus = memory_.interconnect();
-  z_.memory_port.socket.bind(bus.target_socket);
-  setup_.memory_port.socket.bind(bus.target_socket);
-  if (stage1_) stage1_->memory_port.socket.bind(bus.target_socket);
-  stage2_.memory_port.socket.bind(bus.target_socket);
-  lighting_.memory_port.socket.bind(bus.target_socket);
+  memory_.attach(z_.memory_port.socket);
+  memory_.attach(setup_.memory_port.socket);
+  if (stage1_) memory_.attach(stage1_->memory_port.socket);
+  memory_.attach(stage2_.memory_port.socket);
+  memory_.attach(lighting_.memory_port.socket);
   if (stream_) {
-    stream_->write_port.socket.bind(bus.target_socket);
-    stream_->read_port.socket.bind(bus.target_socket);
+    memory_.attach(stream_->write_port.socket);
+    memory_.attach(stream_->read_port.socket);
   }
 }
 

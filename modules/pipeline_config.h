@@ -22,6 +22,7 @@ struct PipelineConfig {
   double quantum_ns = 1000.0;             // temporal-decoupling quantum
   double watchdog_us = 100000.0;          // simulated time without progress that fails a run
   std::string timing = "lt";              // lt or at (mem::TimingMode)
+  bool protocol_checks = false;           // the base-protocol checker on every binding
   // <unit>.outstanding: the memory requests each unit keeps in flight (docs/hardware.md).
   std::uint32_t z_outstanding = 16, stage1_outstanding = 16, stage2_outstanding = 16;
   std::uint32_t lighting_outstanding = 16, delay_stream_outstanding = 16;

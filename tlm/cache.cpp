@@ -30,7 +30,8 @@ Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, Tim
                         sc_core::sc_time& delay) {
         return target_socket->nb_transport_bw(p, phase, delay);
       }),
-      freed_("freed") {
+      freed_("freed"),
+      arrival_("arrival") {
   target_socket.register_b_transport(this, &Cache::b_transport);
   target_socket.register_transport_dbg(this, &Cache::transport_dbg);
   target_socket.register_get_direct_mem_ptr(this, &Cache::get_direct_mem_ptr);
@@ -53,6 +54,10 @@ Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, Tim
         },
         [](::tlm::tlm_generic_payload&) {},
         [this](::tlm::tlm_generic_payload& p) { memoryResponded(p); });
+    SC_HAS_PROCESS(Cache);
+    SC_METHOD(handleMemoryResponses);
+    sensitive << arrival_;
+    dont_initialize();
   }
 }
 

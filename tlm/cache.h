@@ -160,6 +160,8 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   void startFill(std::size_t line, TrafficClass traffic);
   void fillArrived(::tlm::tlm_generic_payload& fill);
   void memoryResponded(::tlm::tlm_generic_payload& payload);
+  void handleMemoryResponses();
+  void handleMemoryResponse(::tlm::tlm_generic_payload& payload);
   // Responds once every part of the access is done.
   void finishIfDone(std::size_t access);
   void respond(::tlm::tlm_generic_payload& payload, const ::tlm::tlm_phase& phase);
@@ -189,6 +191,8 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   tlm_utils::peq_with_cb_and_phase<Cache> done_;
   ResponseSender responses_;
   sc_core::sc_event freed_;  // a register or write-buffer entry became free
+  std::vector<::tlm::tlm_generic_payload*> arrived_;  // memory's responses, to handle
+  sc_core::sc_event arrival_;
 };
 
 }  // namespace hsvsim::mem

@@ -201,6 +201,19 @@ void Cache::startFill(std::size_t line, TrafficClass traffic) {
 }
 
 void Cache::memoryResponded(::tlm::tlm_generic_payload& p) {
+  // Handled after the response call has returned: the payload and a write-buffer entry's
+  // data must not change, nor be reused, while the call is in progress.
+  arrived_.push_back(&p);
+  arrival_.notify(sc_core::SC_ZERO_TIME);
+}
+
+void Cache::handleMemoryResponses() {
+  std::vector<::tlm::tlm_generic_payload*> arrived;
+  arrived.swap(arrived_);
+  for (::tlm::tlm_generic_payload* p : arrived) handleMemoryResponse(*p);
+}
+
+void Cache::handleMemoryResponse(::tlm::tlm_generic_payload& p) {
   if (!p.is_response_ok()) {
     SC_REPORT_ERROR(name(), ("memory refused a " + std::string(p.is_write() ? "write" : "fill") +
                              ": " + p.get_response_string())
