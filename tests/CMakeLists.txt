@@ -16,7 +16,7 @@ endfunction()
 # Tests that link SystemC: sc_main from the harness runs GoogleTest and turns SystemC
 # warnings and errors into failures.
 function(hsvsim_add_systemc_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT;TEST_PREFIX" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 120)
   endif()
@@ -24,8 +24,18 @@ function(hsvsim_add_systemc_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} hsvsim_test_support GTest::gtest)
   # LeakSanitizer crashes scanning SystemC's coroutine stacks at exit; AddressSanitizer
   # and UBSan still check these tests in the sanitizer build.
-  gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} ENVIRONMENT
-                       "ASAN_OPTIONS=detect_leaks=0" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "${ARG_TEST_PREFIX}" PROPERTIES TIMEOUT ${ARG_TIMEOUT}
+                       ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# A whole-pipeline test, built twice: loosely timed (its name) and approximately timed
+# (name_at, tests prefixed "at."), each with the protocol checker on every binding.
+function(hsvsim_add_pipeline_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES" ${ARGN})
+  hsvsim_add_systemc_test(${name} SOURCES ${ARG_SOURCES} support/timing_lt.cpp
+    LIBS hsvsim_pipeline_test_support TIMEOUT ${ARG_TIMEOUT})
+  hsvsim_add_systemc_test(${name}_at SOURCES ${ARG_SOURCES} support/timing_at.cpp
+    LIBS hsvsim_pipeline_test_support TIMEOUT ${ARG_TIMEOUT} TEST_PREFIX "at.")
 endfunction()
 
 add_library(hsvsim_test_support STATIC support/test_frames.cpp)
@@ -74,12 +84,9 @@ hsvsim_add_test(scene_test SOURCES stimuli/scene_test.cpp support/ray_caster.cpp
 # Hardware units and the whole pipeline
 add_library(hsvsim_pipeline_test_support STATIC support/pipeline_check.cpp)
 target_link_libraries(hsvsim_pipeline_test_support PUBLIC hsvsim_testbench_tlm hsvsim_test_support)
-hsvsim_add_systemc_test(pipeline_random_test SOURCES modules/pipeline_random_test.cpp
-  LIBS hsvsim_pipeline_test_support TIMEOUT 300)
-hsvsim_add_systemc_test(pipeline_scene_test SOURCES modules/pipeline_scene_test.cpp
-  LIBS hsvsim_pipeline_test_support TIMEOUT 300)
-hsvsim_add_systemc_test(pipeline_degraded_test SOURCES modules/pipeline_degraded_test.cpp
-  LIBS hsvsim_pipeline_test_support TIMEOUT 300)
+hsvsim_add_pipeline_test(pipeline_random_test SOURCES modules/pipeline_random_test.cpp TIMEOUT 300)
+hsvsim_add_pipeline_test(pipeline_scene_test SOURCES modules/pipeline_scene_test.cpp TIMEOUT 300)
+hsvsim_add_pipeline_test(pipeline_degraded_test SOURCES modules/pipeline_degraded_test.cpp TIMEOUT 300)
 hsvsim_add_systemc_test(watchdog_test SOURCES modules/watchdog_test.cpp LIBS hsvsim_modules)
 hsvsim_add_test(run_cli_test SOURCES testbench/run_cli_test.cpp LIBS hsvsim_testbench_core TIMEOUT 300)
 target_compile_definitions(run_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
@@ -121,6 +128,5 @@ hsvsim_add_systemc_test(stage2_test SOURCES modules/stage2_test.cpp LIBS hsvsim_
 hsvsim_add_systemc_test(lighting_unit_test SOURCES modules/lighting_unit_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(pipeline_config_test SOURCES modules/pipeline_config_test.cpp LIBS hsvsim_modules)
 target_compile_definitions(pipeline_config_test PRIVATE HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-hsvsim_add_systemc_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp
-  LIBS hsvsim_pipeline_test_support TIMEOUT 300)
+hsvsim_add_pipeline_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp TIMEOUT 300)
 hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench_tlm)

@@ -1,6 +1,8 @@
 // The whole pipeline bit-exact against the golden model on the first frame of every
 // checked-in scene, at 320x256 (CI time), for all four algorithms, at tile sizes 8 and 16:
-// stencil buffer, shadow mask and every counter.
+// stencil buffer, shadow mask and every counter. The protocol checker is on, except for
+// the two largest scenes approximately timed, where it would cost four times the run (about
+// 200 s each); the other scenes check every binding in that mode.
 
 #include <gtest/gtest.h>
 
@@ -29,7 +31,11 @@ TEST_P(PipelineScene, AllAlgorithmsMatchGolden) {
   const std::vector<golden::Frame> frames{walk.frame(0)};
   hw::PipelineConfig config;
   config.tile_size = GetParam().tile_size;
-  const TlmRun run = test::runAndCheckAgainstGolden(frames, config, true);
+  const bool largest = GetParam().scene == "sponza" || GetParam().scene == "powerplant";
+  const bool checks = !(largest && std::string(test::testTimingMode()) == "at");
+  const TlmRun run = test::runAndCheckAgainstGolden(
+      frames, config, true, true, {golden::kAllAlgorithms.begin(), golden::kAllAlgorithms.end()},
+      checks);
   ASSERT_TRUE(run.completed) << run.failure;
 }
 

@@ -11,10 +11,14 @@ namespace hsvsim::test {
 testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& frames,
                                            const hw::PipelineConfig& config, bool compare_counters,
                                            bool compare_stencil,
-                                           const std::vector<golden::Algorithm>& algorithms) {
+                                           const std::vector<golden::Algorithm>& algorithms,
+                                           bool protocol_checks) {
+  hw::PipelineConfig checked_config = config;
+  checked_config.timing = testTimingMode();
+  checked_config.protocol_checks = protocol_checks;
   std::uint64_t checked = 0;
   testbench::TlmRun run = testbench::runTlmModel(
-      frames, algorithms, config,
+      frames, algorithms, checked_config,
       [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
         const golden::FrameContext ctx(frames[i]);
         const golden::FrameResult expected = golden::renderShadows(ctx, goldenOptions(config, alg));
