@@ -67,8 +67,10 @@ add_dependencies(cli_test hsvsim)
 # TLM memory system
 hsvsim_add_systemc_test(dram_timing_model_test SOURCES tlm/dram_timing_model_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(dram_test SOURCES tlm/dram_test.cpp LIBS hsvsim_tlm)
+hsvsim_add_systemc_test(dram_at_test SOURCES tlm/dram_at_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(router_test SOURCES tlm/router_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(cache_test SOURCES tlm/cache_test.cpp LIBS hsvsim_tlm)
+hsvsim_add_systemc_test(cache_at_test SOURCES tlm/cache_at_test.cpp LIBS hsvsim_tlm)
 
 hsvsim_add_test(gltf_model_test SOURCES stimuli/gltf_model_test.cpp LIBS hsvsim_stimuli)
 target_compile_definitions(gltf_model_test PRIVATE HSVSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/stimuli/scenes/models")
