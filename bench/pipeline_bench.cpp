@@ -29,7 +29,7 @@ double seconds(std::chrono::steady_clock::time_point since) {
 int sc_main(int argc, char** argv) {
   using namespace hsvsim;
   if (argc < 3) {
-    std::fprintf(stderr, "usage: %s SCENE bf|db|h|hdb [FIRST [LAST]]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s SCENE bf|db|h|hdb [FIRST [LAST [lt|at]]]\n", argv[0]);
     return 2;
   }
   const auto algorithm = golden::parseAlgorithm(argv[2]);
@@ -45,6 +45,11 @@ int sc_main(int argc, char** argv) {
   for (std::uint32_t i = first; i <= last; ++i) frames.push_back(walk.frame(i));
 
   hw::PipelineConfig config;
+  if (argc > 5) config.timing = argv[5];
+  if (!mem::timingModeNamed(config.timing)) {
+    std::fprintf(stderr, "unknown timing mode %s\n", config.timing.c_str());
+    return 2;
+  }
   auto start = std::chrono::steady_clock::now();
   std::uint64_t golden_pixels = 0;
   for (const golden::Frame& f : frames) {
@@ -69,10 +74,10 @@ int sc_main(int argc, char** argv) {
     simulated_s += (f.times.lighting_end - f.times.begin).to_seconds();
   }
   std::printf(
-      "scene %s, %s, frames %u..%u at %ux%u: golden %.3f s, TLM %.3f s, TLM / golden %.2f; "
+      "scene %s, %s, %s, frames %u..%u at %ux%u: golden %.3f s, TLM %.3f s, TLM / golden %.2f; "
       "%.1f M simulated shadow-pass pixels per second; simulated %.3f ms per frame; pixels "
       "%s golden (%llu delay-stream overflows)\n",
-      argv[1], argv[2], first, last, frames[0].width, frames[0].height, golden_s, tlm_s,
+      argv[1], argv[2], config.timing.c_str(), first, last, frames[0].width, frames[0].height, golden_s, tlm_s,
       tlm_s / golden_s, static_cast<double>(pixels) / tlm_s / 1e6,
       simulated_s * 1e3 / static_cast<double>(frames.size()),
       pixels == golden_pixels ? "equal to" : "differ from",

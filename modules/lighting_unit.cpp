@@ -14,7 +14,6 @@ LightingUnit::LightingUnit(const sc_core::sc_module_name& name, const PipelineCo
       layout_(layout),
       algorithm_(algorithm),
       end_of_frame_(std::move(end_of_frame)),
-      tile_bytes_(layout.tilePixels()),
       depth_(static_cast<std::uint32_t>(layout.grid().width()),
              static_cast<std::uint32_t>(layout.grid().height())) {
   SC_HAS_PROCESS(LightingUnit);
@@ -51,48 +50,71 @@ void LightingUnit::lightingPass(FrameWork& frame) {
   readDepthBuffer(memory_port, layout_, depth_, depth_scratch_);
   const golden::DepthBuffer& depth = depth_;
   const bool hierarchical = golden::isHierarchical(algorithm_);
-  std::uint64_t covered_total = 0;
+  // Which tiles have geometry and which are uniform is known before any stencil arrives:
+  // the reads go out lighting.prefetch_tiles tiles ahead of the shading.
+  const std::size_t tiles = static_cast<std::size_t>(grid.tileCount());
+  const std::uint32_t tile_pixels = layout_.tilePixels();
+  covered_.assign(tiles, 0);
   for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {
     const golden::PixelRect rect = grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX());
-    std::uint64_t covered = 0;
     for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
-      for (std::int32_t px = rect.x0; px < rect.x1; ++px) covered += depth.at(px, py) < 1.0f;
+      for (std::int32_t px = rect.x0; px < rect.x1; ++px) covered_[tile] += depth.at(px, py) < 1.0f;
     }
-    const bool uniform = hierarchical && frame.hstencil.uniform(tile);
-    if (uniform) {
-      ++tiles_uniform_;
-      tile_bytes_.assign(tile_bytes_.size(), frame.hstencil.smin[tile]);
-    } else if (covered > 0) {
-      read(mem::TrafficClass::Lighting, layout_.stencilTile(tile), tile_bytes_.data(),
-           layout_.tilePixels());
-      ++tiles_read_;
-    } else {
-      // No geometry, no shading: the stencil is read only for the output image.
-      memory_port.peek(layout_.stencilTile(tile), tile_bytes_.data(), layout_.tilePixels());
-    }
-    forEachTileRow(grid, tile,
-                   [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
-                     std::memcpy(r.stencil.row(py) + x0, &tile_bytes_[offset],
-                                 static_cast<std::size_t>(count));
-                   });
-    for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
-      std::uint8_t* mask_row = &r.shadow_mask[static_cast<std::size_t>(py) * r.width];
-      if (uniform) {
-        golden::shadeUniformSpan(depth.row(py), frame.hstencil.smin[tile], mask_row, rect.x0,
-                                 rect.x1, c.shadowed_pixels);
-      } else {
-        golden::shadeSpan(depth.row(py), r.stencil.row(py), mask_row, rect.x0, rect.x1,
-                          c.shadowed_pixels);
-      }
-    }
-    c.lighting_pixels += covered;
-    if (!uniform) c.lighting_stencil_reads += covered;
-    if (uniform && covered > 0) ++c.lighting_tiles_uniform;
-    covered_total += covered;
   }
+  auto uniform = [&](std::int32_t tile) { return hierarchical && frame.hstencil.uniform(tile); };
+  staged_.resize(tiles * tile_pixels);
+  std::uint64_t covered_total = 0;
+  readAhead(
+      tiles, config_.lighting_prefetch_tiles,
+      [&](std::size_t i, ItemReads& reads) {
+        const auto tile = static_cast<std::int32_t>(i);
+        if (uniform(tile) || covered_[i] == 0) return;
+        reads.add(startRead(mem::TrafficClass::Lighting, layout_.stencilTile(tile),
+                            &staged_[i * tile_pixels], tile_pixels));
+      },
+      [&](std::size_t i) {
+        const auto tile = static_cast<std::int32_t>(i);
+        shadeTile(frame, tile, uniform(tile), covered_[i], &staged_[i * tile_pixels]);
+        covered_total += covered_[i];
+      });
   spendThroughput(static_cast<std::uint64_t>(grid.tileCount()), config_.lighting_tiles_per_clock);
   spendThroughput(covered_total, config_.lighting_pixels_per_clock);
   r.counters = c;
+}
+
+void LightingUnit::shadeTile(FrameWork& frame, std::int32_t tile, bool uniform,
+                             std::uint64_t covered, std::uint8_t* stencil) {
+  const golden::TileGrid& grid = frame.grid;
+  golden::FrameResult& r = frame.result;
+  golden::Counters& c = frame.counters;
+  const golden::PixelRect rect = grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX());
+  if (uniform) {
+    ++tiles_uniform_;
+    std::fill_n(stencil, layout_.tilePixels(), frame.hstencil.smin[tile]);
+  } else if (covered > 0) {
+    ++tiles_read_;  // its timed read has arrived
+  } else {
+    // No geometry, no shading: the stencil is read only for the output image.
+    memory_port.peek(layout_.stencilTile(tile), stencil, layout_.tilePixels());
+  }
+  forEachTileRow(grid, tile,
+                 [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
+                   std::memcpy(r.stencil.row(py) + x0, stencil + offset,
+                               static_cast<std::size_t>(count));
+                 });
+  for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
+    std::uint8_t* mask_row = &r.shadow_mask[static_cast<std::size_t>(py) * r.width];
+    if (uniform) {
+      golden::shadeUniformSpan(depth_.row(py), frame.hstencil.smin[tile], mask_row, rect.x0,
+                               rect.x1, c.shadowed_pixels);
+    } else {
+      golden::shadeSpan(depth_.row(py), r.stencil.row(py), mask_row, rect.x0, rect.x1,
+                        c.shadowed_pixels);
+    }
+  }
+  c.lighting_pixels += covered;
+  if (!uniform) c.lighting_stencil_reads += covered;
+  if (uniform && covered > 0) ++c.lighting_tiles_uniform;
 }
 
 std::vector<mem::Statistic> LightingUnit::statistics() const {

@@ -32,11 +32,16 @@ class LightingUnit : public Unit {
  private:
   void run();
   void lightingPass(FrameWork& frame);
+  // The shadow term and resolved stencil of one tile from its `stencil` bytes (staged by
+  // its timed read, or filled here when uniform or without geometry).
+  void shadeTile(FrameWork& frame, std::int32_t tile, bool uniform, std::uint64_t covered,
+                 std::uint8_t* stencil);
 
   const FrameLayout& layout_;
   golden::Algorithm algorithm_;
   std::function<void(sc_core::sc_time&)> end_of_frame_;
-  std::vector<std::uint8_t> tile_bytes_;
+  std::vector<std::uint8_t> staged_;    // every tile's stencil, in tile order
+  std::vector<std::uint64_t> covered_;  // per tile: pixels with geometry
   golden::DepthBuffer depth_;  // read from memory per frame
   std::vector<float> depth_scratch_;
   std::uint64_t tiles_read_ = 0, tiles_uniform_ = 0;

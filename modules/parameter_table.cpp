@@ -91,6 +91,9 @@ void addUnits(std::vector<Parameter>& t) {
                      HSVSIM_FIELD(stage2_pixels_per_clock),
                      "per-pixel depth tests and stencil operations per clock"));
   t.push_back(outstanding("stage2", HSVSIM_FIELD(stage2_outstanding), "Stage 2"));
+  t.push_back(number("stage2.prefetch_tiles", "tiles", 1, 1024,
+                     HSVSIM_FIELD(stage2_prefetch_tiles),
+                     "tiles whose depth and stencil reads go out ahead of the pixel work"));
   t.push_back(choice("stage2.smin_smax_bits", "bits", {8, 1}, HSVSIM_FIELD(smin_smax_bits),
                      "Smin / Smax encoding: 8, or 1 for the shadow-only encoding of Section 5.1"));
   t.push_back(number("lighting.tiles_per_clock", "tiles", 1, 4096,
@@ -99,6 +102,9 @@ void addUnits(std::vector<Parameter>& t) {
   t.push_back(number("lighting.pixels_per_clock", "pixels", 1, 4096,
                      HSVSIM_FIELD(lighting_pixels_per_clock), "shaded pixels per clock"));
   t.push_back(outstanding("lighting", HSVSIM_FIELD(lighting_outstanding), "the lighting pass"));
+  t.push_back(number("lighting.prefetch_tiles", "tiles", 1, 1024,
+                     HSVSIM_FIELD(lighting_prefetch_tiles),
+                     "tiles whose stencil reads go out ahead of their shading"));
 }
 
 void addDram(std::vector<Parameter>& t) {

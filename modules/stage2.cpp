@@ -27,7 +27,6 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
                static_cast<std::uint32_t>(layout.grid().height())),
       selection_(layout.grid().tilesX(), layout.grid().tilesY(), layout.grid().tileSize()),
       tile_bytes_(layout.tilePixels()),
-      depth_bytes_(depth_tile_bytes_),
       forced_(layout.grid().tileCount(), 0),
       psv_line_(config.psvLineBytes(), [this](bool write, std::uint64_t address, std::uint8_t* data,
                                               std::uint32_t length) {
@@ -102,18 +101,29 @@ void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t
   const golden::TileGrid& grid = layout_.grid();
   const std::uint32_t tile_pixels = layout_.tilePixels();
   // Stage the selected tiles: depth through the Z cache (at the compressed size), stencil
-  // through the stencil cache.
-  staged_.clear();
-  forEachSelectedTile([&](std::int32_t tile) {
-    read(mem::TrafficClass::Depth, layout_.depthTile(tile), depth_bytes_.data(), depth_tile_bytes_);
-    read(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(), tile_pixels);
-    ++tiles_read_;
-    staged_.insert(staged_.end(), tile_bytes_.begin(), tile_bytes_.end());
-    forEachTileRow(
-        grid, tile, [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
-          std::memcpy(stencil_.row(py) + x0, &tile_bytes_[offset], static_cast<std::size_t>(count));
-        });
-  });
+  // through the stencil cache, stage2.prefetch_tiles tiles ahead of the one being staged.
+  selected_.clear();
+  forEachSelectedTile([&](std::int32_t tile) { selected_.push_back(tile); });
+  staged_.resize(selected_.size() * tile_pixels);
+  depth_bytes_.resize(selected_.size() * depth_tile_bytes_);
+  readAhead(
+      selected_.size(), config_.stage2_prefetch_tiles,
+      [&](std::size_t i, ItemReads& reads) {
+        reads.add(startRead(mem::TrafficClass::Depth, layout_.depthTile(selected_[i]),
+                            &depth_bytes_[i * depth_tile_bytes_], depth_tile_bytes_));
+        reads.add(startRead(mem::TrafficClass::Stencil, layout_.stencilTile(selected_[i]),
+                            &staged_[i * tile_pixels], tile_pixels));
+      },
+      [&](std::size_t i) {
+        ++tiles_read_;
+        const std::uint8_t* bytes = &staged_[i * tile_pixels];
+        forEachTileRow(grid, selected_[i],
+                       [&](std::int32_t x0, std::int32_t py, std::int32_t offset,
+                           std::int32_t count) {
+                         std::memcpy(stencil_.row(py) + x0, bytes + offset,
+                                     static_cast<std::size_t>(count));
+                       });
+      });
   golden::Counters& c = frame.counters;
   const std::uint64_t before = c.shadow_pixels_processed + c.shadow_pixels_bounds_rejected;
   const bool bounds = golden::usesDepthBounds(algorithm_);

@@ -70,7 +70,8 @@ class Stage2 : public Unit {
   golden::StencilBuffer stencil_;  // staging for the tiles being rasterized
   golden::TileSelection selection_;
   std::vector<std::uint8_t> tile_bytes_, staged_;  // one tile; the staged tiles as read
-  std::vector<std::uint8_t> depth_bytes_;
+  std::vector<std::uint8_t> depth_bytes_;          // the staged tiles' depth reads
+  std::vector<std::int32_t> selected_;             // the tiles being staged
   std::vector<std::uint8_t> clear_;  // a cleared stencil buffer, for the fast clear
   std::vector<float> depth_scratch_;
   std::vector<std::uint8_t> forced_;  // tiles rasterized per pixel before classification ended

@@ -3,6 +3,8 @@
 // memory port, its activity (busy / idle / stalled, for statistics and the watchdog), and
 // FIFO hand-over that synchronises time and records why the unit waits.
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -58,6 +60,25 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   MemoryPort::Ticket startRead(mem::TrafficClass traffic, std::uint64_t address, void* data,
                                std::uint32_t length);
   void finishRead(const MemoryPort::Ticket& ticket);
+  // The reads of one item (a tile: its depth and its stencil) issued ahead of its use.
+  struct ItemReads {
+    std::array<MemoryPort::Ticket, 2> tickets;
+    std::size_t count = 0;
+    void add(const MemoryPort::Ticket& t) { tickets.at(count++) = t; }
+  };
+  // Uses `count` items in order: issue(i, reads) starts item i's reads up to `window`
+  // items before use(i), which runs once they have arrived (<unit>.prefetch_tiles).
+  template <typename Issue, typename Use>
+  void readAhead(std::size_t count, std::uint32_t window, Issue&& issue, Use&& use) {
+    ahead_.assign(count, ItemReads{});
+    const std::size_t w = std::max<std::size_t>(1, window);
+    for (std::size_t i = 0; i < std::min(w, count); ++i) issue(i, ahead_[i]);
+    for (std::size_t i = 0; i < count; ++i) {
+      for (std::size_t k = 0; k < ahead_[i].count; ++k) finishRead(ahead_[i].tickets[k]);
+      if (i + w < count) issue(i + w, ahead_[i + w]);
+      use(i);
+    }
+  }
   void write(mem::TrafficClass traffic, std::uint64_t address, const void* data,
              std::uint32_t length);
   void transfer(bool write, mem::TrafficClass traffic, std::uint64_t address, void* data,
@@ -121,6 +142,7 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   template <typename Call>
   void memoryCall(Call&& call);
 
+  std::vector<ItemReads> ahead_;
   sc_core::sc_time period_;
   bool approximately_timed_;
   tlm_utils::tlm_quantumkeeper qk_;

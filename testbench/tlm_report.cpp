@@ -89,8 +89,13 @@ RunBound boundOf(const TlmReportInput& in, std::size_t index) {
   }
   const double bus = statistic(*in.run, key + ".memory.dram", "data_bus_busy") * 1e9 /
                      (elapsed_ns * in.config->memory.dram.channels);
+  const std::string module = key + "." + busiest;
+  const double queue = statistic(*in.run, module, "memory_queue_wait_time");
+  const double data = statistic(*in.run, module, "memory_data_wait_time");
   const std::string shares = busiest + " computing " + percent(compute / elapsed_ns) +
-                             ", waiting for memory " + percent(memory / elapsed_ns) + ", stalled " +
+                             ", waiting for memory " + percent(memory / elapsed_ns) + " (queue " +
+                             percent(queue / elapsed_ns) + ", data " + percent(data / elapsed_ns) +
+                             "), stalled " +
                              percent(stalled / elapsed_ns) + " of the time; DRAM bus " +
                              percent(bus) + " busy";
   const char* kind = stalled > compute + memory ? "stalls"
