@@ -132,3 +132,4 @@ hsvsim_add_systemc_test(pipeline_config_test SOURCES modules/pipeline_config_tes
 target_compile_definitions(pipeline_config_test PRIVATE HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hsvsim_add_pipeline_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp TIMEOUT 300)
 hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench_tlm)
+hsvsim_add_systemc_test(bound_test SOURCES testbench/bound_test.cpp LIBS hsvsim_testbench_tlm)
