@@ -27,6 +27,10 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
                static_cast<std::uint32_t>(layout.grid().height())),
       selection_(layout.grid().tilesX(), layout.grid().tilesY(), layout.grid().tileSize()),
       tile_bytes_(layout.tilePixels()),
+      fetches_(layout, depth_tile_bytes_, config.stage2_prefetch_tiles,
+               [this](mem::TrafficClass traffic, std::uint64_t address, void* data,
+                      std::uint32_t length) { return startRead(traffic, address, data, length); },
+               [this](const MemoryPort::Ticket& ticket) { finishRead(ticket); }),
       forced_(layout.grid().tileCount(), 0),
       psv_line_(config.psvLineBytes(), [this](bool write, std::uint64_t address, std::uint8_t* data,
                                               std::uint32_t length) {
@@ -46,9 +50,16 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
   SC_THREAD(run);
 }
 
+Token Stage2::nextToken() {
+  if (!pending_) return receive(input);
+  const Token t = *pending_;
+  pending_.reset();
+  return t;
+}
+
 void Stage2::run() {
   for (;;) {
-    const Token t = receive(input);
+    const Token t = nextToken();
     switch (t.kind) {
       case TokenKind::FrameBegin:
         beginFrame();
@@ -97,55 +108,66 @@ void Stage2::forEachSelectedTile(Fn&& fn) const {
 
 void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t,
                                const golden::PreparedVolume& volume) {
-  if (selection_.empty()) return;
+  tiles_.clear();
+  forEachSelectedTile([&](std::int32_t tile) {
+    tiles_.push_back(tile);
+    fetches_.plan(tile);
+  });
+  rasterizeTiles(frame, t, volume, tiles_);
+}
+
+void Stage2::rasterizeTiles(FrameWork& frame, const golden::RasterTriangle& t,
+                            const golden::PreparedVolume& volume,
+                            const std::vector<std::int32_t>& tiles) {
+  if (tiles.empty()) return;
   const golden::TileGrid& grid = layout_.grid();
   const std::uint32_t tile_pixels = layout_.tilePixels();
-  // Stage the selected tiles: depth through the Z cache (at the compressed size), stencil
-  // through the stencil cache, stage2.prefetch_tiles tiles ahead of the one being staged.
-  selected_.clear();
-  forEachSelectedTile([&](std::int32_t tile) { selected_.push_back(tile); });
-  staged_.resize(selected_.size() * tile_pixels);
-  depth_bytes_.resize(selected_.size() * depth_tile_bytes_);
-  readAhead(
-      selected_.size(), config_.stage2_prefetch_tiles,
-      [&](std::size_t i, ItemReads& reads) {
-        reads.add(startRead(mem::TrafficClass::Depth, layout_.depthTile(selected_[i]),
-                            &depth_bytes_[i * depth_tile_bytes_], depth_tile_bytes_));
-        reads.add(startRead(mem::TrafficClass::Stencil, layout_.stencilTile(selected_[i]),
-                            &staged_[i * tile_pixels], tile_pixels));
-      },
-      [&](std::size_t i) {
-        ++tiles_read_;
-        const std::uint8_t* bytes = &staged_[i * tile_pixels];
-        forEachTileRow(grid, selected_[i],
-                       [&](std::int32_t x0, std::int32_t py, std::int32_t offset,
-                           std::int32_t count) {
-                         std::memcpy(stencil_.row(py) + x0, bytes + offset,
-                                     static_cast<std::size_t>(count));
-                       });
-      });
+  staged_.resize(tiles.size() * tile_pixels);
   golden::Counters& c = frame.counters;
-  const std::uint64_t before = c.shadow_pixels_processed + c.shadow_pixels_bounds_rejected;
-  const bool bounds = golden::usesDepthBounds(algorithm_);
-  golden::rasterizeStencil(t, selection_, volume.method, depth_, bounds ? &volume.bounds : nullptr,
-                           stencil_, c);
-  spendThroughput(c.shadow_pixels_processed + c.shadow_pixels_bounds_rejected - before,
-                  config_.stage2_pixels_per_clock);
+  const golden::DepthBounds* bounds =
+      golden::usesDepthBounds(algorithm_) ? &volume.bounds : nullptr;
+  std::uint64_t pixels = 0, cycles = 0;
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    const std::int32_t tile = tiles[i];
+    std::uint8_t* bytes = &staged_[i * tile_pixels];
+    // The tile's stencil as read, or Stage 2's own copy when it wrote the tile since.
+    const bool read = fetches_.take(tile, bytes);
+    ++tiles_read_;
+    forEachTileRow(grid, tile,
+                   [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
+                     std::uint8_t* row = stencil_.row(py) + x0;
+                     if (read) {
+                       std::memcpy(row, bytes + offset, static_cast<std::size_t>(count));
+                     } else {
+                       std::memcpy(bytes + offset, row, static_cast<std::size_t>(count));
+                     }
+                   });
+    const std::uint64_t before = c.shadow_pixels_processed + c.shadow_pixels_bounds_rejected;
+    golden::rasterizeStencil(t, grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX()),
+                             volume.method, depth_, bounds, stencil_, c);
+    // The triangle's pixels cost ceil(pixels / pixels_per_clock) cycles in all, spent as
+    // its tiles are worked on, while the next tiles' reads are on their way.
+    pixels += c.shadow_pixels_processed + c.shadow_pixels_bounds_rejected - before;
+    const std::uint64_t due =
+        (pixels + config_.stage2_pixels_per_clock - 1) / config_.stage2_pixels_per_clock;
+    spend(due - cycles);
+    cycles = due;
+  }
   // Write back the tiles whose stencil changed, updating Smin / Smax on the way.
-  std::size_t at = 0;
-  forEachSelectedTile([&](std::int32_t tile) {
-    std::copy_n(&staged_[at], tile_pixels, tile_bytes_.begin());
+  for (std::size_t i = 0; i < tiles.size(); ++i) {
+    const std::int32_t tile = tiles[i];
+    const std::uint8_t* staged = &staged_[i * tile_pixels];
     forEachTileRow(
         grid, tile, [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
           std::memcpy(&tile_bytes_[offset], stencil_.row(py) + x0, static_cast<std::size_t>(count));
         });
-    if (std::memcmp(tile_bytes_.data(), &staged_[at], tile_pixels) != 0) {
+    if (std::memcmp(tile_bytes_.data(), staged, tile_pixels) != 0) {
       write(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(), tile_pixels);
+      fetches_.written(tile);
       ++tiles_written_;
       if (golden::isHierarchical(algorithm_)) updateMinMax(frame, tile);
     }
-    at += tile_pixels;
-  });
+  }
 }
 
 void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile) {
@@ -167,20 +189,53 @@ void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t ste
   frame.hstencil.full_shadow[tile] = 1;
 }
 
-void Stage2::rasterizeWithoutStage1(const Token& t) {
+void Stage2::planTriangle(const Token& t) {
   FrameWork& frame = *t.frame;
   const golden::PreparedVolume& pv = t.volume->prepared;
   const golden::DepthBounds* bounds = golden::usesDepthBounds(algorithm_) ? &pv.bounds : nullptr;
+  PlannedTriangle planned{t, {}};
   for (std::uint32_t piece = pv.piece_begin[t.triangle]; piece < pv.piece_begin[t.triangle + 1];
        ++piece) {
-    const golden::RasterTriangle& tri = pv.triangles[piece];
-    const std::uint64_t pairs = golden::selectBruteForceTiles(
-        tri, pv.method, frame.grid, frame.tile_depth, bounds, selection_, frame.counters);
-    spendThroughput(pairs, config_.stage2_tiles_per_clock);
-    pairs_ += pairs;
-    rasterizeSelected(frame, tri, pv);
+    PlannedPiece p{piece, 0, {}};
+    p.pairs = golden::selectBruteForceTiles(pv.triangles[piece], pv.method, frame.grid,
+                                            frame.tile_depth, bounds, selection_, frame.counters);
+    forEachSelectedTile([&](std::int32_t tile) {
+      p.tiles.push_back(tile);
+      fetches_.plan(tile);
+    });
+    planned.pieces.push_back(std::move(p));
   }
-  activity_.addWork();
+  planned_.push_back(std::move(planned));
+}
+
+void Stage2::planAhead() {
+  // The triangles already waiting in the input FIFO, while the fetch window has room: their
+  // tiles' reads go out during the pixel work of the triangles before them.
+  while (!pending_ && fetches_.queued() < config_.stage2_prefetch_tiles &&
+         input->num_available() > 0) {
+    const Token t = input->read();
+    if (t.kind == TokenKind::Triangle) {
+      planTriangle(t);
+    } else {
+      pending_ = t;
+    }
+  }
+}
+
+void Stage2::rasterizeWithoutStage1(const Token& first) {
+  planTriangle(first);
+  while (!planned_.empty()) {
+    planAhead();
+    const PlannedTriangle t = std::move(planned_.front());
+    planned_.pop_front();
+    const golden::PreparedVolume& pv = t.token.volume->prepared;
+    for (const PlannedPiece& p : t.pieces) {
+      spendThroughput(p.pairs, config_.stage2_tiles_per_clock);
+      pairs_ += p.pairs;
+      rasterizeTiles(*t.token.frame, pv.triangles[p.piece], pv, p.tiles);
+    }
+    activity_.addWork();
+  }
 }
 
 void Stage2::readVolumeFromDelayStream(const Token& begin) {
@@ -328,6 +383,9 @@ std::vector<mem::Statistic> Stage2::statistics() const {
                static_cast<double>(tiles_read_)});
   s.push_back({"stencil_tiles_written", "tiles", "stencil tiles written back (changed)",
                static_cast<double>(tiles_written_)});
+  s.push_back({"tiles_forwarded", "tiles",
+               "tiles read ahead, then written back before their use: taken from Stage 2's copy",
+               static_cast<double>(fetches_.forwarded())});
   s.push_back({"volumes_overflowed", "count",
                "volumes started before Stage 1 finished them (delay stream full)",
                static_cast<double>(volumes_overflowed_)});

@@ -11,6 +11,10 @@
 // work reads and writes each tile's stencil through the stencil cache and its depth
 // through the Z cache.
 
+#include <deque>
+#include <optional>
+#include <vector>
+
 #include <systemc>
 
 #include "golden/algorithm.h"
@@ -21,6 +25,7 @@
 #include "modules/pipeline_tokens.h"
 #include "modules/psv_line_buffer.h"
 #include "modules/psv_pool.h"
+#include "modules/tile_fetch_queue.h"
 #include "modules/unit.h"
 
 namespace hsvsim::hw {
@@ -58,6 +63,15 @@ class Stage2 : public Unit {
   // The per-pixel work of one triangle over the selected tiles.
   void rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t,
                          const golden::PreparedVolume& volume);
+  // The same over `tiles`, whose fetches are the next ones queued: each tile is staged when
+  // its reads have arrived, worked on, and written back if it changed.
+  void rasterizeTiles(FrameWork& frame, const golden::RasterTriangle& t,
+                      const golden::PreparedVolume& volume, const std::vector<std::int32_t>& tiles);
+  // BF and DB: a triangle's tile selection, made ahead of its pixel work, with its fetches
+  // queued.
+  void planTriangle(const Token& t);
+  void planAhead();
+  Token nextToken();
   template <typename Fn>
   void forEachSelectedTile(Fn&& fn) const;
 
@@ -70,8 +84,19 @@ class Stage2 : public Unit {
   golden::StencilBuffer stencil_;  // staging for the tiles being rasterized
   golden::TileSelection selection_;
   std::vector<std::uint8_t> tile_bytes_, staged_;  // one tile; the staged tiles as read
-  std::vector<std::uint8_t> depth_bytes_;          // the staged tiles' depth reads
-  std::vector<std::int32_t> selected_;             // the tiles being staged
+  std::vector<std::int32_t> tiles_;                // the selected tiles, in order
+  TileFetchQueue fetches_;
+  struct PlannedPiece {
+    std::uint32_t piece;
+    std::uint64_t pairs;
+    std::vector<std::int32_t> tiles;
+  };
+  struct PlannedTriangle {
+    Token token;
+    std::vector<PlannedPiece> pieces;
+  };
+  std::deque<PlannedTriangle> planned_;  // BF and DB: selected, fetches queued
+  std::optional<Token> pending_;         // a token read ahead that is not a triangle
   std::vector<std::uint8_t> clear_;  // a cleared stencil buffer, for the fast clear
   std::vector<float> depth_scratch_;
   std::vector<std::uint8_t> forced_;  // tiles rasterized per pixel before classification ended
