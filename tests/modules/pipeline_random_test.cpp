@@ -35,6 +35,10 @@ TEST(PipelineRandom, AllAlgorithmsMatchGoldenBitForBit) {
     EXPECT_EQ(dramBytes(a, mem::TrafficClass::Psv) > 0, h) << label;
     EXPECT_EQ(dramBytes(a, mem::TrafficClass::DelayStream) > 0, h) << label;
   }
+  // BF and DB read the tiles of the next triangles ahead; where a triangle before them
+  // wrote such a tile back, Stage 2's copy was used, and the frames still match golden.
+  EXPECT_GT(statistic(run, "bf.stage2", "tiles_forwarded"), 0.0);
+  EXPECT_GT(statistic(run, "db.stage2", "tiles_forwarded"), 0.0);
 }
 
 // The DRAM bytes of each class against the ideal counts (docs/accounting.md): the delay
