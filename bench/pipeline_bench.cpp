@@ -77,8 +77,8 @@ int sc_main(int argc, char** argv) {
       "scene %s, %s, %s, frames %u..%u at %ux%u: golden %.3f s, TLM %.3f s, TLM / golden %.2f; "
       "%.1f M simulated shadow-pass pixels per second; simulated %.3f ms per frame; pixels "
       "%s golden (%llu delay-stream overflows)\n",
-      argv[1], argv[2], config.timing.c_str(), first, last, frames[0].width, frames[0].height, golden_s, tlm_s,
-      tlm_s / golden_s, static_cast<double>(pixels) / tlm_s / 1e6,
+      argv[1], argv[2], config.timing.c_str(), first, last, frames[0].width, frames[0].height,
+      golden_s, tlm_s, tlm_s / golden_s, static_cast<double>(pixels) / tlm_s / 1e6,
       simulated_s * 1e3 / static_cast<double>(frames.size()),
       pixels == golden_pixels ? "equal to" : "differ from",
       static_cast<unsigned long long>(overflows));

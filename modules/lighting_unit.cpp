@@ -97,11 +97,10 @@ void LightingUnit::shadeTile(FrameWork& frame, std::int32_t tile, bool uniform,
     // No geometry, no shading: the stencil is read only for the output image.
     memory_port.peek(layout_.stencilTile(tile), stencil, layout_.tilePixels());
   }
-  forEachTileRow(grid, tile,
-                 [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
-                   std::memcpy(r.stencil.row(py) + x0, stencil + offset,
-                               static_cast<std::size_t>(count));
-                 });
+  forEachTileRow(
+      grid, tile, [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
+        std::memcpy(r.stencil.row(py) + x0, stencil + offset, static_cast<std::size_t>(count));
+      });
   for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
     std::uint8_t* mask_row = &r.shadow_mask[static_cast<std::size_t>(py) * r.width];
     if (uniform) {

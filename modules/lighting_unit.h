@@ -42,7 +42,7 @@ class LightingUnit : public Unit {
   std::function<void(sc_core::sc_time&)> end_of_frame_;
   std::vector<std::uint8_t> staged_;    // every tile's stencil, in tile order
   std::vector<std::uint64_t> covered_;  // per tile: pixels with geometry
-  golden::DepthBuffer depth_;  // read from memory per frame
+  golden::DepthBuffer depth_;           // read from memory per frame
   std::vector<float> depth_scratch_;
   std::uint64_t tiles_read_ = 0, tiles_uniform_ = 0;
 };

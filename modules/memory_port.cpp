@@ -58,7 +58,9 @@ sc_core::sc_time MemoryPort::accessLooselyTimed(bool write, mem::TrafficClass tr
 void MemoryPort::accessApproximatelyTimed(bool write, mem::TrafficClass traffic,
                                           std::uint64_t address, unsigned char* data,
                                           std::uint32_t length) {
-  const sc_core::sc_time start = sc_core::sc_time_stamp();
+  // A copy: the kernel's time moves on during the waits.
+  const sc_core::sc_time start =
+      sc_core::sc_time_stamp();  // NOLINT(performance-unnecessary-copy-initialization)
   while (in_flight_.size() >= outstanding_) sc_core::wait(responded_);
   tlm::tlm_generic_payload* p = pool_.acquire(traffic);
   InFlight f{next_sequence_, sc_core::SC_ZERO_TIME, p, {}};
@@ -116,9 +118,9 @@ bool MemoryPort::inFlight(std::uint64_t sequence) const {
                      [&](const InFlight& f) { return f.sequence == sequence; });
 }
 
-sc_core::sc_time MemoryPort::startRead(mem::TrafficClass traffic, std::uint64_t address,
-                                       void* data, std::uint32_t length,
-                                       const sc_core::sc_time& now, Ticket& ticket) {
+sc_core::sc_time MemoryPort::startRead(mem::TrafficClass traffic, std::uint64_t address, void* data,
+                                       std::uint32_t length, const sc_core::sc_time& now,
+                                       Ticket& ticket) {
   return access(false, traffic, address, static_cast<unsigned char*>(data), length, now, ticket);
 }
 
@@ -134,7 +136,9 @@ sc_core::sc_time MemoryPort::finishRead(const Ticket& ticket, const sc_core::sc_
     }
     return now;
   }
-  const sc_core::sc_time start = sc_core::sc_time_stamp();
+  // A copy: the kernel's time moves on during the waits.
+  const sc_core::sc_time start =
+      sc_core::sc_time_stamp();  // NOLINT(performance-unnecessary-copy-initialization)
   while (inFlight(ticket.sequence)) sc_core::wait(responded_);
   data_wait_ += sc_core::sc_time_stamp() - start;
   return now;
@@ -158,7 +162,9 @@ sc_core::sc_time MemoryPort::write(mem::TrafficClass traffic, std::uint64_t addr
 
 sc_core::sc_time MemoryPort::drain(const sc_core::sc_time& now) {
   if (mode_ == mem::TimingMode::ApproximatelyTimed) {
-    const sc_core::sc_time start = sc_core::sc_time_stamp();
+    // A copy: the kernel's time moves on during the waits.
+    const sc_core::sc_time start =
+        sc_core::sc_time_stamp();  // NOLINT(performance-unnecessary-copy-initialization)
     while (!in_flight_.empty()) sc_core::wait(responded_);
     queue_wait_ += sc_core::sc_time_stamp() - start;
     return now;

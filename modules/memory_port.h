@@ -68,28 +68,28 @@ class MemoryPort {
  private:
   struct InFlight {
     std::uint64_t sequence;
-    sc_core::sc_time done;                  // loosely timed: absolute completion time
-    ::tlm::tlm_generic_payload* payload;    // approximately timed, until its response
-    std::vector<unsigned char> written;     // approximately timed: a write's own data
+    sc_core::sc_time done;                // loosely timed: absolute completion time
+    ::tlm::tlm_generic_payload* payload;  // approximately timed, until its response
+    std::vector<unsigned char> written;   // approximately timed: a write's own data
   };
 
   sc_core::sc_time access(bool write, mem::TrafficClass traffic, std::uint64_t address,
                           unsigned char* data, std::uint32_t length, const sc_core::sc_time& now,
                           Ticket& ticket);
-  sc_core::sc_time accessLooselyTimed(bool write, mem::TrafficClass traffic,
-                                      std::uint64_t address, unsigned char* data,
-                                      std::uint32_t length, const sc_core::sc_time& now);
+  sc_core::sc_time accessLooselyTimed(bool write, mem::TrafficClass traffic, std::uint64_t address,
+                                      unsigned char* data, std::uint32_t length,
+                                      const sc_core::sc_time& now);
   void accessApproximatelyTimed(bool write, mem::TrafficClass traffic, std::uint64_t address,
                                 unsigned char* data, std::uint32_t length);
-  ::tlm::tlm_sync_enum nb_transport_bw(::tlm::tlm_generic_payload& payload,
-                                       ::tlm::tlm_phase& phase, sc_core::sc_time& delay);
+  ::tlm::tlm_sync_enum nb_transport_bw(::tlm::tlm_generic_payload& payload, ::tlm::tlm_phase& phase,
+                                       sc_core::sc_time& delay);
   void responded(::tlm::tlm_generic_payload& payload);
   bool inFlight(std::uint64_t sequence) const;
   void debug(bool write, std::uint64_t address, unsigned char* data, std::uint32_t length);
 
   std::uint32_t outstanding_;
   mem::TimingMode mode_;
-  std::deque<InFlight> in_flight_;  // in issue order
+  std::deque<InFlight> in_flight_;                 // in issue order
   std::vector<std::vector<unsigned char>> spare_;  // write buffers to reuse
   mem::PayloadPool pool_;
   std::unique_ptr<mem::RequestSender> sender_;  // approximately timed

@@ -21,8 +21,7 @@ mem::MemoryMap MemorySystem::frontMap(const FrameLayout& layout) {
 }
 
 MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
-                           const FrameLayout& layout, mem::TimingMode mode,
-                           bool protocol_checks)
+                           const FrameLayout& layout, mem::TimingMode mode, bool protocol_checks)
     : sc_core::sc_module(name),
       binder_(protocol_checks),
       front_("interconnect", frontMap(layout)),

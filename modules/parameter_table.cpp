@@ -91,8 +91,7 @@ void addUnits(std::vector<Parameter>& t) {
                      HSVSIM_FIELD(stage2_pixels_per_clock),
                      "per-pixel depth tests and stencil operations per clock"));
   t.push_back(outstanding("stage2", HSVSIM_FIELD(stage2_outstanding), "Stage 2"));
-  t.push_back(number("stage2.prefetch_tiles", "tiles", 1, 1024,
-                     HSVSIM_FIELD(stage2_prefetch_tiles),
+  t.push_back(number("stage2.prefetch_tiles", "tiles", 1, 1024, HSVSIM_FIELD(stage2_prefetch_tiles),
                      "tiles whose depth and stencil reads go out ahead of the pixel work"));
   t.push_back(choice("stage2.smin_smax_bits", "bits", {8, 1}, HSVSIM_FIELD(smin_smax_bits),
                      "Smin / Smax encoding: 8, or 1 for the shadow-only encoding of Section 5.1"));
@@ -134,8 +133,7 @@ void addDram(std::vector<Parameter>& t) {
                      "a multiple of row_bytes * channels * banks"));
   std::vector<Json> schedulers;
   for (const std::string& name : mem::dramSchedulerNames()) schedulers.emplace_back(name);
-  t.push_back(number("dram.queue_depth", "requests", 1, 1024,
-                     HSVSIM_FIELD(memory.dram.queue_depth),
+  t.push_back(number("dram.queue_depth", "requests", 1, 1024, HSVSIM_FIELD(memory.dram.queue_depth),
                      "request-queue entries per channel of the controller (at)"));
   t.push_back(choice("dram.scheduler", "", schedulers, HSVSIM_FIELD(memory.dram.scheduler),
                      "the controller's scheduler (at): fcfs, or fr-fcfs (row hits first, reads "
@@ -252,8 +250,9 @@ const Parameter* findParameter(const std::string& key) {
 std::optional<std::string> movedParameter(const std::string& key) {
   if (key == "stage1.tile_size") return std::string("frame.tile_size");
   if (key == "pipeline.requests_in_flight") {
-    return std::string("<unit>.outstanding, one per unit (z, stage1, stage2, lighting, "
-                       "delay_stream)");
+    return std::string(
+        "<unit>.outstanding, one per unit (z, stage1, stage2, lighting, "
+        "delay_stream)");
   }
   return std::nullopt;
 }

@@ -35,12 +35,11 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.timingMode(),
               config_.protocol_checks),
       pool_("psv_pool", config_.memory.psv_buffers),
-      stream_(
-          golden::isHierarchical(algorithm)
-              ? std::make_unique<DelayStream>("delay_stream", layout_,
-                                              config.delay_stream_outstanding,
-                                              config.timingMode())
-              : nullptr),
+      stream_(golden::isHierarchical(algorithm)
+                  ? std::make_unique<DelayStream>("delay_stream", layout_,
+                                                  config.delay_stream_outstanding,
+                                                  config.timingMode())
+                  : nullptr),
       z_to_setup_("z_to_setup", static_cast<int>(config.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.fifo_depth)),
       stage1_to_stage2_("stage1_to_stage2", static_cast<int>(config.fifo_depth)),

@@ -17,12 +17,12 @@ namespace hsvsim::hw {
 
 struct PipelineConfig {
   // pipeline.*
-  double clock_mhz = 412.0;               // core clock of the units (Radeon 9800 XT)
-  std::uint32_t fifo_depth = 16;          // entries of each FIFO between units
-  double quantum_ns = 1000.0;             // temporal-decoupling quantum
-  double watchdog_us = 100000.0;          // simulated time without progress that fails a run
-  std::string timing = "lt";              // lt or at (mem::TimingMode)
-  bool protocol_checks = false;           // the base-protocol checker on every binding
+  double clock_mhz = 412.0;       // core clock of the units (Radeon 9800 XT)
+  std::uint32_t fifo_depth = 16;  // entries of each FIFO between units
+  double quantum_ns = 1000.0;     // temporal-decoupling quantum
+  double watchdog_us = 100000.0;  // simulated time without progress that fails a run
+  std::string timing = "lt";      // lt or at (mem::TimingMode)
+  bool protocol_checks = false;   // the base-protocol checker on every binding
   // <unit>.outstanding: the memory requests each unit keeps in flight (docs/hardware.md).
   std::uint32_t z_outstanding = 16, stage1_outstanding = 16, stage2_outstanding = 16;
   std::uint32_t lighting_outstanding = 16, delay_stream_outstanding = 16;
@@ -40,7 +40,7 @@ struct PipelineConfig {
   // stage2.*
   std::uint32_t stage2_tiles_per_clock = 1;
   std::uint32_t stage2_pixels_per_clock = 16;
-  std::uint32_t smin_smax_bits = 8;  // 8, or 1 for the shadow-only encoding of Section 5.1
+  std::uint32_t smin_smax_bits = 8;         // 8, or 1 for the shadow-only encoding of Section 5.1
   std::uint32_t stage2_prefetch_tiles = 8;  // tiles whose reads go out ahead of their use
   // lighting.*
   std::uint32_t lighting_tiles_per_clock = 1;

@@ -53,8 +53,7 @@ class PsvPool : public sc_core::sc_object, public mem::StatisticsSource {
 // Makes `buffer`, `stage`'s line register, take part in the pool's line interlock;
 // stall(event, reason, ready) waits as the stage's unit waits (Unit::stallUntil).
 template <typename Stall>
-void attachLineInterlock(PsvLineBuffer& buffer, PsvPool& pool, PsvPool::Stage stage,
-                         Stall stall) {
+void attachLineInterlock(PsvLineBuffer& buffer, PsvPool& pool, PsvPool::Stage stage, Stall stall) {
   buffer.setInterlock(
       [&pool, stage, stall](std::uint64_t line) {
         stall(pool.lineReleased(), "a PSV line the other stage holds",

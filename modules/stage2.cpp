@@ -27,18 +27,20 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
                static_cast<std::uint32_t>(layout.grid().height())),
       selection_(layout.grid().tilesX(), layout.grid().tilesY(), layout.grid().tileSize()),
       tile_bytes_(layout.tilePixels()),
-      fetches_(layout, depth_tile_bytes_, config.stage2_prefetch_tiles,
-               [this](mem::TrafficClass traffic, std::uint64_t address, void* data,
-                      std::uint32_t length) { return startRead(traffic, address, data, length); },
-               [this](const MemoryPort::Ticket& ticket) { finishRead(ticket); }),
+      fetches_(
+          layout, depth_tile_bytes_, config.stage2_prefetch_tiles,
+          [this](mem::TrafficClass traffic, std::uint64_t address, void* data,
+                 std::uint32_t length) { return startRead(traffic, address, data, length); },
+          [this](const MemoryPort::Ticket& ticket) { finishRead(ticket); }),
       forced_(layout.grid().tileCount(), 0),
       psv_line_(config.psvLineBytes(), [this](bool write, std::uint64_t address, std::uint8_t* data,
                                               std::uint32_t length) {
         transfer(write, mem::TrafficClass::Psv, address, data, length);
       }) {
   if (golden::isHierarchical(algorithm) != (pool && stream)) {
-    SC_REPORT_ERROR(this->name(), "H and H+DB need the PSV pool and the delay stream, BF and DB "
-                                  "neither");
+    SC_REPORT_ERROR(this->name(),
+                    "H and H+DB need the PSV pool and the delay stream, BF and DB "
+                    "neither");
   }
   if (pool_ && approximatelyTimed()) {
     attachLineInterlock(psv_line_, *pool_, PsvPool::kStage2,
@@ -52,7 +54,7 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
 
 Token Stage2::nextToken() {
   if (!pending_) return receive(input);
-  const Token t = *pending_;
+  Token t = *pending_;
   pending_.reset();
   return t;
 }

@@ -97,7 +97,7 @@ class Stage2 : public Unit {
   };
   std::deque<PlannedTriangle> planned_;  // BF and DB: selected, fetches queued
   std::optional<Token> pending_;         // a token read ahead that is not a triangle
-  std::vector<std::uint8_t> clear_;  // a cleared stencil buffer, for the fast clear
+  std::vector<std::uint8_t> clear_;      // a cleared stencil buffer, for the fast clear
   std::vector<float> depth_scratch_;
   std::vector<std::uint8_t> forced_;  // tiles rasterized per pixel before classification ended
   std::vector<std::int32_t> forced_list_;

@@ -95,9 +95,8 @@ RunBound boundOf(const TlmReportInput& in, std::size_t index) {
   const std::string shares = busiest + " computing " + percent(compute / elapsed_ns) +
                              ", waiting for memory " + percent(memory / elapsed_ns) + " (queue " +
                              percent(queue / elapsed_ns) + ", data " + percent(data / elapsed_ns) +
-                             "), stalled " +
-                             percent(stalled / elapsed_ns) + " of the time; DRAM bus " +
-                             percent(bus) + " busy";
+                             "), stalled " + percent(stalled / elapsed_ns) +
+                             " of the time; DRAM bus " + percent(bus) + " busy";
   const char* kind = stalled > compute + memory ? "stalls"
                      : memory > compute         ? (bus >= 0.5 ? "bandwidth" : "memory latency")
                                                 : "fill";

@@ -26,10 +26,10 @@ Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, Tim
       lines_(std::size_t{sets_} * config.ways),
       data_(std::size_t{config.size_bytes}, 0),
       done_(this, &Cache::respond),
-      responses_([this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase,
-                        sc_core::sc_time& delay) {
-        return target_socket->nb_transport_bw(p, phase, delay);
-      }),
+      responses_(
+          [this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& delay) {
+            return target_socket->nb_transport_bw(p, phase, delay);
+          }),
       freed_("freed"),
       arrival_("arrival") {
   target_socket.register_b_transport(this, &Cache::b_transport);
@@ -124,8 +124,8 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
     const std::uint64_t line_base = line_number * config_.line_bytes;
     if (victim.valid && victim.dirty) {
       ++stats_.writebacks;
-      if (!memoryTransfer(true, lineBase(index), lineData(index), config_.line_bytes, victim.traffic,
-                          delay, status)) {
+      if (!memoryTransfer(true, lineBase(index), lineData(index), config_.line_bytes,
+                          victim.traffic, delay, status)) {
         return false;
       }
     }
@@ -240,7 +240,8 @@ void Cache::flush(sc_core::sc_time& delay) {
     if (!l.valid || !l.dirty) continue;
     ::tlm::tlm_response_status status;
     ++stats_.writebacks;
-    if (!memoryTransfer(true, lineBase(i), lineData(i), config_.line_bytes, l.traffic, delay, status)) {
+    if (!memoryTransfer(true, lineBase(i), lineData(i), config_.line_bytes, l.traffic, delay,
+                        status)) {
       SC_REPORT_ERROR(name(), "memory refused a write-back during flush");
       return;
     }

@@ -60,8 +60,8 @@ std::vector<std::string> validate(const CacheConfig& config, const std::string& 
 struct CacheStats {
   std::uint64_t read_hits = 0, read_misses = 0, write_hits = 0, write_misses = 0;
   std::uint64_t fills = 0, writebacks = 0;
-  TrafficBytes bytes_read{}, bytes_written{};  // upstream
-  std::uint64_t memory_bytes_read = 0, memory_bytes_written = 0;                // downstream
+  TrafficBytes bytes_read{}, bytes_written{};                     // upstream
+  std::uint64_t memory_bytes_read = 0, memory_bytes_written = 0;  // downstream
   // Approximately timed only: misses merged into a fill already on its way (counted as
   // misses too), and requests whose END_REQ waited for a register, a victim or a
   // write-buffer entry.
@@ -103,9 +103,9 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
     ::tlm::tlm_generic_payload* payload = nullptr;
     std::uint64_t address = 0;  // of the next line part to take
     unsigned char* data = nullptr;
-    std::uint32_t remaining = 0;        // bytes not yet taken
-    std::uint32_t waiting_fills = 0;    // line parts waiting for a fill
-    sc_core::sc_time ready;             // when its taken parts are done
+    std::uint32_t remaining = 0;      // bytes not yet taken
+    std::uint32_t waiting_fills = 0;  // line parts waiting for a fill
+    sc_core::sc_time ready;           // when its taken parts are done
   };
   struct Waiter {
     std::size_t access;  // index into accesses_
@@ -146,10 +146,10 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   }
 
   // Approximately timed (cache_at.cpp).
-  ::tlm::tlm_sync_enum nb_transport_fw(::tlm::tlm_generic_payload& payload,
-                                       ::tlm::tlm_phase& phase, sc_core::sc_time& delay);
-  ::tlm::tlm_sync_enum nb_transport_bw(::tlm::tlm_generic_payload& payload,
-                                       ::tlm::tlm_phase& phase, sc_core::sc_time& delay);
+  ::tlm::tlm_sync_enum nb_transport_fw(::tlm::tlm_generic_payload& payload, ::tlm::tlm_phase& phase,
+                                       sc_core::sc_time& delay);
+  ::tlm::tlm_sync_enum nb_transport_bw(::tlm::tlm_generic_payload& payload, ::tlm::tlm_phase& phase,
+                                       sc_core::sc_time& delay);
   // Takes the access's line parts in order; false when one has to wait for resources.
   bool takeParts(std::size_t access);
   bool takePart(std::size_t access, std::uint64_t address, unsigned char* data,

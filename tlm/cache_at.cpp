@@ -21,14 +21,8 @@ Cache::Mshr& Cache::mshrFilling(std::size_t line) {
 
 ::tlm::tlm_sync_enum Cache::nb_transport_fw(::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase,
                                             sc_core::sc_time& delay) {
-  if (phase == ::tlm::END_RESP) {
-    responses_.ended(p);
+  if (!beginsRequest(name(), responses_, p, phase, waiting_.has_value()))
     return ::tlm::TLM_COMPLETED;
-  }
-  if (phase != ::tlm::BEGIN_REQ || waiting_) {
-    SC_REPORT_ERROR(name(), "nb_transport_fw: a phase out of the base protocol's order");
-    return ::tlm::TLM_COMPLETED;
-  }
   const PayloadCheck check = checkPayloadShape(p);
   if (check.reason) {
     refuse(name(), p, check);
@@ -43,7 +37,11 @@ Cache::Mshr& Cache::mshrFilling(std::size_t line) {
     free_accesses_.pop_back();
   }
   Access& a = accesses_[index];
-  a = Access{&p, p.get_address(), p.get_data_ptr(), p.get_data_length(), 0,
+  a = Access{&p,
+             p.get_address(),
+             p.get_data_ptr(),
+             p.get_data_length(),
+             0,
              sc_core::sc_time_stamp() + delay};
   if (!takeParts(index)) {
     ++stats_.requests_delayed;
@@ -69,8 +67,9 @@ bool Cache::takeParts(std::size_t index) {
     taken.remaining -= n;
   }
   const ::tlm::tlm_generic_payload& p = *accesses_[index].payload;
-  (p.is_write() ? stats_.bytes_written : stats_.bytes_read)[static_cast<std::size_t>(
-      trafficClassOf(p))] += p.get_data_length();
+  (p.is_write() ? stats_.bytes_written
+                : stats_.bytes_read)[static_cast<std::size_t>(trafficClassOf(p))] +=
+      p.get_data_length();
   return true;
 }
 
@@ -132,13 +131,14 @@ bool Cache::takePart(std::size_t index, std::uint64_t address, unsigned char* da
   line = victimLine(set);
   if (line == lines_.size()) return false;
   const bool whole_line = write && length == config_.line_bytes;
-  const auto free_mshr = std::find_if(mshrs_.begin(), mshrs_.end(),
-                                      [](const Mshr& m) { return !m.busy; });
+  const auto free_mshr =
+      std::find_if(mshrs_.begin(), mshrs_.end(), [](const Mshr& m) { return !m.busy; });
   if (!whole_line && free_mshr == mshrs_.end()) return false;
-  const std::size_t buffer_needed = (lines_[line].valid && lines_[line].dirty ? 1 : 0) +
-                                    (write && !config_.write_back ? 1 : 0);
-  const std::size_t buffer_free = static_cast<std::size_t>(std::count_if(
-      write_buffer_.begin(), write_buffer_.end(), [](const WriteBufferEntry& w) { return !w.busy; }));
+  const std::size_t buffer_needed =
+      (lines_[line].valid && lines_[line].dirty ? 1 : 0) + (write && !config_.write_back ? 1 : 0);
+  const std::size_t buffer_free =
+      static_cast<std::size_t>(std::count_if(write_buffer_.begin(), write_buffer_.end(),
+                                             [](const WriteBufferEntry& w) { return !w.busy; }));
   if (buffer_free < buffer_needed) return false;
 
   Line& victim = lines_[line];
@@ -266,7 +266,9 @@ void Cache::finishIfDone(std::size_t index) {
   free_accesses_.push_back(index);
 }
 
-void Cache::respond(::tlm::tlm_generic_payload& p, const ::tlm::tlm_phase&) { responses_.send(p); }
+void Cache::respond(::tlm::tlm_generic_payload& p, const ::tlm::tlm_phase&) {
+  responses_.send(p);
+}
 
 void Cache::retryWaiting() {
   // A response within the retry (memory completing early) must not retry again.

@@ -16,10 +16,10 @@ Dram::Dram(const sc_core::sc_module_name& name, const DramConfig& config, Timing
       memory_(config.capacity_bytes),
       decide_("decide"),
       completions_(this, &Dram::respond),
-      responses_([this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase,
-                        sc_core::sc_time& delay) {
-        return target_socket->nb_transport_bw(p, phase, delay);
-      }) {
+      responses_(
+          [this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& delay) {
+            return target_socket->nb_transport_bw(p, phase, delay);
+          }) {
   target_socket.register_b_transport(this, &Dram::b_transport);
   target_socket.register_transport_dbg(this, &Dram::transport_dbg);
   target_socket.register_get_direct_mem_ptr(this, &Dram::get_direct_mem_ptr);
@@ -84,16 +84,10 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
   p.set_response_status(::tlm::TLM_OK_RESPONSE);
 }
 
-::tlm::tlm_sync_enum Dram::nb_transport_fw(::tlm::tlm_generic_payload& p,
-                                           ::tlm::tlm_phase& phase, sc_core::sc_time& delay) {
-  if (phase == ::tlm::END_RESP) {
-    responses_.ended(p);
+::tlm::tlm_sync_enum Dram::nb_transport_fw(::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase,
+                                           sc_core::sc_time& delay) {
+  if (!beginsRequest(name(), responses_, p, phase, waiting_ != nullptr))
     return ::tlm::TLM_COMPLETED;
-  }
-  if (phase != ::tlm::BEGIN_REQ || waiting_) {
-    SC_REPORT_ERROR(name(), "nb_transport_fw: a phase out of the base protocol's order");
-    return ::tlm::TLM_COMPLETED;
-  }
   if (!accept(p)) return ::tlm::TLM_COMPLETED;  // early completion with the error response
   const std::uint64_t arrival = cycleAt(sc_core::sc_time_stamp() + delay);
   if (!controller_->hasRoom(p.get_address(), p.get_data_length())) {
@@ -112,8 +106,7 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
 void Dram::take(::tlm::tlm_generic_payload& p, std::uint64_t arrival) {
   copyData(p);
   count(p);
-  controller_->enqueue(reinterpret_cast<std::uintptr_t>(&p), p.get_address(), p.get_data_length(),
-                       p.is_write(), arrival);
+  controller_->enqueue(&p, p.get_address(), p.get_data_length(), p.is_write(), arrival);
   const sc_core::sc_time at = cyclesToTime(arrival), &now = sc_core::sc_time_stamp();
   decide_.notify(at > now ? at - now : sc_core::SC_ZERO_TIME);
 }
@@ -126,7 +119,7 @@ void Dram::schedule() {
     return;
   }
   for (const DramController::Completion& c : controller_->dispatch(cycle)) {
-    auto* p = reinterpret_cast<::tlm::tlm_generic_payload*>(c.tag);
+    auto* p = static_cast<::tlm::tlm_generic_payload*>(c.tag);
     p->set_response_status(::tlm::TLM_OK_RESPONSE);
     ::tlm::tlm_phase phase = ::tlm::BEGIN_RESP;
     completions_.notify(*p, phase, cyclesToTime(c.done) - now);
@@ -144,7 +137,9 @@ void Dram::schedule() {
   }
 }
 
-void Dram::respond(::tlm::tlm_generic_payload& p, const ::tlm::tlm_phase&) { responses_.send(p); }
+void Dram::respond(::tlm::tlm_generic_payload& p, const ::tlm::tlm_phase&) {
+  responses_.send(p);
+}
 
 unsigned int Dram::transport_dbg(::tlm::tlm_generic_payload& p) {
   if (!accept(p)) return 0;
@@ -196,8 +191,10 @@ std::vector<Statistic> Dram::statistics() const {
     out.push_back({"requests_delayed", "count",
                    "requests whose END_REQ waited for room in a channel queue",
                    static_cast<double>(requests_delayed_)});
-    out.push_back({"parts_reordered", "count", "request parts the scheduler served before an "
-                   "older one of their channel", static_cast<double>(controller_->reordered())});
+    out.push_back({"parts_reordered", "count",
+                   "request parts the scheduler served before an "
+                   "older one of their channel",
+                   static_cast<double>(controller_->reordered())});
     out.push_back({"write_drains", "count", "write drains the scheduler started",
                    static_cast<double>(controller_->drains())});
   }

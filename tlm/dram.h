@@ -66,8 +66,8 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
 
  private:
   void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
-  ::tlm::tlm_sync_enum nb_transport_fw(::tlm::tlm_generic_payload& payload,
-                                       ::tlm::tlm_phase& phase, sc_core::sc_time& delay);
+  ::tlm::tlm_sync_enum nb_transport_fw(::tlm::tlm_generic_payload& payload, ::tlm::tlm_phase& phase,
+                                       sc_core::sc_time& delay);
   // Queues a request the controller has room for, moving its data.
   void take(::tlm::tlm_generic_payload& payload, std::uint64_t arrival);
   // The controller's decisions at the current time, then the next wake-up.

@@ -93,13 +93,14 @@ std::vector<std::string> validate(const DramConfig& c) {
   require(all_rows != 0 && c.capacity_bytes % all_rows == 0, "capacity_bytes",
           "must be a multiple of row_bytes * channels * banks");
   require(c.t.tREFI == 0 || c.t.tRFC < c.t.tREFI, "t.tRFC", "must be shorter than tREFI");
-  require(c.write_drain_high <= c.queue_depth, "write_drain_high",
-          "must be at most queue_depth");
+  require(c.write_drain_high <= c.queue_depth, "write_drain_high", "must be at most queue_depth");
   require(c.write_drain_low < c.write_drain_high, "write_drain_low",
           "must be below write_drain_high");
   return problems;
 }
 
-std::vector<std::string> dramSchedulerNames() { return {"fcfs", "fr-fcfs"}; }
+std::vector<std::string> dramSchedulerNames() {
+  return {"fcfs", "fr-fcfs"};
+}
 
 }  // namespace hsvsim::mem

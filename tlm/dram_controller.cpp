@@ -42,8 +42,8 @@ bool DramController::hasRoom(std::uint64_t address, std::uint64_t bytes) const {
   return true;
 }
 
-void DramController::enqueue(std::uint64_t tag, std::uint64_t address, std::uint64_t bytes,
-                             bool write, std::uint64_t cycle) {
+void DramController::enqueue(Tag tag, std::uint64_t address, std::uint64_t bytes, bool write,
+                             std::uint64_t cycle) {
   Request r{tag, 0, cycle};
   forEachPart(address, bytes, [&](std::uint64_t a, std::uint64_t n) {
     const DramAddress at = timing_.decode(a);

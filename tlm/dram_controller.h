@@ -30,6 +30,9 @@ DramScheduler dramScheduler(const std::string& name);
 
 class DramController {
  public:
+  // What names a request in the completions (the TLM target's payload).
+  using Tag = void*;
+
   // Uses `timing` (made with its command bus) for every access it dispatches.
   DramController(DramTimingModel& timing, const DramConfig& config);
 
@@ -37,11 +40,11 @@ class DramController {
   bool hasRoom(std::uint64_t address, std::uint64_t bytes) const;
   // Queues an access arriving at `cycle` (hasRoom must hold); `tag` names it in the
   // completions.
-  void enqueue(std::uint64_t tag, std::uint64_t address, std::uint64_t bytes, bool write,
+  void enqueue(Tag tag, std::uint64_t address, std::uint64_t bytes, bool write,
                std::uint64_t cycle);
 
   struct Completion {
-    std::uint64_t tag;
+    Tag tag;
     std::uint64_t done;  // the cycle its last data beat ends
   };
   // Dispatches, at `cycle`, every part the scheduler allows (requests arriving later
@@ -56,17 +59,18 @@ class DramController {
 
  private:
   struct Part {
-    std::uint64_t tag, sequence, address, bytes, arrival;
+    Tag tag;
+    std::uint64_t sequence, address, bytes, arrival;
     DramAddress at;  // its bank and row
     bool write;
   };
   struct Request {
-    std::uint64_t tag;
+    Tag tag;
     std::uint32_t parts_left;
     std::uint64_t done;
   };
   struct Channel {
-    std::vector<Part> queue;             // in arrival order
+    std::vector<Part> queue;              // in arrival order
     std::vector<std::uint64_t> ready_at;  // per bank: the cycle after its last column command
     std::uint32_t writes = 0;
     bool draining = false;

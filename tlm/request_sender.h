@@ -17,8 +17,8 @@ namespace hsvsim::mem {
 
 class RequestSender {
  public:
-  using Forward = std::function<::tlm::tlm_sync_enum(::tlm::tlm_generic_payload&,
-                                                     ::tlm::tlm_phase&, sc_core::sc_time&)>;
+  using Forward = std::function<::tlm::tlm_sync_enum(::tlm::tlm_generic_payload&, ::tlm::tlm_phase&,
+                                                     sc_core::sc_time&)>;
   using Notify = std::function<void(::tlm::tlm_generic_payload&)>;
 
   // forward: the socket's nb_transport_fw. accepted: the target has taken the request

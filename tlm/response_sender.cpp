@@ -34,4 +34,18 @@ void ResponseSender::pump() {
   pumping_ = false;
 }
 
+bool beginsRequest(const char* target, ResponseSender& responses,
+                   ::tlm::tlm_generic_payload& payload, const ::tlm::tlm_phase& phase,
+                   bool request_waiting) {
+  if (phase == ::tlm::END_RESP) {
+    responses.ended(payload);
+    return false;
+  }
+  if (phase != ::tlm::BEGIN_REQ || request_waiting) {
+    SC_REPORT_ERROR(target, "nb_transport_fw: a phase out of the base protocol's order");
+    return false;
+  }
+  return true;
+}
+
 }  // namespace hsvsim::mem

@@ -35,4 +35,12 @@ class ResponseSender {
   bool pumping_ = false;
 };
 
+// The start of a target's nb_transport_fw: END_RESP ends the response in progress on
+// `responses`; a BEGIN_REQ while the target still holds one whose END_REQ waits
+// (`request_waiting`), or any other phase, is an error reported as `target`. True when the
+// call is a BEGIN_REQ the target must take; otherwise it returns TLM_COMPLETED.
+bool beginsRequest(const char* target, ResponseSender& responses,
+                   ::tlm::tlm_generic_payload& payload, const ::tlm::tlm_phase& phase,
+                   bool request_waiting);
+
 }  // namespace hsvsim::mem

@@ -54,7 +54,7 @@ class Router : public sc_core::sc_module {
   const MemoryRegion* decode(::tlm::tlm_generic_payload& payload);
 
   MemoryMap map_;
-  std::vector<std::unique_ptr<RequestSender>> senders_;  // per target
+  std::vector<std::unique_ptr<RequestSender>> senders_;                // per target
   std::unordered_map<const ::tlm::tlm_generic_payload*, int> origin_;  // initiator, in flight
   // The request being forwarded within an initiator's nb_transport_fw call, and what its
   // target did with it during the call.

@@ -18,6 +18,8 @@ inline std::optional<TimingMode> timingModeNamed(const std::string& name) {
   return std::nullopt;
 }
 
-inline std::vector<std::string> timingModeNames() { return {"lt", "at"}; }
+inline std::vector<std::string> timingModeNames() {
+  return {"lt", "at"};
+}
 
 }  // namespace hsvsim::mem

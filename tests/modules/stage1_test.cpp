@@ -23,7 +23,7 @@ void checkStage1(bool depth_bounds) {
   test::UnitBench bench("bench", config, frame.width, frame.height);
   PsvPool pool("psv_pool", config.memory.psv_buffers);
   DelayStream stream("delay_stream", bench.layout, bench.config.delay_stream_outstanding,
-                      bench.config.timingMode());
+                     bench.config.timingMode());
   Stage1 stage1("stage1", bench.config, bench.layout, depth_bounds, pool, stream);
   stage1.input(bench.to_unit);
   stage1.markers(bench.from_unit);

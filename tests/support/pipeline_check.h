@@ -19,13 +19,12 @@ namespace hsvsim::test {
 // with, support/timing_lt.cpp or support/timing_at.cpp.
 const char* testTimingMode();
 
-testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& frames,
-                                           const hw::PipelineConfig& config, bool compare_counters,
-                                           bool compare_stencil = true,
-                                           const std::vector<golden::Algorithm>& algorithms = {
-                                               golden::kAllAlgorithms.begin(),
-                                               golden::kAllAlgorithms.end()},
-                                           bool protocol_checks = true);
+testbench::TlmRun runAndCheckAgainstGolden(
+    const std::vector<golden::Frame>& frames, const hw::PipelineConfig& config,
+    bool compare_counters, bool compare_stencil = true,
+    const std::vector<golden::Algorithm>& algorithms = {golden::kAllAlgorithms.begin(),
+                                                        golden::kAllAlgorithms.end()},
+    bool protocol_checks = true);
 
 // Total DRAM bytes (read and written) of one traffic class over a run of one algorithm.
 std::uint64_t dramBytes(const testbench::TlmAlgorithmRun& run, mem::TrafficClass traffic);

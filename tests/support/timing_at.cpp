@@ -1,5 +1,8 @@
-// Links a pipeline test to run approximately timed (tests/CMakeLists.txt, hsvsim_add_pipeline_test).
+// Links a pipeline test to run approximately timed (tests/CMakeLists.txt,
+// hsvsim_add_pipeline_test).
 
 #include "support/pipeline_check.h"
 
-const char* hsvsim::test::testTimingMode() { return "at"; }
+const char* hsvsim::test::testTimingMode() {
+  return "at";
+}

@@ -2,4 +2,6 @@
 
 #include "support/pipeline_check.h"
 
-const char* hsvsim::test::testTimingMode() { return "lt"; }
+const char* hsvsim::test::testTimingMode() {
+  return "lt";
+}

@@ -35,7 +35,9 @@ struct BoundCase {
   std::string expected;
 };
 
-void PrintTo(const BoundCase& c, std::ostream* os) { *os << c.expected << ", " << c.timing; }
+void PrintTo(const BoundCase& c, std::ostream* os) {
+  *os << c.expected << ", " << c.timing;
+}
 
 hw::PipelineConfig configFor(const BoundCase& c) {
   hw::PipelineConfig config;

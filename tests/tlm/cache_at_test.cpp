@@ -81,7 +81,7 @@ TEST(CacheAt, AHitIsServedUnderAMiss) {
     cpu.waitForResponses();
     warm = sc_core::sc_time_stamp();
     cpu.send(false, 0x2000, 4);  // a miss, in an idle bank
-    cpu.send(false, 0x044, 4);  // a hit, while the miss is on its way
+    cpu.send(false, 0x044, 4);   // a hit, while the miss is on its way
     cpu.waitForResponses();
   });
   sc_core::sc_start();

@@ -131,8 +131,8 @@ TEST(DramAt, AFullChannelQueueDelaysEndReqUntilAnEntryIsDispatched) {
   EXPECT_EQ(b.cpu.timeOf(3, "END_REQ"), b.dram.cyclesToTime(7));
   EXPECT_EQ(b.cpu.responseOrder(), (std::vector<int>{0, 1, 2, 3}));
   const auto stats = b.dram.statistics();
-  const auto delayed = std::find_if(stats.begin(), stats.end(),
-                                    [](const Statistic& s) { return s.name == "requests_delayed"; });
+  const auto delayed = std::find_if(
+      stats.begin(), stats.end(), [](const Statistic& s) { return s.name == "requests_delayed"; });
   ASSERT_NE(delayed, stats.end());
   EXPECT_EQ(delayed->value, 2.0);  // requests 2 and 3
 }
