@@ -19,7 +19,7 @@ struct PipelineConfig {
   // pipeline.*
   double clock_mhz = 412.0;       // core clock of the units (Radeon 9800 XT)
   std::uint32_t fifo_depth = 16;  // entries of each FIFO between units
-  double quantum_ns = 1000.0;     // temporal-decoupling quantum
+  double quantum_ns = 100.0;      // temporal-decoupling quantum (docs/performance.md)
   double watchdog_us = 100000.0;  // simulated time without progress that fails a run
   std::string timing = "lt";      // lt or at (mem::TimingMode)
   bool protocol_checks = false;   // the base-protocol checker on every binding
