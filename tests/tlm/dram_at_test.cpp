@@ -1,7 +1,7 @@
 // The DRAM target approximately timed, with scripted initiators: the phases and times of
-// single accesses on each preset, back-pressure from a full channel queue, and the order
-// and times FR-FCFS and FCFS serve a row-conflict pattern in, computed by hand from the
-// preset's timings.
+// single accesses on each preset, back-pressure from a full channel queue, the order and
+// times FR-FCFS and FCFS serve a row-conflict pattern in, computed by hand from the
+// preset's timings, and FR-FCFS's reads before writes and its write drain.
 
 #include <gtest/gtest.h>
 
@@ -135,6 +135,42 @@ TEST(DramAt, AFullChannelQueueDelaysEndReqUntilAnEntryIsDispatched) {
       stats.begin(), stats.end(), [](const Statistic& s) { return s.name == "requests_delayed"; });
   ASSERT_NE(delayed, stats.end());
   EXPECT_EQ(delayed->value, 2.0);  // requests 2 and 3
+}
+
+TEST(DramAt, FrFcfsServesAReadBeforeAnOlderWrite) {
+  const DramConfig c = ddr2004("fr-fcfs");
+  Bench b(c, [&](PhaseRecorder& cpu) {
+    cpu.send(false, at(c, 0, 0), 32);       // opens the row; the bank is busy until cycle 7
+    cpu.send(true, at(c, 0, 0) + 32, 32);   // a row hit, queued
+    cpu.send(false, at(c, 0, 0) + 64, 32);  // a row hit too, younger
+    cpu.waitForResponses();
+  });
+  sc_core::sc_start();
+  // The read: RD at 8 (the first burst ends its column at 8), data to 16. The write: WR
+  // when its data can follow on the bus, at 15 (tCWL 1), data to 18.
+  EXPECT_EQ(b.cpu.responseOrder(), (std::vector<int>{0, 2, 1}));
+  EXPECT_EQ(b.cpu.timeOf(2, "BEGIN_RESP"), b.dram.cyclesToTime(16));
+  EXPECT_EQ(b.cpu.timeOf(1, "BEGIN_RESP"), b.dram.cyclesToTime(18));
+  EXPECT_EQ(b.dram.controller()->drains(), 0u);
+}
+
+TEST(DramAt, FrFcfsDrainsWritesFromTheHighWatermarkToTheLow) {
+  DramConfig c = ddr2004("fr-fcfs");
+  c.write_drain_high = 2;
+  c.write_drain_low = 1;
+  Bench b(c, [&](PhaseRecorder& cpu) {
+    cpu.send(false, at(c, 0, 0), 32);
+    cpu.send(true, at(c, 0, 0) + 32, 32);
+    cpu.send(true, at(c, 0, 0) + 64, 32);
+    cpu.send(false, at(c, 0, 0) + 96, 32);
+    cpu.waitForResponses();
+  });
+  sc_core::sc_start();
+  // All four are queued at cycle 0: two writes reach the high watermark, so the oldest
+  // write goes before the older read; one write left is the low watermark, the drain stops,
+  // and both reads go before the last write.
+  EXPECT_EQ(b.cpu.responseOrder(), (std::vector<int>{1, 0, 3, 2}));
+  EXPECT_EQ(b.dram.controller()->drains(), 1u);
 }
 
 }  // namespace
