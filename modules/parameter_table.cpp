@@ -119,6 +119,10 @@ void addDram(std::vector<Parameter>& t) {
   t.push_back(number("dram.row_bytes", "bytes", 1, 1 << 20, HSVSIM_FIELD(memory.dram.row_bytes),
                      "row-buffer (page) size per bank, at least one burst",
                      NumberRule::PowerOfTwo));
+  t.push_back(number("dram.channel_interleave_bytes", "bytes", 0, 1 << 20,
+                     HSVSIM_FIELD(memory.dram.channel_interleave_bytes),
+                     "consecutive bytes in one channel before the next: a power of two from one "
+                     "burst to row_bytes; 0 for a whole row"));
   t.push_back(number("dram.bus_bits", "bits", 8, 1024, HSVSIM_FIELD(memory.dram.bus_bits),
                      "data-bus width per channel", NumberRule::MultipleOf8));
   t.push_back(number("dram.burst_length", "beats", 1, 64, HSVSIM_FIELD(memory.dram.burst_length),

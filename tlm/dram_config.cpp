@@ -89,6 +89,10 @@ std::vector<std::string> validate(const DramConfig& c) {
   require(c.data_rate != 0 && c.burst_length >= c.data_rate && c.burst_length % c.data_rate == 0,
           "burst_length", "must be a multiple of data_rate");
   require(c.row_bytes >= c.burstBytes(), "row_bytes", "must hold at least one burst");
+  const std::uint32_t chunk = c.interleaveBytes();
+  require(chunk >= c.burstBytes() && chunk <= c.row_bytes && (chunk & (chunk - 1)) == 0,
+          "channel_interleave_bytes",
+          "must be 0 (a row) or a power of two from one burst to row_bytes");
   const std::uint64_t all_rows = std::uint64_t{c.row_bytes} * c.channels * c.banks;
   require(all_rows != 0 && c.capacity_bytes % all_rows == 0, "capacity_bytes",
           "must be a multiple of row_bytes * channels * banks");

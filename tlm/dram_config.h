@@ -30,6 +30,8 @@ struct DramConfig {
   std::uint32_t channels = 1;
   std::uint32_t banks = 4;         // per channel
   std::uint32_t row_bytes = 2048;  // row buffer (page) size per bank
+  // Consecutive bytes in one channel before the next channel's; 0: a whole row.
+  std::uint32_t channel_interleave_bytes = 0;
   std::uint32_t bus_bits = 64;     // data bus width per channel
   std::uint32_t burst_length = 4;  // beats per burst
   std::uint32_t data_rate = 2;     // beats per command-clock cycle (2: DDR)
@@ -45,6 +47,9 @@ struct DramConfig {
   std::uint32_t write_drain_high = 12, write_drain_low = 4;
 
   std::uint32_t burstBytes() const { return bus_bits / 8 * burst_length; }
+  std::uint32_t interleaveBytes() const {
+    return channel_interleave_bytes == 0 ? row_bytes : channel_interleave_bytes;
+  }
   // Cycles one burst occupies the data bus.
   std::uint32_t burstCycles() const { return burst_length / data_rate; }
   double clockPeriodPs() const { return 1.0e6 / clock_mhz; }

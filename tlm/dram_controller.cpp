@@ -21,12 +21,13 @@ DramController::DramController(DramTimingModel& timing, const DramConfig& config
 
 template <typename Fn>
 void DramController::forEachPart(std::uint64_t address, std::uint64_t bytes, Fn&& fn) const {
-  // Channels interleave at row granularity (DramTimingModel::decode): a part never
-  // crosses a multiple of row_bytes.
+  // Channels interleave by chunks within rows (DramTimingModel::decode): a part never
+  // crosses a multiple of the chunk.
+  const std::uint64_t chunk = config_.interleaveBytes();
   const std::uint64_t end = address + std::max<std::uint64_t>(bytes, 1);
   while (address < end) {
-    const std::uint64_t row_end = (address / config_.row_bytes + 1) * config_.row_bytes;
-    const std::uint64_t part_end = std::min(end, row_end);
+    const std::uint64_t chunk_end = (address / chunk + 1) * chunk;
+    const std::uint64_t part_end = std::min(end, chunk_end);
     fn(address, part_end - address);
     address = part_end;
   }

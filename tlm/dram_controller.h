@@ -9,7 +9,7 @@
 //   before writes, except while draining writes: the drain starts when the channel holds
 //   dram.write_drain_high writes and stops at dram.write_drain_low.
 //
-// A request is split at channel and row boundaries into parts, each of one bank and row;
+// A request is split at channel-interleave boundaries into parts, each of one bank and row;
 // it completes when its last part's data has moved. Plain C++ in command-clock cycles, so
 // that orders and times can be tested by hand; the TLM target (dram.h) drives it.
 
@@ -76,8 +76,8 @@ class DramController {
     bool draining = false;
   };
 
-  // Calls fn(address, bytes) for each part of an access: its bursts within one row of one
-  // channel.
+  // Calls fn(address, bytes) for each part of an access: its bursts within one interleave
+  // chunk (one channel, bank and row).
   template <typename Fn>
   void forEachPart(std::uint64_t address, std::uint64_t bytes, Fn&& fn) const;
   bool bankReady(const Part& p, std::uint64_t cycle) const;

@@ -24,7 +24,8 @@ DramTimingModel::DramTimingModel(const DramConfig& config, bool command_bus)
     : config_(config),
       command_bus_(command_bus),
       burst_bytes_(config.burstBytes()),
-      bursts_per_row_(config.row_bytes / config.burstBytes()),
+      bursts_per_chunk_(config.interleaveBytes() / config.burstBytes()),
+      chunks_per_row_(config.row_bytes / config.interleaveBytes()),
       channel_count_(config.channels),
       bank_count_(config.banks),
       channels_(config.channels),
@@ -37,11 +38,14 @@ DramTimingModel::DramTimingModel(const DramConfig& config, bool command_bus)
 
 DramAddress DramTimingModel::decode(std::uint64_t address) const {
   const std::uint64_t burst_index = burst_bytes_.quotient(address);
-  const std::uint64_t row_chunk = bursts_per_row_.quotient(burst_index);
-  const std::uint64_t bank_chunk = channel_count_.quotient(row_chunk);
+  const std::uint64_t chunk = bursts_per_chunk_.quotient(burst_index);
+  const std::uint64_t chunk_in_channel = channel_count_.quotient(chunk);
+  const std::uint64_t bank_chunk = chunks_per_row_.quotient(chunk_in_channel);
   DramAddress a;
-  a.column = static_cast<std::uint32_t>(bursts_per_row_.remainder(burst_index));
-  a.channel = static_cast<std::uint32_t>(channel_count_.remainder(row_chunk));
+  a.column = static_cast<std::uint32_t>(chunks_per_row_.remainder(chunk_in_channel) *
+                                            bursts_per_chunk_.d() +
+                                        bursts_per_chunk_.remainder(burst_index));
+  a.channel = static_cast<std::uint32_t>(channel_count_.remainder(chunk));
   a.bank = static_cast<std::uint32_t>(bank_count_.remainder(bank_chunk));
   a.row = bank_count_.quotient(bank_chunk);
   return a;

@@ -40,7 +40,9 @@ class DramTimingModel {
   // channel's command bus, one command per cycle; accesses must then come in time order.
   explicit DramTimingModel(const DramConfig& config, bool command_bus = false);
 
-  // Address mapping, low to high: byte in burst, burst in row (column), channel, bank, row.
+  // Address mapping, low to high: byte in burst, burst in interleave chunk, channel, chunk
+  // in row (with the burst in chunk, the column), bank, row. The chunk is
+  // dram.channel_interleave_bytes, a whole row by default.
   DramAddress decode(std::uint64_t address) const;
 
   // Serves `bytes` bytes from `address` (they may span bursts, rows and channels) for a
@@ -103,6 +105,7 @@ class DramTimingModel {
     }
     std::uint64_t quotient(std::uint64_t x) const { return power_of_two_ ? x >> shift_ : x / d_; }
     std::uint64_t remainder(std::uint64_t x) const { return power_of_two_ ? x & (d_ - 1) : x % d_; }
+    std::uint64_t d() const { return d_; }
 
    private:
     std::uint64_t d_;
@@ -121,7 +124,7 @@ class DramTimingModel {
 
   DramConfig config_;
   bool command_bus_;
-  Divisor burst_bytes_, bursts_per_row_, channel_count_, bank_count_;
+  Divisor burst_bytes_, bursts_per_chunk_, chunks_per_row_, channel_count_, bank_count_;
   std::vector<Channel> channels_;
   std::vector<DramChannelStats> stats_;
 };

@@ -44,6 +44,28 @@ TEST_P(DramPresetTest, DecodeFollowsTheDocumentedMapping) {
   EXPECT_EQ(a.column, 3u);
 }
 
+TEST_P(DramPresetTest, ChannelsInterleaveByTheConfiguredChunk) {
+  DramConfig c = preset(GetParam());
+  c.channel_interleave_bytes = 4 * c.burstBytes();
+  ASSERT_TRUE(validate(c).empty());
+  const DramTimingModel m(c);
+  const std::uint64_t chunk = c.channel_interleave_bytes;
+  const std::uint64_t chunks_per_row = c.row_bytes / chunk;
+  // The next chunk is the next channel's; after every channel, the same row's next chunk.
+  EXPECT_EQ(m.decode(chunk).channel, 1u % c.channels);
+  const DramAddress second = m.decode(c.channels * chunk + c.burstBytes());
+  EXPECT_EQ(second.channel, 0u);
+  EXPECT_EQ(second.column, 4u + 1u);
+  EXPECT_EQ(second.bank, 0u);
+  // A row's worth of chunks in every channel: the next bank.
+  const DramAddress next_bank = m.decode(chunks_per_row * c.channels * chunk);
+  EXPECT_EQ(next_bank.bank, 1u % c.banks);
+  EXPECT_EQ(next_bank.column, 0u);
+  EXPECT_EQ(next_bank.row, c.banks == 1 ? 1u : 0u);
+  c.channel_interleave_bytes = 3 * c.burstBytes();
+  EXPECT_EQ(validate(c).size(), 1u);
+}
+
 TEST_P(DramPresetTest, RowMissHitAndConflictTakeTheirTimings) {
   const DramConfig c = preset(GetParam());
   const DramTimings& t = c.t;
