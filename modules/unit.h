@@ -60,14 +60,15 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   MemoryPort::Ticket startRead(mem::TrafficClass traffic, std::uint64_t address, void* data,
                                std::uint32_t length);
   void finishRead(const MemoryPort::Ticket& ticket);
-  // The reads of one item (a tile: its depth and its stencil) issued ahead of its use.
+  // The reads (up to two) of one item, a tile, issued ahead of its use.
   struct ItemReads {
     std::array<MemoryPort::Ticket, 2> tickets;
     std::size_t count = 0;
     void add(const MemoryPort::Ticket& t) { tickets.at(count++) = t; }
   };
   // Uses `count` items in order: issue(i, reads) starts item i's reads up to `window`
-  // items before use(i), which runs once they have arrived (<unit>.prefetch_tiles).
+  // items before use(i), which runs once they have arrived (lighting.prefetch_tiles; Stage 2
+  // has its own queue across triangles, tile_fetch_queue.h).
   template <typename Issue, typename Use>
   void readAhead(std::size_t count, std::uint32_t window, Issue&& issue, Use&& use) {
     ahead_.assign(count, ItemReads{});
