@@ -58,7 +58,6 @@ class MemoryPort {
   void peek(std::uint64_t address, void* data, std::uint32_t length);
   void poke(std::uint64_t address, const void* data, std::uint32_t length);
 
-  mem::TimingMode mode() const { return mode_; }
   std::uint64_t transactions() const { return transactions_; }
   // Time the unit waited for a free queue entry or the target's END_REQ, and for a
   // read's data.

@@ -34,7 +34,6 @@ class MemorySystem : public sc_core::sc_module {
     binder_.bind(socket, front_.target_socket);
   }
   mem::Router& interconnect() { return front_; }
-  std::size_t protocolCheckers() const { return binder_.checkers(); }
   mem::Dram& dram() { return dram_; }
   mem::Cache& zCache() { return *z_cache_; }
   mem::Cache& stencilCache() { return *stencil_cache_; }

@@ -29,8 +29,6 @@ class SocketBinder {
     c.initiator.bind(target);
   }
 
-  std::size_t checkers() const { return modules_.size(); }
-
  private:
   struct Checker {
     ::tlm::tlm_target_socket<32>& target;

@@ -30,7 +30,6 @@ void TileFetchQueue::issue() {
     Fetch& f = fetches_[in_flight_++];
     // The slot's previous fetch has been taken: at most window_ are in flight.
     f.slot = static_cast<std::size_t>(next_slot_++ % window_);
-    f.issued = true;
     f.generation = generation_[static_cast<std::size_t>(f.tile)];
     f.depth = start_(mem::TrafficClass::Depth, layout_.depthTile(f.tile),
                      &depth_slots_[f.slot * depth_tile_bytes_], depth_tile_bytes_);

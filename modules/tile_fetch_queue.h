@@ -41,7 +41,6 @@ class TileFetchQueue {
  private:
   struct Fetch {
     std::int32_t tile = 0;
-    bool issued = false;
     std::size_t slot = 0;
     std::uint64_t generation = 0;
     MemoryPort::Ticket depth, stencil;

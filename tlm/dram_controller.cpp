@@ -124,10 +124,4 @@ std::optional<std::uint64_t> DramController::nextDecision(std::uint64_t cycle) c
   return next;
 }
 
-std::size_t DramController::queued() const {
-  std::size_t n = 0;
-  for (const Channel& ch : channels_) n += ch.queue.size();
-  return n;
-}
-
 }  // namespace hsvsim::mem

@@ -53,7 +53,6 @@ class DramController {
   // The earliest cycle after `cycle` at which a queued part may be dispatched.
   std::optional<std::uint64_t> nextDecision(std::uint64_t cycle) const;
 
-  std::size_t queued() const;
   std::uint64_t reordered() const { return reordered_; }  // parts that overtook an older one
   std::uint64_t drains() const { return drains_; }        // write drains started
 
