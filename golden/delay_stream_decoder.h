@@ -1,6 +1,7 @@
 #pragma once
-// The inverse of DelayStreamEncoder: what Stage 2 recovers from the delay stream. It keeps
-// the same vertex history, so it must see every triangle the encoder produced, in order.
+// The inverse of DelayStreamEncoder: what the delay-stream controller recovers from the ring
+// for Stage 2. It keeps the same vertex history, so it must see every triangle the encoder
+// produced, in order.
 
 #include <array>
 #include <cstddef>

@@ -1,8 +1,8 @@
 #pragma once
 // The delay stream's history-based vertex compression (paper Section 5.1, after Aila et
 // al. 2003): positions only, a vertex already in the recent history is sent as an index.
-// The golden model uses it to count ideal delay-stream bytes; the hardware model uses it
-// to size what it writes to the ring buffer. Format in docs/accounting.md.
+// The golden model uses it to count ideal delay-stream bytes; the hardware model's
+// delay-stream controller uses it to compress what it writes to the ring buffer. Format in docs/accounting.md.
 
 #include <array>
 #include <cstddef>

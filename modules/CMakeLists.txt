@@ -1,4 +1,5 @@
 add_library(hsvsim_modules
+  control_port.cpp
   delay_stream.cpp
   depth_snapshot.cpp
   frame_layout.cpp

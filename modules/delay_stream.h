@@ -1,9 +1,14 @@
 #pragma once
 // The delay-stream controller (paper Sections 4.3, 4.3.1, 5.1): a ring buffer in memory
 // that Stage 1 writes and Stage 2 reads, holding each volume's triangles with history-based
-// vertex compression (positions only) and its render-state changes. BSV / ESV markers
-// bypass it. When a writer waits for space, the ring is full: Stage 2 sees this and starts
-// on a volume before its classification is complete.
+// vertex compression (positions only) and its render-state changes; BSV / ESV markers
+// bypass it. It is a module on the data path (docs/hardware.md, "Control targets"): Stage 1
+// writes triangles, render states and the end of each volume's classification to its
+// `writer` target, Stage 2 asks its `reader` target for a volume's next entry; its two
+// processes compress into and decompress out of the ring, which they own in memory through
+// their ports. A writer that finds the ring full waits (its request is not
+// answered): the ring is full, and the reader is then given a volume's entries before its
+// classification is complete (Section 4.3.1).
 
 #include <cstdint>
 #include <deque>
@@ -11,67 +16,112 @@
 #include <vector>
 
 #include <systemc>
+#include <tlm>
 
+#include "golden/delay_stream_decoder.h"
+#include "golden/delay_stream_encoder.h"
 #include "modules/frame_layout.h"
 #include "modules/memory_port.h"
 #include "modules/pipeline_tokens.h"
+#include "tlm/queued_target.h"
 #include "tlm/statistics.h"
 
 namespace hsvsim::hw {
 
+enum class RingEntryKind : std::uint8_t {
+  Triangle,
+  RenderState,  // the stencil method changed
+  FrameBegin,   // the vertex history restarts (no bytes in the ring)
+};
+
+// An entry of the ring: its bytes are in memory, this is what the controller keeps beside
+// them.
 struct RingEntry {
-  std::shared_ptr<VolumeWork> volume;
-  bool state_change = false;  // a render-state word, not a triangle
-  std::uint32_t triangle = 0;
-  std::vector<PairVisit> visits;
-  std::uint32_t bytes = 0;
+  RingEntryKind kind = RingEntryKind::Triangle;
+  const VolumeWork* volume = nullptr;  // set by the controller from the writer's request
+  std::uint32_t triangle = 0;          // the input triangle's index in its volume
+  std::vector<PairVisit> visits;       // the pairs Stage 1 classified, for Stage 2
+  std::uint32_t bytes = 0;             // encoded bytes in the ring
+};
+
+// The controller's register map.
+struct DelayStreamRegisters {
+  // writer: WRITE of a triangle's clip-space positions (3 x x, y, z, w as float32, 48
+  // bytes), compressed into the ring. reader: READ into a buffer of 48 bytes, the next
+  // entry decompressed (a triangle's positions, or a render-state word's 4 bytes).
+  static constexpr std::uint64_t kEntry = 0x0;
+  // writer: WRITE of the volume's id (4 bytes): its classification is complete.
+  static constexpr std::uint64_t kClassified = 0x4;
+  // writer: WRITE of the volume's stencil method (4 bytes, in the low byte) at its BSV; it
+  // goes into the ring when it differs from the last.
+  static constexpr std::uint64_t kRenderState = 0x8;
+  // writer: WRITE (4 bytes, ignored): a new frame; the vertex history restarts.
+  static constexpr std::uint64_t kFrameBegin = 0xC;
+  static constexpr std::uint32_t kTriangleBytes = sizeof(golden::ClipTriangle::v);
+  static constexpr std::uint32_t kWordBytes = 4;
+};
+
+// What a delay-stream transaction carries beside its data.
+struct DelayStreamExtension : ::tlm::tlm_extension<DelayStreamExtension> {
+  const VolumeWork* volume = nullptr;  // the volume the transaction is about
+  RingEntry entry;           // kEntry write: its side data, taken by the controller; read: returned
+  bool classified = false;   // read: the volume's classification was complete
+  bool volume_end = false;   // read: the volume has no more entries
+  std::uint32_t length = 0;  // write: bytes that went into the ring; read: bytes in the data
+
+  ::tlm::tlm_extension_base* clone() const override { return new DelayStreamExtension(*this); }
+  void copy_from(const ::tlm::tlm_extension_base& other) override {
+    *this = static_cast<const DelayStreamExtension&>(other);
+  }
 };
 
 class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
  public:
-  MemoryPort write_port;  // used in Stage 1's thread
-  MemoryPort read_port;   // used in Stage 2's thread
+  mem::QueuedTarget writer;  // Stage 1
+  mem::QueuedTarget reader;  // Stage 2
+  MemoryPort write_port;     // the ring writes, of the writer's process
+  MemoryPort read_port;      // the ring reads, of the reader's process
 
   // Each of the two ports keeps up to `outstanding` memory requests in flight.
   DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
               std::uint32_t outstanding, mem::TimingMode mode);
 
   std::uint64_t capacity() const { return capacity_; }
-  bool fits(std::uint64_t bytes) const { return used_ + bytes <= capacity_; }
-  // Set by the writer while it waits for space.
-  void setWriterWaiting(bool waiting);
-  bool writerWaiting() const { return writer_waiting_; }
-
-  // Appends an entry whose encoded bytes fit; returns the writer's local time after the
-  // ring writes were issued at `now`.
-  sc_core::sc_time push(RingEntry entry, const std::vector<std::uint8_t>& bytes,
-                        const sc_core::sc_time& now);
-  bool empty() const { return entries_.empty(); }
-  const RingEntry& front() const { return entries_.front(); }
-  // Reads the oldest entry's bytes back into `bytes` and frees its space.
-  sc_core::sc_time pop(RingEntry& entry, std::vector<std::uint8_t>& bytes,
-                       const sc_core::sc_time& now);
-
-  // Stage 1 has finished classifying a volume: wakes a Stage 2 waiting for it.
-  void notifyClassified() { changed_.notify(sc_core::SC_ZERO_TIME); }
-  // Notified when an entry is pushed, space is freed, the writer starts waiting or a
-  // volume's classification completes.
-  const sc_core::sc_event& changed() const { return changed_; }
-
   std::uint64_t occupancy() const { return used_; }
   std::vector<mem::Statistic> statistics() const override;
 
  private:
+  void writeProcess();
+  void readProcess();
+  // The writer's requests; each sets the response status.
+  void serveWrite(::tlm::tlm_generic_payload& p, DelayStreamExtension& x);
+  // Compresses a triangle or render state into `encoded_`, or queues a frame marker.
+  bool encode(::tlm::tlm_generic_payload& p, RingEntry& entry);
+  // Appends `encoded_` as the entry, once it fits; returns the writer's annotation.
+  sc_core::sc_time append(RingEntry entry);
+  void markClassified(const VolumeWork* volume);
+  // Decompresses the entry's ring bytes (`ring_bytes_`) into the reader's data.
+  bool decode(const RingEntry& entry, ::tlm::tlm_generic_payload& p, DelayStreamExtension& x);
+  // The reader's request, once it can be answered: true when answered.
+  bool answerRead(::tlm::tlm_generic_payload& p, DelayStreamExtension& x);
+  bool isClassified(const VolumeWork* volume) const;
+  bool fits(std::uint64_t bytes) const { return used_ + bytes <= capacity_; }
   // Splits [offset, offset + n) of the ring at its end into at most two accesses.
   template <typename Fn>
   void forEachPiece(std::uint64_t offset, std::uint64_t n, Fn&& fn) const;
 
   std::uint64_t base_, capacity_;
+  golden::DelayStreamEncoder encoder_;
+  golden::DelayStreamDecoder decoder_;
+  std::vector<std::uint8_t> encoded_, ring_bytes_;
   std::uint64_t head_ = 0, used_ = 0;  // ring offsets of the oldest byte, bytes held
   std::deque<RingEntry> entries_;
+  std::vector<const VolumeWork*> classified_;  // classified, their end not yet read
+  const VolumeWork* started_early_ = nullptr;  // read before its classification completed
   bool writer_waiting_ = false;
-  sc_core::sc_event changed_;
+  sc_core::sc_event changed_, space_freed_;
   std::uint64_t bytes_written_ = 0, bytes_read_ = 0, max_used_ = 0, full_waits_ = 0;
+  std::uint64_t volumes_classified_ = 0, volumes_started_early_ = 0;
 };
 
 }  // namespace hsvsim::hw

@@ -34,7 +34,11 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
               config.memory.delay_stream_bytes, config.shared_sample, config.clear_block_pixels),
       memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.timingMode(),
               config_.protocol_checks),
-      pool_("psv_pool", config_.memory.psv_buffers),
+      control_binder_(config_.protocol_checks),
+      pool_(golden::isHierarchical(algorithm)
+                ? std::make_unique<PsvPool>("psv_pool", config_.memory.psv_buffers,
+                                            config_.timingMode())
+                : nullptr),
       stream_(golden::isHierarchical(algorithm)
                   ? std::make_unique<DelayStream>("delay_stream", layout_,
                                                   config.delay_stream_outstanding,
@@ -48,9 +52,9 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       setup_("setup", config_),
       stage1_(golden::isHierarchical(algorithm)
                   ? std::make_unique<Stage1>("stage1", config_, layout_,
-                                             golden::usesDepthBounds(algorithm), pool_, *stream_)
+                                             golden::usesDepthBounds(algorithm), *pool_)
                   : nullptr),
-      stage2_("stage2", config_, layout_, algorithm, stream_ ? &pool_ : nullptr, stream_.get()),
+      stage2_("stage2", config_, layout_, algorithm, pool_.get()),
       lighting_("lighting", config_, layout_, algorithm,
                 [this](sc_core::sc_time& delay) { memory_.flushCaches(delay); }) {
   z_.input(input);
@@ -76,6 +80,10 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
   if (stream_) {
     memory_.attach(stream_->write_port.socket);
     memory_.attach(stream_->read_port.socket);
+    control_binder_.bind(stage1_->stream_port.socket, stream_->writer.socket);
+    control_binder_.bind(stage1_->pool_port.socket, pool_->lock.socket);
+    control_binder_.bind(stage2_.stream_port->socket, stream_->reader.socket);
+    control_binder_.bind(stage2_.pool_port->socket, pool_->release.socket);
   }
 }
 

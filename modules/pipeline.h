@@ -17,6 +17,7 @@
 #include "modules/pipeline_tokens.h"
 #include "modules/psv_pool.h"
 #include "modules/setup_unit.h"
+#include "modules/socket_binder.h"
 #include "modules/stage1.h"
 #include "modules/stage2.h"
 #include "modules/z_unit.h"
@@ -38,7 +39,7 @@ class Pipeline : public sc_core::sc_module {
   const FrameLayout& layout() const { return layout_; }
   MemorySystem& memory() { return memory_; }
   const DelayStream* delayStream() const { return stream_.get(); }
-  const PsvPool& psvPool() const { return pool_; }
+  const PsvPool* psvPool() const { return pool_.get(); }  // null for BF and DB
   // The units in pipeline order (Stage 1 only for H and H+DB).
   std::vector<const Unit*> units() const;
   const Stage1* stage1() const { return stage1_.get(); }  // null for BF and DB
@@ -49,7 +50,8 @@ class Pipeline : public sc_core::sc_module {
   PipelineConfig config_;
   FrameLayout layout_;
   MemorySystem memory_;
-  PsvPool pool_;
+  SocketBinder control_binder_;    // the units' control ports to the pool and the controller
+  std::unique_ptr<PsvPool> pool_;  // H and H+DB
   std::unique_ptr<DelayStream> stream_;
   sc_core::sc_fifo<Token> z_to_setup_, setup_out_, stage1_to_stage2_, stage2_to_lighting_;
   ZUnit z_;

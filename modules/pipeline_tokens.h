@@ -49,7 +49,6 @@ struct VolumeWork {
   const golden::ShadowVolume* source = nullptr;
   golden::PreparedVolume prepared;
   std::uint32_t psv_buffer = 0;
-  bool classified = false;  // Stage 1 has passed its ESV
 };
 
 // A (set-up triangle, tile) pair Stage 1 classified, handed to Stage 2 with the triangle.

@@ -1,32 +1,84 @@
 #include "modules/psv_pool.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace hsvsim::hw {
 
-PsvPool::PsvPool(const char* name, std::uint32_t buffers)
-    : sc_core::sc_object(name),
+PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem::TimingMode mode)
+    : sc_core::sc_module(name),
+      lock("lock", mode),
+      release("release", mode),
       buffers_(buffers),
-      released_("released"),
       line_released_("line_released") {
   for (std::uint32_t b = buffers; b-- > 0;) free_.push_back(b);
+  SC_HAS_PROCESS(PsvPool);
+  SC_METHOD(serve);
+  sensitive << lock.arrived() << release.arrived();
+  dont_initialize();
 }
 
-std::uint32_t PsvPool::lock() {
-  if (free_.empty()) SC_REPORT_FATAL(name(), "lock() with no free PSV buffer");
+namespace {
+
+// The register's 4 bytes, or false (and an error response) when the request is not one.
+bool isRegisterAccess(::tlm::tlm_generic_payload& p, bool write, std::uint64_t address) {
+  if (p.is_write() != write) {
+    p.set_response_status(::tlm::TLM_COMMAND_ERROR_RESPONSE);
+  } else if (p.get_address() != address) {
+    p.set_response_status(::tlm::TLM_ADDRESS_ERROR_RESPONSE);
+  } else if (p.get_data_length() != 4) {
+    p.set_response_status(::tlm::TLM_BURST_ERROR_RESPONSE);
+  } else {
+    p.set_response_status(::tlm::TLM_OK_RESPONSE);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::uint32_t PsvPool::takeLowestFree() {
   const std::uint32_t b = free_.back();
   free_.pop_back();
   ++locks_;
   ++locked_;
-  max_locked_ = std::max(max_locked_, locked());
+  max_locked_ = std::max(max_locked_, locked_);
   return b;
 }
 
-void PsvPool::release(std::uint32_t buffer) {
-  free_.push_back(buffer);
-  --locked_;
-  std::sort(free_.rbegin(), free_.rend());
-  released_.notify(sc_core::SC_ZERO_TIME);
+void PsvPool::serve() {
+  while (!release.empty()) {
+    ::tlm::tlm_generic_payload& p = release.front();
+    std::uint32_t b = 0;
+    if (isRegisterAccess(p, true, kReleaseRegister)) {
+      std::memcpy(&b, p.get_data_ptr(), sizeof b);
+      if (b >= buffers_ || std::find(free_.begin(), free_.end(), b) != free_.end()) {
+        p.set_response_status(::tlm::TLM_GENERIC_ERROR_RESPONSE);
+      } else {
+        free_.push_back(b);
+        --locked_;
+        std::sort(free_.rbegin(), free_.rend());
+      }
+    }
+    release.respond();
+  }
+  while (!lock.empty()) {
+    ::tlm::tlm_generic_payload& p = lock.front();
+    if (!isRegisterAccess(p, false, kLockRegister)) {
+      lock.respond();
+      continue;
+    }
+    if (free_.empty()) {
+      // Answered when a buffer is released (this method runs again then).
+      if (!lock_waiting_) ++stalls_;
+      lock_waiting_ = true;
+      return;
+    }
+    lock_waiting_ = false;
+    const std::uint32_t b = takeLowestFree();
+    std::memcpy(p.get_data_ptr(), &b, sizeof b);
+    lock.respond();
+  }
 }
 
 void PsvPool::holdLine(std::uint64_t line, Stage stage) {

@@ -1,8 +1,11 @@
 #pragma once
-// The pool of PSV buffers in memory (paper Section 5): Stage 1 locks one at a volume's BSV
-// and stalls while none is free; Stage 2 releases it after the volume's ESV. With it, the
-// line interlock of the two stages' PSV line registers (psv_line_buffer.h): a stage holds
-// the line it has loaded until it has written it back, and the other waits for that line.
+// The pool of PSV buffers in memory (paper Section 5), a small target on the data path
+// (docs/hardware.md, "Control targets"): Stage 1 reads its `lock` register at a volume's
+// BSV and the response, the index of a free buffer, comes once one is free; Stage 2 writes
+// a buffer's index to its `release` register after the volume's ESV. With it, the line
+// interlock of the two stages' PSV line registers (psv_line_buffer.h): a stage holds the
+// line it has loaded until it has written it back, and the other waits for that line. The
+// interlock compares two registers, as wires would, so it is a call, not a transaction.
 
 #include <array>
 #include <cstdint>
@@ -11,20 +14,21 @@
 #include <systemc>
 
 #include "modules/psv_line_buffer.h"
+#include "tlm/queued_target.h"
 #include "tlm/statistics.h"
 
 namespace hsvsim::hw {
 
-class PsvPool : public sc_core::sc_object, public mem::StatisticsSource {
+class PsvPool : public sc_core::sc_module, public mem::StatisticsSource {
  public:
-  PsvPool(const char* name, std::uint32_t buffers);
+  // READ of 4 bytes (little-endian buffer index) on `lock`, WRITE of one on `release`.
+  static constexpr std::uint64_t kLockRegister = 0x0;
+  static constexpr std::uint64_t kReleaseRegister = 0x0;
 
-  bool available() const { return !free_.empty(); }
-  // A free buffer; the caller waits on released() while none is.
-  std::uint32_t lock();
-  void release(std::uint32_t buffer);
-  const sc_core::sc_event& released() const { return released_; }
-  void countStall() { ++stalls_; }
+  mem::QueuedTarget lock;     // Stage 1
+  mem::QueuedTarget release;  // Stage 2
+
+  PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem::TimingMode mode);
 
   // The line interlock; stage is 0 (Stage 1) or 1 (Stage 2).
   enum Stage : std::size_t { kStage1 = 0, kStage2 = 1 };
@@ -38,12 +42,16 @@ class PsvPool : public sc_core::sc_object, public mem::StatisticsSource {
 
   std::uint32_t locked() const { return locked_; }
   std::vector<mem::Statistic> statistics() const override;
-  const char* kind() const override { return "hsvsim_psv_pool"; }
 
  private:
+  // Answers every release, then every lock a free buffer can serve.
+  void serve();
+  std::uint32_t takeLowestFree();
+
   std::uint32_t buffers_;
   std::vector<std::uint32_t> free_;  // lowest index on top
-  sc_core::sc_event released_, line_released_;
+  bool lock_waiting_ = false;        // the oldest lock request found no free buffer
+  sc_core::sc_event line_released_;
   std::array<bool, 2> held_{};
   std::array<std::uint64_t, 2> line_{};
   std::uint64_t locks_ = 0, stalls_ = 0;

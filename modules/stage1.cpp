@@ -1,6 +1,7 @@
 #include "modules/stage1.h"
 
 #include <algorithm>
+#include <cstring>
 
 #include "golden/tile_classifier.h"
 #include "golden/tile_traversal.h"
@@ -8,8 +9,10 @@
 namespace hsvsim::hw {
 
 Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config,
-               const FrameLayout& layout, bool depth_bounds, PsvPool& pool, DelayStream& stream)
+               const FrameLayout& layout, bool depth_bounds, PsvPool& pool)
     : Unit(name, config, config.stage1_outstanding),
+      stream_port("stream_port", config.timingMode()),
+      pool_port("pool_port", config.timingMode()),
       layout_(layout),
       depth_bounds_(depth_bounds),
       shared_(layout.sharedSample()),
@@ -20,7 +23,6 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
             transfer(write, mem::TrafficClass::Psv, address, data, length);
           }),
       pool_(pool),
-      stream_(stream),
       clear_bits_(layout.clearBlocks(), 0),
       cleared_block_(layout.psvBlockBytes(), 0),
       instrumentation_line_(
@@ -47,11 +49,14 @@ void Stage1::run() {
   for (;;) {
     const Token t = receive(input);
     switch (t.kind) {
-      case TokenKind::FrameBegin:
-        encoder_.reset();
+      case TokenKind::FrameBegin: {
+        DelayStreamExtension x;
+        bytes_.assign(DelayStreamRegisters::kWordBytes, 0);
+        writeToStream(DelayStreamRegisters::kFrameBegin, bytes_, x);
         if (shared_) groups_.setDepth(t.frame->tile_depth);
         send(markers, t);
         break;
+      }
       case TokenKind::VolumeBegin:
         beginVolume(t);
         break;
@@ -68,36 +73,28 @@ void Stage1::run() {
   }
 }
 
-void Stage1::pushToStream(RingEntry entry, const std::vector<std::uint8_t>& bytes) {
-  if (!stream_.fits(bytes.size())) {
-    ++stream_waits_;
-    stream_.setWriterWaiting(true);
-    stallUntil(stream_.changed(), "space in the delay stream",
-               [&] { return stream_.fits(bytes.size()); });
-    stream_.setWriterWaiting(false);
-  }
-  // The ring writes are issued in this unit's time.
-  syncForMemory();
-  waitForMemoryUntil(stream_.push(std::move(entry), bytes, localOffset()));
+std::uint32_t Stage1::writeToStream(std::uint64_t address, std::vector<std::uint8_t>& bytes,
+                                    DelayStreamExtension& x) {
+  ControlPort::Request r{true, address, bytes.data(), static_cast<std::uint32_t>(bytes.size())};
+  r.attach(x);
+  control(stream_port, r, UnitState::Stalled, "space in the delay stream");
+  return x.length;
 }
 
 void Stage1::beginVolume(const Token& t) {
-  if (!pool_.available()) {
-    pool_.countStall();
-    ++psv_stall_volumes_;
-    stallUntil(pool_.released(), "a free PSV buffer", [&] { return pool_.available(); });
-  }
-  t.volume->psv_buffer = pool_.lock();
+  std::uint32_t buffer = 0;
+  control(pool_port, {false, PsvPool::kLockRegister, &buffer, sizeof buffer}, UnitState::Stalled,
+          "a free PSV buffer");
+  t.volume->psv_buffer = buffer;
   volume_ = static_cast<int>(t.volume->prepared.id);
   send(markers, t);
-  bytes_.clear();
-  if (encoder_.encodeVolumeStart(t.volume->prepared.method, &bytes_) > 0) {
-    t.frame->counters.delay_stream_bytes_written += bytes_.size();
-    RingEntry e;
-    e.volume = t.volume;
-    e.state_change = true;
-    pushToStream(std::move(e), bytes_);
-  }
+  // The controller writes the render state into the ring when it changes.
+  bytes_.assign(DelayStreamRegisters::kWordBytes, 0);
+  bytes_[0] = static_cast<std::uint8_t>(t.volume->prepared.method);
+  DelayStreamExtension x;
+  x.volume = t.volume.get();
+  t.frame->counters.delay_stream_bytes_written +=
+      writeToStream(DelayStreamRegisters::kRenderState, bytes_, x);
 }
 
 void Stage1::markTileAndClearBlock(std::int32_t tile, std::uint32_t buffer, bool classified,
@@ -121,8 +118,9 @@ void Stage1::classifyTriangle(const Token& t) {
   FrameWork& frame = *t.frame;
   VolumeWork& v = *t.volume;
   const golden::PreparedVolume& pv = v.prepared;
-  RingEntry entry;
-  entry.volume = t.volume;
+  DelayStreamExtension x;
+  x.volume = t.volume.get();
+  RingEntry& entry = x.entry;
   entry.triangle = t.triangle;
   const std::uint64_t buffer = layout_.psvBuffer(v.psv_buffer);
   std::uint64_t pairs = 0;
@@ -138,11 +136,13 @@ void Stage1::classifyTriangle(const Token& t) {
   frame.counters.triangle_tiles_visited += pairs;
   pairs_ += pairs;
   spendThroughput(pairs, config_.stage1_tiles_per_clock);
-  bytes_.clear();
-  encoder_.encodeTriangle(v.source->triangles[t.triangle], &bytes_);
-  frame.counters.delay_stream_bytes_written += bytes_.size();
+  // The triangle's positions; the controller compresses them into the ring.
+  const golden::ClipTriangle& source = v.source->triangles[t.triangle];
+  bytes_.resize(sizeof source.v);
+  std::memcpy(bytes_.data(), source.v.data(), sizeof source.v);
   activity_.addWork();
-  pushToStream(std::move(entry), bytes_);
+  frame.counters.delay_stream_bytes_written +=
+      writeToStream(DelayStreamRegisters::kEntry, bytes_, x);
 }
 
 std::uint64_t Stage1::collectPairs(FrameWork& frame, const golden::PreparedVolume& pv,
@@ -261,10 +261,12 @@ void Stage1::endVolume(const Token& t) {
   instrumentation_line_.flush();
   for (std::int32_t block : cleared_blocks_) clear_bits_[block] = 0;
   cleared_blocks_.clear();
-  sync();
-  t.volume->classified = true;
+  DelayStreamExtension x;
+  x.volume = t.volume.get();
+  bytes_.resize(sizeof t.volume->prepared.id);
+  std::memcpy(bytes_.data(), &t.volume->prepared.id, bytes_.size());
+  writeToStream(DelayStreamRegisters::kClassified, bytes_, x);
   volume_ = -1;
-  stream_.notifyClassified();
   send(markers, t);
 }
 
@@ -272,10 +274,6 @@ std::vector<mem::Statistic> Stage1::statistics() const {
   std::vector<mem::Statistic> s = Unit::statistics();
   s.push_back({"pairs", "tiles", "(triangle, tile) pairs the low-resolution rasterizer visited",
                static_cast<double>(pairs_)});
-  s.push_back({"psv_stall_volumes", "count", "volumes whose BSV waited for a free PSV buffer",
-               static_cast<double>(psv_stall_volumes_)});
-  s.push_back({"delay_stream_waits", "count", "triangles that waited for delay-stream space",
-               static_cast<double>(stream_waits_)});
   return s;
 }
 

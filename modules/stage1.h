@@ -4,13 +4,13 @@
 // the early occlusion test relates the triangle to each tile's zmin / zmax, and the tile
 // classifier updates the tile's PSV entry through the PSV cache (boundary bit, sample-point
 // stencil); a clear block of entries (32x32 pixels by default) is cleared on its first touch in a
-// volume (clear bits on chip). Each triangle then goes into the delay stream; BSV and ESV go to
-// Stage 2 directly. With the 2x2 shared sample point (stage1.shared_sample) four tiles share one
-// entry and one sample point (golden/shared_sample.h).
+// volume (clear bits on chip). Each triangle then goes to the delay-stream controller, and at
+// ESV the end of the volume's classification; BSV and ESV go to Stage 2 directly. With the 2x2
+// shared sample point (stage1.shared_sample) four tiles share one entry and one sample point
+// (golden/shared_sample.h).
 
 #include <systemc>
 
-#include "golden/delay_stream_encoder.h"
 #include "golden/shared_sample.h"
 #include "modules/delay_stream.h"
 #include "modules/frame_layout.h"
@@ -25,9 +25,12 @@ class Stage1 : public Unit {
  public:
   FifoIn<Token> input{"input"};
   FifoOut<Token> markers{"markers"};  // BSV / ESV / frame markers to Stage 2
+  ControlPort stream_port;            // to the delay-stream controller's writer
+  ControlPort pool_port;              // to the PSV pool's lock register
 
+  // The pool's line interlock is used when approximately timed (psv_pool.h).
   Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config,
-         const FrameLayout& layout, bool depth_bounds, PsvPool& pool, DelayStream& stream);
+         const FrameLayout& layout, bool depth_bounds, PsvPool& pool);
   std::vector<mem::Statistic> statistics() const override;
 
   // For waveforms: the volume being classified (-1 between volumes) and the (volume, tile)
@@ -63,7 +66,10 @@ class Stage1 : public Unit {
   // bounds), and issues the timed clear of its clear block on the block's first touch.
   void markTileAndClearBlock(std::int32_t tile, std::uint32_t buffer, bool classified,
                              golden::Counters& c);
-  void pushToStream(RingEntry entry, const std::vector<std::uint8_t>& bytes);
+  // Writes a register of the delay-stream controller, waiting while the ring is full;
+  // returns the bytes that went into the ring.
+  std::uint32_t writeToStream(std::uint64_t address, std::vector<std::uint8_t>& bytes,
+                              DelayStreamExtension& x);
 
   const FrameLayout& layout_;
   bool depth_bounds_;
@@ -71,8 +77,6 @@ class Stage1 : public Unit {
   golden::SharedSampleGroups groups_;  // its groups' depth ranges, on chip
   PsvLineBuffer psv_line_;
   PsvPool& pool_;
-  DelayStream& stream_;
-  golden::DelayStreamEncoder encoder_;
   std::vector<std::uint8_t> clear_bits_;  // per clear block, for the current volume
   std::vector<std::int32_t> cleared_blocks_;
   std::vector<std::uint8_t> cleared_block_;  // the entries of a cleared block
@@ -82,7 +86,7 @@ class Stage1 : public Unit {
   std::vector<std::uint8_t> bytes_;
   std::vector<PendingPair> pending_;
   std::vector<std::uint64_t> order_;  // pending_ in PSV layout order, as sort keys
-  std::uint64_t pairs_ = 0, psv_stall_volumes_ = 0, stream_waits_ = 0;
+  std::uint64_t pairs_ = 0;
   int volume_ = -1;
   std::uint64_t tiles_boundary_ = 0, tiles_lit_ = 0, tiles_shadow_ = 0;
 };

@@ -13,13 +13,11 @@
 namespace hsvsim::hw {
 
 Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config,
-               const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
-               DelayStream* stream)
+               const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool)
     : Unit(name, config, config.stage2_outstanding),
       layout_(layout),
       algorithm_(algorithm),
       pool_(pool),
-      stream_(stream),
       depth_tile_bytes_(compressedDepthTileBytes(layout.tilePixels(), config.z_compression)),
       depth_(static_cast<std::uint32_t>(layout.grid().width()),
              static_cast<std::uint32_t>(layout.grid().height())),
@@ -37,10 +35,12 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
                                               std::uint32_t length) {
         transfer(write, mem::TrafficClass::Psv, address, data, length);
       }) {
-  if (golden::isHierarchical(algorithm) != (pool && stream)) {
-    SC_REPORT_ERROR(this->name(),
-                    "H and H+DB need the PSV pool and the delay stream, BF and DB "
-                    "neither");
+  if (golden::isHierarchical(algorithm) != (pool != nullptr)) {
+    SC_REPORT_ERROR(this->name(), "H and H+DB need the PSV pool, BF and DB do not");
+  }
+  if (pool) {
+    stream_port = std::make_unique<ControlPort>("stream_port", config.timingMode());
+    pool_port = std::make_unique<ControlPort>("pool_port", config.timingMode());
   }
   if (pool_ && approximatelyTimed()) {
     attachLineInterlock(psv_line_, *pool_, PsvPool::kStage2,
@@ -95,7 +95,6 @@ void Stage2::beginFrame() {
   memory_port.poke(layout_.stencilRegion(), clear_.data(),
                    static_cast<std::uint32_t>(clear_.size()));
   readDepthBuffer(memory_port, layout_, depth_, depth_scratch_);
-  decoder_.reset();
 }
 
 template <typename Fn>
@@ -240,54 +239,46 @@ void Stage2::rasterizeWithoutStage1(const Token& first) {
   }
 }
 
+bool Stage2::readEntry(VolumeWork& volume, DelayStreamExtension& x,
+                       const std::string& waiting_for) {
+  x = DelayStreamExtension{};
+  x.volume = &volume;
+  ring_bytes_.resize(DelayStreamRegisters::kTriangleBytes);
+  ControlPort::Request r{false, DelayStreamRegisters::kEntry, ring_bytes_.data(),
+                         static_cast<std::uint32_t>(ring_bytes_.size())};
+  r.attach(x);
+  // The delay stream is this stage's input for H and H+DB: waiting for it is idling.
+  control(*stream_port, r, UnitState::Idle, waiting_for);
+  ring_bytes_.resize(x.length);
+  return !x.volume_end;
+}
+
 void Stage2::readVolumeFromDelayStream(const Token& begin) {
   FrameWork& frame = *begin.frame;
   VolumeWork& v = *begin.volume;
-  const auto& volume = begin.volume;
-  // Normally the volume's triangles wait in the delay stream until Stage 1 has classified
-  // all of them; a full stream (Stage 1 waiting for space) starts them early.
-  if (!v.classified && !stream_->writerWaiting()) {
-    sync();
-    activity_.block(UnitState::Idle,
-                    "the classification of volume " + std::to_string(v.prepared.id));
-    while (!v.classified && !stream_->writerWaiting()) wait(stream_->changed());
-    activity_.resume();
-  }
-  if (!v.classified) {
-    ++volumes_overflowed_;
-    ++frame.volumes_overflowed;
-  }
-  RingEntry entry;
-  for (;;) {
-    if (stream_->empty()) {
-      if (v.classified) break;
-      sync();
-      activity_.block(UnitState::Idle,
-                      "delay-stream data of volume " + std::to_string(v.prepared.id));
-      while (stream_->empty() && !v.classified) wait(stream_->changed());
-      activity_.resume();
-      continue;
+  // The controller answers with the volume's entries once Stage 1 has classified all of
+  // them, or at once when the ring is full (Stage 1 waiting for space).
+  const std::string waiting_for = "the delay stream (volume " + std::to_string(v.prepared.id) + ")";
+  DelayStreamExtension x;
+  for (bool first = true; readEntry(v, x, waiting_for); first = false) {
+    if (first && !x.classified) {
+      ++volumes_overflowed_;
+      ++frame.volumes_overflowed;
     }
-    if (stream_->front().volume != volume) break;
-    syncForMemory();
-    const bool classified = v.classified;
-    waitForMemoryUntil(stream_->pop(entry, ring_bytes_, localOffset()));
-    frame.counters.delay_stream_bytes_read += ring_bytes_.size();
-    if (entry.state_change) continue;
-    std::size_t consumed = 0;
-    const auto decoded = decoder_.decodeTriangle(ring_bytes_.data(), ring_bytes_.size(), consumed);
-    const golden::ClipTriangle& sent = v.source->triangles[entry.triangle];
+    frame.counters.delay_stream_bytes_read += x.entry.bytes;
+    if (x.entry.kind != RingEntryKind::Triangle) continue;
+    const golden::ClipTriangle& sent = v.source->triangles[x.entry.triangle];
     // Bit for bit, signed zeros and NaN payloads included: that is what the stream keeps.
-    const bool same = decoded && consumed == ring_bytes_.size() &&
+    const bool same = ring_bytes_.size() == sizeof sent.v &&
                       // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
-                      std::memcmp(decoded->v.data(), sent.v.data(), sizeof sent.v) == 0;
+                      std::memcmp(ring_bytes_.data(), sent.v.data(), sizeof sent.v) == 0;
     if (!same) {
       SC_REPORT_ERROR(name(),
-                      ("triangle " + std::to_string(entry.triangle) + " of volume " +
+                      ("triangle " + std::to_string(x.entry.triangle) + " of volume " +
                        std::to_string(v.prepared.id) + " came back from the delay stream different")
                           .c_str());
     }
-    hierarchicalTriangle(frame, v, entry, classified);
+    hierarchicalTriangle(frame, v, x.entry, x.classified);
     syncIfNeeded();
   }
 }
@@ -374,8 +365,9 @@ void Stage2::endVolume(const Token& t) {
   }
   psv_line_.flush();
   forced_list_.clear();
-  sync();
-  pool_->release(t.volume->psv_buffer);
+  std::uint32_t buffer = t.volume->psv_buffer;
+  control(*pool_port, {true, PsvPool::kReleaseRegister, &buffer, sizeof buffer}, UnitState::Stalled,
+          "the PSV pool");
 }
 
 std::vector<mem::Statistic> Stage2::statistics() const {

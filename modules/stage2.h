@@ -2,7 +2,8 @@
 // Stage 2 (paper Sections 4.1, 4.3.1, 4.3.2, Appendix A). For BF and DB it takes triangles
 // from setup and rasterizes every (triangle, tile) pair zmin / zmax (and for DB the depth
 // bounds) cannot reject. For H and H+DB it takes each volume's triangles from the delay
-// stream once Stage 1 has classified the volume, and keeps the hierarchical stencil on
+// stream (asking the controller for each in turn) once Stage 1 has classified the volume,
+// and keeps the hierarchical stencil on
 // chip: the FS bit per tile (set from Smin at the tile's `first` touch), Smin / Smax (8-bit,
 // or the 1-bit shadow encoding of Section 5.1), per-pixel work only in boundary tiles, and
 // fully shadowed tiles taken from the PSV stencil. When the delay stream overflows it
@@ -12,13 +13,13 @@
 // through the Z cache.
 
 #include <deque>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include <systemc>
 
 #include "golden/algorithm.h"
-#include "golden/delay_stream_decoder.h"
 #include "golden/stencil_rasterizer.h"
 #include "modules/delay_stream.h"
 #include "modules/frame_layout.h"
@@ -34,12 +35,14 @@ class Stage2 : public Unit {
  public:
   FifoIn<Token> input{"input"};  // from Stage 1 (H, H+DB) or setup (BF, DB)
   FifoOut<Token> output{"output"};
+  // H and H+DB only (null for BF and DB): to the delay-stream controller's reader and the
+  // PSV pool's release register.
+  std::unique_ptr<ControlPort> stream_port, pool_port;
 
-  // What a unit cannot work without it takes by reference; pool and stream are what H and
-  // H+DB add, so they are pointers: given for H and H+DB, null for BF and DB.
+  // What a unit cannot work without it takes by reference; the pool (its line interlock) is
+  // what H and H+DB add, so it is a pointer: given for H and H+DB, null for BF and DB.
   Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config,
-         const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
-         DelayStream* stream);
+         const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool);
   std::vector<mem::Statistic> statistics() const override;
 
   // For waveforms: the volume being rasterized (-1 between volumes), tiles skipped by FS.
@@ -53,6 +56,8 @@ class Stage2 : public Unit {
   void rasterizeWithoutStage1(const Token& t);
   // H and H+DB: the volume begun by `begin`, its triangles read back from the delay stream.
   void readVolumeFromDelayStream(const Token& begin);
+  // The volume's next entry from the delay-stream controller; false at the volume's end.
+  bool readEntry(VolumeWork& volume, DelayStreamExtension& x, const std::string& waiting_for);
   void hierarchicalTriangle(FrameWork& frame, VolumeWork& volume, const RingEntry& entry,
                             bool classified);
   void endVolume(const Token& t);
@@ -78,7 +83,6 @@ class Stage2 : public Unit {
   const FrameLayout& layout_;
   golden::Algorithm algorithm_;
   PsvPool* pool_;
-  DelayStream* stream_;
   std::uint32_t depth_tile_bytes_;
   golden::DepthBuffer depth_;      // the depth values, read from memory per frame
   golden::StencilBuffer stencil_;  // staging for the tiles being rasterized
@@ -101,7 +105,6 @@ class Stage2 : public Unit {
   std::vector<float> depth_scratch_;
   std::vector<std::uint8_t> forced_;  // tiles rasterized per pixel before classification ended
   std::vector<std::int32_t> forced_list_;
-  golden::DelayStreamDecoder decoder_;
   PsvLineBuffer psv_line_;
   std::vector<std::uint8_t> ring_bytes_;
   std::uint64_t volumes_overflowed_ = 0, pairs_before_classification_ = 0;

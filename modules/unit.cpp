@@ -57,6 +57,18 @@ void Unit::write(mem::TrafficClass traffic, std::uint64_t address, const void* d
   });
 }
 
+void Unit::control(ControlPort& port, const ControlPort::Request& request, UnitState state,
+                   const std::string& reason) {
+  sync();
+  activity_.block(state, reason);
+  const sc_core::sc_time annotation = port.transport(request);
+  activity_.resume();
+  if (annotation > sc_core::SC_ZERO_TIME) {
+    qk_.set(annotation);
+    activity_.addWaiting(state, annotation);
+  }
+}
+
 void Unit::waitForMemoryUntil(const sc_core::sc_time& offset) {
   const sc_core::sc_time before = qk_.get_local_time();
   if (offset <= before) return;

@@ -14,6 +14,7 @@
 
 #include <tlm_utils/tlm_quantumkeeper.h>
 
+#include "modules/control_port.h"
 #include "modules/memory_port.h"
 #include "modules/pipeline_config.h"
 #include "modules/unit_activity.h"
@@ -88,6 +89,11 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   }
   // Waits for every memory request in flight.
   void drainMemory();
+  // A transaction on one of the unit's control ports (the delay-stream controller, the PSV
+  // pool) at the unit's own time: the wait for its response, the target's memory accesses
+  // for it included, counts as `state` on `reason`.
+  void control(ControlPort& port, const ControlPort::Request& request, UnitState state,
+               const std::string& reason);
   // The local offset from sc_time_stamp(), for memory accesses made on the unit's behalf.
   sc_core::sc_time localOffset() const { return qk_.get_local_time(); }
   // Moves the local time on to `offset` (if later), as time spent waiting for memory.

@@ -41,6 +41,11 @@ void UnitActivity::resume() {
   ++progress_;
 }
 
+void UnitActivity::addWaiting(UnitState state, const sc_core::sc_time& time) {
+  (state == UnitState::Stalled ? stalled_ : idle_) += time;
+  ++progress_;
+}
+
 void UnitActivity::addBusy(const sc_core::sc_time& compute, const sc_core::sc_time& memory) {
   compute_ += compute;
   memory_ += memory;

@@ -23,6 +23,9 @@ class UnitActivity {
   // Around a blocking wait: the reason names the FIFO, event or lock.
   void block(UnitState state, const std::string& reason);
   void resume();
+  // Time spent as `state` (idle or stalled) that a response's timing annotation, not a
+  // kernel wait, accounts for.
+  void addWaiting(UnitState state, const sc_core::sc_time& time);
   // Work done: time the unit was busy computing or waiting for memory.
   void addBusy(const sc_core::sc_time& compute, const sc_core::sc_time& memory);
   void addWork(std::uint64_t items = 1) { items_ += items; }

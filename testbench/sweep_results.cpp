@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iterator>
 #include <sstream>
+#include <utility>
 
 #include "golden/counters.h"
 #include "tlm/traffic_class.h"
@@ -35,14 +36,16 @@ std::vector<std::string> counterNames() {
 }
 
 // Stage 1's waits over the point's run (all its frames): the time it was stalled and the
-// volumes it waited for a free PSV buffer; empty for algorithms without Stage 1.
+// volumes it waited for a free PSV buffer (the pool's stalls); empty for algorithms without
+// Stage 1.
 constexpr const char* kStage1Columns[] = {"stage1_stalled_ns", "stage1_psv_stall_volumes"};
 
 std::string stage1Columns(const Json& modules, const std::string& algorithm) {
-  const Json stage1 = modules.value(algorithm + ".stage1", Json::object());
   std::string out;
-  for (const char* stat : {"stalled_time", "psv_stall_volumes"}) {
-    out += "," + (stage1.contains(stat) ? text(stage1[stat]["value"]) : std::string());
+  for (const auto& [module, stat] :
+       {std::pair{".stage1", "stalled_time"}, std::pair{".psv_pool", "stalls"}}) {
+    const Json m = modules.value(algorithm + module, Json::object());
+    out += "," + (m.contains(stat) ? text(m[stat]["value"]) : std::string());
   }
   return out;
 }

@@ -104,7 +104,7 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
       counter("stage1.tiles_shadow", [s1] { return s1->tilesShadow(); });
       const hw::DelayStream* ds = p->delayStream();
       counter("delay_stream.occupancy", [ds] { return ds->occupancy(); });
-      const hw::PsvPool* pool = &p->psvPool();
+      const hw::PsvPool* pool = p->psvPool();
       counter("psv_pool.locked", [pool] { return pool->locked(); });
     }
     const hw::Stage2* s2 = &p->stage2();

@@ -9,6 +9,7 @@ add_library(hsvsim_tlm
   memory_map.cpp
   router.cpp
   payload_pool.cpp
+  queued_target.cpp
   request_sender.cpp
   response_sender.cpp
   sparse_memory.cpp

@@ -1,33 +1,116 @@
-// The PSV-buffer pool alone: the lowest free buffer is locked first, a released buffer is
-// locked again, and the statistics count locks, stalls and the most locked at once.
+// The PSV-buffer pool alone, driven through its lock and release registers by scripted
+// Stage 1 and Stage 2 threads, in both timing modes: the lowest free buffer is locked
+// first; a lock with none free is answered when a buffer is released, with that buffer;
+// the statistics count locks, stalls and the most locked at once. A release that is not one
+// is an error response.
+
+#include <algorithm>
+#include <cstring>
+#include <functional>
+#include <map>
 
 #include <gtest/gtest.h>
 
+#include "modules/control_port.h"
 #include "modules/psv_pool.h"
+#include "support/scripted_initiator.h"
 
 namespace hsvsim::hw {
 namespace {
 
-TEST(PsvPool, LocksLowestFreeBufferAndCountsStalls) {
-  PsvPool pool("pool", 3);
-  EXPECT_EQ(pool.lock(), 0u);
-  EXPECT_EQ(pool.lock(), 1u);
-  EXPECT_EQ(pool.lock(), 2u);
-  EXPECT_FALSE(pool.available());
-  pool.countStall();
-  pool.release(1);
-  EXPECT_TRUE(pool.available());
-  EXPECT_EQ(pool.locked(), 2u);
-  EXPECT_EQ(pool.lock(), 1u);
-  pool.release(2);
-  pool.release(0);
-  EXPECT_EQ(pool.lock(), 0u);
+class PoolBench : public sc_core::sc_module {
+ public:
+  PsvPool pool;
+  ControlPort lock_port, release_port;
+  std::vector<std::uint32_t> locked;
+  std::vector<sc_core::sc_time> locked_at;
+  bool done = false;
+
+  PoolBench(const sc_core::sc_module_name& name, mem::TimingMode mode)
+      : sc_core::sc_module(name),
+        pool("pool", 3, mode),
+        lock_port("lock_port", mode),
+        release_port("release_port", mode) {
+    lock_port.socket.bind(pool.lock.socket);
+    release_port.socket.bind(pool.release.socket);
+    SC_HAS_PROCESS(PoolBench);
+    SC_THREAD(stage1);
+    SC_THREAD(stage2);
+  }
+
+ private:
+  void lockOne() {
+    std::uint32_t b = 99;
+    wait(lock_port.transport({false, PsvPool::kLockRegister, &b, sizeof b}));
+    locked.push_back(b);
+    locked_at.push_back(sc_core::sc_time_stamp());
+  }
+  void releaseAt(std::uint32_t buffer, double us) {
+    wait(sc_core::sc_time(us, sc_core::SC_US) - sc_core::sc_time_stamp());
+    wait(release_port.transport({true, PsvPool::kReleaseRegister, &buffer, sizeof buffer}));
+  }
+  void stage1() {
+    for (int i = 0; i < 5; ++i) lockOne();
+    done = true;
+  }
+  void stage2() {
+    releaseAt(1, 1.0);
+    releaseAt(2, 2.0);
+    releaseAt(0, 2.0);
+  }
+};
+
+void locksLowestFreeBufferAndWaitsForARelease(mem::TimingMode mode) {
+  PoolBench bench("bench", mode);
+  sc_core::sc_start();
+  ASSERT_TRUE(bench.done);
+  // 0, 1, 2 at once; the fourth waits for buffer 1's release at 1 us; the fifth for the
+  // release of 2 at 2 us (0 is released after it, at the same time).
+  EXPECT_EQ(bench.locked, (std::vector<std::uint32_t>{0, 1, 2, 1, 2}));
+  EXPECT_EQ(bench.locked_at[2], sc_core::SC_ZERO_TIME);
+  EXPECT_EQ(bench.locked_at[3], sc_core::sc_time(1, sc_core::SC_US));
+  EXPECT_EQ(bench.locked_at[4], sc_core::sc_time(2, sc_core::SC_US));
+  EXPECT_EQ(bench.pool.locked(), 2u);
   std::map<std::string, double> s;
-  for (const mem::Statistic& e : pool.statistics()) s[e.name] = e.value;
+  for (const mem::Statistic& e : bench.pool.statistics()) s[e.name] = e.value;
   EXPECT_EQ(s["locks"], 5);
-  EXPECT_EQ(s["stalls"], 1);
+  EXPECT_EQ(s["stalls"], 2);
   EXPECT_EQ(s["max_locked"], 3);
   EXPECT_EQ(s["buffers"], 3);
+}
+
+TEST(PsvPool, LocksLowestFreeBufferAndWaitsForARelease) {
+  locksLowestFreeBufferAndWaitsForARelease(mem::TimingMode::LooselyTimed);
+}
+
+TEST(PsvPool, LocksLowestFreeBufferAndWaitsForAReleaseApproximatelyTimed) {
+  locksLowestFreeBufferAndWaitsForARelease(mem::TimingMode::ApproximatelyTimed);
+}
+
+TEST(PsvPool, ABadReleaseIsAnErrorResponse) {
+  PsvPool pool("pool", 2, mem::TimingMode::LooselyTimed);
+  std::vector<::tlm::tlm_response_status> statuses;
+  test::ScriptedInitiator stage2("stage2", [&](test::ScriptedInitiator& i) {
+    const auto release = [&](std::uint32_t buffer, std::size_t length) {
+      std::vector<unsigned char> data(length, 0);
+      std::memcpy(data.data(), &buffer, std::min(length, sizeof buffer));
+      statuses.push_back(
+          i.transact(::tlm::TLM_WRITE_COMMAND, PsvPool::kReleaseRegister, data).status);
+    };
+    release(7, 4);  // no such buffer
+    release(0, 4);  // not locked
+    release(0, 2);  // not the register's width
+    std::vector<unsigned char> data(4, 0);
+    statuses.push_back(i.transact(::tlm::TLM_READ_COMMAND, PsvPool::kReleaseRegister, data).status);
+  });
+  stage2.socket.bind(pool.release.socket);
+  test::ScriptedInitiator stage1("stage1", [](test::ScriptedInitiator&) {});
+  stage1.socket.bind(pool.lock.socket);
+  sc_core::sc_start();
+  EXPECT_EQ(statuses, (std::vector<::tlm::tlm_response_status>{
+                          ::tlm::TLM_GENERIC_ERROR_RESPONSE, ::tlm::TLM_GENERIC_ERROR_RESPONSE,
+                          ::tlm::TLM_BURST_ERROR_RESPONSE, ::tlm::TLM_COMMAND_ERROR_RESPONSE}));
+  EXPECT_EQ(pool.locked(), 0u);
 }
 
 }  // namespace

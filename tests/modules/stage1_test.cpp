@@ -9,6 +9,7 @@
 #include "golden/frame_context.h"
 #include "golden/hierarchical_pass.h"
 #include "modules/stage1.h"
+#include "support/scripted_initiator.h"
 #include "support/test_frames.h"
 #include "support/unit_bench.h"
 
@@ -21,12 +22,18 @@ void checkStage1(bool depth_bounds) {
   PipelineConfig config;
   config.memory.psv_buffers = static_cast<std::uint32_t>(frame.volumes.size());
   test::UnitBench bench("bench", config, frame.width, frame.height);
-  PsvPool pool("psv_pool", config.memory.psv_buffers);
+  PsvPool pool("psv_pool", config.memory.psv_buffers, bench.config.timingMode());
   DelayStream stream("delay_stream", bench.layout, bench.config.delay_stream_outstanding,
                      bench.config.timingMode());
-  Stage1 stage1("stage1", bench.config, bench.layout, depth_bounds, pool, stream);
+  Stage1 stage1("stage1", bench.config, bench.layout, depth_bounds, pool);
   stage1.input(bench.to_unit);
   stage1.markers(bench.from_unit);
+  stage1.stream_port.socket.bind(stream.writer.socket);
+  stage1.pool_port.socket.bind(pool.lock.socket);
+  test::ScriptedInitiator stage2("stage2", [](test::ScriptedInitiator&) {});  // reads nothing
+  stage2.socket.bind(stream.reader.socket);
+  test::ScriptedInitiator releases("releases", [](test::ScriptedInitiator&) {});
+  releases.socket.bind(pool.release.socket);
   for (MemoryPort* p : {&stage1.memory_port, &stream.write_port, &stream.read_port}) {
     p->socket.bind(bench.memory.interconnect().target_socket);
   }
@@ -45,8 +52,12 @@ void checkStage1(bool depth_bounds) {
   golden::HierarchicalPass pass(work->grid, depth_bounds);
   golden::DelayStreamEncoder encoder;
   std::uint64_t stream_bytes = 0, compared = 0;
+  double classified = -1;
+  for (const mem::Statistic& s : stream.statistics()) {
+    if (s.name == "volumes_classified") classified = s.value;
+  }
+  EXPECT_EQ(classified, static_cast<double>(frame.volumes.size()));
   for (std::size_t v = 0; v < frame.volumes.size(); ++v) {
-    ASSERT_TRUE(volumes[v]->classified);
     pass.stage1(ctx.volumes[v], target);
     for (std::int32_t tile = 0; tile < work->grid.tileCount(); ++tile) {
       if (!pass.classified(tile)) continue;

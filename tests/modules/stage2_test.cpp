@@ -18,7 +18,7 @@ void checkStage2(golden::Algorithm algorithm) {
   const golden::FrameContext ctx(frame);
   PipelineConfig config;
   test::UnitBench bench("bench", config, frame.width, frame.height);
-  Stage2 stage2("stage2", bench.config, bench.layout, algorithm, nullptr, nullptr);
+  Stage2 stage2("stage2", bench.config, bench.layout, algorithm, nullptr);
   stage2.input(bench.to_unit);
   stage2.output(bench.from_unit);
   stage2.memory_port.socket.bind(bench.memory.interconnect().target_socket);

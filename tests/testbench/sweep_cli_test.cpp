@@ -93,7 +93,7 @@ TEST(SweepCli, EveryPointRunsInItsDirectoryAndResultsHoldEveryRow) {
   const double stalled = stats["modules"]["h.stage1"]["stalled_time"]["value"].get<double>();
   EXPECT_DOUBLE_EQ(std::stod(value["stage1_stalled_ns"]), stalled);
   EXPECT_EQ(value["stage1_psv_stall_volumes"],
-            stats["modules"]["h.stage1"]["psv_stall_volumes"]["value"].dump());
+            stats["modules"]["h.psv_pool"]["stalls"]["value"].dump());
   EXPECT_NE(index["points"][0]["id"], index["points"][1]["id"]);
   const CliResult status = runHsvsim("sweep --status " + (dir / "out").string());
   EXPECT_EQ(status.exit_code, 0) << status.err;

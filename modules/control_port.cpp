@@ -1,0 +1,55 @@
+#include "modules/control_port.h"
+
+#include <string>
+
+#include "tlm/payload_setup.h"
+
+namespace hsvsim::hw {
+
+ControlPort::ControlPort(const char* name, mem::TimingMode mode) : socket(name), mode_(mode) {
+  if (mode_ == mem::TimingMode::ApproximatelyTimed) {
+    socket.register_nb_transport_bw(this, &ControlPort::nb_transport_bw);
+    sender_ = std::make_unique<mem::RequestSender>(
+        [this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& d) {
+          return socket->nb_transport_fw(p, phase, d);
+        },
+        [](::tlm::tlm_generic_payload&) {},
+        [this](::tlm::tlm_generic_payload& p) {
+          if (&p == awaiting_) awaiting_ = nullptr;
+          responded_.notify();
+        });
+  }
+}
+
+sc_core::sc_time ControlPort::transport(const Request& request) {
+  ++transactions_;
+  ::tlm::tlm_generic_payload* p = pool_.acquire(mem::TrafficClass::Other);
+  mem::setUpAccess(*p, request.write, request.address, static_cast<unsigned char*>(request.data),
+                   request.length);
+  if (request.extension) p->set_extension(request.extension_id, request.extension);
+  sc_core::sc_time annotation = sc_core::SC_ZERO_TIME;
+  if (mode_ == mem::TimingMode::LooselyTimed) {
+    socket->b_transport(*p, annotation);
+  } else {
+    awaiting_ = p;
+    sender_->send(*p);
+    while (awaiting_) sc_core::wait(responded_);
+  }
+  if (!p->is_response_ok()) {
+    SC_REPORT_ERROR(socket.name(),
+                    (std::string(p->is_write() ? "write" : "read") + " at " +
+                     std::to_string(p->get_address()) + ": " + p->get_response_string())
+                        .c_str());
+  }
+  if (request.extension) p->set_extension(request.extension_id, nullptr);
+  p->release();
+  return annotation;
+}
+
+::tlm::tlm_sync_enum ControlPort::nb_transport_bw(::tlm::tlm_generic_payload& p,
+                                                  ::tlm::tlm_phase& phase,
+                                                  sc_core::sc_time& delay) {
+  return sender_->backward(p, phase, delay);
+}
+
+}  // namespace hsvsim::hw
