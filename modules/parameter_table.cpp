@@ -211,6 +211,9 @@ void addCaches(std::vector<Parameter>& t) {
         flag(prefix + "write_back", member(&mem::CacheConfig::write_back), "false: write-through"));
     t.push_back(flag(prefix + "write_allocate", member(&mem::CacheConfig::write_allocate),
                      "false: write misses go to memory without allocating"));
+    t.push_back(flag(prefix + "xor_sets", member(&mem::CacheConfig::xor_sets),
+                     "set index XORed with the tag's low bits; false: the line number's low "
+                     "bits only"));
     t.push_back(number(prefix + "mshrs", "", 1, 256, member(&mem::CacheConfig::mshrs),
                        "miss registers: line fills in flight (at)"));
     t.push_back(number(prefix + "write_buffer", "lines", 1, 256,

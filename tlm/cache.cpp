@@ -103,8 +103,8 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
   // Line size and set count are powers of two (validate): shifts and masks, not divisions.
   const std::uint64_t line_number = address >> line_shift_;
   const std::uint32_t offset = static_cast<std::uint32_t>(address & (config_.line_bytes - 1));
-  const std::size_t set = static_cast<std::size_t>(line_number & (sets_ - 1));
-  const std::uint64_t tag = line_number >> set_shift_;
+  const std::size_t set = setOf(line_number);
+  const std::uint64_t tag = tagOf(line_number);
   delay += hit_time_;
 
   std::size_t index = findLine(set, tag);
@@ -219,11 +219,11 @@ unsigned int Cache::transport_dbg(::tlm::tlm_generic_payload& p) {
   if (last_line - first_line + 1 < sets_) {
     // A short range: look up each of its lines in its set.
     for (std::uint64_t line = first_line; line <= last_line && end > begin; ++line) {
-      const std::size_t set = line % sets_;
+      const std::size_t set = setOf(line);
       for (std::size_t way = 0; way < config_.ways; ++way) {
         const std::size_t i = lineIndex(set, way);
         const Line& l = lines_[i];
-        if ((l.valid || l.filling) && l.tag == line / sets_) overlay(i, line * config_.line_bytes);
+        if ((l.valid || l.filling) && l.tag == tagOf(line)) overlay(i, line * config_.line_bytes);
       }
     }
     return n;

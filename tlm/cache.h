@@ -45,6 +45,10 @@ struct CacheConfig {
   double clock_mhz = 365.0;
   bool write_back = true;  // false: write-through
   bool write_allocate = true;
+  // The set index: the line number's low bits, XORed with the tag's low bits when
+  // `xor_sets`, so that a buffer whose row pitch is a multiple of a way's size does not map
+  // every row of tiles to the same sets (docs/hardware.md, "Caches").
+  bool xor_sets = true;
   // Approximately timed only.
   std::uint32_t mshrs = 4;         // misses in flight
   std::uint32_t write_buffer = 4;  // write-backs (and write-through writes) in flight
@@ -141,8 +145,18 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   // An invalid way of `set`, else its least recently used line not being filled; or
   // lines_.size() when every way is being filled.
   std::size_t victimLine(std::size_t set) const;
+  // Line numbers and the (set, tag) that hold them, both ways.
+  std::size_t setOf(std::uint64_t line_number) const {
+    const std::uint64_t hash = config_.xor_sets ? line_number >> set_shift_ : 0;
+    return static_cast<std::size_t>((line_number ^ hash) & (sets_ - 1));
+  }
+  std::uint64_t tagOf(std::uint64_t line_number) const { return line_number >> set_shift_; }
+  std::uint64_t lineNumberOf(std::size_t set, std::uint64_t tag) const {
+    const std::uint64_t hash = config_.xor_sets ? tag & (sets_ - 1) : 0;
+    return tag << set_shift_ | (set ^ hash);
+  }
   std::uint64_t lineBase(std::size_t index) const {
-    return (lines_[index].tag * sets_ + index / config_.ways) * config_.line_bytes;
+    return lineNumberOf(index / config_.ways, lines_[index].tag) << line_shift_;
   }
 
   // Approximately timed (cache_at.cpp).

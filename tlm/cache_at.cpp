@@ -80,8 +80,8 @@ bool Cache::takePart(std::size_t index, std::uint64_t address, unsigned char* da
   const TrafficClass traffic = trafficClassOf(*a.payload);
   const std::uint64_t line_number = address >> line_shift_;
   const std::uint32_t offset = static_cast<std::uint32_t>(address & (config_.line_bytes - 1));
-  const std::size_t set = static_cast<std::size_t>(line_number & (sets_ - 1));
-  const std::uint64_t tag = line_number >> set_shift_;
+  const std::size_t set = setOf(line_number);
+  const std::uint64_t tag = tagOf(line_number);
   std::size_t line = findLine(set, tag);
   const sc_core::sc_time now = std::max(sc_core::sc_time_stamp(), a.ready);
 

@@ -29,11 +29,13 @@ struct Bench {
   ScriptedInitiator cpu;
 };
 
+// The sequences below are written for the plain set index (line number modulo sets).
 CacheConfig directMapped() {
   CacheConfig c;
   c.size_bytes = 256;  // 4 sets of one 64-byte line
   c.line_bytes = 64;
   c.ways = 1;
+  c.xor_sets = false;
   return c;
 }
 
@@ -71,6 +73,28 @@ TEST(Cache, DirectMappedHitMissWritebackSequence) {
   EXPECT_EQ(byte, 7) << "the written-back line reached the DRAM";
   b.dram.memory().read(0x040, &byte, 1);
   EXPECT_EQ(byte, 0) << "the dirty line is still only in the cache";
+}
+
+TEST(Cache, XorSetIndexSpreadsLinesAWaySizeApartAndWritesBackToTheirAddress) {
+  CacheConfig c = directMapped();
+  c.xor_sets = true;
+  Bench b(c, [](ScriptedInitiator& i) {
+    read(i, 0x000);      // line 0, tag 0 -> set 0: miss
+    read(i, 0x100);      // line 4, tag 1 -> set 0 ^ 1 = 1: miss (set 0 with a plain index)
+    read(i, 0x000);      // hit
+    write(i, 0x104, 7);  // hit, dirty
+    read(i, 0x040);      // line 1, tag 0 -> set 1: miss, writes 0x100 back
+    read(i, 0x100);      // miss
+  });
+  sc_core::sc_start();
+  const CacheStats& s = b.cache.stats();
+  EXPECT_EQ(s.read_hits, 1u);
+  EXPECT_EQ(s.read_misses, 4u);
+  EXPECT_EQ(s.write_hits, 1u);
+  EXPECT_EQ(s.writebacks, 1u);
+  unsigned char byte = 0;
+  b.dram.memory().read(0x104, &byte, 1);
+  EXPECT_EQ(byte, 7) << "the written-back line went to its own address";
 }
 
 TEST(Cache, TwoWayLruEvictsTheLeastRecentlyUsed) {
@@ -210,9 +234,10 @@ TEST(Cache, StatisticsCountBytesPerClassAtTheCacheAndTheDram) {
   EXPECT_EQ(value("cache", "bytes_written.psv"), 16.0);
   // The cache filled two lines (the write allocates) with psv traffic.
   EXPECT_EQ(value("dram", "bytes_read.psv"), 128.0);
-  // Four 32-byte bursts in one DRAM row: the first opens it.
-  EXPECT_EQ(value("dram", "row_misses"), 1.0);
-  EXPECT_EQ(value("dram", "row_hits"), 3.0);
+  // Two lines 256 bytes apart, in two channels (the 256-byte interleave), two 32-byte
+  // bursts each: the first burst of each opens its row.
+  EXPECT_EQ(value("dram", "row_misses"), 2.0);
+  EXPECT_EQ(value("dram", "row_hits"), 2.0);
   EXPECT_GT(value("dram", "bandwidth_peak"), 2.3e10);
   const auto json = statisticsJson(stats);
   EXPECT_EQ(json["dram"]["row_hits"]["unit"], "bursts");
