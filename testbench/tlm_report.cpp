@@ -87,18 +87,26 @@ RunBound boundOf(const TlmReportInput& in, std::size_t index) {
       stalled = statistic(*in.run, module, "stalled_time");
     }
   }
-  const double bus = statistic(*in.run, key + ".memory.dram", "data_bus_busy") * 1e9 /
+  const std::string dram = key + ".memory.dram";
+  const double bus = statistic(*in.run, dram, "data_bus_busy") * 1e9 /
                      (elapsed_ns * in.config->memory.dram.channels);
+  const double in_dram = statistic(*in.run, dram, "request_time");
+  const double contention = in_dram > 0 ? statistic(*in.run, dram, "contention_time") / in_dram : 0;
   const std::string module = key + "." + busiest;
   const double queue = statistic(*in.run, module, "memory_queue_wait_time");
   const double data = statistic(*in.run, module, "memory_data_wait_time");
-  const std::string shares = busiest + " computing " + percent(compute / elapsed_ns) +
-                             ", waiting for memory " + percent(memory / elapsed_ns) + " (queue " +
-                             percent(queue / elapsed_ns) + ", data " + percent(data / elapsed_ns) +
-                             "), stalled " + percent(stalled / elapsed_ns) +
-                             " of the time; DRAM bus " + percent(bus) + " busy";
+  const std::string shares =
+      busiest + " computing " + percent(compute / elapsed_ns) + ", waiting for memory " +
+      percent(memory / elapsed_ns) + " (queue " + percent(queue / elapsed_ns) + ", data " +
+      percent(data / elapsed_ns) + "), stalled " + percent(stalled / elapsed_ns) +
+      " of the time; DRAM bus " + percent(bus) + " busy, its requests waiting behind others " +
+      percent(contention) + " of their time";
+  // Memory is the limit when its bus is busy or its requests mostly wait for each other
+  // (banks and rows, the bus, the controller's queue): bandwidth. Otherwise the DRAM idles
+  // while the unit waits: latency.
+  const bool saturated = bus >= 0.5 || contention >= 0.5;
   const char* kind = stalled > compute + memory ? "stalls"
-                     : memory > compute         ? (bus >= 0.5 ? "bandwidth" : "memory latency")
+                     : memory > compute         ? (saturated ? "bandwidth" : "memory latency")
                                                 : "fill";
   return {kind, shares};
 }

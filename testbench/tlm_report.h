@@ -38,9 +38,11 @@ std::string formatTlmCsv(const TlmReportInput& in);
 std::string formatTlmStatsJson(const TlmReportInput& in);
 
 // What bound an algorithm's run, from the unit busy longest: "fill" when it mostly
-// computed, "bandwidth" or "memory latency" when it mostly waited for memory (with the DRAM
-// bus at least or less than half busy), "stalls" when it mostly waited on its output; the
-// detail gives the unit's shares of the time and the DRAM bus's. "-" for an empty run.
+// computed; when it mostly waited for memory, "bandwidth" if the DRAM was saturated (its
+// bus at least half busy, or its requests waiting behind each other at least half of their
+// time in it) and "memory latency" if not; "stalls" when it mostly waited on its output. The
+// detail gives the unit's shares of the time, the DRAM bus's and the requests' wait. "-" for an
+// empty run.
 struct RunBound {
   std::string kind;
   std::string detail;

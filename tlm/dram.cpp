@@ -179,6 +179,13 @@ std::vector<Statistic> Dram::statistics() const {
                  static_cast<double>(t.refreshes)});
   const double busy_s = cyclesToTime(t.data_busy_cycles).to_seconds();
   out.push_back({"data_bus_busy", "s", "data-bus busy time summed over channels", busy_s});
+  const DramTimingModel::Occupancy& o = timing_.occupancy();
+  out.push_back({"request_time", "s", "time requests spent in the DRAM, summed over requests",
+                 cyclesToTime(o.residence_cycles).to_seconds()});
+  out.push_back({"contention_time", "s",
+                 "of request_time: waiting behind other requests (banks, bus, refresh, the "
+                 "controller's queue)",
+                 cyclesToTime(o.contention_cycles).to_seconds()});
   const double elapsed = sc_core::sc_time_stamp().to_seconds();
   const double achieved = elapsed > 0.0 ? static_cast<double>(total) / elapsed : 0.0;
   out.push_back(

@@ -30,8 +30,9 @@ struct DramConfig {
   std::uint32_t channels = 1;
   std::uint32_t banks = 4;         // per channel
   std::uint32_t row_bytes = 2048;  // row buffer (page) size per bank
-  // Consecutive bytes in one channel before the next channel's; 0: a whole row.
-  std::uint32_t channel_interleave_bytes = 0;
+  // Consecutive bytes in one channel before the next channel's; 0: a whole row. 256 bytes
+  // spread a run of tiles over every channel (docs/dram.md, "Address mapping").
+  std::uint32_t channel_interleave_bytes = 256;
   std::uint32_t bus_bits = 64;     // data bus width per channel
   std::uint32_t burst_length = 4;  // beats per burst
   std::uint32_t data_rate = 2;     // beats per command-clock cycle (2: DDR)

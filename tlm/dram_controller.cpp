@@ -92,6 +92,7 @@ std::vector<DramController::Completion> DramController::dispatch(std::uint64_t c
       if (*index != 0) ++reordered_;
       ch.queue.erase(ch.queue.begin() + static_cast<std::ptrdiff_t>(*index));
       if (p.write) --ch.writes;
+      timing_.addQueueing(cycle - p.arrival);
       const std::uint64_t done = timing_.access(cycle, p.address, p.bytes, p.write);
       ch.ready_at[p.at.bank] = timing_.lastColumnCommand(p.at.channel, p.at.bank) + 1;
       const auto r = std::find_if(requests_.begin(), requests_.end(),

@@ -147,14 +147,26 @@ std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a
   return data_end;
 }
 
+std::uint64_t DramTimingModel::unloadedCycles(const DramAddress& a, std::uint64_t bursts,
+                                              bool write) const {
+  const DramTimings& t = config_.t;
+  const Bank& bank = channels_[a.channel].banks[a.bank];
+  const std::uint64_t open = !bank.open ? t.tRCD : bank.row == a.row ? 0 : t.tRP + t.tRCD;
+  return open + (write ? t.tCWL : t.tCL) + bursts * config_.burstCycles();
+}
+
 std::uint64_t DramTimingModel::access(std::uint64_t arrival, std::uint64_t address,
                                       std::uint64_t bytes, bool write) {
   const std::uint64_t first = burst_bytes_.quotient(address);
   const std::uint64_t last = burst_bytes_.quotient(address + std::max<std::uint64_t>(bytes, 1) - 1);
+  const std::uint64_t alone =
+      unloadedCycles(decode(first * config_.burstBytes()), last - first + 1, write);
   std::uint64_t done = arrival;
   for (std::uint64_t b = first; b <= last; ++b) {
     done = std::max(done, burst(arrival, decode(b * config_.burstBytes()), write));
   }
+  occupancy_.residence_cycles += done - arrival;
+  if (done - arrival > alone) occupancy_.contention_cycles += done - arrival - alone;
   return done;
 }
 

@@ -60,6 +60,21 @@ class DramTimingModel {
     return channels_[channel].banks[bank].last_cas;
   }
 
+  // The cycles requests spent in the DRAM (from arrival to their last data) and, of those,
+  // the cycles beyond what the request would have taken alone in its channel with the
+  // same open rows: waiting for banks, the data bus or a refresh held by others, or in a
+  // controller's queue. A high share means a saturated DRAM (bandwidth), a low one an idle
+  // DRAM that a unit waits on (latency).
+  struct Occupancy {
+    std::uint64_t residence_cycles = 0, contention_cycles = 0;
+  };
+  const Occupancy& occupancy() const { return occupancy_; }
+  // A request waited `cycles` in a controller's queue before its access.
+  void addQueueing(std::uint64_t cycles) {
+    occupancy_.residence_cycles += cycles;
+    occupancy_.contention_cycles += cycles;
+  }
+
   const DramConfig& config() const { return config_; }
   const std::vector<DramChannelStats>& channelStats() const { return stats_; }
   DramChannelStats totals() const;
@@ -114,6 +129,9 @@ class DramTimingModel {
   };
 
   std::uint64_t burst(std::uint64_t arrival, const DramAddress& a, bool write);
+  // Cycles an access of `bursts` bursts starting at `a` takes with nothing else in its
+  // channel.
+  std::uint64_t unloadedCycles(const DramAddress& a, std::uint64_t bursts, bool write) const;
   void refreshUntil(Channel& ch, DramChannelStats& st, std::uint64_t cycle);
   std::uint64_t activationSlot(const Channel& ch, std::uint64_t earliest) const;
 
@@ -127,6 +145,7 @@ class DramTimingModel {
   Divisor burst_bytes_, bursts_per_chunk_, chunks_per_row_, channel_count_, bank_count_;
   std::vector<Channel> channels_;
   std::vector<DramChannelStats> stats_;
+  Occupancy occupancy_;
 };
 
 }  // namespace hsvsim::mem

@@ -15,9 +15,13 @@
 namespace hsvsim::mem {
 
 struct MemoryConfig {
+  // The Z and stencil caches feed Stage 2's per-pixel work: 16 misses and write-backs in
+  // flight cover the DRAM's bandwidth-latency product (docs/hardware.md, "Timing").
   static CacheConfig tileCache() {
     CacheConfig c;
     c.size_bytes = 16384;
+    c.mshrs = 16;
+    c.write_buffer = 16;
     return c;
   }
 

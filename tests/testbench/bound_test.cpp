@@ -1,13 +1,15 @@
-// What bound a run, as the report says it, on a synthetic fill-bound frame (eight large
-// casters, few triangles): by bandwidth on one slow DRAM channel (approximately timed), by
-// memory latency when every unit keeps one request in flight (both modes).
+// What bound a run, as the report says it, on a synthetic fill-bound frame: 40 large
+// casters on a 128x128 frame, whose depth and stencil tiles (256 tiles: 32 kB of Z at the
+// 50% compression, 16 kB of stencil) the 16 kB Z and stencil caches mostly hold, so that
+// Stage 2's per-pixel work sets the pace: fill at the default configuration; bandwidth on
+// one slow DRAM channel; memory latency when every unit keeps one request in flight. Both
+// timing modes.
 //
-// Not yet (issue 13, docs/hardware.md "Timing"): at the default configuration the frame
-// should be bound by fill, and loosely timed on one slow channel by bandwidth. Stage 2
-// reads a triangle's tiles ahead of its pixel work but not the next triangle's, so each
-// triangle's first tiles wait a full memory latency: the frame reports memory latency
-// (stage2 computing 15%, waiting for read data 48%), and on the slow channel the
-// loosely-timed bus stays at 49% busy, under the report's 50% for bandwidth.
+// Why not a full-size frame (docs/hardware.md, "What bound the run"): BF moves 4 bytes per
+// processed pixel when its tiles are not in the caches (2 of compressed depth, a stencil
+// read and write), and 16 pixels a clock at 412 MHz then need 26 GB/s, more than
+// ddr-2004's 23.4: at 1280x1024 with casters much larger than the caches, BF is bound by
+// bandwidth, not fill.
 
 #include <gtest/gtest.h>
 
@@ -21,13 +23,14 @@ namespace {
 
 golden::Frame fillBoundFrame() {
   stimuli::ProceduralOptions o = stimuli::benchmarkStreamOptions(0);
-  o.casters = 8;
+  o.width = o.height = 128;
+  o.casters = 40;
   o.caster_sides_max = 6;
   o.caster_radius_scale = 3.0f;
   return stimuli::makeProceduralFrame(o);
 }
 
-enum class Setting { OneSlowChannel, OneRequestInFlight };
+enum class Setting { Default, OneSlowChannel, OneRequestInFlight };
 
 struct BoundCase {
   Setting setting;
@@ -70,8 +73,9 @@ TEST_P(Bound, TheReportNamesWhatBoundTheFrame) {
 
 std::vector<BoundCase> cases() {
   std::vector<BoundCase> c;
-  c.push_back({Setting::OneSlowChannel, "at", "bandwidth"});
   for (const char* timing : {"lt", "at"}) {
+    c.push_back({Setting::Default, timing, "fill"});
+    c.push_back({Setting::OneSlowChannel, timing, "bandwidth"});
     c.push_back({Setting::OneRequestInFlight, timing, "memory latency"});
   }
   return c;

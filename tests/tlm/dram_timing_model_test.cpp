@@ -35,7 +35,8 @@ TEST_P(DramPresetTest, PresetIsValidAndMatchesItsPeakBandwidth) {
 }
 
 TEST_P(DramPresetTest, DecodeFollowsTheDocumentedMapping) {
-  const DramConfig c = preset(GetParam());
+  DramConfig c = preset(GetParam());
+  c.channel_interleave_bytes = 0;  // channels a whole row apart, as addressOf lays them
   const DramTimingModel m(c);
   const DramAddress a = m.decode(addressOf(c, 5, c.banks - 1, c.channels - 1, 3) + 7);
   EXPECT_EQ(a.row, 5u);
@@ -94,11 +95,33 @@ TEST_P(DramPresetTest, RowMissHitAndConflictTakeTheirTimings) {
 }
 
 TEST_P(DramPresetTest, BackToBackBurstsOfOneRowStream) {
-  const DramConfig c = preset(GetParam());
+  DramConfig c = preset(GetParam());
+  c.channel_interleave_bytes = 0;
   DramTimingModel m(c);
   // A whole row of one channel in one request: the bursts follow each other on the bus.
   const std::uint64_t bursts = c.row_bytes / c.burstBytes();
   EXPECT_EQ(m.access(0, 0, c.row_bytes, false), c.t.tRCD + c.t.tCL + bursts * c.burstCycles());
+}
+
+TEST_P(DramPresetTest, ContentionIsTheWaitBehindOtherRequests) {
+  DramConfig c = preset(GetParam());
+  c.channel_interleave_bytes = 0;
+  const DramTimings& t = c.t;
+  DramTimingModel m(c);
+  // Alone in its channel: no contention.
+  const std::uint64_t first = m.access(0, 0, c.burstBytes(), false);
+  EXPECT_EQ(m.occupancy().residence_cycles, first);
+  EXPECT_EQ(m.occupancy().contention_cycles, 0u);
+  // Another row of the same bank, arriving at once: alone it would take a row conflict's
+  // latency; what it waits beyond that (tRAS of the first row) is contention.
+  const std::uint64_t second = m.access(0, addressOf(c, 1, 0, 0, 0), c.burstBytes(), false);
+  const std::uint64_t alone = t.tRP + t.tRCD + t.tCL + c.burstCycles();
+  ASSERT_GT(second, alone);
+  EXPECT_EQ(m.occupancy().residence_cycles, first + second);
+  EXPECT_EQ(m.occupancy().contention_cycles, second - alone);
+  // A controller's queue is contention too.
+  m.addQueueing(5);
+  EXPECT_EQ(m.occupancy().contention_cycles, second - alone + 5);
 }
 
 TEST_P(DramPresetTest, WriteThenReadPaysTheTurnaround) {
