@@ -1,11 +1,11 @@
 // What bound a run, as the report says it, on a synthetic fill-bound frame: 40 large
-// casters on a 128x128 frame, whose depth and stencil tiles (256 tiles: 32 kB of Z at the
-// 50% compression, 16 kB of stencil) the 16 kB Z and stencil caches mostly hold, so that
-// Stage 2's per-pixel work sets the pace: fill at the default configuration; bandwidth on
+// casters on a 128x128 frame (256 tiles: 32 kB of compressed depth, 16 kB of stencil),
+// where the 16 kB Z and stencil caches serve about three reads in four, so that Stage 2's
+// per-pixel work sets the pace: fill at the default configuration; bandwidth on
 // one slow DRAM channel; memory latency when every unit keeps one request in flight. Both
 // timing modes.
 //
-// Why not a full-size frame (docs/hardware.md, "What bound the run"): BF moves 4 bytes per
+// Why not a full-size frame (docs/hardware.md, "Timing"): BF moves 4 bytes per
 // processed pixel when its tiles are not in the caches (2 of compressed depth, a stencil
 // read and write), and 16 pixels a clock at 412 MHz then need 26 GB/s, more than
 // ddr-2004's 23.4: at 1280x1024 with casters much larger than the caches, BF is bound by
