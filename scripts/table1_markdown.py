@@ -1,0 +1,166 @@
+#!/usr/bin/env python3
+"""The Table 1 tables of docs/results.md, from the runs of bench/table1_results.sh.
+
+Usage: scripts/table1_markdown.py LT_DIR [AT_DIR]
+
+LT_DIR (and AT_DIR) hold one directory per run, <scene>-<resolution>, each with the run's
+report.csv and stats.json. Prints, per resolution and scene, the paper's rows from the
+loosely-timed run with the paper's own values beside them (1280x1024), then the simulated
+times and "bound by" verdicts of both timing modes side by side, with the approximately-timed
+run's total bandwidth.
+"""
+
+import csv
+import json
+import pathlib
+import sys
+
+SCENES = ["simple", "knights", "amphitheater", "powerplant", "sponza"]
+RESOLUTIONS = ["1280x1024", "2048x1536"]
+ALGORITHMS = [("bf", "BF"), ("db", "DB"), ("h", "H"), ("hdb", "H+DB")]
+
+# The paper's Table 1 (BF, DB, H), at 1280x1024; "-" where it has no value.
+PAPER = {
+    "simple": {
+        "stencil_shadow_mb": ["0.540", "0.480", "0.030"],
+        "z_shadow_mb": ["0.050", "0.050", "0.050"],
+        "stencil_lighting_mb": ["1.24", "1.24", "0.020"],
+        "psv_mb": ["-", "-", "0.0050"],
+        "delay_stream_mb": ["-", "-", "0.0010"],
+        "total_mb": ["1.82", "1.77", "0.100"],
+        "pixels_m": ["0.280", "0.250", "0.020"],
+        "bandwidth_ratio_vs_bf": ["1.00:1", "1.03:1", "17.6:1"],
+        "pixels_ratio_vs_bf": ["1.00:1", "1.1:1", "12.7:1"],
+        "pixels_ratio_vs_db": ["", "1.00:1", "12.50:1"],
+    },
+    "knights": {
+        "stencil_shadow_mb": ["49.0", "18.6", "5.90"],
+        "z_shadow_mb": ["3.00", "3.00", "2.93"],
+        "stencil_lighting_mb": ["0.820", "0.820", "0.110"],
+        "psv_mb": ["-", "-", "0.035"],
+        "delay_stream_mb": ["-", "-", "0.430"],
+        "total_mb": ["52.8", "22.5", "9.40"],
+        "pixels_m": ["25.7", "9.78", "3.48"],
+        "bandwidth_ratio_vs_bf": ["1.00:1", "2.35:1", "5.61:1"],
+        "pixels_ratio_vs_bf": ["1.00:1", "2.63:1", "7.38:1"],
+        "pixels_ratio_vs_db": ["", "1.00:1", "2.81:1"],
+    },
+    "amphitheater": {
+        "stencil_shadow_mb": ["9.59", "9.05", "1.66"],
+        "z_shadow_mb": ["0.970", "0.970", "0.840"],
+        "stencil_lighting_mb": ["0.810", "0.810", "0.070"],
+        "psv_mb": ["-", "-", "0.190"],
+        "delay_stream_mb": ["-", "-", "0.160"],
+        "total_mb": ["11.4", "10.8", "2.91"],
+        "pixels_m": ["5.03", "4.74", "0.940"],
+        "bandwidth_ratio_vs_bf": ["1.00:1", "1.05:1", "3.91:1"],
+        "pixels_ratio_vs_bf": ["1.00:1", "1.06:1", "5.35:1"],
+        "pixels_ratio_vs_db": ["", "1.00:1", "5.04:1"],
+    },
+    "powerplant": {
+        "stencil_shadow_mb": ["4329", "1798", "123"],
+        "z_shadow_mb": ["160", "160", "115"],
+        "stencil_lighting_mb": ["1.16", "1.16", "0.010"],
+        "psv_mb": ["-", "-", "29.2"],
+        "delay_stream_mb": ["-", "-", "15.1"],
+        "total_mb": ["4490", "1959", "283"],
+        "pixels_m": ["2269", "943", "99.0"],
+        "bandwidth_ratio_vs_bf": ["1.00:1", "2.3:1", "16.0:1"],
+        "pixels_ratio_vs_bf": ["1.00:1", "2.4:1", "22.9:1"],
+        "pixels_ratio_vs_db": ["", "1.00:1", "9.53:1"],
+    },
+}
+
+ROWS = [
+    ("stencil_shadow_mb", "Stencil BW in shadow pass (MB)"),
+    ("z_shadow_mb", "Z-buffer BW in shadow pass (MB)"),
+    ("stencil_lighting_mb", "Stencil BW in lighting pass (MB)"),
+    ("psv_mb", "PSV BW from PSV cache (MB)"),
+    ("delay_stream_mb", "Delay stream BW (MB)"),
+    ("total_mb", "Total bandwidth (MB)"),
+    ("pixels_m", "#Pixels in shadow pass (M)"),
+    ("bandwidth_ratio_vs_bf", "Ratio in bandwidth (vs BF)"),
+    ("pixels_ratio_vs_bf", "Ratio in #processed pixels (vs BF)"),
+    ("pixels_ratio_vs_db", "Ratio in #processed pixels (vs DB)"),
+]
+
+
+def number(v):
+    """Three significant digits, whole numbers from 100 on: 0.580, 42.5, 2154."""
+    if v == 0:
+        return "0"
+    return f"{v:.0f}" if abs(v) >= 100 else f"{v:#.3g}".rstrip(".")
+
+
+def cell(key, v):
+    return f"{v:.2f}:1" if "ratio" in key else number(v)
+
+
+def run(directory, scene, resolution):
+    """The run's report rows by algorithm and its stats' algorithms, or None."""
+    d = pathlib.Path(directory) / f"{scene}-{resolution}"
+    if not (d / "report.csv").exists():
+        return None
+    with open(d / "report.csv", newline="") as f:
+        rows = {r["algorithm"]: r for r in csv.DictReader(f)}
+    stats = json.loads((d / "stats.json").read_text())["algorithms"]
+    return rows, stats
+
+
+def table(scene, resolution, lt, at):
+    rows, stats = lt
+    paper = PAPER.get(scene) if resolution == RESOLUTIONS[0] else None
+    algs = [a for a in ALGORITHMS if a[0] in rows]
+    head = ["row"] + [name for _, name in algs]
+    if paper:
+        head += ["paper BF", "paper DB", "paper H"]
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for key, label in ROWS:
+        cells = [cell(key, float(rows[a][key])) for a, _ in algs]
+        if paper:
+            cells += paper[key]
+        out.append(f"| {label} | " + " | ".join(cells) + " |")
+    pad = ["", "", ""] if paper else []
+    overflows = ["-" if a in ("bf", "db") else rows[a]["overflows"] for a, _ in algs]
+    out.append("| Delay-stream overflows (volumes, all frames) | " + " | ".join(overflows + pad) + " |")
+    exact = ["yes" if rows[a]["bit_exact"] == "1" else "NO" for a, _ in algs]
+    out.append("| Bit-exact against golden | " + " | ".join(exact + pad) + " |")
+    out.append("")
+    out.append("| timing | " + " | ".join(name for _, name in algs) + " |")
+    out.append("|" + "---|" * (len(algs) + 1))
+    modes = [("LT", lt)] + ([("AT", at)] if at else [])
+    for mode, (r, s) in modes:
+        frame = [number(float(r[a]["frame_ms"])) for a, _ in algs]
+        shadow = [number(float(r[a]["shadow_ms"])) for a, _ in algs]
+        out.append(f"| {mode}: simulated time per frame (ms) | " + " | ".join(frame) + " |")
+        out.append(f"| {mode}: shadow pass per frame (ms) | " + " | ".join(shadow) + " |")
+        out.append(f"| {mode}: bound by | " + " | ".join(s[a]["bound_by"] for a, _ in algs) + " |")
+    if at:
+        r, _ = at
+        total = [number(float(r[a]["total_mb"])) for a, _ in algs]
+        out.append("| AT: total bandwidth (MB) | " + " | ".join(total) + " |")
+    out.append("")
+    for mode, (_, s) in modes:
+        for a, name in algs:
+            out.append(f"- {mode} {name}: {s[a]['bound_by']} ({s[a]['bound_by_detail']})")
+    return "\n".join(out)
+
+
+def main(argv):
+    if len(argv) not in (2, 3):
+        sys.exit(__doc__)
+    lt_dir, at_dir = argv[1], argv[2] if len(argv) == 3 else None
+    for resolution in RESOLUTIONS:
+        print(f"## {resolution.replace('x', '×')}\n")
+        for scene in SCENES:
+            lt = run(lt_dir, scene, resolution)
+            if lt is None:
+                continue
+            at = run(at_dir, scene, resolution) if at_dir else None
+            print(f"### {scene}\n")
+            print(table(scene, resolution, lt, at))
+            print()
+
+
+if __name__ == "__main__":
+    main(sys.argv)
