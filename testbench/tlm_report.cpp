@@ -101,10 +101,11 @@ RunBound boundOf(const TlmReportInput& in, std::size_t index) {
       percent(data / elapsed_ns) + "), stalled " + percent(stalled / elapsed_ns) +
       " of the time; DRAM bus " + percent(bus) + " busy, its requests waiting behind others " +
       percent(contention) + " of their time";
-  // Memory is the limit when its bus is busy or its requests mostly wait for each other
-  // (banks and rows, the bus, the controller's queue): bandwidth. Otherwise the DRAM idles
-  // while the unit waits: latency.
-  const bool saturated = bus >= 0.5 || contention >= 0.5;
+  // Memory is the limit when its bus is busy or its requests spend two thirds of their time
+  // in it waiting for each other (banks and rows, the bus, the controller's queue), as a
+  // server about 80% busy under random arrivals does: bandwidth. Otherwise the DRAM idles
+  // while the unit waits: latency. (A unit's own bursts of requests alone reach about half.)
+  const bool saturated = bus >= 0.5 || contention >= 2.0 / 3.0;
   const char* kind = stalled > compute + memory ? "stalls"
                      : memory > compute         ? (saturated ? "bandwidth" : "memory latency")
                                                 : "fill";

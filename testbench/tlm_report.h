@@ -39,8 +39,8 @@ std::string formatTlmStatsJson(const TlmReportInput& in);
 
 // What bound an algorithm's run, from the unit busy longest: "fill" when it mostly
 // computed; when it mostly waited for memory, "bandwidth" if the DRAM was saturated (its
-// bus at least half busy, or its requests waiting behind each other at least half of their
-// time in it) and "memory latency" if not; "stalls" when it mostly waited on its output. The
+// bus at least half busy, or its requests waiting behind each other at least two thirds of
+// their time in it) and "memory latency" if not; "stalls" when it mostly waited on its output. The
 // detail gives the unit's shares of the time, the DRAM bus's and the requests' wait. "-" for an
 // empty run.
 struct RunBound {
