@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """The Table 1 tables of docs/results.md, from the runs of bench/table1_results.sh.
 
-Usage: scripts/table1_markdown.py LT_DIR [AT_DIR]
+Usage: scripts/table1_markdown.py [--timing] LT_DIR [AT_DIR]
 
 LT_DIR (and AT_DIR) hold one directory per run, <scene>-<resolution>, each with the run's
 report.csv and stats.json. Prints, per resolution and scene, the paper's rows from the
 loosely-timed run with the paper's own values beside them (1280x1024), then the simulated
 times and "bound by" verdicts of both timing modes side by side, with the approximately-timed
-run's total bandwidth.
+run's total bandwidth. With --timing, only the latter.
 """
 
 import csv
@@ -107,10 +107,14 @@ def run(directory, scene, resolution):
     return rows, stats
 
 
+def algorithms(rows):
+    return [a for a in ALGORITHMS if a[0] in rows]
+
+
 def table(scene, resolution, lt, at):
-    rows, stats = lt
+    rows, _ = lt
     paper = PAPER.get(scene) if resolution == RESOLUTIONS[0] else None
-    algs = [a for a in ALGORITHMS if a[0] in rows]
+    algs = algorithms(rows)
     head = ["row"] + [name for _, name in algs]
     if paper:
         head += ["paper BF", "paper DB", "paper H"]
@@ -126,7 +130,13 @@ def table(scene, resolution, lt, at):
     exact = ["yes" if rows[a]["bit_exact"] == "1" else "NO" for a, _ in algs]
     out.append("| Bit-exact against golden | " + " | ".join(exact + pad) + " |")
     out.append("")
-    out.append("| timing | " + " | ".join(name for _, name in algs) + " |")
+    out.append(timing_table(lt, at))
+    return "\n".join(out)
+
+
+def timing_table(lt, at):
+    algs = algorithms(lt[0])
+    out = ["| timing | " + " | ".join(name for _, name in algs) + " |"]
     out.append("|" + "---|" * (len(algs) + 1))
     modes = [("LT", lt)] + ([("AT", at)] if at else [])
     for mode, (r, s) in modes:
@@ -147,6 +157,8 @@ def table(scene, resolution, lt, at):
 
 
 def main(argv):
+    timing_only = "--timing" in argv
+    argv = [a for a in argv if a != "--timing"]
     if len(argv) not in (2, 3):
         sys.exit(__doc__)
     lt_dir, at_dir = argv[1], argv[2] if len(argv) == 3 else None
@@ -158,7 +170,7 @@ def main(argv):
                 continue
             at = run(at_dir, scene, resolution) if at_dir else None
             print(f"### {scene}\n")
-            print(table(scene, resolution, lt, at))
+            print(timing_table(lt, at) if timing_only else table(scene, resolution, lt, at))
             print()
 
 
