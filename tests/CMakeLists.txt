@@ -3,11 +3,20 @@ include(GoogleTest)
 
 # One executable per test file, each test with a timeout. CTest runs every test in a
 # process of its own, which also keeps to SystemC's one elaboration per process.
+# The sanitizer build runs about five times slower: its timeouts are five times as long.
+function(hsvsim_test_timeout out given)
+  if(NOT given)
+    set(given 120)
+  endif()
+  if(HSVSIM_SANITIZE)
+    math(EXPR given "${given} * 5")
+  endif()
+  set(${out} ${given} PARENT_SCOPE)
+endfunction()
+
 function(hsvsim_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
-  if(NOT ARG_TIMEOUT)
-    set(ARG_TIMEOUT 120)
-  endif()
+  hsvsim_test_timeout(ARG_TIMEOUT "${ARG_TIMEOUT}")
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} hsvsim_test_support GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} PROPERTIES TIMEOUT ${ARG_TIMEOUT} DISCOVERY_TIMEOUT 60)
@@ -17,9 +26,7 @@ endfunction()
 # warnings and errors into failures.
 function(hsvsim_add_systemc_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT;TEST_PREFIX" "SOURCES;LIBS" ${ARGN})
-  if(NOT ARG_TIMEOUT)
-    set(ARG_TIMEOUT 120)
-  endif()
+  hsvsim_test_timeout(ARG_TIMEOUT "${ARG_TIMEOUT}")
   add_executable(${name} ${ARG_SOURCES} support/systemc_test_main.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} hsvsim_test_support GTest::gtest)
   # LeakSanitizer crashes scanning SystemC's coroutine stacks at exit; AddressSanitizer
