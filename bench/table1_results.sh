@@ -6,17 +6,19 @@
 # Usage: bench/table1_results.sh [BUILD_DIR [OUT [TIMING [RESOLUTIONS [FRAMES]]]]]
 #   TIMING: lt (default) or at; RESOLUTIONS: "1280x1024 2048x1536" (default) or a subset,
 #   so that the resolutions can run side by side as separate processes; FRAMES: A..B, the
-#   walkthroughs' frames (default: all 8).
+#   walkthroughs' frames (default: all 8). SCENES in the environment: a subset of the
+#   scenes (default: all five).
 set -eu
 build=${1:-build}
 out=${2:-out/table1}
 timing=${3:-lt}
 resolutions=${4:-1280x1024 2048x1536}
 frames=${5:-}
+scenes=${SCENES:-simple knights amphitheater powerplant sponza}
 mkdir -p "$out"
 header=
 for resolution in $resolutions; do
-  for scene in simple knights amphitheater powerplant sponza; do
+  for scene in $scenes; do
     dir="$out/$scene-$resolution"
     "$build/testbench/hsvsim" run --scene "$scene" --resolution "$resolution" --no-images \
       --quiet --set "pipeline.timing=$timing" ${frames:+--frames "$frames"} --out "$dir" \
