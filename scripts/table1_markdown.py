@@ -6,8 +6,8 @@ Usage: scripts/table1_markdown.py [--timing] LT_DIR [AT_DIR]
 LT_DIR (and AT_DIR) hold one directory per run, <scene>-<resolution>, each with the run's
 report.csv and stats.json. Prints, per resolution and scene, the paper's rows from the
 loosely-timed run with the paper's own values beside them (1280x1024), then the simulated
-times and "bound by" verdicts of both timing modes side by side, with the approximately-timed
-run's total bandwidth. With --timing, only the latter.
+times and "bound by" verdicts of both timing modes side by side, with both runs' total
+bandwidth. With --timing, only the latter.
 """
 
 import csv
@@ -146,9 +146,9 @@ def timing_table(lt, at):
         out.append(f"| {mode}: shadow pass per frame (ms) | " + " | ".join(shadow) + " |")
         out.append(f"| {mode}: bound by | " + " | ".join(s[a]["bound_by"] for a, _ in algs) + " |")
     if at:
-        r, _ = at
-        total = [number(float(r[a]["total_mb"])) for a, _ in algs]
-        out.append("| AT: total bandwidth (MB) | " + " | ".join(total) + " |")
+        for mode, (r, _) in modes:
+            total = [number(float(r[a]["total_mb"])) for a, _ in algs]
+            out.append(f"| {mode}: total bandwidth (MB) | " + " | ".join(total) + " |")
     out.append("")
     for mode, (_, s) in modes:
         for a, name in algs:
