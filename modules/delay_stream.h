@@ -86,7 +86,6 @@ class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
   DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
               std::uint32_t outstanding, mem::TimingMode mode);
 
-  std::uint64_t capacity() const { return capacity_; }
   std::uint64_t occupancy() const { return used_; }
   std::vector<mem::Statistic> statistics() const override;
 
