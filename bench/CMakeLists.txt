@@ -15,3 +15,6 @@ target_link_libraries(stimuli_bench PRIVATE hsvsim_stimuli benchmark::benchmark)
 # main() comes from SystemC's library and calls sc_main.
 add_executable(pipeline_bench pipeline_bench.cpp)
 target_link_libraries(pipeline_bench PRIVATE hsvsim_testbench_tlm)
+
+add_executable(bound_frame_bench bound_frame_bench.cpp)
+target_link_libraries(bound_frame_bench PRIVATE hsvsim_testbench_tlm)

@@ -211,7 +211,8 @@ bool DelayStream::decode(const RingEntry& entry, ::tlm::tlm_generic_payload& p,
                          DelayStreamExtension& x) {
   if (entry.kind == RingEntryKind::RenderState) {
     x.length = DelayStreamRegisters::kWordBytes;
-    std::memcpy(p.get_data_ptr(), ring_bytes_.data(), std::min<std::size_t>(4, ring_bytes_.size()));
+    std::memcpy(p.get_data_ptr(), ring_bytes_.data(),
+                std::min<std::size_t>(DelayStreamRegisters::kWordBytes, ring_bytes_.size()));
     return ring_bytes_.size() == golden::DelayStreamEncoder::kStateBytes;
   }
   std::size_t consumed = 0;

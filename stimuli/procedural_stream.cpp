@@ -229,6 +229,16 @@ ProceduralOptions benchmarkStreamOptions(std::uint32_t index) {
   return o;
 }
 
+ProceduralOptions largeCasterOptions(std::uint32_t width, std::uint32_t height, int casters) {
+  ProceduralOptions o = benchmarkStreamOptions(0);
+  o.width = width;
+  o.height = height;
+  o.casters = casters;
+  o.caster_sides_max = 6;
+  o.caster_radius_scale = 3.0f;
+  return o;
+}
+
 std::vector<golden::Frame> makeBenchmarkStream() {
   std::vector<golden::Frame> frames;
   for (std::uint32_t i = 0; i < 4; ++i)

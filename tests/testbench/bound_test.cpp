@@ -22,12 +22,7 @@ namespace hsvsim::testbench {
 namespace {
 
 golden::Frame fillBoundFrame() {
-  stimuli::ProceduralOptions o = stimuli::benchmarkStreamOptions(0);
-  o.width = o.height = 128;
-  o.casters = 40;
-  o.caster_sides_max = 6;
-  o.caster_radius_scale = 3.0f;
-  return stimuli::makeProceduralFrame(o);
+  return stimuli::makeProceduralFrame(stimuli::largeCasterOptions(128, 128, 40));
 }
 
 enum class Setting { Default, OneSlowChannel, OneRequestInFlight };
