@@ -1,13 +1,15 @@
 #!/bin/sh
 # Reproduces the paper's Table 1 with the TLM model (docs/results.md): the five walkthroughs
 # at 1280x1024 and at 2048x1536, all four algorithms, default configuration, in one timing
-# mode. Writes each run's report under OUT/<scene>-<resolution>/ and prints one combined CSV
-# on stdout.
+# mode. Each (scene, resolution, algorithm) is its own run, written to
+# OUT/<scene>-<resolution>/<algorithm>/ (report.csv, stats.json; the log beside it), so that
+# parts of the set can run side by side or later into the same OUT; the algorithms'
+# pipelines are independent, so a run of one algorithm gives the same figures as a run of
+# all four. scripts/table1_markdown.py turns OUT into the tables.
 # Usage: bench/table1_results.sh [BUILD_DIR [OUT [TIMING [RESOLUTIONS [FRAMES]]]]]
-#   TIMING: lt (default) or at; RESOLUTIONS: "1280x1024 2048x1536" (default) or a subset,
-#   so that the resolutions can run side by side as separate processes; FRAMES: A..B, the
-#   walkthroughs' frames (default: all 8). SCENES in the environment: a subset of the
-#   scenes (default: all five).
+#   TIMING: lt (default) or at; RESOLUTIONS: "1280x1024 2048x1536" (default) or a subset;
+#   FRAMES: A..B, the walkthroughs' frames (default: all 8). In the environment, SCENES: a
+#   subset of the scenes (default: all five); ALGORITHMS: a subset of "bf db h hdb".
 set -eu
 build=${1:-build}
 out=${2:-out/table1}
@@ -15,19 +17,16 @@ timing=${3:-lt}
 resolutions=${4:-1280x1024 2048x1536}
 frames=${5:-}
 scenes=${SCENES:-simple knights amphitheater powerplant sponza}
-mkdir -p "$out"
-header=
+algorithms=${ALGORITHMS:-bf db h hdb}
 for resolution in $resolutions; do
   for scene in $scenes; do
-    dir="$out/$scene-$resolution"
-    "$build/testbench/hsvsim" run --scene "$scene" --resolution "$resolution" --no-images \
-      --quiet --set "pipeline.timing=$timing" ${frames:+--frames "$frames"} --out "$dir" \
-      > /dev/null 2> "$dir.log" ||
-      { cat "$dir.log" >&2; exit 1; }
-    if [ -z "$header" ]; then
-      header=$(head -n 1 "$dir/report.csv")
-      echo "timing,scene,resolution,$header"
-    fi
-    tail -n +2 "$dir/report.csv" | sed "s/^/$timing,$scene,$resolution,/"
+    for algorithm in $algorithms; do
+      dir="$out/$scene-$resolution/$algorithm"
+      mkdir -p "$dir"
+      "$build/testbench/hsvsim" run --scene "$scene" --resolution "$resolution" \
+        --algorithm "$algorithm" --no-images --quiet --set "pipeline.timing=$timing" \
+        ${frames:+--frames "$frames"} --out "$dir" > /dev/null 2> "$dir.log" ||
+        { cat "$dir.log" >&2; exit 1; }
+    done
   done
 done

@@ -3,8 +3,9 @@
 
 Usage: scripts/table1_markdown.py [--timing] LT_DIR [AT_DIR]
 
-LT_DIR (and AT_DIR) hold one directory per run, <scene>-<resolution>, each with the run's
-report.csv and stats.json. Prints, per resolution and scene, the paper's rows from the
+LT_DIR (and AT_DIR) hold, per scene and resolution, a directory <scene>-<resolution> with
+one run per algorithm, <algorithm>/report.csv and stats.json; the ratios between the
+algorithms are computed here from their runs. Prints, per resolution and scene, the paper's rows from the
 loosely-timed run with the paper's own values beside them (1280x1024), then the simulated
 times and "bound by" verdicts of both timing modes side by side, with both runs' total
 bandwidth. With --timing, only the latter.
@@ -97,14 +98,31 @@ def cell(key, v):
 
 
 def run(directory, scene, resolution):
-    """The run's report rows by algorithm and its stats' algorithms, or None."""
+    """The runs' report rows and stats by algorithm, with the ratios, or None."""
     d = pathlib.Path(directory) / f"{scene}-{resolution}"
-    if not (d / "report.csv").exists():
+    rows, stats = {}, {}
+    for algorithm, _ in ALGORITHMS:
+        a = d / algorithm
+        if not (a / "report.csv").exists():
+            continue
+        with open(a / "report.csv", newline="") as f:
+            rows[algorithm] = next(r for r in csv.DictReader(f) if r["algorithm"] == algorithm)
+        stats[algorithm] = json.loads((a / "stats.json").read_text())["algorithms"][algorithm]
+    if not rows:
         return None
-    with open(d / "report.csv", newline="") as f:
-        rows = {r["algorithm"]: r for r in csv.DictReader(f)}
-    stats = json.loads((d / "stats.json").read_text())["algorithms"]
+    for reference in ("bf", "db"):
+        if reference not in rows:
+            continue
+        for r in rows.values():
+            r[f"bandwidth_ratio_vs_{reference}"] = ratio(rows[reference], r, "total_mb")
+            r[f"pixels_ratio_vs_{reference}"] = ratio(rows[reference], r, "pixels_m")
     return rows, stats
+
+
+def ratio(reference, row, key):
+    """reference : row, as the report gives it; infinite when the row is zero."""
+    value = float(row[key])
+    return float(reference[key]) / value if value else float("inf")
 
 
 def algorithms(rows):
