@@ -75,6 +75,9 @@ void addUnits(std::vector<Parameter>& t) {
                      HSVSIM_FIELD(stage1_tiles_per_clock),
                      "(triangle, tile) pairs Stage 1 classifies per clock"));
   t.push_back(outstanding("stage1", HSVSIM_FIELD(stage1_outstanding), "Stage 1"));
+  t.push_back(number("stage1.prefetch_lines", "lines", 0, 1024, HSVSIM_FIELD(stage1_prefetch_lines),
+                     "PSV lines whose loads go out ahead of the tile classifier (0: a line is "
+                     "loaded when the rasterizer reaches it)"));
   t.push_back(outstanding("delay_stream", HSVSIM_FIELD(delay_stream_outstanding),
                           "each port of the delay-stream controller"));
   t.push_back(number("stage1.clear_block_pixels", "pixels", 4, 256,

@@ -37,6 +37,7 @@ struct PipelineConfig {
   std::uint32_t stage1_tiles_per_clock = 1;
   bool shared_sample = false;  // four tiles in a 2x2 group share one sample (Section 5.1)
   std::uint32_t clear_block_pixels = golden::kDefaultClearBlockPixels;
+  std::uint32_t stage1_prefetch_lines = 4;  // PSV lines loaded ahead of their use
   // stage2.*
   std::uint32_t stage2_tiles_per_clock = 1;
   std::uint32_t stage2_pixels_per_clock = 16;

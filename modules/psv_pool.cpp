@@ -83,12 +83,14 @@ void PsvPool::serve() {
 
 void PsvPool::holdLine(std::uint64_t line, Stage stage) {
   if (!lineFree(line, stage)) SC_REPORT_FATAL(name(), "holdLine() of a line the other stage holds");
-  held_[stage] = true;
-  line_[stage] = line;
+  held_[stage].push_back(line);
 }
 
-void PsvPool::releaseLine(Stage stage) {
-  held_[stage] = false;
+void PsvPool::releaseLine(std::uint64_t line, Stage stage) {
+  std::vector<std::uint64_t>& held = held_[stage];
+  const auto it = std::find(held.begin(), held.end(), line);
+  if (it == held.end()) SC_REPORT_FATAL(name(), "releaseLine() of a line the stage does not hold");
+  held.erase(it);
   line_released_.notify(sc_core::SC_ZERO_TIME);
 }
 

@@ -7,6 +7,7 @@
 // line it has loaded until it has written it back, and the other waits for that line. The
 // interlock compares two registers, as wires would, so it is a call, not a transaction.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -30,14 +31,15 @@ class PsvPool : public sc_core::sc_module, public mem::StatisticsSource {
 
   PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem::TimingMode mode);
 
-  // The line interlock; stage is 0 (Stage 1) or 1 (Stage 2).
+  // The line interlock; stage is 0 (Stage 1) or 1 (Stage 2). A stage may hold several
+  // lines (Stage 1's read-ahead), each until its write-back.
   enum Stage : std::size_t { kStage1 = 0, kStage2 = 1 };
   bool lineFree(std::uint64_t line, Stage stage) const {
-    const std::size_t other = 1 - stage;
-    return !held_[other] || line_[other] != line;
+    const std::vector<std::uint64_t>& other = held_[1 - stage];
+    return std::find(other.begin(), other.end(), line) == other.end();
   }
   void holdLine(std::uint64_t line, Stage stage);
-  void releaseLine(Stage stage);
+  void releaseLine(std::uint64_t line, Stage stage);
   const sc_core::sc_event& lineReleased() const { return line_released_; }
 
   std::uint32_t locked() const { return locked_; }
@@ -52,8 +54,7 @@ class PsvPool : public sc_core::sc_module, public mem::StatisticsSource {
   std::vector<std::uint32_t> free_;  // lowest index on top
   bool lock_waiting_ = false;        // the oldest lock request found no free buffer
   sc_core::sc_event line_released_;
-  std::array<bool, 2> held_{};
-  std::array<std::uint64_t, 2> line_{};
+  std::array<std::vector<std::uint64_t>, 2> held_;  // per stage, the lines it holds
   std::uint64_t locks_ = 0, stalls_ = 0;
   std::uint32_t max_locked_ = 0, locked_ = 0;
 };
@@ -68,7 +69,7 @@ void attachLineInterlock(PsvLineBuffer& buffer, PsvPool& pool, PsvPool::Stage st
               [&] { return pool.lineFree(line, stage); });
         pool.holdLine(line, stage);
       },
-      [&pool, stage] { pool.releaseLine(stage); });
+      [&pool, stage](std::uint64_t line) { pool.releaseLine(line, stage); });
 }
 
 }  // namespace hsvsim::hw

@@ -35,6 +35,12 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
   for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {
     cleared_block_[i] = layout_.clearedFlags();
   }
+  psv_line_.setReadAhead(
+      config.stage1_prefetch_lines,
+      [this](std::uint64_t address, std::uint8_t* data, std::uint32_t length) {
+        return startRead(mem::TrafficClass::Psv, address, data, length).sequence;
+      },
+      [this](std::uint64_t token) { finishRead(MemoryPort::Ticket{token}); });
   if (approximatelyTimed()) {
     attachLineInterlock(psv_line_, pool_, PsvPool::kStage1,
                         [this](const sc_core::sc_event& e, const std::string& why, auto ready) {
@@ -97,21 +103,19 @@ void Stage1::beginVolume(const Token& t) {
       writeToStream(DelayStreamRegisters::kRenderState, bytes_, x);
 }
 
-void Stage1::markTileAndClearBlock(std::int32_t tile, std::uint32_t buffer, bool classified,
-                                   golden::Counters& c) {
-  if (classified && !touched_[tile]) {
-    touched_[tile] = 1;
-    touched_list_.push_back(tile);
+void Stage1::clearBlocksAndPlanLines(std::uint32_t buffer, std::uint64_t buffer_address,
+                                     golden::Counters& c) {
+  for (const PendingPair& pair : pending_) {
+    const std::int32_t block = layout_.clearBlockOf(pair.tile);
+    if (clear_bits_[block]) continue;
+    clear_bits_[block] = 1;
+    cleared_blocks_.push_back(block);
+    ++c.psv_clears;
+    psv_line_.writePast(layout_.psvBlock(buffer, block), cleared_block_.data(),
+                        layout_.psvBlockBytes());
   }
-  const std::int32_t block = layout_.clearBlockOf(tile);
-  if (clear_bits_[block]) return;
-  clear_bits_[block] = 1;
-  cleared_blocks_.push_back(block);
-  ++c.psv_clears;
-  // The clear goes to the cache: the line register must not hold the block's old entries.
-  psv_line_.flush();
-  write(mem::TrafficClass::Psv, layout_.psvBlock(buffer, block), cleared_block_.data(),
-        layout_.psvBlockBytes());
+  psv_line_.startRun();
+  for (const std::uint64_t key : order_) psv_line_.plan(buffer_address + (key >> 32));
 }
 
 void Stage1::classifyTriangle(const Token& t) {
@@ -123,19 +127,31 @@ void Stage1::classifyTriangle(const Token& t) {
   RingEntry& entry = x.entry;
   entry.triangle = t.triangle;
   const std::uint64_t buffer = layout_.psvBuffer(v.psv_buffer);
-  std::uint64_t pairs = 0;
+  const std::uint32_t per_clock = config_.stage1_tiles_per_clock;
+  std::uint64_t pairs = 0, classified = 0, charged = 0;  // charged: cycles spent so far
   for (std::uint32_t piece = pv.piece_begin[t.triangle]; piece < pv.piece_begin[t.triangle + 1];
        ++piece) {
     pairs += collectPairs(frame, pv, pv.triangles[piece]);
+    clearBlocksAndPlanLines(v.psv_buffer, buffer, frame.counters);
     entry.visits.reserve(entry.visits.size() + pending_.size());
+    std::uint64_t line = ~std::uint64_t{0};
     for (const std::uint64_t key : order_) {
-      classifyPair(frame, v, piece, pending_[key & 0xFFFFFFFFu], buffer + (key >> 32), entry);
+      const std::uint64_t address = buffer + (key >> 32);
+      // The classifier has done the pairs of the lines before this one when it needs this
+      // line's data, which may have been loading meanwhile.
+      if (psv_line_.lineOf(address) != line) {
+        line = psv_line_.lineOf(address);
+        spendWithoutSync(classified / per_clock - charged);
+        charged = classified / per_clock;
+      }
+      classifyPair(frame, v, piece, pending_[key & 0xFFFFFFFFu], address, entry);
+      ++classified;
     }
   }
   psv_line_.flush();
   frame.counters.triangle_tiles_visited += pairs;
   pairs_ += pairs;
-  spendThroughput(pairs, config_.stage1_tiles_per_clock);
+  spend((pairs + per_clock - 1) / per_clock - charged);
   // The triangle's positions; the controller compresses them into the ring.
   const golden::ClipTriangle& source = v.source->triangles[t.triangle];
   bytes_.resize(sizeof source.v);
@@ -191,7 +207,10 @@ void Stage1::classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t p
   const golden::RasterTriangle& tri = pv.triangles[piece];
   golden::Counters& c = frame.counters;
   const std::int32_t tile = pair.tile;
-  markTileAndClearBlock(tile, v.psv_buffer, !pair.rejected, c);
+  if (!pair.rejected && !touched_[tile]) {
+    touched_[tile] = 1;
+    touched_list_.push_back(tile);
+  }
   std::uint8_t* e = psv_line_.entry(entry_address);
   const auto addSample = [&] {
     e[0] = static_cast<std::uint8_t>(e[0] + golden::sampleDelta(tri, pv.method));

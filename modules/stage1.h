@@ -4,10 +4,12 @@
 // the early occlusion test relates the triangle to each tile's zmin / zmax, and the tile
 // classifier updates the tile's PSV entry through the PSV cache (boundary bit, sample-point
 // stencil); a clear block of entries (32x32 pixels by default) is cleared on its first touch in a
-// volume (clear bits on chip). Each triangle then goes to the delay-stream controller, and at
-// ESV the end of the volume's classification; BSV and ESV go to Stage 2 directly. With the 2x2
-// shared sample point (stage1.shared_sample) four tiles share one entry and one sample point
-// (golden/shared_sample.h).
+// volume (clear bits on chip). The rasterizer collects a set-up triangle's tiles before the
+// classifier works on them, so the triangle's clears go out first and then the loads of its
+// PSV lines, up to stage1.prefetch_lines ahead of the classifier. Each triangle then goes to the
+// delay-stream controller, and at ESV the end of the volume's classification; BSV and ESV go to
+// Stage 2 directly. With the 2x2 shared sample point (stage1.shared_sample) four tiles share one
+// entry and one sample point (golden/shared_sample.h).
 
 #include <systemc>
 
@@ -62,10 +64,11 @@ class Stage1 : public Unit {
   void classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t piece,
                     const PendingPair& pair, std::uint64_t entry_address, RingEntry& entry);
   void endVolume(const Token& t);
-  // Marks the tile as touched by the volume when `classified` (not rejected by the depth
-  // bounds), and issues the timed clear of its clear block on the block's first touch.
-  void markTileAndClearBlock(std::int32_t tile, std::uint32_t buffer, bool classified,
-                             golden::Counters& c);
+  // Before the pairs of one set-up triangle are classified: clears the clear blocks they
+  // touch first in the volume (in PSV buffer `buffer`, at buffer_address), then plans the
+  // loads of their PSV lines, which may go out ahead once no clear can change them.
+  void clearBlocksAndPlanLines(std::uint32_t buffer, std::uint64_t buffer_address,
+                               golden::Counters& c);
   // Writes a register of the delay-stream controller, waiting while the ring is full;
   // returns the bytes that went into the ring.
   std::uint32_t writeToStream(std::uint64_t address, std::vector<std::uint8_t>& bytes,

@@ -24,10 +24,14 @@ void Unit::memoryCall(Call&& call) {
 }
 
 void Unit::spend(std::uint64_t cycles) {
+  spendWithoutSync(cycles);
+  syncIfNeeded();
+}
+
+void Unit::spendWithoutSync(std::uint64_t cycles) {
   const sc_core::sc_time t = period_ * static_cast<double>(cycles);
   qk_.inc(t);
   activity_.addBusy(t, sc_core::SC_ZERO_TIME);
-  syncIfNeeded();
 }
 
 void Unit::read(mem::TrafficClass traffic, std::uint64_t address, void* data,

@@ -51,6 +51,10 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
 
   // Busy for a number of clock cycles.
   void spend(std::uint64_t cycles);
+  // Busy for a number of cycles without giving the other processes their turn, for work
+  // between a read issued ahead and its use that must not let another unit change the
+  // data read meanwhile (loosely timed; the quantum is exceeded until the next sync).
+  void spendWithoutSync(std::uint64_t cycles);
   // Busy for ceil(items / per_clock) cycles.
   void spendThroughput(std::uint64_t items, std::uint32_t per_clock) {
     spend((items + per_clock - 1) / per_clock);

@@ -48,6 +48,7 @@ hw::PipelineConfig configFor(const BoundCase& c) {
     config.z_outstanding = config.stage1_outstanding = config.stage2_outstanding = 1;
     config.lighting_outstanding = config.delay_stream_outstanding = 1;
     config.stage2_prefetch_tiles = config.lighting_prefetch_tiles = 1;
+    config.stage1_prefetch_lines = 0;
   }
   return config;
 }
