@@ -96,6 +96,9 @@ void addUnits(std::vector<Parameter>& t) {
   t.push_back(outstanding("stage2", HSVSIM_FIELD(stage2_outstanding), "Stage 2"));
   t.push_back(number("stage2.prefetch_tiles", "tiles", 1, 1024, HSVSIM_FIELD(stage2_prefetch_tiles),
                      "tiles whose depth and stencil reads go out ahead of the pixel work"));
+  t.push_back(number("stage2.prefetch_lines", "lines", 0, 1024, HSVSIM_FIELD(stage2_prefetch_lines),
+                     "PSV lines whose loads go out ahead of the examination of their pairs (H, "
+                     "H+DB; 0: a line is loaded when reached)"));
   t.push_back(choice("stage2.smin_smax_bits", "bits", {8, 1}, HSVSIM_FIELD(smin_smax_bits),
                      "Smin / Smax encoding: 8, or 1 for the shadow-only encoding of Section 5.1"));
   t.push_back(number("lighting.tiles_per_clock", "tiles", 1, 4096,

@@ -43,6 +43,7 @@ struct PipelineConfig {
   std::uint32_t stage2_pixels_per_clock = 16;
   std::uint32_t smin_smax_bits = 8;         // 8, or 1 for the shadow-only encoding of Section 5.1
   std::uint32_t stage2_prefetch_tiles = 8;  // tiles whose reads go out ahead of their use
+  std::uint32_t stage2_prefetch_lines = 4;  // PSV lines loaded ahead of their use
   // lighting.*
   std::uint32_t lighting_tiles_per_clock = 1;
   std::uint32_t lighting_pixels_per_clock = 8;

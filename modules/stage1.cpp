@@ -17,11 +17,7 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
       depth_bounds_(depth_bounds),
       shared_(layout.sharedSample()),
       groups_(layout.grid()),
-      psv_line_(
-          config.psvLineBytes(),
-          [this](bool write, std::uint64_t address, std::uint8_t* data, std::uint32_t length) {
-            transfer(write, mem::TrafficClass::Psv, address, data, length);
-          }),
+      psv_line_(psvLineRegister(config.stage1_prefetch_lines)),
       pool_(pool),
       clear_bits_(layout.clearBlocks(), 0),
       cleared_block_(layout.psvBlockBytes(), 0),
@@ -35,12 +31,6 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
   for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {
     cleared_block_[i] = layout_.clearedFlags();
   }
-  psv_line_.setReadAhead(
-      config.stage1_prefetch_lines,
-      [this](std::uint64_t address, std::uint8_t* data, std::uint32_t length) {
-        return startRead(mem::TrafficClass::Psv, address, data, length).sequence;
-      },
-      [this](std::uint64_t token) { finishRead(MemoryPort::Ticket{token}); });
   if (approximatelyTimed()) {
     attachLineInterlock(psv_line_, pool_, PsvPool::kStage1,
                         [this](const sc_core::sc_event& e, const std::string& why, auto ready) {

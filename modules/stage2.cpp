@@ -31,10 +31,7 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
                  std::uint32_t length) { return startRead(traffic, address, data, length); },
           [this](const MemoryPort::Ticket& ticket) { finishRead(ticket); }),
       forced_(layout.grid().tileCount(), 0),
-      psv_line_(config.psvLineBytes(), [this](bool write, std::uint64_t address, std::uint8_t* data,
-                                              std::uint32_t length) {
-        transfer(write, mem::TrafficClass::Psv, address, data, length);
-      }) {
+      psv_line_(psvLineRegister(config.stage2_prefetch_lines)) {
   if (golden::isHierarchical(algorithm) != (pool != nullptr)) {
     SC_REPORT_ERROR(this->name(), "H and H+DB need the PSV pool, BF and DB do not");
   }
@@ -285,67 +282,88 @@ void Stage2::readVolumeFromDelayStream(const Token& begin) {
 
 void Stage2::hierarchicalTriangle(FrameWork& frame, VolumeWork& v, const RingEntry& entry,
                                   bool classified) {
-  const golden::PreparedVolume& pv = v.prepared;
-  golden::Counters& c = frame.counters;
-  golden::HierarchicalStencil& hs = frame.hstencil;
-  const std::int32_t tiles_x = frame.grid.tilesX();
   if (!classified) pairs_before_classification_ += entry.visits.size();
   // Visits come grouped by set-up triangle, in order.
   for (std::size_t begin = 0; begin < entry.visits.size();) {
     const std::uint32_t piece = entry.visits[begin].piece;
-    selection_.clear();
     std::size_t end = begin;
-    for (; end < entry.visits.size() && entry.visits[end].piece == piece; ++end) {
-      const PairVisit& visit = entry.visits[end];
-      const std::int32_t tile = visit.tile;
-      std::uint8_t* e = psv_line_.entry(layout_.psvEntry(v.psv_buffer, tile));
-      ++c.psv_reads;
-      if (e[1] & layout_.firstBit(tile)) {
-        e[1] = static_cast<std::uint8_t>(e[1] & ~layout_.firstBit(tile));
-        psv_line_.markChanged();
-        ++c.psv_writes;
-        hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear;
-        if (hs.full_shadow[tile]) {
-          ++c.tiles_fs_skipped;
-          ++fs_skipped_;
-        }
-      }
-      if (hs.full_shadow[tile]) continue;
-      const bool boundary = (e[1] & layout_.boundaryBit(tile)) != 0;
-      if (!classified) {
-        // Every tile is a boundary tile until the classification is complete.
-        if (!forced_[tile]) {
-          forced_[tile] = 1;
-          forced_list_.push_back(tile);
-        }
-      } else if (!boundary && e[0] != golden::kStencilClear) {
-        // Fully in shadow: Smin / Smax from the PSV stencil, no per-pixel work. This also
-        // replaces the partial per-pixel results of a tile rasterized before the
-        // classification was complete.
-        assignUniform(frame, tile, e[0]);
-        continue;
-      } else if (!boundary && !forced_[tile]) {
-        continue;  // fully lit
-      }
-      // Per pixel: a boundary tile, or a tile rasterized before the classification ended
-      // (whose remaining triangles must then be rasterized too).
-      if (golden::zCulled(pv.method, visit.relation)) {
-        ++c.triangle_tiles_zcull;
-        continue;
-      }
-      frame.result.tiles.per_pixel[tile] = 1;
-      if (visit.coverage != golden::RectCoverage::None) {
-        selection_.select(tile % tiles_x, tile / tiles_x);
-      }
-    }
-    // Written back before anything can wait, so that Stage 1 never sees a stale entry.
-    psv_line_.flush();
-    spendThroughput(end - begin, config_.stage2_tiles_per_clock);
-    pairs_ += end - begin;
-    rasterizeSelected(frame, pv.triangles[piece], pv);
+    while (end < entry.visits.size() && entry.visits[end].piece == piece) ++end;
+    selection_.clear();
+    examinePairs(frame, v, entry, begin, end, classified);
+    rasterizeSelected(frame, v.prepared.triangles[piece], v.prepared);
     begin = end;
   }
   activity_.addWork();
+}
+
+void Stage2::examinePairs(FrameWork& frame, const VolumeWork& v, const RingEntry& entry,
+                          std::size_t begin, std::size_t end, bool classified) {
+  // The piece's visits are in PSV order (Stage 1's): their lines load ahead.
+  psv_line_.startRun();
+  for (std::size_t i = begin; i < end; ++i) {
+    psv_line_.plan(layout_.psvEntry(v.psv_buffer, entry.visits[i].tile));
+  }
+  const std::uint32_t per_clock = config_.stage2_tiles_per_clock;
+  std::uint64_t line = ~std::uint64_t{0}, charged = 0;  // charged: cycles spent so far
+  for (std::size_t i = begin; i < end; ++i) {
+    const std::uint64_t address = layout_.psvEntry(v.psv_buffer, entry.visits[i].tile);
+    // The pairs of the lines before this one are examined when this line's data is needed.
+    if (psv_line_.lineOf(address) != line) {
+      line = psv_line_.lineOf(address);
+      spendWithoutSync((i - begin) / per_clock - charged);
+      charged = (i - begin) / per_clock;
+    }
+    examinePair(frame, v.prepared, entry.visits[i], psv_line_.entry(address), classified);
+  }
+  // Written back before anything can wait, so that Stage 1 never sees a stale entry.
+  psv_line_.flush();
+  spend((end - begin + per_clock - 1) / per_clock - charged);
+  pairs_ += end - begin;
+}
+
+void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, const PairVisit& visit,
+                         std::uint8_t* e, bool classified) {
+  golden::Counters& c = frame.counters;
+  golden::HierarchicalStencil& hs = frame.hstencil;
+  const std::int32_t tile = visit.tile;
+  ++c.psv_reads;
+  if (e[1] & layout_.firstBit(tile)) {
+    e[1] = static_cast<std::uint8_t>(e[1] & ~layout_.firstBit(tile));
+    psv_line_.markChanged();
+    ++c.psv_writes;
+    hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear;
+    if (hs.full_shadow[tile]) {
+      ++c.tiles_fs_skipped;
+      ++fs_skipped_;
+    }
+  }
+  if (hs.full_shadow[tile]) return;
+  const bool boundary = (e[1] & layout_.boundaryBit(tile)) != 0;
+  if (!classified) {
+    // Every tile is a boundary tile until the classification is complete.
+    if (!forced_[tile]) {
+      forced_[tile] = 1;
+      forced_list_.push_back(tile);
+    }
+  } else if (!boundary && e[0] != golden::kStencilClear) {
+    // Fully in shadow: Smin / Smax from the PSV stencil, no per-pixel work. This also
+    // replaces the partial per-pixel results of a tile rasterized before the
+    // classification was complete.
+    assignUniform(frame, tile, e[0]);
+    return;
+  } else if (!boundary && !forced_[tile]) {
+    return;  // fully lit
+  }
+  // Per pixel: a boundary tile, or a tile rasterized before the classification ended
+  // (whose remaining triangles must then be rasterized too).
+  if (golden::zCulled(pv.method, visit.relation)) {
+    ++c.triangle_tiles_zcull;
+    return;
+  }
+  frame.result.tiles.per_pixel[tile] = 1;
+  if (visit.coverage != golden::RectCoverage::None) {
+    selection_.select(tile % frame.grid.tilesX(), tile / frame.grid.tilesX());
+  }
 }
 
 void Stage2::endVolume(const Token& t) {

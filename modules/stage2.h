@@ -60,6 +60,14 @@ class Stage2 : public Unit {
   bool readEntry(VolumeWork& volume, DelayStreamExtension& x, const std::string& waiting_for);
   void hierarchicalTriangle(FrameWork& frame, VolumeWork& volume, const RingEntry& entry,
                             bool classified);
+  // The visits [begin, end) of one set-up triangle against their PSV entries, whose lines
+  // load ahead (stage2.prefetch_lines): selects the tiles that need per-pixel work.
+  void examinePairs(FrameWork& frame, const VolumeWork& volume, const RingEntry& entry,
+                    std::size_t begin, std::size_t end, bool classified);
+  // One visit against its PSV entry `e`: clears the `first` bit (and takes the FS bit),
+  // takes Smin / Smax from a shadow tile's PSV stencil, or selects the tile.
+  void examinePair(FrameWork& frame, const golden::PreparedVolume& volume, const PairVisit& visit,
+                   std::uint8_t* e, bool classified);
   void endVolume(const Token& t);
   // Sets a tile's Smin / Smax to one value (in the configured encoding) and its FS bit.
   void assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t stencil);

@@ -61,6 +61,20 @@ void Unit::write(mem::TrafficClass traffic, std::uint64_t address, const void* d
   });
 }
 
+PsvLineBuffer Unit::psvLineRegister(std::uint32_t window) {
+  PsvLineBuffer line(config_.psvLineBytes(), [this](bool write, std::uint64_t address,
+                                                    std::uint8_t* data, std::uint32_t length) {
+    transfer(write, mem::TrafficClass::Psv, address, data, length);
+  });
+  line.setReadAhead(
+      window,
+      [this](std::uint64_t address, std::uint8_t* data, std::uint32_t length) {
+        return startRead(mem::TrafficClass::Psv, address, data, length).sequence;
+      },
+      [this](std::uint64_t token) { finishRead(MemoryPort::Ticket{token}); });
+  return line;
+}
+
 void Unit::control(ControlPort& port, const ControlPort::Request& request, UnitState state,
                    const std::string& reason) {
   sync();

@@ -17,6 +17,7 @@
 #include "modules/control_port.h"
 #include "modules/memory_port.h"
 #include "modules/pipeline_config.h"
+#include "modules/psv_line_buffer.h"
 #include "modules/unit_activity.h"
 #include "tlm/statistics.h"
 
@@ -91,6 +92,9 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
                 std::uint32_t length) {
     write ? this->write(traffic, address, data, length) : read(traffic, address, data, length);
   }
+  // A PSV line register on this unit's memory port, loading up to `window` planned lines
+  // ahead of their use (psv_line_buffer.h).
+  PsvLineBuffer psvLineRegister(std::uint32_t window);
   // Waits for every memory request in flight.
   void drainMemory();
   // A transaction on one of the unit's control ports (the delay-stream controller, the PSV
