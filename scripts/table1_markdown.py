@@ -2,13 +2,15 @@
 """The Table 1 tables of docs/results.md, from the runs of bench/table1_results.sh.
 
 Usage: scripts/table1_markdown.py [--timing] LT_DIR [AT_DIR]
+       scripts/table1_markdown.py --resolutions LT_DIR
 
 LT_DIR (and AT_DIR) hold, per scene and resolution, a directory <scene>-<resolution> with
 one run per algorithm, <algorithm>/report.csv and stats.json; the ratios between the
 algorithms are computed here from their runs. Prints, per resolution and scene, the paper's rows from the
 loosely-timed run with the paper's own values beside them (1280x1024), then the simulated
 times and "bound by" verdicts of both timing modes side by side, with both runs' total
-bandwidth. With --timing, only the latter.
+bandwidth. With --timing, only the latter. With --resolutions, H against DB at both
+resolutions (processed pixels and total bandwidth).
 """
 
 import csv
@@ -174,7 +176,28 @@ def timing_table(lt, at):
     return "\n".join(out)
 
 
+def resolution_table(lt_dir):
+    """H against DB at both resolutions: processed pixels and total bandwidth (the paper's
+    "20-30% better at 2048x1536")."""
+    out = ["| scene | DB / H pixels, " + " | DB / H pixels, ".join(RESOLUTIONS)
+           + " | change | DB / H bandwidth, " + " | DB / H bandwidth, ".join(RESOLUTIONS) + " |"]
+    out.append("|" + "---|" * (2 * len(RESOLUTIONS) + 2))
+    for scene in SCENES:
+        runs = [run(lt_dir, scene, r) for r in RESOLUTIONS]
+        if any(r is None or not {"db", "h"} <= r[0].keys() for r in runs):
+            continue
+        pixels = [float(r[0]["db"]["pixels_m"]) / float(r[0]["h"]["pixels_m"]) for r in runs]
+        total = [float(r[0]["db"]["total_mb"]) / float(r[0]["h"]["total_mb"]) for r in runs]
+        change = f"{100 * (pixels[-1] / pixels[0] - 1):+.0f}%"
+        out.append(f"| {scene} | " + " | ".join(number(v) for v in pixels) + f" | {change} | "
+                   + " | ".join(number(v) for v in total) + " |")
+    return "\n".join(out)
+
+
 def main(argv):
+    if "--resolutions" in argv:
+        print(resolution_table(argv[-1]))
+        return
     timing_only = "--timing" in argv
     argv = [a for a in argv if a != "--timing"]
     if len(argv) not in (2, 3):
