@@ -159,20 +159,23 @@ def timing_table(lt, at):
     out = ["| timing | " + " | ".join(name for _, name in algs) + " |"]
     out.append("|" + "---|" * (len(algs) + 1))
     modes = [("LT", lt)] + ([("AT", at)] if at else [])
+
+    def cells(r, key, form=lambda v: number(float(v))):
+        # "not run" where the mode has no run of the algorithm.
+        return " | ".join(form(r[a][key]) if a in r else "not run" for a, _ in algs)
+
     for mode, (r, s) in modes:
-        frame = [number(float(r[a]["frame_ms"])) for a, _ in algs]
-        shadow = [number(float(r[a]["shadow_ms"])) for a, _ in algs]
-        out.append(f"| {mode}: simulated time per frame (ms) | " + " | ".join(frame) + " |")
-        out.append(f"| {mode}: shadow pass per frame (ms) | " + " | ".join(shadow) + " |")
-        out.append(f"| {mode}: bound by | " + " | ".join(s[a]["bound_by"] for a, _ in algs) + " |")
+        out.append(f"| {mode}: simulated time per frame (ms) | " + cells(r, "frame_ms") + " |")
+        out.append(f"| {mode}: shadow pass per frame (ms) | " + cells(r, "shadow_ms") + " |")
+        out.append(f"| {mode}: bound by | " + cells(s, "bound_by", str) + " |")
     if at:
         for mode, (r, _) in modes:
-            total = [number(float(r[a]["total_mb"])) for a, _ in algs]
-            out.append(f"| {mode}: total bandwidth (MB) | " + " | ".join(total) + " |")
+            out.append(f"| {mode}: total bandwidth (MB) | " + cells(r, "total_mb") + " |")
     out.append("")
     for mode, (_, s) in modes:
         for a, name in algs:
-            out.append(f"- {mode} {name}: {s[a]['bound_by']} ({s[a]['bound_by_detail']})")
+            if a in s:
+                out.append(f"- {mode} {name}: {s[a]['bound_by']} ({s[a]['bound_by_detail']})")
     return "\n".join(out)
 
 
