@@ -16,21 +16,8 @@
 #include "testbench/tlm_report.h"
 #include "testbench/tlm_run.h"
 
-namespace {
-
 using namespace hsvsim;
-
-double statistic(const testbench::TlmRun& run, const std::string& module, const std::string& name) {
-  for (const mem::ModuleStatistics& m : run.statistics) {
-    if (m.module != module) continue;
-    for (const mem::Statistic& s : m.entries) {
-      if (s.name == name) return s.value;
-    }
-  }
-  return 0.0;
-}
-
-}  // namespace
+using testbench::statistic;
 
 int sc_main(int argc, char** argv) {
   if (argc < 4) {

@@ -48,16 +48,6 @@ Averages averagesOf(const TlmAlgorithmRun& a) {
   return v;
 }
 
-double statistic(const TlmRun& run, const std::string& module, const std::string& name) {
-  for (const mem::ModuleStatistics& m : run.statistics) {
-    if (m.module != module) continue;
-    for (const mem::Statistic& s : m.entries) {
-      if (s.name == name) return s.value;
-    }
-  }
-  return 0.0;
-}
-
 std::string percent(double fraction) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "%.0f%%", fraction * 100.0);

@@ -136,4 +136,14 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
   return run;
 }
 
+double statistic(const TlmRun& run, const std::string& module, const std::string& name) {
+  for (const mem::ModuleStatistics& m : run.statistics) {
+    if (m.module != module) continue;
+    for (const mem::Statistic& s : m.entries) {
+      if (s.name == name) return s.value;
+    }
+  }
+  return 0.0;
+}
+
 }  // namespace hsvsim::testbench

@@ -64,4 +64,7 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const hw::PipelineConfig& config, const TlmFrameSink& sink = {},
                    const WaveOptions& waves = {});
 
+// A statistic of a module of the run by hierarchical name ("bf.memory.dram"), 0 when absent.
+double statistic(const TlmRun& run, const std::string& module, const std::string& name);
+
 }  // namespace hsvsim::testbench

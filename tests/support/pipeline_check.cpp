@@ -53,14 +53,4 @@ std::uint64_t dramBytes(const testbench::TlmAlgorithmRun& run, mem::TrafficClass
   return bytes;
 }
 
-double statistic(const testbench::TlmRun& run, const std::string& module, const std::string& name) {
-  for (const mem::ModuleStatistics& m : run.statistics) {
-    if (m.module != module) continue;
-    for (const mem::Statistic& s : m.entries) {
-      if (s.name == name) return s.value;
-    }
-  }
-  return 0.0;
-}
-
 }  // namespace hsvsim::test
