@@ -117,31 +117,24 @@ void Stage1::classifyTriangle(const Token& t) {
   RingEntry& entry = x.entry;
   entry.triangle = t.triangle;
   const std::uint64_t buffer = layout_.psvBuffer(v.psv_buffer);
-  const std::uint32_t per_clock = config_.stage1_tiles_per_clock;
-  std::uint64_t pairs = 0, classified = 0, charged = 0;  // charged: cycles spent so far
+  LinePacedWork work(*this, config_.stage1_tiles_per_clock);
+  std::uint64_t pairs = 0;
   for (std::uint32_t piece = pv.piece_begin[t.triangle]; piece < pv.piece_begin[t.triangle + 1];
        ++piece) {
     pairs += collectPairs(frame, pv, pv.triangles[piece]);
     clearBlocksAndPlanLines(v.psv_buffer, buffer, frame.counters);
     entry.visits.reserve(entry.visits.size() + pending_.size());
-    std::uint64_t line = ~std::uint64_t{0};
+    work.startRun();
     for (const std::uint64_t key : order_) {
       const std::uint64_t address = buffer + (key >> 32);
-      // The classifier has done the pairs of the lines before this one when it needs this
-      // line's data, which may have been loading meanwhile.
-      if (psv_line_.lineOf(address) != line) {
-        line = psv_line_.lineOf(address);
-        spendWithoutSync(classified / per_clock - charged);
-        charged = classified / per_clock;
-      }
+      work.item(psv_line_.lineOf(address));
       classifyPair(frame, v, piece, pending_[key & 0xFFFFFFFFu], address, entry);
-      ++classified;
     }
   }
   psv_line_.flush();
   frame.counters.triangle_tiles_visited += pairs;
   pairs_ += pairs;
-  spend((pairs + per_clock - 1) / per_clock - charged);
+  work.finish(pairs);
   // The triangle's positions; the controller compresses them into the ring.
   const golden::ClipTriangle& source = v.source->triangles[t.triangle];
   bytes_.resize(sizeof source.v);

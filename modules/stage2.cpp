@@ -303,21 +303,15 @@ void Stage2::examinePairs(FrameWork& frame, const VolumeWork& v, const RingEntry
   for (std::size_t i = begin; i < end; ++i) {
     psv_line_.plan(layout_.psvEntry(v.psv_buffer, entry.visits[i].tile));
   }
-  const std::uint32_t per_clock = config_.stage2_tiles_per_clock;
-  std::uint64_t line = ~std::uint64_t{0}, charged = 0;  // charged: cycles spent so far
+  LinePacedWork work(*this, config_.stage2_tiles_per_clock);
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint64_t address = layout_.psvEntry(v.psv_buffer, entry.visits[i].tile);
-    // The pairs of the lines before this one are examined when this line's data is needed.
-    if (psv_line_.lineOf(address) != line) {
-      line = psv_line_.lineOf(address);
-      spendWithoutSync((i - begin) / per_clock - charged);
-      charged = (i - begin) / per_clock;
-    }
+    work.item(psv_line_.lineOf(address));
     examinePair(frame, v.prepared, entry.visits[i], psv_line_.entry(address), classified);
   }
   // Written back before anything can wait, so that Stage 1 never sees a stale entry.
   psv_line_.flush();
-  spend((end - begin + per_clock - 1) / per_clock - charged);
+  work.finish(end - begin);
   pairs_ += end - begin;
 }
 

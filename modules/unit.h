@@ -56,6 +56,33 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   // between a read issued ahead and its use that must not let another unit change the
   // data read meanwhile (loosely timed; the quantum is exceeded until the next sync).
   void spendWithoutSync(std::uint64_t cycles);
+  // Work on items grouped by PSV line at `per_clock` items a cycle, spent as it goes, so
+  // that a line read ahead overlaps the work on the lines before it: before each item,
+  // item(line) spends, without a sync, the items done since the last line change when the
+  // item starts a new line; finish(total) spends the rest, ceil(total / per_clock) cycles
+  // in all. startRun() forgets the line (a new run of plans, psv_line_buffer.h).
+  class LinePacedWork {
+   public:
+    LinePacedWork(Unit& unit, std::uint32_t per_clock) : unit_(unit), per_clock_(per_clock) {}
+    void startRun() { line_ = ~std::uint64_t{0}; }
+    void item(std::uint64_t line) {
+      if (line != line_) {
+        line_ = line;
+        unit_.spendWithoutSync(done_ / per_clock_ - charged_);
+        charged_ = done_ / per_clock_;
+      }
+      ++done_;
+    }
+    void finish(std::uint64_t total) {
+      unit_.spend((total + per_clock_ - 1) / per_clock_ - charged_);
+    }
+
+   private:
+    Unit& unit_;
+    std::uint32_t per_clock_;
+    std::uint64_t line_ = ~std::uint64_t{0};
+    std::uint64_t done_ = 0, charged_ = 0;  // items done, cycles spent
+  };
   // Busy for ceil(items / per_clock) cycles.
   void spendThroughput(std::uint64_t items, std::uint32_t per_clock) {
     spend((items + per_clock - 1) / per_clock);

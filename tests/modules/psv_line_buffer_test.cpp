@@ -50,6 +50,11 @@ class PsvLineBufferTest : public ::testing::Test {
           log_.push_back({false, token, 0, true});
         });
   }
+  // The unit changes an entry in the register.
+  void change(std::uint64_t address, std::uint8_t value) {
+    *line_.entry(address) = value;
+    line_.markChanged();
+  }
   std::vector<std::uint64_t> loadsAhead() const {
     std::vector<std::uint64_t> a;
     for (const Transfer& t : log_) {
@@ -74,8 +79,7 @@ TEST_F(PsvLineBufferTest, LoadsTheWholeLineOnceAndServesItsEntriesFromTheRegiste
 }
 
 TEST_F(PsvLineBufferTest, WritesAChangedLineBackWhenLeavingIt) {
-  *line_.entry(2) = 0xab;
-  line_.markChanged();
+  change(2, 0xab);
   EXPECT_EQ(memory_[2], 2) << "the change stays in the register until the line is left";
   EXPECT_EQ(*line_.entry(3 * kLine + 1), 3 * kLine + 1);
   ASSERT_EQ(log_.size(), 3u);
@@ -135,8 +139,7 @@ TEST_F(PsvLineBufferTest, ARunThatStartsWithTheLineInUseKeepsItsChanges) {
   readAhead(4);
   line_.startRun();
   line_.plan(kLine);
-  *line_.entry(kLine + 3) = 0xa1;
-  line_.markChanged();
+  change(kLine + 3, 0xa1);
   line_.startRun();
   line_.plan(kLine + 8);
   line_.plan(2 * kLine);
@@ -152,8 +155,7 @@ TEST_F(PsvLineBufferTest, ARunThatStartsElsewhereWritesTheLineInUseBackBeforeIts
   readAhead(4);
   line_.startRun();
   line_.plan(kLine);
-  *line_.entry(kLine + 3) = 0xa2;
-  line_.markChanged();
+  change(kLine + 3, 0xa2);
   line_.startRun();
   line_.plan(0);
   line_.plan(kLine);
@@ -210,12 +212,10 @@ TEST_F(PsvLineBufferTest, ARunAfterOneOfOnlyTheLineInUseWritesThatLineBackBefore
   readAhead(4);
   line_.startRun();
   line_.plan(kLine);
-  *line_.entry(kLine + 3) = 0xa3;
-  line_.markChanged();
+  change(kLine + 3, 0xa3);
   line_.startRun();
   line_.plan(kLine + 4);
-  *line_.entry(kLine + 4) = 0xa4;
-  line_.markChanged();
+  change(kLine + 4, 0xa4);
   line_.startRun();
   line_.plan(0);
   line_.plan(kLine);
@@ -229,8 +229,7 @@ TEST_F(PsvLineBufferTest, AWritePastTheRegisterFlushesItAndHoldsTheLinesItCovers
   std::vector<std::uint64_t> held, released;
   line_.setInterlock([&](std::uint64_t l) { held.push_back(l); },
                      [&](std::uint64_t l) { released.push_back(l); });
-  *line_.entry(kLine + 1) = 0xb3;
-  line_.markChanged();
+  change(kLine + 1, 0xb3);
   std::vector<std::uint8_t> zeros(kLine + 16, 0);
   line_.writePast(kLine + 32, zeros.data(), static_cast<std::uint32_t>(zeros.size()));
   EXPECT_EQ(memory_[kLine + 1], 0xb3) << "the register went back first";
