@@ -239,8 +239,12 @@ void Cache::fillArrived(::tlm::tlm_generic_payload& fill) {
   });
   Line& l = lines_[m->line];
   unsigned char* data = lineData(m->line);
-  for (std::uint32_t b = 0; b < config_.line_bytes; ++b) {
-    if (!m->written[b]) data[b] = m->fill[b];
+  if (std::find(m->written.begin(), m->written.end(), std::uint8_t{1}) == m->written.end()) {
+    std::memcpy(data, m->fill.data(), config_.line_bytes);
+  } else {
+    for (std::uint32_t b = 0; b < config_.line_bytes; ++b) {
+      if (!m->written[b]) data[b] = m->fill[b];
+    }
   }
   l.filling = false;
   l.valid = true;

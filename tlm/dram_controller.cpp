@@ -34,11 +34,11 @@ void DramController::forEachPart(std::uint64_t address, std::uint64_t bytes, Fn&
 }
 
 bool DramController::hasRoom(std::uint64_t address, std::uint64_t bytes) const {
-  std::vector<std::uint32_t> needed(channels_.size(), 0);
+  parts_needed_.assign(channels_.size(), 0);
   forEachPart(address, bytes,
-              [&](std::uint64_t a, std::uint64_t) { ++needed[timing_.decode(a).channel]; });
+              [&](std::uint64_t a, std::uint64_t) { ++parts_needed_[timing_.decode(a).channel]; });
   for (std::size_t c = 0; c < channels_.size(); ++c) {
-    if (channels_[c].queue.size() + needed[c] > config_.queue_depth) return false;
+    if (channels_[c].queue.size() + parts_needed_[c] > config_.queue_depth) return false;
   }
   return true;
 }
@@ -84,8 +84,8 @@ std::optional<std::size_t> DramController::pick(Channel& ch, std::uint64_t cycle
   return best;
 }
 
-std::vector<DramController::Completion> DramController::dispatch(std::uint64_t cycle) {
-  std::vector<Completion> completed;
+const std::vector<DramController::Completion>& DramController::dispatch(std::uint64_t cycle) {
+  completed_.clear();
   for (Channel& ch : channels_) {
     while (const auto index = pick(ch, cycle)) {
       const Part p = ch.queue[*index];
@@ -99,12 +99,12 @@ std::vector<DramController::Completion> DramController::dispatch(std::uint64_t c
                                   [&](const Request& q) { return q.tag == p.tag; });
       r->done = std::max(r->done, done);
       if (--r->parts_left == 0) {
-        completed.push_back({r->tag, r->done});
+        completed_.push_back({r->tag, r->done});
         requests_.erase(r);
       }
     }
   }
-  return completed;
+  return completed_;
 }
 
 std::optional<std::uint64_t> DramController::nextDecision(std::uint64_t cycle) const {

@@ -48,8 +48,9 @@ class DramController {
     std::uint64_t done;  // the cycle its last data beat ends
   };
   // Dispatches, at `cycle`, every part the scheduler allows (requests arriving later
-  // wait); returns the requests whose last part was dispatched, with their end cycles.
-  std::vector<Completion> dispatch(std::uint64_t cycle);
+  // wait); returns the requests whose last part was dispatched, with their end cycles
+  // (valid until the next call).
+  const std::vector<Completion>& dispatch(std::uint64_t cycle);
   // The earliest cycle after `cycle` at which a queued part may be dispatched.
   std::optional<std::uint64_t> nextDecision(std::uint64_t cycle) const;
 
@@ -87,7 +88,9 @@ class DramController {
   DramConfig config_;
   DramScheduler scheduler_;
   std::vector<Channel> channels_;
-  std::vector<Request> requests_;  // in flight, by enqueue order
+  std::vector<Request> requests_;                    // in flight, by enqueue order
+  std::vector<Completion> completed_;                // dispatch's result
+  mutable std::vector<std::uint32_t> parts_needed_;  // hasRoom's count per channel
   std::uint64_t sequence_ = 0, reordered_ = 0, drains_ = 0;
 };
 

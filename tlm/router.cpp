@@ -76,13 +76,13 @@ void Router::b_transport(int id, ::tlm::tlm_generic_payload& p, sc_core::sc_time
   ++transactions_[static_cast<std::size_t>(id)];
   const MemoryRegion* region = decode(p);
   if (!region) return ::tlm::TLM_COMPLETED;  // early completion with the error response
-  origin_[&p] = id;
+  origins_.push_back({&p, id});
   forwarding_ = &p;
   taken_in_call_ = answered_in_call_ = false;
   senders_[region->target]->send(p);
   forwarding_ = nullptr;
   if (answered_in_call_) {
-    origin_.erase(&p);
+    originOf(p, true);
     return ::tlm::TLM_COMPLETED;
   }
   if (taken_in_call_) {
@@ -97,6 +97,21 @@ void Router::b_transport(int id, ::tlm::tlm_generic_payload& p, sc_core::sc_time
   return senders_[static_cast<std::size_t>(id)]->backward(p, phase, delay);
 }
 
+int Router::originOf(const ::tlm::tlm_generic_payload& p, bool forget) {
+  const auto it = std::find_if(origins_.begin(), origins_.end(),
+                               [&](const Origin& o) { return o.payload == &p; });
+  if (it == origins_.end()) {
+    SC_REPORT_FATAL(name(), "a transaction the router did not forward came back");
+    return 0;
+  }
+  const int id = it->initiator;
+  if (forget) {
+    *it = origins_.back();
+    origins_.pop_back();
+  }
+  return id;
+}
+
 void Router::requestTaken(::tlm::tlm_generic_payload& p) {
   if (&p == forwarding_) {
     taken_in_call_ = true;
@@ -104,7 +119,7 @@ void Router::requestTaken(::tlm::tlm_generic_payload& p) {
   }
   ::tlm::tlm_phase phase = ::tlm::END_REQ;
   sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
-  target_socket[origin_.at(&p)]->nb_transport_bw(p, phase, zero);
+  target_socket[originOf(p, false)]->nb_transport_bw(p, phase, zero);
 }
 
 void Router::responseArrived(::tlm::tlm_generic_payload& p) {
@@ -112,8 +127,7 @@ void Router::responseArrived(::tlm::tlm_generic_payload& p) {
     answered_in_call_ = true;
     return;
   }
-  const int id = origin_.at(&p);
-  origin_.erase(&p);
+  const int id = originOf(p, true);
   ::tlm::tlm_phase phase = ::tlm::BEGIN_RESP;
   sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
   if (target_socket[id]->nb_transport_bw(p, phase, zero) != ::tlm::TLM_COMPLETED) {

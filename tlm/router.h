@@ -12,7 +12,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <unordered_map>
 #include <vector>
 
 #include <tlm_utils/multi_passthrough_initiator_socket.h>
@@ -54,8 +53,15 @@ class Router : public sc_core::sc_module {
   const MemoryRegion* decode(::tlm::tlm_generic_payload& payload);
 
   MemoryMap map_;
-  std::vector<std::unique_ptr<RequestSender>> senders_;                // per target
-  std::unordered_map<const ::tlm::tlm_generic_payload*, int> origin_;  // initiator, in flight
+  std::vector<std::unique_ptr<RequestSender>> senders_;  // per target
+  // The initiator of each request in flight: a few dozen at most, so a flat list.
+  struct Origin {
+    const ::tlm::tlm_generic_payload* payload;
+    int initiator;
+  };
+  // The initiator the request came from; with `forget`, drops it from the list.
+  int originOf(const ::tlm::tlm_generic_payload& payload, bool forget);
+  std::vector<Origin> origins_;
   // The request being forwarded within an initiator's nb_transport_fw call, and what its
   // target did with it during the call.
   const ::tlm::tlm_generic_payload* forwarding_ = nullptr;
