@@ -11,7 +11,7 @@
 
 namespace hsvsim::hw {
 
-// scratch holds the tiled values between calls, so that a frame allocates nothing.
+// scratch holds one row of tiles between calls, so that a frame allocates nothing.
 void readDepthBuffer(MemoryPort& port, const FrameLayout& layout, golden::DepthBuffer& out,
                      std::vector<float>& scratch);
 

@@ -35,23 +35,29 @@ void ZUnit::depthPrepass(FrameWork& work) {
   work.counters.occluder_triangles = frame.occluders.size();
   spendThroughput(counters.pixels_tested, config_.z_pixels_per_clock);
 
-  // The depth values go to memory in its tiled layout (the compression is modelled in the
-  // bytes each timed write carries, not in the data: docs/hardware.md).
+  // The depth values go to memory in its tiled layout, a row of tiles at a time (the
+  // compression is modelled in the bytes each timed write carries, not in the data:
+  // docs/hardware.md).
   const golden::TileGrid& grid = work.grid;
-  tiled_.assign(std::size_t{layout_.tilePixels()} * grid.tileCount(), 1.0f);
-  for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {
-    float* values = &tiled_[std::size_t{layout_.tilePixels()} * tile];
-    forEachTileRow(grid, tile,
-                   [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
-                     std::memcpy(values + offset, depth.row(py) + x0,
-                                 sizeof(float) * static_cast<std::size_t>(count));
-                   });
-  }
-  memory_port.poke(layout_.depthRegion(), tiled_.data(),
-                   static_cast<std::uint32_t>(tiled_.size() * sizeof(float)));
-  for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {
-    write(mem::TrafficClass::DepthPrepass, layout_.depthTile(tile),
-          &tiled_[std::size_t{layout_.tilePixels()} * tile], compressed_tile_bytes_);
+  const std::size_t tile_pixels = layout_.tilePixels();
+  for (std::int32_t ty = 0; ty < grid.tilesY(); ++ty) {
+    const std::int32_t first = ty * grid.tilesX();
+    tiled_.assign(tile_pixels * static_cast<std::size_t>(grid.tilesX()), 1.0f);
+    for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
+      float* values = &tiled_[tile_pixels * static_cast<std::size_t>(tx)];
+      forEachTileRow(
+          grid, first + tx,
+          [&](std::int32_t x0, std::int32_t py, std::int32_t offset, std::int32_t count) {
+            std::memcpy(values + offset, depth.row(py) + x0,
+                        sizeof(float) * static_cast<std::size_t>(count));
+          });
+    }
+    memory_port.poke(layout_.depthTile(first), tiled_.data(),
+                     static_cast<std::uint32_t>(tiled_.size() * sizeof(float)));
+    for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
+      write(mem::TrafficClass::DepthPrepass, layout_.depthTile(first + tx),
+            &tiled_[tile_pixels * static_cast<std::size_t>(tx)], compressed_tile_bytes_);
+    }
   }
   work.tile_depth = golden::computeTileDepthRange(depth, grid);
   drainMemory();

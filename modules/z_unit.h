@@ -30,7 +30,7 @@ class ZUnit : public Unit {
 
   const FrameLayout& layout_;
   std::uint32_t compressed_tile_bytes_;
-  std::vector<float> tiled_;  // the depth buffer in memory layout, before it is written
+  std::vector<float> tiled_;  // a row of tiles in memory layout, before it is written
   std::uint64_t pixels_tested_ = 0, pixels_written_ = 0;
 };
 
