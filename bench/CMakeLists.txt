@@ -18,3 +18,6 @@ target_link_libraries(pipeline_bench PRIVATE hsvsim_testbench_tlm)
 
 add_executable(bound_frame_bench bound_frame_bench.cpp)
 target_link_libraries(bound_frame_bench PRIVATE hsvsim_testbench_tlm)
+
+add_executable(kernel_cost_bench kernel_cost_bench.cpp)
+target_link_libraries(kernel_cost_bench PRIVATE hsvsim_options PkgConfig::SYSTEMC)

@@ -1,9 +1,10 @@
 // Whole-run benchmark of the TLM model against the golden model (docs/performance.md): the
 // same frames through golden renderShadows and through the TLM pipeline for one algorithm,
-// in one process, single-threaded. Prints wall times, their ratio and the simulated pixels
-// per wall-clock second. One SystemC elaboration per process: run it once per algorithm.
+// in one process, single-threaded. Prints wall times, their ratio, the simulated pixels
+// per wall-clock second and the kernel's delta cycles (every timed step is one too). One
+// SystemC elaboration per process: run it once per algorithm.
 //
-//   pipeline_bench SCENE ALGORITHM [FIRST [LAST]]
+//   pipeline_bench SCENE ALGORITHM [FIRST [LAST [lt|at]]]
 
 #include <chrono>
 #include <cstdio>
@@ -75,11 +76,12 @@ int sc_main(int argc, char** argv) {
   }
   std::printf(
       "scene %s, %s, %s, frames %u..%u at %ux%u: golden %.3f s, TLM %.3f s, TLM / golden %.2f; "
-      "%.1f M simulated shadow-pass pixels per second; simulated %.3f ms per frame; pixels "
-      "%s golden (%llu delay-stream overflows)\n",
+      "%.1f M simulated shadow-pass pixels per second; simulated %.3f ms per frame; %.2f M "
+      "delta cycles per frame; pixels %s golden (%llu delay-stream overflows)\n",
       argv[1], argv[2], config.timing.c_str(), first, last, frames[0].width, frames[0].height,
       golden_s, tlm_s, tlm_s / golden_s, static_cast<double>(pixels) / tlm_s / 1e6,
       simulated_s * 1e3 / static_cast<double>(frames.size()),
+      static_cast<double>(sc_core::sc_delta_count()) / 1e6 / static_cast<double>(frames.size()),
       pixels == golden_pixels ? "equal to" : "differ from",
       static_cast<unsigned long long>(overflows));
   return 0;
