@@ -127,14 +127,16 @@ sc_core::sc_time MemoryPort::startRead(mem::TrafficClass traffic, std::uint64_t 
 sc_core::sc_time MemoryPort::finishRead(const Ticket& ticket, const sc_core::sc_time& now) {
   if (mode_ == mem::TimingMode::LooselyTimed) {
     // A read no longer queued was waited for when the queue was full: its data is here.
+    // Every access joins the queue and the oldest leave first, so the sequences in it are
+    // consecutive.
+    if (in_flight_.empty() || ticket.sequence < in_flight_.front().sequence) return now;
+    const std::uint64_t index = ticket.sequence - in_flight_.front().sequence;
+    if (index >= in_flight_.size()) return now;
+    const InFlight& f = in_flight_[index];
     const sc_core::sc_time& stamp = sc_core::sc_time_stamp();
-    for (const InFlight& f : in_flight_) {
-      if (f.sequence != ticket.sequence) continue;
-      if (f.done <= stamp + now) return now;
-      data_wait_ += f.done - stamp - now;
-      return f.done - stamp;
-    }
-    return now;
+    if (f.done <= stamp + now) return now;
+    data_wait_ += f.done - stamp - now;
+    return f.done - stamp;
   }
   // A copy: the kernel's time moves on during the waits.
   const sc_core::sc_time start =
