@@ -1,6 +1,7 @@
 #include "tlm/router.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include "tlm/payload_checks.h"
@@ -82,7 +83,7 @@ void Router::b_transport(int id, ::tlm::tlm_generic_payload& p, sc_core::sc_time
   senders_[region->target]->send(p);
   forwarding_ = nullptr;
   if (answered_in_call_) {
-    originOf(p, true);
+    takeOrigin(p);
     return ::tlm::TLM_COMPLETED;
   }
   if (taken_in_call_) {
@@ -97,18 +98,21 @@ void Router::b_transport(int id, ::tlm::tlm_generic_payload& p, sc_core::sc_time
   return senders_[static_cast<std::size_t>(id)]->backward(p, phase, delay);
 }
 
-int Router::originOf(const ::tlm::tlm_generic_payload& p, bool forget) {
+std::vector<Router::Origin>::iterator Router::findOrigin(const ::tlm::tlm_generic_payload& p) {
   const auto it = std::find_if(origins_.begin(), origins_.end(),
                                [&](const Origin& o) { return o.payload == &p; });
   if (it == origins_.end()) {
-    SC_REPORT_FATAL(name(), "a transaction the router did not forward came back");
-    return 0;
+    throw std::logic_error(std::string(name()) +
+                           ": a transaction the router did not forward came back");
   }
+  return it;
+}
+
+int Router::takeOrigin(const ::tlm::tlm_generic_payload& p) {
+  const auto it = findOrigin(p);
   const int id = it->initiator;
-  if (forget) {
-    *it = origins_.back();
-    origins_.pop_back();
-  }
+  *it = origins_.back();
+  origins_.pop_back();
   return id;
 }
 
@@ -119,7 +123,7 @@ void Router::requestTaken(::tlm::tlm_generic_payload& p) {
   }
   ::tlm::tlm_phase phase = ::tlm::END_REQ;
   sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
-  target_socket[originOf(p, false)]->nb_transport_bw(p, phase, zero);
+  target_socket[originOf(p)]->nb_transport_bw(p, phase, zero);
 }
 
 void Router::responseArrived(::tlm::tlm_generic_payload& p) {
@@ -127,7 +131,7 @@ void Router::responseArrived(::tlm::tlm_generic_payload& p) {
     answered_in_call_ = true;
     return;
   }
-  const int id = originOf(p, true);
+  const int id = takeOrigin(p);
   ::tlm::tlm_phase phase = ::tlm::BEGIN_RESP;
   sc_core::sc_time zero = sc_core::SC_ZERO_TIME;
   if (target_socket[id]->nb_transport_bw(p, phase, zero) != ::tlm::TLM_COMPLETED) {

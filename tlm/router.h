@@ -59,8 +59,11 @@ class Router : public sc_core::sc_module {
     const ::tlm::tlm_generic_payload* payload;
     int initiator;
   };
-  // The initiator the request came from; with `forget`, drops it from the list.
-  int originOf(const ::tlm::tlm_generic_payload& payload, bool forget);
+  // The request's entry in origins_ (std::logic_error when there is none).
+  std::vector<Origin>::iterator findOrigin(const ::tlm::tlm_generic_payload& payload);
+  // The initiator the request came from; takeOrigin also drops the request from the list.
+  int originOf(const ::tlm::tlm_generic_payload& payload) { return findOrigin(payload)->initiator; }
+  int takeOrigin(const ::tlm::tlm_generic_payload& payload);
   std::vector<Origin> origins_;
   // The request being forwarded within an initiator's nb_transport_fw call, and what its
   // target did with it during the call.
