@@ -51,9 +51,6 @@ class Router : public sc_core::sc_module {
   void end_of_elaboration() override;
   // The region serving the payload, or null after setting the error response.
   const MemoryRegion* decode(::tlm::tlm_generic_payload& payload);
-
-  MemoryMap map_;
-  std::vector<std::unique_ptr<RequestSender>> senders_;  // per target
   // The initiator of each request in flight: a few dozen at most, so a flat list.
   struct Origin {
     const ::tlm::tlm_generic_payload* payload;
@@ -64,6 +61,9 @@ class Router : public sc_core::sc_module {
   // The initiator the request came from; takeOrigin also drops the request from the list.
   int originOf(const ::tlm::tlm_generic_payload& payload) { return findOrigin(payload)->initiator; }
   int takeOrigin(const ::tlm::tlm_generic_payload& payload);
+
+  MemoryMap map_;
+  std::vector<std::unique_ptr<RequestSender>> senders_;  // per target
   std::vector<Origin> origins_;
   // The request being forwarded within an initiator's nb_transport_fw call, and what its
   // target did with it during the call.
