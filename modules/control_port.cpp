@@ -21,12 +21,20 @@ ControlPort::ControlPort(const char* name, mem::TimingMode mode) : socket(name),
   }
 }
 
+ControlPort::~ControlPort() {
+  if (borrowing_) borrowing_->set_extension(borrowed_id_, nullptr);
+}
+
 sc_core::sc_time ControlPort::transport(const Request& request) {
   ++transactions_;
   ::tlm::tlm_generic_payload* p = pool_.acquire(mem::TrafficClass::Other);
   mem::setUpAccess(*p, request.write, request.address, static_cast<unsigned char*>(request.data),
                    request.length);
-  if (request.extension) p->set_extension(request.extension_id, request.extension);
+  if (request.extension) {
+    p->set_extension(request.extension_id, request.extension);
+    borrowing_ = p;
+    borrowed_id_ = request.extension_id;
+  }
   sc_core::sc_time annotation = sc_core::SC_ZERO_TIME;
   if (mode_ == mem::TimingMode::LooselyTimed) {
     socket->b_transport(*p, annotation);
@@ -35,14 +43,17 @@ sc_core::sc_time ControlPort::transport(const Request& request) {
     sender_->send(*p);
     while (awaiting_) sc_core::wait(responded_);
   }
+  std::string error;
   if (!p->is_response_ok()) {
-    SC_REPORT_ERROR(socket.name(),
-                    (std::string(p->is_write() ? "write" : "read") + " at " +
-                     std::to_string(p->get_address()) + ": " + p->get_response_string())
-                        .c_str());
+    error = std::string(p->is_write() ? "write" : "read") + " at " +
+            std::to_string(p->get_address()) + ": " + p->get_response_string();
   }
+  // The extension lives on the caller's stack: off the payload before the error report
+  // unwinds that stack, or the pool's destructor would free it.
   if (request.extension) p->set_extension(request.extension_id, nullptr);
+  borrowing_ = nullptr;
   p->release();
+  if (!error.empty()) SC_REPORT_ERROR(socket.name(), error.c_str());
   return annotation;
 }
 

@@ -21,6 +21,11 @@ namespace hsvsim::hw {
 class ControlPort {
  public:
   ControlPort(const char* name, mem::TimingMode mode);
+  // A run stopped by an error leaves transactions in flight: their borrowed extensions come
+  // off before the pool deletes the payloads' own.
+  ~ControlPort();
+  ControlPort(const ControlPort&) = delete;
+  ControlPort& operator=(const ControlPort&) = delete;
 
   tlm_utils::simple_initiator_socket<ControlPort> socket;
 
@@ -53,6 +58,8 @@ class ControlPort {
   mem::PayloadPool pool_;
   std::unique_ptr<mem::RequestSender> sender_;  // approximately timed
   const ::tlm::tlm_generic_payload* awaiting_ = nullptr;
+  ::tlm::tlm_generic_payload* borrowing_ = nullptr;  // carries the caller's extension
+  unsigned int borrowed_id_ = 0;
   sc_core::sc_event responded_;
   std::uint64_t transactions_ = 0;
 };

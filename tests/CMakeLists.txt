@@ -129,6 +129,7 @@ endif()
 hsvsim_add_systemc_test(z_unit_test SOURCES modules/z_unit_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(delay_stream_test SOURCES modules/delay_stream_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(psv_pool_test SOURCES modules/psv_pool_test.cpp LIBS hsvsim_modules)
+hsvsim_add_systemc_test(control_port_test SOURCES modules/control_port_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(psv_line_buffer_test SOURCES modules/psv_line_buffer_test.cpp
   LIBS hsvsim_modules)
 hsvsim_add_systemc_test(setup_unit_test SOURCES modules/setup_unit_test.cpp LIBS hsvsim_modules)
