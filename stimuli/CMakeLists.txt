@@ -6,6 +6,7 @@ add_library(hsvsim_stimuli
   mesh_shadow_volume.cpp
   output_file.cpp
   procedural_stream.cpp
+  random_frame.cpp
   input_file.cpp
   json_document.cpp
   scene_description.cpp
@@ -13,7 +14,8 @@ add_library(hsvsim_stimuli
   submission_order.cpp
   stream_reader.cpp
   stream_writer.cpp
-  walkthrough.cpp)
+  walkthrough.cpp
+  window_prism.cpp)
 target_link_libraries(hsvsim_stimuli PUBLIC hsvsim_golden PRIVATE TinyGLTF::TinyGLTF)
 
 target_compile_definitions(hsvsim_stimuli PRIVATE HSVSIM_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

@@ -8,33 +8,13 @@
 
 #include "stimuli/frame_builder.h"
 #include "stimuli/shadow_volume_builder.h"
+#include "stimuli/split_mix.h"
+#include "stimuli/window_prism.h"
 
 namespace hsvsim::stimuli {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-
-// SplitMix64: a tiny generator whose output is fixed by its definition.
-class Random {
- public:
-  explicit Random(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-  }
-  float uniform(float lo, float hi) {
-    return lo + (hi - lo) * static_cast<float>(next() >> 40) * (1.0f / 16777216.0f);
-  }
-  int integer(int lo, int hi) {  // inclusive
-    return lo + static_cast<int>(next() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-  bool chance(double p) { return static_cast<double>(next() >> 11) * 0x1.0p-53 < p; }
-
- private:
-  std::uint64_t state_;
-};
 
 golden::ClipTriangle toClip(const glm::mat4& vp, const std::array<glm::vec4, 3>& world) {
   return {{vp * world[0], vp * world[1], vp * world[2]}};
@@ -44,7 +24,7 @@ struct Caster {
   std::vector<glm::vec3> polygon;
 };
 
-Caster randomCaster(Random& rng, int sides_max, float radius_scale) {
+Caster randomCaster(SplitMix& rng, int sides_max, float radius_scale) {
   const int sides = rng.integer(3, std::max(3, sides_max));
   const glm::vec3 centre(rng.uniform(-7.0f, 7.0f), rng.uniform(0.6f, 4.0f),
                          rng.uniform(-7.0f, 7.0f));
@@ -63,7 +43,7 @@ Caster randomCaster(Random& rng, int sides_max, float radius_scale) {
   return c;
 }
 
-void addVolume(golden::Frame& frame, std::vector<golden::ClipTriangle> tris, Random& rng,
+void addVolume(golden::Frame& frame, std::vector<golden::ClipTriangle> tris, SplitMix& rng,
                double zpass_fraction) {
   golden::ShadowVolume v;
   v.id = static_cast<std::uint32_t>(frame.volumes.size());
@@ -74,15 +54,8 @@ void addVolume(golden::Frame& frame, std::vector<golden::ClipTriangle> tris, Ran
   frame.volumes.push_back(std::move(v));
 }
 
-// Window position (pixels, y up) and NDC depth to a clip-space vertex with the given w.
-glm::vec4 windowToClip(const golden::Frame& f, float xw, float yw, float z_ndc, float w) {
-  const float xn = 2.0f * xw / static_cast<float>(f.width) - 1.0f;
-  const float yn = 2.0f * yw / static_cast<float>(f.height) - 1.0f;
-  return {xn * w, yn * w, z_ndc * w, w};
-}
-
 // A window coordinate on a pixel centre, a tile corner (multiple of 4) or anywhere.
-float alignedCoordinate(Random& rng, std::uint32_t extent) {
+float alignedCoordinate(SplitMix& rng, std::uint32_t extent) {
   const int kind = rng.integer(0, 2);
   const float pixel = static_cast<float>(rng.integer(0, static_cast<int>(extent) - 1));
   if (kind == 0) return pixel + 0.5f;
@@ -90,7 +63,7 @@ float alignedCoordinate(Random& rng, std::uint32_t extent) {
   return rng.uniform(-0.25f * static_cast<float>(extent), 1.25f * static_cast<float>(extent));
 }
 
-void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
+void addAdversarial(golden::Frame& frame, SplitMix& rng, double zpass_fraction) {
   // Occluders with vertices on pixel centres and tile corners.
   for (int i = rng.integer(1, 4); i > 0; --i) {
     golden::ClipTriangle t;
@@ -118,31 +91,10 @@ void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
     // A sweep to infinity stays at constant depth: a point at infinity with z != 0 lies
     // beyond the near or the far plane, and a far-clipped volume is not closed, which no
     // algorithm but BF can render correctly (docs/golden.md).
-    if (to_infinity) {
-      offset.z = 0.0f;
-    } else if (rng.chance(0.3)) {
-      offset.x = offset.y = 0.0f;  // edge-on walls
-    }
-    // Wind the base counter-clockwise seen from away from the sweep direction. Window
-    // space (x right, y up, depth away from the eye) is left-handed, which flips the sign
-    // of the right-handed cross product.
-    const glm::vec3 n = glm::cross(base[1] - base[0], base[2] - base[0]);
-    if (glm::dot(n, offset) < 0.0f) std::swap(base[1], base[2]);
-    std::vector<glm::vec4> near, far;
-    for (const auto& b : base) {
-      const float w = rng.uniform(0.7f, 2.0f);
-      near.push_back(windowToClip(frame, b.x, b.y, b.z, w));
-      if (to_infinity) {
-        const glm::vec4 d = windowToClip(frame, b.x + offset.x, b.y + offset.y, b.z, 1.0f) -
-                            windowToClip(frame, b.x, b.y, b.z, 1.0f);
-        far.push_back({d.x, d.y, 0.0f, 0.0f});
-      } else {
-        // A translate of the base: the sides stay planar and the prism untwisted.
-        far.push_back(windowToClip(frame, b.x + offset.x, b.y + offset.y, b.z + offset.z, w));
-      }
-    }
-    std::vector<golden::ClipTriangle> tris;
-    for (const auto& t : sweptPolygonVolume(near, far)) tris.push_back({t});
+    if (!to_infinity && rng.chance(0.3)) offset.x = offset.y = 0.0f;  // edge-on walls
+    std::array<float, 3> w{};
+    for (float& wi : w) wi = rng.uniform(0.7f, 2.0f);
+    std::vector<golden::ClipTriangle> tris = windowPrism(frame, base, offset, to_infinity, w);
     addVolume(frame, std::move(tris), rng, zpass_fraction);
   }
 }
@@ -150,7 +102,7 @@ void addAdversarial(golden::Frame& frame, Random& rng, double zpass_fraction) {
 }  // namespace
 
 golden::Frame makeProceduralFrame(const ProceduralOptions& o) {
-  Random rng(o.seed * 0x100000001B3ull + 0x2545F4914F6CDD1Dull);
+  SplitMix rng(o.seed * 0x100000001B3ull + 0x2545F4914F6CDD1Dull);
   golden::Frame frame;
   frame.index = o.frame_index;
   frame.width = o.width;

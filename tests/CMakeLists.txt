@@ -61,6 +61,7 @@ hsvsim_add_test(shade_span_test SOURCES golden/shade_span_test.cpp LIBS hsvsim_g
 hsvsim_add_test(stencil_rasterizer_test SOURCES golden/stencil_rasterizer_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(exactness_test SOURCES golden/exactness_test.cpp LIBS hsvsim_golden TIMEOUT 600)
 hsvsim_add_test(stream_reader_test SOURCES stimuli/stream_reader_test.cpp LIBS hsvsim_stimuli)
+hsvsim_add_test(random_frame_test SOURCES stimuli/random_frame_test.cpp LIBS hsvsim_stimuli)
 
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 hsvsim_add_test(opengl_conformance_test
