@@ -6,7 +6,7 @@
 namespace hsvsim::hw {
 
 DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
-                         std::uint32_t outstanding, mem::TimingMode mode)
+                         std::uint32_t outstanding, mem::TimingMode mode, mem::Fault fault)
     : sc_core::sc_module(name),
       writer("writer", mode),
       reader("reader", mode),
@@ -15,7 +15,9 @@ DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout&
       base_(layout.ringBase()),
       capacity_(layout.ringBytes()),
       changed_("changed"),
-      space_freed_("space_freed") {
+      space_freed_("space_freed"),
+      dropped_(fault, mem::Fault::DelayStreamDropsTriangle),
+      duplicated_(fault, mem::Fault::DelayStreamDuplicatesTriangle) {
   SC_HAS_PROCESS(DelayStream);
   SC_THREAD(writeProcess);
   SC_THREAD(readProcess);
@@ -167,6 +169,10 @@ bool DelayStream::answerRead(::tlm::tlm_generic_payload& p, DelayStreamExtension
     decoder_.reset();
   }
   const VolumeWork* v = x.volume;
+  if (duplicate_ && duplicate_->entry.volume == v) {
+    answerDuplicate(p, x);
+    return true;
+  }
   const bool classified = isClassified(v);
   const bool entry_ready = !entries_.empty() && entries_.front().volume == v;
   p.set_response_status(::tlm::TLM_OK_RESPONSE);
@@ -202,9 +208,26 @@ bool DelayStream::answerRead(::tlm::tlm_generic_payload& p, DelayStreamExtension
   x.classified = classified;
   x.volume_end = false;
   if (!decode(entry, p, x)) p.set_response_status(::tlm::TLM_GENERIC_ERROR_RESPONSE);
+  const bool triangle = entry.kind == RingEntryKind::Triangle;
+  if (triangle && dropped_.fire()) return answerRead(p, x);
+  if (triangle && duplicated_.fire()) {
+    duplicate_ = Duplicate{entry, {}};
+    std::memcpy(duplicate_->triangle.v.data(), p.get_data_ptr(), sizeof duplicate_->triangle.v);
+  }
   x.entry = std::move(entry);
   reader.respond(t);
   return true;
+}
+
+void DelayStream::answerDuplicate(::tlm::tlm_generic_payload& p, DelayStreamExtension& x) {
+  std::memcpy(p.get_data_ptr(), duplicate_->triangle.v.data(), sizeof duplicate_->triangle.v);
+  x.length = DelayStreamRegisters::kTriangleBytes;
+  x.classified = isClassified(x.volume);
+  x.volume_end = false;
+  x.entry = std::move(duplicate_->entry);
+  duplicate_.reset();
+  p.set_response_status(::tlm::TLM_OK_RESPONSE);
+  reader.respond();
 }
 
 bool DelayStream::decode(const RingEntry& entry, ::tlm::tlm_generic_payload& p,

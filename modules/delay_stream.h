@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <systemc>
@@ -23,6 +24,7 @@
 #include "modules/frame_layout.h"
 #include "modules/memory_port.h"
 #include "modules/pipeline_tokens.h"
+#include "tlm/fault.h"
 #include "tlm/queued_target.h"
 #include "tlm/statistics.h"
 
@@ -82,9 +84,11 @@ class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
   MemoryPort write_port;     // the ring writes, of the writer's process
   MemoryPort read_port;      // the ring reads, of the reader's process
 
-  // Each of the two ports keeps up to `outstanding` memory requests in flight.
+  // Each of the two ports keeps up to `outstanding` memory requests in flight. `fault`: the
+  // run's armed fault (tlm/fault.h); the controller's are DelayStreamDropsTriangle and
+  // DelayStreamDuplicatesTriangle.
   DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
-              std::uint32_t outstanding, mem::TimingMode mode);
+              std::uint32_t outstanding, mem::TimingMode mode, mem::Fault fault = mem::Fault::None);
 
   std::uint64_t occupancy() const { return used_; }
   std::vector<mem::Statistic> statistics() const override;
@@ -103,6 +107,8 @@ class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
   bool decode(const RingEntry& entry, ::tlm::tlm_generic_payload& p, DelayStreamExtension& x);
   // The reader's request, once it can be answered: true when answered.
   bool answerRead(::tlm::tlm_generic_payload& p, DelayStreamExtension& x);
+  // Answers the reader with the triangle the duplicating fault kept, once more.
+  void answerDuplicate(::tlm::tlm_generic_payload& p, DelayStreamExtension& x);
   bool isClassified(const VolumeWork* volume) const;
   bool fits(std::uint64_t bytes) const { return used_ + bytes <= capacity_; }
   // Splits [offset, offset + n) of the ring at its end into at most two accesses.
@@ -121,6 +127,12 @@ class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
   sc_core::sc_event changed_, space_freed_;
   std::uint64_t bytes_written_ = 0, bytes_read_ = 0, max_used_ = 0, full_waits_ = 0;
   std::uint64_t volumes_classified_ = 0, volumes_started_early_ = 0;
+  mem::FaultTrigger dropped_, duplicated_;
+  struct Duplicate {
+    RingEntry entry;
+    golden::ClipTriangle triangle;
+  };
+  std::optional<Duplicate> duplicate_;  // a triangle to hand to the reader again
 };
 
 }  // namespace hsvsim::hw

@@ -21,16 +21,17 @@ mem::MemoryMap MemorySystem::frontMap(const FrameLayout& layout) {
 }
 
 MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
-                           const FrameLayout& layout, mem::TimingMode mode, bool protocol_checks)
+                           const FrameLayout& layout, mem::TimingMode mode, bool protocol_checks,
+                           mem::Fault fault)
     : sc_core::sc_module(name),
       binder_(protocol_checks),
       front_("interconnect", frontMap(layout)),
-      z_cache_(std::make_unique<mem::Cache>("z_cache", config.caches.at("z"), mode)),
+      z_cache_(std::make_unique<mem::Cache>("z_cache", config.caches.at("z"), mode, fault)),
       stencil_cache_(
-          std::make_unique<mem::Cache>("stencil_cache", config.caches.at("stencil"), mode)),
-      psv_cache_(std::make_unique<mem::Cache>("psv_cache", config.caches.at("psv"), mode)),
+          std::make_unique<mem::Cache>("stencil_cache", config.caches.at("stencil"), mode, fault)),
+      psv_cache_(std::make_unique<mem::Cache>("psv_cache", config.caches.at("psv"), mode, fault)),
       back_("memory_bus", layout.map()),
-      dram_("dram", config.dram, mode),
+      dram_("dram", config.dram, mode, fault),
       mode_(mode) {
   // Router outputs in FrontOutput order.
   binder_.bind(front_.initiator_socket, back_.target_socket);

@@ -24,9 +24,11 @@ namespace hsvsim::hw {
 
 class MemorySystem : public sc_core::sc_module {
  public:
-  // protocol_checks: the base-protocol checker on every binding (socket_binder.h).
+  // protocol_checks: the base-protocol checker on every binding (socket_binder.h); fault:
+  // the run's armed fault, for the caches and the DRAM (tlm/fault.h).
   MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
-               const FrameLayout& layout, mem::TimingMode mode, bool protocol_checks = false);
+               const FrameLayout& layout, mem::TimingMode mode, bool protocol_checks = false,
+               mem::Fault fault = mem::Fault::None);
 
   // Binds a unit's memory socket to the interconnect.
   template <typename Socket>

@@ -33,16 +33,16 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       layout_(checkedGrid(config, width, height), config.memory.psv_buffers,
               config.memory.delay_stream_bytes, config.shared_sample, config.clear_block_pixels),
       memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.timingMode(),
-              config_.protocol_checks),
+              config_.protocol_checks, config_.fault),
       control_binder_(config_.protocol_checks),
       pool_(golden::isHierarchical(algorithm)
                 ? std::make_unique<PsvPool>("psv_pool", config_.memory.psv_buffers,
-                                            config_.timingMode())
+                                            config_.timingMode(), config_.fault)
                 : nullptr),
       stream_(golden::isHierarchical(algorithm)
                   ? std::make_unique<DelayStream>("delay_stream", layout_,
                                                   config.delay_stream_outstanding,
-                                                  config.timingMode())
+                                                  config.timingMode(), config.fault)
                   : nullptr),
       z_to_setup_("z_to_setup", static_cast<int>(config.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.fifo_depth)),

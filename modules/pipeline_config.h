@@ -10,6 +10,7 @@
 
 #include "golden/shadow_renderer.h"
 #include "golden/tile_grid.h"
+#include "tlm/fault.h"
 #include "tlm/memory_config.h"
 #include "tlm/timing_mode.h"
 
@@ -50,6 +51,10 @@ struct PipelineConfig {
   std::uint32_t lighting_prefetch_tiles = 8;
 
   mem::MemoryConfig memory;
+
+  // A deliberate model bug armed for this run (`--inject`, tlm/fault.h); not a parameter of
+  // the table: configurations never carry it.
+  mem::Fault fault = mem::Fault::None;
 
   mem::TimingMode timingMode() const { return *mem::timingModeNamed(timing); }
 

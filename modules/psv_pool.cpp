@@ -5,12 +5,14 @@
 
 namespace hsvsim::hw {
 
-PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem::TimingMode mode)
+PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem::TimingMode mode,
+                 mem::Fault fault)
     : sc_core::sc_module(name),
       lock("lock", mode),
       release("release", mode),
       buffers_(buffers),
-      line_released_("line_released") {
+      line_released_("line_released"),
+      early_release_(fault, mem::Fault::PsvPoolReleasesEarly) {
   for (std::uint32_t b = buffers; b-- > 0;) free_.push_back(b);
   SC_HAS_PROCESS(PsvPool);
   SC_METHOD(serve);
@@ -43,6 +45,11 @@ std::uint32_t PsvPool::takeLowestFree() {
   ++locks_;
   ++locked_;
   max_locked_ = std::max(max_locked_, locked_);
+  if (early_release_.fire()) {
+    free_.push_back(b);
+    --locked_;
+    released_early_.push_back(b);
+  }
   return b;
 }
 
@@ -52,7 +59,10 @@ void PsvPool::serve() {
     std::uint32_t b = 0;
     if (isRegisterAccess(p, true, kReleaseRegister)) {
       std::memcpy(&b, p.get_data_ptr(), sizeof b);
-      if (b >= buffers_ || std::find(free_.begin(), free_.end(), b) != free_.end()) {
+      const auto early = std::find(released_early_.begin(), released_early_.end(), b);
+      if (early != released_early_.end()) {
+        released_early_.erase(early);
+      } else if (b >= buffers_ || std::find(free_.begin(), free_.end(), b) != free_.end()) {
         p.set_response_status(::tlm::TLM_GENERIC_ERROR_RESPONSE);
       } else {
         free_.push_back(b);

@@ -15,6 +15,7 @@
 #include <systemc>
 
 #include "modules/psv_line_buffer.h"
+#include "tlm/fault.h"
 #include "tlm/queued_target.h"
 #include "tlm/statistics.h"
 
@@ -29,7 +30,9 @@ class PsvPool : public sc_core::sc_module, public mem::StatisticsSource {
   mem::QueuedTarget lock;     // Stage 1
   mem::QueuedTarget release;  // Stage 2
 
-  PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem::TimingMode mode);
+  // `fault`: the run's armed fault (tlm/fault.h); the pool's is PsvPoolReleasesEarly.
+  PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem::TimingMode mode,
+          mem::Fault fault = mem::Fault::None);
 
   // The line interlock; stage is 0 (Stage 1) or 1 (Stage 2). A stage may hold several
   // lines (Stage 1's read-ahead), each until its write-back.
@@ -57,6 +60,8 @@ class PsvPool : public sc_core::sc_module, public mem::StatisticsSource {
   std::array<std::vector<std::uint64_t>, 2> held_;  // per stage, the lines it holds
   std::uint64_t locks_ = 0, stalls_ = 0;
   std::uint32_t max_locked_ = 0, locked_ = 0;
+  mem::FaultTrigger early_release_;
+  std::vector<std::uint32_t> released_early_;  // by the fault; their own release is ignored
 };
 
 // Makes `buffer`, `stage`'s line register, take part in the pool's line interlock;

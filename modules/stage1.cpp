@@ -26,7 +26,8 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
           [this](bool, std::uint64_t address, std::uint8_t* data, std::uint32_t length) {
             memory_port.peek(address, data, length);
           }),
-      touched_(layout.grid().tileCount(), 0) {
+      touched_(layout.grid().tileCount(), 0),
+      lost_boundary_(config.fault, mem::Fault::Stage1LosesBoundary) {
   // Every entry of a cleared block: stencil clear, not boundary, `first` set.
   for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {
     cleared_block_[i] = layout_.clearedFlags();
@@ -226,6 +227,7 @@ void Stage1::classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t p
   }
   ++c.psv_reads;
   entry.visits.push_back({piece, tile, pair.coverage, pair.relation});
+  if (boundary && lost_boundary_.fire()) boundary = false;
   const std::uint8_t bit = layout_.boundaryBit(tile);
   if (boundary && !(e[1] & bit)) {
     e[1] = static_cast<std::uint8_t>(e[1] | bit);

@@ -92,6 +92,7 @@ class Stage1 : public Unit {
   std::uint64_t pairs_ = 0;
   int volume_ = -1;
   std::uint64_t tiles_boundary_ = 0, tiles_lit_ = 0, tiles_shadow_ = 0;
+  mem::FaultTrigger lost_boundary_;
 };
 
 }  // namespace hsvsim::hw

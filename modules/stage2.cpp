@@ -31,7 +31,10 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
                  std::uint32_t length) { return startRead(traffic, address, data, length); },
           [this](const MemoryPort::Ticket& ticket) { finishRead(ticket); }),
       forced_(layout.grid().tileCount(), 0),
-      psv_line_(psvLineRegister(config.stage2_prefetch_lines)) {
+      psv_line_(psvLineRegister(config.stage2_prefetch_lines)),
+      skipped_tile_(config.fault, mem::Fault::Stage2SkipsTile),
+      fs_too_often_(config.fault, mem::Fault::FullShadowTooOften),
+      stale_min_max_(config.fault, mem::Fault::SminSmaxStale) {
   if (golden::isHierarchical(algorithm) != (pool != nullptr)) {
     SC_REPORT_ERROR(this->name(), "H and H+DB need the PSV pool, BF and DB do not");
   }
@@ -163,7 +166,7 @@ void Stage2::rasterizeTiles(FrameWork& frame, const golden::RasterTriangle& t,
       write(mem::TrafficClass::Stencil, layout_.stencilTile(tile), tile_bytes_.data(), tile_pixels);
       fetches_.written(tile);
       ++tiles_written_;
-      if (golden::isHierarchical(algorithm_)) updateMinMax(frame, tile);
+      if (golden::isHierarchical(algorithm_) && !stale_min_max_.fire()) updateMinMax(frame, tile);
     }
   }
 }
@@ -325,7 +328,7 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
     e[1] = static_cast<std::uint8_t>(e[1] & ~layout_.firstBit(tile));
     psv_line_.markChanged();
     ++c.psv_writes;
-    hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear;
+    hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear || fs_too_often_.fire();
     if (hs.full_shadow[tile]) {
       ++c.tiles_fs_skipped;
       ++fs_skipped_;
@@ -354,6 +357,7 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
     ++c.triangle_tiles_zcull;
     return;
   }
+  if (skipped_tile_.fire()) return;
   frame.result.tiles.per_pixel[tile] = 1;
   if (visit.coverage != golden::RectCoverage::None) {
     selection_.select(tile % frame.grid.tilesX(), tile / frame.grid.tilesX());

@@ -118,6 +118,7 @@ class Stage2 : public Unit {
   std::uint64_t volumes_overflowed_ = 0, pairs_before_classification_ = 0;
   std::uint64_t tiles_read_ = 0, tiles_written_ = 0, pairs_ = 0, fs_skipped_ = 0;
   int volume_ = -1;
+  mem::FaultTrigger skipped_tile_, fs_too_often_, stale_min_max_;
 };
 
 }  // namespace hsvsim::hw

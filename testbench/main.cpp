@@ -18,6 +18,7 @@
 #include "testbench/golden_command.h"
 #include "testbench/run_command.h"
 #include "testbench/sweep_command.h"
+#include "tlm/fault.h"
 
 namespace {
 
@@ -154,6 +155,11 @@ class InputArguments {
   std::string frames_, resolution_, volume_order_, triangle_order_;
 };
 
+void addInjectOption(CLI::App& cmd, std::string& inject) {
+  cmd.add_option("--inject", inject,
+                 "Arm a deliberate model bug (docs/verification.md): " + hsvsim::mem::faultNames());
+}
+
 // Each subcommand: its options registered on the command line, then checked and run.
 class GoldenSubcommand {
  public:
@@ -205,6 +211,7 @@ class RunSubcommand {
     cmd_->add_option("--vcd-frames", vcd_frames_, "Bound the VCD to frames A..B");
     cmd_->add_option("--vcd-sample", o_.vcd_sample,
                      "Sampling period of the VCD's values (default 10us)");
+    addInjectOption(*cmd_, o_.inject);
   }
   bool chosen() const { return cmd_->parsed(); }
   // With no subcommand: the default scene through every algorithm, with the waves of its
@@ -244,6 +251,7 @@ class CheckSubcommand {
     cmd_->add_option("--config", o_.config_file, "Configuration file (JSON)");
     cmd_->add_option("--set", o_.settings, "Override a configuration key: key=value");
     cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
+    addInjectOption(*cmd_, o_.inject);
   }
   bool chosen() const { return cmd_->parsed(); }
   int execute() {

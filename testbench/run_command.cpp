@@ -346,6 +346,16 @@ int runTlmCommand(const RunCommandOptions& o) {
     } catch (const mem::ConfigError& e) {
       throw CommandFailure{kExitUsage, e.what()};
     }
+    if (!o.inject.empty()) {
+      const auto fault = mem::faultNamed(o.inject);
+      if (!fault) {
+        throw CommandFailure{kExitUsage,
+                             "--inject " + o.inject + ": expected one of " + mem::faultNames()};
+      }
+      config.fault = *fault;
+      std::cerr << "hsvsim: warning: fault " << o.inject
+                << " armed (--inject): the model is deliberately wrong\n";
+    }
     WaveOptions waves = waveOptions(o);
     std::string description;
     const std::vector<golden::Frame> frames = readFrames(o.input, description);

@@ -34,6 +34,7 @@ struct RunCommandOptions {
   std::string vcd_sample;  // sampling period, e.g. "1us"; empty: WaveOptions' default
   bool has_vcd_frames = false;
   FrameRange vcd_frames;  // frame indices of the input
+  std::string inject;     // a fault to arm (tlm/fault.h); empty: none
 };
 
 int runTlmCommand(const RunCommandOptions& options);

@@ -1,5 +1,6 @@
 add_library(hsvsim_tlm
   dram.cpp
+  fault.cpp
   dram_config.cpp
   dram_controller.cpp
   cache.cpp

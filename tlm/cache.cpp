@@ -17,7 +17,8 @@ std::vector<std::string> validate(const CacheConfig& c, const std::string& prefi
   return {prefix + ".size_bytes: must be a power-of-two number of sets of ways * line_bytes"};
 }
 
-Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, TimingMode mode)
+Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, TimingMode mode,
+             Fault fault)
     : sc_core::sc_module(name),
       target_socket("target_socket"),
       initiator_socket("initiator_socket"),
@@ -25,6 +26,7 @@ Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, Tim
       sets_(config.size_bytes / (config.line_bytes * config.ways)),
       lines_(std::size_t{sets_} * config.ways),
       data_(std::size_t{config.size_bytes}, 0),
+      dropped_writeback_(fault, Fault::CacheDropsWriteBack),
       done_(this, &Cache::respond),
       responses_(
           [this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& delay) {
@@ -122,7 +124,7 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
     index = victimLine(set);
     Line& victim = lines_[index];
     const std::uint64_t line_base = line_number * config_.line_bytes;
-    if (victim.valid && victim.dirty) {
+    if (victim.valid && victim.dirty && !dropped_writeback_.fire()) {
       ++stats_.writebacks;
       if (!memoryTransfer(true, lineBase(index), lineData(index), config_.line_bytes,
                           victim.traffic, delay, status)) {
@@ -238,6 +240,10 @@ void Cache::flush(sc_core::sc_time& delay) {
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     Line& l = lines_[i];
     if (!l.valid || !l.dirty) continue;
+    if (dropped_writeback_.fire()) {
+      l.dirty = false;
+      continue;
+    }
     ::tlm::tlm_response_status status;
     ++stats_.writebacks;
     if (!memoryTransfer(true, lineBase(i), lineData(i), config_.line_bytes, l.traffic, delay,

@@ -27,6 +27,7 @@
 #include <systemc>
 #include <tlm>
 
+#include "tlm/fault.h"
 #include "tlm/payload_pool.h"
 #include "tlm/request_sender.h"
 #include "tlm/response_sender.h"
@@ -77,8 +78,9 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   tlm_utils::simple_target_socket<Cache> target_socket;
   tlm_utils::simple_initiator_socket<Cache> initiator_socket;
 
+  // `fault`: the armed fault of the run (tlm/fault.h); the cache's is CacheDropsWriteBack.
   Cache(const sc_core::sc_module_name& name, const CacheConfig& config,
-        TimingMode mode = TimingMode::LooselyTimed);
+        TimingMode mode = TimingMode::LooselyTimed, Fault fault = Fault::None);
   Cache(const Cache&) = delete;
   Cache& operator=(const Cache&) = delete;
 
@@ -194,6 +196,7 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   std::uint32_t line_shift_ = 0, set_shift_ = 0;  // log2 of line_bytes and of sets_
   PayloadPool pool_;
   CacheStats stats_;
+  FaultTrigger dropped_writeback_;
   // Approximately timed only.
   std::vector<Access> accesses_;
   std::vector<std::size_t> free_accesses_;

@@ -142,7 +142,7 @@ bool Cache::takePart(std::size_t index, std::uint64_t address, unsigned char* da
   if (buffer_free < buffer_needed) return false;
 
   Line& victim = lines_[line];
-  if (victim.valid && victim.dirty) {
+  if (victim.valid && victim.dirty && !dropped_writeback_.fire()) {
     ++stats_.writebacks;
     bufferWrite(lineBase(line), lineData(line), config_.line_bytes, victim.traffic);
   }
@@ -301,6 +301,10 @@ void Cache::flushAndWait() {
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     Line& l = lines_[i];
     if (!l.valid || !l.dirty) continue;
+    if (dropped_writeback_.fire()) {
+      l.dirty = false;
+      continue;
+    }
     ++stats_.writebacks;
     while (!bufferWrite(lineBase(i), lineData(i), config_.line_bytes, l.traffic)) {
       sc_core::wait(freed_);

@@ -8,12 +8,14 @@
 
 namespace hsvsim::mem {
 
-Dram::Dram(const sc_core::sc_module_name& name, const DramConfig& config, TimingMode mode)
+Dram::Dram(const sc_core::sc_module_name& name, const DramConfig& config, TimingMode mode,
+           Fault fault)
     : sc_core::sc_module(name),
       target_socket("target_socket"),
       config_(config),
       timing_(config, mode == TimingMode::ApproximatelyTimed),
       memory_(config.capacity_bytes),
+      lost_write_(fault, Fault::DramLosesWrite),
       decide_("decide"),
       completions_(this, &Dram::respond),
       responses_(
@@ -61,7 +63,7 @@ bool Dram::accept(::tlm::tlm_generic_payload& p) {
 void Dram::copyData(::tlm::tlm_generic_payload& p) {
   if (p.is_read()) {
     memory_.read(p.get_address(), p.get_data_ptr(), p.get_data_length());
-  } else {
+  } else if (!lost_write_.fire()) {
     memory_.write(p.get_address(), p.get_data_ptr(), p.get_data_length());
   }
 }

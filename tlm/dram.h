@@ -22,6 +22,7 @@
 #include "tlm/dram_config.h"
 #include "tlm/dram_controller.h"
 #include "tlm/dram_timing_model.h"
+#include "tlm/fault.h"
 #include "tlm/response_sender.h"
 #include "tlm/sparse_memory.h"
 #include "tlm/statistics.h"
@@ -35,8 +36,9 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
  public:
   tlm_utils::simple_target_socket<Dram> target_socket;
 
+  // `fault`: the armed fault of the run (tlm/fault.h); the DRAM's is DramLosesWrite.
   Dram(const sc_core::sc_module_name& name, const DramConfig& config,
-       TimingMode mode = TimingMode::LooselyTimed);
+       TimingMode mode = TimingMode::LooselyTimed, Fault fault = Fault::None);
   Dram(const Dram&) = delete;
   Dram& operator=(const Dram&) = delete;
 
@@ -83,6 +85,7 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   DramConfig config_;
   DramTimingModel timing_;
   SparseMemory memory_;
+  FaultTrigger lost_write_;
   TrafficBytes bytes_read_{}, bytes_written_{};
   std::uint64_t refusals_ = 0;
   // Approximately timed only.

@@ -285,6 +285,31 @@ TEST(RunCli, CheckExitsZeroOnlyWhenBitExact) {
   EXPECT_EQ(count(r.out, "bit-exact"), 2u) << r.out;
 }
 
+// `--inject` arms a deliberate model bug: the run says so, and check catches it; without it
+// the same stream is exact; an unknown fault is a usage error naming the faults there are.
+TEST(RunCli, InjectedFaultIsAnnouncedAndCaught) {
+  const fs::path dir = scratch("inject");
+  const std::string stream = smallStream(dir);
+  CliResult r = runHsvsim("check --stream " + stream + " --algorithm h --inject stage2-skips-tile");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("fault stage2-skips-tile armed"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("H: MISMATCH"), std::string::npos) << r.out;
+  // A dropped write-back matters once the line is read again from memory: small caches.
+  r = runHsvsim(
+      "check --stream " + stream +
+      " --algorithm bf --set cache.stencil.size_bytes=256 --inject cache-drops-writeback");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  r = runHsvsim("check --stream " + stream + " --inject no-such-fault");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--inject no-such-fault: expected one of stage1-loses-boundary"),
+            std::string::npos)
+      << r.err;
+  r = runHsvsim("run --stream " + stream + " --out " + (dir / "out").string() +
+                " --inject no-such-fault");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir / "out")) << "a usage error makes no output";
+}
+
 TEST(RunCli, BadStimuliNameTheLine) {
   const fs::path dir = scratch("stimuli");
   fs::create_directories(dir);
