@@ -4,6 +4,7 @@ add_library(hsvsim_testbench_core
   content_hash.cpp
   figure1.cpp
   frame_images.cpp
+  frame_shrinker.cpp
   frame_source.cpp
   golden_command.cpp
   golden_run.cpp
@@ -12,7 +13,9 @@ add_library(hsvsim_testbench_core
   run_status.cpp
   stats_writer.cpp
   sweep_spec.cpp
-  table_report.cpp)
+  table_report.cpp
+  verify_case.cpp
+  verify_weights.cpp)
 target_link_libraries(hsvsim_testbench_core PUBLIC hsvsim_stimuli nlohmann_json::nlohmann_json PkgConfig::STB)
 
 # The testbench of the TLM model: the run, check, config and sweep commands, stimulus
@@ -29,6 +32,7 @@ add_library(hsvsim_testbench_tlm
   sweep_results.cpp
   tlm_report.cpp
   tlm_run.cpp
+  verify_command.cpp
   wave_trace.cpp)
 target_link_libraries(hsvsim_testbench_tlm PUBLIC hsvsim_modules hsvsim_testbench_core)
 

@@ -18,6 +18,7 @@
 #include "testbench/golden_command.h"
 #include "testbench/run_command.h"
 #include "testbench/sweep_command.h"
+#include "testbench/verify_command.h"
 #include "tlm/fault.h"
 
 namespace {
@@ -265,6 +266,54 @@ class CheckSubcommand {
   std::vector<std::string> algorithms_{"all"};
 };
 
+class VerifySubcommand {
+ public:
+  explicit VerifySubcommand(CLI::App& app)
+      : cmd_(app.add_subcommand(
+            "verify", "Constrained-random seeds through the TLM model against the golden model")) {
+    cmd_->add_option("--seeds", seeds_, "Seeds A..B (or one seed)");
+    cmd_->add_option("--config", o_.config_file, "Configuration file (JSON)");
+    cmd_->add_option("--set", o_.settings,
+                     "Override a configuration key: key=value (over the generator's settings)");
+    cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
+    cmd_->add_option("--weight", o_.weights, "Set a generator weight: name=value");
+    cmd_->add_flag("--list-weights", o_.list_weights, "Print every weight of the generator");
+    cmd_->add_option("-j,--jobs", o_.jobs, "Seeds run at once (default 1)")
+        ->check(CLI::PositiveNumber);
+    cmd_->add_option("--out", o_.out_dir, "Output directory (default out/verify)");
+    cmd_->add_flag("--no-shrink", no_shrink_, "Do not shrink failing seeds");
+    cmd_->add_option("--shrink-runs", o_.shrink_runs, "Runs each shrinking may take (default 400)");
+    cmd_->add_option("--max-failures", o_.max_failures,
+                     "Stop after this many failing seeds (default 10)");
+    addInjectOption(*cmd_, o_.inject);
+  }
+  bool chosen() const { return cmd_->parsed(); }
+  int execute() {
+    if (!parseAlgorithms(algorithms_, o_.algorithms)) return kExitUsage;
+    o_.shrink = !no_shrink_;
+    if (!o_.list_weights) {
+      if (seeds_.empty()) {
+        std::cerr << "hsvsim: verify needs --seeds A..B\n";
+        return kExitUsage;
+      }
+      const auto seeds = hsvsim::testbench::readFrameRange(seeds_);
+      if (!seeds) {
+        std::cerr << "hsvsim: --seeds " << seeds_ << ": expected A..B or A (A <= B, decimal)\n";
+        return kExitUsage;
+      }
+      o_.seeds = *seeds;
+    }
+    return hsvsim::testbench::runVerifyCommand(o_);
+  }
+
+ private:
+  CLI::App* cmd_;
+  hsvsim::testbench::VerifyCommandOptions o_;
+  std::vector<std::string> algorithms_{"all"};
+  std::string seeds_;
+  bool no_shrink_ = false;
+};
+
 class ConfigSubcommand {
  public:
   explicit ConfigSubcommand(CLI::App& app)
@@ -358,6 +407,7 @@ int runCommandLine(int argc, char** argv) {
   ConfigSubcommand config(app);
   StimuliSubcommand stimuli(app);
   SweepSubcommand sweep(app);
+  VerifySubcommand verify(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -366,6 +416,7 @@ int runCommandLine(int argc, char** argv) {
   }
   if (stimuli.chosen()) return stimuli.execute();
   if (sweep.chosen()) return sweep.execute();
+  if (verify.chosen()) return verify.execute();
   if (config.chosen()) return config.execute();
   if (golden.chosen()) return golden.execute();
   if (check.chosen()) return check.execute();

@@ -107,6 +107,8 @@ target_compile_definitions(config_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(config_cli_test hsvsim)
 hsvsim_add_test(content_hash_test SOURCES testbench/content_hash_test.cpp LIBS hsvsim_testbench_core)
+hsvsim_add_systemc_test(verify_generator_test SOURCES testbench/verify_generator_test.cpp
+  LIBS hsvsim_testbench_tlm)
 hsvsim_add_test(sweep_spec_test SOURCES testbench/sweep_spec_test.cpp LIBS hsvsim_testbench_core)
 hsvsim_add_test(sweep_cli_test SOURCES testbench/sweep_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
@@ -142,3 +144,6 @@ target_compile_definitions(pipeline_config_test PRIVATE HSVSIM_SOURCE_DIR="${PRO
 hsvsim_add_pipeline_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp TIMEOUT 300)
 hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench_tlm)
 hsvsim_add_systemc_test(bound_test SOURCES testbench/bound_test.cpp LIBS hsvsim_testbench_tlm)
+hsvsim_add_test(verify_cli_test SOURCES testbench/verify_cli_test.cpp LIBS hsvsim_tlm TIMEOUT 300)
+target_compile_definitions(verify_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
+add_dependencies(verify_cli_test hsvsim)

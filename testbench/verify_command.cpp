@@ -1,0 +1,381 @@
+#include "testbench/verify_command.h"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "modules/pipeline_config.h"
+#include "stimuli/stream_writer.h"
+#include "testbench/child_process.h"
+#include "testbench/config_command.h"
+#include "testbench/exit_code.h"
+#include "testbench/frame_shrinker.h"
+#include "testbench/output_file.h"
+#include "testbench/run_status.h"
+#include "testbench/verify_case.h"
+#include "tlm/fault.h"
+
+namespace hsvsim::testbench {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+// A failure of the command itself, with its exit code.
+struct VerifyError {
+  int exit_code;
+  std::string message;
+};
+
+// An argument as a POSIX shell reads it back.
+std::string shellQuoted(const std::string& arg) {
+  if (!arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                            "0123456789._=/,:+-") == std::string::npos) {
+    return arg;
+  }
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string commandLine(const std::vector<std::string>& args) {
+  std::string line;
+  for (const std::string& a : args) line += (line.empty() ? "" : " ") + shellQuoted(a);
+  return line;
+}
+
+std::string algorithmList(const std::vector<golden::Algorithm>& algorithms) {
+  std::string list;
+  for (golden::Algorithm a : algorithms) {
+    list += (list.empty() ? "" : ",") + std::string(golden::algorithmKey(a));
+  }
+  return list;
+}
+
+// What a failing seed did, from its `check` log.
+struct SeedFailure {
+  std::uint32_t seed = 0;
+  int exit_code = 0;
+  std::vector<golden::Algorithm> algorithms;  // those that differ (all, when the model stopped)
+  std::string message;                        // the first error line of the log
+};
+
+std::string failureKind(int exit_code) {
+  if (exit_code == kExitMismatch) return "mismatch";
+  if (exit_code == kExitModel) return "model stopped";
+  return "error (exit " + std::to_string(exit_code) + ")";
+}
+
+SeedFailure readFailure(std::uint32_t seed, int exit_code, const fs::path& log,
+                        const std::vector<golden::Algorithm>& ran) {
+  SeedFailure f{seed, exit_code, {}, ""};
+  std::ifstream in(log);
+  std::string line;
+  while (std::getline(in, line)) {
+    for (golden::Algorithm a : ran) {
+      if (line.rfind(std::string(golden::algorithmLabel(a)) + ": MISMATCH", 0) == 0)
+        f.algorithms.push_back(a);
+    }
+    if (f.message.empty() && line.rfind("hsvsim: ", 0) == 0 &&
+        line.rfind("hsvsim: warning", 0) != 0) {
+      f.message = line.substr(8);
+    }
+  }
+  // A model that stopped names the pipeline it stopped in ("Error: h.stage2...").
+  for (golden::Algorithm a : ran) {
+    if (f.algorithms.empty() &&
+        f.message.find("Error: " + std::string(golden::algorithmKey(a)) + ".") != std::string::npos)
+      f.algorithms.push_back(a);
+  }
+  if (f.algorithms.empty()) f.algorithms = ran;
+  return f;
+}
+
+class Verification {
+ public:
+  Verification(const VerifyCommandOptions& o, VerifyWeights weights)
+      : o_(o), weights_(std::move(weights)), exe_(executablePath()), dir_(o.out_dir) {
+    if (!o.config_file.empty()) config_ = fs::absolute(o.config_file).string();
+  }
+
+  // The command that repeats one seed of this regression.
+  std::string reproduce(std::uint32_t seed) const {
+    std::vector<std::string> args{"hsvsim", "verify", "--seeds", std::to_string(seed)};
+    if (!config_.empty()) args.insert(args.end(), {"--config", config_});
+    for (const std::string& s : o_.settings) args.insert(args.end(), {"--set", s});
+    if (o_.algorithms.size() != golden::kAllAlgorithms.size())
+      args.insert(args.end(), {"--algorithm", algorithmList(o_.algorithms)});
+    for (const std::string& w : o_.weights) args.insert(args.end(), {"--weight", w});
+    if (!o_.inject.empty()) args.insert(args.end(), {"--inject", o_.inject});
+    return commandLine(args);
+  }
+
+  // `hsvsim check` of a stream under the generator's settings and then the user's.
+  std::vector<std::string> checkArgs(const std::string& exe, const fs::path& stream,
+                                     const std::vector<std::string>& settings,
+                                     const std::vector<golden::Algorithm>& algorithms) const {
+    std::vector<std::string> args{exe, "check", "--stream", stream.string()};
+    if (!config_.empty()) args.insert(args.end(), {"--config", config_});
+    for (const std::string& s : settings) args.insert(args.end(), {"--set", s});
+    for (const std::string& s : o_.settings) args.insert(args.end(), {"--set", s});
+    args.insert(args.end(), {"--algorithm", algorithmList(algorithms)});
+    if (!o_.inject.empty()) args.insert(args.end(), {"--inject", o_.inject});
+    return args;
+  }
+
+  // Every seed, `jobs` at once; the failing ones, in seed order. Returns early once
+  // max_failures seeds failed, or a termination signal came (signal() then says which).
+  std::vector<SeedFailure> regress() {
+    const TerminationSignals signals;
+    makeDirectories((dir_ / "running").string());
+    std::map<pid_t, std::uint32_t> running;
+    std::map<std::uint32_t, SeedFailure> failures;
+    std::uint64_t next = o_.seeds.first;
+    const std::uint64_t last = o_.seeds.last;
+    const unsigned jobs = o_.jobs == 0 ? 1 : o_.jobs;
+    auto stopping = [&] { return signal_ != 0 || failures.size() >= o_.max_failures; };
+    while ((next <= last && !stopping()) || !running.empty()) {
+      if (signals.received() && !signal_) {
+        signal_ = signals.received();
+        for (const auto& [pid, seed] : running) ::kill(pid, SIGTERM);
+      }
+      while (next <= last && !stopping() && running.size() < jobs) {
+        const auto seed = static_cast<std::uint32_t>(next++);
+        running[start(seed)] = seed;
+      }
+      const std::optional<ChildExit> exit = waitForChild();
+      if (!exit) continue;
+      const auto it = running.find(exit->pid);
+      if (it == running.end()) continue;
+      const std::uint32_t seed = it->second;
+      running.erase(it);
+      ++run_;
+      if (signal_) continue;
+      if (exit->exit_code == kExitOk) {
+        fs::remove(streamPath(seed));
+        fs::remove(logPath(seed));
+      } else {
+        failures.emplace(seed, recordFailure(seed, *exit));
+      }
+      progress(failures.size(), last - o_.seeds.first + 1);
+    }
+    if (terminal_ && run_ > 0) std::fprintf(stderr, "\n");
+    fs::remove_all(dir_ / "running");
+    std::vector<SeedFailure> out;
+    for (auto& [seed, f] : failures) out.push_back(std::move(f));
+    return out;
+  }
+
+  // The smallest stream, and fewest settings, that still fail as the seed did; written
+  // with the scoreboard's report beside the seed's own stream.
+  Json shrink(const SeedFailure& f) {
+    const fs::path dir = failureDir(f.seed);
+    const VerifyCase c = makeVerifyCase(f.seed, weights_);
+    const std::vector<golden::Algorithm> one{f.algorithms.front()};
+    ShrinkBudget budget(o_.shrink_runs);
+    auto fails = [&](const golden::Frame& frame, const std::vector<std::string>& settings) {
+      stimuli::writeStream((dir / "candidate.hsvs").string(), {frame});
+      const ChildExit e = runChild(checkArgs(exe_, dir / "candidate.hsvs", settings, one),
+                                   (dir / "candidate.log").string());
+      return e.exit_code == f.exit_code;
+    };
+    const std::vector<std::string> settings = shrinkSettings(
+        c.settings, [&](const std::vector<std::string>& s) { return fails(c.frame, s); }, budget);
+    const golden::Frame frame = shrinkFrame(
+        c.frame, [&](const golden::Frame& candidate) { return fails(candidate, settings); },
+        budget);
+    fs::remove(dir / "candidate.hsvs");
+    fs::remove(dir / "candidate.log");
+    stimuli::writeStream((dir / "shrunk.hsvs").string(), {frame});
+    std::vector<std::string> args = checkArgs("hsvsim", dir / "shrunk.hsvs", settings, one);
+    const ChildExit e = runChild(checkArgs(exe_, dir / "shrunk.hsvs", settings, one),
+                                 (dir / "shrunk.txt").string());
+    writeFileAtomically((dir / "shrunk_command.txt").string(), commandLine(args) + "\n");
+    std::size_t triangles = frame.occluders.size();
+    for (const auto& v : frame.volumes) triangles += v.triangles.size();
+    return {{"stream", (dir / "shrunk.hsvs").string()},
+            {"report", (dir / "shrunk.txt").string()},
+            {"command", commandLine(args)},
+            {"still_fails", e.exit_code == f.exit_code},
+            {"settings", settings},
+            {"volumes", frame.volumes.size()},
+            {"triangles", triangles},
+            {"width", frame.width},
+            {"height", frame.height},
+            {"runs", budget.used()},
+            {"budget_spent", budget.spent()}};
+  }
+
+  fs::path failureDir(std::uint32_t seed) const {
+    return dir_ / "failures" / ("seed_" + std::to_string(seed));
+  }
+  std::size_t seedsRun() const { return run_; }
+  int signal() const { return signal_; }
+
+ private:
+  fs::path streamPath(std::uint32_t seed) const {
+    return dir_ / "running" / ("seed_" + std::to_string(seed) + ".hsvs");
+  }
+  fs::path logPath(std::uint32_t seed) const {
+    return dir_ / "running" / ("seed_" + std::to_string(seed) + ".log");
+  }
+
+  pid_t start(std::uint32_t seed) {
+    const VerifyCase c = makeVerifyCase(seed, weights_);
+    stimuli::writeStream(streamPath(seed).string(), {c.frame});
+    return startChild(checkArgs(exe_, streamPath(seed), c.settings, o_.algorithms),
+                      logPath(seed).string());
+  }
+
+  SeedFailure recordFailure(std::uint32_t seed, const ChildExit& exit) {
+    const fs::path dir = failureDir(seed);
+    fs::remove_all(dir);
+    makeDirectories(dir.string());
+    fs::rename(streamPath(seed), dir / "stream.hsvs");
+    fs::rename(logPath(seed), dir / "report.txt");
+    SeedFailure f = readFailure(seed, exit.signal ? -exit.signal : exit.exit_code,
+                                dir / "report.txt", o_.algorithms);
+    if (exit.signal) f.message = "killed by signal " + std::to_string(exit.signal);
+    const VerifyCase c = makeVerifyCase(seed, weights_);
+    writeFileAtomically(
+        (dir / "reproduce.txt").string(),
+        reproduce(seed) + "\n" +
+            commandLine(checkArgs("hsvsim", dir / "stream.hsvs", c.settings, o_.algorithms)) +
+            "\n");
+    if (terminal_) std::fprintf(stderr, "\n");
+    std::cout << "seed " << seed << ": " << failureKind(f.exit_code) << " ("
+              << algorithmList(f.algorithms) << "): " << f.message
+              << "\n  reproduce: " << reproduce(seed) << "\n";
+    std::cout.flush();
+    return f;
+  }
+
+  void progress(std::size_t failed, std::uint64_t total) {
+    if (!terminal_) return;
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
+    std::fprintf(stderr, "\rhsvsim: verify %zu of %llu seeds, %zu failed, %.0f s  ", run_,
+                 static_cast<unsigned long long>(total), failed, elapsed);
+    std::fflush(stderr);
+  }
+
+  const VerifyCommandOptions& o_;
+  VerifyWeights weights_;
+  std::string exe_, config_;
+  fs::path dir_;
+  std::size_t run_ = 0;
+  int signal_ = 0;
+  bool terminal_ = ::isatty(2) != 0;
+  Clock::time_point start_ = Clock::now();
+};
+
+VerifyWeights weightsOf(const VerifyCommandOptions& o) {
+  VerifyWeights w;
+  try {
+    for (const std::string& a : o.weights) setWeight(w, a);
+  } catch (const std::invalid_argument& e) {
+    throw VerifyError{kExitUsage, e.what()};
+  }
+  return w;
+}
+
+// Every option checked, and the configuration read, before the output directory is made.
+void checkOptions(const VerifyCommandOptions& o) {
+  try {
+    (void)loadConfiguration(o.config_file, o.settings);
+  } catch (const std::exception& e) {
+    throw VerifyError{kExitUsage, e.what()};
+  }
+  if (o.algorithms.empty()) throw VerifyError{kExitUsage, "--algorithm: none given"};
+  if (!o.inject.empty() && !mem::faultNamed(o.inject)) {
+    throw VerifyError{kExitUsage,
+                      "--inject " + o.inject + ": expected one of " + mem::faultNames()};
+  }
+  if (o.max_failures == 0) throw VerifyError{kExitUsage, "--max-failures: must be at least 1"};
+}
+
+int verify(const VerifyCommandOptions& o, std::optional<RunStatus>& status) {
+  const VerifyWeights weights = weightsOf(o);
+  checkOptions(o);
+  try {
+    makeDirectories(o.out_dir);
+    status.emplace(o.out_dir, "verify");
+    fs::remove_all(fs::path(o.out_dir) / "failures");
+  } catch (const std::exception& e) {
+    throw VerifyError{kExitOutput, e.what()};
+  }
+  const auto start = Clock::now();
+  Verification v(o, weights);
+  const std::vector<SeedFailure> failures = v.regress();
+  if (v.signal()) {
+    return status->fail(128 + v.signal(), "verify stopped by signal " + std::to_string(v.signal()));
+  }
+  Json failed = Json::array();
+  for (const SeedFailure& f : failures) {
+    Json entry{{"seed", f.seed},
+               {"kind", failureKind(f.exit_code)},
+               {"algorithms", algorithmList(f.algorithms)},
+               {"message", f.message},
+               {"reproduce", v.reproduce(f.seed)},
+               {"stream", (v.failureDir(f.seed) / "stream.hsvs").string()}};
+    const bool shrinkable = f.exit_code == kExitMismatch || f.exit_code == kExitModel;
+    if (o.shrink && shrinkable) {
+      entry["shrunk"] = v.shrink(f);
+      std::cout << "seed " << f.seed << " shrunk to " << entry["shrunk"]["volumes"]
+                << " volume(s), " << entry["shrunk"]["triangles"] << " triangle(s) at "
+                << entry["shrunk"]["width"] << "x" << entry["shrunk"]["height"] << " in "
+                << entry["shrunk"]["runs"]
+                << " runs: " << entry["shrunk"]["stream"].get<std::string>() << "\n  "
+                << entry["shrunk"]["command"].get<std::string>() << "\n";
+    }
+    failed.push_back(entry);
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const std::size_t total = o.seeds.last - o.seeds.first + 1;
+  const Json summary{{"seeds", {o.seeds.first, o.seeds.last}},   {"run", v.seedsRun()},
+                     {"passed", v.seedsRun() - failures.size()}, {"failed", failed},
+                     {"stopped_early", v.seedsRun() < total},    {"seconds", seconds}};
+  writeFileAtomically(o.out_dir + "/summary.json", summary.dump(2) + "\n");
+  std::cout << "verify: seeds " << o.seeds.first << ".." << o.seeds.last << ": " << v.seedsRun()
+            << " run, " << v.seedsRun() - failures.size() << " passed, " << failures.size()
+            << " failed";
+  if (v.seedsRun() < total) std::cout << " (stopped at --max-failures " << o.max_failures << ")";
+  std::ostringstream time;
+  time.precision(1);
+  time << std::fixed << seconds;
+  std::cout << "; " << time.str() << " s" << std::endl;
+  return status->complete(failures.empty() ? kExitOk : kExitMismatch);
+}
+
+}  // namespace
+
+int runVerifyCommand(const VerifyCommandOptions& o) {
+  std::optional<RunStatus> status;
+  try {
+    if (o.list_weights) {
+      std::cout << formatWeights(weightsOf(o));
+      return kExitOk;
+    }
+    return verify(o, status);
+  } catch (const VerifyError& e) {
+    if (status) return status->fail(e.exit_code, e.message);
+    std::cerr << "hsvsim: " << e.message << "\n";
+    return e.exit_code;
+  } catch (const std::exception& e) {
+    if (status) return status->fail(kExitOutput, e.what());
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitOutput;
+  }
+}
+
+}  // namespace hsvsim::testbench

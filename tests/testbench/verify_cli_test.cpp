@@ -1,0 +1,153 @@
+// `hsvsim verify`: a regression of constrained-random seeds against the golden model, each
+// injected fault caught within a stated number of seeds at a pixel the fault changed, a
+// failing seed reproduced by the command it prints and shrunk to a smaller stream that still
+// fails, and bad arguments failing cleanly before any output.
+
+#include <filesystem>
+#include <regex>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "support/cli_runner.h"
+#include "tlm/fault.h"
+
+namespace hsvsim::test {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+// Faults are caught within this many seeds with the default weights (docs/verification.md).
+constexpr int kSeedsToCatchAFault = 20;
+
+Json summaryOf(const fs::path& out) {
+  return Json::parse(slurp(out / "summary.json"));
+}
+
+// The line of a file that starts with `prefix`, with "hsvsim" replaced by the binary.
+std::string commandIn(const fs::path& file, const std::string& prefix) {
+  std::istringstream in(slurp(file));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(prefix, 0) == 0) return HSVSIM_BINARY + line.substr(6);
+  }
+  return "false";
+}
+
+std::size_t svLines(const fs::path& stream) {
+  std::istringstream in(slurp(stream));
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += line.rfind("sv ", 0) == 0;
+  return n;
+}
+
+TEST(VerifyCli, SeedsPassAndTheSummaryIsWritten) {
+  const fs::path out = scratch("pass");
+  const CliResult r = runHsvsim("verify --seeds 1..30 -j 2 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("seeds 1..30: 30 run, 30 passed, 0 failed"), std::string::npos) << r.out;
+  const Json s = summaryOf(out);
+  EXPECT_EQ(s["run"], 30);
+  EXPECT_TRUE(s["failed"].empty());
+  EXPECT_EQ(Json::parse(slurp(out / "status.json"))["status"], "complete");
+  EXPECT_FALSE(fs::exists(out / "running")) << "passing seeds leave nothing behind";
+}
+
+TEST(VerifyCli, BadArgumentsFailBeforeAnyOutput) {
+  const fs::path out = scratch("bad");
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"", "verify needs --seeds"},
+           {"--seeds 5..2", "--seeds 5..2"},
+           {"--seeds 1 --weight nope=1", "--weight nope"},
+           {"--seeds 1 --weight frame.zpass=2", "--weight frame.zpass=2: expected a number in"},
+           {"--seeds 1 --set frame.tile_size=5", "frame.tile_size"},
+           {"--seeds 1 --inject nope", "--inject nope: expected one of"},
+           {"--seeds 1 --max-failures 0", "--max-failures"},
+           {"--seeds 1 --algorithm x", "--algorithm 'x'"}}) {
+    const CliResult r = runHsvsim("verify " + args + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  }
+}
+
+TEST(VerifyCli, ListWeightsNamesEveryWeight) {
+  const CliResult r = runHsvsim("verify --list-weights --weight frame.wrap=0.75");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"frame.infinite", "frame.near_crossing", "frame.wrap", "frame.aligned",
+                           "config.tile_size", "config.tiny_delay_stream", "large_frame"}) {
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+  }
+  EXPECT_NE(r.out.find("0.75"), std::string::npos) << r.out;
+}
+
+class InjectedFault : public testing::TestWithParam<std::string> {};
+
+std::vector<std::string> everyFault() {
+  std::vector<std::string> names;
+  for (const mem::FaultInfo& f : mem::faultTable()) names.emplace_back(f.name);
+  return names;
+}
+
+// Caught within the stated seeds; where the scoreboard names a pixel, the same stream and
+// settings without the fault are exact, so the fault is what changed that pixel.
+TEST_P(InjectedFault, IsCaughtWithinTheStatedSeedsAtAPixelItChanged) {
+  const std::string& name = GetParam();
+  const fs::path out = scratch("fault_" + name);
+  const CliResult r =
+      runHsvsim("verify --seeds 1.." + std::to_string(kSeedsToCatchAFault) + " --inject " + name +
+                " --no-shrink --max-failures 1 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.out << r.err;
+  const Json failure = summaryOf(out)["failed"][0];
+  const std::string kind = failure["kind"];
+  EXPECT_TRUE(kind == "mismatch" || kind == "model stopped") << kind;
+  const fs::path dir = out / "failures" / ("seed_" + failure["seed"].dump());
+  const std::string with_fault = commandIn(dir / "reproduce.txt", "hsvsim check");
+  CliResult again = runShell(with_fault);
+  EXPECT_EQ(again.exit_code, kind == "mismatch" ? 1 : 4) << with_fault << again.err;
+  if (kind == "mismatch") {
+    const std::regex pixel(R"(first at pixel \((\d+), (\d+)\)[^:]*: expected (\d+), got (\d+))");
+    std::smatch m;
+    const std::string message = failure["message"];
+    ASSERT_TRUE(std::regex_search(message, m, pixel)) << message;
+    EXPECT_NE(m[3], m[4]);
+  }
+  const std::string without = with_fault.substr(0, with_fault.find(" --inject"));
+  again = runShell(without);
+  EXPECT_EQ(again.exit_code, 0) << without << again.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(Faults, InjectedFault, testing::ValuesIn(everyFault()),
+                         [](const testing::TestParamInfo<std::string>& info) {
+                           std::string n = info.param;
+                           for (char& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
+
+TEST(VerifyCli, AFailingSeedIsReproducedAndShrunk) {
+  const fs::path out = scratch("shrink"), again = scratch("shrink_again");
+  const CliResult r =
+      runHsvsim("verify --seeds 1 --inject stage2-skips-tile --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.out << r.err;
+  const std::string reproduce = "hsvsim verify --seeds 1 --inject stage2-skips-tile";
+  EXPECT_NE(r.out.find("reproduce: " + reproduce), std::string::npos) << r.out;
+  const fs::path dir = out / "failures" / "seed_1";
+  // The printed command gives the same seed, stream for stream.
+  const CliResult repeated =
+      runShell(HSVSIM_BINARY + reproduce.substr(6) + " --no-shrink --out " + again.string());
+  EXPECT_EQ(repeated.exit_code, 1) << repeated.err;
+  EXPECT_EQ(slurp(again / "failures" / "seed_1" / "stream.hsvs"), slurp(dir / "stream.hsvs"));
+  // Smaller, still failing with the fault, exact without it.
+  ASSERT_TRUE(fs::exists(dir / "shrunk.hsvs"));
+  EXPECT_LT(svLines(dir / "shrunk.hsvs"), svLines(dir / "stream.hsvs"));
+  EXPECT_NE(slurp(dir / "shrunk.txt").find("differs from golden"), std::string::npos);
+  const std::string shrunk = commandIn(dir / "shrunk_command.txt", "hsvsim check");
+  EXPECT_EQ(runShell(shrunk).exit_code, 1) << shrunk;
+  EXPECT_EQ(runShell(shrunk.substr(0, shrunk.find(" --inject"))).exit_code, 0) << shrunk;
+  const Json s = summaryOf(out)["failed"][0]["shrunk"];
+  EXPECT_TRUE(s["still_fails"].get<bool>());
+  EXPECT_GT(s["runs"].get<int>(), 0);
+}
+
+}  // namespace
+}  // namespace hsvsim::test
