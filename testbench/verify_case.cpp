@@ -13,7 +13,7 @@ class SettingsDraw {
  public:
   SettingsDraw(stimuli::SplitMix& rng, const ConfigWeights& w) : rng_(rng), w_(w) {}
 
-  std::uint32_t draw(std::vector<std::string>& out) {
+  void draw(std::vector<std::string>& out) {
     std::uint32_t tile = 8;
     if (rng_.chance(w_.tile_size))
       tile = std::array<std::uint32_t, 3>{4, 16, 32}[rng_.integer(0, 2)];
@@ -37,7 +37,6 @@ class SettingsDraw {
     if (rng_.chance(w_.dram_preset))
       out.push_back(rng_.chance(0.5) ? "dram.preset=gddr3" : "dram.preset=gddr6");
     if (rng_.chance(w_.fcfs)) out.push_back("dram.scheduler=fcfs");
-    return tile;
   }
 
  private:
@@ -82,18 +81,34 @@ class SettingsDraw {
 
 }  // namespace
 
-VerifyCase makeVerifyCase(std::uint64_t seed, const VerifyWeights& weights) {
+FittedSettings settingsAlone(std::vector<std::string> drawn) {
+  FittedSettings f;
+  for (const std::string& s : drawn) {
+    if (s.rfind("frame.tile_size=", 0) == 0)
+      f.tile_size = static_cast<std::uint32_t>(std::stoul(s.substr(16)));
+    if (s == "stage1.shared_sample=true") f.shared_sample = true;
+  }
+  f.settings = std::move(drawn);
+  return f;
+}
+
+VerifyCase makeVerifyCase(std::uint64_t seed, const VerifyWeights& weights,
+                          const SettingsFit& fit) {
   stimuli::SplitMix rng(seed ^ 0xD1B54A32D192ED03ull);
   VerifyCase c;
   c.seed = seed;
-  const std::uint32_t tile = SettingsDraw(rng, weights.config).draw(c.settings);
+  std::vector<std::string> drawn;
+  SettingsDraw(rng, weights.config).draw(drawn);
+  const FittedSettings fitted = fit(std::move(drawn));
+  c.settings = fitted.settings;
   const int largest = rng.chance(weights.large_frame) ? 512 : 160;
   stimuli::RandomFrameOptions o;
   o.seed = rng.next();
   o.width = static_cast<std::uint32_t>(rng.integer(8, largest));
   o.height = static_cast<std::uint32_t>(rng.integer(8, largest));
-  o.tile_size = tile;
+  o.tile_size = fitted.tile_size;
   o.weights = weights.frame;
+  if (fitted.shared_sample) o.weights.open = o.weights.wrap = 0.0;
   c.frame = stimuli::makeRandomFrame(o);
   c.frame.index = static_cast<std::uint32_t>(seed & 0xFFFFFFFFu);
   return c;

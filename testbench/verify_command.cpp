@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -181,7 +182,7 @@ class Verification {
   // with the scoreboard's report beside the seed's own stream.
   Json shrink(const SeedFailure& f) {
     const fs::path dir = failureDir(f.seed);
-    const VerifyCase c = makeVerifyCase(f.seed, weights_);
+    const VerifyCase c = caseOf(f.seed);
     const std::vector<golden::Algorithm> one{f.algorithms.front()};
     ShrinkBudget budget(o_.shrink_runs);
     auto fails = [&](const golden::Frame& frame, const std::vector<std::string>& settings) {
@@ -224,6 +225,53 @@ class Verification {
   int signal() const { return signal_; }
 
  private:
+  VerifyCase caseOf(std::uint32_t seed) const {
+    return makeVerifyCase(seed, weights_,
+                          [this](std::vector<std::string> drawn) { return fit(std::move(drawn)); });
+  }
+
+  // The configuration of the generator's settings under the user's; nullopt when it breaks
+  // a rule.
+  std::optional<hw::PipelineConfig> resolve(const std::vector<std::string>& drawn) const {
+    std::vector<std::string> all = drawn;
+    all.insert(all.end(), o_.settings.begin(), o_.settings.end());
+    try {
+      return loadConfiguration(o_.config_file, all);
+    } catch (const mem::ConfigError&) {
+      return std::nullopt;
+    }
+  }
+
+  // The generator's settings that run with the user's: those of keys the user sets go (the
+  // user's win), then, while the whole breaks a rule between keys, the latest one whose
+  // removal alone mends it, else the latest.
+  FittedSettings fit(std::vector<std::string> drawn) const {
+    std::vector<std::string> kept;
+    for (std::string& s : drawn) {
+      const std::string key = s.substr(0, s.find('='));
+      const bool pinned =
+          std::any_of(o_.settings.begin(), o_.settings.end(),
+                      [&](const std::string& u) { return u.rfind(key + "=", 0) == 0; });
+      if (!pinned) kept.push_back(std::move(s));
+    }
+    std::optional<hw::PipelineConfig> config = resolve(kept);
+    while (!config && !kept.empty()) {
+      std::size_t drop = kept.size() - 1;
+      for (std::size_t i = kept.size(); i-- > 0;) {
+        std::vector<std::string> without = kept;
+        without.erase(without.begin() + static_cast<std::ptrdiff_t>(i));
+        if (resolve(without)) {
+          drop = i;
+          break;
+        }
+      }
+      kept.erase(kept.begin() + static_cast<std::ptrdiff_t>(drop));
+      config = resolve(kept);
+    }
+    if (!config) config = resolve({});
+    return {kept, config->tile_size, config->shared_sample};
+  }
+
   fs::path streamPath(std::uint32_t seed) const {
     return dir_ / "running" / ("seed_" + std::to_string(seed) + ".hsvs");
   }
@@ -232,7 +280,7 @@ class Verification {
   }
 
   pid_t start(std::uint32_t seed) {
-    const VerifyCase c = makeVerifyCase(seed, weights_);
+    const VerifyCase c = caseOf(seed);
     stimuli::writeStream(streamPath(seed).string(), {c.frame});
     return startChild(checkArgs(exe_, streamPath(seed), c.settings, o_.algorithms),
                       logPath(seed).string());
@@ -247,7 +295,7 @@ class Verification {
     SeedFailure f = readFailure(seed, exit.signal ? -exit.signal : exit.exit_code,
                                 dir / "report.txt", o_.algorithms);
     if (exit.signal) f.message = "killed by signal " + std::to_string(exit.signal);
-    const VerifyCase c = makeVerifyCase(seed, weights_);
+    const VerifyCase c = caseOf(seed);
     writeFileAtomically(
         (dir / "reproduce.txt").string(),
         reproduce(seed) + "\n" +
@@ -289,7 +337,8 @@ VerifyWeights weightsOf(const VerifyCommandOptions& o) {
   return w;
 }
 
-// Every option checked, and the configuration read, before the output directory is made.
+// Every option checked, and the user's configuration read, before the output directory is
+// made.
 void checkOptions(const VerifyCommandOptions& o) {
   try {
     (void)loadConfiguration(o.config_file, o.settings);

@@ -53,6 +53,21 @@ TEST(VerifyCli, SeedsPassAndTheSummaryIsWritten) {
   EXPECT_FALSE(fs::exists(out / "running")) << "passing seeds leave nothing behind";
 }
 
+// The user's --set wins over the generator's settings, and the generator's are fitted to
+// it: a pinned tile size with the shared sample (whose clear blocks the generator draws for
+// its own tile sizes) runs every seed, and the shared sample's seeds hold closed volumes
+// only (docs/verification.md, "Constraints"). Before the fitting, seed 68 of this range
+// stopped with a configuration error; before the closed-volume rule, seed 99 (with a drawn
+// shared sample) failed in a plain regression.
+TEST(VerifyCli, UserSettingsPinTheirKeysAndTheSharedSampleGetsClosedVolumes) {
+  const fs::path out = scratch("pinned");
+  const CliResult r = runHsvsim(
+      "verify --seeds 60..130 -j 2 --set stage1.shared_sample=true --set frame.tile_size=8 --out " +
+      out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("71 run, 71 passed"), std::string::npos) << r.out;
+}
+
 TEST(VerifyCli, BadArgumentsFailBeforeAnyOutput) {
   const fs::path out = scratch("bad");
   for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
