@@ -19,6 +19,7 @@ add_library(hsvsim_modules
   tile_fetch_queue.cpp
   unit.cpp
   unit_activity.cpp
+  unit_coverage.cpp
   watchdog.cpp
   z_unit.cpp)
 target_link_libraries(hsvsim_modules PUBLIC hsvsim_golden hsvsim_tlm)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "modules/unit_coverage.h"
+
 namespace hsvsim::hw {
 
 DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
@@ -119,6 +121,7 @@ sc_core::sc_time DelayStream::append(RingEntry entry) {
   if (!fits(n)) {
     // The ring is full: the reader may now start on a volume that is not yet classified.
     ++full_waits_;
+    unitCoverage().delay_stream.sample(0);
     writer_waiting_ = true;
     changed_.notify(sc_core::SC_ZERO_TIME);
     while (!fits(n)) wait(space_freed_);
@@ -192,6 +195,7 @@ bool DelayStream::answerRead(::tlm::tlm_generic_payload& p, DelayStreamExtension
     if (!writer_waiting_) return false;
     started_early_ = v;
     ++volumes_started_early_;
+    unitCoverage().delay_stream.sample(1);
   }
   RingEntry entry = std::move(entries_.front());
   entries_.pop_front();

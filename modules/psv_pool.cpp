@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "modules/unit_coverage.h"
+
 namespace hsvsim::hw {
 
 PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem::TimingMode mode,
@@ -21,6 +23,9 @@ PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem
 }
 
 namespace {
+
+// Bins of the psv_pool coverpoint.
+enum PoolEvent : std::size_t { kLockImmediate, kLockStalled, kReleaseOfAFreeBuffer };
 
 // The register's 4 bytes, or false (and an error response) when the request is not one.
 bool isRegisterAccess(::tlm::tlm_generic_payload& p, bool write, std::uint64_t address) {
@@ -63,6 +68,7 @@ void PsvPool::serve() {
       if (early != released_early_.end()) {
         released_early_.erase(early);
       } else if (b >= buffers_ || std::find(free_.begin(), free_.end(), b) != free_.end()) {
+        unitCoverage().psv_pool.sample(kReleaseOfAFreeBuffer);
         p.set_response_status(::tlm::TLM_GENERIC_ERROR_RESPONSE);
       } else {
         free_.push_back(b);
@@ -84,6 +90,7 @@ void PsvPool::serve() {
       lock_waiting_ = true;
       return;
     }
+    unitCoverage().psv_pool.sample(lock_waiting_ ? kLockStalled : kLockImmediate);
     lock_waiting_ = false;
     const std::uint32_t b = takeLowestFree();
     std::memcpy(p.get_data_ptr(), &b, sizeof b);

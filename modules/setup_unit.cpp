@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "golden/triangle_setup.h"
+#include "modules/unit_coverage.h"
 
 namespace hsvsim::hw {
 
@@ -31,6 +32,7 @@ void SetupUnit::run() {
     send(output, Token{TokenKind::VolumeBegin, t.frame, t.volume, 0});
     for (std::uint32_t i = 0; i < v.prepared.input_triangles; ++i) {
       const std::uint32_t pieces = v.prepared.piece_begin[i + 1] - v.prepared.piece_begin[i];
+      cover(v.source->triangles[i], v.prepared, i, pieces);
       spend(std::uint64_t{config_.setup_cycles_per_triangle} * std::max<std::uint32_t>(1, pieces));
       send(output, Token{TokenKind::Triangle, t.frame, t.volume, i});
       triangles_out_ += pieces;
@@ -38,6 +40,26 @@ void SetupUnit::run() {
     triangles_in_ += v.prepared.input_triangles;
     activity_.addWork();
     send(output, Token{TokenKind::VolumeEnd, t.frame, t.volume, 0});
+  }
+}
+
+void SetupUnit::cover(const golden::ClipTriangle& source, const golden::PreparedVolume& prepared,
+                      std::uint32_t triangle, std::uint32_t pieces) {
+  mem::Coverpoint& c = unitCoverage().setup;
+  const auto any = [&](auto&& p) { return std::any_of(source.v.begin(), source.v.end(), p); };
+  const bool near = any([](const glm::vec4& v) { return v.z < -v.w; });
+  const bool infinity = any([](const glm::vec4& v) { return v.w == 0.0f; });
+  if (near) c.sample(kSetupNearPlane);
+  if (infinity) c.sample(kSetupAtInfinity);
+  if (pieces == 0) c.sample(kSetupCulled);
+  if (pieces > 1) c.sample(kSetupSplit);
+  if (pieces == 1 && !near && !infinity) c.sample(kSetupUnclipped);
+  for (std::uint32_t p = prepared.piece_begin[triangle]; p < prepared.piece_begin[triangle + 1];
+       ++p) {
+    if (prepared.triangles[p].has_open_edge) {
+      c.sample(kSetupOpenEdge);
+      break;
+    }
   }
 }
 

@@ -21,6 +21,9 @@ class SetupUnit : public Unit {
 
  private:
   void run();
+  // Samples the clipping coverage of input triangle `triangle` of the volume.
+  static void cover(const golden::ClipTriangle& source, const golden::PreparedVolume& prepared,
+                    std::uint32_t triangle, std::uint32_t pieces);
 
   std::uint64_t triangles_in_ = 0, triangles_out_ = 0;
 };

@@ -27,7 +27,8 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
             memory_port.peek(address, data, length);
           }),
       touched_(layout.grid().tileCount(), 0),
-      lost_boundary_(config.fault, mem::Fault::Stage1LosesBoundary) {
+      lost_boundary_(config.fault, mem::Fault::Stage1LosesBoundary),
+      tile_size_column_(tileSizeColumn(layout.grid().tileSize())) {
   // Every entry of a cleared block: stencil clear, not boundary, `first` set.
   for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {
     cleared_block_[i] = layout_.clearedFlags();
@@ -102,6 +103,7 @@ void Stage1::clearBlocksAndPlanLines(std::uint32_t buffer, std::uint64_t buffer_
     clear_bits_[block] = 1;
     cleared_blocks_.push_back(block);
     ++c.psv_clears;
+    unitCoverage().stage1_clear_block.sample(0);
     psv_line_.writePast(layout_.psvBlock(buffer, block), cleared_block_.data(),
                         layout_.psvBlockBytes());
   }
@@ -160,6 +162,7 @@ std::uint64_t Stage1::collectPairs(FrameWork& frame, const golden::PreparedVolum
     ++pairs;
     const bool rejected =
         depth_bounds_ && golden::outsideDepthBounds(pv.bounds, zmin[tile], zmax[tile]);
+    if (depth_bounds_) unitCoverage().stage1_depth_bounds.sample(rejected ? 1 : 0);
     // With a shared sample, the group's first tile counts at the shared corner for all
     // four, whether or not its own pair is rejected by the depth bounds.
     if (rejected && !(shared_ && layout_.groupPosition(tile) == 0)) {
@@ -199,7 +202,7 @@ void Stage1::classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t p
   const auto addSample = [&] {
     e[0] = static_cast<std::uint8_t>(e[0] + golden::sampleDelta(tri, pv.method));
   };
-  bool changed = false, boundary = false;
+  bool changed = false, boundary = false, inside = false;
   if (shared_) {
     const std::int32_t group = groups_.groupOf(tile);
     const golden::SharedCorner corner = golden::testSharedCorner(tri, pv.method, groups_, group);
@@ -209,11 +212,14 @@ void Stage1::classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t p
     }
     boundary = golden::sharedSampleBoundary(tri, pair.rect, pv.method, pair.relation,
                                             groups_.complete(group), corner);
+    inside = corner.covered;
+    coverSharedSample(groups_.complete(group), corner);
   } else {
     const golden::Stage1Outcome outcome =
         golden::stage1Outcome(tri, pair.rect, pv.method, pair.relation);
     boundary = outcome == golden::Stage1Outcome::Boundary;
-    if (outcome == golden::Stage1Outcome::Sample) {
+    inside = outcome == golden::Stage1Outcome::Sample;
+    if (inside) {
       addSample();
       changed = true;
     }
@@ -227,6 +233,10 @@ void Stage1::classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t p
   }
   ++c.psv_reads;
   entry.visits.push_back({piece, tile, pair.coverage, pair.relation});
+  coverCase(boundary ? kStage1Boundary
+                     : nonBoundaryCase(pair.relation == golden::countedRelation(pv.method), inside,
+                                       tri.front_facing),
+            pv.method);
   if (boundary && lost_boundary_.fire()) boundary = false;
   const std::uint8_t bit = layout_.boundaryBit(tile);
   if (boundary && !(e[1] & bit)) {
@@ -237,6 +247,19 @@ void Stage1::classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t p
     psv_line_.markChanged();
     ++c.psv_writes;
   }
+}
+
+void Stage1::coverCase(Stage1Case c, golden::StencilMethod method) const {
+  const UnitCoverage& u = unitCoverage();
+  u.stage1_case.sample(c);
+  u.stage1_case_by_tile_size.sample(c, tile_size_column_);
+  u.stage1_case_by_method.sample(c, method == golden::StencilMethod::ZFail ? 0 : 1);
+}
+
+void Stage1::coverSharedSample(bool complete, const golden::SharedCorner& corner) {
+  mem::Coverpoint& c = unitCoverage().stage1_shared_sample;
+  c.sample(complete ? 0 : 1);
+  if (corner.covered) c.sample(corner.counted ? 2 : 3);
 }
 
 void Stage1::endVolume(const Token& t) {

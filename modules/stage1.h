@@ -20,6 +20,7 @@
 #include "modules/psv_line_buffer.h"
 #include "modules/psv_pool.h"
 #include "modules/unit.h"
+#include "modules/unit_coverage.h"
 
 namespace hsvsim::hw {
 
@@ -64,6 +65,9 @@ class Stage1 : public Unit {
   void classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t piece,
                     const PendingPair& pair, std::uint64_t entry_address, RingEntry& entry);
   void endVolume(const Token& t);
+  // The functional coverage of a classified pair (modules/unit_coverage.h).
+  void coverCase(Stage1Case c, golden::StencilMethod method) const;
+  static void coverSharedSample(bool complete, const golden::SharedCorner& corner);
   // Before the pairs of one set-up triangle are classified: clears the clear blocks they
   // touch first in the volume (in PSV buffer `buffer`, at buffer_address), then plans the
   // loads of their PSV lines, which may go out ahead once no clear can change them.
@@ -93,6 +97,7 @@ class Stage1 : public Unit {
   int volume_ = -1;
   std::uint64_t tiles_boundary_ = 0, tiles_lit_ = 0, tiles_shadow_ = 0;
   mem::FaultTrigger lost_boundary_;
+  std::size_t tile_size_column_;  // in the coverage's stage1.case_x_tile_size
 };
 
 }  // namespace hsvsim::hw

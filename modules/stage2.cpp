@@ -9,6 +9,7 @@
 #include "golden/tile_stencil_range.h"
 #include "golden/tile_traversal.h"
 #include "modules/depth_snapshot.h"
+#include "modules/unit_coverage.h"
 
 namespace hsvsim::hw {
 
@@ -182,12 +183,14 @@ void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile) {
   }
   frame.hstencil.smin[tile] = lo;
   frame.hstencil.smax[tile] = hi;
+  unitCoverage().stage2_smin_smax.sample(0, config_.smin_smax_bits == 1 ? 1 : 0);
 }
 
 void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t stencil) {
   const std::uint8_t v = config_.smin_smax_bits == 1 ? (stencil != 0) : stencil;
   frame.hstencil.smin[tile] = frame.hstencil.smax[tile] = v;
   frame.hstencil.full_shadow[tile] = 1;
+  unitCoverage().stage2_smin_smax.sample(1, config_.smin_smax_bits == 1 ? 1 : 0);
 }
 
 void Stage2::planTriangle(const Token& t) {
@@ -261,6 +264,10 @@ void Stage2::readVolumeFromDelayStream(const Token& begin) {
   const std::string waiting_for = "the delay stream (volume " + std::to_string(v.prepared.id) + ")";
   DelayStreamExtension x;
   for (bool first = true; readEntry(v, x, waiting_for); first = false) {
+    if (first) {
+      unitCoverage().overflow_by_algorithm.sample(
+          x.classified ? 0 : 1, algorithm_ == golden::Algorithm::Hierarchical ? 0 : 1);
+    }
     if (first && !x.classified) {
       ++volumes_overflowed_;
       ++frame.volumes_overflowed;
@@ -322,6 +329,7 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
                          std::uint8_t* e, bool classified) {
   golden::Counters& c = frame.counters;
   golden::HierarchicalStencil& hs = frame.hstencil;
+  const UnitCoverage& cov = unitCoverage();
   const std::int32_t tile = visit.tile;
   ++c.psv_reads;
   if (e[1] & layout_.firstBit(tile)) {
@@ -329,12 +337,16 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
     psv_line_.markChanged();
     ++c.psv_writes;
     hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear || fs_too_often_.fire();
+    cov.stage2_first.sample(hs.full_shadow[tile] ? 0 : 1);
     if (hs.full_shadow[tile]) {
       ++c.tiles_fs_skipped;
       ++fs_skipped_;
     }
   }
-  if (hs.full_shadow[tile]) return;
+  if (hs.full_shadow[tile]) {
+    cov.stage2_path.sample(kStage2FsSkip);
+    return;
+  }
   const bool boundary = (e[1] & layout_.boundaryBit(tile)) != 0;
   if (!classified) {
     // Every tile is a boundary tile until the classification is complete.
@@ -347,16 +359,20 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
     // replaces the partial per-pixel results of a tile rasterized before the
     // classification was complete.
     assignUniform(frame, tile, e[0]);
+    cov.stage2_path.sample(kStage2FromPsvStencil);
     return;
   } else if (!boundary && !forced_[tile]) {
+    cov.stage2_path.sample(kStage2Lit);
     return;  // fully lit
   }
   // Per pixel: a boundary tile, or a tile rasterized before the classification ended
   // (whose remaining triangles must then be rasterized too).
   if (golden::zCulled(pv.method, visit.relation)) {
     ++c.triangle_tiles_zcull;
+    cov.stage2_path.sample(kStage2ZCulled);
     return;
   }
+  cov.stage2_path.sample(boundary ? kStage2PerPixelBoundary : kStage2PerPixelUnclassified);
   if (skipped_tile_.fire()) return;
   frame.result.tiles.per_pixel[tile] = 1;
   if (visit.coverage != golden::RectCoverage::None) {

@@ -2,6 +2,7 @@
 # command, sweep specifications and content hashes.
 add_library(hsvsim_testbench_core
   content_hash.cpp
+  coverage_report.cpp
   figure1.cpp
   frame_images.cpp
   frame_shrinker.cpp

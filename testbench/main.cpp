@@ -213,6 +213,7 @@ class RunSubcommand {
     cmd_->add_option("--vcd-sample", o_.vcd_sample,
                      "Sampling period of the VCD's values (default 10us)");
     addInjectOption(*cmd_, o_.inject);
+    cmd_->add_option("--coverage", o_.coverage, "Write the functional coverage here (JSON)");
   }
   bool chosen() const { return cmd_->parsed(); }
   // With no subcommand: the default scene through every algorithm, with the waves of its
@@ -253,6 +254,7 @@ class CheckSubcommand {
     cmd_->add_option("--set", o_.settings, "Override a configuration key: key=value");
     cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
     addInjectOption(*cmd_, o_.inject);
+    cmd_->add_option("--coverage", o_.coverage, "Write the functional coverage here (JSON)");
   }
   bool chosen() const { return cmd_->parsed(); }
   int execute() {
@@ -285,6 +287,10 @@ class VerifySubcommand {
     cmd_->add_option("--shrink-runs", o_.shrink_runs, "Runs each shrinking may take (default 400)");
     cmd_->add_option("--max-failures", o_.max_failures,
                      "Stop after this many failing seeds (default 10)");
+    cmd_->add_option("--coverage", o_.coverage,
+                     "Also write the merged functional coverage here (JSON)");
+    cmd_->add_option("--coverage-baseline", o_.coverage_baseline,
+                     "Fail when a bin this coverage file hit is left empty");
     addInjectOption(*cmd_, o_.inject);
   }
   bool chosen() const { return cmd_->parsed(); }

@@ -19,6 +19,7 @@
 #include "modules/pipeline_config.h"
 #include "stimuli/stream_error.h"
 #include "testbench/config_command.h"
+#include "testbench/coverage_report.h"
 #include "testbench/exit_code.h"
 #include "testbench/frame_images.h"
 #include "testbench/output_file.h"
@@ -26,6 +27,7 @@
 #include "testbench/scoreboard.h"
 #include "testbench/tlm_report.h"
 #include "testbench/tlm_run.h"
+#include "tlm/coverage.h"
 
 namespace hsvsim::testbench {
 namespace {
@@ -318,6 +320,14 @@ int runChecked(const RunCommandOptions& o, const hw::PipelineConfig& config,
   }
   const bool exact = reportDifferences(run, scoreboard.verdicts());
   const bool compare_stencil = scoreboard.compareStencil();
+  const CoverageData coverage = mem::coverage().snapshot();
+  if (!o.coverage.empty()) {
+    try {
+      writeFileAtomically(o.coverage, coverageJson(coverage).dump(1) + "\n");
+    } catch (const std::runtime_error& e) {
+      throw CommandFailure{kExitOutput, e.what()};
+    }
+  }
   if (o.check_only) {
     for (std::size_t i = 0; i < scoreboard.verdicts().size(); ++i) {
       const AlgorithmVerdict& v = scoreboard.verdicts()[i];
@@ -330,7 +340,9 @@ int runChecked(const RunCommandOptions& o, const hw::PipelineConfig& config,
                               &run,        scoreboard.verdicts(), compare_stencil};
   const std::string text = formatTlmReport(report);
   writeRunOutputs(o.out_dir, report, text);
-  std::cout << text;
+  std::cout << text << "\n"
+            << coverageSummaryLine(coverage)
+            << (o.coverage.empty() ? "; --coverage FILE writes every bin\n" : "\n");
   return status->complete(exact ? kExitOk : kExitMismatch);
 }
 

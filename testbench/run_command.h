@@ -35,6 +35,7 @@ struct RunCommandOptions {
   bool has_vcd_frames = false;
   FrameRange vcd_frames;  // frame indices of the input
   std::string inject;     // a fault to arm (tlm/fault.h); empty: none
+  std::string coverage;   // where to write the functional coverage (JSON); empty: nowhere
 };
 
 int runTlmCommand(const RunCommandOptions& options);

@@ -20,7 +20,7 @@ class SettingsDraw {
     if (tile != 8) set(out, "frame.tile_size", tile);
     if (rng_.chance(w_.at)) out.push_back("pipeline.timing=at");
     if (rng_.chance(w_.tiny_delay_stream))
-      set(out, "memory_map.delay_stream_bytes", 64 << rng_.integer(0, 5));
+      set(out, "memory_map.delay_stream_bytes", 64 << rng_.integer(0, 3));
     if (rng_.chance(w_.few_psv_buffers)) set(out, "memory_map.psv_buffers", rng_.integer(1, 3));
     if (rng_.chance(w_.tiny_caches)) tinyCaches(out);
     if (rng_.chance(w_.one_bit_smin_smax)) out.push_back("stage2.smin_smax_bits=1");

@@ -16,9 +16,11 @@
 #include <nlohmann/json.hpp>
 
 #include "modules/pipeline_config.h"
+#include "stimuli/input_error.h"
 #include "stimuli/stream_writer.h"
 #include "testbench/child_process.h"
 #include "testbench/config_command.h"
+#include "testbench/coverage_report.h"
 #include "testbench/exit_code.h"
 #include "testbench/frame_shrinker.h"
 #include "testbench/output_file.h"
@@ -163,6 +165,7 @@ class Verification {
       running.erase(it);
       ++run_;
       if (signal_) continue;
+      collectCoverage(seed);
       if (exit->exit_code == kExitOk) {
         fs::remove(streamPath(seed));
         fs::remove(logPath(seed));
@@ -203,7 +206,7 @@ class Verification {
     const ChildExit e = runChild(checkArgs(exe_, dir / "shrunk.hsvs", settings, one),
                                  (dir / "shrunk.txt").string());
     writeFileAtomically((dir / "shrunk_command.txt").string(), commandLine(args) + "\n");
-    std::size_t triangles = frame.occluders.size();
+    std::size_t triangles = 0;
     for (const auto& v : frame.volumes) triangles += v.triangles.size();
     return {{"stream", (dir / "shrunk.hsvs").string()},
             {"report", (dir / "shrunk.txt").string()},
@@ -212,6 +215,7 @@ class Verification {
             {"settings", settings},
             {"volumes", frame.volumes.size()},
             {"triangles", triangles},
+            {"occluders", frame.occluders.size()},
             {"width", frame.width},
             {"height", frame.height},
             {"runs", budget.used()},
@@ -221,6 +225,7 @@ class Verification {
   fs::path failureDir(std::uint32_t seed) const {
     return dir_ / "failures" / ("seed_" + std::to_string(seed));
   }
+  const CoverageData& coverage() const { return coverage_; }
   std::size_t seedsRun() const { return run_; }
   int signal() const { return signal_; }
 
@@ -279,11 +284,24 @@ class Verification {
     return dir_ / "running" / ("seed_" + std::to_string(seed) + ".log");
   }
 
+  fs::path coveragePath(std::uint32_t seed) const {
+    return dir_ / "running" / ("seed_" + std::to_string(seed) + ".coverage.json");
+  }
+
   pid_t start(std::uint32_t seed) {
     const VerifyCase c = caseOf(seed);
     stimuli::writeStream(streamPath(seed).string(), {c.frame});
-    return startChild(checkArgs(exe_, streamPath(seed), c.settings, o_.algorithms),
-                      logPath(seed).string());
+    std::vector<std::string> args = checkArgs(exe_, streamPath(seed), c.settings, o_.algorithms);
+    args.insert(args.end(), {"--coverage", coveragePath(seed).string()});
+    return startChild(args, logPath(seed).string());
+  }
+
+  // The seed's coverage into the regression's; a seed that died wrote none.
+  void collectCoverage(std::uint32_t seed) {
+    const fs::path path = coveragePath(seed);
+    if (!fs::exists(path)) return;
+    mergeCoverage(coverage_, readCoverage(path.string()));
+    fs::remove(path);
   }
 
   SeedFailure recordFailure(std::uint32_t seed, const ChildExit& exit) {
@@ -323,6 +341,7 @@ class Verification {
   fs::path dir_;
   std::size_t run_ = 0;
   int signal_ = 0;
+  CoverageData coverage_;  // merged over the seeds run
   bool terminal_ = ::isatty(2) != 0;
   Clock::time_point start_ = Clock::now();
 };
@@ -356,6 +375,14 @@ void checkOptions(const VerifyCommandOptions& o) {
 int verify(const VerifyCommandOptions& o, std::optional<RunStatus>& status) {
   const VerifyWeights weights = weightsOf(o);
   checkOptions(o);
+  CoverageData baseline;
+  if (!o.coverage_baseline.empty()) {
+    try {
+      baseline = readCoverage(o.coverage_baseline);
+    } catch (const stimuli::InputError& e) {
+      throw VerifyError{kExitUsage, e.what()};
+    }
+  }
   try {
     makeDirectories(o.out_dir);
     status.emplace(o.out_dir, "verify");
@@ -380,20 +407,36 @@ int verify(const VerifyCommandOptions& o, std::optional<RunStatus>& status) {
     const bool shrinkable = f.exit_code == kExitMismatch || f.exit_code == kExitModel;
     if (o.shrink && shrinkable) {
       entry["shrunk"] = v.shrink(f);
-      std::cout << "seed " << f.seed << " shrunk to " << entry["shrunk"]["volumes"]
-                << " volume(s), " << entry["shrunk"]["triangles"] << " triangle(s) at "
-                << entry["shrunk"]["width"] << "x" << entry["shrunk"]["height"] << " in "
-                << entry["shrunk"]["runs"]
-                << " runs: " << entry["shrunk"]["stream"].get<std::string>() << "\n  "
-                << entry["shrunk"]["command"].get<std::string>() << "\n";
+      const Json& s = entry["shrunk"];
+      std::cout << "seed " << f.seed << " shrunk to " << s["volumes"] << " volume(s) of "
+                << s["triangles"] << " triangle(s) and " << s["occluders"] << " occluder(s) at "
+                << s["width"] << "x" << s["height"] << " in " << s["runs"]
+                << " runs: " << s["stream"].get<std::string>() << "\n  "
+                << s["command"].get<std::string>() << "\n";
     }
     failed.push_back(entry);
   }
+  const CoverageData& coverage = v.coverage();
+  const std::string coverage_json = coverageJson(coverage).dump(1) + "\n";
+  writeFileAtomically(o.out_dir + "/coverage.json", coverage_json);
+  writeFileAtomically(o.out_dir + "/coverage.txt", formatCoverageTable(coverage));
+  if (!o.coverage.empty()) writeFileAtomically(o.coverage, coverage_json);
+  const std::vector<std::string> lost =
+      baseline.empty() ? std::vector<std::string>{} : binsLost(baseline, coverage);
+  const CoverageSummary covered = summarize(coverage);
   const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
   const std::size_t total = o.seeds.last - o.seeds.first + 1;
-  const Json summary{{"seeds", {o.seeds.first, o.seeds.last}},   {"run", v.seedsRun()},
-                     {"passed", v.seedsRun() - failures.size()}, {"failed", failed},
-                     {"stopped_early", v.seedsRun() < total},    {"seconds", seconds}};
+  const Json summary{{"seeds", {o.seeds.first, o.seeds.last}},
+                     {"run", v.seedsRun()},
+                     {"passed", v.seedsRun() - failures.size()},
+                     {"failed", failed},
+                     {"stopped_early", v.seedsRun() < total},
+                     {"coverage",
+                      {{"bins", covered.bins},
+                       {"bins_hit", covered.hit},
+                       {"illegal_bins_hit", covered.illegal},
+                       {"bins_lost", lost}}},
+                     {"seconds", seconds}};
   writeFileAtomically(o.out_dir + "/summary.json", summary.dump(2) + "\n");
   std::cout << "verify: seeds " << o.seeds.first << ".." << o.seeds.last << ": " << v.seedsRun()
             << " run, " << v.seedsRun() - failures.size() << " passed, " << failures.size()
@@ -402,8 +445,15 @@ int verify(const VerifyCommandOptions& o, std::optional<RunStatus>& status) {
   std::ostringstream time;
   time.precision(1);
   time << std::fixed << seconds;
-  std::cout << "; " << time.str() << " s" << std::endl;
-  return status->complete(failures.empty() ? kExitOk : kExitMismatch);
+  std::cout << "; " << time.str() << " s\n"
+            << coverageSummaryLine(coverage) << " (" << o.out_dir << "/coverage.txt)\n";
+  for (const std::string& bin : lost) {
+    std::cout << "coverage: " << bin << " was hit in " << o.coverage_baseline
+              << " and is not now\n";
+  }
+  std::cout.flush();
+  const bool passed = failures.empty() && lost.empty() && covered.illegal.empty();
+  return status->complete(passed ? kExitOk : kExitMismatch);
 }
 
 }  // namespace

@@ -28,6 +28,8 @@ struct VerifyCommandOptions {
   std::size_t shrink_runs = 400;  // runs each shrinking may take
   std::size_t max_failures = 10;  // failing seeds after which the regression stops
   bool list_weights = false;
+  std::string coverage;           // also write the merged coverage here
+  std::string coverage_baseline;  // fail when a bin this coverage file hit stays empty
 };
 
 int runVerifyCommand(const VerifyCommandOptions& options);

@@ -31,7 +31,7 @@ const std::vector<WeightField>& weightFields() {
       HSVSIM_WEIGHT(large_frame, true, "a frame of up to 512x512 instead of 160x160"),
       HSVSIM_WEIGHT(config.tile_size, true, "frame.tile_size 4, 16 or 32 instead of 8"),
       HSVSIM_WEIGHT(config.at, true, "pipeline.timing=at"),
-      HSVSIM_WEIGHT(config.tiny_delay_stream, true, "a delay stream of 64..2048 bytes"),
+      HSVSIM_WEIGHT(config.tiny_delay_stream, true, "a delay stream of 64..512 bytes"),
       HSVSIM_WEIGHT(config.few_psv_buffers, true, "1..3 PSV buffers"),
       HSVSIM_WEIGHT(config.tiny_caches, true, "caches of one to four lines"),
       HSVSIM_WEIGHT(config.one_bit_smin_smax, true, "stage2.smin_smax_bits=1"),

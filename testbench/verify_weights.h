@@ -14,7 +14,7 @@ namespace hsvsim::testbench {
 struct ConfigWeights {
   double tile_size = 0.6;           // a tile size other than 8 (4, 16 or 32)
   double at = 0.5;                  // approximately timed instead of loosely timed
-  double tiny_delay_stream = 0.15;  // a delay-stream ring of 64..2048 bytes: overflows
+  double tiny_delay_stream = 0.15;  // a delay-stream ring of 64..512 bytes: overflows
   double few_psv_buffers = 0.15;    // 1..3 PSV buffers: the pool runs dry
   double tiny_caches = 0.15;        // caches of one to four lines: misses and evictions
   double one_bit_smin_smax = 0.1;   // the 1-bit Smin / Smax encoding

@@ -145,5 +145,8 @@ hsvsim_add_pipeline_test(pipeline_shared_sample_test SOURCES modules/pipeline_sh
 hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench_tlm)
 hsvsim_add_systemc_test(bound_test SOURCES testbench/bound_test.cpp LIBS hsvsim_testbench_tlm)
 hsvsim_add_test(verify_cli_test SOURCES testbench/verify_cli_test.cpp LIBS hsvsim_tlm TIMEOUT 300)
-target_compile_definitions(verify_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
+target_compile_definitions(verify_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
+  HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(verify_cli_test hsvsim)
+hsvsim_add_systemc_test(coverage_report_test SOURCES testbench/coverage_report_test.cpp
+  LIBS hsvsim_testbench_tlm)

@@ -1,4 +1,6 @@
 add_library(hsvsim_tlm
+  coverage.cpp
+  memory_coverage.cpp
   dram.cpp
   fault.cpp
   dram_config.cpp

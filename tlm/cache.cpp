@@ -27,6 +27,8 @@ Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, Tim
       lines_(std::size_t{sets_} * config.ways),
       data_(std::size_t{config.size_bytes}, 0),
       dropped_writeback_(fault, Fault::CacheDropsWriteBack),
+      coverage_(cacheCoverage()),
+      coverage_row_(cacheCoverageRow(basename())),
       done_(this, &Cache::respond),
       responses_(
           [this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& delay) {
@@ -112,9 +114,9 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
   std::size_t index = findLine(set, tag);
   const bool hit = index != lines_.size();
   if (write) {
-    ++(hit ? stats_.write_hits : stats_.write_misses);
+    record(hit ? kCacheWriteHit : kCacheWriteMiss);
   } else {
-    ++(hit ? stats_.read_hits : stats_.read_misses);
+    record(hit ? kCacheReadHit : kCacheReadMiss);
   }
 
   if (!hit) {
@@ -125,7 +127,7 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
     Line& victim = lines_[index];
     const std::uint64_t line_base = line_number * config_.line_bytes;
     if (victim.valid && victim.dirty && !dropped_writeback_.fire()) {
-      ++stats_.writebacks;
+      record(kCacheDirtyEviction);
       if (!memoryTransfer(true, lineBase(index), lineData(index), config_.line_bytes,
                           victim.traffic, delay, status)) {
         return false;
@@ -234,6 +236,33 @@ unsigned int Cache::transport_dbg(::tlm::tlm_generic_payload& p) {
     if (lines_[i].valid || lines_[i].filling) overlay(i, lineBase(i));
   }
   return n;
+}
+
+void Cache::record(CacheEvent event) {
+  if (coverage_row_ != kNotCovered) coverage_.sample(coverage_row_, event);
+  switch (event) {
+    case kCacheReadHit:
+      ++stats_.read_hits;
+      break;
+    case kCacheReadMiss:
+      ++stats_.read_misses;
+      break;
+    case kCacheWriteHit:
+      ++stats_.write_hits;
+      break;
+    case kCacheWriteMiss:
+      ++stats_.write_misses;
+      break;
+    case kCacheMergedMiss:
+      ++stats_.merged_misses;
+      break;
+    case kCacheDirtyEviction:
+      ++stats_.writebacks;
+      break;
+    case kCacheRequestDelayed:
+      ++stats_.requests_delayed;
+      break;
+  }
 }
 
 void Cache::flush(sc_core::sc_time& delay) {

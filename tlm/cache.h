@@ -28,6 +28,7 @@
 #include <tlm>
 
 #include "tlm/fault.h"
+#include "tlm/memory_coverage.h"
 #include "tlm/payload_pool.h"
 #include "tlm/request_sender.h"
 #include "tlm/response_sender.h"
@@ -186,6 +187,8 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   bool anyInFlight() const;
   Mshr& mshrFilling(std::size_t line);
   unsigned char* lineData(std::size_t index) { return &data_[index * config_.line_bytes]; }
+  // Counts the event in the statistics and in the functional coverage.
+  void record(CacheEvent event);
 
   CacheConfig config_;
   std::uint32_t sets_;
@@ -197,6 +200,8 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   PayloadPool pool_;
   CacheStats stats_;
   FaultTrigger dropped_writeback_;
+  Coverpoint& coverage_;
+  std::size_t coverage_row_;
   // Approximately timed only.
   std::vector<Access> accesses_;
   std::vector<std::size_t> free_accesses_;

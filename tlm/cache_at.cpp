@@ -44,7 +44,7 @@ Cache::Mshr& Cache::mshrFilling(std::size_t line) {
              0,
              sc_core::sc_time_stamp() + delay};
   if (!takeParts(index)) {
-    ++stats_.requests_delayed;
+    record(kCacheRequestDelayed);
     waiting_ = index;
     return ::tlm::TLM_ACCEPTED;
   }
@@ -94,20 +94,20 @@ bool Cache::takePart(std::size_t index, std::uint64_t address, unsigned char* da
       std::memcpy(lineData(line) + offset, data, length);
       std::fill_n(&m.written[offset], length, 1);
       lines_[line].dirty = config_.write_back;
-      ++stats_.write_misses;
+      record(kCacheWriteMiss);
       a.ready = now + hit_time_;
     } else {
       m.readers.push_back({index, offset, length, data});
       ++a.waiting_fills;
-      ++stats_.read_misses;
+      record(kCacheReadMiss);
     }
-    ++stats_.merged_misses;
+    record(kCacheMergedMiss);
     return true;
   }
 
   if (line != lines_.size()) {
     if (write && !config_.write_back && !bufferWrite(address, data, length, traffic)) return false;
-    ++(write ? stats_.write_hits : stats_.read_hits);
+    record(write ? kCacheWriteHit : kCacheReadHit);
     Line& l = lines_[line];
     l.last_use = ++use_clock_;
     if (write) {
@@ -122,7 +122,7 @@ bool Cache::takePart(std::size_t index, std::uint64_t address, unsigned char* da
 
   if (write && !config_.write_allocate) {
     if (!bufferWrite(address, data, length, traffic)) return false;
-    ++stats_.write_misses;
+    record(kCacheWriteMiss);
     a.ready = now + hit_time_;
     return true;
   }
@@ -143,10 +143,10 @@ bool Cache::takePart(std::size_t index, std::uint64_t address, unsigned char* da
 
   Line& victim = lines_[line];
   if (victim.valid && victim.dirty && !dropped_writeback_.fire()) {
-    ++stats_.writebacks;
+    record(kCacheDirtyEviction);
     bufferWrite(lineBase(line), lineData(line), config_.line_bytes, victim.traffic);
   }
-  ++(write ? stats_.write_misses : stats_.read_misses);
+  record(write ? kCacheWriteMiss : kCacheReadMiss);
   victim = Line{};
   victim.tag = tag;
   victim.traffic = traffic;

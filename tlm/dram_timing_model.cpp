@@ -29,7 +29,8 @@ DramTimingModel::DramTimingModel(const DramConfig& config, bool command_bus)
       channel_count_(config.channels),
       bank_count_(config.banks),
       channels_(config.channels),
-      stats_(config.channels) {
+      stats_(config.channels),
+      coverage_(dramCoverage()) {
   for (Channel& ch : channels_) {
     ch.banks.resize(config.banks);
     ch.next_refresh = config.t.tREFI;
@@ -65,11 +66,13 @@ DramChannelStats DramTimingModel::totals() const {
   return t;
 }
 
-void DramTimingModel::refreshUntil(Channel& ch, DramChannelStats& st, std::uint64_t cycle) {
+std::uint64_t DramTimingModel::refreshUntil(Channel& ch, DramChannelStats& st,
+                                            std::uint64_t cycle) {
   const DramTimings& t = config_.t;
-  if (t.tREFI == 0) return;
+  std::uint64_t end = 0;
+  if (t.tREFI == 0) return end;
   while (ch.next_refresh <= cycle) {
-    const std::uint64_t end = ch.next_refresh + t.tRFC;
+    end = ch.next_refresh + t.tRFC;
     for (Bank& b : ch.banks) {
       b.open = false;
       b.act_ready = std::max(b.act_ready, end);
@@ -77,6 +80,7 @@ void DramTimingModel::refreshUntil(Channel& ch, DramChannelStats& st, std::uint6
     ++st.refreshes;
     ch.next_refresh += t.tREFI;
   }
+  return end;
 }
 
 std::uint64_t DramTimingModel::activationSlot(const Channel& ch, std::uint64_t earliest) const {
@@ -93,22 +97,26 @@ std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a
   Channel& ch = channels_[a.channel];
   DramChannelStats& st = stats_[a.channel];
   // A refresh that is due before the request is served closes the rows first.
-  refreshUntil(ch, st, arrival);
+  const std::uint64_t refresh_end = refreshUntil(ch, st, arrival);
+  if (refresh_end > arrival) coverage_.sample(kDramRefreshCollision, write ? 1 : 0);
   if (command_bus_) ch.commands.forgetBefore(arrival);
   Bank& bank = ch.banks[a.bank];
 
   std::uint64_t cas;
   if (bank.open && bank.row == a.row) {
     ++st.row_hits;
+    coverage_.sample(kDramRowHit, write ? 1 : 0);
     cas = std::max(arrival, bank.cas_ready);
   } else {
     std::uint64_t act_earliest = std::max(arrival, bank.act_ready);
     if (bank.open) {
       ++st.row_conflicts;
+      coverage_.sample(kDramRowConflict, write ? 1 : 0);
       const std::uint64_t pre = command(ch, std::max(arrival, bank.pre_ready));
       act_earliest = std::max(act_earliest, pre + t.tRP);
     } else {
       ++st.row_misses;
+      coverage_.sample(kDramRowMiss, write ? 1 : 0);
     }
     const std::uint64_t act = command(ch, activationSlot(ch, act_earliest));
     ch.last_act = act;

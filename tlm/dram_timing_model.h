@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "tlm/dram_config.h"
+#include "tlm/memory_coverage.h"
 
 namespace hsvsim::mem {
 
@@ -132,7 +133,8 @@ class DramTimingModel {
   // Cycles an access of `bursts` bursts starting at `a` takes with nothing else in its
   // channel.
   std::uint64_t unloadedCycles(const DramAddress& a, std::uint64_t bursts, bool write) const;
-  void refreshUntil(Channel& ch, DramChannelStats& st, std::uint64_t cycle);
+  // The refreshes due by `cycle`; returns the end of the last (0 when none was due).
+  std::uint64_t refreshUntil(Channel& ch, DramChannelStats& st, std::uint64_t cycle);
   std::uint64_t activationSlot(const Channel& ch, std::uint64_t earliest) const;
 
   // A command at `earliest` or the first free command cycle after it.
@@ -146,6 +148,7 @@ class DramTimingModel {
   std::vector<Channel> channels_;
   std::vector<DramChannelStats> stats_;
   Occupancy occupancy_;
+  Coverpoint& coverage_;
 };
 
 }  // namespace hsvsim::mem

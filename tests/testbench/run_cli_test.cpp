@@ -483,6 +483,9 @@ TEST(RunCli, NoArgumentsRunsTheDefaultSceneOnTheModel) {
   EXPECT_EQ(count(r.out, "bit-exact vs golden"), 4u) << r.out;
   EXPECT_TRUE(fs::exists(dir / "out" / "stats.json"));
   EXPECT_TRUE(fs::exists(dir / "out" / "frame_0004" / "figure1.png")) << "the middle frame";
+  // One line of functional coverage after the report.
+  EXPECT_EQ(count(r.out, "Functional coverage: "), 1u) << r.out;
+  EXPECT_NE(r.out.find("bins hit ("), std::string::npos) << r.out;
   // The waves of the first frame only: from 0 to the slowest pipeline's end of frame 0.
   const std::string vcd = slurp(dir / "waves" / "hsvsim.vcd");
   const auto stats = nlohmann::json::parse(slurp(dir / "out" / "stats.json"));

@@ -139,6 +139,84 @@ INSTANTIATE_TEST_SUITE_P(Faults, InjectedFault, testing::ValuesIn(everyFault()),
                            return n;
                          });
 
+std::uint64_t binHits(const Json& coverage, const std::string& point, const std::string& bin) {
+  for (const Json& p : coverage["points"]) {
+    if (p["name"] != point) continue;
+    for (const Json& b : p["bins"]) {
+      if (b["name"] == bin) return b["hits"].get<std::uint64_t>();
+    }
+  }
+  ADD_FAILURE() << "no bin " << point << "/" << bin;
+  return 0;
+}
+
+// The units sample what they do: the tile size's column of the Appendix A cases only, depth
+// bounds only for H+DB, the full ring with a tiny delay stream; `run` prints the summary.
+TEST(VerifyCli, CoverageIsSampledWhereTheEventHappens) {
+  const fs::path dir = scratch("sampled");
+  fs::create_directories(dir);
+  const std::string stream = (dir / "s.hsvs").string();
+  ASSERT_EQ(runHsvsim("stimuli --scene simple --frames 0..0 -o " + stream).exit_code, 0);
+  const std::string h = (dir / "h.json").string(), hdb = (dir / "hdb.json").string();
+  ASSERT_EQ(runHsvsim("check --stream " + stream +
+                      " --algorithm h --set frame.tile_size=16 --coverage " + h)
+                .exit_code,
+            0);
+  const Json ch = Json::parse(slurp(h));
+  std::uint64_t at16 = 0;
+  for (const char* c : {"boundary", "uncounted_side", "counted_inside_front_facing",
+                        "counted_inside_back_facing", "counted_outside"}) {
+    for (const char* t : {"4", "8", "32"}) {
+      EXPECT_EQ(binHits(ch, "stage1.case_x_tile_size", std::string(c) + "/" + t), 0u) << c << t;
+    }
+    at16 += binHits(ch, "stage1.case_x_tile_size", std::string(c) + "/16");
+  }
+  EXPECT_GT(at16, 0u);
+  EXPECT_EQ(
+      binHits(ch, "stage1.depth_bounds", "inside") + binHits(ch, "stage1.depth_bounds", "rejected"),
+      0u);
+  EXPECT_EQ(binHits(ch, "delay_stream.ring", "full_ring_wait"), 0u);
+  ASSERT_EQ(runHsvsim("check --stream " + stream +
+                      " --algorithm hdb --set memory_map.delay_stream_bytes=64 --coverage " + hdb)
+                .exit_code,
+            0);
+  const Json cd = Json::parse(slurp(hdb));
+  EXPECT_GT(binHits(cd, "stage1.depth_bounds", "inside"), 0u);
+  EXPECT_GT(binHits(cd, "delay_stream.ring", "full_ring_wait"), 0u);
+  EXPECT_EQ(binHits(cd, "stage2.volume_start_x_algorithm", "classified/h"), 0u);
+  EXPECT_GT(binHits(cd, "stage2.volume_start_x_algorithm", "classified/hdb") +
+                binHits(cd, "stage2.volume_start_x_algorithm", "overflowed/hdb"),
+            0u);
+  const CliResult run =
+      runHsvsim("run --stream " + stream + " --no-images --out " + (dir / "out").string());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("Functional coverage: "), std::string::npos) << run.out;
+}
+
+// The CI's regression slice (docs/verification.md, "Closure"): the seeds of the baseline
+// still hit every bin it hit. The baseline check itself fails when a bin is lost.
+TEST(VerifyCli, RegressionSliceKeepsItsCoverage) {
+  const fs::path out = scratch("slice");
+  const std::string baseline = HSVSIM_SOURCE_DIR "/tests/data/verify/coverage_baseline.json";
+  const CliResult r = runHsvsim("verify --seeds 1..300 -j 2 --no-shrink --coverage-baseline " +
+                                baseline + " --out " + out.string());
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.find("and is not now"), std::string::npos) << r.out;
+  Json lost = Json::parse(slurp(baseline));
+  for (Json& p : lost["points"]) {
+    for (Json& b : p["bins"]) {
+      if (p["name"] == "cache.access" && b["name"] == "z/write_hit") b["hits"] = 1;
+    }
+  }
+  const fs::path edited = scratch("slice_baseline.json");
+  std::ofstream(edited) << lost.dump();
+  const CliResult bad = runHsvsim("verify --seeds 1..3 --coverage-baseline " + edited.string() +
+                                  " --out " + scratch("slice_bad").string());
+  EXPECT_EQ(bad.exit_code, 1) << bad.out;
+  EXPECT_NE(bad.out.find("coverage: cache.access/z/write_hit was hit in"), std::string::npos)
+      << bad.out;
+}
+
 TEST(VerifyCli, AFailingSeedIsReproducedAndShrunk) {
   const fs::path out = scratch("shrink"), again = scratch("shrink_again");
   const CliResult r =
