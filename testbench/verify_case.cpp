@@ -98,7 +98,7 @@ VerifyCase makeVerifyCase(std::uint64_t seed, const VerifyWeights& weights,
   VerifyCase c;
   c.seed = seed;
   std::vector<std::string> drawn;
-  SettingsDraw(rng, weights.config).draw(drawn);
+  SettingsDraw(rng, weights.configuration).draw(drawn);
   const FittedSettings fitted = fit(std::move(drawn));
   c.settings = fitted.settings;
   const int largest = rng.chance(weights.large_frame) ? 512 : 160;
@@ -107,7 +107,7 @@ VerifyCase makeVerifyCase(std::uint64_t seed, const VerifyWeights& weights,
   o.width = static_cast<std::uint32_t>(rng.integer(8, largest));
   o.height = static_cast<std::uint32_t>(rng.integer(8, largest));
   o.tile_size = fitted.tile_size;
-  o.weights = weights.frame;
+  o.weights = weights.stimulus;
   if (fitted.shared_sample) o.weights.open = o.weights.wrap = 0.0;
   c.frame = stimuli::makeRandomFrame(o);
   c.frame.index = static_cast<std::uint32_t>(seed & 0xFFFFFFFFu);

@@ -27,8 +27,8 @@ struct ConfigWeights {
 };
 
 struct VerifyWeights {
-  stimuli::RandomFrameWeights frame;
-  ConfigWeights config;
+  stimuli::RandomFrameWeights stimulus;
+  ConfigWeights configuration;
   double large_frame = 0.05;  // a frame of up to 512x512 pixels instead of up to 160x160
 };
 

@@ -74,7 +74,8 @@ TEST(VerifyCli, BadArgumentsFailBeforeAnyOutput) {
            {"", "verify needs --seeds"},
            {"--seeds 5..2", "--seeds 5..2"},
            {"--seeds 1 --weight nope=1", "--weight nope"},
-           {"--seeds 1 --weight frame.zpass=2", "--weight frame.zpass=2: expected a number in"},
+           {"--seeds 1 --weight stimulus.zpass=2",
+            "--weight stimulus.zpass=2: expected a number in"},
            {"--seeds 1 --set frame.tile_size=5", "frame.tile_size"},
            {"--seeds 1 --inject nope", "--inject nope: expected one of"},
            {"--seeds 1 --max-failures 0", "--max-failures"},
@@ -87,10 +88,11 @@ TEST(VerifyCli, BadArgumentsFailBeforeAnyOutput) {
 }
 
 TEST(VerifyCli, ListWeightsNamesEveryWeight) {
-  const CliResult r = runHsvsim("verify --list-weights --weight frame.wrap=0.75");
+  const CliResult r = runHsvsim("verify --list-weights --weight stimulus.wrap=0.75");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* name : {"frame.infinite", "frame.near_crossing", "frame.wrap", "frame.aligned",
-                           "config.tile_size", "config.tiny_delay_stream", "large_frame"}) {
+  for (const char* name :
+       {"stimulus.infinite", "stimulus.near_crossing", "stimulus.wrap", "stimulus.aligned",
+        "configuration.tile_size", "configuration.tiny_delay_stream", "large_frame"}) {
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
   }
   EXPECT_NE(r.out.find("0.75"), std::string::npos) << r.out;

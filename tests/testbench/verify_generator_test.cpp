@@ -25,15 +25,15 @@ TEST(VerifyWeights, EveryWeightIsSetByItsNameAndListed) {
     EXPECT_NE(list.find(f.name), std::string::npos) << f.name;
   }
   VerifyWeights w;
-  setWeight(w, "frame.prism=7");
-  EXPECT_EQ(w.frame.prism, 7.0) << "a relative weight may exceed 1";
+  setWeight(w, "stimulus.prism=7");
+  EXPECT_EQ(w.stimulus.prism, 7.0) << "a relative weight may exceed 1";
 }
 
 TEST(VerifyWeights, BadAssignmentsNameTheWeight) {
   VerifyWeights w;
   for (const char* bad :
-       {"frame.zpass=1.5", "frame.zpass=-0.1", "frame.zpass=x", "frame.zpass=0.5x",
-        "frame.prism=-1", "frame.prism=nan", "frame.zpass", "config.at=inf"}) {
+       {"stimulus.zpass=1.5", "stimulus.zpass=-0.1", "stimulus.zpass=x", "stimulus.zpass=0.5x",
+        "stimulus.prism=-1", "stimulus.prism=nan", "stimulus.zpass", "configuration.at=inf"}) {
     try {
       setWeight(w, bad);
       ADD_FAILURE() << bad << " was accepted";
@@ -84,9 +84,9 @@ TEST(VerifyCase, SettingsAreValidAndCoverTheConfigurationSpace) {
 
 TEST(VerifyCase, ConfigurationWeightsAtZeroLeaveTheDefaults) {
   VerifyWeights w;
-  w.config = ConfigWeights{};
+  w.configuration = ConfigWeights{};
   for (const WeightField& f : weightFields()) {
-    if (f.name.rfind("config.", 0) == 0) f.value(w) = 0.0;
+    if (f.name.rfind("configuration.", 0) == 0) f.value(w) = 0.0;
   }
   for (std::uint64_t seed = 1; seed <= 50; ++seed) {
     EXPECT_TRUE(makeVerifyCase(seed, w).settings.empty()) << seed;
