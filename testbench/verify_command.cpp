@@ -107,8 +107,8 @@ SeedFailure readFailure(std::uint32_t seed, int exit_code, const fs::path& log,
 
 class Verification {
  public:
-  Verification(const VerifyCommandOptions& o, VerifyWeights weights)
-      : o_(o), weights_(std::move(weights)), exe_(executablePath()), dir_(o.out_dir) {
+  Verification(const VerifyCommandOptions& o, const VerifyWeights& weights)
+      : o_(o), weights_(weights), exe_(executablePath()), dir_(o.out_dir) {
     if (!o.config_file.empty()) config_ = fs::absolute(o.config_file).string();
   }
 
@@ -177,6 +177,7 @@ class Verification {
     if (terminal_ && run_ > 0) std::fprintf(stderr, "\n");
     fs::remove_all(dir_ / "running");
     std::vector<SeedFailure> out;
+    out.reserve(failures.size());
     for (auto& [seed, f] : failures) out.push_back(std::move(f));
     return out;
   }
