@@ -5,6 +5,7 @@
 #include <string>
 
 #include "tlm/payload_setup.h"
+#include "tlm/transaction_trace.h"
 
 namespace hsvsim::hw {
 namespace {
@@ -20,7 +21,10 @@ std::string describe(const tlm::tlm_generic_payload& p) {
 }  // namespace
 
 MemoryPort::MemoryPort(const char* name, std::uint32_t outstanding, mem::TimingMode mode)
-    : socket(name), outstanding_(std::max<std::uint32_t>(1, outstanding)), mode_(mode) {
+    : socket(name),
+      outstanding_(std::max<std::uint32_t>(1, outstanding)),
+      mode_(mode),
+      pool_(socket.name()) {
   if (mode_ == mem::TimingMode::ApproximatelyTimed) {
     socket.register_nb_transport_bw(this, &MemoryPort::nb_transport_bw);
     sender_ = std::make_unique<mem::RequestSender>(
@@ -43,8 +47,9 @@ sc_core::sc_time MemoryPort::accessLooselyTimed(bool write, mem::TrafficClass tr
   sc_core::sc_time done = now;
   socket->b_transport(*p, done);
   if (!p->is_response_ok()) SC_REPORT_ERROR(socket.name(), describe(*p).c_str());
-  p->release();
   const sc_core::sc_time& stamp = sc_core::sc_time_stamp();
+  trace(*p, stamp + now, stamp + done);
+  p->release();
   in_flight_.push_back({next_sequence_, stamp + done, nullptr, {}});
   sc_core::sc_time go_on = now;
   if (in_flight_.size() > outstanding_) {
@@ -63,7 +68,7 @@ void MemoryPort::accessApproximatelyTimed(bool write, mem::TrafficClass traffic,
       sc_core::sc_time_stamp();  // NOLINT(performance-unnecessary-copy-initialization)
   while (in_flight_.size() >= outstanding_) sc_core::wait(responded_);
   tlm::tlm_generic_payload* p = pool_.acquire(traffic);
-  InFlight f{next_sequence_, sc_core::SC_ZERO_TIME, p, {}};
+  InFlight f{next_sequence_, sc_core::SC_ZERO_TIME, p, {}, start};
   if (write) {
     // The unit may reuse its buffer at once; the data must not change until the response.
     if (!spare_.empty()) {
@@ -85,6 +90,7 @@ sc_core::sc_time MemoryPort::access(bool write, mem::TrafficClass traffic, std::
                                     unsigned char* data, std::uint32_t length,
                                     const sc_core::sc_time& now, Ticket& ticket) {
   ++transactions_;
+  last_address_ = address;
   ticket.sequence = next_sequence_;
   if (mode_ == mem::TimingMode::LooselyTimed) {
     const sc_core::sc_time go_on = accessLooselyTimed(write, traffic, address, data, length, now);
@@ -106,11 +112,34 @@ void MemoryPort::responded(::tlm::tlm_generic_payload& p) {
   const auto it = std::find_if(in_flight_.begin(), in_flight_.end(),
                                [&](const InFlight& f) { return f.payload == &p; });
   if (it != in_flight_.end()) {
+    trace(p, it->issued, sc_core::sc_time_stamp());
     if (!it->written.empty()) spare_.push_back(std::move(it->written));
     in_flight_.erase(it);
   }
   p.release();
   responded_.notify();
+}
+
+void MemoryPort::trace(const ::tlm::tlm_generic_payload& p, const sc_core::sc_time& issued,
+                       const sc_core::sc_time& completed) const {
+  mem::TransactionTrace& t = mem::transactionTrace();
+  if (!t.covers(p.get_address(), p.get_data_length())) return;
+  const std::string name = socket.name();
+  const auto dot = name.rfind('.');
+  const auto* e = p.get_extension<mem::TrafficExtension>();
+  t.record(mem::TraceTransaction{issued.to_seconds() * 1e9, name.substr(0, dot),
+                                 name.substr(dot + 1), p.is_write(), p.get_address(),
+                                 p.get_data_length(),
+                                 std::string(mem::trafficClassName(mem::trafficClassOf(p))),
+                                 (completed - issued).to_seconds() * 1e9,
+                                 e && e->through_cache ? (e->missed ? "miss" : "hit") : ""});
+}
+
+std::size_t MemoryPort::requestsInFlight() const {
+  if (mode_ == mem::TimingMode::ApproximatelyTimed) return in_flight_.size();
+  const sc_core::sc_time& now = sc_core::sc_time_stamp();
+  return static_cast<std::size_t>(std::count_if(in_flight_.begin(), in_flight_.end(),
+                                                [&](const InFlight& f) { return f.done > now; }));
 }
 
 bool MemoryPort::inFlight(std::uint64_t sequence) const {

@@ -59,6 +59,10 @@ class MemoryPort {
   void poke(std::uint64_t address, const void* data, std::uint32_t length);
 
   std::uint64_t transactions() const { return transactions_; }
+  // For the waves: requests issued and not yet complete (loosely timed: completing after
+  // the kernel's time), and the address of the latest.
+  std::size_t requestsInFlight() const;
+  std::uint64_t lastAddress() const { return last_address_; }
   // Time the unit waited for a free queue entry or the target's END_REQ, and for a
   // read's data.
   const sc_core::sc_time& queueWait() const { return queue_wait_; }
@@ -70,6 +74,7 @@ class MemoryPort {
     sc_core::sc_time done;                // loosely timed: absolute completion time
     ::tlm::tlm_generic_payload* payload;  // approximately timed, until its response
     std::vector<unsigned char> written;   // approximately timed: a write's own data
+    sc_core::sc_time issued;              // approximately timed: for the trace
   };
 
   sc_core::sc_time access(bool write, mem::TrafficClass traffic, std::uint64_t address,
@@ -85,6 +90,9 @@ class MemoryPort {
   void responded(::tlm::tlm_generic_payload& payload);
   bool inFlight(std::uint64_t sequence) const;
   void debug(bool write, std::uint64_t address, unsigned char* data, std::uint32_t length);
+  // Records the transaction in the trace when it covers the payload's bytes.
+  void trace(const ::tlm::tlm_generic_payload& p, const sc_core::sc_time& issued,
+             const sc_core::sc_time& completed) const;
 
   std::uint32_t outstanding_;
   mem::TimingMode mode_;
@@ -94,7 +102,7 @@ class MemoryPort {
   std::unique_ptr<mem::RequestSender> sender_;  // approximately timed
   const ::tlm::tlm_generic_payload* awaiting_end_req_ = nullptr;
   sc_core::sc_event accepted_, responded_;
-  std::uint64_t next_sequence_ = 1, transactions_ = 0;
+  std::uint64_t next_sequence_ = 1, transactions_ = 0, last_address_ = 0;
   sc_core::sc_time queue_wait_, data_wait_;
 };
 

@@ -1,5 +1,7 @@
 #include "modules/pipeline.h"
 
+#include "tlm/transaction_trace.h"
+
 namespace hsvsim::hw {
 namespace {
 
@@ -84,6 +86,20 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
     control_binder_.bind(stage1_->pool_port.socket, pool_->lock.socket);
     control_binder_.bind(stage2_.stream_port->socket, stream_->reader.socket);
     control_binder_.bind(stage2_.pool_port->socket, pool_->release.socket);
+  }
+  traceTile();
+}
+
+void Pipeline::traceTile() const {
+  mem::TransactionTrace& trace = mem::transactionTrace();
+  const auto tile = trace.tile();
+  if (!tile || *tile >= layout_.grid().tileCount()) return;
+  const std::uint64_t pixels = layout_.tilePixels();
+  trace.addRange({layout_.depthTile(*tile), layout_.depthTile(*tile) + 4 * pixels});
+  trace.addRange({layout_.stencilTile(*tile), layout_.stencilTile(*tile) + pixels});
+  if (!golden::isHierarchical(algorithm_)) return;
+  for (std::uint32_t b = 0; b < config_.memory.psv_buffers; ++b) {
+    trace.addRange({layout_.psvEntry(b, *tile), layout_.psvEntry(b, *tile) + kPsvEntryBytes});
   }
 }
 

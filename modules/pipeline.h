@@ -46,6 +46,10 @@ class Pipeline : public sc_core::sc_module {
   const Stage2& stage2() const { return stage2_; }
 
  private:
+  // The addresses of the traced tile's depth, stencil and PSV entries, into the
+  // transaction trace (tlm/transaction_trace.h), when a tile is traced.
+  void traceTile() const;
+
   golden::Algorithm algorithm_;
   PipelineConfig config_;
   FrameLayout layout_;

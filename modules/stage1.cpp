@@ -5,6 +5,7 @@
 
 #include "golden/tile_classifier.h"
 #include "golden/tile_traversal.h"
+#include "tlm/transaction_trace.h"
 
 namespace hsvsim::hw {
 
@@ -233,11 +234,20 @@ void Stage1::classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t p
   }
   ++c.psv_reads;
   entry.visits.push_back({piece, tile, pair.coverage, pair.relation});
-  coverCase(boundary ? kStage1Boundary
-                     : nonBoundaryCase(pair.relation == golden::countedRelation(pv.method), inside,
-                                       tri.front_facing),
-            pv.method);
-  if (boundary && lost_boundary_.fire()) boundary = false;
+  const Stage1Case stage1_case =
+      boundary ? kStage1Boundary
+               : nonBoundaryCase(pair.relation == golden::countedRelation(pv.method), inside,
+                                 tri.front_facing);
+  coverCase(stage1_case, pv.method);
+  const bool lost = boundary && lost_boundary_.fire();
+  if (mem::transactionTrace().tracesTile(tile)) {
+    mem::transactionTrace().record(mem::TracePair{
+        localTime().to_seconds() * 1e9, name(),
+        lost ? std::string(stage1CaseName(stage1_case)) + " (lost: stage1-loses-boundary)"
+             : std::string(stage1CaseName(stage1_case)),
+        pv.id, entry.triangle});
+  }
+  if (lost) boundary = false;
   const std::uint8_t bit = layout_.boundaryBit(tile);
   if (boundary && !(e[1] & bit)) {
     e[1] = static_cast<std::uint8_t>(e[1] | bit);

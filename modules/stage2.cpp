@@ -10,6 +10,7 @@
 #include "golden/tile_traversal.h"
 #include "modules/depth_snapshot.h"
 #include "modules/unit_coverage.h"
+#include "tlm/transaction_trace.h"
 
 namespace hsvsim::hw {
 
@@ -236,6 +237,7 @@ void Stage2::rasterizeWithoutStage1(const Token& first) {
     for (const PlannedPiece& p : t.pieces) {
       spendThroughput(p.pairs, config_.stage2_tiles_per_clock);
       pairs_ += p.pairs;
+      traceTiles(pv, p.tiles, t.token.triangle);
       rasterizeTiles(*t.token.frame, pv.triangles[p.piece], pv, p.tiles);
     }
     activity_.addWork();
@@ -317,7 +319,8 @@ void Stage2::examinePairs(FrameWork& frame, const VolumeWork& v, const RingEntry
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint64_t address = layout_.psvEntry(v.psv_buffer, entry.visits[i].tile);
     work.item(psv_line_.lineOf(address));
-    examinePair(frame, v.prepared, entry.visits[i], psv_line_.entry(address), classified);
+    examinePair(frame, v.prepared, entry.visits[i], psv_line_.entry(address), classified,
+                entry.triangle);
   }
   // Written back before anything can wait, so that Stage 1 never sees a stale entry.
   psv_line_.flush();
@@ -326,7 +329,7 @@ void Stage2::examinePairs(FrameWork& frame, const VolumeWork& v, const RingEntry
 }
 
 void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, const PairVisit& visit,
-                         std::uint8_t* e, bool classified) {
+                         std::uint8_t* e, bool classified, std::uint32_t triangle) {
   golden::Counters& c = frame.counters;
   golden::HierarchicalStencil& hs = frame.hstencil;
   const UnitCoverage& cov = unitCoverage();
@@ -344,7 +347,7 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
     }
   }
   if (hs.full_shadow[tile]) {
-    cov.stage2_path.sample(kStage2FsSkip);
+    pathTaken(kStage2FsSkip, pv, tile, triangle);
     return;
   }
   const bool boundary = (e[1] & layout_.boundaryBit(tile)) != 0;
@@ -359,24 +362,45 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
     // replaces the partial per-pixel results of a tile rasterized before the
     // classification was complete.
     assignUniform(frame, tile, e[0]);
-    cov.stage2_path.sample(kStage2FromPsvStencil);
+    pathTaken(kStage2FromPsvStencil, pv, tile, triangle);
     return;
   } else if (!boundary && !forced_[tile]) {
-    cov.stage2_path.sample(kStage2Lit);
+    pathTaken(kStage2Lit, pv, tile, triangle);
     return;  // fully lit
   }
   // Per pixel: a boundary tile, or a tile rasterized before the classification ended
   // (whose remaining triangles must then be rasterized too).
   if (golden::zCulled(pv.method, visit.relation)) {
     ++c.triangle_tiles_zcull;
-    cov.stage2_path.sample(kStage2ZCulled);
+    pathTaken(kStage2ZCulled, pv, tile, triangle);
     return;
   }
-  cov.stage2_path.sample(boundary ? kStage2PerPixelBoundary : kStage2PerPixelUnclassified);
+  pathTaken(boundary ? kStage2PerPixelBoundary : kStage2PerPixelUnclassified, pv, tile, triangle);
   if (skipped_tile_.fire()) return;
   frame.result.tiles.per_pixel[tile] = 1;
   if (visit.coverage != golden::RectCoverage::None) {
     selection_.select(tile % frame.grid.tilesX(), tile / frame.grid.tilesX());
+  }
+}
+
+void Stage2::pathTaken(Stage2Path path, const golden::PreparedVolume& pv, std::int32_t tile,
+                       std::uint32_t triangle) {
+  unitCoverage().stage2_path.sample(path);
+  if (mem::transactionTrace().tracesTile(tile)) {
+    mem::transactionTrace().record(mem::TracePair{localTime().to_seconds() * 1e9, name(),
+                                                  stage2PathName(path), pv.id, triangle});
+  }
+}
+
+void Stage2::traceTiles(const golden::PreparedVolume& pv, const std::vector<std::int32_t>& tiles,
+                        std::uint32_t triangle) const {
+  mem::TransactionTrace& trace = mem::transactionTrace();
+  if (!trace.armed()) return;
+  for (std::int32_t tile : tiles) {
+    if (trace.tracesTile(tile)) {
+      trace.record(
+          mem::TracePair{localTime().to_seconds() * 1e9, name(), "per_pixel", pv.id, triangle});
+    }
   }
 }
 

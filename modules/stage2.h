@@ -28,6 +28,7 @@
 #include "modules/psv_pool.h"
 #include "modules/tile_fetch_queue.h"
 #include "modules/unit.h"
+#include "modules/unit_coverage.h"
 
 namespace hsvsim::hw {
 
@@ -67,7 +68,13 @@ class Stage2 : public Unit {
   // One visit against its PSV entry `e`: clears the `first` bit (and takes the FS bit),
   // takes Smin / Smax from a shadow tile's PSV stencil, or selects the tile.
   void examinePair(FrameWork& frame, const golden::PreparedVolume& volume, const PairVisit& visit,
-                   std::uint8_t* e, bool classified);
+                   std::uint8_t* e, bool classified, std::uint32_t triangle);
+  // BF and DB: the trace rows of the tiles a set-up triangle rasterizes per pixel.
+  void traceTiles(const golden::PreparedVolume& volume, const std::vector<std::int32_t>& tiles,
+                  std::uint32_t triangle) const;
+  // The path a pair of input triangle `triangle` took: its coverage, and its trace row.
+  void pathTaken(Stage2Path path, const golden::PreparedVolume& volume, std::int32_t tile,
+                 std::uint32_t triangle);
   void endVolume(const Token& t);
   // Sets a tile's Smin / Smax to one value (in the configured encoding) and its FS bit.
   void assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t stencil);

@@ -4,10 +4,16 @@ namespace hsvsim::hw {
 
 namespace {
 
+const std::vector<std::string> kStage1Cases{"boundary", "uncounted_side",
+                                            "counted_inside_front_facing",
+                                            "counted_inside_back_facing", "counted_outside"};
+const std::vector<std::string> kStage2Paths{
+    "fs_skip",  "from_psv_stencil",   "lit",
+    "z_culled", "per_pixel_boundary", "per_pixel_unclassified"};
+
 UnitCoverage makeUnitCoverage() {
   mem::CoverageModel& m = mem::coverage();
-  const std::vector<std::string> cases{"boundary", "uncounted_side", "counted_inside_front_facing",
-                                       "counted_inside_back_facing", "counted_outside"};
+  const std::vector<std::string>& cases = kStage1Cases;
   return UnitCoverage{
       m.point("setup.triangle", "each shadow-volume triangle the setup unit clips",
               {"unclipped", "near_plane", "vertex_at_infinity", "split", "culled", "open_edge"}),
@@ -26,9 +32,7 @@ UnitCoverage makeUnitCoverage() {
               {"lock_immediate", "lock_stalled"}, {"release_of_a_free_buffer"}),
       m.point("delay_stream.ring", "the delay-stream ring filling up",
               {"full_ring_wait", "volume_started_early"}),
-      m.point("stage2.path", "Stage 2's path for each pair of H and H+DB",
-              {"fs_skip", "from_psv_stencil", "lit", "z_culled", "per_pixel_boundary",
-               "per_pixel_unclassified"}),
+      m.point("stage2.path", "Stage 2's path for each pair of H and H+DB", kStage2Paths),
       m.point("stage2.first", "each tile's first visit in a volume (its `first` bit)",
               {"fs_set", "fs_clear"}),
       m.cross("stage2.smin_smax", "Smin / Smax updates: after per-pixel work, or uniform",
@@ -44,6 +48,13 @@ UnitCoverage makeUnitCoverage() {
 const UnitCoverage& unitCoverage() {
   static const UnitCoverage c = makeUnitCoverage();
   return c;
+}
+
+const char* stage1CaseName(Stage1Case c) {
+  return kStage1Cases[c].c_str();
+}
+const char* stage2PathName(Stage2Path p) {
+  return kStage2Paths[p].c_str();
 }
 
 std::size_t tileSizeColumn(std::uint32_t tile_size) {

@@ -60,6 +60,10 @@ struct UnitCoverage {
 // The points, registered on first use.
 const UnitCoverage& unitCoverage();
 
+// The bin names, for traces too.
+const char* stage1CaseName(Stage1Case c);
+const char* stage2PathName(Stage2Path p);
+
 // The column of a tile size (4, 8, 16, 32) in stage1.case_x_tile_size.
 std::size_t tileSizeColumn(std::uint32_t tile_size);
 

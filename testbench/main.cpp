@@ -161,6 +161,14 @@ void addInjectOption(CLI::App& cmd, std::string& inject) {
                  "Arm a deliberate model bug (docs/verification.md): " + hsvsim::mem::faultNames());
 }
 
+void addTraceOptions(CLI::App& cmd, hsvsim::testbench::RunCommandOptions& o) {
+  cmd.add_option("--trace-tile", o.trace_tile,
+                 "Trace every transaction and pair behind tile X,Y (CSV)");
+  cmd.add_option("--trace-address", o.trace_address,
+                 "Trace every transaction touching bytes A..B (decimal or 0x hex)");
+  cmd.add_option("--trace-csv", o.trace_csv, "Where the trace goes (run: <out>/trace.csv)");
+}
+
 // Each subcommand: its options registered on the command line, then checked and run.
 class GoldenSubcommand {
  public:
@@ -214,6 +222,7 @@ class RunSubcommand {
                      "Sampling period of the VCD's values (default 10us)");
     addInjectOption(*cmd_, o_.inject);
     cmd_->add_option("--coverage", o_.coverage, "Write the functional coverage here (JSON)");
+    addTraceOptions(*cmd_, o_);
   }
   bool chosen() const { return cmd_->parsed(); }
   // With no subcommand: the default scene through every algorithm, with the waves of its
@@ -255,6 +264,7 @@ class CheckSubcommand {
     cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
     addInjectOption(*cmd_, o_.inject);
     cmd_->add_option("--coverage", o_.coverage, "Write the functional coverage here (JSON)");
+    addTraceOptions(*cmd_, o_);
   }
   bool chosen() const { return cmd_->parsed(); }
   int execute() {

@@ -16,6 +16,7 @@
 
 #include "golden/depth_bounds_precondition.h"
 #include "golden/frame_context.h"
+#include "golden/tile_grid.h"
 #include "modules/pipeline_config.h"
 #include "stimuli/stream_error.h"
 #include "testbench/config_command.h"
@@ -28,6 +29,7 @@
 #include "testbench/tlm_report.h"
 #include "testbench/tlm_run.h"
 #include "tlm/coverage.h"
+#include "tlm/transaction_trace.h"
 
 namespace hsvsim::testbench {
 namespace {
@@ -182,6 +184,57 @@ std::size_t imagesFramePosition(const RunCommandOptions& o,
   return *at;
 }
 
+// An unsigned decimal or 0x hexadecimal number, nothing else.
+std::optional<std::uint64_t> readAddress(const std::string& text) {
+  const bool hex = text.rfind("0x", 0) == 0 || text.rfind("0X", 0) == 0;
+  const std::string digits = hex ? text.substr(2) : text;
+  const char* allowed = hex ? "0123456789abcdefABCDEF" : "0123456789";
+  if (digits.empty() || digits.size() > (hex ? 16u : 19u) ||
+      digits.find_first_not_of(allowed) != std::string::npos) {
+    return std::nullopt;
+  }
+  return std::stoull(digits, nullptr, hex ? 16 : 10);
+}
+
+// --trace-tile and --trace-address armed in the transaction trace; the CSV's path.
+std::string armTrace(const RunCommandOptions& o, const hw::PipelineConfig& config,
+                     const golden::Frame& frame) {
+  if (o.trace_tile.empty() && o.trace_address.empty()) return {};
+  mem::TransactionTrace& trace = mem::transactionTrace();
+  if (!o.trace_tile.empty()) {
+    const golden::TileGrid grid(frame.width, frame.height, config.tile_size);
+    const auto comma = o.trace_tile.find(',');
+    const auto x = readAddress(o.trace_tile.substr(0, comma));
+    const auto y =
+        comma == std::string::npos ? std::nullopt : readAddress(o.trace_tile.substr(comma + 1));
+    if (!x || !y || *x >= static_cast<std::uint64_t>(grid.tilesX()) ||
+        *y >= static_cast<std::uint64_t>(grid.tilesY())) {
+      throw CommandFailure{kExitUsage, "--trace-tile " + o.trace_tile +
+                                           ": expected X,Y of a tile in 0.." +
+                                           std::to_string(grid.tilesX() - 1) + ", 0.." +
+                                           std::to_string(grid.tilesY() - 1)};
+    }
+    trace.armTile(grid.tileIndex(static_cast<std::int32_t>(*x), static_cast<std::int32_t>(*y)));
+  }
+  if (!o.trace_address.empty()) {
+    const auto dots = o.trace_address.find("..");
+    const auto first = readAddress(o.trace_address.substr(0, dots));
+    const auto last =
+        dots == std::string::npos ? first : readAddress(o.trace_address.substr(dots + 2));
+    if (!first || !last || *last < *first || *last == UINT64_MAX) {
+      throw CommandFailure{kExitUsage, "--trace-address " + o.trace_address +
+                                           ": expected A..B or A (decimal or 0x hex, A <= B)"};
+    }
+    trace.addRange({*first, *last + 1});
+  }
+  if (!o.trace_csv.empty()) return o.trace_csv;
+  if (o.check_only) {
+    throw CommandFailure{kExitUsage,
+                         "--trace-tile and --trace-address need --trace-csv FILE with check"};
+  }
+  return o.out_dir + "/trace.csv";
+}
+
 // The trace goes to a scratch file beside it first: make sure it can, before any output.
 void checkVcdWritable(const std::string& vcd) {
   try {
@@ -306,10 +359,17 @@ void writeRunOutputs(const std::string& out_dir, const TlmReportInput& report,
 // The run once its inputs are read; `status` is set for `run`, empty for `check`.
 int runChecked(const RunCommandOptions& o, const hw::PipelineConfig& config,
                const WaveOptions& waves, const std::vector<golden::Frame>& frames,
-               const std::string& description, std::size_t images_at,
+               const std::string& description, std::size_t images_at, const std::string& trace_csv,
                std::optional<RunStatus>& status) {
   RunScoreboard scoreboard(o, frames, config, images_at);
   const TlmRun run = simulate(frames, o, config, waves, scoreboard, description);
+  if (!trace_csv.empty()) {
+    try {
+      writeFileAtomically(trace_csv, mem::transactionTrace().csv());
+    } catch (const std::runtime_error& e) {
+      throw CommandFailure{kExitOutput, e.what()};
+    }
+  }
   if (!scoreboard.imageResults().empty()) {
     try {
       writeFrameImages(o.out_dir, frames[images_at], golden::FrameContext(frames[images_at]).depth,
@@ -375,6 +435,7 @@ int runTlmCommand(const RunCommandOptions& o) {
     if (!o.input.stream.empty()) warnOfDepthBoundsViolations(frames, o.algorithms);
     if (o.has_vcd_frames) waves.frames = vcdFramePositions(o, waves, frames, description);
     const std::size_t images_at = imagesFramePosition(o, frames, description);
+    const std::string trace_csv = armTrace(o, config, frames[0]);
     if (!o.vcd.empty()) checkVcdWritable(o.vcd);
     // From here on the output directory says whether the run finished (run_status.h).
     if (!o.check_only) {
@@ -388,7 +449,7 @@ int runTlmCommand(const RunCommandOptions& o) {
         throw CommandFailure{kExitOutput, e.what()};
       }
     }
-    return runChecked(o, config, waves, frames, description, images_at, status);
+    return runChecked(o, config, waves, frames, description, images_at, trace_csv, status);
   } catch (const CommandFailure& f) {
     if (status) return status->fail(f.exit_code, f.message);
     std::cerr << "hsvsim: " << f.message << "\n";

@@ -36,6 +36,9 @@ struct RunCommandOptions {
   FrameRange vcd_frames;  // frame indices of the input
   std::string inject;     // a fault to arm (tlm/fault.h); empty: none
   std::string coverage;   // where to write the functional coverage (JSON); empty: nowhere
+  std::string trace_tile;     // "X,Y": trace that tile (docs/verification.md)
+  std::string trace_address;  // "A..B" or "A" (decimal or 0x hex): trace those bytes
+  std::string trace_csv;      // where the trace goes; empty: <out>/trace.csv (run only)
 };
 
 int runTlmCommand(const RunCommandOptions& options);

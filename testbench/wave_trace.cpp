@@ -92,6 +92,11 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
       const hw::UnitActivity* a = &u->activity();
       probe<unsigned char>(
           states_, key + "." + u->basename() + ".state", [a] { return a->stateCode(); }, 2);
+      socketProbes(key + "." + u->basename() + ".memory", u->memory_port);
+    }
+    if (const hw::DelayStream* ds = p->delayStream()) {
+      socketProbes(key + ".delay_stream.write_port", ds->write_port);
+      socketProbes(key + ".delay_stream.read_port", ds->read_port);
     }
     auto counter = [&](const std::string& n, std::function<std::uint64_t()> f) {
       probe<std::uint64_t>(counters_, key + "." + n, std::move(f), 64);
@@ -132,6 +137,14 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
   }
   SC_HAS_PROCESS(WaveTrace);
   SC_THREAD(run);
+}
+
+void WaveTrace::socketProbes(const std::string& scope, const hw::MemoryPort& port) {
+  const hw::MemoryPort* m = &port;
+  probe<int>(
+      ints_, scope + ".in_flight", [m] { return static_cast<int>(m->requestsInFlight()); }, 32);
+  probe<std::uint64_t>(
+      counters_, scope + ".last_address", [m] { return m->lastAddress(); }, 64);
 }
 
 void WaveTrace::sampleAll() {

@@ -64,6 +64,8 @@ class WaveTrace : public sc_core::sc_module {
   template <typename T>
   void probe(std::deque<Probe<T>>& probes, const std::string& name, std::function<T()> source,
              int width);
+  // A memory port's requests in flight and last address.
+  void socketProbes(const std::string& scope, const hw::MemoryPort& port);
   void sampleAll();
   void run();
 

@@ -16,5 +16,6 @@ add_library(hsvsim_tlm
   request_sender.cpp
   response_sender.cpp
   sparse_memory.cpp
-  statistics.cpp)
+  statistics.cpp
+  transaction_trace.cpp)
 target_link_libraries(hsvsim_tlm PUBLIC hsvsim_options PkgConfig::SYSTEMC nlohmann_json::nlohmann_json)

@@ -26,6 +26,7 @@ Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, Tim
       sets_(config.size_bytes / (config.line_bytes * config.ways)),
       lines_(std::size_t{sets_} * config.ways),
       data_(std::size_t{config.size_bytes}, 0),
+      pool_(sc_core::sc_module::name()),
       dropped_writeback_(fault, Fault::CacheDropsWriteBack),
       coverage_(cacheCoverage()),
       coverage_row_(cacheCoverageRow(basename())),
@@ -174,11 +175,13 @@ void Cache::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) 
   unsigned char* data = p.get_data_ptr();
   std::uint32_t remaining = p.get_data_length();
   ::tlm::tlm_response_status status = ::tlm::TLM_OK_RESPONSE;
+  serving_ = p.get_extension<TrafficExtension>();
   while (remaining > 0) {
     const std::uint32_t in_line =
         config_.line_bytes - static_cast<std::uint32_t>(address & (config_.line_bytes - 1));
     const std::uint32_t n = std::min(remaining, in_line);
     if (!accessLine(address, data, n, write, traffic, delay, status)) {
+      serving_ = nullptr;
       p.set_response_status(status);
       return;
     }
@@ -186,6 +189,7 @@ void Cache::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) 
     data += n;
     remaining -= n;
   }
+  serving_ = nullptr;
   (write ? stats_.bytes_written : stats_.bytes_read)[static_cast<std::size_t>(traffic)] +=
       p.get_data_length();
   p.set_response_status(::tlm::TLM_OK_RESPONSE);
@@ -240,6 +244,10 @@ unsigned int Cache::transport_dbg(::tlm::tlm_generic_payload& p) {
 
 void Cache::record(CacheEvent event) {
   if (coverage_row_ != kNotCovered) coverage_.sample(coverage_row_, event);
+  if (serving_) {
+    serving_->through_cache = true;
+    serving_->missed = serving_->missed || event == kCacheReadMiss || event == kCacheWriteMiss;
+  }
   switch (event) {
     case kCacheReadHit:
       ++stats_.read_hits;

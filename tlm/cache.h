@@ -202,6 +202,7 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   FaultTrigger dropped_writeback_;
   Coverpoint& coverage_;
   std::size_t coverage_row_;
+  TrafficExtension* serving_ = nullptr;  // of the request being served, for its trace
   // Approximately timed only.
   std::vector<Access> accesses_;
   std::vector<std::size_t> free_accesses_;

@@ -55,17 +55,22 @@ Cache::Mshr& Cache::mshrFilling(std::size_t line) {
 }
 
 bool Cache::takeParts(std::size_t index) {
+  serving_ = accesses_[index].payload->get_extension<TrafficExtension>();
   while (accesses_[index].remaining > 0) {
     Access& a = accesses_[index];
     const std::uint32_t in_line =
         config_.line_bytes - static_cast<std::uint32_t>(a.address & (config_.line_bytes - 1));
     const std::uint32_t n = std::min(a.remaining, in_line);
-    if (!takePart(index, a.address, a.data, n)) return false;
+    if (!takePart(index, a.address, a.data, n)) {
+      serving_ = nullptr;
+      return false;
+    }
     Access& taken = accesses_[index];
     taken.address += n;
     taken.data += n;
     taken.remaining -= n;
   }
+  serving_ = nullptr;
   const ::tlm::tlm_generic_payload& p = *accesses_[index].payload;
   (p.is_write() ? stats_.bytes_written
                 : stats_.bytes_read)[static_cast<std::size_t>(trafficClassOf(p))] +=

@@ -5,6 +5,7 @@
 #include "tlm/payload_checks.h"
 #include "tlm/traffic_extension.h"
 #include "tlm/traffic_statistics.h"
+#include "tlm/transaction_trace.h"
 
 namespace hsvsim::mem {
 
@@ -68,6 +69,18 @@ void Dram::copyData(::tlm::tlm_generic_payload& p) {
   }
 }
 
+void Dram::trace(const ::tlm::tlm_generic_payload& p, const sc_core::sc_time& arrival,
+                 const std::optional<sc_core::sc_time>& done) const {
+  TransactionTrace& t = transactionTrace();
+  if (!t.covers(p.get_address(), p.get_data_length())) return;
+  const auto* e = p.get_extension<TrafficExtension>();
+  std::optional<double> latency;
+  if (done) latency = (*done - arrival).to_seconds() * 1e9;
+  t.record(TraceTransaction{arrival.to_seconds() * 1e9, e ? e->requester : "", name(), p.is_write(),
+                            p.get_address(), p.get_data_length(),
+                            std::string(trafficClassName(trafficClassOf(p))), latency, ""});
+}
+
 void Dram::count(const ::tlm::tlm_generic_payload& p) {
   const std::size_t c = static_cast<std::size_t>(trafficClassOf(p));
   (p.is_read() ? bytes_read_ : bytes_written_)[c] += p.get_data_length();
@@ -81,6 +94,7 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
   const std::uint64_t arrival = cycleAt(now + delay);
   const std::uint64_t done =
       timing_.access(arrival, p.get_address(), p.get_data_length(), p.is_write());
+  trace(p, now + delay, cyclesToTime(done));
   delay = cyclesToTime(done) - now;
   p.set_dmi_allowed(true);
   p.set_response_status(::tlm::TLM_OK_RESPONSE);
@@ -108,6 +122,7 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
 void Dram::take(::tlm::tlm_generic_payload& p, std::uint64_t arrival) {
   copyData(p);
   count(p);
+  trace(p, cyclesToTime(arrival), std::nullopt);
   controller_->enqueue(&p, p.get_address(), p.get_data_length(), p.is_write(), arrival);
   const sc_core::sc_time at = cyclesToTime(arrival), &now = sc_core::sc_time_stamp();
   decide_.notify(at > now ? at - now : sc_core::SC_ZERO_TIME);

@@ -13,6 +13,7 @@
 #include <cstdint>
 
 #include <memory>
+#include <optional>
 
 #include <tlm_utils/peq_with_cb_and_phase.h>
 #include <tlm_utils/simple_target_socket.h>
@@ -81,6 +82,10 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   // Sets the error response and reports it when the target cannot serve the payload.
   bool accept(::tlm::tlm_generic_payload& payload);
   void copyData(::tlm::tlm_generic_payload& payload);
+  // Records the request in the transaction trace when it covers its bytes; `done` is known
+  // loosely timed only.
+  void trace(const ::tlm::tlm_generic_payload& payload, const sc_core::sc_time& arrival,
+             const std::optional<sc_core::sc_time>& done) const;
 
   DramConfig config_;
   DramTimingModel timing_;

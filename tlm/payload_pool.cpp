@@ -20,7 +20,10 @@ PayloadPool::~PayloadPool() {
     p = free_.back();
     free_.pop_back();
   }
-  p->get_extension<TrafficExtension>()->traffic_class = traffic;
+  TrafficExtension* e = p->get_extension<TrafficExtension>();
+  e->traffic_class = traffic;
+  e->requester = owner_.c_str();
+  e->through_cache = e->missed = false;
   p->set_response_status(::tlm::TLM_INCOMPLETE_RESPONSE);
   p->set_byte_enable_ptr(nullptr);
   p->set_byte_enable_length(0);

@@ -2,6 +2,7 @@
 // A memory manager that recycles generic payloads (and their traffic extension), so that
 // issuing a transaction allocates nothing once the pool has warmed up.
 
+#include <string>
 #include <vector>
 
 #include <tlm>
@@ -12,7 +13,8 @@ namespace hsvsim::mem {
 
 class PayloadPool : public ::tlm::tlm_mm_interface {
  public:
-  PayloadPool() = default;
+  // owner: the requester its payloads name (the initiator's name), for traces.
+  explicit PayloadPool(std::string owner = {}) : owner_(std::move(owner)) {}
   PayloadPool(const PayloadPool&) = delete;
   PayloadPool& operator=(const PayloadPool&) = delete;
   ~PayloadPool() override;
@@ -25,6 +27,7 @@ class PayloadPool : public ::tlm::tlm_mm_interface {
   std::size_t available() const { return free_.size(); }
 
  private:
+  std::string owner_;
   std::vector<::tlm::tlm_generic_payload*> all_, free_;
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// TLM-2.0 payload extension naming a transaction's traffic class.
+// TLM-2.0 payload extension naming a transaction's traffic class and its requester.
 
 #include <cstdint>
 
@@ -20,6 +20,10 @@ class TrafficExtension : public ::tlm::tlm_extension<TrafficExtension> {
   }
 
   TrafficClass traffic_class = TrafficClass::Other;
+  // For the transaction trace (tlm/transaction_trace.h): who sent it (its payload pool's
+  // owner), and whether a cache served it and missed on one of its lines.
+  const char* requester = "";
+  bool through_cache = false, missed = false;
 };
 
 // The class of a payload: its extension's, or Other without one.

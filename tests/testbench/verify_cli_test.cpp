@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <regex>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -217,6 +218,87 @@ TEST(VerifyCli, RegressionSliceKeepsItsCoverage) {
   EXPECT_EQ(bad.exit_code, 1) << bad.out;
   EXPECT_NE(bad.out.find("coverage: cache.access/z/write_hit was hit in"), std::string::npos)
       << bad.out;
+}
+
+// The worked example of docs/verification.md: seed 5's shrunk stream with the boundary bit
+// lost. The trace of tile (0, 11) shows Stage 1 finding the boundary and the fault losing it,
+// Stage 2 then taking the tile as lit, and the PSV entry's transactions in between.
+TEST(VerifyCli, TileTraceShowsThePairsAndTransactionsBehindATile) {
+  const fs::path dir = scratch("trace");
+  fs::create_directories(dir);
+  const std::string stream = (dir / "s.hsvs").string();
+  std::ofstream(stream) << "hsvs 1\nframe 5 3 208\n"
+                           "occluder 1 2 -1 3 1 -1 0 1 -1 -2 2 3\n"
+                           "bsv 1 zpass bounds 0.43428832 0.76588875\n"
+                           "sv 7 -2 -0 1 -4 1 0 1 3 -3 -0 1\nesv\nend_frame\n";
+  const fs::path csv = dir / "trace.csv";
+  const CliResult r =
+      runHsvsim("check --stream " + stream + " --algorithm h --inject stage1-loses-boundary" +
+                " --trace-tile 0,11 --trace-csv " + csv.string());
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  const std::string trace = slurp(csv);
+  EXPECT_EQ(trace.rfind("time_ns,unit,socket,command,address,length,traffic_class,latency_ns,"
+                        "outcome,volume,triangle,event\n",
+                        0),
+            0u)
+      << trace;
+  EXPECT_NE(trace.find(",h.stage1,,pair,,,,,,1,0,boundary (lost: stage1-loses-boundary)"),
+            std::string::npos)
+      << trace;
+  EXPECT_NE(trace.find(",h.stage2,,pair,,,,,,1,0,lit"), std::string::npos) << trace;
+  EXPECT_NE(trace.find(",h.stage2,memory,read,"), std::string::npos) << trace;
+  EXPECT_NE(trace.find(",h.memory.psv_cache,h.memory.dram,read,"), std::string::npos) << trace;
+  // Without the fault, the tile is a boundary tile and goes per pixel.
+  ASSERT_EQ(runHsvsim("check --stream " + stream + " --algorithm h --trace-tile 0,11 --trace-csv " +
+                      csv.string())
+                .exit_code,
+            0);
+  EXPECT_NE(slurp(csv).find(",h.stage2,,pair,,,,,,1,0,per_pixel_boundary"), std::string::npos);
+}
+
+// An address range traces exactly the transactions whose bytes overlap it.
+TEST(VerifyCli, AddressTraceKeepsOverlappingTransactionsOnly) {
+  const fs::path dir = scratch("trace_address");
+  fs::create_directories(dir);
+  const std::string stream = (dir / "s.hsvs").string();
+  ASSERT_EQ(runHsvsim("stimuli --scene simple --frames 0..0 -o " + stream).exit_code, 0);
+  const fs::path csv = dir / "trace.csv";
+  ASSERT_EQ(
+      runHsvsim("check --stream " + stream + " --algorithm bf --trace-address 0x1000..0x10ff" +
+                " --trace-csv " + csv.string())
+          .exit_code,
+      0);
+  std::istringstream in(slurp(csv));
+  std::string line;
+  std::getline(in, line);
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    ASSERT_GE(f.size(), 6u) << line;
+    const std::uint64_t address = std::stoull(f[4], nullptr, 16), length = std::stoull(f[5]);
+    EXPECT_LT(address, 0x1100u) << line;
+    EXPECT_GT(address + length, 0x1000u) << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 0u);
+}
+
+TEST(VerifyCli, BadTraceOptionsAreUsageErrors) {
+  const fs::path dir = scratch("trace_bad");
+  fs::create_directories(dir);
+  const std::string stream = (dir / "s.hsvs").string();
+  ASSERT_EQ(runHsvsim("stimuli --scene simple --frames 0..0 -o " + stream).exit_code, 0);
+  for (const auto& [args, message] : std::vector<std::pair<std::string, std::string>>{
+           {"--trace-tile 9999,0 --trace-csv t.csv", "--trace-tile 9999,0: expected X,Y of a tile"},
+           {"--trace-tile 1 --trace-csv t.csv", "--trace-tile 1: expected X,Y"},
+           {"--trace-tile 1,1", "need --trace-csv FILE with check"},
+           {"--trace-address 5..2 --trace-csv t.csv", "--trace-address 5..2: expected A..B"}}) {
+    const CliResult r = runHsvsim("check --stream " + stream + " " + args, dir.string());
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+  }
 }
 
 TEST(VerifyCli, AFailingSeedIsReproducedAndShrunk) {
