@@ -50,7 +50,7 @@ sc_core::sc_time MemoryPort::accessLooselyTimed(bool write, mem::TrafficClass tr
   const sc_core::sc_time& stamp = sc_core::sc_time_stamp();
   trace(*p, stamp + now, stamp + done);
   p->release();
-  in_flight_.push_back({next_sequence_, stamp + done, nullptr, {}});
+  in_flight_.push_back({next_sequence_, stamp + done, nullptr, {}, {}});
   sc_core::sc_time go_on = now;
   if (in_flight_.size() > outstanding_) {
     if (in_flight_.front().done > stamp + now) go_on = in_flight_.front().done - stamp;

@@ -27,7 +27,8 @@ const mem::CoverageBin* findBin(const mem::CoveragePoint& p, const std::string& 
 
 std::string percent(std::size_t part, std::size_t whole) {
   char s[16];
-  std::snprintf(s, sizeof s, "%.0f%%", whole ? 100.0 * static_cast<double>(part) / whole : 100.0);
+  std::snprintf(s, sizeof s, "%.0f%%",
+                whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 100.0);
   return s;
 }
 

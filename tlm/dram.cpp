@@ -69,8 +69,8 @@ void Dram::copyData(::tlm::tlm_generic_payload& p) {
   }
 }
 
-void Dram::trace(const ::tlm::tlm_generic_payload& p, const sc_core::sc_time& arrival,
-                 const std::optional<sc_core::sc_time>& done) const {
+void Dram::traceRequest(const ::tlm::tlm_generic_payload& p, const sc_core::sc_time& arrival,
+                        const std::optional<sc_core::sc_time>& done) const {
   TransactionTrace& t = transactionTrace();
   if (!t.covers(p.get_address(), p.get_data_length())) return;
   const auto* e = p.get_extension<TrafficExtension>();
@@ -94,7 +94,7 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
   const std::uint64_t arrival = cycleAt(now + delay);
   const std::uint64_t done =
       timing_.access(arrival, p.get_address(), p.get_data_length(), p.is_write());
-  trace(p, now + delay, cyclesToTime(done));
+  traceRequest(p, now + delay, cyclesToTime(done));
   delay = cyclesToTime(done) - now;
   p.set_dmi_allowed(true);
   p.set_response_status(::tlm::TLM_OK_RESPONSE);
@@ -122,7 +122,7 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
 void Dram::take(::tlm::tlm_generic_payload& p, std::uint64_t arrival) {
   copyData(p);
   count(p);
-  trace(p, cyclesToTime(arrival), std::nullopt);
+  traceRequest(p, cyclesToTime(arrival), std::nullopt);
   controller_->enqueue(&p, p.get_address(), p.get_data_length(), p.is_write(), arrival);
   const sc_core::sc_time at = cyclesToTime(arrival), &now = sc_core::sc_time_stamp();
   decide_.notify(at > now ? at - now : sc_core::SC_ZERO_TIME);

@@ -84,8 +84,8 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   void copyData(::tlm::tlm_generic_payload& payload);
   // Records the request in the transaction trace when it covers its bytes; `done` is known
   // loosely timed only.
-  void trace(const ::tlm::tlm_generic_payload& payload, const sc_core::sc_time& arrival,
-             const std::optional<sc_core::sc_time>& done) const;
+  void traceRequest(const ::tlm::tlm_generic_payload& payload, const sc_core::sc_time& arrival,
+                    const std::optional<sc_core::sc_time>& done) const;
 
   DramConfig config_;
   DramTimingModel timing_;

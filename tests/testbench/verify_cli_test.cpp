@@ -136,8 +136,8 @@ TEST_P(InjectedFault, IsCaughtWithinTheStatedSeedsAtAPixelItChanged) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Faults, InjectedFault, testing::ValuesIn(everyFault()),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                           std::string n = info.param;
+                         [](const testing::TestParamInfo<std::string>& fault) {
+                           std::string n = fault.param;
                            for (char& c : n) c = c == '-' ? '_' : c;
                            return n;
                          });
