@@ -150,5 +150,8 @@ hsvsim_add_test(verify_cli_test SOURCES testbench/verify_cli_test.cpp ${PROJECT_
 target_compile_definitions(verify_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(verify_cli_test hsvsim)
+if(HSVSIM_SANITIZE)
+  target_compile_definitions(verify_cli_test PRIVATE HSVSIM_SANITIZE)
+endif()
 hsvsim_add_systemc_test(coverage_report_test SOURCES testbench/coverage_report_test.cpp
   LIBS hsvsim_testbench_tlm)

@@ -111,6 +111,14 @@ std::vector<std::string> everyFault() {
 // settings without the fault are exact, so the fault is what changed that pixel.
 TEST_P(InjectedFault, IsCaughtWithinTheStatedSeedsAtAPixelItChanged) {
   const std::string& name = GetParam();
+#ifdef HSVSIM_SANITIZE
+  // A lost DRAM write mostly stops the model, by an exception out of a SystemC thread:
+  // SystemC's coroutines carry no AddressSanitizer fiber annotations, and ASan reports the
+  // unwinding as a stack-buffer-overflow in its own __asan_handle_no_return (as in
+  // OutputSafety.ModelRunFailingPartWaySaysSoInItsStatus). The other faults end in
+  // mismatches and run under the sanitizers.
+  if (name == "dram-loses-write") GTEST_SKIP() << "false positive of ASan on SystemC's coroutines";
+#endif
   const fs::path out = scratch("fault_" + name);
   const CliResult r =
       runHsvsim("verify --seeds 1.." + std::to_string(kSeedsToCatchAFault) + " --inject " + name +
