@@ -28,6 +28,20 @@ std::vector<T> dropWhileFailing(std::vector<T> items,
   return items;
 }
 
+// Drops entries of one of the frame's lists (its volumes, its occluders) while it fails.
+template <typename T>
+void dropFromFrame(golden::Frame& frame, std::vector<T> golden::Frame::*list,
+                   const std::function<bool(const golden::Frame&)>& fails, ShrinkBudget& budget) {
+  frame.*list = dropWhileFailing<T>(
+      frame.*list,
+      [&](const std::vector<T>& kept) {
+        golden::Frame candidate = frame;
+        candidate.*list = kept;
+        return fails(candidate);
+      },
+      budget);
+}
+
 golden::ClipTriangle rounded(golden::ClipTriangle t, float step) {
   for (auto& v : t.v) {
     for (int i = 0; i < 4; ++i) v[i] = std::round(v[i] / step) * step;
@@ -59,22 +73,8 @@ std::vector<std::string> shrinkSettings(
 golden::Frame shrinkFrame(golden::Frame frame,
                           const std::function<bool(const golden::Frame&)>& fails,
                           ShrinkBudget& budget) {
-  frame.volumes = dropWhileFailing<golden::ShadowVolume>(
-      frame.volumes,
-      [&](const std::vector<golden::ShadowVolume>& volumes) {
-        golden::Frame candidate = frame;
-        candidate.volumes = volumes;
-        return fails(candidate);
-      },
-      budget);
-  frame.occluders = dropWhileFailing<golden::ClipTriangle>(
-      frame.occluders,
-      [&](const std::vector<golden::ClipTriangle>& occluders) {
-        golden::Frame candidate = frame;
-        candidate.occluders = occluders;
-        return fails(candidate);
-      },
-      budget);
+  dropFromFrame(frame, &golden::Frame::volumes, fails, budget);
+  dropFromFrame(frame, &golden::Frame::occluders, fails, budget);
   for (std::size_t i = 0; i < frame.volumes.size(); ++i) {
     frame.volumes[i].triangles = dropWhileFailing<golden::ClipTriangle>(
         frame.volumes[i].triangles,
