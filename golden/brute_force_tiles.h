@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "golden/counters.h"
+#include "golden/depth_bounds_test.h"
 #include "golden/depth_buffer.h"
 #include "golden/frame.h"
 #include "golden/raster_triangle.h"
@@ -20,5 +21,11 @@ std::uint64_t selectBruteForceTiles(const RasterTriangle& t, StencilMethod metho
                                     const TileGrid& grid, const TileDepthRange& tile_depth,
                                     const DepthBounds* bounds, TileSelection& selection,
                                     Counters& c);
+
+// The bounds the tile level applies: DB's with the tile test, none with the pixel test
+// (whose bounds reject pixels only, in rasterizeStencil).
+constexpr const DepthBounds* tileLevelBounds(const DepthBounds* bounds, DepthBoundsTest test) {
+  return test == DepthBoundsTest::Tile ? bounds : nullptr;
+}
 
 }  // namespace hsvsim::golden

@@ -11,14 +11,14 @@
 namespace hsvsim::golden {
 namespace {
 
-// BF and DB: every (triangle, tile) pair the zmin/zmax test (and for DB the depth-bounds
-// test) cannot reject is rasterized per pixel.
-void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds,
+// BF and DB: every (triangle, tile) pair the zmin/zmax test (and for DB with the tile test
+// the depth-bounds test) cannot reject is rasterized per pixel.
+void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds, DepthBoundsTest test,
                             ShadowPassTarget& target) {
   const DepthBounds* bounds = depth_bounds ? &volume.bounds : nullptr;
   for (const RasterTriangle& t : volume.triangles) {
-    selectBruteForceTiles(t, volume.method, target.grid, target.tile_depth, bounds,
-                          target.selection, target.counters);
+    selectBruteForceTiles(t, volume.method, target.grid, target.tile_depth,
+                          tileLevelBounds(bounds, test), target.selection, target.counters);
     rasterizeStencil(t, target.selection, volume.method, target.depth, bounds, target.stencil,
                      target.counters);
   }
@@ -114,7 +114,8 @@ FrameResult renderShadows(const FrameContext& ctx, const RenderOptions& options)
     result.tiles = std::move(pass.classification());
   } else {
     for (const PreparedVolume& v : ctx.volumes) {
-      renderBruteForceVolume(v, usesDepthBounds(options.algorithm), target);
+      renderBruteForceVolume(v, usesDepthBounds(options.algorithm), options.depth_bounds_test,
+                             target);
     }
     lightingPass(ctx.depth, grid, nullptr, result);
   }

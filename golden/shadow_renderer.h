@@ -7,6 +7,7 @@
 
 #include "golden/algorithm.h"
 #include "golden/counters.h"
+#include "golden/depth_bounds_test.h"
 #include "golden/frame_context.h"
 #include "golden/stencil_rasterizer.h"
 #include "golden/tile_classification.h"
@@ -18,6 +19,7 @@ struct RenderOptions {
   Algorithm algorithm = Algorithm::BruteForce;
   std::uint32_t tile_size = 8;
   std::uint32_t clear_block_pixels = kDefaultClearBlockPixels;  // H and H+DB
+  DepthBoundsTest depth_bounds_test = DepthBoundsTest::Tile;    // DB
 };
 
 struct FrameResult {

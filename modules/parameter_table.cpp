@@ -99,6 +99,12 @@ void addUnits(std::vector<Parameter>& t) {
   t.push_back(number("stage2.prefetch_lines", "lines", 0, 1024, HSVSIM_FIELD(stage2_prefetch_lines),
                      "PSV lines whose loads go out ahead of the examination of their pairs (H, "
                      "H+DB; 0: a line is loaded when reached)"));
+  std::vector<Json> bounds_tests;
+  for (std::string_view name : golden::kDepthBoundsTestNames) bounds_tests.emplace_back(name);
+  t.push_back(choice("stage2.depth_bounds_test", "", bounds_tests, HSVSIM_FIELD(depth_bounds_test),
+                     "DB's depth-bounds test: tile (a tile whose depth range lies outside the "
+                     "bounds is skipped whole) or pixel (every pixel zmin / zmax leave reads its "
+                     "depth, as the paper's DB row implies)"));
   t.push_back(choice("stage2.smin_smax_bits", "bits", {8, 1}, HSVSIM_FIELD(smin_smax_bits),
                      "Smin / Smax encoding: 8, or 1 for the shadow-only encoding of Section 5.1"));
   t.push_back(number("lighting.tiles_per_clock", "tiles", 1, 4096,

@@ -45,6 +45,7 @@ struct PipelineConfig {
   std::uint32_t smin_smax_bits = 8;         // 8, or 1 for the shadow-only encoding of Section 5.1
   std::uint32_t stage2_prefetch_tiles = 8;  // tiles whose reads go out ahead of their use
   std::uint32_t stage2_prefetch_lines = 4;  // PSV lines loaded ahead of their use
+  std::string depth_bounds_test = "tile";   // DB: tile or pixel (golden/depth_bounds_test.h)
   // lighting.*
   std::uint32_t lighting_tiles_per_clock = 1;
   std::uint32_t lighting_pixels_per_clock = 8;
@@ -57,6 +58,9 @@ struct PipelineConfig {
   mem::Fault fault = mem::Fault::None;
 
   mem::TimingMode timingMode() const { return *mem::timingModeNamed(timing); }
+  golden::DepthBoundsTest depthBoundsTest() const {
+    return *golden::parseDepthBoundsTest(depth_bounds_test);
+  }
 
   // Bytes one PSV-cache access moves: Stage 1's and Stage 2's line register.
   std::uint32_t psvLineBytes() const { return memory.caches.at("psv").line_bytes; }
@@ -74,7 +78,7 @@ nlohmann::json dumpPipelineConfig(const PipelineConfig& config);
 // The golden model's options that check a run of this configuration with one algorithm.
 inline golden::RenderOptions goldenOptions(const PipelineConfig& config,
                                            golden::Algorithm algorithm) {
-  return {algorithm, config.tile_size, config.clear_block_pixels};
+  return {algorithm, config.tile_size, config.clear_block_pixels, config.depthBoundsTest()};
 }
 
 }  // namespace hsvsim::hw

@@ -202,8 +202,9 @@ void Stage2::planTriangle(const Token& t) {
   for (std::uint32_t piece = pv.piece_begin[t.triangle]; piece < pv.piece_begin[t.triangle + 1];
        ++piece) {
     PlannedPiece p{piece, 0, {}};
-    p.pairs = golden::selectBruteForceTiles(pv.triangles[piece], pv.method, frame.grid,
-                                            frame.tile_depth, bounds, selection_, frame.counters);
+    p.pairs = golden::selectBruteForceTiles(
+        pv.triangles[piece], pv.method, frame.grid, frame.tile_depth,
+        golden::tileLevelBounds(bounds, config_.depthBoundsTest()), selection_, frame.counters);
     forEachSelectedTile([&](std::int32_t tile) {
       p.tiles.push_back(tile);
       fetches_.plan(tile);

@@ -25,6 +25,11 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
     std::cerr << "hsvsim: --z-compression " << o.z_compression << " is outside [0, 1)\n";
     return kExitUsage;
   }
+  const auto bounds_test = golden::parseDepthBoundsTest(o.depth_bounds_test);
+  if (!bounds_test) {
+    std::cerr << "hsvsim: --depth-bounds-test " << o.depth_bounds_test << " is not tile or pixel\n";
+    return kExitUsage;
+  }
   // The input is opened before the output directory is made, so that a bad
   // --scene or --stream leaves nothing behind.
   std::optional<FrameSource> source;
@@ -44,7 +49,8 @@ int runGoldenCommand(const GoldenCommandOptions& o) {
     return kExitOutput;
   }
 
-  GoldenRunner runner(o.algorithms, o.tile_size, o.z_compression, source->description());
+  GoldenRunner runner(o.algorithms, o.tile_size, o.z_compression, *bounds_test,
+                      source->description());
   const FrameSink sink = [&](const golden::Frame& f, const golden::FrameContext& ctx,
                              const std::vector<golden::FrameResult>& results) {
     if (o.images) writeFrameImages(o.out_dir, f, ctx.depth, results);

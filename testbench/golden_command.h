@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "golden/algorithm.h"
+#include "golden/depth_bounds_test.h"
 #include "testbench/exit_code.h"
 #include "testbench/frame_source.h"
 
@@ -18,6 +19,7 @@ struct GoldenCommandOptions {
                                             golden::kAllAlgorithms.end()};
   std::uint32_t tile_size = 8;
   double z_compression = 0.5;
+  std::string depth_bounds_test = "tile";  // DB: tile or pixel
   std::string out_dir = "out";
   bool images = true;
 };

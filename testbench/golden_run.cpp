@@ -21,10 +21,12 @@ bool GoldenRun::allMatch() const {
 }
 
 GoldenRunner::GoldenRunner(const std::vector<golden::Algorithm>& algorithms,
-                           std::uint32_t tile_size, double z_compression, std::string source) {
+                           std::uint32_t tile_size, double z_compression,
+                           golden::DepthBoundsTest depth_bounds_test, std::string source) {
   run_.source = std::move(source);
   run_.tile_size = tile_size;
   run_.z_compression = z_compression;
+  run_.depth_bounds_test = depth_bounds_test;
   for (golden::Algorithm a : algorithms) run_.algorithms.push_back({a, {}, {}, {}, {}});
 }
 
@@ -37,7 +39,9 @@ void GoldenRunner::addFrame(const golden::Frame& frame, const FrameSink& sink) {
   const golden::FrameContext ctx(frame);
   std::vector<golden::FrameResult> results;
   for (const AlgorithmRun& a : run_.algorithms) {
-    results.push_back(golden::renderShadows(ctx, {a.algorithm, run_.tile_size}));
+    results.push_back(golden::renderShadows(
+        ctx,
+        {a.algorithm, run_.tile_size, golden::kDefaultClearBlockPixels, run_.depth_bounds_test}));
   }
   // BF is the reference; render it for the comparison when it was not asked for.
   const golden::FrameResult* reference = nullptr;

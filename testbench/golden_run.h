@@ -27,6 +27,7 @@ struct GoldenRun {
   std::string source;
   std::uint32_t tile_size = 8;
   double z_compression = 0.5;
+  golden::DepthBoundsTest depth_bounds_test = golden::DepthBoundsTest::Tile;
   std::uint32_t width = 0, height = 0;
   std::vector<std::uint32_t> frame_indices;
   std::vector<AlgorithmRun> algorithms;
@@ -40,7 +41,7 @@ using FrameSink = std::function<void(const golden::Frame&, const golden::FrameCo
 class GoldenRunner {
  public:
   GoldenRunner(const std::vector<golden::Algorithm>& algorithms, std::uint32_t tile_size,
-               double z_compression, std::string source);
+               double z_compression, golden::DepthBoundsTest depth_bounds_test, std::string source);
 
   void addFrame(const golden::Frame& frame, const FrameSink& sink = {});
   const GoldenRun& run() const { return run_; }

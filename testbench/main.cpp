@@ -179,6 +179,8 @@ class GoldenSubcommand {
     cmd_->add_option("--tile-size", o_.tile_size, "Tile size in pixels: 4, 8, 16 or 32");
     cmd_->add_option("--z-compression", o_.z_compression,
                      "Fraction of Z traffic saved by compression");
+    cmd_->add_option("--depth-bounds-test", o_.depth_bounds_test,
+                     "DB's depth-bounds test: tile or pixel (stage2.depth_bounds_test)");
     cmd_->add_option("--out", o_.out_dir, "Output directory");
     cmd_->add_flag("--no-images", no_images_, "Write no per-frame images");
   }

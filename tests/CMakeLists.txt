@@ -57,6 +57,8 @@ hsvsim_add_test(shared_sample_test SOURCES golden/shared_sample_test.cpp LIBS hs
 hsvsim_add_test(mask_comparison_test SOURCES golden/mask_comparison_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(depth_bounds_precondition_test SOURCES golden/depth_bounds_precondition_test.cpp
   LIBS hsvsim_golden)
+hsvsim_add_test(depth_bounds_test_test SOURCES golden/depth_bounds_test_test.cpp
+  LIBS hsvsim_golden hsvsim_test_support)
 hsvsim_add_test(shade_span_test SOURCES golden/shade_span_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(stencil_rasterizer_test SOURCES golden/stencil_rasterizer_test.cpp LIBS hsvsim_golden)
 hsvsim_add_test(exactness_test SOURCES golden/exactness_test.cpp LIBS hsvsim_golden TIMEOUT 600)

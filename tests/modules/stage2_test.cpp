@@ -1,6 +1,7 @@
 // Stage 2 alone for BF and DB (Stage 1 bypassed): fed set-up volumes with the depth in
 // memory and zmin / zmax on chip, the stencil it leaves in memory and its per-pixel
-// counters equal the golden model's; it hands FrameEnd on to the lighting pass.
+// counters equal the golden model's (DB with either depth-bounds test); it hands FrameEnd
+// on to the lighting pass.
 
 #include <gtest/gtest.h>
 
@@ -13,10 +14,11 @@
 namespace hsvsim::hw {
 namespace {
 
-void checkStage2(golden::Algorithm algorithm) {
+void checkStage2(golden::Algorithm algorithm, const std::string& depth_bounds_test = "tile") {
   const golden::Frame frame = test::randomFrame(44, 176, 144);
   const golden::FrameContext ctx(frame);
   PipelineConfig config;
+  config.depth_bounds_test = depth_bounds_test;
   test::UnitBench bench("bench", config, frame.width, frame.height);
   Stage2 stage2("stage2", bench.config, bench.layout, algorithm, nullptr);
   stage2.input(bench.to_unit);
@@ -72,6 +74,10 @@ TEST(Stage2, BruteForceStencilMatchesGolden) {
 
 TEST(Stage2, DepthBoundsStencilMatchesGolden) {
   checkStage2(golden::Algorithm::DepthBounds);
+}
+
+TEST(Stage2, DepthBoundsPixelTestStencilMatchesGolden) {
+  checkStage2(golden::Algorithm::DepthBounds, "pixel");
 }
 
 }  // namespace

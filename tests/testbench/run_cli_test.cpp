@@ -21,6 +21,7 @@
 #include "golden/tile_grid.h"
 #include "stimuli/stream_writer.h"
 #include "support/cli_runner.h"
+#include "support/report_csv.h"
 #include "support/test_frames.h"
 #include "testbench/figure1.h"
 
@@ -158,6 +159,29 @@ TEST(RunCli, ResolutionOverridesTheScenes) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--resolution applies to scenes"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "b"));
+}
+
+// stage2.depth_bounds_test=pixel: DB reads the depth of every pixel BF reads, so its Z
+// bytes at the DRAM are BF's (the paper's Table 1), while the tile test's are fewer; DB
+// processes the same pixels under both tests, and both are exact.
+TEST(RunCli, DepthBoundsPixelTestGivesDbTheZTrafficOfBruteForce) {
+  const fs::path dir = scratch("bounds_test");
+  ReportCsv csv[2];
+  for (int pixel = 0; pixel < 2; ++pixel) {
+    const fs::path out = dir / (pixel ? "pixel" : "tile");
+    const CliResult r = runHsvsim(
+        "run --scene knights --frames 0 --resolution 320x256 --algorithm bf,db --no-images "
+        "--set stage2.depth_bounds_test=" +
+        std::string(pixel ? "pixel" : "tile") + " --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(count(r.out, "bit-exact vs golden"), 2u) << r.out;
+    csv[pixel] = parseReportCsv(slurp(out / "report.csv"));
+  }
+  const ReportCsv &tile = csv[0], &pixel = csv[1];
+  EXPECT_EQ(pixel.at("db").at("z_shadow_mb"), pixel.at("bf").at("z_shadow_mb"));
+  EXPECT_LT(std::stod(tile.at("db").at("z_shadow_mb")), std::stod(tile.at("bf").at("z_shadow_mb")));
+  EXPECT_EQ(pixel.at("db").at("pixels_m"), tile.at("db").at("pixels_m"));
+  EXPECT_EQ(pixel.at("bf").at("total_mb"), tile.at("bf").at("total_mb"));
 }
 
 TEST(RunCli, SubmissionOrderOverridesTheScenesAndKeepsTheModelExact) {
