@@ -24,6 +24,7 @@ target_link_libraries(hsvsim_testbench_core PUBLIC hsvsim_stimuli nlohmann_json:
 add_library(hsvsim_testbench_tlm
   child_process.cpp
   config_command.cpp
+  named_configuration.cpp
   run_command.cpp
   scoreboard.cpp
   slurm_launcher.cpp
@@ -36,6 +37,8 @@ add_library(hsvsim_testbench_tlm
   verify_command.cpp
   wave_trace.cpp)
 target_link_libraries(hsvsim_testbench_tlm PUBLIC hsvsim_modules hsvsim_testbench_core)
+target_compile_definitions(hsvsim_testbench_tlm PRIVATE
+  HSVSIM_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 # main() comes from SystemC's library and calls sc_main in main.cpp.
 add_executable(hsvsim main.cpp)

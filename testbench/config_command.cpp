@@ -9,6 +9,7 @@
 #include "stimuli/input_error.h"
 #include "stimuli/json_document.h"
 #include "testbench/exit_code.h"
+#include "testbench/named_configuration.h"
 
 namespace hsvsim::testbench {
 
@@ -17,7 +18,7 @@ hw::PipelineConfig loadConfiguration(const std::string& config_file,
   nlohmann::json document = nlohmann::json::object();
   if (!config_file.empty()) {
     try {
-      document = stimuli::loadJsonFile(config_file);
+      document = stimuli::loadJsonFile(configurationFilePath(config_file));
     } catch (const stimuli::InputError& e) {
       throw mem::ConfigError(e.what());
     }

@@ -23,6 +23,7 @@
 #include "testbench/coverage_report.h"
 #include "testbench/exit_code.h"
 #include "testbench/frame_shrinker.h"
+#include "testbench/named_configuration.h"
 #include "testbench/output_file.h"
 #include "testbench/run_status.h"
 #include "testbench/verify_case.h"
@@ -109,7 +110,9 @@ class Verification {
  public:
   Verification(const VerifyCommandOptions& o, const VerifyWeights& weights)
       : o_(o), weights_(weights), exe_(executablePath()), dir_(o.out_dir) {
-    if (!o.config_file.empty()) config_ = fs::absolute(o.config_file).string();
+    if (!o.config_file.empty()) {
+      config_ = fs::absolute(configurationFilePath(o.config_file)).string();
+    }
   }
 
   // The command that repeats one seed of this regression.

@@ -98,6 +98,26 @@ TEST(ConfigCli, BadUsageAndBadKeysExitTwo) {
             std::string::npos);
 }
 
+// `--config NAME` selects configs/NAME.json; the paper's holds its stated assumptions
+// (docs/validation.md). An unknown name lists the built-in ones.
+TEST(ConfigCli, NamedConfigurationIsSelectedByName) {
+  const CliResult r = runHsvsim("config --dump --config paper-2004");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto dump = nlohmann::json::parse(r.out);
+  EXPECT_EQ(dump["stage1"]["shared_sample"], true);
+  EXPECT_EQ(dump["stage2"]["depth_bounds_test"], "pixel");
+  EXPECT_EQ(dump["cache"]["psv"]["size_bytes"], 2048);
+  EXPECT_EQ(dump["memory_map"]["delay_stream_bytes"], 1048576);
+  EXPECT_EQ(dump["z"]["compression"], 0.5);
+  EXPECT_EQ(dump["frame"]["tile_size"], 8);
+  const CliResult bad = runHsvsim("config --dump --config paper-2005");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("paper-2005: no such configuration file or built-in configuration "
+                         "(built-in: paper-2004"),
+            std::string::npos)
+      << bad.err;
+}
+
 TEST(ConfigCli, RunRepeatedFromItsOwnConfigGivesIdenticalResults) {
   const fs::path first = scratch("first"), second = scratch("second");
   const std::string input = "run --scene box --frames 0..0 --no-images --quiet ";

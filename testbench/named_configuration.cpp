@@ -1,0 +1,32 @@
+#include "testbench/named_configuration.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "tlm/memory_config.h"
+
+namespace hsvsim::testbench {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> builtInConfigurationNames() {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(HSVSIM_CONFIGS_DIR)) {
+    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string configurationFilePath(const std::string& file_or_name) {
+  if (fs::exists(file_or_name)) return file_or_name;
+  const std::string builtin = std::string(HSVSIM_CONFIGS_DIR) + "/" + file_or_name + ".json";
+  if (file_or_name.find('/') == std::string::npos && fs::exists(builtin)) return builtin;
+  std::string names;
+  for (const std::string& n : builtInConfigurationNames()) names += (names.empty() ? "" : ", ") + n;
+  throw mem::ConfigError(
+      file_or_name + ": no such configuration file or built-in configuration (built-in: " + names +
+      ")");
+}
+
+}  // namespace hsvsim::testbench
