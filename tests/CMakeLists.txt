@@ -92,6 +92,8 @@ target_compile_definitions(mesh_shadow_volume_test PRIVATE HSVSIM_MODELS_DIR="${
 hsvsim_add_test(submission_order_test SOURCES stimuli/submission_order_test.cpp LIBS hsvsim_stimuli
   TIMEOUT 300)
 hsvsim_add_test(scene_test SOURCES stimuli/scene_test.cpp support/ray_caster.cpp LIBS hsvsim_stimuli TIMEOUT 900)
+hsvsim_add_test(paper_scene_statistics_test SOURCES stimuli/paper_scene_statistics_test.cpp
+  LIBS hsvsim_stimuli TIMEOUT 600)
 
 # Hardware units and the whole pipeline
 add_library(hsvsim_pipeline_test_support STATIC support/pipeline_check.cpp)

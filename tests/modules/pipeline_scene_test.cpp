@@ -1,13 +1,14 @@
 // The whole pipeline bit-exact against the golden model on the first frame of every
 // checked-in scene, at 320x256 (CI time), for all four algorithms, at tile sizes 8 and 16:
 // stencil buffer, shadow mask and every counter. The protocol checker is on, except for
-// the two largest scenes approximately timed, where it would cost four times the run (about
+// the largest scenes approximately timed, where it would cost four times the run (about
 // 200 s each); the other scenes check every binding in that mode.
 
 #include <gtest/gtest.h>
 
 #include "stimuli/walkthrough.h"
 #include "support/pipeline_check.h"
+#include "support/test_name.h"
 
 namespace hsvsim::testbench {
 namespace {
@@ -31,7 +32,8 @@ TEST_P(PipelineScene, AllAlgorithmsMatchGolden) {
   const std::vector<golden::Frame> frames{walk.frame(0)};
   hw::PipelineConfig config;
   config.tile_size = GetParam().tile_size;
-  const bool largest = GetParam().scene == "sponza" || GetParam().scene == "powerplant";
+  const bool largest =
+      GetParam().scene == "sponza" || GetParam().scene.find("powerplant") != std::string::npos;
   const bool checks = !(largest && std::string(test::testTimingMode()) == "at");
   const TlmRun run = test::runAndCheckAgainstGolden(
       frames, config, true, true, {golden::kAllAlgorithms.begin(), golden::kAllAlgorithms.end()},
@@ -49,7 +51,7 @@ std::vector<SceneCase> cases() {
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, PipelineScene, testing::ValuesIn(cases()),
                          [](const testing::TestParamInfo<SceneCase>& param) {
-                           return param.param.scene + "_tile" +
+                           return test::testNameOf(param.param.scene) + "_tile" +
                                   std::to_string(param.param.tile_size);
                          });
 

@@ -23,6 +23,7 @@ const std::vector<std::string>& models() {
                                              "Suzanne/Suzanne.gltf",
                                              "TorusKnot/torusknot.gltf",
                                              "TwoSidedPlane/TwoSidedPlane.gltf",
+                                             "Triangle/Triangle.gltf",
                                              "RiggedFigure/RiggedFigure.gltf",
                                              "CesiumMan/CesiumMan.gltf",
                                              "Fox/Fox.glb",

@@ -17,6 +17,7 @@
 #include "stimuli/stream_writer.h"
 #include "stimuli/walkthrough.h"
 #include "support/ray_caster.h"
+#include "support/test_name.h"
 
 namespace hsvsim::stimuli {
 namespace {
@@ -165,7 +166,9 @@ TEST_P(Scene, SameFrameGivesAByteIdenticalStream) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BuiltIn, Scene, testing::ValuesIn(builtInSceneNames()),
-                         [](const testing::TestParamInfo<std::string>& p) { return p.param; });
+                         [](const testing::TestParamInfo<std::string>& p) {
+                           return test::testNameOf(p.param);
+                         });
 
 TEST(SceneDescription, ErrorsNameTheKey) {
   auto error = [](const std::string& text) {
