@@ -19,12 +19,14 @@ std::uint64_t selectBruteForceTiles(const RasterTriangle& t, StencilMethod metho
       ++bounds_rejected;
       return;
     }
-    if (zCulled(method, touched.classify(zmin, zmax))) {
+    const DepthRelation relation = touched.classify(zmin, zmax);
+    if (zCulled(method, relation)) {
       ++zculled;
       return;
     }
     if (touched.coverage != RectCoverage::None) {
-      selection.select(tile % grid.tilesX(), tile / grid.tilesX());
+      selection.select(tile % grid.tilesX(), tile / grid.tilesX(),
+                       relation == countedRelation(method));
     }
   });
   c.triangle_tiles_visited += visited;

@@ -41,10 +41,16 @@ class TileSelection {
         row_first_(tiles_y, tiles_x),
         row_last_(tiles_y, -1) {}
 
-  void select(std::int32_t tx, std::int32_t ty) {
+  // depth_decided: the tile's zmin / zmax alone decide the depth test of every pixel the
+  // triangle covers there (the hardware need not read the tile's depth for it).
+  void select(std::int32_t tx, std::int32_t ty, bool depth_decided = false) {
     std::uint8_t& b = bits_[static_cast<std::size_t>(ty) * tiles_x_ + tx];
-    if (b) return;
-    b = 1;
+    const std::uint8_t mark = depth_decided ? kDepthDecided : kNeedsDepth;
+    if (b) {
+      b = std::min(b, mark);
+      return;
+    }
+    b = mark;
     selected_.push_back(ty * tiles_x_ + tx);
     if (row_last_[ty] < 0) rows_.push_back(ty);
     row_first_[ty] = std::min(row_first_[ty], tx);
@@ -62,6 +68,9 @@ class TileSelection {
   bool selected(std::int32_t tx, std::int32_t ty) const {
     return bits_[static_cast<std::size_t>(ty) * tiles_x_ + tx] != 0;
   }
+  bool depthDecided(std::int32_t tx, std::int32_t ty) const {
+    return bits_[static_cast<std::size_t>(ty) * tiles_x_ + tx] == kDepthDecided;
+  }
   bool empty() const { return selected_.empty(); }
   std::int32_t tileSize() const { return tile_size_; }
   // Tile rows with a selected tile, and the first and last selected column of each.
@@ -70,6 +79,7 @@ class TileSelection {
   std::int32_t lastInRow(std::int32_t ty) const { return row_last_[ty]; }
 
  private:
+  static constexpr std::uint8_t kNeedsDepth = 1, kDepthDecided = 2;
   std::int32_t tiles_x_, tile_size_;
   std::vector<std::uint8_t> bits_;
   std::vector<std::int32_t> row_first_, row_last_, selected_, rows_;

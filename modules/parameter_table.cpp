@@ -105,6 +105,10 @@ void addUnits(std::vector<Parameter>& t) {
                      "DB's depth-bounds test: tile (a tile whose depth range lies outside the "
                      "bounds is skipped whole) or pixel (every pixel zmin / zmax leave reads its "
                      "depth, as the paper's DB row implies)"));
+  t.push_back(choice("stage2.depth_reads", "", {"all", "undecided"}, HSVSIM_FIELD(depth_reads),
+                     "which (triangle, tile) pairs read the tile's depth: all it rasterizes, or "
+                     "undecided, only those whose per-pixel depth test zmin / zmax leave open "
+                     "(or DB's per-pixel bounds test needs)"));
   t.push_back(choice("stage2.smin_smax_bits", "bits", {8, 1}, HSVSIM_FIELD(smin_smax_bits),
                      "Smin / Smax encoding: 8, or 1 for the shadow-only encoding of Section 5.1"));
   t.push_back(number("lighting.tiles_per_clock", "tiles", 1, 4096,

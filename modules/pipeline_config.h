@@ -46,6 +46,7 @@ struct PipelineConfig {
   std::uint32_t stage2_prefetch_tiles = 8;  // tiles whose reads go out ahead of their use
   std::uint32_t stage2_prefetch_lines = 4;  // PSV lines loaded ahead of their use
   std::string depth_bounds_test = "tile";   // DB: tile or pixel (golden/depth_bounds_test.h)
+  std::string depth_reads = "all";          // all, or undecided: only where zmin / zmax leave it
   // lighting.*
   std::uint32_t lighting_tiles_per_clock = 1;
   std::uint32_t lighting_pixels_per_clock = 8;
@@ -58,6 +59,7 @@ struct PipelineConfig {
   mem::Fault fault = mem::Fault::None;
 
   mem::TimingMode timingMode() const { return *mem::timingModeNamed(timing); }
+  bool undecidedDepthReadsOnly() const { return depth_reads == "undecided"; }
   golden::DepthBoundsTest depthBoundsTest() const {
     return *golden::parseDepthBoundsTest(depth_bounds_test);
   }

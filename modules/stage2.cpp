@@ -109,12 +109,22 @@ void Stage2::forEachSelectedTile(Fn&& fn) const {
   }
 }
 
+bool Stage2::needsDepth(const FrameWork& frame, const golden::PreparedVolume& volume,
+                        std::int32_t tile) const {
+  if (!config_.undecidedDepthReadsOnly()) return true;
+  const golden::TileGrid& grid = layout_.grid();
+  if (!selection_.depthDecided(tile % grid.tilesX(), tile / grid.tilesX())) return true;
+  if (!golden::usesDepthBounds(algorithm_)) return false;
+  const float zmin = frame.tile_depth.zmin[tile], zmax = frame.tile_depth.zmax[tile];
+  return zmin < volume.bounds.zmin || zmax > volume.bounds.zmax;
+}
+
 void Stage2::rasterizeSelected(FrameWork& frame, const golden::RasterTriangle& t,
                                const golden::PreparedVolume& volume) {
   tiles_.clear();
   forEachSelectedTile([&](std::int32_t tile) {
     tiles_.push_back(tile);
-    fetches_.plan(tile);
+    fetches_.plan(tile, needsDepth(frame, volume, tile));
   });
   rasterizeTiles(frame, t, volume, tiles_);
 }
@@ -207,7 +217,7 @@ void Stage2::planTriangle(const Token& t) {
         golden::tileLevelBounds(bounds, config_.depthBoundsTest()), selection_, frame.counters);
     forEachSelectedTile([&](std::int32_t tile) {
       p.tiles.push_back(tile);
-      fetches_.plan(tile);
+      fetches_.plan(tile, needsDepth(frame, pv, tile));
     });
     planned.pieces.push_back(std::move(p));
   }
@@ -380,7 +390,8 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
   if (skipped_tile_.fire()) return;
   frame.result.tiles.per_pixel[tile] = 1;
   if (visit.coverage != golden::RectCoverage::None) {
-    selection_.select(tile % frame.grid.tilesX(), tile / frame.grid.tilesX());
+    selection_.select(tile % frame.grid.tilesX(), tile / frame.grid.tilesX(),
+                      visit.relation == golden::countedRelation(pv.method));
   }
 }
 

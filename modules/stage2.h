@@ -55,6 +55,12 @@ class Stage2 : public Unit {
   void beginFrame();
   // BF and DB: the triangle per pixel in every tile zmin / zmax (and DB's bounds) leave.
   void rasterizeWithoutStage1(const Token& t);
+  // Whether the pixel work of a selected tile reads the tile's depth from memory: always
+  // with stage2.depth_reads=all; with `undecided` unless zmin / zmax decide the depth test
+  // of every pixel the triangle covers there and, with depth bounds, the tile's depth range
+  // lies within the volume's bounds.
+  bool needsDepth(const FrameWork& frame, const golden::PreparedVolume& volume,
+                  std::int32_t tile) const;
   // H and H+DB: the volume begun by `begin`, its triangles read back from the delay stream.
   void readVolumeFromDelayStream(const Token& begin);
   // The volume's next entry from the delay-stream controller; false at the volume's end.

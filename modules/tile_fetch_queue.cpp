@@ -18,9 +18,10 @@ TileFetchQueue::TileFetchQueue(const FrameLayout& layout, std::uint32_t depth_ti
       depth_slots_(std::size_t{window_} * depth_tile_bytes),
       generation_(static_cast<std::size_t>(layout.grid().tileCount()), 0) {}
 
-void TileFetchQueue::plan(std::int32_t tile) {
+void TileFetchQueue::plan(std::int32_t tile, bool depth) {
   Fetch f;
   f.tile = tile;
+  f.with_depth = depth;
   fetches_.push_back(f);
   issue();
 }
@@ -31,8 +32,10 @@ void TileFetchQueue::issue() {
     // The slot's previous fetch has been taken: at most window_ are in flight.
     f.slot = static_cast<std::size_t>(next_slot_++ % window_);
     f.generation = generation_[static_cast<std::size_t>(f.tile)];
-    f.depth = start_(mem::TrafficClass::Depth, layout_.depthTile(f.tile),
-                     &depth_slots_[f.slot * depth_tile_bytes_], depth_tile_bytes_);
+    if (f.with_depth) {
+      f.depth = start_(mem::TrafficClass::Depth, layout_.depthTile(f.tile),
+                       &depth_slots_[f.slot * depth_tile_bytes_], depth_tile_bytes_);
+    }
     f.stencil = start_(mem::TrafficClass::Stencil, layout_.stencilTile(f.tile),
                        &stencil_slots_[f.slot * layout_.tilePixels()], layout_.tilePixels());
   }
@@ -44,7 +47,7 @@ bool TileFetchQueue::take(std::int32_t tile, std::uint8_t* stencil) {
   }
   issue();
   const Fetch f = fetches_.front();
-  finish_(f.depth);
+  if (f.with_depth) finish_(f.depth);
   finish_(f.stencil);
   const bool fresh = f.generation == generation_[static_cast<std::size_t>(tile)];
   if (fresh) {

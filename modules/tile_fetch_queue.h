@@ -1,9 +1,9 @@
 #pragma once
 // Stage 2's tile fetches in the order of their use: each tile's depth and stencil reads go
 // out up to `window` tiles before the pixel work that needs them (stage2.prefetch_tiles),
-// across triangles. A tile that Stage 2 writes back after its read went out is forwarded
-// from Stage 2's own copy, which is newer than the data read (a comparator on the tile
-// addresses of the fetches in flight, in hardware).
+// across triangles; a tile whose depth the pair does not need is fetched without it. A tile that
+// Stage 2 writes back after its read went out is forwarded from Stage 2's own copy, which is newer
+// than the data read (a comparator on the tile addresses of the fetches in flight, in hardware).
 
 #include <cstdint>
 #include <deque>
@@ -26,8 +26,9 @@ class TileFetchQueue {
   TileFetchQueue(const FrameLayout& layout, std::uint32_t depth_tile_bytes, std::uint32_t window,
                  Start start, Finish finish);
 
-  // Queues the fetch of a tile; its reads go out once fewer than `window` are ahead.
-  void plan(std::int32_t tile);
+  // Queues the fetch of a tile, its stencil and, with `depth`, its depth; its reads go out
+  // once fewer than `window` are ahead.
+  void plan(std::int32_t tile, bool depth = true);
   // Waits for the oldest queued fetch, which must be of `tile`, and copies its stencil
   // bytes to `stencil`; false (nothing copied) when the tile was written back since its
   // read went out.
@@ -43,6 +44,7 @@ class TileFetchQueue {
     std::int32_t tile = 0;
     std::size_t slot = 0;
     std::uint64_t generation = 0;
+    bool with_depth = true;
     MemoryPort::Ticket depth, stencil;
   };
   // Issues queued fetches while fewer than `window` are in flight.

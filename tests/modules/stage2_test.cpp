@@ -1,7 +1,8 @@
 // Stage 2 alone for BF and DB (Stage 1 bypassed): fed set-up volumes with the depth in
 // memory and zmin / zmax on chip, the stencil it leaves in memory and its per-pixel
-// counters equal the golden model's (DB with either depth-bounds test); it hands FrameEnd
-// on to the lighting pass.
+// counters equal the golden model's (DB with either depth-bounds test; BF and DB reading
+// depth only where zmin / zmax leave the test open); it hands FrameEnd on to the lighting
+// pass.
 
 #include <gtest/gtest.h>
 
@@ -14,11 +15,13 @@
 namespace hsvsim::hw {
 namespace {
 
-void checkStage2(golden::Algorithm algorithm, const std::string& depth_bounds_test = "tile") {
+void checkStage2(golden::Algorithm algorithm, const std::string& depth_bounds_test = "tile",
+                 const std::string& depth_reads = "all") {
   const golden::Frame frame = test::randomFrame(44, 176, 144);
   const golden::FrameContext ctx(frame);
   PipelineConfig config;
   config.depth_bounds_test = depth_bounds_test;
+  config.depth_reads = depth_reads;
   test::UnitBench bench("bench", config, frame.width, frame.height);
   Stage2 stage2("stage2", bench.config, bench.layout, algorithm, nullptr);
   stage2.input(bench.to_unit);
@@ -66,6 +69,7 @@ void checkStage2(golden::Algorithm algorithm, const std::string& depth_bounds_te
   EXPECT_EQ(c.triangle_tiles_visited, g.triangle_tiles_visited);
   EXPECT_EQ(c.triangle_tiles_zcull, g.triangle_tiles_zcull);
   EXPECT_EQ(c.triangle_tiles_bounds_rejected, g.triangle_tiles_bounds_rejected);
+  EXPECT_GT(bench.memory.dram().bytesRead(mem::TrafficClass::Depth), 0u);
 }
 
 TEST(Stage2, BruteForceStencilMatchesGolden) {
@@ -78,6 +82,16 @@ TEST(Stage2, DepthBoundsStencilMatchesGolden) {
 
 TEST(Stage2, DepthBoundsPixelTestStencilMatchesGolden) {
   checkStage2(golden::Algorithm::DepthBounds, "pixel");
+}
+
+// stage2.depth_reads=undecided: the same stencil and counters (the fewer depth bytes it
+// reads are checked from the command line, RunCli.UndecidedDepthReads...).
+TEST(Stage2, UndecidedDepthReadsKeepBruteForceExact) {
+  checkStage2(golden::Algorithm::BruteForce, "tile", "undecided");
+}
+
+TEST(Stage2, UndecidedDepthReadsKeepDepthBoundsExact) {
+  checkStage2(golden::Algorithm::DepthBounds, "tile", "undecided");
 }
 
 }  // namespace

@@ -105,7 +105,8 @@ TEST(ConfigCli, NamedConfigurationIsSelectedByName) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto dump = nlohmann::json::parse(r.out);
   EXPECT_EQ(dump["stage1"]["shared_sample"], true);
-  EXPECT_EQ(dump["stage2"]["depth_bounds_test"], "pixel");
+  EXPECT_EQ(dump["stage2"]["depth_bounds_test"], "tile");
+  EXPECT_EQ(dump["stage2"]["depth_reads"], "undecided");
   EXPECT_EQ(dump["cache"]["psv"]["size_bytes"], 2048);
   EXPECT_EQ(dump["memory_map"]["delay_stream_bytes"], 1048576);
   EXPECT_EQ(dump["z"]["compression"], 0.5);

@@ -184,6 +184,36 @@ TEST(RunCli, DepthBoundsPixelTestGivesDbTheZTrafficOfBruteForce) {
   EXPECT_EQ(pixel.at("bf").at("total_mb"), tile.at("bf").at("total_mb"));
 }
 
+// stage2.depth_reads=undecided: a pair whose zmin / zmax decide every pixel's depth test reads
+// no depth, so BF's Z bytes fall (to the paper's flat Z row, docs/validation.md) while the
+// stencil bytes and every result stay; in both timing modes.
+TEST(RunCli, UndecidedDepthReadsCutTheZTrafficAndKeepTheResults) {
+  const fs::path dir = scratch("depth_reads");
+  for (const char* timing : {"lt", "at"}) {
+    ReportCsv csv[2];
+    for (int undecided = 0; undecided < 2; ++undecided) {
+      const fs::path out = dir / (std::string(timing) + (undecided ? "_undecided" : "_all"));
+      const CliResult r = runHsvsim(
+          "run --scene knights --frames 0 --resolution 320x256 --no-images --set "
+          "pipeline.timing=" +
+          std::string(timing) + " --set stage2.depth_reads=" + (undecided ? "undecided" : "all") +
+          " --out " + out.string());
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_EQ(count(r.out, "bit-exact vs golden"), 4u) << r.out;
+      csv[undecided] = parseReportCsv(slurp(out / "report.csv"));
+    }
+    for (const char* algorithm : {"bf", "db", "h", "hdb"}) {
+      SCOPED_TRACE(std::string(timing) + " " + algorithm);
+      const auto &all = csv[0].at(algorithm), &undecided = csv[1].at(algorithm);
+      EXPECT_LT(std::stod(undecided.at("z_shadow_mb")), std::stod(all.at("z_shadow_mb")));
+      EXPECT_EQ(undecided.at("pixels_m"), all.at("pixels_m"));
+      if (std::string(timing) == "lt") {
+        EXPECT_EQ(undecided.at("stencil_shadow_mb"), all.at("stencil_shadow_mb"));
+      }
+    }
+  }
+}
+
 TEST(RunCli, SubmissionOrderOverridesTheScenesAndKeepsTheModelExact) {
   const fs::path dir = scratch("order");
   CliResult r = runHsvsim(
