@@ -11,6 +11,7 @@ add_library(hsvsim_stimuli
   json_document.cpp
   scene_description.cpp
   shadow_volume_builder.cpp
+  stepped_tiers.cpp
   submission_order.cpp
   stream_reader.cpp
   stream_writer.cpp

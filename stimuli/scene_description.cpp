@@ -181,7 +181,7 @@ void parseFloor(const Parser& p, const Json& f, const std::string& k, SceneObjec
 
 void parseTiers(const Parser& p, const Json& t, const std::string& k, SceneObject& obj) {
   obj.procedural = ProceduralKind::Tiers;
-  p.keys(t, k, {"rings", "segments", "inner_radius", "step_height", "step_depth"});
+  p.keys(t, k, {"rings", "segments", "inner_radius", "step_height", "step_depth", "solid"});
   if (t.contains("rings"))
     obj.rings = static_cast<int>(p.integer(t["rings"], k + ".rings", 1, 100));
   if (t.contains("segments"))
@@ -194,6 +194,7 @@ void parseTiers(const Parser& p, const Json& t, const std::string& k, SceneObjec
         static_cast<float>(p.number(t["step_height"], k + ".step_height", 0.001, 1e3));
   if (t.contains("step_depth"))
     obj.step_depth = static_cast<float>(p.number(t["step_depth"], k + ".step_depth", 0.001, 1e3));
+  if (t.contains("solid")) obj.solid = p.boolean(t["solid"], k + ".solid");
 }
 
 void parseBoxes(const Parser& p, const Json& b, const std::string& k, SceneObject& obj) {

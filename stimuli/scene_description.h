@@ -47,6 +47,7 @@ struct SceneObject {
   int cells = 8;
   int rings = 4, segments = 24;
   float inner_radius = 4.0f, step_height = 0.4f, step_depth = 0.8f;
+  bool solid = false;  // tiers as one welded stepped solid instead of a box per seat
   int count = 100;
   std::uint64_t seed = 1;
   float min_height = 0.5f, max_height = 3.0f;

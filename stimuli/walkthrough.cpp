@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "stimuli/box_mesh.h"
+#include "stimuli/stepped_tiers.h"
 
 namespace hsvsim::stimuli {
 namespace {
@@ -69,6 +70,10 @@ std::vector<PosedMesh> makeProcedural(const SceneObject& o) {
     }
     case ProceduralKind::Tiers: {
       m.name = "tiers";
+      if (o.solid) {
+        appendSteppedTiers(m, {o.rings, o.segments, o.inner_radius, o.step_height, o.step_depth});
+        break;
+      }
       for (int r = 0; r < o.rings; ++r) {
         const float r0 = o.inner_radius + static_cast<float>(r) * o.step_depth,
                     r1 = r0 + o.step_depth;

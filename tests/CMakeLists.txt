@@ -83,6 +83,7 @@ hsvsim_add_systemc_test(cache_test SOURCES tlm/cache_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(cache_at_test SOURCES tlm/cache_at_test.cpp LIBS hsvsim_tlm)
 
 hsvsim_add_test(gltf_model_test SOURCES stimuli/gltf_model_test.cpp LIBS hsvsim_stimuli)
+hsvsim_add_test(stepped_tiers_test SOURCES stimuli/stepped_tiers_test.cpp LIBS hsvsim_stimuli)
 target_compile_definitions(gltf_model_test PRIVATE HSVSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/stimuli/scenes/models")
 hsvsim_add_test(bad_input_test SOURCES stimuli/bad_input_test.cpp LIBS hsvsim_stimuli)
 target_compile_definitions(bad_input_test PRIVATE
@@ -126,6 +127,10 @@ add_dependencies(slurm_sweep_test hsvsim)
 hsvsim_add_test(sweep_plot_test SOURCES testbench/sweep_plot_test.cpp TIMEOUT 120)
 target_compile_definitions(sweep_plot_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hsvsim_add_test(validation_markdown_test SOURCES testbench/validation_markdown_test.cpp
+  TIMEOUT 120)
+target_compile_definitions(validation_markdown_test PRIVATE
+  HSVSIM_BINARY="$<TARGET_FILE:hsvsim>" HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hsvsim_add_test(output_safety_test SOURCES testbench/output_safety_test.cpp TIMEOUT 300)
 target_compile_definitions(output_safety_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
