@@ -47,7 +47,10 @@ class SpecReader {
                                                                                    : name;
   }
 
-  // A scene entry: a name or file, or {"scene", "frames", "resolution"}.
+  // A scene entry: a name or file, or {"scene", "frames", "resolution"}; as the scene's name
+  // as written, its frames, its resolution, and the file it names. The name as written is
+  // the axis value, so that a point's identity does not depend on how the spec was named
+  // (its points run with the spec's absolute path).
   std::vector<Json> scene(const Json& j, const std::string& key) const {
     Json entry = j.is_string() ? Json{{"scene", j}} : j;
     checkKeys(entry, key, {"scene", "frames", "resolution"});
@@ -55,8 +58,9 @@ class SpecReader {
     for (const char* axis : {"frames", "resolution"}) {
       if (entry.contains(axis)) checkAxisValue(axis, entry[axis], key + "." + axis);
     }
-    return {Json(relative(string(entry["scene"], key + ".scene"))), entry.value("frames", Json()),
-            entry.value("resolution", Json())};
+    const std::string name = string(entry["scene"], key + ".scene");
+    return {Json(name), entry.value("frames", Json()), entry.value("resolution", Json()),
+            Json(relative(name))};
   }
 
   // Values of the axes that are not configuration keys, checked as the spec gives them.
@@ -191,7 +195,7 @@ void applyValue(SweepPoint& p, const std::string& key, const Json& v) {
 // A scene entry (scene, frames, resolution): the scene is the first axis; its frames and
 // resolution, when given, are the entry's own, not axes.
 void applySceneEntry(SweepPoint& p, const std::vector<Json>& entry) {
-  p.input.scene = entry[0].get<std::string>();
+  p.input.scene = entry[3].get<std::string>();
   p.axis_values.emplace_back("scene", entry[0]);
   if (!entry[1].is_null()) applyValue(p, "frames", entry[1]);
   if (!entry[2].is_null()) applyValue(p, "resolution", entry[2]);

@@ -158,6 +158,26 @@ TEST(SweepCli, ChangedModelBytesRunThePointAgain) {
   EXPECT_NE(r.out.find("1 points, 1 run, 0 failed"), std::string::npos) << r.out;
 }
 
+// Regression: a scene file named relative to a spec given by a relative path resolved to
+// another path in the point's process (which gets the spec's absolute path), so every such
+// point failed with "changed since sweep.json was written".
+TEST(SweepCli, SceneFileRelativeToASpecNamedRelativelyRuns) {
+  const fs::path dir = scratch("relative_scene");
+  fs::create_directories(dir / "scenes");
+  std::ofstream(dir / "scenes" / "one.json") << R"({"name": "one", "resolution": [64, 48],
+    "frames": 1, "camera": {"path": [{"time": 0, "eye": [0, 3, 6], "target": [0, 0, 0]}]},
+    "light": {"path": [{"time": 0, "position": [2, 5, 2]}]},
+    "objects": [{"floor": {"size": 6, "cells": 2}, "casts": false},
+                {"tiers": {"rings": 2, "segments": 6, "inner_radius": 1, "solid": true}}]})";
+  writeSpec(dir, R"({"scenes": ["scenes/one.json"], "algorithms": ["h"]})");
+  const CliResult r = runHsvsim("sweep spec.json --out out", dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 points, 1 run, 0 failed"), std::string::npos) << r.out << r.err;
+  const std::vector<std::string> rows = lines(slurp(dir / "out" / "results.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(fields(rows[1])[4], "scenes/one.json") << rows[1];
+}
+
 TEST(SweepCli, FailingPointIsRecordedAndTheOthersGoOn) {
   const fs::path dir = scratch("failing");
   const std::string spec = writeSpec(dir, R"({
