@@ -31,6 +31,23 @@ def number(text):
         return None
 
 
+def reproducible_svg(plt):
+    """SVG text stays text, and element ids come from the content, not a random salt."""
+    plt.rcParams["svg.fonttype"] = "none"
+    plt.rcParams["svg.hashsalt"] = "hsvsim"
+
+
+def save_figure(fig, out, dpi=None):
+    """OUT.png and OUT.svg; no date in the SVG, so the same results give the same bytes."""
+    for extension in ("png", "svg"):
+        try:
+            metadata = {"Date": None} if extension == "svg" else None
+            fig.savefig(out + "." + extension, metadata=metadata, dpi=dpi)
+        except OSError as e:
+            print("plot_sweep: %s.%s: %s" % (out, extension, e.strerror), file=sys.stderr)
+            sys.exit(3)
+
+
 def read_rows(path, needed, where):
     try:
         with open(path, newline="") as f:
@@ -97,8 +114,7 @@ def main():
     series = series_points(rows, args.x, y_columns, args.by)
     numeric = all(number(xv) is not None for points in series.values() for xv, _ in points)
 
-    plt.rcParams["svg.fonttype"] = "none"  # text stays text in the SVG
-    plt.rcParams["svg.hashsalt"] = "hsvsim"  # element ids from the content, not random
+    reproducible_svg(plt)
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     order = []
     for points in series.values():
@@ -132,14 +148,7 @@ def main():
     fig.tight_layout()
     out = args.out or os.path.join(os.path.dirname(args.results) or ".",
                                    "%s-vs-%s" % (args.y.replace("+", "-plus-"), args.x))
-    for extension in ("png", "svg"):
-        try:
-            # No date in the SVG: the same results give the same bytes.
-            metadata = {"Date": None} if extension == "svg" else None
-            fig.savefig(out + "." + extension, metadata=metadata)
-        except OSError as e:
-            print("plot_sweep: %s.%s: %s" % (out, extension, e.strerror), file=sys.stderr)
-            sys.exit(3)
+    save_figure(fig, out)
     print(out + ".png", file=sys.stderr)
 
 
