@@ -32,7 +32,7 @@ const char* const kHeader =
 // H's 2 MB (0.34 of the paper's 5.90); one point failed and is left out.
 fs::path paperResults(const fs::path& dir) {
   fs::create_directories(dir);
-  const fs::path csv = dir / "paper.csv";
+  fs::path csv = dir / "paper.csv";
   std::ofstream(csv) << kHeader
                      << "0,a,done,paper-knights,bf,0,40000000,8000000,2000000,1000000,"
                         "800000,0,0,0,0,0,25000000,0,0,0\n"
@@ -46,7 +46,7 @@ fs::path paperResults(const fs::path& dir) {
 
 fs::path defaultResults(const fs::path& dir) {
   fs::create_directories(dir);
-  const fs::path csv = dir / "default.csv";
+  fs::path csv = dir / "default.csv";
   std::ofstream(csv) << kHeader
                      << "0,a,done,paper-knights,bf,0,10000000,0,0,0,0,0,0,0,0,0,6000000,0,0,0\n";
   return csv;
