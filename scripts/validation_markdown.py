@@ -124,6 +124,8 @@ def scene_table(scene, paper_run, default_run):
             p = paper.get(key, [None] * len(ROWS))[i]
             m = paper_run.get((scene, key), [None] * len(ROWS))[i]
             d = default_run.get((scene, key), [None] * len(ROWS))[i]
+            if p is None and not m and not d:
+                continue  # a row the algorithm does not have (BF's PSV traffic)
             lines.append(
                 "| %s | %s | %s | %s | %s | %s | %s |"
                 % (label, name, cell(p), cell(m), ratio(m, p), cell(d), ratio(d, p))
