@@ -19,9 +19,12 @@ std::vector<std::string> builtInConfigurationNames() {
 }
 
 std::string configurationFilePath(const std::string& file_or_name) {
-  if (fs::exists(file_or_name)) return file_or_name;
+  // A path is a file, whose loader names what is wrong with it (missing, a directory).
+  if (fs::exists(file_or_name) || file_or_name.find('/') != std::string::npos) {
+    return file_or_name;
+  }
   const std::string builtin = std::string(HSVSIM_CONFIGS_DIR) + "/" + file_or_name + ".json";
-  if (file_or_name.find('/') == std::string::npos && fs::exists(builtin)) return builtin;
+  if (fs::exists(builtin)) return builtin;
   std::string names;
   for (const std::string& n : builtInConfigurationNames()) names += (names.empty() ? "" : ", ") + n;
   throw mem::ConfigError(

@@ -10,8 +10,9 @@ namespace hsvsim::testbench {
 // The names of the configurations in configs/, sorted.
 std::vector<std::string> builtInConfigurationNames();
 
-// `file_or_name` when it is a file; otherwise, when it names a configuration of configs/
-// (no '/' in it), that file's path. Throws mem::ConfigError listing the names otherwise.
+// `file_or_name` when it is a file or a path (with a '/': its loader reports what is wrong
+// with it); otherwise, when it names a configuration of configs/, that file's path. Throws
+// mem::ConfigError listing the names otherwise.
 std::string configurationFilePath(const std::string& file_or_name);
 
 }  // namespace hsvsim::testbench
