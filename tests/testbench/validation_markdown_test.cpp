@@ -95,13 +95,13 @@ TEST(ValidationMarkdown, BytesPerProcessedPixelForTotalAndStencil) {
 
 TEST(ValidationMarkdown, IdealAccountingBesideTheCachedBytes) {
   const fs::path dir = scratch("validation_ideal");
-  const CliResult r =
-      tables(paperResults(dir).string() + " " + defaultResults(dir).string());
+  const CliResult r = tables(paperResults(dir).string() + " " + defaultResults(dir).string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // H: 3.0 + 2.9 M stencil accesses of a byte; 1.465 M depth reads of 2 bytes.
-  EXPECT_NE(r.out.find("| paper-knights | Stencil BW in shadow pass (MB) | H | 5.9 | 5.9 | 1.00 | 2 "
-                       "| **0.34** |"),
-            std::string::npos)
+  EXPECT_NE(
+      r.out.find("| paper-knights | Stencil BW in shadow pass (MB) | H | 5.9 | 5.9 | 1.00 | 2 "
+                 "| **0.34** |"),
+      std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("| paper-knights | Z-buffer BW in shadow pass (MB) | H | 2.93 | 2.93 | "
                        "1.00 | 2 | **0.68** |"),
