@@ -37,7 +37,9 @@ Json modelHashes(const std::filesystem::path& model) {
   return out;
 }
 
-Json sceneInputs(const std::string& scene) {
+// The scene by its name as the spec writes it (a file's path depends on how the spec was
+// named) and by the bytes of its description and models.
+Json sceneInputs(const std::string& name, const std::string& scene) {
   const std::string file = stimuli::sceneFilePath(scene);
   const stimuli::SceneDescription s = stimuli::loadSceneDescription(file);
   Json models = Json::object();
@@ -45,7 +47,7 @@ Json sceneInputs(const std::string& scene) {
     if (o.model.empty() || models.contains(o.model)) continue;
     models[o.model] = modelHashes(std::filesystem::path(s.directory) / o.model);
   }
-  return {{"name", scene}, {"description", hashOf(file)}, {"models", models}};
+  return {{"name", name}, {"description", hashOf(file)}, {"models", models}};
 }
 
 Json configInputs(const Json& document) {
@@ -60,8 +62,11 @@ Json configInputs(const Json& document) {
 
 PointIdentity PointIdentifier::identify(const SweepPoint& p) {
   auto scene = scenes_.find(p.input.scene);
-  if (scene == scenes_.end())
-    scene = scenes_.emplace(p.input.scene, sceneInputs(p.input.scene)).first;
+  if (scene == scenes_.end()) {
+    const Json& name = p.axis_values.front().second;
+    scene =
+        scenes_.emplace(p.input.scene, sceneInputs(name.get<std::string>(), p.input.scene)).first;
+  }
   PointIdentity identity;
   Json algorithms = Json::array();
   for (golden::Algorithm a : p.algorithms)

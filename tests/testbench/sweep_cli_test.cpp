@@ -160,7 +160,8 @@ TEST(SweepCli, ChangedModelBytesRunThePointAgain) {
 
 // Regression: a scene file named relative to a spec given by a relative path resolved to
 // another path in the point's process (which gets the spec's absolute path), so every such
-// point failed with "changed since sweep.json was written".
+// point failed with "changed since sweep.json was written"; and the point's identity held
+// that path, so --resume with the spec named otherwise ran it again.
 TEST(SweepCli, SceneFileRelativeToASpecNamedRelativelyRuns) {
   const fs::path dir = scratch("relative_scene");
   fs::create_directories(dir / "scenes");
@@ -176,6 +177,12 @@ TEST(SweepCli, SceneFileRelativeToASpecNamedRelativelyRuns) {
   const std::vector<std::string> rows = lines(slurp(dir / "out" / "results.csv"));
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(fields(rows[1])[4], "scenes/one.json") << rows[1];
+  // The same spec named by its absolute path from elsewhere: the same point, nothing to run.
+  const CliResult again = runHsvsim(
+      "sweep " + (dir / "spec.json").string() + " --out " + (dir / "out").string() + " --resume",
+      dir.parent_path().string());
+  EXPECT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.out.find("1 points, 0 run"), std::string::npos) << again.out << again.err;
 }
 
 TEST(SweepCli, FailingPointIsRecordedAndTheOthersGoOn) {
