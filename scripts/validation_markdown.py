@@ -6,9 +6,10 @@ Reads the results.csv of the two validation sweeps (sweeps/validation-paper.json
 scene, every Table 1 row for every algorithm: the paper's value, the model's under
 paper-2004 and under the defaults, each with its ratio to the paper's; then the ratios
 Section 6 quotes, the bytes per processed pixel, and the shadow pass's stencil and Z rows
-as the golden model's ideal (uncached) accounting counts them. With --charts DIR it also draws one log-scale bar chart per scene (paper
-against the model under paper-2004) with matplotlib (run with /usr/bin/python3), each
-linked relative to --links-from (default docs, where the page lives).
+as the golden model's ideal (uncached) accounting counts them. With --charts DIR it also
+draws one log-scale bar chart per scene (paper against the model under paper-2004) with
+matplotlib (run with /usr/bin/python3), each linked relative to --links-from (default
+docs, where the page lives).
 
   scripts/validation_markdown.py out/validation-paper/results.csv \\
       out/validation-default/results.csv --charts docs/images
@@ -68,6 +69,7 @@ IDEAL = [
     ("Z-buffer BW in shadow pass (MB)", ["shadow_z_reads"], 5e5),
 ]
 MEASURES = ROWS + IDEAL
+STENCIL, TOTAL, PIXELS = 0, 5, 6  # indices into ROWS that the derived tables use
 ALGORITHMS = [("bf", "BF"), ("db", "DB"), ("h", "H"), ("hdb", "H+DB")]
 OFF = 0.3  # a row this far from the paper's needs its cause shown (docs/validation.md)
 
@@ -152,7 +154,7 @@ def claims_table(scenes, paper_run, default_run):
         model = {k: paper_run.get((scene, k)) for k, _ in ALGORITHMS}
         default = {k: default_run.get((scene, k)) for k, _ in ALGORITHMS}
         for base in ("bf", "db"):
-            for what, index in (("bandwidth", 5), ("pixels", 6)):
+            for what, index in (("bandwidth", TOTAL), ("pixels", PIXELS)):
                 lines.append(
                     "| %s | %s, %s / H | %s | %s | %s |"
                     % (
@@ -169,9 +171,9 @@ def claims_table(scenes, paper_run, default_run):
 
 def per_pixel(values, row):
     """Bytes of a row per processed pixel (MB over M pixels), as text."""
-    if not values or values[row] is None or not values[6]:
+    if not values or values[row] is None or not values[PIXELS]:
         return ""
-    return "%.2f" % (values[row] / values[6])
+    return "%.2f" % (values[row] / values[PIXELS])
 
 
 def per_pixel_table(scenes, paper_run, default_run):
@@ -184,7 +186,7 @@ def per_pixel_table(scenes, paper_run, default_run):
     for scene in scenes:
         paper = PAPER.get(paper_scene(scene), {})
         for key, name in ALGORITHMS:
-            for what, row in (("total", 5), ("shadow-pass stencil", 0)):
+            for what, row in (("total", TOTAL), ("shadow-pass stencil", STENCIL)):
                 lines.append(
                     "| %s | %s | %s | %s | %s | %s |"
                     % (
