@@ -61,12 +61,9 @@ Json configInputs(const Json& document) {
 }  // namespace
 
 PointIdentity PointIdentifier::identify(const SweepPoint& p) {
-  auto scene = scenes_.find(p.input.scene);
-  if (scene == scenes_.end()) {
-    const Json& name = p.axis_values.front().second;
-    scene =
-        scenes_.emplace(p.input.scene, sceneInputs(name.get<std::string>(), p.input.scene)).first;
-  }
+  const std::string name = p.axis_values.front().second.get<std::string>();
+  auto scene = scenes_.find(name);
+  if (scene == scenes_.end()) scene = scenes_.emplace(name, sceneInputs(name, p.input.scene)).first;
   PointIdentity identity;
   Json algorithms = Json::array();
   for (golden::Algorithm a : p.algorithms)

@@ -33,7 +33,7 @@ class PointIdentifier {
 
  private:
   std::string build_hash_;
-  std::map<std::string, nlohmann::json> scenes_;  // by scene name or file
+  std::map<std::string, nlohmann::json> scenes_;  // by the scene as the spec writes it
 };
 
 // The SHA-256 of the running executable.
