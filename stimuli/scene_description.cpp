@@ -197,22 +197,28 @@ void parseTiers(const Parser& p, const Json& t, const std::string& k, SceneObjec
   if (t.contains("solid")) obj.solid = p.boolean(t["solid"], k + ".solid");
 }
 
+// A [min, max] pair of lengths at `k`.
+void parseRange(const Parser& p, const Json& r, const std::string& k, float& lo, float& hi) {
+  if (!r.is_array() || r.size() != 2) p.fail(k, "expected [min, max]");
+  lo = static_cast<float>(p.number(r[0], k, 0.001, 1e4));
+  hi = static_cast<float>(p.number(r[1], k, 0.001, 1e4));
+  if (hi < lo) p.fail(k, "max below min");
+}
+
 void parseBoxes(const Parser& p, const Json& b, const std::string& k, SceneObject& obj) {
   obj.procedural = ProceduralKind::Boxes;
-  p.keys(b, k, {"count", "seed", "area", "height"});
+  p.keys(b, k, {"count", "seed", "area", "height", "width", "group"});
   if (b.contains("count"))
     obj.count = static_cast<int>(p.integer(b["count"], k + ".count", 1, kMaxBoxes));
   if (b.contains("seed"))
     obj.seed = static_cast<std::uint64_t>(p.integer(b["seed"], k + ".seed", 0, INT64_MAX));
   if (b.contains("area"))
     obj.size = static_cast<float>(p.number(b["area"], k + ".area", 0.01, 1e5));
-  if (b.contains("height")) {
-    if (!b["height"].is_array() || b["height"].size() != 2)
-      p.fail(k + ".height", "expected [min, max]");
-    obj.min_height = static_cast<float>(p.number(b["height"][0], k + ".height", 0.001, 1e4));
-    obj.max_height = static_cast<float>(p.number(b["height"][1], k + ".height", 0.001, 1e4));
-    if (obj.max_height < obj.min_height) p.fail(k + ".height", "max below min");
-  }
+  if (b.contains("height"))
+    parseRange(p, b["height"], k + ".height", obj.min_height, obj.max_height);
+  if (b.contains("width")) parseRange(p, b["width"], k + ".width", obj.min_width, obj.max_width);
+  if (b.contains("group"))
+    obj.group = static_cast<int>(p.integer(b["group"], k + ".group", 0, kMaxBoxGroups));
 }
 
 // Placement, animation and shadow casting of an object, whatever its kind.

@@ -21,6 +21,8 @@ namespace hsvsim::stimuli {
 // The most boxes one object may hold: 100,000 take 0.6 GB and 5 s a frame in the golden
 // model, 1,000,000 took 5.8 GB (docs/limits.md).
 inline constexpr int kMaxBoxes = 100000;
+// The most groups along each side of a boxes object's area (`boxes.group`).
+inline constexpr int kMaxBoxGroups = 256;
 
 class SceneError : public InputError {
  public:
@@ -51,6 +53,8 @@ struct SceneObject {
   int count = 100;
   std::uint64_t seed = 1;
   float min_height = 0.5f, max_height = 3.0f;
+  float min_width = 0.1f, max_width = 0.6f;  // boxes: each side of the footprint
+  int group = 0;  // boxes: group x group volumes over the area; 0: one volume per box
   // Placement
   glm::vec3 position{0.0f};
   float rotate_y_degrees = 0.0f;

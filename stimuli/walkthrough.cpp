@@ -42,6 +42,43 @@ void addPrism(PosedMesh& m, const std::array<glm::vec3, 4>& base, float height) 
   }
 }
 
+// Random boxes over an area x area square, some lifted off the ground: each box its own
+// mesh, or with `group` the boxes whose corner lies in each cell of a group x group grid
+// over the area as one mesh (one caster, whose bounds hold them all).
+std::vector<PosedMesh> makeBoxes(const SceneObject& o) {
+  const int cells = std::max(o.group, 1);
+  std::vector<PosedMesh> grouped(o.group > 0 ? static_cast<std::size_t>(cells * cells) : 0);
+  std::vector<PosedMesh> out;
+  std::uint64_t state = o.seed;
+  for (int i = 0; i < o.count; ++i) {
+    const float u = uniform(state, -0.5f, 0.5f), v = uniform(state, -0.5f, 0.5f);
+    const float x = u * o.size, z = v * o.size;
+    const float w = uniform(state, o.min_width, o.max_width),
+                d = uniform(state, o.min_width, o.max_width);
+    const float h = uniform(state, o.min_height, o.max_height);
+    const float lift = uniform(state, 0.0f, 1.0f) < 0.3f ? uniform(state, 0.2f, 2.0f) : 0.0f;
+    const glm::vec3 lo(x, lift, z), hi(x + w, lift + h, z + d);
+    if (o.group == 0) {
+      PosedMesh box;
+      box.name = "box" + std::to_string(i);
+      appendBox(box, lo, hi);
+      out.push_back(std::move(box));
+      continue;
+    }
+    auto cell = [&](float t) {
+      return std::clamp(static_cast<int>((t + 0.5f) * static_cast<float>(cells)), 0, cells - 1);
+    };
+    const int c = cell(v) * cells + cell(u);
+    PosedMesh& group = grouped[static_cast<std::size_t>(c)];
+    group.name = "group" + std::to_string(c);
+    appendBox(group, lo, hi);
+  }
+  for (PosedMesh& g : grouped) {
+    if (!g.triangles.empty()) out.push_back(std::move(g));
+  }
+  return out;
+}
+
 // Procedural geometry; boxes come one mesh per box, so that each casts its own volume.
 std::vector<PosedMesh> makeProcedural(const SceneObject& o) {
   std::vector<PosedMesh> out;
@@ -91,22 +128,8 @@ std::vector<PosedMesh> makeProcedural(const SceneObject& o) {
       }
       break;
     }
-    case ProceduralKind::Boxes: {
-      m.name = "boxes";
-      std::uint64_t state = o.seed;
-      for (int i = 0; i < o.count; ++i) {
-        const float x = uniform(state, -0.5f, 0.5f) * o.size,
-                    z = uniform(state, -0.5f, 0.5f) * o.size;
-        const float w = uniform(state, 0.1f, 0.6f), d = uniform(state, 0.1f, 0.6f);
-        const float h = uniform(state, o.min_height, o.max_height);
-        const float lift = uniform(state, 0.0f, 1.0f) < 0.3f ? uniform(state, 0.2f, 2.0f) : 0.0f;
-        PosedMesh box;
-        box.name = "box" + std::to_string(i);
-        appendBox(box, {x, lift, z}, {x + w, lift + h, z + d});
-        out.push_back(std::move(box));
-      }
-      return out;
-    }
+    case ProceduralKind::Boxes:
+      return makeBoxes(o);
     case ProceduralKind::None:
       return out;
   }

@@ -84,6 +84,7 @@ hsvsim_add_systemc_test(cache_at_test SOURCES tlm/cache_at_test.cpp LIBS hsvsim_
 
 hsvsim_add_test(gltf_model_test SOURCES stimuli/gltf_model_test.cpp LIBS hsvsim_stimuli)
 hsvsim_add_test(stepped_tiers_test SOURCES stimuli/stepped_tiers_test.cpp LIBS hsvsim_stimuli)
+hsvsim_add_test(boxes_object_test SOURCES stimuli/boxes_object_test.cpp LIBS hsvsim_stimuli)
 target_compile_definitions(gltf_model_test PRIVATE HSVSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/stimuli/scenes/models")
 hsvsim_add_test(bad_input_test SOURCES stimuli/bad_input_test.cpp LIBS hsvsim_stimuli)
 target_compile_definitions(bad_input_test PRIVATE
