@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "golden/stencil_op.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -15,6 +17,13 @@ struct HierarchicalStencil {
   explicit HierarchicalStencil(std::int32_t tiles)
       : smin(tiles, 0), smax(tiles, 0), full_shadow(tiles, 0) {}
   bool uniform(std::int32_t tile) const { return smin[tile] == smax[tile]; }
+  // Whether the shadow test (stencil != clear) has one answer over the whole tile, so that
+  // the lighting pass need not read its per-pixel stencil (Section 4.1: the per-pixel values
+  // are not accessed where [Smin, Smax] decides the test): the tile is uniform, or every
+  // value is on one side of clear, which is wholly in shadow.
+  bool shadowDecided(std::int32_t tile) const {
+    return uniform(tile) || smin[tile] > kStencilClear || smax[tile] < kStencilClear;
+  }
 
   std::vector<std::uint8_t> smin, smax, full_shadow;
 };

@@ -35,8 +35,9 @@ void countDelayStream(const Frame& frame, Counters& c) {
 }
 
 // The lighting pass reads the shadow term of every pixel covered by geometry; H takes it
-// from Smin / Smax where a tile is uniform (Section 4.1.2), and the resolved stencil
-// buffer holds Smin there.
+// from Smin / Smax where they decide it (Section 4.1.2: per-pixel stencil only in the
+// boundary tiles of the combined shadow), and the resolved stencil buffer holds Smin where
+// a tile is uniform.
 void lightingPass(const DepthBuffer& depth, const TileGrid& grid, const HierarchicalStencil* hs,
                   FrameResult& result) {
   Counters& c = result.counters;
@@ -65,8 +66,8 @@ void lightingPass(const DepthBuffer& depth, const TileGrid& grid, const Hierarch
         const std::int32_t tile = grid.tileIndex(tx, ty);
         const PixelRect r = grid.tileRect(tx, ty);
         const std::int32_t x0 = r.x0, x1 = r.x1;
-        if (hs->uniform(tile)) {
-          std::fill(stencil_row + x0, stencil_row + x1, hs->smin[tile]);
+        if (hs->uniform(tile)) std::fill(stencil_row + x0, stencil_row + x1, hs->smin[tile]);
+        if (hs->shadowDecided(tile)) {
           covered[tx] +=
               shadeUniformSpan(depth.row(py), hs->smin[tile], maskRow(py), x0, x1, shadowed);
         } else {
@@ -75,10 +76,10 @@ void lightingPass(const DepthBuffer& depth, const TileGrid& grid, const Hierarch
       }
     }
     for (std::int32_t tx = 0; tx < grid.tilesX(); ++tx) {
-      const bool uniform = hs->uniform(grid.tileIndex(tx, ty));
+      const bool decided = hs->shadowDecided(grid.tileIndex(tx, ty));
       c.lighting_pixels += covered[tx];
-      if (!uniform) c.lighting_stencil_reads += covered[tx];
-      if (uniform && covered[tx] > 0) ++c.lighting_tiles_uniform;
+      if (!decided) c.lighting_stencil_reads += covered[tx];
+      if (decided && covered[tx] > 0) ++c.lighting_tiles_uniform;
     }
   }
   c.shadowed_pixels += shadowed;

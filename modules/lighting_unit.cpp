@@ -50,8 +50,9 @@ void LightingUnit::lightingPass(FrameWork& frame) {
   readDepthBuffer(memory_port, layout_, depth_, depth_scratch_);
   const golden::DepthBuffer& depth = depth_;
   const bool hierarchical = golden::isHierarchical(algorithm_);
-  // Which tiles have geometry and which are uniform is known before any stencil arrives:
-  // the reads go out lighting.prefetch_tiles tiles ahead of the shading.
+  // Which tiles have geometry and which have their shadow term decided by Smin / Smax is
+  // known before any stencil arrives: the reads go out lighting.prefetch_tiles tiles ahead
+  // of the shading.
   const std::size_t tiles = static_cast<std::size_t>(grid.tileCount());
   const std::uint32_t tile_pixels = layout_.tilePixels();
   covered_.assign(tiles, 0);
@@ -61,20 +62,22 @@ void LightingUnit::lightingPass(FrameWork& frame) {
       for (std::int32_t px = rect.x0; px < rect.x1; ++px) covered_[tile] += depth.at(px, py) < 1.0f;
     }
   }
-  auto uniform = [&](std::int32_t tile) { return hierarchical && frame.hstencil.uniform(tile); };
+  auto decided = [&](std::int32_t tile) {
+    return hierarchical && frame.hstencil.shadowDecided(tile);
+  };
   staged_.resize(tiles * tile_pixels);
   std::uint64_t covered_total = 0;
   readAhead(
       tiles, config_.lighting_prefetch_tiles,
       [&](std::size_t i, ItemReads& reads) {
         const auto tile = static_cast<std::int32_t>(i);
-        if (uniform(tile) || covered_[i] == 0) return;
+        if (decided(tile) || covered_[i] == 0) return;
         reads.add(startRead(mem::TrafficClass::Lighting, layout_.stencilTile(tile),
                             &staged_[i * tile_pixels], tile_pixels));
       },
       [&](std::size_t i) {
         const auto tile = static_cast<std::int32_t>(i);
-        shadeTile(frame, tile, uniform(tile), covered_[i], &staged_[i * tile_pixels]);
+        shadeTile(frame, tile, decided(tile), covered_[i], &staged_[i * tile_pixels]);
         covered_total += covered_[i];
       });
   spendThroughput(static_cast<std::uint64_t>(grid.tileCount()), config_.lighting_tiles_per_clock);
@@ -82,19 +85,20 @@ void LightingUnit::lightingPass(FrameWork& frame) {
   r.counters = c;
 }
 
-void LightingUnit::shadeTile(FrameWork& frame, std::int32_t tile, bool uniform,
+void LightingUnit::shadeTile(FrameWork& frame, std::int32_t tile, bool decided,
                              std::uint64_t covered, std::uint8_t* stencil) {
   const golden::TileGrid& grid = frame.grid;
   golden::FrameResult& r = frame.result;
   golden::Counters& c = frame.counters;
   const golden::PixelRect rect = grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX());
-  if (uniform) {
-    ++tiles_uniform_;
+  if (decided) ++tiles_uniform_;
+  if (golden::isHierarchical(algorithm_) && frame.hstencil.uniform(tile)) {
     std::fill_n(stencil, layout_.tilePixels(), frame.hstencil.smin[tile]);
-  } else if (covered > 0) {
+  } else if (!decided && covered > 0) {
     ++tiles_read_;  // its timed read has arrived
   } else {
-    // No geometry, no shading: the stencil is read only for the output image.
+    // No geometry or a decided shadow term, no per-pixel shading: the stencil is read only
+    // for the output image.
     memory_port.peek(layout_.stencilTile(tile), stencil, layout_.tilePixels());
   }
   forEachTileRow(
@@ -103,7 +107,7 @@ void LightingUnit::shadeTile(FrameWork& frame, std::int32_t tile, bool uniform,
       });
   for (std::int32_t py = rect.y0; py < rect.y1; ++py) {
     std::uint8_t* mask_row = &r.shadow_mask[static_cast<std::size_t>(py) * r.width];
-    if (uniform) {
+    if (decided) {
       golden::shadeUniformSpan(depth_.row(py), frame.hstencil.smin[tile], mask_row, rect.x0,
                                rect.x1, c.shadowed_pixels);
     } else {
@@ -112,15 +116,15 @@ void LightingUnit::shadeTile(FrameWork& frame, std::int32_t tile, bool uniform,
     }
   }
   c.lighting_pixels += covered;
-  if (!uniform) c.lighting_stencil_reads += covered;
-  if (uniform && covered > 0) ++c.lighting_tiles_uniform;
+  if (!decided) c.lighting_stencil_reads += covered;
+  if (decided && covered > 0) ++c.lighting_tiles_uniform;
 }
 
 std::vector<mem::Statistic> LightingUnit::statistics() const {
   std::vector<mem::Statistic> s = Unit::statistics();
   s.push_back({"stencil_tiles_read", "tiles", "stencil tiles read for shading",
                static_cast<double>(tiles_read_)});
-  s.push_back({"tiles_uniform", "tiles", "tiles whose shadow term came from Smin / Smax",
+  s.push_back({"tiles_uniform", "tiles", "tiles whose shadow term Smin / Smax decided",
                static_cast<double>(tiles_uniform_)});
   return s;
 }

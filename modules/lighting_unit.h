@@ -33,8 +33,9 @@ class LightingUnit : public Unit {
   void run();
   void lightingPass(FrameWork& frame);
   // The shadow term and resolved stencil of one tile from its `stencil` bytes (staged by
-  // its timed read, or filled here when uniform or without geometry).
-  void shadeTile(FrameWork& frame, std::int32_t tile, bool uniform, std::uint64_t covered,
+  // its timed read, filled here when uniform, or peeked for the output image when the tile
+  // has no geometry or Smin / Smax decide its shadow term).
+  void shadeTile(FrameWork& frame, std::int32_t tile, bool decided, std::uint64_t covered,
                  std::uint8_t* stencil);
 
   const FrameLayout& layout_;

@@ -79,7 +79,7 @@ std::vector<PosedMesh> makeBoxes(const SceneObject& o) {
   return out;
 }
 
-// Procedural geometry; boxes come one mesh per box, so that each casts its own volume.
+// Procedural geometry; boxes come one mesh per box (or per group), each its own volume.
 std::vector<PosedMesh> makeProcedural(const SceneObject& o) {
   std::vector<PosedMesh> out;
   PosedMesh m;

@@ -144,10 +144,21 @@ TEST(PipelineDegraded, OverflowedShadowTilesTakeThePsvStencil) {
 TEST(PipelineDegraded, OneBitSminSmaxGivesTheSameShadowMask) {
   hw::PipelineConfig c;
   c.smin_smax_bits = 1;
-  // The stencil buffer of uniform tiles resolves to 0 / 1 and the lighting pass reads fewer
-  // tiles; the shadow mask and the shadow pass's work must not change.
-  const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, false, false);
+  // The stencil buffer of uniform tiles resolves to 0 / 1; the shadow mask, the shadow pass's
+  // work and the lighting pass's reads (the 8-bit range decides the same tiles) must not
+  // change.
+  const std::vector<golden::Frame> f = frames();
+  const testbench::TlmRun run = runAndCheckAgainstGolden(f, c, false, false);
   ASSERT_TRUE(run.completed) << run.failure;
+  for (const auto& a : run.algorithms) {
+    if (!golden::isHierarchical(a.algorithm)) continue;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const golden::Counters eight_bit =
+          golden::renderShadows(golden::FrameContext(f[i]), {a.algorithm, 8}).counters;
+      EXPECT_EQ(a.frames[i].counters.lighting_stencil_reads, eight_bit.lighting_stencil_reads)
+          << golden::algorithmKey(a.algorithm) << " frame " << i;
+    }
+  }
 }
 
 // The PSV clears the run made, against golden's with 32x32-pixel blocks; the run's own
