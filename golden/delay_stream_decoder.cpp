@@ -2,43 +2,36 @@
 
 #include <cstring>
 
-#include "golden/delay_stream_encoder.h"
-
 namespace hsvsim::golden {
-
-static_assert(DelayStreamEncoder::kHistorySize == 16, "the header holds 4-bit slots");
 
 std::optional<ClipTriangle> DelayStreamDecoder::decodeTriangle(const std::uint8_t* bytes,
                                                                std::size_t size,
                                                                std::size_t& consumed) {
   consumed = 0;
-  if (size < DelayStreamEncoder::kTriangleHeaderBytes) return std::nullopt;
-  const unsigned header = bytes[0] | (unsigned{bytes[1]} << 8);
-  std::size_t at = DelayStreamEncoder::kTriangleHeaderBytes;
+  const std::size_t header_bytes = history_.headerBytes();
+  if (size < header_bytes) return std::nullopt;
+  std::uint32_t header = 0;
+  for (std::size_t i = 0; i < header_bytes; ++i) header |= std::uint32_t{bytes[i]} << (8 * i);
+  const std::uint32_t index_bits = history_.indexBits(), field_bits = 1 + index_bits;
+  std::size_t at = header_bytes;
   ClipTriangle tri;
-  for (int k = 0; k < 3; ++k) {
-    const unsigned field = (header >> (5 * k)) & 0x1f;
-    std::array<std::uint32_t, 4> bits{};
-    if (field & 0x10) {
-      const int slot = static_cast<int>(field & 0xf);
-      if (slot >= history_count_) return std::nullopt;
-      bits = history_[slot];
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    const std::uint32_t field = (header >> (field_bits * k)) & ((1u << field_bits) - 1);
+    VertexHistory::Vertex bits{};
+    if (field >> index_bits) {
+      const VertexHistory::Vertex* hit = history_.at(field & ((1u << index_bits) - 1));
+      if (!hit) return std::nullopt;
+      bits = *hit;
     } else {
       if (size - at < DelayStreamEncoder::kVertexBytes) return std::nullopt;
       std::memcpy(bits.data(), bytes + at, DelayStreamEncoder::kVertexBytes);
       at += DelayStreamEncoder::kVertexBytes;
-      history_[next_slot_] = bits;
-      next_slot_ = (next_slot_ + 1) % DelayStreamEncoder::kHistorySize;
-      if (history_count_ < DelayStreamEncoder::kHistorySize) ++history_count_;
+      history_.push(bits);
     }
     std::memcpy(&tri.v[k][0], bits.data(), sizeof bits);
   }
   consumed = at;
   return tri;
-}
-
-void DelayStreamDecoder::reset() {
-  *this = DelayStreamDecoder{};
 }
 
 }  // namespace hsvsim::golden

@@ -24,8 +24,8 @@ void renderBruteForceVolume(const PreparedVolume& volume, bool depth_bounds, Dep
   }
 }
 
-void countDelayStream(const Frame& frame, Counters& c) {
-  DelayStreamEncoder encoder;
+void countDelayStream(const Frame& frame, std::uint32_t history_entries, Counters& c) {
+  DelayStreamEncoder encoder(history_entries);
   for (const ShadowVolume& v : frame.volumes) {
     std::size_t bytes = encoder.encodeVolumeStart(v.method);
     for (const ClipTriangle& t : v.triangles) bytes += encoder.encodeTriangle(t);
@@ -110,7 +110,7 @@ FrameResult renderShadows(const FrameContext& ctx, const RenderOptions& options)
   if (isHierarchical(options.algorithm)) {
     HierarchicalPass pass(grid, usesDepthBounds(options.algorithm), options.clear_block_pixels);
     for (const PreparedVolume& v : ctx.volumes) pass.renderVolume(v, target);
-    countDelayStream(frame, c);
+    countDelayStream(frame, options.delay_stream_history, c);
     lightingPass(ctx.depth, grid, &pass.stencil(), result);
     result.tiles = std::move(pass.classification());
   } else {

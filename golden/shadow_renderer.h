@@ -7,6 +7,7 @@
 
 #include "golden/algorithm.h"
 #include "golden/counters.h"
+#include "golden/delay_stream_encoder.h"
 #include "golden/depth_bounds_test.h"
 #include "golden/frame_context.h"
 #include "golden/stencil_rasterizer.h"
@@ -18,8 +19,9 @@ namespace hsvsim::golden {
 struct RenderOptions {
   Algorithm algorithm = Algorithm::BruteForce;
   std::uint32_t tile_size = 8;
-  std::uint32_t clear_block_pixels = kDefaultClearBlockPixels;  // H and H+DB
-  DepthBoundsTest depth_bounds_test = DepthBoundsTest::Tile;    // DB
+  std::uint32_t clear_block_pixels = kDefaultClearBlockPixels;          // H and H+DB
+  DepthBoundsTest depth_bounds_test = DepthBoundsTest::Tile;            // DB
+  std::uint32_t delay_stream_history = VertexHistory::kDefaultEntries;  // H and H+DB
 };
 
 struct FrameResult {

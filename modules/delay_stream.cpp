@@ -8,7 +8,8 @@
 namespace hsvsim::hw {
 
 DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
-                         std::uint32_t outstanding, mem::TimingMode mode, mem::Fault fault)
+                         std::uint32_t outstanding, mem::TimingMode mode, mem::Fault fault,
+                         std::uint32_t history_entries)
     : sc_core::sc_module(name),
       writer("writer", mode),
       reader("reader", mode),
@@ -16,6 +17,8 @@ DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout&
       read_port("read_port", outstanding, mode),
       base_(layout.ringBase()),
       capacity_(layout.ringBytes()),
+      encoder_(history_entries),
+      decoder_(history_entries),
       changed_("changed"),
       space_freed_("space_freed"),
       dropped_(fault, mem::Fault::DelayStreamDropsTriangle),

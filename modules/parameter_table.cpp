@@ -80,6 +80,12 @@ void addUnits(std::vector<Parameter>& t) {
                      "loaded when the rasterizer reaches it)"));
   t.push_back(outstanding("delay_stream", HSVSIM_FIELD(delay_stream_outstanding),
                           "each port of the delay-stream controller"));
+  t.push_back(number("delay_stream.history_entries", "vertices", 2,
+                     golden::VertexHistory::kMaxEntries, HSVSIM_FIELD(delay_stream_history),
+                     "vertices the delay stream's compression remembers: a vertex found there "
+                     "costs its index instead of 16 bytes; a triangle's header is 3 x (1 + log2 "
+                     "entries) bits in whole bytes (docs/accounting.md)",
+                     NumberRule::PowerOfTwo));
   t.push_back(number("stage1.clear_block_pixels", "pixels", 4, 256,
                      HSVSIM_FIELD(clear_block_pixels),
                      "side of the square pixel block whose PSV entries Stage 1 clears at once, on "

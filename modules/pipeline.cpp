@@ -42,9 +42,9 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
                                             config_.timingMode(), config_.fault)
                 : nullptr),
       stream_(golden::isHierarchical(algorithm)
-                  ? std::make_unique<DelayStream>("delay_stream", layout_,
-                                                  config.delay_stream_outstanding,
-                                                  config.timingMode(), config.fault)
+                  ? std::make_unique<DelayStream>(
+                        "delay_stream", layout_, config.delay_stream_outstanding,
+                        config.timingMode(), config.fault, config.delay_stream_history)
                   : nullptr),
       z_to_setup_("z_to_setup", static_cast<int>(config.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.fifo_depth)),

@@ -27,6 +27,8 @@ struct PipelineConfig {
   // <unit>.outstanding: the memory requests each unit keeps in flight (docs/hardware.md).
   std::uint32_t z_outstanding = 16, stage1_outstanding = 16, stage2_outstanding = 16;
   std::uint32_t lighting_outstanding = 16, delay_stream_outstanding = 16;
+  // delay_stream.*
+  std::uint32_t delay_stream_history = golden::VertexHistory::kDefaultEntries;  // vertices
   // setup.*
   std::uint32_t setup_cycles_per_triangle = 1;
   // z.*
@@ -80,7 +82,8 @@ nlohmann::json dumpPipelineConfig(const PipelineConfig& config);
 // The golden model's options that check a run of this configuration with one algorithm.
 inline golden::RenderOptions goldenOptions(const PipelineConfig& config,
                                            golden::Algorithm algorithm) {
-  return {algorithm, config.tile_size, config.clear_block_pixels, config.depthBoundsTest()};
+  return {algorithm, config.tile_size, config.clear_block_pixels, config.depthBoundsTest(),
+          config.delay_stream_history};
 }
 
 }  // namespace hsvsim::hw

@@ -60,6 +60,8 @@ hsvsim_add_test(depth_bounds_precondition_test SOURCES golden/depth_bounds_preco
 hsvsim_add_test(depth_bounds_test_test SOURCES golden/depth_bounds_test_test.cpp
   LIBS hsvsim_golden hsvsim_test_support)
 hsvsim_add_test(shade_span_test SOURCES golden/shade_span_test.cpp LIBS hsvsim_golden)
+hsvsim_add_test(delay_stream_history_test SOURCES golden/delay_stream_history_test.cpp
+  LIBS hsvsim_golden)
 hsvsim_add_test(lighting_pass_test SOURCES golden/lighting_pass_test.cpp
   LIBS hsvsim_golden hsvsim_test_support)
 hsvsim_add_test(stencil_rasterizer_test SOURCES golden/stencil_rasterizer_test.cpp LIBS hsvsim_golden)

@@ -194,5 +194,26 @@ TEST(PipelineDegraded, ClearBlocksOf128PixelsClearFewerAndStayExact) {
   expectClearsAgainstDefaultBlock(128, false);
 }
 
+// A longer vertex history: the ring holds the same triangles in fewer bytes (a wider header,
+// fewer vertices), Stage 2 gets them back bit for bit, and every counter is golden's with the
+// same history.
+TEST(PipelineDegraded, DelayStreamHistoryOf256StaysExactAndTakesFewerBytes) {
+  hw::PipelineConfig c;
+  c.delay_stream_history = 256;
+  const std::vector<golden::Frame> f = frames();
+  const testbench::TlmRun run =
+      runAndCheckAgainstGolden(f, c, true, true, {golden::Algorithm::Hierarchical});
+  ASSERT_TRUE(run.completed) << run.failure;
+  std::uint64_t bytes = 0, default_bytes = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    bytes += run.algorithms[0].frames[i].counters.delay_stream_bytes_written;
+    default_bytes +=
+        golden::renderShadows(golden::FrameContext(f[i]), {golden::Algorithm::Hierarchical, 8})
+            .counters.delay_stream_bytes_written;
+  }
+  EXPECT_LT(bytes, default_bytes);
+  EXPECT_EQ(dramBytes(run.algorithms[0], mem::TrafficClass::DelayStream), 2 * bytes);
+}
+
 }  // namespace
 }  // namespace hsvsim::test
