@@ -63,10 +63,11 @@ ROWS = [
 ]
 # The golden model's ideal accounting of the same runs (docs/accounting.md): every processed
 # pixel's stencil read and written once (1 byte each), every depth read once (4 bytes, 50%
-# compressed), no caches.
+# compressed), every stencil value the lighting pass needs read once, no caches.
 IDEAL = [
     ("Stencil BW in shadow pass (MB)", ["shadow_stencil_reads", "shadow_stencil_writes"], 1e6),
     ("Z-buffer BW in shadow pass (MB)", ["shadow_z_reads"], 5e5),
+    ("Stencil BW in lighting pass (MB)", ["lighting_stencil_reads"], 1e6),
 ]
 MEASURES = ROWS + IDEAL
 STENCIL, TOTAL, PIXELS = 0, 5, 6  # indices into ROWS that the derived tables use
@@ -202,8 +203,8 @@ def per_pixel_table(scenes, paper_run, default_run):
 
 
 def ideal_table(scenes, paper_run):
-    """The shadow pass's stencil and Z rows: the paper's, the golden model's ideal accounting
-    of the paper-2004 runs, and the bytes those runs moved through the caches."""
+    """The stencil and Z rows: the paper's, the golden model's ideal accounting of the
+    paper-2004 runs, and the bytes those runs moved through the caches."""
     lines = [
         "| scene | row | algorithm | paper | golden, ideal | ratio | model, paper-2004 | ratio |",
         "|---|---|---|---|---|---|---|---|",

@@ -26,7 +26,8 @@ const char* const kHeader =
     "point,id,status,scene,algorithm,frame,dram_stencil_read,dram_stencil_written,"
     "dram_z_read,dram_z_written,dram_lighting_read,dram_lighting_written,dram_psv_read,"
     "dram_psv_written,dram_delay_stream_read,dram_delay_stream_written,"
-    "shadow_pixels_processed,shadow_stencil_reads,shadow_stencil_writes,shadow_z_reads\n";
+    "shadow_pixels_processed,shadow_stencil_reads,shadow_stencil_writes,shadow_z_reads,"
+    "lighting_stencil_reads\n";
 
 // Knights, paper-2004: BF's stencil 49 MB on average over two frames (the paper's 48.96),
 // H's 2 MB (0.34 of the paper's 5.90); one point failed and is left out.
@@ -35,12 +36,12 @@ fs::path paperResults(const fs::path& dir) {
   fs::path csv = dir / "paper.csv";
   std::ofstream(csv) << kHeader
                      << "0,a,done,paper-knights,bf,0,40000000,8000000,2000000,1000000,"
-                        "800000,0,0,0,0,0,25000000,0,0,0\n"
+                        "800000,0,0,0,0,0,25000000,0,0,0,820000\n"
                         "0,a,done,paper-knights,bf,1,40000000,10000000,2000000,1000000,"
-                        "800000,0,0,0,0,0,27000000,0,0,0\n"
+                        "800000,0,0,0,0,0,27000000,0,0,0,820000\n"
                         "1,b,done,paper-knights,h,0,1000000,1000000,2000000,0,100000,0,"
-                        "35000,0,400000,0,3500000,3000000,2900000,1465000\n"
-                        "2,c,failed,paper-knights,db,,,,,,,,,,,,,,,\n";
+                        "35000,0,400000,0,3500000,3000000,2900000,1465000,165000\n"
+                        "2,c,failed,paper-knights,db,,,,,,,,,,,,,,,,\n";
   return csv;
 }
 
@@ -48,7 +49,7 @@ fs::path defaultResults(const fs::path& dir) {
   fs::create_directories(dir);
   fs::path csv = dir / "default.csv";
   std::ofstream(csv) << kHeader
-                     << "0,a,done,paper-knights,bf,0,10000000,0,0,0,0,0,0,0,0,0,6000000,0,0,0\n";
+                     << "0,a,done,paper-knights,bf,0,10000000,0,0,0,0,0,0,0,0,0,6000000,0,0,0,0\n";
   return csv;
 }
 
@@ -105,6 +106,11 @@ TEST(ValidationMarkdown, IdealAccountingBesideTheCachedBytes) {
       << r.out;
   EXPECT_NE(r.out.find("| paper-knights | Z-buffer BW in shadow pass (MB) | H | 2.93 | 2.93 | "
                        "1.00 | 2 | **0.68** |"),
+            std::string::npos)
+      << r.out;
+  // The lighting pass: 165,000 stencil values needed, 100,000 bytes through the cache.
+  EXPECT_NE(r.out.find("| paper-knights | Stencil BW in lighting pass (MB) | H | 0.11 | 0.165 | "
+                       "**1.50** | 0.1 | 0.91 |"),
             std::string::npos)
       << r.out;
 }
