@@ -14,8 +14,10 @@
 namespace hsvsim::golden {
 namespace {
 
+// Vertex i of a 7-wide grid, each with its own z and w.
 glm::vec4 vertex(int i) {
-  return {static_cast<float>(i % 7), static_cast<float>(i / 7), 0.25f * static_cast<float>(i),
+  const int column = i % 7, row = i / 7;
+  return {static_cast<float>(column), static_cast<float>(row), 0.25f * static_cast<float>(i),
           1.0f + static_cast<float>(i)};
 }
 
