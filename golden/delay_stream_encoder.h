@@ -58,7 +58,6 @@ class DelayStreamEncoder {
   // with out, appends the state word (the method in its low byte).
   std::size_t encodeVolumeStart(StencilMethod method, std::vector<std::uint8_t>* out = nullptr);
   void reset();
-  const VertexHistory& history() const { return history_; }
 
  private:
   VertexHistory history_;
