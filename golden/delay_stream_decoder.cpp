@@ -10,16 +10,13 @@ std::optional<ClipTriangle> DelayStreamDecoder::decodeTriangle(const std::uint8_
   consumed = 0;
   const std::size_t header_bytes = history_.headerBytes();
   if (size < header_bytes) return std::nullopt;
-  std::uint32_t header = 0;
-  for (std::size_t i = 0; i < header_bytes; ++i) header |= std::uint32_t{bytes[i]} << (8 * i);
-  const std::uint32_t index_bits = history_.indexBits(), field_bits = 1 + index_bits;
+  const std::array<int, 3> slots = history_.readHeader(bytes);
   std::size_t at = header_bytes;
   ClipTriangle tri;
-  for (std::uint32_t k = 0; k < 3; ++k) {
-    const std::uint32_t field = (header >> (field_bits * k)) & ((1u << field_bits) - 1);
+  for (std::size_t k = 0; k < 3; ++k) {
     VertexHistory::Vertex bits{};
-    if (field >> index_bits) {
-      const VertexHistory::Vertex* hit = history_.at(field & ((1u << index_bits) - 1));
+    if (slots[k] >= 0) {
+      const VertexHistory::Vertex* hit = history_.at(static_cast<std::uint32_t>(slots[k]));
       if (!hit) return std::nullopt;
       bits = *hit;
     } else {

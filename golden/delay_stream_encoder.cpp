@@ -35,23 +35,39 @@ void VertexHistory::clear() {
   count_ = next_ = 0;
 }
 
+void VertexHistory::writeHeader(const std::array<int, 3>& slots, std::uint8_t* out) const {
+  const std::uint32_t field_bits = 1 + index_bits_, hit = 1u << index_bits_;
+  std::uint32_t header = 0;
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    if (slots[k] >= 0) header |= (hit | static_cast<std::uint32_t>(slots[k])) << (field_bits * k);
+  }
+  for (std::size_t i = 0; i < headerBytes(); ++i)
+    out[i] = static_cast<std::uint8_t>(header >> (8 * i));
+}
+
+std::array<int, 3> VertexHistory::readHeader(const std::uint8_t* in) const {
+  std::uint32_t header = 0;
+  for (std::size_t i = 0; i < headerBytes(); ++i) header |= std::uint32_t{in[i]} << (8 * i);
+  const std::uint32_t field_bits = 1 + index_bits_, index_mask = (1u << index_bits_) - 1;
+  std::array<int, 3> slots{};
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    const std::uint32_t field = header >> (field_bits * k);
+    slots[k] = (field >> index_bits_) & 1u ? static_cast<int>(field & index_mask) : -1;
+  }
+  return slots;
+}
+
 std::size_t DelayStreamEncoder::encodeTriangle(const ClipTriangle& tri,
                                                std::vector<std::uint8_t>* out) {
-  const std::size_t header_bytes = history_.headerBytes();
-  const std::uint32_t field_bits = 1 + history_.indexBits();
-  std::size_t bytes = header_bytes;
-  std::uint32_t header = 0;
   const std::size_t header_at = out ? out->size() : 0;
-  if (out) out->resize(out->size() + header_bytes);
-  for (std::uint32_t k = 0; k < 3; ++k) {
+  if (out) out->resize(out->size() + history_.headerBytes());
+  std::size_t bytes = history_.headerBytes();
+  std::array<int, 3> slots{};
+  for (std::size_t k = 0; k < 3; ++k) {
     VertexHistory::Vertex bits{};
     std::memcpy(bits.data(), &tri.v[k][0], sizeof bits);
-    const int slot = history_.find(bits);
-    if (slot >= 0) {
-      const std::uint32_t hit = 1u << history_.indexBits();
-      header |= (hit | static_cast<std::uint32_t>(slot)) << (field_bits * k);
-      continue;
-    }
+    slots[k] = history_.find(bits);
+    if (slots[k] >= 0) continue;
     bytes += kVertexBytes;
     if (out) {
       const std::size_t at = out->size();
@@ -60,11 +76,7 @@ std::size_t DelayStreamEncoder::encodeTriangle(const ClipTriangle& tri,
     }
     history_.push(bits);
   }
-  if (out) {
-    for (std::size_t i = 0; i < header_bytes; ++i) {
-      (*out)[header_at + i] = static_cast<std::uint8_t>(header >> (8 * i));
-    }
-  }
+  if (out) history_.writeHeader(slots, out->data() + header_at);
   return bytes;
 }
 

@@ -30,9 +30,11 @@ class VertexHistory {
   void push(const Vertex& v);
   void clear();
 
-  std::uint32_t indexBits() const { return index_bits_; }
-  // Per vertex a hit bit and an index, packed from bit 0, rounded up to whole bytes.
+  // A triangle's header: per vertex a hit bit above its slot, packed from bit 0, in whole
+  // bytes, least significant first. `slots[k]` is vertex k's slot, or -1 for a miss.
   std::size_t headerBytes() const { return (3 * (1 + index_bits_) + 7) / 8; }
+  void writeHeader(const std::array<int, 3>& slots, std::uint8_t* out) const;
+  std::array<int, 3> readHeader(const std::uint8_t* in) const;
 
  private:
   std::vector<Vertex> slots_;
