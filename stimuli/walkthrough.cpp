@@ -49,6 +49,10 @@ std::vector<PosedMesh> makeBoxes(const SceneObject& o) {
   const int cells = std::max(o.group, 1);
   std::vector<PosedMesh> grouped(o.group > 0 ? static_cast<std::size_t>(cells * cells) : 0);
   std::vector<PosedMesh> out;
+  // The grid cell of a position in [-0.5, 0.5) of the area, along one side.
+  auto cell = [cells](float t) {
+    return std::clamp(static_cast<int>((t + 0.5f) * static_cast<float>(cells)), 0, cells - 1);
+  };
   std::uint64_t state = o.seed;
   for (int i = 0; i < o.count; ++i) {
     const float u = uniform(state, -0.5f, 0.5f), v = uniform(state, -0.5f, 0.5f);
@@ -65,9 +69,6 @@ std::vector<PosedMesh> makeBoxes(const SceneObject& o) {
       out.push_back(std::move(box));
       continue;
     }
-    auto cell = [&](float t) {
-      return std::clamp(static_cast<int>((t + 0.5f) * static_cast<float>(cells)), 0, cells - 1);
-    };
     const int c = cell(v) * cells + cell(u);
     PosedMesh& group = grouped[static_cast<std::size_t>(c)];
     group.name = "group" + std::to_string(c);
