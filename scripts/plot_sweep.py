@@ -19,8 +19,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+# Errors name the script that was run: validation_markdown.py reports through these too.
+PROGRAM = os.path.splitext(os.path.basename(sys.argv[0]))[0]
+
+
 def fail(message):
-    print("plot_sweep: " + message, file=sys.stderr)
+    print("%s: %s" % (PROGRAM, message), file=sys.stderr)
     sys.exit(2)
 
 
@@ -44,7 +48,7 @@ def save_figure(fig, out, dpi=None):
             metadata = {"Date": None} if extension == "svg" else None
             fig.savefig(out + "." + extension, metadata=metadata, dpi=dpi)
         except OSError as e:
-            print("plot_sweep: %s.%s: %s" % (out, extension, e.strerror), file=sys.stderr)
+            print("%s: %s.%s: %s" % (PROGRAM, out, extension, e.strerror), file=sys.stderr)
             sys.exit(3)
 
 

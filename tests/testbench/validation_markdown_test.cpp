@@ -134,6 +134,7 @@ TEST(ValidationMarkdown, MissingColumnIsNamed) {
   std::ofstream(dir / "bad.csv") << "point,id,status,scene,algorithm\n0,a,done,paper-knights,bf\n";
   const CliResult r = tables((dir / "bad.csv").string() + " " + (dir / "bad.csv").string());
   EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.rfind("validation_markdown: ", 0), 0u) << r.err;
   EXPECT_NE(r.err.find("no column dram_delay_stream_read"), std::string::npos) << r.err;
 }
 
