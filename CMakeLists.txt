@@ -46,6 +46,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 
+add_subdirectory(config)
 add_subdirectory(golden)
 add_subdirectory(stimuli)
 add_subdirectory(tlm)

@@ -7,10 +7,10 @@
 #include <string>
 #include <string_view>
 
+#include "config/dotted_key.h"
 #include "modules/pipeline_config.h"
 #include "stimuli/input_error.h"
 #include "stimuli/json_document.h"
-#include "tlm/memory_config.h"
 
 // libsystemc's main() is not used here; the library still names sc_main.
 int sc_main(int, char**) {
@@ -30,10 +30,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     nlohmann::json document = text.empty()
                                   ? nlohmann::json::object()
                                   : hsvsim::stimuli::parseJsonDocument(text, "config.json");
-    if (!setting.empty()) hsvsim::mem::applySetting(document, setting);
+    if (!setting.empty()) hsvsim::config::applySetting(document, setting);
     hsvsim::hw::loadPipelineConfig(document);
   } catch (const hsvsim::stimuli::InputError&) {
-  } catch (const hsvsim::mem::ConfigError&) {
+  } catch (const hsvsim::config::ConfigError&) {
   }
   return 0;
 }

@@ -15,6 +15,15 @@ Counters& Counters::operator+=(const Counters& o) {
   return *this;
 }
 
+std::vector<std::string> counterNames() {
+  std::vector<std::string> names;
+  Counters c;
+  forEachCounter(c, [&](const char* name, CounterUnit, const char*, std::uint64_t&) {
+    names.emplace_back(name);
+  });
+  return names;
+}
+
 const char* unitName(CounterUnit u) {
   switch (u) {
     case CounterUnit::Count:

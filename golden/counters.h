@@ -4,6 +4,8 @@
 // that reports and stats.json are written from one table.
 
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace hsvsim::golden {
 
@@ -45,6 +47,9 @@ struct Counters {
 
 enum class CounterUnit : std::uint8_t { Count, Pixels, Accesses, Bytes, Tiles };
 const char* unitName(CounterUnit u);
+
+// Every counter's name, in forEachCounter's order.
+std::vector<std::string> counterNames();
 
 template <typename C, typename Fn>
 void forEachCounter(C& c, Fn&& fn) {

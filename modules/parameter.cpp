@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "config/printable_text.h"
 #include "modules/pipeline_config.h"
 
 namespace hsvsim::hw {
@@ -113,7 +114,7 @@ std::optional<std::string> Parameter::problem(const PipelineConfig& config) cons
   }
   if (ok) return std::nullopt;
   std::string message = key + ": must be " + allowed();
-  if (v.is_string()) message += ", not '" + v.get<std::string>() + "'";
+  if (v.is_string()) message += ", not '" + config::printableText(v.get<std::string>()) + "'";
   return message;
 }
 

@@ -97,6 +97,17 @@ PipelineConfig loadPipelineConfig(const Json& document) {
   return c;
 }
 
+void checkParameterValue(const std::string& key, const Json& value) {
+  const Parameter* p = findParameter(key);
+  if (!p) {
+    if (const auto moved = movedParameter(key)) fail(key, "moved to " + *moved);
+    fail(key, "unknown key");
+  }
+  PipelineConfig scratch;
+  p->read(value, scratch);
+  if (auto problem = p->problem(scratch)) throw mem::ConfigError(*problem);
+}
+
 Json dumpPipelineConfig(const PipelineConfig& c) {
   Json out = Json::object();
   for (const Parameter& p : parameterTable()) {

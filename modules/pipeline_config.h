@@ -76,6 +76,12 @@ struct PipelineConfig {
 // between keys.
 PipelineConfig loadPipelineConfig(const nlohmann::json& document);
 
+// Throws mem::ConfigError, as loadPipelineConfig would, unless `key` names a parameter and
+// `value` is of its type and in its range; the rules between keys need the whole
+// configuration and wait for loadPipelineConfig. For inputs that give a key apart from a
+// configuration (a sweep spec's set and axes), checked before any point is run.
+void checkParameterValue(const std::string& key, const nlohmann::json& value);
+
 // Every parameter's value, as a document loadPipelineConfig reads back to `config`.
 nlohmann::json dumpPipelineConfig(const PipelineConfig& config);
 

@@ -10,7 +10,7 @@ seconds=${1:-15}
 shift || true
 targets=("$@")
 if [ "${#targets[@]}" -eq 0 ]; then
-  targets=(stream_reader_fuzz scene_fuzz config_fuzz gltf_fuzz)
+  targets=(stream_reader_fuzz scene_fuzz config_fuzz gltf_fuzz sweep_spec_fuzz sweep_state_fuzz)
 fi
 
 scripts/install-deps.sh
@@ -25,6 +25,8 @@ seeds() {
     stream_reader_fuzz) echo tests/data/bad_input/*.hsvs fuzz/corpus/stream/* ;;
     scene_fuzz) echo stimuli/scenes/*.json tests/data/bad_input/scene_*.json ;;
     config_fuzz) echo fuzz/corpus/config/* tests/data/bad_input/config_*.json ;;
+    sweep_spec_fuzz) echo sweeps/*.json fuzz/corpus/sweep_spec/* ;;
+    sweep_state_fuzz) echo fuzz/corpus/sweep_state/* ;;
     gltf_fuzz) echo tests/data/bad_input/*.gltf tests/data/bad_input/*.glb \
       stimuli/scenes/models/Fox/Fox.glb stimuli/scenes/models/Box/Box.gltf ;;
   esac
@@ -33,6 +35,7 @@ max_len() {
   case "$1" in
     gltf_fuzz) echo 262144 ;;
     stream_reader_fuzz) echo 65536 ;;
+    sweep_state_fuzz) echo 65536 ;;
     *) echo 16384 ;;
   esac
 }

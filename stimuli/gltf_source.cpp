@@ -96,11 +96,12 @@ std::string percentDecoded(const std::string& uri) {
 
 // An external buffer must be a regular file beside the model (tinygltf would otherwise
 // report a device or an absolute path as "File not found").
-void checkBufferUri(const Json& buffer, const std::string& where, const std::string& path) {
+// Returns the file, or empty for a buffer without one (a data URI, or a GLB's own chunk).
+std::string checkBufferUri(const Json& buffer, const std::string& where, const std::string& path) {
   const auto it = buffer.find("uri");
-  if (it == buffer.end() || !it->is_string()) return;
+  if (it == buffer.end() || !it->is_string()) return {};
   const std::string uri = it->get<std::string>();
-  if (uri.rfind("data:", 0) == 0) return;
+  if (uri.rfind("data:", 0) == 0) return {};
   const std::string key = path + ": " + where + ".uri '" + uri + "': ";
   if (!uri.empty() && uri.front() == '/') {
     throw GltfError(key + "an absolute path; glTF names buffers relative to the model");
@@ -112,6 +113,7 @@ void checkBufferUri(const Json& buffer, const std::string& where, const std::str
   } catch (const InputError& e) {
     throw GltfError(key + e.what());
   }
+  return file;
 }
 
 // Each element of the top-level array `name` that is an object, with its "name[i]" key.
@@ -124,7 +126,8 @@ void forEachElement(const Json& document, const char* name, Fn&& fn) {
   }
 }
 
-void checkFields(const Json& document, const std::string& path) {
+void checkFields(const Json& document, const std::string& path,
+                 std::vector<std::string>& buffer_files) {
   if (!document.is_object()) throw GltfError(path + ": the glTF document is not a JSON object");
   forEachElement(document, "accessors", [&](const Json& a, const std::string& where) {
     for (const char* f : {"bufferView", "byteOffset", "count", "componentType"}) {
@@ -154,7 +157,9 @@ void checkFields(const Json& document, const std::string& path) {
   });
   forEachElement(document, "buffers", [&](const Json& b, const std::string& where) {
     requireIndex(b, "byteLength", where, path);
-    checkBufferUri(b, where, path);
+    if (std::string file = checkBufferUri(b, where, path); !file.empty()) {
+      buffer_files.push_back(std::move(file));
+    }
   });
 }
 
@@ -175,7 +180,7 @@ GltfSource readGltfSource(const std::string& path) {
   } catch (const InputError& e) {
     throw GltfError(e.what());
   }
-  checkFields(document, path);
+  checkFields(document, path, source.buffer_files);
   return source;
 }
 

@@ -6,18 +6,21 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hsvsim::stimuli {
 
 struct GltfSource {
-  std::string bytes;      // the whole file
-  bool binary = false;    // a GLB container
-  std::string_view json;  // the JSON document (inside `bytes`)
+  std::string bytes;                      // the whole file
+  bool binary = false;                    // a GLB container
+  std::string_view json;                  // the JSON document (inside `bytes`)
+  std::vector<std::string> buffer_files;  // the external buffers it names, each checked
 };
 
 // Reads `path` (a .glb is a GLB container, anything else JSON) within kMaxModelFileBytes and
 // checks the container, the JSON's nesting and the numeric fields of accessors, buffer
-// views and buffers against the glTF 2.0 specification.
+// views and buffers against the glTF 2.0 specification; every external buffer must be a
+// regular file beside the model.
 GltfSource readGltfSource(const std::string& path);
 
 }  // namespace hsvsim::stimuli

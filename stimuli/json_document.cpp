@@ -1,8 +1,9 @@
 #include "stimuli/json_document.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <optional>
+#include <set>
+#include <vector>
 
 #include "stimuli/input_error.h"
 #include "stimuli/input_file.h"
@@ -12,46 +13,37 @@ namespace {
 
 using Json = nlohmann::json;
 
-// Control characters in a message shown as <U+00XX>, so that a NUL cannot cut it short.
-std::string printable(std::string_view text) {
-  std::string out;
-  for (const char c : text) {
-    const auto u = static_cast<unsigned char>(c);
-    if (u < 0x20 || u == 0x7f) {
-      char code[10];
-      std::snprintf(code, sizeof code, "<U+%04X>", u);
-      out += code;
-    } else {
-      out.push_back(c);
+// Calls fn(begin, end) for each token of the text in order, in one pass that nothing deep can
+// overflow: a string (quotes included, escapes skipped) or any single byte outside strings.
+// Returns early with fn's answer once fn returns true.
+template <typename Fn>
+bool forEachToken(std::string_view text, Fn&& fn) {
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    std::size_t end = i + 1;
+    if (text[i] == '"') {
+      while (end < text.size() && text[end] != '"') end += text[end] == '\\' ? 2 : 1;
+      end = std::min(end + 1, text.size());
     }
+    if (fn(i, end)) return true;
+    i = end - 1;
   }
-  return out;
+  return false;
 }
 
-// The byte offset where nesting first goes deeper than kMaxJsonDepth, if it does: brackets
-// counted outside strings, in one pass that nothing deep can overflow.
+// The byte offset where nesting first goes deeper than kMaxJsonDepth, if it does.
 std::optional<std::size_t> tooDeep(std::string_view text) {
   int depth = 0;
-  bool in_string = false, escaped = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
+  std::optional<std::size_t> where;
+  forEachToken(text, [&](std::size_t i, std::size_t) {
     const char c = text[i];
-    if (in_string) {
-      if (escaped) {
-        escaped = false;
-      } else if (c == '\\') {
-        escaped = true;
-      } else if (c == '"') {
-        in_string = false;
-      }
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxJsonDepth) return i;
+    if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth) where = i;
     } else if (c == ']' || c == '}') {
       --depth;
     }
-  }
-  return std::nullopt;
+    return where.has_value();
+  });
+  return where;
 }
 
 // A SAX pass that builds nothing: it finds the first error and where it is.
@@ -64,9 +56,23 @@ class Checker : public nlohmann::json_sax<Json> {
   bool number_float(number_float_t, const string_t&) override { return true; }
   bool string(string_t&) override { return true; }
   bool binary(binary_t&) override { return true; }
-  bool start_object(std::size_t) override { return true; }
-  bool key(string_t&) override { return true; }
-  bool end_object() override { return true; }
+  bool start_object(std::size_t) override {
+    open_objects_.emplace_back();
+    return true;
+  }
+  // A key that an object already holds stops the pass: a reader of the document would see
+  // only one of the two values, silently.
+  bool key(string_t& name) override {
+    ++keys_seen_;
+    if (open_objects_.back().insert(name).second) return true;
+    duplicate_key = name;
+    duplicate_ordinal = keys_seen_;
+    return false;
+  }
+  bool end_object() override {
+    open_objects_.pop_back();
+    return true;
+  }
   bool start_array(std::size_t) override { return true; }
   bool end_array() override { return true; }
   bool parse_error(std::size_t where, const std::string&, const Json::exception& e) override {
@@ -80,13 +86,33 @@ class Checker : public nlohmann::json_sax<Json> {
       what.remove_prefix(colon + 2);
     }
     position = where;
-    reason = printable(what);
+    reason = printableText(what);
     return false;
   }
 
   std::size_t position = 0;
   std::string reason = "not valid JSON";
+  std::optional<std::string> duplicate_key;
+  std::size_t duplicate_ordinal = 0;  // the duplicate is the document's n-th key, from 1
+
+ private:
+  std::vector<std::set<std::string>> open_objects_;
+  std::size_t keys_seen_ = 0;
 };
+
+// The byte offset of the document's n-th object key (from 1): the n-th string followed by
+// a colon.
+std::size_t keyOffset(std::string_view text, std::size_t ordinal) {
+  std::size_t keys = 0, where = text.size();
+  forEachToken(text, [&](std::size_t begin, std::size_t end) {
+    if (text[begin] != '"') return false;
+    const std::size_t next = text.find_first_not_of(" \t\r\n", end);
+    if (next == std::string_view::npos || text[next] != ':' || ++keys != ordinal) return false;
+    where = begin;
+    return true;
+  });
+  return where;
+}
 
 // "line:column" of byte `position` (1-based), clamped to the text.
 std::string lineAndColumn(std::string_view text, std::size_t position) {
@@ -115,6 +141,10 @@ Json parseJsonDocument(std::string_view text, const std::string& path) {
   }
   Checker checker;
   if (!Json::sax_parse(text.begin(), text.end(), &checker)) {
+    if (checker.duplicate_key) {
+      fail(keyOffset(text, checker.duplicate_ordinal),
+           "key \"" + printableText(*checker.duplicate_key) + "\" appears twice in one object");
+    }
     fail(checker.position, "not valid JSON: " + checker.reason);
   }
   return Json::parse(text.begin(), text.end());

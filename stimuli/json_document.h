@@ -9,7 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/printable_text.h"
+
 namespace hsvsim::stimuli {
+
+using config::printableText;
 
 // Deeper nesting is refused before any consumer sees the document: a recursive consumer
 // (tinygltf's `extras`) would otherwise overflow the stack. docs/limits.md.

@@ -261,6 +261,36 @@ SceneObject parseObject(const Parser& p, const Json& o, const std::string& key) 
   return obj;
 }
 
+// The volumes a casting object gives each frame: one per box (or per group of boxes), else
+// split x split.
+std::uint64_t volumesOf(const SceneObject& o) {
+  if (!o.casts) return 0;
+  const auto n = [](int v) { return static_cast<std::uint64_t>(v); };
+  if (o.procedural == ProceduralKind::Boxes)
+    return o.group > 0 ? n(o.group) * n(o.group) : n(o.count);
+  return n(o.split) * n(o.split);
+}
+
+// The scene's totals within kMaxSceneTriangles and kMaxSceneVolumes, before anything is built.
+void checkSceneBudget(const Parser& p, const SceneDescription& s) {
+  std::uint64_t triangles = 0, volumes = 0;
+  for (const SceneObject& o : s.objects) {
+    triangles += proceduralTriangles(o);
+    volumes += volumesOf(o);
+  }
+  if (triangles > kMaxSceneTriangles) {
+    p.fail("objects", "procedural objects of " + std::to_string(triangles) +
+                          " triangles in all, above the scene's limit of " +
+                          std::to_string(kMaxSceneTriangles));
+  }
+  if (volumes > kMaxSceneVolumes) {
+    p.fail("objects", std::to_string(volumes) +
+                          " shadow volumes a frame in all, above the "
+                          "scene's limit of " +
+                          std::to_string(kMaxSceneVolumes));
+  }
+}
+
 }  // namespace
 
 SceneDescription parseSceneDescription(const Json& j, const std::string& where,
@@ -286,10 +316,30 @@ SceneDescription parseSceneDescription(const Json& j, const std::string& where,
   parseLight(p, j["light"], s);
   if (j.contains("shadows")) parseShadows(p, j["shadows"], s);
   if (!j.contains("objects") || !j["objects"].is_array()) p.fail("objects", "expected an array");
+  if (j["objects"].size() > static_cast<std::size_t>(kMaxSceneObjects)) {
+    p.fail("objects", std::to_string(j["objects"].size()) + " objects, above the limit of " +
+                          std::to_string(kMaxSceneObjects));
+  }
   for (std::size_t i = 0; i < j["objects"].size(); ++i) {
     s.objects.push_back(parseObject(p, j["objects"][i], "objects[" + std::to_string(i) + "]"));
   }
+  checkSceneBudget(p, s);
   return s;
+}
+
+std::uint64_t proceduralTriangles(const SceneObject& o) {
+  const auto n = [](int v) { return static_cast<std::uint64_t>(v); };
+  switch (o.procedural) {
+    case ProceduralKind::Floor:
+      return 2 * n(o.cells) * n(o.cells);
+    case ProceduralKind::Tiers:
+      return 12 * n(o.rings) * n(o.segments);  // a box per seat; the solid has fewer
+    case ProceduralKind::Boxes:
+      return 12 * n(o.count);
+    case ProceduralKind::None:
+      break;
+  }
+  return 0;
 }
 
 SceneDescription loadSceneDescription(const std::string& path) {

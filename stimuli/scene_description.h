@@ -23,6 +23,12 @@ namespace hsvsim::stimuli {
 inline constexpr int kMaxBoxes = 100000;
 // The most groups along each side of a boxes object's area (`boxes.group`).
 inline constexpr int kMaxBoxGroups = 256;
+// What a whole scene may hold, summed over its objects and checked before any geometry is
+// built: within every key's own limit, several large objects together took 1.4 to 1.6 GB for
+// a 64x48 frame (docs/limits.md, "Scenes").
+inline constexpr int kMaxSceneObjects = 10000;
+inline constexpr std::uint64_t kMaxSceneTriangles = 1000000;  // procedural and models
+inline constexpr std::uint64_t kMaxSceneVolumes = 100000;     // shadow volumes a frame
 
 class SceneError : public InputError {
  public:
@@ -85,6 +91,10 @@ struct SceneDescription {
   SubmissionOrder order;  // shadows.volume_order, shadows.triangle_order, shadows.order_seed
   std::vector<SceneObject> objects;
 };
+
+// The triangles a procedural object is built of, from its parameters alone (an upper bound
+// for solid tiers); 0 for a model, whose triangles are known once it is loaded.
+std::uint64_t proceduralTriangles(const SceneObject& object);
 
 // `where` names the source in messages (a file name).
 SceneDescription parseSceneDescription(const nlohmann::json& document, const std::string& where,

@@ -200,6 +200,28 @@ Walkthrough::Walkthrough(SceneDescription scene) : scene_(std::move(scene)) {
     warnings_.insert(warnings_.end(), model->warnings().begin(), model->warnings().end());
     models_[o.model] = std::move(model);
   }
+  checkTriangleBudget();
+}
+
+void Walkthrough::checkTriangleBudget() const {
+  std::map<std::string, std::uint64_t> model_triangles;
+  for (const auto& [name, model] : models_) {
+    std::uint64_t n = 0;
+    for (const PosedMesh& m : model->pose()) n += m.triangles.size();
+    model_triangles[name] = n;
+  }
+  std::uint64_t triangles = 0;
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i) {
+    const SceneObject& o = scene_.objects[i];
+    triangles += o.model.empty() ? proceduralTriangles(o) : model_triangles.at(o.model);
+    if (triangles > kMaxSceneTriangles) {
+      throw SceneError(scene_.name + ": objects[" + std::to_string(i) +
+                       "]: the scene's objects "
+                       "reach " +
+                       std::to_string(triangles) + " triangles, above its limit of " +
+                       std::to_string(kMaxSceneTriangles) + " (docs/limits.md)");
+    }
+  }
 }
 
 std::vector<SceneMesh> Walkthrough::meshes(std::uint32_t index) const {

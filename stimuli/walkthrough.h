@@ -32,6 +32,8 @@ class Walkthrough {
 
  private:
   double time(std::uint32_t index) const { return index * scene_.frame_time; }
+  // Throws SceneError when the objects, models posed, pass kMaxSceneTriangles.
+  void checkTriangleBudget() const;
 
   SceneDescription scene_;
   std::map<std::string, std::shared_ptr<GltfModel>> models_;

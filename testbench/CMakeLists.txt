@@ -1,5 +1,5 @@
 # The testbench without SystemC: frame sources, output files, images, reports, the golden
-# command, sweep specifications and content hashes.
+# command, sweep specifications, state files, results and content hashes.
 add_library(hsvsim_testbench_core
   content_hash.cpp
   coverage_report.cpp
@@ -14,10 +14,12 @@ add_library(hsvsim_testbench_core
   run_status.cpp
   stats_writer.cpp
   sweep_spec.cpp
+  sweep_results.cpp
+  sweep_state.cpp
   table_report.cpp
   verify_case.cpp
   verify_weights.cpp)
-target_link_libraries(hsvsim_testbench_core PUBLIC hsvsim_stimuli nlohmann_json::nlohmann_json PkgConfig::STB)
+target_link_libraries(hsvsim_testbench_core PUBLIC hsvsim_config hsvsim_stimuli nlohmann_json::nlohmann_json PkgConfig::STB)
 
 # The testbench of the TLM model: the run, check, config and sweep commands, stimulus
 # driver, scoreboard, waves and its report.
@@ -31,7 +33,6 @@ add_library(hsvsim_testbench_tlm
   stimulus_driver.cpp
   sweep_command.cpp
   sweep_identity.cpp
-  sweep_results.cpp
   tlm_report.cpp
   tlm_run.cpp
   verify_command.cpp

@@ -28,7 +28,7 @@ hw::PipelineConfig loadConfiguration(const std::string& config_file,
 
 hw::PipelineConfig loadConfiguration(nlohmann::json document,
                                      const std::vector<std::string>& settings) {
-  for (const std::string& s : settings) mem::applySetting(document, s);
+  for (const std::string& s : settings) config::applySetting(document, s);
   return hw::loadPipelineConfig(document);
 }
 

@@ -27,6 +27,10 @@ using hsvsim::testbench::kExitOk;
 using hsvsim::testbench::kExitOutput;
 using hsvsim::testbench::kExitUsage;
 
+// Child processes run at once by sweep and verify (-j): far above any machine's cores, far
+// below the process table's size.
+constexpr unsigned kMaxJobs = 4096;
+
 // Accepts bf, db, h, hdb or all, possibly repeated or comma-separated; each algorithm once,
 // in the order first named.
 bool parseAlgorithms(const std::vector<std::string>& keys,
@@ -98,15 +102,16 @@ class InputArguments {
   InputArguments(CLI::App& cmd, hsvsim::testbench::InputOptions& input) : input_(input) {
     cmd.add_option("--stream", input.stream, "Stream file (.hsvs or .hsvb)");
     cmd.add_option("--scene", input.scene, "Scene file or built-in scene name (default: knights)");
-    cmd.add_option("--frames", frames_, "Frames A..B of the scene");
-    cmd.add_option("--resolution", resolution_,
-                   "The scene at WxH pixels instead of its own (e.g. 2048x1536)");
-    cmd.add_option("--volume-order", volume_order_,
-                   "The scene's volumes in this order: as_built, front_to_back, back_to_front, "
-                   "largest_first or random");
-    cmd.add_option("--triangle-order", triangle_order_,
-                   "The triangles of each volume in this order: as_built, silhouette_loop or "
-                   "morton");
+    frames_option_ = cmd.add_option("--frames", frames_, "Frames A..B of the scene");
+    resolution_option_ = cmd.add_option(
+        "--resolution", resolution_, "The scene at WxH pixels instead of its own (e.g. 2048x1536)");
+    volume_order_option_ =
+        cmd.add_option("--volume-order", volume_order_,
+                       "The scene's volumes in this order: as_built, front_to_back, back_to_front, "
+                       "largest_first or random");
+    triangle_order_option_ = cmd.add_option(
+        "--triangle-order", triangle_order_,
+        "The triangles of each volume in this order: as_built, silhouette_loop or morton");
   }
 
   // Checks the options and fills the input; false with a message on stderr.
@@ -115,24 +120,23 @@ class InputArguments {
       std::cerr << "hsvsim: --scene and --stream exclude each other\n";
       return false;
     }
-    for (const auto& [option, value] :
-         {std::pair<const char*, const std::string&>{"--frames", frames_},
-          {"--resolution", resolution_},
-          {"--volume-order", volume_order_},
-          {"--triangle-order", triangle_order_}}) {
-      if (!value.empty() && !input_.stream.empty()) {
-        std::cerr << "hsvsim: " << option << " applies to scenes, not to --stream\n";
+    // An option given with an empty value is checked like any other value, and refused.
+    for (const CLI::Option* option :
+         {frames_option_, resolution_option_, volume_order_option_, triangle_order_option_}) {
+      if (option->count() > 0 && !input_.stream.empty()) {
+        std::cerr << "hsvsim: " << option->get_name() << " applies to scenes, not to --stream\n";
         return false;
       }
     }
-    if (!frames_.empty()) {
+    if (frames_option_->count() > 0) {
       if (!hsvsim::testbench::parseFrameRange(frames_, input_.frames)) return false;
       input_.has_frames = true;
     }
-    if (!resolution_.empty() && !hsvsim::testbench::parseResolution(resolution_, input_)) {
+    if (resolution_option_->count() > 0 &&
+        !hsvsim::testbench::parseResolution(resolution_, input_)) {
       return false;
     }
-    if (!volume_order_.empty()) {
+    if (volume_order_option_->count() > 0) {
       input_.volume_order = hsvsim::stimuli::parseVolumeOrder(volume_order_);
       if (!input_.volume_order) {
         std::cerr << "hsvsim: --volume-order " << volume_order_ << ": expected "
@@ -140,7 +144,7 @@ class InputArguments {
         return false;
       }
     }
-    if (!triangle_order_.empty()) {
+    if (triangle_order_option_->count() > 0) {
       input_.triangle_order = hsvsim::stimuli::parseTriangleOrder(triangle_order_);
       if (!input_.triangle_order) {
         std::cerr << "hsvsim: --triangle-order " << triangle_order_ << ": expected "
@@ -154,6 +158,10 @@ class InputArguments {
  private:
   hsvsim::testbench::InputOptions& input_;
   std::string frames_, resolution_, volume_order_, triangle_order_;
+  CLI::Option* frames_option_;
+  CLI::Option* resolution_option_;
+  CLI::Option* volume_order_option_;
+  CLI::Option* triangle_order_option_;
 };
 
 void addInjectOption(CLI::App& cmd, std::string& inject) {
@@ -293,7 +301,7 @@ class VerifySubcommand {
     cmd_->add_option("--weight", o_.weights, "Set a generator weight: name=value");
     cmd_->add_flag("--list-weights", o_.list_weights, "Print every weight of the generator");
     cmd_->add_option("-j,--jobs", o_.jobs, "Seeds run at once (default 1)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(1u, kMaxJobs));
     cmd_->add_option("--out", o_.out_dir, "Output directory (default out/verify)");
     cmd_->add_flag("--no-shrink", no_shrink_, "Do not shrink failing seeds");
     cmd_->add_option("--shrink-runs", o_.shrink_runs, "Runs each shrinking may take (default 400)");
@@ -377,7 +385,7 @@ class SweepSubcommand {
     cmd_->add_option("spec", o_.spec, "Sweep specification (JSON, docs/exploration.md)");
     cmd_->add_option("-j,--jobs", o_.jobs,
                      "Points run at once (default 1; on Slurm the array's %M, default no limit)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(1u, kMaxJobs));
     cmd_->add_option("--out", o_.out_dir, "Sweep directory (default out/<spec's name>)");
     cmd_->add_flag("--resume", o_.resume, "Skip points already done with the same inputs");
     cmd_->add_option("--launcher", launcher_, "Where points run: local (default) or slurm")

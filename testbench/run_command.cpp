@@ -18,6 +18,7 @@
 #include "golden/frame_context.h"
 #include "golden/tile_grid.h"
 #include "modules/pipeline_config.h"
+#include "stimuli/output_file.h"
 #include "stimuli/stream_error.h"
 #include "testbench/config_command.h"
 #include "testbench/coverage_report.h"
@@ -112,6 +113,7 @@ WaveOptions waveOptions(const RunCommandOptions& o) {
   waves.vcd = o.vcd;
   try {
     if (!o.vcd_sample.empty()) {
+      if (o.vcd.empty()) throw std::invalid_argument("--vcd-sample needs --vcd");
       waves.sample = parseTime(o.vcd_sample, "--vcd-sample");
       if (waves.sample < sc_core::sc_time(1, sc_core::SC_NS)) {
         throw std::invalid_argument("--vcd-sample " + o.vcd_sample + ": must be at least 1ns");
@@ -199,7 +201,12 @@ std::optional<std::uint64_t> readAddress(const std::string& text) {
 // --trace-tile and --trace-address armed in the transaction trace; the CSV's path.
 std::string armTrace(const RunCommandOptions& o, const hw::PipelineConfig& config,
                      const golden::Frame& frame) {
-  if (o.trace_tile.empty() && o.trace_address.empty()) return {};
+  if (o.trace_tile.empty() && o.trace_address.empty()) {
+    if (!o.trace_csv.empty()) {
+      throw CommandFailure{kExitUsage, "--trace-csv needs --trace-tile or --trace-address"};
+    }
+    return {};
+  }
   mem::TransactionTrace& trace = mem::transactionTrace();
   if (!o.trace_tile.empty()) {
     const golden::TileGrid grid(frame.width, frame.height, config.tile_size);
@@ -365,7 +372,10 @@ int runChecked(const RunCommandOptions& o, const hw::PipelineConfig& config,
   const TlmRun run = simulate(frames, o, config, waves, scoreboard, description);
   if (!trace_csv.empty()) {
     try {
-      writeFileAtomically(trace_csv, mem::transactionTrace().csv());
+      stimuli::OutputFile out(trace_csv);
+      mem::transactionTrace().writeCsv(
+          [&](std::string_view bytes) { out.write(bytes.data(), bytes.size()); });
+      out.commit();
     } catch (const std::runtime_error& e) {
       throw CommandFailure{kExitOutput, e.what()};
     }

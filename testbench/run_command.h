@@ -33,9 +33,9 @@ struct RunCommandOptions {
   std::string vcd_window;  // "T0..T1"; empty: the whole run
   std::string vcd_sample;  // sampling period, e.g. "1us"; empty: WaveOptions' default
   bool has_vcd_frames = false;
-  FrameRange vcd_frames;  // frame indices of the input
-  std::string inject;     // a fault to arm (tlm/fault.h); empty: none
-  std::string coverage;   // where to write the functional coverage (JSON); empty: nowhere
+  FrameRange vcd_frames;      // frame indices of the input
+  std::string inject;         // a fault to arm (tlm/fault.h); empty: none
+  std::string coverage;       // where to write the functional coverage (JSON); empty: nowhere
   std::string trace_tile;     // "X,Y": trace that tile (docs/verification.md)
   std::string trace_address;  // "A..B" or "A" (decimal or 0x hex): trace those bytes
   std::string trace_csv;      // where the trace goes; empty: <out>/trace.csv (run only)

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "stimuli/input_error.h"
+#include "stimuli/json_document.h"
 #include "testbench/child_process.h"
 #include "testbench/output_file.h"
 
@@ -19,6 +20,55 @@ std::string shellQuoted(const std::string& text) {
   std::string quoted = "'";
   for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return quoted + "'";
+}
+
+bool allOf(const std::string& text, const char* allowed) {
+  return text.find_first_not_of(allowed) == std::string::npos;
+}
+
+constexpr const char* kDigits = "0123456789";
+
+// One of sbatch's time formats: minutes, minutes:seconds, hours:minutes:seconds, days-hours,
+// days-hours:minutes, days-hours:minutes:seconds.
+bool isSlurmTime(const std::string& t) {
+  auto numbers = [](const std::string& part, std::size_t most) {
+    std::size_t fields = 0, start = 0;
+    for (;;) {
+      const std::size_t colon = part.find(':', start);
+      const std::string field =
+          part.substr(start, colon == std::string::npos ? colon : colon - start);
+      if (field.empty() || field.size() > 6 || !allOf(field, kDigits)) return std::size_t{0};
+      ++fields;
+      if (colon == std::string::npos) return fields <= most ? fields : std::size_t{0};
+      start = colon + 1;
+    }
+  };
+  const std::size_t dash = t.find('-');
+  if (dash == std::string::npos) return numbers(t, 3) > 0;
+  const std::string days = t.substr(0, dash);
+  return !days.empty() && days.size() <= 4 && allOf(days, kDigits) &&
+         numbers(t.substr(dash + 1), 3) > 0;
+}
+
+bool isSlurmMemory(const std::string& m) {
+  const std::size_t digits = m.find_first_not_of(kDigits);
+  if (digits == 0 || m.empty() || digits > 12) return false;
+  return digits == std::string::npos ||
+         (digits + 1 == m.size() && std::string("KMGTkmgt").find(m[digits]) != std::string::npos);
+}
+
+bool isSlurmName(const std::string& n) {
+  return n.size() <= 64 &&
+         allOf(n, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.");
+}
+
+// A path a directive line may hold as it is.
+bool isPlainPath(const std::string& p) {
+  for (const char c : p) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f || c == ' ' || c == '\'' || c == '"' || c == '\\') return false;
+  }
+  return true;
 }
 
 void addDirective(std::ostringstream& s, const char* option, const std::string& value) {
@@ -43,12 +93,42 @@ exit "$code"
 
 }  // namespace
 
+void checkSlurmArray(const SlurmArray& a) {
+  const SlurmOptions& o = a.options;
+  auto refuse = [](const std::string& option, const std::string& value, const char* expected) {
+    throw stimuli::InputError(option + " '" + stimuli::printableText(value) + "': expected " +
+                              expected);
+  };
+  if (!o.time_limit.empty() && !isSlurmTime(o.time_limit)) {
+    refuse("--time", o.time_limit, "MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS");
+  }
+  if (!o.memory.empty() && !isSlurmMemory(o.memory)) {
+    refuse("--mem", o.memory, "a size such as 2048, 500M or 2G");
+  }
+  if (!o.partition.empty() && !isSlurmName(o.partition)) {
+    refuse("--partition", o.partition, "a name of letters, digits, '_', '-' and '.'");
+  }
+  if (!o.account.empty() && !isSlurmName(o.account)) {
+    refuse("--account", o.account, "a name of letters, digits, '_', '-' and '.'");
+  }
+  for (const auto& [what, path] : {std::pair{"--out", &a.dir},
+                                   {"the spec's path", &a.spec},
+                                   {"hsvsim's path", &a.executable}}) {
+    if (!isPlainPath(*path)) {
+      refuse(what, *path,
+             "for --launcher slurm, a path without spaces, quotes or control characters");
+    }
+  }
+}
+
 std::string slurmJobScript(const SlurmArray& a) {
   if (a.points.empty()) throw std::logic_error("a Slurm array needs at least one point");
   const std::string dir = shellQuoted(a.dir);
   std::ostringstream s;
   s << "#!/bin/sh\n";
-  addDirective(s, "job-name", a.name);
+  std::string name = a.name;
+  for (char& c : name) c = isSlurmName(std::string(1, c)) ? c : '_';
+  addDirective(s, "job-name", name);
   s << "#SBATCH --array=0-" << a.points.size() - 1 << "%" << a.max_running << "\n";
   addDirective(s, "output", a.dir + "/slurm/task-%a.out");
   s << "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n";

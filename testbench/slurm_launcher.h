@@ -32,6 +32,13 @@ struct SlurmArray {
   SlurmOptions options;
 };
 
+// Throws stimuli::InputError naming the option unless every resource option has the form
+// sbatch takes (--time "MM", "MM:SS", "HH:MM:SS", "D-HH", "D-HH:MM", "D-HH:MM:SS"; --mem a
+// size such as "2G"; --partition and --account names of letters, digits, '_', '-' and '.')
+// and the paths the script names hold no control character, space or quote: a directive
+// line cannot quote, and a newline would add a command to the script.
+void checkSlurmArray(const SlurmArray& array);
+
 // The batch script: one array task per point, its output in the point's log.txt, and a
 // failed marker when the point ended without writing its own (killed, time limit).
 std::string slurmJobScript(const SlurmArray& array);

@@ -6,14 +6,16 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "modules/pipeline_config.h"
 #include "stimuli/input_error.h"
+#include "stimuli/input_file.h"
+#include "stimuli/json_document.h"
 #include "testbench/child_process.h"
 #include "testbench/exit_code.h"
 #include "testbench/output_file.h"
@@ -21,6 +23,7 @@
 #include "testbench/sweep_identity.h"
 #include "testbench/sweep_results.h"
 #include "testbench/sweep_spec.h"
+#include "testbench/sweep_state.h"
 
 namespace hsvsim::testbench {
 namespace {
@@ -33,8 +36,9 @@ std::string outDirOf(const SweepCommandOptions& o) {
   return o.out_dir.empty() ? "out/" + fs::path(o.spec).stem().string() : o.out_dir;
 }
 
-fs::path pointDir(const std::string& dir, const std::string& id) {
-  return fs::path(dir) / "points" / id;
+// Each configuration key of the spec and its values, checked as --set's are.
+void checkSpecKey(const std::string& key, const Json& value) {
+  hw::checkParameterValue(key, value);
 }
 
 // {"axis key": value} of a point.
@@ -45,92 +49,103 @@ Json axesOf(const SweepPoint& p) {
 }
 
 // The sweep's index: every point with its name, its axis values and its frames.
-Json indexOf(const SweepSpec& spec, const std::vector<PointIdentity>& ids) {
-  Json points = Json::array();
+SweepIndex indexOf(const SweepSpec& spec, const std::vector<PointIdentity>& ids) {
+  SweepIndex index;
+  index.spec = fs::absolute(spec.path).string();
+  index.axis_keys = spec.axis_keys;
   for (const SweepPoint& p : spec.points) {
-    Json algorithms = Json::array();
-    for (golden::Algorithm a : p.algorithms)
-      algorithms.push_back(std::string(golden::algorithmKey(a)));
-    points.push_back({{"index", p.index},
-                      {"id", ids[p.index].id},
-                      {"axes", axesOf(p)},
-                      {"frames", ids[p.index].inputs["frames"]},
-                      {"first_frame", p.input.has_frames ? p.input.frames.first : 0},
-                      {"resolution", ids[p.index].inputs["resolution"]},
-                      {"algorithms", algorithms}});
+    IndexedPoint q;
+    q.index = p.index;
+    q.id = ids[p.index].id;
+    q.axes = axesOf(p);
+    const Json& frames = ids[p.index].inputs["frames"];
+    const Json& resolution = ids[p.index].inputs["resolution"];
+    if (frames.is_string()) q.frames = frames.get<std::string>();
+    if (resolution.is_string()) q.resolution = resolution.get<std::string>();
+    q.first_frame = p.input.has_frames ? p.input.frames.first : 0;
+    for (golden::Algorithm a : p.algorithms) q.algorithms.emplace_back(golden::algorithmKey(a));
+    index.points.push_back(std::move(q));
   }
-  return {{"spec", fs::absolute(spec.path).string()},
-          {"axis_keys", spec.axis_keys},
-          {"points", points}};
+  return index;
 }
 
 // "knights, cache.psv.size_bytes=4096", in the spec's order, for progress lines.
-std::string pointLabel(const Json& index, const Json& p) {
+std::string pointLabel(const SweepIndex& index, const IndexedPoint& p) {
   std::string label;
-  for (const Json& key : index["axis_keys"]) {
-    const std::string k = key.get<std::string>();
-    const Json& v = p["axes"][k];
+  for (const std::string& k : index.axis_keys) {
+    const Json& v = p.axes[k];
     const std::string value = v.is_string() ? v.get<std::string>() : v.dump();
     label += (label.empty() ? "" : ", ") + (k == "scene" ? value : k + "=" + value);
   }
-  return label;
+  return stimuli::printableText(label);
+}
+
+// Two points with the same inputs would share one directory: the spec names one run twice.
+void checkDistinct(const SweepSpec& spec, const SweepIndex& index) {
+  std::map<std::string, std::size_t> seen;
+  for (const IndexedPoint& p : index.points) {
+    const auto [it, fresh] = seen.emplace(p.id, p.index);
+    if (!fresh) {
+      throw SweepSpecError(spec.path + ": points " + std::to_string(it->second) + " (" +
+                           pointLabel(index, index.points[it->second]) + ") and " +
+                           std::to_string(p.index) + " (" + pointLabel(index, p) +
+                           ") have the same inputs: a value is listed twice");
+    }
+  }
 }
 
 // The run's error, from its status file, else the last "hsvsim:" line of its log.
 std::string pointError(const fs::path& dir) {
-  const Json status = readSweepFile(dir / "status.json");
-  if (status.is_object() && status.contains("error")) return status["error"].get<std::string>();
-  std::ifstream log(dir / "log.txt");
+  const std::optional<Json> status = readOptionalStateFile(dir / "status.json");
+  if (status && status->is_object() && status->contains("error") &&
+      (*status)["error"].is_string()) {
+    return (*status)["error"].get<std::string>();
+  }
+  std::string log;
+  try {
+    log = stimuli::readInputFile((dir / "log.txt").string(), kMaxStateFileBytes);
+  } catch (const stimuli::InputError&) {
+    return {};
+  }
+  std::istringstream in(log);
   std::string line, last;
-  while (std::getline(log, line)) {
+  while (std::getline(in, line)) {
     if (line.rfind("hsvsim: ", 0) == 0 && line.rfind("hsvsim: warning", 0) != 0)
       last = line.substr(8);
   }
   return last;
 }
 
-void writeMarker(const fs::path& dir, const Json& point, const std::string& status, int exit_code,
-                 const std::string& error, double seconds) {
-  writeFileAtomically((dir / "point.json").string(), Json{{"index", point["index"]},
-                                                          {"id", point["id"]},
-                                                          {"status", status},
-                                                          {"exit_code", exit_code},
-                                                          {"error", error},
-                                                          {"seconds", seconds}}
-                                                             .dump(2) +
-                                                         "\n");
-}
-
 // A point's directory, emptied of an earlier run, for a run about to start.
-fs::path freshPointDir(const std::string& dir, const Json& point) {
-  fs::path out = pointDir(dir, point["id"].get<std::string>());
+fs::path freshPointDir(const std::string& dir, const IndexedPoint& point) {
+  fs::path out = pointDirectory(dir, point.id);
   fs::remove_all(out);
   makeDirectories(out.string());
   return out;
 }
 
-bool isDone(const std::string& dir, const Json& point) {
-  const Json marker = readSweepFile(pointDir(dir, point["id"].get<std::string>()) / "point.json");
-  return marker.is_object() && marker.value("status", "") == "done" && marker["id"] == point["id"];
+bool isDone(const std::string& dir, const IndexedPoint& point) {
+  return readPointRecord(dir, point).state == PointState::Done;
 }
 
 // One point in this process: the run into its directory, then its marker.
 int runPoint(const SweepCommandOptions& o) {
   const std::string dir = outDirOf(o);
-  const Json index = readSweepFile(fs::path(dir) / "sweep.json");
-  const SweepSpec spec = loadSweepSpec(o.spec);
-  if (!index.is_object() || o.point >= spec.points.size() || o.point >= index["points"].size()) {
-    std::cerr << "hsvsim: --point " << o.point << ": not a point of " << dir << "/sweep.json\n";
+  const SweepIndex index = readSweepIndex(fs::path(dir) / "sweep.json");
+  if (o.point >= index.points.size()) {
+    std::cerr << "hsvsim: --point " << o.point << ": not a point of " << dir << "/sweep.json ("
+              << index.points.size() << " points)\n";
     return kExitUsage;
   }
-  const Json& p = index["points"][o.point];
-  const SweepPoint& point = spec.points[o.point];
-  if (axesOf(point) != p["axes"]) {
+  const SweepSpec spec = loadSweepPoint(o.spec, o.point, checkSpecKey);
+  const IndexedPoint& p = index.points[o.point];
+  const SweepPoint& point = spec.points.front();
+  if (spec.point_count != index.points.size() || axesOf(point) != p.axes) {
     std::cerr << "hsvsim: --point " << o.point << ": " << o.spec << " changed since " << dir
               << "/sweep.json was written; run the sweep again\n";
     return kExitUsage;
   }
-  const fs::path out = pointDir(dir, p["id"].get<std::string>());
+  const fs::path out = pointDirectory(dir, p.id);
   RunCommandOptions run;
   run.input = point.input;
   run.algorithms = point.algorithms;
@@ -141,20 +156,23 @@ int runPoint(const SweepCommandOptions& o) {
   const auto start = Clock::now();
   const int code = runTlmCommand(run);
   std::cerr.flush();
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  PointRecord record;
+  record.state = code == kExitOk ? PointState::Done : PointState::Failed;
+  record.exit_code = code;
+  record.error = code == kExitOk ? "" : pointError(out);
+  record.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   makeDirectories(out.string());
-  writeMarker(out, p, code == kExitOk ? "done" : "failed", code,
-              code == kExitOk ? "" : pointError(out), seconds);
+  writePointRecord(dir, p, record);
   return code;
 }
 
 // "3 of 12 done, 2 running, 1 failed, about 40 s left" on a terminal, rewritten in place.
 class SweepProgress {
  public:
-  SweepProgress(const Json& index, std::size_t total)
+  SweepProgress(const SweepIndex& index, std::size_t total)
       : index_(index), total_(total), terminal_(::isatty(2)) {}
 
-  void pointEnded(const Json& point, bool done, double seconds, std::size_t running) {
+  void pointEnded(const IndexedPoint& point, bool done, double seconds, std::size_t running) {
     ++(done ? done_ : failed_);
     if (terminal_) {
       const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
@@ -165,9 +183,8 @@ class SweepProgress {
                    "\rhsvsim: sweep %zu of %zu done, %zu running, %zu failed, about %.0f s left  ",
                    done_, total_, running, failed_, left);
     } else {
-      std::fprintf(stderr, "hsvsim: sweep point %s (%s) %s in %.1f s\n",
-                   point["index"].dump().c_str(), pointLabel(index_, point).c_str(),
-                   done ? "done" : "FAILED", seconds);
+      std::fprintf(stderr, "hsvsim: sweep point %zu (%s) %s in %.1f s\n", point.index,
+                   pointLabel(index_, point).c_str(), done ? "done" : "FAILED", seconds);
     }
     std::fflush(stderr);
   }
@@ -176,104 +193,121 @@ class SweepProgress {
   }
 
  private:
-  const Json& index_;
+  const SweepIndex& index_;
   std::size_t total_, done_ = 0, failed_ = 0;
   bool terminal_;
   Clock::time_point start_ = Clock::now();
 };
 
-struct PointsRun {
-  std::size_t failed = 0;
-  int signal = 0;  // the termination signal that stopped the sweep, 0 when none did
-};
-
-// Runs the points in child processes, at most `jobs` at once. A termination signal stops
-// the sweep: the running points are terminated and recorded as interrupted.
-PointsRun runPoints(const SweepCommandOptions& o, const std::string& dir, const Json& index,
-                    const std::vector<std::size_t>& todo) {
-  const TerminationSignals signals;
+// Runs the points in child processes, at most `jobs` at once; returns how many failed. A
+// termination signal stops the sweep: the running points are terminated and recorded as
+// interrupted.
+std::size_t runPoints(const SweepCommandOptions& o, const std::string& dir, const SweepIndex& index,
+                      const std::vector<std::size_t>& todo, TerminationSignals& signals) {
   const std::string exe = executablePath();
   const std::string spec = fs::absolute(o.spec).string();
   SweepProgress progress(index, todo.size());
-  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
-  const unsigned jobs = o.jobs == 0 ? 1 : o.jobs;
-  std::size_t next = 0;
-  PointsRun result;
-  while (next < todo.size() || !running.empty()) {
-    if (signals.received() && !result.signal) {
-      result.signal = signals.received();
-      next = todo.size();
-      for (const auto& [pid, point] : running) ::kill(pid, SIGTERM);
-    }
-    while (next < todo.size() && running.size() < jobs) {
-      const fs::path out = freshPointDir(dir, index["points"][todo[next]]);
-      const pid_t pid = startChild({exe, "sweep", spec, "--out", fs::absolute(dir).string(),
-                                    "--point", std::to_string(todo[next])},
-                                   (out / "log.txt").string());
-      running[pid] = {todo[next], Clock::now()};
-      ++next;
-    }
-    const std::optional<ChildExit> exit = waitForChild();
-    if (!exit) continue;
-    const ChildExit& e = *exit;
-    const auto it = running.find(e.pid);
-    if (it == running.end()) continue;
-    const Json& p = index["points"][it->second.first];
-    const double seconds = std::chrono::duration<double>(Clock::now() - it->second.second).count();
-    running.erase(it);
-    const fs::path out = pointDir(dir, p["id"].get<std::string>());
-    if (!readSweepFile(out / "point.json").is_object()) {
+  std::vector<Clock::time_point> started(todo.size());
+  std::size_t failed = 0;
+  JobPool pool(signals, o.jobs == 0 ? 1 : o.jobs);
+  auto start = [&](std::size_t k) {
+    const fs::path out = freshPointDir(dir, index.points[todo[k]]);
+    started[k] = Clock::now();
+    return startChild({exe, "sweep", spec, "--out", fs::absolute(dir).string(), "--point",
+                       std::to_string(todo[k])},
+                      (out / "log.txt").string());
+  };
+  std::size_t running = 0;
+  auto ended = [&](std::size_t k, const ChildExit& e) {
+    const IndexedPoint& p = index.points[todo[k]];
+    const double seconds = std::chrono::duration<double>(Clock::now() - started[k]).count();
+    if (readPointRecord(dir, p).state == PointState::NotRun) {
       // The point died before it could say so.
-      writeMarker(out, p, "failed", e.exit_code,
-                  result.signal
-                      ? "interrupted: the sweep received signal " + std::to_string(result.signal)
-                  : e.signal ? "killed by signal " + std::to_string(e.signal)
-                             : "exited " + std::to_string(e.exit_code) + " without a result",
-                  seconds);
+      const int signal = signals.received();
+      PointRecord r;
+      r.state = PointState::Failed;
+      r.exit_code = e.exit_code;
+      r.error = signal     ? "interrupted: the sweep received signal " + std::to_string(signal)
+                : e.signal ? "killed by signal " + std::to_string(e.signal)
+                           : "exited " + std::to_string(e.exit_code) + " without a result";
+      r.seconds = seconds;
+      writePointRecord(dir, p, r);
     }
     const bool done = isDone(dir, p);
-    result.failed += done ? 0 : 1;
-    progress.pointEnded(p, done, seconds, running.size());
-  }
+    failed += done ? 0 : 1;
+    progress.pointEnded(p, done, seconds, --running);
+  };
+  pool.run(
+      todo.size(),
+      [&](std::size_t k) {
+        ++running;
+        return start(k);
+      },
+      ended, [] { return true; });
   progress.finish();
-  return result;
+  return failed;
 }
 
 // The sweep.json of DIR; throws naming the option when there is none.
-Json sweepIndex(const std::string& option, const std::string& dir) {
-  Json index = readSweepFile(fs::path(dir) / "sweep.json");
-  if (!index.is_object()) throw stimuli::InputError(option + " " + dir + ": no sweep.json there");
-  return index;
+SweepIndex sweepIndex(const std::string& option, const std::string& dir) {
+  const fs::path file = fs::path(dir) / "sweep.json";
+  std::error_code error;
+  if (!fs::exists(fs::symlink_status(file, error))) {
+    throw stimuli::InputError(option + " " + dir + ": no sweep.json there");
+  }
+  return readSweepIndex(file);
 }
 
-int sweepStatus(const std::string& dir, const Json& index) {
-  std::size_t done = 0, failed = 0, missing = 0;
+// The Slurm job a sweep was submitted as, when it was and its record is whole.
+std::optional<std::string> slurmJob(const std::string& dir) {
+  const std::optional<Json> job = readOptionalStateFile(fs::path(dir) / "slurm" / "job.json");
+  if (!job || !job->is_object() || !job->contains("job_id") || !(*job)["job_id"].is_string()) {
+    return std::nullopt;
+  }
+  const std::string id = (*job)["job_id"].get<std::string>();
+  if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return id;
+}
+
+int sweepStatus(const std::string& dir, const SweepIndex& index) {
+  std::size_t done = 0, failed = 0, missing = 0, damaged = 0;
   std::string failures;
-  for (const Json& p : index["points"]) {
-    const Json marker = readSweepFile(pointDir(dir, p["id"].get<std::string>()) / "point.json");
-    if (!marker.is_object()) {
-      ++missing;
-    } else if (marker.value("status", "") == "done") {
-      ++done;
-    } else {
-      ++failed;
-      failures += "  point " + p["index"].dump() + " (" + pointLabel(index, p) +
-                  "): " + marker.value("error", std::string()) + "\n";
+  for (const IndexedPoint& p : index.points) {
+    const PointRecord r = readPointRecord(dir, p);
+    switch (r.state) {
+      case PointState::NotRun:
+        ++missing;
+        break;
+      case PointState::Done:
+        ++done;
+        break;
+      case PointState::Failed:
+        ++failed;
+        failures += "  point " + std::to_string(p.index) + " (" + pointLabel(index, p) +
+                    "): " + stimuli::printableText(r.error) + "\n";
+        break;
+      case PointState::Damaged:
+        ++damaged;
+        failures += "  point " + std::to_string(p.index) + " (" + pointLabel(index, p) +
+                    ") is damaged: " + r.error + "\n";
+        break;
     }
   }
-  std::cout << dir << ": " << index["points"].size() << " points, " << done << " done, " << failed
-            << " failed, " << missing << " not run\n"
-            << failures;
-  const Json job = readSweepFile(fs::path(dir) / "slurm" / "job.json");
-  if (missing > 0 && job.is_object()) {
-    std::cout << "  submitted as Slurm job " << job["job_id"].get<std::string>()
+  std::cout << dir << ": " << index.points.size() << " points, " << done << " done, " << failed
+            << " failed, " << missing << " not run";
+  if (damaged > 0) std::cout << ", " << damaged << " damaged (--resume runs them again)";
+  std::cout << "\n" << failures;
+  const std::optional<std::string> job = slurmJob(dir);
+  if (missing > 0 && job) {
+    std::cout << "  submitted as Slurm job " << *job
               << "; its points not run may still be queued or running\n";
   }
+  if (damaged > 0) return kExitUsage;
   return failed + missing == 0 ? kExitOk : kExitMismatch;
 }
 
 int collect(const std::string& dir) {
-  const Json index = sweepIndex("--collect", dir);
+  const SweepIndex index = sweepIndex("--collect", dir);
   writeFileAtomically(dir + "/results.csv", formatSweepResults(dir, index));
   const int code = sweepStatus(dir, index);
   std::cout << "results in " << dir << "/results.csv\n";
@@ -281,7 +315,7 @@ int collect(const std::string& dir) {
 }
 
 // The points to run as one Slurm job array; the tasks write their own markers.
-int submit(const SweepCommandOptions& o, const std::string& dir, const Json& index,
+int submit(const SweepCommandOptions& o, const std::string& dir, const SweepIndex& index,
            const std::vector<std::size_t>& todo) {
   if (todo.empty()) return collect(dir);
   SlurmArray array;
@@ -291,12 +325,12 @@ int submit(const SweepCommandOptions& o, const std::string& dir, const Json& ind
   array.name = "hsvsim-" + fs::path(o.spec).stem().string();
   array.max_running = o.jobs == 0 ? static_cast<unsigned>(todo.size()) : o.jobs;
   array.options = o.slurm_options;
+  checkSlurmArray(array);
   for (std::size_t k : todo) {
-    const Json& p = index["points"][k];
+    const IndexedPoint& p = index.points[k];
     freshPointDir(dir, p);
-    array.points.push_back({k, p["id"].get<std::string>()});
+    array.points.push_back({k, p.id});
   }
-  fs::remove(fs::path(dir) / "results.csv");
   const std::string job = submitSlurmArray(array);
   writeFileAtomically(dir + "/slurm/job.json",
                       Json{{"job_id", job}, {"points", todo}}.dump(2) + "\n");
@@ -307,34 +341,50 @@ int submit(const SweepCommandOptions& o, const std::string& dir, const Json& ind
 }
 
 int drive(const SweepCommandOptions& o) {
-  const SweepSpec spec = loadSweepSpec(o.spec);
+  const SweepSpec spec = loadSweepSpec(o.spec, checkSpecKey);
   PointIdentifier identifier(executableHash());
   std::vector<PointIdentity> ids;
   ids.reserve(spec.points.size());
-  for (const SweepPoint& p : spec.points) ids.push_back(identifier.identify(p));
+  for (const SweepPoint& p : spec.points) {
+    try {
+      ids.push_back(identifier.identify(p));
+    } catch (const stimuli::InputError& e) {
+      throw SweepSpecError(spec.path + ": point " + std::to_string(p.index) + ": " +
+                           stimuli::printableText(e.what()));
+    }
+  }
+  const SweepIndex index = indexOf(spec, ids);
+  checkDistinct(spec, index);
   const std::string dir = outDirOf(o);
-  const Json index = indexOf(spec, ids);
   makeDirectories(dir);
-  writeFileAtomically(dir + "/sweep.json", index.dump(2) + "\n");
+  // Rows of an earlier sweep in this directory, perhaps of another spec, go before any
+  // point runs: results.csv is this sweep's or none.
+  fs::remove(fs::path(dir) / "results.csv");
+  writeFileAtomically(dir + "/sweep.json", sweepIndexJson(index).dump(2) + "\n");
   std::vector<std::size_t> todo;
-  for (const Json& p : index["points"]) {
-    if (!(o.resume && isDone(dir, p))) todo.push_back(p["index"].get<std::size_t>());
+  for (const IndexedPoint& p : index.points) {
+    const PointRecord r = o.resume ? readPointRecord(dir, p) : PointRecord{};
+    if (r.state == PointState::Damaged) {
+      std::cerr << "hsvsim: sweep: point " << p.index << " runs again: " << r.error << "\n";
+    }
+    if (r.state != PointState::Done) todo.push_back(p.index);
   }
   if (todo.size() < spec.points.size()) {
     std::cerr << "hsvsim: sweep: " << spec.points.size() - todo.size()
               << " point(s) already done with the same inputs\n";
   }
   if (o.slurm) return submit(o, dir, index, todo);
-  const PointsRun run = runPoints(o, dir, index, todo);
+  TerminationSignals signals;
+  const std::size_t failed = runPoints(o, dir, index, todo, signals);
   writeFileAtomically(dir + "/results.csv", formatSweepResults(dir, index));
-  if (run.signal) {
-    std::cerr << "hsvsim: sweep stopped by signal " << run.signal
+  if (const int signal = signals.received()) {
+    std::cerr << "hsvsim: sweep stopped by signal " << signal
               << "; --resume runs what is not done\n";
-    return 128 + run.signal;
+    return 128 + signal;
   }
-  std::cout << dir << ": " << spec.points.size() << " points, " << todo.size() << " run, "
-            << run.failed << " failed; results in " << dir << "/results.csv\n";
-  return run.failed == 0 ? kExitOk : kExitMismatch;
+  std::cout << dir << ": " << spec.points.size() << " points, " << todo.size() << " run, " << failed
+            << " failed; results in " << dir << "/results.csv\n";
+  return failed == 0 ? kExitOk : kExitMismatch;
 }
 
 }  // namespace

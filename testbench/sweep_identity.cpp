@@ -3,7 +3,8 @@
 #include <filesystem>
 
 #include "modules/pipeline_config.h"
-#include "stimuli/json_document.h"
+#include "stimuli/gltf_source.h"
+#include "stimuli/input_file.h"
 #include "stimuli/walkthrough.h"
 #include "testbench/content_hash.h"
 #include "tlm/memory_config.h"
@@ -13,26 +14,21 @@ namespace {
 
 using Json = nlohmann::json;
 
-std::string hashOf(const std::string& path) {
-  try {
-    return fileHash(path);
-  } catch (const std::runtime_error& e) {
-    throw stimuli::InputError(e.what());
-  }
+// A file's bytes read as `run` reads them: a regular file within the limit, else an
+// InputError at once (a FIFO or /dev/zero would otherwise hang the sweep).
+std::string hashOf(const std::string& path, std::uint64_t max_bytes) {
+  return contentHash(stimuli::readInputFile(path, max_bytes));
 }
 
-// A model's bytes and, for a .gltf, those of every external buffer it names.
+// A model's bytes and those of every external buffer it names, checked as a run checks
+// them (stimuli/gltf_source.h).
 Json modelHashes(const std::filesystem::path& model) {
+  const stimuli::GltfSource source = stimuli::readGltfSource(model.string());
   Json out = Json::object();
-  out[model.filename().string()] = hashOf(model.string());
-  if (model.extension() != ".gltf") return out;
-  const Json gltf = stimuli::loadJsonFile(model.string());
-  if (!gltf.contains("buffers") || !gltf["buffers"].is_array()) return out;
-  for (const Json& b : gltf["buffers"]) {
-    if (!b.contains("uri") || !b["uri"].is_string()) continue;
-    const std::string uri = b["uri"].get<std::string>();
-    if (uri.rfind("data:", 0) == 0) continue;
-    out[uri] = hashOf((model.parent_path() / uri).string());
+  out[model.filename().string()] = contentHash(source.bytes);
+  for (const std::string& file : source.buffer_files) {
+    out[std::filesystem::path(file).lexically_relative(model.parent_path()).string()] =
+        hashOf(file, stimuli::kMaxModelFileBytes);
   }
   return out;
 }
@@ -47,7 +43,9 @@ Json sceneInputs(const std::string& name, const std::string& scene) {
     if (o.model.empty() || models.contains(o.model)) continue;
     models[o.model] = modelHashes(std::filesystem::path(s.directory) / o.model);
   }
-  return {{"name", name}, {"description", hashOf(file)}, {"models", models}};
+  return {{"name", name},
+          {"description", hashOf(file, stimuli::kMaxJsonFileBytes)},
+          {"models", models}};
 }
 
 Json configInputs(const Json& document) {

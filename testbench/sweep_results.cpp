@@ -1,9 +1,7 @@
 #include "testbench/sweep_results.h"
 
 #include <filesystem>
-#include <fstream>
 #include <iterator>
-#include <sstream>
 #include <utility>
 
 #include "golden/counters.h"
@@ -27,14 +25,6 @@ std::string text(const Json& v) {
   return v.dump();
 }
 
-std::vector<std::string> counterNames() {
-  std::vector<std::string> names;
-  golden::Counters c;
-  golden::forEachCounter(c, [&](const char* name, golden::CounterUnit, const char*,
-                                std::uint64_t&) { names.emplace_back(name); });
-  return names;
-}
-
 // Stage 1's waits over the point's run (all its frames): the time it was stalled and the
 // volumes it waited for a free PSV buffer (the pool's stalls); empty for algorithms without
 // Stage 1.
@@ -52,23 +42,24 @@ std::string stage1Columns(const Json& modules, const std::string& algorithm) {
 
 }  // namespace
 
-Json readSweepFile(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) return Json();
-  std::stringstream s;
-  s << in.rdbuf();
-  Json j = Json::parse(s.str(), nullptr, false);
-  return j.is_discarded() ? Json() : j;
+// A point's status column.
+const char* statusName(PointState s) {
+  switch (s) {
+    case PointState::Done:
+      return "done";
+    case PointState::Failed:
+      return "failed";
+    default:
+      return "not run";
+  }
 }
 
-std::string formatSweepResults(const std::string& dir, const Json& index) {
-  const std::vector<std::string> counters = counterNames();
+std::string formatSweepResults(const std::filesystem::path& dir, const SweepIndex& index) {
+  const std::vector<std::string> counters = golden::counterNames();
   // Frames, resolution and algorithm have their own columns, as run, axes or not.
   std::vector<std::string> axis_keys;
-  for (const Json& k : index["axis_keys"]) {
-    if (k != "frames" && k != "resolution" && k != "algorithm") {
-      axis_keys.push_back(k.get<std::string>());
-    }
+  for (const std::string& k : index.axis_keys) {
+    if (k != "frames" && k != "resolution" && k != "algorithm") axis_keys.push_back(k);
   }
   std::string out = "point,id,status,exit_code";
   for (const std::string& k : axis_keys) out += "," + csvField(k);
@@ -85,17 +76,19 @@ std::string formatSweepResults(const std::string& dir, const Json& index) {
   for (const char* name : kStage1Columns) out += std::string(",") + name;
   out += ",error\n";
 
-  for (const Json& p : index["points"]) {
-    const std::filesystem::path point_dir =
-        std::filesystem::path(dir) / "points" / p["id"].get<std::string>();
-    const Json marker = readSweepFile(point_dir / "point.json");
-    const std::string status = marker.is_object() ? text(marker["status"]) : "not run";
-    std::string lead = text(p["index"]) + "," + text(p["id"]) + "," + status + "," +
-                       (marker.is_object() ? text(marker["exit_code"]) : "");
-    for (const std::string& k : axis_keys) lead += "," + csvField(text(p["axes"].value(k, Json())));
-    lead += "," + csvField(text(p["frames"])) + "," + csvField(text(p["resolution"]));
-    const std::string error = marker.is_object() ? csvField(text(marker["error"])) : "";
-    const Json stats = status == "done" ? readSweepFile(point_dir / "stats.json") : Json();
+  for (const IndexedPoint& p : index.points) {
+    const PointRecord record = readPointRecord(dir, p);
+    if (record.state == PointState::Damaged) {
+      throw SweepStateError(record.error + "; hsvsim sweep --resume runs point " +
+                            std::to_string(p.index) + " again");
+    }
+    const bool run = record.state != PointState::NotRun;
+    std::string lead = std::to_string(p.index) + "," + p.id + "," + statusName(record.state) + "," +
+                       (run ? std::to_string(record.exit_code) : "");
+    for (const std::string& k : axis_keys) lead += "," + csvField(text(p.axes[k]));
+    lead += "," + csvField(p.frames) + "," + csvField(p.resolution);
+    const std::string error = run ? csvField(record.error) : "";
+    const Json stats = record.state == PointState::Done ? readPointStats(dir, p) : Json();
     if (!stats.is_object()) {
       out += lead + ",,,,,,,,";
       const std::size_t columns =
@@ -104,7 +97,7 @@ std::string formatSweepResults(const std::string& dir, const Json& index) {
       out += "," + error + "\n";
       continue;
     }
-    const std::uint64_t first_frame = p["first_frame"].get<std::uint64_t>();
+    const std::uint64_t first_frame = p.first_frame;
     for (const auto& [algorithm, a] : stats["algorithms"].items()) {
       const Json& frames = a["frames"];
       for (std::size_t f = 0; f < frames.size(); ++f) {

@@ -5,17 +5,13 @@
 
 #include <filesystem>
 #include <string>
-#include <vector>
 
-#include <nlohmann/json.hpp>
+#include "testbench/sweep_state.h"
 
 namespace hsvsim::testbench {
 
-// `index` is the sweep's sweep.json; each point's directory is <dir>/points/<id>.
-std::string formatSweepResults(const std::string& dir, const nlohmann::json& index);
-
-// A file the sweep wrote (sweep.json, point.json, a point's stats.json) read back; null when
-// it is missing or not JSON.
-nlohmann::json readSweepFile(const std::filesystem::path& path);
+// Each point's directory is <dir>/points/<id>. Throws SweepStateError naming the file when a
+// point's state files are damaged, so that no results.csv is written without its rows.
+std::string formatSweepResults(const std::filesystem::path& dir, const SweepIndex& index);
 
 }  // namespace hsvsim::testbench

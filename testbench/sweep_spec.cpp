@@ -1,7 +1,10 @@
 #include "testbench/sweep_spec.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <optional>
 
+#include "config/dotted_key.h"
 #include "stimuli/json_document.h"
 
 namespace hsvsim::testbench {
@@ -17,11 +20,14 @@ struct Dimension {
 
 class SpecReader {
  public:
-  explicit SpecReader(std::string path)
-      : path_(std::move(path)), directory_(std::filesystem::path(path_).parent_path()) {}
+  SpecReader(std::string path, ConfigKeyCheck check)
+      : path_(std::move(path)),
+        directory_(std::filesystem::path(path_).parent_path()),
+        check_(std::move(check)) {}
 
+  // Control characters of the spec's own strings are shown, so a NUL cannot cut the message.
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw SweepSpecError(path_ + ": " + key + ": " + what);
+    throw SweepSpecError(path_ + ": " + stimuli::printableText(key + ": " + what));
   }
 
   void checkKeys(const Json& j, const std::string& key,
@@ -37,6 +43,14 @@ class SpecReader {
   std::string string(const Json& j, const std::string& key) const {
     if (!j.is_string()) fail(key, "expected a string");
     return j.get<std::string>();
+  }
+
+  // A name of a file or scene: a string that a path can hold.
+  std::string name(const Json& j, const std::string& key) const {
+    std::string text = string(j, key);
+    if (text.empty()) fail(key, "expected a name, not an empty string");
+    if (stimuli::printableText(text) != text) fail(key, "holds a control character");
+    return text;
   }
 
   // A file named relative to the spec, or the name as given when no such file exists
@@ -58,9 +72,9 @@ class SpecReader {
     for (const char* axis : {"frames", "resolution"}) {
       if (entry.contains(axis)) checkAxisValue(axis, entry[axis], key + "." + axis);
     }
-    const std::string name = string(entry["scene"], key + ".scene");
-    return {Json(name), entry.value("frames", Json()), entry.value("resolution", Json()),
-            Json(relative(name))};
+    const std::string scene = name(entry["scene"], key + ".scene");
+    return {Json(scene), entry.value("frames", Json()), entry.value("resolution", Json()),
+            Json(relative(scene))};
   }
 
   // Values of the axes that are not configuration keys, checked as the spec gives them.
@@ -84,25 +98,71 @@ class SpecReader {
     }
   }
 
+  // A configuration key's value: a number, string or boolean.
+  void checkScalar(const Json& v, const std::string& key) const {
+    if (v.is_object() || v.is_array() || v.is_null()) {
+      fail(key, "expected a number, string or boolean");
+    }
+  }
+
   // {"key", "values"}: one key's steps.
   Dimension axis(const Json& j, const std::string& key) const {
     checkKeys(j, key, {"key", "values"});
     if (!j.contains("key") || !j.contains("values")) fail(key, "needs key and values");
     const std::string name = string(j["key"], key + ".key");
     if (name == "scene") fail(key + ".key", "scenes are the spec's scenes list");
+    const bool config_key = !isInputAxis(name);
+    if (config_key) checkConfigKey(name, key + ".key");
     const Json& values = j["values"];
     if (!values.is_array() || values.empty()) fail(key + ".values", "expected a non-empty array");
     Dimension d;
     d.keys.push_back(name);
     for (std::size_t i = 0; i < values.size(); ++i) {
       const Json& v = values[i];
-      if (v.is_object() || v.is_array() || v.is_null()) {
-        fail(key + ".values[" + std::to_string(i) + "]", "expected a number, string or boolean");
-      }
-      checkAxisValue(name, v, key + ".values[" + std::to_string(i) + "]");
+      const std::string where = key + ".values[" + std::to_string(i) + "]";
+      checkScalar(v, where);
+      checkAxisValue(name, v, where);
+      if (config_key) checkValue(name, v, where);
       d.values.push_back({v});
     }
     return d;
+  }
+
+  // A key as messages show it: a key too long to be one is cut.
+  static std::string shown(const std::string& name) {
+    constexpr std::size_t kShown = 48;
+    if (name.size() <= 2 * kShown) return name;
+    return name.substr(0, kShown) + "... (" + std::to_string(name.size()) + " bytes)";
+  }
+
+  // The shape --set asks of a key, checked by the one writer both use.
+  void checkConfigKey(const std::string& name, const std::string& key) const {
+    Json scratch = Json::object();
+    try {
+      config::writeDottedKey(scratch, name, Json());
+    } catch (const config::ConfigError& e) {
+      fail(key, shown(name) + " is not a configuration key: " + e.what());
+    }
+  }
+
+  // The key's value as --set's would be checked, when the reader was given the check.
+  void checkValue(const std::string& name, const Json& value, const std::string& key) const {
+    if (!check_) return;
+    try {
+      check_(name, value);
+    } catch (const config::ConfigError& e) {
+      fail(key, e.what());
+    }
+  }
+
+  // Writes a configuration key of the spec into a point's document.
+  void writeKey(Json& document, const std::string& name, const Json& value,
+                const std::string& key) const {
+    try {
+      config::writeDottedKey(document, name, value);
+    } catch (const config::ConfigError& e) {
+      fail(key, shown(name) + ": " + e.what());
+    }
   }
 
   // {"zip": [axis, axis, ...]}: keys stepping together, with equally many values.
@@ -129,7 +189,7 @@ class SpecReader {
   Json baseConfig(const Json& spec) const {
     Json document = Json::object();
     if (spec.contains("config")) {
-      const std::string file = relative(string(spec["config"], "config"));
+      const std::string file = relative(name(spec["config"], "config"));
       try {
         document = stimuli::loadJsonFile(file);
       } catch (const stimuli::InputError& e) {
@@ -139,20 +199,29 @@ class SpecReader {
     }
     if (spec.contains("set")) {
       if (!spec["set"].is_object()) fail("set", "expected an object of key: value");
-      for (const auto& [k, v] : spec["set"].items()) setKey(document, k, v);
+      for (const auto& [k, v] : spec["set"].items()) {
+        checkConfigKey(k, "set");
+        const std::string where = "set." + k;
+        checkScalar(v, where);
+        checkValue(k, v, where);
+        writeKey(document, k, v, where);
+      }
     }
     return document;
   }
 
-  static void setKey(Json& document, const std::string& key, const Json& value) {
-    std::string pointer = "/" + key;
-    for (char& c : pointer) c = c == '.' ? '/' : c;
-    document[Json::json_pointer(pointer)] = value;
+  // The keys that are not configuration keys: they choose the point's input or algorithm.
+  static bool isInputAxis(const std::string& name) {
+    for (const char* k : {"frames", "resolution", "algorithm", "volume_order", "triangle_order"}) {
+      if (name == k) return true;
+    }
+    return false;
   }
 
  private:
   std::string path_;
   std::filesystem::path directory_;
+  ConfigKeyCheck check_;
 };
 
 std::vector<golden::Algorithm> algorithmsOf(const SpecReader& r, const Json& spec) {
@@ -173,7 +242,7 @@ std::vector<golden::Algorithm> algorithmsOf(const SpecReader& r, const Json& spe
 }
 
 // Applies the value of one key to a point under construction.
-void applyValue(SweepPoint& p, const std::string& key, const Json& v) {
+void applyValue(const SpecReader& r, SweepPoint& p, const std::string& key, const Json& v) {
   if (key == "frames") {
     p.input.has_frames = true;
     p.input.frames = *readFrameRange(v.get<std::string>());
@@ -188,29 +257,67 @@ void applyValue(SweepPoint& p, const std::string& key, const Json& v) {
   } else if (key == "triangle_order") {
     p.input.triangle_order = stimuli::parseTriangleOrder(v.get<std::string>());
   } else {
-    SpecReader::setKey(p.config_document, key, v);
+    r.writeKey(p.config_document, key, v, "axes");
   }
 }
 
 // A scene entry (scene, frames, resolution): the scene is the first axis; its frames and
 // resolution, when given, are the entry's own, not axes.
-void applySceneEntry(SweepPoint& p, const std::vector<Json>& entry) {
+void applySceneEntry(const SpecReader& r, SweepPoint& p, const std::vector<Json>& entry) {
   p.input.scene = entry[3].get<std::string>();
   p.axis_values.emplace_back("scene", entry[0]);
-  if (!entry[1].is_null()) applyValue(p, "frames", entry[1]);
-  if (!entry[2].is_null()) applyValue(p, "resolution", entry[2]);
+  if (!entry[1].is_null()) applyValue(r, p, "frames", entry[1]);
+  if (!entry[2].is_null()) applyValue(r, p, "resolution", entry[2]);
 }
 
-}  // namespace
+// The product's size, refused past kMaxSweepPoints before any multiplication can wrap.
+std::size_t pointCount(const SpecReader& r, const std::vector<Dimension>& dims) {
+  std::size_t total = 1;
+  std::string sizes;
+  for (const Dimension& d : dims)
+    sizes += (sizes.empty() ? "" : " x ") + std::to_string(d.values.size());
+  for (const Dimension& d : dims) {
+    if (d.values.size() > kMaxSweepPoints / total) {
+      r.fail("axes",
+             "expand to more than " + std::to_string(kMaxSweepPoints) + " points (" + sizes + ")");
+    }
+    total *= d.values.size();
+  }
+  return total;
+}
 
-SweepSpec loadSweepSpec(const std::string& path) {
+// Point n of the product, last axis fastest.
+SweepPoint expandPoint(const SpecReader& r, const SweepPoint& base,
+                       const std::vector<Dimension>& dims, std::size_t total, std::size_t n) {
+  SweepPoint p = base;
+  p.index = n;
+  std::size_t rest = n, stride = total;
+  for (const Dimension& d : dims) {
+    stride /= d.values.size();
+    const std::vector<Json>& step = d.values[rest / stride];
+    rest %= stride;
+    if (&d == &dims[0]) {
+      applySceneEntry(r, p, step);
+      continue;
+    }
+    for (std::size_t k = 0; k < d.keys.size(); ++k) {
+      p.axis_values.emplace_back(d.keys[k], step[k]);
+      applyValue(r, p, d.keys[k], step[k]);
+    }
+  }
+  return p;
+}
+
+// Reads the spec and expands every point, or only `only` when given.
+SweepSpec readSpec(const std::string& path, std::optional<std::size_t> only,
+                   const ConfigKeyCheck& check) {
   Json spec;
   try {
     spec = stimuli::loadJsonFile(path);
   } catch (const stimuli::InputError& e) {
     throw SweepSpecError(e.what());
   }
-  const SpecReader r(path);
+  const SpecReader r(path, check);
   r.checkKeys(spec, "", {"config", "set", "scenes", "algorithms", "axes"});
   SweepPoint base;
   base.config_document = r.baseConfig(spec);
@@ -248,31 +355,30 @@ SweepSpec loadSweepSpec(const std::string& path) {
       std::find(out.axis_keys.begin(), out.axis_keys.end(), "algorithm") != out.axis_keys.end()) {
     r.fail("algorithms", "excludes an algorithm axis");
   }
-  // The product, last axis fastest.
-  std::size_t total = 1;
-  for (const Dimension& d : dims) total *= d.values.size();
-  if (total > 100000)
-    r.fail("axes", "expand to " + std::to_string(total) + " points (at most 100000)");
-  for (std::size_t n = 0; n < total; ++n) {
-    SweepPoint p = base;
-    p.index = n;
-    std::size_t rest = n, stride = total;
-    for (const Dimension& d : dims) {
-      stride /= d.values.size();
-      const std::vector<Json>& step = d.values[rest / stride];
-      rest %= stride;
-      if (&d == &dims[0]) {
-        applySceneEntry(p, step);
-        continue;
-      }
-      for (std::size_t k = 0; k < d.keys.size(); ++k) {
-        p.axis_values.emplace_back(d.keys[k], step[k]);
-        applyValue(p, d.keys[k], step[k]);
-      }
+  out.point_count = pointCount(r, dims);
+  if (only) {
+    if (*only >= out.point_count) {
+      throw SweepSpecError(path + ": has " + std::to_string(out.point_count) +
+                           " points, no point " + std::to_string(*only));
     }
-    out.points.push_back(std::move(p));
+    out.points.push_back(expandPoint(r, base, dims, out.point_count, *only));
+    return out;
+  }
+  out.points.reserve(out.point_count);
+  for (std::size_t n = 0; n < out.point_count; ++n) {
+    out.points.push_back(expandPoint(r, base, dims, out.point_count, n));
   }
   return out;
+}
+
+}  // namespace
+
+SweepSpec loadSweepSpec(const std::string& path, const ConfigKeyCheck& check) {
+  return readSpec(path, std::nullopt, check);
+}
+
+SweepSpec loadSweepPoint(const std::string& path, std::size_t index, const ConfigKeyCheck& check) {
+  return readSpec(path, index, check);
 }
 
 }  // namespace hsvsim::testbench

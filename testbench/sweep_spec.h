@@ -4,6 +4,7 @@
 // the scene list and every axis, where one axis may zip several keys that change together.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,12 +37,27 @@ struct SweepPoint {
 
 struct SweepSpec {
   std::string path;
-  std::vector<SweepPoint> points;
+  std::size_t point_count = 0;         // the product's size
+  std::vector<SweepPoint> points;      // every point, or the one asked for
   std::vector<std::string> axis_keys;  // the columns axis_values fill, in order
 };
 
+// Checks one configuration key of a spec's `set` or axes with one of its values, as --set's
+// key and value are checked (hw::checkParameterValue); throws mem::ConfigError. Without one,
+// only the key's shape is checked (config::writeDottedKey).
+using ConfigKeyCheck = std::function<void(const std::string& key, const nlohmann::json& value)>;
+
+// The most points a spec may expand to (docs/limits.md).
+inline constexpr std::size_t kMaxSweepPoints = 100000;
+
 // Reads and expands a spec; relative paths in it (the base configuration, scene files) are
 // relative to the spec's directory. Throws SweepSpecError.
-SweepSpec loadSweepSpec(const std::string& path);
+SweepSpec loadSweepSpec(const std::string& path, const ConfigKeyCheck& check = {});
+
+// Reads a spec and expands only its point `index` (a sweep's task runs one point: expanding
+// the whole product for it would cost as much as the sweep's driver). Throws SweepSpecError,
+// also when the spec has no such point.
+SweepSpec loadSweepPoint(const std::string& path, std::size_t index,
+                         const ConfigKeyCheck& check = {});
 
 }  // namespace hsvsim::testbench

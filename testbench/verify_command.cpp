@@ -106,6 +106,10 @@ SeedFailure readFailure(std::uint32_t seed, int exit_code, const fs::path& log,
   return f;
 }
 
+VerifyError stoppedBy(int signal) {
+  return VerifyError{128 + signal, "verify stopped by signal " + std::to_string(signal)};
+}
+
 class Verification {
  public:
   Verification(const VerifyCommandOptions& o, const VerifyWeights& weights)
@@ -142,41 +146,28 @@ class Verification {
 
   // Every seed, `jobs` at once; the failing ones, in seed order. Returns early once
   // max_failures seeds failed, or a termination signal came (signal() then says which).
-  std::vector<SeedFailure> regress() {
-    const TerminationSignals signals;
+  std::vector<SeedFailure> regress(TerminationSignals& signals) {
     makeDirectories((dir_ / "running").string());
-    std::map<pid_t, std::uint32_t> running;
     std::map<std::uint32_t, SeedFailure> failures;
-    std::uint64_t next = o_.seeds.first;
-    const std::uint64_t last = o_.seeds.last;
-    const unsigned jobs = o_.jobs == 0 ? 1 : o_.jobs;
-    auto stopping = [&] { return signal_ != 0 || failures.size() >= o_.max_failures; };
-    while ((next <= last && !stopping()) || !running.empty()) {
-      if (signals.received() && !signal_) {
-        signal_ = signals.received();
-        for (const auto& [pid, seed] : running) ::kill(pid, SIGTERM);
-      }
-      while (next <= last && !stopping() && running.size() < jobs) {
-        const auto seed = static_cast<std::uint32_t>(next++);
-        running[start(seed)] = seed;
-      }
-      const std::optional<ChildExit> exit = waitForChild();
-      if (!exit) continue;
-      const auto it = running.find(exit->pid);
-      if (it == running.end()) continue;
-      const std::uint32_t seed = it->second;
-      running.erase(it);
+    const std::uint64_t first = o_.seeds.first;
+    JobPool pool(signals, o_.jobs == 0 ? 1 : o_.jobs);
+    auto seedOf = [&](std::size_t job) { return static_cast<std::uint32_t>(first + job); };
+    auto ended = [&](std::size_t job, const ChildExit& exit) {
+      const std::uint32_t seed = seedOf(job);
       ++run_;
-      if (signal_) continue;
+      if (signals.received()) return;
       collectCoverage(seed);
-      if (exit->exit_code == kExitOk) {
+      if (exit.exit_code == kExitOk) {
         fs::remove(streamPath(seed));
         fs::remove(logPath(seed));
       } else {
-        failures.emplace(seed, recordFailure(seed, *exit));
+        failures.emplace(seed, recordFailure(seed, exit));
       }
-      progress(failures.size(), last - o_.seeds.first + 1);
-    }
+      progress(failures.size(), o_.seeds.last - first + 1);
+    };
+    signal_ = pool.run(
+        o_.seeds.last - first + 1, [&](std::size_t job) { return start(seedOf(job)); }, ended,
+        [&] { return failures.size() < o_.max_failures; });
     if (terminal_ && run_ > 0) std::fprintf(stderr, "\n");
     fs::remove_all(dir_ / "running");
     std::vector<SeedFailure> out;
@@ -187,12 +178,13 @@ class Verification {
 
   // The smallest stream, and fewest settings, that still fail as the seed did; written
   // with the scoreboard's report beside the seed's own stream.
-  Json shrink(const SeedFailure& f) {
+  Json shrink(const SeedFailure& f, TerminationSignals& signals) {
     const fs::path dir = failureDir(f.seed);
     const VerifyCase c = caseOf(f.seed);
     const std::vector<golden::Algorithm> one{f.algorithms.front()};
     ShrinkBudget budget(o_.shrink_runs);
     auto fails = [&](const golden::Frame& frame, const std::vector<std::string>& settings) {
+      if (const int signal = signals.received()) throw stoppedBy(signal);
       stimuli::writeStream((dir / "candidate.hsvs").string(), {frame});
       const ChildExit e = runChild(checkArgs(exe_, dir / "candidate.hsvs", settings, one),
                                    (dir / "candidate.log").string());
@@ -354,6 +346,7 @@ VerifyWeights weightsOf(const VerifyCommandOptions& o) {
   VerifyWeights w;
   try {
     for (const std::string& a : o.weights) setWeight(w, a);
+    checkWeights(w);
   } catch (const std::invalid_argument& e) {
     throw VerifyError{kExitUsage, e.what()};
   }
@@ -396,10 +389,9 @@ int verify(const VerifyCommandOptions& o, std::optional<RunStatus>& status) {
   }
   const auto start = Clock::now();
   Verification v(o, weights);
-  const std::vector<SeedFailure> failures = v.regress();
-  if (v.signal()) {
-    return status->fail(128 + v.signal(), "verify stopped by signal " + std::to_string(v.signal()));
-  }
+  TerminationSignals signals;
+  const std::vector<SeedFailure> failures = v.regress(signals);
+  if (v.signal()) throw stoppedBy(v.signal());
   Json failed = Json::array();
   for (const SeedFailure& f : failures) {
     Json entry{{"seed", f.seed},
@@ -410,7 +402,7 @@ int verify(const VerifyCommandOptions& o, std::optional<RunStatus>& status) {
                {"stream", (v.failureDir(f.seed) / "stream.hsvs").string()}};
     const bool shrinkable = f.exit_code == kExitMismatch || f.exit_code == kExitModel;
     if (o.shrink && shrinkable) {
-      entry["shrunk"] = v.shrink(f);
+      entry["shrunk"] = v.shrink(f, signals);
       const Json& s = entry["shrunk"];
       std::cout << "seed " << f.seed << " shrunk to " << s["volumes"] << " volume(s) of "
                 << s["triangles"] << " triangle(s) and " << s["occluders"] << " occluder(s) at "
@@ -457,6 +449,7 @@ int verify(const VerifyCommandOptions& o, std::optional<RunStatus>& status) {
   }
   std::cout.flush();
   const bool passed = failures.empty() && lost.empty() && covered.illegal.empty();
+  if (const int signal = signals.received()) throw stoppedBy(signal);
   return status->complete(passed ? kExitOk : kExitMismatch);
 }
 

@@ -75,6 +75,23 @@ void setWeight(VerifyWeights& weights, const std::string& assignment) {
                               ": no such weight (hsvsim verify --list-weights)");
 }
 
+void checkWeights(const VerifyWeights& weights) {
+  const stimuli::RandomFrameWeights& w = weights.stimulus;
+  const double closed =
+      w.prism + w.infinite + w.near_crossing + w.tiny + w.huge + w.degenerate + w.edge_aligned;
+  if (!(closed + w.open + w.wrap > 0)) {
+    throw std::invalid_argument(
+        "--weight: every volume shape weight (stimulus.prism .. stimulus.wrap) is 0; give one "
+        "a weight above 0");
+  }
+  if (!(closed > 0) && weights.configuration.shared_sample > 0) {
+    throw std::invalid_argument(
+        "--weight: only stimulus.open and stimulus.wrap have weight, and shared-sample frames "
+        "(configuration.shared_sample) leave both out; give another shape a weight above 0 or "
+        "set configuration.shared_sample=0");
+  }
+}
+
 std::string formatWeights(VerifyWeights weights) {
   std::string out;
   char line[256];

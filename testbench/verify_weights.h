@@ -49,4 +49,9 @@ void setWeight(VerifyWeights& weights, const std::string& assignment);
 // The table of every weight with its value in `weights`, its range and its meaning.
 std::string formatWeights(VerifyWeights weights);
 
+// Throws std::invalid_argument naming --weight unless every frame the weights can draw has a
+// volume shape to pick: some shape above 0, and one besides open and wrap while shared-sample
+// frames (which leave those two out) can be drawn.
+void checkWeights(const VerifyWeights& weights);
+
 }  // namespace hsvsim::testbench

@@ -125,6 +125,10 @@ target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:h
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(sweep_cli_test PRIVATE util)  # forkpty
 add_dependencies(sweep_cli_test hsvsim)
+hsvsim_add_test(sweep_robustness_test SOURCES testbench/sweep_robustness_test.cpp TIMEOUT 300)
+target_compile_definitions(sweep_robustness_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
+  HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sweep_robustness_test hsvsim)
 hsvsim_add_test(slurm_sweep_test SOURCES testbench/slurm_sweep_test.cpp TIMEOUT 400)
 target_compile_definitions(slurm_sweep_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,7 +8,6 @@ add_library(hsvsim_tlm
   cache.cpp
   cache_at.cpp
   dram_timing_model.cpp
-  memory_config.cpp
   memory_map.cpp
   router.cpp
   payload_pool.cpp
@@ -18,4 +17,4 @@ add_library(hsvsim_tlm
   sparse_memory.cpp
   statistics.cpp
   transaction_trace.cpp)
-target_link_libraries(hsvsim_tlm PUBLIC hsvsim_options PkgConfig::SYSTEMC nlohmann_json::nlohmann_json)
+target_link_libraries(hsvsim_tlm PUBLIC hsvsim_config hsvsim_options PkgConfig::SYSTEMC nlohmann_json::nlohmann_json)

@@ -1,7 +1,6 @@
 #pragma once
 // The memory system's configuration: the values of the dram.*, cache.* and memory_map.*
-// keys of docs/configuration.md (read and checked by the parameter table of modules/), the
-// error every configuration reader throws, and --set applied to a configuration document.
+// keys of docs/configuration.md (read and checked by the parameter table of modules/).
 
 #include <map>
 #include <string>
@@ -9,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/config_error.h"
+#include "config/dotted_key.h"
 #include "tlm/cache.h"
 #include "tlm/dram_config.h"
 
@@ -34,13 +35,7 @@ struct MemoryConfig {
   std::uint64_t delay_stream_bytes = 1 << 20;
 };
 
-class ConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Applies "a.b.c=value" to a configuration document; the value is parsed as JSON when it
-// can be (numbers, true, false), as a string otherwise. Throws ConfigError when malformed.
-void applySetting(nlohmann::json& document, const std::string& setting);
+// The memory system's readers name it mem::ConfigError.
+using config::ConfigError;
 
 }  // namespace hsvsim::mem

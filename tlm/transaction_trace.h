@@ -4,10 +4,15 @@
 // range, from the units' memory ports and at the DRAM, and every (triangle, tile) pair the
 // units processed for the traced tile, as CSV rows. One trace per process, shared by the
 // pipelines of a run (the unit names tell them apart). Unarmed, each hook costs a branch.
+// A trace of any length takes bounded memory: rows past kRowsInMemory are sorted and spilled
+// to files in the temporary directory, and merged back in time order when written.
 
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hsvsim::mem {
@@ -55,20 +60,34 @@ class TransactionTrace {
     return false;
   }
 
+  // Rows held in memory before they are spilled: about 30 MB.
+  static constexpr std::size_t kRowsInMemory = 1 << 18;
+
+  TransactionTrace() = default;
+  ~TransactionTrace();  // removes the spilled files
+  TransactionTrace(const TransactionTrace&) = delete;
+  TransactionTrace& operator=(const TransactionTrace&) = delete;
+
+  // Throw std::runtime_error when rows cannot be spilled (the temporary directory is full).
   void record(const TraceTransaction& t);
   void record(const TracePair& p);
-  // The rows in time order (ties in the order recorded), with a header line.
-  std::string csv() const;
+  // The rows in time order (ties in the order recorded), with a header line, handed to
+  // `sink` a line at a time.
+  void writeCsv(const std::function<void(std::string_view)>& sink);
 
  private:
   struct Row {
     double time_ns;
     std::string text;
   };
+  void add(double time_ns, std::string text);
+  void spill();
+
   bool armed_ = false;
   std::optional<std::int32_t> tile_;
   std::vector<TraceRange> ranges_;
   std::vector<Row> rows_;
+  std::vector<std::string> spilled_;  // files of rows, each in time order, in record order
 };
 
 TransactionTrace& transactionTrace();

@@ -35,22 +35,22 @@ TEST(PipelineConfig, DefaultsModelThePaper) {
 
 TEST(PipelineConfig, EveryUnitKeyIsRead) {
   json d;
-  mem::applySetting(d, "pipeline.clock_mhz=500");
-  mem::applySetting(d, "pipeline.fifo_depth=4");
-  mem::applySetting(d, "pipeline.quantum_ns=250");
-  mem::applySetting(d, "pipeline.watchdog_us=10");
-  mem::applySetting(d, "setup.cycles_per_triangle=2");
-  mem::applySetting(d, "z.pixels_per_clock=16");
-  mem::applySetting(d, "z.compression=0.25");
-  mem::applySetting(d, "frame.tile_size=16");
-  mem::applySetting(d, "stage1.tiles_per_clock=2");
-  mem::applySetting(d, "stage2.tiles_per_clock=4");
-  mem::applySetting(d, "stage2.pixels_per_clock=32");
-  mem::applySetting(d, "stage2.smin_smax_bits=1");
-  mem::applySetting(d, "lighting.tiles_per_clock=2");
-  mem::applySetting(d, "lighting.pixels_per_clock=4");
-  mem::applySetting(d, "cache.z.ways=8");
-  mem::applySetting(d, "stage1.shared_sample=true");
+  config::applySetting(d, "pipeline.clock_mhz=500");
+  config::applySetting(d, "pipeline.fifo_depth=4");
+  config::applySetting(d, "pipeline.quantum_ns=250");
+  config::applySetting(d, "pipeline.watchdog_us=10");
+  config::applySetting(d, "setup.cycles_per_triangle=2");
+  config::applySetting(d, "z.pixels_per_clock=16");
+  config::applySetting(d, "z.compression=0.25");
+  config::applySetting(d, "frame.tile_size=16");
+  config::applySetting(d, "stage1.tiles_per_clock=2");
+  config::applySetting(d, "stage2.tiles_per_clock=4");
+  config::applySetting(d, "stage2.pixels_per_clock=32");
+  config::applySetting(d, "stage2.smin_smax_bits=1");
+  config::applySetting(d, "lighting.tiles_per_clock=2");
+  config::applySetting(d, "lighting.pixels_per_clock=4");
+  config::applySetting(d, "cache.z.ways=8");
+  config::applySetting(d, "stage1.shared_sample=true");
   const PipelineConfig c = loadPipelineConfig(d);
   EXPECT_DOUBLE_EQ(c.clock_mhz, 500);
   EXPECT_EQ(c.fifo_depth, 4u);
@@ -124,8 +124,8 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
       {"stage1.clear_block_pixels=4", "stage1.clear_block_pixels: must hold whole tiles"},
   };
   json big_tiles;
-  mem::applySetting(big_tiles, "frame.tile_size=32");
-  mem::applySetting(big_tiles, "stage1.shared_sample=true");
+  config::applySetting(big_tiles, "frame.tile_size=32");
+  config::applySetting(big_tiles, "stage1.shared_sample=true");
   EXPECT_THROW(
       {
         try {
@@ -141,7 +141,7 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
       mem::ConfigError);
   for (const auto& c : cases) {
     json d;
-    mem::applySetting(d, c.setting);
+    config::applySetting(d, c.setting);
     try {
       loadPipelineConfig(d);
       ADD_FAILURE() << c.setting << " was accepted";
@@ -171,26 +171,26 @@ TEST(PipelineConfig, PresetThenOverridesWhateverTheOrder) {
 
 TEST(PipelineConfig, SettingsOverrideTheDocument) {
   json j = json::parse(R"({"dram": {"preset": "gddr3"}})");
-  mem::applySetting(j, "dram.banks=16");
-  mem::applySetting(j, "cache.psv.write_back=false");
-  mem::applySetting(j, "dram.preset=gddr6");
+  config::applySetting(j, "dram.banks=16");
+  config::applySetting(j, "cache.psv.write_back=false");
+  config::applySetting(j, "dram.preset=gddr6");
   const PipelineConfig c = loadPipelineConfig(j);
   EXPECT_EQ(c.memory.dram.name, "gddr6");
   EXPECT_EQ(c.memory.dram.banks, 16u);
   EXPECT_FALSE(c.memory.caches.at("psv").write_back);
-  EXPECT_THROW(mem::applySetting(j, "dram.banks"), mem::ConfigError);
-  EXPECT_THROW(mem::applySetting(j, "=3"), mem::ConfigError);
-  EXPECT_THROW(mem::applySetting(j, "dram..banks=3"), mem::ConfigError);
-  EXPECT_THROW(mem::applySetting(j, "dram.banks.x=3"), mem::ConfigError);
+  EXPECT_THROW(config::applySetting(j, "dram.banks"), mem::ConfigError);
+  EXPECT_THROW(config::applySetting(j, "=3"), mem::ConfigError);
+  EXPECT_THROW(config::applySetting(j, "dram..banks=3"), mem::ConfigError);
+  EXPECT_THROW(config::applySetting(j, "dram.banks.x=3"), mem::ConfigError);
 }
 
 TEST(PipelineConfig, DumpHoldsEveryParameterAndReadsBackToTheSameConfiguration) {
   json d;
-  mem::applySetting(d, "dram.preset=gddr3");
-  mem::applySetting(d, "dram.t.tRCD=20");
-  mem::applySetting(d, "frame.tile_size=16");
-  mem::applySetting(d, "z.compression=0.3");
-  mem::applySetting(d, "cache.stencil.write_allocate=false");
+  config::applySetting(d, "dram.preset=gddr3");
+  config::applySetting(d, "dram.t.tRCD=20");
+  config::applySetting(d, "frame.tile_size=16");
+  config::applySetting(d, "z.compression=0.3");
+  config::applySetting(d, "cache.stencil.write_allocate=false");
   const PipelineConfig c = loadPipelineConfig(d);
   const json dump = dumpPipelineConfig(c);
   for (const Parameter& p : parameterTable()) {
@@ -245,7 +245,7 @@ TEST(PipelineConfig, EverySettingTheDocsShowIsAccepted) {
   EXPECT_GE(settings.size(), 4u);
   for (const auto& [setting, file] : settings) {
     json d;
-    mem::applySetting(d, setting);
+    config::applySetting(d, setting);
     EXPECT_NO_THROW(loadPipelineConfig(d)) << setting << " in " << file;
   }
 }

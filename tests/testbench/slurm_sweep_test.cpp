@@ -65,12 +65,12 @@ class SlurmSweep : public ::testing::Test {
   static inline std::string why_not_;
 };
 
-// Four points, one of them failing on a bad configuration value.
+// Four points, two of them failing on a rule between keys.
 const char* kFourPoints = R"({
   "scenes": [{"scene": "simple", "frames": "0..1", "resolution": "96x64"}],
   "algorithms": ["bf", "h"],
   "axes": [{"key": "cache.psv.size_bytes", "values": [1024, 4096]},
-           {"key": "frame.tile_size", "values": [8, 5]}]})";
+           {"key": "stage1.clear_block_pixels", "values": [32, 4]}]})";
 
 TEST_F(SlurmSweep, JobArrayResultsEqualALocalRunByteForByte) {
   const fs::path dir = scratch("slurm-sweep");
@@ -93,7 +93,9 @@ TEST_F(SlurmSweep, JobArrayResultsEqualALocalRunByteForByte) {
   EXPECT_EQ(collected.exit_code, 1) << "a point failed, so the sweep did";
   EXPECT_NE(collected.out.find("4 points, 2 done, 2 failed, 0 not run"), std::string::npos)
       << collected.out;
-  EXPECT_NE(collected.out.find("frame.tile_size=5): frame.tile_size: must be"), std::string::npos)
+  EXPECT_NE(
+      collected.out.find("stage1.clear_block_pixels=4): stage1.clear_block_pixels: must hold"),
+      std::string::npos)
       << collected.out;
   EXPECT_EQ(slurp(fs::path(slurm) / "results.csv"), slurp(fs::path(local) / "results.csv"));
 

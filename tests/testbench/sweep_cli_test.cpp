@@ -185,25 +185,28 @@ TEST(SweepCli, SceneFileRelativeToASpecNamedRelativelyRuns) {
   EXPECT_NE(again.out.find("1 points, 0 run"), std::string::npos) << again.out << again.err;
 }
 
+// A rule between keys fails a point alone (a value out of its own range is refused before
+// any point runs: SweepRobustness).
 TEST(SweepCli, FailingPointIsRecordedAndTheOthersGoOn) {
   const fs::path dir = scratch("failing");
   const std::string spec = writeSpec(dir, R"({
     "scenes": [{"scene": "simple", "frames": "0", "resolution": "64x48"}],
     "algorithms": ["h"],
-    "axes": [{"key": "frame.tile_size", "values": [5, 8]}]})");
+    "axes": [{"key": "stage1.clear_block_pixels", "values": [4, 32]}]})");
   const std::string out = (dir / "out").string();
   const CliResult r = runHsvsim("sweep " + spec + " --out " + out);
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.out.find("2 points, 2 run, 1 failed"), std::string::npos) << r.out;
   const auto rows = lines(slurp(dir / "out" / "results.csv"));
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_NE(rows[1].find(",failed,2,simple,5,"), std::string::npos) << rows[1];
-  EXPECT_NE(rows[1].find("\"frame.tile_size: must be 4, 8, 16 or 32\""), std::string::npos)
+  EXPECT_NE(rows[1].find(",failed,2,simple,4,"), std::string::npos) << rows[1];
+  EXPECT_NE(rows[1].find("stage1.clear_block_pixels: must hold whole tiles"), std::string::npos)
       << rows[1];
-  EXPECT_NE(rows[2].find(",done,0,simple,8,"), std::string::npos) << rows[2];
+  EXPECT_NE(rows[2].find(",done,0,simple,32,"), std::string::npos) << rows[2];
   const CliResult status = runHsvsim("sweep --status " + out);
   EXPECT_EQ(status.exit_code, 1);
-  EXPECT_NE(status.out.find("point 0 (simple, frame.tile_size=5): frame.tile_size: must be"),
+  EXPECT_NE(status.out.find("point 0 (simple, stage1.clear_block_pixels=4): "
+                            "stage1.clear_block_pixels: must hold whole tiles"),
             std::string::npos)
       << status.out;
 }

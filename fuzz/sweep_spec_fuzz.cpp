@@ -1,0 +1,23 @@
+// Fuzz target: sweep specifications, from JSON text to the expanded points, with every key of
+// `set` and the axes checked against the parameter table as `hsvsim sweep` checks them. Every
+// input either expands or gives a SweepSpecError naming the spec.
+
+#include <cstdint>
+
+#include "fuzz/fuzz_input_file.h"
+#include "modules/pipeline_config.h"
+#include "testbench/sweep_spec.h"
+
+// libsystemc's main() is not used here; the library still names sc_main.
+int sc_main(int, char**) {
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string path = hsvsim::fuzz::writeFuzzInput(data, size, ".json");
+  try {
+    hsvsim::testbench::loadSweepSpec(path, hsvsim::hw::checkParameterValue);
+  } catch (const hsvsim::testbench::SweepSpecError&) {
+  }
+  return 0;
+}
