@@ -57,9 +57,16 @@ void readPreset(const Json& document, PipelineConfig& c) {
 // by zero.
 std::vector<std::string> crossKeyProblems(const PipelineConfig& c) {
   std::vector<std::string> problems = mem::validate(c.memory.dram);
+  std::uint64_t cache_bytes = 0;
   for (const auto& [unit, cache] : c.memory.caches) {
     const auto p = mem::validate(cache, "cache." + unit);
     problems.insert(problems.end(), p.begin(), p.end());
+    cache_bytes += cache.size_bytes;
+  }
+  if (cache_bytes > kMaxCacheBytes) {
+    problems.push_back("cache.*.size_bytes: the caches hold " + std::to_string(cache_bytes) +
+                       " bytes in all, above " + std::to_string(kMaxCacheBytes) +
+                       " (each pipeline allocates its caches whole; docs/limits.md)");
   }
   if (c.clear_block_pixels < c.tile_size) {
     problems.push_back(

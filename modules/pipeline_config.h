@@ -70,6 +70,10 @@ struct PipelineConfig {
   std::uint32_t psvLineBytes() const { return memory.caches.at("psv").line_bytes; }
 };
 
+// The caches' sizes summed: every pipeline of a run allocates its caches whole, so three of
+// 64 MiB with four algorithms took 1.16 GB (docs/limits.md).
+inline constexpr std::uint64_t kMaxCacheBytes = 64ull << 20;
+
 // Reads a configuration document by the parameter table (modules/parameter_table.h): the
 // DRAM preset first, then every other key over it. Throws mem::ConfigError naming the key
 // on unknown keys, keys that moved, wrong types, out-of-range values and broken rules

@@ -83,6 +83,7 @@ hsvsim_add_systemc_test(dram_timing_model_test SOURCES tlm/dram_timing_model_tes
 hsvsim_add_systemc_test(dram_test SOURCES tlm/dram_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(dram_at_test SOURCES tlm/dram_at_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(router_test SOURCES tlm/router_test.cpp LIBS hsvsim_tlm)
+hsvsim_add_systemc_test(transaction_trace_test SOURCES tlm/transaction_trace_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(cache_test SOURCES tlm/cache_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(cache_at_test SOURCES tlm/cache_at_test.cpp LIBS hsvsim_tlm)
 
@@ -92,7 +93,8 @@ hsvsim_add_test(boxes_object_test SOURCES stimuli/boxes_object_test.cpp LIBS hsv
 target_compile_definitions(gltf_model_test PRIVATE HSVSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/stimuli/scenes/models")
 hsvsim_add_test(bad_input_test SOURCES stimuli/bad_input_test.cpp LIBS hsvsim_stimuli)
 target_compile_definitions(bad_input_test PRIVATE
-  HSVSIM_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_input")
+  HSVSIM_BAD_INPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data/bad_input"
+  HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hsvsim_add_test(mesh_shadow_volume_test SOURCES stimuli/mesh_shadow_volume_test.cpp LIBS hsvsim_stimuli TIMEOUT 300)
 target_compile_definitions(mesh_shadow_volume_test PRIVATE HSVSIM_MODELS_DIR="${PROJECT_SOURCE_DIR}/stimuli/scenes/models")
 hsvsim_add_test(submission_order_test SOURCES stimuli/submission_order_test.cpp LIBS hsvsim_stimuli

@@ -138,6 +138,31 @@ TEST(BadInput, BoxCountAboveTheDocumentedMaximum) {
                   "objects[1].boxes.count: must be in 1..100000");
 }
 
+// Each object within its own limit, the scene above its total: refused before building.
+TEST(BadInput, SceneAboveItsTotalBudget) {
+  EXPECT_CONTAINS(sceneError("scene_budget_two_boxes_1e5.json"),
+                  "objects: procedural objects of 2400002 triangles in all, above the scene's "
+                  "limit of 1000000");
+  EXPECT_CONTAINS(sceneError("scene_budget_tiers_and_floor.json"),
+                  "objects: procedural objects of 3200002 triangles in all");
+  // A model's triangles count too, once it is loaded: the Fox (576 triangles) 1800 times.
+  nlohmann::json scene = nlohmann::json::parse(R"({"name": "foxes", "resolution": [64, 48],
+      "camera": {"path": [{"eye": [0, 1, 3], "target": [0, 0, 0]}]},
+      "light": {"path": [{"position": [1, 3, 2]}]}, "objects": []})");
+  for (int i = 0; i < 1800; ++i) scene["objects"].push_back({{"model", "Fox/Fox.glb"}});
+  const std::string models = std::string(HSVSIM_SOURCE_DIR) + "/stimuli/scenes/models";
+  EXPECT_CONTAINS(
+      inputErrorOf([&] { Walkthrough w(parseSceneDescription(scene, "foxes", models)); }),
+      "foxes: objects[1736]: the scene's objects reach 1000512 triangles, above its "
+      "limit of 1000000");
+  nlohmann::json many = scene;
+  many["objects"] = nlohmann::json::array();
+  for (int i = 0; i <= kMaxSceneObjects; ++i)
+    many["objects"].push_back({{"floor", {{"cells", 1}}}});
+  EXPECT_CONTAINS(inputErrorOf([&] { parseSceneDescription(many, "many", models); }),
+                  "objects: 10001 objects, above the limit of 10000");
+}
+
 TEST(BadInput, JsonErrorsGiveLineAndColumnAndPrintableText) {
   const std::string e =
       inputErrorOf([] { parseJsonDocument("{\n  \"a\": [1,\n  2,\x01]\n}", "doc.json"); });
@@ -150,6 +175,15 @@ TEST(BadInput, JsonErrorsGiveLineAndColumnAndPrintableText) {
                   "deep.json:1:257: JSON nested deeper than 256 levels");
   // Brackets inside strings do not count.
   EXPECT_EQ(parseJsonDocument("[\"" + std::string(1000, '[') + "\"]", "s.json").size(), 1u);
+}
+
+TEST(BadInput, DuplicateKeysAreRefusedWithTheSecondOnesLine) {
+  EXPECT_CONTAINS(inputErrorOf([] {
+                    parseJsonDocument("{\"a\": {\"b\": 1,\n \"c\": 2, \"b\": 3}}", "doc.json");
+                  }),
+                  "doc.json:2:10: key \"b\" appears twice in one object");
+  // The same key in two objects is no duplicate.
+  EXPECT_NO_THROW(parseJsonDocument(R"({"a": {"b": 1}, "c": {"b": 2}})", "doc.json"));
 }
 
 TEST(BadInput, OnlyRegularFilesAreRead) {
