@@ -128,7 +128,7 @@ std::string lineAndColumn(std::string_view text, std::size_t position) {
 
 }  // namespace
 
-Json parseJsonDocument(std::string_view text, const std::string& path) {
+void checkJsonDocument(std::string_view text, const std::string& path) {
   auto fail = [&](std::size_t position, const std::string& what) {
     throw InputError(path + ":" + lineAndColumn(text, position) + ": " + what);
   };
@@ -147,6 +147,10 @@ Json parseJsonDocument(std::string_view text, const std::string& path) {
     }
     fail(checker.position, "not valid JSON: " + checker.reason);
   }
+}
+
+Json parseJsonDocument(std::string_view text, const std::string& path) {
+  checkJsonDocument(text, path);
   return Json::parse(text.begin(), text.end());
 }
 

@@ -23,6 +23,10 @@ inline constexpr int kMaxJsonDepth = 256;
 // valid JSON, holds a number a double cannot represent, or nests deeper than kMaxJsonDepth.
 nlohmann::json parseJsonDocument(std::string_view text, const std::string& path);
 
+// parseJsonDocument's checks without building the document, for a reader that builds it its
+// own way (skipping parts as they are parsed).
+void checkJsonDocument(std::string_view text, const std::string& path);
+
 // readInputFile within kMaxJsonFileBytes, then parseJsonDocument.
 nlohmann::json loadJsonFile(const std::string& path);
 

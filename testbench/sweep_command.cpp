@@ -131,16 +131,11 @@ bool isDone(const std::string& dir, const IndexedPoint& point) {
 // One point in this process: the run into its directory, then its marker.
 int runPoint(const SweepCommandOptions& o) {
   const std::string dir = outDirOf(o);
-  const SweepIndex index = readSweepIndex(fs::path(dir) / "sweep.json");
-  if (o.point >= index.points.size()) {
-    std::cerr << "hsvsim: --point " << o.point << ": not a point of " << dir << "/sweep.json ("
-              << index.points.size() << " points)\n";
-    return kExitUsage;
-  }
+  const SweepIndex index = readSweepIndex(fs::path(dir) / "sweep.json", o.point);
   const SweepSpec spec = loadSweepPoint(o.spec, o.point, checkSpecKey);
-  const IndexedPoint& p = index.points[o.point];
+  const IndexedPoint& p = index.points.front();
   const SweepPoint& point = spec.points.front();
-  if (spec.point_count != index.points.size() || axesOf(point) != p.axes) {
+  if (spec.point_count != index.point_count || axesOf(point) != p.axes) {
     std::cerr << "hsvsim: --point " << o.point << ": " << o.spec << " changed since " << dir
               << "/sweep.json was written; run the sweep again\n";
     return kExitUsage;

@@ -77,6 +77,24 @@ Json readStateJson(const fs::path& file, std::uint64_t max_bytes) {
   }
 }
 
+// sweep.json with every entry of "points" but the one at `keep` dropped as soon as it is
+// parsed; `count` is told how many there were. The objects at depth 2 are the points' (the
+// other top-level members hold strings).
+Json readIndexKeeping(const fs::path& file, std::size_t keep, std::size_t& count) {
+  std::string text;
+  try {
+    text = stimuli::readInputFile(file.string(), kMaxStateFileBytes);
+    stimuli::checkJsonDocument(text, file.string());
+  } catch (const stimuli::InputError& e) {
+    throw SweepStateError(e.what());
+  }
+  count = 0;
+  return Json::parse(text, [&](int depth, Json::parse_event_t event, Json&) {
+    if (depth != 2 || event != Json::parse_event_t::object_end) return true;
+    return count++ == keep;
+  });
+}
+
 IndexedPoint readIndexedPoint(const Fields& f, const Json& j, std::size_t position,
                               const std::vector<std::string>& axis_keys) {
   const std::string at = "points[" + std::to_string(position) + "]";
@@ -168,8 +186,10 @@ Json sweepIndexJson(const SweepIndex& index) {
   return {{"spec", index.spec}, {"axis_keys", index.axis_keys}, {"points", points}};
 }
 
-SweepIndex readSweepIndex(const fs::path& file) {
-  const Json j = readStateJson(file, kMaxStateFileBytes);
+SweepIndex readSweepIndex(const fs::path& file, std::optional<std::size_t> only) {
+  std::size_t count = 0;
+  const Json j =
+      only ? readIndexKeeping(file, *only, count) : readStateJson(file, kMaxStateFileBytes);
   const Fields f(file.string());
   f.object(j, "sweep.json");
   SweepIndex index;
@@ -179,7 +199,18 @@ SweepIndex readSweepIndex(const fs::path& file) {
     index.axis_keys.push_back(f.string(keys[k], "axis_keys[" + std::to_string(k) + "]"));
   }
   const Json& points = f.array(f.member(j, "", "points"), "points");
+  if (only) {
+    index.point_count = count;
+    if (*only >= count) {
+      f.fail("points",
+             "has " + std::to_string(count) + " points, no point " + std::to_string(*only));
+    }
+    if (points.size() != 1) f.fail("points", "expected an array of points");
+    index.points.push_back(readIndexedPoint(f, points[0], *only, index.axis_keys));
+    return index;
+  }
   if (points.empty()) f.fail("points", "expected at least one point");
+  index.point_count = points.size();
   index.points.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     index.points.push_back(readIndexedPoint(f, points[i], i, index.axis_keys));

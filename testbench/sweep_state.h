@@ -47,7 +47,8 @@ struct IndexedPoint {
 struct SweepIndex {
   std::string spec;  // the spec's absolute path
   std::vector<std::string> axis_keys;
-  std::vector<IndexedPoint> points;
+  std::vector<IndexedPoint> points;  // every point, or the one asked for
+  std::size_t point_count = 0;       // the points sweep.json holds
 };
 
 // Whether `id` has the form of a point's name.
@@ -56,9 +57,12 @@ bool isPointId(const std::string& id);
 // <dir>/points/<id>.
 std::filesystem::path pointDirectory(const std::filesystem::path& dir, const std::string& id);
 
-// sweep.json as the driver writes it, and read back; throws SweepStateError.
+// sweep.json as the driver writes it, and read back; throws SweepStateError. With `only`,
+// the other points are skipped as they are parsed (a point's process needs its own entry of
+// an index that may hold 100,000), and the index holds that point alone.
 nlohmann::json sweepIndexJson(const SweepIndex& index);
-SweepIndex readSweepIndex(const std::filesystem::path& file);
+SweepIndex readSweepIndex(const std::filesystem::path& file,
+                          std::optional<std::size_t> only = std::nullopt);
 
 enum class PointState { NotRun, Done, Failed, Damaged };
 
