@@ -10,7 +10,9 @@ point, written as PNG and SVG. Debian's python3-matplotlib: run with /usr/bin/py
 
 import argparse
 import csv
+import math
 import os
+import stat
 import sys
 
 import matplotlib
@@ -29,10 +31,12 @@ def fail(message):
 
 
 def number(text):
+    """The finite number a field holds, else None."""
     try:
-        return float(text)
-    except ValueError:
+        value = float(text)
+    except (TypeError, ValueError):
         return None
+    return value if math.isfinite(value) else None
 
 
 def reproducible_svg(plt):
@@ -52,14 +56,40 @@ def save_figure(fig, out, dpi=None):
             sys.exit(3)
 
 
-def read_rows(path, needed, where):
+# The largest results.csv read: far above a 100,000-point sweep's (docs/limits.md).
+MAX_RESULTS_BYTES = 512 << 20
+
+
+def read_table(path):
+    """The header and rows of a CSV file, read as input: a regular file within the limit, every
+    row as long as the header; errors name the file and the line."""
     try:
-        with open(path, newline="") as f:
-            reader = csv.DictReader(f)
-            columns = reader.fieldnames or []
-            rows = list(reader)
+        info = os.stat(path)
     except OSError as e:
         fail("%s: %s" % (path, e.strerror))
+    if not stat.S_ISREG(info.st_mode):
+        fail("%s: not a regular file" % path)
+    if info.st_size > MAX_RESULTS_BYTES:
+        fail("%s: %d bytes, above the limit of %d" % (path, info.st_size, MAX_RESULTS_BYTES))
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            reader = csv.reader(f)
+            columns = next(reader, [])
+            rows = []
+            for fields in reader:
+                if len(fields) != len(columns):
+                    fail("%s:%d: %d fields where the header has %d"
+                         % (path, reader.line_num, len(fields), len(columns)))
+                rows.append(dict(zip(columns, fields)))
+    except OSError as e:
+        fail("%s: %s" % (path, e.strerror))
+    except (csv.Error, UnicodeDecodeError) as e:
+        fail("%s: not a CSV table: %s" % (path, e))
+    return columns, rows
+
+
+def read_rows(path, needed, where):
+    columns, rows = read_table(path)
     for column in needed + [w[0] for w in where]:
         if column not in columns:
             fail("%s: no column %s (columns: %s)" % (path, column, ", ".join(columns)))
@@ -76,7 +106,7 @@ def series_points(rows, x, y_columns, by):
         for y in y_columns:
             term = number(r[y])
             if term is None:
-                fail("%s: %r is not a number" % (y, r[y]))
+                fail("%s: %r is not a finite number" % (y, r[y]))
             value += term
         key = (r[by], r[x])
         total, count = sums.get(key, (0.0, 0))

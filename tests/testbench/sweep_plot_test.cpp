@@ -82,4 +82,34 @@ TEST(SweepPlot, UnknownColumnIsNamed) {
   EXPECT_NE(r.err.find("no column cache.psv.ways"), std::string::npos) << r.err;
 }
 
+// results.csv is input: a row of the wrong length (which read as missing values and ended in
+// a Python traceback), a FIFO, bytes that are not UTF-8, a non-finite value.
+TEST(SweepPlot, MalformedResultsAreNamedWithTheirLine) {
+  const fs::path dir = scratch("plot_malformed");
+  fs::create_directories(dir);
+  const struct {
+    const char* name;
+    std::string text, message;
+  } cases[] = {
+      {"short.csv", "point,algorithm,x,y\n0,h,1,2\n1,h,2\n",
+       "short.csv:3: 3 fields where the header has 4"},
+      {"binary.csv", "point,algorithm,x,y\n0,h,\xff,2\n", "binary.csv: not a CSV table"},
+      {"nan.csv", "point,algorithm,x,y\n0,h,1,nan\n", "y: 'nan' is not a finite number"},
+  };
+  for (const auto& c : cases) {
+    std::ofstream(dir / c.name) << c.text;
+    const CliResult r =
+        plot((dir / c.name).string() + " --x x --y y --out " + (dir / "fig").string());
+    EXPECT_EQ(r.exit_code, 2) << c.name << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("Traceback"), std::string::npos) << r.err;
+  }
+  const CliResult fifo = hsvsim::test::runShell("mkfifo " + (dir / "fifo.csv").string() +
+                                                " && timeout 20 /usr/bin/python3 " HSVSIM_SOURCE_DIR
+                                                "/scripts/plot_sweep.py " +
+                                                (dir / "fifo.csv").string() + " --x x --y y");
+  EXPECT_EQ(fifo.exit_code, 2) << "124 is the timeout: the FIFO was opened";
+  EXPECT_NE(fifo.err.find("fifo.csv: not a regular file"), std::string::npos) << fifo.err;
+}
+
 }  // namespace
