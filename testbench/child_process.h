@@ -65,6 +65,8 @@ class JobPool {
   int run(std::size_t count, const std::function<pid_t(std::size_t)>& start,
           const std::function<void(std::size_t, const ChildExit&)>& ended,
           const std::function<bool()>& more);
+  // The jobs running; in ended(), those still running besides the one that ended.
+  std::size_t running() const { return running_.size(); }
 
  private:
   // Reaps every child that has ended; false when none had.

@@ -212,7 +212,6 @@ std::size_t runPoints(const SweepCommandOptions& o, const std::string& dir, cons
                        std::to_string(todo[k])},
                       (out / "log.txt").string());
   };
-  std::size_t running = 0;
   auto ended = [&](std::size_t k, const ChildExit& e) {
     const IndexedPoint& p = index.points[todo[k]];
     const double seconds = std::chrono::duration<double>(Clock::now() - started[k]).count();
@@ -230,15 +229,9 @@ std::size_t runPoints(const SweepCommandOptions& o, const std::string& dir, cons
     }
     const bool done = isDone(dir, p);
     failed += done ? 0 : 1;
-    progress.pointEnded(p, done, seconds, --running);
+    progress.pointEnded(p, done, seconds, pool.running());
   };
-  pool.run(
-      todo.size(),
-      [&](std::size_t k) {
-        ++running;
-        return start(k);
-      },
-      ended, [] { return true; });
+  pool.run(todo.size(), start, ended, [] { return true; });
   progress.finish();
   return failed;
 }
