@@ -3,6 +3,8 @@
 // 1 a point's point.json, 2 its stats.json. Every input is read or gives a SweepStateError
 // naming the file; a damaged marker is reported as damaged.
 
+#include <unistd.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <fstream>

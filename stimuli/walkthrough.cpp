@@ -305,7 +305,7 @@ std::string sceneFilePath(const std::string& file_or_name) {
   if (std::filesystem::exists(file_or_name) && !std::filesystem::is_directory(file_or_name)) {
     return file_or_name;
   }
-  const std::string builtin = scenesDirectory() + "/" + file_or_name + ".json";
+  std::string builtin = scenesDirectory() + "/" + file_or_name + ".json";
   if (file_or_name.find('/') == std::string::npos && std::filesystem::exists(builtin)) {
     return builtin;
   }

@@ -277,7 +277,7 @@ void writePointRecord(const fs::path& dir, const IndexedPoint& point, const Poin
 
 Json readPointStats(const fs::path& dir, const IndexedPoint& point) {
   const fs::path file = pointDirectory(dir, point.id) / "stats.json";
-  const Json j = readStateJson(file, kMaxStateFileBytes);
+  Json j = readStateJson(file, kMaxStateFileBytes);
   const Fields f(file.string());
   f.object(j, "stats.json");
   const Json& algorithms = f.object(f.member(j, "", "algorithms"), "algorithms");
