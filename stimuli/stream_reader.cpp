@@ -29,7 +29,8 @@ std::vector<std::string_view> splitFields(std::string_view line) {
 // A stream is read as it goes, in bounded lines and records, so a pipe serves as well as a
 // file (`--stream <(hsvsim stimuli ...)`); a directory is refused by name.
 std::ifstream openStream(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw StreamError(path + ": is a directory");
+  std::error_code error;  // a name too long for a path is no directory: the open says why
+  if (std::filesystem::is_directory(path, error)) throw StreamError(path + ": is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw StreamError(path + ": cannot open for reading");
   return in;

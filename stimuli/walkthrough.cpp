@@ -302,11 +302,14 @@ SceneDescription resolveScene(const std::string& file_or_name) {
 }
 
 std::string sceneFilePath(const std::string& file_or_name) {
-  if (std::filesystem::exists(file_or_name) && !std::filesystem::is_directory(file_or_name)) {
+  // The non-throwing tests: a name too long for a path is not there.
+  std::error_code error;
+  if (std::filesystem::exists(file_or_name, error) &&
+      !std::filesystem::is_directory(file_or_name, error)) {
     return file_or_name;
   }
   std::string builtin = scenesDirectory() + "/" + file_or_name + ".json";
-  if (file_or_name.find('/') == std::string::npos && std::filesystem::exists(builtin)) {
+  if (file_or_name.find('/') == std::string::npos && std::filesystem::exists(builtin, error)) {
     return builtin;
   }
   std::string names;

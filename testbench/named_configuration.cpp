@@ -20,11 +20,13 @@ std::vector<std::string> builtInConfigurationNames() {
 
 std::string configurationFilePath(const std::string& file_or_name) {
   // A path is a file, whose loader names what is wrong with it (missing, a directory).
-  if (fs::exists(file_or_name) || file_or_name.find('/') != std::string::npos) {
+  // The non-throwing tests: a name too long for a path is not there.
+  std::error_code error;
+  if (fs::exists(file_or_name, error) || file_or_name.find('/') != std::string::npos) {
     return file_or_name;
   }
   const std::string builtin = std::string(HSVSIM_CONFIGS_DIR) + "/" + file_or_name + ".json";
-  if (fs::exists(builtin)) return builtin;
+  if (fs::exists(builtin, error)) return builtin;
   std::string names;
   for (const std::string& n : builtInConfigurationNames()) names += (names.empty() ? "" : ", ") + n;
   throw mem::ConfigError(

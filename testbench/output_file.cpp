@@ -17,7 +17,7 @@ void writeFileAtomically(const std::string& path, std::string_view bytes) {
 void makeDirectories(const std::string& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
-  if (ec || !std::filesystem::is_directory(path)) {
+  if (ec || !std::filesystem::is_directory(path, ec)) {
     throw std::runtime_error(path + ": cannot create directory" +
                              (ec ? " (" + ec.message() + ")" : std::string()));
   }

@@ -57,8 +57,10 @@ class SpecReader {
   // (a built-in scene).
   std::string relative(const std::string& name) const {
     const std::filesystem::path p = directory_ / name;
-    return std::filesystem::path(name).is_relative() && std::filesystem::exists(p) ? p.string()
-                                                                                   : name;
+    std::error_code error;  // a name too long for a path is not there
+    return std::filesystem::path(name).is_relative() && std::filesystem::exists(p, error)
+               ? p.string()
+               : name;
   }
 
   // A scene entry: a name or file, or {"scene", "frames", "resolution"}; as the scene's name

@@ -295,7 +295,8 @@ class Verification {
   // The seed's coverage into the regression's; a seed that died wrote none.
   void collectCoverage(std::uint32_t seed) {
     const fs::path path = coveragePath(seed);
-    if (!fs::exists(path)) return;
+    std::error_code error;
+    if (!fs::exists(path, error)) return;
     mergeCoverage(coverage_, readCoverage(path.string()));
     fs::remove(path);
   }

@@ -142,6 +142,23 @@ TEST(SweepRobustness, MessagesNameTheSpecWhenAStringHoldsANul) {
   }
 }
 
+// Found by sweep_spec_fuzz: a name longer than a path component made std::filesystem throw
+// ("internal error: filesystem error: status: File name too long"), in specs and in --scene,
+// --config and --stream alike.
+TEST(SweepRobustness, NameTooLongForAPathIsNotThere) {
+  const std::string name(300, 'K');
+  const fs::path dir = scratch("long_name");
+  const std::string spec = writeSpec(dir, R"({"scenes": [")" + name + R"("]})");
+  expectUsageError(runHsvsim("sweep " + spec + " --out " + (dir / "out").string()),
+                   spec + ": point 0: " + name, "no such scene file or built-in scene");
+  const std::string out = " --out " + (dir / "run").string();
+  expectUsageError(runHsvsim("run --scene " + name + out), name,
+                   "no such scene file or built-in scene");
+  expectUsageError(runHsvsim("run --config " + name + out), name,
+                   "no such configuration file or built-in configuration");
+  expectUsageError(runHsvsim("check --stream " + name), name, "cannot open for reading");
+}
+
 TEST(SweepRobustness, DuplicateKeysInASpecAreRefused) {
   const fs::path dir = scratch("duplicate");
   const std::string spec =
