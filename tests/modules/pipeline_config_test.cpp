@@ -139,6 +139,21 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
         }
       },
       mem::ConfigError);
+  // Each cache within its own limit, the three above their sum's: every pipeline of a run
+  // allocates its caches whole (three of 64 MiB with four algorithms took 1.16 GB).
+  json big_caches;
+  for (const char* cache : {"psv", "z", "stencil"}) {
+    config::applySetting(big_caches, std::string("cache.") + cache + ".size_bytes=33554432");
+  }
+  try {
+    loadPipelineConfig(big_caches);
+    ADD_FAILURE() << "three caches of 32 MiB were accepted";
+  } catch (const mem::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("cache.*.size_bytes: the caches hold 100663296 bytes in "
+                                         "all, above 67108864"),
+              std::string::npos)
+        << e.what();
+  }
   for (const auto& c : cases) {
     json d;
     config::applySetting(d, c.setting);
@@ -182,6 +197,12 @@ TEST(PipelineConfig, SettingsOverrideTheDocument) {
   EXPECT_THROW(config::applySetting(j, "=3"), mem::ConfigError);
   EXPECT_THROW(config::applySetting(j, "dram..banks=3"), mem::ConfigError);
   EXPECT_THROW(config::applySetting(j, "dram.banks.x=3"), mem::ConfigError);
+  // Keys of no parameter's shape are refused before anything is written.
+  const json before = j;
+  for (const char* bad : {"a.~=1", "a/b=1", "a.b.c.d.e.f.g.h.i=1"}) {
+    EXPECT_THROW(config::applySetting(j, bad), mem::ConfigError) << bad;
+  }
+  EXPECT_EQ(j, before);
 }
 
 TEST(PipelineConfig, DumpHoldsEveryParameterAndReadsBackToTheSameConfiguration) {
