@@ -128,6 +128,20 @@ bool isDone(const std::string& dir, const IndexedPoint& point) {
   return readPointRecord(dir, point).state == PointState::Done;
 }
 
+// A point's run that died said "running" in its status.json, and no process will change it:
+// it says "failed" now, with the reason the sweep recorded.
+void closeRunStatus(const fs::path& point_dir, const PointRecord& r) {
+  const fs::path file = point_dir / "status.json";
+  const std::optional<Json> status = readOptionalStateFile(file);
+  if (!status || !status->is_object() || status->value("status", Json()) != "running") return;
+  writeFileAtomically(file.string(), Json{{"command", status->value("command", Json("run"))},
+                                          {"status", "failed"},
+                                          {"exit_code", r.exit_code},
+                                          {"error", r.error}}
+                                             .dump(2) +
+                                         "\n");
+}
+
 // One point in this process: the run into its directory, then its marker.
 int runPoint(const SweepCommandOptions& o) {
   const std::string dir = outDirOf(o);
@@ -226,6 +240,7 @@ std::size_t runPoints(const SweepCommandOptions& o, const std::string& dir, cons
                            : "exited " + std::to_string(e.exit_code) + " without a result";
       r.seconds = seconds;
       writePointRecord(dir, p, r);
+      closeRunStatus(pointDirectory(dir, p.id), r);
     }
     const bool done = isDone(dir, p);
     failed += done ? 0 : 1;

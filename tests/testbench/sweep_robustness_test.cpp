@@ -351,6 +351,23 @@ TEST(SweepRobustness, SignalJustAfterAReapEndsTheSweepAsAnyOtherSignal) {
   EXPECT_NE(resumed.out.find("3 points, 2 run, 0 failed"), std::string::npos) << resumed.out;
 }
 
+// With two at once, the other point (a frame a hundred times larger) is still running when the
+// signal comes: it is terminated, and its status.json does not stay "running".
+TEST(SweepRobustness, PointsEndedByTheSignalDoNotStayRunning) {
+  const fs::path dir = scratch("signal_running");
+  const std::string spec = writeSpec(dir, R"({
+    "scenes": [{"scene": "knights", "frames": "0"}],
+    "algorithms": ["bf", "h"],
+    "axes": [{"key": "resolution", "values": ["64x48", "1280x1024"]}]})");
+  const fs::path out = dir / "out";
+  const CliResult r = runHsvsim("sweep " + spec + " -j 2 --out " + out.string(), "",
+                                "HSVSIM_TEST_SIGNAL_AFTER_REAP=15");
+  EXPECT_EQ(r.exit_code, 128 + 15) << r.err;
+  const Json status = readJson(pointDir(out, 1) / "status.json");
+  EXPECT_EQ(status["status"], "failed") << status.dump();
+  EXPECT_EQ(status["error"], "interrupted: the sweep received signal 15") << status.dump();
+}
+
 TEST(SweepRobustness, SignalJustAfterAReapEndsVerifyAsAnyOtherSignal) {
   const fs::path out = scratch("signal_verify");
   const CliResult r = runHsvsim("verify --seeds 1..4 --algorithm h --out " + out.string(), "",
