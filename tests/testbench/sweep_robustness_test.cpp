@@ -205,6 +205,7 @@ TEST(SweepRobustness, ModelBufferThatIsNotARegularFileIsRefusedAtOnce) {
                  "algorithms": ["h"]})");
     expectUsageError(runHsvsim("sweep " + spec + " --out " + (dir / "out").string()), spec,
                      expected);
+    fs::remove(buffer);  // the sparse file's 20 GB are not left to a tool that copies /tmp
   }
 }
 
