@@ -216,10 +216,9 @@ void Walkthrough::checkTriangleBudget() const {
     triangles += o.model.empty() ? proceduralTriangles(o) : model_triangles.at(o.model);
     if (triangles > kMaxSceneTriangles) {
       throw SceneError(scene_.name + ": objects[" + std::to_string(i) +
-                       "]: the scene's objects "
-                       "reach " +
-                       std::to_string(triangles) + " triangles, above its limit of " +
-                       std::to_string(kMaxSceneTriangles) + " (docs/limits.md)");
+                       "]: the scene's objects reach " + std::to_string(triangles) +
+                       " triangles, above its limit of " + std::to_string(kMaxSceneTriangles) +
+                       " (docs/limits.md)");
     }
   }
 }

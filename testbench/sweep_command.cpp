@@ -36,11 +36,6 @@ std::string outDirOf(const SweepCommandOptions& o) {
   return o.out_dir.empty() ? "out/" + fs::path(o.spec).stem().string() : o.out_dir;
 }
 
-// Each configuration key of the spec and its values, checked as --set's are.
-void checkSpecKey(const std::string& key, const Json& value) {
-  hw::checkParameterValue(key, value);
-}
-
 // {"axis key": value} of a point.
 Json axesOf(const SweepPoint& p) {
   Json axes = Json::object();
@@ -124,10 +119,6 @@ fs::path freshPointDir(const std::string& dir, const IndexedPoint& point) {
   return out;
 }
 
-bool isDone(const std::string& dir, const IndexedPoint& point) {
-  return readPointRecord(dir, point).state == PointState::Done;
-}
-
 // A point's run that died said "running" in its status.json, and no process will change it:
 // it says "failed" now, with the reason the sweep recorded.
 void closeRunStatus(const fs::path& point_dir, const PointRecord& r) {
@@ -146,7 +137,7 @@ void closeRunStatus(const fs::path& point_dir, const PointRecord& r) {
 int runPoint(const SweepCommandOptions& o) {
   const std::string dir = outDirOf(o);
   const SweepIndex index = readSweepIndex(fs::path(dir) / "sweep.json", o.point);
-  const SweepSpec spec = loadSweepPoint(o.spec, o.point, checkSpecKey);
+  const SweepSpec spec = loadSweepPoint(o.spec, o.point, hw::checkParameterValue);
   const IndexedPoint& p = index.points.front();
   const SweepPoint& point = spec.points.front();
   if (spec.point_count != index.point_count || axesOf(point) != p.axes) {
@@ -229,10 +220,10 @@ std::size_t runPoints(const SweepCommandOptions& o, const std::string& dir, cons
   auto ended = [&](std::size_t k, const ChildExit& e) {
     const IndexedPoint& p = index.points[todo[k]];
     const double seconds = std::chrono::duration<double>(Clock::now() - started[k]).count();
-    if (readPointRecord(dir, p).state == PointState::NotRun) {
+    PointRecord r = readPointRecord(dir, p);
+    if (r.state == PointState::NotRun) {
       // The point died before it could say so.
       const int signal = signals.received();
-      PointRecord r;
       r.state = PointState::Failed;
       r.exit_code = e.exit_code;
       r.error = signal     ? "interrupted: the sweep received signal " + std::to_string(signal)
@@ -242,7 +233,7 @@ std::size_t runPoints(const SweepCommandOptions& o, const std::string& dir, cons
       writePointRecord(dir, p, r);
       closeRunStatus(pointDirectory(dir, p.id), r);
     }
-    const bool done = isDone(dir, p);
+    const bool done = r.state == PointState::Done;
     failed += done ? 0 : 1;
     progress.pointEnded(p, done, seconds, pool.running());
   };
@@ -344,7 +335,7 @@ int submit(const SweepCommandOptions& o, const std::string& dir, const SweepInde
 }
 
 int drive(const SweepCommandOptions& o) {
-  const SweepSpec spec = loadSweepSpec(o.spec, checkSpecKey);
+  const SweepSpec spec = loadSweepSpec(o.spec, hw::checkParameterValue);
   PointIdentifier identifier(executableHash());
   std::vector<PointIdentity> ids;
   ids.reserve(spec.points.size());

@@ -68,31 +68,18 @@ class Fields {
   std::string file_;
 };
 
-Json readStateJson(const fs::path& file, std::uint64_t max_bytes) {
-  try {
-    return stimuli::parseJsonDocument(stimuli::readInputFile(file.string(), max_bytes),
-                                      file.string());
-  } catch (const stimuli::InputError& e) {
-    throw SweepStateError(e.what());
-  }
-}
-
-// sweep.json with every entry of "points" but the one at `keep` dropped as soon as it is
-// parsed; `count` is told how many there were. The objects at depth 2 are the points' (the
-// other top-level members hold strings).
-Json readIndexKeeping(const fs::path& file, std::size_t keep, std::size_t& count) {
+// A state file checked as every JSON input is; `keep`, when given, drops parts of the
+// document as they are parsed (nlohmann's parser callback).
+Json readStateJson(const fs::path& file, std::uint64_t max_bytes,
+                   const Json::parser_callback_t& keep = nullptr) {
   std::string text;
   try {
-    text = stimuli::readInputFile(file.string(), kMaxStateFileBytes);
+    text = stimuli::readInputFile(file.string(), max_bytes);
     stimuli::checkJsonDocument(text, file.string());
   } catch (const stimuli::InputError& e) {
     throw SweepStateError(e.what());
   }
-  count = 0;
-  return Json::parse(text, [&](int depth, Json::parse_event_t event, Json&) {
-    if (depth != 2 || event != Json::parse_event_t::object_end) return true;
-    return count++ == keep;
-  });
+  return Json::parse(text, keep);
 }
 
 IndexedPoint readIndexedPoint(const Fields& f, const Json& j, std::size_t position,
@@ -187,9 +174,15 @@ Json sweepIndexJson(const SweepIndex& index) {
 }
 
 SweepIndex readSweepIndex(const fs::path& file, std::optional<std::size_t> only) {
+  // With `only`, every point but that one is dropped once parsed; the objects at depth 2 are
+  // the points' (the other top-level members hold strings).
   std::size_t count = 0;
-  const Json j =
-      only ? readIndexKeeping(file, *only, count) : readStateJson(file, kMaxStateFileBytes);
+  const Json j = readStateJson(
+      file, kMaxStateFileBytes,
+      only ? Json::parser_callback_t([&](int depth, Json::parse_event_t event, Json&) {
+        return depth != 2 || event != Json::parse_event_t::object_end || count++ == *only;
+      })
+           : nullptr);
   const Fields f(file.string());
   f.object(j, "sweep.json");
   SweepIndex index;

@@ -145,7 +145,7 @@ class Verification {
   }
 
   // Every seed, `jobs` at once; the failing ones, in seed order. Returns early once
-  // max_failures seeds failed, or a termination signal came (signal() then says which).
+  // max_failures seeds failed, or a termination signal came (`signals` then says which).
   std::vector<SeedFailure> regress(TerminationSignals& signals) {
     makeDirectories((dir_ / "running").string());
     std::map<std::uint32_t, SeedFailure> failures;
@@ -165,7 +165,7 @@ class Verification {
       }
       progress(failures.size(), o_.seeds.last - first + 1);
     };
-    signal_ = pool.run(
+    pool.run(
         o_.seeds.last - first + 1, [&](std::size_t job) { return start(seedOf(job)); }, ended,
         [&] { return failures.size() < o_.max_failures; });
     if (terminal_ && run_ > 0) std::fprintf(stderr, "\n");
@@ -223,7 +223,6 @@ class Verification {
   }
   const CoverageData& coverage() const { return coverage_; }
   std::size_t seedsRun() const { return run_; }
-  int signal() const { return signal_; }
 
  private:
   VerifyCase caseOf(std::uint32_t seed) const {
@@ -337,7 +336,6 @@ class Verification {
   std::string exe_, config_;
   fs::path dir_;
   std::size_t run_ = 0;
-  int signal_ = 0;
   CoverageData coverage_;  // merged over the seeds run
   bool terminal_ = ::isatty(2) != 0;
   Clock::time_point start_ = Clock::now();
@@ -392,7 +390,7 @@ int verify(const VerifyCommandOptions& o, std::optional<RunStatus>& status) {
   Verification v(o, weights);
   TerminationSignals signals;
   const std::vector<SeedFailure> failures = v.regress(signals);
-  if (v.signal()) throw stoppedBy(v.signal());
+  if (const int signal = signals.received()) throw stoppedBy(signal);
   Json failed = Json::array();
   for (const SeedFailure& f : failures) {
     Json entry{{"seed", f.seed},

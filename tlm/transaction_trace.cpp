@@ -43,9 +43,13 @@ void TransactionTrace::add(double time_ns, std::string text) {
   if (rows_.size() >= kRowsInMemory) spill();
 }
 
-void TransactionTrace::spill() {
+void TransactionTrace::sortRows() {
   std::stable_sort(rows_.begin(), rows_.end(),
                    [](const Row& a, const Row& b) { return a.time_ns < b.time_ns; });
+}
+
+void TransactionTrace::spill() {
+  sortRows();
   const std::string file =
       (std::filesystem::temp_directory_path() /
        ("hsvsim_trace_" + std::to_string(::getpid()) + "_" + std::to_string(spilled_.size())))
@@ -76,6 +80,14 @@ void TransactionTrace::writeCsv(const std::function<void(std::string_view)>& sin
   sink(
       "time_ns,unit,socket,command,address,length,traffic_class,latency_ns,outcome,volume,"
       "triangle,event\n");
+  if (spilled_.empty()) {  // it all fits in memory: no file to merge
+    sortRows();
+    for (const Row& r : rows_) {
+      sink(r.text);
+      sink("\n");
+    }
+    return;
+  }
   if (!rows_.empty()) spill();
   // A k-way merge of the spilled files; on equal times the earlier file, recorded first, wins.
   std::vector<std::ifstream> files;

@@ -81,6 +81,7 @@ class TransactionTrace {
     std::string text;
   };
   void add(double time_ns, std::string text);
+  void sortRows();  // by time, ties in the order recorded
   void spill();
 
   bool armed_ = false;
