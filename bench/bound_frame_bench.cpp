@@ -12,8 +12,8 @@
 #include <nlohmann/json.hpp>
 
 #include "modules/parameter_table.h"
+#include "report/tlm_report.h"
 #include "stimuli/procedural_stream.h"
-#include "testbench/tlm_report.h"
 #include "testbench/tlm_run.h"
 
 using namespace hsvsim;
@@ -47,11 +47,11 @@ int sc_main(int argc, char** argv) {
     std::fprintf(stderr, "run failed: %s\n", run.failure.c_str());
     return 1;
   }
-  testbench::TlmReportInput in;
+  report::TlmReportInput in;
   in.config = &config;
   in.run = &run;
   const auto& f = run.algorithms[0].frames[0];
-  std::printf("bound by %s\n", testbench::boundOf(in, 0).text().c_str());
+  std::printf("bound by %s\n", report::boundOf(in, 0).text().c_str());
   std::printf("shadow pass %.3f ms, %llu pixels, %llu pairs\n",
               (f.times.shadow_end - f.times.prepass_end).to_seconds() * 1e3,
               static_cast<unsigned long long>(f.counters.shadow_pixels_processed),

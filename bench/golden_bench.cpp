@@ -13,7 +13,7 @@
 #include "golden/shadow_renderer.h"
 #include "golden/tile_traversal.h"
 #include "stimuli/procedural_stream.h"
-#include "support/osmesa_stencil_renderer.h"
+#include "testbench/osmesa_stencil_renderer.h"
 
 namespace {
 
@@ -87,7 +87,7 @@ void BM_FillBound(benchmark::State& state, hsvsim::golden::Algorithm algorithm) 
 void BM_FillBoundLlvmpipe(benchmark::State& state) {
   setenv("GALLIUM_DRIVER", "llvmpipe", 1);
   setenv("LP_NUM_THREADS", "0", 1);
-  hsvsim::test::OsmesaStencilRenderer gl;
+  hsvsim::testbench::OsmesaStencilRenderer gl;
   for (auto _ : state) {
     const auto r = gl.render(fillBoundFrame());
     benchmark::DoNotOptimize(r.stencil.data());
@@ -98,7 +98,7 @@ void BM_FillBoundLlvmpipe(benchmark::State& state) {
 void BM_Llvmpipe(benchmark::State& state) {
   setenv("GALLIUM_DRIVER", "llvmpipe", 1);
   setenv("LP_NUM_THREADS", "0", 1);
-  hsvsim::test::OsmesaStencilRenderer gl;
+  hsvsim::testbench::OsmesaStencilRenderer gl;
   const hsvsim::golden::FrameContext ctx(defaultFrame());
   const auto bf = hsvsim::golden::renderShadows(ctx, {hsvsim::golden::Algorithm::BruteForce, 8});
   for (auto _ : state) {

@@ -3,10 +3,10 @@
 # of its points' own times (point.json "seconds"), which shows the driver's cost.
 # Usage: bench/sweep_speed.sh [SPEC [REPETITIONS]] from the repository root after a Release
 # build; SPEC defaults to sweeps/psv-cache-size.json, REPETITIONS to 3, and HSVSIM to
-# build/testbench/hsvsim.
+# build/hsvsim.
 spec=${1:-sweeps/psv-cache-size.json}
 reps=${2:-3}
-hsvsim=${HSVSIM:-build/testbench/hsvsim}
+hsvsim=${HSVSIM:-build/hsvsim}
 out=${TMPDIR:-/tmp}/hsvsim-sweep-speed
 for rep in $(seq 1 "$reps"); do
   for j in 1 2; do

@@ -23,7 +23,7 @@ for resolution in $resolutions; do
     for algorithm in $algorithms; do
       dir="$out/$scene-$resolution/$algorithm"
       mkdir -p "$dir"
-      "$build/testbench/hsvsim" run --scene "$scene" --resolution "$resolution" \
+      "$build/hsvsim" run --scene "$scene" --resolution "$resolution" \
         --algorithm "$algorithm" --no-images --quiet --set "pipeline.timing=$timing" \
         ${frames:+--frames "$frames"} --out "$dir" > /dev/null 2> "$dir.log" ||
         { cat "$dir.log" >&2; exit 1; }

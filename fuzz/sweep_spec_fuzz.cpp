@@ -6,7 +6,7 @@
 
 #include "fuzz/fuzz_input_file.h"
 #include "modules/pipeline_config.h"
-#include "testbench/sweep_spec.h"
+#include "sweep/sweep_spec.h"
 
 // libsystemc's main() is not used here; the library still names sc_main.
 int sc_main(int, char**) {
@@ -16,8 +16,8 @@ int sc_main(int, char**) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = hsvsim::fuzz::writeFuzzInput(data, size, ".json");
   try {
-    hsvsim::testbench::loadSweepSpec(path, hsvsim::hw::checkParameterValue);
-  } catch (const hsvsim::testbench::SweepSpecError&) {
+    hsvsim::sweep::loadSweepSpec(path, hsvsim::hw::checkParameterValue);
+  } catch (const hsvsim::sweep::SweepSpecError&) {
   }
   return 0;
 }

@@ -1,4 +1,4 @@
-// Fuzz target: a sweep directory's state files read back (testbench/sweep_state.h). The first
+// Fuzz target: a sweep directory's state files read back (sweep/sweep_state.h). The first
 // byte picks the file the rest becomes: 0 sweep.json (then results.csv is formatted from it),
 // 1 a point's point.json, 2 its stats.json. Every input is read or gives a SweepStateError
 // naming the file; a damaged marker is reported as damaged.
@@ -10,13 +10,13 @@
 #include <fstream>
 #include <string>
 
-#include "testbench/sweep_results.h"
-#include "testbench/sweep_state.h"
+#include "sweep/sweep_results.h"
+#include "sweep/sweep_state.h"
 
 namespace {
 
 namespace fs = std::filesystem;
-using namespace hsvsim::testbench;
+using namespace hsvsim::sweep;
 
 // The scratch sweep directory of this process, with one point's directory.
 fs::path sweepDirectory() {

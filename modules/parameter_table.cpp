@@ -1,5 +1,8 @@
 #include "modules/parameter_table.h"
 
+#include <algorithm>
+#include <array>
+
 #include "modules/pipeline_config.h"
 
 namespace hsvsim::hw {
@@ -284,6 +287,36 @@ std::optional<std::string> movedParameter(const std::string& key) {
         "delay_stream)");
   }
   return std::nullopt;
+}
+
+std::string formatParameterTable(bool markdown) {
+  const PipelineConfig defaults;
+  std::vector<std::array<std::string, 5>> rows;
+  rows.push_back({"key", "default", "unit", "allowed", "description"});
+  for (const Parameter& p : parameterTable()) {
+    rows.push_back({p.key, valueText(p.value(defaults)), p.unit, p.allowed(), p.description});
+  }
+  std::string out;
+  if (markdown) {
+    out = "| key | default | unit | allowed | description |\n|---|---|---|---|---|\n";
+    for (std::size_t r = 1; r < rows.size(); ++r) {
+      const auto& row = rows[r];
+      out += "| `" + row[0] + "` | " + row[1] + " | " + row[2] + " | " + row[3] + " | " + row[4] +
+             " |\n";
+    }
+    return out;
+  }
+  std::array<std::size_t, 4> width{};
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < width.size(); ++c) width[c] = std::max(width[c], row[c].size());
+  }
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < width.size(); ++c) {
+      out += row[c] + std::string(width[c] - row[c].size() + 2, ' ');
+    }
+    out += row[4] + "\n";
+  }
+  return out;
 }
 
 }  // namespace hsvsim::hw

@@ -19,4 +19,8 @@ const Parameter* findParameter(const std::string& key);
 // Where a key that has moved lives now ("stage1.tile_size" -> "frame.tile_size").
 std::optional<std::string> movedParameter(const std::string& key);
 
+// The table with every parameter's default as aligned text (`hsvsim config --list`), or as
+// the Markdown table of docs/configuration.md.
+std::string formatParameterTable(bool markdown);
+
 }  // namespace hsvsim::hw

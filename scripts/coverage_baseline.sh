@@ -5,7 +5,7 @@
 # that adds bins or makes the slice reach bins it did not; review the diff before committing.
 set -eu
 cd "$(dirname "$0")/.."
-hsvsim=${HSVSIM:-build/testbench/hsvsim}
+hsvsim=${HSVSIM:-build/hsvsim}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 "$hsvsim" verify --seeds 1..300 -j 2 --no-shrink --out "$out/verify" \

@@ -7,4 +7,4 @@ scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 # Only what the main job needs; scripts/test.sh builds the tests and benchmarks too.
 cmake --build build -j"$(nproc)" --target hsvsim
-exec build/testbench/hsvsim "$@"
+exec build/hsvsim "$@"

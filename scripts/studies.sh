@@ -10,7 +10,7 @@ if [ "${1:-}" = "-j" ]; then
   jobs=$2
   shift 2
 fi
-hsvsim=${HSVSIM:-build/testbench/hsvsim}
+hsvsim=${HSVSIM:-build/hsvsim}
 plot() { /usr/bin/python3 scripts/plot_sweep.py "$@" --print; }
 images=docs/images
 

@@ -199,6 +199,244 @@ glm::mat4 localMatrix(const tinygltf::Node& n, const glm::vec3* t, const glm::qu
   return T * glm::mat4_cast(rotation) * glm::scale(glm::mat4(1.0f), scale);
 }
 
+// The animated translation, rotation and scale of each node at a time (null where the
+// animation leaves the node's own).
+struct AnimatedTrs {
+  std::vector<std::unique_ptr<glm::vec3>> translation, scale;
+  std::vector<std::unique_ptr<glm::quat>> rotation;
+};
+
+// One channel's value at `time` into `trs` (LINEAR and STEP; CUBICSPLINE takes the values).
+void sampleChannel(const Reader& reader, const tinygltf::Animation& a,
+                   const tinygltf::AnimationChannel& ch, double time, AnimatedTrs& trs) {
+  if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= a.samplers.size()) {
+    reader.fail("animation channel with an invalid sampler");
+  }
+  const tinygltf::AnimationSampler& s = a.samplers[static_cast<std::size_t>(ch.sampler)];
+  const int comps = ch.target_path == "rotation" ? 4 : 3;
+  if (ch.target_path != "rotation" && ch.target_path != "translation" &&
+      ch.target_path != "scale") {
+    return;  // morph weights do not move positions we use
+  }
+  const std::vector<float> times = reader.floats(s.input, 1);
+  const std::vector<float> values = reader.floats(s.output, comps);
+  const bool cubic = s.interpolation == "CUBICSPLINE";
+  const std::size_t keys = times.size();
+  if (keys == 0 || values.size() != keys * comps * (cubic ? 3 : 1)) {
+    reader.fail("animation sampler with mismatched input and output counts");
+  }
+  auto value = [&](std::size_t k, int c) {
+    return values[(cubic ? 3 * k + 1 : k) * comps + static_cast<std::size_t>(c)];
+  };
+  std::size_t k = 0;
+  const float t = static_cast<float>(
+      std::clamp(time, static_cast<double>(times.front()), static_cast<double>(times.back())));
+  while (k + 1 < keys && times[k + 1] <= t) ++k;
+  const std::size_t k1 = std::min(k + 1, keys - 1);
+  const float span = times[k1] - times[k];
+  const float u = s.interpolation == "STEP" || span <= 0.0f ? 0.0f : (t - times[k]) / span;
+  const std::size_t node = static_cast<std::size_t>(ch.target_node);
+  if (comps == 4) {
+    const glm::quat q0(value(k, 3), value(k, 0), value(k, 1), value(k, 2));
+    const glm::quat q1(value(k1, 3), value(k1, 0), value(k1, 1), value(k1, 2));
+    trs.rotation[node] = std::make_unique<glm::quat>(glm::normalize(glm::slerp(q0, q1, u)));
+  } else {
+    const glm::vec3 v0(value(k, 0), value(k, 1), value(k, 2));
+    const glm::vec3 v1(value(k1, 0), value(k1, 1), value(k1, 2));
+    auto& slot = ch.target_path == "translation" ? trs.translation[node] : trs.scale[node];
+    slot = std::make_unique<glm::vec3>(v0 + u * (v1 - v0));
+  }
+}
+
+AnimatedTrs animatedTrs(const tinygltf::Model& m, const Reader& reader, double time,
+                        int animation) {
+  const std::size_t n = m.nodes.size();
+  AnimatedTrs trs;
+  trs.translation.resize(n);
+  trs.scale.resize(n);
+  trs.rotation.resize(n);
+  if (animation < 0 || static_cast<std::size_t>(animation) >= m.animations.size()) return trs;
+  const tinygltf::Animation& a = m.animations[static_cast<std::size_t>(animation)];
+  for (const tinygltf::AnimationChannel& ch : a.channels) {
+    if (ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= n) continue;
+    sampleChannel(reader, a, ch, time, trs);
+  }
+  return trs;
+}
+
+// Every node's global transform, from the scene's roots down; `reached` says which nodes the
+// scene holds. A cycle or a node reached twice is an error.
+struct NodeTransforms {
+  std::vector<glm::mat4> global;
+  std::vector<int> reached;
+};
+
+NodeTransforms nodeTransforms(const tinygltf::Model& m, const Reader& reader,
+                              const AnimatedTrs& trs) {
+  const std::size_t n = m.nodes.size();
+  NodeTransforms out{std::vector<glm::mat4>(n, glm::mat4(1.0f)), std::vector<int>(n, 0)};
+  std::function<void(int, const glm::mat4&, int)> visit = [&](int index, const glm::mat4& parent,
+                                                              int depth) {
+    if (index < 0 || static_cast<std::size_t>(index) >= n)
+      reader.fail("node " + std::to_string(index) + " does not exist");
+    const std::size_t i = static_cast<std::size_t>(index);
+    if (out.reached[i] || depth > 256) reader.fail("the node hierarchy is not a tree");
+    out.reached[i] = 1;
+    const tinygltf::Node& node = m.nodes[i];
+    out.global[i] = parent * localMatrix(node, trs.translation[i].get(), trs.rotation[i].get(),
+                                         trs.scale[i].get());
+    for (int child : node.children) visit(child, out.global[i], depth + 1);
+  };
+  std::vector<int> roots;
+  if (!m.scenes.empty()) {
+    const int scene =
+        m.defaultScene >= 0 && static_cast<std::size_t>(m.defaultScene) < m.scenes.size()
+            ? m.defaultScene
+            : 0;
+    roots = m.scenes[static_cast<std::size_t>(scene)].nodes;
+  } else {
+    for (std::size_t i = 0; i < n; ++i) roots.push_back(static_cast<int>(i));
+  }
+  for (int r : roots) visit(r, glm::mat4(1.0f), 0);
+  return out;
+}
+
+// The joint matrices of a skinned node (global joint transform times inverse bind matrix);
+// empty for a node without a skin.
+std::vector<glm::mat4> jointMatrices(const tinygltf::Model& m, const Reader& reader,
+                                     std::size_t node_index, const std::vector<glm::mat4>& global) {
+  const tinygltf::Node& node = m.nodes[node_index];
+  std::vector<glm::mat4> joints;
+  if (node.skin < 0) return joints;
+  if (static_cast<std::size_t>(node.skin) >= m.skins.size())
+    reader.fail("node " + std::to_string(node_index) + " names a missing skin");
+  const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(node.skin)];
+  std::vector<float> ibm;
+  if (skin.inverseBindMatrices >= 0) ibm = reader.floats(skin.inverseBindMatrices, 16);
+  if (!ibm.empty() && ibm.size() != skin.joints.size() * 16)
+    reader.fail("skin with mismatched inverse bind matrices");
+  for (std::size_t j = 0; j < skin.joints.size(); ++j) {
+    const int joint = skin.joints[j];
+    if (joint < 0 || static_cast<std::size_t>(joint) >= global.size())
+      reader.fail("skin joint " + std::to_string(joint) + " does not exist");
+    glm::mat4 inverse_bind(1.0f);
+    if (!ibm.empty()) inverse_bind = glm::make_mat4(&ibm[j * 16]);
+    joints.push_back(global[static_cast<std::size_t>(joint)] * inverse_bind);
+  }
+  return joints;
+}
+
+// A primitive's vertices in world space: by the node's transform, or skinned by its joints
+// where the primitive has joints and weights.
+std::vector<glm::vec3> worldPositions(const Reader& reader, const tinygltf::Primitive& prim,
+                                      const std::string& mesh_name, std::size_t node_index,
+                                      const glm::mat4& node_transform,
+                                      const std::vector<glm::mat4>& joints) {
+  const auto pos_it = prim.attributes.find("POSITION");
+  if (pos_it == prim.attributes.end())
+    reader.fail("a primitive of mesh " + mesh_name + " has no POSITION");
+  const std::vector<float> p = reader.floats(pos_it->second, 3);
+  const std::size_t vertices = p.size() / 3;
+  std::vector<glm::vec3> world(vertices);
+  const auto j_it = prim.attributes.find("JOINTS_0"), w_it = prim.attributes.find("WEIGHTS_0");
+  const bool skinned =
+      !joints.empty() && j_it != prim.attributes.end() && w_it != prim.attributes.end();
+  std::vector<std::uint32_t> jv;
+  std::vector<float> wv;
+  if (skinned) {
+    jv = reader.integers(j_it->second);
+    wv = reader.floats(w_it->second, 4);
+    if (jv.size() != vertices * 4 || wv.size() != vertices * 4)
+      reader.fail("skinning attributes do not match the positions");
+  }
+  for (std::size_t v = 0; v < vertices; ++v) {
+    const glm::vec4 local(p[3 * v], p[3 * v + 1], p[3 * v + 2], 1.0f);
+    glm::mat4 transform = node_transform;
+    if (skinned) {
+      transform = glm::mat4(0.0f);
+      for (int k = 0; k < 4; ++k) {
+        const std::uint32_t joint = jv[4 * v + static_cast<std::size_t>(k)];
+        if (joint >= joints.size())
+          reader.fail("a vertex names joint " + std::to_string(joint) + " beyond the skin");
+        transform += wv[4 * v + static_cast<std::size_t>(k)] * joints[joint];
+      }
+    }
+    world[v] = glm::vec3(transform * local);
+    if (!std::isfinite(world[v].x) || !std::isfinite(world[v].y) || !std::isfinite(world[v].z)) {
+      reader.fail("mesh " + mesh_name + ": node " + std::to_string(node_index) +
+                  "'s transform takes vertex " + std::to_string(v) +
+                  " to a non-finite position (beyond single precision)");
+    }
+  }
+  return world;
+}
+
+// A primitive's vertex indices, checked against its `vertices`; 0..vertices-1 without any.
+std::vector<std::uint32_t> primitiveIndices(const Reader& reader, const tinygltf::Primitive& prim,
+                                            std::size_t vertices, const std::string& mesh_name) {
+  std::vector<std::uint32_t> idx;
+  if (prim.indices >= 0) {
+    idx = reader.integers(prim.indices);
+  } else {
+    idx.resize(vertices);
+    for (std::size_t v = 0; v < vertices; ++v) idx[v] = static_cast<std::uint32_t>(v);
+  }
+  for (std::uint32_t i : idx) {
+    if (i >= vertices)
+      reader.fail("index " + std::to_string(i) + " beyond the " + std::to_string(vertices) +
+                  " vertices of mesh " + mesh_name);
+  }
+  return idx;
+}
+
+// The triangles of a list, strip or fan of vertices numbered from `base`, in one winding.
+void appendTriangles(int mode, const std::vector<std::uint32_t>& idx, std::uint32_t base,
+                     PosedMesh& posed) {
+  auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    posed.triangles.push_back({base + a, base + b, base + c});
+  };
+  if (mode == TINYGLTF_MODE_TRIANGLES) {
+    for (std::size_t i = 0; i + 2 < idx.size(); i += 3) add(idx[i], idx[i + 1], idx[i + 2]);
+  } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+    // Every other triangle swaps two vertices to keep one winding.
+    for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
+      if (i % 2 == 0) {
+        add(idx[i], idx[i + 1], idx[i + 2]);
+      } else {
+        add(idx[i + 1], idx[i], idx[i + 2]);
+      }
+    }
+  } else {
+    for (std::size_t i = 1; i + 1 < idx.size(); ++i) add(idx[0], idx[i], idx[i + 1]);
+  }
+}
+
+// The mesh of a node in world space: every triangle primitive's triangles.
+PosedMesh posedMesh(const tinygltf::Model& m, const Reader& reader, std::size_t node_index,
+                    const std::vector<glm::mat4>& global) {
+  const tinygltf::Node& node = m.nodes[node_index];
+  if (static_cast<std::size_t>(node.mesh) >= m.meshes.size())
+    reader.fail("node " + std::to_string(node_index) + " names a missing mesh");
+  const tinygltf::Mesh& mesh = m.meshes[static_cast<std::size_t>(node.mesh)];
+  const std::vector<glm::mat4> joints = jointMatrices(m, reader, node_index, global);
+  PosedMesh posed;
+  posed.name = mesh.name.empty() ? "mesh" + std::to_string(node.mesh) : mesh.name;
+  for (const tinygltf::Primitive& prim : mesh.primitives) {
+    const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
+    if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+        mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+      continue;  // points and lines cast no shadow
+    }
+    const std::vector<glm::vec3> world =
+        worldPositions(reader, prim, posed.name, node_index, global[node_index], joints);
+    const std::vector<std::uint32_t> idx = primitiveIndices(reader, prim, world.size(), posed.name);
+    const std::uint32_t base = static_cast<std::uint32_t>(posed.positions.size());
+    posed.positions.insert(posed.positions.end(), world.begin(), world.end());
+    appendTriangles(mode, idx, base, posed);
+  }
+  return posed;
+}
+
 }  // namespace
 
 GltfModel::~GltfModel() = default;
@@ -270,188 +508,12 @@ double GltfModel::animationDuration(int animation) const {
 std::vector<PosedMesh> GltfModel::pose(double time, int animation) const {
   const tinygltf::Model& m = *model_;
   const Reader reader(m, path_);
-  const std::size_t n = m.nodes.size();
-
-  // Animated TRS overrides at `time` (LINEAR and STEP; CUBICSPLINE takes the values).
-  std::vector<std::unique_ptr<glm::vec3>> anim_t(n), anim_s(n);
-  std::vector<std::unique_ptr<glm::quat>> anim_r(n);
-  if (animation >= 0 && animation < animationCount()) {
-    const tinygltf::Animation& a = m.animations[static_cast<std::size_t>(animation)];
-    for (const tinygltf::AnimationChannel& ch : a.channels) {
-      if (ch.target_node < 0 || static_cast<std::size_t>(ch.target_node) >= n) continue;
-      if (ch.sampler < 0 || static_cast<std::size_t>(ch.sampler) >= a.samplers.size()) {
-        reader.fail("animation channel with an invalid sampler");
-      }
-      const tinygltf::AnimationSampler& s = a.samplers[static_cast<std::size_t>(ch.sampler)];
-      const int comps = ch.target_path == "rotation" ? 4 : 3;
-      if (ch.target_path != "rotation" && ch.target_path != "translation" &&
-          ch.target_path != "scale") {
-        continue;  // morph weights do not move positions we use
-      }
-      const std::vector<float> times = reader.floats(s.input, 1);
-      const std::vector<float> values = reader.floats(s.output, comps);
-      const bool cubic = s.interpolation == "CUBICSPLINE";
-      const std::size_t keys = times.size();
-      if (keys == 0 || values.size() != keys * comps * (cubic ? 3 : 1)) {
-        reader.fail("animation sampler with mismatched input and output counts");
-      }
-      auto value = [&](std::size_t k, int c) {
-        return values[(cubic ? 3 * k + 1 : k) * comps + static_cast<std::size_t>(c)];
-      };
-      std::size_t k = 0;
-      const float t = static_cast<float>(
-          std::clamp(time, static_cast<double>(times.front()), static_cast<double>(times.back())));
-      while (k + 1 < keys && times[k + 1] <= t) ++k;
-      const std::size_t k1 = std::min(k + 1, keys - 1);
-      const float span = times[k1] - times[k];
-      const float u = s.interpolation == "STEP" || span <= 0.0f ? 0.0f : (t - times[k]) / span;
-      const std::size_t node = static_cast<std::size_t>(ch.target_node);
-      if (comps == 4) {
-        const glm::quat q0(value(k, 3), value(k, 0), value(k, 1), value(k, 2));
-        const glm::quat q1(value(k1, 3), value(k1, 0), value(k1, 1), value(k1, 2));
-        anim_r[node] = std::make_unique<glm::quat>(glm::normalize(glm::slerp(q0, q1, u)));
-      } else {
-        const glm::vec3 v0(value(k, 0), value(k, 1), value(k, 2));
-        const glm::vec3 v1(value(k1, 0), value(k1, 1), value(k1, 2));
-        auto& slot = ch.target_path == "translation" ? anim_t[node] : anim_s[node];
-        slot = std::make_unique<glm::vec3>(v0 + u * (v1 - v0));
-      }
-    }
-  }
-
-  // Global transforms, from the scene roots down; a cycle or a node reached twice is an error.
-  std::vector<glm::mat4> global(n, glm::mat4(1.0f));
-  std::vector<int> visited(n, 0);
-  std::function<void(int, const glm::mat4&, int)> visit = [&](int index, const glm::mat4& parent,
-                                                              int depth) {
-    if (index < 0 || static_cast<std::size_t>(index) >= n)
-      reader.fail("node " + std::to_string(index) + " does not exist");
-    if (visited[static_cast<std::size_t>(index)] || depth > 256)
-      reader.fail("the node hierarchy is not a tree");
-    visited[static_cast<std::size_t>(index)] = 1;
-    const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(index)];
-    global[static_cast<std::size_t>(index)] =
-        parent * localMatrix(node, anim_t[static_cast<std::size_t>(index)].get(),
-                             anim_r[static_cast<std::size_t>(index)].get(),
-                             anim_s[static_cast<std::size_t>(index)].get());
-    for (int child : node.children)
-      visit(child, global[static_cast<std::size_t>(index)], depth + 1);
-  };
-  std::vector<int> roots;
-  if (!m.scenes.empty()) {
-    const int scene =
-        m.defaultScene >= 0 && static_cast<std::size_t>(m.defaultScene) < m.scenes.size()
-            ? m.defaultScene
-            : 0;
-    roots = m.scenes[static_cast<std::size_t>(scene)].nodes;
-  } else {
-    for (std::size_t i = 0; i < n; ++i) roots.push_back(static_cast<int>(i));
-  }
-  for (int r : roots) visit(r, glm::mat4(1.0f), 0);
-
+  const NodeTransforms transforms =
+      nodeTransforms(m, reader, animatedTrs(m, reader, time, animation));
   std::vector<PosedMesh> out;
-  for (std::size_t ni = 0; ni < n; ++ni) {
-    const tinygltf::Node& node = m.nodes[ni];
-    if (!visited[ni] || node.mesh < 0) continue;
-    if (static_cast<std::size_t>(node.mesh) >= m.meshes.size())
-      reader.fail("node " + std::to_string(ni) + " names a missing mesh");
-    const tinygltf::Mesh& mesh = m.meshes[static_cast<std::size_t>(node.mesh)];
-    // Joint matrices of a skinned node: global joint transform times inverse bind matrix.
-    std::vector<glm::mat4> joints;
-    if (node.skin >= 0) {
-      if (static_cast<std::size_t>(node.skin) >= m.skins.size())
-        reader.fail("node " + std::to_string(ni) + " names a missing skin");
-      const tinygltf::Skin& skin = m.skins[static_cast<std::size_t>(node.skin)];
-      std::vector<float> ibm;
-      if (skin.inverseBindMatrices >= 0) ibm = reader.floats(skin.inverseBindMatrices, 16);
-      if (!ibm.empty() && ibm.size() != skin.joints.size() * 16)
-        reader.fail("skin with mismatched inverse bind matrices");
-      for (std::size_t j = 0; j < skin.joints.size(); ++j) {
-        const int joint = skin.joints[j];
-        if (joint < 0 || static_cast<std::size_t>(joint) >= n)
-          reader.fail("skin joint " + std::to_string(joint) + " does not exist");
-        glm::mat4 inverse_bind(1.0f);
-        if (!ibm.empty()) inverse_bind = glm::make_mat4(&ibm[j * 16]);
-        joints.push_back(global[static_cast<std::size_t>(joint)] * inverse_bind);
-      }
-    }
-    PosedMesh posed;
-    posed.name = mesh.name.empty() ? "mesh" + std::to_string(node.mesh) : mesh.name;
-    for (const tinygltf::Primitive& prim : mesh.primitives) {
-      const int mode = prim.mode < 0 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
-      if (mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-          mode != TINYGLTF_MODE_TRIANGLE_FAN) {
-        continue;  // points and lines cast no shadow
-      }
-      const auto pos_it = prim.attributes.find("POSITION");
-      if (pos_it == prim.attributes.end())
-        reader.fail("a primitive of mesh " + posed.name + " has no POSITION");
-      const std::vector<float> p = reader.floats(pos_it->second, 3);
-      const std::size_t vertices = p.size() / 3;
-      std::vector<glm::vec3> world(vertices);
-      const auto j_it = prim.attributes.find("JOINTS_0"), w_it = prim.attributes.find("WEIGHTS_0");
-      const bool skinned =
-          !joints.empty() && j_it != prim.attributes.end() && w_it != prim.attributes.end();
-      std::vector<std::uint32_t> jv;
-      std::vector<float> wv;
-      if (skinned) {
-        jv = reader.integers(j_it->second);
-        wv = reader.floats(w_it->second, 4);
-        if (jv.size() != vertices * 4 || wv.size() != vertices * 4)
-          reader.fail("skinning attributes do not match the positions");
-      }
-      for (std::size_t v = 0; v < vertices; ++v) {
-        const glm::vec4 local(p[3 * v], p[3 * v + 1], p[3 * v + 2], 1.0f);
-        glm::mat4 transform = global[ni];
-        if (skinned) {
-          transform = glm::mat4(0.0f);
-          for (int k = 0; k < 4; ++k) {
-            const std::uint32_t joint = jv[4 * v + static_cast<std::size_t>(k)];
-            if (joint >= joints.size())
-              reader.fail("a vertex names joint " + std::to_string(joint) + " beyond the skin");
-            transform += wv[4 * v + static_cast<std::size_t>(k)] * joints[joint];
-          }
-        }
-        world[v] = glm::vec3(transform * local);
-        if (!std::isfinite(world[v].x) || !std::isfinite(world[v].y) ||
-            !std::isfinite(world[v].z)) {
-          reader.fail("mesh " + posed.name + ": node " + std::to_string(ni) +
-                      "'s transform takes vertex " + std::to_string(v) +
-                      " to a non-finite position (beyond single precision)");
-        }
-      }
-      std::vector<std::uint32_t> idx;
-      if (prim.indices >= 0) {
-        idx = reader.integers(prim.indices);
-      } else {
-        idx.resize(vertices);
-        for (std::size_t v = 0; v < vertices; ++v) idx[v] = static_cast<std::uint32_t>(v);
-      }
-      for (std::uint32_t i : idx) {
-        if (i >= vertices)
-          reader.fail("index " + std::to_string(i) + " beyond the " + std::to_string(vertices) +
-                      " vertices of mesh " + posed.name);
-      }
-      const std::uint32_t base = static_cast<std::uint32_t>(posed.positions.size());
-      posed.positions.insert(posed.positions.end(), world.begin(), world.end());
-      auto add = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-        posed.triangles.push_back({base + a, base + b, base + c});
-      };
-      if (mode == TINYGLTF_MODE_TRIANGLES) {
-        for (std::size_t i = 0; i + 2 < idx.size(); i += 3) add(idx[i], idx[i + 1], idx[i + 2]);
-      } else if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
-        // Every other triangle swaps two vertices to keep one winding.
-        for (std::size_t i = 0; i + 2 < idx.size(); ++i) {
-          if (i % 2 == 0) {
-            add(idx[i], idx[i + 1], idx[i + 2]);
-          } else {
-            add(idx[i + 1], idx[i], idx[i + 2]);
-          }
-        }
-      } else {
-        for (std::size_t i = 1; i + 1 < idx.size(); ++i) add(idx[0], idx[i], idx[i + 1]);
-      }
-    }
+  for (std::size_t ni = 0; ni < m.nodes.size(); ++ni) {
+    if (!transforms.reached[ni] || m.nodes[ni].mesh < 0) continue;
+    PosedMesh posed = posedMesh(m, reader, ni, transforms.global);
     if (!posed.triangles.empty()) out.push_back(std::move(posed));
   }
   return out;

@@ -4,7 +4,9 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
+#include <system_error>
 
 namespace hsvsim::stimuli {
 namespace {
@@ -55,6 +57,21 @@ void OutputFile::commit() {
     throw std::runtime_error(path_ + ": cannot move the output into place" + reason());
   }
   committed_ = true;
+}
+
+void writeFileAtomically(const std::string& path, std::string_view bytes) {
+  OutputFile out(path);
+  out.write(bytes.data(), bytes.size());
+  out.commit();
+}
+
+void makeDirectories(const std::string& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec || !std::filesystem::is_directory(path, ec)) {
+    throw std::runtime_error(path + ": cannot create directory" +
+                             (ec ? " (" + ec.message() + ")" : std::string()));
+  }
 }
 
 }  // namespace hsvsim::stimuli

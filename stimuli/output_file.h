@@ -4,10 +4,11 @@
 // never leaves a half-written file behind. Anything else the path names (a device such as
 // /dev/null, a FIFO, a symbolic link) is written through directly and never replaced: as
 // root, a rename would put a regular file in place of the device node. A directory is an
-// error.
+// error. writeFileAtomically and makeDirectories are the two uses every output room makes of it.
 
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace hsvsim::stimuli {
 
@@ -33,5 +34,12 @@ class OutputFile {
   std::FILE* file_ = nullptr;
   bool committed_ = false;
 };
+
+// Writes bytes to path through an OutputFile; throws std::runtime_error naming the path on
+// failure.
+void writeFileAtomically(const std::string& path, std::string_view bytes);
+
+// Creates a directory and its parents; throws std::runtime_error naming it on failure.
+void makeDirectories(const std::string& path);
 
 }  // namespace hsvsim::stimuli

@@ -34,7 +34,7 @@ ProceduralOptions benchmarkStreamOptions(std::uint32_t index);
 
 // Frame 0 of the benchmark stream with `casters` large hexagon-or-smaller casters (three
 // times the usual radius) at width x height: the synthetic frames of
-// tests/testbench/bound_test.cpp and bench/bound_frame_bench.cpp.
+// tests/report/bound_test.cpp and bench/bound_frame_bench.cpp.
 ProceduralOptions largeCasterOptions(std::uint32_t width, std::uint32_t height, int casters);
 
 // The benchmark stream (bench/golden_bench.cpp): 4 frames of a light circling over 120

@@ -40,7 +40,7 @@ struct RandomFrameOptions {
   RandomFrameWeights weights;
 };
 
-// The weights must be in range (testbench/verify_weights.h checks them); throws
+// The weights must be in range (verify/verify_weights.h checks them); throws
 // std::invalid_argument when no volume shape has a weight.
 golden::Frame makeRandomFrame(const RandomFrameOptions& options);
 

@@ -179,4 +179,16 @@ void writeStream(const std::string& path, const std::vector<golden::Frame>& fram
   w.commit();
 }
 
+std::string describeFrame(const golden::Frame& frame) {
+  std::size_t triangles = 0, zfail = 0;
+  for (const auto& v : frame.volumes) {
+    triangles += v.triangles.size();
+    zfail += v.method == golden::StencilMethod::ZFail ? 1 : 0;
+  }
+  return std::to_string(frame.occluders.size()) + " occluder triangles, " +
+         std::to_string(triangles) + " shadow-volume triangles in " +
+         std::to_string(frame.volumes.size()) + " volumes (" + std::to_string(zfail) + " Z-fail, " +
+         std::to_string(frame.volumes.size() - zfail) + " Z-pass)";
+}
+
 }  // namespace hsvsim::stimuli

@@ -41,4 +41,8 @@ class StreamWriter {
 // Writes all frames to path in the encoding its extension names.
 void writeStream(const std::string& path, const std::vector<golden::Frame>& frames);
 
+// What a frame holds, as `hsvsim stimuli` prints it: "12 occluder triangles, 30 shadow-volume
+// triangles in 3 volumes (1 Z-fail, 2 Z-pass)".
+std::string describeFrame(const golden::Frame& frame);
+
 }  // namespace hsvsim::stimuli

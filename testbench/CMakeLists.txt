@@ -1,46 +1,21 @@
-# The testbench without SystemC: frame sources, output files, images, reports, the golden
-# command, sweep specifications, state files, results and content hashes.
-add_library(hsvsim_testbench_core
-  content_hash.cpp
-  coverage_report.cpp
-  figure1.cpp
-  frame_images.cpp
-  frame_shrinker.cpp
+# testbench/: what drives the TLM model and checks it: the frame sources, the stimulus driver,
+# the scoreboards, the TLM and golden runs, wave tracing and the progress line.
+add_library(hsvsim_testbench
   frame_source.cpp
-  golden_command.cpp
   golden_run.cpp
-  image_writer.cpp
-  output_file.cpp
-  run_status.cpp
-  stats_writer.cpp
-  sweep_spec.cpp
-  sweep_results.cpp
-  sweep_state.cpp
-  table_report.cpp
-  verify_case.cpp
-  verify_weights.cpp)
-target_link_libraries(hsvsim_testbench_core PUBLIC hsvsim_config hsvsim_stimuli nlohmann_json::nlohmann_json PkgConfig::STB)
-
-# The testbench of the TLM model: the run, check, config and sweep commands, stimulus
-# driver, scoreboard, waves and its report.
-add_library(hsvsim_testbench_tlm
-  child_process.cpp
-  config_command.cpp
-  named_configuration.cpp
-  run_command.cpp
+  progress_line.cpp
+  run_configuration.cpp
+  run_scoreboard.cpp
   scoreboard.cpp
-  slurm_launcher.cpp
   stimulus_driver.cpp
-  sweep_command.cpp
-  sweep_identity.cpp
-  tlm_report.cpp
   tlm_run.cpp
-  verify_command.cpp
   wave_trace.cpp)
-target_link_libraries(hsvsim_testbench_tlm PUBLIC hsvsim_modules hsvsim_testbench_core)
-target_compile_definitions(hsvsim_testbench_tlm PRIVATE
-  HSVSIM_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+target_link_libraries(hsvsim_testbench PUBLIC hsvsim_modules hsvsim_stimuli)
 
-# main() comes from SystemC's library and calls sc_main in main.cpp.
-add_executable(hsvsim main.cpp)
-target_link_libraries(hsvsim PRIVATE hsvsim_testbench_tlm CLI11::CLI11)
+# Mesa's OpenGL as an external reference for the golden model (the conformance test, and the
+# speed reference of golden_bench); not part of hsvsim itself.
+if(HSVSIM_BUILD_TESTS OR HSVSIM_BUILD_BENCH)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  add_library(hsvsim_opengl_reference osmesa_stencil_renderer.cpp)
+  target_link_libraries(hsvsim_opengl_reference PUBLIC hsvsim_golden PkgConfig::OSMESA)
+endif()

@@ -96,6 +96,12 @@ FrameSource::FrameSource(const InputOptions& o) {
     next_index_ = o.frames.first;
     last_index_ = o.frames.last;
   }
+  first_index_ = next_index_;
+}
+
+std::optional<std::uint32_t> FrameSource::frameCount() const {
+  if (reader_) return std::nullopt;
+  return last_index_ - first_index_ + 1;
 }
 
 bool FrameSource::next(golden::Frame& frame) {

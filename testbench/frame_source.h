@@ -52,6 +52,8 @@ class FrameSource {
 
   // The next frame; false at the end. Throws stimuli::InputError on malformed input.
   bool next(golden::Frame& frame);
+  // How many frames a scene's range holds; nullopt for a stream, which may be a pipe.
+  std::optional<std::uint32_t> frameCount() const;
   // "scene knights" or the stream's path.
   const std::string& description() const { return description_; }
 
@@ -59,7 +61,7 @@ class FrameSource {
   std::string description_;
   std::optional<stimuli::Walkthrough> walk_;
   std::optional<stimuli::StreamReader> reader_;
-  std::uint32_t next_index_ = 0, last_index_ = 0;
+  std::uint32_t first_index_ = 0, next_index_ = 0, last_index_ = 0;
 };
 
 }  // namespace hsvsim::testbench

@@ -13,7 +13,6 @@
 #include <utility>
 
 #include "stimuli/output_file.h"
-#include "testbench/output_file.h"
 
 namespace hsvsim::testbench {
 
@@ -185,7 +184,7 @@ void WaveTrace::finish(const std::optional<TimeWindow>& window) {
     const auto end = vcd.find("$end");
     if (end != std::string::npos) vcd.erase(0, vcd.find_first_not_of("\n ", end + 4));
   }
-  writeFileAtomically(path_, window_ ? cropVcd(vcd, *window_) : vcd);
+  stimuli::writeFileAtomically(path_, window_ ? cropVcd(vcd, *window_) : vcd);
 }
 
 std::string cropVcd(const std::string& vcd, const TimeWindow& window) {

@@ -69,12 +69,10 @@ hsvsim_add_test(exactness_test SOURCES golden/exactness_test.cpp LIBS hsvsim_gol
 hsvsim_add_test(stream_reader_test SOURCES stimuli/stream_reader_test.cpp LIBS hsvsim_stimuli)
 hsvsim_add_test(random_frame_test SOURCES stimuli/random_frame_test.cpp LIBS hsvsim_stimuli)
 
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-hsvsim_add_test(opengl_conformance_test
-  SOURCES golden/opengl_conformance_test.cpp support/osmesa_stencil_renderer.cpp
-  LIBS hsvsim_golden PkgConfig::OSMESA TIMEOUT 600)
+hsvsim_add_test(opengl_conformance_test SOURCES golden/opengl_conformance_test.cpp
+  LIBS hsvsim_opengl_reference TIMEOUT 600)
 
-hsvsim_add_test(cli_test SOURCES testbench/cli_test.cpp LIBS hsvsim_testbench_core)
+hsvsim_add_test(cli_test SOURCES app/cli_test.cpp LIBS hsvsim_stimuli)
 target_compile_definitions(cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
 add_dependencies(cli_test hsvsim)
 
@@ -105,44 +103,48 @@ hsvsim_add_test(paper_scene_statistics_test SOURCES stimuli/paper_scene_statisti
 
 # Hardware units and the whole pipeline
 add_library(hsvsim_pipeline_test_support STATIC support/pipeline_check.cpp)
-target_link_libraries(hsvsim_pipeline_test_support PUBLIC hsvsim_testbench_tlm hsvsim_test_support)
+target_link_libraries(hsvsim_pipeline_test_support PUBLIC hsvsim_testbench hsvsim_test_support)
 hsvsim_add_pipeline_test(pipeline_random_test SOURCES modules/pipeline_random_test.cpp TIMEOUT 300)
 hsvsim_add_pipeline_test(pipeline_scene_test SOURCES modules/pipeline_scene_test.cpp TIMEOUT 300)
 hsvsim_add_pipeline_test(pipeline_degraded_test SOURCES modules/pipeline_degraded_test.cpp TIMEOUT 300)
 hsvsim_add_systemc_test(watchdog_test SOURCES modules/watchdog_test.cpp LIBS hsvsim_modules)
-hsvsim_add_test(run_cli_test SOURCES testbench/run_cli_test.cpp LIBS hsvsim_testbench_core TIMEOUT 300)
+hsvsim_add_test(run_cli_test SOURCES app/run_cli_test.cpp LIBS hsvsim_report TIMEOUT 300)
 target_compile_definitions(run_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(run_cli_test hsvsim)
-hsvsim_add_test(config_cli_test SOURCES testbench/config_cli_test.cpp TIMEOUT 300)
+hsvsim_add_test(progress_cli_test SOURCES app/progress_cli_test.cpp TIMEOUT 300)
+target_compile_definitions(progress_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
+target_link_libraries(progress_cli_test PRIVATE util)  # forkpty
+add_dependencies(progress_cli_test hsvsim)
+hsvsim_add_test(config_cli_test SOURCES app/config_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(config_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(config_cli_test hsvsim)
-hsvsim_add_test(content_hash_test SOURCES testbench/content_hash_test.cpp LIBS hsvsim_testbench_core)
-hsvsim_add_systemc_test(verify_generator_test SOURCES testbench/verify_generator_test.cpp
-  LIBS hsvsim_testbench_tlm)
-hsvsim_add_test(sweep_spec_test SOURCES testbench/sweep_spec_test.cpp LIBS hsvsim_testbench_core)
-hsvsim_add_test(sweep_cli_test SOURCES testbench/sweep_cli_test.cpp TIMEOUT 300)
+hsvsim_add_test(content_hash_test SOURCES sweep/content_hash_test.cpp LIBS hsvsim_sweep)
+hsvsim_add_systemc_test(verify_generator_test SOURCES verify/verify_generator_test.cpp
+  LIBS hsvsim_verify)
+hsvsim_add_test(sweep_spec_test SOURCES sweep/sweep_spec_test.cpp LIBS hsvsim_sweep)
+hsvsim_add_test(sweep_cli_test SOURCES sweep/sweep_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(sweep_cli_test PRIVATE util)  # forkpty
 add_dependencies(sweep_cli_test hsvsim)
-hsvsim_add_test(sweep_robustness_test SOURCES testbench/sweep_robustness_test.cpp TIMEOUT 300)
+hsvsim_add_test(sweep_robustness_test SOURCES sweep/sweep_robustness_test.cpp TIMEOUT 300)
 target_compile_definitions(sweep_robustness_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sweep_robustness_test hsvsim)
-hsvsim_add_test(slurm_sweep_test SOURCES testbench/slurm_sweep_test.cpp TIMEOUT 400)
+hsvsim_add_test(slurm_sweep_test SOURCES sweep/slurm_sweep_test.cpp TIMEOUT 400)
 target_compile_definitions(slurm_sweep_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(slurm_sweep_test hsvsim)
-hsvsim_add_test(sweep_plot_test SOURCES testbench/sweep_plot_test.cpp TIMEOUT 120)
+hsvsim_add_test(sweep_plot_test SOURCES sweep/sweep_plot_test.cpp TIMEOUT 120)
 target_compile_definitions(sweep_plot_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-hsvsim_add_test(validation_markdown_test SOURCES testbench/validation_markdown_test.cpp
+hsvsim_add_test(validation_markdown_test SOURCES report/validation_markdown_test.cpp
   TIMEOUT 120)
 target_compile_definitions(validation_markdown_test PRIVATE
   HSVSIM_BINARY="$<TARGET_FILE:hsvsim>" HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-hsvsim_add_test(output_safety_test SOURCES testbench/output_safety_test.cpp TIMEOUT 300)
+hsvsim_add_test(output_safety_test SOURCES app/output_safety_test.cpp TIMEOUT 300)
 target_compile_definitions(output_safety_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(output_safety_test hsvsim)
@@ -162,10 +164,10 @@ hsvsim_add_systemc_test(lighting_unit_test SOURCES modules/lighting_unit_test.cp
 hsvsim_add_systemc_test(pipeline_config_test SOURCES modules/pipeline_config_test.cpp LIBS hsvsim_modules)
 target_compile_definitions(pipeline_config_test PRIVATE HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hsvsim_add_pipeline_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp TIMEOUT 300)
-hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench_tlm)
-hsvsim_add_systemc_test(bound_test SOURCES testbench/bound_test.cpp LIBS hsvsim_testbench_tlm)
+hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench)
+hsvsim_add_systemc_test(bound_test SOURCES report/bound_test.cpp LIBS hsvsim_report)
 # The fault names come from tlm/fault.cpp itself, which needs no SystemC.
-hsvsim_add_test(verify_cli_test SOURCES testbench/verify_cli_test.cpp ${PROJECT_SOURCE_DIR}/tlm/fault.cpp
+hsvsim_add_test(verify_cli_test SOURCES verify/verify_cli_test.cpp ${PROJECT_SOURCE_DIR}/tlm/fault.cpp
   TIMEOUT 300)
 target_compile_definitions(verify_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -173,5 +175,5 @@ add_dependencies(verify_cli_test hsvsim)
 if(HSVSIM_SANITIZE)
   target_compile_definitions(verify_cli_test PRIVATE HSVSIM_SANITIZE)
 endif()
-hsvsim_add_systemc_test(coverage_report_test SOURCES testbench/coverage_report_test.cpp
-  LIBS hsvsim_testbench_tlm)
+hsvsim_add_systemc_test(coverage_report_test SOURCES verify/coverage_report_test.cpp
+  LIBS hsvsim_verify)

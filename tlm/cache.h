@@ -171,6 +171,23 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   bool takeParts(std::size_t access);
   bool takePart(std::size_t access, std::uint64_t address, unsigned char* data,
                 std::uint32_t length);
+  // One line's part of an access, as takePart's steps see it.
+  struct Part {
+    std::size_t access;
+    std::uint64_t address;
+    unsigned char* data;
+    std::uint32_t length, offset;  // offset: of the part in its line
+    bool write;
+    TrafficClass traffic;
+    sc_core::sc_time now;  // when the access reached the cache, or now if later
+  };
+  // takePart's steps, by where the line is: being filled (the part merges into its miss
+  // register), present (a hit), absent for a write that does not allocate (around the
+  // cache), or absent (a miss that allocates). Each is false when it must wait.
+  bool takePartOfFillingLine(const Part& part, std::size_t line);
+  bool takePartOfHit(const Part& part, std::size_t line);
+  bool takePartAround(const Part& part);
+  bool takePartOfMiss(const Part& part, std::size_t set, std::uint64_t tag);
   // Sends a write of `length` bytes from `data` through the write buffer, if it has room.
   bool bufferWrite(std::uint64_t address, const unsigned char* data, std::uint32_t length,
                    TrafficClass traffic);

@@ -80,67 +80,82 @@ bool Cache::takeParts(std::size_t index) {
 
 bool Cache::takePart(std::size_t index, std::uint64_t address, unsigned char* data,
                      std::uint32_t length) {
-  Access& a = accesses_[index];
-  const bool write = a.payload->is_write();
-  const TrafficClass traffic = trafficClassOf(*a.payload);
+  const Access& a = accesses_[index];
+  const Part part{index,
+                  address,
+                  data,
+                  length,
+                  static_cast<std::uint32_t>(address & (config_.line_bytes - 1)),
+                  a.payload->is_write(),
+                  trafficClassOf(*a.payload),
+                  std::max(sc_core::sc_time_stamp(), a.ready)};
   const std::uint64_t line_number = address >> line_shift_;
-  const std::uint32_t offset = static_cast<std::uint32_t>(address & (config_.line_bytes - 1));
   const std::size_t set = setOf(line_number);
   const std::uint64_t tag = tagOf(line_number);
-  std::size_t line = findLine(set, tag);
-  const sc_core::sc_time now = std::max(sc_core::sc_time_stamp(), a.ready);
+  const std::size_t line = findLine(set, tag);
+  if (line != lines_.size() && lines_[line].filling) return takePartOfFillingLine(part, line);
+  if (line != lines_.size()) return takePartOfHit(part, line);
+  if (part.write && !config_.write_allocate) return takePartAround(part);
+  return takePartOfMiss(part, set, tag);
+}
 
-  if (line != lines_.size() && lines_[line].filling) {
-    Mshr& m = mshrFilling(line);
-    if (write) {
-      // Behind a waiting read the write would change what the read sees: it waits.
-      if (!m.readers.empty()) return false;
-      if (!config_.write_back && !bufferWrite(address, data, length, traffic)) return false;
-      std::memcpy(lineData(line) + offset, data, length);
-      std::fill_n(&m.written[offset], length, 1);
-      lines_[line].dirty = config_.write_back;
-      record(kCacheWriteMiss);
-      a.ready = now + hit_time_;
-    } else {
-      m.readers.push_back({index, offset, length, data});
-      ++a.waiting_fills;
-      record(kCacheReadMiss);
-    }
-    record(kCacheMergedMiss);
-    return true;
-  }
-
-  if (line != lines_.size()) {
-    if (write && !config_.write_back && !bufferWrite(address, data, length, traffic)) return false;
-    record(write ? kCacheWriteHit : kCacheReadHit);
-    Line& l = lines_[line];
-    l.last_use = ++use_clock_;
-    if (write) {
-      std::memcpy(lineData(line) + offset, data, length);
-      l.dirty = l.dirty || config_.write_back;
-    } else {
-      std::memcpy(data, lineData(line) + offset, length);
-    }
-    a.ready = now + hit_time_;
-    return true;
-  }
-
-  if (write && !config_.write_allocate) {
-    if (!bufferWrite(address, data, length, traffic)) return false;
+bool Cache::takePartOfFillingLine(const Part& part, std::size_t line) {
+  Access& a = accesses_[part.access];
+  Mshr& m = mshrFilling(line);
+  if (part.write) {
+    // Behind a waiting read the write would change what the read sees: it waits.
+    if (!m.readers.empty()) return false;
+    if (!config_.write_back && !bufferWrite(part.address, part.data, part.length, part.traffic))
+      return false;
+    std::memcpy(lineData(line) + part.offset, part.data, part.length);
+    std::fill_n(&m.written[part.offset], part.length, 1);
+    lines_[line].dirty = config_.write_back;
     record(kCacheWriteMiss);
-    a.ready = now + hit_time_;
-    return true;
+    a.ready = part.now + hit_time_;
+  } else {
+    m.readers.push_back({part.access, part.offset, part.length, part.data});
+    ++a.waiting_fills;
+    record(kCacheReadMiss);
   }
+  record(kCacheMergedMiss);
+  return true;
+}
+
+bool Cache::takePartOfHit(const Part& part, std::size_t line) {
+  if (part.write && !config_.write_back &&
+      !bufferWrite(part.address, part.data, part.length, part.traffic))
+    return false;
+  record(part.write ? kCacheWriteHit : kCacheReadHit);
+  Line& l = lines_[line];
+  l.last_use = ++use_clock_;
+  if (part.write) {
+    std::memcpy(lineData(line) + part.offset, part.data, part.length);
+    l.dirty = l.dirty || config_.write_back;
+  } else {
+    std::memcpy(part.data, lineData(line) + part.offset, part.length);
+  }
+  accesses_[part.access].ready = part.now + hit_time_;
+  return true;
+}
+
+bool Cache::takePartAround(const Part& part) {
+  if (!bufferWrite(part.address, part.data, part.length, part.traffic)) return false;
+  record(kCacheWriteMiss);
+  accesses_[part.access].ready = part.now + hit_time_;
+  return true;
+}
+
+bool Cache::takePartOfMiss(const Part& part, std::size_t set, std::uint64_t tag) {
   // A miss that allocates: a victim not being filled, a register unless a write covers
   // the whole line, room for the victim's write-back and for a write-through write.
-  line = victimLine(set);
+  const std::size_t line = victimLine(set);
   if (line == lines_.size()) return false;
-  const bool whole_line = write && length == config_.line_bytes;
+  const bool whole_line = part.write && part.length == config_.line_bytes;
   const auto free_mshr =
       std::find_if(mshrs_.begin(), mshrs_.end(), [](const Mshr& m) { return !m.busy; });
   if (!whole_line && free_mshr == mshrs_.end()) return false;
-  const std::size_t buffer_needed =
-      (lines_[line].valid && lines_[line].dirty ? 1 : 0) + (write && !config_.write_back ? 1 : 0);
+  const std::size_t buffer_needed = (lines_[line].valid && lines_[line].dirty ? 1 : 0) +
+                                    (part.write && !config_.write_back ? 1 : 0);
   const std::size_t buffer_free =
       static_cast<std::size_t>(std::count_if(write_buffer_.begin(), write_buffer_.end(),
                                              [](const WriteBufferEntry& w) { return !w.busy; }));
@@ -151,10 +166,10 @@ bool Cache::takePart(std::size_t index, std::uint64_t address, unsigned char* da
     record(kCacheDirtyEviction);
     bufferWrite(lineBase(line), lineData(line), config_.line_bytes, victim.traffic);
   }
-  record(write ? kCacheWriteMiss : kCacheReadMiss);
+  record(part.write ? kCacheWriteMiss : kCacheReadMiss);
   victim = Line{};
   victim.tag = tag;
-  victim.traffic = traffic;
+  victim.traffic = part.traffic;
   victim.last_use = ++use_clock_;
   if (whole_line) {
     victim.valid = true;
@@ -165,16 +180,17 @@ bool Cache::takePart(std::size_t index, std::uint64_t address, unsigned char* da
     m.line = line;
     std::fill(m.written.begin(), m.written.end(), 0);
     m.readers.clear();
-    startFill(line, traffic);
+    startFill(line, part.traffic);
   }
-  if (write) {
-    if (!config_.write_back) bufferWrite(address, data, length, traffic);
-    std::memcpy(lineData(line) + offset, data, length);
-    if (victim.filling) std::fill_n(&mshrFilling(line).written[offset], length, 1);
+  Access& a = accesses_[part.access];
+  if (part.write) {
+    if (!config_.write_back) bufferWrite(part.address, part.data, part.length, part.traffic);
+    std::memcpy(lineData(line) + part.offset, part.data, part.length);
+    if (victim.filling) std::fill_n(&mshrFilling(line).written[part.offset], part.length, 1);
     victim.dirty = config_.write_back;
-    a.ready = now + hit_time_;
+    a.ready = part.now + hit_time_;
   } else {
-    mshrFilling(line).readers.push_back({index, offset, length, data});
+    mshrFilling(line).readers.push_back({part.access, part.offset, part.length, part.data});
     ++a.waiting_fills;
   }
   return true;

@@ -14,7 +14,17 @@ DramConfig ddr2004() {
   c.data_rate = 2;
   c.clock_mhz = 365.0;
   c.capacity_bytes = 256ull << 20;
-  c.t = {6, 6, 1, 6, 15, 3, 2, 3, 0, 2847, 28};
+  c.t.tRCD = 6;
+  c.t.tCL = 6;
+  c.t.tCWL = 1;
+  c.t.tRP = 6;
+  c.t.tRAS = 15;
+  c.t.tWR = 3;
+  c.t.tWTR = 2;
+  c.t.tRRD = 3;
+  c.t.tFAW = 0;
+  c.t.tREFI = 2847;
+  c.t.tRFC = 28;
   c.source =
       "ATI Radeon 9800 XT (2003): 256-bit bus as four 64-bit channels, 365 MHz DDR, "
       "23.4 GB/s peak. Timings are representative of 2.8 ns DDR graphics SDRAM of "
@@ -34,7 +44,17 @@ DramConfig gddr3() {
   c.data_rate = 2;
   c.clock_mhz = 1000.0;
   c.capacity_bytes = 512ull << 20;
-  c.t = {14, 12, 4, 14, 28, 12, 5, 8, 0, 7800, 100};
+  c.t.tRCD = 14;
+  c.t.tCL = 12;
+  c.t.tCWL = 4;
+  c.t.tRP = 14;
+  c.t.tRAS = 28;
+  c.t.tWR = 12;
+  c.t.tWTR = 5;
+  c.t.tRRD = 8;
+  c.t.tFAW = 0;
+  c.t.tREFI = 7800;
+  c.t.tRFC = 100;
   c.source =
       "A 256-bit GDDR3 board of 2006-2008 (eight 32-bit devices, 1 GHz, 2 Gbit/s per pin, "
       "64 GB/s peak). Timings are representative of GDDR3 at 1 GHz (tRCD, tRP 14 ns; "
@@ -53,7 +73,17 @@ DramConfig gddr6() {
   c.data_rate = 8;
   c.clock_mhz = 2000.0;
   c.capacity_bytes = 8ull << 30;
-  c.t = {36, 24, 8, 36, 64, 32, 12, 7, 32, 3800, 240};
+  c.t.tRCD = 36;
+  c.t.tCL = 24;
+  c.t.tCWL = 8;
+  c.t.tRP = 36;
+  c.t.tRAS = 64;
+  c.t.tWR = 32;
+  c.t.tWTR = 12;
+  c.t.tRRD = 7;
+  c.t.tFAW = 32;
+  c.t.tREFI = 3800;
+  c.t.tRFC = 240;
   c.source =
       "A 256-bit GDDR6 board (eight devices of two 16-bit channels, 16 Gbit/s per pin, "
       "512 GB/s peak), command clock 2 GHz. Timings are representative of GDDR6 "

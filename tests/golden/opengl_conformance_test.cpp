@@ -9,15 +9,15 @@
 #include <gtest/gtest.h>
 
 #include "golden/shadow_renderer.h"
-#include "support/osmesa_stencil_renderer.h"
 #include "support/test_frames.h"
+#include "testbench/osmesa_stencil_renderer.h"
 
 namespace hsvsim::golden {
 namespace {
 
 TEST(OpenGlConformance, StencilAndDepthMatchLlvmpipe) {
   setenv("GALLIUM_DRIVER", "llvmpipe", 1);
-  test::OsmesaStencilRenderer gl;
+  testbench::OsmesaStencilRenderer gl;
   ASSERT_NE(gl.rendererName().find("llvmpipe"), std::string::npos) << gl.rendererName();
   std::uint64_t pixels = 0, stencil_diff = 0, depth_diff = 0, covered = 0;
   std::uint64_t depth_far_off = 0;  // differing by more than rounding
@@ -26,7 +26,7 @@ TEST(OpenGlConformance, StencilAndDepthMatchLlvmpipe) {
                                       static_cast<std::uint32_t>(48 + seed % 41));
     const FrameContext ctx(f);
     const FrameResult bf = renderShadows(ctx, {Algorithm::BruteForce, 8});
-    const test::GlFrameResult ref = gl.render(f);
+    const testbench::GlFrameResult ref = gl.render(f);
     for (std::size_t p = 0; p < ref.stencil.size(); ++p) {
       ++pixels;
       covered += ref.depth[p] < 1.0f ? 1 : 0;

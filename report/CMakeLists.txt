@@ -1,0 +1,15 @@
+# report/: what a run leaves behind: the Table-1 reports, stats.json, images, Figure 1, the
+# coverage file and the run's status; and the golden and TLM sessions that produce them, from
+# the inputs to the output directory.
+add_library(hsvsim_report
+  coverage_report.cpp
+  figure1.cpp
+  frame_images.cpp
+  golden_session.cpp
+  image_writer.cpp
+  run_status.cpp
+  stats_writer.cpp
+  table_report.cpp
+  tlm_report.cpp
+  tlm_session.cpp)
+target_link_libraries(hsvsim_report PUBLIC hsvsim_testbench PkgConfig::STB)

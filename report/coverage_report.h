@@ -1,0 +1,30 @@
+#pragma once
+// The functional coverage of a run as a file (docs/verification.md, "Coverage"): the JSON a
+// run writes with --coverage and reads back, and its summary in one line.
+// verify/coverage_closure.h merges it over a regression's seeds.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tlm/coverage.h"
+
+namespace hsvsim::report {
+
+using CoverageData = std::vector<mem::CoveragePoint>;
+
+nlohmann::json coverageJson(const CoverageData& points);
+// Throws stimuli::InputError naming the file and what is wrong with it.
+CoverageData readCoverage(const std::string& path);
+
+struct CoverageSummary {
+  std::size_t bins = 0, hit = 0;     // legal bins
+  std::vector<std::string> illegal;  // "point/bin" of every illegal bin hit
+};
+CoverageSummary summarize(const CoverageData& points);
+
+// "Functional coverage: 61 of 98 bins hit (62%)", with the illegal bins hit if any.
+std::string coverageSummaryLine(const CoverageData& points);
+
+}  // namespace hsvsim::report

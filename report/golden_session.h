@@ -1,0 +1,30 @@
+#pragma once
+// A session of the golden model, what `hsvsim golden` does: a stream or a scene through the
+// golden model, with the report on stdout and images, stats.json and report files under the
+// output directory; returns the exit code (report/exit_code.h).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "golden/algorithm.h"
+#include "golden/depth_bounds_test.h"
+#include "testbench/frame_source.h"
+
+namespace hsvsim::report {
+
+struct GoldenSessionOptions {
+  testbench::InputOptions input;
+  std::vector<golden::Algorithm> algorithms{golden::kAllAlgorithms.begin(),
+                                            golden::kAllAlgorithms.end()};
+  std::uint32_t tile_size = 8;
+  double z_compression = 0.5;
+  std::string depth_bounds_test = "tile";  // DB: tile or pixel
+  std::string out_dir = "out";
+  bool images = true;
+  bool quiet = false;  // no progress on stderr (there is none either when it is no terminal)
+};
+
+int runGoldenSession(const GoldenSessionOptions& options);
+
+}  // namespace hsvsim::report

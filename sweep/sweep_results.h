@@ -1,0 +1,17 @@
+#pragma once
+// results.csv of a sweep (docs/exploration.md): one row per point, algorithm and frame, with
+// every axis value beside every counter, the DRAM bytes by traffic class and the simulated
+// times; a point that failed has one row with its status and error.
+
+#include <filesystem>
+#include <string>
+
+#include "sweep/sweep_state.h"
+
+namespace hsvsim::sweep {
+
+// Each point's directory is <dir>/points/<id>. Throws SweepStateError naming the file when a
+// point's state files are damaged, so that no results.csv is written without its rows.
+std::string formatSweepResults(const std::filesystem::path& dir, const SweepIndex& index);
+
+}  // namespace hsvsim::sweep
