@@ -3,10 +3,10 @@
 #include <iostream>
 
 #include "config/config_error.h"
-#include "modules/parameter_table.h"
-#include "modules/pipeline_config.h"
+#include "config/parameter_table.h"
+#include "config/pipeline_config.h"
+#include "config/run_configuration.h"
 #include "report/exit_code.h"
-#include "testbench/run_configuration.h"
 
 namespace hsvsim::app {
 
@@ -31,7 +31,7 @@ int ConfigSubcommand::execute() {
       std::cerr << "hsvsim: config --list lists the defaults; --config and --set go with --dump\n";
       return report::kExitUsage;
     }
-    std::cout << hw::formatParameterTable(markdown_);
+    std::cout << config::formatParameterTable(markdown_);
     return report::kExitOk;
   }
   if (markdown_) {
@@ -40,7 +40,7 @@ int ConfigSubcommand::execute() {
   }
   try {
     std::cout
-        << hw::dumpPipelineConfig(testbench::loadConfiguration(config_file_, settings_)).dump(2)
+        << config::dumpPipelineConfig(config::loadConfiguration(config_file_, settings_)).dump(2)
         << "\n";
   } catch (const config::ConfigError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";

@@ -2,8 +2,8 @@
 
 #include <iostream>
 
+#include "config/input_error.h"
 #include "report/exit_code.h"
-#include "stimuli/input_error.h"
 #include "stimuli/stream_writer.h"
 #include "stimuli/walkthrough.h"
 #include "testbench/frame_source.h"
@@ -39,7 +39,7 @@ int StimuliSubcommand::execute() {
       writer.write(f);
     }
     writer.commit();
-  } catch (const stimuli::InputError& e) {
+  } catch (const config::InputError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return report::kExitUsage;
   } catch (const std::exception& e) {

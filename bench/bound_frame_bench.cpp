@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "modules/parameter_table.h"
+#include "config/parameter_table.h"
 #include "report/tlm_report.h"
 #include "stimuli/procedural_stream.h"
 #include "testbench/tlm_run.h"
@@ -24,12 +24,12 @@ int sc_main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s WIDTH HEIGHT CASTERS [key=value]...\n", argv[0]);
     return 2;
   }
-  hw::PipelineConfig config;
+  config::PipelineConfig config;
   for (int i = 4; i < argc; ++i) {
     const std::string kv = argv[i];
     const std::size_t eq = kv.find('=');
-    const hw::Parameter* p =
-        eq == std::string::npos ? nullptr : hw::findParameter(kv.substr(0, eq));
+    const config::Parameter* p =
+        eq == std::string::npos ? nullptr : config::findParameter(kv.substr(0, eq));
     const nlohmann::json value =
         p ? nlohmann::json::parse(kv.substr(eq + 1), nullptr, false) : nlohmann::json();
     if (!p || value.is_discarded()) {

@@ -45,12 +45,14 @@ int sc_main(int argc, char** argv) {
   std::vector<golden::Frame> frames;
   for (std::uint32_t i = first; i <= last; ++i) frames.push_back(walk.frame(i));
 
-  hw::PipelineConfig config;
-  if (argc > 5) config.timing = argv[5];
-  if (!mem::timingModeNamed(config.timing)) {
-    std::fprintf(stderr, "unknown timing mode %s\n", config.timing.c_str());
+  config::PipelineConfig config;
+  const std::string timing = argc > 5 ? argv[5] : "lt";
+  const auto mode = config::timingModeNamed(timing);
+  if (!mode) {
+    std::fprintf(stderr, "unknown timing mode %s\n", timing.c_str());
     return 2;
   }
+  config.timing = *mode;
   auto start = std::chrono::steady_clock::now();
   std::uint64_t golden_pixels = 0;
   for (const golden::Frame& f : frames) {
@@ -78,8 +80,8 @@ int sc_main(int argc, char** argv) {
       "scene %s, %s, %s, frames %u..%u at %ux%u: golden %.3f s, TLM %.3f s, TLM / golden %.2f; "
       "%.1f M simulated shadow-pass pixels per second; simulated %.3f ms per frame; %.2f M "
       "delta cycles per frame; pixels %s golden (%llu delay-stream overflows)\n",
-      argv[1], argv[2], config.timing.c_str(), first, last, frames[0].width, frames[0].height,
-      golden_s, tlm_s, tlm_s / golden_s, static_cast<double>(pixels) / tlm_s / 1e6,
+      argv[1], argv[2], timing.c_str(), first, last, frames[0].width, frames[0].height, golden_s,
+      tlm_s, tlm_s / golden_s, static_cast<double>(pixels) / tlm_s / 1e6,
       simulated_s * 1e3 / static_cast<double>(frames.size()),
       static_cast<double>(sc_core::sc_delta_count()) / 1e6 / static_cast<double>(frames.size()),
       pixels == golden_pixels ? "equal to" : "differ from",

@@ -30,12 +30,12 @@ struct System {
       : router("router",
                [] {
                  MemoryMap m;
-                 m.add({"all", 0, dramPreset("ddr-2004")->capacity_bytes, 0});
+                 m.add({"all", 0, hsvsim::config::dramPreset("ddr-2004")->capacity_bytes, 0});
                  return m;
                }()),
-        cache("cache", CacheConfig{}),
-        dram_behind_cache("dram_behind_cache", *dramPreset("ddr-2004")),
-        dram_alone("dram_alone", *dramPreset("ddr-2004")),
+        cache("cache", hsvsim::config::CacheConfig{}),
+        dram_behind_cache("dram_behind_cache", *hsvsim::config::dramPreset("ddr-2004")),
+        dram_alone("dram_alone", *hsvsim::config::dramPreset("ddr-2004")),
         to_router("to_router"),
         to_dram("to_dram") {
     to_router.socket.bind(router.target_socket);

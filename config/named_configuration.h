@@ -12,7 +12,7 @@ std::vector<std::string> builtInConfigurationNames();
 
 // `file_or_name` when it is a file or a path (with a '/': its loader reports what is wrong
 // with it); otherwise, when it names a configuration of configs/, that file's path. Throws
-// config::ConfigError listing the names otherwise.
+// ConfigError listing the names otherwise.
 std::string configurationFilePath(const std::string& file_or_name);
 
 }  // namespace hsvsim::config

@@ -7,15 +7,11 @@
 #include <string>
 #include <string_view>
 
+#include "config/config_error.h"
 #include "config/dotted_key.h"
-#include "modules/pipeline_config.h"
-#include "stimuli/input_error.h"
-#include "stimuli/json_document.h"
-
-// libsystemc's main() is not used here; the library still names sc_main.
-int sc_main(int, char**) {
-  return 0;
-}
+#include "config/input_error.h"
+#include "config/json_document.h"
+#include "config/pipeline_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view input(reinterpret_cast<const char*>(data), size);
@@ -27,12 +23,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     text = newline == std::string_view::npos ? std::string_view() : input.substr(newline + 1);
   }
   try {
-    nlohmann::json document = text.empty()
-                                  ? nlohmann::json::object()
-                                  : hsvsim::stimuli::parseJsonDocument(text, "config.json");
+    nlohmann::json document = text.empty() ? nlohmann::json::object()
+                                           : hsvsim::config::parseJsonDocument(text, "config.json");
     if (!setting.empty()) hsvsim::config::applySetting(document, setting);
-    hsvsim::hw::loadPipelineConfig(document);
-  } catch (const hsvsim::stimuli::InputError&) {
+    hsvsim::config::loadPipelineConfig(document);
+  } catch (const hsvsim::config::InputError&) {
   } catch (const hsvsim::config::ConfigError&) {
   }
   return 0;

@@ -4,16 +4,16 @@
 #include <cstdint>
 #include <string_view>
 
-#include "stimuli/input_error.h"
-#include "stimuli/json_document.h"
+#include "config/input_error.h"
+#include "config/json_document.h"
 #include "stimuli/scene_description.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    hsvsim::stimuli::parseSceneDescription(hsvsim::stimuli::parseJsonDocument(text, "scene.json"),
+    hsvsim::stimuli::parseSceneDescription(hsvsim::config::parseJsonDocument(text, "scene.json"),
                                            "scene.json", ".");
-  } catch (const hsvsim::stimuli::InputError&) {
+  } catch (const hsvsim::config::InputError&) {
   }
   return 0;
 }

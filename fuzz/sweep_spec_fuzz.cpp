@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
+#include "config/pipeline_config.h"
 #include "fuzz/fuzz_input_file.h"
-#include "modules/pipeline_config.h"
 #include "sweep/sweep_spec.h"
 
 // libsystemc's main() is not used here; the library still names sc_main.
@@ -16,7 +16,7 @@ int sc_main(int, char**) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = hsvsim::fuzz::writeFuzzInput(data, size, ".json");
   try {
-    hsvsim::sweep::loadSweepSpec(path, hsvsim::hw::checkParameterValue);
+    hsvsim::sweep::loadSweepSpec(path, hsvsim::config::checkParameterValue);
   } catch (const hsvsim::sweep::SweepSpecError&) {
   }
   return 0;

@@ -1,3 +1,5 @@
+# golden/: the reference model, plain C++17 and GLM, no SystemC: clipping, setup,
+# rasterization, depth, stencil, the algorithms BF, DB, H and H+DB, and their counters.
 add_library(hsvsim_golden
   algorithm.cpp
   brute_force_tiles.cpp

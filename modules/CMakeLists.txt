@@ -1,3 +1,5 @@
+# modules/: the hardware units as SystemC modules (namespace hw) and the pipeline that wires
+# them over the memory system.
 add_library(hsvsim_modules
   control_port.cpp
   delay_stream.cpp
@@ -7,9 +9,6 @@ add_library(hsvsim_modules
   memory_port.cpp
   memory_system.cpp
   pipeline.cpp
-  parameter.cpp
-  parameter_table.cpp
-  pipeline_config.cpp
   pipeline_tokens.cpp
   psv_pool.cpp
   setup_unit.cpp

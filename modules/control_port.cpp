@@ -6,8 +6,8 @@
 
 namespace hsvsim::hw {
 
-ControlPort::ControlPort(const char* name, mem::TimingMode mode) : socket(name), mode_(mode) {
-  if (mode_ == mem::TimingMode::ApproximatelyTimed) {
+ControlPort::ControlPort(const char* name, config::TimingMode mode) : socket(name), mode_(mode) {
+  if (mode_ == config::TimingMode::ApproximatelyTimed) {
     socket.register_nb_transport_bw(this, &ControlPort::nb_transport_bw);
     sender_ = std::make_unique<mem::RequestSender>(
         [this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& d) {
@@ -36,7 +36,7 @@ sc_core::sc_time ControlPort::transport(const Request& request) {
     borrowed_id_ = request.extension_id;
   }
   sc_core::sc_time annotation = sc_core::SC_ZERO_TIME;
-  if (mode_ == mem::TimingMode::LooselyTimed) {
+  if (mode_ == config::TimingMode::LooselyTimed) {
     socket->b_transport(*p, annotation);
   } else {
     awaiting_ = p;

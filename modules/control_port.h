@@ -12,15 +12,15 @@
 #include <systemc>
 #include <tlm>
 
+#include "config/timing_mode.h"
 #include "tlm/payload_pool.h"
 #include "tlm/request_sender.h"
-#include "tlm/timing_mode.h"
 
 namespace hsvsim::hw {
 
 class ControlPort {
  public:
-  ControlPort(const char* name, mem::TimingMode mode);
+  ControlPort(const char* name, config::TimingMode mode);
   // A run stopped by an error leaves transactions in flight: their borrowed extensions come
   // off before the pool deletes the payloads' own.
   ~ControlPort();
@@ -54,7 +54,7 @@ class ControlPort {
   ::tlm::tlm_sync_enum nb_transport_bw(::tlm::tlm_generic_payload& payload, ::tlm::tlm_phase& phase,
                                        sc_core::sc_time& delay);
 
-  mem::TimingMode mode_;
+  config::TimingMode mode_;
   mem::PayloadPool pool_;
   std::unique_ptr<mem::RequestSender> sender_;  // approximately timed
   const ::tlm::tlm_generic_payload* awaiting_ = nullptr;

@@ -8,7 +8,7 @@
 namespace hsvsim::hw {
 
 DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
-                         std::uint32_t outstanding, mem::TimingMode mode, mem::Fault fault,
+                         std::uint32_t outstanding, config::TimingMode mode, mem::Fault fault,
                          std::uint32_t history_entries)
     : sc_core::sc_module(name),
       writer("writer", mode),

@@ -88,7 +88,8 @@ class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
   // run's armed fault (tlm/fault.h); the controller's are DelayStreamDropsTriangle and
   // DelayStreamDuplicatesTriangle. `history_entries`: the compression's vertex history.
   DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
-              std::uint32_t outstanding, mem::TimingMode mode, mem::Fault fault = mem::Fault::None,
+              std::uint32_t outstanding, config::TimingMode mode,
+              mem::Fault fault = mem::Fault::None,
               std::uint32_t history_entries = golden::VertexHistory::kDefaultEntries);
 
   std::uint64_t occupancy() const { return used_; }

@@ -7,8 +7,9 @@
 
 namespace hsvsim::hw {
 
-LightingUnit::LightingUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
-                           const FrameLayout& layout, golden::Algorithm algorithm,
+LightingUnit::LightingUnit(const sc_core::sc_module_name& name,
+                           const config::PipelineConfig& config, const FrameLayout& layout,
+                           golden::Algorithm algorithm,
                            std::function<void(sc_core::sc_time&)> end_of_frame)
     : Unit(name, config, config.lighting_outstanding),
       layout_(layout),

@@ -24,7 +24,7 @@ class LightingUnit : public Unit {
   FifoOut<std::shared_ptr<FrameWork>> done{"done"};
 
   // end_of_frame writes back and drops the caches' lines, advancing the local offset.
-  LightingUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
+  LightingUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
                const FrameLayout& layout, golden::Algorithm algorithm,
                std::function<void(sc_core::sc_time&)> end_of_frame);
   std::vector<mem::Statistic> statistics() const override;

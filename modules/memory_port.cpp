@@ -20,12 +20,12 @@ std::string describe(const tlm::tlm_generic_payload& p) {
 
 }  // namespace
 
-MemoryPort::MemoryPort(const char* name, std::uint32_t outstanding, mem::TimingMode mode)
+MemoryPort::MemoryPort(const char* name, std::uint32_t outstanding, config::TimingMode mode)
     : socket(name),
       outstanding_(std::max<std::uint32_t>(1, outstanding)),
       mode_(mode),
       pool_(socket.name()) {
-  if (mode_ == mem::TimingMode::ApproximatelyTimed) {
+  if (mode_ == config::TimingMode::ApproximatelyTimed) {
     socket.register_nb_transport_bw(this, &MemoryPort::nb_transport_bw);
     sender_ = std::make_unique<mem::RequestSender>(
         [this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& d) {
@@ -92,7 +92,7 @@ sc_core::sc_time MemoryPort::access(bool write, mem::TrafficClass traffic, std::
   ++transactions_;
   last_address_ = address;
   ticket.sequence = next_sequence_;
-  if (mode_ == mem::TimingMode::LooselyTimed) {
+  if (mode_ == config::TimingMode::LooselyTimed) {
     const sc_core::sc_time go_on = accessLooselyTimed(write, traffic, address, data, length, now);
     ++next_sequence_;
     return go_on;
@@ -136,7 +136,7 @@ void MemoryPort::trace(const ::tlm::tlm_generic_payload& p, const sc_core::sc_ti
 }
 
 std::size_t MemoryPort::requestsInFlight() const {
-  if (mode_ == mem::TimingMode::ApproximatelyTimed) return in_flight_.size();
+  if (mode_ == config::TimingMode::ApproximatelyTimed) return in_flight_.size();
   const sc_core::sc_time& now = sc_core::sc_time_stamp();
   return static_cast<std::size_t>(std::count_if(in_flight_.begin(), in_flight_.end(),
                                                 [&](const InFlight& f) { return f.done > now; }));
@@ -154,7 +154,7 @@ sc_core::sc_time MemoryPort::startRead(mem::TrafficClass traffic, std::uint64_t 
 }
 
 sc_core::sc_time MemoryPort::finishRead(const Ticket& ticket, const sc_core::sc_time& now) {
-  if (mode_ == mem::TimingMode::LooselyTimed) {
+  if (mode_ == config::TimingMode::LooselyTimed) {
     // A read no longer queued was waited for when the queue was full: its data is here.
     // Every access joins the queue and the oldest leave first, so the sequences in it are
     // consecutive.
@@ -192,7 +192,7 @@ sc_core::sc_time MemoryPort::write(mem::TrafficClass traffic, std::uint64_t addr
 }
 
 sc_core::sc_time MemoryPort::drain(const sc_core::sc_time& now) {
-  if (mode_ == mem::TimingMode::ApproximatelyTimed) {
+  if (mode_ == config::TimingMode::ApproximatelyTimed) {
     // A copy: the kernel's time moves on during the waits.
     const sc_core::sc_time start =
         sc_core::sc_time_stamp();  // NOLINT(performance-unnecessary-copy-initialization)

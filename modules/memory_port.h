@@ -21,16 +21,16 @@
 #include <systemc>
 #include <tlm>
 
+#include "config/timing_mode.h"
 #include "tlm/payload_pool.h"
 #include "tlm/request_sender.h"
-#include "tlm/timing_mode.h"
 #include "tlm/traffic_class.h"
 
 namespace hsvsim::hw {
 
 class MemoryPort {
  public:
-  MemoryPort(const char* name, std::uint32_t outstanding, mem::TimingMode mode);
+  MemoryPort(const char* name, std::uint32_t outstanding, config::TimingMode mode);
 
   tlm_utils::simple_initiator_socket<MemoryPort> socket;
 
@@ -95,7 +95,7 @@ class MemoryPort {
              const sc_core::sc_time& completed) const;
 
   std::uint32_t outstanding_;
-  mem::TimingMode mode_;
+  config::TimingMode mode_;
   std::deque<InFlight> in_flight_;                 // in issue order
   std::vector<std::vector<unsigned char>> spare_;  // write buffers to reuse
   mem::PayloadPool pool_;

@@ -20,16 +20,16 @@ mem::MemoryMap MemorySystem::frontMap(const FrameLayout& layout) {
   return map;
 }
 
-MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
-                           const FrameLayout& layout, mem::TimingMode mode, bool protocol_checks,
+MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const config::MemoryConfig& config,
+                           const FrameLayout& layout, config::TimingMode mode, bool protocol_checks,
                            mem::Fault fault)
     : sc_core::sc_module(name),
       binder_(protocol_checks),
       front_("interconnect", frontMap(layout)),
-      z_cache_(std::make_unique<mem::Cache>("z_cache", config.caches.at("z"), mode, fault)),
+      z_cache_(std::make_unique<mem::Cache>("z_cache", config.caches.z, mode, fault)),
       stencil_cache_(
-          std::make_unique<mem::Cache>("stencil_cache", config.caches.at("stencil"), mode, fault)),
-      psv_cache_(std::make_unique<mem::Cache>("psv_cache", config.caches.at("psv"), mode, fault)),
+          std::make_unique<mem::Cache>("stencil_cache", config.caches.stencil, mode, fault)),
+      psv_cache_(std::make_unique<mem::Cache>("psv_cache", config.caches.psv, mode, fault)),
       back_("memory_bus", layout.map()),
       dram_("dram", config.dram, mode, fault),
       mode_(mode) {
@@ -46,7 +46,7 @@ MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const mem::Memor
 
 void MemorySystem::flushCaches(sc_core::sc_time& delay) {
   for (mem::Cache* c : {z_cache_.get(), stencil_cache_.get(), psv_cache_.get()}) {
-    if (mode_ == mem::TimingMode::ApproximatelyTimed) {
+    if (mode_ == config::TimingMode::ApproximatelyTimed) {
       c->flushAndWait();
     } else {
       c->flush(delay);

@@ -12,13 +12,13 @@
 
 #include <systemc>
 
+#include "config/memory_config.h"
+#include "config/timing_mode.h"
 #include "modules/frame_layout.h"
 #include "modules/socket_binder.h"
 #include "tlm/cache.h"
 #include "tlm/dram.h"
-#include "tlm/memory_config.h"
 #include "tlm/router.h"
-#include "tlm/timing_mode.h"
 
 namespace hsvsim::hw {
 
@@ -26,8 +26,8 @@ class MemorySystem : public sc_core::sc_module {
  public:
   // protocol_checks: the base-protocol checker on every binding (socket_binder.h); fault:
   // the run's armed fault, for the caches and the DRAM (tlm/fault.h).
-  MemorySystem(const sc_core::sc_module_name& name, const mem::MemoryConfig& config,
-               const FrameLayout& layout, mem::TimingMode mode, bool protocol_checks = false,
+  MemorySystem(const sc_core::sc_module_name& name, const config::MemoryConfig& config,
+               const FrameLayout& layout, config::TimingMode mode, bool protocol_checks = false,
                mem::Fault fault = mem::Fault::None);
 
   // Binds a unit's memory socket to the interconnect.
@@ -54,7 +54,7 @@ class MemorySystem : public sc_core::sc_module {
   std::unique_ptr<mem::Cache> z_cache_, stencil_cache_, psv_cache_;
   mem::Router back_;
   mem::Dram dram_;
-  mem::TimingMode mode_;
+  config::TimingMode mode_;
 };
 
 }  // namespace hsvsim::hw

@@ -1,24 +1,25 @@
 #include "modules/pipeline.h"
 
+#include "config/config_error.h"
 #include "tlm/transaction_trace.h"
 
 namespace hsvsim::hw {
 namespace {
 
-golden::TileGrid checkedGrid(const PipelineConfig& config, std::uint32_t width,
+golden::TileGrid checkedGrid(const config::PipelineConfig& config, std::uint32_t width,
                              std::uint32_t height) {
   if (width == 0 || height == 0 || width > golden::kMaxFrameDimension ||
       height > golden::kMaxFrameDimension) {
-    throw mem::ConfigError("frame size " + std::to_string(width) + "x" + std::to_string(height) +
-                           " is outside 1..16384");
+    throw config::ConfigError("frame size " + std::to_string(width) + "x" + std::to_string(height) +
+                              " is outside 1..16384");
   }
   return golden::TileGrid(width, height, config.tile_size);
 }
 
-const FrameLayout& checkedLayout(const FrameLayout& layout, const PipelineConfig& config) {
+const FrameLayout& checkedLayout(const FrameLayout& layout, const config::PipelineConfig& config) {
   if (layout.map().end() > config.memory.dram.capacity_bytes) {
-    throw mem::ConfigError("dram.capacity_bytes: the frame's buffers need " +
-                           std::to_string(layout.map().end()) + " bytes");
+    throw config::ConfigError("dram.capacity_bytes: the frame's buffers need " +
+                              std::to_string(layout.map().end()) + " bytes");
   }
   return layout;
 }
@@ -26,7 +27,8 @@ const FrameLayout& checkedLayout(const FrameLayout& layout, const PipelineConfig
 }  // namespace
 
 Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algorithm,
-                   const PipelineConfig& config, std::uint32_t width, std::uint32_t height)
+                   const config::PipelineConfig& config, std::uint32_t width, std::uint32_t height,
+                   mem::Fault fault)
     : sc_core::sc_module(name),
       input("input", static_cast<int>(config.fifo_depth)),
       done("done", 1),
@@ -34,17 +36,17 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       config_(config),
       layout_(checkedGrid(config, width, height), config.memory.psv_buffers,
               config.memory.delay_stream_bytes, config.shared_sample, config.clear_block_pixels),
-      memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.timingMode(),
-              config_.protocol_checks, config_.fault),
+      memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.timing,
+              config_.protocol_checks, fault),
       control_binder_(config_.protocol_checks),
       pool_(golden::isHierarchical(algorithm)
-                ? std::make_unique<PsvPool>("psv_pool", config_.memory.psv_buffers,
-                                            config_.timingMode(), config_.fault)
+                ? std::make_unique<PsvPool>("psv_pool", config_.memory.psv_buffers, config_.timing,
+                                            fault)
                 : nullptr),
       stream_(golden::isHierarchical(algorithm)
-                  ? std::make_unique<DelayStream>(
-                        "delay_stream", layout_, config.delay_stream_outstanding,
-                        config.timingMode(), config.fault, config.delay_stream_history)
+                  ? std::make_unique<DelayStream>("delay_stream", layout_,
+                                                  config.delay_stream_outstanding, config.timing,
+                                                  fault, config.delay_stream_history)
                   : nullptr),
       z_to_setup_("z_to_setup", static_cast<int>(config.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.fifo_depth)),
@@ -54,9 +56,9 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       setup_("setup", config_),
       stage1_(golden::isHierarchical(algorithm)
                   ? std::make_unique<Stage1>("stage1", config_, layout_,
-                                             golden::usesDepthBounds(algorithm), *pool_)
+                                             golden::usesDepthBounds(algorithm), *pool_, fault)
                   : nullptr),
-      stage2_("stage2", config_, layout_, algorithm, pool_.get()),
+      stage2_("stage2", config_, layout_, algorithm, pool_.get(), fault),
       lighting_("lighting", config_, layout_, algorithm,
                 [this](sc_core::sc_time& delay) { memory_.flushCaches(delay); }) {
   z_.input(input);

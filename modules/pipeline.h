@@ -8,12 +8,12 @@
 
 #include <systemc>
 
+#include "config/pipeline_config.h"
 #include "golden/algorithm.h"
 #include "modules/delay_stream.h"
 #include "modules/frame_layout.h"
 #include "modules/lighting_unit.h"
 #include "modules/memory_system.h"
-#include "modules/pipeline_config.h"
 #include "modules/pipeline_tokens.h"
 #include "modules/psv_pool.h"
 #include "modules/setup_unit.h"
@@ -29,13 +29,15 @@ class Pipeline : public sc_core::sc_module {
   sc_core::sc_fifo<Token> input;
   sc_core::sc_fifo<std::shared_ptr<FrameWork>> done;
 
-  // Every frame of the run has width x height pixels. Throws mem::ConfigError when the
-  // frame's buffers do not fit the DRAM.
+  // Every frame of the run has width x height pixels. `fault`: a deliberate model bug armed
+  // for the run (`--inject`, tlm/fault.h); a configuration never carries one. Throws
+  // config::ConfigError when the frame's buffers do not fit the DRAM.
   Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algorithm,
-           const PipelineConfig& config, std::uint32_t width, std::uint32_t height);
+           const config::PipelineConfig& config, std::uint32_t width, std::uint32_t height,
+           mem::Fault fault = mem::Fault::None);
 
   golden::Algorithm algorithm() const { return algorithm_; }
-  const PipelineConfig& config() const { return config_; }
+  const config::PipelineConfig& config() const { return config_; }
   const FrameLayout& layout() const { return layout_; }
   MemorySystem& memory() { return memory_; }
   const DelayStream* delayStream() const { return stream_.get(); }
@@ -51,7 +53,7 @@ class Pipeline : public sc_core::sc_module {
   void traceTile() const;
 
   golden::Algorithm algorithm_;
-  PipelineConfig config_;
+  config::PipelineConfig config_;
   FrameLayout layout_;
   MemorySystem memory_;
   SocketBinder control_binder_;    // the units' control ports to the pool and the controller

@@ -7,8 +7,8 @@
 
 namespace hsvsim::hw {
 
-PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem::TimingMode mode,
-                 mem::Fault fault)
+PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers,
+                 config::TimingMode mode, mem::Fault fault)
     : sc_core::sc_module(name),
       lock("lock", mode),
       release("release", mode),

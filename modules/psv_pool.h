@@ -31,7 +31,7 @@ class PsvPool : public sc_core::sc_module, public mem::StatisticsSource {
   mem::QueuedTarget release;  // Stage 2
 
   // `fault`: the run's armed fault (tlm/fault.h); the pool's is PsvPoolReleasesEarly.
-  PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, mem::TimingMode mode,
+  PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, config::TimingMode mode,
           mem::Fault fault = mem::Fault::None);
 
   // The line interlock; stage is 0 (Stage 1) or 1 (Stage 2). A stage may hold several

@@ -7,7 +7,7 @@
 
 namespace hsvsim::hw {
 
-SetupUnit::SetupUnit(const sc_core::sc_module_name& name, const PipelineConfig& config)
+SetupUnit::SetupUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config)
     : Unit(name, config, /*outstanding=*/1) {  // setup moves no data through memory
   SC_HAS_PROCESS(SetupUnit);
   SC_THREAD(run);

@@ -16,7 +16,7 @@ class SetupUnit : public Unit {
   FifoIn<Token> input{"input"};
   FifoOut<Token> output{"output"};
 
-  SetupUnit(const sc_core::sc_module_name& name, const PipelineConfig& config);
+  SetupUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config);
   std::vector<mem::Statistic> statistics() const override;
 
  private:

@@ -9,11 +9,11 @@
 
 namespace hsvsim::hw {
 
-Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config,
-               const FrameLayout& layout, bool depth_bounds, PsvPool& pool)
+Stage1::Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
+               const FrameLayout& layout, bool depth_bounds, PsvPool& pool, mem::Fault fault)
     : Unit(name, config, config.stage1_outstanding),
-      stream_port("stream_port", config.timingMode()),
-      pool_port("pool_port", config.timingMode()),
+      stream_port("stream_port", config.timing),
+      pool_port("pool_port", config.timing),
       layout_(layout),
       depth_bounds_(depth_bounds),
       shared_(layout.sharedSample()),
@@ -28,7 +28,7 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config
             memory_port.peek(address, data, length);
           }),
       touched_(layout.grid().tileCount(), 0),
-      lost_boundary_(config.fault, mem::Fault::Stage1LosesBoundary),
+      lost_boundary_(fault, mem::Fault::Stage1LosesBoundary),
       tile_size_column_(tileSizeColumn(layout.grid().tileSize())) {
   // Every entry of a cleared block: stencil clear, not boundary, `first` set.
   for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {

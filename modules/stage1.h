@@ -32,8 +32,9 @@ class Stage1 : public Unit {
   ControlPort pool_port;              // to the PSV pool's lock register
 
   // The pool's line interlock is used when approximately timed (psv_pool.h).
-  Stage1(const sc_core::sc_module_name& name, const PipelineConfig& config,
-         const FrameLayout& layout, bool depth_bounds, PsvPool& pool);
+  Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
+         const FrameLayout& layout, bool depth_bounds, PsvPool& pool,
+         mem::Fault fault = mem::Fault::None);
   std::vector<mem::Statistic> statistics() const override;
 
   // For waveforms: the volume being classified (-1 between volumes) and the (volume, tile)

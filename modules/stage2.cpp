@@ -14,8 +14,9 @@
 
 namespace hsvsim::hw {
 
-Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config,
-               const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool)
+Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
+               const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
+               mem::Fault fault)
     : Unit(name, config, config.stage2_outstanding),
       layout_(layout),
       algorithm_(algorithm),
@@ -34,15 +35,15 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config
           [this](const MemoryPort::Ticket& ticket) { finishRead(ticket); }),
       forced_(layout.grid().tileCount(), 0),
       psv_line_(psvLineRegister(config.stage2_prefetch_lines)),
-      skipped_tile_(config.fault, mem::Fault::Stage2SkipsTile),
-      fs_too_often_(config.fault, mem::Fault::FullShadowTooOften),
-      stale_min_max_(config.fault, mem::Fault::SminSmaxStale) {
+      skipped_tile_(fault, mem::Fault::Stage2SkipsTile),
+      fs_too_often_(fault, mem::Fault::FullShadowTooOften),
+      stale_min_max_(fault, mem::Fault::SminSmaxStale) {
   if (golden::isHierarchical(algorithm) != (pool != nullptr)) {
     SC_REPORT_ERROR(this->name(), "H and H+DB need the PSV pool, BF and DB do not");
   }
   if (pool) {
-    stream_port = std::make_unique<ControlPort>("stream_port", config.timingMode());
-    pool_port = std::make_unique<ControlPort>("pool_port", config.timingMode());
+    stream_port = std::make_unique<ControlPort>("stream_port", config.timing);
+    pool_port = std::make_unique<ControlPort>("pool_port", config.timing);
   }
   if (pool_ && approximatelyTimed()) {
     attachLineInterlock(psv_line_, *pool_, PsvPool::kStage2,
@@ -111,7 +112,7 @@ void Stage2::forEachSelectedTile(Fn&& fn) const {
 
 bool Stage2::needsDepth(const FrameWork& frame, const golden::PreparedVolume& volume,
                         std::int32_t tile) const {
-  if (!config_.undecidedDepthReadsOnly()) return true;
+  if (config_.depth_reads != config::DepthReads::Undecided) return true;
   const golden::TileGrid& grid = layout_.grid();
   if (!selection_.depthDecided(tile % grid.tilesX(), tile / grid.tilesX())) return true;
   if (!golden::usesDepthBounds(algorithm_)) return false;
@@ -214,7 +215,7 @@ void Stage2::planTriangle(const Token& t) {
     PlannedPiece p{piece, 0, {}};
     p.pairs = golden::selectBruteForceTiles(
         pv.triangles[piece], pv.method, frame.grid, frame.tile_depth,
-        golden::tileLevelBounds(bounds, config_.depthBoundsTest()), selection_, frame.counters);
+        golden::tileLevelBounds(bounds, config_.depth_bounds_test), selection_, frame.counters);
     forEachSelectedTile([&](std::int32_t tile) {
       p.tiles.push_back(tile);
       fetches_.plan(tile, needsDepth(frame, pv, tile));

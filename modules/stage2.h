@@ -42,8 +42,9 @@ class Stage2 : public Unit {
 
   // What a unit cannot work without it takes by reference; the pool (its line interlock) is
   // what H and H+DB add, so it is a pointer: given for H and H+DB, null for BF and DB.
-  Stage2(const sc_core::sc_module_name& name, const PipelineConfig& config,
-         const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool);
+  Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
+         const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
+         mem::Fault fault = mem::Fault::None);
   std::vector<mem::Statistic> statistics() const override;
 
   // For waveforms: the volume being rasterized (-1 between volumes), tiles skipped by FS.

@@ -2,14 +2,14 @@
 
 namespace hsvsim::hw {
 
-Unit::Unit(const sc_core::sc_module_name& name, const PipelineConfig& config,
+Unit::Unit(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
            std::uint32_t outstanding)
     : sc_core::sc_module(name),
-      memory_port("memory", outstanding, config.timingMode()),
+      memory_port("memory", outstanding, config.timing),
       config_(config),
       activity_(this->name()),
       period_(1.0e6 / config.clock_mhz, sc_core::SC_PS),
-      approximately_timed_(config.timingMode() == mem::TimingMode::ApproximatelyTimed) {
+      approximately_timed_(config.timing == config::TimingMode::ApproximatelyTimed) {
   qk_.reset();
 }
 

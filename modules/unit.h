@@ -14,9 +14,9 @@
 
 #include <tlm_utils/tlm_quantumkeeper.h>
 
+#include "config/pipeline_config.h"
 #include "modules/control_port.h"
 #include "modules/memory_port.h"
-#include "modules/pipeline_config.h"
 #include "modules/psv_line_buffer.h"
 #include "modules/unit_activity.h"
 #include "tlm/statistics.h"
@@ -47,7 +47,7 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
 
  protected:
   // outstanding: the unit's <unit>.outstanding.
-  Unit(const sc_core::sc_module_name& name, const PipelineConfig& config,
+  Unit(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
        std::uint32_t outstanding);
 
   // Busy for a number of clock cycles.
@@ -176,7 +176,7 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
     activity_.resume();
   }
 
-  const PipelineConfig& config_;
+  const config::PipelineConfig& config_;
   UnitActivity activity_;
 
  private:

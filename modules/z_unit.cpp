@@ -4,7 +4,7 @@
 
 namespace hsvsim::hw {
 
-ZUnit::ZUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
+ZUnit::ZUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
              const FrameLayout& layout)
     : Unit(name, config, config.z_outstanding),
       layout_(layout),

@@ -17,7 +17,7 @@ class ZUnit : public Unit {
   FifoIn<Token> input{"input"};
   FifoOut<Token> output{"output"};
 
-  ZUnit(const sc_core::sc_module_name& name, const PipelineConfig& config,
+  ZUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
         const FrameLayout& layout);
 
   // Bytes of one tile's depth at the configured compression.

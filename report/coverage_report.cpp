@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "stimuli/input_error.h"
-#include "stimuli/json_document.h"
+#include "config/input_error.h"
+#include "config/json_document.h"
 
 namespace hsvsim::report {
 namespace {
@@ -43,9 +43,9 @@ Json coverageJson(const CoverageData& points) {
 }
 
 CoverageData readCoverage(const std::string& path) {
-  const Json doc = stimuli::loadJsonFile(path);
+  const Json doc = config::loadJsonFile(path);
   auto fail = [&](const std::string& what) {
-    throw stimuli::InputError(path + ": " + what + " (not a coverage file of hsvsim)");
+    throw config::InputError(path + ": " + what + " (not a coverage file of hsvsim)");
   };
   if (!doc.is_object() || doc.value("format", "") != kFormat || !doc.contains("points") ||
       !doc["points"].is_array()) {

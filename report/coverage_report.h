@@ -15,7 +15,7 @@ namespace hsvsim::report {
 using CoverageData = std::vector<mem::CoveragePoint>;
 
 nlohmann::json coverageJson(const CoverageData& points);
-// Throws stimuli::InputError naming the file and what is wrong with it.
+// Throws config::InputError naming the file and what is wrong with it.
 CoverageData readCoverage(const std::string& path);
 
 struct CoverageSummary {

@@ -41,7 +41,7 @@ int runGoldenSession(const GoldenSessionOptions& o) {
   std::optional<FrameSource> source;
   try {
     source.emplace(o.input);
-  } catch (const stimuli::InputError& e) {
+  } catch (const config::InputError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
   }
@@ -71,7 +71,7 @@ int runGoldenSession(const GoldenSessionOptions& o) {
   try {
     golden::Frame f;
     while (source->next(f)) runner.addFrame(f, sink);
-  } catch (const stimuli::InputError& e) {
+  } catch (const config::InputError& e) {
     progress.breakLine();
     return status->fail(kExitUsage, e.what());
   } catch (const std::runtime_error& e) {

@@ -116,7 +116,7 @@ std::string verdictText(const AlgorithmVerdict& v, bool stencil_compared) {
 
 std::string formatTlmReport(const TlmReportInput& in) {
   const TlmRun& run = *in.run;
-  const hw::PipelineConfig& cfg = *in.config;
+  const config::PipelineConfig& cfg = *in.config;
   std::string out;
   char line[512];
   const std::size_t frames = run.algorithms.empty() ? 0 : run.algorithms[0].frames.size();
@@ -125,7 +125,7 @@ std::string formatTlmReport(const TlmReportInput& in) {
                 "%u B, delay stream %llu B, %u PSV buffers\n"
                 "Per-frame averages of the bytes at the DRAM; MB = 10^6 bytes.\n\n",
                 in.source.c_str(), frames, in.width, in.height, cfg.tile_size, cfg.tile_size,
-                cfg.memory.dram.name.c_str(), cfg.memory.caches.at("psv").size_bytes,
+                cfg.memory.dram.name.c_str(), cfg.memory.caches.psv.size_bytes,
                 static_cast<unsigned long long>(cfg.memory.delay_stream_bytes),
                 cfg.memory.psv_buffers);
   out += line;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "modules/pipeline_config.h"
+#include "config/pipeline_config.h"
 #include "testbench/run_scoreboard.h"
 #include "testbench/tlm_run.h"
 
@@ -19,7 +19,7 @@ using testbench::TlmRun;
 struct TlmReportInput {
   std::string source;
   std::uint32_t width = 0, height = 0;
-  const hw::PipelineConfig* config = nullptr;
+  const config::PipelineConfig* config = nullptr;
   const TlmRun* run = nullptr;
   std::vector<AlgorithmVerdict> verdicts;  // by run->algorithms index
   bool stencil_compared = true;            // false: the verdicts are of the shadow mask alone

@@ -9,10 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/config_error.h"
+#include "config/pipeline_config.h"
+#include "config/run_configuration.h"
 #include "golden/depth_bounds_precondition.h"
 #include "golden/frame_context.h"
 #include "golden/tile_grid.h"
-#include "modules/pipeline_config.h"
 #include "report/coverage_report.h"
 #include "report/exit_code.h"
 #include "report/frame_images.h"
@@ -21,7 +23,6 @@
 #include "stimuli/output_file.h"
 #include "stimuli/stream_error.h"
 #include "testbench/frame_source.h"
-#include "testbench/run_configuration.h"
 #include "testbench/run_scoreboard.h"
 #include "testbench/tlm_run.h"
 #include "testbench/wave_trace.h"
@@ -89,7 +90,7 @@ std::vector<golden::Frame> readFrames(const InputOptions& input, std::string& de
     description = source.description();
     golden::Frame f;
     while (source.next(f)) frames.push_back(std::move(f));
-  } catch (const stimuli::InputError& e) {
+  } catch (const config::InputError& e) {
     throw CommandFailure{kExitUsage, e.what()};
   }
   if (frames.empty()) {
@@ -151,7 +152,7 @@ std::optional<std::uint64_t> readAddress(const std::string& text) {
 }
 
 // --trace-tile and --trace-address armed in the transaction trace; the CSV's path.
-std::string armTrace(const TlmSessionOptions& o, const hw::PipelineConfig& config,
+std::string armTrace(const TlmSessionOptions& o, const config::PipelineConfig& config,
                      const golden::Frame& frame) {
   if (o.trace_tile.empty() && o.trace_address.empty()) {
     if (!o.trace_csv.empty()) {
@@ -208,7 +209,7 @@ void checkVcdWritable(const std::string& vcd) {
 }
 
 TlmRun simulate(const std::vector<golden::Frame>& frames, const TlmSessionOptions& o,
-                const hw::PipelineConfig& config, const WaveOptions& waves,
+                const config::PipelineConfig& config, mem::Fault fault, const WaveOptions& waves,
                 testbench::RunScoreboard& scoreboard, const std::string& description) {
   TlmRun run;
   try {
@@ -217,8 +218,8 @@ TlmRun simulate(const std::vector<golden::Frame>& frames, const TlmSessionOption
         [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
           scoreboard.check(i, alg, work);
         },
-        waves);
-  } catch (const mem::ConfigError& e) {
+        waves, fault);
+  } catch (const config::ConfigError& e) {
     throw CommandFailure{kExitUsage, e.what()};
   } catch (const std::invalid_argument& e) {
     throw CommandFailure{kExitUsage, description + ": " + e.what()};
@@ -261,16 +262,26 @@ void writeRunOutputs(const std::string& out_dir, const TlmReportInput& report,
   }
 }
 
+// What the session has read and checked before the simulation starts.
+struct PreparedRun {
+  config::PipelineConfig config;
+  mem::Fault fault = mem::Fault::None;
+  WaveOptions waves;
+  std::vector<golden::Frame> frames;
+  std::string description;  // of the input
+  std::size_t images_at = 0;
+  std::string trace_csv;  // empty: no trace
+};
+
 // The run once its inputs are read; `status` is set for `run`, empty for `check`.
-int runChecked(const TlmSessionOptions& o, const hw::PipelineConfig& config,
-               const WaveOptions& waves, const std::vector<golden::Frame>& frames,
-               const std::string& description, std::size_t images_at, const std::string& trace_csv,
+int runChecked(const TlmSessionOptions& o, const PreparedRun& prepared,
                std::optional<RunStatus>& status) {
+  const auto& [config, fault, waves, frames, description, images_at, trace_csv] = prepared;
   const bool keep_images = !o.check_only && o.images;
   testbench::RunScoreboard scoreboard(frames, o.algorithms, config,
                                       keep_images ? std::optional(images_at) : std::nullopt,
                                       !o.quiet && !o.check_only);
-  const TlmRun run = simulate(frames, o, config, waves, scoreboard, description);
+  const TlmRun run = simulate(frames, o, config, fault, waves, scoreboard, description);
   if (!trace_csv.empty()) {
     try {
       stimuli::OutputFile out(trace_csv);
@@ -322,12 +333,12 @@ int runChecked(const TlmSessionOptions& o, const hw::PipelineConfig& config,
 int runTlmSession(const TlmSessionOptions& o) {
   std::optional<RunStatus> status;
   try {
-    hw::PipelineConfig config;
+    PreparedRun p;
     try {
-      config = o.config_document.is_null()
-                   ? testbench::loadConfiguration(o.config_file, o.settings)
-                   : testbench::loadConfiguration(o.config_document, o.settings);
-    } catch (const mem::ConfigError& e) {
+      p.config = o.config_document.is_null()
+                     ? config::loadConfiguration(o.config_file, o.settings)
+                     : config::loadConfiguration(o.config_document, o.settings);
+    } catch (const config::ConfigError& e) {
       throw CommandFailure{kExitUsage, e.what()};
     }
     if (!o.inject.empty()) {
@@ -336,18 +347,19 @@ int runTlmSession(const TlmSessionOptions& o) {
         throw CommandFailure{kExitUsage,
                              "--inject " + o.inject + ": expected one of " + mem::faultNames()};
       }
-      config.fault = *fault;
+      p.fault = *fault;
       std::cerr << "hsvsim: warning: fault " << o.inject
                 << " armed (--inject): the model is deliberately wrong\n";
     }
-    WaveOptions waves = waveOptions(o);
-    std::string description;
-    const std::vector<golden::Frame> frames = readFrames(o.input, description);
+    p.waves = waveOptions(o);
+    p.frames = readFrames(o.input, p.description);
     // Scenes keep DB's precondition by construction (scene_test); streams may not.
-    if (!o.input.stream.empty()) warnOfDepthBoundsViolations(frames, o.algorithms);
-    if (o.has_vcd_frames) waves.frames = vcdFramePositions(o, waves, frames, description);
-    const std::size_t images_at = imagesFramePosition(o, frames, description);
-    const std::string trace_csv = armTrace(o, config, frames[0]);
+    if (!o.input.stream.empty()) warnOfDepthBoundsViolations(p.frames, o.algorithms);
+    if (o.has_vcd_frames) {
+      p.waves.frames = vcdFramePositions(o, p.waves, p.frames, p.description);
+    }
+    p.images_at = imagesFramePosition(o, p.frames, p.description);
+    p.trace_csv = armTrace(o, p.config, p.frames[0]);
     if (!o.vcd.empty()) checkVcdWritable(o.vcd);
     // From here on the output directory says whether the run finished (run_status.h).
     if (!o.check_only) {
@@ -356,12 +368,12 @@ int runTlmSession(const TlmSessionOptions& o) {
         status.emplace(o.out_dir, "run");
         // The whole resolved configuration: `run --config <out>/config.json` repeats the run.
         stimuli::writeFileAtomically(o.out_dir + "/config.json",
-                                     hw::dumpPipelineConfig(config).dump(2) + "\n");
+                                     config::dumpPipelineConfig(p.config).dump(2) + "\n");
       } catch (const std::exception& e) {
         throw CommandFailure{kExitOutput, e.what()};
       }
     }
-    return runChecked(o, config, waves, frames, description, images_at, trace_csv, status);
+    return runChecked(o, p, status);
   } catch (const CommandFailure& f) {
     if (status) return status->fail(f.exit_code, f.message);
     std::cerr << "hsvsim: " << f.message << "\n";

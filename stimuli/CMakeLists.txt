@@ -1,3 +1,5 @@
+# stimuli/: the scene front end: glTF loading, procedural scenes, walkthroughs, shadow-volume
+# construction, the stream format (reader, writer) and output files.
 add_library(hsvsim_stimuli
   frame_assembler.cpp
   gltf_model.cpp
@@ -7,8 +9,6 @@ add_library(hsvsim_stimuli
   output_file.cpp
   procedural_stream.cpp
   random_frame.cpp
-  input_file.cpp
-  json_document.cpp
   scene_description.cpp
   shadow_volume_builder.cpp
   stepped_tiers.cpp

@@ -5,8 +5,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "config/input_error.h"
 #include "stimuli/box_mesh.h"
-#include "stimuli/input_error.h"
 #include "stimuli/mesh_shadow_volume.h"
 #include "stimuli/shadow_volume_builder.h"
 #include "stimuli/stream_record.h"
@@ -33,9 +33,10 @@ void requireStorable(const std::vector<golden::ClipTriangle>& triangles, const S
   for (const auto& t : triangles) {
     for (const glm::vec4& v : t.v) {
       if (!storable(v)) {
-        throw InputError(mesh.origin + ": frame " + std::to_string(frame) + ": its " + what +
-                         " reach clip-space coordinates no stream can hold (NaN, infinite or "
-                         "of magnitude above 1e18): the object is too large or too far away");
+        throw config::InputError(
+            mesh.origin + ": frame " + std::to_string(frame) + ": its " + what +
+            " reach clip-space coordinates no stream can hold (NaN, infinite or "
+            "of magnitude above 1e18): the object is too large or too far away");
       }
     }
   }
@@ -92,8 +93,9 @@ golden::Frame buildFrame(const std::vector<SceneMesh>& meshes, const Camera& cam
   frame.view_projection = vp;
   for (int i = 0; i < 16; ++i) {
     if (!isStorableCoordinate(vp[i / 4][i % 4])) {
-      throw InputError("frame " + std::to_string(index) +
-                       ": camera: the view is degenerate (up parallel to the view direction)");
+      throw config::InputError(
+          "frame " + std::to_string(index) +
+          ": camera: the view is degenerate (up parallel to the view direction)");
     }
   }
   for (const SceneMesh& m : meshes) {

@@ -11,8 +11,8 @@
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
 
+#include "config/input_file.h"
 #include "stimuli/gltf_source.h"
-#include "stimuli/input_file.h"
 
 namespace hsvsim::stimuli {
 namespace {
@@ -20,10 +20,10 @@ namespace {
 // External buffers, read by tinygltf through this: regular files within the model limit.
 bool readBuffer(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
   try {
-    const std::string bytes = readInputFile(path, kMaxModelFileBytes);
+    const std::string bytes = config::readInputFile(path, kMaxModelFileBytes);
     out->assign(bytes.begin(), bytes.end());
     return true;
-  } catch (const InputError& e) {
+  } catch (const config::InputError& e) {
     if (err) *err = e.what();
     return false;
   }

@@ -12,7 +12,7 @@
 
 #include <string>
 #include <vector>
-#include "stimuli/input_error.h"
+#include "config/input_error.h"
 
 #include <glm/vec3.hpp>
 
@@ -22,9 +22,9 @@ class Model;
 
 namespace hsvsim::stimuli {
 
-class GltfError : public InputError {
+class GltfError : public config::InputError {
  public:
-  using InputError::InputError;
+  using config::InputError::InputError;
 };
 
 // One mesh instance in the model's space (the root of the glTF scene).

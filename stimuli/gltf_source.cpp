@@ -7,9 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/input_file.h"
+#include "config/json_document.h"
 #include "stimuli/gltf_model.h"
-#include "stimuli/input_file.h"
-#include "stimuli/json_document.h"
 
 namespace hsvsim::stimuli {
 namespace {
@@ -109,8 +109,8 @@ std::string checkBufferUri(const Json& buffer, const std::string& where, const s
   const std::string file =
       (std::filesystem::path(path).parent_path() / percentDecoded(uri)).string();
   try {
-    requireRegularFile(file);
-  } catch (const InputError& e) {
+    config::requireRegularFile(file);
+  } catch (const config::InputError& e) {
     throw GltfError(key + e.what());
   }
   return file;
@@ -168,16 +168,17 @@ void checkFields(const Json& document, const std::string& path,
 GltfSource readGltfSource(const std::string& path) {
   GltfSource source;
   try {
-    source.bytes = readInputFile(path, kMaxModelFileBytes);
-  } catch (const InputError& e) {
+    source.bytes = config::readInputFile(path, kMaxModelFileBytes);
+  } catch (const config::InputError& e) {
     throw GltfError(e.what());
   }
   source.binary = path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
   source.json = source.binary ? glbJson(source.bytes, path) : std::string_view(source.bytes);
   Json document;
   try {
-    document = parseJsonDocument(source.json, source.binary ? path + " (JSON chunk)" : path);
-  } catch (const InputError& e) {
+    document =
+        config::parseJsonDocument(source.json, source.binary ? path + " (JSON chunk)" : path);
+  } catch (const config::InputError& e) {
     throw GltfError(e.what());
   }
   checkFields(document, path, source.buffer_files);

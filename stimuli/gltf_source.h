@@ -4,11 +4,15 @@
 // nested JSON, and silently replaces invalid values (a negative byteOffset) by defaults;
 // this layer refuses all of that with a GltfError naming the file and the key.
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace hsvsim::stimuli {
+
+// A glTF or GLB model and every buffer it names (docs/limits.md).
+inline constexpr std::uint64_t kMaxModelFileBytes = 1ull << 30;
 
 struct GltfSource {
   std::string bytes;                      // the whole file

@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "stimuli/json_document.h"
+#include "config/json_document.h"
 
 namespace hsvsim::stimuli {
 namespace {
@@ -343,7 +343,7 @@ std::uint64_t proceduralTriangles(const SceneObject& o) {
 }
 
 SceneDescription loadSceneDescription(const std::string& path) {
-  return parseSceneDescription(loadJsonFile(path), path,
+  return parseSceneDescription(config::loadJsonFile(path), path,
                                std::filesystem::path(path).parent_path().string());
 }
 

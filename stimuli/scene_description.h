@@ -9,7 +9,7 @@
 
 #include <string>
 #include <vector>
-#include "stimuli/input_error.h"
+#include "config/input_error.h"
 
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
@@ -30,9 +30,9 @@ inline constexpr int kMaxSceneObjects = 10000;
 inline constexpr std::uint64_t kMaxSceneTriangles = 1000000;  // procedural and models
 inline constexpr std::uint64_t kMaxSceneVolumes = 100000;     // shadow volumes a frame
 
-class SceneError : public InputError {
+class SceneError : public config::InputError {
  public:
-  using InputError::InputError;
+  using config::InputError::InputError;
 };
 
 struct CameraKey {

@@ -5,13 +5,13 @@
 #include <stdexcept>
 
 #include <string>
-#include "stimuli/input_error.h"
+#include "config/input_error.h"
 
 namespace hsvsim::stimuli {
 
-class StreamError : public InputError {
+class StreamError : public config::InputError {
  public:
-  using InputError::InputError;
+  using config::InputError::InputError;
 };
 
 }  // namespace hsvsim::stimuli

@@ -193,7 +193,7 @@ Walkthrough::Walkthrough(SceneDescription scene) : scene_(std::move(scene)) {
     std::shared_ptr<GltfModel> model;
     try {
       model = std::make_shared<GltfModel>(GltfModel::load(path));
-    } catch (const InputError& e) {
+    } catch (const config::InputError& e) {
       throw GltfError(std::string(e.what()) + " (objects[" +
                       std::to_string(&o - scene_.objects.data()) + "].model)");
     }

@@ -7,11 +7,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "modules/pipeline_config.h"
+#include "config/input_error.h"
+#include "config/input_file.h"
+#include "config/pipeline_config.h"
 #include "report/exit_code.h"
 #include "report/tlm_session.h"
-#include "stimuli/input_error.h"
-#include "stimuli/input_file.h"
 #include "stimuli/output_file.h"
 #include "sweep/sweep_spec.h"
 #include "sweep/sweep_state.h"
@@ -32,8 +32,8 @@ std::string pointError(const fs::path& dir) {
   }
   std::string log;
   try {
-    log = stimuli::readInputFile((dir / "log.txt").string(), kMaxStateFileBytes);
-  } catch (const stimuli::InputError&) {
+    log = config::readInputFile((dir / "log.txt").string(), kMaxStateFileBytes);
+  } catch (const config::InputError&) {
     return {};
   }
   std::istringstream in(log);
@@ -49,14 +49,14 @@ std::string pointError(const fs::path& dir) {
 
 int runPoint(const std::string& spec_path, const std::string& dir, std::size_t index_of_point) {
   const SweepIndex index = readSweepIndex(fs::path(dir) / "sweep.json", index_of_point);
-  const SweepSpec spec = loadSweepPoint(spec_path, index_of_point, hw::checkParameterValue);
+  const SweepSpec spec = loadSweepPoint(spec_path, index_of_point, config::checkParameterValue);
   const IndexedPoint& p = index.points.front();
   const SweepPoint& point = spec.points.front();
   if (spec.point_count != index.point_count || point.axes() != p.axes) {
-    throw stimuli::InputError("--point " + std::to_string(index_of_point) + ": " + spec_path +
-                              " changed since " + dir +
-                              "/sweep.json was written; run the sweep "
-                              "again");
+    throw config::InputError("--point " + std::to_string(index_of_point) + ": " + spec_path +
+                             " changed since " + dir +
+                             "/sweep.json was written; run the sweep "
+                             "again");
   }
   const fs::path out = pointDirectory(dir, p.id);
   report::TlmSessionOptions run;

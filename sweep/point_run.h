@@ -9,7 +9,7 @@
 namespace hsvsim::sweep {
 
 // Runs point `point` of `spec` into the sweep directory `dir`, whose sweep.json indexes it;
-// returns the session's exit code (report/exit_code.h). Throws stimuli::InputError when the
+// returns the session's exit code (report/exit_code.h). Throws config::InputError when the
 // spec or the index is wrong, or they no longer agree.
 int runPoint(const std::string& spec, const std::string& dir, std::size_t point);
 

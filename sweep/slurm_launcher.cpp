@@ -5,8 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "stimuli/input_error.h"
-#include "stimuli/json_document.h"
+#include "config/input_error.h"
+#include "config/json_document.h"
+#include "config/printable_text.h"
 #include "stimuli/output_file.h"
 #include "sweep/child_process.h"
 
@@ -96,8 +97,8 @@ exit "$code"
 void checkSlurmArray(const SlurmArray& a) {
   const SlurmOptions& o = a.options;
   auto refuse = [](const std::string& option, const std::string& value, const char* expected) {
-    throw stimuli::InputError(option + " '" + stimuli::printableText(value) + "': expected " +
-                              expected);
+    throw config::InputError(option + " '" + config::printableText(value) + "': expected " +
+                             expected);
   };
   if (!o.time_limit.empty() && !isSlurmTime(o.time_limit)) {
     refuse("--time", o.time_limit, "MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM or D-HH:MM:SS");
@@ -165,20 +166,20 @@ std::string submitSlurmArray(const SlurmArray& a) {
   try {
     exit = runChild({"sbatch", "--parsable", script}, log);
   } catch (const std::runtime_error& e) {
-    throw stimuli::InputError(std::string(e.what()) +
-                              "; --launcher slurm needs Slurm's sbatch on PATH");
+    throw config::InputError(std::string(e.what()) +
+                             "; --launcher slurm needs Slurm's sbatch on PATH");
   }
   std::ifstream in(log);
   std::stringstream text;
   text << in.rdbuf();
   const std::string output = text.str();
   if (exit.exit_code != 0) {
-    throw stimuli::InputError("sbatch refused " + script + ": " +
-                              output.substr(0, output.find_last_not_of('\n') + 1));
+    throw config::InputError("sbatch refused " + script + ": " +
+                             output.substr(0, output.find_last_not_of('\n') + 1));
   }
   std::string job = output.substr(0, output.find_first_of(";\n"));
   if (job.empty() || job.find_first_not_of("0123456789") != std::string::npos) {
-    throw stimuli::InputError("sbatch gave no job id for " + script + ": " + output);
+    throw config::InputError("sbatch gave no job id for " + script + ": " + output);
   }
   return job;
 }

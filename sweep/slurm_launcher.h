@@ -32,7 +32,7 @@ struct SlurmArray {
   SlurmOptions options;
 };
 
-// Throws stimuli::InputError naming the option unless every resource option has the form
+// Throws config::InputError naming the option unless every resource option has the form
 // sbatch takes (--time "MM", "MM:SS", "HH:MM:SS", "D-HH", "D-HH:MM", "D-HH:MM:SS"; --mem a
 // size such as "2G"; --partition and --account names of letters, digits, '_', '-' and '.')
 // and the paths the script names hold no control character, space or quote: a directive
@@ -44,7 +44,7 @@ void checkSlurmArray(const SlurmArray& array);
 std::string slurmJobScript(const SlurmArray& array);
 
 // Writes the script to <dir>/slurm/job.sh, submits it with sbatch and returns the job id.
-// Throws stimuli::InputError with sbatch's message when the submission is refused.
+// Throws config::InputError with sbatch's message when the submission is refused.
 std::string submitSlurmArray(const SlurmArray& array);
 
 }  // namespace hsvsim::sweep

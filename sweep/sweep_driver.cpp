@@ -12,12 +12,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "modules/pipeline_config.h"
+#include "config/input_error.h"
+#include "config/input_file.h"
+#include "config/json_document.h"
+#include "config/pipeline_config.h"
+#include "config/printable_text.h"
 #include "report/exit_code.h"
 #include "report/tlm_session.h"
-#include "stimuli/input_error.h"
-#include "stimuli/input_file.h"
-#include "stimuli/json_document.h"
 #include "stimuli/output_file.h"
 #include "sweep/child_process.h"
 #include "sweep/point_run.h"
@@ -73,7 +74,7 @@ std::string pointLabel(const SweepIndex& index, const IndexedPoint& p) {
     const std::string value = v.is_string() ? v.get<std::string>() : v.dump();
     label += (label.empty() ? "" : ", ") + (k == "scene" ? value : k + "=" + value);
   }
-  return stimuli::printableText(label);
+  return config::printableText(label);
 }
 
 // Two points with the same inputs would share one directory: the spec names one run twice.
@@ -187,7 +188,7 @@ SweepIndex sweepIndex(const std::string& option, const std::string& dir) {
   const fs::path file = fs::path(dir) / "sweep.json";
   std::error_code error;
   if (!fs::exists(fs::symlink_status(file, error))) {
-    throw stimuli::InputError(option + " " + dir + ": no sweep.json there");
+    throw config::InputError(option + " " + dir + ": no sweep.json there");
   }
   return readSweepIndex(file);
 }
@@ -218,7 +219,7 @@ int sweepStatus(const std::string& dir, const SweepIndex& index) {
       case PointState::Failed:
         ++failed;
         failures += "  point " + std::to_string(p.index) + " (" + pointLabel(index, p) +
-                    "): " + stimuli::printableText(r.error) + "\n";
+                    "): " + config::printableText(r.error) + "\n";
         break;
       case PointState::Damaged:
         ++damaged;
@@ -275,16 +276,16 @@ int submit(const SweepOptions& o, const std::string& dir, const SweepIndex& inde
 }
 
 int drive(const SweepOptions& o) {
-  const SweepSpec spec = loadSweepSpec(o.spec, hw::checkParameterValue);
+  const SweepSpec spec = loadSweepSpec(o.spec, config::checkParameterValue);
   PointIdentifier identifier(executableHash());
   std::vector<PointIdentity> ids;
   ids.reserve(spec.points.size());
   for (const SweepPoint& p : spec.points) {
     try {
       ids.push_back(identifier.identify(p));
-    } catch (const stimuli::InputError& e) {
+    } catch (const config::InputError& e) {
       throw SweepSpecError(spec.path + ": point " + std::to_string(p.index) + ": " +
-                           stimuli::printableText(e.what()));
+                           config::printableText(e.what()));
     }
   }
   const SweepIndex index = indexOf(spec, ids);
@@ -329,7 +330,7 @@ int runSweep(const SweepOptions& o) {
       return sweepStatus(o.status_dir, sweepIndex("--status", o.status_dir));
     if (!o.collect_dir.empty()) return collect(o.collect_dir);
     return o.has_point ? runPoint(o.spec, outDirOf(o), o.point) : drive(o);
-  } catch (const stimuli::InputError& e) {
+  } catch (const config::InputError& e) {
     std::cerr << "hsvsim: " << e.what() << "\n";
     return kExitUsage;
   } catch (const std::runtime_error& e) {

@@ -2,12 +2,13 @@
 
 #include <filesystem>
 
-#include "modules/pipeline_config.h"
+#include "config/config_error.h"
+#include "config/input_file.h"
+#include "config/memory_config.h"
+#include "config/pipeline_config.h"
 #include "stimuli/gltf_source.h"
-#include "stimuli/input_file.h"
 #include "stimuli/walkthrough.h"
 #include "sweep/content_hash.h"
-#include "tlm/memory_config.h"
 
 namespace hsvsim::sweep {
 namespace {
@@ -17,7 +18,7 @@ using Json = nlohmann::json;
 // A file's bytes read as `run` reads them: a regular file within the limit, else an
 // InputError at once (a FIFO or /dev/zero would otherwise hang the sweep).
 std::string hashOf(const std::string& path, std::uint64_t max_bytes) {
-  return contentHash(stimuli::readInputFile(path, max_bytes));
+  return contentHash(config::readInputFile(path, max_bytes));
 }
 
 // A model's bytes and those of every external buffer it names, checked as a run checks
@@ -43,15 +44,14 @@ Json sceneInputs(const std::string& name, const std::string& scene) {
     if (o.model.empty() || models.contains(o.model)) continue;
     models[o.model] = modelHashes(std::filesystem::path(s.directory) / o.model);
   }
-  return {{"name", name},
-          {"description", hashOf(file, stimuli::kMaxJsonFileBytes)},
-          {"models", models}};
+  return {
+      {"name", name}, {"description", hashOf(file, config::kMaxJsonFileBytes)}, {"models", models}};
 }
 
 Json configInputs(const Json& document) {
   try {
-    return hw::dumpPipelineConfig(hw::loadPipelineConfig(document));
-  } catch (const mem::ConfigError& e) {
+    return config::dumpPipelineConfig(config::loadPipelineConfig(document));
+  } catch (const config::ConfigError& e) {
     return {{"unresolved", document}};
   }
 }

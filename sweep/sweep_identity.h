@@ -27,7 +27,7 @@ class PointIdentifier {
   // build_hash: what identifies the hsvsim build (executableHash()).
   explicit PointIdentifier(std::string build_hash) : build_hash_(std::move(build_hash)) {}
 
-  // Throws stimuli::InputError when the scene or a model cannot be read. A configuration
+  // Throws config::InputError when the scene or a model cannot be read. A configuration
   // that does not resolve is identified by its document, so that the point fails on its own.
   PointIdentity identify(const SweepPoint& point);
 

@@ -4,8 +4,10 @@
 #include <filesystem>
 #include <optional>
 
+#include "config/config_error.h"
 #include "config/dotted_key.h"
-#include "stimuli/json_document.h"
+#include "config/json_document.h"
+#include "config/printable_text.h"
 
 namespace hsvsim::sweep {
 
@@ -30,7 +32,7 @@ class SpecReader {
 
   // Control characters of the spec's own strings are shown, so a NUL cannot cut the message.
   [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw SweepSpecError(path_ + ": " + stimuli::printableText(key + ": " + what));
+    throw SweepSpecError(path_ + ": " + config::printableText(key + ": " + what));
   }
 
   void checkKeys(const Json& j, const std::string& key,
@@ -52,7 +54,7 @@ class SpecReader {
   std::string name(const Json& j, const std::string& key) const {
     std::string text = string(j, key);
     if (text.empty()) fail(key, "expected a name, not an empty string");
-    if (stimuli::printableText(text) != text) fail(key, "holds a control character");
+    if (config::printableText(text) != text) fail(key, "holds a control character");
     return text;
   }
 
@@ -196,8 +198,8 @@ class SpecReader {
     if (spec.contains("config")) {
       const std::string file = relative(name(spec["config"], "config"));
       try {
-        document = stimuli::loadJsonFile(file);
-      } catch (const stimuli::InputError& e) {
+        document = config::loadJsonFile(file);
+      } catch (const config::InputError& e) {
         fail("config", e.what());
       }
       if (!document.is_object()) fail("config", file + ": expected a JSON object");
@@ -318,8 +320,8 @@ SweepSpec readSpec(const std::string& path, std::optional<std::size_t> only,
                    const ConfigKeyCheck& check) {
   Json spec;
   try {
-    spec = stimuli::loadJsonFile(path);
-  } catch (const stimuli::InputError& e) {
+    spec = config::loadJsonFile(path);
+  } catch (const config::InputError& e) {
     throw SweepSpecError(e.what());
   }
   const SpecReader r(path, check);

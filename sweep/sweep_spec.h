@@ -11,16 +11,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/input_error.h"
 #include "golden/algorithm.h"
-#include "stimuli/input_error.h"
 #include "testbench/frame_source.h"
 
 namespace hsvsim::sweep {
 
 // A spec that cannot be read or expanded; the message names the file and the key.
-class SweepSpecError : public stimuli::InputError {
+class SweepSpecError : public config::InputError {
  public:
-  using stimuli::InputError::InputError;
+  using config::InputError::InputError;
 };
 
 // nlohmann::json's move asserts its invariant, which clang-tidy reads as a possible throw.
@@ -46,7 +46,7 @@ struct SweepSpec {
 };
 
 // Checks one configuration key of a spec's `set` or axes with one of its values, as --set's
-// key and value are checked (hw::checkParameterValue); throws mem::ConfigError. Without one,
+// key and value are checked (config::checkParameterValue); throws config::ConfigError. Without one,
 // only the key's shape is checked (config::writeDottedKey).
 using ConfigKeyCheck = std::function<void(const std::string& key, const nlohmann::json& value)>;
 

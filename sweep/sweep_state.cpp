@@ -2,9 +2,10 @@
 
 #include <cmath>
 
+#include "config/input_file.h"
+#include "config/json_document.h"
+#include "config/printable_text.h"
 #include "golden/counters.h"
-#include "stimuli/input_file.h"
-#include "stimuli/json_document.h"
 #include "stimuli/output_file.h"
 #include "sweep/content_hash.h"
 #include "tlm/traffic_class.h"
@@ -25,7 +26,7 @@ class Fields {
   explicit Fields(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const std::string& field, const std::string& what) const {
-    throw SweepStateError(file_ + ": " + stimuli::printableText(field + ": " + what));
+    throw SweepStateError(file_ + ": " + config::printableText(field + ": " + what));
   }
 
   const Json& member(const Json& object, const std::string& field, const char* name) const {
@@ -74,9 +75,9 @@ Json readStateJson(const fs::path& file, std::uint64_t max_bytes,
                    const Json::parser_callback_t& keep = nullptr) {
   std::string text;
   try {
-    text = stimuli::readInputFile(file.string(), max_bytes);
-    stimuli::checkJsonDocument(text, file.string());
-  } catch (const stimuli::InputError& e) {
+    text = config::readInputFile(file.string(), max_bytes);
+    config::checkJsonDocument(text, file.string());
+  } catch (const config::InputError& e) {
     throw SweepStateError(e.what());
   }
   return Json::parse(text, keep);
@@ -116,9 +117,9 @@ IndexedPoint readIndexedPoint(const Fields& f, const Json& j, std::size_t positi
 // regular file within the limit.
 std::optional<std::pair<std::uint64_t, std::string>> fingerprint(const fs::path& file) {
   try {
-    const std::string bytes = stimuli::readInputFile(file.string(), kMaxStateFileBytes);
+    const std::string bytes = config::readInputFile(file.string(), kMaxStateFileBytes);
     return std::pair{static_cast<std::uint64_t>(bytes.size()), contentHash(bytes)};
-  } catch (const stimuli::InputError&) {
+  } catch (const config::InputError&) {
     return std::nullopt;
   }
 }

@@ -16,14 +16,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "stimuli/input_error.h"
+#include "config/input_error.h"
 
 namespace hsvsim::sweep {
 
 // A state file that is not what the sweep wrote; the message names the file and the field.
-class SweepStateError : public stimuli::InputError {
+class SweepStateError : public config::InputError {
  public:
-  using stimuli::InputError::InputError;
+  using config::InputError::InputError;
 };
 
 // sweep.json and a point's stats.json: the largest a 100,000-point index or a

@@ -4,7 +4,6 @@ add_library(hsvsim_testbench
   frame_source.cpp
   golden_run.cpp
   progress_line.cpp
-  run_configuration.cpp
   run_scoreboard.cpp
   scoreboard.cpp
   stimulus_driver.cpp

@@ -2,7 +2,7 @@
 
 #include <iostream>
 
-#include "stimuli/input_error.h"
+#include "config/input_error.h"
 
 namespace hsvsim::testbench {
 namespace {
@@ -89,9 +89,9 @@ FrameSource::FrameSource(const InputOptions& o) {
   last_index_ = walk_->frameCount() - 1;
   if (o.has_frames) {
     if (o.frames.last >= walk_->frameCount()) {
-      throw stimuli::InputError("--frames " + std::to_string(o.frames.first) + ".." +
-                                std::to_string(o.frames.last) + ": scene " + scene +
-                                " has frames 0.." + std::to_string(walk_->frameCount() - 1));
+      throw config::InputError("--frames " + std::to_string(o.frames.first) + ".." +
+                               std::to_string(o.frames.last) + ": scene " + scene +
+                               " has frames 0.." + std::to_string(walk_->frameCount() - 1));
     }
     next_index_ = o.frames.first;
     last_index_ = o.frames.last;

@@ -46,11 +46,11 @@ bool parseResolution(const std::string& text, InputOptions& options);
 
 class FrameSource {
  public:
-  // Throws stimuli::InputError for a bad scene or stream, or a frame range outside the
+  // Throws config::InputError for a bad scene or stream, or a frame range outside the
   // walkthrough, with the message to print.
   explicit FrameSource(const InputOptions& options);
 
-  // The next frame; false at the end. Throws stimuli::InputError on malformed input.
+  // The next frame; false at the end. Throws config::InputError on malformed input.
   bool next(golden::Frame& frame);
   // How many frames a scene's range holds; nullopt for a stream, which may be a pipe.
   std::optional<std::uint32_t> frameCount() const;

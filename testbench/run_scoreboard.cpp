@@ -31,8 +31,8 @@ std::string counterDifference(const golden::Frame& frame, golden::Counters expec
 
 RunScoreboard::RunScoreboard(const std::vector<golden::Frame>& frames,
                              const std::vector<golden::Algorithm>& algorithms,
-                             const hw::PipelineConfig& config, std::optional<std::size_t> images_at,
-                             bool progress)
+                             const config::PipelineConfig& config,
+                             std::optional<std::size_t> images_at, bool progress)
     : frames_(frames),
       algorithms_(algorithms),
       config_(config),
@@ -43,7 +43,8 @@ RunScoreboard::RunScoreboard(const std::vector<golden::Frame>& frames,
 
 void RunScoreboard::check(std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
   const golden::FrameContext ctx(frames_[i]);
-  const golden::FrameResult expected = golden::renderShadows(ctx, hw::goldenOptions(config_, alg));
+  const golden::FrameResult expected =
+      golden::renderShadows(ctx, config::goldenOptions(config_, alg));
   AlgorithmVerdict& v = verdicts_[static_cast<std::size_t>(
       std::find(algorithms_.begin(), algorithms_.end(), alg) - algorithms_.begin())];
   ++v.frames_checked;

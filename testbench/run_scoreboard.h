@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
+#include "config/pipeline_config.h"
 #include "golden/algorithm.h"
 #include "golden/frame.h"
 #include "golden/shadow_renderer.h"
-#include "modules/pipeline_config.h"
 #include "modules/pipeline_tokens.h"
 #include "testbench/progress_line.h"
 
@@ -33,8 +33,9 @@ class RunScoreboard {
   // `images_at`: the position of the frame whose results are kept, if any. `progress`: a
   // progress line counts the frames checked.
   RunScoreboard(const std::vector<golden::Frame>& frames,
-                const std::vector<golden::Algorithm>& algorithms, const hw::PipelineConfig& config,
-                std::optional<std::size_t> images_at, bool progress);
+                const std::vector<golden::Algorithm>& algorithms,
+                const config::PipelineConfig& config, std::optional<std::size_t> images_at,
+                bool progress);
 
   // Frame `i` of the run, as `alg`'s pipeline left it.
   void check(std::size_t i, golden::Algorithm alg, const hw::FrameWork& work);
@@ -53,7 +54,7 @@ class RunScoreboard {
  private:
   const std::vector<golden::Frame>& frames_;
   const std::vector<golden::Algorithm>& algorithms_;
-  const hw::PipelineConfig& config_;
+  const config::PipelineConfig& config_;
   bool compare_stencil_;
   std::optional<std::size_t> images_at_;
   std::vector<AlgorithmVerdict> verdicts_;

@@ -87,8 +87,8 @@ TimeWindow framesWindow(const TlmRun& run, std::size_t first, std::size_t last) 
 
 TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const std::vector<golden::Algorithm>& algorithms,
-                   const hw::PipelineConfig& config, const TlmFrameSink& sink,
-                   const WaveOptions& waves) {
+                   const config::PipelineConfig& config, const TlmFrameSink& sink,
+                   const WaveOptions& waves, mem::Fault fault) {
   checkFrameSizes(frames);
   tlm::tlm_global_quantum::instance().set(sc_core::sc_time(config.quantum_ns, sc_core::SC_NS));
 
@@ -100,7 +100,7 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
     run.algorithms[a].algorithm = algorithms[a];
     const std::string key(golden::algorithmKey(algorithms[a]));
     pipelines.push_back(std::make_unique<hw::Pipeline>(key.c_str(), algorithms[a], config,
-                                                       frames[0].width, frames[0].height));
+                                                       frames[0].width, frames[0].height, fault));
     drivers.push_back(std::make_unique<StimulusDriver>(
         (key + "_driver").c_str(), *pipelines.back(), frames,
         FrameRecorder(run.algorithms[a], *pipelines.back(), sink)));

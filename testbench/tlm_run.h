@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "config/pipeline_config.h"
 #include "golden/algorithm.h"
 #include "golden/frame.h"
-#include "modules/pipeline_config.h"
 #include "modules/pipeline_tokens.h"
 #include "testbench/wave_trace.h"
 #include "tlm/statistics.h"
@@ -56,13 +56,13 @@ struct WaveOptions {
   std::optional<std::pair<std::size_t, std::size_t>> frames;
 };
 
-// Elaborates and simulates; call once per process. Throws mem::ConfigError when the
+// Elaborates and simulates; call once per process. Throws config::ConfigError when the
 // configuration does not fit the frames, std::invalid_argument when frames differ in size,
 // std::runtime_error when the VCD cannot be written.
 TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const std::vector<golden::Algorithm>& algorithms,
-                   const hw::PipelineConfig& config, const TlmFrameSink& sink = {},
-                   const WaveOptions& waves = {});
+                   const config::PipelineConfig& config, const TlmFrameSink& sink = {},
+                   const WaveOptions& waves = {}, mem::Fault fault = mem::Fault::None);
 
 // A statistic of a module of the run by hierarchical name ("bf.memory.dram"), 0 when absent.
 double statistic(const TlmRun& run, const std::string& module, const std::string& name);

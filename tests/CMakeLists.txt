@@ -161,7 +161,7 @@ hsvsim_add_systemc_test(setup_unit_test SOURCES modules/setup_unit_test.cpp LIBS
 hsvsim_add_systemc_test(stage1_test SOURCES modules/stage1_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(stage2_test SOURCES modules/stage2_test.cpp LIBS hsvsim_modules)
 hsvsim_add_systemc_test(lighting_unit_test SOURCES modules/lighting_unit_test.cpp LIBS hsvsim_modules)
-hsvsim_add_systemc_test(pipeline_config_test SOURCES modules/pipeline_config_test.cpp LIBS hsvsim_modules)
+hsvsim_add_test(pipeline_config_test SOURCES config/pipeline_config_test.cpp LIBS hsvsim_config)
 target_compile_definitions(pipeline_config_test PRIVATE HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hsvsim_add_pipeline_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp TIMEOUT 300)
 hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench)

@@ -10,15 +10,8 @@
 
 namespace hsvsim::mem {
 
-std::vector<std::string> validate(const CacheConfig& c, const std::string& prefix) {
-  const std::uint64_t set_bytes = std::uint64_t{c.line_bytes} * c.ways;
-  const std::uint64_t sets = set_bytes == 0 ? 0 : c.size_bytes / set_bytes;
-  if (sets != 0 && c.size_bytes % set_bytes == 0 && (sets & (sets - 1)) == 0) return {};
-  return {prefix + ".size_bytes: must be a power-of-two number of sets of ways * line_bytes"};
-}
-
-Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, TimingMode mode,
-             Fault fault)
+Cache::Cache(const sc_core::sc_module_name& name, const config::CacheConfig& config,
+             config::TimingMode mode, Fault fault)
     : sc_core::sc_module(name),
       target_socket("target_socket"),
       initiator_socket("initiator_socket"),
@@ -43,7 +36,7 @@ Cache::Cache(const sc_core::sc_module_name& name, const CacheConfig& config, Tim
   hit_time_ = cyclesToTime(config.hit_cycles);
   while ((1u << line_shift_) < config.line_bytes) ++line_shift_;
   while ((1u << set_shift_) < sets_) ++set_shift_;
-  if (mode == TimingMode::ApproximatelyTimed) {
+  if (mode == config::TimingMode::ApproximatelyTimed) {
     target_socket.register_nb_transport_fw(this, &Cache::nb_transport_fw);
     initiator_socket.register_nb_transport_bw(this, &Cache::nb_transport_bw);
     mshrs_.resize(config.mshrs);

@@ -27,41 +27,18 @@
 #include <systemc>
 #include <tlm>
 
+#include "config/cache_config.h"
+#include "config/timing_mode.h"
 #include "tlm/fault.h"
 #include "tlm/memory_coverage.h"
 #include "tlm/payload_pool.h"
 #include "tlm/request_sender.h"
 #include "tlm/response_sender.h"
 #include "tlm/statistics.h"
-#include "tlm/timing_mode.h"
 #include "tlm/traffic_class.h"
 #include "tlm/traffic_statistics.h"
 
 namespace hsvsim::mem {
-
-struct CacheConfig {
-  std::uint32_t size_bytes = 2048;
-  std::uint32_t line_bytes = 64;
-  std::uint32_t ways = 4;  // 1: direct-mapped
-  std::uint32_t hit_cycles = 1;
-  double clock_mhz = 365.0;
-  bool write_back = true;  // false: write-through
-  bool write_allocate = true;
-  // The set index: the line number's low bits, XORed with the tag's low bits when
-  // `xor_sets`, so that a buffer whose row pitch is a multiple of a way's size does not map
-  // every row of tiles to the same sets (docs/hardware.md, "Caches").
-  bool xor_sets = true;
-  // Approximately timed only.
-  std::uint32_t mshrs = 4;         // misses in flight
-  std::uint32_t write_buffer = 4;  // write-backs (and write-through writes) in flight
-};
-
-// The largest cache modelled: its data array is allocated whole (docs/limits.md).
-inline constexpr std::uint32_t kMaxCacheBytes = 64u << 20;
-
-// The rule between a cache's fields, its size a power-of-two number of sets (each field's
-// own range is the parameter table's); the problem names its key under `prefix`.
-std::vector<std::string> validate(const CacheConfig& config, const std::string& prefix);
 
 struct CacheStats {
   std::uint64_t read_hits = 0, read_misses = 0, write_hits = 0, write_misses = 0;
@@ -80,8 +57,8 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   tlm_utils::simple_initiator_socket<Cache> initiator_socket;
 
   // `fault`: the armed fault of the run (tlm/fault.h); the cache's is CacheDropsWriteBack.
-  Cache(const sc_core::sc_module_name& name, const CacheConfig& config,
-        TimingMode mode = TimingMode::LooselyTimed, Fault fault = Fault::None);
+  Cache(const sc_core::sc_module_name& name, const config::CacheConfig& config,
+        config::TimingMode mode = config::TimingMode::LooselyTimed, Fault fault = Fault::None);
   Cache(const Cache&) = delete;
   Cache& operator=(const Cache&) = delete;
 
@@ -93,7 +70,7 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   // Drops every line, dirty or not: for buffers whose contents are dead.
   void invalidate();
 
-  const CacheConfig& config() const { return config_; }
+  const config::CacheConfig& config() const { return config_; }
   const CacheStats& stats() const { return stats_; }
   sc_core::sc_time cyclesToTime(std::uint64_t cycles) const;
   std::vector<Statistic> statistics() const override;
@@ -207,7 +184,7 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   // Counts the event in the statistics and in the functional coverage.
   void record(CacheEvent event);
 
-  CacheConfig config_;
+  config::CacheConfig config_;
   std::uint32_t sets_;
   std::vector<Line> lines_;
   std::vector<unsigned char> data_;

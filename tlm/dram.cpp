@@ -9,12 +9,12 @@
 
 namespace hsvsim::mem {
 
-Dram::Dram(const sc_core::sc_module_name& name, const DramConfig& config, TimingMode mode,
-           Fault fault)
+Dram::Dram(const sc_core::sc_module_name& name, const config::DramConfig& config,
+           config::TimingMode mode, Fault fault)
     : sc_core::sc_module(name),
       target_socket("target_socket"),
       config_(config),
-      timing_(config, mode == TimingMode::ApproximatelyTimed),
+      timing_(config, mode == config::TimingMode::ApproximatelyTimed),
       memory_(config.capacity_bytes),
       lost_write_(fault, Fault::DramLosesWrite),
       decide_("decide"),
@@ -26,7 +26,7 @@ Dram::Dram(const sc_core::sc_module_name& name, const DramConfig& config, Timing
   target_socket.register_b_transport(this, &Dram::b_transport);
   target_socket.register_transport_dbg(this, &Dram::transport_dbg);
   target_socket.register_get_direct_mem_ptr(this, &Dram::get_direct_mem_ptr);
-  if (mode == TimingMode::ApproximatelyTimed) {
+  if (mode == config::TimingMode::ApproximatelyTimed) {
     controller_ = std::make_unique<DramController>(timing_, config_);
     target_socket.register_nb_transport_fw(this, &Dram::nb_transport_fw);
     SC_HAS_PROCESS(Dram);

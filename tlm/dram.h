@@ -20,14 +20,14 @@
 #include <systemc>
 #include <tlm>
 
-#include "tlm/dram_config.h"
+#include "config/dram_config.h"
+#include "config/timing_mode.h"
 #include "tlm/dram_controller.h"
 #include "tlm/dram_timing_model.h"
 #include "tlm/fault.h"
 #include "tlm/response_sender.h"
 #include "tlm/sparse_memory.h"
 #include "tlm/statistics.h"
-#include "tlm/timing_mode.h"
 #include "tlm/traffic_class.h"
 #include "tlm/traffic_statistics.h"
 
@@ -38,8 +38,8 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   tlm_utils::simple_target_socket<Dram> target_socket;
 
   // `fault`: the armed fault of the run (tlm/fault.h); the DRAM's is DramLosesWrite.
-  Dram(const sc_core::sc_module_name& name, const DramConfig& config,
-       TimingMode mode = TimingMode::LooselyTimed, Fault fault = Fault::None);
+  Dram(const sc_core::sc_module_name& name, const config::DramConfig& config,
+       config::TimingMode mode = config::TimingMode::LooselyTimed, Fault fault = Fault::None);
   Dram(const Dram&) = delete;
   Dram& operator=(const Dram&) = delete;
 
@@ -87,7 +87,7 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   void traceRequest(const ::tlm::tlm_generic_payload& payload, const sc_core::sc_time& arrival,
                     const std::optional<sc_core::sc_time>& done) const;
 
-  DramConfig config_;
+  config::DramConfig config_;
   DramTimingModel timing_;
   SparseMemory memory_;
   FaultTrigger lost_write_;

@@ -5,17 +5,8 @@
 
 namespace hsvsim::mem {
 
-DramScheduler dramScheduler(const std::string& name) {
-  if (name == "fcfs") return DramScheduler::Fcfs;
-  if (name == "fr-fcfs") return DramScheduler::FrFcfs;
-  throw std::invalid_argument("unknown DRAM scheduler " + name);
-}
-
-DramController::DramController(DramTimingModel& timing, const DramConfig& config)
-    : timing_(timing),
-      config_(config),
-      scheduler_(dramScheduler(config.scheduler)),
-      channels_(config.channels) {
+DramController::DramController(DramTimingModel& timing, const config::DramConfig& config)
+    : timing_(timing), config_(config), scheduler_(config.scheduler), channels_(config.channels) {
   for (Channel& ch : channels_) ch.ready_at.assign(config.banks, 0);
 }
 
@@ -62,7 +53,7 @@ bool DramController::bankReady(const Part& p, std::uint64_t cycle) const {
 
 std::optional<std::size_t> DramController::pick(Channel& ch, std::uint64_t cycle) {
   if (ch.queue.empty()) return std::nullopt;
-  if (scheduler_ == DramScheduler::Fcfs) {
+  if (scheduler_ == config::DramScheduler::Fcfs) {
     if (bankReady(ch.queue.front(), cycle)) return 0;
     return std::nullopt;
   }
@@ -116,7 +107,7 @@ std::optional<std::uint64_t> DramController::nextDecision(std::uint64_t cycle) c
   };
   for (const Channel& ch : channels_) {
     if (ch.queue.empty()) continue;
-    if (scheduler_ == DramScheduler::Fcfs) {
+    if (scheduler_ == config::DramScheduler::Fcfs) {
       consider(ch.queue.front());
     } else {
       for (const Part& p : ch.queue) consider(p);

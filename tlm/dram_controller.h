@@ -18,15 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "tlm/dram_config.h"
+#include "config/dram_config.h"
 #include "tlm/dram_timing_model.h"
 
 namespace hsvsim::mem {
-
-enum class DramScheduler : std::uint8_t { Fcfs, FrFcfs };
-
-// dram.scheduler's value as a scheduler; throws std::invalid_argument on another name.
-DramScheduler dramScheduler(const std::string& name);
 
 class DramController {
  public:
@@ -34,7 +29,7 @@ class DramController {
   using Tag = void*;
 
   // Uses `timing` (made with its command bus) for every access it dispatches.
-  DramController(DramTimingModel& timing, const DramConfig& config);
+  DramController(DramTimingModel& timing, const config::DramConfig& config);
 
   // Whether every channel the access touches has a free queue entry for its part.
   bool hasRoom(std::uint64_t address, std::uint64_t bytes) const;
@@ -85,8 +80,8 @@ class DramController {
   std::optional<std::size_t> pick(Channel& ch, std::uint64_t cycle);
 
   DramTimingModel& timing_;
-  DramConfig config_;
-  DramScheduler scheduler_;
+  config::DramConfig config_;
+  config::DramScheduler scheduler_;
   std::vector<Channel> channels_;
   std::vector<Request> requests_;                    // in flight, by enqueue order
   std::vector<Completion> completed_;                // dispatch's result

@@ -20,7 +20,7 @@ void DramTimingModel::CommandSlots::forgetBefore(std::uint64_t cycle) {
   base_ = std::max(base_, cycle);
 }
 
-DramTimingModel::DramTimingModel(const DramConfig& config, bool command_bus)
+DramTimingModel::DramTimingModel(const config::DramConfig& config, bool command_bus)
     : config_(config),
       command_bus_(command_bus),
       burst_bytes_(config.burstBytes()),
@@ -68,7 +68,7 @@ DramChannelStats DramTimingModel::totals() const {
 
 std::uint64_t DramTimingModel::refreshUntil(Channel& ch, DramChannelStats& st,
                                             std::uint64_t cycle) {
-  const DramTimings& t = config_.t;
+  const config::DramTimings& t = config_.t;
   std::uint64_t end = 0;
   if (t.tREFI == 0) return end;
   while (ch.next_refresh <= cycle) {
@@ -84,7 +84,7 @@ std::uint64_t DramTimingModel::refreshUntil(Channel& ch, DramChannelStats& st,
 }
 
 std::uint64_t DramTimingModel::activationSlot(const Channel& ch, std::uint64_t earliest) const {
-  const DramTimings& t = config_.t;
+  const config::DramTimings& t = config_.t;
   std::uint64_t slot = earliest;
   if (ch.any_act) slot = std::max(slot, ch.last_act + t.tRRD);
   if (t.tFAW != 0 && ch.recent_acts.size() == 4)
@@ -93,7 +93,7 @@ std::uint64_t DramTimingModel::activationSlot(const Channel& ch, std::uint64_t e
 }
 
 std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a, bool write) {
-  const DramTimings& t = config_.t;
+  const config::DramTimings& t = config_.t;
   Channel& ch = channels_[a.channel];
   DramChannelStats& st = stats_[a.channel];
   // A refresh that is due before the request is served closes the rows first.
@@ -157,7 +157,7 @@ std::uint64_t DramTimingModel::burst(std::uint64_t arrival, const DramAddress& a
 
 std::uint64_t DramTimingModel::unloadedCycles(const DramAddress& a, std::uint64_t bursts,
                                               bool write) const {
-  const DramTimings& t = config_.t;
+  const config::DramTimings& t = config_.t;
   const Bank& bank = channels_[a.channel].banks[a.bank];
   const std::uint64_t open = !bank.open ? t.tRCD : bank.row == a.row ? 0 : t.tRP + t.tRCD;
   return open + (write ? t.tCWL : t.tCL) + bursts * config_.burstCycles();

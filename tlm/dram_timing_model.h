@@ -15,7 +15,7 @@
 #include <deque>
 #include <vector>
 
-#include "tlm/dram_config.h"
+#include "config/dram_config.h"
 #include "tlm/memory_coverage.h"
 
 namespace hsvsim::mem {
@@ -39,7 +39,7 @@ class DramTimingModel {
  public:
   // command_bus: each command (PRE, ACT, RD, WR) takes a command-clock cycle of its
   // channel's command bus, one command per cycle; accesses must then come in time order.
-  explicit DramTimingModel(const DramConfig& config, bool command_bus = false);
+  explicit DramTimingModel(const config::DramConfig& config, bool command_bus = false);
 
   // Address mapping, low to high: byte in burst, burst in interleave chunk, channel, chunk
   // in row (with the burst in chunk, the column), bank, row. The chunk is
@@ -76,7 +76,7 @@ class DramTimingModel {
     occupancy_.contention_cycles += cycles;
   }
 
-  const DramConfig& config() const { return config_; }
+  const config::DramConfig& config() const { return config_; }
   const std::vector<DramChannelStats>& channelStats() const { return stats_; }
   DramChannelStats totals() const;
 
@@ -142,7 +142,7 @@ class DramTimingModel {
     return command_bus_ ? ch.commands.take(earliest) : earliest;
   }
 
-  DramConfig config_;
+  config::DramConfig config_;
   bool command_bus_;
   Divisor burst_bytes_, bursts_per_chunk_, chunks_per_row_, channel_count_, bank_count_;
   std::vector<Channel> channels_;

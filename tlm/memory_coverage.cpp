@@ -4,10 +4,15 @@
 #include <array>
 #include <string_view>
 
+#include "config/cache_config.h"
+
 namespace hsvsim::mem {
 namespace {
 
-const std::array<std::string_view, 3> kCaches{"psv", "z", "stencil"};
+// The rows of cache.access, named as the caches' keys (the modules are <name>_cache).
+constexpr std::array<std::string_view, 3> kCaches{config::cacheName(config::CacheId::Psv),
+                                                  config::cacheName(config::CacheId::Z),
+                                                  config::cacheName(config::CacheId::Stencil)};
 
 }  // namespace
 

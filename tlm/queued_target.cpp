@@ -2,7 +2,7 @@
 
 namespace hsvsim::mem {
 
-QueuedTarget::QueuedTarget(const char* name, TimingMode mode)
+QueuedTarget::QueuedTarget(const char* name, config::TimingMode mode)
     : socket(name),
       responses_(
           [this](::tlm::tlm_generic_payload& p, ::tlm::tlm_phase& phase, sc_core::sc_time& delay) {
@@ -11,7 +11,7 @@ QueuedTarget::QueuedTarget(const char* name, TimingMode mode)
       peq_((std::string(name) + "_peq").c_str(), this, &QueuedTarget::requestDue),
       arrived_((std::string(name) + "_arrived").c_str()),
       responded_((std::string(name) + "_responded").c_str()) {
-  if (mode == TimingMode::ApproximatelyTimed) {
+  if (mode == config::TimingMode::ApproximatelyTimed) {
     socket.register_nb_transport_fw(this, &QueuedTarget::nb_transport_fw);
   } else {
     socket.register_b_transport(this, &QueuedTarget::b_transport);

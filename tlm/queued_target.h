@@ -18,14 +18,14 @@
 #include <systemc>
 #include <tlm>
 
+#include "config/timing_mode.h"
 #include "tlm/response_sender.h"
-#include "tlm/timing_mode.h"
 
 namespace hsvsim::mem {
 
 class QueuedTarget {
  public:
-  QueuedTarget(const char* name, TimingMode mode);
+  QueuedTarget(const char* name, config::TimingMode mode);
 
   tlm_utils::simple_target_socket<QueuedTarget> socket;
 

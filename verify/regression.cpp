@@ -15,17 +15,18 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/config_error.h"
+#include "config/input_error.h"
 #include "config/named_configuration.h"
-#include "modules/pipeline_config.h"
+#include "config/pipeline_config.h"
+#include "config/run_configuration.h"
 #include "report/coverage_report.h"
 #include "report/exit_code.h"
 #include "report/run_status.h"
-#include "stimuli/input_error.h"
 #include "stimuli/output_file.h"
 #include "stimuli/stream_writer.h"
 #include "sweep/child_process.h"
 #include "testbench/progress_line.h"
-#include "testbench/run_configuration.h"
 #include "tlm/fault.h"
 #include "verify/coverage_closure.h"
 #include "verify/frame_shrinker.h"
@@ -250,12 +251,12 @@ class Verification {
 
   // The configuration of the generator's settings under the user's; nullopt when it breaks
   // a rule.
-  std::optional<hw::PipelineConfig> resolve(const std::vector<std::string>& drawn) const {
+  std::optional<config::PipelineConfig> resolve(const std::vector<std::string>& drawn) const {
     std::vector<std::string> all = drawn;
     all.insert(all.end(), o_.settings.begin(), o_.settings.end());
     try {
-      return testbench::loadConfiguration(o_.config_file, all);
-    } catch (const mem::ConfigError&) {
+      return config::loadConfiguration(o_.config_file, all);
+    } catch (const config::ConfigError&) {
       return std::nullopt;
     }
   }
@@ -272,7 +273,7 @@ class Verification {
                       [&](const std::string& u) { return u.rfind(key + "=", 0) == 0; });
       if (!pinned) kept.push_back(std::move(s));
     }
-    std::optional<hw::PipelineConfig> config = resolve(kept);
+    std::optional<config::PipelineConfig> config = resolve(kept);
     while (!config && !kept.empty()) {
       std::size_t drop = kept.size() - 1;
       for (std::size_t i = kept.size(); i-- > 0;) {
@@ -371,7 +372,7 @@ VerifyWeights weightsOf(const VerifyOptions& o) {
 // made.
 void checkOptions(const VerifyOptions& o) {
   try {
-    (void)testbench::loadConfiguration(o.config_file, o.settings);
+    (void)config::loadConfiguration(o.config_file, o.settings);
   } catch (const std::exception& e) {
     throw VerifyError{kExitUsage, e.what()};
   }
@@ -390,7 +391,7 @@ int verify(const VerifyOptions& o, std::optional<RunStatus>& status) {
   if (!o.coverage_baseline.empty()) {
     try {
       baseline = report::readCoverage(o.coverage_baseline);
-    } catch (const stimuli::InputError& e) {
+    } catch (const config::InputError& e) {
       throw VerifyError{kExitUsage, e.what()};
     }
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "config/cache_config.h"
 #include "stimuli/split_mix.h"
 
 namespace hsvsim::verify {
@@ -46,10 +47,11 @@ class SettingsDraw {
   }
 
   void tinyCaches(std::vector<std::string>& out) {
-    for (const char* cache : {"psv", "z", "stencil"}) {
+    for (const config::CacheId cache :
+         {config::CacheId::Psv, config::CacheId::Z, config::CacheId::Stencil}) {
       const int ways = rng_.integer(1, 2);
       const int sets = rng_.integer(1, 2);
-      const std::string prefix = std::string("cache.") + cache;
+      const std::string prefix = "cache." + std::string(config::cacheName(cache));
       set(out, (prefix + ".ways").c_str(), ways);
       set(out, (prefix + ".size_bytes").c_str(), 64 * ways * sets);
       set(out, (prefix + ".mshrs").c_str(), rng_.integer(1, 2));

@@ -43,7 +43,7 @@ class Caller : public sc_core::sc_module {
   bool sent = false;
 
   Caller(const sc_core::sc_module_name& name, CountedExtension& e)
-      : sc_core::sc_module(name), port("port", mem::TimingMode::LooselyTimed), extension(&e) {
+      : sc_core::sc_module(name), port("port", config::TimingMode::LooselyTimed), extension(&e) {
     SC_HAS_PROCESS(Caller);
     SC_THREAD(run);
   }

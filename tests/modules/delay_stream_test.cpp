@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include "config/pipeline_config.h"
 #include "modules/control_port.h"
 #include "modules/delay_stream.h"
 #include "modules/memory_system.h"
-#include "modules/pipeline_config.h"
 
 namespace hsvsim::hw {
 namespace {
@@ -34,7 +34,7 @@ std::vector<std::uint8_t> bytesOf(const golden::ClipTriangle& t) {
 
 class RingBench : public sc_core::sc_module {
  public:
-  PipelineConfig config;
+  config::PipelineConfig config;
   FrameLayout layout;
   MemorySystem memory;
   DelayStream stream;
@@ -43,14 +43,14 @@ class RingBench : public sc_core::sc_module {
   std::function<void(RingBench&)> write_script, read_script;
   bool writer_done = false, reader_done = false;
 
-  RingBench(const sc_core::sc_module_name& name, const PipelineConfig& c)
+  RingBench(const sc_core::sc_module_name& name, const config::PipelineConfig& c)
       : sc_core::sc_module(name),
         config(c),
         layout(golden::TileGrid(64, 64, 8), 1, c.memory.delay_stream_bytes),
-        memory("memory", config.memory, layout, config.timingMode()),
-        stream("delay_stream", layout, config.delay_stream_outstanding, config.timingMode()),
-        writer_port("writer_port", config.timingMode()),
-        reader_port("reader_port", config.timingMode()) {
+        memory("memory", config.memory, layout, config.timing),
+        stream("delay_stream", layout, config.delay_stream_outstanding, config.timing),
+        writer_port("writer_port", config.timing),
+        reader_port("reader_port", config.timing) {
     stream.write_port.socket.bind(memory.interconnect().target_socket);
     stream.read_port.socket.bind(memory.interconnect().target_socket);
     writer_port.socket.bind(stream.writer.socket);
@@ -110,9 +110,9 @@ class RingBench : public sc_core::sc_module {
   }
 };
 
-PipelineConfig configWithRing(const char* timing, std::uint64_t ring_bytes) {
-  PipelineConfig c;
-  c.timing = timing;
+config::PipelineConfig configWithRing(const char* timing, std::uint64_t ring_bytes) {
+  config::PipelineConfig c;
+  c.timing = *config::timingModeNamed(timing);
   c.memory.delay_stream_bytes = ring_bytes;
   return c;
 }

@@ -25,7 +25,7 @@ class LightingBench : public test::UnitBench {
 void checkLighting(golden::Algorithm algorithm) {
   const golden::Frame frame = test::randomFrame(55, 144, 112);
   const golden::FrameContext ctx(frame);
-  PipelineConfig config;
+  config::PipelineConfig config;
   LightingBench bench("bench", config, frame.width, frame.height);
   LightingUnit lighting("lighting", bench.config, bench.layout, algorithm,
                         [&](sc_core::sc_time& d) { bench.memory.flushCaches(d); });
@@ -47,7 +47,7 @@ void checkLighting(golden::Algorithm algorithm) {
     for (const auto& v : ctx.volumes) pass.renderVolume(v, target);
     work->hstencil = pass.stencil();
   } else {
-    stencil = golden::renderShadows(ctx, goldenOptions(config, algorithm)).stencil;
+    stencil = golden::renderShadows(ctx, config::goldenOptions(config, algorithm)).stencil;
   }
   bench.prepare = [&] {
     for (std::int32_t tile = 0; tile < grid.tileCount(); ++tile) {
@@ -67,7 +67,8 @@ void checkLighting(golden::Algorithm algorithm) {
   sc_core::sc_start();
 
   ASSERT_EQ(bench.finished, work);
-  const golden::FrameResult expected = golden::renderShadows(ctx, goldenOptions(config, algorithm));
+  const golden::FrameResult expected =
+      golden::renderShadows(ctx, config::goldenOptions(config, algorithm));
   EXPECT_EQ(work->result.stencil.value, expected.stencil.value);
   EXPECT_EQ(work->result.shadow_mask, expected.shadow_mask);
   const golden::Counters& c = work->result.counters;

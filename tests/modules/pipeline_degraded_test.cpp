@@ -34,8 +34,8 @@ std::uint64_t overflowed(const testbench::TlmAlgorithmRun& a) {
   return n;
 }
 
-hw::PipelineConfig tinyDelayStream() {
-  hw::PipelineConfig c;
+config::PipelineConfig tinyDelayStream() {
+  config::PipelineConfig c;
   c.memory.delay_stream_bytes = 1024;
   return c;
 }
@@ -56,7 +56,7 @@ TEST(PipelineDegraded, OneKilobyteDelayStreamOverflowsAndStaysExact) {
 }
 
 TEST(PipelineDegraded, OnePsvBufferStallsStage1AndStaysExact) {
-  hw::PipelineConfig c;
+  config::PipelineConfig c;
   c.memory.psv_buffers = 1;
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
   ASSERT_TRUE(run.completed) << run.failure;
@@ -68,9 +68,9 @@ TEST(PipelineDegraded, OnePsvBufferStallsStage1AndStaysExact) {
 }
 
 TEST(PipelineDegraded, SixtyFourBytePsvCacheMissesAndStaysExact) {
-  hw::PipelineConfig c;
-  c.memory.caches["psv"].size_bytes = 64;
-  c.memory.caches["psv"].ways = 1;
+  config::PipelineConfig c;
+  c.memory.caches.psv.size_bytes = 64;
+  c.memory.caches.psv.ways = 1;
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
   ASSERT_TRUE(run.completed) << run.failure;
   for (const char* key : {"h", "hdb"}) {
@@ -89,8 +89,8 @@ TEST(PipelineDegraded, SixtyFourBytePsvCacheMissesAndStaysExact) {
 // cache access per pair) and 4096-byte lines (this frame size's whole PSV buffer, 2560
 // bytes, in one line: every clear of a block flushes the register).
 TEST(PipelineDegraded, FourBytePsvLinesStayExact) {
-  hw::PipelineConfig c = tinyDelayStream();
-  c.memory.caches["psv"].line_bytes = 4;
+  config::PipelineConfig c = tinyDelayStream();
+  c.memory.caches.psv.line_bytes = 4;
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
   ASSERT_TRUE(run.completed) << run.failure;
   EXPECT_GT(statistic(run, "h.stage2", "volumes_overflowed"), 0);
@@ -103,9 +103,9 @@ TEST(PipelineDegraded, FourBytePsvLinesStayExact) {
 }
 
 TEST(PipelineDegraded, WholeBufferPsvLinesStayExact) {
-  hw::PipelineConfig c = tinyDelayStream();
-  c.memory.caches["psv"].line_bytes = 4096;
-  c.memory.caches["psv"].size_bytes = 16384;
+  config::PipelineConfig c = tinyDelayStream();
+  c.memory.caches.psv.line_bytes = 4096;
+  c.memory.caches.psv.size_bytes = 16384;
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
   ASSERT_TRUE(run.completed) << run.failure;
   EXPECT_GT(statistic(run, "h.stage2", "volumes_overflowed"), 0);
@@ -116,10 +116,10 @@ TEST(PipelineDegraded, WholeBufferPsvLinesStayExact) {
 }
 
 TEST(PipelineDegraded, EveryBufferTooSmallStillCompletesExactly) {
-  hw::PipelineConfig c = tinyDelayStream();
+  config::PipelineConfig c = tinyDelayStream();
   c.memory.psv_buffers = 1;
-  c.memory.caches["psv"].size_bytes = 64;
-  c.memory.caches["psv"].ways = 1;
+  c.memory.caches.psv.size_bytes = 64;
+  c.memory.caches.psv.ways = 1;
   c.fifo_depth = 1;
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
   ASSERT_TRUE(run.completed) << run.failure;
@@ -135,14 +135,14 @@ TEST(PipelineDegraded, EveryBufferTooSmallStillCompletesExactly) {
 TEST(PipelineDegraded, OverflowedShadowTilesTakeThePsvStencil) {
   const stimuli::Walkthrough walk(stimuli::resolveScene("powerplant"));
   const std::vector<golden::Frame> f{walk.frame(4)};
-  const testbench::TlmRun run = runAndCheckAgainstGolden(f, hw::PipelineConfig{}, true, true,
+  const testbench::TlmRun run = runAndCheckAgainstGolden(f, config::PipelineConfig{}, true, true,
                                                          {golden::Algorithm::Hierarchical});
   ASSERT_TRUE(run.completed) << run.failure;
   EXPECT_EQ(statistic(run, "h.stage2", "volumes_overflowed"), 2);
 }
 
 TEST(PipelineDegraded, OneBitSminSmaxGivesTheSameShadowMask) {
-  hw::PipelineConfig c;
+  config::PipelineConfig c;
   c.smin_smax_bits = 1;
   // The stencil buffer of uniform tiles resolves to 0 / 1; the shadow mask, the shadow pass's
   // work and the lighting pass's reads (the 8-bit range decides the same tiles) must not
@@ -164,7 +164,7 @@ TEST(PipelineDegraded, OneBitSminSmaxGivesTheSameShadowMask) {
 // The PSV clears the run made, against golden's with 32x32-pixel blocks; the run's own
 // counters are checked against golden with its block size by runAndCheckAgainstGolden.
 void expectClearsAgainstDefaultBlock(std::uint32_t clear_block_pixels, bool more) {
-  hw::PipelineConfig c;
+  config::PipelineConfig c;
   c.clear_block_pixels = clear_block_pixels;
   const std::vector<golden::Frame> f = frames();
   const testbench::TlmRun run = runAndCheckAgainstGolden(f, c, true);
@@ -198,7 +198,7 @@ TEST(PipelineDegraded, ClearBlocksOf128PixelsClearFewerAndStayExact) {
 // fewer vertices), Stage 2 gets them back bit for bit, and every counter is golden's with the
 // same history.
 TEST(PipelineDegraded, DelayStreamHistoryOf256StaysExactAndTakesFewerBytes) {
-  hw::PipelineConfig c;
+  config::PipelineConfig c;
   c.delay_stream_history = 256;
   const std::vector<golden::Frame> f = frames();
   const testbench::TlmRun run =

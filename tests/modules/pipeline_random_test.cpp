@@ -21,7 +21,7 @@ std::vector<golden::Frame> randomFrames() {
 
 TEST(PipelineRandom, AllAlgorithmsMatchGoldenBitForBit) {
   const auto frames = randomFrames();
-  const testbench::TlmRun run = runAndCheckAgainstGolden(frames, hw::PipelineConfig{}, true);
+  const testbench::TlmRun run = runAndCheckAgainstGolden(frames, config::PipelineConfig{}, true);
   ASSERT_TRUE(run.completed) << run.failure;
   // The frames exercise the model: per-pixel work and the traffic classes of each algorithm.
   for (const testbench::TlmAlgorithmRun& a : run.algorithms) {
@@ -46,11 +46,11 @@ TEST(PipelineRandom, AllAlgorithmsMatchGoldenBitForBit) {
 // never exceed the units' tile and entry accesses, and are there when those are.
 TEST(PipelineRandom, DramBytesAreConsistentWithTheIdealCounts) {
   const auto frames = randomFrames();
-  hw::PipelineConfig config;
+  config::PipelineConfig config;
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames, config, true);
   ASSERT_TRUE(run.completed) << run.failure;
   const double tile_bytes = static_cast<double>(config.tile_size * config.tile_size);
-  const double line = config.memory.caches.at("psv").line_bytes;
+  const double line = config.memory.caches.psv.line_bytes;
   for (const testbench::TlmAlgorithmRun& a : run.algorithms) {
     const std::string key(golden::algorithmKey(a.algorithm));
     golden::Counters total;
@@ -79,14 +79,14 @@ TEST(PipelineRandom, DramBytesAreConsistentWithTheIdealCounts) {
 }
 
 TEST(PipelineRandom, TileSize4MatchesGolden) {
-  hw::PipelineConfig config;
+  config::PipelineConfig config;
   config.tile_size = 4;
   const testbench::TlmRun run = runAndCheckAgainstGolden(randomFrames(), config, true);
   ASSERT_TRUE(run.completed) << run.failure;
 }
 
 TEST(PipelineRandom, TileSize32MatchesGolden) {
-  hw::PipelineConfig config;
+  config::PipelineConfig config;
   config.tile_size = 32;
   const testbench::TlmRun run = runAndCheckAgainstGolden(randomFrames(), config, true);
   ASSERT_TRUE(run.completed) << run.failure;

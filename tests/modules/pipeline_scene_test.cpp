@@ -30,7 +30,7 @@ TEST_P(PipelineScene, AllAlgorithmsMatchGolden) {
   s.height = 256;
   const stimuli::Walkthrough walk(s);
   const std::vector<golden::Frame> frames{walk.frame(0)};
-  hw::PipelineConfig config;
+  config::PipelineConfig config;
   config.tile_size = GetParam().tile_size;
   const bool largest =
       GetParam().scene == "sponza" || GetParam().scene.find("powerplant") != std::string::npos;

@@ -30,7 +30,7 @@ std::vector<golden::Frame> frames() {
 }
 
 void checkSharedSample(std::uint32_t tile_size) {
-  hw::PipelineConfig c;
+  config::PipelineConfig c;
   c.tile_size = tile_size;
   c.shared_sample = true;
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, false, false);

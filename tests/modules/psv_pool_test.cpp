@@ -26,7 +26,7 @@ class PoolBench : public sc_core::sc_module {
   std::vector<sc_core::sc_time> locked_at;
   bool done = false;
 
-  PoolBench(const sc_core::sc_module_name& name, mem::TimingMode mode)
+  PoolBench(const sc_core::sc_module_name& name, config::TimingMode mode)
       : sc_core::sc_module(name),
         pool("pool", 3, mode),
         lock_port("lock_port", mode),
@@ -60,7 +60,7 @@ class PoolBench : public sc_core::sc_module {
   }
 };
 
-void locksLowestFreeBufferAndWaitsForARelease(mem::TimingMode mode) {
+void locksLowestFreeBufferAndWaitsForARelease(config::TimingMode mode) {
   PoolBench bench("bench", mode);
   sc_core::sc_start();
   ASSERT_TRUE(bench.done);
@@ -80,15 +80,15 @@ void locksLowestFreeBufferAndWaitsForARelease(mem::TimingMode mode) {
 }
 
 TEST(PsvPool, LocksLowestFreeBufferAndWaitsForARelease) {
-  locksLowestFreeBufferAndWaitsForARelease(mem::TimingMode::LooselyTimed);
+  locksLowestFreeBufferAndWaitsForARelease(config::TimingMode::LooselyTimed);
 }
 
 TEST(PsvPool, LocksLowestFreeBufferAndWaitsForAReleaseApproximatelyTimed) {
-  locksLowestFreeBufferAndWaitsForARelease(mem::TimingMode::ApproximatelyTimed);
+  locksLowestFreeBufferAndWaitsForARelease(config::TimingMode::ApproximatelyTimed);
 }
 
 TEST(PsvPool, ABadReleaseIsAnErrorResponse) {
-  PsvPool pool("pool", 2, mem::TimingMode::LooselyTimed);
+  PsvPool pool("pool", 2, config::TimingMode::LooselyTimed);
   std::vector<::tlm::tlm_response_status> statuses;
   test::ScriptedInitiator stage2("stage2", [&](test::ScriptedInitiator& i) {
     const auto release = [&](std::uint32_t buffer, std::size_t length) {
@@ -115,7 +115,7 @@ TEST(PsvPool, ABadReleaseIsAnErrorResponse) {
 
 TEST(PsvPool, TheLineInterlockHoldsEachLineAStageHoldsUntilItsRelease) {
   // Stage 1 holds two lines (one in use, one read ahead); Stage 2 waits for the second.
-  PsvPool pool("pool", 2, mem::TimingMode::ApproximatelyTimed);
+  PsvPool pool("pool", 2, config::TimingMode::ApproximatelyTimed);
   sc_core::sc_time stage2_held;
   test::ScriptedInitiator stage1("stage1", [&](test::ScriptedInitiator&) {
     pool.holdLine(0x40, PsvPool::kStage1);

@@ -15,7 +15,7 @@ namespace {
 TEST(SetupUnit, EmitsEachVolumeSetUpAsGoldenDoes) {
   const golden::Frame frame = test::randomFrame(21, 160, 128);
   ASSERT_GE(frame.volumes.size(), 2u);
-  test::UnitBench bench("bench", PipelineConfig{}, frame.width, frame.height);
+  test::UnitBench bench("bench", config::PipelineConfig{}, frame.width, frame.height);
   SetupUnit setup("setup", bench.config);
   setup.input(bench.to_unit);
   setup.output(bench.from_unit);

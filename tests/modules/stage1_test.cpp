@@ -19,12 +19,12 @@ namespace {
 void checkStage1(bool depth_bounds) {
   const golden::Frame frame = test::randomFrame(33, 192, 160);
   const golden::FrameContext ctx(frame);
-  PipelineConfig config;
+  config::PipelineConfig config;
   config.memory.psv_buffers = static_cast<std::uint32_t>(frame.volumes.size());
   test::UnitBench bench("bench", config, frame.width, frame.height);
-  PsvPool pool("psv_pool", config.memory.psv_buffers, bench.config.timingMode());
+  PsvPool pool("psv_pool", config.memory.psv_buffers, bench.config.timing);
   DelayStream stream("delay_stream", bench.layout, bench.config.delay_stream_outstanding,
-                     bench.config.timingMode());
+                     bench.config.timing);
   Stage1 stage1("stage1", bench.config, bench.layout, depth_bounds, pool);
   stage1.input(bench.to_unit);
   stage1.markers(bench.from_unit);

@@ -15,11 +15,12 @@
 namespace hsvsim::hw {
 namespace {
 
-void checkStage2(golden::Algorithm algorithm, const std::string& depth_bounds_test = "tile",
-                 const std::string& depth_reads = "all") {
+void checkStage2(golden::Algorithm algorithm,
+                 golden::DepthBoundsTest depth_bounds_test = golden::DepthBoundsTest::Tile,
+                 config::DepthReads depth_reads = config::DepthReads::All) {
   const golden::Frame frame = test::randomFrame(44, 176, 144);
   const golden::FrameContext ctx(frame);
-  PipelineConfig config;
+  config::PipelineConfig config;
   config.depth_bounds_test = depth_bounds_test;
   config.depth_reads = depth_reads;
   test::UnitBench bench("bench", config, frame.width, frame.height);
@@ -47,7 +48,8 @@ void checkStage2(golden::Algorithm algorithm, const std::string& depth_bounds_te
 
   ASSERT_EQ(bench.received.size(), 1u);
   EXPECT_EQ(bench.received[0].kind, TokenKind::FrameEnd);
-  const golden::FrameResult expected = golden::renderShadows(ctx, goldenOptions(config, algorithm));
+  const golden::FrameResult expected =
+      golden::renderShadows(ctx, config::goldenOptions(config, algorithm));
   std::uint64_t differing = 0;
   for (std::int32_t tile = 0; tile < work->grid.tileCount(); ++tile) {
     std::vector<std::uint8_t> values(bench.layout.tilePixels());
@@ -81,17 +83,19 @@ TEST(Stage2, DepthBoundsStencilMatchesGolden) {
 }
 
 TEST(Stage2, DepthBoundsPixelTestStencilMatchesGolden) {
-  checkStage2(golden::Algorithm::DepthBounds, "pixel");
+  checkStage2(golden::Algorithm::DepthBounds, golden::DepthBoundsTest::Pixel);
 }
 
 // stage2.depth_reads=undecided: the same stencil and counters (the fewer depth bytes it
 // reads are checked from the command line, RunCli.UndecidedDepthReads...).
 TEST(Stage2, UndecidedDepthReadsKeepBruteForceExact) {
-  checkStage2(golden::Algorithm::BruteForce, "tile", "undecided");
+  checkStage2(golden::Algorithm::BruteForce, golden::DepthBoundsTest::Tile,
+              config::DepthReads::Undecided);
 }
 
 TEST(Stage2, UndecidedDepthReadsKeepDepthBoundsExact) {
-  checkStage2(golden::Algorithm::DepthBounds, "tile", "undecided");
+  checkStage2(golden::Algorithm::DepthBounds, golden::DepthBoundsTest::Tile,
+              config::DepthReads::Undecided);
 }
 
 }  // namespace

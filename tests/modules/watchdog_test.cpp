@@ -21,8 +21,8 @@ class TestUnit : public Unit {
   bool finished = false;
   sc_core::sc_event done;
 
-  TestUnit(const sc_core::sc_module_name& name, const PipelineConfig& config, std::uint64_t cycles,
-           bool waits_for_input)
+  TestUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
+           std::uint64_t cycles, bool waits_for_input)
       : Unit(name, config, 1), cycles_(cycles), waits_for_input_(waits_for_input) {
     input(starved);
     SC_HAS_PROCESS(TestUnit);
@@ -48,7 +48,7 @@ struct WatchedUnit {
     unit.memory_port.socket.bind(dram.target_socket);
   }
 
-  PipelineConfig config;
+  config::PipelineConfig config;
   TestUnit unit;
   mem::Dram dram{"dram", config.memory.dram};
   Watchdog watchdog{"watchdog", sc_core::sc_time(1, sc_core::SC_US),

@@ -15,7 +15,7 @@ namespace {
 
 TEST(ZUnit, DepthAndTileRangesMatchGoldenInMemoryAndOnChip) {
   const golden::Frame frame = test::randomFrame(7, 200, 120);
-  PipelineConfig config;
+  config::PipelineConfig config;
   config.tile_size = 16;
   test::UnitBench bench("bench", config, frame.width, frame.height);
   ZUnit z("z_unit", bench.config, bench.layout);

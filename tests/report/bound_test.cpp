@@ -37,9 +37,9 @@ void PrintTo(const BoundCase& c, std::ostream* os) {
   *os << c.expected << ", " << c.timing;
 }
 
-hw::PipelineConfig configFor(const BoundCase& c) {
-  hw::PipelineConfig config;
-  config.timing = c.timing;
+config::PipelineConfig configFor(const BoundCase& c) {
+  config::PipelineConfig config;
+  config.timing = *config::timingModeNamed(c.timing);
   if (c.setting == Setting::OneSlowChannel) {
     config.memory.dram.channels = 1;
     config.memory.dram.clock_mhz = 50.0;  // a seventh of ddr-2004's 365 MHz
@@ -56,7 +56,7 @@ hw::PipelineConfig configFor(const BoundCase& c) {
 class Bound : public testing::TestWithParam<BoundCase> {};
 
 TEST_P(Bound, TheReportNamesWhatBoundTheFrame) {
-  const hw::PipelineConfig config = configFor(GetParam());
+  const config::PipelineConfig config = configFor(GetParam());
   const std::vector<golden::Frame> frames{fillBoundFrame()};
   const TlmRun run = testbench::runTlmModel(frames, {golden::Algorithm::BruteForce}, config);
   ASSERT_TRUE(run.completed) << run.failure;

@@ -11,11 +11,11 @@
 
 #include <gtest/gtest.h>
 
+#include "config/input_error.h"
+#include "config/input_file.h"
+#include "config/json_document.h"
 #include "golden/frame.h"
 #include "stimuli/gltf_model.h"
-#include "stimuli/input_error.h"
-#include "stimuli/input_file.h"
-#include "stimuli/json_document.h"
 #include "stimuli/scene_description.h"
 #include "stimuli/stream_error.h"
 #include "stimuli/stream_reader.h"
@@ -32,7 +32,7 @@ template <typename Fn>
 std::string inputErrorOf(Fn&& load) {
   try {
     load();
-  } catch (const InputError& e) {
+  } catch (const config::InputError& e) {
     return e.what();
   }
   ADD_FAILURE() << "no InputError";
@@ -165,38 +165,42 @@ TEST(BadInput, SceneAboveItsTotalBudget) {
 
 TEST(BadInput, JsonErrorsGiveLineAndColumnAndPrintableText) {
   const std::string e =
-      inputErrorOf([] { parseJsonDocument("{\n  \"a\": [1,\n  2,\x01]\n}", "doc.json"); });
+      inputErrorOf([] { config::parseJsonDocument("{\n  \"a\": [1,\n  2,\x01]\n}", "doc.json"); });
   EXPECT_CONTAINS(e, "doc.json:3:");
   EXPECT_CONTAINS(e, "<U+0001>");
-  EXPECT_EQ(parseJsonDocument(std::string(256, '[') + std::string(256, ']'), "ok.json").size(), 1u);
+  EXPECT_EQ(
+      config::parseJsonDocument(std::string(256, '[') + std::string(256, ']'), "ok.json").size(),
+      1u);
   EXPECT_CONTAINS(inputErrorOf([] {
-                    parseJsonDocument(std::string(257, '[') + std::string(257, ']'), "deep.json");
+                    config::parseJsonDocument(std::string(257, '[') + std::string(257, ']'),
+                                              "deep.json");
                   }),
                   "deep.json:1:257: JSON nested deeper than 256 levels");
   // Brackets inside strings do not count.
-  EXPECT_EQ(parseJsonDocument("[\"" + std::string(1000, '[') + "\"]", "s.json").size(), 1u);
+  EXPECT_EQ(config::parseJsonDocument("[\"" + std::string(1000, '[') + "\"]", "s.json").size(), 1u);
 }
 
 TEST(BadInput, DuplicateKeysAreRefusedWithTheSecondOnesLine) {
   EXPECT_CONTAINS(inputErrorOf([] {
-                    parseJsonDocument("{\"a\": {\"b\": 1,\n \"c\": 2, \"b\": 3}}", "doc.json");
+                    config::parseJsonDocument("{\"a\": {\"b\": 1,\n \"c\": 2, \"b\": 3}}",
+                                              "doc.json");
                   }),
                   "doc.json:2:10: key \"b\" appears twice in one object");
   // The same key in two objects is no duplicate.
-  EXPECT_NO_THROW(parseJsonDocument(R"({"a": {"b": 1}, "c": {"b": 2}})", "doc.json"));
+  EXPECT_NO_THROW(config::parseJsonDocument(R"({"a": {"b": 1}, "c": {"b": 2}})", "doc.json"));
 }
 
 TEST(BadInput, OnlyRegularFilesAreRead) {
-  EXPECT_CONTAINS(inputErrorOf([] { readInputFile("/dev/zero", 1024); }),
+  EXPECT_CONTAINS(inputErrorOf([] { config::readInputFile("/dev/zero", 1024); }),
                   "/dev/zero: is a device, not a regular file");
-  EXPECT_CONTAINS(inputErrorOf([] { readInputFile(kDir, 1024); }), ": is a directory");
-  EXPECT_CONTAINS(inputErrorOf([] { readInputFile(kDir + "/triangle.gltf", 16); }),
+  EXPECT_CONTAINS(inputErrorOf([] { config::readInputFile(kDir, 1024); }), ": is a directory");
+  EXPECT_CONTAINS(inputErrorOf([] { config::readInputFile(kDir + "/triangle.gltf", 16); }),
                   "above the limit of 16");
   const std::string fifo = std::filesystem::temp_directory_path() /
                            ("hsvsim_bad_input_fifo_" + std::to_string(::getpid()));
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // Refused without waiting for a writer.
-  EXPECT_CONTAINS(inputErrorOf([&] { readInputFile(fifo, 1024); }), "is a pipe");
+  EXPECT_CONTAINS(inputErrorOf([&] { config::readInputFile(fifo, 1024); }), "is a pipe");
   std::filesystem::remove(fifo);
 }
 

@@ -204,7 +204,7 @@ TEST(SubmissionOrderScene, BadOrdersNameTheKey) {
         {"objects", {{{"floor", nlohmann::json::object()}}}}};
     try {
       parseSceneDescription(j, "scene.json", ".");
-    } catch (const InputError& e) {
+    } catch (const config::InputError& e) {
       return std::string(e.what());
     }
     return std::string();

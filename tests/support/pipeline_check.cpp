@@ -9,12 +9,12 @@
 namespace hsvsim::test {
 
 testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& frames,
-                                           const hw::PipelineConfig& config, bool compare_counters,
-                                           bool compare_stencil,
+                                           const config::PipelineConfig& config,
+                                           bool compare_counters, bool compare_stencil,
                                            const std::vector<golden::Algorithm>& algorithms,
                                            bool protocol_checks) {
-  hw::PipelineConfig checked_config = config;
-  checked_config.timing = testTimingMode();
+  config::PipelineConfig checked_config = config;
+  checked_config.timing = *config::timingModeNamed(testTimingMode());
   checked_config.protocol_checks = protocol_checks;
   std::uint64_t checked = 0;
   testbench::TlmRun run = testbench::runTlmModel(

@@ -8,9 +8,9 @@
 
 #include <vector>
 
+#include "config/pipeline_config.h"
 #include "golden/algorithm.h"
 #include "golden/frame.h"
-#include "modules/pipeline_config.h"
 #include "testbench/tlm_run.h"
 
 namespace hsvsim::test {
@@ -20,7 +20,7 @@ namespace hsvsim::test {
 const char* testTimingMode();
 
 testbench::TlmRun runAndCheckAgainstGolden(
-    const std::vector<golden::Frame>& frames, const hw::PipelineConfig& config,
+    const std::vector<golden::Frame>& frames, const config::PipelineConfig& config,
     bool compare_counters, bool compare_stencil = true,
     const std::vector<golden::Algorithm>& algorithms = {golden::kAllAlgorithms.begin(),
                                                         golden::kAllAlgorithms.end()},

@@ -9,11 +9,11 @@
 
 #include <systemc>
 
+#include "config/pipeline_config.h"
 #include "golden/frame_context.h"
 #include "modules/frame_layout.h"
 #include "modules/memory_port.h"
 #include "modules/memory_system.h"
-#include "modules/pipeline_config.h"
 #include "modules/pipeline_tokens.h"
 
 namespace hsvsim::test {
@@ -21,7 +21,7 @@ namespace hsvsim::test {
 class UnitBench : public sc_core::sc_module {
  public:
   sc_core::sc_fifo<hw::Token> to_unit, from_unit;
-  hw::PipelineConfig config;
+  config::PipelineConfig config;
   hw::FrameLayout layout;
   hw::MemorySystem memory;
   hw::MemoryPort debug;
@@ -48,16 +48,16 @@ class UnitBench : public sc_core::sc_module {
   // Runs in the source thread before the script: memory can be written once elaborated.
   std::function<void()> prepare;
 
-  UnitBench(const sc_core::sc_module_name& name, const hw::PipelineConfig& c, std::uint32_t width,
-            std::uint32_t height)
+  UnitBench(const sc_core::sc_module_name& name, const config::PipelineConfig& c,
+            std::uint32_t width, std::uint32_t height)
       : sc_core::sc_module(name),
         to_unit("to_unit", 64),
         from_unit("from_unit", 64),
         config(c),
         layout(golden::TileGrid(width, height, c.tile_size), c.memory.psv_buffers,
                c.memory.delay_stream_bytes, c.shared_sample),
-        memory("memory", config.memory, layout, config.timingMode()),
-        debug("debug", 1, config.timingMode()) {
+        memory("memory", config.memory, layout, config.timing),
+        debug("debug", 1, config.timing) {
     debug.socket.bind(memory.interconnect().target_socket);
     SC_HAS_PROCESS(UnitBench);
     SC_THREAD(source);

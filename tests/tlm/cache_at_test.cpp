@@ -15,8 +15,8 @@ namespace {
 
 using test::PhaseRecorder;
 
-CacheConfig smallCache(std::uint32_t mshrs) {
-  CacheConfig c;
+config::CacheConfig smallCache(std::uint32_t mshrs) {
+  config::CacheConfig c;
   c.size_bytes = 1024;
   c.line_bytes = 64;
   c.ways = 2;
@@ -25,9 +25,9 @@ CacheConfig smallCache(std::uint32_t mshrs) {
 }
 
 struct Bench {
-  Bench(const CacheConfig& config, PhaseRecorder::Script script)
-      : cache("cache", config, TimingMode::ApproximatelyTimed),
-        dram("dram", *dramPreset("ddr-2004"), TimingMode::ApproximatelyTimed),
+  Bench(const config::CacheConfig& config, PhaseRecorder::Script script)
+      : cache("cache", config, config::TimingMode::ApproximatelyTimed),
+        dram("dram", *config::dramPreset("ddr-2004"), config::TimingMode::ApproximatelyTimed),
         cpu("cpu", std::move(script)) {
     cpu.socket.bind(cache.target_socket);
     cache.initiator_socket.bind(dram.target_socket);

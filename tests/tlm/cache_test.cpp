@@ -17,9 +17,9 @@ namespace {
 using test::ScriptedInitiator;
 
 struct Bench {
-  Bench(const CacheConfig& config, ScriptedInitiator::Script script)
+  Bench(const config::CacheConfig& config, ScriptedInitiator::Script script)
       : cache("cache", config),
-        dram("dram", *dramPreset("ddr-2004")),
+        dram("dram", *config::dramPreset("ddr-2004")),
         cpu("cpu", std::move(script)) {
     cpu.socket.bind(cache.target_socket);
     cache.initiator_socket.bind(dram.target_socket);
@@ -30,8 +30,8 @@ struct Bench {
 };
 
 // The sequences below are written for the plain set index (line number modulo sets).
-CacheConfig directMapped() {
-  CacheConfig c;
+config::CacheConfig directMapped() {
+  config::CacheConfig c;
   c.size_bytes = 256;  // 4 sets of one 64-byte line
   c.line_bytes = 64;
   c.ways = 1;
@@ -76,7 +76,7 @@ TEST(Cache, DirectMappedHitMissWritebackSequence) {
 }
 
 TEST(Cache, XorSetIndexSpreadsLinesAWaySizeApartAndWritesBackToTheirAddress) {
-  CacheConfig c = directMapped();
+  config::CacheConfig c = directMapped();
   c.xor_sets = true;
   Bench b(c, [](ScriptedInitiator& i) {
     read(i, 0x000);      // line 0, tag 0 -> set 0: miss
@@ -98,7 +98,7 @@ TEST(Cache, XorSetIndexSpreadsLinesAWaySizeApartAndWritesBackToTheirAddress) {
 }
 
 TEST(Cache, TwoWayLruEvictsTheLeastRecentlyUsed) {
-  CacheConfig c = directMapped();
+  config::CacheConfig c = directMapped();
   c.ways = 2;  // 2 sets of 2 ways
   Bench b(c, [](ScriptedInitiator& i) {
     read(i, 0x000);  // A -> set 0
@@ -120,7 +120,7 @@ TEST(Cache, FlushedDataReadsBackThroughDebugTransportAtTheDram) {
   map.add({"all", 0, 1 << 20, 0});
   Router router("router", map);
   Cache cache("cache", directMapped());
-  Dram dram("dram", *dramPreset("ddr-2004"));
+  Dram dram("dram", *config::dramPreset("ddr-2004"));
   std::vector<unsigned char> before(16), after(16);
   auto dbgRead = [](ScriptedInitiator& i, std::vector<unsigned char>& out) {
     EXPECT_EQ(i.debugTransport(::tlm::TLM_READ_COMMAND, 0x10, out), 16u);
@@ -165,7 +165,7 @@ TEST(Cache, DebugTransportSeesDirtyLinesAndUpdatesThem) {
 }
 
 TEST(Cache, WriteThroughNoAllocateSendsWritesToMemory) {
-  CacheConfig c = directMapped();
+  config::CacheConfig c = directMapped();
   c.write_back = false;
   c.write_allocate = false;
   Bench b(c, [](ScriptedInitiator& i) {
@@ -189,7 +189,7 @@ TEST(Cache, HitCostsItsCyclesAndAMissAddsTheFill) {
     hit = i.transact(::tlm::TLM_READ_COMMAND, 4, x).delay;
   });
   sc_core::sc_start();
-  const DramConfig d = *dramPreset("ddr-2004");
+  const config::DramConfig d = *config::dramPreset("ddr-2004");
   EXPECT_EQ(hit, b.cache.cyclesToTime(1));
   // A row miss of a 64-byte line: two bursts.
   EXPECT_EQ(miss, b.dram.cyclesToTime(b.dram.cycleAt(b.cache.cyclesToTime(1)) + d.t.tRCD + d.t.tCL +
@@ -280,7 +280,7 @@ TEST(PayloadPool, RecyclesPayloadsAndTheirExtension) {
 }
 
 TEST(CacheConfig, ValidationNamesTheKey) {
-  CacheConfig c;
+  config::CacheConfig c;
   c.size_bytes = 3000;
   const auto problems = validate(c, "cache.psv");
   ASSERT_EQ(problems.size(), 1u);

@@ -15,8 +15,9 @@ namespace {
 using test::PhaseRecorder;
 
 struct Bench {
-  Bench(const DramConfig& config, PhaseRecorder::Script script)
-      : dram("dram", config, TimingMode::ApproximatelyTimed), cpu("cpu", std::move(script)) {
+  Bench(const config::DramConfig& config, PhaseRecorder::Script script)
+      : dram("dram", config, config::TimingMode::ApproximatelyTimed),
+        cpu("cpu", std::move(script)) {
     cpu.socket.bind(dram.target_socket);
   }
   Dram dram;
@@ -25,7 +26,7 @@ struct Bench {
 
 // The address of (bank, row) in channel 0, column 0: channels interleave by row_bytes,
 // banks above them, rows above banks (DramTimingModel::decode).
-std::uint64_t at(const DramConfig& c, std::uint32_t bank, std::uint64_t row) {
+std::uint64_t at(const config::DramConfig& c, std::uint32_t bank, std::uint64_t row) {
   return (row * c.banks + bank) * c.channels * std::uint64_t{c.row_bytes};
 }
 
@@ -33,7 +34,7 @@ class DramAtPreset : public testing::TestWithParam<std::string> {};
 
 // One test per process: each preset's elaboration is its own test (SystemC elaborates once).
 TEST_P(DramAtPreset, ASingleReadAndWriteHaveTheFourPhasesAtTheRowMissTimes) {
-  const DramConfig c = *dramPreset(GetParam());
+  const config::DramConfig c = *config::dramPreset(GetParam());
   Bench b(c, [&](PhaseRecorder& cpu) {
     cpu.send(false, at(c, 0, 0), c.burstBytes());
     cpu.waitForResponses();
@@ -61,11 +62,11 @@ TEST_P(DramAtPreset, ASingleReadAndWriteHaveTheFourPhasesAtTheRowMissTimes) {
   EXPECT_EQ(b.dram.bytesWritten(TrafficClass::Other), c.burstBytes());
 }
 
-INSTANTIATE_TEST_SUITE_P(Presets, DramAtPreset, testing::ValuesIn(dramPresetNames()));
+INSTANTIATE_TEST_SUITE_P(Presets, DramAtPreset, testing::ValuesIn(config::dramPresetNames()));
 
 // ddr-2004's timings, which the hand computations below use.
-DramConfig ddr2004(const std::string& scheduler, std::uint32_t queue_depth = 16) {
-  DramConfig c = *dramPreset("ddr-2004");
+config::DramConfig ddr2004(config::DramScheduler scheduler, std::uint32_t queue_depth = 16) {
+  config::DramConfig c = *config::dramPreset("ddr-2004");
   EXPECT_EQ(c.t.tRCD, 6u);
   EXPECT_EQ(c.t.tCL, 6u);
   EXPECT_EQ(c.t.tRP, 6u);
@@ -80,7 +81,7 @@ DramConfig ddr2004(const std::string& scheduler, std::uint32_t queue_depth = 16)
 }
 
 // A (bank 0, row 0), B (bank 0, row 1), C (bank 0, row 0), all at time 0.
-void rowConflictPattern(PhaseRecorder& cpu, const DramConfig& c) {
+void rowConflictPattern(PhaseRecorder& cpu, const config::DramConfig& c) {
   cpu.send(false, at(c, 0, 0), 32);
   cpu.send(false, at(c, 0, 1), 32);
   cpu.send(false, at(c, 0, 0) + 32, 32);
@@ -88,7 +89,7 @@ void rowConflictPattern(PhaseRecorder& cpu, const DramConfig& c) {
 }
 
 TEST(DramAt, FrFcfsServesTheRowHitBeforeTheOlderConflict) {
-  const DramConfig c = ddr2004("fr-fcfs");
+  const config::DramConfig c = ddr2004(config::DramScheduler::FrFcfs);
   Bench b(c, [&](PhaseRecorder& cpu) { rowConflictPattern(cpu, c); });
   sc_core::sc_start();
   // A: ACT 0, RD 6, data to 14; bank ready at 7. C hits the open row: RD 8 (A's burst
@@ -102,7 +103,7 @@ TEST(DramAt, FrFcfsServesTheRowHitBeforeTheOlderConflict) {
 }
 
 TEST(DramAt, FcfsServesThePatternInArrivalOrder) {
-  const DramConfig c = ddr2004("fcfs");
+  const config::DramConfig c = ddr2004(config::DramScheduler::Fcfs);
   Bench b(c, [&](PhaseRecorder& cpu) { rowConflictPattern(cpu, c); });
   sc_core::sc_start();
   // A as above; B at 7: PRE 15, ACT 21, RD 27, data to 35; bank ready at 28. C conflicts
@@ -116,7 +117,7 @@ TEST(DramAt, FcfsServesThePatternInArrivalOrder) {
 }
 
 TEST(DramAt, AFullChannelQueueDelaysEndReqUntilAnEntryIsDispatched) {
-  const DramConfig c = ddr2004("fcfs", 2);
+  const config::DramConfig c = ddr2004(config::DramScheduler::Fcfs, 2);
   Bench b(c, [&](PhaseRecorder& cpu) {
     for (std::uint64_t row = 0; row < 4; ++row) cpu.send(false, at(c, 0, row), 32);
     cpu.waitForResponses();
@@ -138,7 +139,7 @@ TEST(DramAt, AFullChannelQueueDelaysEndReqUntilAnEntryIsDispatched) {
 }
 
 TEST(DramAt, FrFcfsServesAReadBeforeAnOlderWrite) {
-  const DramConfig c = ddr2004("fr-fcfs");
+  const config::DramConfig c = ddr2004(config::DramScheduler::FrFcfs);
   Bench b(c, [&](PhaseRecorder& cpu) {
     cpu.send(false, at(c, 0, 0), 32);       // opens the row; the bank is busy until cycle 7
     cpu.send(true, at(c, 0, 0) + 32, 32);   // a row hit, queued
@@ -155,7 +156,7 @@ TEST(DramAt, FrFcfsServesAReadBeforeAnOlderWrite) {
 }
 
 TEST(DramAt, FrFcfsDrainsWritesFromTheHighWatermarkToTheLow) {
-  DramConfig c = ddr2004("fr-fcfs");
+  config::DramConfig c = ddr2004(config::DramScheduler::FrFcfs);
   c.write_drain_high = 2;
   c.write_drain_low = 1;
   Bench b(c, [&](PhaseRecorder& cpu) {

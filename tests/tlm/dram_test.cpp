@@ -16,7 +16,7 @@ using test::ScriptedInitiator;
 
 struct Bench {
   explicit Bench(ScriptedInitiator::Script script)
-      : dram("dram", *dramPreset("ddr-2004")), cpu("cpu", std::move(script)) {
+      : dram("dram", *config::dramPreset("ddr-2004")), cpu("cpu", std::move(script)) {
     cpu.socket.bind(dram.target_socket);
   }
   Dram dram;
@@ -24,7 +24,7 @@ struct Bench {
 };
 
 TEST(Dram, AnnotatedDelaysAreTheTimingModelsCycles) {
-  const DramConfig c = *dramPreset("ddr-2004");
+  const config::DramConfig c = *config::dramPreset("ddr-2004");
   std::vector<sc_core::sc_time> delays;
   Bench bench([&](ScriptedInitiator& cpu) {
     std::vector<unsigned char> data(32);
@@ -77,7 +77,7 @@ TEST(Dram, UnwrittenMemoryReadsZeroAndAllocatesNothing) {
 }
 
 TEST(Dram, DmiGrantsAPageWithLatenciesAndIsInvalidatedOnRelease) {
-  const DramConfig c = *dramPreset("ddr-2004");
+  const config::DramConfig c = *config::dramPreset("ddr-2004");
   ::tlm::tlm_dmi dmi;
   bool granted = false;
   Bench bench([&](ScriptedInitiator& cpu) {

@@ -11,14 +11,14 @@
 namespace hsvsim::mem {
 namespace {
 
-DramConfig preset(const std::string& name) {
-  auto c = dramPreset(name);
+config::DramConfig preset(const std::string& name) {
+  auto c = config::dramPreset(name);
   EXPECT_TRUE(c.has_value()) << name;
   return *c;
 }
 
 // The address of (row, bank, channel, column) under the documented mapping.
-std::uint64_t addressOf(const DramConfig& c, std::uint64_t row, std::uint32_t bank,
+std::uint64_t addressOf(const config::DramConfig& c, std::uint64_t row, std::uint32_t bank,
                         std::uint32_t channel, std::uint32_t column) {
   return ((row * c.banks + bank) * c.channels + channel) * c.row_bytes +
          std::uint64_t{column} * c.burstBytes();
@@ -27,7 +27,7 @@ std::uint64_t addressOf(const DramConfig& c, std::uint64_t row, std::uint32_t ba
 class DramPresetTest : public testing::TestWithParam<std::string> {};
 
 TEST_P(DramPresetTest, PresetIsValidAndMatchesItsPeakBandwidth) {
-  const DramConfig c = preset(GetParam());
+  const config::DramConfig c = preset(GetParam());
   EXPECT_TRUE(validate(c).empty());
   EXPECT_FALSE(c.source.empty());
   EXPECT_DOUBLE_EQ(c.peakBytesPerSecond(),
@@ -35,7 +35,7 @@ TEST_P(DramPresetTest, PresetIsValidAndMatchesItsPeakBandwidth) {
 }
 
 TEST_P(DramPresetTest, DecodeFollowsTheDocumentedMapping) {
-  DramConfig c = preset(GetParam());
+  config::DramConfig c = preset(GetParam());
   c.channel_interleave_bytes = 0;  // channels a whole row apart, as addressOf lays them
   const DramTimingModel m(c);
   const DramAddress a = m.decode(addressOf(c, 5, c.banks - 1, c.channels - 1, 3) + 7);
@@ -46,7 +46,7 @@ TEST_P(DramPresetTest, DecodeFollowsTheDocumentedMapping) {
 }
 
 TEST_P(DramPresetTest, ChannelsInterleaveByTheConfiguredChunk) {
-  DramConfig c = preset(GetParam());
+  config::DramConfig c = preset(GetParam());
   c.channel_interleave_bytes = 4 * c.burstBytes();
   ASSERT_TRUE(validate(c).empty());
   const DramTimingModel m(c);
@@ -68,8 +68,8 @@ TEST_P(DramPresetTest, ChannelsInterleaveByTheConfiguredChunk) {
 }
 
 TEST_P(DramPresetTest, RowMissHitAndConflictTakeTheirTimings) {
-  const DramConfig c = preset(GetParam());
-  const DramTimings& t = c.t;
+  const config::DramConfig c = preset(GetParam());
+  const config::DramTimings& t = c.t;
   const std::uint64_t burst = c.burstCycles();
   DramTimingModel m(c);
 
@@ -95,7 +95,7 @@ TEST_P(DramPresetTest, RowMissHitAndConflictTakeTheirTimings) {
 }
 
 TEST_P(DramPresetTest, BackToBackBurstsOfOneRowStream) {
-  DramConfig c = preset(GetParam());
+  config::DramConfig c = preset(GetParam());
   c.channel_interleave_bytes = 0;
   DramTimingModel m(c);
   // A whole row of one channel in one request: the bursts follow each other on the bus.
@@ -104,9 +104,9 @@ TEST_P(DramPresetTest, BackToBackBurstsOfOneRowStream) {
 }
 
 TEST_P(DramPresetTest, ContentionIsTheWaitBehindOtherRequests) {
-  DramConfig c = preset(GetParam());
+  config::DramConfig c = preset(GetParam());
   c.channel_interleave_bytes = 0;
-  const DramTimings& t = c.t;
+  const config::DramTimings& t = c.t;
   DramTimingModel m(c);
   // Alone in its channel: no contention.
   const std::uint64_t first = m.access(0, 0, c.burstBytes(), false);
@@ -125,8 +125,8 @@ TEST_P(DramPresetTest, ContentionIsTheWaitBehindOtherRequests) {
 }
 
 TEST_P(DramPresetTest, WriteThenReadPaysTheTurnaround) {
-  const DramConfig c = preset(GetParam());
-  const DramTimings& t = c.t;
+  const config::DramConfig c = preset(GetParam());
+  const config::DramTimings& t = c.t;
   DramTimingModel m(c);
   const std::uint64_t write_end = m.access(0, 0, c.burstBytes(), true);
   EXPECT_EQ(write_end, t.tRCD + t.tCWL + c.burstCycles());
@@ -136,8 +136,8 @@ TEST_P(DramPresetTest, WriteThenReadPaysTheTurnaround) {
 }
 
 TEST_P(DramPresetTest, RefreshClosesRowsAndBlocksTheChannel) {
-  const DramConfig c = preset(GetParam());
-  const DramTimings& t = c.t;
+  const config::DramConfig c = preset(GetParam());
+  const config::DramTimings& t = c.t;
   DramTimingModel m(c);
   m.access(0, 0, c.burstBytes(), false);
   // At the first refresh the open row is closed: a miss after tRFC.
@@ -148,7 +148,7 @@ TEST_P(DramPresetTest, RefreshClosesRowsAndBlocksTheChannel) {
 }
 
 TEST_P(DramPresetTest, SequentialStreamReachesPeakLessRowSwitchesAndRefresh) {
-  const DramConfig c = preset(GetParam());
+  const config::DramConfig c = preset(GetParam());
   DramTimingModel m(c);
   // Requests of one row in every channel and bank, issued back to back by one in-order
   // initiator. Analytic expectation: each request moves banks * channels rows in
@@ -176,7 +176,7 @@ TEST_P(DramPresetTest, SequentialStreamReachesPeakLessRowSwitchesAndRefresh) {
 }
 
 TEST_P(DramPresetTest, RandomStreamIsSlowerThanSequential) {
-  const DramConfig c = preset(GetParam());
+  const config::DramConfig c = preset(GetParam());
   DramTimingModel sequential(c), random(c);
   std::mt19937_64 rng(3);
   std::uint64_t t_seq = 0, t_rand = 0;
@@ -190,7 +190,7 @@ TEST_P(DramPresetTest, RandomStreamIsSlowerThanSequential) {
 }
 
 TEST_P(DramPresetTest, TwoRequestersOnOneBankTakeLongerThanEitherAlone) {
-  const DramConfig c = preset(GetParam());
+  const config::DramConfig c = preset(GetParam());
   const std::uint64_t a = addressOf(c, 0, 0, 0, 0), b = addressOf(c, 7, 0, 0, 0);
   DramTimingModel alone_a(c), alone_b(c), both(c);
   const std::uint64_t ta = alone_a.access(0, a, 256, false);
@@ -203,7 +203,7 @@ TEST_P(DramPresetTest, TwoRequestersOnOneBankTakeLongerThanEitherAlone) {
 }
 
 TEST_P(DramPresetTest, SameTrafficSameTimes) {
-  const DramConfig c = preset(GetParam());
+  const config::DramConfig c = preset(GetParam());
   DramTimingModel x(c), y(c);
   std::mt19937_64 r1(9), r2(9);
   for (int i = 0; i < 5000; ++i) {
@@ -217,7 +217,7 @@ TEST_P(DramPresetTest, SameTrafficSameTimes) {
 INSTANTIATE_TEST_SUITE_P(Presets, DramPresetTest, testing::Values("ddr-2004", "gddr3", "gddr6"));
 
 TEST(DramTimingModel, FourActivationWindowLimitsActs) {
-  DramConfig c = *dramPreset("gddr6");
+  config::DramConfig c = *config::dramPreset("gddr6");
   c.t.tRRD = 1;
   DramTimingModel m(c);
   // Five activations on one channel at once: the fifth waits for tFAW after the first.
@@ -230,7 +230,7 @@ TEST(DramTimingModel, FourActivationWindowLimitsActs) {
 TEST(DramConfig, RulesBetweenKeysNameTheKey) {
   // Each key's own range is the parameter table's (pipeline_config_test); validate() checks
   // the rules between keys.
-  DramConfig c = *dramPreset("ddr-2004");
+  config::DramConfig c = *config::dramPreset("ddr-2004");
   c.banks = 3;
   c.burst_length = 3;
   c.t.tRFC = c.t.tREFI;
@@ -245,7 +245,7 @@ TEST(DramConfig, RulesBetweenKeysNameTheKey) {
   EXPECT_TRUE(names("dram.capacity_bytes")) << "3 banks no longer divide the capacity";
   EXPECT_TRUE(names("dram.t.tRFC"));
   EXPECT_EQ(problems.size(), 3u);
-  EXPECT_FALSE(dramPreset("ddr9").has_value());
+  EXPECT_FALSE(config::dramPreset("ddr9").has_value());
 }
 
 }  // namespace

@@ -31,7 +31,7 @@ std::vector<unsigned char> debugRead(Dram& dram, std::uint64_t address, unsigned
 
 TEST(Router, DecodesEachRegionToItsTarget) {
   Router router("router", twoRegions());
-  Dram d0("d0", *dramPreset("ddr-2004")), d1("d1", *dramPreset("ddr-2004"));
+  Dram d0("d0", *config::dramPreset("ddr-2004")), d1("d1", *config::dramPreset("ddr-2004"));
   ScriptedInitiator cpu("cpu", [](ScriptedInitiator& c) {
     std::vector<unsigned char> x(8, 0x11), y(8, 0x22);
     EXPECT_EQ(c.transact(::tlm::TLM_WRITE_COMMAND, 100, x).status, ::tlm::TLM_OK_RESPONSE);
@@ -49,7 +49,7 @@ TEST(Router, DecodesEachRegionToItsTarget) {
 
 TEST(Router, RefusesDecodeMissesAndRegionCrossings) {
   Router router("router", twoRegions());
-  Dram d0("d0", *dramPreset("ddr-2004")), d1("d1", *dramPreset("ddr-2004"));
+  Dram d0("d0", *config::dramPreset("ddr-2004")), d1("d1", *config::dramPreset("ddr-2004"));
   ::tlm::tlm_response_status miss = ::tlm::TLM_OK_RESPONSE, crossing = ::tlm::TLM_OK_RESPONSE;
   test::ExpectedReports expected("router", sc_core::SC_WARNING);
   ScriptedInitiator cpu("cpu", [&](ScriptedInitiator& c) {
@@ -71,7 +71,7 @@ TEST(Router, ClipsDmiToTheRegionAndForwardsInvalidations) {
   MemoryMap m;
   m.add({"small", 0x1000, 0x800, 0});
   Router router("router", m);
-  Dram dram("dram", *dramPreset("ddr-2004"));
+  Dram dram("dram", *config::dramPreset("ddr-2004"));
   ::tlm::tlm_dmi dmi;
   bool granted = false;
   ScriptedInitiator a("a", [&](ScriptedInitiator& c) {
@@ -94,7 +94,7 @@ TEST(Router, ClipsDmiToTheRegionAndForwardsInvalidations) {
 }
 
 TEST(Router, TwoInitiatorsOnOneBankTakeLongerThanEitherAlone) {
-  const DramConfig c = *dramPreset("ddr-2004");
+  const config::DramConfig c = *config::dramPreset("ddr-2004");
   MemoryMap m;
   m.add({"all", 0, c.capacity_bytes, 0});
   Router router("router", m);

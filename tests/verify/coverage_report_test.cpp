@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "config/input_error.h"
 #include "report/coverage_report.h"
-#include "stimuli/input_error.h"
 #include "tlm/coverage.h"
 #include "verify/coverage_closure.h"
 
@@ -79,7 +79,7 @@ TEST(Coverage, FilesRoundTripMergeAndNameTheBinsLost) {
   EXPECT_TRUE(binsLost(one, two).empty());
   EXPECT_NE(formatCoverageTable(one).find("1/3"), std::string::npos);
   std::ofstream(path) << R"({"format": "something else"})";
-  EXPECT_THROW(readCoverage(path.string()), stimuli::InputError);
+  EXPECT_THROW(readCoverage(path.string()), config::InputError);
   std::filesystem::remove(path);
 }
 

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "testbench/run_configuration.h"
+#include "config/run_configuration.h"
 #include "verify/frame_shrinker.h"
 #include "verify/verify_case.h"
 #include "verify/verify_weights.h"
@@ -61,11 +61,12 @@ TEST(VerifyCase, TheSeedFixesFrameAndSettings) {
 TEST(VerifyCase, SettingsAreValidAndCoverTheConfigurationSpace) {
   const VerifyWeights w;
   std::set<std::uint32_t> tiles;
-  std::set<std::string> timings, keys;
+  std::set<config::TimingMode> timings;
+  std::set<std::string> keys;
   for (std::uint64_t seed = 1; seed <= 400; ++seed) {
     const VerifyCase c = makeVerifyCase(seed, w);
-    hw::PipelineConfig config;
-    ASSERT_NO_THROW(config = testbench::loadConfiguration(std::string(), c.settings))
+    config::PipelineConfig config;
+    ASSERT_NO_THROW(config = config::loadConfiguration(std::string(), c.settings))
         << "seed " << seed;
     tiles.insert(config.tile_size);
     timings.insert(config.timing);
@@ -74,7 +75,8 @@ TEST(VerifyCase, SettingsAreValidAndCoverTheConfigurationSpace) {
     EXPECT_LE(c.frame.width, 512u);
   }
   EXPECT_EQ(tiles, (std::set<std::uint32_t>{4, 8, 16, 32}));
-  EXPECT_EQ(timings, (std::set<std::string>{"lt", "at"}));
+  EXPECT_EQ(timings, (std::set<config::TimingMode>{config::TimingMode::LooselyTimed,
+                                                   config::TimingMode::ApproximatelyTimed}));
   for (const char* key :
        {"memory_map.delay_stream_bytes", "memory_map.psv_buffers", "cache.psv.size_bytes",
         "stage2.smin_smax_bits", "stage1.shared_sample", "stage1.clear_block_pixels",

@@ -1,4 +1,4 @@
-#include "stimuli/input_file.h"
+#include "config/input_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,9 +9,9 @@
 #include <cstring>
 #include <memory>
 
-#include "stimuli/input_error.h"
+#include "config/input_error.h"
 
-namespace hsvsim::stimuli {
+namespace hsvsim::config {
 namespace {
 
 struct FileCloser {
@@ -73,4 +73,4 @@ void requireRegularFile(const std::string& path) {
   openRegular(path, size);
 }
 
-}  // namespace hsvsim::stimuli
+}  // namespace hsvsim::config

@@ -4,11 +4,11 @@
 
 #include <stdexcept>
 
-namespace hsvsim::stimuli {
+namespace hsvsim::config {
 
 class InputError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace hsvsim::stimuli
+}  // namespace hsvsim::config

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-namespace hsvsim::mem {
+namespace hsvsim::config {
 
 struct DramTimings {
   std::uint32_t tRCD = 0;   // ACT to CAS
@@ -24,6 +24,10 @@ struct DramTimings {
   std::uint32_t tREFI = 0;  // refresh interval (0: no refresh)
   std::uint32_t tRFC = 0;   // refresh duration
 };
+
+// The controller's scheduler (dram.scheduler, docs/dram.md): first come first served, or
+// first-ready FR-FCFS (row hits first, reads before writes outside a write drain).
+enum class DramScheduler : std::uint8_t { Fcfs, FrFcfs };
 
 struct DramConfig {
   std::string name;
@@ -44,7 +48,7 @@ struct DramConfig {
   // The controller of the approximately-timed mode (docs/dram.md): request-queue entries
   // per channel, the scheduler, and the write-queue watermarks of FR-FCFS's write drain.
   std::uint32_t queue_depth = 16;
-  std::string scheduler = "fr-fcfs";  // or "fcfs"
+  DramScheduler scheduler = DramScheduler::FrFcfs;
   std::uint32_t write_drain_high = 12, write_drain_low = 4;
 
   std::uint32_t burstBytes() const { return bus_bits / 8 * burst_length; }
@@ -65,10 +69,10 @@ std::optional<DramConfig> dramPreset(std::string_view name);
 std::vector<std::string> dramPresetNames();
 
 // The rules between a configuration's fields (each field's own range is the parameter
-// table's, modules/parameter_table.cpp); returns the problems, each naming its key.
+// table's, config/parameter_table.cpp); returns the problems, each naming its key.
 std::vector<std::string> validate(const DramConfig& config);
 
-// The schedulers of dram.scheduler, in the order listed to users.
+// The names of dram.scheduler, in the order of DramScheduler.
 std::vector<std::string> dramSchedulerNames();
 
-}  // namespace hsvsim::mem
+}  // namespace hsvsim::config

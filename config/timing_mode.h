@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace hsvsim::mem {
+namespace hsvsim::config {
 
 enum class TimingMode { LooselyTimed, ApproximatelyTimed };
 
@@ -22,4 +22,4 @@ inline std::vector<std::string> timingModeNames() {
   return {"lt", "at"};
 }
 
-}  // namespace hsvsim::mem
+}  // namespace hsvsim::config

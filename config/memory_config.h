@@ -1,19 +1,13 @@
 #pragma once
 // The memory system's configuration: the values of the dram.*, cache.* and memory_map.*
-// keys of docs/configuration.md (read and checked by the parameter table of modules/).
+// keys of docs/configuration.md (read and checked by the parameter table).
 
-#include <map>
-#include <string>
-#include <vector>
+#include <cstdint>
 
-#include <nlohmann/json.hpp>
+#include "config/cache_config.h"
+#include "config/dram_config.h"
 
-#include "config/config_error.h"
-#include "config/dotted_key.h"
-#include "tlm/cache.h"
-#include "tlm/dram_config.h"
-
-namespace hsvsim::mem {
+namespace hsvsim::config {
 
 struct MemoryConfig {
   // The Z and stencil caches feed Stage 2's per-pixel work: 16 misses and write-backs in
@@ -29,13 +23,9 @@ struct MemoryConfig {
   DramConfig dram = *dramPreset("ddr-2004");
   // By unit: the 2 kB PSV cache of the paper, and Z and stencil caches of 16 kB (our
   // assumption for the paper's era, docs/configuration.md).
-  std::map<std::string, CacheConfig> caches = {
-      {"psv", CacheConfig{}}, {"z", tileCache()}, {"stencil", tileCache()}};
+  CacheConfigs caches{CacheConfig{}, tileCache(), tileCache()};
   std::uint32_t psv_buffers = 4;
   std::uint64_t delay_stream_bytes = 1 << 20;
 };
 
-// The memory system's readers name it mem::ConfigError.
-using config::ConfigError;
-
-}  // namespace hsvsim::mem
+}  // namespace hsvsim::config

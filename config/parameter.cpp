@@ -1,13 +1,14 @@
-#include "modules/parameter.h"
+#include "config/parameter.h"
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
+#include "config/config_error.h"
+#include "config/pipeline_config.h"
 #include "config/printable_text.h"
-#include "modules/pipeline_config.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::config {
 namespace {
 
 std::string numberText(double v) {
@@ -71,32 +72,45 @@ std::string Parameter::expected() const {
   const ParameterField f = field(scratch);
   if (std::holds_alternative<double*>(f)) return "a number";
   if (std::holds_alternative<bool*>(f)) return "true or false";
-  if (std::holds_alternative<std::string*>(f)) return "a string";
+  if (std::holds_alternative<std::string*>(f) || std::holds_alternative<EnumField>(f)) {
+    return "a string";
+  }
   return "an unsigned integer";
 }
 
-void Parameter::read(const nlohmann::json& v, PipelineConfig& config) const {
-  auto wrong = [&]() { throw mem::ConfigError(key + ": expected " + expected()); };
+std::optional<std::string> Parameter::read(const nlohmann::json& v, PipelineConfig& config) const {
+  auto wrong = [&]() { throw ConfigError(key + ": expected " + expected()); };
+  std::optional<std::string> not_allowed;
   std::visit(
-      [&](auto* target) {
-        using T = std::remove_pointer_t<decltype(target)>;
-        if constexpr (std::is_same_v<T, double>) {
-          if (!v.is_number()) wrong();
-          *target = v.get<double>();
-        } else if constexpr (std::is_same_v<T, bool>) {
-          if (!v.is_boolean()) wrong();
-          *target = v.get<bool>();
-        } else if constexpr (std::is_same_v<T, std::string>) {
+      [&](auto&& target) {
+        using F = std::decay_t<decltype(target)>;
+        if constexpr (std::is_same_v<F, EnumField>) {
           if (!v.is_string()) wrong();
-          *target = v.get<std::string>();
-        } else {
-          if (!v.is_number_unsigned() || v.get<std::uint64_t>() > std::numeric_limits<T>::max()) {
-            wrong();
+          for (std::size_t i = 0; i < choices.size(); ++i) {
+            if (choices[i] == v) return target.set(i);
           }
-          *target = v.get<T>();
+          not_allowed = notAllowed(v);
+        } else {
+          using T = std::remove_pointer_t<F>;
+          if constexpr (std::is_same_v<T, double>) {
+            if (!v.is_number()) wrong();
+            *target = v.get<double>();
+          } else if constexpr (std::is_same_v<T, bool>) {
+            if (!v.is_boolean()) wrong();
+            *target = v.get<bool>();
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            if (!v.is_string()) wrong();
+            *target = v.get<std::string>();
+          } else {
+            if (!v.is_number_unsigned() || v.get<std::uint64_t>() > std::numeric_limits<T>::max()) {
+              wrong();
+            }
+            *target = v.get<T>();
+          }
         }
       },
       field(config));
+  return not_allowed;
 }
 
 std::optional<std::string> Parameter::problem(const PipelineConfig& config) const {
@@ -113,14 +127,25 @@ std::optional<std::string> Parameter::problem(const PipelineConfig& config) cons
          (rule != NumberRule::MultipleOf8 || std::fmod(x, 8.0) == 0.0);
   }
   if (ok) return std::nullopt;
+  return notAllowed(v);
+}
+
+std::string Parameter::notAllowed(const nlohmann::json& v) const {
   std::string message = key + ": must be " + allowed();
-  if (v.is_string()) message += ", not '" + config::printableText(v.get<std::string>()) + "'";
+  if (v.is_string()) message += ", not '" + printableText(v.get<std::string>()) + "'";
   return message;
 }
 
 nlohmann::json Parameter::value(const PipelineConfig& config) const {
-  return std::visit([](const auto* target) { return nlohmann::json(*target); },
-                    fieldOf(*this, config));
+  return std::visit(
+      [this](const auto& target) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(target)>, EnumField>) {
+          return choices.at(target.get());
+        } else {
+          return nlohmann::json(*target);
+        }
+      },
+      fieldOf(*this, config));
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::config

@@ -1,16 +1,18 @@
-#include "modules/pipeline_config.h"
+#include "config/pipeline_config.h"
 
+#include <map>
 #include <vector>
 
-#include "modules/parameter_table.h"
+#include "config/config_error.h"
+#include "config/parameter_table.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::config {
 namespace {
 
 using Json = nlohmann::json;
 
 [[noreturn]] void fail(const std::string& key, const std::string& what) {
-  throw mem::ConfigError(key + ": " + what);
+  throw ConfigError(key + ": " + what);
 }
 
 // Whether `key` names a section: some parameter's key continues it.
@@ -22,21 +24,26 @@ bool isSection(const std::string& key) {
   return false;
 }
 
+// The values read that their fields cannot hold (an enumeration's unknown name), by
+// parameter: reported with the table's other problems, in its order.
+using ReadProblems = std::map<const Parameter*, std::string>;
+
 // Reads every parameter `object` names below `prefix` ("" at the top); unknown keys, keys
 // that moved and sections that are not objects are errors naming the key.
-void readSection(const Json& object, const std::string& prefix, PipelineConfig& c) {
+void readSection(const Json& object, const std::string& prefix, PipelineConfig& c,
+                 ReadProblems& read_problems) {
   for (const auto& [name, value] : object.items()) {
     std::string key = prefix;
     if (!key.empty()) key += '.';
     key += name;
     if (key == "dram.preset") continue;  // read first, by loadPipelineConfig
     if (const Parameter* p = findParameter(key)) {
-      p->read(value, c);
+      if (auto problem = p->read(value, c)) read_problems[p] = std::move(*problem);
     } else if (const auto moved = movedParameter(key)) {
       fail(key, "moved to " + *moved);
     } else if (isSection(key)) {
       if (!value.is_object()) fail(key, "expected an object");
-      readSection(value, key, c);
+      readSection(value, key, c, read_problems);
     } else {
       fail(prefix.empty() ? "configuration." + name : key, "unknown key");
     }
@@ -50,22 +57,23 @@ void readPreset(const Json& document, PipelineConfig& c) {
   const auto preset = dram->find("preset");
   if (preset == dram->end()) return;
   findParameter("dram.preset")->read(*preset, c);
-  if (const auto values = mem::dramPreset(c.memory.dram.name)) c.memory.dram = *values;
+  if (const auto values = dramPreset(c.memory.dram.name)) c.memory.dram = *values;
 }
 
 // Rules between keys; only asked once every key is in its own range, so that none divides
 // by zero.
 std::vector<std::string> crossKeyProblems(const PipelineConfig& c) {
-  std::vector<std::string> problems = mem::validate(c.memory.dram);
+  std::vector<std::string> problems = validate(c.memory.dram);
   std::uint64_t cache_bytes = 0;
-  for (const auto& [unit, cache] : c.memory.caches) {
-    const auto p = mem::validate(cache, "cache." + unit);
+  for (const CacheId id : kCacheIds) {
+    const CacheConfig& cache = c.memory.caches[id];
+    const auto p = validate(cache, "cache." + std::string(cacheName(id)));
     problems.insert(problems.end(), p.begin(), p.end());
     cache_bytes += cache.size_bytes;
   }
-  if (cache_bytes > kMaxCacheBytes) {
+  if (cache_bytes > kMaxTotalCacheBytes) {
     problems.push_back("cache.*.size_bytes: the caches hold " + std::to_string(cache_bytes) +
-                       " bytes in all, above " + std::to_string(kMaxCacheBytes) +
+                       " bytes in all, above " + std::to_string(kMaxTotalCacheBytes) +
                        " (each pipeline allocates its caches whole; docs/limits.md)");
   }
   if (c.clear_block_pixels < c.tile_size) {
@@ -84,19 +92,24 @@ std::vector<std::string> crossKeyProblems(const PipelineConfig& c) {
 [[noreturn]] void failAll(const std::vector<std::string>& problems) {
   std::string all;
   for (const auto& p : problems) all += (all.empty() ? "" : "; ") + p;
-  throw mem::ConfigError(all);
+  throw ConfigError(all);
 }
 
 }  // namespace
 
 PipelineConfig loadPipelineConfig(const Json& document) {
-  if (!document.is_object()) throw mem::ConfigError("configuration: expected a JSON object");
+  if (!document.is_object()) throw ConfigError("configuration: expected a JSON object");
   PipelineConfig c;
   readPreset(document, c);
-  readSection(document, "", c);
+  ReadProblems read_problems;
+  readSection(document, "", c, read_problems);
   std::vector<std::string> problems;
   for (const Parameter& p : parameterTable()) {
-    if (auto problem = p.problem(c)) problems.push_back(std::move(*problem));
+    if (const auto read = read_problems.find(&p); read != read_problems.end()) {
+      problems.push_back(read->second);
+    } else if (auto problem = p.problem(c)) {
+      problems.push_back(std::move(*problem));
+    }
   }
   if (!problems.empty()) failAll(problems);
   problems = crossKeyProblems(c);
@@ -111,8 +124,8 @@ void checkParameterValue(const std::string& key, const Json& value) {
     fail(key, "unknown key");
   }
   PipelineConfig scratch;
-  p->read(value, scratch);
-  if (auto problem = p->problem(scratch)) throw mem::ConfigError(*problem);
+  if (auto problem = p->read(value, scratch)) throw ConfigError(*problem);
+  if (auto problem = p->problem(scratch)) throw ConfigError(*problem);
 }
 
 Json dumpPipelineConfig(const PipelineConfig& c) {
@@ -125,4 +138,4 @@ Json dumpPipelineConfig(const PipelineConfig& c) {
   return out;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::config

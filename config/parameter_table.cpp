@@ -1,17 +1,19 @@
-#include "modules/parameter_table.h"
+#include "config/parameter_table.h"
 
 #include <algorithm>
 #include <array>
 
-#include "modules/pipeline_config.h"
+#include "config/pipeline_config.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::config {
 namespace {
 
 using Json = nlohmann::json;
 
 // The accessor of a field, for the table below.
 #define HSVSIM_FIELD(member) [](PipelineConfig& c) -> ParameterField { return &c.member; }
+// The accessor of an enumeration's field, whose choices name its enumerators in order.
+#define HSVSIM_ENUM(member) [](PipelineConfig& c) -> ParameterField { return enumField(c.member); }
 
 Parameter number(std::string key, std::string unit, double min, double max,
                  std::function<ParameterField(PipelineConfig&)> field, std::string description,
@@ -57,8 +59,8 @@ void addUnits(std::vector<Parameter>& t) {
   t.push_back(number("pipeline.watchdog_us", "us", 1, 1e9, HSVSIM_FIELD(watchdog_us),
                      "simulated time without progress that stops a run"));
   std::vector<Json> modes;
-  for (const std::string& name : mem::timingModeNames()) modes.emplace_back(name);
-  t.push_back(choice("pipeline.timing", "", modes, HSVSIM_FIELD(timing),
+  for (const std::string& name : timingModeNames()) modes.emplace_back(name);
+  t.push_back(choice("pipeline.timing", "", modes, HSVSIM_ENUM(timing),
                      "lt: loosely timed (b_transport, temporal decoupling; fast); at: "
                      "approximately timed (nb_transport's four phases, queues, back-pressure)"));
   t.push_back(flag("pipeline.protocol_checks", HSVSIM_FIELD(protocol_checks),
@@ -110,11 +112,12 @@ void addUnits(std::vector<Parameter>& t) {
                      "H+DB; 0: a line is loaded when reached)"));
   std::vector<Json> bounds_tests;
   for (std::string_view name : golden::kDepthBoundsTestNames) bounds_tests.emplace_back(name);
-  t.push_back(choice("stage2.depth_bounds_test", "", bounds_tests, HSVSIM_FIELD(depth_bounds_test),
+  t.push_back(choice("stage2.depth_bounds_test", "", bounds_tests, HSVSIM_ENUM(depth_bounds_test),
                      "DB's depth-bounds test: tile (a tile whose depth range lies outside the "
                      "bounds is skipped whole) or pixel (every pixel zmin / zmax leave reads its "
                      "depth, as the paper's DB row implies)"));
-  t.push_back(choice("stage2.depth_reads", "", {"all", "undecided"}, HSVSIM_FIELD(depth_reads),
+  t.push_back(choice("stage2.depth_reads", "", {kDepthReadsNames.begin(), kDepthReadsNames.end()},
+                     HSVSIM_ENUM(depth_reads),
                      "which (triangle, tile) pairs read the tile's depth: all it rasterizes, or "
                      "undecided, only those whose per-pixel depth test zmin / zmax leave open "
                      "(or DB's per-pixel bounds test needs)"));
@@ -133,7 +136,7 @@ void addUnits(std::vector<Parameter>& t) {
 
 void addDram(std::vector<Parameter>& t) {
   std::vector<Json> presets;
-  for (const std::string& name : mem::dramPresetNames()) presets.emplace_back(name);
+  for (const std::string& name : dramPresetNames()) presets.emplace_back(name);
   t.push_back(choice("dram.preset", "", presets, HSVSIM_FIELD(memory.dram.name),
                      "the base values of every other dram.* key (docs/configuration.md, "
                      "Presets); read first, whatever its place in the document"));
@@ -161,10 +164,10 @@ void addDram(std::vector<Parameter>& t) {
                      HSVSIM_FIELD(memory.dram.capacity_bytes),
                      "a multiple of row_bytes * channels * banks"));
   std::vector<Json> schedulers;
-  for (const std::string& name : mem::dramSchedulerNames()) schedulers.emplace_back(name);
+  for (const std::string& name : dramSchedulerNames()) schedulers.emplace_back(name);
   t.push_back(number("dram.queue_depth", "requests", 1, 1024, HSVSIM_FIELD(memory.dram.queue_depth),
                      "request-queue entries per channel of the controller (at)"));
-  t.push_back(choice("dram.scheduler", "", schedulers, HSVSIM_FIELD(memory.dram.scheduler),
+  t.push_back(choice("dram.scheduler", "", schedulers, HSVSIM_ENUM(memory.dram.scheduler),
                      "the controller's scheduler (at): fcfs, or fr-fcfs (row hits first, reads "
                      "before writes; docs/dram.md)"));
   t.push_back(number("dram.write_drain_high", "requests", 1, 1024,
@@ -176,20 +179,20 @@ void addDram(std::vector<Parameter>& t) {
   const struct {
     const char* name;
     double min, max;
-    std::uint32_t mem::DramTimings::*member;
+    std::uint32_t DramTimings::*member;
     const char* description;
   } timings[] = {
-      {"tRCD", 1, 10000, &mem::DramTimings::tRCD, "ACT to CAS"},
-      {"tCL", 1, 10000, &mem::DramTimings::tCL, "read CAS to first data"},
-      {"tCWL", 0, 10000, &mem::DramTimings::tCWL, "write CAS to first data"},
-      {"tRP", 1, 10000, &mem::DramTimings::tRP, "PRE to ACT"},
-      {"tRAS", 1, 10000, &mem::DramTimings::tRAS, "ACT to PRE"},
-      {"tWR", 0, 10000, &mem::DramTimings::tWR, "end of write data to PRE"},
-      {"tWTR", 0, 10000, &mem::DramTimings::tWTR, "end of write data to a read CAS"},
-      {"tRRD", 0, 10000, &mem::DramTimings::tRRD, "ACT to ACT in another bank of the channel"},
-      {"tFAW", 0, 10000, &mem::DramTimings::tFAW, "window with at most four ACTs; 0 disables it"},
-      {"tREFI", 0, 1000000, &mem::DramTimings::tREFI, "refresh interval; 0 disables refresh"},
-      {"tRFC", 0, 10000, &mem::DramTimings::tRFC, "refresh duration, shorter than tREFI"},
+      {"tRCD", 1, 10000, &DramTimings::tRCD, "ACT to CAS"},
+      {"tCL", 1, 10000, &DramTimings::tCL, "read CAS to first data"},
+      {"tCWL", 0, 10000, &DramTimings::tCWL, "write CAS to first data"},
+      {"tRP", 1, 10000, &DramTimings::tRP, "PRE to ACT"},
+      {"tRAS", 1, 10000, &DramTimings::tRAS, "ACT to PRE"},
+      {"tWR", 0, 10000, &DramTimings::tWR, "end of write data to PRE"},
+      {"tWTR", 0, 10000, &DramTimings::tWTR, "end of write data to a read CAS"},
+      {"tRRD", 0, 10000, &DramTimings::tRRD, "ACT to ACT in another bank of the channel"},
+      {"tFAW", 0, 10000, &DramTimings::tFAW, "window with at most four ACTs; 0 disables it"},
+      {"tREFI", 0, 1000000, &DramTimings::tREFI, "refresh interval; 0 disables refresh"},
+      {"tRFC", 0, 10000, &DramTimings::tRFC, "refresh duration, shorter than tREFI"},
   };
   for (const auto& timing : timings) {
     const auto member = timing.member;
@@ -202,47 +205,47 @@ void addDram(std::vector<Parameter>& t) {
 
 void addCaches(std::vector<Parameter>& t) {
   const struct {
-    const char* unit;
+    CacheId id;
     const char* what;
   } caches[] = {
-      {"psv", "the PSV cache of Stage 1 and Stage 2 (the paper's 2 kB)"},
-      {"z", "the Z cache of the depth pre-pass and the shadow pass"},
-      {"stencil", "the stencil cache of the shadow and lighting passes"},
+      {CacheId::Psv, "the PSV cache of Stage 1 and Stage 2 (the paper's 2 kB)"},
+      {CacheId::Z, "the Z cache of the depth pre-pass and the shadow pass"},
+      {CacheId::Stencil, "the stencil cache of the shadow and lighting passes"},
   };
   for (const auto& cache : caches) {
-    const std::string unit = cache.unit, prefix = "cache." + unit + ".";
-    auto member = [unit](auto field) {
-      return [unit, field](PipelineConfig& c) -> ParameterField {
-        return &(c.memory.caches.at(unit).*field);
+    const CacheId id = cache.id;
+    const std::string prefix = "cache." + std::string(cacheName(id)) + ".";
+    auto member = [id](auto field) {
+      return [id, field](PipelineConfig& c) -> ParameterField {
+        return &(c.memory.caches[id].*field);
       };
     };
-    t.push_back(number(prefix + "size_bytes", "bytes", 1, mem::kMaxCacheBytes,
-                       member(&mem::CacheConfig::size_bytes),
+    t.push_back(number(prefix + "size_bytes", "bytes", 1, kMaxCacheBytes,
+                       member(&CacheConfig::size_bytes),
                        std::string("capacity of ") + cache.what +
                            ": a power-of-two number of sets of ways * line_bytes"));
-    t.push_back(number(prefix + "line_bytes", "bytes", 4, 4096,
-                       member(&mem::CacheConfig::line_bytes),
-                       unit == "psv" ? "line size; also the size of Stage 1's and Stage 2's PSV "
-                                       "line registers (docs/hardware.md)"
-                                     : "line size",
+    t.push_back(number(prefix + "line_bytes", "bytes", 4, 4096, member(&CacheConfig::line_bytes),
+                       id == CacheId::Psv
+                           ? "line size; also the size of Stage 1's and Stage 2's PSV "
+                             "line registers (docs/hardware.md)"
+                           : "line size",
                        NumberRule::PowerOfTwo));
-    t.push_back(number(prefix + "ways", "", 1, 64, member(&mem::CacheConfig::ways),
+    t.push_back(number(prefix + "ways", "", 1, 64, member(&CacheConfig::ways),
                        "associativity (1: direct-mapped), LRU replacement"));
-    t.push_back(number(prefix + "hit_cycles", "cycles", 0, 1000,
-                       member(&mem::CacheConfig::hit_cycles), "latency of each line access"));
-    t.push_back(number(prefix + "clock_mhz", "MHz", 1, 10000, member(&mem::CacheConfig::clock_mhz),
+    t.push_back(number(prefix + "hit_cycles", "cycles", 0, 1000, member(&CacheConfig::hit_cycles),
+                       "latency of each line access"));
+    t.push_back(number(prefix + "clock_mhz", "MHz", 1, 10000, member(&CacheConfig::clock_mhz),
                        "the cache's clock"));
     t.push_back(
-        flag(prefix + "write_back", member(&mem::CacheConfig::write_back), "false: write-through"));
-    t.push_back(flag(prefix + "write_allocate", member(&mem::CacheConfig::write_allocate),
+        flag(prefix + "write_back", member(&CacheConfig::write_back), "false: write-through"));
+    t.push_back(flag(prefix + "write_allocate", member(&CacheConfig::write_allocate),
                      "false: write misses go to memory without allocating"));
-    t.push_back(flag(prefix + "xor_sets", member(&mem::CacheConfig::xor_sets),
+    t.push_back(flag(prefix + "xor_sets", member(&CacheConfig::xor_sets),
                      "set index XORed with the tag's low bits; false: the line number's low "
                      "bits only"));
-    t.push_back(number(prefix + "mshrs", "", 1, 256, member(&mem::CacheConfig::mshrs),
+    t.push_back(number(prefix + "mshrs", "", 1, 256, member(&CacheConfig::mshrs),
                        "miss registers: line fills in flight (at)"));
-    t.push_back(number(prefix + "write_buffer", "lines", 1, 256,
-                       member(&mem::CacheConfig::write_buffer),
+    t.push_back(number(prefix + "write_buffer", "lines", 1, 256, member(&CacheConfig::write_buffer),
                        "write-buffer entries: write-backs in flight (at)"));
   }
 }
@@ -255,6 +258,7 @@ void addMemoryMap(std::vector<Parameter>& t) {
 }
 
 #undef HSVSIM_FIELD
+#undef HSVSIM_ENUM
 
 std::vector<Parameter> makeTable() {
   std::vector<Parameter> t;
@@ -319,4 +323,4 @@ std::string formatParameterTable(bool markdown) {
   return out;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::config

@@ -1,14 +1,14 @@
-#include "stimuli/json_document.h"
+#include "config/json_document.h"
 
 #include <algorithm>
 #include <optional>
 #include <set>
 #include <vector>
 
-#include "stimuli/input_error.h"
-#include "stimuli/input_file.h"
+#include "config/input_error.h"
+#include "config/input_file.h"
 
-namespace hsvsim::stimuli {
+namespace hsvsim::config {
 namespace {
 
 using Json = nlohmann::json;
@@ -158,4 +158,4 @@ Json loadJsonFile(const std::string& path) {
   return parseJsonDocument(readInputFile(path, kMaxJsonFileBytes), path);
 }
 
-}  // namespace hsvsim::stimuli
+}  // namespace hsvsim::config

@@ -3,18 +3,25 @@
 // throughputs, FIFO depths, the tile size, the hierarchical-stencil encoding, plus the
 // memory system's keys. Defaults model the paper's setup and era (docs/hardware.md).
 
+#include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "config/memory_config.h"
+#include "config/timing_mode.h"
+#include "golden/depth_bounds_test.h"
 #include "golden/shadow_renderer.h"
 #include "golden/tile_grid.h"
-#include "tlm/fault.h"
-#include "tlm/memory_config.h"
-#include "tlm/timing_mode.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::config {
+
+// Which (triangle, tile) pairs of Stage 2 read the tile's depth (stage2.depth_reads): all it
+// rasterizes, or only those whose per-pixel test zmin / zmax leave undecided.
+enum class DepthReads : std::uint8_t { All, Undecided };
+inline constexpr std::array<std::string_view, 2> kDepthReadsNames{"all", "undecided"};
 
 struct PipelineConfig {
   // pipeline.*
@@ -22,8 +29,8 @@ struct PipelineConfig {
   std::uint32_t fifo_depth = 16;  // entries of each FIFO between units
   double quantum_ns = 100.0;      // temporal-decoupling quantum (docs/performance.md)
   double watchdog_us = 100000.0;  // simulated time without progress that fails a run
-  std::string timing = "lt";      // lt or at (mem::TimingMode)
-  bool protocol_checks = false;   // the base-protocol checker on every binding
+  TimingMode timing = TimingMode::LooselyTimed;
+  bool protocol_checks = false;  // the base-protocol checker on every binding
   // <unit>.outstanding: the memory requests each unit keeps in flight (docs/hardware.md).
   std::uint32_t z_outstanding = 16, stage1_outstanding = 16, stage2_outstanding = 16;
   std::uint32_t lighting_outstanding = 16, delay_stream_outstanding = 16;
@@ -47,40 +54,30 @@ struct PipelineConfig {
   std::uint32_t smin_smax_bits = 8;         // 8, or 1 for the shadow-only encoding of Section 5.1
   std::uint32_t stage2_prefetch_tiles = 8;  // tiles whose reads go out ahead of their use
   std::uint32_t stage2_prefetch_lines = 4;  // PSV lines loaded ahead of their use
-  std::string depth_bounds_test = "tile";   // DB: tile or pixel (golden/depth_bounds_test.h)
-  std::string depth_reads = "all";          // all, or undecided: only where zmin / zmax leave it
+  golden::DepthBoundsTest depth_bounds_test = golden::DepthBoundsTest::Tile;  // DB's test
+  DepthReads depth_reads = DepthReads::All;
   // lighting.*
   std::uint32_t lighting_tiles_per_clock = 1;
   std::uint32_t lighting_pixels_per_clock = 8;
   std::uint32_t lighting_prefetch_tiles = 8;
 
-  mem::MemoryConfig memory;
-
-  // A deliberate model bug armed for this run (`--inject`, tlm/fault.h); not a parameter of
-  // the table: configurations never carry it.
-  mem::Fault fault = mem::Fault::None;
-
-  mem::TimingMode timingMode() const { return *mem::timingModeNamed(timing); }
-  bool undecidedDepthReadsOnly() const { return depth_reads == "undecided"; }
-  golden::DepthBoundsTest depthBoundsTest() const {
-    return *golden::parseDepthBoundsTest(depth_bounds_test);
-  }
+  MemoryConfig memory;
 
   // Bytes one PSV-cache access moves: Stage 1's and Stage 2's line register.
-  std::uint32_t psvLineBytes() const { return memory.caches.at("psv").line_bytes; }
+  std::uint32_t psvLineBytes() const { return memory.caches.psv.line_bytes; }
 };
 
 // The caches' sizes summed: every pipeline of a run allocates its caches whole, so three of
 // 64 MiB with four algorithms took 1.16 GB (docs/limits.md).
-inline constexpr std::uint64_t kMaxCacheBytes = 64ull << 20;
+inline constexpr std::uint64_t kMaxTotalCacheBytes = 64ull << 20;
 
-// Reads a configuration document by the parameter table (modules/parameter_table.h): the
-// DRAM preset first, then every other key over it. Throws mem::ConfigError naming the key
+// Reads a configuration document by the parameter table (config/parameter_table.h): the
+// DRAM preset first, then every other key over it. Throws config::ConfigError naming the key
 // on unknown keys, keys that moved, wrong types, out-of-range values and broken rules
 // between keys.
 PipelineConfig loadPipelineConfig(const nlohmann::json& document);
 
-// Throws mem::ConfigError, as loadPipelineConfig would, unless `key` names a parameter and
+// Throws config::ConfigError, as loadPipelineConfig would, unless `key` names a parameter and
 // `value` is of its type and in its range; the rules between keys need the whole
 // configuration and wait for loadPipelineConfig. For inputs that give a key apart from a
 // configuration (a sweep spec's set and axes), checked before any point is run.
@@ -92,8 +89,8 @@ nlohmann::json dumpPipelineConfig(const PipelineConfig& config);
 // The golden model's options that check a run of this configuration with one algorithm.
 inline golden::RenderOptions goldenOptions(const PipelineConfig& config,
                                            golden::Algorithm algorithm) {
-  return {algorithm, config.tile_size, config.clear_block_pixels, config.depthBoundsTest(),
+  return {algorithm, config.tile_size, config.clear_block_pixels, config.depth_bounds_test,
           config.delay_stream_history};
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::config

@@ -13,10 +13,12 @@
 #include <set>
 #include <sstream>
 
-#include "modules/parameter_table.h"
-#include "modules/pipeline_config.h"
+#include "config/config_error.h"
+#include "config/dotted_key.h"
+#include "config/parameter_table.h"
+#include "config/pipeline_config.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::config {
 namespace {
 
 using nlohmann::json;
@@ -24,33 +26,33 @@ using nlohmann::json;
 TEST(PipelineConfig, DefaultsModelThePaper) {
   const PipelineConfig c = loadPipelineConfig(json::object());
   EXPECT_EQ(c.tile_size, 8u);
-  EXPECT_EQ(c.memory.caches.at("psv").size_bytes, 2048u);
+  EXPECT_EQ(c.memory.caches.psv.size_bytes, 2048u);
   EXPECT_EQ(c.memory.delay_stream_bytes, 1u << 20);
   EXPECT_DOUBLE_EQ(c.z_compression, 0.5);
   EXPECT_EQ(c.smin_smax_bits, 8u);
-  EXPECT_EQ(c.memory.caches.at("z").size_bytes, 16384u);
-  EXPECT_EQ(c.memory.caches.at("stencil").size_bytes, 16384u);
+  EXPECT_EQ(c.memory.caches.z.size_bytes, 16384u);
+  EXPECT_EQ(c.memory.caches.stencil.size_bytes, 16384u);
   EXPECT_EQ(c.memory.dram.name, "ddr-2004");
 }
 
 TEST(PipelineConfig, EveryUnitKeyIsRead) {
   json d;
-  config::applySetting(d, "pipeline.clock_mhz=500");
-  config::applySetting(d, "pipeline.fifo_depth=4");
-  config::applySetting(d, "pipeline.quantum_ns=250");
-  config::applySetting(d, "pipeline.watchdog_us=10");
-  config::applySetting(d, "setup.cycles_per_triangle=2");
-  config::applySetting(d, "z.pixels_per_clock=16");
-  config::applySetting(d, "z.compression=0.25");
-  config::applySetting(d, "frame.tile_size=16");
-  config::applySetting(d, "stage1.tiles_per_clock=2");
-  config::applySetting(d, "stage2.tiles_per_clock=4");
-  config::applySetting(d, "stage2.pixels_per_clock=32");
-  config::applySetting(d, "stage2.smin_smax_bits=1");
-  config::applySetting(d, "lighting.tiles_per_clock=2");
-  config::applySetting(d, "lighting.pixels_per_clock=4");
-  config::applySetting(d, "cache.z.ways=8");
-  config::applySetting(d, "stage1.shared_sample=true");
+  applySetting(d, "pipeline.clock_mhz=500");
+  applySetting(d, "pipeline.fifo_depth=4");
+  applySetting(d, "pipeline.quantum_ns=250");
+  applySetting(d, "pipeline.watchdog_us=10");
+  applySetting(d, "setup.cycles_per_triangle=2");
+  applySetting(d, "z.pixels_per_clock=16");
+  applySetting(d, "z.compression=0.25");
+  applySetting(d, "frame.tile_size=16");
+  applySetting(d, "stage1.tiles_per_clock=2");
+  applySetting(d, "stage2.tiles_per_clock=4");
+  applySetting(d, "stage2.pixels_per_clock=32");
+  applySetting(d, "stage2.smin_smax_bits=1");
+  applySetting(d, "lighting.tiles_per_clock=2");
+  applySetting(d, "lighting.pixels_per_clock=4");
+  applySetting(d, "cache.z.ways=8");
+  applySetting(d, "stage1.shared_sample=true");
   const PipelineConfig c = loadPipelineConfig(d);
   EXPECT_DOUBLE_EQ(c.clock_mhz, 500);
   EXPECT_EQ(c.fifo_depth, 4u);
@@ -68,8 +70,8 @@ TEST(PipelineConfig, EveryUnitKeyIsRead) {
   EXPECT_EQ(c.lighting_tiles_per_clock, 2u);
   EXPECT_EQ(c.lighting_pixels_per_clock, 4u);
   // A partial cache section overrides its own defaults only.
-  EXPECT_EQ(c.memory.caches.at("z").ways, 8u);
-  EXPECT_EQ(c.memory.caches.at("z").size_bytes, 16384u);
+  EXPECT_EQ(c.memory.caches.z.ways, 8u);
+  EXPECT_EQ(c.memory.caches.z.size_bytes, 16384u);
 }
 
 TEST(PipelineConfig, ErrorsNameTheKey) {
@@ -124,13 +126,13 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
       {"stage1.clear_block_pixels=4", "stage1.clear_block_pixels: must hold whole tiles"},
   };
   json big_tiles;
-  config::applySetting(big_tiles, "frame.tile_size=32");
-  config::applySetting(big_tiles, "stage1.shared_sample=true");
+  applySetting(big_tiles, "frame.tile_size=32");
+  applySetting(big_tiles, "stage1.shared_sample=true");
   EXPECT_THROW(
       {
         try {
           loadPipelineConfig(big_tiles);
-        } catch (const mem::ConfigError& e) {
+        } catch (const ConfigError& e) {
           EXPECT_NE(std::string(e.what()).find(
                         "stage1.shared_sample: needs a 2x2 group of tiles within a clear block"),
                     std::string::npos)
@@ -138,17 +140,17 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
           throw;
         }
       },
-      mem::ConfigError);
+      ConfigError);
   // Each cache within its own limit, the three above their sum's: every pipeline of a run
   // allocates its caches whole (three of 64 MiB with four algorithms took 1.16 GB).
   json big_caches;
   for (const char* cache : {"psv", "z", "stencil"}) {
-    config::applySetting(big_caches, std::string("cache.") + cache + ".size_bytes=33554432");
+    applySetting(big_caches, std::string("cache.") + cache + ".size_bytes=33554432");
   }
   try {
     loadPipelineConfig(big_caches);
     ADD_FAILURE() << "three caches of 32 MiB were accepted";
-  } catch (const mem::ConfigError& e) {
+  } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("cache.*.size_bytes: the caches hold 100663296 bytes in "
                                          "all, above 67108864"),
               std::string::npos)
@@ -156,11 +158,11 @@ TEST(PipelineConfig, ErrorsNameTheKey) {
   }
   for (const auto& c : cases) {
     json d;
-    config::applySetting(d, c.setting);
+    applySetting(d, c.setting);
     try {
       loadPipelineConfig(d);
       ADD_FAILURE() << c.setting << " was accepted";
-    } catch (const mem::ConfigError& e) {
+    } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos)
           << c.setting << ": " << e.what();
     }
@@ -177,41 +179,41 @@ TEST(PipelineConfig, PresetThenOverridesWhateverTheOrder) {
   EXPECT_EQ(c.memory.dram.name, "gddr6");
   EXPECT_EQ(c.memory.dram.banks, 8u);
   EXPECT_EQ(c.memory.dram.t.tRCD, 40u);
-  EXPECT_EQ(c.memory.dram.t.tCL, mem::dramPreset("gddr6")->t.tCL);
-  EXPECT_EQ(c.memory.dram.channels, mem::dramPreset("gddr6")->channels);
-  EXPECT_EQ(c.memory.caches.at("psv").size_bytes, 4096u);
-  EXPECT_EQ(c.memory.caches.at("z").ways, 8u);
+  EXPECT_EQ(c.memory.dram.t.tCL, dramPreset("gddr6")->t.tCL);
+  EXPECT_EQ(c.memory.dram.channels, dramPreset("gddr6")->channels);
+  EXPECT_EQ(c.memory.caches.psv.size_bytes, 4096u);
+  EXPECT_EQ(c.memory.caches.z.ways, 8u);
   EXPECT_EQ(c.memory.psv_buffers, 8u);
 }
 
 TEST(PipelineConfig, SettingsOverrideTheDocument) {
   json j = json::parse(R"({"dram": {"preset": "gddr3"}})");
-  config::applySetting(j, "dram.banks=16");
-  config::applySetting(j, "cache.psv.write_back=false");
-  config::applySetting(j, "dram.preset=gddr6");
+  applySetting(j, "dram.banks=16");
+  applySetting(j, "cache.psv.write_back=false");
+  applySetting(j, "dram.preset=gddr6");
   const PipelineConfig c = loadPipelineConfig(j);
   EXPECT_EQ(c.memory.dram.name, "gddr6");
   EXPECT_EQ(c.memory.dram.banks, 16u);
-  EXPECT_FALSE(c.memory.caches.at("psv").write_back);
-  EXPECT_THROW(config::applySetting(j, "dram.banks"), mem::ConfigError);
-  EXPECT_THROW(config::applySetting(j, "=3"), mem::ConfigError);
-  EXPECT_THROW(config::applySetting(j, "dram..banks=3"), mem::ConfigError);
-  EXPECT_THROW(config::applySetting(j, "dram.banks.x=3"), mem::ConfigError);
+  EXPECT_FALSE(c.memory.caches.psv.write_back);
+  EXPECT_THROW(applySetting(j, "dram.banks"), ConfigError);
+  EXPECT_THROW(applySetting(j, "=3"), ConfigError);
+  EXPECT_THROW(applySetting(j, "dram..banks=3"), ConfigError);
+  EXPECT_THROW(applySetting(j, "dram.banks.x=3"), ConfigError);
   // Keys of no parameter's shape are refused before anything is written.
   const json before = j;
   for (const char* bad : {"a.~=1", "a/b=1", "a.b.c.d.e.f.g.h.i=1"}) {
-    EXPECT_THROW(config::applySetting(j, bad), mem::ConfigError) << bad;
+    EXPECT_THROW(applySetting(j, bad), ConfigError) << bad;
   }
   EXPECT_EQ(j, before);
 }
 
 TEST(PipelineConfig, DumpHoldsEveryParameterAndReadsBackToTheSameConfiguration) {
   json d;
-  config::applySetting(d, "dram.preset=gddr3");
-  config::applySetting(d, "dram.t.tRCD=20");
-  config::applySetting(d, "frame.tile_size=16");
-  config::applySetting(d, "z.compression=0.3");
-  config::applySetting(d, "cache.stencil.write_allocate=false");
+  applySetting(d, "dram.preset=gddr3");
+  applySetting(d, "dram.t.tRCD=20");
+  applySetting(d, "frame.tile_size=16");
+  applySetting(d, "z.compression=0.3");
+  applySetting(d, "cache.stencil.write_allocate=false");
   const PipelineConfig c = loadPipelineConfig(d);
   const json dump = dumpPipelineConfig(c);
   for (const Parameter& p : parameterTable()) {
@@ -266,10 +268,10 @@ TEST(PipelineConfig, EverySettingTheDocsShowIsAccepted) {
   EXPECT_GE(settings.size(), 4u);
   for (const auto& [setting, file] : settings) {
     json d;
-    config::applySetting(d, setting);
+    applySetting(d, setting);
     EXPECT_NO_THROW(loadPipelineConfig(d)) << setting << " in " << file;
   }
 }
 
 }  // namespace
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::config

@@ -11,9 +11,7 @@
 
 #include "config/printable_text.h"
 
-namespace hsvsim::stimuli {
-
-using config::printableText;
+namespace hsvsim::config {
 
 // Deeper nesting is refused before any consumer sees the document: a recursive consumer
 // (tinygltf's `extras`) would otherwise overflow the stack. docs/limits.md.
@@ -30,4 +28,4 @@ void checkJsonDocument(std::string_view text, const std::string& path);
 // readInputFile within kMaxJsonFileBytes, then parseJsonDocument.
 nlohmann::json loadJsonFile(const std::string& path);
 
-}  // namespace hsvsim::stimuli
+}  // namespace hsvsim::config

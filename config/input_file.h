@@ -7,12 +7,10 @@
 #include <cstdint>
 #include <string>
 
-namespace hsvsim::stimuli {
+namespace hsvsim::config {
 
 // Scene descriptions and configuration files.
 inline constexpr std::uint64_t kMaxJsonFileBytes = 64ull << 20;
-// A glTF or GLB model and every buffer it names.
-inline constexpr std::uint64_t kMaxModelFileBytes = 1ull << 30;
 
 // The bytes of `path`; throws InputError naming the file and what is wrong with it.
 std::string readInputFile(const std::string& path, std::uint64_t max_bytes);
@@ -21,4 +19,4 @@ std::string readInputFile(const std::string& path, std::uint64_t max_bytes);
 // for readers that stream a file rather than load it whole.
 void requireRegularFile(const std::string& path);
 
-}  // namespace hsvsim::stimuli
+}  // namespace hsvsim::config

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "modules/parameter.h"
+#include "config/parameter.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::config {
 
 // In the order of docs/configuration.md: units, dram.*, cache.*, memory_map.*.
 const std::vector<Parameter>& parameterTable();
@@ -23,4 +23,4 @@ std::optional<std::string> movedParameter(const std::string& key);
 // the Markdown table of docs/configuration.md.
 std::string formatParameterTable(bool markdown);
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::config

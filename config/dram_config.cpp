@@ -1,6 +1,6 @@
-#include "tlm/dram_config.h"
+#include "config/dram_config.h"
 
-namespace hsvsim::mem {
+namespace hsvsim::config {
 namespace {
 
 DramConfig ddr2004() {
@@ -137,4 +137,4 @@ std::vector<std::string> dramSchedulerNames() {
   return {"fcfs", "fr-fcfs"};
 }
 
-}  // namespace hsvsim::mem
+}  // namespace hsvsim::config
