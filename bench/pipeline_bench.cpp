@@ -52,7 +52,7 @@ int sc_main(int argc, char** argv) {
     std::fprintf(stderr, "unknown timing mode %s\n", timing.c_str());
     return 2;
   }
-  config.timing = *mode;
+  config.pipeline.timing = *mode;
   auto start = std::chrono::steady_clock::now();
   std::uint64_t golden_pixels = 0;
   for (const golden::Frame& f : frames) {

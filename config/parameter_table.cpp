@@ -50,87 +50,87 @@ Parameter outstanding(const std::string& unit, std::function<ParameterField(Pipe
 }
 
 void addUnits(std::vector<Parameter>& t) {
-  t.push_back(number("pipeline.clock_mhz", "MHz", 1, 100000, HSVSIM_FIELD(clock_mhz),
+  t.push_back(number("pipeline.clock_mhz", "MHz", 1, 100000, HSVSIM_FIELD(pipeline.clock_mhz),
                      "core clock of every unit"));
-  t.push_back(number("pipeline.fifo_depth", "tokens", 1, 65536, HSVSIM_FIELD(fifo_depth),
+  t.push_back(number("pipeline.fifo_depth", "tokens", 1, 65536, HSVSIM_FIELD(pipeline.fifo_depth),
                      "depth of each FIFO between units"));
-  t.push_back(number("pipeline.quantum_ns", "ns", 1, 1e9, HSVSIM_FIELD(quantum_ns),
+  t.push_back(number("pipeline.quantum_ns", "ns", 1, 1e9, HSVSIM_FIELD(pipeline.quantum_ns),
                      "temporal-decoupling quantum"));
-  t.push_back(number("pipeline.watchdog_us", "us", 1, 1e9, HSVSIM_FIELD(watchdog_us),
+  t.push_back(number("pipeline.watchdog_us", "us", 1, 1e9, HSVSIM_FIELD(pipeline.watchdog_us),
                      "simulated time without progress that stops a run"));
   std::vector<Json> modes;
   for (const std::string& name : timingModeNames()) modes.emplace_back(name);
-  t.push_back(choice("pipeline.timing", "", modes, HSVSIM_ENUM(timing),
+  t.push_back(choice("pipeline.timing", "", modes, HSVSIM_ENUM(pipeline.timing),
                      "lt: loosely timed (b_transport, temporal decoupling; fast); at: "
                      "approximately timed (nb_transport's four phases, queues, back-pressure)"));
-  t.push_back(flag("pipeline.protocol_checks", HSVSIM_FIELD(protocol_checks),
+  t.push_back(flag("pipeline.protocol_checks", HSVSIM_FIELD(pipeline.protocol_checks),
                    "the TLM-2.0 base-protocol checker on every socket binding of the memory "
                    "system (slower; the test suite runs with it)"));
-  t.push_back(choice("frame.tile_size", "pixels", {4, 8, 16, 32}, HSVSIM_FIELD(tile_size),
+  t.push_back(choice("frame.tile_size", "pixels", {4, 8, 16, 32}, HSVSIM_FIELD(frame.tile_size),
                      "tile size of every unit and of the golden model it is checked against"));
   t.push_back(number("setup.cycles_per_triangle", "cycles", 1, 100000,
-                     HSVSIM_FIELD(setup_cycles_per_triangle), "per set-up triangle"));
-  t.push_back(number("z.pixels_per_clock", "pixels", 1, 4096, HSVSIM_FIELD(z_pixels_per_clock),
+                     HSVSIM_FIELD(setup.cycles_per_triangle), "per set-up triangle"));
+  t.push_back(number("z.pixels_per_clock", "pixels", 1, 4096, HSVSIM_FIELD(z.pixels_per_clock),
                      "depth pre-pass throughput"));
-  t.push_back(outstanding("z", HSVSIM_FIELD(z_outstanding), "the Z unit"));
-  t.push_back(number("z.compression", "", 0, 1, HSVSIM_FIELD(z_compression),
+  t.push_back(outstanding("z", HSVSIM_FIELD(z.outstanding), "the Z unit"));
+  t.push_back(number("z.compression", "", 0, 1, HSVSIM_FIELD(z.compression),
                      "fraction of Z traffic lossless compression saves"));
   t.back().max_open = true;
   t.push_back(number("stage1.tiles_per_clock", "tiles", 1, 4096,
-                     HSVSIM_FIELD(stage1_tiles_per_clock),
+                     HSVSIM_FIELD(stage1.tiles_per_clock),
                      "(triangle, tile) pairs Stage 1 classifies per clock"));
-  t.push_back(outstanding("stage1", HSVSIM_FIELD(stage1_outstanding), "Stage 1"));
-  t.push_back(number("stage1.prefetch_lines", "lines", 0, 1024, HSVSIM_FIELD(stage1_prefetch_lines),
+  t.push_back(outstanding("stage1", HSVSIM_FIELD(stage1.outstanding), "Stage 1"));
+  t.push_back(number("stage1.prefetch_lines", "lines", 0, 1024, HSVSIM_FIELD(stage1.prefetch_lines),
                      "PSV lines whose loads go out ahead of the tile classifier (0: a line is "
                      "loaded when the rasterizer reaches it)"));
-  t.push_back(outstanding("delay_stream", HSVSIM_FIELD(delay_stream_outstanding),
+  t.push_back(outstanding("delay_stream", HSVSIM_FIELD(delay_stream.outstanding),
                           "each port of the delay-stream controller"));
   t.push_back(number("delay_stream.history_entries", "vertices", 2,
-                     golden::VertexHistory::kMaxEntries, HSVSIM_FIELD(delay_stream_history),
+                     golden::VertexHistory::kMaxEntries, HSVSIM_FIELD(delay_stream.history_entries),
                      "vertices the delay stream's compression remembers: a vertex found there "
                      "costs its index instead of 16 bytes; a triangle's header is 3 x (1 + log2 "
                      "entries) bits in whole bytes (docs/accounting.md)",
                      NumberRule::PowerOfTwo));
   t.push_back(number("stage1.clear_block_pixels", "pixels", 4, 256,
-                     HSVSIM_FIELD(clear_block_pixels),
+                     HSVSIM_FIELD(stage1.clear_block_pixels),
                      "side of the square pixel block whose PSV entries Stage 1 clears at once, on "
                      "its first touch in a volume (paper, Section 5: 32)",
                      NumberRule::PowerOfTwo));
-  t.push_back(flag("stage1.shared_sample", HSVSIM_FIELD(shared_sample),
+  t.push_back(flag("stage1.shared_sample", HSVSIM_FIELD(stage1.shared_sample),
                    "four tiles in a 2x2 group share one sample point and PSV stencil (paper, "
                    "Section 5.1; a group within one clear block; docs/hardware.md)"));
   t.push_back(number("stage2.tiles_per_clock", "tiles", 1, 4096,
-                     HSVSIM_FIELD(stage2_tiles_per_clock), "pairs Stage 2 examines per clock"));
+                     HSVSIM_FIELD(stage2.tiles_per_clock), "pairs Stage 2 examines per clock"));
   t.push_back(number("stage2.pixels_per_clock", "pixels", 1, 4096,
-                     HSVSIM_FIELD(stage2_pixels_per_clock),
+                     HSVSIM_FIELD(stage2.pixels_per_clock),
                      "per-pixel depth tests and stencil operations per clock"));
-  t.push_back(outstanding("stage2", HSVSIM_FIELD(stage2_outstanding), "Stage 2"));
-  t.push_back(number("stage2.prefetch_tiles", "tiles", 1, 1024, HSVSIM_FIELD(stage2_prefetch_tiles),
+  t.push_back(outstanding("stage2", HSVSIM_FIELD(stage2.outstanding), "Stage 2"));
+  t.push_back(number("stage2.prefetch_tiles", "tiles", 1, 1024, HSVSIM_FIELD(stage2.prefetch_tiles),
                      "tiles whose depth and stencil reads go out ahead of the pixel work"));
-  t.push_back(number("stage2.prefetch_lines", "lines", 0, 1024, HSVSIM_FIELD(stage2_prefetch_lines),
+  t.push_back(number("stage2.prefetch_lines", "lines", 0, 1024, HSVSIM_FIELD(stage2.prefetch_lines),
                      "PSV lines whose loads go out ahead of the examination of their pairs (H, "
                      "H+DB; 0: a line is loaded when reached)"));
-  std::vector<Json> bounds_tests;
-  for (std::string_view name : golden::kDepthBoundsTestNames) bounds_tests.emplace_back(name);
-  t.push_back(choice("stage2.depth_bounds_test", "", bounds_tests, HSVSIM_ENUM(depth_bounds_test),
+  t.push_back(choice("stage2.depth_bounds_test", "",
+                     {golden::kDepthBoundsTestNames.begin(), golden::kDepthBoundsTestNames.end()},
+                     HSVSIM_ENUM(stage2.depth_bounds_test),
                      "DB's depth-bounds test: tile (a tile whose depth range lies outside the "
                      "bounds is skipped whole) or pixel (every pixel zmin / zmax leave reads its "
                      "depth, as the paper's DB row implies)"));
   t.push_back(choice("stage2.depth_reads", "", {kDepthReadsNames.begin(), kDepthReadsNames.end()},
-                     HSVSIM_ENUM(depth_reads),
+                     HSVSIM_ENUM(stage2.depth_reads),
                      "which (triangle, tile) pairs read the tile's depth: all it rasterizes, or "
                      "undecided, only those whose per-pixel depth test zmin / zmax leave open "
                      "(or DB's per-pixel bounds test needs)"));
-  t.push_back(choice("stage2.smin_smax_bits", "bits", {8, 1}, HSVSIM_FIELD(smin_smax_bits),
+  t.push_back(choice("stage2.smin_smax_bits", "bits", {8, 1}, HSVSIM_FIELD(stage2.smin_smax_bits),
                      "Smin / Smax encoding: 8, or 1 for the shadow-only encoding of Section 5.1"));
   t.push_back(number("lighting.tiles_per_clock", "tiles", 1, 4096,
-                     HSVSIM_FIELD(lighting_tiles_per_clock),
+                     HSVSIM_FIELD(lighting.tiles_per_clock),
                      "tiles the lighting pass examines per clock"));
   t.push_back(number("lighting.pixels_per_clock", "pixels", 1, 4096,
-                     HSVSIM_FIELD(lighting_pixels_per_clock), "shaded pixels per clock"));
-  t.push_back(outstanding("lighting", HSVSIM_FIELD(lighting_outstanding), "the lighting pass"));
+                     HSVSIM_FIELD(lighting.pixels_per_clock), "shaded pixels per clock"));
+  t.push_back(outstanding("lighting", HSVSIM_FIELD(lighting.outstanding), "the lighting pass"));
   t.push_back(number("lighting.prefetch_tiles", "tiles", 1, 1024,
-                     HSVSIM_FIELD(lighting_prefetch_tiles),
+                     HSVSIM_FIELD(lighting.prefetch_tiles),
                      "tiles whose stencil reads go out ahead of their shading"));
 }
 

@@ -76,15 +76,15 @@ std::vector<std::string> crossKeyProblems(const PipelineConfig& c) {
                        " bytes in all, above " + std::to_string(kMaxTotalCacheBytes) +
                        " (each pipeline allocates its caches whole; docs/limits.md)");
   }
-  if (c.clear_block_pixels < c.tile_size) {
+  if (c.stage1.clear_block_pixels < c.frame.tile_size) {
     problems.push_back(
         "stage1.clear_block_pixels: must hold whole tiles (at least frame.tile_size, " +
-        std::to_string(c.tile_size) + ")");
-  } else if (c.shared_sample && c.clear_block_pixels < 2 * c.tile_size) {
+        std::to_string(c.frame.tile_size) + ")");
+  } else if (c.stage1.shared_sample && c.stage1.clear_block_pixels < 2 * c.frame.tile_size) {
     problems.push_back(
         "stage1.shared_sample: needs a 2x2 group of tiles within a clear block (frame.tile_size " +
-        std::to_string(c.tile_size) + ", stage1.clear_block_pixels " +
-        std::to_string(c.clear_block_pixels) + ")");
+        std::to_string(c.frame.tile_size) + ", stage1.clear_block_pixels " +
+        std::to_string(c.stage1.clear_block_pixels) + ")");
   }
   return problems;
 }

@@ -23,44 +23,81 @@ namespace hsvsim::config {
 enum class DepthReads : std::uint8_t { All, Undecided };
 inline constexpr std::array<std::string_view, 2> kDepthReadsNames{"all", "undecided"};
 
-struct PipelineConfig {
-  // pipeline.*
+// The keys of each section, one struct a section, so that a unit is given the part of the
+// configuration it reads. The defaults model the paper's setup and era (docs/hardware.md).
+
+// pipeline.*: what every unit shares.
+struct PipelineParams {
   double clock_mhz = 412.0;       // core clock of the units (Radeon 9800 XT)
   std::uint32_t fifo_depth = 16;  // entries of each FIFO between units
   double quantum_ns = 100.0;      // temporal-decoupling quantum (docs/performance.md)
   double watchdog_us = 100000.0;  // simulated time without progress that fails a run
   TimingMode timing = TimingMode::LooselyTimed;
   bool protocol_checks = false;  // the base-protocol checker on every binding
-  // <unit>.outstanding: the memory requests each unit keeps in flight (docs/hardware.md).
-  std::uint32_t z_outstanding = 16, stage1_outstanding = 16, stage2_outstanding = 16;
-  std::uint32_t lighting_outstanding = 16, delay_stream_outstanding = 16;
-  // delay_stream.*
-  std::uint32_t delay_stream_history = golden::VertexHistory::kDefaultEntries;  // vertices
-  // setup.*
-  std::uint32_t setup_cycles_per_triangle = 1;
-  // z.*
-  std::uint32_t z_pixels_per_clock = 8;
-  double z_compression = 0.5;  // fraction of Z traffic lossless compression saves
-  // frame.*
+};
+
+// frame.*
+struct FrameParams {
   std::uint32_t tile_size = 8;
-  // stage1.*
-  std::uint32_t stage1_tiles_per_clock = 1;
-  bool shared_sample = false;  // four tiles in a 2x2 group share one sample (Section 5.1)
+};
+
+// setup.*
+struct SetupParams {
+  std::uint32_t cycles_per_triangle = 1;
+};
+
+// z.*: the depth pre-pass. <unit>.outstanding: the memory requests a unit keeps in flight
+// (docs/hardware.md).
+struct ZParams {
+  std::uint32_t pixels_per_clock = 8;
+  std::uint32_t outstanding = 16;
+  double compression = 0.5;  // fraction of Z traffic lossless compression saves
+};
+
+// stage1.*
+struct Stage1Params {
+  std::uint32_t tiles_per_clock = 1;
+  std::uint32_t outstanding = 16;
+  std::uint32_t prefetch_lines = 4;  // PSV lines loaded ahead of their use
   std::uint32_t clear_block_pixels = golden::kDefaultClearBlockPixels;
-  std::uint32_t stage1_prefetch_lines = 4;  // PSV lines loaded ahead of their use
-  // stage2.*
-  std::uint32_t stage2_tiles_per_clock = 1;
-  std::uint32_t stage2_pixels_per_clock = 16;
-  std::uint32_t smin_smax_bits = 8;         // 8, or 1 for the shadow-only encoding of Section 5.1
-  std::uint32_t stage2_prefetch_tiles = 8;  // tiles whose reads go out ahead of their use
-  std::uint32_t stage2_prefetch_lines = 4;  // PSV lines loaded ahead of their use
+  bool shared_sample = false;  // four tiles in a 2x2 group share one sample (Section 5.1)
+};
+
+// delay_stream.*
+struct DelayStreamParams {
+  std::uint32_t outstanding = 16;
+  std::uint32_t history_entries = golden::VertexHistory::kDefaultEntries;  // vertices
+};
+
+// stage2.*
+struct Stage2Params {
+  std::uint32_t tiles_per_clock = 1;
+  std::uint32_t pixels_per_clock = 16;
+  std::uint32_t outstanding = 16;
+  std::uint32_t prefetch_tiles = 8;  // tiles whose reads go out ahead of their use
+  std::uint32_t prefetch_lines = 4;  // PSV lines loaded ahead of their use
+  std::uint32_t smin_smax_bits = 8;  // 8, or 1 for the shadow-only encoding of Section 5.1
   golden::DepthBoundsTest depth_bounds_test = golden::DepthBoundsTest::Tile;  // DB's test
   DepthReads depth_reads = DepthReads::All;
-  // lighting.*
-  std::uint32_t lighting_tiles_per_clock = 1;
-  std::uint32_t lighting_pixels_per_clock = 8;
-  std::uint32_t lighting_prefetch_tiles = 8;
+};
 
+// lighting.*
+struct LightingParams {
+  std::uint32_t tiles_per_clock = 1;
+  std::uint32_t pixels_per_clock = 8;
+  std::uint32_t outstanding = 16;
+  std::uint32_t prefetch_tiles = 8;
+};
+
+struct PipelineConfig {
+  PipelineParams pipeline;
+  FrameParams frame;
+  SetupParams setup;
+  ZParams z;
+  Stage1Params stage1;
+  DelayStreamParams delay_stream;
+  Stage2Params stage2;
+  LightingParams lighting;
   MemoryConfig memory;
 
   // Bytes one PSV-cache access moves: Stage 1's and Stage 2's line register.
@@ -89,8 +126,8 @@ nlohmann::json dumpPipelineConfig(const PipelineConfig& config);
 // The golden model's options that check a run of this configuration with one algorithm.
 inline golden::RenderOptions goldenOptions(const PipelineConfig& config,
                                            golden::Algorithm algorithm) {
-  return {algorithm, config.tile_size, config.clear_block_pixels, config.depth_bounds_test,
-          config.delay_stream_history};
+  return {algorithm, config.frame.tile_size, config.stage1.clear_block_pixels,
+          config.stage2.depth_bounds_test, config.delay_stream.history_entries};
 }
 
 }  // namespace hsvsim::config

@@ -11,7 +11,8 @@ LightingUnit::LightingUnit(const sc_core::sc_module_name& name,
                            const config::PipelineConfig& config, const FrameLayout& layout,
                            golden::Algorithm algorithm,
                            std::function<void(sc_core::sc_time&)> end_of_frame)
-    : Unit(name, config, config.lighting_outstanding),
+    : Unit(name, config, config.lighting.outstanding),
+      params_(config.lighting),
       layout_(layout),
       algorithm_(algorithm),
       end_of_frame_(std::move(end_of_frame)),
@@ -69,7 +70,7 @@ void LightingUnit::lightingPass(FrameWork& frame) {
   staged_.resize(tiles * tile_pixels);
   std::uint64_t covered_total = 0;
   readAhead(
-      tiles, config_.lighting_prefetch_tiles,
+      tiles, params_.prefetch_tiles,
       [&](std::size_t i, ItemReads& reads) {
         const auto tile = static_cast<std::int32_t>(i);
         if (decided(tile) || covered_[i] == 0) return;
@@ -81,8 +82,8 @@ void LightingUnit::lightingPass(FrameWork& frame) {
         shadeTile(frame, tile, decided(tile), covered_[i], &staged_[i * tile_pixels]);
         covered_total += covered_[i];
       });
-  spendThroughput(static_cast<std::uint64_t>(grid.tileCount()), config_.lighting_tiles_per_clock);
-  spendThroughput(covered_total, config_.lighting_pixels_per_clock);
+  spendThroughput(static_cast<std::uint64_t>(grid.tileCount()), params_.tiles_per_clock);
+  spendThroughput(covered_total, params_.pixels_per_clock);
   r.counters = c;
 }
 

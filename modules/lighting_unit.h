@@ -38,6 +38,7 @@ class LightingUnit : public Unit {
   void shadeTile(FrameWork& frame, std::int32_t tile, bool decided, std::uint64_t covered,
                  std::uint8_t* stencil);
 
+  const config::LightingParams params_;  // lighting.* (docs/configuration.md)
   const FrameLayout& layout_;
   golden::Algorithm algorithm_;
   std::function<void(sc_core::sc_time&)> end_of_frame_;

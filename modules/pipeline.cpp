@@ -13,7 +13,7 @@ golden::TileGrid checkedGrid(const config::PipelineConfig& config, std::uint32_t
     throw config::ConfigError("frame size " + std::to_string(width) + "x" + std::to_string(height) +
                               " is outside 1..16384");
   }
-  return golden::TileGrid(width, height, config.tile_size);
+  return golden::TileGrid(width, height, config.frame.tile_size);
 }
 
 const FrameLayout& checkedLayout(const FrameLayout& layout, const config::PipelineConfig& config) {
@@ -30,28 +30,29 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
                    const config::PipelineConfig& config, std::uint32_t width, std::uint32_t height,
                    mem::Fault fault)
     : sc_core::sc_module(name),
-      input("input", static_cast<int>(config.fifo_depth)),
+      input("input", static_cast<int>(config.pipeline.fifo_depth)),
       done("done", 1),
       algorithm_(algorithm),
       config_(config),
       layout_(checkedGrid(config, width, height), config.memory.psv_buffers,
-              config.memory.delay_stream_bytes, config.shared_sample, config.clear_block_pixels),
-      memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.timing,
-              config_.protocol_checks, fault),
-      control_binder_(config_.protocol_checks),
+              config.memory.delay_stream_bytes, config.stage1.shared_sample,
+              config.stage1.clear_block_pixels),
+      memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.pipeline.timing,
+              config_.pipeline.protocol_checks, fault),
+      control_binder_(config_.pipeline.protocol_checks),
       pool_(golden::isHierarchical(algorithm)
-                ? std::make_unique<PsvPool>("psv_pool", config_.memory.psv_buffers, config_.timing,
-                                            fault)
+                ? std::make_unique<PsvPool>("psv_pool", config_.memory.psv_buffers,
+                                            config_.pipeline.timing, fault)
                 : nullptr),
       stream_(golden::isHierarchical(algorithm)
-                  ? std::make_unique<DelayStream>("delay_stream", layout_,
-                                                  config.delay_stream_outstanding, config.timing,
-                                                  fault, config.delay_stream_history)
+                  ? std::make_unique<DelayStream>(
+                        "delay_stream", layout_, config.delay_stream.outstanding,
+                        config.pipeline.timing, fault, config.delay_stream.history_entries)
                   : nullptr),
-      z_to_setup_("z_to_setup", static_cast<int>(config.fifo_depth)),
-      setup_out_("setup_out", static_cast<int>(config.fifo_depth)),
-      stage1_to_stage2_("stage1_to_stage2", static_cast<int>(config.fifo_depth)),
-      stage2_to_lighting_("stage2_to_lighting", static_cast<int>(config.fifo_depth)),
+      z_to_setup_("z_to_setup", static_cast<int>(config.pipeline.fifo_depth)),
+      setup_out_("setup_out", static_cast<int>(config.pipeline.fifo_depth)),
+      stage1_to_stage2_("stage1_to_stage2", static_cast<int>(config.pipeline.fifo_depth)),
+      stage2_to_lighting_("stage2_to_lighting", static_cast<int>(config.pipeline.fifo_depth)),
       z_("z_unit", config_, layout_),
       setup_("setup", config_),
       stage1_(golden::isHierarchical(algorithm)

@@ -8,7 +8,8 @@
 namespace hsvsim::hw {
 
 SetupUnit::SetupUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config)
-    : Unit(name, config, /*outstanding=*/1) {  // setup moves no data through memory
+    : Unit(name, config, /*outstanding=*/1),  // setup moves no data through memory
+      params_(config.setup) {
   SC_HAS_PROCESS(SetupUnit);
   SC_THREAD(run);
 }
@@ -33,7 +34,7 @@ void SetupUnit::run() {
     for (std::uint32_t i = 0; i < v.prepared.input_triangles; ++i) {
       const std::uint32_t pieces = v.prepared.piece_begin[i + 1] - v.prepared.piece_begin[i];
       cover(v.source->triangles[i], v.prepared, i, pieces);
-      spend(std::uint64_t{config_.setup_cycles_per_triangle} * std::max<std::uint32_t>(1, pieces));
+      spend(std::uint64_t{params_.cycles_per_triangle} * std::max<std::uint32_t>(1, pieces));
       send(output, Token{TokenKind::Triangle, t.frame, t.volume, i});
       triangles_out_ += pieces;
     }

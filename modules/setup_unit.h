@@ -25,6 +25,7 @@ class SetupUnit : public Unit {
   static void cover(const golden::ClipTriangle& source, const golden::PreparedVolume& prepared,
                     std::uint32_t triangle, std::uint32_t pieces);
 
+  const config::SetupParams params_;  // setup.* (docs/configuration.md)
   std::uint64_t triangles_in_ = 0, triangles_out_ = 0;
 };
 

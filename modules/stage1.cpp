@@ -11,14 +11,15 @@ namespace hsvsim::hw {
 
 Stage1::Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
                const FrameLayout& layout, bool depth_bounds, PsvPool& pool, mem::Fault fault)
-    : Unit(name, config, config.stage1_outstanding),
-      stream_port("stream_port", config.timing),
-      pool_port("pool_port", config.timing),
+    : Unit(name, config, config.stage1.outstanding),
+      stream_port("stream_port", config.pipeline.timing),
+      pool_port("pool_port", config.pipeline.timing),
+      params_(config.stage1),
       layout_(layout),
       depth_bounds_(depth_bounds),
       shared_(layout.sharedSample()),
       groups_(layout.grid()),
-      psv_line_(psvLineRegister(config.stage1_prefetch_lines)),
+      psv_line_(psvLineRegister(config.stage1.prefetch_lines)),
       pool_(pool),
       clear_bits_(layout.clearBlocks(), 0),
       cleared_block_(layout.psvBlockBytes(), 0),
@@ -121,7 +122,7 @@ void Stage1::classifyTriangle(const Token& t) {
   RingEntry& entry = x.entry;
   entry.triangle = t.triangle;
   const std::uint64_t buffer = layout_.psvBuffer(v.psv_buffer);
-  LinePacedWork work(*this, config_.stage1_tiles_per_clock);
+  LinePacedWork work(*this, params_.tiles_per_clock);
   std::uint64_t pairs = 0;
   for (std::uint32_t piece = pv.piece_begin[t.triangle]; piece < pv.piece_begin[t.triangle + 1];
        ++piece) {

@@ -79,6 +79,7 @@ class Stage1 : public Unit {
   std::uint32_t writeToStream(std::uint64_t address, std::vector<std::uint8_t>& bytes,
                               DelayStreamExtension& x);
 
+  const config::Stage1Params params_;  // stage1.* (docs/configuration.md)
   const FrameLayout& layout_;
   bool depth_bounds_;
   bool shared_;                        // the 2x2 shared sample point

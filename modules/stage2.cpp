@@ -17,11 +17,12 @@ namespace hsvsim::hw {
 Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
                const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
                mem::Fault fault)
-    : Unit(name, config, config.stage2_outstanding),
+    : Unit(name, config, config.stage2.outstanding),
+      params_(config.stage2),
       layout_(layout),
       algorithm_(algorithm),
       pool_(pool),
-      depth_tile_bytes_(compressedDepthTileBytes(layout.tilePixels(), config.z_compression)),
+      depth_tile_bytes_(compressedDepthTileBytes(layout.tilePixels(), config.z.compression)),
       depth_(static_cast<std::uint32_t>(layout.grid().width()),
              static_cast<std::uint32_t>(layout.grid().height())),
       stencil_(static_cast<std::uint32_t>(layout.grid().width()),
@@ -29,12 +30,12 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig
       selection_(layout.grid().tilesX(), layout.grid().tilesY(), layout.grid().tileSize()),
       tile_bytes_(layout.tilePixels()),
       fetches_(
-          layout, depth_tile_bytes_, config.stage2_prefetch_tiles,
+          layout, depth_tile_bytes_, config.stage2.prefetch_tiles,
           [this](mem::TrafficClass traffic, std::uint64_t address, void* data,
                  std::uint32_t length) { return startRead(traffic, address, data, length); },
           [this](const MemoryPort::Ticket& ticket) { finishRead(ticket); }),
       forced_(layout.grid().tileCount(), 0),
-      psv_line_(psvLineRegister(config.stage2_prefetch_lines)),
+      psv_line_(psvLineRegister(config.stage2.prefetch_lines)),
       skipped_tile_(fault, mem::Fault::Stage2SkipsTile),
       fs_too_often_(fault, mem::Fault::FullShadowTooOften),
       stale_min_max_(fault, mem::Fault::SminSmaxStale) {
@@ -42,8 +43,8 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig
     SC_REPORT_ERROR(this->name(), "H and H+DB need the PSV pool, BF and DB do not");
   }
   if (pool) {
-    stream_port = std::make_unique<ControlPort>("stream_port", config.timing);
-    pool_port = std::make_unique<ControlPort>("pool_port", config.timing);
+    stream_port = std::make_unique<ControlPort>("stream_port", config.pipeline.timing);
+    pool_port = std::make_unique<ControlPort>("pool_port", config.pipeline.timing);
   }
   if (pool_ && approximatelyTimed()) {
     attachLineInterlock(psv_line_, *pool_, PsvPool::kStage2,
@@ -112,7 +113,7 @@ void Stage2::forEachSelectedTile(Fn&& fn) const {
 
 bool Stage2::needsDepth(const FrameWork& frame, const golden::PreparedVolume& volume,
                         std::int32_t tile) const {
-  if (config_.depth_reads != config::DepthReads::Undecided) return true;
+  if (params_.depth_reads != config::DepthReads::Undecided) return true;
   const golden::TileGrid& grid = layout_.grid();
   if (!selection_.depthDecided(tile % grid.tilesX(), tile / grid.tilesX())) return true;
   if (!golden::usesDepthBounds(algorithm_)) return false;
@@ -162,8 +163,7 @@ void Stage2::rasterizeTiles(FrameWork& frame, const golden::RasterTriangle& t,
     // The triangle's pixels cost ceil(pixels / pixels_per_clock) cycles in all, spent as
     // its tiles are worked on, while the next tiles' reads are on their way.
     pixels += c.shadow_pixels_processed + c.shadow_pixels_bounds_rejected - before;
-    const std::uint64_t due =
-        (pixels + config_.stage2_pixels_per_clock - 1) / config_.stage2_pixels_per_clock;
+    const std::uint64_t due = (pixels + params_.pixels_per_clock - 1) / params_.pixels_per_clock;
     spend(due - cycles);
     cycles = due;
   }
@@ -189,20 +189,20 @@ void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile) {
   const golden::StencilRange range =
       golden::tileStencilRange(stencil_, grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX()));
   std::uint8_t lo = range.lo(), hi = range.hi();
-  if (config_.smin_smax_bits == 1) {
+  if (params_.smin_smax_bits == 1) {
     lo = lo != 0;
     hi = hi != 0;
   }
   frame.hstencil.smin[tile] = lo;
   frame.hstencil.smax[tile] = hi;
-  unitCoverage().stage2_smin_smax.sample(0, config_.smin_smax_bits == 1 ? 1 : 0);
+  unitCoverage().stage2_smin_smax.sample(0, params_.smin_smax_bits == 1 ? 1 : 0);
 }
 
 void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t stencil) {
-  const std::uint8_t v = config_.smin_smax_bits == 1 ? (stencil != 0) : stencil;
+  const std::uint8_t v = params_.smin_smax_bits == 1 ? (stencil != 0) : stencil;
   frame.hstencil.smin[tile] = frame.hstencil.smax[tile] = v;
   frame.hstencil.full_shadow[tile] = 1;
-  unitCoverage().stage2_smin_smax.sample(1, config_.smin_smax_bits == 1 ? 1 : 0);
+  unitCoverage().stage2_smin_smax.sample(1, params_.smin_smax_bits == 1 ? 1 : 0);
 }
 
 void Stage2::planTriangle(const Token& t) {
@@ -215,7 +215,7 @@ void Stage2::planTriangle(const Token& t) {
     PlannedPiece p{piece, 0, {}};
     p.pairs = golden::selectBruteForceTiles(
         pv.triangles[piece], pv.method, frame.grid, frame.tile_depth,
-        golden::tileLevelBounds(bounds, config_.depth_bounds_test), selection_, frame.counters);
+        golden::tileLevelBounds(bounds, params_.depth_bounds_test), selection_, frame.counters);
     forEachSelectedTile([&](std::int32_t tile) {
       p.tiles.push_back(tile);
       fetches_.plan(tile, needsDepth(frame, pv, tile));
@@ -228,8 +228,7 @@ void Stage2::planTriangle(const Token& t) {
 void Stage2::planAhead() {
   // The triangles already waiting in the input FIFO, while the fetch window has room: their
   // tiles' reads go out during the pixel work of the triangles before them.
-  while (!pending_ && fetches_.queued() < config_.stage2_prefetch_tiles &&
-         input->num_available() > 0) {
+  while (!pending_ && fetches_.queued() < params_.prefetch_tiles && input->num_available() > 0) {
     const Token t = input->read();
     if (t.kind == TokenKind::Triangle) {
       planTriangle(t);
@@ -247,7 +246,7 @@ void Stage2::rasterizeWithoutStage1(const Token& first) {
     planned_.pop_front();
     const golden::PreparedVolume& pv = t.token.volume->prepared;
     for (const PlannedPiece& p : t.pieces) {
-      spendThroughput(p.pairs, config_.stage2_tiles_per_clock);
+      spendThroughput(p.pairs, params_.tiles_per_clock);
       pairs_ += p.pairs;
       traceTiles(pv, p.tiles, t.token.triangle);
       rasterizeTiles(*t.token.frame, pv.triangles[p.piece], pv, p.tiles);
@@ -327,7 +326,7 @@ void Stage2::examinePairs(FrameWork& frame, const VolumeWork& v, const RingEntry
   for (std::size_t i = begin; i < end; ++i) {
     psv_line_.plan(layout_.psvEntry(v.psv_buffer, entry.visits[i].tile));
   }
-  LinePacedWork work(*this, config_.stage2_tiles_per_clock);
+  LinePacedWork work(*this, params_.tiles_per_clock);
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint64_t address = layout_.psvEntry(v.psv_buffer, entry.visits[i].tile);
     work.item(psv_line_.lineOf(address));

@@ -102,6 +102,7 @@ class Stage2 : public Unit {
   template <typename Fn>
   void forEachSelectedTile(Fn&& fn) const;
 
+  const config::Stage2Params params_;  // stage2.* (docs/configuration.md)
   const FrameLayout& layout_;
   golden::Algorithm algorithm_;
   PsvPool* pool_;

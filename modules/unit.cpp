@@ -5,11 +5,11 @@ namespace hsvsim::hw {
 Unit::Unit(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
            std::uint32_t outstanding)
     : sc_core::sc_module(name),
-      memory_port("memory", outstanding, config.timing),
-      config_(config),
+      memory_port("memory", outstanding, config.pipeline.timing),
       activity_(this->name()),
-      period_(1.0e6 / config.clock_mhz, sc_core::SC_PS),
-      approximately_timed_(config.timing == config::TimingMode::ApproximatelyTimed) {
+      psv_line_bytes_(config.psvLineBytes()),
+      period_(1.0e6 / config.pipeline.clock_mhz, sc_core::SC_PS),
+      approximately_timed_(config.pipeline.timing == config::TimingMode::ApproximatelyTimed) {
   qk_.reset();
 }
 
@@ -62,8 +62,8 @@ void Unit::write(mem::TrafficClass traffic, std::uint64_t address, const void* d
 }
 
 PsvLineBuffer Unit::psvLineRegister(std::uint32_t window) {
-  PsvLineBuffer line(config_.psvLineBytes(), [this](bool write, std::uint64_t address,
-                                                    std::uint8_t* data, std::uint32_t length) {
+  PsvLineBuffer line(psv_line_bytes_, [this](bool write, std::uint64_t address, std::uint8_t* data,
+                                             std::uint32_t length) {
     transfer(write, mem::TrafficClass::Psv, address, data, length);
   });
   line.setReadAhead(

@@ -176,7 +176,6 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
     activity_.resume();
   }
 
-  const config::PipelineConfig& config_;
   UnitActivity activity_;
 
  private:
@@ -185,6 +184,7 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   void memoryCall(Call&& call);
 
   std::vector<ItemReads> ahead_;
+  std::uint32_t psv_line_bytes_;  // a PSV line register's size: the PSV cache's lines
   sc_core::sc_time period_;
   bool approximately_timed_;
   tlm_utils::tlm_quantumkeeper qk_;

@@ -6,9 +6,10 @@ namespace hsvsim::hw {
 
 ZUnit::ZUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
              const FrameLayout& layout)
-    : Unit(name, config, config.z_outstanding),
+    : Unit(name, config, config.z.outstanding),
+      params_(config.z),
       layout_(layout),
-      compressed_tile_bytes_(compressedDepthTileBytes(layout.tilePixels(), config.z_compression)) {
+      compressed_tile_bytes_(compressedDepthTileBytes(layout.tilePixels(), config.z.compression)) {
   SC_HAS_PROCESS(ZUnit);
   SC_THREAD(run);
 }
@@ -33,7 +34,7 @@ void ZUnit::depthPrepass(FrameWork& work) {
   pixels_tested_ += counters.pixels_tested;
   pixels_written_ += counters.pixels_written;
   work.counters.occluder_triangles = frame.occluders.size();
-  spendThroughput(counters.pixels_tested, config_.z_pixels_per_clock);
+  spendThroughput(counters.pixels_tested, params_.pixels_per_clock);
 
   // The depth values go to memory in its tiled layout, a row of tiles at a time (the
   // compression is modelled in the bytes each timed write carries, not in the data:

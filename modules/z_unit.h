@@ -28,6 +28,7 @@ class ZUnit : public Unit {
   void run();
   void depthPrepass(FrameWork& frame);
 
+  const config::ZParams params_;  // z.* (docs/configuration.md)
   const FrameLayout& layout_;
   std::uint32_t compressed_tile_bytes_;
   std::vector<float> tiled_;  // a row of tiles in memory layout, before it is written

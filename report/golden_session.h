@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "config/pipeline_config.h"
 #include "golden/algorithm.h"
 #include "golden/depth_bounds_test.h"
 #include "testbench/frame_source.h"
@@ -17,9 +18,12 @@ struct GoldenSessionOptions {
   testbench::InputOptions input;
   std::vector<golden::Algorithm> algorithms{golden::kAllAlgorithms.begin(),
                                             golden::kAllAlgorithms.end()};
-  std::uint32_t tile_size = 8;
-  double z_compression = 0.5;
-  std::string depth_bounds_test = "tile";  // DB: tile or pixel
+  // The TLM model's defaults (config/pipeline_config.h), so that both models default alike.
+  std::uint32_t tile_size = config::FrameParams{}.tile_size;
+  double z_compression = config::ZParams{}.compression;
+  std::string depth_bounds_test{
+      // DB: tile or pixel
+      golden::depthBoundsTestName(config::Stage2Params{}.depth_bounds_test)};
   std::string out_dir = "out";
   bool images = true;
   bool quiet = false;  // no progress on stderr (there is none either when it is no terminal)

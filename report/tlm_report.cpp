@@ -70,7 +70,7 @@ RunBound boundOf(const TlmReportInput& in, std::size_t index) {
   // The unit busy longest (computing or waiting for memory) sets the pace.
   std::string busiest;
   double compute = 0, memory = 0, stalled = 0;
-  for (const char* unit : {"z_unit", "setup", "stage1", "stage2", "lighting"}) {
+  for (const std::string& unit : a.units) {
     const std::string module = key + "." + unit;
     const double c = statistic(*in.run, module, "compute_time");
     const double m = statistic(*in.run, module, "memory_wait_time");
@@ -124,8 +124,8 @@ std::string formatTlmReport(const TlmReportInput& in) {
                 "hsvsim TLM model: %s\n%zu frame(s) at %ux%u, %ux%u tiles, DRAM %s, PSV cache "
                 "%u B, delay stream %llu B, %u PSV buffers\n"
                 "Per-frame averages of the bytes at the DRAM; MB = 10^6 bytes.\n\n",
-                in.source.c_str(), frames, in.width, in.height, cfg.tile_size, cfg.tile_size,
-                cfg.memory.dram.name.c_str(), cfg.memory.caches.psv.size_bytes,
+                in.source.c_str(), frames, in.width, in.height, cfg.frame.tile_size,
+                cfg.frame.tile_size, cfg.memory.dram.name.c_str(), cfg.memory.caches.psv.size_bytes,
                 static_cast<unsigned long long>(cfg.memory.delay_stream_bytes),
                 cfg.memory.psv_buffers);
   out += line;
@@ -224,7 +224,7 @@ std::string formatTlmStatsJson(const TlmReportInput& in) {
   j["source"] = in.source;
   j["width"] = in.width;
   j["height"] = in.height;
-  j["tile_size"] = in.config->tile_size;
+  j["tile_size"] = in.config->frame.tile_size;
   j["wall_seconds"] = in.run->wall_seconds;
   nlohmann::ordered_json algorithms = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < in.run->algorithms.size(); ++i) {

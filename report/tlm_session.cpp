@@ -162,7 +162,7 @@ std::string armTrace(const TlmSessionOptions& o, const config::PipelineConfig& c
   }
   mem::TransactionTrace& trace = mem::transactionTrace();
   if (!o.trace_tile.empty()) {
-    const golden::TileGrid grid(frame.width, frame.height, config.tile_size);
+    const golden::TileGrid grid(frame.width, frame.height, config.frame.tile_size);
     const auto comma = o.trace_tile.find(',');
     const auto x = readAddress(o.trace_tile.substr(0, comma));
     const auto y =

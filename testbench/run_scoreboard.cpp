@@ -36,7 +36,7 @@ RunScoreboard::RunScoreboard(const std::vector<golden::Frame>& frames,
     : frames_(frames),
       algorithms_(algorithms),
       config_(config),
-      compare_stencil_(config.smin_smax_bits == 8 && !config.shared_sample),
+      compare_stencil_(config.stage2.smin_smax_bits == 8 && !config.stage1.shared_sample),
       images_at_(images_at),
       verdicts_(algorithms.size()),
       progress_(progress) {}

@@ -16,7 +16,7 @@ StimulusDriver::StimulusDriver(const sc_core::sc_module_name& name, hw::Pipeline
 void StimulusDriver::run() {
   for (std::size_t i = 0; i < frames_.size(); ++i) {
     const golden::Frame& f = frames_[i];
-    auto work = std::make_shared<hw::FrameWork>(f, pipeline_.config().tile_size);
+    auto work = std::make_shared<hw::FrameWork>(f, pipeline_.config().frame.tile_size);
     pipeline_.input.write(hw::Token{hw::TokenKind::FrameBegin, work, nullptr, 0});
     for (const golden::ShadowVolume& v : f.volumes) {
       auto volume = std::make_shared<hw::VolumeWork>();

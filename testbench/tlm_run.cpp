@@ -90,7 +90,8 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const config::PipelineConfig& config, const TlmFrameSink& sink,
                    const WaveOptions& waves, mem::Fault fault) {
   checkFrameSizes(frames);
-  tlm::tlm_global_quantum::instance().set(sc_core::sc_time(config.quantum_ns, sc_core::SC_NS));
+  tlm::tlm_global_quantum::instance().set(
+      sc_core::sc_time(config.pipeline.quantum_ns, sc_core::SC_NS));
 
   TlmRun run;
   run.algorithms.resize(algorithms.size());
@@ -101,6 +102,9 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
     const std::string key(golden::algorithmKey(algorithms[a]));
     pipelines.push_back(std::make_unique<hw::Pipeline>(key.c_str(), algorithms[a], config,
                                                        frames[0].width, frames[0].height, fault));
+    for (const hw::Unit* u : pipelines.back()->units()) {
+      run.algorithms[a].units.emplace_back(u->basename());
+    }
     drivers.push_back(std::make_unique<StimulusDriver>(
         (key + "_driver").c_str(), *pipelines.back(), frames,
         FrameRecorder(run.algorithms[a], *pipelines.back(), sink)));
@@ -109,8 +113,8 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
     return std::all_of(drivers.begin(), drivers.end(), [](const auto& d) { return d->finished(); });
   };
   sc_core::sc_event all_done("all_done");
-  hw::Watchdog watchdog("watchdog", sc_core::sc_time(config.watchdog_us, sc_core::SC_US), finished,
-                        all_done);
+  hw::Watchdog watchdog("watchdog", sc_core::sc_time(config.pipeline.watchdog_us, sc_core::SC_US),
+                        finished, all_done);
   DoneNotifier notifier("done_notifier", drivers, all_done);
   std::unique_ptr<WaveTrace> trace;
   if (!waves.vcd.empty()) {

@@ -31,6 +31,9 @@ struct TlmFrame {
 struct TlmAlgorithmRun {
   golden::Algorithm algorithm;
   std::vector<TlmFrame> frames;
+  // The pipeline's units in pipeline order, by module name ("stage2"); its modules'
+  // statistics are under "<algorithm key>.<unit>".
+  std::vector<std::string> units;
 };
 
 struct TlmRun {

@@ -288,7 +288,7 @@ class Verification {
       config = resolve(kept);
     }
     if (!config) config = resolve({});
-    return {kept, config->tile_size, config->shared_sample};
+    return {kept, config->frame.tile_size, config->stage1.shared_sample};
   }
 
   fs::path streamPath(std::uint32_t seed) const {

@@ -47,10 +47,10 @@ class RingBench : public sc_core::sc_module {
       : sc_core::sc_module(name),
         config(c),
         layout(golden::TileGrid(64, 64, 8), 1, c.memory.delay_stream_bytes),
-        memory("memory", config.memory, layout, config.timing),
-        stream("delay_stream", layout, config.delay_stream_outstanding, config.timing),
-        writer_port("writer_port", config.timing),
-        reader_port("reader_port", config.timing) {
+        memory("memory", config.memory, layout, config.pipeline.timing),
+        stream("delay_stream", layout, config.delay_stream.outstanding, config.pipeline.timing),
+        writer_port("writer_port", config.pipeline.timing),
+        reader_port("reader_port", config.pipeline.timing) {
     stream.write_port.socket.bind(memory.interconnect().target_socket);
     stream.read_port.socket.bind(memory.interconnect().target_socket);
     writer_port.socket.bind(stream.writer.socket);
@@ -112,7 +112,7 @@ class RingBench : public sc_core::sc_module {
 
 config::PipelineConfig configWithRing(const char* timing, std::uint64_t ring_bytes) {
   config::PipelineConfig c;
-  c.timing = *config::timingModeNamed(timing);
+  c.pipeline.timing = *config::timingModeNamed(timing);
   c.memory.delay_stream_bytes = ring_bytes;
   return c;
 }

@@ -35,7 +35,7 @@ void checkLighting(golden::Algorithm algorithm) {
   sc_core::sc_spawn([&] { bench.collect(); });
 
   // The shadow pass's end state, from the golden passes.
-  auto work = std::make_shared<FrameWork>(frame, config.tile_size);
+  auto work = std::make_shared<FrameWork>(frame, config.frame.tile_size);
   const golden::TileGrid& grid = work->grid;
   const golden::TileDepthRange range = golden::computeTileDepthRange(ctx.depth, grid);
   golden::StencilBuffer stencil(frame.width, frame.height);

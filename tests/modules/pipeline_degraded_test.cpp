@@ -120,7 +120,7 @@ TEST(PipelineDegraded, EveryBufferTooSmallStillCompletesExactly) {
   c.memory.psv_buffers = 1;
   c.memory.caches.psv.size_bytes = 64;
   c.memory.caches.psv.ways = 1;
-  c.fifo_depth = 1;
+  c.pipeline.fifo_depth = 1;
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, true);
   ASSERT_TRUE(run.completed) << run.failure;
   EXPECT_GT(statistic(run, "h.stage2", "volumes_overflowed"), 0);
@@ -143,7 +143,7 @@ TEST(PipelineDegraded, OverflowedShadowTilesTakeThePsvStencil) {
 
 TEST(PipelineDegraded, OneBitSminSmaxGivesTheSameShadowMask) {
   config::PipelineConfig c;
-  c.smin_smax_bits = 1;
+  c.stage2.smin_smax_bits = 1;
   // The stencil buffer of uniform tiles resolves to 0 / 1; the shadow mask, the shadow pass's
   // work and the lighting pass's reads (the 8-bit range decides the same tiles) must not
   // change.
@@ -165,7 +165,7 @@ TEST(PipelineDegraded, OneBitSminSmaxGivesTheSameShadowMask) {
 // counters are checked against golden with its block size by runAndCheckAgainstGolden.
 void expectClearsAgainstDefaultBlock(std::uint32_t clear_block_pixels, bool more) {
   config::PipelineConfig c;
-  c.clear_block_pixels = clear_block_pixels;
+  c.stage1.clear_block_pixels = clear_block_pixels;
   const std::vector<golden::Frame> f = frames();
   const testbench::TlmRun run = runAndCheckAgainstGolden(f, c, true);
   ASSERT_TRUE(run.completed) << run.failure;
@@ -199,7 +199,7 @@ TEST(PipelineDegraded, ClearBlocksOf128PixelsClearFewerAndStayExact) {
 // same history.
 TEST(PipelineDegraded, DelayStreamHistoryOf256StaysExactAndTakesFewerBytes) {
   config::PipelineConfig c;
-  c.delay_stream_history = 256;
+  c.delay_stream.history_entries = 256;
   const std::vector<golden::Frame> f = frames();
   const testbench::TlmRun run =
       runAndCheckAgainstGolden(f, c, true, true, {golden::Algorithm::Hierarchical});

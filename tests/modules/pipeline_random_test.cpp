@@ -49,7 +49,7 @@ TEST(PipelineRandom, DramBytesAreConsistentWithTheIdealCounts) {
   config::PipelineConfig config;
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames, config, true);
   ASSERT_TRUE(run.completed) << run.failure;
-  const double tile_bytes = static_cast<double>(config.tile_size * config.tile_size);
+  const double tile_bytes = static_cast<double>(config.frame.tile_size * config.frame.tile_size);
   const double line = config.memory.caches.psv.line_bytes;
   for (const testbench::TlmAlgorithmRun& a : run.algorithms) {
     const std::string key(golden::algorithmKey(a.algorithm));
@@ -80,14 +80,14 @@ TEST(PipelineRandom, DramBytesAreConsistentWithTheIdealCounts) {
 
 TEST(PipelineRandom, TileSize4MatchesGolden) {
   config::PipelineConfig config;
-  config.tile_size = 4;
+  config.frame.tile_size = 4;
   const testbench::TlmRun run = runAndCheckAgainstGolden(randomFrames(), config, true);
   ASSERT_TRUE(run.completed) << run.failure;
 }
 
 TEST(PipelineRandom, TileSize32MatchesGolden) {
   config::PipelineConfig config;
-  config.tile_size = 32;
+  config.frame.tile_size = 32;
   const testbench::TlmRun run = runAndCheckAgainstGolden(randomFrames(), config, true);
   ASSERT_TRUE(run.completed) << run.failure;
 }

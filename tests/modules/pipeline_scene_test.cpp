@@ -31,7 +31,7 @@ TEST_P(PipelineScene, AllAlgorithmsMatchGolden) {
   const stimuli::Walkthrough walk(s);
   const std::vector<golden::Frame> frames{walk.frame(0)};
   config::PipelineConfig config;
-  config.tile_size = GetParam().tile_size;
+  config.frame.tile_size = GetParam().tile_size;
   const bool largest =
       GetParam().scene == "sponza" || GetParam().scene.find("powerplant") != std::string::npos;
   const bool checks = !(largest && std::string(test::testTimingMode()) == "at");

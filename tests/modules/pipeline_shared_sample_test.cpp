@@ -31,8 +31,8 @@ std::vector<golden::Frame> frames() {
 
 void checkSharedSample(std::uint32_t tile_size) {
   config::PipelineConfig c;
-  c.tile_size = tile_size;
-  c.shared_sample = true;
+  c.frame.tile_size = tile_size;
+  c.stage1.shared_sample = true;
   const testbench::TlmRun run = runAndCheckAgainstGolden(frames(), c, false, false);
   ASSERT_TRUE(run.completed) << run.failure;
   for (const char* key : {"h", "hdb"}) {

@@ -22,9 +22,9 @@ void checkStage1(bool depth_bounds) {
   config::PipelineConfig config;
   config.memory.psv_buffers = static_cast<std::uint32_t>(frame.volumes.size());
   test::UnitBench bench("bench", config, frame.width, frame.height);
-  PsvPool pool("psv_pool", config.memory.psv_buffers, bench.config.timing);
-  DelayStream stream("delay_stream", bench.layout, bench.config.delay_stream_outstanding,
-                     bench.config.timing);
+  PsvPool pool("psv_pool", config.memory.psv_buffers, bench.config.pipeline.timing);
+  DelayStream stream("delay_stream", bench.layout, bench.config.delay_stream.outstanding,
+                     bench.config.pipeline.timing);
   Stage1 stage1("stage1", bench.config, bench.layout, depth_bounds, pool);
   stage1.input(bench.to_unit);
   stage1.markers(bench.from_unit);
@@ -37,7 +37,7 @@ void checkStage1(bool depth_bounds) {
   for (MemoryPort* p : {&stage1.memory_port, &stream.write_port, &stream.read_port}) {
     p->socket.bind(bench.memory.interconnect().target_socket);
   }
-  auto work = std::make_shared<FrameWork>(frame, config.tile_size);
+  auto work = std::make_shared<FrameWork>(frame, config.frame.tile_size);
   work->tile_depth = golden::computeTileDepthRange(ctx.depth, work->grid);
   bench.script.push_back(Token{TokenKind::FrameBegin, work, nullptr, 0});
   const auto volumes = bench.scriptVolumes(work, ctx);

@@ -21,14 +21,14 @@ void checkStage2(golden::Algorithm algorithm,
   const golden::Frame frame = test::randomFrame(44, 176, 144);
   const golden::FrameContext ctx(frame);
   config::PipelineConfig config;
-  config.depth_bounds_test = depth_bounds_test;
-  config.depth_reads = depth_reads;
+  config.stage2.depth_bounds_test = depth_bounds_test;
+  config.stage2.depth_reads = depth_reads;
   test::UnitBench bench("bench", config, frame.width, frame.height);
   Stage2 stage2("stage2", bench.config, bench.layout, algorithm, nullptr);
   stage2.input(bench.to_unit);
   stage2.output(bench.from_unit);
   stage2.memory_port.socket.bind(bench.memory.interconnect().target_socket);
-  auto work = std::make_shared<FrameWork>(frame, config.tile_size);
+  auto work = std::make_shared<FrameWork>(frame, config.frame.tile_size);
   work->tile_depth = golden::computeTileDepthRange(ctx.depth, work->grid);
   // The depth the Z unit would have written, in memory layout.
   bench.prepare = [&] {

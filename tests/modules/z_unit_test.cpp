@@ -16,13 +16,13 @@ namespace {
 TEST(ZUnit, DepthAndTileRangesMatchGoldenInMemoryAndOnChip) {
   const golden::Frame frame = test::randomFrame(7, 200, 120);
   config::PipelineConfig config;
-  config.tile_size = 16;
+  config.frame.tile_size = 16;
   test::UnitBench bench("bench", config, frame.width, frame.height);
   ZUnit z("z_unit", bench.config, bench.layout);
   z.input(bench.to_unit);
   z.output(bench.from_unit);
   z.memory_port.socket.bind(bench.memory.interconnect().target_socket);
-  auto work = std::make_shared<FrameWork>(frame, config.tile_size);
+  auto work = std::make_shared<FrameWork>(frame, config.frame.tile_size);
   bench.script = {Token{TokenKind::FrameBegin, work, nullptr, 0},
                   Token{TokenKind::FrameEnd, work, nullptr, 0}};
   sc_core::sc_start();

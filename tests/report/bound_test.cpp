@@ -39,16 +39,16 @@ void PrintTo(const BoundCase& c, std::ostream* os) {
 
 config::PipelineConfig configFor(const BoundCase& c) {
   config::PipelineConfig config;
-  config.timing = *config::timingModeNamed(c.timing);
+  config.pipeline.timing = *config::timingModeNamed(c.timing);
   if (c.setting == Setting::OneSlowChannel) {
     config.memory.dram.channels = 1;
     config.memory.dram.clock_mhz = 50.0;  // a seventh of ddr-2004's 365 MHz
   }
   if (c.setting == Setting::OneRequestInFlight) {
-    config.z_outstanding = config.stage1_outstanding = config.stage2_outstanding = 1;
-    config.lighting_outstanding = config.delay_stream_outstanding = 1;
-    config.stage2_prefetch_tiles = config.lighting_prefetch_tiles = 1;
-    config.stage1_prefetch_lines = 0;
+    config.z.outstanding = config.stage1.outstanding = config.stage2.outstanding = 1;
+    config.lighting.outstanding = config.delay_stream.outstanding = 1;
+    config.stage2.prefetch_tiles = config.lighting.prefetch_tiles = 1;
+    config.stage1.prefetch_lines = 0;
   }
   return config;
 }

@@ -14,8 +14,8 @@ testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& fra
                                            const std::vector<golden::Algorithm>& algorithms,
                                            bool protocol_checks) {
   config::PipelineConfig checked_config = config;
-  checked_config.timing = *config::timingModeNamed(testTimingMode());
-  checked_config.protocol_checks = protocol_checks;
+  checked_config.pipeline.timing = *config::timingModeNamed(testTimingMode());
+  checked_config.pipeline.protocol_checks = protocol_checks;
   std::uint64_t checked = 0;
   testbench::TlmRun run = testbench::runTlmModel(
       frames, algorithms, checked_config,

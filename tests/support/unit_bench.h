@@ -54,10 +54,10 @@ class UnitBench : public sc_core::sc_module {
         to_unit("to_unit", 64),
         from_unit("from_unit", 64),
         config(c),
-        layout(golden::TileGrid(width, height, c.tile_size), c.memory.psv_buffers,
-               c.memory.delay_stream_bytes, c.shared_sample),
-        memory("memory", config.memory, layout, config.timing),
-        debug("debug", 1, config.timing) {
+        layout(golden::TileGrid(width, height, c.frame.tile_size), c.memory.psv_buffers,
+               c.memory.delay_stream_bytes, c.stage1.shared_sample),
+        memory("memory", config.memory, layout, config.pipeline.timing),
+        debug("debug", 1, config.pipeline.timing) {
     debug.socket.bind(memory.interconnect().target_socket);
     SC_HAS_PROCESS(UnitBench);
     SC_THREAD(source);

@@ -68,8 +68,8 @@ TEST(VerifyCase, SettingsAreValidAndCoverTheConfigurationSpace) {
     config::PipelineConfig config;
     ASSERT_NO_THROW(config = config::loadConfiguration(std::string(), c.settings))
         << "seed " << seed;
-    tiles.insert(config.tile_size);
-    timings.insert(config.timing);
+    tiles.insert(config.frame.tile_size);
+    timings.insert(config.pipeline.timing);
     for (const std::string& s : c.settings) keys.insert(s.substr(0, s.find('=')));
     EXPECT_GE(c.frame.width, 8u);
     EXPECT_LE(c.frame.width, 512u);
