@@ -8,8 +8,9 @@
 #include "fuzz/fuzz_input_file.h"
 #include "sweep/sweep_spec.h"
 
-// libsystemc's main() is not used here; the library still names sc_main.
-int sc_main(int, char**) {
+// libsystemc's main() is not used here; the library still names sc_main, with C linkage
+// (as SystemC's own declaration gives it, which this file does not include).
+extern "C" int sc_main(int, char**) {
   return 0;
 }
 
