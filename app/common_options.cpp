@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <iostream>
 
-#include "tlm/fault.h"
+#include "modules/fault_catalog.h"
 
 namespace hsvsim::app {
 
@@ -82,7 +82,7 @@ bool InputArguments::apply() {
 
 void addInjectOption(CLI::App& cmd, std::string& inject) {
   cmd.add_option("--inject", inject,
-                 "Arm a deliberate model bug (docs/verification.md): " + mem::faultNames());
+                 "Arm a deliberate model bug (docs/verification.md): " + hw::faultNames());
 }
 
 void addTraceOptions(CLI::App& cmd, report::TlmSessionOptions& o) {

@@ -18,6 +18,8 @@ VerifySubcommand::VerifySubcommand(CLI::App& app)
   cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
   cmd_->add_option("--weight", o_.weights, "Set a generator weight: name=value");
   cmd_->add_flag("--list-weights", o_.list_weights, "Print every weight of the generator");
+  cmd_->add_flag("--list-faults", o_.list_faults,
+                 "Print every fault --inject arms: name, how often it fires, what it breaks");
   cmd_->add_option("-j,--jobs", o_.jobs, "Seeds run at once (default 1)")
       ->check(CLI::Range(1u, kMaxJobs));
   cmd_->add_option("--out", o_.out_dir, "Output directory (default out/verify)");
@@ -35,7 +37,7 @@ VerifySubcommand::VerifySubcommand(CLI::App& app)
 int VerifySubcommand::execute() {
   if (!parseAlgorithms(algorithms_, o_.algorithms)) return kExitUsage;
   o_.shrink = !no_shrink_;
-  if (!o_.list_weights) {
+  if (!o_.list_weights && !o_.list_faults) {
     if (seeds_.empty()) {
       std::cerr << "hsvsim: verify needs --seeds A..B\n";
       return kExitUsage;

@@ -6,7 +6,7 @@
 #include <xmmintrin.h>
 #endif
 
-#include "golden/coverage.h"
+#include "golden/pixel_coverage.h"
 #include "golden/triangle_setup.h"
 
 namespace hsvsim::golden {

@@ -2,8 +2,8 @@
 // The shadow pass of H and H+DB for one volume: Stage 1 classifies tiles into a PSV
 // buffer, Stage 2 uses it with the hierarchical stencil (paper, Appendix A).
 
-#include "golden/coverage.h"
 #include "golden/hierarchical_stencil.h"
+#include "golden/pixel_coverage.h"
 #include "golden/prepared_volume.h"
 #include "golden/shadow_renderer.h"
 #include "golden/tile_grid.h"

@@ -1,6 +1,6 @@
 #include "golden/tile_tests.h"
 
-#include "golden/coverage.h"
+#include "golden/pixel_coverage.h"
 
 #include <algorithm>
 #include <cmath>

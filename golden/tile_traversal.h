@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "golden/coverage.h"
+#include "golden/pixel_coverage.h"
 #include "golden/raster_triangle.h"
 #include "golden/tile_grid.h"
 #include "golden/tile_tests.h"

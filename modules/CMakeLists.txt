@@ -4,6 +4,7 @@ add_library(hsvsim_modules
   control_port.cpp
   delay_stream.cpp
   depth_snapshot.cpp
+  fault_catalog.cpp
   frame_layout.cpp
   lighting_unit.cpp
   memory_port.cpp

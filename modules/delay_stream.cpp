@@ -8,7 +8,7 @@
 namespace hsvsim::hw {
 
 DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
-                         std::uint32_t outstanding, config::TimingMode mode, mem::Fault fault,
+                         std::uint32_t outstanding, config::TimingMode mode, mem::ArmedFault fault,
                          std::uint32_t history_entries)
     : sc_core::sc_module(name),
       writer("writer", mode),
@@ -21,8 +21,8 @@ DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout&
       decoder_(history_entries),
       changed_("changed"),
       space_freed_("space_freed"),
-      dropped_(fault, mem::Fault::DelayStreamDropsTriangle),
-      duplicated_(fault, mem::Fault::DelayStreamDuplicatesTriangle) {
+      dropped_(fault, kDelayStreamDropsTriangle),
+      duplicated_(fault, kDelayStreamDuplicatesTriangle) {
   SC_HAS_PROCESS(DelayStream);
   SC_THREAD(writeProcess);
   SC_THREAD(readProcess);

@@ -30,6 +30,13 @@
 
 namespace hsvsim::hw {
 
+// The delay stream's deliberate bugs (tlm/fault.h).
+inline constexpr mem::FaultInfo kDelayStreamDropsTriangle{
+    "delay-stream-drops-triangle", 8,
+    "the delay stream reads a triangle from the ring but never hands it to Stage 2"};
+inline constexpr mem::FaultInfo kDelayStreamDuplicatesTriangle{
+    "delay-stream-duplicates-triangle", 8, "the delay stream hands a triangle to Stage 2 twice"};
+
 enum class RingEntryKind : std::uint8_t {
   Triangle,
   RenderState,  // the stencil method changed
@@ -85,11 +92,10 @@ class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
   MemoryPort read_port;      // the ring reads, of the reader's process
 
   // Each of the two ports keeps up to `outstanding` memory requests in flight. `fault`: the
-  // run's armed fault (tlm/fault.h); the controller's are DelayStreamDropsTriangle and
-  // DelayStreamDuplicatesTriangle. `history_entries`: the compression's vertex history.
+  // run's armed fault (tlm/fault.h); the controller's are kDelayStreamDropsTriangle and
+  // kDelayStreamDuplicatesTriangle (above). `history_entries`: the compression's vertex history.
   DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
-              std::uint32_t outstanding, config::TimingMode mode,
-              mem::Fault fault = mem::Fault::None,
+              std::uint32_t outstanding, config::TimingMode mode, mem::ArmedFault fault = nullptr,
               std::uint32_t history_entries = golden::VertexHistory::kDefaultEntries);
 
   std::uint64_t occupancy() const { return used_; }

@@ -22,7 +22,7 @@ mem::MemoryMap MemorySystem::frontMap(const FrameLayout& layout) {
 
 MemorySystem::MemorySystem(const sc_core::sc_module_name& name, const config::MemoryConfig& config,
                            const FrameLayout& layout, config::TimingMode mode, bool protocol_checks,
-                           mem::Fault fault)
+                           mem::ArmedFault fault)
     : sc_core::sc_module(name),
       binder_(protocol_checks),
       front_("interconnect", frontMap(layout)),

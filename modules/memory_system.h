@@ -28,7 +28,7 @@ class MemorySystem : public sc_core::sc_module {
   // the run's armed fault, for the caches and the DRAM (tlm/fault.h).
   MemorySystem(const sc_core::sc_module_name& name, const config::MemoryConfig& config,
                const FrameLayout& layout, config::TimingMode mode, bool protocol_checks = false,
-               mem::Fault fault = mem::Fault::None);
+               mem::ArmedFault fault = nullptr);
 
   // Binds a unit's memory socket to the interconnect.
   template <typename Socket>

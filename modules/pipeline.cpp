@@ -28,7 +28,7 @@ const FrameLayout& checkedLayout(const FrameLayout& layout, const config::Pipeli
 
 Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algorithm,
                    const config::PipelineConfig& config, std::uint32_t width, std::uint32_t height,
-                   mem::Fault fault)
+                   mem::ArmedFault fault)
     : sc_core::sc_module(name),
       input("input", static_cast<int>(config.pipeline.fifo_depth)),
       done("done", 1),

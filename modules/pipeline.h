@@ -34,7 +34,7 @@ class Pipeline : public sc_core::sc_module {
   // config::ConfigError when the frame's buffers do not fit the DRAM.
   Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algorithm,
            const config::PipelineConfig& config, std::uint32_t width, std::uint32_t height,
-           mem::Fault fault = mem::Fault::None);
+           mem::ArmedFault fault = nullptr);
 
   golden::Algorithm algorithm() const { return algorithm_; }
   const config::PipelineConfig& config() const { return config_; }

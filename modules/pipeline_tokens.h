@@ -11,10 +11,10 @@
 #include <systemc>
 
 #include "golden/counters.h"
-#include "golden/coverage.h"
 #include "golden/depth_buffer.h"
 #include "golden/frame.h"
 #include "golden/hierarchical_stencil.h"
+#include "golden/pixel_coverage.h"
 #include "golden/prepared_volume.h"
 #include "golden/shadow_renderer.h"
 #include "golden/tile_grid.h"

@@ -8,13 +8,13 @@
 namespace hsvsim::hw {
 
 PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers,
-                 config::TimingMode mode, mem::Fault fault)
+                 config::TimingMode mode, mem::ArmedFault fault)
     : sc_core::sc_module(name),
       lock("lock", mode),
       release("release", mode),
       buffers_(buffers),
       line_released_("line_released"),
-      early_release_(fault, mem::Fault::PsvPoolReleasesEarly) {
+      early_release_(fault, kPsvPoolReleasesEarly) {
   for (std::uint32_t b = buffers; b-- > 0;) free_.push_back(b);
   SC_HAS_PROCESS(PsvPool);
   SC_METHOD(serve);

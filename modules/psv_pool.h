@@ -21,6 +21,11 @@
 
 namespace hsvsim::hw {
 
+// The PSV pool's deliberate bug (tlm/fault.h).
+inline constexpr mem::FaultInfo kPsvPoolReleasesEarly{
+    "psv-pool-releases-early", 2,
+    "the PSV pool puts a buffer back on its free list as soon as Stage 1 locks it"};
+
 class PsvPool : public sc_core::sc_module, public mem::StatisticsSource {
  public:
   // READ of 4 bytes (little-endian buffer index) on `lock`, WRITE of one on `release`.
@@ -30,9 +35,9 @@ class PsvPool : public sc_core::sc_module, public mem::StatisticsSource {
   mem::QueuedTarget lock;     // Stage 1
   mem::QueuedTarget release;  // Stage 2
 
-  // `fault`: the run's armed fault (tlm/fault.h); the pool's is PsvPoolReleasesEarly.
+  // `fault`: the run's armed fault (tlm/fault.h); the pool's is kPsvPoolReleasesEarly (above).
   PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers, config::TimingMode mode,
-          mem::Fault fault = mem::Fault::None);
+          mem::ArmedFault fault = nullptr);
 
   // The line interlock; stage is 0 (Stage 1) or 1 (Stage 2). A stage may hold several
   // lines (Stage 1's read-ahead), each until its write-back.

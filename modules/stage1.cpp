@@ -10,7 +10,7 @@
 namespace hsvsim::hw {
 
 Stage1::Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
-               const FrameLayout& layout, bool depth_bounds, PsvPool& pool, mem::Fault fault)
+               const FrameLayout& layout, bool depth_bounds, PsvPool& pool, mem::ArmedFault fault)
     : Unit(name, config, config.stage1.outstanding),
       stream_port("stream_port", config.pipeline.timing),
       pool_port("pool_port", config.pipeline.timing),
@@ -29,7 +29,7 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig
             memory_port.peek(address, data, length);
           }),
       touched_(layout.grid().tileCount(), 0),
-      lost_boundary_(fault, mem::Fault::Stage1LosesBoundary),
+      lost_boundary_(fault, kStage1LosesBoundary),
       tile_size_column_(tileSizeColumn(layout.grid().tileSize())) {
   // Every entry of a cleared block: stencil clear, not boundary, `first` set.
   for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {

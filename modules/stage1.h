@@ -24,6 +24,11 @@
 
 namespace hsvsim::hw {
 
+// Stage 1's deliberate bug (tlm/fault.h).
+inline constexpr mem::FaultInfo kStage1LosesBoundary{
+    "stage1-loses-boundary", 8,
+    "Stage 1 leaves a tile's boundary bit clear where the triangle makes it a boundary tile"};
+
 class Stage1 : public Unit {
  public:
   FifoIn<Token> input{"input"};
@@ -34,7 +39,7 @@ class Stage1 : public Unit {
   // The pool's line interlock is used when approximately timed (psv_pool.h).
   Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
          const FrameLayout& layout, bool depth_bounds, PsvPool& pool,
-         mem::Fault fault = mem::Fault::None);
+         mem::ArmedFault fault = nullptr);
   std::vector<mem::Statistic> statistics() const override;
 
   // For waveforms: the volume being classified (-1 between volumes) and the (volume, tile)

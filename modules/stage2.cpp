@@ -16,7 +16,7 @@ namespace hsvsim::hw {
 
 Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
                const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
-               mem::Fault fault)
+               mem::ArmedFault fault)
     : Unit(name, config, config.stage2.outstanding),
       params_(config.stage2),
       layout_(layout),
@@ -36,9 +36,9 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig
           [this](const MemoryPort::Ticket& ticket) { finishRead(ticket); }),
       forced_(layout.grid().tileCount(), 0),
       psv_line_(psvLineRegister(config.stage2.prefetch_lines)),
-      skipped_tile_(fault, mem::Fault::Stage2SkipsTile),
-      fs_too_often_(fault, mem::Fault::FullShadowTooOften),
-      stale_min_max_(fault, mem::Fault::SminSmaxStale) {
+      skipped_tile_(fault, kStage2SkipsTile),
+      fs_too_often_(fault, kFullShadowTooOften),
+      stale_min_max_(fault, kSminSmaxStale) {
   if (golden::isHierarchical(algorithm) != (pool != nullptr)) {
     SC_REPORT_ERROR(this->name(), "H and H+DB need the PSV pool, BF and DB do not");
   }

@@ -32,6 +32,15 @@
 
 namespace hsvsim::hw {
 
+// Stage 2's deliberate bugs (tlm/fault.h).
+inline constexpr mem::FaultInfo kStage2SkipsTile{
+    "stage2-skips-tile", 8, "Stage 2 skips a tile that needs per-pixel work (not fully shadowed)"};
+inline constexpr mem::FaultInfo kFullShadowTooOften{
+    "fs-too-often", 4, "Stage 2 sets a tile's FS bit at a volume's first visit although Smin is 0"};
+inline constexpr mem::FaultInfo kSminSmaxStale{
+    "smin-smax-stale", 4,
+    "Stage 2 writes a tile back after per-pixel work without updating its Smin / Smax"};
+
 class Stage2 : public Unit {
  public:
   FifoIn<Token> input{"input"};  // from Stage 1 (H, H+DB) or setup (BF, DB)
@@ -44,7 +53,7 @@ class Stage2 : public Unit {
   // what H and H+DB add, so it is a pointer: given for H and H+DB, null for BF and DB.
   Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
          const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
-         mem::Fault fault = mem::Fault::None);
+         mem::ArmedFault fault = nullptr);
   std::vector<mem::Statistic> statistics() const override;
 
   // For waveforms: the volume being rasterized (-1 between volumes), tiles skipped by FS.

@@ -15,6 +15,7 @@
 #include "golden/depth_bounds_precondition.h"
 #include "golden/frame_context.h"
 #include "golden/tile_grid.h"
+#include "modules/fault_catalog.h"
 #include "report/coverage_report.h"
 #include "report/exit_code.h"
 #include "report/frame_images.h"
@@ -209,8 +210,9 @@ void checkVcdWritable(const std::string& vcd) {
 }
 
 TlmRun simulate(const std::vector<golden::Frame>& frames, const TlmSessionOptions& o,
-                const config::PipelineConfig& config, mem::Fault fault, const WaveOptions& waves,
-                testbench::RunScoreboard& scoreboard, const std::string& description) {
+                const config::PipelineConfig& config, mem::ArmedFault fault,
+                const WaveOptions& waves, testbench::RunScoreboard& scoreboard,
+                const std::string& description) {
   TlmRun run;
   try {
     run = testbench::runTlmModel(
@@ -265,7 +267,7 @@ void writeRunOutputs(const std::string& out_dir, const TlmReportInput& report,
 // What the session has read and checked before the simulation starts.
 struct PreparedRun {
   config::PipelineConfig config;
-  mem::Fault fault = mem::Fault::None;
+  mem::ArmedFault fault = nullptr;
   WaveOptions waves;
   std::vector<golden::Frame> frames;
   std::string description;  // of the input
@@ -342,12 +344,11 @@ int runTlmSession(const TlmSessionOptions& o) {
       throw CommandFailure{kExitUsage, e.what()};
     }
     if (!o.inject.empty()) {
-      const auto fault = mem::faultNamed(o.inject);
-      if (!fault) {
+      p.fault = hw::faultNamed(o.inject);
+      if (!p.fault) {
         throw CommandFailure{kExitUsage,
-                             "--inject " + o.inject + ": expected one of " + mem::faultNames()};
+                             "--inject " + o.inject + ": expected one of " + hw::faultNames()};
       }
-      p.fault = *fault;
       std::cerr << "hsvsim: warning: fault " << o.inject
                 << " armed (--inject): the model is deliberately wrong\n";
     }

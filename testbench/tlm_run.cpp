@@ -88,7 +88,7 @@ TimeWindow framesWindow(const TlmRun& run, std::size_t first, std::size_t last) 
 TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const std::vector<golden::Algorithm>& algorithms,
                    const config::PipelineConfig& config, const TlmFrameSink& sink,
-                   const WaveOptions& waves, mem::Fault fault) {
+                   const WaveOptions& waves, mem::ArmedFault fault) {
   checkFrameSizes(frames);
   tlm::tlm_global_quantum::instance().set(
       sc_core::sc_time(config.pipeline.quantum_ns, sc_core::SC_NS));

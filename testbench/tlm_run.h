@@ -65,7 +65,7 @@ struct WaveOptions {
 TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const std::vector<golden::Algorithm>& algorithms,
                    const config::PipelineConfig& config, const TlmFrameSink& sink = {},
-                   const WaveOptions& waves = {}, mem::Fault fault = mem::Fault::None);
+                   const WaveOptions& waves = {}, mem::ArmedFault fault = nullptr);
 
 // A statistic of a module of the run by hierarchical name ("bf.memory.dram"), 0 when absent.
 double statistic(const TlmRun& run, const std::string& module, const std::string& name);

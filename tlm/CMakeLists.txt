@@ -1,10 +1,10 @@
 # tlm/: the TLM-2.0 memory system (namespace mem): DRAM and its controller, caches, router,
-# memory map, traffic classes, statistics, coverage and fault injection.
+# memory map, traffic classes, statistics, coverage, the fault trigger and the memory
+# system's faults.
 add_library(hsvsim_tlm
   coverage.cpp
   memory_coverage.cpp
   dram.cpp
-  fault.cpp
   dram_controller.cpp
   cache.cpp
   cache_at.cpp

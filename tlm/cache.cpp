@@ -11,7 +11,7 @@
 namespace hsvsim::mem {
 
 Cache::Cache(const sc_core::sc_module_name& name, const config::CacheConfig& config,
-             config::TimingMode mode, Fault fault)
+             config::TimingMode mode, ArmedFault fault)
     : sc_core::sc_module(name),
       target_socket("target_socket"),
       initiator_socket("initiator_socket"),
@@ -20,7 +20,7 @@ Cache::Cache(const sc_core::sc_module_name& name, const config::CacheConfig& con
       lines_(std::size_t{sets_} * config.ways),
       data_(std::size_t{config.size_bytes}, 0),
       pool_(sc_core::sc_module::name()),
-      dropped_writeback_(fault, Fault::CacheDropsWriteBack),
+      dropped_writeback_(fault, kCacheDropsWriteBack),
       coverage_(cacheCoverage()),
       coverage_row_(cacheCoverageRow(basename())),
       done_(this, &Cache::respond),

@@ -40,6 +40,11 @@
 
 namespace hsvsim::mem {
 
+// The cache's deliberate bug (tlm/fault.h).
+inline constexpr FaultInfo kCacheDropsWriteBack{
+    "cache-drops-writeback", 4,
+    "a cache discards a dirty line (eviction or end-of-frame flush) instead of writing it back"};
+
 struct CacheStats {
   std::uint64_t read_hits = 0, read_misses = 0, write_hits = 0, write_misses = 0;
   std::uint64_t fills = 0, writebacks = 0;
@@ -56,9 +61,9 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   tlm_utils::simple_target_socket<Cache> target_socket;
   tlm_utils::simple_initiator_socket<Cache> initiator_socket;
 
-  // `fault`: the armed fault of the run (tlm/fault.h); the cache's is CacheDropsWriteBack.
+  // `fault`: the armed fault of the run (tlm/fault.h); the cache's is kCacheDropsWriteBack (above).
   Cache(const sc_core::sc_module_name& name, const config::CacheConfig& config,
-        config::TimingMode mode = config::TimingMode::LooselyTimed, Fault fault = Fault::None);
+        config::TimingMode mode = config::TimingMode::LooselyTimed, ArmedFault fault = nullptr);
   Cache(const Cache&) = delete;
   Cache& operator=(const Cache&) = delete;
 

@@ -10,13 +10,13 @@
 namespace hsvsim::mem {
 
 Dram::Dram(const sc_core::sc_module_name& name, const config::DramConfig& config,
-           config::TimingMode mode, Fault fault)
+           config::TimingMode mode, ArmedFault fault)
     : sc_core::sc_module(name),
       target_socket("target_socket"),
       config_(config),
       timing_(config, mode == config::TimingMode::ApproximatelyTimed),
       memory_(config.capacity_bytes),
-      lost_write_(fault, Fault::DramLosesWrite),
+      lost_write_(fault, kDramLosesWrite),
       decide_("decide"),
       completions_(this, &Dram::respond),
       responses_(

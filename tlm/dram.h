@@ -33,13 +33,18 @@
 
 namespace hsvsim::mem {
 
+// The DRAM's deliberate bug (tlm/fault.h).
+inline constexpr FaultInfo kDramLosesWrite{
+    "dram-loses-write", 16,
+    "the DRAM acknowledges a write without storing it: later reads return the stale line"};
+
 class Dram : public sc_core::sc_module, public StatisticsSource {
  public:
   tlm_utils::simple_target_socket<Dram> target_socket;
 
-  // `fault`: the armed fault of the run (tlm/fault.h); the DRAM's is DramLosesWrite.
+  // `fault`: the armed fault of the run (tlm/fault.h); the DRAM's is kDramLosesWrite (above).
   Dram(const sc_core::sc_module_name& name, const config::DramConfig& config,
-       config::TimingMode mode = config::TimingMode::LooselyTimed, Fault fault = Fault::None);
+       config::TimingMode mode = config::TimingMode::LooselyTimed, ArmedFault fault = nullptr);
   Dram(const Dram&) = delete;
   Dram& operator=(const Dram&) = delete;
 

@@ -20,6 +20,7 @@
 #include "config/named_configuration.h"
 #include "config/pipeline_config.h"
 #include "config/run_configuration.h"
+#include "modules/fault_catalog.h"
 #include "report/coverage_report.h"
 #include "report/exit_code.h"
 #include "report/run_status.h"
@@ -27,7 +28,6 @@
 #include "stimuli/stream_writer.h"
 #include "sweep/child_process.h"
 #include "testbench/progress_line.h"
-#include "tlm/fault.h"
 #include "verify/coverage_closure.h"
 #include "verify/frame_shrinker.h"
 #include "verify/verify_case.h"
@@ -377,9 +377,8 @@ void checkOptions(const VerifyOptions& o) {
     throw VerifyError{kExitUsage, e.what()};
   }
   if (o.algorithms.empty()) throw VerifyError{kExitUsage, "--algorithm: none given"};
-  if (!o.inject.empty() && !mem::faultNamed(o.inject)) {
-    throw VerifyError{kExitUsage,
-                      "--inject " + o.inject + ": expected one of " + mem::faultNames()};
+  if (!o.inject.empty() && !hw::faultNamed(o.inject)) {
+    throw VerifyError{kExitUsage, "--inject " + o.inject + ": expected one of " + hw::faultNames()};
   }
   if (o.max_failures == 0) throw VerifyError{kExitUsage, "--max-failures: must be at least 1"};
 }
@@ -473,6 +472,10 @@ int verify(const VerifyOptions& o, std::optional<RunStatus>& status) {
 int runVerify(const VerifyOptions& o) {
   std::optional<RunStatus> status;
   try {
+    if (o.list_faults) {
+      std::cout << hw::formatFaultTable();
+      return kExitOk;
+    }
     if (o.list_weights) {
       std::cout << formatWeights(weightsOf(o));
       return kExitOk;

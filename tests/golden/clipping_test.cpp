@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "golden/clipper.h"
-#include "golden/coverage.h"
+#include "golden/pixel_coverage.h"
 #include "golden/triangle_setup.h"
 #include "support/test_frames.h"
 

@@ -1,6 +1,6 @@
 #include "support/test_frames.h"
 
-#include "golden/coverage.h"
+#include "golden/pixel_coverage.h"
 #include "golden/triangle_setup.h"
 #include "stimuli/procedural_stream.h"
 

@@ -11,7 +11,6 @@
 #include <nlohmann/json.hpp>
 
 #include "support/cli_runner.h"
-#include "tlm/fault.h"
 
 namespace hsvsim::test {
 namespace {
@@ -101,9 +100,12 @@ TEST(VerifyCli, ListWeightsNamesEveryWeight) {
 
 class InjectedFault : public testing::TestWithParam<std::string> {};
 
+// The faults the binary can arm, from `hsvsim verify --list-faults` (first column).
 std::vector<std::string> everyFault() {
   std::vector<std::string> names;
-  for (const mem::FaultInfo& f : mem::faultTable()) names.emplace_back(f.name);
+  std::istringstream lines(runHsvsim("verify --list-faults").out);
+  for (std::string line; std::getline(lines, line);)
+    names.push_back(line.substr(0, line.find(' ')));
   return names;
 }
 
@@ -149,6 +151,26 @@ INSTANTIATE_TEST_SUITE_P(Faults, InjectedFault, testing::ValuesIn(everyFault()),
                            for (char& c : n) c = c == '-' ? '_' : c;
                            return n;
                          });
+
+// --list-faults lists what --inject accepts: a name it does not know is refused naming
+// exactly the listed ones, in their order, and each line says how often the fault fires.
+TEST(VerifyCli, ListFaultsIsWhatInjectAccepts) {
+  const CliResult list = runHsvsim("verify --list-faults");
+  ASSERT_EQ(list.exit_code, 0) << list.err;
+  std::string names;
+  for (const std::string& name : everyFault()) names += (names.empty() ? "" : ", ") + name;
+  EXPECT_NE(names.find("stage1-loses-boundary"), std::string::npos) << list.out;
+  EXPECT_NE(names.find("dram-loses-write"), std::string::npos) << list.out;
+  std::istringstream lines(list.out);
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_TRUE(std::regex_search(line, std::regex("^[a-z0-9-]+ +1 in [0-9]+ +[^ ]"))) << line;
+  }
+  const CliResult bad = runHsvsim("check --stream /dev/null --inject no-such-fault");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--inject no-such-fault: expected one of " + names + "\n"),
+            std::string::npos)
+      << bad.err;
+}
 
 std::uint64_t binHits(const Json& coverage, const std::string& point, const std::string& bin) {
   for (const Json& p : coverage["points"]) {

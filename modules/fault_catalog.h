@@ -1,0 +1,25 @@
+#pragma once
+// Every fault a run can arm (`--inject`, docs/verification.md "Fault injection"), gathered
+// from the units that declare them, in the order users see them.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tlm/fault.h"
+
+namespace hsvsim::hw {
+
+const std::vector<mem::ArmedFault>& faultCatalog();
+
+// The fault named `name`, or null.
+mem::ArmedFault faultNamed(std::string_view name);
+
+// "stage1-loses-boundary, stage2-skips-tile, ...", for messages.
+std::string faultNames();
+
+// One line a fault, `hsvsim verify --list-faults`: its name, how often it fires and what it
+// breaks.
+std::string formatFaultTable();
+
+}  // namespace hsvsim::hw
