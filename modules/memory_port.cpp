@@ -122,8 +122,8 @@ void MemoryPort::responded(::tlm::tlm_generic_payload& p) {
 
 void MemoryPort::trace(const ::tlm::tlm_generic_payload& p, const sc_core::sc_time& issued,
                        const sc_core::sc_time& completed) const {
-  mem::TransactionTrace& t = mem::transactionTrace();
-  if (!t.covers(p.get_address(), p.get_data_length())) return;
+  if (!trace_ || !trace_->covers(p.get_address(), p.get_data_length())) return;
+  mem::TransactionTrace& t = *trace_;
   const std::string name = socket.name();
   const auto dot = name.rfind('.');
   const auto* e = p.get_extension<mem::TrafficExtension>();

@@ -25,6 +25,7 @@
 #include "tlm/payload_pool.h"
 #include "tlm/request_sender.h"
 #include "tlm/traffic_class.h"
+#include "tlm/transaction_trace.h"
 
 namespace hsvsim::hw {
 
@@ -57,6 +58,9 @@ class MemoryPort {
 
   void peek(std::uint64_t address, void* data, std::uint32_t length);
   void poke(std::uint64_t address, const void* data, std::uint32_t length);
+
+  // Records this port's transactions into `trace` where it covers their bytes; null: none.
+  void traceInto(mem::TransactionTrace* trace) { trace_ = trace; }
 
   std::uint64_t transactions() const { return transactions_; }
   // For the waves: requests issued and not yet complete (loosely timed: completing after
@@ -96,6 +100,7 @@ class MemoryPort {
 
   std::uint32_t outstanding_;
   config::TimingMode mode_;
+  mem::TransactionTrace* trace_ = nullptr;
   std::deque<InFlight> in_flight_;                 // in issue order
   std::vector<std::vector<unsigned char>> spare_;  // write buffers to reuse
   mem::PayloadPool pool_;

@@ -28,7 +28,7 @@ const FrameLayout& checkedLayout(const FrameLayout& layout, const config::Pipeli
 
 Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algorithm,
                    const config::PipelineConfig& config, std::uint32_t width, std::uint32_t height,
-                   mem::ArmedFault fault)
+                   const DebugHooks& hooks)
     : sc_core::sc_module(name),
       input("input", static_cast<int>(config.pipeline.fifo_depth)),
       done("done", 1),
@@ -38,16 +38,16 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
               config.memory.delay_stream_bytes, config.stage1.shared_sample,
               config.stage1.clear_block_pixels),
       memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.pipeline.timing,
-              config_.pipeline.protocol_checks, fault),
+              config_.pipeline.protocol_checks, hooks.fault),
       control_binder_(config_.pipeline.protocol_checks),
       pool_(golden::isHierarchical(algorithm)
                 ? std::make_unique<PsvPool>("psv_pool", config_.memory.psv_buffers,
-                                            config_.pipeline.timing, fault)
+                                            config_.pipeline.timing, hooks.fault)
                 : nullptr),
       stream_(golden::isHierarchical(algorithm)
                   ? std::make_unique<DelayStream>(
                         "delay_stream", layout_, config.delay_stream.outstanding,
-                        config.pipeline.timing, fault, config.delay_stream.history_entries)
+                        config.pipeline.timing, hooks.fault, config.delay_stream.history_entries)
                   : nullptr),
       z_to_setup_("z_to_setup", static_cast<int>(config.pipeline.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.pipeline.fifo_depth)),
@@ -57,9 +57,10 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       setup_("setup", config_),
       stage1_(golden::isHierarchical(algorithm)
                   ? std::make_unique<Stage1>("stage1", config_, layout_,
-                                             golden::usesDepthBounds(algorithm), *pool_, fault)
+                                             golden::usesDepthBounds(algorithm), *pool_,
+                                             hooks.fault)
                   : nullptr),
-      stage2_("stage2", config_, layout_, algorithm, pool_.get(), fault),
+      stage2_("stage2", config_, layout_, algorithm, pool_.get(), hooks.fault),
       lighting_("lighting", config_, layout_, algorithm,
                 [this](sc_core::sc_time& delay) { memory_.flushCaches(delay); }) {
   z_.input(input);
@@ -90,11 +91,20 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
     control_binder_.bind(stage2_.stream_port->socket, stream_->reader.socket);
     control_binder_.bind(stage2_.pool_port->socket, pool_->release.socket);
   }
-  traceTile();
+  if (hooks.trace) traceInto(*hooks.trace);
 }
 
-void Pipeline::traceTile() const {
-  mem::TransactionTrace& trace = mem::transactionTrace();
+void Pipeline::traceInto(mem::TransactionTrace& trace) {
+  z_.traceInto(&trace);
+  setup_.traceInto(&trace);
+  if (stage1_) stage1_->traceInto(&trace);
+  stage2_.traceInto(&trace);
+  lighting_.traceInto(&trace);
+  if (stream_) {
+    stream_->write_port.traceInto(&trace);
+    stream_->read_port.traceInto(&trace);
+  }
+  memory_.dram().traceInto(&trace);
   const auto tile = trace.tile();
   if (!tile || *tile >= layout_.grid().tileCount()) return;
   const std::uint64_t pixels = layout_.tilePixels();

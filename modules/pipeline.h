@@ -10,6 +10,7 @@
 
 #include "config/pipeline_config.h"
 #include "golden/algorithm.h"
+#include "modules/debug_hooks.h"
 #include "modules/delay_stream.h"
 #include "modules/frame_layout.h"
 #include "modules/lighting_unit.h"
@@ -29,12 +30,12 @@ class Pipeline : public sc_core::sc_module {
   sc_core::sc_fifo<Token> input;
   sc_core::sc_fifo<std::shared_ptr<FrameWork>> done;
 
-  // Every frame of the run has width x height pixels. `fault`: a deliberate model bug armed
-  // for the run (`--inject`, tlm/fault.h); a configuration never carries one. Throws
-  // config::ConfigError when the frame's buffers do not fit the DRAM.
+  // Every frame of the run has width x height pixels. `hooks`: the fault armed for the run
+  // and the trace it records into (modules/debug_hooks.h). Throws config::ConfigError when
+  // the frame's buffers do not fit the DRAM.
   Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algorithm,
            const config::PipelineConfig& config, std::uint32_t width, std::uint32_t height,
-           mem::ArmedFault fault = nullptr);
+           const DebugHooks& hooks = {});
 
   golden::Algorithm algorithm() const { return algorithm_; }
   const config::PipelineConfig& config() const { return config_; }
@@ -48,9 +49,9 @@ class Pipeline : public sc_core::sc_module {
   const Stage2& stage2() const { return stage2_; }
 
  private:
-  // The addresses of the traced tile's depth, stencil and PSV entries, into the
-  // transaction trace (tlm/transaction_trace.h), when a tile is traced.
-  void traceTile() const;
+  // The units and the DRAM record into `trace`; with a traced tile, the addresses of its
+  // depth, stencil and PSV entries go into the trace's ranges.
+  void traceInto(mem::TransactionTrace& trace);
 
   golden::Algorithm algorithm_;
   config::PipelineConfig config_;

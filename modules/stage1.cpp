@@ -241,8 +241,8 @@ void Stage1::classifyPair(FrameWork& frame, const VolumeWork& v, std::uint32_t p
                                  tri.front_facing);
   coverCase(stage1_case, pv.method);
   const bool lost = boundary && lost_boundary_.fire();
-  if (mem::transactionTrace().tracesTile(tile)) {
-    mem::transactionTrace().record(mem::TracePair{
+  if (trace_ && trace_->tracesTile(tile)) {
+    trace_->record(mem::TracePair{
         localTime().to_seconds() * 1e9, name(),
         lost ? std::string(stage1CaseName(stage1_case)) + " (lost: stage1-loses-boundary)"
              : std::string(stage1CaseName(stage1_case)),

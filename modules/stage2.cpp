@@ -398,16 +398,16 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
 void Stage2::pathTaken(Stage2Path path, const golden::PreparedVolume& pv, std::int32_t tile,
                        std::uint32_t triangle) {
   unitCoverage().stage2_path.sample(path);
-  if (mem::transactionTrace().tracesTile(tile)) {
-    mem::transactionTrace().record(mem::TracePair{localTime().to_seconds() * 1e9, name(),
-                                                  stage2PathName(path), pv.id, triangle});
+  if (trace_ && trace_->tracesTile(tile)) {
+    trace_->record(mem::TracePair{localTime().to_seconds() * 1e9, name(), stage2PathName(path),
+                                  pv.id, triangle});
   }
 }
 
 void Stage2::traceTiles(const golden::PreparedVolume& pv, const std::vector<std::int32_t>& tiles,
                         std::uint32_t triangle) const {
-  mem::TransactionTrace& trace = mem::transactionTrace();
-  if (!trace.armed()) return;
+  if (!trace_ || !trace_->armed()) return;
+  mem::TransactionTrace& trace = *trace_;
   for (std::int32_t tile : tiles) {
     if (trace.tracesTile(tile)) {
       trace.record(

@@ -42,6 +42,12 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
 
   std::vector<mem::Statistic> statistics() const override;
   const UnitActivity& activity() const { return activity_; }
+  // Records the unit's memory transactions and tile decisions into `trace` where it covers
+  // them (tlm/transaction_trace.h); null: none.
+  void traceInto(mem::TransactionTrace* trace) {
+    trace_ = trace;
+    memory_port.traceInto(trace);
+  }
   // The unit's own time: the kernel's plus its local offset.
   sc_core::sc_time localTime() const { return sc_core::sc_time_stamp() + qk_.get_local_time(); }
 
@@ -177,6 +183,7 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   }
 
   UnitActivity activity_;
+  mem::TransactionTrace* trace_ = nullptr;  // null: nothing traced
 
  private:
   // Runs a memory-port call at the unit's local time and accounts the wait it returns.

@@ -152,16 +152,15 @@ std::optional<std::uint64_t> readAddress(const std::string& text) {
   return std::stoull(digits, nullptr, hex ? 16 : 10);
 }
 
-// --trace-tile and --trace-address armed in the transaction trace; the CSV's path.
+// --trace-tile and --trace-address armed in `trace`; the CSV's path, empty without either.
 std::string armTrace(const TlmSessionOptions& o, const config::PipelineConfig& config,
-                     const golden::Frame& frame) {
+                     const golden::Frame& frame, mem::TransactionTrace& trace) {
   if (o.trace_tile.empty() && o.trace_address.empty()) {
     if (!o.trace_csv.empty()) {
       throw CommandFailure{kExitUsage, "--trace-csv needs --trace-tile or --trace-address"};
     }
     return {};
   }
-  mem::TransactionTrace& trace = mem::transactionTrace();
   if (!o.trace_tile.empty()) {
     const golden::TileGrid grid(frame.width, frame.height, config.frame.tile_size);
     const auto comma = o.trace_tile.find(',');
@@ -210,7 +209,7 @@ void checkVcdWritable(const std::string& vcd) {
 }
 
 TlmRun simulate(const std::vector<golden::Frame>& frames, const TlmSessionOptions& o,
-                const config::PipelineConfig& config, mem::ArmedFault fault,
+                const config::PipelineConfig& config, const hw::DebugHooks& hooks,
                 const WaveOptions& waves, testbench::RunScoreboard& scoreboard,
                 const std::string& description) {
   TlmRun run;
@@ -220,7 +219,7 @@ TlmRun simulate(const std::vector<golden::Frame>& frames, const TlmSessionOption
         [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
           scoreboard.check(i, alg, work);
         },
-        waves, fault);
+        waves, hooks);
   } catch (const config::ConfigError& e) {
     throw CommandFailure{kExitUsage, e.what()};
   } catch (const std::invalid_argument& e) {
@@ -273,22 +272,23 @@ struct PreparedRun {
   std::string description;  // of the input
   std::size_t images_at = 0;
   std::string trace_csv;  // empty: no trace
+  mem::TransactionTrace trace;
 };
 
 // The run once its inputs are read; `status` is set for `run`, empty for `check`.
-int runChecked(const TlmSessionOptions& o, const PreparedRun& prepared,
+int runChecked(const TlmSessionOptions& o, PreparedRun& prepared,
                std::optional<RunStatus>& status) {
-  const auto& [config, fault, waves, frames, description, images_at, trace_csv] = prepared;
+  auto& [config, fault, waves, frames, description, images_at, trace_csv, trace] = prepared;
+  const hw::DebugHooks hooks{fault, trace_csv.empty() ? nullptr : &trace};
   const bool keep_images = !o.check_only && o.images;
   testbench::RunScoreboard scoreboard(frames, o.algorithms, config,
                                       keep_images ? std::optional(images_at) : std::nullopt,
                                       !o.quiet && !o.check_only);
-  const TlmRun run = simulate(frames, o, config, fault, waves, scoreboard, description);
+  const TlmRun run = simulate(frames, o, config, hooks, waves, scoreboard, description);
   if (!trace_csv.empty()) {
     try {
       stimuli::OutputFile out(trace_csv);
-      mem::transactionTrace().writeCsv(
-          [&](std::string_view bytes) { out.write(bytes.data(), bytes.size()); });
+      trace.writeCsv([&](std::string_view bytes) { out.write(bytes.data(), bytes.size()); });
       out.commit();
     } catch (const std::runtime_error& e) {
       throw CommandFailure{kExitOutput, e.what()};
@@ -360,7 +360,7 @@ int runTlmSession(const TlmSessionOptions& o) {
       p.waves.frames = vcdFramePositions(o, p.waves, p.frames, p.description);
     }
     p.images_at = imagesFramePosition(o, p.frames, p.description);
-    p.trace_csv = armTrace(o, p.config, p.frames[0]);
+    p.trace_csv = armTrace(o, p.config, p.frames[0], p.trace);
     if (!o.vcd.empty()) checkVcdWritable(o.vcd);
     // From here on the output directory says whether the run finished (run_status.h).
     if (!o.check_only) {

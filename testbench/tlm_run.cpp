@@ -88,7 +88,7 @@ TimeWindow framesWindow(const TlmRun& run, std::size_t first, std::size_t last) 
 TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const std::vector<golden::Algorithm>& algorithms,
                    const config::PipelineConfig& config, const TlmFrameSink& sink,
-                   const WaveOptions& waves, mem::ArmedFault fault) {
+                   const WaveOptions& waves, const hw::DebugHooks& hooks) {
   checkFrameSizes(frames);
   tlm::tlm_global_quantum::instance().set(
       sc_core::sc_time(config.pipeline.quantum_ns, sc_core::SC_NS));
@@ -101,7 +101,7 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
     run.algorithms[a].algorithm = algorithms[a];
     const std::string key(golden::algorithmKey(algorithms[a]));
     pipelines.push_back(std::make_unique<hw::Pipeline>(key.c_str(), algorithms[a], config,
-                                                       frames[0].width, frames[0].height, fault));
+                                                       frames[0].width, frames[0].height, hooks));
     for (const hw::Unit* u : pipelines.back()->units()) {
       run.algorithms[a].units.emplace_back(u->basename());
     }

@@ -14,6 +14,7 @@
 #include "config/pipeline_config.h"
 #include "golden/algorithm.h"
 #include "golden/frame.h"
+#include "modules/debug_hooks.h"
 #include "modules/pipeline_tokens.h"
 #include "testbench/wave_trace.h"
 #include "tlm/statistics.h"
@@ -61,11 +62,12 @@ struct WaveOptions {
 
 // Elaborates and simulates; call once per process. Throws config::ConfigError when the
 // configuration does not fit the frames, std::invalid_argument when frames differ in size,
-// std::runtime_error when the VCD cannot be written.
+// std::runtime_error when the VCD cannot be written. `hooks`: the fault and the trace the
+// run arms in every pipeline (modules/debug_hooks.h).
 TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const std::vector<golden::Algorithm>& algorithms,
                    const config::PipelineConfig& config, const TlmFrameSink& sink = {},
-                   const WaveOptions& waves = {}, mem::ArmedFault fault = nullptr);
+                   const WaveOptions& waves = {}, const hw::DebugHooks& hooks = {});
 
 // A statistic of a module of the run by hierarchical name ("bf.memory.dram"), 0 when absent.
 double statistic(const TlmRun& run, const std::string& module, const std::string& name);

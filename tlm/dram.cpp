@@ -71,8 +71,8 @@ void Dram::copyData(::tlm::tlm_generic_payload& p) {
 
 void Dram::traceRequest(const ::tlm::tlm_generic_payload& p, const sc_core::sc_time& arrival,
                         const std::optional<sc_core::sc_time>& done) const {
-  TransactionTrace& t = transactionTrace();
-  if (!t.covers(p.get_address(), p.get_data_length())) return;
+  if (!trace_ || !trace_->covers(p.get_address(), p.get_data_length())) return;
+  TransactionTrace& t = *trace_;
   const auto* e = p.get_extension<TrafficExtension>();
   std::optional<double> latency;
   if (done) latency = (*done - arrival).to_seconds() * 1e9;

@@ -30,6 +30,7 @@
 #include "tlm/statistics.h"
 #include "tlm/traffic_class.h"
 #include "tlm/traffic_statistics.h"
+#include "tlm/transaction_trace.h"
 
 namespace hsvsim::mem {
 
@@ -65,6 +66,8 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   const TrafficBytes& bytesRead() const { return bytes_read_; }
   const TrafficBytes& bytesWritten() const { return bytes_written_; }
   std::uint64_t refusals() const { return refusals_; }
+  // Records the requests into `trace` where it covers their bytes; null: none.
+  void traceInto(TransactionTrace* trace) { trace_ = trace; }
   // The approximately-timed controller (null when loosely timed).
   const DramController* controller() const { return controller_.get(); }
 
@@ -96,6 +99,7 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   DramTimingModel timing_;
   SparseMemory memory_;
   FaultTrigger lost_write_;
+  TransactionTrace* trace_ = nullptr;
   TrafficBytes bytes_read_{}, bytes_written_{};
   std::uint64_t refusals_ = 0;
   // Approximately timed only.

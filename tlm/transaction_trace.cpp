@@ -109,9 +109,4 @@ void TransactionTrace::writeCsv(const std::function<void(std::string_view)>& sin
   }
 }
 
-TransactionTrace& transactionTrace() {
-  static TransactionTrace trace;
-  return trace;
-}
-
 }  // namespace hsvsim::mem

@@ -2,8 +2,9 @@
 // The trace behind one tile or address range (`--trace-tile X,Y`, `--trace-address A..B`,
 // docs/verification.md "Tracing a tile"): every transaction whose bytes overlap a traced
 // range, from the units' memory ports and at the DRAM, and every (triangle, tile) pair the
-// units processed for the traced tile, as CSV rows. One trace per process, shared by the
-// pipelines of a run (the unit names tell them apart). Unarmed, each hook costs a branch.
+// units processed for the traced tile, as CSV rows. The session owns the trace and hands it
+// to the pipelines of a run (modules/debug_hooks.h), which share it (the unit names tell
+// them apart); without one, each hook costs a branch.
 // A trace of any length takes bounded memory: rows past kRowsInMemory are sorted and spilled
 // to files in the temporary directory, and merged back in time order when written.
 
@@ -90,7 +91,5 @@ class TransactionTrace {
   std::vector<Row> rows_;
   std::vector<std::string> spilled_;  // files of rows, each in time order, in record order
 };
-
-TransactionTrace& transactionTrace();
 
 }  // namespace hsvsim::mem
