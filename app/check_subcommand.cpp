@@ -1,7 +1,5 @@
 #include "app/check_subcommand.h"
 
-#include <iostream>
-
 #include "report/exit_code.h"
 
 namespace hsvsim::app {

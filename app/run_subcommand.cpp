@@ -1,7 +1,5 @@
 #include "app/run_subcommand.h"
 
-#include <iostream>
-
 #include "report/exit_code.h"
 
 namespace hsvsim::app {
