@@ -118,12 +118,11 @@ void closeRunStatus(const fs::path& point_dir, const PointRecord& r) {
 // point as it ends.
 class SweepProgress {
  public:
-  SweepProgress(const SweepIndex& index, std::size_t total)
-      : index_(index), total_(total), terminal_(::isatty(2) != 0) {}
+  SweepProgress(const SweepIndex& index, std::size_t total) : index_(index), total_(total) {}
 
   void pointEnded(const IndexedPoint& point, bool done, double seconds, std::size_t running) {
     ++(done ? done_ : failed_);
-    if (terminal_) {
+    if (line_.shown()) {
       line_.update("sweep " + std::to_string(done_) + " of " + std::to_string(total_) + " done, " +
                        std::to_string(running) + " running, " + std::to_string(failed_) + " failed",
                    static_cast<double>(done_ + failed_) / static_cast<double>(total_));
@@ -137,7 +136,6 @@ class SweepProgress {
  private:
   const SweepIndex& index_;
   std::size_t total_, done_ = 0, failed_ = 0;
-  bool terminal_;
   testbench::ProgressLine line_;
 };
 
