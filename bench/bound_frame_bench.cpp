@@ -17,7 +17,7 @@
 #include "testbench/tlm_run.h"
 
 using namespace hsvsim;
-using testbench::statistic;
+using testbench::runStatistic;
 
 int sc_main(int argc, char** argv) {
   if (argc < 4) {
@@ -50,20 +50,21 @@ int sc_main(int argc, char** argv) {
   report::TlmReportInput in;
   in.config = &config;
   in.run = &run;
-  const auto& f = run.algorithms[0].frames[0];
+  const testbench::TlmAlgorithmRun& bf = run.algorithms[0];
+  const auto& f = bf.frames[0];
   std::printf("bound by %s\n", report::boundOf(in, 0).text().c_str());
   std::printf("shadow pass %.3f ms, %llu pixels, %llu pairs\n",
               (f.times.shadow_end - f.times.prepass_end).to_seconds() * 1e3,
               static_cast<unsigned long long>(f.counters.shadow_pixels_processed),
               static_cast<unsigned long long>(f.counters.triangle_tiles_visited));
   for (const char* cache : {"z_cache", "stencil_cache"}) {
-    const std::string m = std::string("bf.memory.") + cache;
-    std::printf("%s: read hits %.0f, read misses %.0f\n", cache, statistic(run, m, "read_hits"),
-                statistic(run, m, "read_misses"));
+    const std::string m = std::string("memory.") + cache;
+    std::printf("%s: read hits %.0f, read misses %.0f\n", cache, runStatistic(bf, m, "read_hits"),
+                runStatistic(bf, m, "read_misses"));
   }
   std::printf("dram: row hits %.0f, misses %.0f, conflicts %.0f\n",
-              statistic(run, "bf.memory.dram", "row_hits"),
-              statistic(run, "bf.memory.dram", "row_misses"),
-              statistic(run, "bf.memory.dram", "row_conflicts"));
+              runStatistic(bf, "memory.dram", "row_hits"),
+              runStatistic(bf, "memory.dram", "row_misses"),
+              runStatistic(bf, "memory.dram", "row_conflicts"));
   return 0;
 }

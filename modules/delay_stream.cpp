@@ -255,12 +255,14 @@ bool DelayStream::decode(const RingEntry& entry, ::tlm::tlm_generic_payload& p,
 
 std::vector<mem::Statistic> DelayStream::statistics() const {
   return {
-      {"capacity", "bytes", "size of the ring buffer", static_cast<double>(capacity_)},
+      {"capacity", "bytes", "size of the ring buffer", static_cast<double>(capacity_),
+       mem::StatisticKind::Constant},
       {"bytes_written", "bytes", "bytes written to the ring (compressed triangles, state words)",
        static_cast<double>(bytes_written_)},
       {"bytes_read", "bytes", "bytes read back from the ring for Stage 2",
        static_cast<double>(bytes_read_)},
-      {"max_occupancy", "bytes", "most bytes held at once", static_cast<double>(max_used_)},
+      {"max_occupancy", "bytes", "most bytes held at once", static_cast<double>(max_used_),
+       mem::StatisticKind::Maximum},
       {"full_waits", "count", "entries of Stage 1's that found the ring full and waited",
        static_cast<double>(full_waits_)},
       {"volumes_classified", "count", "volumes whose classification Stage 1 reported complete",
@@ -269,6 +271,12 @@ std::vector<mem::Statistic> DelayStream::statistics() const {
        "volumes whose entries went to Stage 2 before their classification was complete",
        static_cast<double>(volumes_started_early_)},
   };
+}
+
+void DelayStream::closeFrame() {
+  bytes_written_ = bytes_read_ = full_waits_ = 0;
+  volumes_classified_ = volumes_started_early_ = 0;
+  max_used_ = used_;
 }
 
 }  // namespace hsvsim::hw

@@ -100,6 +100,7 @@ class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
 
   std::uint64_t occupancy() const { return used_; }
   std::vector<mem::Statistic> statistics() const override;
+  void closeFrame() override;
 
  private:
   void writeProcess();

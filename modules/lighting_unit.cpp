@@ -131,4 +131,9 @@ std::vector<mem::Statistic> LightingUnit::statistics() const {
   return s;
 }
 
+void LightingUnit::closeFrame() {
+  Unit::closeFrame();
+  tiles_read_ = tiles_uniform_ = 0;
+}
+
 }  // namespace hsvsim::hw

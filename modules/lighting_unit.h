@@ -28,6 +28,7 @@ class LightingUnit : public Unit {
                const FrameLayout& layout, golden::Algorithm algorithm,
                std::function<void(sc_core::sc_time&)> end_of_frame);
   std::vector<mem::Statistic> statistics() const override;
+  void closeFrame() override;
 
  private:
   void run();

@@ -71,6 +71,11 @@ class MemoryPort {
   // read's data.
   const sc_core::sc_time& queueWait() const { return queue_wait_; }
   const sc_core::sc_time& dataWait() const { return data_wait_; }
+  // Restarts the counts above for a new frame (tlm/statistics.h).
+  void closeFrame() {
+    transactions_ = 0;
+    queue_wait_ = data_wait_ = sc_core::SC_ZERO_TIME;
+  }
 
  private:
   struct InFlight {

@@ -113,12 +113,19 @@ void PsvPool::releaseLine(std::uint64_t line, Stage stage) {
 
 std::vector<mem::Statistic> PsvPool::statistics() const {
   return {
-      {"buffers", "count", "PSV buffers in the pool", static_cast<double>(buffers_)},
+      {"buffers", "count", "PSV buffers in the pool", static_cast<double>(buffers_),
+       mem::StatisticKind::Constant},
       {"locks", "count", "buffers locked by Stage 1 (one per volume)", static_cast<double>(locks_)},
       {"stalls", "count", "BSVs at which Stage 1 found no free buffer and stalled",
        static_cast<double>(stalls_)},
-      {"max_locked", "count", "most buffers locked at once", static_cast<double>(max_locked_)},
+      {"max_locked", "count", "most buffers locked at once", static_cast<double>(max_locked_),
+       mem::StatisticKind::Maximum},
   };
+}
+
+void PsvPool::closeFrame() {
+  locks_ = stalls_ = 0;
+  max_locked_ = locked_;
 }
 
 }  // namespace hsvsim::hw

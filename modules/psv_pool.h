@@ -52,6 +52,7 @@ class PsvPool : public sc_core::sc_module, public mem::StatisticsSource {
 
   std::uint32_t locked() const { return locked_; }
   std::vector<mem::Statistic> statistics() const override;
+  void closeFrame() override;
 
  private:
   // Answers every release, then every lock a free buffer can serve.

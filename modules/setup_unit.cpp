@@ -73,4 +73,9 @@ std::vector<mem::Statistic> SetupUnit::statistics() const {
   return s;
 }
 
+void SetupUnit::closeFrame() {
+  Unit::closeFrame();
+  triangles_in_ = triangles_out_ = 0;
+}
+
 }  // namespace hsvsim::hw

@@ -18,6 +18,7 @@ class SetupUnit : public Unit {
 
   SetupUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config);
   std::vector<mem::Statistic> statistics() const override;
+  void closeFrame() override;
 
  private:
   void run();

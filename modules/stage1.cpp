@@ -315,4 +315,9 @@ std::vector<mem::Statistic> Stage1::statistics() const {
   return s;
 }
 
+void Stage1::closeFrame() {
+  Unit::closeFrame();
+  pairs_ = 0;
+}
+
 }  // namespace hsvsim::hw

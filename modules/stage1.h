@@ -41,6 +41,7 @@ class Stage1 : public Unit {
          const FrameLayout& layout, bool depth_bounds, PsvPool& pool,
          mem::ArmedFault fault = nullptr);
   std::vector<mem::Statistic> statistics() const override;
+  void closeFrame() override;
 
   // For waveforms: the volume being classified (-1 between volumes) and the (volume, tile)
   // pairs classified so far, by outcome.

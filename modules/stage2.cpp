@@ -457,4 +457,11 @@ std::vector<mem::Statistic> Stage2::statistics() const {
   return s;
 }
 
+void Stage2::closeFrame() {
+  Unit::closeFrame();
+  pairs_ = tiles_read_ = tiles_written_ = 0;
+  volumes_overflowed_ = pairs_before_classification_ = 0;
+  fetches_.closeFrame();
+}
+
 }  // namespace hsvsim::hw

@@ -55,6 +55,7 @@ class Stage2 : public Unit {
          const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
          mem::ArmedFault fault = nullptr);
   std::vector<mem::Statistic> statistics() const override;
+  void closeFrame() override;
 
   // For waveforms: the volume being rasterized (-1 between volumes), tiles skipped by FS.
   const int& currentVolume() const { return volume_; }

@@ -38,6 +38,7 @@ class TileFetchQueue {
 
   std::size_t queued() const { return fetches_.size(); }
   std::uint64_t forwarded() const { return forwarded_; }
+  void closeFrame() { forwarded_ = 0; }
 
  private:
   struct Fetch {

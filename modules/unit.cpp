@@ -120,4 +120,9 @@ std::vector<mem::Statistic> Unit::statistics() const {
   };
 }
 
+void Unit::closeFrame() {
+  activity_.closeFrame();
+  memory_port.closeFrame();
+}
+
 }  // namespace hsvsim::hw

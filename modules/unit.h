@@ -41,6 +41,8 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   MemoryPort memory_port;
 
   std::vector<mem::Statistic> statistics() const override;
+  // A unit with statistics of its own restarts them and calls this.
+  void closeFrame() override;
   const UnitActivity& activity() const { return activity_; }
   // Records the unit's memory transactions and tile decisions into `trace` where it covers
   // them (tlm/transaction_trace.h); null: none.

@@ -42,6 +42,12 @@ class UnitActivity {
   const sc_core::sc_time& stalledTime() const { return stalled_; }
   const sc_core::sc_time& computeTime() const { return compute_; }
   const sc_core::sc_time& memoryTime() const { return memory_; }
+  // Restarts the times and the items above for a new frame (tlm/statistics.h); a wait in
+  // progress counts in the frame it ends in.
+  void closeFrame() {
+    idle_ = stalled_ = compute_ = memory_ = sc_core::SC_ZERO_TIME;
+    items_ = 0;
+  }
 
   // Every live activity, in construction order.
   static const std::vector<UnitActivity*>& all();

@@ -71,8 +71,13 @@ std::vector<mem::Statistic> ZUnit::statistics() const {
   s.push_back({"pixels_written", "pixels", "occluder pixels that passed LESS and were written",
                static_cast<double>(pixels_written_)});
   s.push_back({"compressed_tile_bytes", "bytes", "bytes of one tile's depth in memory traffic",
-               static_cast<double>(compressed_tile_bytes_)});
+               static_cast<double>(compressed_tile_bytes_), mem::StatisticKind::Constant});
   return s;
+}
+
+void ZUnit::closeFrame() {
+  Unit::closeFrame();
+  pixels_tested_ = pixels_written_ = 0;
 }
 
 }  // namespace hsvsim::hw

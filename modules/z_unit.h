@@ -23,6 +23,7 @@ class ZUnit : public Unit {
   // Bytes of one tile's depth at the configured compression.
   std::uint32_t compressedTileBytes() const { return compressed_tile_bytes_; }
   std::vector<mem::Statistic> statistics() const override;
+  void closeFrame() override;
 
  private:
   void run();

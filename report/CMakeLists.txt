@@ -3,6 +3,7 @@
 # the inputs to the output directory.
 add_library(hsvsim_report
   coverage_report.cpp
+  csv_table.cpp
   figure1.cpp
   frame_images.cpp
   golden_session.cpp

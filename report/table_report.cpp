@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "golden/table1.h"
+#include "report/csv_table.h"
 #include "report/report_format.h"
 
 namespace hsvsim::report {
@@ -145,21 +146,21 @@ std::string formatTable1Report(const GoldenRun& run) {
 }
 
 std::string formatTable1Csv(const GoldenRun& run) {
-  std::string out = "algorithm,frames";
-  for (const RowDef& row : rows()) out += std::string(",") + row.csv_key;
-  out += ",mask_mismatches\n";
+  std::vector<std::string> columns{"algorithm", "frames"};
+  for (const RowDef& row : rows()) columns.emplace_back(row.csv_key);
+  columns.emplace_back("mask_mismatches");
+  CsvTable table(std::move(columns));
   for (const auto& a : run.algorithms) {
-    out += std::string(golden::algorithmKey(a.algorithm)) + "," +
-           std::to_string(run.frame_indices.size());
+    table.startRow();
+    table.set("algorithm", std::string(golden::algorithmKey(a.algorithm)));
+    table.set("frames", std::to_string(run.frame_indices.size()));
     for (const RowDef& row : rows()) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, ",%.9g",
-                    row.value(averageRow(run, a), averageCounters(run, a)) / row.scale);
-      out += buf;
+      table.setNumber(row.csv_key,
+                      row.value(averageRow(run, a), averageCounters(run, a)) / row.scale);
     }
-    out += "," + std::to_string(a.totalMismatches()) + "\n";
+    table.set("mask_mismatches", std::to_string(a.totalMismatches()));
   }
-  return out;
+  return table.text();
 }
 
 }  // namespace hsvsim::report

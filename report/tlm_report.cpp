@@ -6,11 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "report/csv_table.h"
 #include "report/report_format.h"
+#include "report/stats_writer.h"
 
 namespace hsvsim::report {
 
-using testbench::statistic;
+using testbench::runStatistic;
 using testbench::TlmAlgorithmRun;
 using testbench::TlmFrame;
 namespace {
@@ -66,29 +68,26 @@ RunBound boundOf(const TlmReportInput& in, std::size_t index) {
   const double elapsed_ns =
       (a.frames.back().times.lighting_end - a.frames.front().times.begin).to_seconds() * 1e9;
   if (elapsed_ns <= 0) return {"-", ""};
-  const std::string key(golden::algorithmKey(a.algorithm));
   // The unit busy longest (computing or waiting for memory) sets the pace.
   std::string busiest;
   double compute = 0, memory = 0, stalled = 0;
   for (const std::string& unit : a.units) {
-    const std::string module = key + "." + unit;
-    const double c = statistic(*in.run, module, "compute_time");
-    const double m = statistic(*in.run, module, "memory_wait_time");
+    const double c = runStatistic(a, unit, "compute_time");
+    const double m = runStatistic(a, unit, "memory_wait_time");
     if (c + m > compute + memory) {
       busiest = unit;
       compute = c;
       memory = m;
-      stalled = statistic(*in.run, module, "stalled_time");
+      stalled = runStatistic(a, unit, "stalled_time");
     }
   }
-  const std::string dram = key + ".memory.dram";
-  const double bus = statistic(*in.run, dram, "data_bus_busy") * 1e9 /
-                     (elapsed_ns * in.config->memory.dram.channels);
-  const double in_dram = statistic(*in.run, dram, "request_time");
-  const double contention = in_dram > 0 ? statistic(*in.run, dram, "contention_time") / in_dram : 0;
-  const std::string module = key + "." + busiest;
-  const double queue = statistic(*in.run, module, "memory_queue_wait_time");
-  const double data = statistic(*in.run, module, "memory_data_wait_time");
+  const std::string dram = "memory.dram";
+  const double bus =
+      runStatistic(a, dram, "data_bus_busy") * 1e9 / (elapsed_ns * in.config->memory.dram.channels);
+  const double in_dram = runStatistic(a, dram, "request_time");
+  const double contention = in_dram > 0 ? runStatistic(a, dram, "contention_time") / in_dram : 0;
+  const double queue = runStatistic(a, busiest, "memory_queue_wait_time");
+  const double data = runStatistic(a, busiest, "memory_data_wait_time");
   const std::string shares =
       busiest + " computing " + percent(compute / elapsed_ns) + ", waiting for memory " +
       percent(memory / elapsed_ns) + " (queue " + percent(queue / elapsed_ns) + ", data " +
@@ -182,40 +181,60 @@ std::string formatTlmReport(const TlmReportInput& in) {
 }
 
 std::string formatTlmCsv(const TlmReportInput& in) {
-  std::string out =
-      "algorithm,frames,stencil_shadow_mb,z_shadow_mb,stencil_lighting_mb,psv_mb,"
-      "delay_stream_mb,total_mb,pixels_m,z_prepass_mb,frame_ms,shadow_ms,lighting_ms,"
-      "overflows,bit_exact,bandwidth_ratio_vs_bf,pixels_ratio_vs_bf,bandwidth_ratio_vs_db,"
-      "pixels_ratio_vs_db\n";
+  struct Column {
+    const char* name;
+    double Averages::*field;
+    double scale;
+  };
+  const Column values[] = {
+      {"stencil_shadow_mb", &Averages::stencil, 1e6},
+      {"z_shadow_mb", &Averages::z, 1e6},
+      {"stencil_lighting_mb", &Averages::lighting, 1e6},
+      {"psv_mb", &Averages::psv, 1e6},
+      {"delay_stream_mb", &Averages::delay_stream, 1e6},
+      {"total_mb", &Averages::total, 1e6},
+      {"pixels_m", &Averages::pixels, 1e6},
+      {"z_prepass_mb", &Averages::prepass, 1e6},
+      {"frame_ms", &Averages::frame_ms, 1},
+      {"shadow_ms", &Averages::shadow_ms, 1},
+      {"lighting_ms", &Averages::lighting_ms, 1},
+  };
+  // The reference's value over this algorithm's; absent without the reference or a value.
+  struct Ratio {
+    const char* name;
+    golden::Algorithm reference;
+    double Averages::*field;
+  };
+  const Ratio ratios[] = {
+      {"bandwidth_ratio_vs_bf", golden::Algorithm::BruteForce, &Averages::total},
+      {"pixels_ratio_vs_bf", golden::Algorithm::BruteForce, &Averages::pixels},
+      {"bandwidth_ratio_vs_db", golden::Algorithm::DepthBounds, &Averages::total},
+      {"pixels_ratio_vs_db", golden::Algorithm::DepthBounds, &Averages::pixels},
+  };
+  std::vector<std::string> columns{"algorithm", "frames"};
+  for (const Column& c : values) columns.emplace_back(c.name);
+  columns.insert(columns.end(), {"overflows", "bit_exact"});
+  for (const Ratio& r : ratios) columns.emplace_back(r.name);
+  CsvTable table(std::move(columns));
+
   std::vector<Averages> avg;
   for (const TlmAlgorithmRun& a : in.run->algorithms) avg.push_back(averagesOf(a));
-  // The reference's value over this algorithm's; empty without the reference or a value.
-  auto quotient = [&](golden::Algorithm ref, std::size_t i, double Averages::*field) {
-    for (std::size_t r = 0; r < avg.size(); ++r) {
-      if (in.run->algorithms[r].algorithm != ref || avg[i].*field <= 0) continue;
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%.9g", avg[r].*field / avg[i].*field);
-      return std::string(buf);
-    }
-    return std::string();
-  };
   for (std::size_t i = 0; i < in.run->algorithms.size(); ++i) {
     const TlmAlgorithmRun& a = in.run->algorithms[i];
-    const Averages& v = avg[i];
-    char buf[512];
-    std::snprintf(
-        buf, sizeof buf, "%s,%zu,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%llu,%d,",
-        std::string(golden::algorithmKey(a.algorithm)).c_str(), a.frames.size(), v.stencil / 1e6,
-        v.z / 1e6, v.lighting / 1e6, v.psv / 1e6, v.delay_stream / 1e6, v.total / 1e6,
-        v.pixels / 1e6, v.prepass / 1e6, v.frame_ms, v.shadow_ms, v.lighting_ms,
-        static_cast<unsigned long long>(v.overflows), in.verdicts[i].exact() ? 1 : 0);
-    out += buf;
-    out += quotient(golden::Algorithm::BruteForce, i, &Averages::total) + "," +
-           quotient(golden::Algorithm::BruteForce, i, &Averages::pixels) + "," +
-           quotient(golden::Algorithm::DepthBounds, i, &Averages::total) + "," +
-           quotient(golden::Algorithm::DepthBounds, i, &Averages::pixels) + "\n";
+    table.startRow();
+    table.set("algorithm", std::string(golden::algorithmKey(a.algorithm)));
+    table.set("frames", std::to_string(a.frames.size()));
+    for (const Column& c : values) table.setNumber(c.name, avg[i].*c.field / c.scale);
+    table.set("overflows", std::to_string(avg[i].overflows));
+    table.set("bit_exact", in.verdicts[i].exact() ? "1" : "0");
+    for (const Ratio& r : ratios) {
+      for (std::size_t ref = 0; ref < avg.size(); ++ref) {
+        if (in.run->algorithms[ref].algorithm != r.reference || avg[i].*r.field <= 0) continue;
+        table.setNumber(r.name, avg[ref].*r.field / avg[i].*r.field);
+      }
+    }
   }
-  return out;
+  return table.text();
 }
 
 std::string formatTlmStatsJson(const TlmReportInput& in) {
@@ -225,6 +244,7 @@ std::string formatTlmStatsJson(const TlmReportInput& in) {
   j["width"] = in.width;
   j["height"] = in.height;
   j["tile_size"] = in.config->frame.tile_size;
+  j["frames"] = in.frame_indices;
   j["wall_seconds"] = in.run->wall_seconds;
   nlohmann::ordered_json algorithms = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < in.run->algorithms.size(); ++i) {
@@ -236,32 +256,10 @@ std::string formatTlmStatsJson(const TlmReportInput& in) {
     const RunBound bound = boundOf(in, i);
     alg["bound_by"] = bound.kind;
     alg["bound_by_detail"] = bound.detail;
-    nlohmann::ordered_json frames = nlohmann::ordered_json::array();
-    for (const TlmFrame& f : a.frames) {
-      nlohmann::ordered_json fj;
-      fj["simulated_ns"] = {
-          {"prepass", (f.times.prepass_end - f.times.begin).to_seconds() * 1e9},
-          {"shadow", (f.times.shadow_end - f.times.prepass_end).to_seconds() * 1e9},
-          {"lighting", (f.times.lighting_end - f.times.shadow_end).to_seconds() * 1e9}};
-      nlohmann::ordered_json dram = nlohmann::ordered_json::object();
-      for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
-        dram[std::string(mem::trafficClassName(static_cast<TrafficClass>(c)))] = {
-            {"read", f.dram_read[c]}, {"written", f.dram_written[c]}};
-      }
-      fj["dram_bytes"] = std::move(dram);
-      fj["volumes_overflowed"] = f.volumes_overflowed;
-      golden::Counters c = f.counters;
-      nlohmann::ordered_json counters = nlohmann::ordered_json::object();
-      golden::forEachCounter(c, [&](const char* name, golden::CounterUnit, const char*,
-                                    std::uint64_t& value) { counters[name] = value; });
-      fj["counters"] = std::move(counters);
-      frames.push_back(std::move(fj));
-    }
-    alg["frames"] = std::move(frames);
+    alg["statistics"] = statisticsJson(tlmStatistics(a));
     algorithms[std::string(golden::algorithmKey(a.algorithm))] = std::move(alg);
   }
   j["algorithms"] = std::move(algorithms);
-  j["modules"] = mem::statisticsJson(in.run->statistics);
   return j.dump(2) + "\n";
 }
 

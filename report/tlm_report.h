@@ -2,7 +2,7 @@
 // The TLM model's Table-1 style report: per algorithm, per-frame averages of the bytes that
 // crossed the DRAM socket by traffic class (the paper's bandwidth rows), the pixels of the
 // shadow pass, simulated time per frame and pass, what bound the frame, and the verdict
-// against the golden model. Also stats.json with every module's statistics.
+// against the golden model. Also stats.json (report/stats_writer.h) with the verdicts.
 
 #include <string>
 #include <vector>
@@ -19,6 +19,7 @@ using testbench::TlmRun;
 struct TlmReportInput {
   std::string source;
   std::uint32_t width = 0, height = 0;
+  std::vector<std::uint32_t> frame_indices;  // the frames run, by their index in the input
   const config::PipelineConfig* config = nullptr;
   const TlmRun* run = nullptr;
   std::vector<AlgorithmVerdict> verdicts;  // by run->algorithms index

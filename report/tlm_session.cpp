@@ -320,8 +320,11 @@ int runChecked(const TlmSessionOptions& o, PreparedRun& prepared,
     }
     return exact ? kExitOk : kExitMismatch;
   }
-  const TlmReportInput report{description, frames[0].width,       frames[0].height, &config,
-                              &run,        scoreboard.verdicts(), compare_stencil};
+  std::vector<std::uint32_t> indices;
+  for (const golden::Frame& f : frames) indices.push_back(f.index);
+  const TlmReportInput report{
+      description, frames[0].width,       frames[0].height, indices, &config,
+      &run,        scoreboard.verdicts(), compare_stencil};
   const std::string text = formatTlmReport(report);
   writeRunOutputs(o.out_dir, report, text);
   std::cout << text << "\n"

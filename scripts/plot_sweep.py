@@ -5,7 +5,7 @@ One line per algorithm (or per value of --by), the metric averaged over the fram
 point, written as PNG and SVG. Debian's python3-matplotlib: run with /usr/bin/python3.
 
   scripts/plot_sweep.py out/psv-cache-size/results.csv --x cache.psv.size_bytes \
-      --y dram_psv_read --logx --logy
+      --y memory.dram.bytes_read.psv --logx --logy
 """
 
 import argparse
@@ -56,13 +56,15 @@ def save_figure(fig, out, dpi=None):
             sys.exit(3)
 
 
-# The largest results.csv read: far above a 100,000-point sweep's (docs/limits.md).
-MAX_RESULTS_BYTES = 512 << 20
+# The largest results.csv read: above a 100,000-point sweep's of one frame and four algorithms
+# (about 1.3 kB a row, docs/limits.md).
+MAX_RESULTS_BYTES = 2 << 30
 
 
-def read_table(path):
+def read_table(path, keep=None):
     """The header and rows of a CSV file, read as input: a regular file within the limit, every
-    row as long as the header; errors name the file and the line."""
+    row as long as the header; errors name the file and the line. With `keep`, a row holds
+    only those of its columns, so that a wide table costs what is read of it."""
     try:
         info = os.stat(path)
     except OSError as e:
@@ -80,7 +82,8 @@ def read_table(path):
                 if len(fields) != len(columns):
                     fail("%s:%d: %d fields where the header has %d"
                          % (path, reader.line_num, len(fields), len(columns)))
-                rows.append(dict(zip(columns, fields)))
+                row = zip(columns, fields)
+                rows.append({c: v for c, v in row if keep is None or c in keep})
     except OSError as e:
         fail("%s: %s" % (path, e.strerror))
     except (csv.Error, UnicodeDecodeError) as e:
@@ -89,7 +92,7 @@ def read_table(path):
 
 
 def read_rows(path, needed, where):
-    columns, rows = read_table(path)
+    columns, rows = read_table(path, set(needed + [w[0] for w in where] + ["status"]))
     for column in needed + [w[0] for w in where]:
         if column not in columns:
             fail("%s: no column %s (columns: %s)" % (path, column, ", ".join(columns)))

@@ -17,10 +17,10 @@ def main(path):
     rows = [r for r in csv.DictReader(open(path)) if r["status"] == "done"]
     runs = defaultdict(dict)  # (scene, algorithm) -> quantum -> (time, bytes)
     for r in rows:
-        time = sum(float(r[k]) for k in ("simulated_prepass_ns", "simulated_shadow_ns",
-                                          "simulated_lighting_ns"))
+        time = sum(float(r[k]) for k in ("simulated_time.prepass", "simulated_time.shadow",
+                                          "simulated_time.lighting"))
         runs[(r["scene"], r["algorithm"])][float(r["pipeline.quantum_ns"])] = (
-            time, float(r["dram_bytes_total"]))
+            time, float(r["memory.dram.bytes"]))
     quanta = sorted({q for by_q in runs.values() for q in by_q})
     reference = quanta[0]
     scenes = sorted({s for s, _ in runs})

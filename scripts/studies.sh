@@ -24,7 +24,7 @@ tile-size() {
     --y shadow_pixels_processed --out $images/study-tile-size-pixels \
     --title "Pixels processed in the shadow pass, H"
   plot out/tile-size/results.csv --x frame.tile_size --by scene --logx --logy \
-    --y dram_bytes_total --out $images/study-tile-size-bandwidth \
+    --y memory.dram.bytes --out $images/study-tile-size-bandwidth \
     --title "Total DRAM bytes per frame, H"
   for class in stencil z psv delay_stream lighting; do
     plot out/tile-size/results.csv --x frame.tile_size --by scene --logx \
@@ -38,27 +38,27 @@ psv-cache() {
   sweep psv-cache-ways
   sweep psv-cache-powerplant
   plot out/psv-cache-grid/results.csv --x cache.psv.size_bytes --by cache.psv.line_bytes \
-    --where scene=knights --logx --logy --y dram_psv_read+dram_psv_written \
+    --where scene=knights --logx --logy --y memory.dram.bytes_read.psv+memory.dram.bytes_written.psv \
     --ylabel "PSV bytes read + written per frame" --out $images/study-psv-cache-grid-knights --title "PSV traffic, knights frame 4, H (4 ways)"
   plot out/psv-cache-grid/results.csv --x cache.psv.size_bytes --by cache.psv.line_bytes \
-    --where scene=amphitheater --logx --logy --y dram_psv_read+dram_psv_written \
+    --where scene=amphitheater --logx --logy --y memory.dram.bytes_read.psv+memory.dram.bytes_written.psv \
     --ylabel "PSV bytes read + written per frame" --out $images/study-psv-cache-grid-amphitheater \
     --title "PSV traffic, amphitheater frame 4, H (4 ways)"
   plot out/psv-cache-scenes/results.csv --x cache.psv.size_bytes --by scene --logx --logy \
-    --y dram_psv_read+dram_psv_written --ylabel "PSV bytes read + written per frame" \
+    --y memory.dram.bytes_read.psv+memory.dram.bytes_written.psv --ylabel "PSV bytes read + written per frame" \
     --out $images/study-psv-cache-scenes \
     --title "PSV traffic per scene, frame 4, H (64-byte lines, 4 ways)"
   plot out/psv-cache-ways/results.csv --x cache.psv.ways --by stage1.shared_sample \
-    --where scene=powerplant --logx --y dram_psv_read+dram_psv_written \
+    --where scene=powerplant --logx --y memory.dram.bytes_read.psv+memory.dram.bytes_written.psv \
     --ylabel "PSV bytes read + written per frame" --out $images/study-psv-cache-ways --title "PSV traffic, powerplant frame 4, H (2 kB)"
-  plot out/psv-cache-powerplant/results.csv --x cache.psv.size_bytes --y dram_bytes_total \
+  plot out/psv-cache-powerplant/results.csv --x cache.psv.size_bytes --y memory.dram.bytes \
     --out out/psv-cache-powerplant/total
 }
 
 delay-stream() {
   sweep delay-stream
   plot out/delay-stream/results.csv --x memory_map.delay_stream_bytes --by scene --logx \
-    --y volumes_overflowed --out $images/study-delay-stream-overflows \
+    --y stage2.volumes_overflowed --out $images/study-delay-stream-overflows \
     --title "Volumes overflowed, frame 4, H"
   plot out/delay-stream/results.csv --x memory_map.delay_stream_bytes --by scene --logx \
     --logy --y shadow_pixels_processed --out $images/study-delay-stream-pixels \
@@ -68,10 +68,10 @@ delay-stream() {
 psv-buffers() {
   sweep psv-buffers
   plot out/psv-buffers/results.csv --x memory_map.psv_buffers --by scene --logx \
-    --y stage1_stalled_ns --out $images/study-psv-buffers-stalls \
+    --y stage1.stalled_time --out $images/study-psv-buffers-stalls \
     --title "Stage 1 stalled, frame 4, H (ns)"
   plot out/psv-buffers/results.csv --x memory_map.psv_buffers --by scene --logx --logy \
-    --y simulated_shadow_ns --out $images/study-psv-buffers-time \
+    --y simulated_time.shadow --out $images/study-psv-buffers-time \
     --title "Shadow pass, frame 4, H (simulated ns)"
 }
 
@@ -79,7 +79,7 @@ dram-preset() {
   sweep dram-preset
   for scene in knights powerplant; do
     plot out/dram-preset/results.csv --x dram.preset --where scene=$scene --logy \
-      --y simulated_prepass_ns+simulated_shadow_ns+simulated_lighting_ns \
+      --y simulated_time.prepass+simulated_time.shadow+simulated_time.lighting \
       --ylabel "frame time (simulated ns)" --out $images/study-dram-preset-$scene --title "Frame time, $scene frame 4 (simulated ns)"
   done
 }
@@ -91,7 +91,7 @@ submission-order() {
       --where scene=$scene --y tiles_fs_skipped --out $images/study-order-fs-$scene \
       --title "Tiles skipped by FS, $scene frame 4, H"
     plot out/submission-order/results.csv --x volume_order --by triangle_order \
-      --where scene=$scene --y dram_psv_read+dram_psv_written \
+      --where scene=$scene --y memory.dram.bytes_read.psv+memory.dram.bytes_written.psv \
       --ylabel "PSV bytes read + written per frame" --out $images/study-order-psv-$scene --title "PSV traffic, $scene frame 4, H"
   done
   plot out/submission-order/results.csv --x volume_order --by triangle_order \

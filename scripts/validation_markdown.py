@@ -48,17 +48,20 @@ PAPER = {
 
 # Table 1's rows: label, the results.csv columns summed (bytes, or pixels), the divisor.
 CLASSES = ["stencil", "z", "lighting", "psv", "delay_stream"]
+
+
+def dram(*classes):
+    """The results.csv columns of the DRAM bytes read and written of these traffic classes."""
+    return ["memory.dram.bytes_%s.%s" % (d, c) for c in classes for d in ("read", "written")]
+
+
 ROWS = [
-    ("Stencil BW in shadow pass (MB)", ["dram_stencil_read", "dram_stencil_written"], 1e6),
-    ("Z-buffer BW in shadow pass (MB)", ["dram_z_read", "dram_z_written"], 1e6),
-    ("Stencil BW in lighting pass (MB)", ["dram_lighting_read", "dram_lighting_written"], 1e6),
-    ("PSV BW from PSV cache (MB)", ["dram_psv_read", "dram_psv_written"], 1e6),
-    ("Delay stream BW (MB)", ["dram_delay_stream_read", "dram_delay_stream_written"], 1e6),
-    (
-        "Total bandwidth (MB)",
-        ["dram_%s_%s" % (c, d) for c in CLASSES for d in ("read", "written")],
-        1e6,
-    ),
+    ("Stencil BW in shadow pass (MB)", dram("stencil"), 1e6),
+    ("Z-buffer BW in shadow pass (MB)", dram("z"), 1e6),
+    ("Stencil BW in lighting pass (MB)", dram("lighting"), 1e6),
+    ("PSV BW from PSV cache (MB)", dram("psv"), 1e6),
+    ("Delay stream BW (MB)", dram("delay_stream"), 1e6),
+    ("Total bandwidth (MB)", dram(*CLASSES), 1e6),
     ("#Pixels in shadow pass (M)", ["shadow_pixels_processed"], 1e6),
 ]
 # The golden model's ideal accounting of the same runs (docs/accounting.md): every processed

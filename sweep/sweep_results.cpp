@@ -1,23 +1,14 @@
 #include "sweep/sweep_results.h"
 
 #include <filesystem>
-#include <iterator>
-#include <utility>
+#include <set>
 
-#include "golden/counters.h"
-#include "tlm/traffic_class.h"
+#include "report/csv_table.h"
 
 namespace hsvsim::sweep {
 namespace {
 
-using Json = nlohmann::json;
-
-std::string csvField(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
+using Json = nlohmann::ordered_json;
 
 std::string text(const Json& v) {
   if (v.is_null()) return "";
@@ -25,19 +16,26 @@ std::string text(const Json& v) {
   return v.dump();
 }
 
-// Stage 1's waits over the point's run (all its frames): the time it was stalled and the
-// volumes it waited for a free PSV buffer (the pool's stalls); empty for algorithms without
-// Stage 1.
-constexpr const char* kStage1Columns[] = {"stage1_stalled_ns", "stage1_psv_stall_volumes"};
+// The point's columns before its axes, then after them, before its statistics.
+const std::vector<std::string> kLeadColumns{"point", "id", "status", "exit_code"};
+const std::vector<std::string> kRowColumns{"frames", "resolution", "algorithm",
+                                           "frame",  "bit_exact",  "bound_by"};
 
-std::string stage1Columns(const Json& modules, const std::string& algorithm) {
-  std::string out;
-  for (const auto& [module, stat] :
-       {std::pair{".stage1", "stalled_time"}, std::pair{".psv_pool", "stalls"}}) {
-    const Json m = modules.value(algorithm + module, Json::object());
-    out += "," + (m.contains(stat) ? text(m[stat]["value"]) : std::string());
+// Every statistic any done point has, in the order the points first name them.
+std::vector<std::string> statisticColumns(const std::filesystem::path& dir,
+                                          const SweepIndex& index) {
+  std::vector<std::string> columns;
+  std::set<std::string> seen;
+  for (const IndexedPoint& p : index.points) {
+    if (readPointRecord(dir, p).state != PointState::Done) continue;
+    const Json stats = readPointStats(dir, p);
+    for (const auto& [algorithm, a] : stats["algorithms"].items()) {
+      for (const auto& [name, s] : a["statistics"].items()) {
+        if (seen.insert(name).second) columns.push_back(name);
+      }
+    }
   }
-  return out;
+  return columns;
 }
 
 }  // namespace
@@ -55,26 +53,25 @@ const char* statusName(PointState s) {
 }
 
 std::string formatSweepResults(const std::filesystem::path& dir, const SweepIndex& index) {
-  const std::vector<std::string> counters = golden::counterNames();
   // Frames, resolution and algorithm have their own columns, as run, axes or not.
   std::vector<std::string> axis_keys;
   for (const std::string& k : index.axis_keys) {
     if (k != "frames" && k != "resolution" && k != "algorithm") axis_keys.push_back(k);
   }
-  std::string out = "point,id,status,exit_code";
-  for (const std::string& k : axis_keys) out += "," + csvField(k);
-  out +=
-      ",frames,resolution,algorithm,frame,bit_exact,bound_by,simulated_prepass_ns,"
-      "simulated_shadow_ns,"
-      "simulated_lighting_ns,volumes_overflowed";
-  for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
-    const std::string cls(mem::trafficClassName(static_cast<mem::TrafficClass>(c)));
-    out += ",dram_" + cls + "_read,dram_" + cls + "_written";
+  std::vector<std::string> columns = kLeadColumns;
+  columns.insert(columns.end(), axis_keys.begin(), axis_keys.end());
+  columns.insert(columns.end(), kRowColumns.begin(), kRowColumns.end());
+  const std::vector<std::string> statistics = statisticColumns(dir, index);
+  const std::set<std::string> fixed(columns.begin(), columns.end());
+  for (const std::string& name : statistics) {
+    if (fixed.count(name) != 0 || name == "error") {
+      throw SweepStateError(dir.string() + ": the statistic " + name +
+                            " has the name of another column of results.csv");
+    }
   }
-  out += ",dram_bytes_total";
-  for (const std::string& name : counters) out += "," + name;
-  for (const char* name : kStage1Columns) out += std::string(",") + name;
-  out += ",error\n";
+  columns.insert(columns.end(), statistics.begin(), statistics.end());
+  columns.emplace_back("error");
+  report::CsvTable table(std::move(columns));
 
   for (const IndexedPoint& p : index.points) {
     const PointRecord record = readPointRecord(dir, p);
@@ -83,48 +80,38 @@ std::string formatSweepResults(const std::filesystem::path& dir, const SweepInde
                             std::to_string(p.index) + " again");
     }
     const bool run = record.state != PointState::NotRun;
-    std::string lead = std::to_string(p.index) + "," + p.id + "," + statusName(record.state) + "," +
-                       (run ? std::to_string(record.exit_code) : "");
-    for (const std::string& k : axis_keys) lead += "," + csvField(text(p.axes[k]));
-    lead += "," + csvField(p.frames) + "," + csvField(p.resolution);
-    const std::string error = run ? csvField(record.error) : "";
-    const Json stats = record.state == PointState::Done ? readPointStats(dir, p) : Json();
-    if (!stats.is_object()) {
-      out += lead + ",,,,,,,,";
-      const std::size_t columns =
-          2 * mem::kTrafficClassCount + 1 + counters.size() + std::size(kStage1Columns);
-      for (std::size_t c = 0; c < columns; ++c) out += ",";
-      out += "," + error + "\n";
+    // The point's own fields, in every row it has.
+    const auto lead = [&] {
+      table.startRow();
+      table.set("point", std::to_string(p.index));
+      table.set("id", p.id);
+      table.set("status", statusName(record.state));
+      if (run) table.set("exit_code", std::to_string(record.exit_code));
+      for (const std::string& k : axis_keys) table.set(k, text(p.axes[k]));
+      table.set("frames", p.frames);
+      table.set("resolution", p.resolution);
+      if (run) table.set("error", record.error);
+    };
+    if (record.state != PointState::Done) {
+      lead();
       continue;
     }
-    const std::uint64_t first_frame = p.first_frame;
+    const Json stats = readPointStats(dir, p);
     for (const auto& [algorithm, a] : stats["algorithms"].items()) {
-      const Json& frames = a["frames"];
-      for (std::size_t f = 0; f < frames.size(); ++f) {
-        const Json& fr = frames[f];
-        std::string row = lead + "," + algorithm + "," + std::to_string(first_frame + f) + "," +
-                          (a["bit_exact"].get<bool>() ? "1" : "0") + "," +
-                          csvField(text(a["bound_by"]));
-        for (const char* phase : {"prepass", "shadow", "lighting"}) {
-          row += "," + text(fr["simulated_ns"][phase]);
-        }
-        row += "," + text(fr["volumes_overflowed"]);
-        std::uint64_t total = 0;
-        for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
-          const Json& bytes =
-              fr["dram_bytes"]
-                [std::string(mem::trafficClassName(static_cast<mem::TrafficClass>(c)))];
-          row += "," + text(bytes["read"]) + "," + text(bytes["written"]);
-          total += bytes["read"].get<std::uint64_t>() + bytes["written"].get<std::uint64_t>();
-        }
-        row += "," + std::to_string(total);
-        for (const std::string& name : counters) row += "," + text(fr["counters"][name]);
-        row += stage1Columns(stats["modules"], algorithm);
-        out += row + ",\n";
+      const Json& values = a["statistics"];
+      std::size_t frames = 0;
+      for (const auto& [name, s] : values.items()) frames = s["per_frame"].size();
+      for (std::size_t f = 0; f < frames; ++f) {
+        lead();
+        table.set("algorithm", algorithm);
+        table.set("frame", std::to_string(p.first_frame + f));
+        table.set("bit_exact", a["bit_exact"].get<bool>() ? "1" : "0");
+        table.set("bound_by", text(a["bound_by"]));
+        for (const auto& [name, s] : values.items()) table.set(name, text(s["per_frame"][f]));
       }
     }
   }
-  return out;
+  return table.text();
 }
 
 }  // namespace hsvsim::sweep

@@ -1,7 +1,7 @@
 #pragma once
 // results.csv of a sweep (docs/exploration.md): one row per point, algorithm and frame, with
-// every axis value beside every counter, the DRAM bytes by traffic class and the simulated
-// times; a point that failed has one row with its status and error.
+// every axis value beside every statistic of the point's stats.json (report/stats_writer.h),
+// each a column of its own name; a point that failed has one row with its status and error.
 
 #include <filesystem>
 #include <string>
@@ -10,8 +10,10 @@
 
 namespace hsvsim::sweep {
 
-// Each point's directory is <dir>/points/<id>. Throws SweepStateError naming the file when a
-// point's state files are damaged, so that no results.csv is written without its rows.
+// Each point's directory is <dir>/points/<id>; its stats.json is read twice, once for the
+// header (the statistics of every point) and once for its rows. Throws SweepStateError
+// naming the file when a point's state files are damaged, so that no results.csv is written
+// without its rows.
 std::string formatSweepResults(const std::filesystem::path& dir, const SweepIndex& index);
 
 }  // namespace hsvsim::sweep

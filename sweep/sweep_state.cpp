@@ -5,10 +5,8 @@
 #include "config/input_file.h"
 #include "config/json_document.h"
 #include "config/printable_text.h"
-#include "golden/counters.h"
 #include "stimuli/output_file.h"
 #include "sweep/content_hash.h"
-#include "tlm/traffic_class.h"
 
 namespace hsvsim::sweep {
 namespace {
@@ -29,40 +27,48 @@ class Fields {
     throw SweepStateError(file_ + ": " + config::printableText(field + ": " + what));
   }
 
-  const Json& member(const Json& object, const std::string& field, const char* name) const {
+  // Each reader takes either kind of document: nlohmann::json, or ordered_json where the
+  // order of the members matters (stats.json's statistics are results.csv's columns).
+  template <typename J>
+  const J& member(const J& object, const std::string& field, const char* name) const {
     const auto it = object.find(name);
     if (it == object.end()) fail(field.empty() ? name : field + "." + name, "missing");
     return *it;
   }
-  const Json& object(const Json& j, const std::string& field) const {
+  template <typename J>
+  const J& object(const J& j, const std::string& field) const {
     if (!j.is_object()) fail(field, "expected an object");
     return j;
   }
-  const Json& array(const Json& j, const std::string& field) const {
+  template <typename J>
+  const J& array(const J& j, const std::string& field) const {
     if (!j.is_array()) fail(field, "expected an array");
     return j;
   }
-  std::string string(const Json& j, const std::string& field) const {
+  template <typename J>
+  std::string string(const J& j, const std::string& field) const {
     if (!j.is_string()) fail(field, "expected a string");
-    return j.get<std::string>();
+    return j.template get<std::string>();
   }
-  bool boolean(const Json& j, const std::string& field) const {
+  template <typename J>
+  bool boolean(const J& j, const std::string& field) const {
     if (!j.is_boolean()) fail(field, "expected true or false");
-    return j.get<bool>();
+    return j.template get<bool>();
   }
-  std::uint64_t count(const Json& j, const std::string& field,
-                      std::uint64_t max = kMaxCount) const {
-    if (!j.is_number_unsigned() || j.get<std::uint64_t>() > max) {
+  template <typename J>
+  std::uint64_t count(const J& j, const std::string& field, std::uint64_t max = kMaxCount) const {
+    if (!j.is_number_unsigned() || j.template get<std::uint64_t>() > max) {
       fail(field, "expected an integer in 0.." + std::to_string(max));
     }
-    return j.get<std::uint64_t>();
+    return j.template get<std::uint64_t>();
   }
-  double duration(const Json& j, const std::string& field) const {
-    if (!j.is_number() || !std::isfinite(j.get<double>()) || j.get<double>() < 0 ||
-        j.get<double>() > 1e18) {
+  template <typename J>
+  double amount(const J& j, const std::string& field) const {
+    if (!j.is_number() || !std::isfinite(j.template get<double>()) ||
+        j.template get<double>() < 0 || j.template get<double>() > 1e18) {
       fail(field, "expected a finite number in 0..1e18");
     }
-    return j.get<double>();
+    return j.template get<double>();
   }
 
  private:
@@ -71,8 +77,9 @@ class Fields {
 
 // A state file checked as every JSON input is; `keep`, when given, drops parts of the
 // document as they are parsed (nlohmann's parser callback).
-Json readStateJson(const fs::path& file, std::uint64_t max_bytes,
-                   const Json::parser_callback_t& keep = nullptr) {
+template <typename J = Json>
+J readStateJson(const fs::path& file, std::uint64_t max_bytes,
+                const typename J::parser_callback_t& keep = nullptr) {
   std::string text;
   try {
     text = config::readInputFile(file.string(), max_bytes);
@@ -80,7 +87,7 @@ Json readStateJson(const fs::path& file, std::uint64_t max_bytes,
   } catch (const config::InputError& e) {
     throw SweepStateError(e.what());
   }
-  return Json::parse(text, keep);
+  return J::parse(text, keep);
 }
 
 IndexedPoint readIndexedPoint(const Fields& f, const Json& j, std::size_t position,
@@ -128,26 +135,25 @@ const char* stateName(PointState s) {
   return s == PointState::Done ? "done" : "failed";
 }
 
-void checkFrame(const Fields& f, const Json& frame, const std::string& at,
-                const std::vector<std::string>& counters) {
-  f.object(frame, at);
-  const Json& times = f.object(f.member(frame, at, "simulated_ns"), at + ".simulated_ns");
-  for (const char* phase : {"prepass", "shadow", "lighting"}) {
-    f.duration(f.member(times, at + ".simulated_ns", phase), at + ".simulated_ns." + phase);
+// A statistic's name is a column of results.csv: lower-case letters, digits, '_' and '.'.
+bool isStatisticName(const std::string& name) {
+  return !name.empty() && name.size() <= 128 &&
+         name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_.") == std::string::npos;
+}
+
+// One statistic of an algorithm: unit, description, a value per frame and a total, each a
+// finite number in 0..1e18; returns its frame count.
+std::size_t checkStatistic(const Fields& f, const nlohmann::ordered_json& s,
+                           const std::string& at) {
+  f.object(s, at);
+  f.string(f.member(s, at, "unit"), at + ".unit");
+  f.string(f.member(s, at, "description"), at + ".description");
+  const auto& per_frame = f.array(f.member(s, at, "per_frame"), at + ".per_frame");
+  for (std::size_t i = 0; i < per_frame.size(); ++i) {
+    f.amount(per_frame[i], at + ".per_frame[" + std::to_string(i) + "]");
   }
-  f.count(f.member(frame, at, "volumes_overflowed"), at + ".volumes_overflowed");
-  const Json& dram = f.object(f.member(frame, at, "dram_bytes"), at + ".dram_bytes");
-  for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
-    const std::string cls(mem::trafficClassName(static_cast<mem::TrafficClass>(c)));
-    const std::string where = at + ".dram_bytes." + cls;
-    const Json& bytes = f.object(f.member(dram, at + ".dram_bytes", cls.c_str()), where);
-    f.count(f.member(bytes, where, "read"), where + ".read");
-    f.count(f.member(bytes, where, "written"), where + ".written");
-  }
-  const Json& values = f.object(f.member(frame, at, "counters"), at + ".counters");
-  for (const std::string& name : counters) {
-    f.count(f.member(values, at + ".counters", name.c_str()), at + ".counters." + name);
-  }
+  f.amount(f.member(s, at, "total"), at + ".total");
+  return per_frame.size();
 }
 
 }  // namespace
@@ -231,7 +237,7 @@ PointRecord readPointRecord(const fs::path& dir, const IndexedPoint& point) {
     }
     r.exit_code = code.get<int>();
     r.error = f.string(f.member(j, "", "error"), "error");
-    r.seconds = f.duration(f.member(j, "", "seconds"), "seconds");
+    r.seconds = f.amount(f.member(j, "", "seconds"), "seconds");
     if (status == "failed") {
       r.state = PointState::Failed;
       return r;
@@ -269,36 +275,30 @@ void writePointRecord(const fs::path& dir, const IndexedPoint& point, const Poin
   stimuli::writeFileAtomically((out / "point.json").string(), j.dump(2) + "\n");
 }
 
-Json readPointStats(const fs::path& dir, const IndexedPoint& point) {
+nlohmann::ordered_json readPointStats(const fs::path& dir, const IndexedPoint& point) {
   const fs::path file = pointDirectory(dir, point.id) / "stats.json";
-  Json j = readStateJson(file, kMaxStateFileBytes);
+  nlohmann::ordered_json j = readStateJson<nlohmann::ordered_json>(file, kMaxStateFileBytes);
   const Fields f(file.string());
   f.object(j, "stats.json");
-  const Json& algorithms = f.object(f.member(j, "", "algorithms"), "algorithms");
-  const std::vector<std::string> counters = golden::counterNames();
+  const auto& algorithms = f.object(f.member(j, "", "algorithms"), "algorithms");
   for (const auto& [name, a] : algorithms.items()) {
     const std::string at = "algorithms." + name;
     f.object(a, at);
     f.boolean(f.member(a, at, "bit_exact"), at + ".bit_exact");
     f.string(f.member(a, at, "bound_by"), at + ".bound_by");
-    const Json& frames = f.array(f.member(a, at, "frames"), at + ".frames");
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-      checkFrame(f, frames[i], at + ".frames[" + std::to_string(i) + "]", counters);
-    }
-  }
-  // The unit statistics results.csv reads (sweep_results.cpp), where the run has them.
-  const Json& modules = f.object(f.member(j, "", "modules"), "modules");
-  for (const auto& [name, a] : algorithms.items()) {
-    for (const auto& [module, stat] :
-         {std::pair{".stage1", "stalled_time"}, std::pair{".psv_pool", "stalls"}}) {
-      const std::string at = "modules." + name + module;
-      const auto m = modules.find(name + module);
-      if (m == modules.end()) continue;
-      f.object(*m, at);
-      const auto s = m->find(stat);
-      if (s == m->end()) continue;
-      f.duration(f.member(f.object(*s, at + "." + stat), at + "." + stat, "value"),
-                 at + "." + stat + ".value");
+    const auto& statistics = f.object(f.member(a, at, "statistics"), at + ".statistics");
+    std::optional<std::size_t> frames;
+    for (const auto& [stat, s] : statistics.items()) {
+      const std::string where = at + ".statistics." + stat;
+      if (!isStatisticName(stat)) {
+        f.fail(where, "a statistic's name is lower-case letters, digits, '_' and '.'");
+      }
+      const std::size_t n = checkStatistic(f, s, where);
+      if (frames && n != *frames) {
+        f.fail(where + ".per_frame",
+               std::to_string(n) + " frames where the others have " + std::to_string(*frames));
+      }
+      frames = n;
     }
   }
   return j;

@@ -82,10 +82,11 @@ PointRecord readPointRecord(const std::filesystem::path& dir, const IndexedPoint
 void writePointRecord(const std::filesystem::path& dir, const IndexedPoint& point,
                       const PointRecord& record);
 
-// A done point's stats.json with every field that results.csv reads checked: algorithms with
-// their frames, simulated times (finite, non-negative), DRAM bytes and counters (integers
-// up to 2^53). Throws SweepStateError naming the file and the field.
-nlohmann::json readPointStats(const std::filesystem::path& dir, const IndexedPoint& point);
+// A done point's stats.json with every field that results.csv reads checked: per algorithm
+// its verdict, what bound it, and its statistics, each named as a results.csv column can be,
+// with a value per frame (as many as the other statistics have) and a total, all finite
+// numbers in 0..1e18. Throws SweepStateError naming the file and the field.
+nlohmann::ordered_json readPointStats(const std::filesystem::path& dir, const IndexedPoint& point);
 
 // A JSON file the sweep or a point wrote (status.json, slurm/job.json) when it is a readable
 // regular file holding JSON; nullopt otherwise, for files whose absence is no damage.

@@ -16,12 +16,6 @@
 namespace hsvsim::testbench {
 namespace {
 
-mem::TrafficBytes minus(const mem::TrafficBytes& a, const mem::TrafficBytes& b) {
-  mem::TrafficBytes d{};
-  for (std::size_t c = 0; c < d.size(); ++c) d[c] = a[c] - b[c];
-  return d;
-}
-
 void checkFrameSizes(const std::vector<golden::Frame>& frames) {
   if (frames.empty()) throw std::invalid_argument("no frame to run");
   for (const golden::Frame& f : frames) {
@@ -35,24 +29,25 @@ void checkFrameSizes(const std::vector<golden::Frame>& frames) {
   }
 }
 
-// Records each finished frame of one pipeline in the run, with the DRAM traffic since the
-// frame before, and hands it to the sink.
+// Records each finished frame of one pipeline in the run: its times, its DRAM traffic and
+// every module's statistics, each module's frame then closed; hands the frame to the sink.
 class FrameRecorder {
  public:
   FrameRecorder(TlmAlgorithmRun& record, hw::Pipeline& pipeline, const TlmFrameSink& sink)
       : record_(record), pipeline_(pipeline), sink_(sink) {}
 
   void operator()(std::size_t frame, const hw::FrameWork& work) {
+    if (sources_.empty()) sources_ = mem::statisticsSources(pipeline_);
     TlmFrame f;
     f.counters = work.result.counters;
     f.times = work.times;
     f.volumes_overflowed = work.volumes_overflowed;
     const mem::Dram& dram = pipeline_.memory().dram();
-    f.dram_read = minus(dram.bytesRead(), read_);
-    f.dram_written = minus(dram.bytesWritten(), written_);
-    read_ = dram.bytesRead();
-    written_ = dram.bytesWritten();
-    record_.frames.push_back(f);
+    f.dram_read = dram.bytesRead();
+    f.dram_written = dram.bytesWritten();
+    f.statistics = mem::readStatistics(pipeline_, sources_);
+    for (mem::StatisticsSource* s : sources_) s->closeFrame();
+    record_.frames.push_back(std::move(f));
     if (sink_) sink_(frame, record_.algorithm, work);
   }
 
@@ -60,7 +55,7 @@ class FrameRecorder {
   TlmAlgorithmRun& record_;
   hw::Pipeline& pipeline_;
   const TlmFrameSink& sink_;
-  mem::TrafficBytes read_{}, written_{};
+  std::vector<mem::StatisticsSource*> sources_;  // found at the first frame's end
 };
 
 // Why a run that did not complete stopped.
@@ -131,7 +126,6 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.completed = finished();
   if (!run.completed) run.failure = failureReport(watchdog);
-  run.statistics = mem::collectStatistics();
   if (trace && run.completed) {
     std::optional<TimeWindow> window;
     if (waves.frames) window = framesWindow(run, waves.frames->first, waves.frames->second);
@@ -140,14 +134,21 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
   return run;
 }
 
-double statistic(const TlmRun& run, const std::string& module, const std::string& name) {
-  for (const mem::ModuleStatistics& m : run.statistics) {
-    if (m.module != module) continue;
-    for (const mem::Statistic& s : m.entries) {
-      if (s.name == name) return s.value;
+double runStatistic(const TlmAlgorithmRun& run, const std::string& module,
+                    const std::string& name) {
+  std::vector<double> per_frame;
+  mem::StatisticKind kind = mem::StatisticKind::Sum;
+  for (const TlmFrame& f : run.frames) {
+    for (const mem::SourceStatistics& m : f.statistics) {
+      if (m.module != module) continue;
+      for (const mem::Statistic& s : m.entries) {
+        if (s.name != name) continue;
+        per_frame.push_back(s.value);
+        kind = s.kind;
+      }
     }
   }
-  return 0.0;
+  return mem::combineFrames(kind, per_frame);
 }
 
 }  // namespace hsvsim::testbench

@@ -1,8 +1,8 @@
 #pragma once
 // Runs frames through the TLM model: one pipeline per algorithm, all in one elaboration
 // and one simulation (SystemC allows one per process), each with its own memory system.
-// Per frame and algorithm the sink gets the finished frame; the run returns the per-frame
-// times and memory traffic, and every module's statistics at the end.
+// Per frame and algorithm the sink gets the finished frame; the run returns, per frame, the
+// times, the memory traffic and every module's statistics, read at the frame's end.
 
 #include <array>
 #include <cstdint>
@@ -27,6 +27,9 @@ struct TlmFrame {
   hw::FrameTimes times;
   std::uint64_t volumes_overflowed = 0;
   mem::TrafficBytes dram_read{}, dram_written{};  // bytes at the DRAM, by traffic class
+  // Every module of the pipeline with its values over this frame, named relative to the
+  // pipeline ("stage2", "memory.dram").
+  std::vector<mem::SourceStatistics> statistics;
 };
 
 struct TlmAlgorithmRun {
@@ -39,7 +42,6 @@ struct TlmAlgorithmRun {
 
 struct TlmRun {
   std::vector<TlmAlgorithmRun> algorithms;
-  std::vector<mem::ModuleStatistics> statistics;  // every module, at the end of the run
   bool completed = false;
   std::string failure;  // why the run did not complete (watchdog, deadlock)
   double wall_seconds = 0;
@@ -69,7 +71,8 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const config::PipelineConfig& config, const TlmFrameSink& sink = {},
                    const WaveOptions& waves = {}, const hw::DebugHooks& hooks = {});
 
-// A statistic of a module of the run by hierarchical name ("bf.memory.dram"), 0 when absent.
-double statistic(const TlmRun& run, const std::string& module, const std::string& name);
+// A statistic of one of the pipeline's modules ("memory.dram", "data_bus_busy") over the
+// algorithm's run, from its frames' values by its kind; 0 when the pipeline has none.
+double runStatistic(const TlmAlgorithmRun& run, const std::string& module, const std::string& name);
 
 }  // namespace hsvsim::testbench

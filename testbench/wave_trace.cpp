@@ -118,21 +118,21 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
     hw::MemorySystem& m = p->memory();
     for (const mem::Cache* c : {&m.zCache(), &m.stencilCache(), &m.psvCache()}) {
       const std::string scope = std::string(c->basename()) + ".";
-      counter(scope + "read_hits", [c] { return c->stats().read_hits; });
-      counter(scope + "read_misses", [c] { return c->stats().read_misses; });
-      counter(scope + "write_hits", [c] { return c->stats().write_hits; });
-      counter(scope + "write_misses", [c] { return c->stats().write_misses; });
+      counter(scope + "read_hits", [c] { return c->runStats().read_hits; });
+      counter(scope + "read_misses", [c] { return c->runStats().read_misses; });
+      counter(scope + "write_hits", [c] { return c->runStats().write_hits; });
+      counter(scope + "write_misses", [c] { return c->runStats().write_misses; });
     }
     const mem::Dram* dram = &m.dram();
     for (std::size_t c = 0; c < mem::kTrafficClassCount; ++c) {
       const auto cls = static_cast<mem::TrafficClass>(c);
       const std::string cls_name(mem::trafficClassName(cls));
-      counter("dram.bytes_read." + cls_name, [dram, cls] { return dram->bytesRead(cls); });
-      counter("dram.bytes_written." + cls_name, [dram, cls] { return dram->bytesWritten(cls); });
+      counter("dram.bytes_read." + cls_name, [dram, cls] { return dram->runBytesRead(cls); });
+      counter("dram.bytes_written." + cls_name, [dram, cls] { return dram->runBytesWritten(cls); });
     }
-    counter("dram.row_hits", [dram] { return dram->timing().totals().row_hits; });
-    counter("dram.row_misses", [dram] { return dram->timing().totals().row_misses; });
-    counter("dram.row_conflicts", [dram] { return dram->timing().totals().row_conflicts; });
+    counter("dram.row_hits", [dram] { return dram->timing().runTotals().row_hits; });
+    counter("dram.row_misses", [dram] { return dram->timing().runTotals().row_misses; });
+    counter("dram.row_conflicts", [dram] { return dram->timing().runTotals().row_conflicts; });
   }
   SC_HAS_PROCESS(WaveTrace);
   SC_THREAD(run);

@@ -285,6 +285,35 @@ void Cache::flush(sc_core::sc_time& delay) {
   }
 }
 
+CacheStats& CacheStats::operator+=(const CacheStats& o) {
+  read_hits += o.read_hits;
+  read_misses += o.read_misses;
+  write_hits += o.write_hits;
+  write_misses += o.write_misses;
+  fills += o.fills;
+  writebacks += o.writebacks;
+  for (std::size_t c = 0; c < kTrafficClassCount; ++c) {
+    bytes_read[c] += o.bytes_read[c];
+    bytes_written[c] += o.bytes_written[c];
+  }
+  memory_bytes_read += o.memory_bytes_read;
+  memory_bytes_written += o.memory_bytes_written;
+  merged_misses += o.merged_misses;
+  requests_delayed += o.requests_delayed;
+  return *this;
+}
+
+CacheStats Cache::runStats() const {
+  CacheStats s = earlier_;
+  s += stats_;
+  return s;
+}
+
+void Cache::closeFrame() {
+  earlier_ += stats_;
+  stats_ = CacheStats{};
+}
+
 std::vector<Statistic> Cache::statistics() const {
   std::vector<Statistic> out;
   appendTrafficBytes(out, stats_.bytes_read, stats_.bytes_written, "bytes the units read",

@@ -54,6 +54,8 @@ struct CacheStats {
   // misses too), and requests whose END_REQ waited for a register, a victim or a
   // write-buffer entry.
   std::uint64_t merged_misses = 0, requests_delayed = 0;
+
+  CacheStats& operator+=(const CacheStats& o);
 };
 
 class Cache : public sc_core::sc_module, public StatisticsSource {
@@ -76,9 +78,12 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   void invalidate();
 
   const config::CacheConfig& config() const { return config_; }
+  // The frame's counts (tlm/statistics.h) and the run's so far.
   const CacheStats& stats() const { return stats_; }
+  CacheStats runStats() const;
   sc_core::sc_time cyclesToTime(std::uint64_t cycles) const;
   std::vector<Statistic> statistics() const override;
+  void closeFrame() override;
 
  private:
   struct Line {
@@ -197,7 +202,8 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   sc_core::sc_time hit_time_;                     // hit_cycles, converted once
   std::uint32_t line_shift_ = 0, set_shift_ = 0;  // log2 of line_bytes and of sets_
   PayloadPool pool_;
-  CacheStats stats_;
+  CacheStats stats_;    // this frame
+  CacheStats earlier_;  // the frames before it
   FaultTrigger dropped_writeback_;
   Coverpoint& coverage_;
   std::size_t coverage_row_;

@@ -186,6 +186,8 @@ std::vector<Statistic> Dram::statistics() const {
   std::uint64_t total = 0;
   for (std::size_t c = 0; c < kTrafficClassCount; ++c) total += bytes_read_[c] + bytes_written_[c];
   const DramChannelStats t = timing_.totals();
+  out.push_back({"bytes", "bytes", "bytes read and written, every traffic class",
+                 static_cast<double>(total)});
   out.push_back(
       {"row_hits", "bursts", "bursts served from an open row", static_cast<double>(t.row_hits)});
   out.push_back({"row_misses", "bursts", "bursts that activated a row in an idle bank",
@@ -203,12 +205,8 @@ std::vector<Statistic> Dram::statistics() const {
                  "of request_time: waiting behind other requests (banks, bus, refresh, the "
                  "controller's queue)",
                  cyclesToTime(o.contention_cycles).to_seconds()});
-  const double elapsed = sc_core::sc_time_stamp().to_seconds();
-  const double achieved = elapsed > 0.0 ? static_cast<double>(total) / elapsed : 0.0;
-  out.push_back(
-      {"bandwidth_achieved", "bytes/s", "bytes moved over simulated time so far", achieved});
   out.push_back({"bandwidth_peak", "bytes/s", "peak bandwidth of all channels",
-                 config_.peakBytesPerSecond()});
+                 config_.peakBytesPerSecond(), StatisticKind::Constant});
   out.push_back({"refusals", "count", "transactions refused with an error response",
                  static_cast<double>(refusals_)});
   if (controller_) {
@@ -223,6 +221,18 @@ std::vector<Statistic> Dram::statistics() const {
                    static_cast<double>(controller_->drains())});
   }
   return out;
+}
+
+void Dram::closeFrame() {
+  for (std::size_t c = 0; c < kTrafficClassCount; ++c) {
+    earlier_read_[c] += bytes_read_[c];
+    earlier_written_[c] += bytes_written_[c];
+  }
+  bytes_read_ = {};
+  bytes_written_ = {};
+  refusals_ = requests_delayed_ = 0;
+  timing_.closeFrame();
+  if (controller_) controller_->closeFrame();
 }
 
 void Dram::releaseMemory() {

@@ -65,15 +65,23 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   }
   const TrafficBytes& bytesRead() const { return bytes_read_; }
   const TrafficBytes& bytesWritten() const { return bytes_written_; }
+  // The counts above are the frame's (tlm/statistics.h); these are the run's so far.
+  std::uint64_t runBytesRead(TrafficClass c) const {
+    return bytesRead(c) + earlier_read_[static_cast<std::size_t>(c)];
+  }
+  std::uint64_t runBytesWritten(TrafficClass c) const {
+    return bytesWritten(c) + earlier_written_[static_cast<std::size_t>(c)];
+  }
   std::uint64_t refusals() const { return refusals_; }
   // Records the requests into `trace` where it covers their bytes; null: none.
   void traceInto(TransactionTrace* trace) { trace_ = trace; }
   // The approximately-timed controller (null when loosely timed).
   const DramController* controller() const { return controller_.get(); }
 
-  // Bytes per traffic class, row hits / misses / conflicts, refreshes, data-bus busy time
-  // and the bandwidth achieved up to now against the peak.
+  // Bytes per traffic class and in all, row hits / misses / conflicts, refreshes, data-bus
+  // busy time, the requests' time in the DRAM and the peak bandwidth.
   std::vector<Statistic> statistics() const override;
+  void closeFrame() override;
 
  private:
   void b_transport(::tlm::tlm_generic_payload& payload, sc_core::sc_time& delay);
@@ -100,7 +108,8 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   SparseMemory memory_;
   FaultTrigger lost_write_;
   TransactionTrace* trace_ = nullptr;
-  TrafficBytes bytes_read_{}, bytes_written_{};
+  TrafficBytes bytes_read_{}, bytes_written_{};      // this frame
+  TrafficBytes earlier_read_{}, earlier_written_{};  // the frames before it
   std::uint64_t refusals_ = 0;
   // Approximately timed only.
   std::unique_ptr<DramController> controller_;

@@ -51,6 +51,8 @@ class DramController {
 
   std::uint64_t reordered() const { return reordered_; }  // parts that overtook an older one
   std::uint64_t drains() const { return drains_; }        // write drains started
+  // Restarts the two counts above for a new frame (tlm/statistics.h).
+  void closeFrame() { reordered_ = drains_ = 0; }
 
  private:
   struct Part {

@@ -52,18 +52,33 @@ DramAddress DramTimingModel::decode(std::uint64_t address) const {
   return a;
 }
 
+DramChannelStats& DramChannelStats::operator+=(const DramChannelStats& o) {
+  bursts_read += o.bursts_read;
+  bursts_written += o.bursts_written;
+  row_hits += o.row_hits;
+  row_misses += o.row_misses;
+  row_conflicts += o.row_conflicts;
+  refreshes += o.refreshes;
+  data_busy_cycles += o.data_busy_cycles;
+  return *this;
+}
+
 DramChannelStats DramTimingModel::totals() const {
   DramChannelStats t;
-  for (const DramChannelStats& s : stats_) {
-    t.bursts_read += s.bursts_read;
-    t.bursts_written += s.bursts_written;
-    t.row_hits += s.row_hits;
-    t.row_misses += s.row_misses;
-    t.row_conflicts += s.row_conflicts;
-    t.refreshes += s.refreshes;
-    t.data_busy_cycles += s.data_busy_cycles;
-  }
+  for (const DramChannelStats& s : stats_) t += s;
   return t;
+}
+
+DramChannelStats DramTimingModel::runTotals() const {
+  DramChannelStats t = earlier_;
+  t += totals();
+  return t;
+}
+
+void DramTimingModel::closeFrame() {
+  earlier_ = runTotals();
+  for (DramChannelStats& s : stats_) s = DramChannelStats{};
+  occupancy_ = Occupancy{};
 }
 
 std::uint64_t DramTimingModel::refreshUntil(Channel& ch, DramChannelStats& st,

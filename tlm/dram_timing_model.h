@@ -33,6 +33,8 @@ struct DramChannelStats {
   std::uint64_t row_hits = 0, row_misses = 0, row_conflicts = 0;
   std::uint64_t refreshes = 0;
   std::uint64_t data_busy_cycles = 0;
+
+  DramChannelStats& operator+=(const DramChannelStats& o);
 };
 
 class DramTimingModel {
@@ -79,6 +81,10 @@ class DramTimingModel {
   const config::DramConfig& config() const { return config_; }
   const std::vector<DramChannelStats>& channelStats() const { return stats_; }
   DramChannelStats totals() const;
+  // The counts above and the occupancy are the frame's (tlm/statistics.h); this is the
+  // run's so far, and closeFrame() starts the next frame.
+  DramChannelStats runTotals() const;
+  void closeFrame();
 
  private:
   struct Bank {
@@ -148,6 +154,7 @@ class DramTimingModel {
   std::vector<Channel> channels_;
   std::vector<DramChannelStats> stats_;
   Occupancy occupancy_;
+  DramChannelStats earlier_;  // the frames before this one, over every channel
   Coverpoint& coverage_;
 };
 

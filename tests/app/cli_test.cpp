@@ -44,9 +44,11 @@ TEST(Cli, GoldenOnAStreamWritesReportsImagesAndMatches) {
   std::ifstream js(dir / "out" / "stats.json");
   const auto stats = nlohmann::json::parse(js);
   EXPECT_EQ(stats["tile_size"], 16);
-  EXPECT_EQ(stats["algorithms"]["h"]["counters"]["shadow_pixels_processed"]["per_frame"].size(),
+  EXPECT_EQ(stats["frames"].size(), 2u);
+  EXPECT_EQ(stats["algorithms"]["h"]["statistics"]["shadow_pixels_processed"]["per_frame"].size(),
             2u);
-  EXPECT_EQ(stats["algorithms"]["bf"]["counters"]["shadow_pixels_processed"]["unit"], "pixels");
+  EXPECT_EQ(stats["algorithms"]["bf"]["statistics"]["shadow_pixels_processed"]["unit"], "pixels");
+  EXPECT_EQ(stats["algorithms"]["bf"]["statistics"]["mask_mismatches_vs_bf"]["total"], 0);
 }
 
 TEST(Cli, BadArgumentsFailWithClearErrors) {

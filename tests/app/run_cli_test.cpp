@@ -101,8 +101,8 @@ TEST(RunCli, RunIsBitExactAndDeterministic) {
     }
     auto j = nlohmann::json::parse(slurp(out / "stats.json"));
     EXPECT_EQ(j["model"], "tlm");
-    EXPECT_EQ(j["algorithms"]["h"]["frames"].size(), 2u);
-    EXPECT_EQ(j["modules"]["h.stage2"]["stencil_tiles_read"]["unit"], "tiles");
+    EXPECT_EQ(j["frames"].size(), 2u);
+    EXPECT_EQ(j["algorithms"]["h"]["statistics"]["stage2.stencil_tiles_read"]["unit"], "tiles");
     j.erase("wall_seconds");
     stats[i] = j.dump();
     csv[i] = slurp(out / "report.csv");
@@ -276,11 +276,19 @@ TEST(RunCli, Figure1MarksExactlyTheBoundaryTiles) {
 
 // stats.json: every counter of every frame is one docs/accounting.md defines, all of them are
 // there, and every module statistic has a value, a unit and a description.
-TEST(RunCli, StatsJsonHoldsTheDocumentedCounters) {
+// Golden and TLM write one schema (docs/cli.md, "stats.json"): per algorithm, each
+// statistic with a unit, a description, a value per frame and a total that follows from them;
+// the counters of golden/counters.h under their documented names in both, the TLM model's
+// module statistics beside them.
+TEST(RunCli, StatsJsonOfGoldenAndTlmFollowOneSchema) {
   const fs::path dir = scratch("stats");
-  const CliResult r = runHsvsim("run --no-images --stream " + smallStream(dir) + " --out " +
-                                (dir / "out").string());
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string stream = smallStream(dir);
+  const CliResult tlm =
+      runHsvsim("run --no-images --stream " + stream + " --out " + (dir / "tlm").string());
+  ASSERT_EQ(tlm.exit_code, 0) << tlm.err;
+  const CliResult gold =
+      runHsvsim("golden --no-images --stream " + stream + " --out " + (dir / "golden").string());
+  ASSERT_EQ(gold.exit_code, 0) << gold.err;
   const std::string accounting = slurp(fs::path(HSVSIM_SOURCE_DIR) / "docs" / "accounting.md");
   std::set<std::string> documented;
   for (auto at = accounting.find('`'); at != std::string::npos;) {
@@ -289,36 +297,41 @@ TEST(RunCli, StatsJsonHoldsTheDocumentedCounters) {
     documented.insert(accounting.substr(at + 1, end - at - 1));
     at = accounting.find('`', end + 1);
   }
-  const auto stats = nlohmann::json::parse(slurp(dir / "out" / "stats.json"));
-  std::set<std::string> first_counters;
-  for (const auto& [key, alg] : stats["algorithms"].items()) {
-    ASSERT_EQ(alg["frames"].size(), 2u) << key;
-    for (const auto& frame : alg["frames"]) {
-      std::set<std::string> names;
-      for (const auto& [name, value] : frame["counters"].items()) {
-        EXPECT_TRUE(documented.count(name)) << name << " is not in docs/accounting.md";
-        EXPECT_TRUE(value.is_number_unsigned()) << name;
-        names.insert(name);
+  std::set<std::string> counters;
+  golden::Counters c;
+  golden::forEachCounter(c, [&](const char* name, golden::CounterUnit, const char*,
+                                std::uint64_t&) { counters.insert(name); });
+  std::size_t module_statistics = 0;
+  for (const char* model : {"tlm", "golden"}) {
+    const auto stats = nlohmann::json::parse(slurp(dir / model / "stats.json"));
+    EXPECT_EQ(stats["model"], model);
+    EXPECT_EQ(stats["frames"].size(), 2u) << model;
+    for (const auto& [key, alg] : stats["algorithms"].items()) {
+      std::set<std::string> seen;
+      for (const auto& [name, s] : alg["statistics"].items()) {
+        const std::string at = std::string(model) + " " + key + " " + name;
+        EXPECT_FALSE(s["unit"].get<std::string>().empty()) << at;
+        EXPECT_FALSE(s["description"].get<std::string>().empty()) << at;
+        ASSERT_EQ(s["per_frame"].size(), 2u) << at;
+        const double first = s["per_frame"][0].get<double>();
+        const double second = s["per_frame"][1].get<double>();
+        const double total = s["total"].get<double>();
+        // A sum, a maximum or a constant: the total is one of these of its frames.
+        EXPECT_TRUE(total == first + second || total == std::max(first, second)) << at;
+        if (counters.count(name) != 0) {
+          EXPECT_TRUE(s["per_frame"][0].is_number_unsigned()) << at;
+          seen.insert(name);
+        } else if (name.find('.') != std::string::npos) {
+          ++module_statistics;
+        }
+        if (name.find('.') == std::string::npos) {
+          EXPECT_TRUE(documented.count(name)) << at << " is not in docs/accounting.md";
+        }
       }
-      if (first_counters.empty()) first_counters = names;
-      EXPECT_EQ(names, first_counters) << key;
+      EXPECT_EQ(seen, counters) << model << " " << key << ": every counter of golden/counters.h";
     }
   }
-  std::set<std::string> all;
-  golden::Counters counters;
-  golden::forEachCounter(counters, [&](const char* name, golden::CounterUnit, const char*,
-                                       std::uint64_t&) { all.insert(name); });
-  EXPECT_EQ(first_counters, all) << "every counter of golden/counters.h, and no other";
-  std::size_t statistics = 0;
-  for (const auto& [module, entries] : stats["modules"].items()) {
-    for (const auto& [name, entry] : entries.items()) {
-      EXPECT_TRUE(entry["value"].is_number()) << module << "." << name;
-      EXPECT_FALSE(entry["unit"].get<std::string>().empty()) << module << "." << name;
-      EXPECT_FALSE(entry["description"].get<std::string>().empty()) << module << "." << name;
-      ++statistics;
-    }
-  }
-  EXPECT_GT(statistics, 200u);
+  EXPECT_GT(module_statistics, 400u) << "the TLM model's modules, in four pipelines";
 }
 
 TEST(RunCli, CheckExitsZeroOnlyWhenBitExact) {
@@ -545,11 +558,12 @@ TEST(RunCli, NoArgumentsRunsTheDefaultSceneOnTheModel) {
   const auto stats = nlohmann::json::parse(slurp(dir / "out" / "stats.json"));
   double frame0_end_ps = 0;
   for (const auto& [key, alg] : stats["algorithms"].items()) {
-    const auto& t = alg["frames"][0]["simulated_ns"];
-    const double end =
-        (t["prepass"].get<double>() + t["shadow"].get<double>() + t["lighting"].get<double>()) *
-        1e3;
-    frame0_end_ps = std::max(frame0_end_ps, end);
+    double end_ns = 0;
+    for (const char* pass : {"prepass", "shadow", "lighting"}) {
+      end_ns +=
+          alg["statistics"][std::string("simulated_time.") + pass]["per_frame"][0].get<double>();
+    }
+    frame0_end_ps = std::max(frame0_end_ps, end_ns * 1e3);
   }
   const auto last = vcd.rfind("\n#");
   ASSERT_NE(last, std::string::npos);

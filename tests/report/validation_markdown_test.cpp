@@ -23,9 +23,11 @@ CliResult tables(const std::string& args) {
 }
 
 const char* const kHeader =
-    "point,id,status,scene,algorithm,frame,dram_stencil_read,dram_stencil_written,"
-    "dram_z_read,dram_z_written,dram_lighting_read,dram_lighting_written,dram_psv_read,"
-    "dram_psv_written,dram_delay_stream_read,dram_delay_stream_written,"
+    "point,id,status,scene,algorithm,frame,memory.dram.bytes_read.stencil,"
+    "memory.dram.bytes_written.stencil,memory.dram.bytes_read.z,memory.dram.bytes_written.z,"
+    "memory.dram.bytes_read.lighting,memory.dram.bytes_written.lighting,"
+    "memory.dram.bytes_read.psv,memory.dram.bytes_written.psv,"
+    "memory.dram.bytes_read.delay_stream,memory.dram.bytes_written.delay_stream,"
     "shadow_pixels_processed,shadow_stencil_reads,shadow_stencil_writes,shadow_z_reads,"
     "lighting_stencil_reads\n";
 
@@ -135,7 +137,7 @@ TEST(ValidationMarkdown, MissingColumnIsNamed) {
   const CliResult r = tables((dir / "bad.csv").string() + " " + (dir / "bad.csv").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err.rfind("validation_markdown: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find("no column dram_delay_stream_read"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no column lighting_stencil_reads"), std::string::npos) << r.err;
 }
 
 }  // namespace

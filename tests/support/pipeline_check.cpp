@@ -53,4 +53,14 @@ std::uint64_t dramBytes(const testbench::TlmAlgorithmRun& run, mem::TrafficClass
   return bytes;
 }
 
+double statistic(const testbench::TlmRun& run, const std::string& module, const std::string& name) {
+  const std::size_t dot = module.find('.');
+  for (const testbench::TlmAlgorithmRun& a : run.algorithms) {
+    if (golden::algorithmKey(a.algorithm) == module.substr(0, dot)) {
+      return testbench::runStatistic(a, module.substr(dot + 1), name);
+    }
+  }
+  return 0.0;
+}
+
 }  // namespace hsvsim::test

@@ -29,7 +29,8 @@ testbench::TlmRun runAndCheckAgainstGolden(
 // Total DRAM bytes (read and written) of one traffic class over a run of one algorithm.
 std::uint64_t dramBytes(const testbench::TlmAlgorithmRun& run, mem::TrafficClass traffic);
 
-// A statistic of a module by hierarchical name, 0 when absent (testbench/tlm_run.h).
-using testbench::statistic;
+// A statistic of a module over the run by hierarchical name ("bf.stage2"), 0 when absent
+// (testbench::runStatistic).
+double statistic(const testbench::TlmRun& run, const std::string& module, const std::string& name);
 
 }  // namespace hsvsim::test

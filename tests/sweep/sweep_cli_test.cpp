@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -18,6 +19,7 @@
 
 #include "support/cli_runner.h"
 #include "support/terminal_runner.h"
+#include "tlm/traffic_class.h"
 
 namespace {
 
@@ -74,27 +76,39 @@ TEST(SweepCli, EveryPointRunsInItsDirectoryAndResultsHoldEveryRow) {
             0u)
       << rows[1];
   // What bound the run, as the point's stats.json says.
-  const auto stats = nlohmann::json::parse(
+  const auto stats = nlohmann::ordered_json::parse(
       slurp(dir / "out" / "points" / index["points"][0]["id"].get<std::string>() / "stats.json"));
   const std::string bound = stats["algorithms"]["h"]["bound_by"].get<std::string>();
   EXPECT_FALSE(bound.empty());
   EXPECT_NE(rows[1].find(",h,0,1," + bound + ","), std::string::npos) << rows[1];
-  // The total is the sum of the classes; Stage 1's waits come from the run's module stats.
+  // Every statistic of stats.json is a column, in its order, with the frame's value; the
+  // DRAM's total is the sum of its classes.
   const std::vector<std::string> header = fields(rows[0]), row = fields(rows[1]);
   ASSERT_EQ(row.size(), header.size());
-  std::uint64_t sum = 0;
   std::map<std::string, std::string> value;
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    value[header[i]] = row[i];
-    if (header[i].rfind("dram_", 0) == 0 && header[i] != "dram_bytes_total")
-      sum += std::stoull(row[i]);
+  for (std::size_t i = 0; i < header.size(); ++i) value[header[i]] = row[i];
+  std::vector<std::string> statistics;
+  for (const auto& [name, s] : stats["algorithms"]["h"]["statistics"].items()) {
+    EXPECT_EQ(value[name], s["per_frame"][0].dump()) << name;
+    statistics.push_back(name);
+  }
+  EXPECT_GT(statistics.size(), 150u);
+  const auto first = std::find(header.begin(), header.end(), "bound_by") + 1;
+  EXPECT_EQ(std::vector<std::string>(first, first + static_cast<std::ptrdiff_t>(statistics.size())),
+            statistics);
+  EXPECT_EQ(header.back(), "error");
+  std::uint64_t sum = 0;
+  for (const char* direction : {"read", "written"}) {
+    for (std::size_t c = 0; c < hsvsim::mem::kTrafficClassCount; ++c) {
+      const std::string cls(
+          hsvsim::mem::trafficClassName(static_cast<hsvsim::mem::TrafficClass>(c)));
+      sum += std::stoull(value["memory.dram.bytes_" + std::string(direction) + "." + cls]);
+    }
   }
   EXPECT_GT(sum, 0u);
-  EXPECT_EQ(value["dram_bytes_total"], std::to_string(sum));
-  const double stalled = stats["modules"]["h.stage1"]["stalled_time"]["value"].get<double>();
-  EXPECT_DOUBLE_EQ(std::stod(value["stage1_stalled_ns"]), stalled);
-  EXPECT_EQ(value["stage1_psv_stall_volumes"],
-            stats["modules"]["h.psv_pool"]["stalls"]["value"].dump());
+  EXPECT_EQ(value["memory.dram.bytes"], std::to_string(sum));
+  EXPECT_NE(value["stage1.stalled_time"], "");
+  EXPECT_NE(value["psv_pool.stalls"], "");
   EXPECT_NE(index["points"][0]["id"], index["points"][1]["id"]);
   const CliResult status = runHsvsim("sweep --status " + (dir / "out").string());
   EXPECT_EQ(status.exit_code, 0) << status.err;

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 
 #include "support/cli_runner.h"
@@ -252,21 +253,56 @@ TEST(SweepRobustness, DamagedStatsOfADonePointAreFoundAndRunAgain) {
   }
 }
 
-TEST(SweepRobustness, AbsurdCountersAreNamedNotCopied) {
-  const fs::path out = doneSweep("absurd");
-  const fs::path point = pointDir(out, 1);
+// Rewrites a done point's stats.json and its marker to match, as a careless tool would: the
+// fields are still checked.
+void editStats(const fs::path& point, const std::function<void(Json&)>& edit) {
   Json stats = readJson(point / "stats.json");
-  stats["algorithms"]["h"]["frames"][0]["counters"]["shadow_pixels_processed"] = -5;
+  edit(stats);
   const std::string text = stats.dump();
   writeText(point / "stats.json", text);
-  // The marker made to match, as a careless tool would: the fields are still checked.
   Json marker = readJson(point / "point.json");
   marker["stats_bytes"] = text.size();
   const CliResult sha = hsvsim::test::runShell("sha256sum " + (point / "stats.json").string());
   marker["stats_sha256"] = sha.out.substr(0, 64);
   writeText(point / "point.json", marker.dump());
+}
+
+TEST(SweepRobustness, AbsurdCountersAreNamedNotCopied) {
+  const fs::path out = doneSweep("absurd");
+  const fs::path point = pointDir(out, 1);
+  editStats(point, [](Json& stats) {
+    stats["algorithms"]["h"]["statistics"]["shadow_pixels_processed"]["per_frame"][0] = -5;
+  });
   expectUsageError(runHsvsim("sweep --collect " + out.string()), (point / "stats.json").string(),
-                   "algorithms.h.frames[0].counters.shadow_pixels_processed: expected an integer");
+                   "algorithms.h.statistics.shadow_pixels_processed.per_frame[0]: expected a "
+                   "finite number in 0..1e18");
+}
+
+// A statistic's name becomes a results.csv column: one that is not a statistic's kind of
+// name, or that is the name of another column, is refused; so is one with fewer frames.
+TEST(SweepRobustness, StatisticsThatCannotBeColumnsAreRefused) {
+  const fs::path out = doneSweep("columns");
+  const fs::path point = pointDir(out, 1);
+  const Json original = readJson(point / "stats.json");
+  const auto statistic = [&] { return original["algorithms"]["h"]["statistics"]["tiles_lit"]; };
+  editStats(point,
+            [&](Json& stats) { stats["algorithms"]["h"]["statistics"]["A,b"] = statistic(); });
+  expectUsageError(runHsvsim("sweep --collect " + out.string()), (point / "stats.json").string(),
+                   "algorithms.h.statistics.A,b: a statistic's name is lower-case letters");
+  editStats(point, [&](Json& stats) {
+    stats = original;
+    stats["algorithms"]["h"]["statistics"]["error"] = statistic();
+  });
+  expectUsageError(runHsvsim("sweep --collect " + out.string()), out.string(),
+                   "the statistic error has the name of another column of results.csv");
+  editStats(point, [&](Json& stats) {
+    stats = original;
+    Json& lit = stats["algorithms"]["h"]["statistics"]["tiles_lit"];
+    lit["per_frame"].push_back(1);
+  });
+  expectUsageError(runHsvsim("sweep --collect " + out.string()), (point / "stats.json").string(),
+                   "per_frame: 2 frames where the others have 1");
+  EXPECT_FALSE(fs::exists(out / "results.csv.partial"));
 }
 
 TEST(SweepRobustness, StateFileThatIsAFifoDoesNotHangStatus) {

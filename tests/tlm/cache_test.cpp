@@ -219,16 +219,16 @@ TEST(Cache, StatisticsCountBytesPerClassAtTheCacheAndTheDram) {
     i.transact(::tlm::TLM_WRITE_COMMAND, 0x100, x, sc_core::SC_ZERO_TIME, TrafficClass::Psv);
   });
   sc_core::sc_start();
-  const auto stats = collectStatistics();
-  auto value = [&](const std::string& module, const std::string& name) {
-    for (const auto& m : stats) {
-      if (m.module != module) continue;
-      for (const auto& s : m.entries) {
-        if (s.name == name) return s.value;
-      }
+  const auto entry = [&](const std::string& module, const std::string& name) {
+    StatisticsSource& source = module == "cache" ? static_cast<StatisticsSource&>(b.cache) : b.dram;
+    for (const Statistic& s : source.statistics()) {
+      if (s.name == name) return s;
     }
     ADD_FAILURE() << module << " has no statistic " << name;
-    return -1.0;
+    return Statistic{};
+  };
+  const auto value = [&](const std::string& module, const std::string& name) {
+    return entry(module, name).value;
   };
   EXPECT_EQ(value("cache", "bytes_read.psv"), 16.0);
   EXPECT_EQ(value("cache", "bytes_written.psv"), 16.0);
@@ -238,10 +238,32 @@ TEST(Cache, StatisticsCountBytesPerClassAtTheCacheAndTheDram) {
   // bursts each: the first burst of each opens its row.
   EXPECT_EQ(value("dram", "row_misses"), 2.0);
   EXPECT_EQ(value("dram", "row_hits"), 2.0);
+  EXPECT_EQ(value("dram", "bytes"), 128.0);
   EXPECT_GT(value("dram", "bandwidth_peak"), 2.3e10);
-  const auto json = statisticsJson(stats);
-  EXPECT_EQ(json["dram"]["row_hits"]["unit"], "bursts");
-  EXPECT_FALSE(json["cache"]["fills"]["description"].get<std::string>().empty());
+  EXPECT_EQ(entry("dram", "bandwidth_peak").kind, StatisticKind::Constant);
+  EXPECT_EQ(entry("dram", "row_hits").unit, "bursts");
+  EXPECT_FALSE(entry("cache", "fills").description.empty());
+}
+
+TEST(Cache, ClosingAFrameRestartsItsCountsAndKeepsTheRunsForTheWaves) {
+  Bench b(directMapped(), [](ScriptedInitiator& i) {
+    std::vector<unsigned char> x(16);
+    i.transact(::tlm::TLM_READ_COMMAND, 0x000, x, sc_core::SC_ZERO_TIME, TrafficClass::Psv);
+  });
+  sc_core::sc_start();
+  b.cache.closeFrame();
+  b.dram.closeFrame();
+  EXPECT_EQ(b.cache.stats().read_misses, 0u);
+  EXPECT_EQ(b.cache.runStats().read_misses, 1u);
+  EXPECT_EQ(b.dram.bytesRead(TrafficClass::Psv), 0u);
+  EXPECT_EQ(b.dram.runBytesRead(TrafficClass::Psv), 64u);
+  EXPECT_EQ(b.dram.timing().totals().row_misses, 0u);
+  EXPECT_EQ(b.dram.timing().runTotals().row_misses, 1u);
+  for (const Statistic& s : b.dram.statistics()) {
+    if (s.kind == StatisticKind::Sum) {
+      EXPECT_EQ(s.value, 0.0) << s.name;
+    }
+  }
 }
 
 TEST(Cache, InvalidateDropsLinesWithoutWritingThemBack) {
