@@ -82,7 +82,7 @@ bool InputArguments::apply() {
 
 void addInjectOption(CLI::App& cmd, std::string& inject) {
   cmd.add_option("--inject", inject,
-                 "Arm a deliberate model bug (docs/verification.md): " + hw::faultNames());
+                 "Arm a deliberate model bug (docs/verification.md): " + modules::faultNames());
 }
 
 void addTraceOptions(CLI::App& cmd, report::TlmSessionOptions& o) {

@@ -4,7 +4,7 @@
 
 #include "tlm/payload_setup.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 ControlPort::ControlPort(const char* name, config::TimingMode mode) : socket(name), mode_(mode) {
   if (mode_ == config::TimingMode::ApproximatelyTimed) {
@@ -63,4 +63,4 @@ sc_core::sc_time ControlPort::transport(const Request& request) {
   return sender_->backward(p, phase, delay);
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -16,7 +16,7 @@
 #include "tlm/payload_pool.h"
 #include "tlm/request_sender.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class ControlPort {
  public:
@@ -64,4 +64,4 @@ class ControlPort {
   std::uint64_t transactions_ = 0;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

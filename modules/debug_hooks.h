@@ -7,11 +7,11 @@
 #include "tlm/fault.h"
 #include "tlm/transaction_trace.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 struct DebugHooks {
   mem::ArmedFault fault = nullptr;
   mem::TransactionTrace* trace = nullptr;  // null: nothing traced
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

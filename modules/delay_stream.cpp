@@ -5,7 +5,7 @@
 
 #include "modules/unit_coverage.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
                          std::uint32_t outstanding, config::TimingMode mode, mem::ArmedFault fault,
@@ -279,4 +279,4 @@ void DelayStream::closeFrame() {
   max_used_ = used_;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -28,7 +28,7 @@
 #include "tlm/queued_target.h"
 #include "tlm/statistics.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 // The delay stream's deliberate bugs (tlm/fault.h).
 inline constexpr mem::FaultInfo kDelayStreamDropsTriangle{
@@ -144,4 +144,4 @@ class DelayStream : public sc_core::sc_module, public mem::StatisticsSource {
   std::optional<Duplicate> duplicate_;  // a triangle to hand to the reader again
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -3,7 +3,7 @@
 #include <cstring>
 #include <vector>
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 void readDepthBuffer(MemoryPort& port, const FrameLayout& layout, golden::DepthBuffer& out,
                      std::vector<float>& scratch) {
@@ -27,4 +27,4 @@ void readDepthBuffer(MemoryPort& port, const FrameLayout& layout, golden::DepthB
   }
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -9,10 +9,10 @@
 #include "modules/frame_layout.h"
 #include "modules/memory_port.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 // scratch holds one row of tiles between calls, so that a frame allocates nothing.
 void readDepthBuffer(MemoryPort& port, const FrameLayout& layout, golden::DepthBuffer& out,
                      std::vector<float>& scratch);
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

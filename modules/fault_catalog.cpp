@@ -9,7 +9,7 @@
 #include "tlm/cache.h"
 #include "tlm/dram.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 const std::vector<mem::ArmedFault>& faultCatalog() {
   static const std::vector<mem::ArmedFault> catalog{
@@ -48,4 +48,4 @@ std::string formatFaultTable() {
   return out;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

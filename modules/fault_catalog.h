@@ -8,7 +8,7 @@
 
 #include "tlm/fault.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 const std::vector<mem::ArmedFault>& faultCatalog();
 
@@ -22,4 +22,4 @@ std::string faultNames();
 // breaks.
 std::string formatFaultTable();
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 std::uint32_t roundUp(std::int32_t value, std::int32_t multiple) {
@@ -65,4 +65,4 @@ FrameLayout::FrameLayout(const golden::TileGrid& grid, std::uint32_t psv_buffers
   }
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -12,7 +12,7 @@
 #include "golden/tile_grid.h"
 #include "tlm/memory_map.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 inline constexpr std::uint32_t kPsvEntryBytes = 2;  // stencil byte, flag byte
 
@@ -103,4 +103,4 @@ class FrameLayout {
   std::vector<std::uint8_t> position_;       // by tile: 0..3 in its group, 0 without groups
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -5,7 +5,7 @@
 #include "golden/shade_span.h"
 #include "modules/depth_snapshot.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 LightingUnit::LightingUnit(const sc_core::sc_module_name& name,
                            const config::PipelineConfig& config, const FrameLayout& layout,
@@ -136,4 +136,4 @@ void LightingUnit::closeFrame() {
   tiles_read_ = tiles_uniform_ = 0;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

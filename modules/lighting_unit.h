@@ -16,7 +16,7 @@
 #include "modules/pipeline_tokens.h"
 #include "modules/unit.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class LightingUnit : public Unit {
  public:
@@ -50,4 +50,4 @@ class LightingUnit : public Unit {
   std::uint64_t tiles_read_ = 0, tiles_uniform_ = 0;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

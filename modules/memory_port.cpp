@@ -7,7 +7,7 @@
 #include "tlm/payload_setup.h"
 #include "tlm/transaction_trace.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 std::string describe(const tlm::tlm_generic_payload& p) {
@@ -228,4 +228,4 @@ void MemoryPort::poke(std::uint64_t address, const void* data, std::uint32_t len
   debug(true, address, const_cast<unsigned char*>(static_cast<const unsigned char*>(data)), length);
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

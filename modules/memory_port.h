@@ -27,7 +27,7 @@
 #include "tlm/traffic_class.h"
 #include "tlm/transaction_trace.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class MemoryPort {
  public:
@@ -116,4 +116,4 @@ class MemoryPort {
   sc_core::sc_time queue_wait_, data_wait_;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

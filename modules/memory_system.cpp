@@ -1,6 +1,6 @@
 #include "modules/memory_system.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 // Router outputs of the front router.
@@ -55,4 +55,4 @@ void MemorySystem::flushCaches(sc_core::sc_time& delay) {
   }
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -20,7 +20,7 @@
 #include "tlm/dram.h"
 #include "tlm/router.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class MemorySystem : public sc_core::sc_module {
  public:
@@ -57,4 +57,4 @@ class MemorySystem : public sc_core::sc_module {
   config::TimingMode mode_;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

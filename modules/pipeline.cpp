@@ -3,7 +3,7 @@
 #include "config/config_error.h"
 #include "tlm/transaction_trace.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 golden::TileGrid checkedGrid(const config::PipelineConfig& config, std::uint32_t width,
@@ -124,4 +124,4 @@ std::vector<const Unit*> Pipeline::units() const {
   return u;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

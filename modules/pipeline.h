@@ -23,7 +23,7 @@
 #include "modules/stage2.h"
 #include "modules/z_unit.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class Pipeline : public sc_core::sc_module {
  public:
@@ -68,4 +68,4 @@ class Pipeline : public sc_core::sc_module {
   LightingUnit lighting_;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -1,6 +1,6 @@
 #include "modules/pipeline_tokens.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 std::ostream& operator<<(std::ostream& os, const Token& t) {
   static const char* const kNames[] = {"frame_begin", "volume",     "volume_begin",
@@ -11,4 +11,4 @@ std::ostream& operator<<(std::ostream& os, const Token& t) {
   return os;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

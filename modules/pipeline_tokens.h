@@ -20,7 +20,7 @@
 #include "golden/tile_grid.h"
 #include "golden/tile_tests.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 // Simulated times of one frame's passes (absolute).
 struct FrameTimes {
@@ -78,4 +78,4 @@ struct Token {
 
 std::ostream& operator<<(std::ostream& os, const Token& t);
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -27,7 +27,7 @@
 #include <utility>
 #include <vector>
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class PsvLineBuffer {
  public:
@@ -193,4 +193,4 @@ class PsvLineBuffer {
   std::vector<std::vector<std::uint8_t>> spare_;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -5,7 +5,7 @@
 
 #include "modules/unit_coverage.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers,
                  config::TimingMode mode, mem::ArmedFault fault)
@@ -128,4 +128,4 @@ void PsvPool::closeFrame() {
   max_locked_ = locked_;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -19,7 +19,7 @@
 #include "tlm/queued_target.h"
 #include "tlm/statistics.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 // The PSV pool's deliberate bug (tlm/fault.h).
 inline constexpr mem::FaultInfo kPsvPoolReleasesEarly{
@@ -83,4 +83,4 @@ void attachLineInterlock(PsvLineBuffer& buffer, PsvPool& pool, PsvPool::Stage st
       [&pool, stage](std::uint64_t line) { pool.releaseLine(line, stage); });
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

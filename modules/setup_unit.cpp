@@ -5,7 +5,7 @@
 #include "golden/triangle_setup.h"
 #include "modules/unit_coverage.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 SetupUnit::SetupUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config)
     : Unit(name, config, /*outstanding=*/1),  // setup moves no data through memory
@@ -78,4 +78,4 @@ void SetupUnit::closeFrame() {
   triangles_in_ = triangles_out_ = 0;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -9,7 +9,7 @@
 #include "modules/pipeline_tokens.h"
 #include "modules/unit.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class SetupUnit : public Unit {
  public:
@@ -30,4 +30,4 @@ class SetupUnit : public Unit {
   std::uint64_t triangles_in_ = 0, triangles_out_ = 0;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -5,7 +5,7 @@
 // A system include (modules/CMakeLists.txt): the vendored header is not held to our warnings.
 #include <tlm2_base_protocol_checker.h>
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 SocketBinder::Checker SocketBinder::addChecker(const std::string& name) {
   using ProtocolChecker = tlm_utils::tlm2_base_protocol_checker<32>;
@@ -17,4 +17,4 @@ SocketBinder::Checker SocketBinder::addChecker(const std::string& name) {
   return sockets;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -12,7 +12,7 @@
 #include <systemc>
 #include <tlm>
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class SocketBinder {
  public:
@@ -40,4 +40,4 @@ class SocketBinder {
   std::vector<std::unique_ptr<sc_core::sc_module>> modules_;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -7,7 +7,7 @@
 #include "golden/tile_traversal.h"
 #include "tlm/transaction_trace.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 Stage1::Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
                const FrameLayout& layout, bool depth_bounds, PsvPool& pool, mem::ArmedFault fault)
@@ -320,4 +320,4 @@ void Stage1::closeFrame() {
   pairs_ = 0;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

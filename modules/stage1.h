@@ -22,7 +22,7 @@
 #include "modules/unit.h"
 #include "modules/unit_coverage.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 // Stage 1's deliberate bug (tlm/fault.h).
 inline constexpr mem::FaultInfo kStage1LosesBoundary{
@@ -108,4 +108,4 @@ class Stage1 : public Unit {
   std::size_t tile_size_column_;  // in the coverage's stage1.case_x_tile_size
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

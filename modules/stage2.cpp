@@ -12,7 +12,7 @@
 #include "modules/unit_coverage.h"
 #include "tlm/transaction_trace.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
                const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
@@ -464,4 +464,4 @@ void Stage2::closeFrame() {
   fetches_.closeFrame();
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

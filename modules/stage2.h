@@ -30,7 +30,7 @@
 #include "modules/unit.h"
 #include "modules/unit_coverage.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 // Stage 2's deliberate bugs (tlm/fault.h).
 inline constexpr mem::FaultInfo kStage2SkipsTile{
@@ -146,4 +146,4 @@ class Stage2 : public Unit {
   mem::FaultTrigger skipped_tile_, fs_too_often_, stale_min_max_;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -5,7 +5,7 @@
 
 #include <systemc>
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 TileFetchQueue::TileFetchQueue(const FrameLayout& layout, std::uint32_t depth_tile_bytes,
                                std::uint32_t window, Start start, Finish finish)
@@ -61,4 +61,4 @@ bool TileFetchQueue::take(std::int32_t tile, std::uint8_t* stencil) {
   return fresh;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

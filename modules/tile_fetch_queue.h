@@ -14,7 +14,7 @@
 #include "modules/memory_port.h"
 #include "tlm/traffic_class.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class TileFetchQueue {
  public:
@@ -63,4 +63,4 @@ class TileFetchQueue {
   std::uint64_t forwarded_ = 0;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

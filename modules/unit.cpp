@@ -1,6 +1,6 @@
 #include "modules/unit.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 Unit::Unit(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
            std::uint32_t outstanding)
@@ -125,4 +125,4 @@ void Unit::closeFrame() {
   memory_port.closeFrame();
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -21,7 +21,7 @@
 #include "modules/unit_activity.h"
 #include "tlm/statistics.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 // A unit's FIFO hand-overs, bound at elaboration (SystemC checks that every one is bound)
 // and showing the direction in the unit's header.
@@ -199,4 +199,4 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   tlm_utils::tlm_quantumkeeper qk_;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 std::vector<UnitActivity*>& registry() {
@@ -63,4 +63,4 @@ std::string blockedUnitsReport() {
   return report;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

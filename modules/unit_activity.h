@@ -9,7 +9,7 @@
 
 #include <systemc>
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 enum class UnitState : std::uint8_t { Idle, Busy, Stalled };
 
@@ -67,4 +67,4 @@ class UnitActivity {
 // blocked activity; empty when none is.
 std::string blockedUnitsReport();
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -1,6 +1,6 @@
 #include "modules/unit_coverage.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 namespace {
 
@@ -63,4 +63,4 @@ std::size_t tileSizeColumn(std::uint32_t tile_size) {
   return column;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -9,7 +9,7 @@
 #include "golden/tile_tests.h"
 #include "tlm/coverage.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 // Appendix A's cases of a (triangle, tile) pair in Stage 1. "Counted" is the side of the
 // tile's depth range where the triangle changes the stencil (behind for Z-fail, in front
@@ -74,4 +74,4 @@ inline Stage1Case nonBoundaryCase(bool counted, bool inside, bool front_facing) 
   return front_facing ? kStage1CountedInsideFrontFacing : kStage1CountedInsideBackFacing;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -2,7 +2,7 @@
 
 #include "modules/unit_activity.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 Watchdog::Watchdog(const sc_core::sc_module_name& name, const sc_core::sc_time& window,
                    std::function<bool()> finished, const sc_core::sc_event& done)
@@ -41,4 +41,4 @@ void Watchdog::run() {
   }
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

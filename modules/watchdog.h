@@ -10,7 +10,7 @@
 
 #include <systemc>
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class Watchdog : public sc_core::sc_module {
  public:
@@ -30,4 +30,4 @@ class Watchdog : public sc_core::sc_module {
   bool fired_ = false;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 ZUnit::ZUnit(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
              const FrameLayout& layout)
@@ -80,4 +80,4 @@ void ZUnit::closeFrame() {
   pixels_tested_ = pixels_written_ = 0;
 }
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -10,7 +10,7 @@
 #include "modules/pipeline_tokens.h"
 #include "modules/unit.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 
 class ZUnit : public Unit {
  public:
@@ -36,4 +36,4 @@ class ZUnit : public Unit {
   std::uint64_t pixels_tested_ = 0, pixels_written_ = 0;
 };
 
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

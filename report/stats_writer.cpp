@@ -62,14 +62,15 @@ std::vector<RunStatistic> tlmStatistics(const TlmAlgorithmRun& run) {
   struct Pass {
     const char* name;
     const char* description;
-    sc_core::sc_time hw::FrameTimes::*from, hw::FrameTimes::*to;
+    sc_core::sc_time modules::FrameTimes::*from, modules::FrameTimes::*to;
   };
-  for (const Pass& p : {Pass{"simulated_time.prepass", "simulated time of the depth pre-pass",
-                             &hw::FrameTimes::begin, &hw::FrameTimes::prepass_end},
-                        Pass{"simulated_time.shadow", "simulated time of the shadow pass",
-                             &hw::FrameTimes::prepass_end, &hw::FrameTimes::shadow_end},
-                        Pass{"simulated_time.lighting", "simulated time of the lighting pass",
-                             &hw::FrameTimes::shadow_end, &hw::FrameTimes::lighting_end}}) {
+  for (const Pass& p :
+       {Pass{"simulated_time.prepass", "simulated time of the depth pre-pass",
+             &modules::FrameTimes::begin, &modules::FrameTimes::prepass_end},
+        Pass{"simulated_time.shadow", "simulated time of the shadow pass",
+             &modules::FrameTimes::prepass_end, &modules::FrameTimes::shadow_end},
+        Pass{"simulated_time.lighting", "simulated time of the lighting pass",
+             &modules::FrameTimes::shadow_end, &modules::FrameTimes::lighting_end}}) {
     RunStatistic s{p.name, "ns", p.description, {}, 0.0};
     for (const TlmFrame& f : run.frames) s.per_frame.push_back(ns(f.times.*p.to - f.times.*p.from));
     s.total = mem::combineFrames(mem::StatisticKind::Sum, s.per_frame);

@@ -209,14 +209,14 @@ void checkVcdWritable(const std::string& vcd) {
 }
 
 TlmRun simulate(const std::vector<golden::Frame>& frames, const TlmSessionOptions& o,
-                const config::PipelineConfig& config, const hw::DebugHooks& hooks,
+                const config::PipelineConfig& config, const modules::DebugHooks& hooks,
                 const WaveOptions& waves, testbench::RunScoreboard& scoreboard,
                 const std::string& description) {
   TlmRun run;
   try {
     run = testbench::runTlmModel(
         frames, o.algorithms, config,
-        [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
+        [&](std::size_t i, golden::Algorithm alg, const modules::FrameWork& work) {
           scoreboard.check(i, alg, work);
         },
         waves, hooks);
@@ -279,7 +279,7 @@ struct PreparedRun {
 int runChecked(const TlmSessionOptions& o, PreparedRun& prepared,
                std::optional<RunStatus>& status) {
   auto& [config, fault, waves, frames, description, images_at, trace_csv, trace] = prepared;
-  const hw::DebugHooks hooks{fault, trace_csv.empty() ? nullptr : &trace};
+  const modules::DebugHooks hooks{fault, trace_csv.empty() ? nullptr : &trace};
   const bool keep_images = !o.check_only && o.images;
   testbench::RunScoreboard scoreboard(frames, o.algorithms, config,
                                       keep_images ? std::optional(images_at) : std::nullopt,
@@ -347,10 +347,10 @@ int runTlmSession(const TlmSessionOptions& o) {
       throw CommandFailure{kExitUsage, e.what()};
     }
     if (!o.inject.empty()) {
-      p.fault = hw::faultNamed(o.inject);
+      p.fault = modules::faultNamed(o.inject);
       if (!p.fault) {
         throw CommandFailure{kExitUsage,
-                             "--inject " + o.inject + ": expected one of " + hw::faultNames()};
+                             "--inject " + o.inject + ": expected one of " + modules::faultNames()};
       }
       std::cerr << "hsvsim: warning: fault " << o.inject
                 << " armed (--inject): the model is deliberately wrong\n";

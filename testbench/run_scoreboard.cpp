@@ -41,7 +41,7 @@ RunScoreboard::RunScoreboard(const std::vector<golden::Frame>& frames,
       verdicts_(algorithms.size()),
       progress_(progress) {}
 
-void RunScoreboard::check(std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
+void RunScoreboard::check(std::size_t i, golden::Algorithm alg, const modules::FrameWork& work) {
   const golden::FrameContext ctx(frames_[i]);
   const golden::FrameResult expected =
       golden::renderShadows(ctx, config::goldenOptions(config_, alg));

@@ -38,7 +38,7 @@ class RunScoreboard {
                 bool progress);
 
   // Frame `i` of the run, as `alg`'s pipeline left it.
-  void check(std::size_t i, golden::Algorithm alg, const hw::FrameWork& work);
+  void check(std::size_t i, golden::Algorithm alg, const modules::FrameWork& work);
   // Ends the progress line.
   void finish() { progress_.breakLine(); }
 

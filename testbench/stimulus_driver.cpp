@@ -2,7 +2,7 @@
 
 namespace hsvsim::testbench {
 
-StimulusDriver::StimulusDriver(const sc_core::sc_module_name& name, hw::Pipeline& pipeline,
+StimulusDriver::StimulusDriver(const sc_core::sc_module_name& name, modules::Pipeline& pipeline,
                                const std::vector<golden::Frame>& frames, FrameSink sink)
     : sc_core::sc_module(name),
       pipeline_(pipeline),
@@ -16,15 +16,15 @@ StimulusDriver::StimulusDriver(const sc_core::sc_module_name& name, hw::Pipeline
 void StimulusDriver::run() {
   for (std::size_t i = 0; i < frames_.size(); ++i) {
     const golden::Frame& f = frames_[i];
-    auto work = std::make_shared<hw::FrameWork>(f, pipeline_.config().frame.tile_size);
-    pipeline_.input.write(hw::Token{hw::TokenKind::FrameBegin, work, nullptr, 0});
+    auto work = std::make_shared<modules::FrameWork>(f, pipeline_.config().frame.tile_size);
+    pipeline_.input.write(modules::Token{modules::TokenKind::FrameBegin, work, nullptr, 0});
     for (const golden::ShadowVolume& v : f.volumes) {
-      auto volume = std::make_shared<hw::VolumeWork>();
+      auto volume = std::make_shared<modules::VolumeWork>();
       volume->source = &v;
-      pipeline_.input.write(hw::Token{hw::TokenKind::Volume, work, volume, 0});
+      pipeline_.input.write(modules::Token{modules::TokenKind::Volume, work, volume, 0});
     }
-    pipeline_.input.write(hw::Token{hw::TokenKind::FrameEnd, work, nullptr, 0});
-    const std::shared_ptr<hw::FrameWork> done = pipeline_.done.read();
+    pipeline_.input.write(modules::Token{modules::TokenKind::FrameEnd, work, nullptr, 0});
+    const std::shared_ptr<modules::FrameWork> done = pipeline_.done.read();
     ++frames_done_;
     if (sink_) sink_(i, *done);
   }

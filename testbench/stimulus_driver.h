@@ -15,9 +15,9 @@ namespace hsvsim::testbench {
 
 class StimulusDriver : public sc_core::sc_module {
  public:
-  using FrameSink = std::function<void(std::size_t frame, const hw::FrameWork&)>;
+  using FrameSink = std::function<void(std::size_t frame, const modules::FrameWork&)>;
 
-  StimulusDriver(const sc_core::sc_module_name& name, hw::Pipeline& pipeline,
+  StimulusDriver(const sc_core::sc_module_name& name, modules::Pipeline& pipeline,
                  const std::vector<golden::Frame>& frames, FrameSink sink);
 
   bool finished() const { return finished_; }
@@ -27,7 +27,7 @@ class StimulusDriver : public sc_core::sc_module {
  private:
   void run();
 
-  hw::Pipeline& pipeline_;
+  modules::Pipeline& pipeline_;
   const std::vector<golden::Frame>& frames_;
   FrameSink sink_;
   bool finished_ = false;

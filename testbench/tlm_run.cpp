@@ -33,10 +33,10 @@ void checkFrameSizes(const std::vector<golden::Frame>& frames) {
 // every module's statistics, each module's frame then closed; hands the frame to the sink.
 class FrameRecorder {
  public:
-  FrameRecorder(TlmAlgorithmRun& record, hw::Pipeline& pipeline, const TlmFrameSink& sink)
+  FrameRecorder(TlmAlgorithmRun& record, modules::Pipeline& pipeline, const TlmFrameSink& sink)
       : record_(record), pipeline_(pipeline), sink_(sink) {}
 
-  void operator()(std::size_t frame, const hw::FrameWork& work) {
+  void operator()(std::size_t frame, const modules::FrameWork& work) {
     if (sources_.empty()) sources_ = mem::statisticsSources(pipeline_);
     TlmFrame f;
     f.counters = work.result.counters;
@@ -53,14 +53,14 @@ class FrameRecorder {
 
  private:
   TlmAlgorithmRun& record_;
-  hw::Pipeline& pipeline_;
+  modules::Pipeline& pipeline_;
   const TlmFrameSink& sink_;
   std::vector<mem::StatisticsSource*> sources_;  // found at the first frame's end
 };
 
 // Why a run that did not complete stopped.
-std::string failureReport(const hw::Watchdog& watchdog) {
-  const std::string blocked = hw::blockedUnitsReport();
+std::string failureReport(const modules::Watchdog& watchdog) {
+  const std::string blocked = modules::blockedUnitsReport();
   return watchdog.fired() ? "the watchdog stopped the run: " + blocked
                           : "deadlock: no event pending with work left: " +
                                 (blocked.empty() ? std::string("no unit blocked") : blocked);
@@ -83,21 +83,21 @@ TimeWindow framesWindow(const TlmRun& run, std::size_t first, std::size_t last) 
 TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const std::vector<golden::Algorithm>& algorithms,
                    const config::PipelineConfig& config, const TlmFrameSink& sink,
-                   const WaveOptions& waves, const hw::DebugHooks& hooks) {
+                   const WaveOptions& waves, const modules::DebugHooks& hooks) {
   checkFrameSizes(frames);
   tlm::tlm_global_quantum::instance().set(
       sc_core::sc_time(config.pipeline.quantum_ns, sc_core::SC_NS));
 
   TlmRun run;
   run.algorithms.resize(algorithms.size());
-  std::vector<std::unique_ptr<hw::Pipeline>> pipelines;
+  std::vector<std::unique_ptr<modules::Pipeline>> pipelines;
   std::vector<std::unique_ptr<StimulusDriver>> drivers;
   for (std::size_t a = 0; a < algorithms.size(); ++a) {
     run.algorithms[a].algorithm = algorithms[a];
     const std::string key(golden::algorithmKey(algorithms[a]));
-    pipelines.push_back(std::make_unique<hw::Pipeline>(key.c_str(), algorithms[a], config,
-                                                       frames[0].width, frames[0].height, hooks));
-    for (const hw::Unit* u : pipelines.back()->units()) {
+    pipelines.push_back(std::make_unique<modules::Pipeline>(
+        key.c_str(), algorithms[a], config, frames[0].width, frames[0].height, hooks));
+    for (const modules::Unit* u : pipelines.back()->units()) {
       run.algorithms[a].units.emplace_back(u->basename());
     }
     drivers.push_back(std::make_unique<StimulusDriver>(
@@ -108,12 +108,13 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
     return std::all_of(drivers.begin(), drivers.end(), [](const auto& d) { return d->finished(); });
   };
   sc_core::sc_event all_done("all_done");
-  hw::Watchdog watchdog("watchdog", sc_core::sc_time(config.pipeline.watchdog_us, sc_core::SC_US),
-                        finished, all_done);
+  modules::Watchdog watchdog("watchdog",
+                             sc_core::sc_time(config.pipeline.watchdog_us, sc_core::SC_US),
+                             finished, all_done);
   DoneNotifier notifier("done_notifier", drivers, all_done);
   std::unique_ptr<WaveTrace> trace;
   if (!waves.vcd.empty()) {
-    std::vector<hw::Pipeline*> traced;
+    std::vector<modules::Pipeline*> traced;
     traced.reserve(pipelines.size());
     for (const auto& p : pipelines) traced.push_back(p.get());
     trace = std::make_unique<WaveTrace>("waves", waves.vcd, traced, waves.window, waves.sample,

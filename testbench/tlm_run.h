@@ -24,7 +24,7 @@ namespace hsvsim::testbench {
 
 struct TlmFrame {
   golden::Counters counters;
-  hw::FrameTimes times;
+  modules::FrameTimes times;
   std::uint64_t volumes_overflowed = 0;
   mem::TrafficBytes dram_read{}, dram_written{};  // bytes at the DRAM, by traffic class
   // Every module of the pipeline with its values over this frame, named relative to the
@@ -49,7 +49,7 @@ struct TlmRun {
 
 // Called in simulation, per frame and algorithm, with the finished frame.
 using TlmFrameSink =
-    std::function<void(std::size_t frame, golden::Algorithm, const hw::FrameWork&)>;
+    std::function<void(std::size_t frame, golden::Algorithm, const modules::FrameWork&)>;
 
 // Waveforms of a run (testbench/wave_trace.h): none when vcd is empty. The file covers
 // the whole run, a window of simulated time, or the frames at positions
@@ -69,7 +69,7 @@ struct WaveOptions {
 TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
                    const std::vector<golden::Algorithm>& algorithms,
                    const config::PipelineConfig& config, const TlmFrameSink& sink = {},
-                   const WaveOptions& waves = {}, const hw::DebugHooks& hooks = {});
+                   const WaveOptions& waves = {}, const modules::DebugHooks& hooks = {});
 
 // A statistic of one of the pipeline's modules ("memory.dram", "data_bus_busy") over the
 // algorithm's run, from its frames' values by its kind; 0 when the pipeline has none.

@@ -68,9 +68,9 @@ void WaveTrace::probe(std::deque<Probe<T>>& probes, const std::string& name,
 }
 
 WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
-                     const std::vector<hw::Pipeline*>& pipelines, std::optional<TimeWindow> window,
-                     const sc_core::sc_time& sample, std::function<bool()> finished,
-                     const sc_core::sc_event& done)
+                     const std::vector<modules::Pipeline*>& pipelines,
+                     std::optional<TimeWindow> window, const sc_core::sc_time& sample,
+                     std::function<bool()> finished, const sc_core::sc_event& done)
     : sc_core::sc_module(name),
       path_(std::move(path)),
       partial_(traceScratchPath(path_)),
@@ -85,37 +85,37 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
   sc_core::sc_report_handler::set_actions(sc_core::SC_ID_TRACING_TIMESCALE_UNIT_,
                                           sc_core::SC_DO_NOTHING);
   file_->set_time_unit(1.0, sc_core::SC_PS);
-  for (hw::Pipeline* p : pipelines) {
+  for (modules::Pipeline* p : pipelines) {
     const std::string key(golden::algorithmKey(p->algorithm()));
-    for (const hw::Unit* u : p->units()) {
-      const hw::UnitActivity* a = &u->activity();
+    for (const modules::Unit* u : p->units()) {
+      const modules::UnitActivity* a = &u->activity();
       probe<unsigned char>(
           states_, key + "." + u->basename() + ".state", [a] { return a->stateCode(); }, 2);
       socketProbes(key + "." + u->basename() + ".memory", u->memory_port);
     }
-    if (const hw::DelayStream* ds = p->delayStream()) {
+    if (const modules::DelayStream* ds = p->delayStream()) {
       socketProbes(key + ".delay_stream.write_port", ds->write_port);
       socketProbes(key + ".delay_stream.read_port", ds->read_port);
     }
     auto counter = [&](const std::string& n, std::function<std::uint64_t()> f) {
       probe<std::uint64_t>(counters_, key + "." + n, std::move(f), 64);
     };
-    if (const hw::Stage1* s1 = p->stage1()) {
+    if (const modules::Stage1* s1 = p->stage1()) {
       probe<int>(
           ints_, key + ".stage1.volume", [s1] { return s1->currentVolume(); }, 32);
       counter("stage1.tiles_boundary", [s1] { return s1->tilesBoundary(); });
       counter("stage1.tiles_lit", [s1] { return s1->tilesLit(); });
       counter("stage1.tiles_shadow", [s1] { return s1->tilesShadow(); });
-      const hw::DelayStream* ds = p->delayStream();
+      const modules::DelayStream* ds = p->delayStream();
       counter("delay_stream.occupancy", [ds] { return ds->occupancy(); });
-      const hw::PsvPool* pool = p->psvPool();
+      const modules::PsvPool* pool = p->psvPool();
       counter("psv_pool.locked", [pool] { return pool->locked(); });
     }
-    const hw::Stage2* s2 = &p->stage2();
+    const modules::Stage2* s2 = &p->stage2();
     probe<int>(
         ints_, key + ".stage2.volume", [s2] { return s2->currentVolume(); }, 32);
     counter("stage2.fs_skipped", [s2] { return s2->tilesFsSkipped(); });
-    hw::MemorySystem& m = p->memory();
+    modules::MemorySystem& m = p->memory();
     for (const mem::Cache* c : {&m.zCache(), &m.stencilCache(), &m.psvCache()}) {
       const std::string scope = std::string(c->basename()) + ".";
       counter(scope + "read_hits", [c] { return c->runStats().read_hits; });
@@ -138,8 +138,8 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
   SC_THREAD(run);
 }
 
-void WaveTrace::socketProbes(const std::string& scope, const hw::MemoryPort& port) {
-  const hw::MemoryPort* m = &port;
+void WaveTrace::socketProbes(const std::string& scope, const modules::MemoryPort& port) {
+  const modules::MemoryPort* m = &port;
   probe<int>(
       ints_, scope + ".in_flight", [m] { return static_cast<int>(m->requestsInFlight()); }, 32);
   probe<std::uint64_t>(

@@ -42,7 +42,7 @@ class WaveTrace : public sc_core::sc_module {
   // During elaboration, before sc_start. Sampling stops once finished() holds (checked
   // when `done` is notified).
   WaveTrace(const sc_core::sc_module_name& name, std::string path,
-            const std::vector<hw::Pipeline*>& pipelines, std::optional<TimeWindow> window,
+            const std::vector<modules::Pipeline*>& pipelines, std::optional<TimeWindow> window,
             const sc_core::sc_time& sample, std::function<bool()> finished,
             const sc_core::sc_event& done);
   ~WaveTrace() override;
@@ -65,7 +65,7 @@ class WaveTrace : public sc_core::sc_module {
   void probe(std::deque<Probe<T>>& probes, const std::string& name, std::function<T()> source,
              int width);
   // A memory port's requests in flight and last address.
-  void socketProbes(const std::string& scope, const hw::MemoryPort& port);
+  void socketProbes(const std::string& scope, const modules::MemoryPort& port);
   void sampleAll();
   void run();
 

@@ -377,8 +377,9 @@ void checkOptions(const VerifyOptions& o) {
     throw VerifyError{kExitUsage, e.what()};
   }
   if (o.algorithms.empty()) throw VerifyError{kExitUsage, "--algorithm: none given"};
-  if (!o.inject.empty() && !hw::faultNamed(o.inject)) {
-    throw VerifyError{kExitUsage, "--inject " + o.inject + ": expected one of " + hw::faultNames()};
+  if (!o.inject.empty() && !modules::faultNamed(o.inject)) {
+    throw VerifyError{kExitUsage,
+                      "--inject " + o.inject + ": expected one of " + modules::faultNames()};
   }
   if (o.max_failures == 0) throw VerifyError{kExitUsage, "--max-failures: must be at least 1"};
 }
@@ -473,7 +474,7 @@ int runVerify(const VerifyOptions& o) {
   std::optional<RunStatus> status;
   try {
     if (o.list_faults) {
-      std::cout << hw::formatFaultTable();
+      std::cout << modules::formatFaultTable();
       return kExitOk;
     }
     if (o.list_weights) {

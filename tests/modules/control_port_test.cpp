@@ -12,7 +12,7 @@
 
 #include "modules/control_port.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 struct CountedExtension : ::tlm::tlm_extension<CountedExtension> {
@@ -74,4 +74,4 @@ TEST(ControlPort, DestroyedWithATransactionInFlightLeavesTheCallersExtensionAlon
 }
 
 }  // namespace
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

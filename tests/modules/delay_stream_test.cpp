@@ -16,7 +16,7 @@
 #include "modules/delay_stream.h"
 #include "modules/memory_system.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 // Triangle i: three vertices not seen before (50 encoded bytes: 2 of header, 3 x 16).
@@ -218,4 +218,4 @@ TEST(DelayStream, EntriesWaitForTheClassificationApproximatelyTimed) {
 }
 
 }  // namespace
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

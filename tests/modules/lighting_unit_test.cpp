@@ -11,7 +11,7 @@
 #include "support/test_frames.h"
 #include "support/unit_bench.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 class LightingBench : public test::UnitBench {
@@ -98,4 +98,4 @@ TEST(LightingUnit, HierarchicalMatchesGolden) {
 }
 
 }  // namespace
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -65,7 +65,7 @@ class PsvLineBufferTest : public ::testing::Test {
 
   std::vector<std::uint8_t> memory_;
   std::vector<Transfer> log_;
-  hw::PsvLineBuffer line_;
+  modules::PsvLineBuffer line_;
 };
 
 TEST_F(PsvLineBufferTest, LoadsTheWholeLineOnceAndServesItsEntriesFromTheRegister) {

@@ -15,7 +15,7 @@
 #include "modules/psv_pool.h"
 #include "support/scripted_initiator.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 class PoolBench : public sc_core::sc_module {
@@ -144,4 +144,4 @@ TEST(PsvPool, TheLineInterlockHoldsEachLineAStageHoldsUntilItsRelease) {
 }
 
 }  // namespace
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

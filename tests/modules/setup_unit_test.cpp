@@ -9,7 +9,7 @@
 #include "support/test_frames.h"
 #include "support/unit_bench.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 TEST(SetupUnit, EmitsEachVolumeSetUpAsGoldenDoes) {
@@ -68,4 +68,4 @@ TEST(SetupUnit, EmitsEachVolumeSetUpAsGoldenDoes) {
 }
 
 }  // namespace
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -13,7 +13,7 @@
 #include "support/test_frames.h"
 #include "support/unit_bench.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 void checkStage1(bool depth_bounds) {
@@ -107,4 +107,4 @@ TEST(Stage1, EntriesMatchGoldenStage1WithDepthBounds) {
 }
 
 }  // namespace
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

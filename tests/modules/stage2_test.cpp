@@ -12,7 +12,7 @@
 #include "support/test_frames.h"
 #include "support/unit_bench.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 void checkStage2(golden::Algorithm algorithm,
@@ -99,4 +99,4 @@ TEST(Stage2, UndecidedDepthReadsKeepDepthBoundsExact) {
 }
 
 }  // namespace
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

@@ -9,7 +9,7 @@
 #include "support/systemc_test_main.h"
 #include "tlm/dram.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 // A unit that computes for a number of cycles in one step, then, if asked to, waits for one
@@ -78,4 +78,4 @@ TEST(Watchdog, LeavesALongComputationAlone) {
 }
 
 }  // namespace
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

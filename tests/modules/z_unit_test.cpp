@@ -10,7 +10,7 @@
 #include "support/test_frames.h"
 #include "support/unit_bench.h"
 
-namespace hsvsim::hw {
+namespace hsvsim::modules {
 namespace {
 
 TEST(ZUnit, DepthAndTileRangesMatchGoldenInMemoryAndOnChip) {
@@ -50,4 +50,4 @@ TEST(ZUnit, DepthAndTileRangesMatchGoldenInMemoryAndOnChip) {
 }
 
 }  // namespace
-}  // namespace hsvsim::hw
+}  // namespace hsvsim::modules

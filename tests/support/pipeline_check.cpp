@@ -19,7 +19,7 @@ testbench::TlmRun runAndCheckAgainstGolden(const std::vector<golden::Frame>& fra
   std::uint64_t checked = 0;
   testbench::TlmRun run = testbench::runTlmModel(
       frames, algorithms, checked_config,
-      [&](std::size_t i, golden::Algorithm alg, const hw::FrameWork& work) {
+      [&](std::size_t i, golden::Algorithm alg, const modules::FrameWork& work) {
         const golden::FrameContext ctx(frames[i]);
         const golden::FrameResult expected = golden::renderShadows(ctx, goldenOptions(config, alg));
         const testbench::FrameCheck check =

@@ -20,28 +20,28 @@ namespace hsvsim::test {
 
 class UnitBench : public sc_core::sc_module {
  public:
-  sc_core::sc_fifo<hw::Token> to_unit, from_unit;
+  sc_core::sc_fifo<modules::Token> to_unit, from_unit;
   config::PipelineConfig config;
-  hw::FrameLayout layout;
-  hw::MemorySystem memory;
-  hw::MemoryPort debug;
-  std::vector<hw::Token> script, received;
+  modules::FrameLayout layout;
+  modules::MemorySystem memory;
+  modules::MemoryPort debug;
+  std::vector<modules::Token> script, received;
 
   // Appends every volume of the frame, set up as ctx did, as BSV, one token per input
   // triangle and ESV; returns the volumes in order.
-  std::vector<std::shared_ptr<hw::VolumeWork>> scriptVolumes(
-      const std::shared_ptr<hw::FrameWork>& work, const golden::FrameContext& ctx) {
-    std::vector<std::shared_ptr<hw::VolumeWork>> volumes;
+  std::vector<std::shared_ptr<modules::VolumeWork>> scriptVolumes(
+      const std::shared_ptr<modules::FrameWork>& work, const golden::FrameContext& ctx) {
+    std::vector<std::shared_ptr<modules::VolumeWork>> volumes;
     for (std::size_t v = 0; v < ctx.frame.volumes.size(); ++v) {
-      auto vw = std::make_shared<hw::VolumeWork>();
+      auto vw = std::make_shared<modules::VolumeWork>();
       vw->source = &ctx.frame.volumes[v];
       vw->prepared = ctx.volumes[v];
       volumes.push_back(vw);
-      script.push_back(hw::Token{hw::TokenKind::VolumeBegin, work, vw, 0});
+      script.push_back(modules::Token{modules::TokenKind::VolumeBegin, work, vw, 0});
       for (std::uint32_t i = 0; i < ctx.frame.volumes[v].triangles.size(); ++i) {
-        script.push_back(hw::Token{hw::TokenKind::Triangle, work, vw, i});
+        script.push_back(modules::Token{modules::TokenKind::Triangle, work, vw, i});
       }
-      script.push_back(hw::Token{hw::TokenKind::VolumeEnd, work, vw, 0});
+      script.push_back(modules::Token{modules::TokenKind::VolumeEnd, work, vw, 0});
     }
     return volumes;
   }
@@ -67,7 +67,7 @@ class UnitBench : public sc_core::sc_module {
  private:
   void source() {
     if (prepare) prepare();
-    for (const hw::Token& t : script) to_unit.write(t);
+    for (const modules::Token& t : script) to_unit.write(t);
   }
   void sink() {
     for (;;) received.push_back(from_unit.read());
