@@ -1,3 +1,5 @@
+# bench/: benchmarks: Google Benchmark programs and whole-run scripts, whose figures are
+# ratios on one machine in one run, recorded in docs/performance.md.
 find_package(benchmark REQUIRED)
 
 # The OpenGL reference renderer of the conformance test doubles as the speed reference.

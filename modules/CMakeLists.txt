@@ -1,4 +1,4 @@
-# modules/: the hardware units as SystemC modules (namespace hw) and the pipeline that wires
+# modules/: the hardware units as SystemC modules and the pipeline that wires
 # them over the memory system.
 add_library(hsvsim_modules
   control_port.cpp

@@ -1,3 +1,5 @@
+# tests/: GoogleTest unit and integration tests by room (tests/<room>/), registered with
+# CTest with a timeout each; one SystemC elaboration per test process (docs/contributing.md).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
