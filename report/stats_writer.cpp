@@ -32,6 +32,56 @@ std::vector<RunStatistic> counterStatistics(const std::vector<golden::Counters>&
   return out;
 }
 
+// The simulated time of each pass of each frame.
+std::vector<RunStatistic> passStatistics(const TlmAlgorithmRun& run) {
+  struct Pass {
+    const char* name;
+    const char* description;
+    sc_core::sc_time modules::FrameTimes::*from, modules::FrameTimes::*to;
+  };
+  const Pass passes[] = {{"simulated_time.prepass", "simulated time of the depth pre-pass",
+                          &modules::FrameTimes::begin, &modules::FrameTimes::prepass_end},
+                         {"simulated_time.shadow", "simulated time of the shadow pass",
+                          &modules::FrameTimes::prepass_end, &modules::FrameTimes::shadow_end},
+                         {"simulated_time.lighting", "simulated time of the lighting pass",
+                          &modules::FrameTimes::shadow_end, &modules::FrameTimes::lighting_end}};
+  std::vector<RunStatistic> out;
+  for (const Pass& p : passes) {
+    RunStatistic s{p.name, "ns", p.description, {}, 0.0};
+    for (const TlmFrame& f : run.frames) {
+      s.per_frame.push_back((f.times.*p.to - f.times.*p.from).to_seconds() * 1e9);
+    }
+    s.total = mem::combineFrames(mem::StatisticKind::Sum, s.per_frame);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// Every module's statistics as "<module>.<name>", in the order the first frame lists them,
+// each total from its frames by its kind.
+std::vector<RunStatistic> moduleStatistics(const TlmAlgorithmRun& run) {
+  std::vector<RunStatistic> out;
+  std::vector<mem::StatisticKind> kinds;
+  std::map<std::string, std::size_t> index;
+  for (const TlmFrame& f : run.frames) {
+    for (const mem::SourceStatistics& m : f.statistics) {
+      for (const mem::Statistic& e : m.entries) {
+        const std::string name = m.module + "." + e.name;
+        const auto [at, added] = index.try_emplace(name, out.size());
+        if (added) {
+          out.push_back({name, e.unit, e.description, {}, 0.0});
+          kinds.push_back(e.kind);
+        }
+        out[at->second].per_frame.push_back(e.value);
+      }
+    }
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].total = mem::combineFrames(kinds[i], out[i].per_frame);
+  }
+  return out;
+}
+
 nlohmann::ordered_json number(double v) {
   constexpr double kExactIntegers = 9007199254740992.0;  // 2^53
   if (v >= 0 && v < kExactIntegers && std::floor(v) == v) {
@@ -58,42 +108,8 @@ std::vector<RunStatistic> tlmStatistics(const TlmAlgorithmRun& run) {
   std::vector<golden::Counters> counters;
   for (const TlmFrame& f : run.frames) counters.push_back(f.counters);
   std::vector<RunStatistic> out = counterStatistics(counters);
-  const auto ns = [](const sc_core::sc_time& t) { return t.to_seconds() * 1e9; };
-  struct Pass {
-    const char* name;
-    const char* description;
-    sc_core::sc_time modules::FrameTimes::*from, modules::FrameTimes::*to;
-  };
-  for (const Pass& p :
-       {Pass{"simulated_time.prepass", "simulated time of the depth pre-pass",
-             &modules::FrameTimes::begin, &modules::FrameTimes::prepass_end},
-        Pass{"simulated_time.shadow", "simulated time of the shadow pass",
-             &modules::FrameTimes::prepass_end, &modules::FrameTimes::shadow_end},
-        Pass{"simulated_time.lighting", "simulated time of the lighting pass",
-             &modules::FrameTimes::shadow_end, &modules::FrameTimes::lighting_end}}) {
-    RunStatistic s{p.name, "ns", p.description, {}, 0.0};
-    for (const TlmFrame& f : run.frames) s.per_frame.push_back(ns(f.times.*p.to - f.times.*p.from));
-    s.total = mem::combineFrames(mem::StatisticKind::Sum, s.per_frame);
-    out.push_back(std::move(s));
-  }
-  // Every module's statistics, in the order the first frame lists them.
-  std::map<std::string, std::size_t> index;
-  std::vector<mem::StatisticKind> kinds;
-  for (const TlmFrame& f : run.frames) {
-    for (const mem::SourceStatistics& m : f.statistics) {
-      for (const mem::Statistic& e : m.entries) {
-        const std::string name = m.module + "." + e.name;
-        auto [at, added] = index.try_emplace(name, out.size());
-        if (added) {
-          out.push_back({name, e.unit, e.description, {}, 0.0});
-          kinds.resize(out.size(), mem::StatisticKind::Sum);
-          kinds[at->second] = e.kind;
-        }
-        out[at->second].per_frame.push_back(e.value);
-      }
-    }
-  }
-  for (const auto& [name, i] : index) out[i].total = mem::combineFrames(kinds[i], out[i].per_frame);
+  for (RunStatistic& s : passStatistics(run)) out.push_back(std::move(s));
+  for (RunStatistic& s : moduleStatistics(run)) out.push_back(std::move(s));
   return out;
 }
 
