@@ -110,7 +110,7 @@ hsvsim_add_pipeline_test(pipeline_random_test SOURCES modules/pipeline_random_te
 hsvsim_add_pipeline_test(pipeline_scene_test SOURCES modules/pipeline_scene_test.cpp TIMEOUT 300)
 hsvsim_add_pipeline_test(pipeline_degraded_test SOURCES modules/pipeline_degraded_test.cpp TIMEOUT 300)
 hsvsim_add_systemc_test(watchdog_test SOURCES modules/watchdog_test.cpp LIBS hsvsim_modules)
-hsvsim_add_test(run_cli_test SOURCES app/run_cli_test.cpp LIBS hsvsim_report TIMEOUT 300)
+hsvsim_add_systemc_test(run_cli_test SOURCES app/run_cli_test.cpp LIBS hsvsim_report TIMEOUT 300)
 target_compile_definitions(run_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(run_cli_test hsvsim)
@@ -122,10 +122,10 @@ hsvsim_add_test(config_cli_test SOURCES app/config_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(config_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(config_cli_test hsvsim)
-hsvsim_add_test(content_hash_test SOURCES sweep/content_hash_test.cpp LIBS hsvsim_sweep)
+hsvsim_add_systemc_test(content_hash_test SOURCES sweep/content_hash_test.cpp LIBS hsvsim_sweep)
 hsvsim_add_systemc_test(verify_generator_test SOURCES verify/verify_generator_test.cpp
   LIBS hsvsim_verify)
-hsvsim_add_test(sweep_spec_test SOURCES sweep/sweep_spec_test.cpp LIBS hsvsim_sweep)
+hsvsim_add_systemc_test(sweep_spec_test SOURCES sweep/sweep_spec_test.cpp LIBS hsvsim_sweep)
 hsvsim_add_test(sweep_cli_test SOURCES sweep/sweep_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
