@@ -15,10 +15,11 @@
 // plans only lines that nothing but this buffer changes before their use, and uses every
 // planned line before it flushes.
 //
-// Approximately timed, a load waits for its data, and the other stage could change the line
-// between this buffer's load and its write-back; an interlock (PsvPool's line interlock)
-// then holds the line from the load (or its read-ahead) to the write-back, as the
-// hardware's comparator on the two stages' line addresses would.
+// The other stage can run between this buffer's load and its write-back (approximately
+// timed, a load waits for its data; loosely timed, a memory call past the quantum gives the
+// other processes their turn), and change the line: an interlock (PsvPool's line interlock)
+// holds the line from the load (or its read-ahead) to the write-back, as the hardware's
+// comparator on the two stages' line addresses would.
 
 #include <cstdint>
 #include <deque>

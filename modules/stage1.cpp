@@ -35,12 +35,10 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig
   for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {
     cleared_block_[i] = layout_.clearedFlags();
   }
-  if (approximatelyTimed()) {
-    attachLineInterlock(psv_line_, pool_, PsvPool::kStage1,
-                        [this](const sc_core::sc_event& e, const std::string& why, auto ready) {
-                          stallUntil(e, why, ready);
-                        });
-  }
+  attachLineInterlock(psv_line_, pool_, PsvPool::kStage1,
+                      [this](const sc_core::sc_event& e, const std::string& why, auto ready) {
+                        stallUntil(e, why, ready);
+                      });
   SC_HAS_PROCESS(Stage1);
   SC_THREAD(run);
 }

@@ -46,7 +46,7 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig
     stream_port = std::make_unique<ControlPort>("stream_port", config.pipeline.timing);
     pool_port = std::make_unique<ControlPort>("pool_port", config.pipeline.timing);
   }
-  if (pool_ && approximatelyTimed()) {
+  if (pool_) {
     attachLineInterlock(psv_line_, *pool_, PsvPool::kStage2,
                         [this](const sc_core::sc_event& e, const std::string& why, auto ready) {
                           stallUntil(e, why, ready);

@@ -142,10 +142,16 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
   // Moves the local time on to `offset` (if later), as time spent waiting for memory.
   void waitForMemoryUntil(const sc_core::sc_time& offset);
   bool approximatelyTimed() const { return approximately_timed_; }
-  // Before an access in the approximately-timed mode: the request goes out at the unit's
-  // own time.
+  // Before a memory call: approximately timed, the call waits in kernel time; loosely timed,
+  // a unit past its quantum syncs, so that no unit runs ahead of the others by more than
+  // the quantum and one memory latency, and requests reach the memory in about their
+  // time's order.
   void syncForMemory() {
-    if (approximately_timed_) sync();
+    if (approximately_timed_) {
+      sync();
+    } else {
+      syncIfNeeded();
+    }
   }
   void sync() { qk_.sync(); }
   void syncIfNeeded() {

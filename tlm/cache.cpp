@@ -122,8 +122,11 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
     const std::uint64_t line_base = line_number * config_.line_bytes;
     if (victim.valid && victim.dirty && !dropped_writeback_.fire()) {
       record(kCacheDirtyEviction);
+      // The victim leaves through the write buffer, as approximately timed: its write-back
+      // goes to memory when the miss does and the fill does not wait for it.
+      sc_core::sc_time written = delay;
       if (!memoryTransfer(true, lineBase(index), lineData(index), config_.line_bytes,
-                          victim.traffic, delay, status)) {
+                          victim.traffic, written, status)) {
         return false;
       }
     }
@@ -169,11 +172,17 @@ void Cache::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) 
   std::uint32_t remaining = p.get_data_length();
   ::tlm::tlm_response_status status = ::tlm::TLM_OK_RESPONSE;
   serving_ = p.get_extension<TrafficExtension>();
+  // The lines of one request are looked up together, as approximately timed: each from the
+  // request's arrival, its misses in flight at once; the request ends with its last line.
+  const sc_core::sc_time arrival = delay;
   while (remaining > 0) {
     const std::uint32_t in_line =
         config_.line_bytes - static_cast<std::uint32_t>(address & (config_.line_bytes - 1));
     const std::uint32_t n = std::min(remaining, in_line);
-    if (!accessLine(address, data, n, write, traffic, delay, status)) {
+    sc_core::sc_time line_done = arrival;
+    const bool served = accessLine(address, data, n, write, traffic, line_done, status);
+    delay = std::max(delay, line_done);
+    if (!served) {
       serving_ = nullptr;
       p.set_response_status(status);
       return;

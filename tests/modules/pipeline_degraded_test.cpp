@@ -7,8 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "golden/frame_context.h"
 #include "golden/shadow_renderer.h"
+#include "stimuli/stream_reader.h"
 #include "stimuli/walkthrough.h"
 #include "support/pipeline_check.h"
 #include "support/test_frames.h"
@@ -139,6 +142,33 @@ TEST(PipelineDegraded, OverflowedShadowTilesTakeThePsvStencil) {
                                                          {golden::Algorithm::Hierarchical});
   ASSERT_TRUE(run.completed) << run.failure;
   EXPECT_EQ(statistic(run, "h.stage2", "volumes_overflowed"), 2);
+}
+
+// Regression (hsvsim verify, seed 173, shrunk): with a 64-byte delay stream this volume's
+// first triangle reaches Stage 2 before Stage 1 has classified the volume. Loosely timed,
+// once memory calls keep to the quantum, a stage can give the other its turn between loading
+// a PSV line and writing it back: Stage 2 wrote back a copy of the line loaded before Stage 1
+// marked tile (2, 7) boundary, then took the tile from the PSV stencil, and 45 pixels held 1
+// instead of 0. The stages' line interlock now holds a line in both timing modes.
+TEST(PipelineDegraded, Stage2NeverWritesBackALineStage1ChangedMeanwhile) {
+  const std::string stream = testing::TempDir() + "stage2_stale_psv_line.hsvs";
+  std::ofstream(stream) << "hsvs 1\n"
+                           "frame 173 22 99\n"
+                           "camera 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n"
+                           "light 0 0 0 1\n"
+                           "bsv 0 zpass\n"
+                           "sv -1 1 -0 1 1 -1 0 1 2 1 -0 1\n"
+                           "sv 1 -1 0 1 -1 1 -0 1 0 1 -0 1\n"
+                           "sv 0.6875 -1.0625 0.125 0.8125 0.125 1.5 -0.3125 1.1875 1.125 -0.75 "
+                           "0.25 0.8125\n"
+                           "esv\n"
+                           "end_frame\n";
+  config::PipelineConfig c;
+  c.memory.delay_stream_bytes = 64;
+  const testbench::TlmRun run = runAndCheckAgainstGolden(stimuli::readStream(stream), c, true, true,
+                                                         {golden::Algorithm::Hierarchical});
+  ASSERT_TRUE(run.completed) << run.failure;
+  EXPECT_EQ(statistic(run, "h.stage2", "volumes_overflowed"), 1);
 }
 
 TEST(PipelineDegraded, OneBitSminSmaxGivesTheSameShadowMask) {
