@@ -9,7 +9,8 @@
 # Usage: bench/table1_results.sh [BUILD_DIR [OUT [TIMING [RESOLUTIONS [FRAMES]]]]]
 #   TIMING: lt (default) or at; RESOLUTIONS: "1280x1024 2048x1536" (default) or a subset;
 #   FRAMES: A..B, the walkthroughs' frames (default: all 8). In the environment, SCENES: a
-#   subset of the scenes (default: all five); ALGORITHMS: a subset of "bf db h hdb".
+#   subset of the scenes (default: all five); ALGORITHMS: a subset of "bf db h hdb";
+#   SETTINGS: more key=value settings, space-separated ("dram.scheduler=fcfs").
 set -eu
 build=${1:-build}
 out=${2:-out/table1}
@@ -18,13 +19,15 @@ resolutions=${4:-1280x1024 2048x1536}
 frames=${5:-}
 scenes=${SCENES:-simple knights amphitheater powerplant sponza}
 algorithms=${ALGORITHMS:-bf db h hdb}
+settings=""
+for s in ${SETTINGS:-}; do settings="$settings --set $s"; done
 for resolution in $resolutions; do
   for scene in $scenes; do
     for algorithm in $algorithms; do
       dir="$out/$scene-$resolution/$algorithm"
       mkdir -p "$dir"
       "$build/hsvsim" run --scene "$scene" --resolution "$resolution" \
-        --algorithm "$algorithm" --no-images --quiet --set "pipeline.timing=$timing" \
+        --algorithm "$algorithm" --no-images --quiet --set "pipeline.timing=$timing" $settings \
         ${frames:+--frames "$frames"} --out "$dir" > /dev/null 2> "$dir.log" ||
         { cat "$dir.log" >&2; exit 1; }
     done

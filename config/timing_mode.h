@@ -22,4 +22,8 @@ inline std::vector<std::string> timingModeNames() {
   return {"lt", "at"};
 }
 
+inline std::string timingModeName(TimingMode mode) {
+  return mode == TimingMode::LooselyTimed ? "lt" : "at";
+}
+
 }  // namespace hsvsim::config

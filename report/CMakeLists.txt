@@ -11,6 +11,7 @@ add_library(hsvsim_report
   run_status.cpp
   stats_writer.cpp
   table_report.cpp
+  timing_accuracy.cpp
   tlm_report.cpp
   tlm_session.cpp)
 target_link_libraries(hsvsim_report PUBLIC hsvsim_testbench PkgConfig::STB)

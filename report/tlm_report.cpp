@@ -9,6 +9,7 @@
 #include "report/csv_table.h"
 #include "report/report_format.h"
 #include "report/stats_writer.h"
+#include "report/timing_accuracy.h"
 
 namespace hsvsim::report {
 
@@ -167,6 +168,7 @@ std::string formatTlmReport(const TlmReportInput& in) {
   row("Simulated time per frame (ms)", value(&Averages::frame_ms, 1));
   row("  of which shadow pass (ms)", value(&Averages::shadow_ms, 1));
   row("  of which lighting pass (ms)", value(&Averages::lighting_ms, 1));
+  out += "  " + timingAccuracyNote(cfg) + "\n";
   row("Delay-stream overflows (volumes)",
       [&](std::size_t i) { return std::to_string(avg[i].overflows); });
   out += "\n";
@@ -245,6 +247,7 @@ std::string formatTlmStatsJson(const TlmReportInput& in) {
   j["height"] = in.height;
   j["tile_size"] = in.config->frame.tile_size;
   j["frames"] = in.frame_indices;
+  j["timing"] = config::timingModeName(in.config->pipeline.timing);
   j["wall_seconds"] = in.run->wall_seconds;
   nlohmann::ordered_json algorithms = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < in.run->algorithms.size(); ++i) {

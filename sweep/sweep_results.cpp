@@ -18,7 +18,7 @@ std::string text(const Json& v) {
 
 // The point's columns before its axes, then after them, before its statistics.
 const std::vector<std::string> kLeadColumns{"point", "id", "status", "exit_code"};
-const std::vector<std::string> kRowColumns{"frames", "resolution", "algorithm",
+const std::vector<std::string> kRowColumns{"frames", "resolution", "timing",  "algorithm",
                                            "frame",  "bit_exact",  "bound_by"};
 
 // Every statistic any done point has, in the order the points first name them.
@@ -103,6 +103,7 @@ std::string formatSweepResults(const std::filesystem::path& dir, const SweepInde
       for (const auto& [name, s] : values.items()) frames = s["per_frame"].size();
       for (std::size_t f = 0; f < frames; ++f) {
         lead();
+        table.set("timing", stats["timing"].get<std::string>());
         table.set("algorithm", algorithm);
         table.set("frame", std::to_string(p.first_frame + f));
         table.set("bit_exact", a["bit_exact"].get<bool>() ? "1" : "0");

@@ -5,6 +5,7 @@
 #include "config/input_file.h"
 #include "config/json_document.h"
 #include "config/printable_text.h"
+#include "config/timing_mode.h"
 #include "stimuli/output_file.h"
 #include "sweep/content_hash.h"
 
@@ -280,6 +281,8 @@ nlohmann::ordered_json readPointStats(const fs::path& dir, const IndexedPoint& p
   nlohmann::ordered_json j = readStateJson<nlohmann::ordered_json>(file, kMaxStateFileBytes);
   const Fields f(file.string());
   f.object(j, "stats.json");
+  const std::string timing = f.string(f.member(j, "", "timing"), "timing");
+  if (!config::timingModeNamed(timing)) f.fail("timing", "expected lt or at");
   const auto& algorithms = f.object(f.member(j, "", "algorithms"), "algorithms");
   for (const auto& [name, a] : algorithms.items()) {
     const std::string at = "algorithms." + name;

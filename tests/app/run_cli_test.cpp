@@ -305,6 +305,7 @@ TEST(RunCli, StatsJsonOfGoldenAndTlmFollowOneSchema) {
   for (const char* model : {"tlm", "golden"}) {
     const auto stats = nlohmann::json::parse(slurp(dir / model / "stats.json"));
     EXPECT_EQ(stats["model"], model);
+    EXPECT_EQ(stats.contains("timing"), std::string(model) == "tlm") << model;
     EXPECT_EQ(stats["frames"].size(), 2u) << model;
     for (const auto& [key, alg] : stats["algorithms"].items()) {
       std::set<std::string> seen;
@@ -332,6 +333,31 @@ TEST(RunCli, StatsJsonOfGoldenAndTlmFollowOneSchema) {
     }
   }
   EXPECT_GT(module_statistics, 400u) << "the TLM model's modules, in four pipelines";
+}
+
+// The report says which mode made its times and how far that mode is from the reference;
+// stats.json names the mode.
+TEST(RunCli, ReportNamesTheTimingModeOfItsTimes) {
+  const fs::path dir = scratch("timing");
+  const std::string stream = smallStream(dir);
+  for (const char* mode : {"lt", "at"}) {
+    const fs::path out = dir / mode;
+    const CliResult r = runHsvsim("run --no-images --algorithm h --stream " + stream +
+                                  " --set pipeline.timing=" + mode + " --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const std::size_t times = r.out.find("Simulated time per frame (ms)");
+    ASSERT_NE(times, std::string::npos) << r.out;
+    const std::size_t note = r.out.find("  Times: ", times);
+    ASSERT_NE(note, std::string::npos) << r.out;
+    const std::string expected = std::string(mode) == "lt"
+                                     ? "  Times: loosely timed (pipeline.timing=lt)"
+                                     : "  Times: approximately timed (pipeline.timing=at";
+    EXPECT_EQ(r.out.compare(note, expected.size(), expected), 0) << r.out.substr(note, 120);
+    EXPECT_NE(
+        r.out.find(std::string(mode) == "lt" ? "docs/results.md" : "the reference for time", note),
+        std::string::npos);
+    EXPECT_EQ(nlohmann::json::parse(slurp(out / "stats.json"))["timing"], mode);
+  }
 }
 
 TEST(RunCli, CheckExitsZeroOnlyWhenBitExact) {

@@ -71,7 +71,7 @@ TEST(SweepCli, EveryPointRunsInItsDirectoryAndResultsHoldEveryRow) {
   ASSERT_EQ(rows.size(), 3u);  // header, one frame of one algorithm per point
   EXPECT_EQ(rows[0].rfind("point,id,status,exit_code,scene,cache.psv.size_bytes,frames,", 0), 0u);
   EXPECT_EQ(rows[1].rfind("0," + index["points"][0]["id"].get<std::string>() +
-                              ",done,0,simple,1024,0..0,64x48,h,0,1,",
+                              ",done,0,simple,1024,0..0,64x48,lt,h,0,1,",
                           0),
             0u)
       << rows[1];
@@ -325,10 +325,11 @@ TEST(SweepCli, AnAlgorithmAxisFillsTheAlgorithmColumnOnce) {
   ASSERT_EQ(runHsvsim("sweep " + spec + " --out " + (dir / "out").string()).exit_code, 0);
   const auto rows = lines(slurp(dir / "out" / "results.csv"));
   ASSERT_EQ(rows.size(), 3u);
-  EXPECT_EQ(rows[0].rfind("point,id,status,exit_code,scene,frames,resolution,algorithm,frame,", 0),
-            0u)
+  EXPECT_EQ(
+      rows[0].rfind("point,id,status,exit_code,scene,frames,resolution,timing,algorithm,frame,", 0),
+      0u)
       << rows[0];
-  EXPECT_NE(rows[2].find(",simple,0..0,64x48,h,0,1,"), std::string::npos) << rows[2];
+  EXPECT_NE(rows[2].find(",simple,0..0,64x48,lt,h,0,1,"), std::string::npos) << rows[2];
 }
 
 TEST(SweepCli, SlurmLauncherWithoutSbatchSaysSoAndRunsNothing) {

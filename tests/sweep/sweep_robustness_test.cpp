@@ -305,6 +305,14 @@ TEST(SweepRobustness, StatisticsThatCannotBeColumnsAreRefused) {
   EXPECT_FALSE(fs::exists(out / "results.csv.partial"));
 }
 
+TEST(SweepRobustness, TimingModeOfAPointIsChecked) {
+  const fs::path out = doneSweep("timing");
+  const fs::path point = pointDir(out, 0);
+  editStats(point, [](Json& stats) { stats["timing"] = "xt"; });
+  expectUsageError(runHsvsim("sweep --collect " + out.string()), (point / "stats.json").string(),
+                   "timing: expected lt or at");
+}
+
 TEST(SweepRobustness, StateFileThatIsAFifoDoesNotHangStatus) {
   const fs::path out = doneSweep("fifo_marker");
   const fs::path marker = pointDir(out, 0) / "point.json";
