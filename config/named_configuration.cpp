@@ -25,7 +25,7 @@ std::string configurationFilePath(const std::string& file_or_name) {
   if (fs::exists(file_or_name, error) || file_or_name.find('/') != std::string::npos) {
     return file_or_name;
   }
-  const std::string builtin = std::string(HSVSIM_CONFIGS_DIR) + "/" + file_or_name + ".json";
+  std::string builtin = std::string(HSVSIM_CONFIGS_DIR) + "/" + file_or_name + ".json";
   if (fs::exists(builtin, error)) return builtin;
   std::string names;
   for (const std::string& n : builtInConfigurationNames()) names += (names.empty() ? "" : ", ") + n;

@@ -64,8 +64,8 @@ void MemoryPort::accessApproximatelyTimed(bool write, mem::TrafficClass traffic,
                                           std::uint64_t address, unsigned char* data,
                                           std::uint32_t length) {
   // A copy: the kernel's time moves on during the waits.
-  const sc_core::sc_time start =
-      sc_core::sc_time_stamp();  // NOLINT(performance-unnecessary-copy-initialization)
+  // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
+  const sc_core::sc_time start = sc_core::sc_time_stamp();
   while (in_flight_.size() >= outstanding_) sc_core::wait(responded_);
   tlm::tlm_generic_payload* p = pool_.acquire(traffic);
   InFlight f{next_sequence_, sc_core::SC_ZERO_TIME, p, {}, start};
@@ -168,8 +168,8 @@ sc_core::sc_time MemoryPort::finishRead(const Ticket& ticket, const sc_core::sc_
     return f.done - stamp;
   }
   // A copy: the kernel's time moves on during the waits.
-  const sc_core::sc_time start =
-      sc_core::sc_time_stamp();  // NOLINT(performance-unnecessary-copy-initialization)
+  // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
+  const sc_core::sc_time start = sc_core::sc_time_stamp();
   while (inFlight(ticket.sequence)) sc_core::wait(responded_);
   data_wait_ += sc_core::sc_time_stamp() - start;
   return now;
@@ -194,8 +194,8 @@ sc_core::sc_time MemoryPort::write(mem::TrafficClass traffic, std::uint64_t addr
 sc_core::sc_time MemoryPort::drain(const sc_core::sc_time& now) {
   if (mode_ == config::TimingMode::ApproximatelyTimed) {
     // A copy: the kernel's time moves on during the waits.
-    const sc_core::sc_time start =
-        sc_core::sc_time_stamp();  // NOLINT(performance-unnecessary-copy-initialization)
+    // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
+    const sc_core::sc_time start = sc_core::sc_time_stamp();
     while (!in_flight_.empty()) sc_core::wait(responded_);
     queue_wait_ += sc_core::sc_time_stamp() - start;
     return now;

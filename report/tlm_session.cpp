@@ -321,6 +321,7 @@ int runChecked(const TlmSessionOptions& o, PreparedRun& prepared,
     return exact ? kExitOk : kExitMismatch;
   }
   std::vector<std::uint32_t> indices;
+  indices.reserve(frames.size());
   for (const golden::Frame& f : frames) indices.push_back(f.index);
   const TlmReportInput report{
       description, frames[0].width,       frames[0].height, indices, &config,

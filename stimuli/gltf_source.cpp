@@ -106,8 +106,7 @@ std::string checkBufferUri(const Json& buffer, const std::string& where, const s
   if (!uri.empty() && uri.front() == '/') {
     throw GltfError(key + "an absolute path; glTF names buffers relative to the model");
   }
-  const std::string file =
-      (std::filesystem::path(path).parent_path() / percentDecoded(uri)).string();
+  std::string file = (std::filesystem::path(path).parent_path() / percentDecoded(uri)).string();
   try {
     config::requireRegularFile(file);
   } catch (const config::InputError& e) {
