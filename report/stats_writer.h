@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "testbench/golden_run.h"
 #include "testbench/tlm_run.h"
 

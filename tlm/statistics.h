@@ -6,6 +6,7 @@
 // frame, so that per-frame values are recorded as they happen, never by subtracting
 // snapshots, and a run's value follows from its frames' by the entry's kind.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
