@@ -168,8 +168,8 @@ void addDram(std::vector<Parameter>& t) {
   t.push_back(number("dram.queue_depth", "requests", 1, 1024, HSVSIM_FIELD(memory.dram.queue_depth),
                      "request-queue entries per channel of the controller (at)"));
   t.push_back(choice("dram.scheduler", "", schedulers, HSVSIM_ENUM(memory.dram.scheduler),
-                     "the controller's scheduler (at): fcfs, or fr-fcfs (row hits first, reads "
-                     "before writes; docs/dram.md)"));
+                     "the DRAM's scheduler: fcfs, or fr-fcfs (row hits first, reads before "
+                     "writes; loosely timed, writes queued and drained; docs/dram.md)"));
   t.push_back(number("dram.write_drain_high", "requests", 1, 1024,
                      HSVSIM_FIELD(memory.dram.write_drain_high),
                      "queued writes of a channel that start a write drain (fr-fcfs)"));

@@ -53,6 +53,10 @@ void MemorySystem::flushCaches(sc_core::sc_time& delay) {
     }
     c->invalidate();
   }
+  if (mode_ == config::TimingMode::LooselyTimed) {
+    const sc_core::sc_time& now = sc_core::sc_time_stamp();
+    delay = dram_.drainWrites(now + delay) - now;
+  }
 }
 
 }  // namespace hsvsim::modules

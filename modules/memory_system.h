@@ -42,8 +42,8 @@ class MemorySystem : public sc_core::sc_module {
   mem::Cache& psvCache() { return *psv_cache_; }
 
   // Writes back every dirty line and drops all lines: the end of a frame. Loosely timed it
-  // advances the caller's local offset `delay`; approximately timed it waits in the
-  // caller's thread until memory has every line.
+  // advances the caller's local offset `delay` until the DRAM has served every write it
+  // queued; approximately timed it waits in the caller's thread until memory has every line.
   void flushCaches(sc_core::sc_time& delay);
 
  private:

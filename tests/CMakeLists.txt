@@ -80,6 +80,7 @@ add_dependencies(cli_test hsvsim)
 
 # TLM memory system
 hsvsim_add_systemc_test(dram_timing_model_test SOURCES tlm/dram_timing_model_test.cpp LIBS hsvsim_tlm)
+hsvsim_add_systemc_test(dram_write_queue_test SOURCES tlm/dram_write_queue_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(dram_test SOURCES tlm/dram_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(dram_at_test SOURCES tlm/dram_at_test.cpp LIBS hsvsim_tlm)
 hsvsim_add_systemc_test(router_test SOURCES tlm/router_test.cpp LIBS hsvsim_tlm)

@@ -6,6 +6,7 @@ add_library(hsvsim_tlm
   memory_coverage.cpp
   dram.cpp
   dram_controller.cpp
+  dram_write_queue.cpp
   cache.cpp
   cache_at.cpp
   dram_timing_model.cpp

@@ -1,5 +1,6 @@
 #include "tlm/dram.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tlm/payload_checks.h"
@@ -33,6 +34,8 @@ Dram::Dram(const sc_core::sc_module_name& name, const config::DramConfig& config
     SC_METHOD(schedule);
     sensitive << decide_;
     dont_initialize();
+  } else if (config_.scheduler == config::DramScheduler::FrFcfs) {
+    write_queue_ = std::make_unique<DramWriteQueue>(timing_, config_);
   }
 }
 
@@ -93,7 +96,9 @@ void Dram::b_transport(::tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
   const sc_core::sc_time& now = sc_core::sc_time_stamp();
   const std::uint64_t arrival = cycleAt(now + delay);
   const std::uint64_t done =
-      timing_.access(arrival, p.get_address(), p.get_data_length(), p.is_write());
+      write_queue_ && p.is_write()
+          ? write_queue_->post(arrival, p.get_address(), p.get_data_length())
+          : timing_.access(arrival, p.get_address(), p.get_data_length(), p.is_write());
   traceRequest(p, now + delay, cyclesToTime(done));
   delay = cyclesToTime(done) - now;
   p.set_dmi_allowed(true);
@@ -217,8 +222,11 @@ std::vector<Statistic> Dram::statistics() const {
                    "request parts the scheduler served before an "
                    "older one of their channel",
                    static_cast<double>(controller_->reordered())});
+  }
+  if (controller_ || write_queue_) {
+    const std::uint64_t drains = controller_ ? controller_->drains() : write_queue_->drains();
     out.push_back({"write_drains", "count", "write drains the scheduler started",
-                   static_cast<double>(controller_->drains())});
+                   static_cast<double>(drains)});
   }
   return out;
 }
@@ -233,6 +241,12 @@ void Dram::closeFrame() {
   refusals_ = requests_delayed_ = 0;
   timing_.closeFrame();
   if (controller_) controller_->closeFrame();
+  if (write_queue_) write_queue_->closeFrame();
+}
+
+sc_core::sc_time Dram::drainWrites(const sc_core::sc_time& at) {
+  if (!write_queue_) return at;
+  return std::max(at, cyclesToTime(write_queue_->drainAll(cycleAt(at))));
 }
 
 void Dram::releaseMemory() {

@@ -1,6 +1,7 @@
 #pragma once
 // The DRAM as a TLM-2.0 target. Loosely timed: b_transport with the annotated delay of
-// DramTimingModel, in arrival order. Approximately timed: nb_transport through the
+// DramTimingModel, in arrival order; under the fr-fcfs scheduler writes are acknowledged at
+// once and served in drains (dram_write_queue.h). Approximately timed: nb_transport through the
 // controller of dram_controller.h: a request is taken (END_REQ) when its channels' queues
 // have room, else END_REQ waits (back-pressure); its data moves when it is taken, so that
 // every access sees the ones taken before it whatever order the scheduler serves them in
@@ -24,6 +25,7 @@
 #include "config/timing_mode.h"
 #include "tlm/dram_controller.h"
 #include "tlm/dram_timing_model.h"
+#include "tlm/dram_write_queue.h"
 #include "tlm/fault.h"
 #include "tlm/response_sender.h"
 #include "tlm/sparse_memory.h"
@@ -53,6 +55,11 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   sc_core::sc_time cyclesToTime(std::uint64_t cycles) const;
   // The first command-clock cycle at or after t.
   std::uint64_t cycleAt(const sc_core::sc_time& t) const;
+
+  // Serves the writes the loosely-timed DRAM still queues (none otherwise), none before
+  // `at`; returns when the last one's data ends (`at` when none was queued). A frame's end
+  // calls it, so that its statistics and time hold all of its writes.
+  sc_core::sc_time drainWrites(const sc_core::sc_time& at);
 
   // Drops every page of the backing store and invalidates all DMI pointers granted.
   void releaseMemory();
@@ -111,6 +118,8 @@ class Dram : public sc_core::sc_module, public StatisticsSource {
   TrafficBytes bytes_read_{}, bytes_written_{};      // this frame
   TrafficBytes earlier_read_{}, earlier_written_{};  // the frames before it
   std::uint64_t refusals_ = 0;
+  // Loosely timed under fr-fcfs only.
+  std::unique_ptr<DramWriteQueue> write_queue_;
   // Approximately timed only.
   std::unique_ptr<DramController> controller_;
   ::tlm::tlm_generic_payload* waiting_ = nullptr;  // BEGIN_REQ without room yet

@@ -10,24 +10,11 @@ DramController::DramController(DramTimingModel& timing, const config::DramConfig
   for (Channel& ch : channels_) ch.ready_at.assign(config.banks, 0);
 }
 
-template <typename Fn>
-void DramController::forEachPart(std::uint64_t address, std::uint64_t bytes, Fn&& fn) const {
-  // Channels interleave by chunks within rows (DramTimingModel::decode): a part never
-  // crosses a multiple of the chunk.
-  const std::uint64_t chunk = config_.interleaveBytes();
-  const std::uint64_t end = address + std::max<std::uint64_t>(bytes, 1);
-  while (address < end) {
-    const std::uint64_t chunk_end = (address / chunk + 1) * chunk;
-    const std::uint64_t part_end = std::min(end, chunk_end);
-    fn(address, part_end - address);
-    address = part_end;
-  }
-}
-
 bool DramController::hasRoom(std::uint64_t address, std::uint64_t bytes) const {
   parts_needed_.assign(channels_.size(), 0);
-  forEachPart(address, bytes,
-              [&](std::uint64_t a, std::uint64_t) { ++parts_needed_[timing_.decode(a).channel]; });
+  forEachInterleavePart(config_, address, bytes, [&](std::uint64_t a, std::uint64_t) {
+    ++parts_needed_[timing_.decode(a).channel];
+  });
   for (std::size_t c = 0; c < channels_.size(); ++c) {
     if (channels_[c].queue.size() + parts_needed_[c] > config_.queue_depth) return false;
   }
@@ -37,7 +24,7 @@ bool DramController::hasRoom(std::uint64_t address, std::uint64_t bytes) const {
 void DramController::enqueue(Tag tag, std::uint64_t address, std::uint64_t bytes, bool write,
                              std::uint64_t cycle) {
   Request r{tag, 0, cycle};
-  forEachPart(address, bytes, [&](std::uint64_t a, std::uint64_t n) {
+  forEachInterleavePart(config_, address, bytes, [&](std::uint64_t a, std::uint64_t n) {
     const DramAddress at = timing_.decode(a);
     Channel& ch = channels_[at.channel];
     ch.queue.push_back({tag, sequence_++, a, n, cycle, at, write});

@@ -73,10 +73,6 @@ class DramController {
     bool draining = false;
   };
 
-  // Calls fn(address, bytes) for each part of an access: its bursts within one interleave
-  // chunk (one channel, bank and row).
-  template <typename Fn>
-  void forEachPart(std::uint64_t address, std::uint64_t bytes, Fn&& fn) const;
   bool bankReady(const Part& p, std::uint64_t cycle) const;
   // The index in ch.queue of the part to dispatch at `cycle`, or none.
   std::optional<std::size_t> pick(Channel& ch, std::uint64_t cycle);

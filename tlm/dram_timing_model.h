@@ -10,6 +10,7 @@
 // order in the approximately-timed mode); a refresh starts at its scheduled time
 // k * tREFI and closes every row of the channel.
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <deque>
@@ -25,6 +26,20 @@ struct DramAddress {
   std::uint64_t row = 0;
   std::uint32_t column = 0;  // burst within the row
 };
+
+// Calls fn(address, bytes) for each part of an access: its bytes within one channel
+// interleave chunk (one channel, bank and row; DramTimingModel::decode), in address order.
+template <typename Fn>
+void forEachInterleavePart(const config::DramConfig& config, std::uint64_t address,
+                           std::uint64_t bytes, Fn&& fn) {
+  const std::uint64_t chunk = config.interleaveBytes();
+  const std::uint64_t end = address + std::max<std::uint64_t>(bytes, 1);
+  while (address < end) {
+    const std::uint64_t part_end = std::min(end, (address / chunk + 1) * chunk);
+    fn(address, part_end - address);
+    address = part_end;
+  }
+}
 
 enum class RowOutcome : std::uint8_t { Hit, Miss, Conflict };
 

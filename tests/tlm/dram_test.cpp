@@ -15,8 +15,9 @@ namespace {
 using test::ScriptedInitiator;
 
 struct Bench {
-  explicit Bench(ScriptedInitiator::Script script)
-      : dram("dram", *config::dramPreset("ddr-2004")), cpu("cpu", std::move(script)) {
+  explicit Bench(ScriptedInitiator::Script script,
+                 const config::DramConfig& config = *config::dramPreset("ddr-2004"))
+      : dram("dram", config), cpu("cpu", std::move(script)) {
     cpu.socket.bind(dram.target_socket);
   }
   Dram dram;
@@ -44,6 +45,44 @@ TEST(Dram, AnnotatedDelaysAreTheTimingModelsCycles) {
   EXPECT_EQ(delays[1], bench.dram.cyclesToTime(miss + c.t.tCL + c.burstCycles()));
   EXPECT_EQ(delays[2], bench.dram.cyclesToTime(miss + 2 * (c.t.tCL + c.burstCycles())));
   EXPECT_EQ(bench.dram.timing().totals().row_hits, 2u);
+}
+
+// Loosely timed under fr-fcfs a write is queued (tlm/dram_write_queue.h): acknowledged
+// without its row's activation, served when the frame's end drains the queue.
+TEST(Dram, FrFcfsQueuesWritesUntilADrain) {
+  const config::DramConfig c = *config::dramPreset("ddr-2004");
+  ASSERT_EQ(c.scheduler, config::DramScheduler::FrFcfs);
+  sc_core::sc_time delay, drained;
+  std::uint64_t served_before_drain = 0;
+  Bench bench([&](ScriptedInitiator& cpu) {
+    std::vector<unsigned char> data(32, 7);
+    delay = cpu.transact(::tlm::TLM_WRITE_COMMAND, 0, data, sc_core::SC_ZERO_TIME).delay;
+    served_before_drain = bench.dram.timing().totals().bursts_written;
+    drained = bench.dram.drainWrites(sc_core::sc_time_stamp());
+  });
+  sc_core::sc_start();
+  EXPECT_EQ(delay, bench.dram.cyclesToTime(c.t.tCWL + c.burstCycles()));
+  EXPECT_EQ(served_before_drain, 0u);
+  EXPECT_EQ(drained, bench.dram.cyclesToTime(c.t.tRCD + c.t.tCWL + c.burstCycles()));
+  EXPECT_EQ(bench.dram.timing().totals().bursts_written, 1u);
+}
+
+// Under fcfs nothing overtakes: a write is served when it comes, as a read is.
+TEST(Dram, FcfsServesAWriteAtOnce) {
+  config::DramConfig c = *config::dramPreset("ddr-2004");
+  c.scheduler = config::DramScheduler::Fcfs;
+  sc_core::sc_time delay, drained;
+  Bench bench(
+      [&](ScriptedInitiator& cpu) {
+        std::vector<unsigned char> data(32, 7);
+        delay = cpu.transact(::tlm::TLM_WRITE_COMMAND, 0, data, sc_core::SC_ZERO_TIME).delay;
+        drained = bench.dram.drainWrites(sc_core::sc_time_stamp());
+      },
+      c);
+  sc_core::sc_start();
+  EXPECT_EQ(delay, bench.dram.cyclesToTime(c.t.tRCD + c.t.tCWL + c.burstCycles()));
+  EXPECT_EQ(drained, sc_core::SC_ZERO_TIME) << "nothing queued";
+  EXPECT_EQ(bench.dram.timing().totals().bursts_written, 1u);
 }
 
 TEST(Dram, DataWrittenReadsBackThroughDebugWithoutTime) {

@@ -1,0 +1,46 @@
+#pragma once
+// The loosely-timed DRAM's write queue: fr-fcfs's "reads before writes" without a
+// scheduler. A write is acknowledged at once and left in its channel's queue; reads pass
+// it. When a channel holds dram.write_drain_high writes it drains down to
+// dram.write_drain_low, row hits first, then the oldest, as the approximately-timed
+// controller drains (dram_controller.h). Its data moved when it was posted, so reads see it
+// (the controller's write-to-read forwarding). Plain C++ in command-clock cycles.
+
+#include <cstdint>
+#include <vector>
+
+#include "config/dram_config.h"
+#include "tlm/dram_timing_model.h"
+
+namespace hsvsim::mem {
+
+class DramWriteQueue {
+ public:
+  // Serves the drained writes through `timing`.
+  DramWriteQueue(DramTimingModel& timing, const config::DramConfig& config);
+
+  // Queues a write arriving at `arrival`, draining a channel that has reached its high
+  // watermark; returns the cycle at which the write is acknowledged: its data beats on the
+  // bus as if it were served at once.
+  std::uint64_t post(std::uint64_t arrival, std::uint64_t address, std::uint64_t bytes);
+  // Serves every queued write, none before `cycle`; returns the end of the last one's data
+  // (`cycle` when none was queued).
+  std::uint64_t drainAll(std::uint64_t cycle);
+
+  std::uint64_t drains() const { return drains_; }  // write drains started this frame
+  void closeFrame() { drains_ = 0; }
+
+ private:
+  struct Write {
+    std::uint64_t arrival, address, bytes;
+  };
+  // Serves writes of `queue` from `cycle` on until `keep` are left; returns the last end.
+  std::uint64_t drain(std::vector<Write>& queue, std::uint64_t cycle, std::size_t keep);
+
+  DramTimingModel& timing_;
+  config::DramConfig config_;
+  std::vector<std::vector<Write>> channels_;  // per channel, in arrival order
+  std::uint64_t drains_ = 0;
+};
+
+}  // namespace hsvsim::mem
