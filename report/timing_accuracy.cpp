@@ -11,9 +11,15 @@ std::string timingAccuracyNote(const config::PipelineConfig& config) {
                 ? ", the reference for time."
                 : "; the reference for time schedules fr-fcfs.");
   }
+  if (config.memory.dram.scheduler == config::DramScheduler::Fcfs) {
+    return "Times: loosely timed (pipeline.timing=lt, dram.scheduler=fcfs); the reference for\n"
+           "  time (pipeline.timing=at) schedules fr-fcfs. Against approximately timed fcfs:\n"
+           "  within 5% on 15 of the 20 Table-1 runs, up to 10% faster where BF and DB keep the\n"
+           "  DRAM busy (docs/results.md).";
+  }
   return "Times: loosely timed (pipeline.timing=lt), within 5% of the reference\n"
-         "  (pipeline.timing=at) on 15 of the 20 Table-1 runs, up to 12% slower where BF and DB\n"
-         "  keep the DRAM busy (docs/results.md).";
+         "  (pipeline.timing=at) on 19 of the 20 Table-1 runs, 7% slower on powerplant BF,\n"
+         "  where the DRAM is busiest (docs/results.md).";
 }
 
 }  // namespace hsvsim::report

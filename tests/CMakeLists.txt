@@ -169,6 +169,7 @@ target_compile_definitions(pipeline_config_test PRIVATE HSVSIM_SOURCE_DIR="${PRO
 hsvsim_add_pipeline_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp TIMEOUT 300)
 hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench)
 hsvsim_add_systemc_test(bound_test SOURCES report/bound_test.cpp LIBS hsvsim_report)
+hsvsim_add_systemc_test(timing_accuracy_test SOURCES report/timing_accuracy_test.cpp LIBS hsvsim_report)
 hsvsim_add_test(verify_cli_test SOURCES verify/verify_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(verify_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
