@@ -40,9 +40,9 @@ std::uint64_t DramWriteQueue::drain(std::vector<Write>& queue, std::uint64_t cyc
     const auto next = hit != queue.end() ? hit : queue.begin();
     const Write w = *next;
     queue.erase(next);
-    const std::uint64_t start = std::max(cycle, w.arrival);
-    timing_.addQueueing(start - w.arrival);
-    end = std::max(end, timing_.access(start, w.address, w.bytes, true));
+    // The wait in the queue is not counted as the DRAM's contention: the writer had its
+    // acknowledgement, and a write below the watermark waits for the frame's end.
+    end = std::max(end, timing_.access(std::max(cycle, w.arrival), w.address, w.bytes, true));
   }
   return end;
 }

@@ -4,7 +4,9 @@
 // it. When a channel holds dram.write_drain_high writes it drains down to
 // dram.write_drain_low, row hits first, then the oldest, as the approximately-timed
 // controller drains (dram_controller.h). Its data moved when it was posted, so reads see it
-// (the controller's write-to-read forwarding). Plain C++ in command-clock cycles.
+// (the controller's write-to-read forwarding). A drained write's time in the DRAM
+// (request_time) starts at its drain: its wait in the queue is no one's. Plain C++ in
+// command-clock cycles.
 
 #include <cstdint>
 #include <vector>

@@ -83,8 +83,9 @@ TEST(DramWriteQueue, DrainAllServesEveryWriteAndReturnsTheLastDataEnd) {
   // Served at the drain's cycle, not before: ACT at 50, WR tRCD later, data tCWL after.
   EXPECT_EQ(b.queue.drainAll(50), 50 + t.tRCD + t.tCWL + b.config.burstCycles());
   EXPECT_EQ(b.timing.totals().bursts_written, 1u);
-  // Its 40 cycles in the queue count as contention, as a controller's queue does.
-  EXPECT_EQ(b.timing.occupancy().contention_cycles, 40u);
+  // Its 40 cycles in the queue are not the DRAM's contention: the writer was answered.
+  EXPECT_EQ(b.timing.occupancy().contention_cycles, 0u);
+  EXPECT_EQ(b.timing.occupancy().residence_cycles, t.tRCD + t.tCWL + b.config.burstCycles());
   EXPECT_EQ(b.queue.drainAll(500), 500u) << "the queue is empty again";
 }
 
