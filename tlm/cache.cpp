@@ -82,6 +82,16 @@ sc_core::sc_time Cache::cyclesToTime(std::uint64_t cycles) const {
   return sc_core::sc_time(static_cast<double>(cycles) * 1.0e6 / config_.clock_mhz, sc_core::SC_PS);
 }
 
+void Cache::takeWriteBufferEntry(sc_core::sc_time& delay) {
+  const sc_core::sc_time& now = sc_core::sc_time_stamp();
+  while (!write_backs_ending_.empty() && write_backs_ending_.top() <= now + delay) {
+    write_backs_ending_.pop();
+  }
+  if (write_backs_ending_.size() < config_.write_buffer) return;
+  delay = write_backs_ending_.top() - now;
+  write_backs_ending_.pop();
+}
+
 bool Cache::memoryTransfer(bool write, std::uint64_t address, unsigned char* data,
                            std::uint32_t length, TrafficClass traffic, sc_core::sc_time& delay,
                            ::tlm::tlm_response_status& status) {
@@ -124,11 +134,13 @@ bool Cache::accessLine(std::uint64_t address, unsigned char* data, std::uint32_t
       record(kCacheDirtyEviction);
       // The victim leaves through the write buffer, as approximately timed: its write-back
       // goes to memory when the miss does and the fill does not wait for it.
+      takeWriteBufferEntry(delay);
       sc_core::sc_time written = delay;
       if (!memoryTransfer(true, lineBase(index), lineData(index), config_.line_bytes,
                           victim.traffic, written, status)) {
         return false;
       }
+      write_backs_ending_.push(sc_core::sc_time_stamp() + written);
     }
     victim = Line{};
     // A write that covers the whole line needs no fill.

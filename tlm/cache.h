@@ -5,7 +5,9 @@
 // transport_dbg passes through and sees dirty lines; DMI is never granted (it would bypass
 // the cache). This is the PSV cache (2 kB by default) and the Z and stencil caches.
 //
-// Loosely timed (b_transport), a miss fills its line within the call. Approximately timed
+// Loosely timed (b_transport), a miss fills its line within the call, and a dirty victim's
+// write-back holds one of `write_buffer` entries until memory has it; with none free, the
+// miss waits for the first to free (back-pressure, as approximately timed). Approximately timed
 // (nb_transport, cache_at.cpp): a miss takes one of `mshrs` miss registers and the cache
 // goes on (hit under miss); later misses to the same line merge into its register and
 // wait for the same fill; a dirty victim goes to a write buffer of `write_buffer` entries.
@@ -16,8 +18,10 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <queue>
 #include <string>
 #include <vector>
 
@@ -126,6 +130,8 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   bool accessLine(std::uint64_t address, unsigned char* data, std::uint32_t length, bool write,
                   TrafficClass traffic, sc_core::sc_time& delay,
                   ::tlm::tlm_response_status& status);
+  // Loosely timed: moves `delay` on to when a write-buffer entry is free, and takes it.
+  void takeWriteBufferEntry(sc_core::sc_time& delay);
   bool memoryTransfer(bool write, std::uint64_t address, unsigned char* data, std::uint32_t length,
                       TrafficClass traffic, sc_core::sc_time& delay,
                       ::tlm::tlm_response_status& status);
@@ -208,6 +214,9 @@ class Cache : public sc_core::sc_module, public StatisticsSource {
   Coverpoint& coverage_;
   std::size_t coverage_row_;
   TrafficExtension* serving_ = nullptr;  // of the request being served, for its trace
+  // Loosely timed only: when the write-backs holding write-buffer entries end, earliest first.
+  std::priority_queue<sc_core::sc_time, std::vector<sc_core::sc_time>, std::greater<>>
+      write_backs_ending_;
   // Approximately timed only.
   std::vector<Access> accesses_;
   std::vector<std::size_t> free_accesses_;

@@ -17,10 +17,9 @@ namespace {
 using test::ScriptedInitiator;
 
 struct Bench {
-  Bench(const config::CacheConfig& config, ScriptedInitiator::Script script)
-      : cache("cache", config),
-        dram("dram", *config::dramPreset("ddr-2004")),
-        cpu("cpu", std::move(script)) {
+  Bench(const config::CacheConfig& config, ScriptedInitiator::Script script,
+        const config::DramConfig& dram_config = *config::dramPreset("ddr-2004"))
+      : cache("cache", config), dram("dram", dram_config), cpu("cpu", std::move(script)) {
     cpu.socket.bind(cache.target_socket);
     cache.initiator_socket.bind(dram.target_socket);
   }
@@ -73,6 +72,44 @@ TEST(Cache, DirectMappedHitMissWritebackSequence) {
   EXPECT_EQ(byte, 7) << "the written-back line reached the DRAM";
   b.dram.memory().read(0x040, &byte, 1);
   EXPECT_EQ(byte, 0) << "the dirty line is still only in the cache";
+}
+
+// Loosely timed, a dirty victim's write-back holds a write-buffer entry until memory has it:
+// with none free, the miss waits. Three whole-line writes to one set at the same time, each
+// evicting the dirty line before it; the third finds the one entry still taken.
+sc_core::sc_time thirdWriteDelay(std::uint32_t write_buffer, sc_core::sc_time& write_back_time) {
+  config::CacheConfig c = directMapped();
+  c.write_buffer = write_buffer;
+  config::DramConfig d = *config::dramPreset("ddr-2004");
+  d.scheduler = config::DramScheduler::Fcfs;  // a write is answered when its data is in
+  sc_core::sc_time third;
+  Bench b(
+      c,
+      [&](ScriptedInitiator& cpu) {
+        std::vector<unsigned char> line(64, 1);
+        for (std::uint64_t address : {0x000, 0x100}) {
+          ASSERT_EQ(cpu.transact(::tlm::TLM_WRITE_COMMAND, address, line).status,
+                    ::tlm::TLM_OK_RESPONSE);
+        }
+        third = cpu.transact(::tlm::TLM_WRITE_COMMAND, 0x000, line).delay;
+      },
+      d);
+  sc_core::sc_start();
+  EXPECT_EQ(b.cache.stats().writebacks, 2u);
+  write_back_time = b.dram.cyclesToTime(d.t.tRCD + d.t.tCWL + 2 * d.burstCycles());
+  return third;
+}
+
+TEST(Cache, LooselyTimedWriteBackWaitsForAFreeWriteBufferEntry) {
+  sc_core::sc_time write_back;
+  const sc_core::sc_time one_entry = thirdWriteDelay(1, write_back);
+  EXPECT_GE(one_entry, write_back) << "the miss waited for the first write-back";
+}
+
+TEST(Cache, LooselyTimedWriteBackWithAFreeEntryDoesNotWait) {
+  sc_core::sc_time write_back;
+  const sc_core::sc_time two_entries = thirdWriteDelay(2, write_back);
+  EXPECT_LT(two_entries, write_back) << "a free entry: only the hit time";
 }
 
 TEST(Cache, XorSetIndexSpreadsLinesAWaySizeApartAndWritesBackToTheirAddress) {

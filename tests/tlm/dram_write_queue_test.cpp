@@ -1,6 +1,7 @@
 // DramWriteQueue, the loosely-timed DRAM's fr-fcfs write queue: a write's acknowledgement,
-// reads passing queued writes, the drain between the watermarks, row hits first within a
-// drain, and the drain at a frame's end; cycles computed here from the preset's timings.
+// reads passing queued writes, the drain between the watermarks, the back-pressure of a
+// full channel, row hits first within a drain, and the drain at a frame's end; cycles
+// computed here from the preset's timings.
 
 #include <gtest/gtest.h>
 
@@ -61,6 +62,22 @@ TEST(DramWriteQueue, AChannelAtItsHighWatermarkDrainsToItsLowOne) {
   EXPECT_EQ(b.timing.totals().bursts_written, high - low);
   b.queue.closeFrame();
   EXPECT_EQ(b.queue.drains(), 0u);
+}
+
+TEST(DramWriteQueue, AChannelFullOfWritesBeingServedHoldsTheNextOneBack) {
+  Bench b;
+  const config::DramTimings& t = b.config.t;
+  ASSERT_EQ(b.config.queue_depth, 16u);
+  // 12 writes drain 8 (high 12 to low 4); 4 more fill the channel: 8 queued, 8 served.
+  for (std::uint32_t i = 0; i < 16; ++i) {
+    EXPECT_EQ(b.queue.post(0, b.address(0, 0, i), b.config.burstBytes()),
+              t.tCWL + b.config.burstCycles())
+        << i;
+  }
+  // The 17th waits for the first drained write, a row miss from cycle 0, to end.
+  const std::uint64_t first_end = t.tRCD + t.tCWL + b.config.burstCycles();
+  EXPECT_EQ(b.queue.post(0, b.address(0, 0, 16), b.config.burstBytes()),
+            first_end + t.tCWL + b.config.burstCycles());
 }
 
 TEST(DramWriteQueue, ADrainServesRowHitsFirstThenTheOldest) {
