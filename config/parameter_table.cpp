@@ -166,7 +166,8 @@ void addDram(std::vector<Parameter>& t) {
   std::vector<Json> schedulers;
   for (const std::string& name : dramSchedulerNames()) schedulers.emplace_back(name);
   t.push_back(number("dram.queue_depth", "requests", 1, 1024, HSVSIM_FIELD(memory.dram.queue_depth),
-                     "request-queue entries per channel of the controller (at)"));
+                     "request-queue entries per channel of the controller (at); loosely timed, the "
+                     "writes a channel holds"));
   t.push_back(choice("dram.scheduler", "", schedulers, HSVSIM_ENUM(memory.dram.scheduler),
                      "the DRAM's scheduler: fcfs, or fr-fcfs (row hits first, reads before "
                      "writes; loosely timed, writes queued and drained; docs/dram.md)"));

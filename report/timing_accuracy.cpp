@@ -14,7 +14,7 @@ std::string timingAccuracyNote(const config::PipelineConfig& config) {
   if (config.memory.dram.scheduler == config::DramScheduler::Fcfs) {
     return "Times: loosely timed (pipeline.timing=lt, dram.scheduler=fcfs); the reference for\n"
            "  time (pipeline.timing=at) schedules fr-fcfs. Against approximately timed fcfs:\n"
-           "  within 5% on 15 of the 20 Table-1 runs, up to 10% faster where BF and DB keep the\n"
+           "  within 5% on 16 of the 20 Table-1 runs, up to 9% faster where BF and DB keep the\n"
            "  DRAM busy (docs/results.md).";
   }
   return "Times: loosely timed (pipeline.timing=lt), within 5% of the reference\n"
