@@ -258,6 +258,14 @@ void addMemoryMap(std::vector<Parameter>& t) {
                      HSVSIM_FIELD(memory.delay_stream_bytes), "size of the delay-stream ring"));
 }
 
+void addRtl(std::vector<Parameter>& t) {
+  t.push_back(flag("rtl.all", HSVSIM_FIELD(rtl.all),
+                   "every unit that has an RTL twin under rtl/ runs as it (docs/rtl.md)"));
+  t.push_back(flag("rtl.psv_pool", HSVSIM_FIELD(rtl.psv_pool),
+                   "the PSV-buffer pool and line interlock run as rtl/psv_pool.sv, Verilated "
+                   "(H and H+DB)"));
+}
+
 #undef HSVSIM_FIELD
 #undef HSVSIM_ENUM
 
@@ -267,6 +275,7 @@ std::vector<Parameter> makeTable() {
   addDram(t);
   addCaches(t);
   addMemoryMap(t);
+  addRtl(t);
   return t;
 }
 

@@ -89,6 +89,14 @@ struct LightingParams {
   std::uint32_t prefetch_tiles = 8;
 };
 
+// rtl.*: which units run as their RTL twin under rtl/ (docs/rtl.md); `all` selects every one.
+struct RtlParams {
+  bool all = false;
+  bool psv_pool = false;
+
+  bool psvPool() const { return all || psv_pool; }
+};
+
 struct PipelineConfig {
   PipelineParams pipeline;
   FrameParams frame;
@@ -99,6 +107,7 @@ struct PipelineConfig {
   Stage2Params stage2;
   LightingParams lighting;
   MemoryConfig memory;
+  RtlParams rtl;
 
   // Bytes one PSV-cache access moves: Stage 1's and Stage 2's line register.
   std::uint32_t psvLineBytes() const { return memory.caches.psv.line_bytes; }

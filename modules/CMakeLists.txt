@@ -9,8 +9,8 @@ add_library(hsvsim_modules
   lighting_unit.cpp
   memory_port.cpp
   memory_system.cpp
-  pipeline.cpp
   pipeline_tokens.cpp
+  psv_buffer_pool.cpp
   psv_pool.cpp
   setup_unit.cpp
   socket_binder.cpp
@@ -25,3 +25,7 @@ add_library(hsvsim_modules
 target_link_libraries(hsvsim_modules PUBLIC hsvsim_golden hsvsim_tlm)
 target_include_directories(hsvsim_modules SYSTEM PRIVATE
   ${PROJECT_SOURCE_DIR}/third_party/tlm2_base_protocol_checker)
+
+# The pipeline: the units above, each as its TLM unit or its RTL twin (rtl/, rtl.*).
+add_library(hsvsim_pipeline pipeline.cpp)
+target_link_libraries(hsvsim_pipeline PUBLIC hsvsim_modules hsvsim_rtl)

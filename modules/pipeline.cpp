@@ -1,10 +1,20 @@
 #include "modules/pipeline.h"
 
 #include "config/config_error.h"
+#include "modules/psv_pool.h"
+#include "rtl/psv_pool_transactor.h"
 #include "tlm/transaction_trace.h"
 
 namespace hsvsim::modules {
 namespace {
+
+std::unique_ptr<PsvBufferPool> makePool(const config::PipelineConfig& config,
+                                        mem::ArmedFault fault) {
+  if (config.rtl.psvPool())
+    return std::make_unique<rtl::PsvPoolTransactor>("psv_pool", config, fault);
+  return std::make_unique<PsvPool>("psv_pool", config.memory.psv_buffers, config.pipeline.timing,
+                                   fault);
+}
 
 golden::TileGrid checkedGrid(const config::PipelineConfig& config, std::uint32_t width,
                              std::uint32_t height) {
@@ -40,10 +50,7 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.pipeline.timing,
               config_.pipeline.protocol_checks, hooks.fault),
       control_binder_(config_.pipeline.protocol_checks),
-      pool_(golden::isHierarchical(algorithm)
-                ? std::make_unique<PsvPool>("psv_pool", config_.memory.psv_buffers,
-                                            config_.pipeline.timing, hooks.fault)
-                : nullptr),
+      pool_(golden::isHierarchical(algorithm) ? makePool(config_, hooks.fault) : nullptr),
       stream_(golden::isHierarchical(algorithm)
                   ? std::make_unique<DelayStream>(
                         "delay_stream", layout_, config.delay_stream.outstanding,

@@ -16,7 +16,7 @@
 #include "modules/lighting_unit.h"
 #include "modules/memory_system.h"
 #include "modules/pipeline_tokens.h"
-#include "modules/psv_pool.h"
+#include "modules/psv_buffer_pool.h"
 #include "modules/setup_unit.h"
 #include "modules/socket_binder.h"
 #include "modules/stage1.h"
@@ -42,7 +42,7 @@ class Pipeline : public sc_core::sc_module {
   const FrameLayout& layout() const { return layout_; }
   MemorySystem& memory() { return memory_; }
   const DelayStream* delayStream() const { return stream_.get(); }
-  const PsvPool* psvPool() const { return pool_.get(); }  // null for BF and DB
+  const PsvBufferPool* psvPool() const { return pool_.get(); }  // null for BF and DB
   // The units in pipeline order (Stage 1 only for H and H+DB).
   std::vector<const Unit*> units() const;
   const Stage1* stage1() const { return stage1_.get(); }  // null for BF and DB
@@ -58,7 +58,7 @@ class Pipeline : public sc_core::sc_module {
   FrameLayout layout_;
   MemorySystem memory_;
   SocketBinder control_binder_;    // the units' control ports to the pool and the controller
-  std::unique_ptr<PsvPool> pool_;  // H and H+DB
+  std::unique_ptr<PsvBufferPool> pool_;  // H and H+DB: the TLM unit or the RTL
   std::unique_ptr<DelayStream> stream_;
   sc_core::sc_fifo<Token> z_to_setup_, setup_out_, stage1_to_stage2_, stage2_to_lighting_;
   ZUnit z_;

@@ -41,9 +41,9 @@ class PsvLineBuffer {
       std::function<std::uint64_t(std::uint64_t address, std::uint8_t* data, std::uint32_t length)>;
   using FinishLoad = std::function<void(std::uint64_t token)>;
 
-  // Waits until this stage holds the line; lets it go.
-  using Hold = std::function<void(std::uint64_t line)>;
-  using Release = std::function<void(std::uint64_t line)>;
+  // Waits until this stage holds the lines first..last (line addresses); lets them go.
+  using Hold = std::function<void(std::uint64_t first, std::uint64_t last)>;
+  using Release = std::function<void(std::uint64_t first, std::uint64_t last)>;
 
   // line_bytes: the PSV cache's line size, a power of two.
   PsvLineBuffer(std::uint32_t line_bytes, Transfer transfer)
@@ -103,7 +103,7 @@ class PsvLineBuffer {
       } else if (!ahead_.empty()) {
         throw std::logic_error("PsvLineBuffer: a line used out of its planned order");
       } else {
-        if (hold_) hold_(line);
+        if (hold_) hold_(line, line);
         transfer_(false, line, data_.data(), static_cast<std::uint32_t>(data_.size()));
       }
       line_ = line;
@@ -117,14 +117,9 @@ class PsvLineBuffer {
   void writePast(std::uint64_t address, std::uint8_t* data, std::uint32_t length) {
     flush();
     const std::uint64_t first = lineOf(address), last = lineOf(address + length - 1);
-    const std::uint64_t step = data_.size();
-    if (hold_) {
-      for (std::uint64_t line = first; line <= last; line += step) hold_(line);
-    }
+    if (hold_) hold_(first, last);
     transfer_(true, address, data, length);
-    if (release_) {
-      for (std::uint64_t line = first; line <= last; line += step) release_(line);
-    }
+    if (release_) release_(first, last);
   }
   // Writes back the line if it changed, and forgets it. Every planned line must have
   // been used; the run ends.
@@ -149,7 +144,7 @@ class PsvLineBuffer {
     if (valid_ && changed_) {
       transfer_(true, line_, data_.data(), static_cast<std::uint32_t>(data_.size()));
     }
-    if (valid_ && release_) release_(line_);
+    if (valid_ && release_) release_(line_, line_);
     valid_ = changed_ = false;
   }
   // Loads planned lines while fewer than `window` are ahead.
@@ -157,7 +152,7 @@ class PsvLineBuffer {
     while (ahead_.size() < window_ && !planned_.empty()) {
       const std::uint64_t line = planned_.front();
       planned_.pop_front();
-      if (hold_) hold_(line);
+      if (hold_) hold_(line, line);
       std::vector<std::uint8_t> data;
       if (!spare_.empty()) {
         data = std::move(spare_.back());

@@ -9,9 +9,7 @@ namespace hsvsim::modules {
 
 PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers,
                  config::TimingMode mode, mem::ArmedFault fault)
-    : sc_core::sc_module(name),
-      lock("lock", mode),
-      release("release", mode),
+    : PsvBufferPool(name, mode),
       buffers_(buffers),
       line_released_("line_released"),
       early_release_(fault, kPsvPoolReleasesEarly) {
@@ -21,28 +19,6 @@ PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers,
   sensitive << lock.arrived() << release.arrived();
   dont_initialize();
 }
-
-namespace {
-
-// Bins of the psv_pool coverpoint.
-enum PoolEvent : std::size_t { kLockImmediate, kLockStalled, kReleaseOfAFreeBuffer };
-
-// The register's 4 bytes, or false (and an error response) when the request is not one.
-bool isRegisterAccess(::tlm::tlm_generic_payload& p, bool write, std::uint64_t address) {
-  if (p.is_write() != write) {
-    p.set_response_status(::tlm::TLM_COMMAND_ERROR_RESPONSE);
-  } else if (p.get_address() != address) {
-    p.set_response_status(::tlm::TLM_ADDRESS_ERROR_RESPONSE);
-  } else if (p.get_data_length() != 4) {
-    p.set_response_status(::tlm::TLM_BURST_ERROR_RESPONSE);
-  } else {
-    p.set_response_status(::tlm::TLM_OK_RESPONSE);
-    return true;
-  }
-  return false;
-}
-
-}  // namespace
 
 std::uint32_t PsvPool::takeLowestFree() {
   const std::uint32_t b = free_.back();
@@ -98,29 +74,45 @@ void PsvPool::serve() {
   }
 }
 
-void PsvPool::holdLine(std::uint64_t line, Stage stage) {
-  if (!lineFree(line, stage)) SC_REPORT_FATAL(name(), "holdLine() of a line the other stage holds");
-  held_[stage].push_back(line);
+void PsvPool::holdLines(std::uint64_t first, std::uint64_t last, Stage stage,
+                        const StageWaits& waits) {
+  waits.stall(line_released_, "a PSV line the other stage holds",
+              [&] { return linesFree(first, last, stage); });
+  holdLines(first, last, stage);
 }
 
-void PsvPool::releaseLine(std::uint64_t line, Stage stage) {
-  std::vector<std::uint64_t>& held = held_[stage];
-  const auto it = std::find(held.begin(), held.end(), line);
-  if (it == held.end()) SC_REPORT_FATAL(name(), "releaseLine() of a line the stage does not hold");
+void PsvPool::holdLines(std::uint64_t first, std::uint64_t last, Stage stage) {
+  if (!linesFree(first, last, stage)) {
+    SC_REPORT_FATAL(name(), "holdLines() of a line the other stage holds");
+  }
+  held_[stage].push_back({first, last});
+}
+
+void PsvPool::releaseLines(std::uint64_t first, std::uint64_t last, Stage stage) {
+  std::vector<LineRange>& held = held_[stage];
+  const auto it = std::find(held.begin(), held.end(), LineRange{first, last});
+  if (it == held.end()) {
+    SC_REPORT_FATAL(name(), "releaseLines() of lines the stage does not hold");
+  }
   held.erase(it);
   line_released_.notify(sc_core::SC_ZERO_TIME);
 }
 
-std::vector<mem::Statistic> PsvPool::statistics() const {
+std::vector<mem::Statistic> psvPoolStatistics(std::uint32_t buffers, std::uint64_t locks,
+                                              std::uint64_t stalls, std::uint32_t max_locked) {
   return {
-      {"buffers", "count", "PSV buffers in the pool", static_cast<double>(buffers_),
+      {"buffers", "count", "PSV buffers in the pool", static_cast<double>(buffers),
        mem::StatisticKind::Constant},
-      {"locks", "count", "buffers locked by Stage 1 (one per volume)", static_cast<double>(locks_)},
+      {"locks", "count", "buffers locked by Stage 1 (one per volume)", static_cast<double>(locks)},
       {"stalls", "count", "BSVs at which Stage 1 found no free buffer and stalled",
-       static_cast<double>(stalls_)},
-      {"max_locked", "count", "most buffers locked at once", static_cast<double>(max_locked_),
+       static_cast<double>(stalls)},
+      {"max_locked", "count", "most buffers locked at once", static_cast<double>(max_locked),
        mem::StatisticKind::Maximum},
   };
+}
+
+std::vector<mem::Statistic> PsvPool::statistics() const {
+  return psvPoolStatistics(buffers_, locks_, stalls_, max_locked_);
 }
 
 void PsvPool::closeFrame() {

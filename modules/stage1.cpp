@@ -10,7 +10,8 @@
 namespace hsvsim::modules {
 
 Stage1::Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
-               const FrameLayout& layout, bool depth_bounds, PsvPool& pool, mem::ArmedFault fault)
+               const FrameLayout& layout, bool depth_bounds, PsvBufferPool& pool,
+               mem::ArmedFault fault)
     : Unit(name, config, config.stage1.outstanding),
       stream_port("stream_port", config.pipeline.timing),
       pool_port("pool_port", config.pipeline.timing),
@@ -35,10 +36,7 @@ Stage1::Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig
   for (std::size_t i = 1; i < cleared_block_.size(); i += kPsvEntryBytes) {
     cleared_block_[i] = layout_.clearedFlags();
   }
-  attachLineInterlock(psv_line_, pool_, PsvPool::kStage1,
-                      [this](const sc_core::sc_event& e, const std::string& why, auto ready) {
-                        stallUntil(e, why, ready);
-                      });
+  attachLineInterlock(psv_line_, pool_, PsvBufferPool::kStage1, stageWaits());
   SC_HAS_PROCESS(Stage1);
   SC_THREAD(run);
 }
@@ -81,8 +79,8 @@ std::uint32_t Stage1::writeToStream(std::uint64_t address, std::vector<std::uint
 
 void Stage1::beginVolume(const Token& t) {
   std::uint32_t buffer = 0;
-  control(pool_port, {false, PsvPool::kLockRegister, &buffer, sizeof buffer}, UnitState::Stalled,
-          "a free PSV buffer");
+  control(pool_port, {false, PsvBufferPool::kLockRegister, &buffer, sizeof buffer},
+          UnitState::Stalled, "a free PSV buffer");
   t.volume->psv_buffer = buffer;
   volume_ = static_cast<int>(t.volume->prepared.id);
   send(markers, t);

@@ -18,7 +18,7 @@
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
 #include "modules/psv_line_buffer.h"
-#include "modules/psv_pool.h"
+#include "modules/psv_buffer_pool.h"
 #include "modules/unit.h"
 #include "modules/unit_coverage.h"
 
@@ -38,7 +38,7 @@ class Stage1 : public Unit {
 
   // The pool's line interlock is used when approximately timed (psv_pool.h).
   Stage1(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
-         const FrameLayout& layout, bool depth_bounds, PsvPool& pool,
+         const FrameLayout& layout, bool depth_bounds, PsvBufferPool& pool,
          mem::ArmedFault fault = nullptr);
   std::vector<mem::Statistic> statistics() const override;
   void closeFrame() override;
@@ -91,7 +91,7 @@ class Stage1 : public Unit {
   bool shared_;                        // the 2x2 shared sample point
   golden::SharedSampleGroups groups_;  // its groups' depth ranges, on chip
   PsvLineBuffer psv_line_;
-  PsvPool& pool_;
+  PsvBufferPool& pool_;
   std::vector<std::uint8_t> clear_bits_;  // per clear block, for the current volume
   std::vector<std::int32_t> cleared_blocks_;
   std::vector<std::uint8_t> cleared_block_;  // the entries of a cleared block

@@ -15,7 +15,7 @@
 namespace hsvsim::modules {
 
 Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
-               const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
+               const FrameLayout& layout, golden::Algorithm algorithm, PsvBufferPool* pool,
                mem::ArmedFault fault)
     : Unit(name, config, config.stage2.outstanding),
       params_(config.stage2),
@@ -47,10 +47,7 @@ Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig
     pool_port = std::make_unique<ControlPort>("pool_port", config.pipeline.timing);
   }
   if (pool_) {
-    attachLineInterlock(psv_line_, *pool_, PsvPool::kStage2,
-                        [this](const sc_core::sc_event& e, const std::string& why, auto ready) {
-                          stallUntil(e, why, ready);
-                        });
+    attachLineInterlock(psv_line_, *pool_, PsvBufferPool::kStage2, stageWaits());
   }
   SC_HAS_PROCESS(Stage2);
   SC_THREAD(run);
@@ -434,8 +431,8 @@ void Stage2::endVolume(const Token& t) {
   psv_line_.flush();
   forced_list_.clear();
   std::uint32_t buffer = t.volume->psv_buffer;
-  control(*pool_port, {true, PsvPool::kReleaseRegister, &buffer, sizeof buffer}, UnitState::Stalled,
-          "the PSV pool");
+  control(*pool_port, {true, PsvBufferPool::kReleaseRegister, &buffer, sizeof buffer},
+          UnitState::Stalled, "the PSV pool");
 }
 
 std::vector<mem::Statistic> Stage2::statistics() const {

@@ -25,7 +25,7 @@
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
 #include "modules/psv_line_buffer.h"
-#include "modules/psv_pool.h"
+#include "modules/psv_buffer_pool.h"
 #include "modules/tile_fetch_queue.h"
 #include "modules/unit.h"
 #include "modules/unit_coverage.h"
@@ -52,7 +52,7 @@ class Stage2 : public Unit {
   // What a unit cannot work without it takes by reference; the pool (its line interlock) is
   // what H and H+DB add, so it is a pointer: given for H and H+DB, null for BF and DB.
   Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
-         const FrameLayout& layout, golden::Algorithm algorithm, PsvPool* pool,
+         const FrameLayout& layout, golden::Algorithm algorithm, PsvBufferPool* pool,
          mem::ArmedFault fault = nullptr);
   std::vector<mem::Statistic> statistics() const override;
   void closeFrame() override;
@@ -115,7 +115,7 @@ class Stage2 : public Unit {
   const config::Stage2Params params_;  // stage2.* (docs/configuration.md)
   const FrameLayout& layout_;
   golden::Algorithm algorithm_;
-  PsvPool* pool_;
+  PsvBufferPool* pool_;
   std::uint32_t depth_tile_bytes_;
   golden::DepthBuffer depth_;      // the depth values, read from memory per frame
   golden::StencilBuffer stencil_;  // staging for the tiles being rasterized

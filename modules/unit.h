@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "config/pipeline_config.h"
 #include "modules/control_port.h"
 #include "modules/memory_port.h"
+#include "modules/psv_buffer_pool.h"
 #include "modules/psv_line_buffer.h"
 #include "modules/unit_activity.h"
 #include "tlm/statistics.h"
@@ -179,6 +181,12 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
       return;
     }
     port->write(value);
+  }
+  // How this unit's thread waits in the PSV pool's line interlock (psv_buffer_pool.h).
+  StageWaits stageWaits() {
+    return {[this] { sync(); },
+            [this](const sc_core::sc_event& e, const std::string& reason,
+                   const std::function<bool()>& ready) { stallUntil(e, reason, ready); }};
   }
   // Waits for `e` until ready() holds, recorded as a stall on `reason`.
   template <typename Ready>

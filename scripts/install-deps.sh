@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev gtkwave
   python3-matplotlib
   slurmctld slurmd slurm-client munge
+  verilator yosys
 )
 
 missing=()

@@ -9,7 +9,7 @@ add_library(hsvsim_testbench
   stimulus_driver.cpp
   tlm_run.cpp
   wave_trace.cpp)
-target_link_libraries(hsvsim_testbench PUBLIC hsvsim_modules hsvsim_stimuli)
+target_link_libraries(hsvsim_testbench PUBLIC hsvsim_pipeline hsvsim_stimuli)
 
 # Mesa's OpenGL as an external reference for the golden model (the conformance test, and the
 # speed reference of golden_bench); not part of hsvsim itself.

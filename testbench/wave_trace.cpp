@@ -108,8 +108,9 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
       counter("stage1.tiles_shadow", [s1] { return s1->tilesShadow(); });
       const modules::DelayStream* ds = p->delayStream();
       counter("delay_stream.occupancy", [ds] { return ds->occupancy(); });
-      const modules::PsvPool* pool = p->psvPool();
+      const modules::PsvBufferPool* pool = p->psvPool();
       counter("psv_pool.locked", [pool] { return pool->locked(); });
+      pool->traceSignals(file_, key + ".psv_pool.rtl");
     }
     const modules::Stage2* s2 = &p->stage2();
     probe<int>(

@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -226,9 +227,10 @@ TEST_F(PsvLineBufferTest, ARunAfterOneOfOnlyTheLineInUseWritesThatLineBackBefore
 }
 
 TEST_F(PsvLineBufferTest, AWritePastTheRegisterFlushesItAndHoldsTheLinesItCovers) {
-  std::vector<std::uint64_t> held, released;
-  line_.setInterlock([&](std::uint64_t l) { held.push_back(l); },
-                     [&](std::uint64_t l) { released.push_back(l); });
+  using Range = std::pair<std::uint64_t, std::uint64_t>;
+  std::vector<Range> held, released;
+  line_.setInterlock([&](std::uint64_t f, std::uint64_t l) { held.emplace_back(f, l); },
+                     [&](std::uint64_t f, std::uint64_t l) { released.emplace_back(f, l); });
   change(kLine + 1, 0xb3);
   std::vector<std::uint8_t> zeros(kLine + 16, 0);
   line_.writePast(kLine + 32, zeros.data(), static_cast<std::uint32_t>(zeros.size()));
@@ -236,8 +238,9 @@ TEST_F(PsvLineBufferTest, AWritePastTheRegisterFlushesItAndHoldsTheLinesItCovers
   EXPECT_EQ(memory_[kLine + 32], 0);
   EXPECT_EQ(memory_[2 * kLine + 47], 0);
   EXPECT_EQ(memory_[2 * kLine + 48], 2 * kLine + 48);
-  EXPECT_EQ(held, (std::vector<std::uint64_t>{kLine, kLine, 2 * kLine}));
-  EXPECT_EQ(released, (std::vector<std::uint64_t>{kLine, kLine, 2 * kLine}));
+  // The register's line while in use, then the block's two lines as one range.
+  EXPECT_EQ(held, (std::vector<Range>{{kLine, kLine}, {kLine, 2 * kLine}}));
+  EXPECT_EQ(released, (std::vector<Range>{{kLine, kLine}, {kLine, 2 * kLine}}));
 }
 
 }  // namespace

@@ -118,24 +118,24 @@ TEST(PsvPool, TheLineInterlockHoldsEachLineAStageHoldsUntilItsRelease) {
   PsvPool pool("pool", 2, config::TimingMode::ApproximatelyTimed);
   sc_core::sc_time stage2_held;
   test::ScriptedInitiator stage1("stage1", [&](test::ScriptedInitiator&) {
-    pool.holdLine(0x40, PsvPool::kStage1);
-    pool.holdLine(0x80, PsvPool::kStage1);
+    pool.holdLines(0x40, 0x40, PsvPool::kStage1);
+    pool.holdLines(0x80, 0x80, PsvPool::kStage1);
     sc_core::wait(sc_core::sc_time(1, sc_core::SC_US));
-    pool.releaseLine(0x40, PsvPool::kStage1);
+    pool.releaseLines(0x40, 0x40, PsvPool::kStage1);
     sc_core::wait(sc_core::sc_time(1, sc_core::SC_US));
-    pool.releaseLine(0x80, PsvPool::kStage1);
+    pool.releaseLines(0x80, 0x80, PsvPool::kStage1);
   });
   test::ScriptedInitiator stage2("stage2", [&](test::ScriptedInitiator&) {
     sc_core::wait(sc_core::SC_ZERO_TIME);
-    EXPECT_FALSE(pool.lineFree(0x40, PsvPool::kStage2));
-    EXPECT_FALSE(pool.lineFree(0x80, PsvPool::kStage2));
-    EXPECT_TRUE(pool.lineFree(0xc0, PsvPool::kStage2));
-    EXPECT_TRUE(pool.lineFree(0x40, PsvPool::kStage1)) << "a stage does not wait for itself";
-    while (!pool.lineFree(0x80, PsvPool::kStage2)) sc_core::wait(pool.lineReleased());
-    pool.holdLine(0x80, PsvPool::kStage2);
+    EXPECT_FALSE(pool.linesFree(0x40, 0x40, PsvPool::kStage2));
+    EXPECT_FALSE(pool.linesFree(0x80, 0x80, PsvPool::kStage2));
+    EXPECT_TRUE(pool.linesFree(0xc0, 0xc0, PsvPool::kStage2));
+    EXPECT_TRUE(pool.linesFree(0x40, 0x40, PsvPool::kStage1)) << "a stage does not wait for itself";
+    while (!pool.linesFree(0x80, 0x80, PsvPool::kStage2)) sc_core::wait(pool.lineReleased());
+    pool.holdLines(0x80, 0x80, PsvPool::kStage2);
     stage2_held = sc_core::sc_time_stamp();
-    EXPECT_FALSE(pool.lineFree(0x80, PsvPool::kStage1));
-    pool.releaseLine(0x80, PsvPool::kStage2);
+    EXPECT_FALSE(pool.linesFree(0x80, 0x80, PsvPool::kStage1));
+    pool.releaseLines(0x80, 0x80, PsvPool::kStage2);
   });
   stage1.socket.bind(pool.lock.socket);
   stage2.socket.bind(pool.release.socket);

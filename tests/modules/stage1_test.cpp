@@ -8,6 +8,7 @@
 #include "golden/delay_stream_encoder.h"
 #include "golden/frame_context.h"
 #include "golden/hierarchical_pass.h"
+#include "modules/psv_pool.h"
 #include "modules/stage1.h"
 #include "support/scripted_initiator.h"
 #include "support/test_frames.h"

@@ -1,0 +1,48 @@
+# rtl/: synthesizable SystemVerilog of hardware blocks (docs/rtl.md), Verilated into SystemC
+# models (hsvsim_rtl_models) and joined to the TLM pipeline by transactors (hsvsim_rtl).
+find_package(verilator 5 REQUIRED HINTS /usr/share/verilator)
+
+set(HSVSIM_RTL_BLOCKS psv_pool)
+
+# Verilator's SystemC target, on the project's SystemC (found by pkg-config).
+if(NOT TARGET Verilator::systemc)
+  add_library(Verilator::systemc INTERFACE IMPORTED)
+  target_link_libraries(Verilator::systemc INTERFACE PkgConfig::SYSTEMC)
+endif()
+
+# The Verilated models and Verilator's runtime, without the project's warnings (generated
+# code). Their messages go through rtl/verilator_messages.h, not to stdout.
+add_library(hsvsim_rtl_models STATIC verilator_messages.cpp)
+target_include_directories(hsvsim_rtl_models PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(hsvsim_rtl_models PUBLIC VL_PRINTF=hsvsim_verilator_print)
+target_compile_options(hsvsim_rtl_models PUBLIC
+  "SHELL:-include ${CMAKE_CURRENT_SOURCE_DIR}/verilator_messages.h")
+if(HSVSIM_SANITIZE)
+  target_compile_options(hsvsim_rtl_models PRIVATE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+endif()
+foreach(block IN LISTS HSVSIM_RTL_BLOCKS)
+  verilate(hsvsim_rtl_models SYSTEMC
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${block}.sv
+    PREFIX V${block}
+    DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/V${block}
+    VERILATOR_ARGS --assert -Wall)
+endforeach()
+target_link_libraries(hsvsim_rtl_models PUBLIC PkgConfig::SYSTEMC)
+
+# The transactors: each block behind its TLM twin's interface.
+add_library(hsvsim_rtl psv_pool_transactor.cpp)
+target_link_libraries(hsvsim_rtl PUBLIC hsvsim_modules hsvsim_rtl_models)
+# Verilator's headers and the generated ones as system headers: their warnings are not ours.
+target_include_directories(hsvsim_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
+foreach(block IN LISTS HSVSIM_RTL_BLOCKS)
+  target_include_directories(hsvsim_rtl SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/V${block})
+endforeach()
+
+# `verilator --lint-only -Wall` on every block, as a test (tests/CMakeLists.txt) and in CI.
+set(HSVSIM_RTL_SOURCES "")
+foreach(block IN LISTS HSVSIM_RTL_BLOCKS)
+  list(APPEND HSVSIM_RTL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${block}.sv)
+endforeach()
+set(HSVSIM_RTL_SOURCES ${HSVSIM_RTL_SOURCES} PARENT_SCOPE)
+set(HSVSIM_VERILATOR ${VERILATOR_BIN} PARENT_SCOPE)
