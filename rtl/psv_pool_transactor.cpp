@@ -270,9 +270,11 @@ void PsvPoolTransactor::takeTransfers() {
 void PsvPoolTransactor::checkAssertions() {
   const std::string failure = takeAssertionFailure();
   if (failure.empty()) return;
-  SC_REPORT_ERROR(name(), ("RTL assertion failed at the rising edge of " + last_rise_.to_string() +
-                           ": " + failure)
-                              .c_str());
+  SC_REPORT_ERROR(kRtlAssertion, (std::string(name()) +
+                                  ": an RTL assertion failed at the rising "
+                                  "edge of " +
+                                  last_rise_.to_string() + ": " + failure)
+                                     .c_str());
 }
 
 void PsvPoolTransactor::traceSignals(sc_core::sc_trace_file* file, const std::string& scope) const {

@@ -11,6 +11,9 @@ void hsvsim_verilator_print(const char* format, ...) __attribute__((format(print
 
 namespace hsvsim::rtl {
 
+// The message type of the SystemC error a failed RTL assertion stops the run with.
+inline constexpr const char* kRtlAssertion = "hsvsim/rtl-assertion";
+
 // Makes a failed assertion ($error, $stop) not end the process but wait for
 // takeAssertionFailure(); call once before the first Verilated model runs.
 void catchVerilatorErrors();

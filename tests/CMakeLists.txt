@@ -188,4 +188,5 @@ foreach(block_source IN LISTS HSVSIM_RTL_SOURCES)
   set_tests_properties(RtlLint.${block} PROPERTIES TIMEOUT 60)
 endforeach()
 hsvsim_add_systemc_test(psv_pool_transactor_test SOURCES rtl/psv_pool_transactor_test.cpp
-  LIBS hsvsim_rtl)
+  LIBS hsvsim_rtl hsvsim_stimuli)
+hsvsim_add_pipeline_test(rtl_pipeline_test SOURCES rtl/rtl_pipeline_test.cpp TIMEOUT 300)

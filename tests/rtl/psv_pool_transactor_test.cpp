@@ -4,13 +4,19 @@
 // the line interlock; a release that is not one; the RTL's assertions stopping the run.
 
 #include <cstring>
+#include <deque>
+#include <functional>
 #include <map>
 
 #include <gtest/gtest.h>
 
 #include "modules/control_port.h"
+#include "modules/psv_pool.h"
 #include "rtl/psv_pool_transactor.h"
+#include "rtl/verilator_messages.h"
+#include "stimuli/split_mix.h"
 #include "support/scripted_initiator.h"
+#include "support/systemc_test_main.h"
 
 namespace hsvsim::rtl {
 namespace {
@@ -96,6 +102,174 @@ TEST(PsvPoolRtl, LocksLowestFreeBufferAndWaitsForARelease) {
 
 TEST(PsvPoolRtl, LocksLowestFreeBufferAndWaitsForAReleaseApproximatelyTimed) {
   locksLowestFreeBufferAndWaitsForARelease(config::TimingMode::ApproximatelyTimed);
+}
+
+// A stage's thread in the interlock: no local time to bring in, a plain wait for the event.
+modules::StageWaits plainWaits() {
+  return {[] {},
+          [](const sc_core::sc_event& e, const std::string&, const std::function<bool()>& ready) {
+            while (!ready()) sc_core::wait(e);
+          }};
+}
+
+TEST(PsvPoolRtl, TheInterlockHoldsRangesUntilTheirReleaseAndStage2WinsATie) {
+  PsvPoolTransactor pool("pool", poolConfig(config::TimingMode::LooselyTimed, 2));
+  const sc_core::sc_time start(100, sc_core::SC_NS);
+  sc_core::sc_time stage2_held, stage1_second_held;
+  test::ScriptedInitiator stage1("stage1", [&](test::ScriptedInitiator&) {
+    sc_core::wait(start);
+    pool.holdLines(0x40, 0xc0, PsvBufferPool::kStage1, plainWaits());  // a clear block
+    sc_core::wait(sc_core::sc_time(1, sc_core::SC_US));
+    pool.releaseLines(0x40, 0xc0, PsvBufferPool::kStage1);
+    // Both ask for 0x200 at the same time: Stage 2 has it first.
+    sc_core::wait(start + sc_core::sc_time(2, sc_core::SC_US) - sc_core::sc_time_stamp());
+    pool.holdLines(0x200, 0x200, PsvBufferPool::kStage1, plainWaits());
+    stage1_second_held = sc_core::sc_time_stamp();
+    pool.releaseLines(0x200, 0x200, PsvBufferPool::kStage1);
+  });
+  test::ScriptedInitiator stage2("stage2", [&](test::ScriptedInitiator&) {
+    sc_core::wait(start + 10 * kPeriod);
+    pool.holdLines(0x100, 0x100, PsvBufferPool::kStage2, plainWaits());  // not in the range
+    EXPECT_EQ(sc_core::sc_time_stamp(), start + 11 * kPeriod);
+    pool.releaseLines(0x100, 0x100, PsvBufferPool::kStage2);
+    pool.holdLines(0x80, 0x80, PsvBufferPool::kStage2, plainWaits());  // in it: waits
+    stage2_held = sc_core::sc_time_stamp();
+    pool.releaseLines(0x80, 0x80, PsvBufferPool::kStage2);
+    sc_core::wait(start + sc_core::sc_time(2, sc_core::SC_US) - sc_core::sc_time_stamp());
+    pool.holdLines(0x200, 0x200, PsvBufferPool::kStage2, plainWaits());
+    EXPECT_EQ(sc_core::sc_time_stamp(), start + sc_core::sc_time(2, sc_core::SC_US) + kPeriod);
+    sc_core::wait(5 * kPeriod);
+    pool.releaseLines(0x200, 0x200, PsvBufferPool::kStage2);
+  });
+  stage1.socket.bind(pool.lock.socket);
+  stage2.socket.bind(pool.release.socket);
+  sc_core::sc_start();
+  // Stage 1 holds the block from the first edge after `start` for 1 us; its release goes
+  // through at the first edge after that, Stage 2's waiting hold at the next.
+  EXPECT_EQ(stage2_held, start + kPeriod + sc_core::sc_time(1, sc_core::SC_US) + 2 * kPeriod);
+  // Stage 1's hold of 0x200 waits for Stage 2's release, 5 cycles after its hold.
+  EXPECT_EQ(stage1_second_held, start + sc_core::sc_time(2, sc_core::SC_US) + 8 * kPeriod);
+}
+
+// One scripted stage on a pool's lock and release registers: lock or release (the oldest
+// buffer it holds), one operation every 10 cycles; at most `buffers` held, so no lock waits.
+class ScriptedStages : public sc_core::sc_module {
+ public:
+  std::vector<std::uint32_t> locked;
+  std::vector<sc_core::sc_time> locked_at;
+
+  ScriptedStages(const sc_core::sc_module_name& name, PsvBufferPool& pool,
+                 const std::vector<bool>& is_lock, config::TimingMode mode)
+      : sc_core::sc_module(name),
+        is_lock_(is_lock),
+        lock_port_("lock_port", mode),
+        release_port_("release_port", mode) {
+    lock_port_.socket.bind(pool.lock.socket);
+    release_port_.socket.bind(pool.release.socket);
+    SC_HAS_PROCESS(ScriptedStages);
+    SC_THREAD(run);
+  }
+
+ private:
+  void run() {
+    std::deque<std::uint32_t> held;
+    for (std::size_t i = 0; i < is_lock_.size(); ++i) {
+      wait(10.0 * static_cast<double>(i + 1) * kPeriod - sc_core::sc_time_stamp());
+      std::uint32_t b = 99;
+      if (is_lock_[i]) {
+        wait(lock_port_.transport({false, PsvBufferPool::kLockRegister, &b, sizeof b}));
+        held.push_back(b);
+        locked.push_back(b);
+        locked_at.push_back(sc_core::sc_time_stamp());
+      } else {
+        b = held.front();
+        held.pop_front();
+        wait(release_port_.transport({true, PsvBufferPool::kReleaseRegister, &b, sizeof b}));
+      }
+    }
+  }
+
+  const std::vector<bool>& is_lock_;
+  ControlPort lock_port_, release_port_;
+};
+
+// A random script of locks and releases given to both twins: the RTL locks the buffers the
+// TLM pool locks, each within two cycles of the TLM pool's answer.
+TEST(PsvPoolRtl, LocksTheBuffersTheTlmPoolLocks) {
+  const config::PipelineConfig c = poolConfig(config::TimingMode::LooselyTimed, 4);
+  std::vector<bool> is_lock;
+  stimuli::SplitMix rng(7);
+  for (std::uint32_t held = 0, i = 0; i < 400; ++i) {
+    const bool lock = held == 0 || (held < 4 && rng.chance(0.5));
+    is_lock.push_back(lock);
+    held = lock ? held + 1 : held - 1;
+  }
+  modules::PsvPool tlm("tlm", 4, c.pipeline.timing);
+  PsvPoolTransactor rtl("rtl", c);
+  ScriptedStages on_tlm("on_tlm", tlm, is_lock, c.pipeline.timing);
+  ScriptedStages on_rtl("on_rtl", rtl, is_lock, c.pipeline.timing);
+  sc_core::sc_start();
+  ASSERT_GT(on_tlm.locked.size(), 150u);
+  EXPECT_EQ(on_rtl.locked, on_tlm.locked);
+  ASSERT_EQ(on_rtl.locked_at.size(), on_tlm.locked_at.size());
+  for (std::size_t i = 0; i < on_tlm.locked_at.size(); ++i) {
+    EXPECT_LE(on_rtl.locked_at[i], on_tlm.locked_at[i] + 2 * kPeriod) << "lock " << i;
+  }
+}
+
+// A release of a buffer nobody locked: the block's release_of_unlocked assertion stops the
+// run with the block, the edge and the assertion's message.
+TEST(PsvPoolRtl, AReleaseOfAnUnlockedBufferFailsTheBlocksAssertion) {
+  PsvPoolTransactor pool("pool", poolConfig(config::TimingMode::LooselyTimed, 4));
+  test::ExpectedReports expected(kRtlAssertion, sc_core::SC_ERROR);
+  test::ScriptedInitiator stage2("stage2", [&](test::ScriptedInitiator& i) {
+    std::vector<unsigned char> data{2, 0, 0, 0};
+    i.transact(::tlm::TLM_WRITE_COMMAND, PsvBufferPool::kReleaseRegister, data);
+  });
+  stage2.socket.bind(pool.release.socket);
+  test::ScriptedInitiator stage1("stage1", [](test::ScriptedInitiator&) {});
+  stage1.socket.bind(pool.lock.socket);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+  ASSERT_EQ(expected.count(), 1);
+  EXPECT_NE(expected.lastMessage().find("pool: an RTL assertion failed at the rising edge of 6 ns"),
+            std::string::npos)
+      << expected.lastMessage();
+  EXPECT_NE(expected.lastMessage().find("release_of_unlocked"), std::string::npos);
+  EXPECT_NE(expected.lastMessage().find("release of buffer 2, which is not locked"),
+            std::string::npos);
+}
+
+// A stage letting go of lines it never held: drop_of_unheld.
+TEST(PsvPoolRtl, ADropOfLinesNotHeldFailsTheBlocksAssertion) {
+  PsvPoolTransactor pool("pool", poolConfig(config::TimingMode::LooselyTimed, 4));
+  test::ExpectedReports expected(kRtlAssertion, sc_core::SC_ERROR);
+  test::ScriptedInitiator stage1("stage1", [&](test::ScriptedInitiator&) {
+    sc_core::wait(sc_core::sc_time(100, sc_core::SC_NS));
+    pool.releaseLines(0x140, 0x140, PsvBufferPool::kStage1);
+  });
+  stage1.socket.bind(pool.lock.socket);
+  test::ScriptedInitiator stage2("stage2", [](test::ScriptedInitiator&) {});
+  stage2.socket.bind(pool.release.socket);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+  ASSERT_EQ(expected.count(), 1);
+  EXPECT_NE(expected.lastMessage().find("drop_of_unheld"), std::string::npos)
+      << expected.lastMessage();
+  EXPECT_NE(expected.lastMessage().find("stage 1 drops lines from 5"), std::string::npos);
+}
+
+// The psv-pool-releases-early fault in the RTL: every second lock leaves its buffer free, so
+// the next lock takes it again, as in the TLM pool.
+TEST(PsvPoolRtl, TheReleasesEarlyFaultLeavesEverySecondLockedBufferFree) {
+  const config::PipelineConfig c = poolConfig(config::TimingMode::LooselyTimed, 4);
+  const std::vector<bool> is_lock{true, true, true, true, false, false};
+  modules::PsvPool tlm("tlm", 4, c.pipeline.timing, &modules::kPsvPoolReleasesEarly);
+  PsvPoolTransactor rtl("rtl", c, &modules::kPsvPoolReleasesEarly);
+  ScriptedStages on_tlm("on_tlm", tlm, is_lock, c.pipeline.timing);
+  ScriptedStages on_rtl("on_rtl", rtl, is_lock, c.pipeline.timing);
+  sc_core::sc_start();
+  EXPECT_EQ(on_tlm.locked, (std::vector<std::uint32_t>{0, 1, 1, 2}));
+  EXPECT_EQ(on_rtl.locked, on_tlm.locked);
+  EXPECT_EQ(rtl.locked(), tlm.locked());
 }
 
 }  // namespace
