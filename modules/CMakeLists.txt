@@ -16,6 +16,7 @@ add_library(hsvsim_modules
   socket_binder.cpp
   stage1.cpp
   stage2.cpp
+  tile_decision.cpp
   tile_fetch_queue.cpp
   unit.cpp
   unit_activity.cpp

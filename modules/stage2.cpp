@@ -16,12 +16,14 @@ namespace hsvsim::modules {
 
 Stage2::Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
                const FrameLayout& layout, golden::Algorithm algorithm, PsvBufferPool* pool,
-               mem::ArmedFault fault)
+               mem::ArmedFault fault, TileDecider* decider)
     : Unit(name, config, config.stage2.outstanding),
       params_(config.stage2),
       layout_(layout),
       algorithm_(algorithm),
       pool_(pool),
+      own_decider_(config.stage2.smin_smax_bits),
+      decider_(decider ? decider : &own_decider_),
       depth_tile_bytes_(compressedDepthTileBytes(layout.tilePixels(), config.z.compression)),
       depth_(static_cast<std::uint32_t>(layout.grid().width()),
              static_cast<std::uint32_t>(layout.grid().height())),
@@ -185,21 +187,35 @@ void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile) {
   const golden::TileGrid& grid = layout_.grid();
   const golden::StencilRange range =
       golden::tileStencilRange(stencil_, grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX()));
-  std::uint8_t lo = range.lo(), hi = range.hi();
-  if (params_.smin_smax_bits == 1) {
-    lo = lo != 0;
-    hi = hi != 0;
-  }
-  frame.hstencil.smin[tile] = lo;
-  frame.hstencil.smax[tile] = hi;
+  const MinMax m = encodeMinMax(range.lo(), range.hi());
+  frame.hstencil.smin[tile] = m.smin;
+  frame.hstencil.smax[tile] = m.smax;
   unitCoverage().stage2_smin_smax.sample(0, params_.smin_smax_bits == 1 ? 1 : 0);
 }
 
-void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t stencil) {
-  const std::uint8_t v = params_.smin_smax_bits == 1 ? (stencil != 0) : stencil;
-  frame.hstencil.smin[tile] = frame.hstencil.smax[tile] = v;
+void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, const MinMax& encoded) {
+  frame.hstencil.smin[tile] = encoded.smin;
+  frame.hstencil.smax[tile] = encoded.smax;
   frame.hstencil.full_shadow[tile] = 1;
   unitCoverage().stage2_smin_smax.sample(1, params_.smin_smax_bits == 1 ? 1 : 0);
+}
+
+TileDecision Stage2::decide(const TileDecisionInputs& in) {
+  if (!decider_->clocked()) return decider_->decide(in);
+  sync();
+  const sc_core::sc_time before = sc_core::sc_time_stamp();
+  const TileDecision d = decider_->decide(in);
+  activity_.addBusy(sc_core::sc_time_stamp() - before, sc_core::SC_ZERO_TIME);
+  return d;
+}
+
+MinMax Stage2::encodeMinMax(std::uint8_t lo, std::uint8_t hi) {
+  if (!decider_->clocked()) return decider_->minMax(lo, hi);
+  sync();
+  const sc_core::sc_time before = sc_core::sc_time_stamp();
+  const MinMax m = decider_->minMax(lo, hi);
+  activity_.addBusy(sc_core::sc_time_stamp() - before, sc_core::SC_ZERO_TIME);
+  return m;
 }
 
 void Stage2::planTriangle(const Token& t) {
@@ -323,16 +339,18 @@ void Stage2::examinePairs(FrameWork& frame, const VolumeWork& v, const RingEntry
   for (std::size_t i = begin; i < end; ++i) {
     psv_line_.plan(layout_.psvEntry(v.psv_buffer, entry.visits[i].tile));
   }
+  // A clocked decider's time is the pairs' time; otherwise tiles_per_clock pairs a cycle.
+  const bool paced = !decider_->clocked();
   LinePacedWork work(*this, params_.tiles_per_clock);
   for (std::size_t i = begin; i < end; ++i) {
     const std::uint64_t address = layout_.psvEntry(v.psv_buffer, entry.visits[i].tile);
-    work.item(psv_line_.lineOf(address));
+    if (paced) work.item(psv_line_.lineOf(address));
     examinePair(frame, v.prepared, entry.visits[i], psv_line_.entry(address), classified,
                 entry.triangle);
   }
   // Written back before anything can wait, so that Stage 1 never sees a stale entry.
   psv_line_.flush();
-  work.finish(end - begin);
+  if (paced) work.finish(end - begin);
   pairs_ += end - begin;
 }
 
@@ -340,55 +358,47 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
                          std::uint8_t* e, bool classified, std::uint32_t triangle) {
   golden::Counters& c = frame.counters;
   golden::HierarchicalStencil& hs = frame.hstencil;
-  const UnitCoverage& cov = unitCoverage();
   const std::int32_t tile = visit.tile;
   ++c.psv_reads;
-  if (e[1] & layout_.firstBit(tile)) {
+  TileDecisionInputs in;
+  in.first = (e[1] & layout_.firstBit(tile)) != 0;
+  in.boundary = (e[1] & layout_.boundaryBit(tile)) != 0;
+  in.psv_stencil = e[0];
+  in.full_shadow = hs.full_shadow[tile] != 0;
+  in.smin = hs.smin[tile];
+  in.classified = classified;
+  in.forced = forced_[tile] != 0;
+  in.method = pv.method;
+  in.relation = visit.relation;
+  in.fault_full_shadow = in.first && in.smin <= golden::kStencilClear && fs_too_often_.fire();
+  in.fault_skip = skipped_tile_.firesNext();
+  const TileDecision d = decide(in);
+  if (d.clear_first) {
     e[1] = static_cast<std::uint8_t>(e[1] & ~layout_.firstBit(tile));
     psv_line_.markChanged();
     ++c.psv_writes;
-    hs.full_shadow[tile] = hs.smin[tile] > golden::kStencilClear || fs_too_often_.fire();
-    cov.stage2_first.sample(hs.full_shadow[tile] ? 0 : 1);
-    if (hs.full_shadow[tile]) {
+    unitCoverage().stage2_first.sample(d.fs_set_at_first ? 0 : 1);
+    if (d.fs_set_at_first) {
       ++c.tiles_fs_skipped;
       ++fs_skipped_;
     }
   }
-  if (hs.full_shadow[tile]) {
-    pathTaken(kStage2FsSkip, pv, tile, triangle);
-    return;
+  hs.full_shadow[tile] = d.full_shadow;
+  if (d.force && !forced_[tile]) {
+    forced_[tile] = 1;
+    forced_list_.push_back(tile);
   }
-  const bool boundary = (e[1] & layout_.boundaryBit(tile)) != 0;
-  if (!classified) {
-    // Every tile is a boundary tile until the classification is complete.
-    if (!forced_[tile]) {
-      forced_[tile] = 1;
-      forced_list_.push_back(tile);
-    }
-  } else if (!boundary && e[0] != golden::kStencilClear) {
-    // Fully in shadow: Smin / Smax from the PSV stencil, no per-pixel work. This also
-    // replaces the partial per-pixel results of a tile rasterized before the
-    // classification was complete.
-    assignUniform(frame, tile, e[0]);
-    pathTaken(kStage2FromPsvStencil, pv, tile, triangle);
-    return;
-  } else if (!boundary && !forced_[tile]) {
-    pathTaken(kStage2Lit, pv, tile, triangle);
-    return;  // fully lit
-  }
-  // Per pixel: a boundary tile, or a tile rasterized before the classification ended
-  // (whose remaining triangles must then be rasterized too).
-  if (golden::zCulled(pv.method, visit.relation)) {
-    ++c.triangle_tiles_zcull;
-    pathTaken(kStage2ZCulled, pv, tile, triangle);
-    return;
-  }
-  pathTaken(boundary ? kStage2PerPixelBoundary : kStage2PerPixelUnclassified, pv, tile, triangle);
-  if (skipped_tile_.fire()) return;
+  // A shadow tile's Smin / Smax from the PSV stencil also replace the partial per-pixel
+  // results of a tile rasterized before the classification was complete.
+  if (d.uniform) assignUniform(frame, tile, {d.uniform_value, d.uniform_value});
+  if (d.path == kStage2ZCulled) ++c.triangle_tiles_zcull;
+  pathTaken(d.path, pv, tile, triangle);
+  if (d.path != kStage2PerPixelBoundary && d.path != kStage2PerPixelUnclassified) return;
+  skipped_tile_.pass();
+  if (!d.per_pixel) return;
   frame.result.tiles.per_pixel[tile] = 1;
   if (visit.coverage != golden::RectCoverage::None) {
-    selection_.select(tile % frame.grid.tilesX(), tile / frame.grid.tilesX(),
-                      visit.relation == golden::countedRelation(pv.method));
+    selection_.select(tile % frame.grid.tilesX(), tile / frame.grid.tilesX(), d.counted);
   }
 }
 
@@ -425,7 +435,7 @@ void Stage2::endVolume(const Token& t) {
     if (frame.hstencil.full_shadow[tile]) continue;
     const std::uint8_t* e = psv_line_.entry(layout_.psvEntry(t.volume->psv_buffer, tile));
     if (!(e[1] & layout_.boundaryBit(tile)) && e[0] != golden::kStencilClear) {
-      assignUniform(frame, tile, e[0]);
+      assignUniform(frame, tile, encodeMinMax(e[0], e[0]));
     }
   }
   psv_line_.flush();

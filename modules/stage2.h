@@ -24,8 +24,9 @@
 #include "modules/delay_stream.h"
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
-#include "modules/psv_line_buffer.h"
 #include "modules/psv_buffer_pool.h"
+#include "modules/psv_line_buffer.h"
+#include "modules/tile_decider.h"
 #include "modules/tile_fetch_queue.h"
 #include "modules/unit.h"
 #include "modules/unit_coverage.h"
@@ -51,9 +52,11 @@ class Stage2 : public Unit {
 
   // What a unit cannot work without it takes by reference; the pool (its line interlock) is
   // what H and H+DB add, so it is a pointer: given for H and H+DB, null for BF and DB.
+  // `decider`: who decides H's and H+DB's pairs (tile_decider.h); null: the stage's own
+  // functional twin.
   Stage2(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
          const FrameLayout& layout, golden::Algorithm algorithm, PsvBufferPool* pool,
-         mem::ArmedFault fault = nullptr);
+         mem::ArmedFault fault = nullptr, TileDecider* decider = nullptr);
   std::vector<mem::Statistic> statistics() const override;
   void closeFrame() override;
 
@@ -93,8 +96,11 @@ class Stage2 : public Unit {
   void pathTaken(Stage2Path path, const golden::PreparedVolume& volume, std::int32_t tile,
                  std::uint32_t triangle);
   void endVolume(const Token& t);
-  // Sets a tile's Smin / Smax to one value (in the configured encoding) and its FS bit.
-  void assignUniform(FrameWork& frame, std::int32_t tile, std::uint8_t stencil);
+  // The decider's answers, the time a clocked one takes counted as the stage's compute.
+  TileDecision decide(const TileDecisionInputs& in);
+  MinMax encodeMinMax(std::uint8_t lo, std::uint8_t hi);
+  // Sets a tile's Smin / Smax to one value (encoded) and its FS bit.
+  void assignUniform(FrameWork& frame, std::int32_t tile, const MinMax& encoded);
   // Smin / Smax of a tile from its staged stencil values, after per-pixel work.
   void updateMinMax(FrameWork& frame, std::int32_t tile);
   // The per-pixel work of one triangle over the selected tiles.
@@ -116,6 +122,8 @@ class Stage2 : public Unit {
   const FrameLayout& layout_;
   golden::Algorithm algorithm_;
   PsvBufferPool* pool_;
+  FunctionalTileDecider own_decider_;
+  TileDecider* decider_;
   std::uint32_t depth_tile_bytes_;
   golden::DepthBuffer depth_;      // the depth values, read from memory per frame
   golden::StencilBuffer stencil_;  // staging for the tiles being rasterized

@@ -30,6 +30,12 @@ class FaultTrigger {
     if (!armed_) return false;
     return ++opportunities_ % period_ == 0;
   }
+  // fire() in two steps, for an opportunity known only after the fault has acted (an RTL
+  // block given the fault on a pin): whether the next opportunity fires, and taking it.
+  bool firesNext() const { return armed_ && (opportunities_ + 1) % period_ == 0; }
+  void pass() {
+    if (armed_) ++opportunities_;
+  }
   bool armed() const { return armed_; }
 
  private:
