@@ -264,6 +264,9 @@ void addRtl(std::vector<Parameter>& t) {
   t.push_back(flag("rtl.psv_pool", HSVSIM_FIELD(rtl.psv_pool),
                    "the PSV-buffer pool and line interlock run as rtl/psv_pool.sv, Verilated "
                    "(H and H+DB)"));
+  t.push_back(flag("rtl.stage2_decide", HSVSIM_FIELD(rtl.stage2_decide),
+                   "Stage 2's per-pair decision and Smin / Smax encoding run as "
+                   "rtl/stage2_decide.sv, Verilated, one pair a clock (H and H+DB)"));
 }
 
 #undef HSVSIM_FIELD

@@ -93,8 +93,10 @@ struct LightingParams {
 struct RtlParams {
   bool all = false;
   bool psv_pool = false;
+  bool stage2_decide = false;
 
   bool psvPool() const { return all || psv_pool; }
+  bool stage2Decide() const { return all || stage2_decide; }
 };
 
 struct PipelineConfig {

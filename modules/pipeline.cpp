@@ -3,6 +3,7 @@
 #include "config/config_error.h"
 #include "modules/psv_pool.h"
 #include "rtl/psv_pool_transactor.h"
+#include "rtl/stage2_decide_transactor.h"
 #include "tlm/transaction_trace.h"
 
 namespace hsvsim::modules {
@@ -14,6 +15,12 @@ std::unique_ptr<PsvBufferPool> makePool(const config::PipelineConfig& config,
     return std::make_unique<rtl::PsvPoolTransactor>("psv_pool", config, fault);
   return std::make_unique<PsvPool>("psv_pool", config.memory.psv_buffers, config.pipeline.timing,
                                    fault);
+}
+
+std::unique_ptr<TileDecider> makeDecider(const config::PipelineConfig& config,
+                                         golden::Algorithm algorithm) {
+  if (!golden::isHierarchical(algorithm) || !config.rtl.stage2Decide()) return nullptr;
+  return std::make_unique<rtl::Stage2DecideTransactor>("stage2_decide", config);
 }
 
 golden::TileGrid checkedGrid(const config::PipelineConfig& config, std::uint32_t width,
@@ -56,6 +63,7 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
                         "delay_stream", layout_, config.delay_stream.outstanding,
                         config.pipeline.timing, hooks.fault, config.delay_stream.history_entries)
                   : nullptr),
+      decider_(makeDecider(config_, algorithm)),
       z_to_setup_("z_to_setup", static_cast<int>(config.pipeline.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.pipeline.fifo_depth)),
       stage1_to_stage2_("stage1_to_stage2", static_cast<int>(config.pipeline.fifo_depth)),
@@ -67,7 +75,7 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
                                              golden::usesDepthBounds(algorithm), *pool_,
                                              hooks.fault)
                   : nullptr),
-      stage2_("stage2", config_, layout_, algorithm, pool_.get(), hooks.fault),
+      stage2_("stage2", config_, layout_, algorithm, pool_.get(), hooks.fault, decider_.get()),
       lighting_("lighting", config_, layout_, algorithm,
                 [this](sc_core::sc_time& delay) { memory_.flushCaches(delay); }) {
   z_.input(input);

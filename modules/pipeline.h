@@ -21,6 +21,7 @@
 #include "modules/socket_binder.h"
 #include "modules/stage1.h"
 #include "modules/stage2.h"
+#include "modules/tile_decider.h"
 #include "modules/z_unit.h"
 
 namespace hsvsim::modules {
@@ -47,6 +48,7 @@ class Pipeline : public sc_core::sc_module {
   std::vector<const Unit*> units() const;
   const Stage1* stage1() const { return stage1_.get(); }  // null for BF and DB
   const Stage2& stage2() const { return stage2_; }
+  const TileDecider* tileDecider() const { return decider_.get(); }  // null: Stage 2's own
 
  private:
   // The units and the DRAM record into `trace`; with a traced tile, the addresses of its
@@ -57,9 +59,10 @@ class Pipeline : public sc_core::sc_module {
   config::PipelineConfig config_;
   FrameLayout layout_;
   MemorySystem memory_;
-  SocketBinder control_binder_;    // the units' control ports to the pool and the controller
+  SocketBinder control_binder_;          // the units' control ports to the pool and the controller
   std::unique_ptr<PsvBufferPool> pool_;  // H and H+DB: the TLM unit or the RTL
   std::unique_ptr<DelayStream> stream_;
+  std::unique_ptr<TileDecider> decider_;  // H and H+DB with rtl.stage2_decide
   sc_core::sc_fifo<Token> z_to_setup_, setup_out_, stage1_to_stage2_, stage2_to_lighting_;
   ZUnit z_;
   SetupUnit setup_;

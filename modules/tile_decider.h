@@ -5,6 +5,9 @@
 // kernel time.
 
 #include <cstdint>
+#include <string>
+
+#include <systemc>
 
 #include "modules/tile_decision.h"
 
@@ -17,6 +20,8 @@ class TileDecider {
   virtual MinMax minMax(std::uint8_t lo, std::uint8_t hi) = 0;
   // Whether a call waits on a clock (the caller first brings the kernel to its own time).
   virtual bool clocked() const = 0;
+  // The pins of an RTL twin, into a wave file (testbench/wave_trace.h).
+  virtual void traceSignals(sc_core::sc_trace_file* /*file*/, const std::string& /*scope*/) const {}
 };
 
 class FunctionalTileDecider : public TileDecider {

@@ -2,7 +2,7 @@
 # models (hsvsim_rtl_models) and joined to the TLM pipeline by transactors (hsvsim_rtl).
 find_package(verilator 5 REQUIRED HINTS /usr/share/verilator)
 
-set(HSVSIM_RTL_BLOCKS psv_pool)
+set(HSVSIM_RTL_BLOCKS psv_pool stage2_decide)
 
 # Verilator's SystemC target, on the project's SystemC (found by pkg-config).
 if(NOT TARGET Verilator::systemc)
@@ -31,7 +31,7 @@ endforeach()
 target_link_libraries(hsvsim_rtl_models PUBLIC PkgConfig::SYSTEMC)
 
 # The transactors: each block behind its TLM twin's interface.
-add_library(hsvsim_rtl psv_pool_transactor.cpp)
+add_library(hsvsim_rtl psv_pool_transactor.cpp stage2_decide_transactor.cpp)
 target_link_libraries(hsvsim_rtl PUBLIC hsvsim_modules hsvsim_rtl_models)
 # Verilator's headers and the generated ones as system headers: their warnings are not ours.
 target_include_directories(hsvsim_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include)

@@ -146,7 +146,7 @@ void PsvPoolTransactor::run() {
   rst_n_.write(true);
   for (;;) {
     clock_.fall();
-    checkAssertions();
+    checkAssertions(name(), last_rise_);
     max_locked_ = std::max(max_locked_, locked_count_.read() + (faulted_lock_ ? 1u : 0u));
     const bool changed = driveInputs();
     if (!hasWork()) {
@@ -265,16 +265,6 @@ void PsvPoolTransactor::takeTransfers() {
     }
     if (s->drop_valid.read()) s->drops.pop_front();
   }
-}
-
-void PsvPoolTransactor::checkAssertions() {
-  const std::string failure = takeAssertionFailure();
-  if (failure.empty()) return;
-  SC_REPORT_ERROR(kRtlAssertion, (std::string(name()) +
-                                  ": an RTL assertion failed at the rising "
-                                  "edge of " +
-                                  last_rise_.to_string() + ": " + failure)
-                                     .c_str());
 }
 
 void PsvPoolTransactor::traceSignals(sc_core::sc_trace_file* file, const std::string& scope) const {

@@ -71,7 +71,6 @@ class PsvPoolTransactor : public modules::PsvBufferPool {
   bool undriven() const;
   void noteStalledLock();
   void takeTransfers();
-  void checkAssertions();
   std::uint32_t lineIndex(std::uint64_t line) const;
 
   std::uint32_t buffers_, line_bytes_;

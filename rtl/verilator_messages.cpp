@@ -52,4 +52,14 @@ std::string takeAssertionFailure() {
   return text.empty() ? std::string("an RTL assertion failed") : text;
 }
 
+void checkAssertions(const char* block, const sc_core::sc_time& edge) {
+  const std::string failure = takeAssertionFailure();
+  if (failure.empty()) return;
+  SC_REPORT_ERROR(kRtlAssertion, (std::string(block) +
+                                  ": an RTL assertion failed at the rising "
+                                  "edge of " +
+                                  edge.to_string() + ": " + failure)
+                                     .c_str());
+}
+
 }  // namespace hsvsim::rtl

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include <systemc>
+
 // printf's signature, for VL_PRINTF.
 void hsvsim_verilator_print(const char* format, ...) __attribute__((format(printf, 1, 2)));
 
@@ -21,5 +23,9 @@ void catchVerilatorErrors();
 // The messages Verilator printed for the errors since the last call, with Verilator's
 // error state cleared; empty when there were none.
 std::string takeAssertionFailure();
+
+// Stops the run (SC_REPORT_ERROR of type kRtlAssertion) if an assertion failed since the
+// last call, naming `block` and the rising edge at `edge`.
+void checkAssertions(const char* block, const sc_core::sc_time& edge);
 
 }  // namespace hsvsim::rtl

@@ -190,3 +190,5 @@ endforeach()
 hsvsim_add_systemc_test(psv_pool_transactor_test SOURCES rtl/psv_pool_transactor_test.cpp
   LIBS hsvsim_rtl hsvsim_stimuli)
 hsvsim_add_pipeline_test(rtl_pipeline_test SOURCES rtl/rtl_pipeline_test.cpp TIMEOUT 300)
+hsvsim_add_systemc_test(stage2_decide_transactor_test
+  SOURCES rtl/stage2_decide_transactor_test.cpp LIBS hsvsim_rtl)

@@ -257,6 +257,51 @@ TEST(PsvPoolRtl, ADropOfLinesNotHeldFailsTheBlocksAssertion) {
   EXPECT_NE(expected.lastMessage().find("stage 1 drops lines from 5"), std::string::npos);
 }
 
+// Stage 1's interlock calls, run until the block stops it: the assertion named fires.
+void expectInterlockAssertion(const std::function<void(PsvPoolTransactor&)>& script,
+                              const std::string& assertion, const std::string& message) {
+  PsvPoolTransactor pool("pool", poolConfig(config::TimingMode::LooselyTimed, 4));
+  test::ExpectedReports expected(kRtlAssertion, sc_core::SC_ERROR);
+  test::ScriptedInitiator stage1("stage1", [&](test::ScriptedInitiator&) {
+    sc_core::wait(sc_core::sc_time(100, sc_core::SC_NS));
+    script(pool);
+  });
+  stage1.socket.bind(pool.lock.socket);
+  test::ScriptedInitiator stage2("stage2", [](test::ScriptedInitiator&) {});
+  stage2.socket.bind(pool.release.socket);
+  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
+  ASSERT_GE(expected.count(), 1);
+  EXPECT_NE(expected.lastMessage().find(assertion), std::string::npos) << expected.lastMessage();
+  EXPECT_NE(expected.lastMessage().find(message), std::string::npos) << expected.lastMessage();
+}
+
+TEST(PsvPoolRtl, HoldingALineTwiceFailsTheBlocksAssertion) {
+  expectInterlockAssertion(
+      [](PsvPoolTransactor& pool) {
+        pool.holdLines(0x40, 0x80, PsvBufferPool::kStage1, plainWaits());
+        pool.holdLines(0x80, 0x80, PsvBufferPool::kStage1, plainWaits());
+      },
+      "hold_of_held", "stage 1 holds a line of 2..2 twice");
+}
+
+TEST(PsvPoolRtl, ARangeEndingBeforeItStartsFailsTheBlocksAssertion) {
+  expectInterlockAssertion(
+      [](PsvPoolTransactor& pool) {
+        pool.holdLines(0x80, 0x40, PsvBufferPool::kStage1, plainWaits());
+      },
+      "hold_backwards", "stage 1 holds lines 2..1, last before first");
+}
+
+TEST(PsvPoolRtl, MoreHeldRangesThanTheTableFailsTheBlocksAssertion) {
+  expectInterlockAssertion(
+      [](PsvPoolTransactor& pool) {
+        for (std::uint64_t line = 1; line <= PsvPoolTransactor::kHoldEntries + 1; ++line) {
+          pool.holdLines(line * 0x40, line * 0x40, PsvBufferPool::kStage1, plainWaits());
+        }
+      },
+      "hold_into_full_table", "stage 1 holds more than 8 lines");
+}
+
 // The psv-pool-releases-early fault in the RTL: every second lock leaves its buffer free, so
 // the next lock takes it again, as in the TLM pool.
 TEST(PsvPoolRtl, TheReleasesEarlyFaultLeavesEverySecondLockedBufferFree) {
