@@ -26,7 +26,7 @@ foreach(block IN LISTS HSVSIM_RTL_BLOCKS)
     SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${block}.sv
     PREFIX V${block}
     DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/V${block}
-    VERILATOR_ARGS --assert -Wall)
+    VERILATOR_ARGS --assert -Wall -y ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 target_link_libraries(hsvsim_rtl_models PUBLIC PkgConfig::SYSTEMC)
 
@@ -39,7 +39,8 @@ foreach(block IN LISTS HSVSIM_RTL_BLOCKS)
   target_include_directories(hsvsim_rtl SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/V${block})
 endforeach()
 
-# `verilator --lint-only -Wall` on every block, as a test (tests/CMakeLists.txt) and in CI.
+# `verilator --lint-only -Wall` on every block (its submodules found in rtl/), as a test
+# (tests/CMakeLists.txt) and in CI.
 set(HSVSIM_RTL_SOURCES "")
 foreach(block IN LISTS HSVSIM_RTL_BLOCKS)
   list(APPEND HSVSIM_RTL_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${block}.sv)

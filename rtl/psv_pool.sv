@@ -18,8 +18,9 @@
 //   release_*   Stage 2 gives a buffer back; always ready.
 //   s1_hold_*, s2_hold_*  a stage asks to hold lines first..last; ready when it may.
 //   s1_drop_*, s2_drop_*  a stage lets the range that starts at drop_first go; always
-//                         accepted.  A drop and a hold of one stage in one cycle: the hold
+//                         accepted. A drop and a hold of one stage in one cycle: the hold
 //                         may take the dropped range's entry and its lines.
+//   Each stage's ranges are in a hold table of its own (rtl/psv_hold_table.sv).
 //   locked_o, locked_count_o, s1_held_o, s2_held_o  observation of the state registers.
 //
 // Reset: rst_ni low at a rising edge clears every lock and hold (synchronous).
@@ -29,9 +30,9 @@
 //   cycle from a request presented after the edge. One lock, one release and one hold and
 //   one drop per stage per cycle.
 //
-// Assertions: a release of a buffer that is not locked or is out of range, a drop of a
-// range the stage does not hold, a line held twice by one stage, a hold into a full table,
-// a range with last before first, a valid withdrawn (or its data changed) before its ready.
+// Assertions: a release of a buffer that is not locked or is out of range, a lock request
+// withdrawn before its ready, a line held by both stages; each stage's hold table has its
+// own (rtl/psv_hold_table.sv).
 
 module psv_pool #(
     parameter int unsigned BUFFERS = 16,      // buffers the pool can track
@@ -39,7 +40,6 @@ module psv_pool #(
     parameter int unsigned LINE_BITS = 32,
     localparam int unsigned BufferBits = $clog2(BUFFERS),
     localparam int unsigned CountBits = $clog2(BUFFERS + 1),
-    localparam int unsigned SlotBits = $clog2(HOLD_ENTRIES),
     localparam int unsigned HeldBits = $clog2(HOLD_ENTRIES + 1)
 ) (
     input logic clk_i,
@@ -122,83 +122,59 @@ module psv_pool #(
     end
   end
 
-  // The line interlock: each stage's held ranges, compared with the other's requests.
-  logic [1:0][LINE_BITS-1:0] hold_first, hold_last, drop_first;
-  logic [1:0] hold_valid, hold_ready, drop_valid, other_holds, own_holds, table_full;
-  logic requests_overlap;  // both stages ask for a common line
-  assign hold_valid = {s2_hold_valid_i, s1_hold_valid_i};
-  assign hold_first = {s2_hold_first_i, s1_hold_first_i};
-  assign hold_last = {s2_hold_last_i, s1_hold_last_i};
-  assign drop_valid = {s2_drop_valid_i, s1_drop_valid_i};
-  assign drop_first = {s2_drop_first_i, s1_drop_first_i};
-  assign s1_hold_ready_o = hold_ready[0];
-  assign s2_hold_ready_o = hold_ready[1];
+  // The line interlock: each stage's held ranges (rtl/psv_hold_table.sv), each checked
+  // against the other's; when both ask for a common line, Stage 2 has it.
+  logic [HOLD_ENTRIES-1:0] s1_valid, s2_valid;
+  logic [HOLD_ENTRIES*LINE_BITS-1:0] s1_first, s1_last, s2_first, s2_last;
+  logic requests_overlap;
+  assign requests_overlap = s1_hold_valid_i && s2_hold_valid_i &&
+      s1_hold_first_i <= s2_hold_last_i && s2_hold_first_i <= s1_hold_last_i;
 
-  logic [1:0][HOLD_ENTRIES-1:0] held_valid_q;
-  logic [1:0][HOLD_ENTRIES-1:0][LINE_BITS-1:0] held_first_q, held_last_q;
-  // Per stage: the entry its drop clears this cycle, the entries a hold may take (a
-  // dropping one included), the first of them.
-  logic [1:0][HOLD_ENTRIES-1:0] drop_match, vacant;
-  logic [1:0] drop_found;
-  logic [1:0][SlotBits-1:0] free_slot;
+  psv_hold_table #(
+      .STAGE(1),
+      .ENTRIES(HOLD_ENTRIES),
+      .LINE_BITS(LINE_BITS)
+  ) stage1_table (
+      .clk_i,
+      .rst_ni,
+      .hold_valid_i(s1_hold_valid_i),
+      .hold_ready_o(s1_hold_ready_o),
+      .hold_first_i(s1_hold_first_i),
+      .hold_last_i(s1_hold_last_i),
+      .hold_block_i(requests_overlap && s2_hold_ready_o),
+      .drop_valid_i(s1_drop_valid_i),
+      .drop_first_i(s1_drop_first_i),
+      .other_valid_i(s2_valid),
+      .other_first_i(s2_first),
+      .other_last_i(s2_last),
+      .entry_valid_o(s1_valid),
+      .entry_first_o(s1_first),
+      .entry_last_o(s1_last),
+      .held_o(s1_held_o)
+  );
 
-  // Whether the held range e of stage t shares a line with stage s's request.
-  function automatic logic overlaps(int t, int e, int s);
-    return held_first_q[t][e] <= hold_last[s] && hold_first[s] <= held_last_q[t][e];
-  endfunction
-
-  always_comb begin
-    for (int s = 0; s < 2; s++) begin
-      other_holds[s] = 1'b0;
-      own_holds[s] = 1'b0;
-      for (int e = 0; e < HOLD_ENTRIES; e++) begin
-        drop_match[s][e] = drop_valid[s] && held_valid_q[s][e] && held_first_q[s][e] == drop_first[s];
-        vacant[s][e] = !held_valid_q[s][e] || drop_match[s][e];
-        if (held_valid_q[1-s][e] && overlaps(1 - s, e, s)) other_holds[s] = 1'b1;
-        if (!vacant[s][e] && overlaps(s, e, s)) own_holds[s] = 1'b1;
-      end
-      drop_found[s] = |drop_match[s];
-      table_full[s] = !(|vacant[s]);
-      free_slot[s]  = '0;
-      for (int e = HOLD_ENTRIES - 1; e >= 0; e--) begin
-        if (vacant[s][e]) free_slot[s] = SlotBits'(e);
-      end
-      hold_ready[s] = !other_holds[s] && !table_full[s];
-    end
-    requests_overlap = hold_valid[0] && hold_valid[1] && hold_first[0] <= hold_last[1] &&
-        hold_first[1] <= hold_last[0];
-    if (requests_overlap && hold_ready[1]) hold_ready[0] = 1'b0;
-  end
-
-  always_ff @(posedge clk_i) begin
-    if (!rst_ni) begin
-      held_valid_q <= '0;
-      held_first_q <= '0;
-      held_last_q  <= '0;
-    end else begin
-      for (int s = 0; s < 2; s++) begin
-        // One match at most: a stage never holds a line twice (asserted below). A hold
-        // may take the entry dropped in the same cycle: its assignment comes last.
-        for (int e = 0; e < HOLD_ENTRIES; e++) begin
-          if (drop_match[s][e]) held_valid_q[s][e] <= 1'b0;
-        end
-        if (hold_valid[s] && hold_ready[s]) begin
-          held_valid_q[s][free_slot[s]] <= 1'b1;
-          held_first_q[s][free_slot[s]] <= hold_first[s];
-          held_last_q[s][free_slot[s]]  <= hold_last[s];
-        end
-      end
-    end
-  end
-
-  always_comb begin
-    s1_held_o = '0;
-    s2_held_o = '0;
-    for (int e = 0; e < HOLD_ENTRIES; e++) begin
-      s1_held_o = s1_held_o + HeldBits'(held_valid_q[0][e]);
-      s2_held_o = s2_held_o + HeldBits'(held_valid_q[1][e]);
-    end
-  end
+  psv_hold_table #(
+      .STAGE(2),
+      .ENTRIES(HOLD_ENTRIES),
+      .LINE_BITS(LINE_BITS)
+  ) stage2_table (
+      .clk_i,
+      .rst_ni,
+      .hold_valid_i(s2_hold_valid_i),
+      .hold_ready_o(s2_hold_ready_o),
+      .hold_first_i(s2_hold_first_i),
+      .hold_last_i(s2_hold_last_i),
+      .hold_block_i(1'b0),
+      .drop_valid_i(s2_drop_valid_i),
+      .drop_first_i(s2_drop_first_i),
+      .other_valid_i(s1_valid),
+      .other_first_i(s1_first),
+      .other_last_i(s1_last),
+      .entry_valid_o(s2_valid),
+      .entry_first_o(s2_first),
+      .entry_last_o(s2_last),
+      .held_o(s2_held_o)
+  );
 
   // Assertions (docs/rtl.md): each stops the run with this block, the time and its label.
 `ifndef SYNTHESIS
@@ -208,23 +184,6 @@ module psv_pool #(
       assert (!release_fire || release_of_early ||
               (release_buffer_i < BufferBits'(cfg_buffers_i) && locked_q[release_buffer_i]))
       else $error("psv_pool: release of buffer %0d, which is not locked", release_buffer_i);
-      for (int s = 0; s < 2; s++) begin
-        drop_of_unheld :
-        assert (!drop_valid[s] || drop_found[s])
-        else $error("psv_pool: stage %0d drops lines from %0h, which it does not hold", s + 1,
-                    drop_first[s]);
-        hold_of_held :
-        assert (!hold_valid[s] || !hold_ready[s] || !own_holds[s])
-        else $error("psv_pool: stage %0d holds a line of %0h..%0h twice", s + 1, hold_first[s],
-                    hold_last[s]);
-        hold_backwards :
-        assert (!hold_valid[s] || hold_first[s] <= hold_last[s])
-        else $error("psv_pool: stage %0d holds lines %0h..%0h, last before first", s + 1,
-                    hold_first[s], hold_last[s]);
-        hold_into_full_table :
-        assert (!hold_valid[s] || !table_full[s] || other_holds[s])
-        else $error("psv_pool: stage %0d holds more than %0d lines", s + 1, HOLD_ENTRIES);
-      end
     end
   end
 
@@ -233,10 +192,13 @@ module psv_pool #(
   logic [HOLD_ENTRIES-1:0] shared;
   always_comb begin
     shared = '0;
-    for (int e = 0; e < HOLD_ENTRIES; e++) begin
-      for (int f = 0; f < HOLD_ENTRIES; f++) begin
-        if (held_valid_q[0][e] && held_valid_q[1][f] && held_first_q[0][e] <= held_last_q[1][f] &&
-            held_first_q[1][f] <= held_last_q[0][e]) shared[e] = 1'b1;
+    for (int unsigned e = 0; e < HOLD_ENTRIES; e++) begin
+      for (int unsigned f = 0; f < HOLD_ENTRIES; f++) begin
+        if (s1_valid[e] && s2_valid[f] && s1_first[e*LINE_BITS+:LINE_BITS] <=
+            s2_last[f*LINE_BITS+:LINE_BITS] && s2_first[f*LINE_BITS+:LINE_BITS] <=
+            s1_last[e*LINE_BITS+:LINE_BITS]) begin
+          shared[e] = 1'b1;
+        end
       end
     end
   end
@@ -248,16 +210,6 @@ module psv_pool #(
   assert property (@(posedge clk_i) disable iff (!rst_ni)
       lock_valid_i && !lock_ready_o |=> lock_valid_i)
   else $error("psv_pool: lock request withdrawn before it was served");
-  s1_hold_valid_held :
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      s1_hold_valid_i && !s1_hold_ready_o |=> s1_hold_valid_i &&
-      s1_hold_first_i == $past(s1_hold_first_i) && s1_hold_last_i == $past(s1_hold_last_i))
-  else $error("psv_pool: Stage 1's hold request changed before it was served");
-  s2_hold_valid_held :
-  assert property (@(posedge clk_i) disable iff (!rst_ni)
-      s2_hold_valid_i && !s2_hold_ready_o |=> s2_hold_valid_i &&
-      s2_hold_first_i == $past(s2_hold_first_i) && s2_hold_last_i == $past(s2_hold_last_i))
-  else $error("psv_pool: Stage 2's hold request changed before it was served");
 `endif
 
 endmodule

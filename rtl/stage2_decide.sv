@@ -95,8 +95,8 @@ module stage2_decide (
     logic       counted;
   } decision_t;
 
-  function automatic logic [7:0] encode(logic [7:0] stencil, logic one_bit);
-    return one_bit ? {7'd0, stencil != 8'd0} : stencil;
+  function automatic logic [7:0] encode(input logic [7:0] stencil, input logic one_bit);
+    encode = one_bit ? {7'd0, stencil != 8'd0} : stencil;
   endfunction
 
   // The decision of the pair on the inputs, as a function of them alone.

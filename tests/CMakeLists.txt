@@ -184,7 +184,9 @@ hsvsim_add_systemc_test(coverage_report_test SOURCES verify/coverage_report_test
 find_program(HSVSIM_VERILATOR_LINT verilator REQUIRED)
 foreach(block_source IN LISTS HSVSIM_RTL_SOURCES)
   get_filename_component(block ${block_source} NAME_WE)
-  add_test(NAME RtlLint.${block} COMMAND ${HSVSIM_VERILATOR_LINT} --lint-only -Wall ${block_source})
+  get_filename_component(rtl_dir ${block_source} DIRECTORY)
+  add_test(NAME RtlLint.${block}
+           COMMAND ${HSVSIM_VERILATOR_LINT} --lint-only -Wall -y ${rtl_dir} ${block_source})
   set_tests_properties(RtlLint.${block} PROPERTIES TIMEOUT 60)
 endforeach()
 hsvsim_add_systemc_test(psv_pool_transactor_test SOURCES rtl/psv_pool_transactor_test.cpp
