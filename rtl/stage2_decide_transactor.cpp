@@ -112,6 +112,7 @@ modules::TileDecision Stage2DecideTransactor::decide(const modules::TileDecision
   resetOnFirstUse();
   clock_.fall();
   pair_valid_.write(true);
+  range_valid_.write(false);
   first_.write(in.first);
   boundary_.write(in.boundary);
   psv_stencil_.write(in.psv_stencil);
@@ -124,7 +125,6 @@ modules::TileDecision Stage2DecideTransactor::decide(const modules::TileDecision
   fault_fs_.write(in.fault_full_shadow);
   fault_skip_.write(in.fault_skip);
   cycle();
-  pair_valid_.write(false);
   if (!decision_valid_.read()) {
     SC_REPORT_ERROR(name(), "stage2_decide gave no decision a cycle after its pair");
   }
@@ -145,10 +145,10 @@ modules::MinMax Stage2DecideTransactor::minMax(std::uint8_t lo, std::uint8_t hi)
   resetOnFirstUse();
   clock_.fall();
   range_valid_.write(true);
+  pair_valid_.write(false);
   range_lo_.write(lo);
   range_hi_.write(hi);
   cycle();
-  range_valid_.write(false);
   if (!minmax_valid_.read()) {
     SC_REPORT_ERROR(name(), "stage2_decide gave no Smin / Smax a cycle after its range");
   }

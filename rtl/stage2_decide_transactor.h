@@ -5,7 +5,8 @@
 // block's pins at the next falling edge of the pipeline's clock and returns with the block's
 // registered answer just after the rising edge that takes it: one cycle a pair, as the TLM
 // stage spends at stage2.tiles_per_clock = 1. The clock runs only during a call, driven by
-// the calling thread, which is always Stage 2's.
+// the calling thread, which is always Stage 2's; a channel's valid stays up from one call
+// to the next on it (no edge comes between) and drops at the first edge of the other's.
 
 #include <cstdint>
 #include <memory>

@@ -192,5 +192,12 @@ endforeach()
 hsvsim_add_systemc_test(psv_pool_transactor_test SOURCES rtl/psv_pool_transactor_test.cpp
   LIBS hsvsim_rtl hsvsim_stimuli)
 hsvsim_add_pipeline_test(rtl_pipeline_test SOURCES rtl/rtl_pipeline_test.cpp TIMEOUT 300)
+# The RTL regression: every built-in scene's frame 0 and verify's seeds 1..100, every RTL
+# block on (scripts/rtl_regression.sh).
+hsvsim_test_timeout(rtl_regression_timeout 600)
+add_test(NAME RtlRegression.BuiltInScenesAndSeedsAreExact
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/rtl_regression.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(RtlRegression.BuiltInScenesAndSeedsAreExact PROPERTIES
+                     TIMEOUT ${rtl_regression_timeout} ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 hsvsim_add_systemc_test(stage2_decide_transactor_test
   SOURCES rtl/stage2_decide_transactor_test.cpp LIBS hsvsim_rtl)

@@ -567,6 +567,39 @@ TEST(RunCli, VcdIsWellFormedDeterministicAndLoadsInGtkwave) {
   EXPECT_FALSE(fs::exists(none / "out"));
 }
 
+// The signals of the committed GTKWave view waves/`view` that are in `vcd`; a failure for
+// each that is not.
+std::size_t viewSignalsInVcd(const std::string& view_name, const std::string& vcd) {
+  std::set<std::string> names;
+  std::vector<std::string> scope;
+  std::istringstream in(vcd);
+  std::string line;
+  while (std::getline(in, line) && line.find("$enddefinitions") == std::string::npos) {
+    std::istringstream w(line);
+    std::string kind, a, b, c, d;
+    w >> kind >> a >> b >> c >> d;
+    if (kind == "$scope") scope.push_back(b);
+    if (kind == "$upscope") scope.pop_back();
+    if (kind == "$var") {
+      std::string path;
+      for (const std::string& s : scope) path += s + ".";
+      names.insert(path + d);
+    }
+  }
+  std::istringstream view(slurp(fs::path(HSVSIM_SOURCE_DIR) / "waves" / view_name));
+  std::size_t signals = 0;
+  while (std::getline(view, line)) {
+    if (line.empty() || std::string("[@-*").find(line[0]) != std::string::npos) continue;
+    // "+{alias} name" shows the signal under its alias.
+    const auto alias_end = line[0] == '+' ? line.find("} ") : std::string::npos;
+    const std::string trace = alias_end == std::string::npos ? line : line.substr(alias_end + 2);
+    const std::string name = trace.substr(0, trace.find('['));
+    EXPECT_TRUE(names.count(name)) << "waves/" << view_name << ": " << name << " is not in the VCD";
+    ++signals;
+  }
+  return signals;
+}
+
 TEST(RunCli, NoArgumentsRunsTheDefaultSceneOnTheModel) {
   const fs::path dir = scratch("default");
   fs::create_directories(dir);
@@ -596,34 +629,19 @@ TEST(RunCli, NoArgumentsRunsTheDefaultSceneOnTheModel) {
   EXPECT_LE(std::stod(vcd.substr(last + 2)), frame0_end_ps + 1);
 
   // Every signal of the committed GTKWave view exists in these waves.
-  std::set<std::string> names;
-  std::vector<std::string> scope;
-  std::istringstream in(vcd);
-  std::string line;
-  while (std::getline(in, line) && line.find("$enddefinitions") == std::string::npos) {
-    std::istringstream w(line);
-    std::string kind, a, b, c, d;
-    w >> kind >> a >> b >> c >> d;
-    if (kind == "$scope") scope.push_back(b);
-    if (kind == "$upscope") scope.pop_back();
-    if (kind == "$var") {
-      std::string path;
-      for (const std::string& s : scope) path += s + ".";
-      names.insert(path + d);
-    }
-  }
-  std::istringstream view(slurp(fs::path(HSVSIM_SOURCE_DIR) / "waves" / "hsvsim.gtkw"));
-  std::size_t signals = 0;
-  while (std::getline(view, line)) {
-    if (line.empty() || std::string("[@-*").find(line[0]) != std::string::npos) continue;
-    // "+{alias} name" shows the signal under its alias.
-    const auto alias_end = line[0] == '+' ? line.find("} ") : std::string::npos;
-    const std::string trace = alias_end == std::string::npos ? line : line.substr(alias_end + 2);
-    const std::string name = trace.substr(0, trace.find('['));
-    EXPECT_TRUE(names.count(name)) << "waves/hsvsim.gtkw: " << name << " is not in the VCD";
-    ++signals;
-  }
-  EXPECT_GT(signals, 20u);
+  EXPECT_GT(viewSignalsInVcd("hsvsim.gtkw", vcd), 20u);
+}
+
+TEST(RunCli, TheRtlViewShowsSignalsOfARunWithEveryRtlBlock) {
+  const fs::path dir = scratch("rtl_view");
+  fs::create_directories(dir);
+  const CliResult r = runHsvsim("run --scene simple --frames 0 --algorithm h --no-images --out " +
+                                    (dir / "out").string() + " --set rtl.all=true --vcd " +
+                                    (dir / "rtl.vcd").string(),
+                                dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(count(r.out, "bit-exact vs golden"), 1u) << r.out;
+  EXPECT_GT(viewSignalsInVcd("rtl.gtkw", slurp(dir / "rtl.vcd")), 20u);
 }
 
 }  // namespace
