@@ -119,7 +119,10 @@ void PsvPoolTransactor::holdLines(std::uint64_t first, std::uint64_t last, Stage
   StagePins& s = *stages_[stage];
   s.hold = std::make_pair(lineIndex(first), lineIndex(last));
   work_.notify(sc_core::SC_ZERO_TIME);
+  const sc_core::sc_time asked = sc_core::sc_time_stamp();
   waits.stall(s.granted, "a PSV line the other stage holds", [&s] { return !s.hold; });
+  ++s.holds;
+  s.hold_wait += sc_core::sc_time_stamp() - asked;
 }
 
 void PsvPoolTransactor::releaseLines(std::uint64_t first, std::uint64_t /*last*/, Stage stage) {
@@ -293,11 +296,28 @@ void PsvPoolTransactor::traceSignals(sc_core::sc_trace_file* file, const std::st
 }
 
 std::vector<mem::Statistic> PsvPoolTransactor::statistics() const {
-  return modules::psvPoolStatistics(buffers_, locks_, stalls_, max_locked_);
+  std::vector<mem::Statistic> s =
+      modules::psvPoolStatistics(buffers_, locks_, stalls_, max_locked_);
+  for (std::size_t i = 0; i < stages_.size(); ++i) {
+    const std::string stage = "stage" + std::to_string(i + 1);
+    s.push_back({stage + "_line_holds", "count",
+                 "RTL: PSV line ranges " + stage + " held through the interlock's handshake",
+                 static_cast<double>(stages_[i]->holds)});
+    s.push_back({stage + "_line_hold_wait_time", "ns",
+                 "RTL: time " + stage +
+                     " waited from a hold's request to its grant (the TLM "
+                     "interlock grants a free line at once)",
+                 stages_[i]->hold_wait.to_seconds() * 1e9});
+  }
+  return s;
 }
 
 void PsvPoolTransactor::closeFrame() {
   locks_ = stalls_ = 0;
+  for (auto& s : stages_) {
+    s->holds = 0;
+    s->hold_wait = sc_core::SC_ZERO_TIME;
+  }
   max_locked_ = locked();
 }
 

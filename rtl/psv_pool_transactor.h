@@ -58,6 +58,8 @@ class PsvPoolTransactor : public modules::PsvBufferPool {
     std::optional<std::pair<std::uint32_t, std::uint32_t>> hold;  // lines waiting to be held
     std::deque<std::uint32_t> drops;  // first lines of the ranges to let go, in order
     sc_core::sc_event granted;
+    std::uint64_t holds = 0;  // this frame's, with the time they waited for their grant
+    sc_core::sc_time hold_wait;
     explicit StagePins(const std::string& prefix);
   };
 

@@ -250,7 +250,7 @@ std::vector<std::pair<std::string, std::string>> documentedSettings() {
     if (entry.path().extension() == ".md") files.push_back(entry.path());
   }
   const std::regex setting(
-      R"(\b((?:pipeline|frame|setup|z|stage1|stage2|lighting|dram|cache|memory_map)\.[a-z0-9_.]+=[^ `'"),]+))");
+      R"(\b((?:pipeline|frame|setup|z|stage1|stage2|lighting|dram|cache|memory_map|rtl)\.[a-z0-9_.]+=[^ `'"),]+))");
   std::vector<std::pair<std::string, std::string>> found;
   for (const fs::path& f : files) {
     std::stringstream text;
