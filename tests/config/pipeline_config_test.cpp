@@ -241,7 +241,7 @@ TEST(PipelineConfig, EveryParameterIsDeclaredOnceWithADescriptionAndAnAllowedDef
 }
 
 // `key=value` settings as the README and docs/ write them for --set. No value holds a
-// parenthesis or a comma, so prose may close a setting with either.
+// parenthesis, a bracket or a comma, so prose may close a setting with one.
 std::vector<std::pair<std::string, std::string>> documentedSettings() {
   namespace fs = std::filesystem;
   const fs::path root(HSVSIM_SOURCE_DIR);
@@ -250,7 +250,7 @@ std::vector<std::pair<std::string, std::string>> documentedSettings() {
     if (entry.path().extension() == ".md") files.push_back(entry.path());
   }
   const std::regex setting(
-      R"(\b((?:pipeline|frame|setup|z|stage1|stage2|lighting|dram|cache|memory_map|rtl)\.[a-z0-9_.]+=[^ `'"),]+))");
+      R"(\b((?:pipeline|frame|setup|z|stage1|stage2|lighting|dram|cache|memory_map|rtl)\.[a-z0-9_.]+=[^\s`'"),\]]+))");
   std::vector<std::pair<std::string, std::string>> found;
   for (const fs::path& f : files) {
     std::stringstream text;
