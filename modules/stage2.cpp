@@ -202,20 +202,12 @@ void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, const MinMax& en
 
 TileDecision Stage2::decide(const TileDecisionInputs& in) {
   if (!decider_->clocked()) return decider_->decide(in);
-  sync();
-  const sc_core::sc_time before = sc_core::sc_time_stamp();
-  const TileDecision d = decider_->decide(in);
-  activity_.addBusy(sc_core::sc_time_stamp() - before, sc_core::SC_ZERO_TIME);
-  return d;
+  return computeInKernelTime([&] { return decider_->decide(in); });
 }
 
 MinMax Stage2::encodeMinMax(std::uint8_t lo, std::uint8_t hi) {
   if (!decider_->clocked()) return decider_->minMax(lo, hi);
-  sync();
-  const sc_core::sc_time before = sc_core::sc_time_stamp();
-  const MinMax m = decider_->minMax(lo, hi);
-  activity_.addBusy(sc_core::sc_time_stamp() - before, sc_core::SC_ZERO_TIME);
-  return m;
+  return computeInKernelTime([&] { return decider_->minMax(lo, hi); });
 }
 
 void Stage2::planTriangle(const Token& t) {

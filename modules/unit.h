@@ -182,6 +182,18 @@ class Unit : public sc_core::sc_module, public mem::StatisticsSource {
     }
     port->write(value);
   }
+  // Runs call(), which waits in kernel time (a clocked RTL twin), from the unit's own time,
+  // and counts the wait as the unit's compute time; returns call()'s result.
+  template <typename Call>
+  auto computeInKernelTime(Call&& call) {
+    sync();
+    // A copy: the kernel's time moves on during the call.
+    // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
+    const sc_core::sc_time before = sc_core::sc_time_stamp();
+    auto result = call();
+    activity_.addBusy(sc_core::sc_time_stamp() - before, sc_core::SC_ZERO_TIME);
+    return result;
+  }
   // How this unit's thread waits in the PSV pool's line interlock (psv_buffer_pool.h).
   StageWaits stageWaits() {
     return {[this] { sync(); },

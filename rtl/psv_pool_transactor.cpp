@@ -119,6 +119,8 @@ void PsvPoolTransactor::holdLines(std::uint64_t first, std::uint64_t last, Stage
   StagePins& s = *stages_[stage];
   s.hold = std::make_pair(lineIndex(first), lineIndex(last));
   work_.notify(sc_core::SC_ZERO_TIME);
+  // A copy: sc_time_stamp() refers to the kernel's time, which the wait moves on.
+  // NOLINTNEXTLINE(performance-unnecessary-copy-initialization)
   const sc_core::sc_time asked = sc_core::sc_time_stamp();
   waits.stall(s.granted, "a PSV line the other stage holds", [&s] { return !s.hold; });
   ++s.holds;
