@@ -20,15 +20,7 @@ namespace hsvsim::test {
 namespace {
 
 std::vector<golden::Frame> frames() {
-  stimuli::SceneDescription s = stimuli::resolveScene("knights");
-  s.width = 320;
-  s.height = 256;
-  std::vector<golden::Frame> f{stimuli::Walkthrough(s).frame(0)};
-  for (std::uint64_t seed = 101; seed <= 108; ++seed) {
-    f.push_back(randomFrame(seed, 320, 256));
-    f.back().index = static_cast<std::uint32_t>(seed);
-  }
-  return f;
+  return knightsAndRandomFrames(108);
 }
 
 std::uint64_t overflowed(const testbench::TlmAlgorithmRun& a) {

@@ -6,62 +6,20 @@
 
 #include <algorithm>
 #include <cstring>
-#include <functional>
 #include <map>
 
 #include <gtest/gtest.h>
 
-#include "modules/control_port.h"
 #include "modules/psv_pool.h"
+#include "support/pool_bench.h"
 #include "support/scripted_initiator.h"
 
 namespace hsvsim::modules {
 namespace {
 
-class PoolBench : public sc_core::sc_module {
- public:
-  PsvPool pool;
-  ControlPort lock_port, release_port;
-  std::vector<std::uint32_t> locked;
-  std::vector<sc_core::sc_time> locked_at;
-  bool done = false;
-
-  PoolBench(const sc_core::sc_module_name& name, config::TimingMode mode)
-      : sc_core::sc_module(name),
-        pool("pool", 3, mode),
-        lock_port("lock_port", mode),
-        release_port("release_port", mode) {
-    lock_port.socket.bind(pool.lock.socket);
-    release_port.socket.bind(pool.release.socket);
-    SC_HAS_PROCESS(PoolBench);
-    SC_THREAD(stage1);
-    SC_THREAD(stage2);
-  }
-
- private:
-  void lockOne() {
-    std::uint32_t b = 99;
-    wait(lock_port.transport({false, PsvPool::kLockRegister, &b, sizeof b}));
-    locked.push_back(b);
-    locked_at.push_back(sc_core::sc_time_stamp());
-  }
-  void releaseAt(std::uint32_t buffer, double us) {
-    wait(sc_core::sc_time(us, sc_core::SC_US) - sc_core::sc_time_stamp());
-    wait(release_port.transport({true, PsvPool::kReleaseRegister, &buffer, sizeof buffer}));
-  }
-  void stage1() {
-    for (int i = 0; i < 5; ++i) lockOne();
-    done = true;
-  }
-  void stage2() {
-    releaseAt(1, 1.0);
-    releaseAt(2, 2.0);
-    releaseAt(0, 2.0);
-  }
-};
-
 void locksLowestFreeBufferAndWaitsForARelease(config::TimingMode mode) {
-  PoolBench bench("bench", mode);
+  PsvPool pool("pool", 3, mode);
+  test::PoolBench bench("bench", pool, mode);
   sc_core::sc_start();
   ASSERT_TRUE(bench.done);
   // 0, 1, 2 at once; the fourth waits for buffer 1's release at 1 us; the fifth for the
@@ -70,9 +28,9 @@ void locksLowestFreeBufferAndWaitsForARelease(config::TimingMode mode) {
   EXPECT_EQ(bench.locked_at[2], sc_core::SC_ZERO_TIME);
   EXPECT_EQ(bench.locked_at[3], sc_core::sc_time(1, sc_core::SC_US));
   EXPECT_EQ(bench.locked_at[4], sc_core::sc_time(2, sc_core::SC_US));
-  EXPECT_EQ(bench.pool.locked(), 2u);
+  EXPECT_EQ(pool.locked(), 2u);
   std::map<std::string, double> s;
-  for (const mem::Statistic& e : bench.pool.statistics()) s[e.name] = e.value;
+  for (const mem::Statistic& e : pool.statistics()) s[e.name] = e.value;
   EXPECT_EQ(s["locks"], 5);
   EXPECT_EQ(s["stalls"], 2);
   EXPECT_EQ(s["max_locked"], 3);

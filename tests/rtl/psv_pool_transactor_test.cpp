@@ -15,6 +15,7 @@
 #include "rtl/psv_pool_transactor.h"
 #include "rtl/verilator_messages.h"
 #include "stimuli/split_mix.h"
+#include "support/pool_bench.h"
 #include "support/scripted_initiator.h"
 #include "support/systemc_test_main.h"
 
@@ -34,50 +35,9 @@ config::PipelineConfig poolConfig(config::TimingMode mode, std::uint32_t buffers
 
 const sc_core::sc_time kPeriod(2, sc_core::SC_NS);
 
-class PoolBench : public sc_core::sc_module {
- public:
-  PsvPoolTransactor pool;
-  ControlPort lock_port, release_port;
-  std::vector<std::uint32_t> locked;
-  std::vector<sc_core::sc_time> locked_at;
-  bool done = false;
-
-  PoolBench(const sc_core::sc_module_name& name, config::TimingMode mode)
-      : sc_core::sc_module(name),
-        pool("pool", poolConfig(mode, 3)),
-        lock_port("lock_port", mode),
-        release_port("release_port", mode) {
-    lock_port.socket.bind(pool.lock.socket);
-    release_port.socket.bind(pool.release.socket);
-    SC_HAS_PROCESS(PoolBench);
-    SC_THREAD(stage1);
-    SC_THREAD(stage2);
-  }
-
- private:
-  void lockOne() {
-    std::uint32_t b = 99;
-    wait(lock_port.transport({false, PsvBufferPool::kLockRegister, &b, sizeof b}));
-    locked.push_back(b);
-    locked_at.push_back(sc_core::sc_time_stamp());
-  }
-  void releaseAt(std::uint32_t buffer, double us) {
-    wait(sc_core::sc_time(us, sc_core::SC_US) - sc_core::sc_time_stamp());
-    wait(release_port.transport({true, PsvBufferPool::kReleaseRegister, &buffer, sizeof buffer}));
-  }
-  void stage1() {
-    for (int i = 0; i < 5; ++i) lockOne();
-    done = true;
-  }
-  void stage2() {
-    releaseAt(1, 1.0);
-    releaseAt(2, 2.0);
-    releaseAt(0, 2.0);
-  }
-};
-
 void locksLowestFreeBufferAndWaitsForARelease(config::TimingMode mode) {
-  PoolBench bench("bench", mode);
+  PsvPoolTransactor pool("pool", poolConfig(mode, 3));
+  test::PoolBench bench("bench", pool, mode);
   sc_core::sc_start();
   ASSERT_TRUE(bench.done);
   EXPECT_EQ(bench.locked, (std::vector<std::uint32_t>{0, 1, 2, 1, 2}));
@@ -87,9 +47,9 @@ void locksLowestFreeBufferAndWaitsForARelease(config::TimingMode mode) {
   EXPECT_EQ(bench.locked_at[2], 5 * kPeriod);
   EXPECT_EQ(bench.locked_at[3], sc_core::sc_time(1, sc_core::SC_US) + kPeriod);
   EXPECT_EQ(bench.locked_at[4], sc_core::sc_time(2, sc_core::SC_US) + kPeriod);
-  EXPECT_EQ(bench.pool.locked(), 2u);
+  EXPECT_EQ(pool.locked(), 2u);
   std::map<std::string, double> s;
-  for (const mem::Statistic& e : bench.pool.statistics()) s[e.name] = e.value;
+  for (const mem::Statistic& e : pool.statistics()) s[e.name] = e.value;
   EXPECT_EQ(s["locks"], 5);
   EXPECT_EQ(s["stalls"], 2);
   EXPECT_EQ(s["max_locked"], 3);
@@ -239,24 +199,6 @@ TEST(PsvPoolRtl, AReleaseOfAnUnlockedBufferFailsTheBlocksAssertion) {
             std::string::npos);
 }
 
-// A stage letting go of lines it never held: drop_of_unheld.
-TEST(PsvPoolRtl, ADropOfLinesNotHeldFailsTheBlocksAssertion) {
-  PsvPoolTransactor pool("pool", poolConfig(config::TimingMode::LooselyTimed, 4));
-  test::ExpectedReports expected(kRtlAssertion, sc_core::SC_ERROR);
-  test::ScriptedInitiator stage1("stage1", [&](test::ScriptedInitiator&) {
-    sc_core::wait(sc_core::sc_time(100, sc_core::SC_NS));
-    pool.releaseLines(0x140, 0x140, PsvBufferPool::kStage1);
-  });
-  stage1.socket.bind(pool.lock.socket);
-  test::ScriptedInitiator stage2("stage2", [](test::ScriptedInitiator&) {});
-  stage2.socket.bind(pool.release.socket);
-  sc_core::sc_start(sc_core::sc_time(1, sc_core::SC_US));
-  ASSERT_EQ(expected.count(), 1);
-  EXPECT_NE(expected.lastMessage().find("drop_of_unheld"), std::string::npos)
-      << expected.lastMessage();
-  EXPECT_NE(expected.lastMessage().find("stage 1 drops lines from 5"), std::string::npos);
-}
-
 // Stage 1's interlock calls, run until the block stops it: the assertion named fires.
 void expectInterlockAssertion(const std::function<void(PsvPoolTransactor&)>& script,
                               const std::string& assertion, const std::string& message) {
@@ -273,6 +215,13 @@ void expectInterlockAssertion(const std::function<void(PsvPoolTransactor&)>& scr
   ASSERT_GE(expected.count(), 1);
   EXPECT_NE(expected.lastMessage().find(assertion), std::string::npos) << expected.lastMessage();
   EXPECT_NE(expected.lastMessage().find(message), std::string::npos) << expected.lastMessage();
+}
+
+// A stage letting go of lines it never held: drop_of_unheld.
+TEST(PsvPoolRtl, ADropOfLinesNotHeldFailsTheBlocksAssertion) {
+  expectInterlockAssertion(
+      [](PsvPoolTransactor& pool) { pool.releaseLines(0x140, 0x140, PsvBufferPool::kStage1); },
+      "drop_of_unheld", "stage 1 drops lines from 5");
 }
 
 TEST(PsvPoolRtl, HoldingALineTwiceFailsTheBlocksAssertion) {

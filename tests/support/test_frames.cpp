@@ -3,6 +3,7 @@
 #include "golden/pixel_coverage.h"
 #include "golden/triangle_setup.h"
 #include "stimuli/procedural_stream.h"
+#include "stimuli/walkthrough.h"
 
 namespace hsvsim::test {
 
@@ -36,6 +37,18 @@ golden::Frame randomFrame(std::uint64_t seed, std::uint32_t width, std::uint32_t
   o.adversarial = true;
   o.camera_in_shadow_chance = 0.2;
   return stimuli::makeProceduralFrame(o);
+}
+
+std::vector<golden::Frame> knightsAndRandomFrames(std::uint64_t last_seed) {
+  stimuli::SceneDescription s = stimuli::resolveScene("knights");
+  s.width = 320;
+  s.height = 256;
+  std::vector<golden::Frame> f{stimuli::Walkthrough(s).frame(0)};
+  for (std::uint64_t seed = 101; seed <= last_seed; ++seed) {
+    f.push_back(randomFrame(seed, 320, 256));
+    f.back().index = static_cast<std::uint32_t>(seed);
+  }
+  return f;
 }
 
 }  // namespace hsvsim::test

@@ -20,4 +20,8 @@ std::vector<int> coverageCount(const std::vector<golden::ClipTriangle>& tris, st
 // A small random frame for property tests: adversarial procedural scene.
 golden::Frame randomFrame(std::uint64_t seed, std::uint32_t width, std::uint32_t height);
 
+// The pipeline's degraded-configuration frames at 320x256: knights frame 0, then the random
+// frames of seeds 101..last_seed (each indexed by its seed).
+std::vector<golden::Frame> knightsAndRandomFrames(std::uint64_t last_seed);
+
 }  // namespace hsvsim::test
