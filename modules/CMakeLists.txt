@@ -3,6 +3,7 @@
 add_library(hsvsim_modules
   control_port.cpp
   delay_stream.cpp
+  delay_stream_controller.cpp
   depth_snapshot.cpp
   fault_catalog.cpp
   frame_layout.cpp
@@ -12,6 +13,7 @@ add_library(hsvsim_modules
   pipeline_tokens.cpp
   psv_buffer_pool.cpp
   psv_pool.cpp
+  ring_entries.cpp
   setup_unit.cpp
   socket_binder.cpp
   stage1.cpp

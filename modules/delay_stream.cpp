@@ -10,11 +10,7 @@ namespace hsvsim::modules {
 DelayStream::DelayStream(const sc_core::sc_module_name& name, const FrameLayout& layout,
                          std::uint32_t outstanding, config::TimingMode mode, mem::ArmedFault fault,
                          std::uint32_t history_entries)
-    : sc_core::sc_module(name),
-      writer("writer", mode),
-      reader("reader", mode),
-      write_port("write_port", outstanding, mode),
-      read_port("read_port", outstanding, mode),
+    : DelayStreamController(name, outstanding, mode),
       base_(layout.ringBase()),
       capacity_(layout.ringBytes()),
       encoder_(history_entries),
@@ -43,39 +39,18 @@ void DelayStream::writeProcess() {
   for (;;) {
     while (writer.empty()) wait(writer.arrived());
     ::tlm::tlm_generic_payload& p = writer.front();
-    auto* x = p.get_extension<DelayStreamExtension>();
-    if (!x) {
-      p.set_response_status(::tlm::TLM_GENERIC_ERROR_RESPONSE);
-    } else if (!p.is_write()) {
-      p.set_response_status(::tlm::TLM_COMMAND_ERROR_RESPONSE);
+    if (isWriterRequest(p)) {
+      serveWrite(p, *p.get_extension<DelayStreamExtension>());
     } else {
-      serveWrite(p, *x);
-      continue;
+      writer.respond();
     }
-    writer.respond();
   }
 }
 
 void DelayStream::serveWrite(::tlm::tlm_generic_payload& p, DelayStreamExtension& x) {
-  const std::uint64_t address = p.get_address();
-  const std::uint32_t expected = address == DelayStreamRegisters::kEntry
-                                     ? DelayStreamRegisters::kTriangleBytes
-                                     : DelayStreamRegisters::kWordBytes;
-  if (address != DelayStreamRegisters::kEntry && address != DelayStreamRegisters::kClassified &&
-      address != DelayStreamRegisters::kRenderState &&
-      address != DelayStreamRegisters::kFrameBegin) {
-    p.set_response_status(::tlm::TLM_ADDRESS_ERROR_RESPONSE);
-    writer.respond();
-    return;
-  }
-  if (p.get_data_length() != expected) {
-    p.set_response_status(::tlm::TLM_BURST_ERROR_RESPONSE);
-    writer.respond();
-    return;
-  }
-  p.set_response_status(::tlm::TLM_OK_RESPONSE);
-  if (address == DelayStreamRegisters::kClassified) {
-    markClassified(x.volume);
+  if (p.get_address() == DelayStreamRegisters::kClassified) {
+    entries_.markClassified(x.volume);
+    changed_.notify(sc_core::SC_ZERO_TIME);
     writer.respond();
     return;
   }
@@ -113,17 +88,11 @@ bool DelayStream::encode(::tlm::tlm_generic_payload& p, RingEntry& entry) {
   }
 }
 
-void DelayStream::markClassified(const VolumeWork* volume) {
-  classified_.push_back(volume);
-  ++volumes_classified_;
-  changed_.notify(sc_core::SC_ZERO_TIME);
-}
-
 sc_core::sc_time DelayStream::append(RingEntry entry) {
   const auto n = static_cast<std::uint32_t>(encoded_.size());
   if (!fits(n)) {
     // The ring is full: the reader may now start on a volume that is not yet classified.
-    ++full_waits_;
+    ++counts_.full_waits;
     unitCoverage().delay_stream.sample(0);
     writer_waiting_ = true;
     changed_.notify(sc_core::SC_ZERO_TIME);
@@ -136,72 +105,48 @@ sc_core::sc_time DelayStream::append(RingEntry entry) {
     t = write_port.write(mem::TrafficClass::DelayStream, address, encoded_.data() + from, len, t);
   });
   used_ += n;
-  bytes_written_ += n;
-  max_used_ = std::max(max_used_, used_);
+  counts_.bytes_written += n;
+  counts_.max_used = std::max(counts_.max_used, used_);
   entry.bytes = n;
-  entries_.push_back(std::move(entry));
+  entries_.push(std::move(entry));
   changed_.notify(sc_core::SC_ZERO_TIME);
   return t;
-}
-
-bool DelayStream::isClassified(const VolumeWork* volume) const {
-  return std::find(classified_.begin(), classified_.end(), volume) != classified_.end();
 }
 
 void DelayStream::readProcess() {
   for (;;) {
     while (reader.empty()) wait(reader.arrived());
     ::tlm::tlm_generic_payload& p = reader.front();
-    auto* x = p.get_extension<DelayStreamExtension>();
-    if (!x || !p.is_read() || p.get_address() != DelayStreamRegisters::kEntry) {
-      p.set_response_status(!x            ? ::tlm::TLM_GENERIC_ERROR_RESPONSE
-                            : p.is_read() ? ::tlm::TLM_ADDRESS_ERROR_RESPONSE
-                                          : ::tlm::TLM_COMMAND_ERROR_RESPONSE);
+    if (!isReaderRequest(p)) {
       reader.respond();
       continue;
     }
-    if (p.get_data_length() < DelayStreamRegisters::kTriangleBytes) {
-      p.set_response_status(::tlm::TLM_BURST_ERROR_RESPONSE);
-      reader.respond();
-      continue;
-    }
-    while (!answerRead(p, *x)) wait(changed_);
+    while (!answerRead(p, *p.get_extension<DelayStreamExtension>())) wait(changed_);
   }
 }
 
 bool DelayStream::answerRead(::tlm::tlm_generic_payload& p, DelayStreamExtension& x) {
-  while (!entries_.empty() && entries_.front().kind == RingEntryKind::FrameBegin) {
-    entries_.pop_front();
-    decoder_.reset();
-  }
+  if (entries_.skipFrameBegins() > 0) decoder_.reset();
   const VolumeWork* v = x.volume;
   if (duplicate_ && duplicate_->entry.volume == v) {
     answerDuplicate(p, x);
     return true;
   }
-  const bool classified = isClassified(v);
-  const bool entry_ready = !entries_.empty() && entries_.front().volume == v;
+  const bool classified = entries_.isClassified(v);
   p.set_response_status(::tlm::TLM_OK_RESPONSE);
-  if (!entry_ready) {
-    if (!classified) return false;
-    // Every entry of the volume has been read.
-    classified_.erase(std::find(classified_.begin(), classified_.end(), v));
-    if (started_early_ == v) started_early_ = nullptr;
-    x.volume_end = true;
-    x.classified = true;
-    x.length = 0;
-    reader.respond();
-    return true;
+  switch (entries_.next(v, writer_waiting_)) {
+    case RingEntries::Next::Wait:
+      return false;
+    case RingEntries::Next::VolumeEnd:
+      x.volume_end = true;
+      x.classified = true;
+      x.length = 0;
+      reader.respond();
+      return true;
+    case RingEntries::Next::Entry:
+      break;
   }
-  // A volume's entries wait until it is classified, unless the ring is full.
-  if (!classified && started_early_ != v) {
-    if (!writer_waiting_) return false;
-    started_early_ = v;
-    ++volumes_started_early_;
-    unitCoverage().delay_stream.sample(1);
-  }
-  RingEntry entry = std::move(entries_.front());
-  entries_.pop_front();
+  RingEntry entry = entries_.take();
   const std::uint32_t n = entry.bytes;
   ring_bytes_.resize(n);
   sc_core::sc_time t = sc_core::SC_ZERO_TIME;
@@ -210,7 +155,7 @@ bool DelayStream::answerRead(::tlm::tlm_generic_payload& p, DelayStreamExtension
   });
   head_ = (head_ + n) % capacity_;
   used_ -= n;
-  bytes_read_ += n;
+  counts_.bytes_read += n;
   space_freed_.notify(sc_core::SC_ZERO_TIME);
   x.classified = classified;
   x.volume_end = false;
@@ -229,7 +174,7 @@ bool DelayStream::answerRead(::tlm::tlm_generic_payload& p, DelayStreamExtension
 void DelayStream::answerDuplicate(::tlm::tlm_generic_payload& p, DelayStreamExtension& x) {
   std::memcpy(p.get_data_ptr(), duplicate_->triangle.v.data(), sizeof duplicate_->triangle.v);
   x.length = DelayStreamRegisters::kTriangleBytes;
-  x.classified = isClassified(x.volume);
+  x.classified = entries_.isClassified(x.volume);
   x.volume_end = false;
   x.entry = std::move(duplicate_->entry);
   duplicate_.reset();
@@ -254,29 +199,13 @@ bool DelayStream::decode(const RingEntry& entry, ::tlm::tlm_generic_payload& p,
 }
 
 std::vector<mem::Statistic> DelayStream::statistics() const {
-  return {
-      {"capacity", "bytes", "size of the ring buffer", static_cast<double>(capacity_),
-       mem::StatisticKind::Constant},
-      {"bytes_written", "bytes", "bytes written to the ring (compressed triangles, state words)",
-       static_cast<double>(bytes_written_)},
-      {"bytes_read", "bytes", "bytes read back from the ring for Stage 2",
-       static_cast<double>(bytes_read_)},
-      {"max_occupancy", "bytes", "most bytes held at once", static_cast<double>(max_used_),
-       mem::StatisticKind::Maximum},
-      {"full_waits", "count", "entries of Stage 1's that found the ring full and waited",
-       static_cast<double>(full_waits_)},
-      {"volumes_classified", "count", "volumes whose classification Stage 1 reported complete",
-       static_cast<double>(volumes_classified_)},
-      {"volumes_started_early", "count",
-       "volumes whose entries went to Stage 2 before their classification was complete",
-       static_cast<double>(volumes_started_early_)},
-  };
+  return DelayStreamController::statistics(capacity_, counts_, entries_);
 }
 
 void DelayStream::closeFrame() {
-  bytes_written_ = bytes_read_ = full_waits_ = 0;
-  volumes_classified_ = volumes_started_early_ = 0;
-  max_used_ = used_;
+  counts_ = {};
+  counts_.max_used = used_;
+  entries_.closeFrame();
 }
 
 }  // namespace hsvsim::modules

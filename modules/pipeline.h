@@ -42,7 +42,7 @@ class Pipeline : public sc_core::sc_module {
   const config::PipelineConfig& config() const { return config_; }
   const FrameLayout& layout() const { return layout_; }
   MemorySystem& memory() { return memory_; }
-  const DelayStream* delayStream() const { return stream_.get(); }
+  const DelayStreamController* delayStream() const { return stream_.get(); }
   const PsvBufferPool* psvPool() const { return pool_.get(); }  // null for BF and DB
   // The units in pipeline order (Stage 1 only for H and H+DB).
   std::vector<const Unit*> units() const;
@@ -61,7 +61,7 @@ class Pipeline : public sc_core::sc_module {
   MemorySystem memory_;
   SocketBinder control_binder_;          // the units' control ports to the pool and the controller
   std::unique_ptr<PsvBufferPool> pool_;  // H and H+DB: the TLM unit or the RTL
-  std::unique_ptr<DelayStream> stream_;
+  std::unique_ptr<DelayStreamController> stream_;
   std::unique_ptr<TileDecider> decider_;  // H and H+DB with rtl.stage2_decide
   sc_core::sc_fifo<Token> z_to_setup_, setup_out_, stage1_to_stage2_, stage2_to_lighting_;
   ZUnit z_;

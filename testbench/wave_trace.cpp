@@ -93,7 +93,7 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
           states_, key + "." + u->basename() + ".state", [a] { return a->stateCode(); }, 2);
       socketProbes(key + "." + u->basename() + ".memory", u->memory_port);
     }
-    if (const modules::DelayStream* ds = p->delayStream()) {
+    if (const modules::DelayStreamController* ds = p->delayStream()) {
       socketProbes(key + ".delay_stream.write_port", ds->write_port);
       socketProbes(key + ".delay_stream.read_port", ds->read_port);
     }
@@ -106,7 +106,7 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
       counter("stage1.tiles_boundary", [s1] { return s1->tilesBoundary(); });
       counter("stage1.tiles_lit", [s1] { return s1->tilesLit(); });
       counter("stage1.tiles_shadow", [s1] { return s1->tilesShadow(); });
-      const modules::DelayStream* ds = p->delayStream();
+      const modules::DelayStreamController* ds = p->delayStream();
       counter("delay_stream.occupancy", [ds] { return ds->occupancy(); });
       const modules::PsvBufferPool* pool = p->psvPool();
       counter("psv_pool.locked", [pool] { return pool->locked(); });
