@@ -267,6 +267,10 @@ void addRtl(std::vector<Parameter>& t) {
   t.push_back(flag("rtl.stage2_decide", HSVSIM_FIELD(rtl.stage2_decide),
                    "Stage 2's per-pair decision and Smin / Smax encoding run as "
                    "rtl/stage2_decide.sv, Verilated, one pair a clock (H and H+DB)"));
+  t.push_back(flag("rtl.delay_stream", HSVSIM_FIELD(rtl.delay_stream),
+                   "the delay-stream controller (ring pointers, vertex compression, its DRAM "
+                   "traffic on a valid/ready memory channel) runs as rtl/delay_stream.sv, "
+                   "Verilated (H and H+DB)"));
 }
 
 #undef HSVSIM_FIELD

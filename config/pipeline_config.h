@@ -94,8 +94,10 @@ struct RtlParams {
   bool all = false;
   bool psv_pool = false;
   bool stage2_decide = false;
+  bool delay_stream = false;
 
   bool psvPool() const { return all || psv_pool; }
+  bool delayStream() const { return all || delay_stream; }
   bool stage2Decide() const { return all || stage2_decide; }
 };
 

@@ -199,7 +199,7 @@ bool DelayStream::decode(const RingEntry& entry, ::tlm::tlm_generic_payload& p,
 }
 
 std::vector<mem::Statistic> DelayStream::statistics() const {
-  return DelayStreamController::statistics(capacity_, counts_, entries_);
+  return statisticsOf(capacity_, counts_, entries_);
 }
 
 void DelayStream::closeFrame() {

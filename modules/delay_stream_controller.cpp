@@ -51,9 +51,9 @@ bool DelayStreamController::isReaderRequest(::tlm::tlm_generic_payload& p) {
   return false;
 }
 
-std::vector<mem::Statistic> DelayStreamController::statistics(std::uint64_t capacity,
-                                                              const DelayStreamCounts& c,
-                                                              const RingEntries& entries) {
+std::vector<mem::Statistic> DelayStreamController::statisticsOf(std::uint64_t capacity,
+                                                                const DelayStreamCounts& c,
+                                                                const RingEntries& entries) {
   return {
       {"capacity", "bytes", "size of the ring buffer", static_cast<double>(capacity),
        mem::StatisticKind::Constant},

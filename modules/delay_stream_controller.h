@@ -108,9 +108,9 @@ class DelayStreamController : public sc_core::sc_module, public mem::StatisticsS
   static bool isWriterRequest(::tlm::tlm_generic_payload& p);
   // A reader's request checked likewise: a READ of kEntry into at least kTriangleBytes.
   static bool isReaderRequest(::tlm::tlm_generic_payload& p);
-  static std::vector<mem::Statistic> statistics(std::uint64_t capacity,
-                                                const DelayStreamCounts& counts,
-                                                const RingEntries& entries);
+  static std::vector<mem::Statistic> statisticsOf(std::uint64_t capacity,
+                                                  const DelayStreamCounts& counts,
+                                                  const RingEntries& entries);
 };
 
 }  // namespace hsvsim::modules

@@ -2,6 +2,7 @@
 
 #include "config/config_error.h"
 #include "modules/psv_pool.h"
+#include "rtl/delay_stream_transactor.h"
 #include "rtl/psv_pool_transactor.h"
 #include "rtl/stage2_decide_transactor.h"
 #include "tlm/transaction_trace.h"
@@ -15,6 +16,17 @@ std::unique_ptr<PsvBufferPool> makePool(const config::PipelineConfig& config,
     return std::make_unique<rtl::PsvPoolTransactor>("psv_pool", config, fault);
   return std::make_unique<PsvPool>("psv_pool", config.memory.psv_buffers, config.pipeline.timing,
                                    fault);
+}
+
+std::unique_ptr<DelayStreamController> makeStream(const config::PipelineConfig& config,
+                                                  const FrameLayout& layout,
+                                                  mem::ArmedFault fault) {
+  if (config.rtl.delayStream()) {
+    return std::make_unique<rtl::DelayStreamTransactor>("delay_stream", config, layout, fault);
+  }
+  return std::make_unique<DelayStream>("delay_stream", layout, config.delay_stream.outstanding,
+                                       config.pipeline.timing, fault,
+                                       config.delay_stream.history_entries);
 }
 
 std::unique_ptr<TileDecider> makeDecider(const config::PipelineConfig& config,
@@ -58,11 +70,8 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
               config_.pipeline.protocol_checks, hooks.fault),
       control_binder_(config_.pipeline.protocol_checks),
       pool_(golden::isHierarchical(algorithm) ? makePool(config_, hooks.fault) : nullptr),
-      stream_(golden::isHierarchical(algorithm)
-                  ? std::make_unique<DelayStream>(
-                        "delay_stream", layout_, config.delay_stream.outstanding,
-                        config.pipeline.timing, hooks.fault, config.delay_stream.history_entries)
-                  : nullptr),
+      stream_(golden::isHierarchical(algorithm) ? makeStream(config_, layout_, hooks.fault)
+                                                : nullptr),
       decider_(makeDecider(config_, algorithm)),
       z_to_setup_("z_to_setup", static_cast<int>(config.pipeline.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.pipeline.fifo_depth)),

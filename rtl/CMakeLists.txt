@@ -2,7 +2,7 @@
 # models (hsvsim_rtl_models) and joined to the TLM pipeline by transactors (hsvsim_rtl).
 find_package(verilator 5 REQUIRED HINTS /usr/share/verilator)
 
-set(HSVSIM_RTL_BLOCKS psv_pool stage2_decide)
+set(HSVSIM_RTL_BLOCKS psv_pool stage2_decide delay_stream)
 
 # Verilator's SystemC target, on the project's SystemC (found by pkg-config).
 if(NOT TARGET Verilator::systemc)
@@ -31,13 +31,18 @@ endforeach()
 target_link_libraries(hsvsim_rtl_models PUBLIC PkgConfig::SYSTEMC)
 
 # The transactors: each block behind its TLM twin's interface.
-add_library(hsvsim_rtl psv_pool_transactor.cpp stage2_decide_transactor.cpp)
+add_library(hsvsim_rtl delay_stream_transactor.cpp psv_pool_transactor.cpp
+  stage2_decide_transactor.cpp)
 target_link_libraries(hsvsim_rtl PUBLIC hsvsim_modules hsvsim_rtl_models)
 # Verilator's headers and the generated ones as system headers: their warnings are not ours.
-target_include_directories(hsvsim_rtl SYSTEM PRIVATE ${VERILATOR_ROOT}/include)
+# The transactors include them, and so do the tests that drive a block's pins themselves.
+add_library(hsvsim_rtl_model_headers INTERFACE)
+target_include_directories(hsvsim_rtl_model_headers SYSTEM INTERFACE ${VERILATOR_ROOT}/include)
 foreach(block IN LISTS HSVSIM_RTL_BLOCKS)
-  target_include_directories(hsvsim_rtl SYSTEM PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/V${block})
+  target_include_directories(hsvsim_rtl_model_headers SYSTEM INTERFACE
+    ${CMAKE_CURRENT_BINARY_DIR}/V${block})
 endforeach()
+target_link_libraries(hsvsim_rtl PRIVATE hsvsim_rtl_model_headers)
 
 # `verilator --lint-only -Wall` on every block (its submodules found in rtl/), as a test
 # (tests/CMakeLists.txt) and in CI.

@@ -23,7 +23,7 @@
 // see the writer and the reader for theirs.
 //
 // Assertions: the ring never holds more than its capacity, the reader never frees bytes
-// the ring does not hold, and each channel's own (valid held until ready, known kinds).
+// the ring does not hold, no byte is written that was not taken, and each channel's own (valid held until ready, known kinds).
 
 module delay_stream #(
     parameter int unsigned HISTORY = 256,  // vertex history slots built, at each end
@@ -83,7 +83,9 @@ module delay_stream #(
     output logic [            2:0] reader_state_o
 );
 
-  logic [OFFSET_BITS-1:0] head_q, used_q;
+  // The ring's oldest byte, the bytes it holds, and of those the bytes written: the writer
+  // takes an entry's space before its beats are out, the reader waits for them.
+  logic [OFFSET_BITS-1:0] head_q, used_q, filled_q;
 
   // The first free byte (head + used < 2 x capacity) and the bytes free.
   logic [OFFSET_BITS:0] tail_sum;
@@ -93,7 +95,7 @@ module delay_stream #(
       OFFSET_BITS'(tail_sum - (OFFSET_BITS + 1)'(cfg_capacity_i)) : OFFSET_BITS'(tail_sum);
   assign space = cfg_capacity_i - used_q;
 
-  logic commit, free;
+  logic commit, written, free;
   logic [5:0] commit_bytes, free_bytes;
 
   delay_stream_writer #(
@@ -119,6 +121,7 @@ module delay_stream #(
       .full_o,
       .commit_o(commit),
       .commit_bytes_o(commit_bytes),
+      .written_o(written),
       .mw_valid_o,
       .mw_ready_i,
       .mw_addr_o,
@@ -150,6 +153,7 @@ module delay_stream #(
       .rsp_state_o,
       .rsp_error_o,
       .head_i(head_q),
+      .filled_i(filled_q),
       .free_o(free),
       .free_bytes_o(free_bytes),
       .mr_req_valid_o,
@@ -174,9 +178,12 @@ module delay_stream #(
     if (!rst_ni) begin
       head_q <= '0;
       used_q <= '0;
+      filled_q <= '0;
     end else begin
       if (free) head_q <= next_head;
       used_q <= used_q + (commit ? OFFSET_BITS'(commit_bytes) : '0) -
+          (free ? OFFSET_BITS'(free_bytes) : '0);
+      filled_q <= filled_q + (written ? OFFSET_BITS'(commit_bytes) : '0) -
           (free ? OFFSET_BITS'(free_bytes) : '0);
     end
   end
@@ -194,6 +201,9 @@ module delay_stream #(
       free_within_used :
       assert (!free || OFFSET_BITS'(free_bytes) <= used_q)
       else $error("delay_stream: %0d bytes read back, the ring holds %0d", free_bytes, used_q);
+      filled_within_used :
+      assert (filled_q <= used_q)
+      else $error("delay_stream: %0d bytes written, the ring holds %0d", filled_q, used_q);
       used_within_capacity :
       assert (used_q <= cfg_capacity_i)
       else $error("delay_stream: the ring holds %0d bytes, more than its %0d", used_q,

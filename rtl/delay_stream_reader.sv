@@ -22,6 +22,8 @@
 //               the bytes are not an entry of their kind (short, long, or a hit on an empty
 //               slot).
 //   head_i      the ring's oldest byte (rtl/delay_stream.sv)
+//   filled_i    the bytes from the head the writer has written: a request waits (rd_ready_o
+//               low) until its entry's bytes are all written
 //   free_o      free_bytes_o bytes at the head are read, at this rising edge
 //   mr_req_*    the memory read channel's requests: mr_req_bytes_o bytes at mr_req_addr_o
 //   mr_rsp_*    its data, 16 bytes a beat (bytes 16j..16j+15 of the piece), the last beat
@@ -57,6 +59,7 @@ module delay_stream_reader #(
     output logic         rsp_error_o,
 
     input  logic [OFFSET_BITS-1:0] head_i,
+    input  logic [OFFSET_BITS-1:0] filled_i,
     output logic                   free_o,
     output logic [            5:0] free_bytes_o,
 
@@ -99,7 +102,7 @@ module delay_stream_reader #(
   logic [2:0] header_bytes;
   logic [4:0] field_bits;
   assign field_bits = 5'(cfg_index_bits_i) + 5'd1;
-  assign header_bytes = 3'((5'd3 * field_bits + 5'd7) >> 3);
+  assign header_bytes = 3'((6'd3 * 6'(field_bits) + 6'd7) >> 3);
 
   // The current vertex's header field and where its bytes would be.
   logic [31:0] field;
@@ -149,7 +152,8 @@ module delay_stream_reader #(
   assign data_in = state_q == Data && mr_rsp_valid_i && mr_rsp_last_i &&
       (piece_q || first_piece == bytes_q);
 
-  assign rd_ready_o = state_q == Idle;
+  assign rd_ready_o = state_q == Idle && (rd_kind_i == KindFrame ||
+      OFFSET_BITS'(rd_bytes_i) <= filled_i);
   assign mr_req_valid_o = state_q == Request;
   assign mr_req_addr_o = cfg_base_i + 64'(offset_q);
   assign mr_req_bytes_o = piece_bytes;
@@ -168,7 +172,7 @@ module delay_stream_reader #(
     end else begin
       unique case (state_q)
         Idle:
-        if (rd_valid_i && rd_kind_i != KindFrame) begin
+        if (rd_valid_i && rd_ready_o && rd_kind_i != KindFrame) begin
           kind_q <= rd_kind_i;
           bytes_q <= rd_bytes_i;
           drop_q <= rd_kind_i == KindTriangle && rd_fault_drop_i;

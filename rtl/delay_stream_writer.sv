@@ -17,17 +17,22 @@
 // Interface (valid/ready; valid, once high, stays high with its data until the transfer)
 //   in_*        an entry from Stage 1: in_triangle_i holds byte i of the three vertices'
 //               x, y, z, w (float32) at bits 8i+7..8i; in_state_i the stencil method.
-//   done_*      the entry is written (posted): done_bytes_o bytes went into the ring, 0 when
-//               nothing did (a repeated render state, a frame begin).
+//   done_*      the entry is taken (posted): done_bytes_o bytes go into the ring, reported
+//               in the cycle their space is taken (the beats follow); 0 when nothing does
+//               (a repeated render state, a frame begin).
 //   tail_i, space_i  the ring's first free byte and the bytes free (rtl/delay_stream.sv)
-//   commit_o    the entry's commit_bytes_o bytes are taken, at this rising edge
+//   commit_o    the entry's commit_bytes_o bytes are taken, at this rising edge (with the
+//               done transfer)
+//   written_o   the entry's last beat is taken at this rising edge: its commit_bytes_o bytes
+//               may be read
 //   mw_*        the memory write channel: one beat carries bytes 16j..16j+15 of a piece of
 //               mw_bytes_o bytes written at mw_addr_o; the piece's last beat has mw_last_o.
 //               Bytes of a beat past the piece's end are don't-care.
 //
-// Latency: a triangle takes 1 cycle to accept, 3 to look up, 1 to find space, then one a
-// beat (ceil(piece / 16) per piece), and 1 to report; a render state or frame begin skips
-// the look-up.
+// Latency: a triangle takes 1 cycle to accept, 3 to look up and 1 to take its space and
+// report done, then one a beat (ceil(piece / 16) per piece) before the next entry is
+// accepted; a render state skips the look-up, a frame begin or a repeated state is done
+// the cycle after it is accepted.
 
 module delay_stream_writer #(
     parameter int unsigned HISTORY = 256,  // vertex history slots built
@@ -57,6 +62,7 @@ module delay_stream_writer #(
     output logic                   full_o,
     output logic                   commit_o,
     output logic [            5:0] commit_bytes_o,
+    output logic                   written_o,
 
     output logic         mw_valid_o,
     input  logic         mw_ready_i,
@@ -95,7 +101,7 @@ module delay_stream_writer #(
   logic [2:0] header_bytes;
   logic [4:0] field_bits;
   assign field_bits = 5'(cfg_index_bits_i) + 5'd1;
-  assign header_bytes = 3'((5'd3 * field_bits + 5'd7) >> 3);
+  assign header_bytes = 3'((6'd3 * 6'(field_bits) + 6'd7) >> 3);
   logic [511:0] entry;
   assign entry = (512'(missed_q) << (8 * header_bytes)) | 512'(header_q);
 
@@ -138,14 +144,15 @@ module delay_stream_writer #(
 
   assign in_ready_o = state_q == Idle;
   assign full_o = state_q == Space && OFFSET_BITS'(bytes_q) > space_i;
-  assign commit_o = state_q == Space && !full_o;
+  assign commit_o = state_q == Space && !full_o && done_ready_i;
   assign commit_bytes_o = bytes_q;
   assign mw_valid_o = state_q == Write;
   assign mw_addr_o = cfg_base_i + 64'(offset_q);
   assign mw_bytes_o = piece_bytes;
   assign mw_data_o = 128'(entry >> (8 * (32'(piece_from) + 16 * 32'(beat_q))));
   assign mw_last_o = 32'(beat_q) * 16 + 16 >= 32'(piece_bytes);
-  assign done_valid_o = state_q == Done;
+  assign written_o = mw_valid_o && mw_ready_i && mw_last_o && (piece_q || first_piece == bytes_q);
+  assign done_valid_o = state_q == Done || (state_q == Space && !full_o);
   assign done_bytes_o = bytes_q;
   assign state_o = state_q;
 
@@ -212,7 +219,7 @@ module delay_stream_writer #(
               piece_q <= 1'b1;
               offset_q <= '0;
             end else begin
-              state_q <= Done;
+              state_q <= Idle;
             end
           end
         end

@@ -111,6 +111,7 @@ WaveTrace::WaveTrace(const sc_core::sc_module_name& name, std::string path,
       const modules::PsvBufferPool* pool = p->psvPool();
       counter("psv_pool.locked", [pool] { return pool->locked(); });
       pool->traceSignals(file_, key + ".psv_pool.rtl");
+      ds->traceSignals(file_, key + ".delay_stream.rtl");
       if (const modules::TileDecider* d = p->tileDecider()) {
         d->traceSignals(file_, key + ".stage2_decide.rtl");
       }

@@ -191,6 +191,8 @@ foreach(block_source IN LISTS HSVSIM_RTL_SOURCES)
 endforeach()
 hsvsim_add_systemc_test(psv_pool_transactor_test SOURCES rtl/psv_pool_transactor_test.cpp
   LIBS hsvsim_rtl hsvsim_stimuli)
+hsvsim_add_systemc_test(delay_stream_transactor_test SOURCES rtl/delay_stream_transactor_test.cpp
+  LIBS hsvsim_rtl hsvsim_rtl_model_headers hsvsim_stimuli)
 hsvsim_add_pipeline_test(rtl_pipeline_test SOURCES rtl/rtl_pipeline_test.cpp TIMEOUT 300)
 # The RTL regression: every built-in scene's frame 0 and verify's seeds 1..100, every RTL
 # block on (scripts/rtl_regression.sh).
