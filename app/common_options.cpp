@@ -81,8 +81,10 @@ bool InputArguments::apply() {
 }
 
 void addInjectOption(CLI::App& cmd, std::string& inject) {
-  cmd.add_option("--inject", inject,
-                 "Arm a deliberate model bug (docs/verification.md): " + modules::faultNames());
+  cmd.add_option(
+      "--inject", inject,
+      "Arm a deliberate model bug (docs/verification.md) or RTL mutation (docs/rtl.md): " +
+          modules::faultNames());
 }
 
 void addTraceOptions(CLI::App& cmd, report::TlmSessionOptions& o) {

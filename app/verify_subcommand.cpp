@@ -20,6 +20,8 @@ VerifySubcommand::VerifySubcommand(CLI::App& app)
   cmd_->add_flag("--list-weights", o_.list_weights, "Print every weight of the generator");
   cmd_->add_flag("--list-faults", o_.list_faults,
                  "Print every fault --inject arms: name, how often it fires, what it breaks");
+  cmd_->add_flag("--list-mutations", o_.list_mutations,
+                 "Print every RTL mutation --inject arms: name, what it breaks");
   cmd_->add_option("-j,--jobs", o_.jobs, "Seeds run at once (default 1)")
       ->check(CLI::Range(1u, kMaxJobs));
   cmd_->add_option("--out", o_.out_dir, "Output directory (default out/verify)");
@@ -37,7 +39,7 @@ VerifySubcommand::VerifySubcommand(CLI::App& app)
 int VerifySubcommand::execute() {
   if (!parseAlgorithms(algorithms_, o_.algorithms)) return kExitUsage;
   o_.shrink = !no_shrink_;
-  if (!o_.list_weights && !o_.list_faults) {
+  if (!o_.list_weights && !o_.list_faults && !o_.list_mutations) {
     if (seeds_.empty()) {
       std::cerr << "hsvsim: verify needs --seeds A..B\n";
       return kExitUsage;

@@ -14,12 +14,14 @@ add_library(hsvsim_modules
   psv_buffer_pool.cpp
   psv_pool.cpp
   ring_entries.cpp
+  rtl_mutations.cpp
   setup_unit.cpp
   socket_binder.cpp
   stage1.cpp
   stage2.cpp
   tile_decision.cpp
   tile_fetch_queue.cpp
+  twin_disagreement.cpp
   unit.cpp
   unit_activity.cpp
   unit_coverage.cpp

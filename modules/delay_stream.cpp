@@ -67,25 +67,8 @@ void DelayStream::serveWrite(::tlm::tlm_generic_payload& p, DelayStreamExtension
 
 bool DelayStream::encode(::tlm::tlm_generic_payload& p, RingEntry& entry) {
   encoded_.clear();
-  switch (p.get_address()) {
-    case DelayStreamRegisters::kEntry: {
-      golden::ClipTriangle t;
-      std::memcpy(t.v.data(), p.get_data_ptr(), sizeof t.v);
-      entry.kind = RingEntryKind::Triangle;
-      encoder_.encodeTriangle(t, &encoded_);
-      return true;
-    }
-    case DelayStreamRegisters::kRenderState:
-      entry.kind = RingEntryKind::RenderState;
-      return encoder_.encodeVolumeStart(static_cast<golden::StencilMethod>(p.get_data_ptr()[0]),
-                                        &encoded_) > 0;
-    default:
-      // A frame marker: no bytes, but in the ring's order, so that the reader restarts its
-      // history where the writer did.
-      encoder_.reset();
-      entry.kind = RingEntryKind::FrameBegin;
-      return true;
-  }
+  entry.kind = entryKindAt(p.get_address());
+  return encodeRingEntry(encoder_, entry.kind, p.get_data_ptr(), &encoded_);
 }
 
 sc_core::sc_time DelayStream::append(RingEntry entry) {

@@ -41,7 +41,9 @@ class DelayStream : public DelayStreamController {
   void readProcess();
   // A writer's request with the register map checked; sets the response status.
   void serveWrite(::tlm::tlm_generic_payload& p, DelayStreamExtension& x);
-  // Compresses a triangle or render state into `encoded_`, or queues a frame marker.
+  // Compresses a triangle or render state into `encoded_`, or queues a frame marker (a frame
+  // begin: no bytes, but in the ring's order, so that the reader restarts its history where
+  // the writer did).
   bool encode(::tlm::tlm_generic_payload& p, RingEntry& entry);
   // Appends `encoded_` as the entry, once it fits; returns the writer's annotation.
   sc_core::sc_time append(RingEntry entry);

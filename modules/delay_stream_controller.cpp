@@ -1,5 +1,7 @@
 #include "modules/delay_stream_controller.h"
 
+#include <cstring>
+
 #include "modules/ring_entries.h"
 
 namespace hsvsim::modules {
@@ -11,6 +13,35 @@ DelayStreamController::DelayStreamController(const sc_core::sc_module_name& name
       reader("reader", mode),
       write_port("write_port", outstanding, mode),
       read_port("read_port", outstanding, mode) {}
+
+RingEntryKind entryKindAt(std::uint64_t address) {
+  switch (address) {
+    case DelayStreamRegisters::kEntry:
+      return RingEntryKind::Triangle;
+    case DelayStreamRegisters::kRenderState:
+      return RingEntryKind::RenderState;
+    default:
+      return RingEntryKind::FrameBegin;
+  }
+}
+
+bool encodeRingEntry(golden::DelayStreamEncoder& encoder, RingEntryKind kind,
+                     const std::uint8_t* data, std::vector<std::uint8_t>* out) {
+  switch (kind) {
+    case RingEntryKind::Triangle: {
+      golden::ClipTriangle t;
+      std::memcpy(t.v.data(), data, sizeof t.v);
+      encoder.encodeTriangle(t, out);
+      return true;
+    }
+    case RingEntryKind::RenderState:
+      return encoder.encodeVolumeStart(static_cast<golden::StencilMethod>(data[0]), out) > 0;
+    case RingEntryKind::FrameBegin:
+      break;
+  }
+  encoder.reset();
+  return true;
+}
 
 bool DelayStreamController::isWriterRequest(::tlm::tlm_generic_payload& p) {
   const std::uint64_t address = p.get_address();

@@ -6,7 +6,7 @@
 // classification to its `writer` target, Stage 2 asks its `reader` target for a volume's
 // next entry; the ring buffer is in memory, reached through the two ports. Both twins
 // keep the ring's entries and the reader's policy in RingEntries (ring_entries.h) and
-// write the same bytes into the ring (docs/accounting.md, "Delay stream").
+// write the same bytes into the ring (docs/accounting.md, "Counters").
 
 #include <cstdint>
 #include <string>
@@ -16,6 +16,7 @@
 #include <tlm>
 
 #include "config/timing_mode.h"
+#include "golden/delay_stream_encoder.h"
 #include "golden/frame.h"
 #include "modules/memory_port.h"
 #include "modules/pipeline_tokens.h"
@@ -59,7 +60,7 @@ struct DelayStreamRegisters {
   // writer: WRITE of the volume's stencil method (4 bytes, in the low byte) at its BSV; it
   // goes into the ring when it differs from the last.
   static constexpr std::uint64_t kRenderState = 0x8;
-  // writer: WRITE (4 bytes, ignored): a new frame; the vertex history restarts.
+  // writer: WRITE of the frame's index (4 bytes): a new frame; the vertex history restarts.
   static constexpr std::uint64_t kFrameBegin = 0xC;
   static constexpr std::uint32_t kTriangleBytes = sizeof(golden::ClipTriangle::v);
   static constexpr std::uint32_t kWordBytes = 4;
@@ -85,6 +86,16 @@ struct DelayStreamCounts {
 };
 
 class RingEntries;
+
+// The kind of entry a writer's register write makes.
+RingEntryKind entryKindAt(std::uint64_t address);
+
+// What a writer's entry of `kind` with its register data puts into the ring, appended to
+// `out` by the compression's `encoder` (the one piece of arithmetic both twins' rings
+// follow); false when nothing goes into the ring's order (a render state that did not
+// change). A frame begin restarts the history and goes into the order with no bytes.
+bool encodeRingEntry(golden::DelayStreamEncoder& encoder, RingEntryKind kind,
+                     const std::uint8_t* data, std::vector<std::uint8_t>* out);
 
 class DelayStreamController : public sc_core::sc_module, public mem::StatisticsSource {
  public:

@@ -4,6 +4,7 @@
 
 #include "modules/delay_stream.h"
 #include "modules/psv_pool.h"
+#include "modules/rtl_mutations.h"
 #include "modules/stage1.h"
 #include "modules/stage2.h"
 #include "tlm/cache.h"
@@ -24,6 +25,9 @@ mem::ArmedFault faultNamed(std::string_view name) {
   for (const mem::ArmedFault f : faultCatalog()) {
     if (f->name == name) return f;
   }
+  for (const RtlMutation* m : rtlMutations()) {
+    if (m->info.name == name) return &m->info;
+  }
   return nullptr;
 }
 
@@ -33,6 +37,7 @@ std::string faultNames() {
     if (!names.empty()) names += ", ";
     names += f->name;
   }
+  for (const RtlMutation* m : rtlMutations()) names += ", " + std::string(m->info.name);
   return names;
 }
 

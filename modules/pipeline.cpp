@@ -2,6 +2,7 @@
 
 #include "config/config_error.h"
 #include "modules/psv_pool.h"
+#include "modules/rtl_mutations.h"
 #include "rtl/delay_stream_transactor.h"
 #include "rtl/psv_pool_transactor.h"
 #include "rtl/stage2_decide_transactor.h"
@@ -21,7 +22,7 @@ std::unique_ptr<PsvBufferPool> makePool(const config::PipelineConfig& config,
 std::unique_ptr<DelayStreamController> makeStream(const config::PipelineConfig& config,
                                                   const FrameLayout& layout,
                                                   mem::ArmedFault fault) {
-  if (config.rtl.delayStream()) {
+  if (config.rtl.delayStream() || mutates(fault, "delay_stream")) {
     return std::make_unique<rtl::DelayStreamTransactor>("delay_stream", config, layout, fault);
   }
   return std::make_unique<DelayStream>("delay_stream", layout, config.delay_stream.outstanding,
@@ -30,9 +31,10 @@ std::unique_ptr<DelayStreamController> makeStream(const config::PipelineConfig& 
 }
 
 std::unique_ptr<TileDecider> makeDecider(const config::PipelineConfig& config,
-                                         golden::Algorithm algorithm) {
-  if (!golden::isHierarchical(algorithm) || !config.rtl.stage2Decide()) return nullptr;
-  return std::make_unique<rtl::Stage2DecideTransactor>("stage2_decide", config);
+                                         golden::Algorithm algorithm, mem::ArmedFault fault) {
+  if (!golden::isHierarchical(algorithm)) return nullptr;
+  if (!config.rtl.stage2Decide() && !mutates(fault, "stage2_decide")) return nullptr;
+  return std::make_unique<rtl::Stage2DecideTransactor>("stage2_decide", config, fault);
 }
 
 golden::TileGrid checkedGrid(const config::PipelineConfig& config, std::uint32_t width,
@@ -72,7 +74,7 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       pool_(golden::isHierarchical(algorithm) ? makePool(config_, hooks.fault) : nullptr),
       stream_(golden::isHierarchical(algorithm) ? makeStream(config_, layout_, hooks.fault)
                                                 : nullptr),
-      decider_(makeDecider(config_, algorithm)),
+      decider_(makeDecider(config_, algorithm, hooks.fault)),
       z_to_setup_("z_to_setup", static_cast<int>(config.pipeline.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.pipeline.fifo_depth)),
       stage1_to_stage2_("stage1_to_stage2", static_cast<int>(config.pipeline.fifo_depth)),

@@ -42,6 +42,12 @@ RingEntries::Next RingEntries::next(const VolumeWork* volume, bool writer_waitin
   return Next::Entry;
 }
 
+bool RingEntries::frontGoesOut() const {
+  if (entries_.empty() || entries_.front().kind == RingEntryKind::FrameBegin) return false;
+  const VolumeWork* v = entries_.front().volume;
+  return started_early_ == v || isClassified(v);
+}
+
 RingEntry RingEntries::take() {
   RingEntry e = std::move(entries_.front());
   entries_.pop_front();

@@ -32,6 +32,9 @@ class RingEntries {
   // The reader of `volume` asks; `writer_waiting`: the writer waits for space in the ring.
   Next next(const VolumeWork* volume, bool writer_waiting);
   RingEntry take();
+  // Whether the oldest entry goes to its volume's reader whenever it asks: the volume is
+  // classified or already started early (the reader may read it ahead).
+  bool frontGoesOut() const;
 
   std::uint64_t volumesClassified() const { return volumes_classified_; }
   std::uint64_t volumesStartedEarly() const { return volumes_started_early_; }

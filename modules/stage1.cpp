@@ -48,6 +48,7 @@ void Stage1::run() {
       case TokenKind::FrameBegin: {
         DelayStreamExtension x;
         bytes_.assign(DelayStreamRegisters::kWordBytes, 0);
+        std::memcpy(bytes_.data(), &t.frame->frame->index, DelayStreamRegisters::kWordBytes);
         writeToStream(DelayStreamRegisters::kFrameBegin, bytes_, x);
         if (shared_) groups_.setDepth(t.frame->tile_depth);
         send(markers, t);

@@ -17,8 +17,8 @@
 #include "modules/delay_stream.h"
 #include "modules/frame_layout.h"
 #include "modules/pipeline_tokens.h"
-#include "modules/psv_line_buffer.h"
 #include "modules/psv_buffer_pool.h"
+#include "modules/psv_line_buffer.h"
 #include "modules/unit.h"
 #include "modules/unit_coverage.h"
 

@@ -9,6 +9,7 @@
 #include "golden/tile_stencil_range.h"
 #include "golden/tile_traversal.h"
 #include "modules/depth_snapshot.h"
+#include "modules/twin_disagreement.h"
 #include "modules/unit_coverage.h"
 #include "tlm/transaction_trace.h"
 
@@ -187,7 +188,10 @@ void Stage2::updateMinMax(FrameWork& frame, std::int32_t tile) {
   const golden::TileGrid& grid = layout_.grid();
   const golden::StencilRange range =
       golden::tileStencilRange(stencil_, grid.tileRect(tile % grid.tilesX(), tile / grid.tilesX()));
-  const MinMax m = encodeMinMax(range.lo(), range.hi());
+  const MinMax m = encodeMinMax(range.lo(), range.hi(), [&] {
+    return placeOf(frame, static_cast<std::uint32_t>(currentVolume()), tile) +
+           ", after per-pixel work";
+  });
   frame.hstencil.smin[tile] = m.smin;
   frame.hstencil.smax[tile] = m.smax;
   unitCoverage().stage2_smin_smax.sample(0, params_.smin_smax_bits == 1 ? 1 : 0);
@@ -200,14 +204,34 @@ void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, const MinMax& en
   unitCoverage().stage2_smin_smax.sample(1, params_.smin_smax_bits == 1 ? 1 : 0);
 }
 
-TileDecision Stage2::decide(const TileDecisionInputs& in) {
+TileDecision Stage2::decide(const TileDecisionInputs& in,
+                            const std::function<std::string()>& where) {
   if (!decider_->clocked()) return decider_->decide(in);
-  return computeInKernelTime([&] { return decider_->decide(in); });
+  const TileDecision d = computeInKernelTime([&] { return decider_->decide(in); });
+  const TileDecision twin = decideTile(in, params_.smin_smax_bits);
+  if (!(d == twin)) reportTwinDisagreement("stage2_decide", where(), describe(d), describe(twin));
+  return d;
 }
 
-MinMax Stage2::encodeMinMax(std::uint8_t lo, std::uint8_t hi) {
+MinMax Stage2::encodeMinMax(std::uint8_t lo, std::uint8_t hi,
+                            const std::function<std::string()>& where) {
   if (!decider_->clocked()) return decider_->minMax(lo, hi);
-  return computeInKernelTime([&] { return decider_->minMax(lo, hi); });
+  const MinMax m = computeInKernelTime([&] { return decider_->minMax(lo, hi); });
+  const MinMax twin = modules::encodeMinMax(lo, hi, params_.smin_smax_bits);
+  if (!(m == twin)) {
+    reportTwinDisagreement(
+        "stage2_decide",
+        where() + " (stencil " + std::to_string(lo) + ".." + std::to_string(hi) + ")", describe(m),
+        describe(twin));
+  }
+  return m;
+}
+
+std::string Stage2::placeOf(const FrameWork& frame, std::uint32_t volume, std::int32_t tile) const {
+  const std::uint32_t tiles_x = layout_.grid().tilesX();
+  return "frame " + std::to_string(frame.frame->index) + ", volume " + std::to_string(volume) +
+         ", tile " + std::to_string(tile) + " (" + std::to_string(tile % tiles_x) + ", " +
+         std::to_string(tile / tiles_x) + ")";
 }
 
 void Stage2::planTriangle(const Token& t) {
@@ -364,7 +388,8 @@ void Stage2::examinePair(FrameWork& frame, const golden::PreparedVolume& pv, con
   in.relation = visit.relation;
   in.fault_full_shadow = in.first && in.smin <= golden::kStencilClear && fs_too_often_.fire();
   in.fault_skip = skipped_tile_.firesNext();
-  const TileDecision d = decide(in);
+  const TileDecision d = decide(
+      in, [&] { return placeOf(frame, pv.id, tile) + ", triangle " + std::to_string(triangle); });
   if (d.clear_first) {
     e[1] = static_cast<std::uint8_t>(e[1] & ~layout_.firstBit(tile));
     psv_line_.markChanged();
@@ -427,7 +452,9 @@ void Stage2::endVolume(const Token& t) {
     if (frame.hstencil.full_shadow[tile]) continue;
     const std::uint8_t* e = psv_line_.entry(layout_.psvEntry(t.volume->psv_buffer, tile));
     if (!(e[1] & layout_.boundaryBit(tile)) && e[0] != golden::kStencilClear) {
-      assignUniform(frame, tile, encodeMinMax(e[0], e[0]));
+      assignUniform(frame, tile, encodeMinMax(e[0], e[0], [&] {
+                      return placeOf(frame, t.volume->prepared.id, tile) + ", at its ESV";
+                    }));
     }
   }
   psv_line_.flush();

@@ -96,9 +96,13 @@ class Stage2 : public Unit {
   void pathTaken(Stage2Path path, const golden::PreparedVolume& volume, std::int32_t tile,
                  std::uint32_t triangle);
   void endVolume(const Token& t);
-  // The decider's answers, the time a clocked one takes counted as the stage's compute.
-  TileDecision decide(const TileDecisionInputs& in);
-  MinMax encodeMinMax(std::uint8_t lo, std::uint8_t hi);
+  // The decider's answers, the time a clocked one takes counted as the stage's compute. A
+  // clocked one (the RTL) is checked against the TLM twin's arithmetic on the same inputs;
+  // `where` names the pair or tile for the report of the first disagreement.
+  TileDecision decide(const TileDecisionInputs& in, const std::function<std::string()>& where);
+  MinMax encodeMinMax(std::uint8_t lo, std::uint8_t hi, const std::function<std::string()>& where);
+  // A tile of a frame's volume, for a report.
+  std::string placeOf(const FrameWork& frame, std::uint32_t volume, std::int32_t tile) const;
   // Sets a tile's Smin / Smax to one value (encoded) and its FS bit.
   void assignUniform(FrameWork& frame, std::int32_t tile, const MinMax& encoded);
   // Smin / Smax of a tile from its staged stencil values, after per-pixel work.

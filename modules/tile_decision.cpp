@@ -52,4 +52,27 @@ MinMax encodeMinMax(std::uint8_t lo, std::uint8_t hi, std::uint32_t smin_smax_bi
   return {encode(lo, smin_smax_bits), encode(hi, smin_smax_bits)};
 }
 
+bool operator==(const TileDecision& a, const TileDecision& b) {
+  return a.clear_first == b.clear_first && a.full_shadow == b.full_shadow &&
+         a.fs_set_at_first == b.fs_set_at_first && a.path == b.path && a.uniform == b.uniform &&
+         a.uniform_value == b.uniform_value && a.force == b.force && a.per_pixel == b.per_pixel &&
+         a.counted == b.counted;
+}
+
+bool operator==(const MinMax& a, const MinMax& b) {
+  return a.smin == b.smin && a.smax == b.smax;
+}
+
+std::string describe(const TileDecision& d) {
+  auto flag = [](bool b) { return b ? "1" : "0"; };
+  return std::string("path ") + stage2PathName(d.path) + ", clear_first " + flag(d.clear_first) +
+         ", full_shadow " + flag(d.full_shadow) + ", fs_set_at_first " + flag(d.fs_set_at_first) +
+         ", uniform " + flag(d.uniform) + " (" + std::to_string(d.uniform_value) + "), force " +
+         flag(d.force) + ", per_pixel " + flag(d.per_pixel) + ", counted " + flag(d.counted);
+}
+
+std::string describe(const MinMax& m) {
+  return "Smin " + std::to_string(m.smin) + ", Smax " + std::to_string(m.smax);
+}
+
 }  // namespace hsvsim::modules

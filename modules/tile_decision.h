@@ -6,6 +6,7 @@
 // hierarchical stencil, the per-pixel selection, its counters and coverage.
 
 #include <cstdint>
+#include <string>
 
 #include "golden/frame.h"
 #include "golden/tile_tests.h"
@@ -45,6 +46,12 @@ struct TileDecision {
 struct MinMax {
   std::uint8_t smin = 0, smax = 0;
 };
+
+bool operator==(const TileDecision& a, const TileDecision& b);
+bool operator==(const MinMax& a, const MinMax& b);
+// For a report: every field, by name.
+std::string describe(const TileDecision& d);
+std::string describe(const MinMax& m);
 
 TileDecision decideTile(const TileDecisionInputs& in, std::uint32_t smin_smax_bits);
 MinMax encodeMinMax(std::uint8_t lo, std::uint8_t hi, std::uint32_t smin_smax_bits);

@@ -28,6 +28,23 @@ foreach(block IN LISTS HSVSIM_RTL_BLOCKS)
     DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/V${block}
     VERILATOR_ARGS --assert -Wall -y ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+# The RTL mutations (modules/rtl_mutations.h): each block again, with HSVSIM_MUTATION_<NAME>
+# defined, as V<block>__<name>.
+set(HSVSIM_RTL_MUTATIONS stage2_decide:flipped_comparison delay_stream:off_by_one_head
+  delay_stream:stuck_write_valid)
+set(HSVSIM_RTL_MODELS ${HSVSIM_RTL_BLOCKS})
+foreach(mutation IN LISTS HSVSIM_RTL_MUTATIONS)
+  string(REPLACE ":" ";" parts ${mutation})
+  list(GET parts 0 block)
+  list(GET parts 1 name)
+  string(TOUPPER ${name} define)
+  verilate(hsvsim_rtl_models SYSTEMC
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${block}.sv
+    PREFIX V${block}__${name}
+    DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/V${block}__${name}
+    VERILATOR_ARGS --assert -Wall -y ${CMAKE_CURRENT_SOURCE_DIR} -DHSVSIM_MUTATION_${define})
+  list(APPEND HSVSIM_RTL_MODELS ${block}__${name})
+endforeach()
 target_link_libraries(hsvsim_rtl_models PUBLIC PkgConfig::SYSTEMC)
 
 # The transactors: each block behind its TLM twin's interface.
@@ -38,9 +55,9 @@ target_link_libraries(hsvsim_rtl PUBLIC hsvsim_modules hsvsim_rtl_models)
 # The transactors include them, and so do the tests that drive a block's pins themselves.
 add_library(hsvsim_rtl_model_headers INTERFACE)
 target_include_directories(hsvsim_rtl_model_headers SYSTEM INTERFACE ${VERILATOR_ROOT}/include)
-foreach(block IN LISTS HSVSIM_RTL_BLOCKS)
+foreach(model IN LISTS HSVSIM_RTL_MODELS)
   target_include_directories(hsvsim_rtl_model_headers SYSTEM INTERFACE
-    ${CMAKE_CURRENT_BINARY_DIR}/V${block})
+    ${CMAKE_CURRENT_BINARY_DIR}/V${model})
 endforeach()
 target_link_libraries(hsvsim_rtl PRIVATE hsvsim_rtl_model_headers)
 

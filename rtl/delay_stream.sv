@@ -10,7 +10,7 @@
 //   capacity) and waits while an entry does not fit (full_o: the ring is full, and the
 //   controller may give Stage 2 a volume's entries before its classification is complete,
 //   Section 4.3.1); the reader takes the oldest entry. The ring's bytes are the TLM unit's,
-//   byte for byte (docs/accounting.md, "Delay stream").
+//   byte for byte (docs/accounting.md, "Counters").
 //
 // Interface: the writer's in_*, done_* and mw_* channels, the reader's rd_*, rsp_*, mr_req_*
 //   and mr_rsp_* channels (see their modules); cfg_* constant while out of reset, with
@@ -22,7 +22,10 @@
 // Latency: the writer's commit and the reader's free change used_o at their rising edge;
 // see the writer and the reader for theirs.
 //
-// Assertions: the ring never holds more than its capacity, the reader never frees bytes
+// Mutations (docs/rtl.md, "Mutations"): HSVSIM_MUTATION_OFF_BY_ONE_HEAD wraps the head one
+// byte late; the writer has HSVSIM_MUTATION_STUCK_WRITE_VALID.
+//
+// Assertions: the head stays in the ring, the ring never holds more than its capacity, the reader never frees bytes
 // the ring does not hold, no byte is written that was not taken, and each channel's own (valid held until ready, known kinds).
 
 module delay_stream #(
@@ -171,8 +174,13 @@ module delay_stream #(
   logic [OFFSET_BITS:0] head_sum;
   logic [OFFSET_BITS-1:0] next_head;
   assign head_sum = (OFFSET_BITS + 1)'(head_q) + (OFFSET_BITS + 1)'(free_bytes);
+`ifdef HSVSIM_MUTATION_OFF_BY_ONE_HEAD
+  assign next_head = head_sum > (OFFSET_BITS + 1)'(cfg_capacity_i) ?
+      OFFSET_BITS'(head_sum - (OFFSET_BITS + 1)'(cfg_capacity_i)) : OFFSET_BITS'(head_sum);
+`else
   assign next_head = head_sum >= (OFFSET_BITS + 1)'(cfg_capacity_i) ?
       OFFSET_BITS'(head_sum - (OFFSET_BITS + 1)'(cfg_capacity_i)) : OFFSET_BITS'(head_sum);
+`endif
 
   always_ff @(posedge clk_i) begin
     if (!rst_ni) begin
@@ -204,6 +212,10 @@ module delay_stream #(
       filled_within_used :
       assert (filled_q <= used_q)
       else $error("delay_stream: %0d bytes written, the ring holds %0d", filled_q, used_q);
+      head_in_ring :
+      assert (head_q < cfg_capacity_i)
+      else $error("delay_stream: the head at offset %0d, past the ring's %0d bytes", head_q,
+                  cfg_capacity_i);
       used_within_capacity :
       assert (used_q <= cfg_capacity_i)
       else $error("delay_stream: the ring holds %0d bytes, more than its %0d", used_q,

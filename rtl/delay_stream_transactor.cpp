@@ -4,6 +4,10 @@
 #include <cstring>
 
 #include "Vdelay_stream.h"
+#include "Vdelay_stream__off_by_one_head.h"
+#include "Vdelay_stream__stuck_write_valid.h"
+#include "modules/rtl_mutations.h"
+#include "modules/twin_disagreement.h"
 #include "modules/unit_coverage.h"
 #include "rtl/byte_lanes.h"
 #include "rtl/verilator_messages.h"
@@ -34,15 +38,14 @@ std::uint32_t kindOf(modules::RingEntryKind kind) {
   return kKindFrame;
 }
 
-modules::RingEntryKind entryKindAt(std::uint64_t address) {
-  switch (address) {
-    case modules::DelayStreamRegisters::kEntry:
-      return modules::RingEntryKind::Triangle;
-    case modules::DelayStreamRegisters::kRenderState:
-      return modules::RingEntryKind::RenderState;
-    default:
-      return modules::RingEntryKind::FrameBegin;
+std::string hexBytes(const std::uint8_t* bytes, std::size_t n) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string s;
+  for (std::size_t i = 0; i < n; ++i) {
+    s += kDigits[bytes[i] >> 4];
+    s += kDigits[bytes[i] & 0xF];
   }
+  return s;
 }
 
 std::uint32_t log2Of(std::uint32_t power_of_two) {
@@ -68,6 +71,7 @@ DelayStreamTransactor::DelayStreamTransactor(const sc_core::sc_module_name& name
     : DelayStreamController(name, config.delay_stream.outstanding, config.pipeline.timing),
       capacity_(layout.ringBytes()),
       outstanding_(config.delay_stream.outstanding),
+      twin_encoder_(config.delay_stream.history_entries),
       dropped_(fault, modules::kDelayStreamDropsTriangle),
       duplicated_(fault, modules::kDelayStreamDuplicatesTriangle),
       clock_("clk", config.pipeline.clock_mhz),
@@ -114,13 +118,40 @@ DelayStreamTransactor::DelayStreamTransactor(const sc_core::sc_module_name& name
       full_("full"),
       writer_state_("writer_state"),
       reader_state_("reader_state"),
-      block_(std::make_unique<Vdelay_stream>("block")),
+      block_(makeBlock(fault)),
       work_("work"),
       write_queued_("write_queued"),
       read_queued_("read_queued"),
       writes_issued_("writes_issued") {
   catchVerilatorErrors();
-  Vdelay_stream& b = *block_;
+  cfg_base_.write(layout.ringBase());
+  cfg_capacity_.write(capacity_);
+  cfg_entries_.write(config.delay_stream.history_entries);
+  cfg_index_bits_.write(log2Of(config.delay_stream.history_entries));
+  // The transactor takes every done and response at once.
+  done_ready_.write(true);
+  rsp_ready_.write(true);
+  SC_HAS_PROCESS(DelayStreamTransactor);
+  SC_THREAD(run);
+  SC_THREAD(memoryWrites);
+  SC_THREAD(memoryReads);
+}
+
+DelayStreamTransactor::~DelayStreamTransactor() = default;
+
+std::unique_ptr<sc_core::sc_module> DelayStreamTransactor::makeBlock(mem::ArmedFault mutation) {
+  if (mutation == &modules::kDelayStreamOffByOneHead.info) {
+    return bindBlock(std::make_unique<Vdelay_stream__off_by_one_head>("block"));
+  }
+  if (mutation == &modules::kDelayStreamStuckWriteValid.info) {
+    return bindBlock(std::make_unique<Vdelay_stream__stuck_write_valid>("block"));
+  }
+  return bindBlock(std::make_unique<Vdelay_stream>("block"));
+}
+
+template <class Block>
+std::unique_ptr<sc_core::sc_module> DelayStreamTransactor::bindBlock(std::unique_ptr<Block> block) {
+  Block& b = *block;
   b.clk_i(clock_.signal);
   b.rst_ni(rst_n_);
   b.cfg_base_i(cfg_base_);
@@ -165,20 +196,8 @@ DelayStreamTransactor::DelayStreamTransactor(const sc_core::sc_module_name& name
   b.full_o(full_);
   b.writer_state_o(writer_state_);
   b.reader_state_o(reader_state_);
-  cfg_base_.write(layout.ringBase());
-  cfg_capacity_.write(capacity_);
-  cfg_entries_.write(config.delay_stream.history_entries);
-  cfg_index_bits_.write(log2Of(config.delay_stream.history_entries));
-  // The transactor takes every done and response at once.
-  done_ready_.write(true);
-  rsp_ready_.write(true);
-  SC_HAS_PROCESS(DelayStreamTransactor);
-  SC_THREAD(run);
-  SC_THREAD(memoryWrites);
-  SC_THREAD(memoryReads);
+  return block;
 }
-
-DelayStreamTransactor::~DelayStreamTransactor() = default;
 
 void DelayStreamTransactor::run() {
   rst_n_.write(false);
@@ -227,7 +246,8 @@ void DelayStreamTransactor::acceptWrite() {
     }
     writing_ = std::move(x.entry);
     writing_->volume = x.volume;
-    writing_->kind = entryKindAt(p.get_address());
+    writing_->kind = modules::entryKindAt(p.get_address());
+    expectFromTwin(p, *writing_);
     in_kind_.write(kindOf(writing_->kind));
     if (writing_->kind == modules::RingEntryKind::Triangle) {
       in_triangle_.write(
@@ -236,50 +256,77 @@ void DelayStreamTransactor::acceptWrite() {
       in_state_.write(p.get_data_ptr()[0]);
     }
     in_presented_ = true;
+    write_presented_at_ = sc_core::sc_time_stamp();
   }
 }
 
 void DelayStreamTransactor::acceptRead() {
-  // The block's reader must be idle: a response it repeats (the duplicating fault) comes
-  // before the next request is decided.
-  while (read_phase_ == ReadPhase::Idle && reader_state_.read() == kReaderIdle &&
-         !reader_blocked_ && !reader.empty()) {
+  while (!reader.empty()) {
     ::tlm::tlm_generic_payload& p = reader.front();
     if (!isReaderRequest(p)) {
       reader.respond();
       continue;
     }
-    auto& x = *p.get_extension<modules::DelayStreamExtension>();
-    if (entries_.skipFrameBegins() > 0) {
-      read_kind_ = kKindFrame;
-      read_phase_ = ReadPhase::Reset;
-      return;
+    if (!request_seen_) {
+      request_seen_ = true;
+      request_seen_at_ = sc_core::sc_time_stamp();
     }
-    if (duplicate_ && duplicate_->entry.volume == x.volume) {
-      answerDuplicate(p, x);
+    auto& x = *p.get_extension<modules::DelayStreamExtension>();
+    if (!answers_.empty() && answers_.front().entry.volume == x.volume) {
+      answerFromBlock(p, x);
       continue;
     }
-    presentEntry(p, x);
+    // An entry in flight may be the volume's; the policy decides once it is in.
+    if (!readerIdle() || reader_blocked_) break;
+    if (entries_.skipFrameBegins() > 0) {
+      presentFrameBegin();
+      return;
+    }
+    if (!decideForRequest(p, x)) break;
   }
+  readAhead();
 }
 
-void DelayStreamTransactor::presentEntry(::tlm::tlm_generic_payload& p,
-                                         modules::DelayStreamExtension& x) {
-  reading_classified_ = entries_.isClassified(x.volume);
+bool DelayStreamTransactor::readerIdle() const {
+  return read_phase_ == ReadPhase::Idle && reader_state_.read() == kReaderIdle;
+}
+
+void DelayStreamTransactor::presentFrameBegin() {
+  read_kind_ = kKindFrame;
+  read_phase_ = ReadPhase::Reset;
+}
+
+bool DelayStreamTransactor::decideForRequest(::tlm::tlm_generic_payload& p,
+                                             modules::DelayStreamExtension& x) {
   switch (entries_.next(x.volume, full_.read())) {
     case modules::RingEntries::Next::Wait:
       reader_blocked_ = true;
-      return;
+      return false;
     case modules::RingEntries::Next::VolumeEnd:
       x.volume_end = true;
       x.classified = true;
       x.length = 0;
       p.set_response_status(::tlm::TLM_OK_RESPONSE);
       reader.respond();
-      return;
+      request_seen_ = false;
+      return true;
     case modules::RingEntries::Next::Entry:
       break;
   }
+  presentEntry();
+  return false;
+}
+
+void DelayStreamTransactor::readAhead() {
+  if (!answers_.empty() || !readerIdle()) return;
+  if (entries_.skipFrameBegins() > 0) {
+    presentFrameBegin();
+  } else if (entries_.frontGoesOut()) {
+    presentEntry();
+  }
+}
+
+void DelayStreamTransactor::presentEntry() {
   reading_ = entries_.take();
   read_kind_ = kindOf(reading_.kind);
   read_bytes_ = reading_.bytes;
@@ -289,17 +336,20 @@ void DelayStreamTransactor::presentEntry(::tlm::tlm_generic_payload& p,
   read_phase_ = ReadPhase::Presented;
 }
 
-void DelayStreamTransactor::answerDuplicate(::tlm::tlm_generic_payload& p,
+void DelayStreamTransactor::answerFromBlock(::tlm::tlm_generic_payload& p,
                                             modules::DelayStreamExtension& x) {
-  fromLanes<384>(duplicate_->triangle, p.get_data_ptr(),
-                 modules::DelayStreamRegisters::kTriangleBytes);
-  x.length = modules::DelayStreamRegisters::kTriangleBytes;
+  Answer a = std::move(answers_.front());
+  answers_.pop_front();
+  std::memcpy(p.get_data_ptr(), a.data.data(), a.length);
+  p.set_response_status(a.error ? ::tlm::TLM_GENERIC_ERROR_RESPONSE : ::tlm::TLM_OK_RESPONSE);
+  x.length = a.length;
+  // As the TLM unit answers: the classification as it is now.
   x.classified = entries_.isClassified(x.volume);
   x.volume_end = false;
-  x.entry = std::move(duplicate_->entry);
-  duplicate_.reset();
-  p.set_response_status(::tlm::TLM_OK_RESPONSE);
+  x.entry = std::move(a.entry);
   reader.respond();
+  request_seen_ = false;
+  read_time_ += sc_core::sc_time_stamp() - request_seen_at_;
 }
 
 bool DelayStreamTransactor::drivePins() {
@@ -345,6 +395,7 @@ bool DelayStreamTransactor::transferDue() const {
 bool DelayStreamTransactor::undriven() const {
   if (!writing_ && !writer.empty()) return true;
   if (read_phase_ == ReadPhase::Idle && !reader_blocked_ && !reader.empty()) return true;
+  if (answers_.empty() && read_phase_ == ReadPhase::Idle && entries_.frontGoesOut()) return true;
   return mw_ready_.read() != (writes_.size() < outstanding_) || mr_req_ready_.read() != !read_ ||
          mr_rsp_valid_.read() != (read_ && read_->arrived);
 }
@@ -358,10 +409,57 @@ void DelayStreamTransactor::noteFullRing() {
   modules::unitCoverage().delay_stream.sample(0);
 }
 
+void DelayStreamTransactor::expectFromTwin(const ::tlm::tlm_generic_payload& p,
+                                           const modules::RingEntry& entry) {
+  twin_entry_.clear();
+  if (!modules::encodeRingEntry(twin_encoder_, entry.kind, p.get_data_ptr(), &twin_entry_)) {
+    twin_entry_.clear();
+  }
+  if (entry.kind == modules::RingEntryKind::FrameBegin) {
+    std::memcpy(&frame_, p.get_data_ptr(), sizeof frame_);
+  }
+  twin_where_ = "ring entry " + std::to_string(entries_written_++) + " (frame " +
+                std::to_string(frame_) + ", volume " +
+                (entry.volume ? std::to_string(entry.volume->prepared.id) : std::string("-")) +
+                (entry.kind == modules::RingEntryKind::Triangle
+                     ? ", triangle " + std::to_string(entry.triangle)
+                     : std::string(entry.kind == modules::RingEntryKind::RenderState
+                                       ? ", its render state"
+                                       : ", the frame's begin")) +
+                ")";
+}
+
+void DelayStreamTransactor::checkPieceAgainstTwin() {
+  if (twin_writes_.empty()) {
+    modules::reportTwinDisagreement(
+        name(), "ring entry " + std::to_string(entries_written_) + ", before it is taken",
+        "a write of " + std::to_string(piece_.data.size()) + " bytes", "none");
+    return;
+  }
+  TwinWrite& w = twin_writes_.front();
+  const std::size_t n = piece_.data.size();
+  if (w.checked + n > w.bytes.size() ||
+      !std::equal(piece_.data.begin(), piece_.data.end(), w.bytes.begin() + w.checked)) {
+    modules::reportTwinDisagreement(
+        name(),
+        w.where + ", its bytes " + std::to_string(w.checked) + ".." +
+            std::to_string(w.checked + n - 1),
+        hexBytes(piece_.data.data(), n),
+        hexBytes(w.bytes.data() + w.checked, std::min(n, w.bytes.size() - w.checked)));
+  }
+  w.checked += n;
+  if (w.checked >= w.bytes.size()) twin_writes_.pop_front();
+}
+
 void DelayStreamTransactor::takeWriter() {
   if (in_valid_.read() && in_ready_.read()) in_presented_ = false;
   if (!done_valid_.read()) return;
   const std::uint32_t bytes = done_bytes_.read();
+  if (bytes != twin_entry_.size()) {
+    modules::reportTwinDisagreement(name(), twin_where_, std::to_string(bytes) + " bytes",
+                                    std::to_string(twin_entry_.size()) + " bytes");
+  }
+  if (bytes > 0) twin_writes_.push_back({std::move(twin_entry_), 0, twin_where_});
   auto& x = *writer.front().get_extension<modules::DelayStreamExtension>();
   x.length = bytes;
   if (writing_->kind == modules::RingEntryKind::FrameBegin || bytes > 0) {
@@ -372,6 +470,7 @@ void DelayStreamTransactor::takeWriter() {
   }
   writing_.reset();
   full_counted_ = false;
+  write_time_ += sc_core::sc_time_stamp() - write_presented_at_;
   writer.respond();
 }
 
@@ -391,32 +490,18 @@ void DelayStreamTransactor::takeReader() {
     }
   }
   if (!rsp_valid_.read()) return;
-  if (read_phase_ == ReadPhase::Awaiting) {
-    answerReader(rsp_triangle_.read(), rsp_state_.read(), rsp_error_.read());
-    read_phase_ = ReadPhase::Idle;
-  } else {
-    // A response no request asked for: the block repeats its last one.
-    duplicate_ = Duplicate{last_answered_, rsp_triangle_.read()};
-  }
-}
-
-void DelayStreamTransactor::answerReader(const sc_dt::sc_bv<384>& triangle, std::uint32_t state,
-                                         bool error) {
-  ::tlm::tlm_generic_payload& p = reader.front();
-  auto& x = *p.get_extension<modules::DelayStreamExtension>();
+  // An entry asked for, or the block's repeat of the last one (the duplicating fault).
+  Answer a{reading_, {}, 0, rsp_error_.read()};
   if (reading_.kind == modules::RingEntryKind::Triangle) {
-    fromLanes<384>(triangle, p.get_data_ptr(), modules::DelayStreamRegisters::kTriangleBytes);
-    x.length = modules::DelayStreamRegisters::kTriangleBytes;
+    fromLanes<384>(rsp_triangle_.read(), a.data.data(), a.data.size());
+    a.length = modules::DelayStreamRegisters::kTriangleBytes;
   } else {
-    std::memcpy(p.get_data_ptr(), &state, modules::DelayStreamRegisters::kWordBytes);
-    x.length = modules::DelayStreamRegisters::kWordBytes;
+    const std::uint32_t word = rsp_state_.read();
+    std::memcpy(a.data.data(), &word, sizeof word);
+    a.length = modules::DelayStreamRegisters::kWordBytes;
   }
-  p.set_response_status(error ? ::tlm::TLM_GENERIC_ERROR_RESPONSE : ::tlm::TLM_OK_RESPONSE);
-  x.classified = reading_classified_;
-  x.volume_end = false;
-  last_answered_ = reading_;
-  x.entry = std::move(reading_);
-  reader.respond();
+  answers_.push_back(std::move(a));
+  read_phase_ = ReadPhase::Idle;
 }
 
 void DelayStreamTransactor::takeMemory() {
@@ -428,6 +513,7 @@ void DelayStreamTransactor::takeMemory() {
     piece_.data.resize(from + n);
     fromLanes<128>(mw_data_.read(), piece_.data.data() + from, n);
     if (mw_last_.read()) {
+      checkPieceAgainstTwin();
       writes_.push_back(std::move(piece_));
       piece_ = {};
       write_queued_.notify(sc_core::SC_ZERO_TIME);
@@ -515,13 +601,23 @@ void DelayStreamTransactor::traceSignals(sc_core::sc_trace_file* file,
 }
 
 std::vector<mem::Statistic> DelayStreamTransactor::statistics() const {
-  return statisticsOf(capacity_, counts_, entries_);
+  std::vector<mem::Statistic> s = statisticsOf(capacity_, counts_, entries_);
+  s.push_back({"entry_write_time", "ns",
+               "RTL: time from Stage 1's entries on the block's pins to their done (the TLM "
+               "unit answers at once)",
+               write_time_.to_seconds() * 1e9});
+  s.push_back({"entry_read_time", "ns",
+               "RTL: time from Stage 2's requests on the block's pins to their entries (the "
+               "TLM unit answers after the memory's read)",
+               read_time_.to_seconds() * 1e9});
+  return s;
 }
 
 void DelayStreamTransactor::closeFrame() {
   counts_ = {};
   counts_.max_used = used_.read();
   entries_.closeFrame();
+  write_time_ = read_time_ = sc_core::SC_ZERO_TIME;
 }
 
 }  // namespace hsvsim::rtl

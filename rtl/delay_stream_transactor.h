@@ -9,6 +9,7 @@
 // last beat is in, a read request at once, its data returned 16 bytes a beat. A failed
 // assertion in the block stops the run with the block, the time and its message.
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <memory>
@@ -19,13 +20,12 @@
 #include <systemc>
 
 #include "config/pipeline_config.h"
+#include "golden/delay_stream_encoder.h"
 #include "modules/delay_stream_controller.h"
 #include "modules/frame_layout.h"
 #include "modules/ring_entries.h"
 #include "rtl/gated_clock.h"
 #include "tlm/fault.h"
-
-class Vdelay_stream;
 
 namespace hsvsim::rtl {
 
@@ -65,9 +65,15 @@ class DelayStreamTransactor : public modules::DelayStreamController {
   // Takes the next writer and reader requests into the transactor's state.
   void acceptWrite();
   void acceptRead();
-  // The reader's request for an entry, once the policy gives one.
-  void presentEntry(::tlm::tlm_generic_payload& p, modules::DelayStreamExtension& x);
-  void answerDuplicate(::tlm::tlm_generic_payload& p, modules::DelayStreamExtension& x);
+  bool readerIdle() const;
+  void presentFrameBegin();
+  // The reader's policy on Stage 2's request, with no entry of the block's waiting: false
+  // when the request stays (it waits, or an entry is asked of the block for it).
+  bool decideForRequest(::tlm::tlm_generic_payload& p, modules::DelayStreamExtension& x);
+  // Asks the block for the oldest entry ahead of Stage 2, once it is sure to go out.
+  void readAhead();
+  void presentEntry();
+  void answerFromBlock(::tlm::tlm_generic_payload& p, modules::DelayStreamExtension& x);
   // Drives the pins from the state at a falling edge; true when a pin changed.
   bool drivePins();
   // Just before a rising edge: whether the block's state changes at it.
@@ -76,13 +82,29 @@ class DelayStreamTransactor : public modules::DelayStreamController {
   bool undriven() const;
   // At a falling edge: the writer waits for space (the reader's policy changes).
   void noteFullRing();
+  // The TLM twin's compression of the writer's entry: what the block must write for it.
+  void expectFromTwin(const ::tlm::tlm_generic_payload& p, const modules::RingEntry& entry);
+  // A write piece the block finished, against the twin's bytes.
+  void checkPieceAgainstTwin();
   void takeWriter();
   void takeReader();
   void takeMemory();
-  void answerReader(const sc_dt::sc_bv<384>& triangle, std::uint32_t state, bool error);
 
   std::uint64_t capacity_;
   std::uint32_t outstanding_;
+  // The TLM twin's arithmetic beside the block (modules/twin_disagreement.h): the entry the
+  // block is writing, and the bytes of entries done whose beats are still to come.
+  golden::DelayStreamEncoder twin_encoder_;
+  std::vector<std::uint8_t> twin_entry_;
+  std::string twin_where_;
+  struct TwinWrite {
+    std::vector<std::uint8_t> bytes;
+    std::size_t checked;
+    std::string where;
+  };
+  std::deque<TwinWrite> twin_writes_;
+  std::uint64_t entries_written_ = 0;
+  std::uint32_t frame_ = 0;
   mem::FaultTrigger dropped_, duplicated_;
   GatedClock clock_;
   sc_core::sc_signal<bool> rst_n_;
@@ -110,12 +132,20 @@ class DelayStreamTransactor : public modules::DelayStreamController {
   sc_core::sc_signal<std::uint64_t> head_, used_;
   sc_core::sc_signal<bool> full_;
   sc_core::sc_signal<std::uint32_t> writer_state_, reader_state_;
-  std::unique_ptr<Vdelay_stream> block_;
+  // The block, Verilated as built or mutated (modules/rtl_mutations.h), its pins bound to
+  // the signals above.
+  std::unique_ptr<sc_core::sc_module> makeBlock(mem::ArmedFault mutation);
+  template <class Block>
+  std::unique_ptr<sc_core::sc_module> bindBlock(std::unique_ptr<Block> block);
+  std::unique_ptr<sc_core::sc_module> block_;
 
   sc_core::sc_event work_, write_queued_, read_queued_, writes_issued_;
   sc_core::sc_time last_rise_;
   modules::RingEntries entries_;
   modules::DelayStreamCounts counts_;
+  // This frame's time from a writer's entry on the pins to its done, and from a reader's
+  // request on the pins to its response (RTL-only statistics).
+  sc_core::sc_time write_time_, read_time_, write_presented_at_;
   // The writer's entry from its request to the block's done transfer.
   std::optional<modules::RingEntry> writing_;
   bool in_presented_ = false, full_counted_ = false;
@@ -124,13 +154,17 @@ class DelayStreamTransactor : public modules::DelayStreamController {
   bool reader_blocked_ = false;  // the policy gave nothing for the reader's request
   std::uint32_t read_kind_ = 0, read_bytes_ = 0;
   bool read_drop_ = false, read_dup_ = false;
-  modules::RingEntry reading_, last_answered_;
-  bool reading_classified_ = false;
-  struct Duplicate {
+  modules::RingEntry reading_;  // the entry the block reads
+  // The block's entries, in the ring's order, until Stage 2 asks for them.
+  struct Answer {
     modules::RingEntry entry;
-    sc_dt::sc_bv<384> triangle;
+    std::array<std::uint8_t, modules::DelayStreamRegisters::kTriangleBytes> data;
+    std::uint32_t length;
+    bool error;
   };
-  std::optional<Duplicate> duplicate_;  // a repeated response, for the reader's next request
+  std::deque<Answer> answers_;
+  bool request_seen_ = false;  // Stage 2's request at the front, since request_seen_at_
+  sc_core::sc_time request_seen_at_;
   // The memory channels.
   MemoryWrite piece_;               // the write piece whose beats are coming in
   std::deque<MemoryWrite> writes_;  // pieces complete, to be issued in order

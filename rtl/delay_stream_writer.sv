@@ -146,7 +146,14 @@ module delay_stream_writer #(
   assign full_o = state_q == Space && OFFSET_BITS'(bytes_q) > space_i;
   assign commit_o = state_q == Space && !full_o && done_ready_i;
   assign commit_bytes_o = bytes_q;
+`ifdef HSVSIM_MUTATION_STUCK_WRITE_VALID
+  // The mutation: valid stays up for a cycle after an entry's last beat.
+  logic stuck_q;
+  always_ff @(posedge clk_i) stuck_q <= rst_ni && state_q == Write && mw_ready_i && written_o;
+  assign mw_valid_o = state_q == Write || stuck_q;
+`else
   assign mw_valid_o = state_q == Write;
+`endif
   assign mw_addr_o = cfg_base_i + 64'(offset_q);
   assign mw_bytes_o = piece_bytes;
   assign mw_data_o = 128'(entry >> (8 * (32'(piece_from) + 16 * 32'(beat_q))));

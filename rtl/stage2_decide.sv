@@ -25,6 +25,9 @@
 // Latency: one cycle on each channel, one transfer per channel per cycle (a pipeline
 // register per channel, refilled in the cycle it empties).
 //
+// Mutations (docs/rtl.md, "Mutations"): HSVSIM_MUTATION_FLIPPED_COMPARISON flips the PSV
+// stencil's test, taking a tile in shadow for lit and a lit one for in shadow.
+//
 // Assertions: a decision or a Smin / Smax changed before its ready, a pair withdrawn before
 // its ready, a per-pixel decision off a per-pixel path, a tile taken from the PSV stencil
 // that is a boundary tile or whose volume is not yet classified.
@@ -113,7 +116,11 @@ module stage2_decide (
     next.counted = counted;
     if (fs) begin
       next.path = PathFsSkip;
+`ifdef HSVSIM_MUTATION_FLIPPED_COMPARISON
+    end else if (pair_classified_i && !pair_boundary_i && pair_psv_stencil_i == 8'd0) begin
+`else
     end else if (pair_classified_i && !pair_boundary_i && pair_psv_stencil_i != 8'd0) begin
+`endif
       next.path = PathFromPsvStencil;
       next.uniform = 1'b1;
       next.uniform_value = encode(pair_psv_stencil_i, cfg_one_bit_i);

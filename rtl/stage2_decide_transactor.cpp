@@ -1,12 +1,15 @@
 #include "rtl/stage2_decide_transactor.h"
 
 #include "Vstage2_decide.h"
+#include "Vstage2_decide__flipped_comparison.h"
+#include "modules/rtl_mutations.h"
 #include "rtl/verilator_messages.h"
 
 namespace hsvsim::rtl {
 
 Stage2DecideTransactor::Stage2DecideTransactor(const sc_core::sc_module_name& name,
-                                               const config::PipelineConfig& config)
+                                               const config::PipelineConfig& config,
+                                               mem::ArmedFault mutation)
     : sc_core::sc_module(name),
       clock_("clk", config.pipeline.clock_mhz),
       rst_n_("rst_n"),
@@ -43,9 +46,22 @@ Stage2DecideTransactor::Stage2DecideTransactor(const sc_core::sc_module_name& na
       range_hi_("range_hi"),
       smin_out_("minmax_smin"),
       smax_out_("minmax_smax"),
-      block_(std::make_unique<Vstage2_decide>("block")) {
+      block_(modules::mutates(mutation, "stage2_decide")
+                 ? makeBlock<Vstage2_decide__flipped_comparison>()
+                 : makeBlock<Vstage2_decide>()) {
   catchVerilatorErrors();
-  Vstage2_decide& b = *block_;
+  one_bit_.write(config.stage2.smin_smax_bits == 1);
+  // The transactor takes every answer as it reads it.
+  decision_ready_.write(true);
+  minmax_ready_.write(true);
+}
+
+Stage2DecideTransactor::~Stage2DecideTransactor() = default;
+
+template <class Block>
+std::unique_ptr<sc_core::sc_module> Stage2DecideTransactor::makeBlock() {
+  auto block = std::make_unique<Block>("block");
+  Block& b = *block;
   b.clk_i(clock_.signal);
   b.rst_ni(rst_n_);
   b.cfg_one_bit_i(one_bit_);
@@ -81,13 +97,8 @@ Stage2DecideTransactor::Stage2DecideTransactor(const sc_core::sc_module_name& na
   b.minmax_ready_i(minmax_ready_);
   b.minmax_smin_o(smin_out_);
   b.minmax_smax_o(smax_out_);
-  one_bit_.write(config.stage2.smin_smax_bits == 1);
-  // The transactor takes every answer as it reads it.
-  decision_ready_.write(true);
-  minmax_ready_.write(true);
+  return block;
 }
-
-Stage2DecideTransactor::~Stage2DecideTransactor() = default;
 
 void Stage2DecideTransactor::resetOnFirstUse() {
   if (reset_) return;

@@ -17,14 +17,16 @@
 #include "config/pipeline_config.h"
 #include "modules/tile_decider.h"
 #include "rtl/gated_clock.h"
-
-class Vstage2_decide;
+#include "tlm/fault.h"
 
 namespace hsvsim::rtl {
 
 class Stage2DecideTransactor : public sc_core::sc_module, public modules::TileDecider {
  public:
-  Stage2DecideTransactor(const sc_core::sc_module_name& name, const config::PipelineConfig& config);
+  // `mutation`: the run's armed fault; an RTL mutation of this block (modules/rtl_mutations.h)
+  // runs its mutated Verilation.
+  Stage2DecideTransactor(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
+                         mem::ArmedFault mutation = nullptr);
   ~Stage2DecideTransactor() override;
 
   modules::TileDecision decide(const modules::TileDecisionInputs& in) override;
@@ -49,7 +51,10 @@ class Stage2DecideTransactor : public sc_core::sc_module, public modules::TileDe
   sc_core::sc_signal<std::uint32_t> path_, uniform_value_;
   sc_core::sc_signal<bool> range_valid_, range_ready_, minmax_valid_, minmax_ready_;
   sc_core::sc_signal<std::uint32_t> range_lo_, range_hi_, smin_out_, smax_out_;
-  std::unique_ptr<Vstage2_decide> block_;
+  // The block, Verilated as built or mutated, its pins bound to the signals above.
+  template <class Block>
+  std::unique_ptr<sc_core::sc_module> makeBlock();
+  std::unique_ptr<sc_core::sc_module> block_;
   bool reset_ = false;
   sc_core::sc_time last_rise_;
 };

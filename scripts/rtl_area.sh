@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Synthesizes each RTL block under rtl/ with Yosys's generic `synth` and prints a Markdown
 # table of its cells and flip-flops, per block and per parameter value (docs/rtl.md,
-# "Area"): the PSV pool for 2 to 16 buffers and 4 to 16 hold entries. Usage: scripts/rtl_area.sh [OUT.md]
+# "Area"): the PSV pool for 2 to 16 buffers and 4 to 16 hold entries, the delay-stream
+# controller for vertex histories of 8 to 256 entries (about 3 minutes). Usage:
+# scripts/rtl_area.sh [OUT.md]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-/dev/stdout}"
@@ -34,4 +36,9 @@ synth() {
   done
   read -r cells ffs < <(synth stage2_decide "" rtl/stage2_decide.sv)
   echo "| stage2_decide | - | $cells | $ffs |"
+  for history in 8 16 64 256; do
+    read -r cells ffs < <(synth delay_stream "-set HISTORY $history" rtl/vertex_history.sv \
+      rtl/delay_stream_writer.sv rtl/delay_stream_reader.sv rtl/delay_stream.sv)
+    echo "| delay_stream | HISTORY=$history | $cells | $ffs |"
+  done
 } >"$out"

@@ -6,8 +6,9 @@ transaction on an RTL block's pins.
       --signals h.psv_pool.rtl.clk,h.psv_pool.rtl.lock_valid,... --before 4 --after 8 -o out.png
 
 Signals are named by their scope path below the VCD's top (a suffix is enough); the window
-opens `--before` nanoseconds before the trigger's first rise (its first change to nonzero)
-and closes `--after` nanoseconds after it; times are drawn from that rise. Buses show their
+opens `--before` nanoseconds before the trigger's first rise (its first change to nonzero;
+`--rise N` takes the Nth) and closes `--after` nanoseconds after it; times are drawn from
+that rise. Buses show their
 values in hexadecimal. Exit 2 with a message on a bad file or name.
 """
 
@@ -96,6 +97,7 @@ def main():
     parser.add_argument("--signals", required=True, help="comma-separated")
     parser.add_argument("--before", type=float, default=4.0, help="ns before the trigger")
     parser.add_argument("--after", type=float, default=10.0, help="ns after the trigger")
+    parser.add_argument("--rise", type=int, default=1, help="the trigger's Nth rise, from 1")
     parser.add_argument("--title", default="")
     parser.add_argument("-o", "--output", required=True)
     args = parser.parse_args()
@@ -103,9 +105,9 @@ def main():
     widths, changes = parse_vcd(args.vcd)
     trigger = resolve(args.trigger, widths)
     rises = [t for t, v in changes[trigger] if v]
-    if not rises:
-        fail(f"{trigger} never changes to nonzero")
-    origin = rises[0]
+    if args.rise < 1 or args.rise > len(rises):
+        fail(f"{trigger} changes to nonzero {len(rises)} times, not {args.rise}")
+    origin = rises[args.rise - 1]
     t0, t1 = origin - args.before, origin + args.after
     signals = [resolve(s, widths) for s in args.signals.split(",")]
 
@@ -135,7 +137,8 @@ def main():
     ax.set_xlim(-args.before, args.after)
     ax.set_ylim(-0.2, len(signals))
     ax.set_yticks([])
-    ax.set_xlabel(f"ns from {trigger.split('.')[-1]}'s first rise, at {origin / 1e3:.3f} us")
+    ordinal = "first" if args.rise == 1 else f"rise {args.rise}"
+    ax.set_xlabel(f"ns from {trigger.split('.')[-1]}'s {ordinal}, at {origin / 1e3:.3f} us")
     if args.title:
         ax.set_title(args.title, fontsize=9)
     ax.grid(axis="x", linestyle=":", linewidth=0.5)

@@ -21,6 +21,7 @@
 #include "config/pipeline_config.h"
 #include "config/run_configuration.h"
 #include "modules/fault_catalog.h"
+#include "modules/rtl_mutations.h"
 #include "report/coverage_report.h"
 #include "report/exit_code.h"
 #include "report/run_status.h"
@@ -475,6 +476,10 @@ int runVerify(const VerifyOptions& o) {
   try {
     if (o.list_faults) {
       std::cout << modules::formatFaultTable();
+      return kExitOk;
+    }
+    if (o.list_mutations) {
+      std::cout << modules::formatMutationTable();
       return kExitOk;
     }
     if (o.list_weights) {

@@ -29,6 +29,7 @@ struct VerifyOptions {
   std::size_t max_failures = 10;  // failing seeds after which the regression stops
   bool list_weights = false;
   bool list_faults = false;
+  bool list_mutations = false;
   std::string coverage;           // also write the merged coverage here
   std::string coverage_baseline;  // fail when a bin this coverage file hit stays empty
 };

@@ -641,7 +641,7 @@ TEST(RunCli, TheRtlViewShowsSignalsOfARunWithEveryRtlBlock) {
                                 dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(count(r.out, "bit-exact vs golden"), 1u) << r.out;
-  EXPECT_GT(viewSignalsInVcd("rtl.gtkw", slurp(dir / "rtl.vcd")), 20u);
+  EXPECT_GT(viewSignalsInVcd("rtl.gtkw", slurp(dir / "rtl.vcd")), 60u);
 }
 
 }  // namespace

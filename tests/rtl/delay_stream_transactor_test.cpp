@@ -61,6 +61,7 @@ class RandomEntries {
   RandomEntries(test::RingBench& bench, RingOutcome& out) : out_(out) {
     stimuli::SplitMix rng(7);
     std::vector<glm::vec4> vertices;
+    vertices.reserve(10);
     for (int i = 0; i < 10; ++i) {
       vertices.emplace_back(static_cast<float>(rng.next() % 100), static_cast<float>(i), 0.5F,
                             1.0F);

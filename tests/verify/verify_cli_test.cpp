@@ -100,13 +100,23 @@ TEST(VerifyCli, ListWeightsNamesEveryWeight) {
 
 class InjectedFault : public testing::TestWithParam<std::string> {};
 
-// The faults the binary can arm, from `hsvsim verify --list-faults` (first column).
-std::vector<std::string> everyFault() {
+// The names a listing prints, one a line in its first column.
+std::vector<std::string> namesListedBy(const std::string& command) {
   std::vector<std::string> names;
-  std::istringstream lines(runHsvsim("verify --list-faults").out);
+  std::istringstream lines(runHsvsim(command).out);
   for (std::string line; std::getline(lines, line);)
     names.push_back(line.substr(0, line.find(' ')));
   return names;
+}
+
+// The faults the binary can arm.
+std::vector<std::string> everyFault() {
+  return namesListedBy("verify --list-faults");
+}
+
+// The RTL mutations the binary can arm.
+std::vector<std::string> everyMutation() {
+  return namesListedBy("verify --list-mutations");
 }
 
 // Caught within the stated seeds; where the scoreboard names a pixel, the same stream and
@@ -152,13 +162,45 @@ INSTANTIATE_TEST_SUITE_P(Faults, InjectedFault, testing::ValuesIn(everyFault()),
                            return n;
                          });
 
-// --list-faults lists what --inject accepts: a name it does not know is refused naming
-// exactly the listed ones, in their order, and each line says how often the fault fires.
+// An RTL mutation runs its block's mutated Verilation in place of the unit, with no rtl.*
+// set: verify catches each within seeds 1..100, and the run says where the RTL first
+// disagreed with its TLM twin, or what stopped it.
+class RtlMutation : public testing::TestWithParam<std::string> {};
+
+TEST_P(RtlMutation, IsCaughtWithinAHundredSeeds) {
+  const std::string& name = GetParam();
+  const fs::path out = scratch("mutation_" + name);
+  const CliResult r = runHsvsim("verify --seeds 1..100 --inject " + name +
+                                " --no-shrink --max-failures 1 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 1) << r.out << r.err;
+  const Json failure = summaryOf(out)["failed"][0];
+  const std::string message = failure["message"];
+  if (name == "rtl-stage2-decide-flipped-comparison") {
+    EXPECT_NE(message.find("stage2_decide: the RTL and its TLM twin disagree first at frame "),
+              std::string::npos)
+        << message;
+  }
+  EXPECT_EQ(failure["kind"], "model stopped") << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(Mutations, RtlMutation, testing::ValuesIn(everyMutation()),
+                         [](const testing::TestParamInfo<std::string>& mutation) {
+                           std::string n = mutation.param;
+                           for (char& c : n) c = c == '-' ? '_' : c;
+                           return n;
+                         });
+
+// --list-faults and --list-mutations list what --inject accepts: a name it does not know is
+// refused naming exactly the listed ones, in their order, and each fault's line says how
+// often it fires.
 TEST(VerifyCli, ListFaultsIsWhatInjectAccepts) {
   const CliResult list = runHsvsim("verify --list-faults");
   ASSERT_EQ(list.exit_code, 0) << list.err;
   std::string names;
   for (const std::string& name : everyFault()) names += (names.empty() ? "" : ", ") + name;
+  const std::vector<std::string> mutations = everyMutation();
+  EXPECT_EQ(mutations.size(), 3u);
+  for (const std::string& name : mutations) names += ", " + name;
   EXPECT_NE(names.find("stage1-loses-boundary"), std::string::npos) << list.out;
   EXPECT_NE(names.find("dram-loses-write"), std::string::npos) << list.out;
   std::istringstream lines(list.out);
