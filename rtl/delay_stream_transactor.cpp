@@ -348,7 +348,9 @@ void DelayStreamTransactor::answerFromBlock(::tlm::tlm_generic_payload& p,
   x.volume_end = false;
   x.entry = std::move(a.entry);
   reader.respond();
+  // The next request is decided afresh.
   request_seen_ = false;
+  reader_blocked_ = false;
   read_time_ += sc_core::sc_time_stamp() - request_seen_at_;
 }
 
