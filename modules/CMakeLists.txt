@@ -12,6 +12,7 @@ add_library(hsvsim_modules
   memory_system.cpp
   pipeline_tokens.cpp
   psv_buffer_pool.cpp
+  psv_free_list.cpp
   psv_pool.cpp
   ring_entries.cpp
   rtl_mutations.cpp

@@ -13,8 +13,9 @@ namespace {
 
 std::unique_ptr<PsvBufferPool> makePool(const config::PipelineConfig& config,
                                         mem::ArmedFault fault) {
-  if (config.rtl.psvPool())
+  if (config.rtl.psvPool() || mutates(fault, "psv_pool")) {
     return std::make_unique<rtl::PsvPoolTransactor>("psv_pool", config, fault);
+  }
   return std::make_unique<PsvPool>("psv_pool", config.memory.psv_buffers, config.pipeline.timing,
                                    fault);
 }

@@ -11,27 +11,13 @@ PsvPool::PsvPool(const sc_core::sc_module_name& name, std::uint32_t buffers,
                  config::TimingMode mode, mem::ArmedFault fault)
     : PsvBufferPool(name, mode),
       buffers_(buffers),
+      free_(buffers),
       line_released_("line_released"),
       early_release_(fault, kPsvPoolReleasesEarly) {
-  for (std::uint32_t b = buffers; b-- > 0;) free_.push_back(b);
   SC_HAS_PROCESS(PsvPool);
   SC_METHOD(serve);
   sensitive << lock.arrived() << release.arrived();
   dont_initialize();
-}
-
-std::uint32_t PsvPool::takeLowestFree() {
-  const std::uint32_t b = free_.back();
-  free_.pop_back();
-  ++locks_;
-  ++locked_;
-  max_locked_ = std::max(max_locked_, locked_);
-  if (early_release_.fire()) {
-    free_.push_back(b);
-    --locked_;
-    released_early_.push_back(b);
-  }
-  return b;
 }
 
 void PsvPool::serve() {
@@ -40,16 +26,9 @@ void PsvPool::serve() {
     std::uint32_t b = 0;
     if (isRegisterAccess(p, true, kReleaseRegister)) {
       std::memcpy(&b, p.get_data_ptr(), sizeof b);
-      const auto early = std::find(released_early_.begin(), released_early_.end(), b);
-      if (early != released_early_.end()) {
-        released_early_.erase(early);
-      } else if (b >= buffers_ || std::find(free_.begin(), free_.end(), b) != free_.end()) {
+      if (free_.release(b) == PsvFreeList::Release::NotLocked) {
         unitCoverage().psv_pool.sample(kReleaseOfAFreeBuffer);
         p.set_response_status(::tlm::TLM_GENERIC_ERROR_RESPONSE);
-      } else {
-        free_.push_back(b);
-        --locked_;
-        std::sort(free_.rbegin(), free_.rend());
       }
     }
     release.respond();
@@ -68,7 +47,11 @@ void PsvPool::serve() {
     }
     unitCoverage().psv_pool.sample(lock_waiting_ ? kLockStalled : kLockImmediate);
     lock_waiting_ = false;
-    const std::uint32_t b = takeLowestFree();
+    ++locks_;
+    const bool early = early_release_.fire();
+    const std::uint32_t b = free_.take(early);
+    // A buffer the fault leaves free counts as locked for the moment of its lock.
+    max_locked_ = std::max(max_locked_, free_.locked() + (early ? 1u : 0u));
     std::memcpy(p.get_data_ptr(), &b, sizeof b);
     lock.respond();
   }
@@ -117,7 +100,7 @@ std::vector<mem::Statistic> PsvPool::statistics() const {
 
 void PsvPool::closeFrame() {
   locks_ = stalls_ = 0;
-  max_locked_ = locked_;
+  max_locked_ = free_.locked();
 }
 
 }  // namespace hsvsim::modules

@@ -11,6 +11,7 @@
 #include <systemc>
 
 #include "modules/psv_buffer_pool.h"
+#include "modules/psv_free_list.h"
 #include "tlm/fault.h"
 
 namespace hsvsim::modules {
@@ -42,18 +43,17 @@ class PsvPool : public PsvBufferPool {
   void releaseLines(std::uint64_t first, std::uint64_t last, Stage stage) override;
   const sc_core::sc_event& lineReleased() const { return line_released_; }
 
-  std::uint32_t locked() const override { return locked_; }
+  std::uint32_t locked() const override { return free_.locked(); }
   std::vector<mem::Statistic> statistics() const override;
   void closeFrame() override;
 
  private:
   // Answers every release, then every lock a free buffer can serve.
   void serve();
-  std::uint32_t takeLowestFree();
 
   std::uint32_t buffers_;
-  std::vector<std::uint32_t> free_;  // lowest index on top
-  bool lock_waiting_ = false;        // the oldest lock request found no free buffer
+  PsvFreeList free_;
+  bool lock_waiting_ = false;  // the oldest lock request found no free buffer
   sc_core::sc_event line_released_;
   struct LineRange {
     std::uint64_t first, last;
@@ -61,9 +61,8 @@ class PsvPool : public PsvBufferPool {
   };
   std::array<std::vector<LineRange>, 2> held_;  // per stage, the lines it holds
   std::uint64_t locks_ = 0, stalls_ = 0;
-  std::uint32_t max_locked_ = 0, locked_ = 0;
+  std::uint32_t max_locked_ = 0;
   mem::FaultTrigger early_release_;
-  std::vector<std::uint32_t> released_early_;  // by the fault; their own release is ignored
 };
 
 // The pool's statistics, the same for both twins.

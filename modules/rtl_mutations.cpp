@@ -6,7 +6,8 @@ namespace hsvsim::modules {
 
 const std::vector<const RtlMutation*>& rtlMutations() {
   static const std::vector<const RtlMutation*> mutations{
-      &kStage2DecideFlippedComparison, &kDelayStreamOffByOneHead, &kDelayStreamStuckWriteValid};
+      &kStage2DecideFlippedComparison, &kDelayStreamOffByOneHead, &kDelayStreamStuckWriteValid,
+      &kPsvPoolHighestFreeBuffer};
   return mutations;
 }
 

@@ -35,6 +35,12 @@ inline constexpr RtlMutation kDelayStreamStuckWriteValid{
      "entry's last beat"},
     "delay_stream"};
 
+inline constexpr RtlMutation kPsvPoolHighestFreeBuffer{
+    {"rtl-psv-pool-highest-free-buffer", 1,
+     "rtl/psv_pool.sv: a lock takes the highest-numbered free buffer, not the lowest (the "
+     "images stay right: only the twin check sees it)"},
+    "psv_pool"};
+
 const std::vector<const RtlMutation*>& rtlMutations();
 
 // The mutation armed as `fault`, or null (no fault, or a TLM unit's).

@@ -31,7 +31,7 @@ endforeach()
 # The RTL mutations (modules/rtl_mutations.h): each block again, with HSVSIM_MUTATION_<NAME>
 # defined, as V<block>__<name>.
 set(HSVSIM_RTL_MUTATIONS stage2_decide:flipped_comparison delay_stream:off_by_one_head
-  delay_stream:stuck_write_valid)
+  delay_stream:stuck_write_valid psv_pool:highest_free_buffer)
 set(HSVSIM_RTL_MODELS ${HSVSIM_RTL_BLOCKS})
 foreach(mutation IN LISTS HSVSIM_RTL_MUTATIONS)
   string(REPLACE ":" ";" parts ${mutation})

@@ -30,6 +30,9 @@
 //   cycle from a request presented after the edge. One lock, one release and one hold and
 //   one drop per stage per cycle.
 //
+// Mutations (docs/rtl.md, "Mutations"): HSVSIM_MUTATION_HIGHEST_FREE_BUFFER locks the
+// highest-numbered free buffer instead of the lowest.
+//
 // Assertions: a release of a buffer that is not locked or is out of range, a lock request
 // withdrawn before its ready, a line held by both stages; each stage's hold table has its
 // own (rtl/psv_hold_table.sv).
@@ -93,7 +96,11 @@ module psv_pool #(
 
   always_comb begin
     lock_buffer_o = '0;
+`ifdef HSVSIM_MUTATION_HIGHEST_FREE_BUFFER
+    for (int b = 0; b < BUFFERS; b++) begin
+`else
     for (int b = BUFFERS - 1; b >= 0; b--) begin
+`endif
       if (lockable[b]) lock_buffer_o = BufferBits'(b);
     end
   end

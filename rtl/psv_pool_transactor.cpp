@@ -4,8 +4,11 @@
 #include <cstring>
 
 #include "Vpsv_pool.h"
+#include "Vpsv_pool__highest_free_buffer.h"
 #include "config/config_error.h"
 #include "modules/psv_pool.h"
+#include "modules/rtl_mutations.h"
+#include "modules/twin_disagreement.h"
 #include "modules/unit_coverage.h"
 #include "rtl/verilator_messages.h"
 
@@ -57,6 +60,7 @@ PsvPoolTransactor::PsvPoolTransactor(const sc_core::sc_module_name& name,
       buffers_(checked(config).memory.psv_buffers),
       line_bytes_(config.psvLineBytes()),
       early_release_(fault, modules::kPsvPoolReleasesEarly),
+      twin_(buffers_),
       clock_("clk", config.pipeline.clock_mhz),
       rst_n_("rst_n"),
       cfg_buffers_("cfg_buffers"),
@@ -70,10 +74,21 @@ PsvPoolTransactor::PsvPoolTransactor(const sc_core::sc_module_name& name,
       locked_mask_("locked"),
       locked_count_("locked_count"),
       stages_{std::make_unique<StagePins>("s1"), std::make_unique<StagePins>("s2")},
-      block_(std::make_unique<Vpsv_pool>("block")),
+      block_(fault == &modules::kPsvPoolHighestFreeBuffer.info
+                 ? bindBlock(std::make_unique<Vpsv_pool__highest_free_buffer>("block"))
+                 : bindBlock(std::make_unique<Vpsv_pool>("block"))),
       work_("work") {
   catchVerilatorErrors();
-  Vpsv_pool& b = *block_;
+  cfg_buffers_.write(buffers_);
+  SC_HAS_PROCESS(PsvPoolTransactor);
+  SC_THREAD(run);
+}
+
+PsvPoolTransactor::~PsvPoolTransactor() = default;
+
+template <class Block>
+std::unique_ptr<sc_core::sc_module> PsvPoolTransactor::bindBlock(std::unique_ptr<Block> block) {
+  Block& b = *block;
   b.clk_i(clock_.signal);
   b.rst_ni(rst_n_);
   b.cfg_buffers_i(cfg_buffers_);
@@ -102,12 +117,8 @@ PsvPoolTransactor::PsvPoolTransactor(const sc_core::sc_module_name& name,
   b.s2_held_o(s2.held);
   b.locked_o(locked_mask_);
   b.locked_count_o(locked_count_);
-  cfg_buffers_.write(buffers_);
-  SC_HAS_PROCESS(PsvPoolTransactor);
-  SC_THREAD(run);
+  return block;
 }
-
-PsvPoolTransactor::~PsvPoolTransactor() = default;
 
 std::uint32_t PsvPoolTransactor::lineIndex(std::uint64_t line) const {
   return static_cast<std::uint32_t>(line / line_bytes_);
@@ -248,7 +259,36 @@ void PsvPoolTransactor::noteStalledLock() {
   }
 }
 
+void PsvPoolTransactor::checkLockAgainstTwin() {
+  if (!lock_valid_.read()) return;
+  const std::string where = "Stage 1's lock " + std::to_string(twin_locks_);
+  if (!lock_ready_.read()) {
+    if (!twin_.empty()) {
+      modules::reportTwinDisagreement(name(), where, "no free buffer", "a free buffer");
+    }
+    return;
+  }
+  ++twin_locks_;
+  if (twin_.empty()) {
+    modules::reportTwinDisagreement(name(), where, "buffer " + std::to_string(lock_buffer_.read()),
+                                    "no free buffer");
+    return;
+  }
+  const std::uint32_t expected = twin_.take(lock_presented_.fault);
+  if (lock_buffer_.read() != expected) {
+    modules::reportTwinDisagreement(name(), where, "buffer " + std::to_string(lock_buffer_.read()),
+                                    "buffer " + std::to_string(expected));
+  }
+}
+
 void PsvPoolTransactor::takeTransfers() {
+  // The TLM twin sees a release before a lock of the same edge, as the block does.
+  if (release_valid_.read() && release_ready_.read()) {
+    twin_.release(release_buffer_.read());
+    release.respond();
+    release_presented_ = {};
+  }
+  checkLockAgainstTwin();
   if (lock_valid_.read() && lock_ready_.read()) {
     const std::uint32_t b = lock_buffer_.read();
     std::memcpy(lock.front().get_data_ptr(), &b, sizeof b);
@@ -258,10 +298,6 @@ void PsvPoolTransactor::takeTransfers() {
     modules::unitCoverage().psv_pool.sample(lock_presented_.stalled ? modules::kLockStalled
                                                                     : modules::kLockImmediate);
     lock_presented_ = {};
-  }
-  if (release_valid_.read() && release_ready_.read()) {
-    release.respond();
-    release_presented_ = {};
   }
   for (auto& s : stages_) {
     if (s->hold_valid.read() && s->hold_ready.read()) {

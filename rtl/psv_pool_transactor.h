@@ -19,10 +19,9 @@
 
 #include "config/pipeline_config.h"
 #include "modules/psv_buffer_pool.h"
+#include "modules/psv_free_list.h"
 #include "rtl/gated_clock.h"
 #include "tlm/fault.h"
-
-class Vpsv_pool;
 
 namespace hsvsim::rtl {
 
@@ -72,11 +71,15 @@ class PsvPoolTransactor : public modules::PsvBufferPool {
   // Whether a request came after the last falling edge and is not on the pins yet.
   bool undriven() const;
   void noteStalledLock();
+  // A lock on the pins against the TLM twin's free list (modules/twin_disagreement.h).
+  void checkLockAgainstTwin();
   void takeTransfers();
   std::uint32_t lineIndex(std::uint64_t line) const;
 
   std::uint32_t buffers_, line_bytes_;
   mem::FaultTrigger early_release_;
+  modules::PsvFreeList twin_;  // the TLM twin's buffers, beside the block
+  std::uint64_t twin_locks_ = 0;
   GatedClock clock_;
   sc_core::sc_signal<bool> rst_n_;
   sc_core::sc_signal<std::uint32_t> cfg_buffers_;
@@ -87,7 +90,11 @@ class PsvPoolTransactor : public modules::PsvBufferPool {
   sc_core::sc_signal<std::uint32_t> locked_mask_;
   sc_core::sc_signal<std::uint32_t> locked_count_;
   std::array<std::unique_ptr<StagePins>, 2> stages_;
-  std::unique_ptr<Vpsv_pool> block_;
+  // The block, Verilated as built or mutated (modules/rtl_mutations.h), its pins bound to
+  // the signals above.
+  template <class Block>
+  std::unique_ptr<sc_core::sc_module> bindBlock(std::unique_ptr<Block> block);
+  std::unique_ptr<sc_core::sc_module> block_;
   sc_core::sc_event work_;
   Presented lock_presented_, release_presented_;
   sc_core::sc_time last_rise_;

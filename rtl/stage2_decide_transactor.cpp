@@ -46,7 +46,7 @@ Stage2DecideTransactor::Stage2DecideTransactor(const sc_core::sc_module_name& na
       range_hi_("range_hi"),
       smin_out_("minmax_smin"),
       smax_out_("minmax_smax"),
-      block_(modules::mutates(mutation, "stage2_decide")
+      block_(mutation == &modules::kStage2DecideFlippedComparison.info
                  ? makeBlock<Vstage2_decide__flipped_comparison>()
                  : makeBlock<Vstage2_decide>()) {
   catchVerilatorErrors();

@@ -169,18 +169,32 @@ class RtlMutation : public testing::TestWithParam<std::string> {};
 
 TEST_P(RtlMutation, IsCaughtWithinAHundredSeeds) {
   const std::string& name = GetParam();
+#ifdef HSVSIM_SANITIZE
+  // Each stops the model by an exception out of a SystemC thread, which ASan misreads (a
+  // stack-buffer-overflow in its sigaltstack interceptor), as for dram-loses-write above.
+  GTEST_SKIP() << "false positive of ASan on SystemC's coroutines";
+#endif
   const fs::path out = scratch("mutation_" + name);
   const CliResult r = runHsvsim("verify --seeds 1..100 --inject " + name +
                                 " --no-shrink --max-failures 1 --out " + out.string());
   ASSERT_EQ(r.exit_code, 1) << r.out << r.err;
   const Json failure = summaryOf(out)["failed"][0];
   const std::string message = failure["message"];
+  EXPECT_EQ(failure["kind"], "model stopped") << message;
+  // The block's own assertion, or the check against its TLM twin, names the place.
+  EXPECT_TRUE(message.find("the RTL and its TLM twin disagree first at ") != std::string::npos ||
+              message.find("an RTL assertion failed at the rising edge of ") != std::string::npos)
+      << message;
   if (name == "rtl-stage2-decide-flipped-comparison") {
     EXPECT_NE(message.find("stage2_decide: the RTL and its TLM twin disagree first at frame "),
               std::string::npos)
         << message;
   }
-  EXPECT_EQ(failure["kind"], "model stopped") << message;
+  if (name == "rtl-psv-pool-highest-free-buffer") {
+    EXPECT_NE(message.find("psv_pool: the RTL and its TLM twin disagree first at Stage 1's lock"),
+              std::string::npos)
+        << message;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Mutations, RtlMutation, testing::ValuesIn(everyMutation()),
@@ -199,7 +213,7 @@ TEST(VerifyCli, ListFaultsIsWhatInjectAccepts) {
   std::string names;
   for (const std::string& name : everyFault()) names += (names.empty() ? "" : ", ") + name;
   const std::vector<std::string> mutations = everyMutation();
-  EXPECT_EQ(mutations.size(), 3u);
+  EXPECT_EQ(mutations.size(), 4u);
   for (const std::string& name : mutations) names += ", " + name;
   EXPECT_NE(names.find("stage1-loses-boundary"), std::string::npos) << list.out;
   EXPECT_NE(names.find("dram-loses-write"), std::string::npos) << list.out;
