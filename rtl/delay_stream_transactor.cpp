@@ -10,6 +10,7 @@
 #include "modules/twin_disagreement.h"
 #include "modules/unit_coverage.h"
 #include "rtl/byte_lanes.h"
+#include "rtl/pin_drive.h"
 #include "rtl/verilator_messages.h"
 
 namespace hsvsim::rtl {
@@ -52,14 +53,6 @@ std::uint32_t log2Of(std::uint32_t power_of_two) {
   std::uint32_t bits = 0;
   while ((1u << bits) < power_of_two) ++bits;
   return bits;
-}
-
-// Drives `value` onto `pin`; true when that changes it.
-template <typename T>
-bool drive(sc_core::sc_signal<T>& pin, const T& value) {
-  if (pin.read() == value) return false;
-  pin.write(value);
-  return true;
 }
 
 }  // namespace
@@ -200,14 +193,7 @@ std::unique_ptr<sc_core::sc_module> DelayStreamTransactor::bindBlock(std::unique
 }
 
 void DelayStreamTransactor::run() {
-  rst_n_.write(false);
-  for (int edge = 0; edge < 2; ++edge) {
-    clock_.fall();
-    clock_.waitForRise();
-    clock_.rise();
-  }
-  clock_.fall();
-  rst_n_.write(true);
+  clock_.reset(rst_n_);
   for (;;) {
     clock_.fall();
     checkAssertions(name(), last_rise_);

@@ -32,6 +32,18 @@ class GatedClock {
     sc_core::wait(sc_core::sc_time::from_value(period_.value() - period_.value() / 2));
   }
   void rise() { signal.write(true); }
+  // Holds `rst_n` low over two rising edges, then releases it at the next falling edge: the
+  // blocks' synchronous reset before their first transfer.
+  void reset(sc_core::sc_signal<bool>& rst_n) {
+    rst_n.write(false);
+    for (int edge = 0; edge < 2; ++edge) {
+      fall();
+      waitForRise();
+      rise();
+    }
+    fall();
+    rst_n.write(true);
+  }
   const sc_core::sc_time& period() const { return period_; }
 
  private:

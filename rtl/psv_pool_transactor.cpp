@@ -10,6 +10,7 @@
 #include "modules/rtl_mutations.h"
 #include "modules/twin_disagreement.h"
 #include "modules/unit_coverage.h"
+#include "rtl/pin_drive.h"
 #include "rtl/verilator_messages.h"
 
 namespace hsvsim::rtl {
@@ -152,14 +153,7 @@ bool PsvPoolTransactor::hasWork() const {
 }
 
 void PsvPoolTransactor::run() {
-  rst_n_.write(false);
-  for (int edge = 0; edge < 2; ++edge) {
-    clock_.fall();
-    clock_.waitForRise();
-    clock_.rise();
-  }
-  clock_.fall();
-  rst_n_.write(true);
+  clock_.reset(rst_n_);
   for (;;) {
     clock_.fall();
     checkAssertions(name(), last_rise_);
@@ -183,18 +177,6 @@ void PsvPoolTransactor::run() {
     last_rise_ = sc_core::sc_time_stamp();
   }
 }
-
-namespace {
-
-// Drives `value` onto `pin`; true when that changes it.
-template <typename T>
-bool drive(sc_core::sc_signal<T>& pin, const T& value) {
-  if (pin.read() == value) return false;
-  pin.write(value);
-  return true;
-}
-
-}  // namespace
 
 bool PsvPoolTransactor::driveInputs() {
   // A request that is not a register access is answered here, as a bus decoder would.

@@ -5,32 +5,31 @@
 
 #include <gtest/gtest.h>
 
-#include "modules/delay_stream.h"
 #include "support/ring_bench.h"
 
 namespace hsvsim::modules {
 namespace {
 
-std::unique_ptr<DelayStreamController> tlmStream(const config::PipelineConfig& c,
-                                                 const FrameLayout& layout) {
-  return std::make_unique<DelayStream>("delay_stream", layout, c.delay_stream.outstanding,
-                                       c.pipeline.timing);
-}
+// The unit as the scripts' factory makes it.
+const test::StreamFactory kTlmStream = [](const config::PipelineConfig& c,
+                                          const FrameLayout& layout) {
+  return test::tlmStream(c, layout);
+};
 
 TEST(DelayStream, EntriesComeBackInOrderAcrossTheRingEnd) {
-  test::entriesComeBackInOrderAcrossTheRingEnd("lt", tlmStream);
+  test::entriesComeBackInOrderAcrossTheRingEnd("lt", kTlmStream);
 }
 
 TEST(DelayStream, EntriesComeBackInOrderAcrossTheRingEndApproximatelyTimed) {
-  test::entriesComeBackInOrderAcrossTheRingEnd("at", tlmStream);
+  test::entriesComeBackInOrderAcrossTheRingEnd("at", kTlmStream);
 }
 
 TEST(DelayStream, EntriesWaitForTheClassification) {
-  test::entriesWaitForTheClassification("lt", tlmStream);
+  test::entriesWaitForTheClassification("lt", kTlmStream);
 }
 
 TEST(DelayStream, EntriesWaitForTheClassificationApproximatelyTimed) {
-  test::entriesWaitForTheClassification("at", tlmStream);
+  test::entriesWaitForTheClassification("at", kTlmStream);
 }
 
 }  // namespace

@@ -12,7 +12,6 @@
 #include <gtest/gtest.h>
 
 #include "Vdelay_stream.h"
-#include "modules/delay_stream.h"
 #include "rtl/delay_stream_transactor.h"
 #include "rtl/verilator_messages.h"
 #include "stimuli/split_mix.h"
@@ -107,13 +106,6 @@ class RandomEntries {
   std::vector<golden::ClipTriangle> triangles_;
 };
 
-std::unique_ptr<DelayStreamController> tlmStream(const config::PipelineConfig& c,
-                                                 const FrameLayout& layout, mem::ArmedFault fault) {
-  return std::make_unique<modules::DelayStream>("delay_stream", layout, c.delay_stream.outstanding,
-                                                c.pipeline.timing, fault,
-                                                c.delay_stream.history_entries);
-}
-
 // Both twins on the same random entries: identical in everything the reader and the ring
 // show.
 void expectTwinsAgree(const char* timing, std::uint32_t history, mem::ArmedFault fault) {
@@ -121,7 +113,7 @@ void expectTwinsAgree(const char* timing, std::uint32_t history, mem::ArmedFault
   c.delay_stream.history_entries = history;
   RingOutcome tlm, rtl;
   test::RingBench on_tlm("on_tlm", c, [fault](const auto& cc, const auto& layout) {
-    return tlmStream(cc, layout, fault);
+    return test::tlmStream(cc, layout, fault);
   });
   test::RingBench on_rtl("on_rtl", c, [fault](const auto& cc, const auto& layout) {
     return std::make_unique<DelayStreamTransactor>("delay_stream", cc, layout, fault);

@@ -21,6 +21,7 @@
 
 #include "config/pipeline_config.h"
 #include "modules/control_port.h"
+#include "modules/delay_stream.h"
 #include "modules/delay_stream_controller.h"
 #include "modules/frame_layout.h"
 #include "modules/memory_system.h"
@@ -43,6 +44,15 @@ inline std::vector<std::uint8_t> bytesOf(const golden::ClipTriangle& t) {
 // Makes the controller under test.
 using StreamFactory = std::function<std::unique_ptr<modules::DelayStreamController>(
     const config::PipelineConfig&, const modules::FrameLayout&)>;
+
+// The TLM unit, with the run's armed fault and the configuration's history.
+inline std::unique_ptr<modules::DelayStreamController> tlmStream(const config::PipelineConfig& c,
+                                                                 const modules::FrameLayout& layout,
+                                                                 mem::ArmedFault fault = nullptr) {
+  return std::make_unique<modules::DelayStream>("delay_stream", layout, c.delay_stream.outstanding,
+                                                c.pipeline.timing, fault,
+                                                c.delay_stream.history_entries);
+}
 
 class RingBench : public sc_core::sc_module {
  public:
