@@ -204,8 +204,8 @@ void Stage2::assignUniform(FrameWork& frame, std::int32_t tile, const MinMax& en
   unitCoverage().stage2_smin_smax.sample(1, params_.smin_smax_bits == 1 ? 1 : 0);
 }
 
-TileDecision Stage2::decide(const TileDecisionInputs& in,
-                            const std::function<std::string()>& where) {
+template <typename Where>
+TileDecision Stage2::decide(const TileDecisionInputs& in, const Where& where) {
   if (!decider_->clocked()) return decider_->decide(in);
   const TileDecision d = computeInKernelTime([&] { return decider_->decide(in); });
   const TileDecision twin = decideTile(in, params_.smin_smax_bits);
@@ -213,8 +213,8 @@ TileDecision Stage2::decide(const TileDecisionInputs& in,
   return d;
 }
 
-MinMax Stage2::encodeMinMax(std::uint8_t lo, std::uint8_t hi,
-                            const std::function<std::string()>& where) {
+template <typename Where>
+MinMax Stage2::encodeMinMax(std::uint8_t lo, std::uint8_t hi, const Where& where) {
   if (!decider_->clocked()) return decider_->minMax(lo, hi);
   const MinMax m = computeInKernelTime([&] { return decider_->minMax(lo, hi); });
   const MinMax twin = modules::encodeMinMax(lo, hi, params_.smin_smax_bits);

@@ -99,8 +99,12 @@ class Stage2 : public Unit {
   // The decider's answers, the time a clocked one takes counted as the stage's compute. A
   // clocked one (the RTL) is checked against the TLM twin's arithmetic on the same inputs;
   // `where` names the pair or tile for the report of the first disagreement.
-  TileDecision decide(const TileDecisionInputs& in, const std::function<std::string()>& where);
-  MinMax encodeMinMax(std::uint8_t lo, std::uint8_t hi, const std::function<std::string()>& where);
+  // (A callable, not a std::function: it is built for every pair and called only on a
+  // disagreement.)
+  template <typename Where>
+  TileDecision decide(const TileDecisionInputs& in, const Where& where);
+  template <typename Where>
+  MinMax encodeMinMax(std::uint8_t lo, std::uint8_t hi, const Where& where);
   // A tile of a frame's volume, for a report.
   std::string placeOf(const FrameWork& frame, std::uint32_t volume, std::int32_t tile) const;
   // Sets a tile's Smin / Smax to one value (encoded) and its FS bit.
