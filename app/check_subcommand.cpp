@@ -16,6 +16,9 @@ CheckSubcommand::CheckSubcommand(CLI::App& app)
   cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
   addInjectOption(*cmd_, o_.inject);
   cmd_->add_option("--coverage", o_.coverage, "Write the functional coverage here (JSON)");
+  cmd_->add_option("--rtl-coverage", o_.rtl_coverage,
+                   "Run the RTL blocks with Verilator's line and toggle coverage and write it "
+                   "here (verilator_coverage reads it)");
   addTraceOptions(*cmd_, o_);
 }
 

@@ -28,6 +28,9 @@ RunSubcommand::RunSubcommand(CLI::App& app)
                    "Sampling period of the VCD's values (default 10us)");
   addInjectOption(*cmd_, o_.inject);
   cmd_->add_option("--coverage", o_.coverage, "Write the functional coverage here (JSON)");
+  cmd_->add_option("--rtl-coverage", o_.rtl_coverage,
+                   "Run the RTL blocks with Verilator's line and toggle coverage and write it "
+                   "here (verilator_coverage reads it)");
   addTraceOptions(*cmd_, o_);
 }
 

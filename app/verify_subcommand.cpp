@@ -33,6 +33,9 @@ VerifySubcommand::VerifySubcommand(CLI::App& app)
                    "Also write the merged functional coverage here (JSON)");
   cmd_->add_option("--coverage-baseline", o_.coverage_baseline,
                    "Fail when a bin this coverage file hit is left empty");
+  cmd_->add_option("--rtl-coverage", o_.rtl_coverage,
+                   "Run the RTL blocks with Verilator's line and toggle coverage and write it, "
+                   "merged over the seeds, here (verilator_coverage reads it)");
   addInjectOption(*cmd_, o_.inject);
 }
 

@@ -99,6 +99,7 @@ struct RtlParams {
   bool psvPool() const { return all || psv_pool; }
   bool delayStream() const { return all || delay_stream; }
   bool stage2Decide() const { return all || stage2_decide; }
+  bool any() const { return psvPool() || delayStream() || stage2Decide(); }
 };
 
 struct PipelineConfig {

@@ -12,30 +12,33 @@ namespace hsvsim::modules {
 namespace {
 
 std::unique_ptr<PsvBufferPool> makePool(const config::PipelineConfig& config,
-                                        mem::ArmedFault fault) {
-  if (config.rtl.psvPool() || mutates(fault, "psv_pool")) {
-    return std::make_unique<rtl::PsvPoolTransactor>("psv_pool", config, fault);
+                                        const DebugHooks& hooks) {
+  if (config.rtl.psvPool() || mutates(hooks.fault, "psv_pool")) {
+    return std::make_unique<rtl::PsvPoolTransactor>("psv_pool", config, hooks.fault,
+                                                    hooks.rtl_coverage);
   }
   return std::make_unique<PsvPool>("psv_pool", config.memory.psv_buffers, config.pipeline.timing,
-                                   fault);
+                                   hooks.fault);
 }
 
 std::unique_ptr<DelayStreamController> makeStream(const config::PipelineConfig& config,
                                                   const FrameLayout& layout,
-                                                  mem::ArmedFault fault) {
-  if (config.rtl.delayStream() || mutates(fault, "delay_stream")) {
-    return std::make_unique<rtl::DelayStreamTransactor>("delay_stream", config, layout, fault);
+                                                  const DebugHooks& hooks) {
+  if (config.rtl.delayStream() || mutates(hooks.fault, "delay_stream")) {
+    return std::make_unique<rtl::DelayStreamTransactor>("delay_stream", config, layout, hooks.fault,
+                                                        hooks.rtl_coverage);
   }
   return std::make_unique<DelayStream>("delay_stream", layout, config.delay_stream.outstanding,
-                                       config.pipeline.timing, fault,
+                                       config.pipeline.timing, hooks.fault,
                                        config.delay_stream.history_entries);
 }
 
 std::unique_ptr<TileDecider> makeDecider(const config::PipelineConfig& config,
-                                         golden::Algorithm algorithm, mem::ArmedFault fault) {
+                                         golden::Algorithm algorithm, const DebugHooks& hooks) {
   if (!golden::isHierarchical(algorithm)) return nullptr;
-  if (!config.rtl.stage2Decide() && !mutates(fault, "stage2_decide")) return nullptr;
-  return std::make_unique<rtl::Stage2DecideTransactor>("stage2_decide", config, fault);
+  if (!config.rtl.stage2Decide() && !mutates(hooks.fault, "stage2_decide")) return nullptr;
+  return std::make_unique<rtl::Stage2DecideTransactor>("stage2_decide", config, hooks.fault,
+                                                       hooks.rtl_coverage);
 }
 
 golden::TileGrid checkedGrid(const config::PipelineConfig& config, std::uint32_t width,
@@ -72,10 +75,9 @@ Pipeline::Pipeline(const sc_core::sc_module_name& name, golden::Algorithm algori
       memory_("memory", config_.memory, checkedLayout(layout_, config_), config_.pipeline.timing,
               config_.pipeline.protocol_checks, hooks.fault),
       control_binder_(config_.pipeline.protocol_checks),
-      pool_(golden::isHierarchical(algorithm) ? makePool(config_, hooks.fault) : nullptr),
-      stream_(golden::isHierarchical(algorithm) ? makeStream(config_, layout_, hooks.fault)
-                                                : nullptr),
-      decider_(makeDecider(config_, algorithm, hooks.fault)),
+      pool_(golden::isHierarchical(algorithm) ? makePool(config_, hooks) : nullptr),
+      stream_(golden::isHierarchical(algorithm) ? makeStream(config_, layout_, hooks) : nullptr),
+      decider_(makeDecider(config_, algorithm, hooks)),
       z_to_setup_("z_to_setup", static_cast<int>(config.pipeline.fifo_depth)),
       setup_out_("setup_out", static_cast<int>(config.pipeline.fifo_depth)),
       stage1_to_stage2_("stage1_to_stage2", static_cast<int>(config.pipeline.fifo_depth)),

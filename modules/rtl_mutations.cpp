@@ -6,8 +6,11 @@ namespace hsvsim::modules {
 
 const std::vector<const RtlMutation*>& rtlMutations() {
   static const std::vector<const RtlMutation*> mutations{
-      &kStage2DecideFlippedComparison, &kDelayStreamOffByOneHead, &kDelayStreamStuckWriteValid,
-      &kPsvPoolHighestFreeBuffer};
+      &kStage2DecideFlippedComparison,      &kStage2DecidePerPixelWhenLit,
+      &kStage2DecideBoundaryFromPsvStencil, &kDelayStreamOffByOneHead,
+      &kDelayStreamStuckWriteValid,         &kDelayStreamOverrunsByABeat,
+      &kDelayStreamFreesABeatTooMany,       &kDelayStreamCountsWritesTwice,
+      &kPsvPoolHighestFreeBuffer,           &kPsvPoolStage2IgnoresStage1Holds};
   return mutations;
 }
 
@@ -21,6 +24,10 @@ const RtlMutation* armedMutation(mem::ArmedFault fault) {
 bool mutates(mem::ArmedFault fault, std::string_view block) {
   const RtlMutation* m = armedMutation(fault);
   return m && m->block == block;
+}
+
+std::uint32_t mutationOf(mem::ArmedFault fault, std::string_view block) {
+  return mutates(fault, block) ? armedMutation(fault)->number : 0;
 }
 
 std::string formatMutationTable() {

@@ -64,6 +64,7 @@ Token Stage2::nextToken() {
 }
 
 void Stage2::run() {
+  decider_->start();
   for (;;) {
     const Token t = nextToken();
     switch (t.kind) {

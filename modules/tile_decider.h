@@ -20,6 +20,9 @@ class TileDecider {
   virtual MinMax minMax(std::uint8_t lo, std::uint8_t hi) = 0;
   // Whether a call waits on a clock (the caller first brings the kernel to its own time).
   virtual bool clocked() const = 0;
+  // Called by the stage's thread as the simulation starts: an RTL twin resets its block then,
+  // at the same edges as the other blocks.
+  virtual void start() {}
   // The pins of an RTL twin, into a wave file (testbench/wave_trace.h).
   virtual void traceSignals(sc_core::sc_trace_file* /*file*/, const std::string& /*scope*/) const {}
 };

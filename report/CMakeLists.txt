@@ -8,6 +8,7 @@ add_library(hsvsim_report
   frame_images.cpp
   golden_session.cpp
   image_writer.cpp
+  rtl_code_coverage.cpp
   run_status.cpp
   stats_writer.cpp
   table_report.cpp

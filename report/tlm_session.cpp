@@ -16,9 +16,11 @@
 #include "golden/frame_context.h"
 #include "golden/tile_grid.h"
 #include "modules/fault_catalog.h"
+#include "modules/rtl_mutations.h"
 #include "report/coverage_report.h"
 #include "report/exit_code.h"
 #include "report/frame_images.h"
+#include "report/rtl_code_coverage.h"
 #include "report/run_status.h"
 #include "report/tlm_report.h"
 #include "stimuli/output_file.h"
@@ -275,11 +277,39 @@ struct PreparedRun {
   mem::TransactionTrace trace;
 };
 
+// Verilator's code coverage of the run's RTL blocks into --rtl-coverage's file; its summary
+// line, empty without the option.
+std::string writeRtlCoverage(const TlmSessionOptions& o, const TlmRun& run) {
+  if (o.rtl_coverage.empty()) return {};
+  try {
+    const CodeCoverage points = parseCodeCoverage(run.rtl_coverage, "Verilator's coverage data");
+    stimuli::writeFileAtomically(o.rtl_coverage, formatCodeCoverage(points));
+    return codeCoverageSummaryLine(summarizeCodeCoverage(points)) + " (" + o.rtl_coverage + ")\n";
+  } catch (const std::runtime_error& e) {
+    throw CommandFailure{kExitOutput, e.what()};
+  }
+}
+
+// --rtl-coverage measures RTL blocks as designed: it needs one to run, and no mutation.
+void checkRtlCoverage(const TlmSessionOptions& o, const PreparedRun& p) {
+  if (o.rtl_coverage.empty()) return;
+  if (!p.config.rtl.any()) {
+    throw CommandFailure{kExitUsage,
+                         "--rtl-coverage " + o.rtl_coverage +
+                             ": no RTL block runs (set rtl.all=true, or an rtl.* block)"};
+  }
+  if (modules::armedMutation(p.fault)) {
+    throw CommandFailure{kExitUsage, "--rtl-coverage " + o.rtl_coverage + ": --inject " + o.inject +
+                                         " runs a mutated block, which has no coverage build"};
+  }
+}
+
 // The run once its inputs are read; `status` is set for `run`, empty for `check`.
 int runChecked(const TlmSessionOptions& o, PreparedRun& prepared,
                std::optional<RunStatus>& status) {
   auto& [config, fault, waves, frames, description, images_at, trace_csv, trace] = prepared;
-  const modules::DebugHooks hooks{fault, trace_csv.empty() ? nullptr : &trace};
+  const modules::DebugHooks hooks{fault, trace_csv.empty() ? nullptr : &trace,
+                                  !o.rtl_coverage.empty()};
   const bool keep_images = !o.check_only && o.images;
   testbench::RunScoreboard scoreboard(frames, o.algorithms, config,
                                       keep_images ? std::optional(images_at) : std::nullopt,
@@ -312,6 +342,7 @@ int runChecked(const TlmSessionOptions& o, PreparedRun& prepared,
       throw CommandFailure{kExitOutput, e.what()};
     }
   }
+  const std::string rtl_coverage_line = writeRtlCoverage(o, run);
   if (o.check_only) {
     for (std::size_t i = 0; i < scoreboard.verdicts().size(); ++i) {
       const AlgorithmVerdict& v = scoreboard.verdicts()[i];
@@ -330,7 +361,8 @@ int runChecked(const TlmSessionOptions& o, PreparedRun& prepared,
   writeRunOutputs(o.out_dir, report, text);
   std::cout << text << "\n"
             << coverageSummaryLine(coverage)
-            << (o.coverage.empty() ? "; --coverage FILE writes every bin\n" : "\n");
+            << (o.coverage.empty() ? "; --coverage FILE writes every bin\n" : "\n")
+            << rtl_coverage_line;
   return status->complete(exact ? kExitOk : kExitMismatch);
 }
 
@@ -356,6 +388,7 @@ int runTlmSession(const TlmSessionOptions& o) {
       std::cerr << "hsvsim: warning: fault " << o.inject
                 << " armed (--inject): the model is deliberately wrong\n";
     }
+    checkRtlCoverage(o, p);
     p.waves = waveOptions(o);
     p.frames = readFrames(o.input, p.description);
     // Scenes keep DB's precondition by construction (scene_test); streams may not.

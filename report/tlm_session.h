@@ -37,6 +37,8 @@ struct TlmSessionOptions {
   testbench::FrameRange vcd_frames;  // frame indices of the input
   std::string inject;                // a fault to arm (tlm/fault.h); empty: none
   std::string coverage;       // where to write the functional coverage (JSON); empty: nowhere
+  std::string rtl_coverage;   // where to write the RTL blocks' Verilator code coverage; empty:
+                              // nowhere, and the blocks run without it
   std::string trace_tile;     // "X,Y": trace that tile (docs/verification.md)
   std::string trace_address;  // "A..B" or "A" (decimal or 0x hex): trace those bytes
   std::string trace_csv;      // where the trace goes; empty: <out>/trace.csv (run only)

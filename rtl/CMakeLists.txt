@@ -12,7 +12,7 @@ endif()
 
 # The Verilated models and Verilator's runtime, without the project's warnings (generated
 # code). Their messages go through rtl/verilator_messages.h, not to stdout.
-add_library(hsvsim_rtl_models STATIC verilator_messages.cpp)
+add_library(hsvsim_rtl_models STATIC code_coverage_data.cpp verilator_messages.cpp)
 target_include_directories(hsvsim_rtl_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(hsvsim_rtl_models PUBLIC VL_PRINTF=hsvsim_verilator_print)
 target_compile_options(hsvsim_rtl_models PUBLIC
@@ -21,34 +21,27 @@ if(HSVSIM_SANITIZE)
   target_compile_options(hsvsim_rtl_models PRIVATE -fsanitize=address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 endif()
+# Each block three times (docs/rtl.md, "Builds"): V<block> as designed; V<block>__coverage
+# with Verilator's line and toggle coverage (--coverage), which --rtl-coverage runs; and
+# V<block>__mutants, the mutant schema: every mutation of the block compiled in
+# (HSVSIM_MUTANTS), the one its mutation_i pin names acting (modules/rtl_mutations.h).
+set(HSVSIM_RTL_MODELS "")
 foreach(block IN LISTS HSVSIM_RTL_BLOCKS)
-  verilate(hsvsim_rtl_models SYSTEMC
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${block}.sv
-    PREFIX V${block}
-    DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/V${block}
-    VERILATOR_ARGS --assert -Wall -y ${CMAKE_CURRENT_SOURCE_DIR})
-endforeach()
-# The RTL mutations (modules/rtl_mutations.h): each block again, with HSVSIM_MUTATION_<NAME>
-# defined, as V<block>__<name>.
-set(HSVSIM_RTL_MUTATIONS stage2_decide:flipped_comparison delay_stream:off_by_one_head
-  delay_stream:stuck_write_valid psv_pool:highest_free_buffer)
-set(HSVSIM_RTL_MODELS ${HSVSIM_RTL_BLOCKS})
-foreach(mutation IN LISTS HSVSIM_RTL_MUTATIONS)
-  string(REPLACE ":" ";" parts ${mutation})
-  list(GET parts 0 block)
-  list(GET parts 1 name)
-  string(TOUPPER ${name} define)
-  verilate(hsvsim_rtl_models SYSTEMC
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${block}.sv
-    PREFIX V${block}__${name}
-    DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/V${block}__${name}
-    VERILATOR_ARGS --assert -Wall -y ${CMAKE_CURRENT_SOURCE_DIR} -DHSVSIM_MUTATION_${define})
-  list(APPEND HSVSIM_RTL_MODELS ${block}__${name})
+  set(sources SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/${block}.sv)
+  set(arguments --assert -Wall -y ${CMAKE_CURRENT_SOURCE_DIR})
+  verilate(hsvsim_rtl_models SYSTEMC ${sources} PREFIX V${block}
+    DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/V${block} VERILATOR_ARGS ${arguments})
+  verilate(hsvsim_rtl_models SYSTEMC COVERAGE ${sources} PREFIX V${block}__coverage
+    DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/V${block}__coverage VERILATOR_ARGS ${arguments})
+  verilate(hsvsim_rtl_models SYSTEMC ${sources} PREFIX V${block}__mutants
+    DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/V${block}__mutants
+    VERILATOR_ARGS ${arguments} -DHSVSIM_MUTANTS)
+  list(APPEND HSVSIM_RTL_MODELS ${block} ${block}__coverage ${block}__mutants)
 endforeach()
 target_link_libraries(hsvsim_rtl_models PUBLIC PkgConfig::SYSTEMC)
 
 # The transactors: each block behind its TLM twin's interface.
-add_library(hsvsim_rtl delay_stream_transactor.cpp psv_pool_transactor.cpp
+add_library(hsvsim_rtl delay_stream_transactor.cpp pin_coverage.cpp psv_pool_transactor.cpp
   stage2_decide_transactor.cpp)
 target_link_libraries(hsvsim_rtl PUBLIC hsvsim_modules hsvsim_rtl_models)
 # Verilator's headers and the generated ones as system headers: their warnings are not ours.

@@ -22,8 +22,11 @@
 // Latency: the writer's commit and the reader's free change used_o at their rising edge;
 // see the writer and the reader for theirs.
 //
-// Mutations (docs/rtl.md, "Mutations"): HSVSIM_MUTATION_OFF_BY_ONE_HEAD wraps the head one
-// byte late; the writer has HSVSIM_MUTATION_STUCK_WRITE_VALID.
+// Mutations (docs/rtl.md, "Mutations"): built with HSVSIM_MUTANTS, the block and its writer
+// and reader have the pin mutation_i, and each mutation of rtl/delay_stream_mutants.svh acts
+// while mutation_i names it (0: none): here the head's wrap, the bytes freed and the bytes
+// written; in the writer the write channel's valid, its ready and the fit test; in the
+// reader the read channels' readies.
 //
 // Assertions: the head stays in the ring, the ring never holds more than its capacity, the reader never frees bytes
 // the ring does not hold, no byte is written that was not taken, and each channel's own (valid held until ready, known kinds).
@@ -35,10 +38,15 @@ module delay_stream #(
 ) (
     input logic                   clk_i,
     input logic                   rst_ni,
+`ifdef HSVSIM_MUTANTS
+    input logic [            7:0] mutation_i,
+`endif
+    /* verilator coverage_off */  // configuration: constant out of reset, no toggles to cover
     input logic [           63:0] cfg_base_i,
     input logic [OFFSET_BITS-1:0] cfg_capacity_i,
     input logic [  CountBits-1:0] cfg_entries_i,
     input logic [            3:0] cfg_index_bits_i,
+    /* verilator coverage_on */
 
     input  logic         in_valid_i,
     output logic         in_ready_o,
@@ -107,6 +115,9 @@ module delay_stream #(
   ) writer (
       .clk_i,
       .rst_ni,
+`ifdef HSVSIM_MUTANTS
+      .mutation_i,
+`endif
       .cfg_base_i,
       .cfg_capacity_i,
       .cfg_entries_i,
@@ -140,6 +151,9 @@ module delay_stream #(
   ) reader (
       .clk_i,
       .rst_ni,
+`ifdef HSVSIM_MUTANTS
+      .mutation_i,
+`endif
       .cfg_base_i,
       .cfg_capacity_i,
       .cfg_entries_i,
@@ -170,17 +184,33 @@ module delay_stream #(
       .state_o(reader_state_o)
   );
 
+`ifdef HSVSIM_MUTANTS
+`include "delay_stream_mutants.svh"
+`endif
+
+  // The bytes a read gives back, and the bytes the writer's last beat completes.
+  logic [OFFSET_BITS-1:0] freed, filling;
+`ifdef HSVSIM_MUTANTS
+  assign freed = free ? OFFSET_BITS'(free_bytes) + (mutation_i == MutFreesABeatTooMany ? 16 : 0) : '0;
+  assign filling = written ? OFFSET_BITS'(commit_bytes) << (mutation_i == MutCountsWritesTwice) : '0;
+`else
+  assign freed = free ? OFFSET_BITS'(free_bytes) : '0;
+  assign filling = written ? OFFSET_BITS'(commit_bytes) : '0;
+`endif
+
   // The head after a free, wrapped at the ring's end.
   logic [OFFSET_BITS:0] head_sum;
   logic [OFFSET_BITS-1:0] next_head;
-  assign head_sum = (OFFSET_BITS + 1)'(head_q) + (OFFSET_BITS + 1)'(free_bytes);
-`ifdef HSVSIM_MUTATION_OFF_BY_ONE_HEAD
-  assign next_head = head_sum > (OFFSET_BITS + 1)'(cfg_capacity_i) ?
-      OFFSET_BITS'(head_sum - (OFFSET_BITS + 1)'(cfg_capacity_i)) : OFFSET_BITS'(head_sum);
+  logic head_wraps;
+  assign head_sum = (OFFSET_BITS + 1)'(head_q) + (OFFSET_BITS + 1)'(freed);
+`ifdef HSVSIM_MUTANTS
+  assign head_wraps = mutation_i == MutOffByOneHead ? head_sum > (OFFSET_BITS + 1)'(cfg_capacity_i) :
+      head_sum >= (OFFSET_BITS + 1)'(cfg_capacity_i);
 `else
-  assign next_head = head_sum >= (OFFSET_BITS + 1)'(cfg_capacity_i) ?
-      OFFSET_BITS'(head_sum - (OFFSET_BITS + 1)'(cfg_capacity_i)) : OFFSET_BITS'(head_sum);
+  assign head_wraps = head_sum >= (OFFSET_BITS + 1)'(cfg_capacity_i);
 `endif
+  assign next_head = head_wraps ?
+      OFFSET_BITS'(head_sum - (OFFSET_BITS + 1)'(cfg_capacity_i)) : OFFSET_BITS'(head_sum);
 
   always_ff @(posedge clk_i) begin
     if (!rst_ni) begin
@@ -189,10 +219,8 @@ module delay_stream #(
       filled_q <= '0;
     end else begin
       if (free) head_q <= next_head;
-      used_q <= used_q + (commit ? OFFSET_BITS'(commit_bytes) : '0) -
-          (free ? OFFSET_BITS'(free_bytes) : '0);
-      filled_q <= filled_q + (written ? OFFSET_BITS'(commit_bytes) : '0) -
-          (free ? OFFSET_BITS'(free_bytes) : '0);
+      used_q <= used_q + (commit ? OFFSET_BITS'(commit_bytes) : '0) - freed;
+      filled_q <= filled_q + filling - freed;
     end
   end
 
@@ -207,8 +235,8 @@ module delay_stream #(
       else $error("delay_stream: an entry of %0d bytes overruns the ring (%0d free)",
                   commit_bytes, space);
       free_within_used :
-      assert (!free || OFFSET_BITS'(free_bytes) <= used_q)
-      else $error("delay_stream: %0d bytes read back, the ring holds %0d", free_bytes, used_q);
+      assert (freed <= used_q)
+      else $error("delay_stream: %0d bytes read back, the ring holds %0d", freed, used_q);
       filled_within_used :
       assert (filled_q <= used_q)
       else $error("delay_stream: %0d bytes written, the ring holds %0d", filled_q, used_q);

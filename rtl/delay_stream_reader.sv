@@ -40,10 +40,15 @@ module delay_stream_reader #(
 ) (
     input logic                   clk_i,
     input logic                   rst_ni,
+`ifdef HSVSIM_MUTANTS
+    input logic [            7:0] mutation_i,
+`endif
+    /* verilator coverage_off */  // configuration: constant out of reset, no toggles to cover
     input logic [           63:0] cfg_base_i,
     input logic [OFFSET_BITS-1:0] cfg_capacity_i,
     input logic [  CountBits-1:0] cfg_entries_i,
     input logic [            3:0] cfg_index_bits_i,
+    /* verilator coverage_on */
 
     input  logic       rd_valid_i,
     output logic       rd_ready_o,
@@ -152,6 +157,17 @@ module delay_stream_reader #(
   assign data_in = state_q == Data && mr_rsp_valid_i && mr_rsp_last_i &&
       (piece_q || first_piece == bytes_q);
 
+  // Whether the memory takes the request, and Stage 2 the response.
+  logic request_taken, response_taken;
+`ifdef HSVSIM_MUTANTS
+`include "delay_stream_mutants.svh"
+  assign request_taken = mr_req_ready_i || mutation_i == MutIgnoresReady;
+  assign response_taken = rsp_ready_i || mutation_i == MutIgnoresReady;
+`else
+  assign request_taken = mr_req_ready_i;
+  assign response_taken = rsp_ready_i;
+`endif
+
   assign rd_ready_o = state_q == Idle && (rd_kind_i == KindFrame ||
       OFFSET_BITS'(rd_bytes_i) <= filled_i);
   assign mr_req_valid_o = state_q == Request;
@@ -186,7 +202,7 @@ module delay_stream_reader #(
           misses_q <= '0;
           state_q <= Request;
         end
-        Request: if (mr_req_ready_i) state_q <= Data;
+        Request: if (request_taken) state_q <= Data;
         Data:
         if (mr_rsp_valid_i) begin
           entry_q <= entry_q | (512'(mr_rsp_data_i) << (8 * (32'(piece_from) + 16 * 32'(beat_q))));
@@ -222,10 +238,10 @@ module delay_stream_reader #(
           end
         end
         Respond:
-        if (rsp_ready_i) begin
+        if (response_taken) begin
           state_q <= dup_q ? Repeat : Idle;
         end
-        Repeat: if (rsp_ready_i) state_q <= Idle;
+        Repeat: if (response_taken) state_q <= Idle;
         default: state_q <= Idle;
       endcase
     end

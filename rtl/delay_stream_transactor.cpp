@@ -4,12 +4,14 @@
 #include <cstring>
 
 #include "Vdelay_stream.h"
-#include "Vdelay_stream__off_by_one_head.h"
-#include "Vdelay_stream__stuck_write_valid.h"
-#include "modules/rtl_mutations.h"
+#include "Vdelay_stream__coverage.h"
+#include "Vdelay_stream__mutants.h"
 #include "modules/twin_disagreement.h"
 #include "modules/unit_coverage.h"
+#include "rtl/block_build.h"
 #include "rtl/byte_lanes.h"
+#include "rtl/code_coverage_data.h"
+#include "rtl/pin_coverage.h"
 #include "rtl/pin_drive.h"
 #include "rtl/verilator_messages.h"
 
@@ -60,7 +62,7 @@ std::uint32_t log2Of(std::uint32_t power_of_two) {
 DelayStreamTransactor::DelayStreamTransactor(const sc_core::sc_module_name& name,
                                              const config::PipelineConfig& config,
                                              const modules::FrameLayout& layout,
-                                             mem::ArmedFault fault)
+                                             mem::ArmedFault fault, bool code_coverage)
     : DelayStreamController(name, config.delay_stream.outstanding, config.pipeline.timing),
       capacity_(layout.ringBytes()),
       outstanding_(config.delay_stream.outstanding),
@@ -111,12 +113,17 @@ DelayStreamTransactor::DelayStreamTransactor(const sc_core::sc_module_name& name
       full_("full"),
       writer_state_("writer_state"),
       reader_state_("reader_state"),
-      block_(makeBlock(fault)),
+      code_coverage_(code_coverage),
+      mutation_("mutation"),
+      block_(makeBuild<Vdelay_stream, Vdelay_stream__coverage, Vdelay_stream__mutants>(
+          blockBuild(fault, code_coverage, "delay_stream"), mutation_,
+          [this](auto block) { return bindBlock(std::move(block)); })),
       work_("work"),
       write_queued_("write_queued"),
       read_queued_("read_queued"),
       writes_issued_("writes_issued") {
   catchVerilatorErrors();
+  rtlPinCoverage();  // registers the RTL points: a run with this block reports each
   cfg_base_.write(layout.ringBase());
   cfg_capacity_.write(capacity_);
   cfg_entries_.write(config.delay_stream.history_entries);
@@ -131,16 +138,6 @@ DelayStreamTransactor::DelayStreamTransactor(const sc_core::sc_module_name& name
 }
 
 DelayStreamTransactor::~DelayStreamTransactor() = default;
-
-std::unique_ptr<sc_core::sc_module> DelayStreamTransactor::makeBlock(mem::ArmedFault mutation) {
-  if (mutation == &modules::kDelayStreamOffByOneHead.info) {
-    return bindBlock(std::make_unique<Vdelay_stream__off_by_one_head>("block"));
-  }
-  if (mutation == &modules::kDelayStreamStuckWriteValid.info) {
-    return bindBlock(std::make_unique<Vdelay_stream__stuck_write_valid>("block"));
-  }
-  return bindBlock(std::make_unique<Vdelay_stream>("block"));
-}
 
 template <class Block>
 std::unique_ptr<sc_core::sc_module> DelayStreamTransactor::bindBlock(std::unique_ptr<Block> block) {
@@ -194,6 +191,7 @@ std::unique_ptr<sc_core::sc_module> DelayStreamTransactor::bindBlock(std::unique
 
 void DelayStreamTransactor::run() {
   clock_.reset(rst_n_);
+  if (code_coverage_) restartCodeCoverage();
   for (;;) {
     clock_.fall();
     checkAssertions(name(), last_rise_);
@@ -208,6 +206,7 @@ void DelayStreamTransactor::run() {
       if (!undriven()) wait(work_ | writer.arrived() | reader.arrived());
       continue;
     }
+    coverPins();
     takeWriter();
     takeReader();
     takeMemory();
@@ -439,6 +438,48 @@ void DelayStreamTransactor::checkPieceAgainstTwin() {
   if (w.checked >= w.bytes.size()) twin_writes_.pop_front();
 }
 
+void DelayStreamTransactor::coverPins() {
+  const RtlPinCoverage& c = rtlPinCoverage();
+  mem::Coverpoint& channel = c.stream_channel;
+  const std::uint64_t ring_end = cfg_base_.read() + capacity_;
+  if (writer_state_.read() == kWriterSpace && full_.read()) {
+    channel.sample(kChannelEntryWaitsForSpace);
+  }
+  if (mw_valid_.read()) {
+    if (!mw_ready_.read()) {
+      channel.sample(kChannelWriteBeatWaitsForMemory);
+    } else if (mw_last_.read() && mw_addr_.read() + mw_bytes_.read() == ring_end) {
+      channel.sample(kChannelWritePieceEndsAtRingEnd);
+    }
+  }
+  if (rd_valid_.read()) {
+    if (!rd_ready_.read() && reader_state_.read() == kReaderIdle) {
+      channel.sample(kChannelReadWaitsForWrittenBytes);
+    } else if (rd_ready_.read() && rd_kind_.read() == kKindFrame) {
+      channel.sample(kChannelReaderHistoryReset);
+    }
+  }
+  if (mr_req_valid_.read() && mr_req_ready_.read() &&
+      mr_req_addr_.read() + mr_req_bytes_.read() == ring_end) {
+    channel.sample(kChannelReadPieceEndsAtRingEnd);
+  }
+  if (rsp_valid_.read() && rsp_error_.read()) channel.sample(kChannelErrorResponse);
+  if (!done_valid_.read() || !writing_) return;
+  const std::uint32_t bytes = done_bytes_.read();
+  switch (writing_->kind) {
+    case modules::RingEntryKind::Triangle:
+      // The header is under a beat: each vertex not found takes 16 bytes.
+      c.stream_entry.sample(kEntryTriangle0Hits + 3 - std::min<std::uint32_t>(3, bytes / 16));
+      break;
+    case modules::RingEntryKind::RenderState:
+      c.stream_entry.sample(bytes > 0 ? kEntryRenderState : kEntryRepeatedRenderState);
+      break;
+    case modules::RingEntryKind::FrameBegin:
+      c.stream_entry.sample(kEntryFrameBegin);
+      break;
+  }
+}
+
 void DelayStreamTransactor::takeWriter() {
   if (in_valid_.read() && in_ready_.read()) in_presented_ = false;
   if (!done_valid_.read()) return;
@@ -488,8 +529,25 @@ void DelayStreamTransactor::takeReader() {
     std::memcpy(a.data.data(), &word, sizeof word);
     a.length = modules::DelayStreamRegisters::kWordBytes;
   }
+  checkAnswerAgainstTwin(a);
   answers_.push_back(std::move(a));
   read_phase_ = ReadPhase::Idle;
+}
+
+void DelayStreamTransactor::checkAnswerAgainstTwin(const Answer& a) {
+  const std::uint64_t entry = entries_read_++;
+  const modules::RingEntry& e = a.entry;
+  if (e.kind != modules::RingEntryKind::Triangle || !e.volume || !e.volume->source) return;
+  const auto& written = e.volume->source->triangles[e.triangle].v;
+  const auto* expected = reinterpret_cast<const std::uint8_t*>(written.data());
+  const std::size_t n = sizeof written;
+  if (!a.error && std::equal(a.data.begin(), a.data.begin() + n, expected)) return;
+  modules::reportTwinDisagreement(
+      name(),
+      "the reader's answer " + std::to_string(entry) + " (volume " +
+          std::to_string(e.volume->prepared.id) + ", triangle " + std::to_string(e.triangle) + ")",
+      a.error ? std::string("an error response") : hexBytes(a.data.data(), n),
+      hexBytes(expected, n));
 }
 
 void DelayStreamTransactor::takeMemory() {

@@ -31,8 +31,11 @@ namespace hsvsim::rtl {
 
 class DelayStreamTransactor : public modules::DelayStreamController {
  public:
+  // `fault`: the run's armed fault, on the block's pins, or one of its mutations (its
+  // mutants run); `code_coverage`: run the block Verilated with coverage (rtl/block_build.h).
   DelayStreamTransactor(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
-                        const modules::FrameLayout& layout, mem::ArmedFault fault = nullptr);
+                        const modules::FrameLayout& layout, mem::ArmedFault fault = nullptr,
+                        bool code_coverage = false);
   ~DelayStreamTransactor() override;
 
   std::uint64_t occupancy() const override { return used_.read(); }
@@ -132,12 +135,14 @@ class DelayStreamTransactor : public modules::DelayStreamController {
   sc_core::sc_signal<std::uint64_t> head_, used_;
   sc_core::sc_signal<bool> full_;
   sc_core::sc_signal<std::uint32_t> writer_state_, reader_state_;
-  // The block, Verilated as built or mutated (modules/rtl_mutations.h), its pins bound to
-  // the signals above.
-  std::unique_ptr<sc_core::sc_module> makeBlock(mem::ArmedFault mutation);
+  bool code_coverage_;                          // the block's coverage build runs
+  sc_core::sc_signal<std::uint32_t> mutation_;  // the mutants' mutation_i
+  // The block in the build rtl/block_build.h names, its pins bound to the signals above.
   template <class Block>
   std::unique_ptr<sc_core::sc_module> bindBlock(std::unique_ptr<Block> block);
   std::unique_ptr<sc_core::sc_module> block_;
+  // Samples rtl/pin_coverage.h's delay-stream points on the pins of the coming rising edge.
+  void coverPins();
 
   sc_core::sc_event work_, write_queued_, read_queued_, writes_issued_;
   sc_core::sc_time last_rise_;
@@ -163,6 +168,9 @@ class DelayStreamTransactor : public modules::DelayStreamController {
     bool error;
   };
   std::deque<Answer> answers_;
+  // The twin check of an answer: a triangle's bytes are the ones Stage 1 wrote.
+  void checkAnswerAgainstTwin(const Answer& a);
+  std::uint64_t entries_read_ = 0;
   bool request_seen_ = false;  // Stage 2's request at the front, since request_seen_at_
   sc_core::sc_time request_seen_at_;
   // The memory channels.

@@ -42,10 +42,15 @@ module delay_stream_writer #(
 ) (
     input logic                   clk_i,
     input logic                   rst_ni,
+`ifdef HSVSIM_MUTANTS
+    input logic [            7:0] mutation_i,
+`endif
+    /* verilator coverage_off */  // configuration: constant out of reset, no toggles to cover
     input logic [           63:0] cfg_base_i,
     input logic [OFFSET_BITS-1:0] cfg_capacity_i,
     input logic [  CountBits-1:0] cfg_entries_i,
     input logic [            3:0] cfg_index_bits_i,  // log2(cfg_entries_i)
+    /* verilator coverage_on */
 
     input  logic         in_valid_i,
     output logic         in_ready_o,
@@ -142,23 +147,32 @@ module delay_stream_writer #(
   assign piece_bytes = piece_q ? bytes_q - first_bytes_q : first_piece;
   assign piece_from = piece_q ? first_bytes_q : 6'd0;
 
-  assign in_ready_o = state_q == Idle;
-  assign full_o = state_q == Space && OFFSET_BITS'(bytes_q) > space_i;
-  assign commit_o = state_q == Space && !full_o && done_ready_i;
-  assign commit_bytes_o = bytes_q;
-`ifdef HSVSIM_MUTATION_STUCK_WRITE_VALID
-  // The mutation: valid stays up for a cycle after an entry's last beat.
-  logic stuck_q;
-  always_ff @(posedge clk_i) stuck_q <= rst_ni && state_q == Write && mw_ready_i && written_o;
+  // Whether the memory takes the current beat.
+  logic beat_taken;
+`ifdef HSVSIM_MUTANTS
+`include "delay_stream_mutants.svh"
+  assign beat_taken = mw_ready_i || mutation_i == MutIgnoresReady;
+  assign full_o = state_q == Space && OFFSET_BITS'(bytes_q) >
+      space_i + (mutation_i == MutOverrunsByABeat ? 16 : 0);
+  logic stuck_q;  // MutStuckWriteValid: valid stays up a cycle after an entry's last beat
+  always_ff @(posedge clk_i) begin
+    stuck_q <= rst_ni && mutation_i == MutStuckWriteValid && state_q == Write && mw_ready_i &&
+        written_o;
+  end
   assign mw_valid_o = state_q == Write || stuck_q;
 `else
+  assign beat_taken = mw_ready_i;
+  assign full_o = state_q == Space && OFFSET_BITS'(bytes_q) > space_i;
   assign mw_valid_o = state_q == Write;
 `endif
+  assign in_ready_o = state_q == Idle;
+  assign commit_o = state_q == Space && !full_o && done_ready_i;
+  assign commit_bytes_o = bytes_q;
   assign mw_addr_o = cfg_base_i + 64'(offset_q);
   assign mw_bytes_o = piece_bytes;
   assign mw_data_o = 128'(entry >> (8 * (32'(piece_from) + 16 * 32'(beat_q))));
   assign mw_last_o = 32'(beat_q) * 16 + 16 >= 32'(piece_bytes);
-  assign written_o = mw_valid_o && mw_ready_i && mw_last_o && (piece_q || first_piece == bytes_q);
+  assign written_o = mw_valid_o && beat_taken && mw_last_o && (piece_q || first_piece == bytes_q);
   assign done_valid_o = state_q == Done || (state_q == Space && !full_o);
   assign done_bytes_o = bytes_q;
   assign state_o = state_q;
@@ -217,7 +231,7 @@ module delay_stream_writer #(
           state_q <= Write;
         end
         Write:
-        if (mw_ready_i) begin
+        if (beat_taken) begin
           beat_q <= beat_q + 1'b1;
           if (mw_last_o) begin
             beat_q <= '0;

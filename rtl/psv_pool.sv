@@ -30,8 +30,10 @@
 //   cycle from a request presented after the edge. One lock, one release and one hold and
 //   one drop per stage per cycle.
 //
-// Mutations (docs/rtl.md, "Mutations"): HSVSIM_MUTATION_HIGHEST_FREE_BUFFER locks the
-// highest-numbered free buffer instead of the lowest.
+// Mutations (docs/rtl.md, "Mutations"): built with HSVSIM_MUTANTS, the block has the pin
+// mutation_i and each mutation below acts while mutation_i names it (0: none).
+//   1 highest free buffer: a lock takes the highest-numbered free buffer, not the lowest;
+//   2 Stage 2 ignores Stage 1's holds: Stage 2's hold table sees none of Stage 1's ranges.
 //
 // Assertions: a release of a buffer that is not locked or is out of range, a lock request
 // withdrawn before its ready, a line held by both stages; each stage's hold table has its
@@ -47,7 +49,12 @@ module psv_pool #(
 ) (
     input logic clk_i,
     input logic rst_ni,
+`ifdef HSVSIM_MUTANTS
+    input logic [7:0] mutation_i,
+`endif
+    /* verilator coverage_off */  // configuration: constant out of reset, no toggles to cover
     input logic [CountBits-1:0] cfg_buffers_i,  // buffers in use, 1..BUFFERS
+    /* verilator coverage_on */
 
     input  logic                  lock_valid_i,
     output logic                  lock_ready_o,
@@ -94,15 +101,23 @@ module psv_pool #(
       (BUFFERS'(1) << release_buffer_i) : '0;
   assign lockable = in_use & ~(locked_q & ~releasing);
 
+`ifdef HSVSIM_MUTANTS
+  localparam logic [7:0] MutHighestFreeBuffer = 8'd1;
+  localparam logic [7:0] MutStage2IgnoresStage1Holds = 8'd2;
+`endif
+
   always_comb begin
     lock_buffer_o = '0;
-`ifdef HSVSIM_MUTATION_HIGHEST_FREE_BUFFER
-    for (int b = 0; b < BUFFERS; b++) begin
-`else
     for (int b = BUFFERS - 1; b >= 0; b--) begin
-`endif
       if (lockable[b]) lock_buffer_o = BufferBits'(b);
     end
+`ifdef HSVSIM_MUTANTS
+    if (mutation_i == MutHighestFreeBuffer) begin
+      for (int b = 0; b < BUFFERS; b++) begin
+        if (lockable[b]) lock_buffer_o = BufferBits'(b);
+      end
+    end
+`endif
   end
   assign lock_ready_o = |lockable;
   assign lock_fire = lock_valid_i && lock_ready_o;
@@ -134,6 +149,12 @@ module psv_pool #(
   logic [HOLD_ENTRIES-1:0] s1_valid, s2_valid;
   logic [HOLD_ENTRIES*LINE_BITS-1:0] s1_first, s1_last, s2_first, s2_last;
   logic requests_overlap;
+  logic [HOLD_ENTRIES-1:0] s1_valid_seen_by_s2;
+`ifdef HSVSIM_MUTANTS
+  assign s1_valid_seen_by_s2 = mutation_i == MutStage2IgnoresStage1Holds ? '0 : s1_valid;
+`else
+  assign s1_valid_seen_by_s2 = s1_valid;
+`endif
   assign requests_overlap = s1_hold_valid_i && s2_hold_valid_i &&
       s1_hold_first_i <= s2_hold_last_i && s2_hold_first_i <= s1_hold_last_i;
 
@@ -174,7 +195,7 @@ module psv_pool #(
       .hold_block_i(1'b0),
       .drop_valid_i(s2_drop_valid_i),
       .drop_first_i(s2_drop_first_i),
-      .other_valid_i(s1_valid),
+      .other_valid_i(s1_valid_seen_by_s2),
       .other_first_i(s1_first),
       .other_last_i(s1_last),
       .entry_valid_o(s2_valid),
@@ -209,9 +230,13 @@ module psv_pool #(
       end
     end
   end
-  line_held_by_both :
-  assert property (@(posedge clk_i) disable iff (!rst_ni) shared == '0)
-  else $error("psv_pool: a PSV line is held by both stages");
+  always_ff @(posedge clk_i) begin
+    if (rst_ni) begin
+      line_held_by_both :
+      assert (shared == '0)
+      else $error("psv_pool: a PSV line is held by both stages");
+    end
+  end
 
   lock_valid_held :
   assert property (@(posedge clk_i) disable iff (!rst_ni)

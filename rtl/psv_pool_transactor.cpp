@@ -4,12 +4,15 @@
 #include <cstring>
 
 #include "Vpsv_pool.h"
-#include "Vpsv_pool__highest_free_buffer.h"
+#include "Vpsv_pool__coverage.h"
+#include "Vpsv_pool__mutants.h"
 #include "config/config_error.h"
 #include "modules/psv_pool.h"
-#include "modules/rtl_mutations.h"
 #include "modules/twin_disagreement.h"
 #include "modules/unit_coverage.h"
+#include "rtl/block_build.h"
+#include "rtl/code_coverage_data.h"
+#include "rtl/pin_coverage.h"
 #include "rtl/pin_drive.h"
 #include "rtl/verilator_messages.h"
 
@@ -56,7 +59,8 @@ PsvPoolTransactor::StagePins::StagePins(const std::string& prefix)
       granted((prefix + "_granted").c_str()) {}
 
 PsvPoolTransactor::PsvPoolTransactor(const sc_core::sc_module_name& name,
-                                     const config::PipelineConfig& config, mem::ArmedFault fault)
+                                     const config::PipelineConfig& config, mem::ArmedFault fault,
+                                     bool code_coverage)
     : PsvBufferPool(name, config.pipeline.timing),
       buffers_(checked(config).memory.psv_buffers),
       line_bytes_(config.psvLineBytes()),
@@ -75,11 +79,14 @@ PsvPoolTransactor::PsvPoolTransactor(const sc_core::sc_module_name& name,
       locked_mask_("locked"),
       locked_count_("locked_count"),
       stages_{std::make_unique<StagePins>("s1"), std::make_unique<StagePins>("s2")},
-      block_(fault == &modules::kPsvPoolHighestFreeBuffer.info
-                 ? bindBlock(std::make_unique<Vpsv_pool__highest_free_buffer>("block"))
-                 : bindBlock(std::make_unique<Vpsv_pool>("block"))),
+      code_coverage_(code_coverage),
+      mutation_("mutation"),
+      block_(makeBuild<Vpsv_pool, Vpsv_pool__coverage, Vpsv_pool__mutants>(
+          blockBuild(fault, code_coverage, "psv_pool"), mutation_,
+          [this](auto block) { return bindBlock(std::move(block)); })),
       work_("work") {
   catchVerilatorErrors();
+  rtlPinCoverage();  // registers the RTL points: a run with this block reports each
   cfg_buffers_.write(buffers_);
   SC_HAS_PROCESS(PsvPoolTransactor);
   SC_THREAD(run);
@@ -154,6 +161,7 @@ bool PsvPoolTransactor::hasWork() const {
 
 void PsvPoolTransactor::run() {
   clock_.reset(rst_n_);
+  if (code_coverage_) restartCodeCoverage();
   for (;;) {
     clock_.fall();
     checkAssertions(name(), last_rise_);
@@ -172,6 +180,7 @@ void PsvPoolTransactor::run() {
       continue;
     }
     faulted_lock_ = false;
+    coverPins();
     takeTransfers();
     clock_.rise();
     last_rise_ = sc_core::sc_time_stamp();
@@ -260,6 +269,33 @@ void PsvPoolTransactor::checkLockAgainstTwin() {
   if (lock_buffer_.read() != expected) {
     modules::reportTwinDisagreement(name(), where, "buffer " + std::to_string(lock_buffer_.read()),
                                     "buffer " + std::to_string(expected));
+  }
+}
+
+void PsvPoolTransactor::coverPins() {
+  const RtlPinCoverage& c = rtlPinCoverage();
+  if (lock_valid_.read() && lock_ready_.read()) {
+    c.pool_lock.sample(lock_presented_.stalled ? kLockAfterWaiting : kLockAtOnce);
+    if (release_valid_.read() && release_ready_.read())
+      c.pool_lock.sample(kLockWithReleaseAtItsEdge);
+  }
+  for (std::size_t i = 0; i < stages_.size(); ++i) {
+    StagePins& s = *stages_[i];
+    if (!s.hold_valid.read()) continue;
+    if (!s.hold_ready.read()) {
+      s.waited = true;
+      continue;
+    }
+    c.pool_hold.sample((i == 0 ? kHoldStage1AtOnce : kHoldStage2AtOnce) + (s.waited ? 1 : 0));
+    s.waited = false;
+  }
+  const StagePins& s1 = *stages_[0];
+  const StagePins& s2 = *stages_[1];
+  if (s1.hold_valid.read() && s2.hold_valid.read() && s1.hold_first.read() <= s2.hold_last.read() &&
+      s2.hold_first.read() <= s1.hold_last.read()) {
+    c.pool_hold.sample(!s2.hold_ready.read()  ? kHoldTieWhileStage2Waits
+                       : s1.hold_ready.read() ? kHoldTieGrantedToBoth
+                                              : kHoldTieWonByStage2);
   }
 }
 

@@ -32,8 +32,10 @@ class PsvPoolTransactor : public modules::PsvBufferPool {
   static constexpr std::uint32_t kHoldEntries = 8;
 
   // Throws config::ConfigError when the configuration needs more than the block holds.
+  // `fault`: the run's armed fault, on the block's pins, or one of its mutations (its
+  // mutants run); `code_coverage`: run the block Verilated with coverage (rtl/block_build.h).
   PsvPoolTransactor(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
-                    mem::ArmedFault fault = nullptr);
+                    mem::ArmedFault fault = nullptr, bool code_coverage = false);
   ~PsvPoolTransactor() override;
 
   void holdLines(std::uint64_t first, std::uint64_t last, Stage stage,
@@ -59,11 +61,14 @@ class PsvPoolTransactor : public modules::PsvBufferPool {
     sc_core::sc_event granted;
     std::uint64_t holds = 0;  // this frame's, with the time they waited for their grant
     sc_core::sc_time hold_wait;
+    bool waited = false;  // the hold on the pins saw an edge without its ready
     explicit StagePins(const std::string& prefix);
   };
 
   void run();
   bool hasWork() const;
+  // Samples rtl/pin_coverage.h's pool points on the pins of the coming rising edge.
+  void coverPins();
   // Drives the requests onto the pins at a falling edge; true when a pin changed.
   bool driveInputs();
   // Just before a rising edge: whether a transfer happens at it.
@@ -90,8 +95,9 @@ class PsvPoolTransactor : public modules::PsvBufferPool {
   sc_core::sc_signal<std::uint32_t> locked_mask_;
   sc_core::sc_signal<std::uint32_t> locked_count_;
   std::array<std::unique_ptr<StagePins>, 2> stages_;
-  // The block, Verilated as built or mutated (modules/rtl_mutations.h), its pins bound to
-  // the signals above.
+  bool code_coverage_;                          // the block's coverage build runs
+  sc_core::sc_signal<std::uint32_t> mutation_;  // the mutants' mutation_i
+  // The block in the build rtl/block_build.h names, its pins bound to the signals above.
   template <class Block>
   std::unique_ptr<sc_core::sc_module> bindBlock(std::unique_ptr<Block> block);
   std::unique_ptr<sc_core::sc_module> block_;

@@ -25,8 +25,13 @@
 // Latency: one cycle on each channel, one transfer per channel per cycle (a pipeline
 // register per channel, refilled in the cycle it empties).
 //
-// Mutations (docs/rtl.md, "Mutations"): HSVSIM_MUTATION_FLIPPED_COMPARISON flips the PSV
-// stencil's test, taking a tile in shadow for lit and a lit one for in shadow.
+// Mutations (docs/rtl.md, "Mutations"): built with HSVSIM_MUTANTS, the block has the pin
+// mutation_i and each mutation below acts while mutation_i names it (0: none).
+//   1 flipped comparison: the PSV stencil's test flipped, a tile in shadow taken for lit and
+//     a lit one for in shadow;
+//   2 per-pixel when lit: a lit tile decided per pixel as well;
+//   3 boundary from PSV stencil: a boundary tile in shadow taken from the PSV stencil;
+//   4 ignores ready: both registers refilled while their answer waits for its ready.
 //
 // Assertions: a decision or a Smin / Smax changed before its ready, a pair withdrawn before
 // its ready, a per-pixel decision off a per-pixel path, a tile taken from the PSV stencil
@@ -35,7 +40,12 @@
 module stage2_decide (
     input logic clk_i,
     input logic rst_ni,
+`ifdef HSVSIM_MUTANTS
+    input logic [7:0] mutation_i,
+`endif
+    /* verilator coverage_off */  // configuration: constant out of reset, no toggles to cover
     input logic cfg_one_bit_i,
+    /* verilator coverage_on */
 
     input  logic       pair_valid_i,
     output logic       pair_ready_o,
@@ -86,6 +96,13 @@ module stage2_decide (
   localparam logic [1:0] RelationBehind = 2'd0;
   localparam logic [1:0] RelationInFront = 2'd1;
 
+`ifdef HSVSIM_MUTANTS
+  localparam logic [7:0] MutFlippedComparison = 8'd1;
+  localparam logic [7:0] MutPerPixelWhenLit = 8'd2;
+  localparam logic [7:0] MutBoundaryFromPsvStencil = 8'd3;
+  localparam logic [7:0] MutIgnoresReady = 8'd4;
+`endif
+
   typedef struct packed {
     logic       clear_first;
     logic       full_shadow;
@@ -116,8 +133,10 @@ module stage2_decide (
     next.counted = counted;
     if (fs) begin
       next.path = PathFsSkip;
-`ifdef HSVSIM_MUTATION_FLIPPED_COMPARISON
-    end else if (pair_classified_i && !pair_boundary_i && pair_psv_stencil_i == 8'd0) begin
+`ifdef HSVSIM_MUTANTS
+    end else if (pair_classified_i &&
+                 (!pair_boundary_i || mutation_i == MutBoundaryFromPsvStencil) &&
+                 ((pair_psv_stencil_i != 8'd0) != (mutation_i == MutFlippedComparison))) begin
 `else
     end else if (pair_classified_i && !pair_boundary_i && pair_psv_stencil_i != 8'd0) begin
 `endif
@@ -127,6 +146,9 @@ module stage2_decide (
       next.full_shadow = 1'b1;
     end else if (pair_classified_i && !pair_boundary_i && !pair_forced_i) begin
       next.path = PathLit;
+`ifdef HSVSIM_MUTANTS
+      next.per_pixel = mutation_i == MutPerPixelWhenLit;
+`endif
     end else begin
       next.force_early = !pair_classified_i;
       if (culled) begin
@@ -141,7 +163,11 @@ module stage2_decide (
   // The decision register: refilled in the cycle it empties.
   decision_t decision_q;
   logic decision_valid_q;
+`ifdef HSVSIM_MUTANTS
+  assign pair_ready_o = !decision_valid_q || decision_ready_i || mutation_i == MutIgnoresReady;
+`else
   assign pair_ready_o = !decision_valid_q || decision_ready_i;
+`endif
   always_ff @(posedge clk_i) begin
     if (!rst_ni) begin
       decision_valid_q <= 1'b0;
@@ -165,7 +191,11 @@ module stage2_decide (
   // The Smin / Smax register.
   logic minmax_valid_q;
   logic [7:0] smin_q, smax_q;
+`ifdef HSVSIM_MUTANTS
+  assign range_ready_o = !minmax_valid_q || minmax_ready_i || mutation_i == MutIgnoresReady;
+`else
   assign range_ready_o = !minmax_valid_q || minmax_ready_i;
+`endif
   always_ff @(posedge clk_i) begin
     if (!rst_ni) begin
       minmax_valid_q <= 1'b0;

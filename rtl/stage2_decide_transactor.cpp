@@ -1,15 +1,18 @@
 #include "rtl/stage2_decide_transactor.h"
 
 #include "Vstage2_decide.h"
-#include "Vstage2_decide__flipped_comparison.h"
-#include "modules/rtl_mutations.h"
+#include "Vstage2_decide__coverage.h"
+#include "Vstage2_decide__mutants.h"
+#include "rtl/block_build.h"
+#include "rtl/code_coverage_data.h"
+#include "rtl/pin_coverage.h"
 #include "rtl/verilator_messages.h"
 
 namespace hsvsim::rtl {
 
 Stage2DecideTransactor::Stage2DecideTransactor(const sc_core::sc_module_name& name,
                                                const config::PipelineConfig& config,
-                                               mem::ArmedFault mutation)
+                                               mem::ArmedFault mutation, bool code_coverage)
     : sc_core::sc_module(name),
       clock_("clk", config.pipeline.clock_mhz),
       rst_n_("rst_n"),
@@ -46,10 +49,13 @@ Stage2DecideTransactor::Stage2DecideTransactor(const sc_core::sc_module_name& na
       range_hi_("range_hi"),
       smin_out_("minmax_smin"),
       smax_out_("minmax_smax"),
-      block_(mutation == &modules::kStage2DecideFlippedComparison.info
-                 ? makeBlock<Vstage2_decide__flipped_comparison>()
-                 : makeBlock<Vstage2_decide>()) {
+      code_coverage_(code_coverage),
+      mutation_("mutation"),
+      block_(makeBuild<Vstage2_decide, Vstage2_decide__coverage, Vstage2_decide__mutants>(
+          blockBuild(mutation, code_coverage, "stage2_decide"), mutation_,
+          [this](auto block) { return bindBlock(std::move(block)); })) {
   catchVerilatorErrors();
+  rtlPinCoverage();  // registers the RTL points: a run with this block reports each
   one_bit_.write(config.stage2.smin_smax_bits == 1);
   // The transactor takes every answer as it reads it.
   decision_ready_.write(true);
@@ -59,8 +65,8 @@ Stage2DecideTransactor::Stage2DecideTransactor(const sc_core::sc_module_name& na
 Stage2DecideTransactor::~Stage2DecideTransactor() = default;
 
 template <class Block>
-std::unique_ptr<sc_core::sc_module> Stage2DecideTransactor::makeBlock() {
-  auto block = std::make_unique<Block>("block");
+std::unique_ptr<sc_core::sc_module> Stage2DecideTransactor::bindBlock(
+    std::unique_ptr<Block> block) {
   Block& b = *block;
   b.clk_i(clock_.signal);
   b.rst_ni(rst_n_);
@@ -100,12 +106,13 @@ std::unique_ptr<sc_core::sc_module> Stage2DecideTransactor::makeBlock() {
   return block;
 }
 
-void Stage2DecideTransactor::resetOnFirstUse() {
+void Stage2DecideTransactor::start() {
   if (reset_) return;
   reset_ = true;
   rst_n_.write(false);
   for (int edge = 0; edge < 2; ++edge) cycle();
   rst_n_.write(true);
+  if (code_coverage_) restartCodeCoverage();
 }
 
 void Stage2DecideTransactor::cycle() {
@@ -120,7 +127,7 @@ void Stage2DecideTransactor::cycle() {
 }
 
 modules::TileDecision Stage2DecideTransactor::decide(const modules::TileDecisionInputs& in) {
-  resetOnFirstUse();
+  start();
   clock_.fall();
   pair_valid_.write(true);
   range_valid_.write(false);
@@ -149,11 +156,12 @@ modules::TileDecision Stage2DecideTransactor::decide(const modules::TileDecision
   d.force = force_.read();
   d.per_pixel = per_pixel_.read();
   d.counted = counted_.read();
+  rtlPinCoverage().decision_path.sample(d.path, one_bit_.read() ? 1 : 0);
   return d;
 }
 
 modules::MinMax Stage2DecideTransactor::minMax(std::uint8_t lo, std::uint8_t hi) {
-  resetOnFirstUse();
+  start();
   clock_.fall();
   range_valid_.write(true);
   pair_valid_.write(false);
@@ -163,7 +171,10 @@ modules::MinMax Stage2DecideTransactor::minMax(std::uint8_t lo, std::uint8_t hi)
   if (!minmax_valid_.read()) {
     SC_REPORT_ERROR(name(), "stage2_decide gave no Smin / Smax a cycle after its range");
   }
-  return {static_cast<std::uint8_t>(smin_out_.read()), static_cast<std::uint8_t>(smax_out_.read())};
+  const modules::MinMax m{static_cast<std::uint8_t>(smin_out_.read()),
+                          static_cast<std::uint8_t>(smax_out_.read())};
+  rtlPinCoverage().decision_minmax.sample(m.smin == m.smax ? 0 : 1, one_bit_.read() ? 1 : 0);
+  return m;
 }
 
 void Stage2DecideTransactor::traceSignals(sc_core::sc_trace_file* file,

@@ -24,19 +24,21 @@ namespace hsvsim::rtl {
 class Stage2DecideTransactor : public sc_core::sc_module, public modules::TileDecider {
  public:
   // `mutation`: the run's armed fault; an RTL mutation of this block (modules/rtl_mutations.h)
-  // runs its mutated Verilation.
+  // runs its mutants. `code_coverage`: run the block Verilated with coverage
+  // (rtl/block_build.h).
   Stage2DecideTransactor(const sc_core::sc_module_name& name, const config::PipelineConfig& config,
-                         mem::ArmedFault mutation = nullptr);
+                         mem::ArmedFault mutation = nullptr, bool code_coverage = false);
   ~Stage2DecideTransactor() override;
 
   modules::TileDecision decide(const modules::TileDecisionInputs& in) override;
   modules::MinMax minMax(std::uint8_t lo, std::uint8_t hi) override;
   bool clocked() const override { return true; }
+  // The block's two reset cycles, as the other blocks' (rtl/gated_clock.h); a call before
+  // them makes them first. Every pin is driven by the calling thread (Stage 2's).
+  void start() override;
   void traceSignals(sc_core::sc_trace_file* file, const std::string& scope) const override;
 
  private:
-  // Every pin is driven by the calling thread (Stage 2's), the reset's two cycles too.
-  void resetOnFirstUse();
   // Drives the falling edge (the caller has set the inputs' signals), takes the rising edge
   // and waits for the block's registers to show it.
   void cycle();
@@ -51,9 +53,11 @@ class Stage2DecideTransactor : public sc_core::sc_module, public modules::TileDe
   sc_core::sc_signal<std::uint32_t> path_, uniform_value_;
   sc_core::sc_signal<bool> range_valid_, range_ready_, minmax_valid_, minmax_ready_;
   sc_core::sc_signal<std::uint32_t> range_lo_, range_hi_, smin_out_, smax_out_;
-  // The block, Verilated as built or mutated, its pins bound to the signals above.
+  bool code_coverage_;                          // the block's coverage build runs
+  sc_core::sc_signal<std::uint32_t> mutation_;  // the mutants' mutation_i
+  // The block in the build rtl/block_build.h names, its pins bound to the signals above.
   template <class Block>
-  std::unique_ptr<sc_core::sc_module> makeBlock();
+  std::unique_ptr<sc_core::sc_module> bindBlock(std::unique_ptr<Block> block);
   std::unique_ptr<sc_core::sc_module> block_;
   bool reset_ = false;
   sc_core::sc_time last_rise_;

@@ -25,7 +25,9 @@ module vertex_history #(
 ) (
     input logic                 clk_i,
     input logic                 rst_ni,
+    /* verilator coverage_off */  // configuration: constant out of reset, no toggles to cover
     input logic [CountBits-1:0] cfg_entries_i,
+    /* verilator coverage_on */
 
     input logic         clear_i,
     input logic         push_i,

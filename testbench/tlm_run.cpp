@@ -10,6 +10,7 @@
 #include "modules/pipeline.h"
 #include "modules/unit_activity.h"
 #include "modules/watchdog.h"
+#include "rtl/code_coverage_data.h"
 #include "testbench/done_notifier.h"
 #include "testbench/stimulus_driver.h"
 
@@ -127,6 +128,7 @@ TlmRun runTlmModel(const std::vector<golden::Frame>& frames,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   run.completed = finished();
   if (!run.completed) run.failure = failureReport(watchdog);
+  if (hooks.rtl_coverage) run.rtl_coverage = rtl::codeCoverageData();
   if (trace && run.completed) {
     std::optional<TimeWindow> window;
     if (waves.frames) window = framesWindow(run, waves.frames->first, waves.frames->second);

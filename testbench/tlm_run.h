@@ -45,6 +45,9 @@ struct TlmRun {
   bool completed = false;
   std::string failure;  // why the run did not complete (watchdog, deadlock)
   double wall_seconds = 0;
+  // With hooks.rtl_coverage: Verilator's coverage data of the RTL blocks
+  // (rtl/code_coverage_data.h), read while the blocks it counts in still exist.
+  std::string rtl_coverage;
 };
 
 // Called in simulation, per frame and algorithm, with the finished frame.

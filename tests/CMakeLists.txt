@@ -180,14 +180,18 @@ endif()
 hsvsim_add_systemc_test(coverage_report_test SOURCES verify/coverage_report_test.cpp
   LIBS hsvsim_verify)
 
-# RTL blocks behind their transactors (rtl/), and `verilator --lint-only -Wall` on each block.
+# RTL blocks behind their transactors (rtl/), and `verilator --lint-only -Wall` on each block,
+# as designed and as its mutant schema.
 find_program(HSVSIM_VERILATOR_LINT verilator REQUIRED)
 foreach(block_source IN LISTS HSVSIM_RTL_SOURCES)
   get_filename_component(block ${block_source} NAME_WE)
   get_filename_component(rtl_dir ${block_source} DIRECTORY)
   add_test(NAME RtlLint.${block}
            COMMAND ${HSVSIM_VERILATOR_LINT} --lint-only -Wall -y ${rtl_dir} ${block_source})
-  set_tests_properties(RtlLint.${block} PROPERTIES TIMEOUT 60)
+  add_test(NAME RtlLint.${block}__mutants
+           COMMAND ${HSVSIM_VERILATOR_LINT} --lint-only -Wall -DHSVSIM_MUTANTS -y ${rtl_dir}
+                   ${block_source})
+  set_tests_properties(RtlLint.${block} RtlLint.${block}__mutants PROPERTIES TIMEOUT 60)
 endforeach()
 hsvsim_add_systemc_test(psv_pool_transactor_test SOURCES rtl/psv_pool_transactor_test.cpp
   LIBS hsvsim_rtl hsvsim_stimuli)

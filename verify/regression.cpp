@@ -24,6 +24,7 @@
 #include "modules/rtl_mutations.h"
 #include "report/coverage_report.h"
 #include "report/exit_code.h"
+#include "report/rtl_code_coverage.h"
 #include "report/run_status.h"
 #include "stimuli/output_file.h"
 #include "stimuli/stream_writer.h"
@@ -242,6 +243,7 @@ class Verification {
     return dir_ / "failures" / ("seed_" + std::to_string(seed));
   }
   const CoverageData& coverage() const { return coverage_; }
+  const report::CodeCoverage& rtlCoverage() const { return rtl_coverage_; }
   std::size_t seedsRun() const { return run_; }
 
  private:
@@ -302,22 +304,32 @@ class Verification {
   fs::path coveragePath(std::uint32_t seed) const {
     return dir_ / "running" / ("seed_" + std::to_string(seed) + ".coverage.json");
   }
+  fs::path rtlCoveragePath(std::uint32_t seed) const {
+    return dir_ / "running" / ("seed_" + std::to_string(seed) + ".rtl_coverage.dat");
+  }
 
   pid_t start(std::uint32_t seed) {
     const VerifyCase c = caseOf(seed);
     stimuli::writeStream(streamPath(seed).string(), {c.frame});
     std::vector<std::string> args = checkArgs(exe_, streamPath(seed), c.settings, o_.algorithms);
     args.insert(args.end(), {"--coverage", coveragePath(seed).string()});
+    if (!o_.rtl_coverage.empty()) {
+      args.insert(args.end(), {"--rtl-coverage", rtlCoveragePath(seed).string()});
+    }
     return startChild(args, logPath(seed).string());
   }
 
   // The seed's coverage into the regression's; a seed that died wrote none.
   void collectCoverage(std::uint32_t seed) {
-    const fs::path path = coveragePath(seed);
     std::error_code error;
-    if (!fs::exists(path, error)) return;
-    mergeCoverage(coverage_, report::readCoverage(path.string()));
-    fs::remove(path);
+    if (const fs::path path = coveragePath(seed); fs::exists(path, error)) {
+      mergeCoverage(coverage_, report::readCoverage(path.string()));
+      fs::remove(path);
+    }
+    if (const fs::path path = rtlCoveragePath(seed); fs::exists(path, error)) {
+      report::mergeCodeCoverage(rtl_coverage_, report::readCodeCoverage(path.string()));
+      fs::remove(path);
+    }
   }
 
   SeedFailure recordFailure(std::uint32_t seed, const ChildExit& exit) {
@@ -354,7 +366,8 @@ class Verification {
   std::string exe_, config_;
   fs::path dir_;
   std::size_t run_ = 0;
-  CoverageData coverage_;  // merged over the seeds run
+  CoverageData coverage_;              // merged over the seeds run
+  report::CodeCoverage rtl_coverage_;  // likewise, with --rtl-coverage
   testbench::ProgressLine progress_;
 };
 
@@ -372,10 +385,19 @@ VerifyWeights weightsOf(const VerifyOptions& o) {
 // Every option checked, and the user's configuration read, before the output directory is
 // made.
 void checkOptions(const VerifyOptions& o) {
+  bool rtl = false;
   try {
-    (void)config::loadConfiguration(o.config_file, o.settings);
+    rtl = config::loadConfiguration(o.config_file, o.settings).rtl.any();
   } catch (const std::exception& e) {
     throw VerifyError{kExitUsage, e.what()};
+  }
+  if (!o.rtl_coverage.empty() && !rtl) {
+    throw VerifyError{kExitUsage, "--rtl-coverage " + o.rtl_coverage +
+                                      ": no RTL block runs (set rtl.all=true, or an rtl.* block)"};
+  }
+  if (!o.rtl_coverage.empty() && modules::armedMutation(modules::faultNamed(o.inject))) {
+    throw VerifyError{kExitUsage, "--rtl-coverage " + o.rtl_coverage + ": --inject " + o.inject +
+                                      " runs a mutated block, which has no coverage build"};
   }
   if (o.algorithms.empty()) throw VerifyError{kExitUsage, "--algorithm: none given"};
   if (!o.inject.empty() && !modules::faultNamed(o.inject)) {
@@ -383,6 +405,17 @@ void checkOptions(const VerifyOptions& o) {
                       "--inject " + o.inject + ": expected one of " + modules::faultNames()};
   }
   if (o.max_failures == 0) throw VerifyError{kExitUsage, "--max-failures: must be at least 1"};
+}
+
+// With --rtl-coverage: the seeds' code coverage merged into its file, and per block into
+// <out>/rtl_coverage.txt; the summary line to print (empty without the option).
+std::string writeRtlCoverage(const VerifyOptions& o, const report::CodeCoverage& merged) {
+  if (o.rtl_coverage.empty()) return {};
+  const std::vector<report::BlockCodeCoverage> blocks = report::summarizeCodeCoverage(merged);
+  stimuli::writeFileAtomically(o.rtl_coverage, report::formatCodeCoverage(merged));
+  stimuli::writeFileAtomically(o.out_dir + "/rtl_coverage.txt",
+                               report::formatCodeCoverageTable(blocks));
+  return report::codeCoverageSummaryLine(blocks) + " (" + o.out_dir + "/rtl_coverage.txt)\n";
 }
 
 int verify(const VerifyOptions& o, std::optional<RunStatus>& status) {
@@ -433,6 +466,7 @@ int verify(const VerifyOptions& o, std::optional<RunStatus>& status) {
   stimuli::writeFileAtomically(o.out_dir + "/coverage.json", coverage_json);
   stimuli::writeFileAtomically(o.out_dir + "/coverage.txt", formatCoverageTable(coverage));
   if (!o.coverage.empty()) stimuli::writeFileAtomically(o.coverage, coverage_json);
+  const std::string rtl_coverage_line = writeRtlCoverage(o, v.rtlCoverage());
   const std::vector<std::string> lost =
       baseline.empty() ? std::vector<std::string>{} : binsLost(baseline, coverage);
   const report::CoverageSummary covered = report::summarize(coverage);
@@ -458,7 +492,8 @@ int verify(const VerifyOptions& o, std::optional<RunStatus>& status) {
   time.precision(1);
   time << std::fixed << seconds;
   std::cout << "; " << time.str() << " s\n"
-            << report::coverageSummaryLine(coverage) << " (" << o.out_dir << "/coverage.txt)\n";
+            << report::coverageSummaryLine(coverage) << " (" << o.out_dir << "/coverage.txt)\n"
+            << rtl_coverage_line;
   for (const std::string& bin : lost) {
     std::cout << "coverage: " << bin << " was hit in " << o.coverage_baseline
               << " and is not now\n";

@@ -32,6 +32,8 @@ struct VerifyOptions {
   bool list_mutations = false;
   std::string coverage;           // also write the merged coverage here
   std::string coverage_baseline;  // fail when a bin this coverage file hit stays empty
+  std::string rtl_coverage;       // the RTL blocks' code coverage, merged, here (and each seed
+                                  // runs them in their coverage build)
 };
 
 int runVerify(const VerifyOptions& options);

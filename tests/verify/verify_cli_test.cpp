@@ -213,7 +213,7 @@ TEST(VerifyCli, ListFaultsIsWhatInjectAccepts) {
   std::string names;
   for (const std::string& name : everyFault()) names += (names.empty() ? "" : ", ") + name;
   const std::vector<std::string> mutations = everyMutation();
-  EXPECT_EQ(mutations.size(), 4u);
+  EXPECT_EQ(mutations.size(), 10u);
   for (const std::string& name : mutations) names += ", " + name;
   EXPECT_NE(names.find("stage1-loses-boundary"), std::string::npos) << list.out;
   EXPECT_NE(names.find("dram-loses-write"), std::string::npos) << list.out;

@@ -1,0 +1,46 @@
+#include "rtl/code_coverage_data.h"
+
+#include <stdlib.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "verilated.h"
+#include "verilated_cov.h"
+
+namespace hsvsim::rtl {
+
+void restartCodeCoverage() {
+  Verilated::threadContextp()->coveragep()->zero();
+}
+
+std::string codeCoverageData() {
+  // Verilator writes only to a named file: one in a scratch directory of this process's
+  // own (mkdtemp), removed once read.
+  std::string dir =
+      (std::filesystem::temp_directory_path() / "hsvsim-rtl-coverage-XXXXXX").string();
+  if (::mkdtemp(dir.data()) == nullptr) {
+    throw std::runtime_error("no scratch directory for Verilator's coverage data in " +
+                             std::filesystem::temp_directory_path().string());
+  }
+  const std::filesystem::path file = std::filesystem::path(dir) / "coverage.dat";
+  // Per instance: the reader's vertex history apart from the writer's
+  // (report/rtl_code_coverage.h sums the pipelines' instances of a block).
+  VerilatedCovContext* coverage = Verilated::threadContextp()->coveragep();
+  coverage->forcePerInstance(true);
+  coverage->write(file.c_str());
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  const bool read = in.good() || in.eof();
+  std::error_code ignored;
+  std::filesystem::remove_all(dir, ignored);
+  if (!read || text.str().empty()) {
+    throw std::runtime_error("Verilator's coverage data could not be written to " + file.string());
+  }
+  return text.str();
+}
+
+}  // namespace hsvsim::rtl
