@@ -170,6 +170,7 @@ hsvsim_add_pipeline_test(pipeline_shared_sample_test SOURCES modules/pipeline_sh
 hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench)
 hsvsim_add_systemc_test(bound_test SOURCES report/bound_test.cpp LIBS hsvsim_report)
 hsvsim_add_systemc_test(timing_accuracy_test SOURCES report/timing_accuracy_test.cpp LIBS hsvsim_report)
+hsvsim_add_systemc_test(rtl_code_coverage_test SOURCES report/rtl_code_coverage_test.cpp LIBS hsvsim_report)
 hsvsim_add_test(verify_cli_test SOURCES verify/verify_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(verify_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -198,6 +199,12 @@ hsvsim_add_systemc_test(psv_pool_transactor_test SOURCES rtl/psv_pool_transactor
 hsvsim_add_systemc_test(delay_stream_transactor_test SOURCES rtl/delay_stream_transactor_test.cpp
   LIBS hsvsim_rtl hsvsim_rtl_model_headers hsvsim_stimuli)
 hsvsim_add_pipeline_test(rtl_pipeline_test SOURCES rtl/rtl_pipeline_test.cpp TIMEOUT 300)
+find_program(HSVSIM_VERILATOR_COVERAGE verilator_coverage REQUIRED)
+hsvsim_add_systemc_test(rtl_coverage_cli_test SOURCES rtl/rtl_coverage_cli_test.cpp
+  LIBS hsvsim_report TIMEOUT 300)
+target_compile_definitions(rtl_coverage_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
+  HSVSIM_VERILATOR_COVERAGE="${HSVSIM_VERILATOR_COVERAGE}")
+add_dependencies(rtl_coverage_cli_test hsvsim)
 # The RTL regression: every built-in scene's frame 0 and verify's seeds 1..100, every RTL
 # block on (scripts/rtl_regression.sh).
 hsvsim_test_timeout(rtl_regression_timeout 600)
