@@ -195,7 +195,7 @@ foreach(block_source IN LISTS HSVSIM_RTL_SOURCES)
   set_tests_properties(RtlLint.${block} RtlLint.${block}__mutants PROPERTIES TIMEOUT 60)
 endforeach()
 hsvsim_add_systemc_test(psv_pool_transactor_test SOURCES rtl/psv_pool_transactor_test.cpp
-  LIBS hsvsim_rtl hsvsim_stimuli)
+  LIBS hsvsim_rtl hsvsim_rtl_model_headers hsvsim_stimuli)
 hsvsim_add_systemc_test(delay_stream_transactor_test SOURCES rtl/delay_stream_transactor_test.cpp
   LIBS hsvsim_rtl hsvsim_rtl_model_headers hsvsim_stimuli)
 hsvsim_add_pipeline_test(rtl_pipeline_test SOURCES rtl/rtl_pipeline_test.cpp TIMEOUT 300)
@@ -213,4 +213,4 @@ add_test(NAME RtlRegression.BuiltInScenesAndSeedsAreExact
 set_tests_properties(RtlRegression.BuiltInScenesAndSeedsAreExact PROPERTIES
                      TIMEOUT ${rtl_regression_timeout} ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
 hsvsim_add_systemc_test(stage2_decide_transactor_test
-  SOURCES rtl/stage2_decide_transactor_test.cpp LIBS hsvsim_rtl)
+  SOURCES rtl/stage2_decide_transactor_test.cpp LIBS hsvsim_rtl hsvsim_rtl_model_headers)

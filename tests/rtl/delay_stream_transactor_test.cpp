@@ -7,14 +7,18 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "Vdelay_stream.h"
+#include "Vdelay_stream__mutants.h"
+#include "modules/rtl_mutations.h"
 #include "rtl/delay_stream_transactor.h"
 #include "rtl/verilator_messages.h"
 #include "stimuli/split_mix.h"
+#include "support/pin_bench.h"
 #include "support/ring_bench.h"
 #include "support/systemc_test_main.h"
 
@@ -158,12 +162,11 @@ TEST(DelayStreamRtl, TheDuplicatingFaultRepeatsTheTlmUnitsTriangles) {
   expectTwinsAgree("lt", 16, &modules::kDelayStreamDuplicatesTriangle);
 }
 
-// The block alone on pins a test drives, cycle by cycle at the falling edges of a 2 ns
-// clock, to provoke the assertions a correct transactor never does.
-class PinBench : public sc_core::sc_module {
+// The block alone on pins a test drives (tests/support/pin_bench.h): as designed, or its
+// mutants with `mutation` acting.
+template <class Block>
+class PinBench : public test::PinBenchClock {
  public:
-  sc_core::sc_clock clk{"clk", 2, sc_core::SC_NS};
-  sc_core::sc_signal<bool> rst_n{"rst_n"};
   sc_core::sc_signal<std::uint64_t> cfg_base{"cfg_base"}, cfg_capacity{"cfg_capacity"};
   sc_core::sc_signal<std::uint32_t> cfg_entries{"cfg_entries"}, cfg_index_bits{"cfg_index_bits"};
   sc_core::sc_signal<bool> in_valid{"in_valid"}, in_ready{"in_ready"}, done_valid{"done_valid"},
@@ -189,12 +192,13 @@ class PinBench : public sc_core::sc_module {
   sc_core::sc_signal<std::uint64_t> head{"head"}, used{"used"};
   sc_core::sc_signal<bool> full{"full"};
   sc_core::sc_signal<std::uint32_t> writer_state{"writer_state"}, reader_state{"reader_state"};
-  Vdelay_stream block{"block"};
-  // Called at each falling edge after reset with the cycle's number, from 0.
-  std::function<void(int)> script;
+  sc_core::sc_signal<std::uint32_t> mutation{"mutation"};
+  Block block{"block"};
 
-  explicit PinBench(const sc_core::sc_module_name& name) : sc_core::sc_module(name) {
-    catchVerilatorErrors();
+  explicit PinBench(const sc_core::sc_module_name& name, std::uint32_t mutant = 0)
+      : test::PinBenchClock(name) {
+    if constexpr (std::is_same_v<Block, Vdelay_stream__mutants>) block.mutation_i(mutation);
+    mutation.write(mutant);
     block.clk_i(clk);
     block.rst_ni(rst_n);
     block.cfg_base_i(cfg_base);
@@ -246,45 +250,22 @@ class PinBench : public sc_core::sc_module {
     rsp_ready.write(true);
     mw_ready.write(true);
     mr_req_ready.write(true);
-    SC_HAS_PROCESS(PinBench);
-    SC_THREAD(drive);
-  }
-
- private:
-  void drive() {
-    wait(clk.negedge_event());
-    wait(clk.negedge_event());
-    rst_n.write(true);
-    for (int cycle = 0;; ++cycle) {
-      wait(clk.negedge_event());
-      checkAssertions("pins", sc_core::sc_time_stamp() - sc_core::sc_time(1, sc_core::SC_NS));
-      script(cycle);
-    }
   }
 };
 
-// Runs `script` on the block's pins until its assertion named `label` stops the run.
-void expectAssertion(const std::function<void(PinBench&, int)>& script, const std::string& label,
+using DesignBench = PinBench<Vdelay_stream>;
+using MutantBench = PinBench<Vdelay_stream__mutants>;
+
+// Runs `script` on the designed block's pins until its assertion named `label` stops the run.
+void expectAssertion(const std::function<void(DesignBench&, int)>& script, const std::string& label,
                      const std::string& message) {
-  PinBench bench("bench");
-  test::ExpectedReports expected(kRtlAssertion, sc_core::SC_ERROR);
-  // The run stops at the first failure: later ones follow from it.
-  bench.script = [&bench, &script, &expected](int cycle) {
-    if (expected.count() > 0) {
-      sc_core::sc_stop();
-      return;
-    }
-    script(bench, cycle);
-  };
-  sc_core::sc_start(sc_core::sc_time(200, sc_core::SC_NS));
-  ASSERT_EQ(expected.count(), 1);
-  EXPECT_NE(expected.lastMessage().find(label), std::string::npos) << expected.lastMessage();
-  EXPECT_NE(expected.lastMessage().find(message), std::string::npos) << expected.lastMessage();
+  DesignBench bench("bench");
+  test::expectAssertion(bench, script, label, message);
 }
 
 TEST(DelayStreamRtl, AnEntryOfUnknownKindFailsTheBlocksAssertion) {
   expectAssertion(
-      [](PinBench& b, int cycle) {
+      [](DesignBench& b, int cycle) {
         b.in_valid.write(cycle == 0);
         b.in_kind.write(3);
       },
@@ -294,13 +275,13 @@ TEST(DelayStreamRtl, AnEntryOfUnknownKindFailsTheBlocksAssertion) {
 TEST(DelayStreamRtl, AnEntryWithdrawnBeforeItsReadyFailsTheBlocksAssertion) {
   // The first triangle is taken; the second waits while the writer looks the first up, and
   // is withdrawn.
-  expectAssertion([](PinBench& b, int cycle) { b.in_valid.write(cycle < 2); }, "in_valid_held",
+  expectAssertion([](DesignBench& b, int cycle) { b.in_valid.write(cycle < 2); }, "in_valid_held",
                   "an entry withdrawn before it was taken");
 }
 
 TEST(DelayStreamRtl, AReadOfUnknownKindFailsTheBlocksAssertion) {
   expectAssertion(
-      [](PinBench& b, int cycle) {
+      [](DesignBench& b, int cycle) {
         b.rd_valid.write(cycle == 0);
         b.rd_kind.write(3);
       },
@@ -309,7 +290,7 @@ TEST(DelayStreamRtl, AReadOfUnknownKindFailsTheBlocksAssertion) {
 
 TEST(DelayStreamRtl, AReadOfNoBytesFailsTheBlocksAssertion) {
   expectAssertion(
-      [](PinBench& b, int cycle) {
+      [](DesignBench& b, int cycle) {
         b.rd_valid.write(cycle == 0);
         b.rd_bytes.write(0);
       },
@@ -317,13 +298,13 @@ TEST(DelayStreamRtl, AReadOfNoBytesFailsTheBlocksAssertion) {
 }
 
 TEST(DelayStreamRtl, ReadDataWithNoReadFailsTheBlocksAssertion) {
-  expectAssertion([](PinBench& b, int cycle) { b.mr_rsp_valid.write(cycle == 0); },
+  expectAssertion([](DesignBench& b, int cycle) { b.mr_rsp_valid.write(cycle == 0); },
                   "no_data_unasked", "read data came with no read in flight");
 }
 
 // A read of bytes the writer has not written waits: nothing is read, no assertion fails.
 TEST(DelayStreamRtl, AReadWaitsUntilItsBytesAreWritten) {
-  PinBench bench("bench");
+  DesignBench bench("bench");
   bool taken = false;
   bench.script = [&bench, &taken](int cycle) {
     bench.rd_valid.write(true);
@@ -340,7 +321,7 @@ TEST(DelayStreamRtl, AReadWaitsUntilItsBytesAreWritten) {
 TEST(DelayStreamRtl, ARingShrunkBelowItsContentsFailsTheBlocksAssertion) {
   // A render state takes 4 bytes; the ring is then made 2 bytes long.
   expectAssertion(
-      [](PinBench& b, int cycle) {
+      [](DesignBench& b, int cycle) {
         b.in_valid.write(cycle == 0);
         b.in_kind.write(1);
         if (cycle == 6) b.cfg_capacity.write(2);
@@ -349,8 +330,79 @@ TEST(DelayStreamRtl, ARingShrunkBelowItsContentsFailsTheBlocksAssertion) {
 }
 
 TEST(DelayStreamRtl, AHistoryThatIsNotAPowerOfTwoFailsTheBlocksAssertion) {
-  expectAssertion([](PinBench& b, int /*cycle*/) { b.cfg_entries.write(3); }, "entries_in_range",
+  expectAssertion([](DesignBench& b, int /*cycle*/) { b.cfg_entries.write(3); }, "entries_in_range",
                   "3 entries, not a power of two in 2..256");
+}
+
+// The mutant whose channels move on without their ready (kDelayStreamIgnoresReady): the
+// pipeline's transactor takes every answer at once, so only pins held back show it.
+void expectIgnoredReady(const std::function<void(MutantBench&, int)>& script,
+                        const std::string& label, const std::string& message) {
+  MutantBench bench("bench", modules::kDelayStreamIgnoresReady);
+  test::expectAssertion(bench, script, label, message);
+}
+
+// A render state's word goes into the ring at cycle 0; at cycle 10 it is read back, the
+// memory answering the read with the beat it was written (held with its valid), as soon as
+// the reader takes data.
+void writeThenReadAState(MutantBench& b, int cycle) {
+  if (b.mw_valid.read()) b.mr_rsp_data.write(b.mw_data.read());
+  b.in_valid.write(cycle == 0);
+  b.in_kind.write(1);
+  b.in_state.write(5);
+  b.rd_valid.write(cycle == 10);
+  b.rd_kind.write(1);
+  b.rd_bytes.write(4);
+  b.mr_rsp_valid.write(b.mr_rsp_ready.read());
+  b.mr_rsp_last.write(true);
+}
+
+TEST(DelayStreamRtl, AWriteBeatMovedOnBeforeItsReadyFailsTheBlocksAssertion) {
+  expectIgnoredReady(
+      [](MutantBench& b, int cycle) {
+        b.mw_ready.write(false);
+        writeThenReadAState(b, cycle);
+      },
+      "mw_held", "a memory write beat changed before it was taken");
+}
+
+TEST(DelayStreamRtl, AReadRequestMovedOnBeforeItsReadyFailsTheBlocksAssertion) {
+  expectIgnoredReady(
+      [](MutantBench& b, int cycle) {
+        b.mr_req_ready.write(cycle < 10);
+        writeThenReadAState(b, cycle);
+      },
+      "mr_req_held", "a memory read request changed before it was taken");
+}
+
+TEST(DelayStreamRtl, AnEntryMovedOnBeforeItsReadyFailsTheBlocksAssertion) {
+  expectIgnoredReady(
+      [](MutantBench& b, int cycle) {
+        b.rsp_ready.write(false);
+        writeThenReadAState(b, cycle);
+      },
+      "rsp_held", "an entry changed before Stage 2 took it");
+}
+
+// The same scripts on the block as designed fail no assertion: the mutation is what fails.
+TEST(DelayStreamRtl, TheDesignWaitsForEveryReady) {
+  MutantBench bench("bench", 0);
+  bench.script = [&bench](int cycle) {
+    bench.mw_ready.write(cycle > 4);
+    bench.mr_req_ready.write(cycle > 14);
+    bench.rsp_ready.write(cycle > 30);
+    writeThenReadAState(bench, cycle);
+  };
+  sc_core::sc_start(sc_core::sc_time(100, sc_core::SC_NS));
+  EXPECT_EQ(bench.used.read(), 0u);
+  EXPECT_EQ(bench.rsp_state.read(), 5u);
+}
+
+// Reached in the pipeline too, where the check of the reader's answers names it first.
+TEST(DelayStreamRtl, AReadFreeingMoreThanTheRingHoldsFailsTheBlocksAssertion) {
+  MutantBench bench("bench", modules::kDelayStreamFreesABeatTooMany.number);
+  test::expectAssertion<MutantBench>(bench, writeThenReadAState, "free_within_used",
+                                     "20 bytes read back, the ring holds 4");
 }
 
 }  // namespace

@@ -10,11 +10,13 @@
 
 #include <gtest/gtest.h>
 
+#include "Vpsv_pool.h"
 #include "modules/control_port.h"
 #include "modules/psv_pool.h"
 #include "rtl/psv_pool_transactor.h"
 #include "rtl/verilator_messages.h"
 #include "stimuli/split_mix.h"
+#include "support/pin_bench.h"
 #include "support/pool_bench.h"
 #include "support/scripted_initiator.h"
 #include "support/systemc_test_main.h"
@@ -264,6 +266,75 @@ TEST(PsvPoolRtl, TheReleasesEarlyFaultLeavesEverySecondLockedBufferFree) {
   EXPECT_EQ(on_tlm.locked, (std::vector<std::uint32_t>{0, 1, 1, 2}));
   EXPECT_EQ(on_rtl.locked, on_tlm.locked);
   EXPECT_EQ(rtl.locked(), tlm.locked());
+}
+
+// The block alone on pins a test drives (tests/support/pin_bench.h), with two buffers.
+class PoolPins : public test::PinBenchClock {
+ public:
+  sc_core::sc_signal<std::uint32_t> cfg_buffers{"cfg_buffers"}, lock_buffer{"lock_buffer"},
+      release_buffer{"release_buffer"}, locked{"locked"}, locked_count{"locked_count"};
+  sc_core::sc_signal<bool> lock_valid{"lock_valid"}, lock_ready{"lock_ready"},
+      lock_fault{"lock_fault"}, release_valid{"release_valid"}, release_ready{"release_ready"};
+  struct Stage {
+    sc_core::sc_signal<bool> hold_valid, hold_ready, drop_valid;
+    sc_core::sc_signal<std::uint32_t> hold_first, hold_last, drop_first, held;
+  };
+  Stage s1, s2;
+  Vpsv_pool block{"block"};
+
+  explicit PoolPins(const sc_core::sc_module_name& name) : test::PinBenchClock(name) {
+    block.clk_i(clk);
+    block.rst_ni(rst_n);
+    block.cfg_buffers_i(cfg_buffers);
+    block.lock_valid_i(lock_valid);
+    block.lock_ready_o(lock_ready);
+    block.lock_buffer_o(lock_buffer);
+    block.lock_fault_i(lock_fault);
+    block.release_valid_i(release_valid);
+    block.release_ready_o(release_ready);
+    block.release_buffer_i(release_buffer);
+    block.s1_hold_valid_i(s1.hold_valid);
+    block.s1_hold_ready_o(s1.hold_ready);
+    block.s1_hold_first_i(s1.hold_first);
+    block.s1_hold_last_i(s1.hold_last);
+    block.s1_drop_valid_i(s1.drop_valid);
+    block.s1_drop_first_i(s1.drop_first);
+    block.s1_held_o(s1.held);
+    block.s2_hold_valid_i(s2.hold_valid);
+    block.s2_hold_ready_o(s2.hold_ready);
+    block.s2_hold_first_i(s2.hold_first);
+    block.s2_hold_last_i(s2.hold_last);
+    block.s2_drop_valid_i(s2.drop_valid);
+    block.s2_drop_first_i(s2.drop_first);
+    block.s2_held_o(s2.held);
+    block.locked_o(locked);
+    block.locked_count_o(locked_count);
+    cfg_buffers.write(2);
+  }
+};
+
+// Both buffers are locked at cycles 0 and 1; the third lock waits and is withdrawn.
+TEST(PsvPoolRtl, ALockWithdrawnBeforeItsBufferFailsTheBlocksAssertion) {
+  PoolPins pins("pins");
+  test::expectAssertion<PoolPins>(
+      pins, [](PoolPins& p, int cycle) { p.lock_valid.write(cycle < 3); }, "lock_valid_held",
+      "lock request withdrawn before it was served");
+}
+
+// Stage 2 holds line 7; Stage 1's hold of lines 6..8 waits, and turns into one of line 9.
+TEST(PsvPoolRtl, AHoldRequestChangedBeforeItsGrantFailsTheBlocksAssertion) {
+  PoolPins pins("pins");
+  test::expectAssertion<PoolPins>(
+      pins,
+      [](PoolPins& p, int cycle) {
+        p.s2.hold_valid.write(cycle == 0);
+        p.s2.hold_first.write(7);
+        p.s2.hold_last.write(7);
+        p.s1.hold_valid.write(cycle >= 2);
+        p.s1.hold_first.write(cycle < 4 ? 6 : 9);
+        p.s1.hold_last.write(cycle < 4 ? 8 : 9);
+      },
+      "hold_request_held", "stage 1's hold request changed before it was served");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // fails, and bad arguments failing cleanly before any output.
 
 #include <filesystem>
+#include <map>
 #include <regex>
 #include <sstream>
 
@@ -185,16 +186,27 @@ TEST_P(RtlMutation, IsCaughtWithinAHundredSeeds) {
   EXPECT_TRUE(message.find("the RTL and its TLM twin disagree first at ") != std::string::npos ||
               message.find("an RTL assertion failed at the rising edge of ") != std::string::npos)
       << message;
-  if (name == "rtl-stage2-decide-flipped-comparison") {
-    EXPECT_NE(message.find("stage2_decide: the RTL and its TLM twin disagree first at frame "),
-              std::string::npos)
-        << message;
-  }
-  if (name == "rtl-psv-pool-highest-free-buffer") {
-    EXPECT_NE(message.find("psv_pool: the RTL and its TLM twin disagree first at Stage 1's lock"),
-              std::string::npos)
-        << message;
-  }
+  // What catches each (docs/rtl.md, "Mutations"): the check against the TLM twin, at the
+  // place it names, or the block's own assertion, by its label.
+  const std::map<std::string, std::string> caught_by{
+      {"rtl-stage2-decide-flipped-comparison",
+       "stage2_decide: the RTL and its TLM twin disagree first at frame "},
+      {"rtl-stage2-decide-per-pixel-when-lit",
+       "stage2_decide: the RTL and its TLM twin disagree first at frame "},
+      {"rtl-stage2-decide-boundary-from-psv-stencil", "stage2_decide.shadow_only_when_classified"},
+      {"rtl-delay-stream-off-by-one-head", "delay_stream.head_in_ring"},
+      {"rtl-delay-stream-stuck-write-valid",
+       "delay_stream: the RTL and its TLM twin disagree first at ring entry "},
+      {"rtl-delay-stream-overruns-by-a-beat", "delay_stream.never_overrun"},
+      {"rtl-delay-stream-frees-a-beat-too-many",
+       "delay_stream: the RTL and its TLM twin disagree first at the reader's answer "},
+      {"rtl-delay-stream-counts-writes-twice", "delay_stream.filled_within_used"},
+      {"rtl-psv-pool-highest-free-buffer",
+       "psv_pool: the RTL and its TLM twin disagree first at Stage 1's lock"},
+      {"rtl-psv-pool-stage2-ignores-stage1-holds", "psv_pool.line_held_by_both"},
+  };
+  ASSERT_EQ(caught_by.count(name), 1u) << name << " has no entry here";
+  EXPECT_NE(message.find(caught_by.at(name)), std::string::npos) << message;
 }
 
 INSTANTIATE_TEST_SUITE_P(Mutations, RtlMutation, testing::ValuesIn(everyMutation()),
