@@ -7,12 +7,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <systemc>
+
 #include "verilated.h"
 #include "verilated_cov.h"
 
 namespace hsvsim::rtl {
 
 void restartCodeCoverage() {
+  sc_core::wait(sc_core::SC_ZERO_TIME);
   Verilated::threadContextp()->coveragep()->zero();
 }
 

@@ -228,6 +228,7 @@ module delay_stream #(
   assign used_o = used_q;
 
 `ifndef SYNTHESIS
+  /* verilator coverage_off */  // the assertions: checkers, not the design
   always_ff @(posedge clk_i) begin
     if (rst_ni) begin
       never_overrun :
@@ -250,6 +251,7 @@ module delay_stream #(
                   cfg_capacity_i);
     end
   end
+  /* verilator coverage_on */
 `endif
 
 endmodule

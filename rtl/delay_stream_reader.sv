@@ -248,6 +248,7 @@ module delay_stream_reader #(
   end
 
 `ifndef SYNTHESIS
+  /* verilator coverage_off */  // the assertions: checkers, not the design
   mr_req_held :
   assert property (@(posedge clk_i) disable iff (!rst_ni)
       mr_req_valid_o && !mr_req_ready_i |=> mr_req_valid_o && $stable(mr_req_addr_o) &&
@@ -271,6 +272,7 @@ module delay_stream_reader #(
       else $error("delay_stream: read data came with no read in flight");
     end
   end
+  /* verilator coverage_on */
 `endif
 
 endmodule

@@ -190,8 +190,8 @@ std::unique_ptr<sc_core::sc_module> DelayStreamTransactor::bindBlock(std::unique
 }
 
 void DelayStreamTransactor::run() {
-  clock_.reset(rst_n_);
   if (code_coverage_) restartCodeCoverage();
+  clock_.reset(rst_n_);
   for (;;) {
     clock_.fall();
     checkAssertions(name(), last_rise_);

@@ -251,6 +251,7 @@ module delay_stream_writer #(
   end
 
 `ifndef SYNTHESIS
+  /* verilator coverage_off */  // the assertions: checkers, not the design
   mw_held :
   assert property (@(posedge clk_i) disable iff (!rst_ni)
       mw_valid_o && !mw_ready_i |=> mw_valid_o && $stable(mw_addr_o) && $stable(mw_data_o))
@@ -265,6 +266,7 @@ module delay_stream_writer #(
       else $error("delay_stream: an entry withdrawn before it was taken");
     end
   end
+  /* verilator coverage_on */
 `endif
 
 endmodule

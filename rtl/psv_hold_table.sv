@@ -56,10 +56,12 @@ module psv_hold_table #(
   logic other_holds, own_holds, drop_found, table_full;
   logic [SlotBits-1:0] free_slot;
 
+  /* verilator coverage_off */  // statements of always_comb: counted once, at the first evaluation
   always_comb begin
     other_holds = 1'b0;
     own_holds = 1'b0;
     for (int unsigned e = 0; e < ENTRIES; e++) begin
+      /* verilator coverage_on */
       drop_match[e] = drop_valid_i && valid_q[e] && first_q[e*LINE_BITS+:LINE_BITS] == drop_first_i;
       vacant[e] = !valid_q[e] || drop_match[e];
       if (other_valid_i[e] && other_first_i[e*LINE_BITS+:LINE_BITS] <= hold_last_i &&
@@ -74,7 +76,9 @@ module psv_hold_table #(
     drop_found = |drop_match;
     table_full = !(|vacant);
     free_slot = '0;
+    /* verilator coverage_off */
     for (int e = ENTRIES - 1; e >= 0; e--) begin
+      /* verilator coverage_on */
       if (vacant[e]) free_slot = SlotBits'(e);
     end
   end
@@ -99,13 +103,16 @@ module psv_hold_table #(
   assign entry_valid_o = valid_q;
   assign entry_first_o = first_q;
   assign entry_last_o = last_q;
+  /* verilator coverage_off */  // statements of always_comb: counted once, at the first evaluation
   always_comb begin
     held_o = '0;
     for (int unsigned e = 0; e < ENTRIES; e++) held_o = held_o + CountBits'(valid_q[e]);
   end
+  /* verilator coverage_on */
 
   // Assertions (docs/rtl.md): each stops the run with this block, the time and its label.
 `ifndef SYNTHESIS
+  /* verilator coverage_off */  // the assertions: checkers, not the design
   always_ff @(posedge clk_i) begin
     if (rst_ni) begin
       drop_of_unheld :
@@ -130,6 +137,7 @@ module psv_hold_table #(
       hold_valid_i && !hold_ready_o |=> hold_valid_i && $stable(hold_first_i) &&
       $stable(hold_last_i))
   else $error("psv_pool: stage %0d's hold request changed before it was served", STAGE);
+  /* verilator coverage_on */
 `endif
 
 endmodule

@@ -88,11 +88,13 @@ module psv_pool #(
 
   // The buffers a lock may take this cycle: in use, not locked, or released now.
   logic [BUFFERS-1:0] in_use, releasing, lockable;
+  /* verilator coverage_off */  // statements of always_comb: counted once, at the first evaluation
   always_comb begin
     for (int unsigned b = 0; b < BUFFERS; b++) begin
       in_use[b] = b < 32'(cfg_buffers_i);
     end
   end
+  /* verilator coverage_on */
   logic release_of_early, release_fire, lock_fire;
   assign release_ready_o = 1'b1;
   assign release_fire = release_valid_i && release_ready_o;
@@ -106,9 +108,11 @@ module psv_pool #(
   localparam logic [7:0] MutStage2IgnoresStage1Holds = 8'd2;
 `endif
 
+  /* verilator coverage_off */  // statements of always_comb: counted once, at the first evaluation
   always_comb begin
     lock_buffer_o = '0;
     for (int b = BUFFERS - 1; b >= 0; b--) begin
+      /* verilator coverage_on */
       if (lockable[b]) lock_buffer_o = BufferBits'(b);
     end
 `ifdef HSVSIM_MUTANTS
@@ -137,12 +141,14 @@ module psv_pool #(
   end
 
   assign locked_o = locked_q;
+  /* verilator coverage_off */  // statements of always_comb: counted once, at the first evaluation
   always_comb begin
     locked_count_o = '0;
     for (int unsigned b = 0; b < BUFFERS; b++) begin
       locked_count_o = locked_count_o + CountBits'(locked_q[b]);
     end
   end
+  /* verilator coverage_on */
 
   // The line interlock: each stage's held ranges (rtl/psv_hold_table.sv), each checked
   // against the other's; when both ask for a common line, Stage 2 has it.
@@ -206,6 +212,7 @@ module psv_pool #(
 
   // Assertions (docs/rtl.md): each stops the run with this block, the time and its label.
 `ifndef SYNTHESIS
+  /* verilator coverage_off */  // the assertions: checkers, not the design
   always_ff @(posedge clk_i) begin
     if (rst_ni) begin
       release_of_unlocked :
@@ -242,6 +249,7 @@ module psv_pool #(
   assert property (@(posedge clk_i) disable iff (!rst_ni)
       lock_valid_i && !lock_ready_o |=> lock_valid_i)
   else $error("psv_pool: lock request withdrawn before it was served");
+  /* verilator coverage_on */
 `endif
 
 endmodule

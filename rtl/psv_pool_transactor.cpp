@@ -160,8 +160,8 @@ bool PsvPoolTransactor::hasWork() const {
 }
 
 void PsvPoolTransactor::run() {
-  clock_.reset(rst_n_);
   if (code_coverage_) restartCodeCoverage();
+  clock_.reset(rst_n_);
   for (;;) {
     clock_.fall();
     checkAssertions(name(), last_rise_);

@@ -122,7 +122,9 @@ module stage2_decide (
   // The decision of the pair on the inputs, as a function of them alone.
   decision_t next;
   logic counted, culled, fs;
+  /* verilator coverage_off */  // statements of always_comb: counted once, at the first evaluation
   always_comb begin
+    /* verilator coverage_on */
     counted = pair_relation_i == (pair_zfail_i ? RelationBehind : RelationInFront);
     culled = pair_relation_i == (pair_zfail_i ? RelationInFront : RelationBehind);
     fs = pair_first_i ? (pair_smin_i != 8'd0 || pair_fault_fs_i) : pair_full_shadow_i;
@@ -215,6 +217,7 @@ module stage2_decide (
 
   // Assertions (docs/rtl.md): each stops the run with this block, the time and its label.
 `ifndef SYNTHESIS
+  /* verilator coverage_off */  // the assertions: checkers, not the design
   decision_held :
   assert property (@(posedge clk_i) disable iff (!rst_ni)
       decision_valid_o && !decision_ready_i |=> decision_valid_o && $stable(decision_q))
@@ -239,6 +242,7 @@ module stage2_decide (
       else $error("stage2_decide: a pair withdrawn before it was taken");
     end
   end
+  /* verilator coverage_on */
 `endif
 
 endmodule

@@ -109,10 +109,10 @@ std::unique_ptr<sc_core::sc_module> Stage2DecideTransactor::bindBlock(
 void Stage2DecideTransactor::start() {
   if (reset_) return;
   reset_ = true;
+  if (code_coverage_) restartCodeCoverage();
   rst_n_.write(false);
   for (int edge = 0; edge < 2; ++edge) cycle();
   rst_n_.write(true);
-  if (code_coverage_) restartCodeCoverage();
 }
 
 void Stage2DecideTransactor::cycle() {

@@ -46,10 +46,12 @@ module vertex_history #(
   logic [CountBits-1:0] count_q;
   logic [SlotBits-1:0] next_q;
 
+  /* verilator coverage_off */  // statements of always_comb: counted once, at the first evaluation
   always_comb begin
     find_hit_o  = 1'b0;
     find_slot_o = '0;
     for (int s = ENTRIES - 1; s >= 0; s--) begin
+      /* verilator coverage_on */
       if (CountBits'(s) < count_q && slots_q[s] == find_vertex_i) begin
         find_hit_o  = 1'b1;
         find_slot_o = SlotBits'(s);
@@ -75,6 +77,7 @@ module vertex_history #(
   end
 
 `ifndef SYNTHESIS
+  /* verilator coverage_off */  // the assertions: checkers, not the design
   always_ff @(posedge clk_i) begin
     if (rst_ni) begin
       entries_in_range :
@@ -84,6 +87,7 @@ module vertex_history #(
                   ENTRIES);
     end
   end
+  /* verilator coverage_on */
 `endif
 
 endmodule
