@@ -210,7 +210,10 @@ add_dependencies(rtl_coverage_cli_test hsvsim)
 hsvsim_test_timeout(rtl_regression_timeout 600)
 add_test(NAME RtlRegression.BuiltInScenesAndSeedsAreExact
          COMMAND ${PROJECT_SOURCE_DIR}/scripts/rtl_regression.sh ${CMAKE_BINARY_DIR})
+# COST: CTest starts the longest test first, also in a clean build with no timings of its
+# own, so that it does not run alone at the end of `ctest -j`.
 set_tests_properties(RtlRegression.BuiltInScenesAndSeedsAreExact PROPERTIES
-                     TIMEOUT ${rtl_regression_timeout} ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+                     TIMEOUT ${rtl_regression_timeout} ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0"
+                     COST 1000)
 hsvsim_add_systemc_test(stage2_decide_transactor_test
   SOURCES rtl/stage2_decide_transactor_test.cpp LIBS hsvsim_rtl hsvsim_rtl_model_headers)
