@@ -67,7 +67,7 @@ std::pair<std::string, long> signalBit(const std::string& comment) {
 
 // Each signal with bits that never changed, and those bits as ranges:
 // "delay_stream.writer.offset_q[3..5,9]".
-std::vector<std::string> untoggledSignals(std::map<std::string, std::vector<long>> bits) {
+std::vector<std::string> untoggledSignals(std::map<std::string, std::vector<long>>&& bits) {
   std::vector<std::string> out;
   for (auto& [signal, list] : bits) {
     std::sort(list.begin(), list.end());

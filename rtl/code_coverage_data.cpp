@@ -29,8 +29,8 @@ std::string codeCoverageData() {
                              std::filesystem::temp_directory_path().string());
   }
   const std::filesystem::path file = std::filesystem::path(dir) / "coverage.dat";
-  // Per instance: the reader's vertex history apart from the writer's
-  // (report/rtl_code_coverage.h sums the pipelines' instances of a block).
+  // Per instance, so that each point keeps the hierarchy that names its block;
+  // report/rtl_code_coverage.h makes one point a module of them, as Verilator counts.
   VerilatedCovContext* coverage = Verilated::threadContextp()->coveragep();
   coverage->forcePerInstance(true);
   coverage->write(file.c_str());

@@ -8,11 +8,11 @@
 
 namespace hsvsim::rtl {
 
-// Zeroes every count, a delta after the calling thread's (a SystemC thread's) start, once every Verilated model
-// has made its first evaluation: what that evaluation counts (the configuration settling on
-// the pins, the statements Verilator counts only then) is not the block's work. A transactor
-// running a coverage build calls it from its thread at time 0, before its block's reset;
-// every block of a run resets at time 0 (rtl/gated_clock.h).
+// Zeroes every count a delta after the calling SystemC thread's start, once every Verilated
+// model has made its first evaluation: what that evaluation counts (the configuration
+// settling on the pins, the statements Verilator counts only then) is not the block's work.
+// A transactor running a coverage build calls it from its thread at time 0, before its
+// block's reset; every block of a run resets at time 0 (rtl/gated_clock.h).
 void restartCodeCoverage();
 
 // The counts so far, a point per instance; throws std::runtime_error when Verilator's file
