@@ -14,6 +14,13 @@ DelayStreamController::DelayStreamController(const sc_core::sc_module_name& name
       write_port("write_port", outstanding, mode),
       read_port("read_port", outstanding, mode) {}
 
+bool isSentTriangle(const VolumeWork& volume, std::uint32_t triangle, const std::uint8_t* bytes,
+                    std::size_t size) {
+  const golden::ClipTriangle& sent = volume.source->triangles[triangle];
+  // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
+  return size == sizeof sent.v && std::memcmp(bytes, sent.v.data(), sizeof sent.v) == 0;
+}
+
 RingEntryKind entryKindAt(std::uint64_t address) {
   switch (address) {
     case DelayStreamRegisters::kEntry:

@@ -94,6 +94,13 @@ RingEntryKind entryKindAt(std::uint64_t address);
 // `out` by the compression's `encoder` (the one piece of arithmetic both twins' rings
 // follow); false when nothing goes into the ring's order (a render state that did not
 // change). A frame begin restarts the history and goes into the order with no bytes.
+// Whether `bytes` (`size` of them) are, bit for bit, the positions Stage 1 wrote for
+// triangle `triangle` of `volume` (signed zeros and NaN payloads included: that is what the
+// stream keeps). Stage 2 checks every triangle it reads with it; the RTL controller's
+// transactor its block's answers, to name the RTL as the one that differs.
+bool isSentTriangle(const VolumeWork& volume, std::uint32_t triangle, const std::uint8_t* bytes,
+                    std::size_t size);
+
 bool encodeRingEntry(golden::DelayStreamEncoder& encoder, RingEntryKind kind,
                      const std::uint8_t* data, std::vector<std::uint8_t>* out);
 

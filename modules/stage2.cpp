@@ -317,12 +317,7 @@ void Stage2::readVolumeFromDelayStream(const Token& begin) {
     }
     frame.counters.delay_stream_bytes_read += x.entry.bytes;
     if (x.entry.kind != RingEntryKind::Triangle) continue;
-    const golden::ClipTriangle& sent = v.source->triangles[x.entry.triangle];
-    // Bit for bit, signed zeros and NaN payloads included: that is what the stream keeps.
-    const bool same = ring_bytes_.size() == sizeof sent.v &&
-                      // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
-                      std::memcmp(ring_bytes_.data(), sent.v.data(), sizeof sent.v) == 0;
-    if (!same) {
+    if (!isSentTriangle(v, x.entry.triangle, ring_bytes_.data(), ring_bytes_.size())) {
       SC_REPORT_ERROR(name(),
                       ("triangle " + std::to_string(x.entry.triangle) + " of volume " +
                        std::to_string(v.prepared.id) + " came back from the delay stream different")

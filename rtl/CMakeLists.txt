@@ -41,7 +41,8 @@ endforeach()
 target_link_libraries(hsvsim_rtl_models PUBLIC PkgConfig::SYSTEMC)
 
 # The transactors: each block behind its TLM twin's interface.
-add_library(hsvsim_rtl delay_stream_transactor.cpp pin_coverage.cpp psv_pool_transactor.cpp
+add_library(hsvsim_rtl block_build.cpp delay_stream_transactor.cpp pin_coverage.cpp
+  psv_pool_transactor.cpp
   stage2_decide_transactor.cpp)
 target_link_libraries(hsvsim_rtl PUBLIC hsvsim_modules hsvsim_rtl_models)
 # Verilator's headers and the generated ones as system headers: their warnings are not ours.

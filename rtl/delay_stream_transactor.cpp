@@ -8,9 +8,7 @@
 #include "Vdelay_stream__mutants.h"
 #include "modules/twin_disagreement.h"
 #include "modules/unit_coverage.h"
-#include "rtl/block_build.h"
 #include "rtl/byte_lanes.h"
-#include "rtl/code_coverage_data.h"
 #include "rtl/pin_coverage.h"
 #include "rtl/pin_drive.h"
 #include "rtl/verilator_messages.h"
@@ -113,17 +111,13 @@ DelayStreamTransactor::DelayStreamTransactor(const sc_core::sc_module_name& name
       full_("full"),
       writer_state_("writer_state"),
       reader_state_("reader_state"),
-      code_coverage_(code_coverage),
-      mutation_("mutation"),
-      block_(makeBuild<Vdelay_stream, Vdelay_stream__coverage, Vdelay_stream__mutants>(
-          blockBuild(fault, code_coverage, "delay_stream"), mutation_,
-          [this](auto block) { return bindBlock(std::move(block)); })),
+      block_(fault, code_coverage, "delay_stream"),
       work_("work"),
       write_queued_("write_queued"),
       read_queued_("read_queued"),
       writes_issued_("writes_issued") {
-  catchVerilatorErrors();
-  rtlPinCoverage();  // registers the RTL points: a run with this block reports each
+  block_.make<Vdelay_stream, Vdelay_stream__coverage, Vdelay_stream__mutants>(
+      [this](auto block) { return bindBlock(std::move(block)); });
   cfg_base_.write(layout.ringBase());
   cfg_capacity_.write(capacity_);
   cfg_entries_.write(config.delay_stream.history_entries);
@@ -190,7 +184,7 @@ std::unique_ptr<sc_core::sc_module> DelayStreamTransactor::bindBlock(std::unique
 }
 
 void DelayStreamTransactor::run() {
-  if (code_coverage_) restartCodeCoverage();
+  block_.startCoverage();
   clock_.reset(rst_n_);
   for (;;) {
     clock_.fall();
@@ -538,10 +532,10 @@ void DelayStreamTransactor::checkAnswerAgainstTwin(const Answer& a) {
   const std::uint64_t entry = entries_read_++;
   const modules::RingEntry& e = a.entry;
   if (e.kind != modules::RingEntryKind::Triangle || !e.volume || !e.volume->source) return;
-  const auto& written = e.volume->source->triangles[e.triangle].v;
-  const auto* expected = reinterpret_cast<const std::uint8_t*>(written.data());
-  const std::size_t n = sizeof written;
-  if (!a.error && std::equal(a.data.begin(), a.data.begin() + n, expected)) return;
+  const std::size_t n = modules::DelayStreamRegisters::kTriangleBytes;
+  if (!a.error && modules::isSentTriangle(*e.volume, e.triangle, a.data.data(), n)) return;
+  const auto* expected =
+      reinterpret_cast<const std::uint8_t*>(e.volume->source->triangles[e.triangle].v.data());
   modules::reportTwinDisagreement(
       name(),
       "the reader's answer " + std::to_string(entry) + " (volume " +

@@ -24,6 +24,7 @@
 #include "modules/delay_stream_controller.h"
 #include "modules/frame_layout.h"
 #include "modules/ring_entries.h"
+#include "rtl/block_build.h"
 #include "rtl/gated_clock.h"
 #include "tlm/fault.h"
 
@@ -135,12 +136,10 @@ class DelayStreamTransactor : public modules::DelayStreamController {
   sc_core::sc_signal<std::uint64_t> head_, used_;
   sc_core::sc_signal<bool> full_;
   sc_core::sc_signal<std::uint32_t> writer_state_, reader_state_;
-  bool code_coverage_;                          // the block's coverage build runs
-  sc_core::sc_signal<std::uint32_t> mutation_;  // the mutants' mutation_i
   // The block in the build rtl/block_build.h names, its pins bound to the signals above.
   template <class Block>
   std::unique_ptr<sc_core::sc_module> bindBlock(std::unique_ptr<Block> block);
-  std::unique_ptr<sc_core::sc_module> block_;
+  BlockBuild block_;
   // Samples rtl/pin_coverage.h's delay-stream points on the pins of the coming rising edge.
   void coverPins();
 

@@ -10,8 +10,6 @@
 #include "modules/psv_pool.h"
 #include "modules/twin_disagreement.h"
 #include "modules/unit_coverage.h"
-#include "rtl/block_build.h"
-#include "rtl/code_coverage_data.h"
 #include "rtl/pin_coverage.h"
 #include "rtl/pin_drive.h"
 #include "rtl/verilator_messages.h"
@@ -79,14 +77,10 @@ PsvPoolTransactor::PsvPoolTransactor(const sc_core::sc_module_name& name,
       locked_mask_("locked"),
       locked_count_("locked_count"),
       stages_{std::make_unique<StagePins>("s1"), std::make_unique<StagePins>("s2")},
-      code_coverage_(code_coverage),
-      mutation_("mutation"),
-      block_(makeBuild<Vpsv_pool, Vpsv_pool__coverage, Vpsv_pool__mutants>(
-          blockBuild(fault, code_coverage, "psv_pool"), mutation_,
-          [this](auto block) { return bindBlock(std::move(block)); })),
+      block_(fault, code_coverage, "psv_pool"),
       work_("work") {
-  catchVerilatorErrors();
-  rtlPinCoverage();  // registers the RTL points: a run with this block reports each
+  block_.make<Vpsv_pool, Vpsv_pool__coverage, Vpsv_pool__mutants>(
+      [this](auto block) { return bindBlock(std::move(block)); });
   cfg_buffers_.write(buffers_);
   SC_HAS_PROCESS(PsvPoolTransactor);
   SC_THREAD(run);
@@ -160,7 +154,7 @@ bool PsvPoolTransactor::hasWork() const {
 }
 
 void PsvPoolTransactor::run() {
-  if (code_coverage_) restartCodeCoverage();
+  block_.startCoverage();
   clock_.reset(rst_n_);
   for (;;) {
     clock_.fall();

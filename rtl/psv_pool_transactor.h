@@ -20,6 +20,7 @@
 #include "config/pipeline_config.h"
 #include "modules/psv_buffer_pool.h"
 #include "modules/psv_free_list.h"
+#include "rtl/block_build.h"
 #include "rtl/gated_clock.h"
 #include "tlm/fault.h"
 
@@ -95,12 +96,10 @@ class PsvPoolTransactor : public modules::PsvBufferPool {
   sc_core::sc_signal<std::uint32_t> locked_mask_;
   sc_core::sc_signal<std::uint32_t> locked_count_;
   std::array<std::unique_ptr<StagePins>, 2> stages_;
-  bool code_coverage_;                          // the block's coverage build runs
-  sc_core::sc_signal<std::uint32_t> mutation_;  // the mutants' mutation_i
   // The block in the build rtl/block_build.h names, its pins bound to the signals above.
   template <class Block>
   std::unique_ptr<sc_core::sc_module> bindBlock(std::unique_ptr<Block> block);
-  std::unique_ptr<sc_core::sc_module> block_;
+  BlockBuild block_;
   sc_core::sc_event work_;
   Presented lock_presented_, release_presented_;
   sc_core::sc_time last_rise_;

@@ -3,8 +3,6 @@
 #include "Vstage2_decide.h"
 #include "Vstage2_decide__coverage.h"
 #include "Vstage2_decide__mutants.h"
-#include "rtl/block_build.h"
-#include "rtl/code_coverage_data.h"
 #include "rtl/pin_coverage.h"
 #include "rtl/verilator_messages.h"
 
@@ -49,13 +47,9 @@ Stage2DecideTransactor::Stage2DecideTransactor(const sc_core::sc_module_name& na
       range_hi_("range_hi"),
       smin_out_("minmax_smin"),
       smax_out_("minmax_smax"),
-      code_coverage_(code_coverage),
-      mutation_("mutation"),
-      block_(makeBuild<Vstage2_decide, Vstage2_decide__coverage, Vstage2_decide__mutants>(
-          blockBuild(mutation, code_coverage, "stage2_decide"), mutation_,
-          [this](auto block) { return bindBlock(std::move(block)); })) {
-  catchVerilatorErrors();
-  rtlPinCoverage();  // registers the RTL points: a run with this block reports each
+      block_(mutation, code_coverage, "stage2_decide") {
+  block_.make<Vstage2_decide, Vstage2_decide__coverage, Vstage2_decide__mutants>(
+      [this](auto block) { return bindBlock(std::move(block)); });
   one_bit_.write(config.stage2.smin_smax_bits == 1);
   // The transactor takes every answer as it reads it.
   decision_ready_.write(true);
@@ -109,7 +103,7 @@ std::unique_ptr<sc_core::sc_module> Stage2DecideTransactor::bindBlock(
 void Stage2DecideTransactor::start() {
   if (reset_) return;
   reset_ = true;
-  if (code_coverage_) restartCodeCoverage();
+  block_.startCoverage();
   rst_n_.write(false);
   for (int edge = 0; edge < 2; ++edge) cycle();
   rst_n_.write(true);

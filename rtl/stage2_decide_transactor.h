@@ -16,6 +16,7 @@
 
 #include "config/pipeline_config.h"
 #include "modules/tile_decider.h"
+#include "rtl/block_build.h"
 #include "rtl/gated_clock.h"
 #include "tlm/fault.h"
 
@@ -53,12 +54,10 @@ class Stage2DecideTransactor : public sc_core::sc_module, public modules::TileDe
   sc_core::sc_signal<std::uint32_t> path_, uniform_value_;
   sc_core::sc_signal<bool> range_valid_, range_ready_, minmax_valid_, minmax_ready_;
   sc_core::sc_signal<std::uint32_t> range_lo_, range_hi_, smin_out_, smax_out_;
-  bool code_coverage_;                          // the block's coverage build runs
-  sc_core::sc_signal<std::uint32_t> mutation_;  // the mutants' mutation_i
   // The block in the build rtl/block_build.h names, its pins bound to the signals above.
   template <class Block>
   std::unique_ptr<sc_core::sc_module> bindBlock(std::unique_ptr<Block> block);
-  std::unique_ptr<sc_core::sc_module> block_;
+  BlockBuild block_;
   bool reset_ = false;
   sc_core::sc_time last_rise_;
 };
