@@ -8,12 +8,6 @@
 #include "fuzz/fuzz_input_file.h"
 #include "sweep/sweep_spec.h"
 
-// libsystemc's main() is not used here; the library still names sc_main, with C linkage
-// (as SystemC's own declaration gives it, which this file does not include).
-extern "C" int sc_main(int, char**) {
-  return 0;
-}
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = hsvsim::fuzz::writeFuzzInput(data, size, ".json");
   try {

@@ -13,12 +13,6 @@
 #include "sweep/sweep_results.h"
 #include "sweep/sweep_state.h"
 
-// The sweep library links SystemC, whose main() is not used here; the library still names
-// sc_main, with C linkage (as SystemC's own declaration gives it).
-extern "C" int sc_main(int, char**) {
-  return 0;
-}
-
 namespace {
 
 namespace fs = std::filesystem;

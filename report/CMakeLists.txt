@@ -1,9 +1,12 @@
 # report/: what a run leaves behind: the Table-1 reports, stats.json, images, Figure 1, the
 # coverage file and the run's status; and the golden and TLM sessions that produce them, from
 # the inputs to the output directory.
+# CSV tables by column name (report.csv, results.csv), without SystemC.
+add_library(hsvsim_csv_table csv_table.cpp)
+target_link_libraries(hsvsim_csv_table PUBLIC hsvsim_options)
+
 add_library(hsvsim_report
   coverage_report.cpp
-  csv_table.cpp
   figure1.cpp
   frame_images.cpp
   golden_session.cpp
@@ -15,4 +18,4 @@ add_library(hsvsim_report
   timing_accuracy.cpp
   tlm_report.cpp
   tlm_session.cpp)
-target_link_libraries(hsvsim_report PUBLIC hsvsim_testbench PkgConfig::STB)
+target_link_libraries(hsvsim_report PUBLIC hsvsim_testbench hsvsim_csv_table PkgConfig::STB)

@@ -1,7 +1,11 @@
 # testbench/: what drives the TLM model and checks it: the frame sources, the stimulus driver,
 # the scoreboards, the TLM and golden runs, wave tracing and the progress line.
+# The frame sources (scene, stream or random frames, and the options that choose them), without
+# SystemC: the sweep's documents name them too.
+add_library(hsvsim_frame_source frame_source.cpp)
+target_link_libraries(hsvsim_frame_source PUBLIC hsvsim_stimuli)
+
 add_library(hsvsim_testbench
-  frame_source.cpp
   golden_run.cpp
   progress_line.cpp
   run_scoreboard.cpp
@@ -9,7 +13,7 @@ add_library(hsvsim_testbench
   stimulus_driver.cpp
   tlm_run.cpp
   wave_trace.cpp)
-target_link_libraries(hsvsim_testbench PUBLIC hsvsim_pipeline hsvsim_stimuli)
+target_link_libraries(hsvsim_testbench PUBLIC hsvsim_pipeline hsvsim_frame_source)
 
 # Mesa's OpenGL as an external reference for the golden model (the conformance test, and the
 # speed reference of golden_bench); not part of hsvsim itself.

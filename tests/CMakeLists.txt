@@ -123,10 +123,10 @@ hsvsim_add_test(config_cli_test SOURCES app/config_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(config_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(config_cli_test hsvsim)
-hsvsim_add_systemc_test(content_hash_test SOURCES sweep/content_hash_test.cpp LIBS hsvsim_sweep)
+hsvsim_add_test(content_hash_test SOURCES sweep/content_hash_test.cpp LIBS hsvsim_sweep_documents)
 hsvsim_add_systemc_test(verify_generator_test SOURCES verify/verify_generator_test.cpp
   LIBS hsvsim_verify)
-hsvsim_add_systemc_test(sweep_spec_test SOURCES sweep/sweep_spec_test.cpp LIBS hsvsim_sweep)
+hsvsim_add_test(sweep_spec_test SOURCES sweep/sweep_spec_test.cpp LIBS hsvsim_sweep_documents)
 hsvsim_add_test(sweep_cli_test SOURCES sweep/sweep_cli_test.cpp TIMEOUT 300)
 target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
