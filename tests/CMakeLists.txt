@@ -29,7 +29,7 @@ endfunction()
 function(hsvsim_add_systemc_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT;TEST_PREFIX" "SOURCES;LIBS" ${ARGN})
   hsvsim_test_timeout(ARG_TIMEOUT "${ARG_TIMEOUT}")
-  add_executable(${name} ${ARG_SOURCES} support/systemc_test_main.cpp)
+  add_executable(${name} ${ARG_SOURCES} $<TARGET_OBJECTS:hsvsim_systemc_test_main>)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} hsvsim_test_support GTest::gtest)
   # LeakSanitizer crashes scanning SystemC's coroutine stacks at exit; AddressSanitizer
   # and UBSan still check these tests in the sanitizer build.
@@ -41,15 +41,19 @@ endfunction()
 # (name_at, tests prefixed "at."), each with the protocol checker on every binding.
 function(hsvsim_add_pipeline_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES" ${ARGN})
-  hsvsim_add_systemc_test(${name} SOURCES ${ARG_SOURCES} support/timing_lt.cpp
+  hsvsim_add_systemc_test(${name} SOURCES ${ARG_SOURCES} $<TARGET_OBJECTS:hsvsim_timing_lt>
     LIBS hsvsim_pipeline_test_support TIMEOUT ${ARG_TIMEOUT})
-  hsvsim_add_systemc_test(${name}_at SOURCES ${ARG_SOURCES} support/timing_at.cpp
+  hsvsim_add_systemc_test(${name}_at SOURCES ${ARG_SOURCES} $<TARGET_OBJECTS:hsvsim_timing_at>
     LIBS hsvsim_pipeline_test_support TIMEOUT ${ARG_TIMEOUT} TEST_PREFIX "at.")
 endfunction()
 
 add_library(hsvsim_test_support STATIC support/test_frames.cpp)
 target_link_libraries(hsvsim_test_support PUBLIC hsvsim_stimuli GTest::gtest)
 target_include_directories(hsvsim_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The SystemC tests' sc_main, compiled once. An object library, not an archive: only
+# libsystemc's main asks for sc_main, too late in the link line to pull it from an archive.
+add_library(hsvsim_systemc_test_main OBJECT support/systemc_test_main.cpp)
+target_link_libraries(hsvsim_systemc_test_main PRIVATE hsvsim_test_support PkgConfig::SYSTEMC)
 
 # Golden model and stimuli
 hsvsim_add_test(rasterization_test SOURCES golden/rasterization_test.cpp LIBS hsvsim_golden)
@@ -107,6 +111,11 @@ hsvsim_add_test(paper_scene_statistics_test SOURCES stimuli/paper_scene_statisti
 # Hardware units and the whole pipeline
 add_library(hsvsim_pipeline_test_support STATIC support/pipeline_check.cpp)
 target_link_libraries(hsvsim_pipeline_test_support PUBLIC hsvsim_testbench hsvsim_test_support)
+# Each pipeline test's timing mode, compiled once for all of them.
+add_library(hsvsim_timing_lt OBJECT support/timing_lt.cpp)
+add_library(hsvsim_timing_at OBJECT support/timing_at.cpp)
+target_link_libraries(hsvsim_timing_lt PRIVATE hsvsim_pipeline_test_support)
+target_link_libraries(hsvsim_timing_at PRIVATE hsvsim_pipeline_test_support)
 hsvsim_add_pipeline_test(pipeline_random_test SOURCES modules/pipeline_random_test.cpp TIMEOUT 300)
 hsvsim_add_pipeline_test(pipeline_scene_test SOURCES modules/pipeline_scene_test.cpp TIMEOUT 300)
 hsvsim_add_pipeline_test(pipeline_degraded_test SOURCES modules/pipeline_degraded_test.cpp TIMEOUT 300)
