@@ -138,6 +138,7 @@ module delay_stream_reader #(
       .clear_i(clear),
       .push_i(push),
       .push_vertex_i(carried),
+      .find_i(1'b0),
       .find_vertex_i('0),
       .find_hit_o(unused_find_hit),
       .find_slot_o(unused_find_slot),

@@ -130,6 +130,7 @@ module delay_stream_writer #(
       .clear_i(clear),
       .push_i(push),
       .push_vertex_i(vertex),
+      .find_i(state_q == Lookup),
       .find_vertex_i(vertex),
       .find_hit_o(hit),
       .find_slot_o(slot),

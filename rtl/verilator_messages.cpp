@@ -39,6 +39,8 @@ void catchVerilatorErrors() {
 
 std::string takeAssertionFailure() {
   VerilatedContext* context = Verilated::threadContextp();
+  // Called at every edge a transactor clocks: nothing to take is the common case.
+  if (pending().empty() && !context->gotError()) return {};
   std::string text;
   text.swap(pending());
   if (!context->gotError()) {

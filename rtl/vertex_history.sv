@@ -5,12 +5,14 @@
 // Function
 //   A FIFO of the last cfg_entries_i vertices (128 bits: x, y, z, w as float32) that missed
 //   it: a push writes the next slot round-robin; clear empties it. find_* is a CAM search
-//   over the filled slots (the lowest slot that matches); read_* reads one slot.
+//   over the filled slots (the lowest slot that matches) while find_i is high; its
+//   comparators idle otherwise (operand isolation), and find_hit_o is 0. read_* reads one
+//   slot.
 //
 // Interface
 //   cfg_entries_i            slots in use, a power of two in 2..ENTRIES; constant while in use
 //   clear_i, push_i          at a rising edge; clear wins over a push in the same cycle
-//   find_vertex_i            -> find_hit_o, find_slot_o (combinational)
+//   find_i, find_vertex_i    -> find_hit_o, find_slot_o (combinational)
 //   read_slot_i              -> read_vertex_o, read_filled_o (the slot holds a vertex)
 //
 // Latency: a push or clear takes effect at its rising edge; the next cycle's find and read
@@ -33,6 +35,7 @@ module vertex_history #(
     input logic         push_i,
     input logic [127:0] push_vertex_i,
 
+    input  logic           find_i,
     input  logic [  127:0] find_vertex_i,
     output logic           find_hit_o,
     output logic [SlotBits-1:0] find_slot_o,
@@ -50,11 +53,13 @@ module vertex_history #(
   always_comb begin
     find_hit_o  = 1'b0;
     find_slot_o = '0;
-    for (int s = ENTRIES - 1; s >= 0; s--) begin
-      /* verilator coverage_on */
-      if (CountBits'(s) < count_q && slots_q[s] == find_vertex_i) begin
-        find_hit_o  = 1'b1;
-        find_slot_o = SlotBits'(s);
+    /* verilator coverage_on */
+    if (find_i) begin
+      for (int s = ENTRIES - 1; s >= 0; s--) begin
+        if (CountBits'(s) < count_q && slots_q[s] == find_vertex_i) begin
+          find_hit_o  = 1'b1;
+          find_slot_o = SlotBits'(s);
+        end
       end
     end
   end
