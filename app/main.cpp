@@ -3,6 +3,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 #include <systemc>
@@ -14,14 +15,23 @@
 #include "app/stimuli_subcommand.h"
 #include "app/sweep_subcommand.h"
 #include "app/verify_subcommand.h"
+#include "config/build_info.h"
 #include "report/exit_code.h"
 
 namespace {
+
+// `hsvsim --version`: the build's identity (config/build_info.h) and the SystemC it runs on.
+std::string versionText() {
+  const hsvsim::config::BuildInfo& b = hsvsim::config::buildInfo();
+  return "hsvsim " + b.version + " (commit " + b.commit + ", " + b.build_type + " build, SystemC " +
+         sc_core::sc_release() + ")";
+}
 
 int runCommandLine(int argc, char** argv) {
   using namespace hsvsim::app;
   CLI::App app{"hsvsim: hierarchical shadow volume hardware model (Aila & Akenine-Moller 2004)"};
   app.require_subcommand(0, 1);
+  app.set_version_flag("--version", versionText());
   GoldenSubcommand golden(app);
   RunSubcommand run(app);
   CheckSubcommand check(app);

@@ -1,8 +1,9 @@
 #!/bin/sh
 # Compares two trees of run directories (as bench/table1_results.sh writes them) for
-# bit-identical results: every stats.json without wall times and descriptions, and every
-# report.csv byte for byte. Keys only the second tree has (outputs added since) are listed,
-# not counted as differences; anything the first has that the second lacks or changed is.
+# bit-identical results: every stats.json without wall times, descriptions and the stamp of
+# the hsvsim that made it, and every report.csv byte for byte. Keys only the second tree has
+# (outputs added since) are listed, not counted as differences; anything the first has that
+# the second lacks or changed is.
 # Usage: bench/compare_runs.sh DIR_A DIR_B
 set -eu
 a=$1
@@ -22,7 +23,8 @@ import json, sys
 
 def drop(v):
     if isinstance(v, dict):
-        return {k: drop(x) for k, x in v.items() if "wall" not in k and k != "description"}
+        return {k: drop(x) for k, x in v.items()
+                if "wall" not in k and k not in ("description", "hsvsim")}
     if isinstance(v, list):
         return [drop(x) for x in v]
     return v

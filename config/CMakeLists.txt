@@ -3,6 +3,7 @@
 # reader of configuration documents with --set, named configurations, and the bounded input
 # files and JSON reader that scenes share.
 add_library(hsvsim_config
+  build_info.cpp
   cache_config.cpp
   dotted_key.cpp
   dram_config.cpp
@@ -16,3 +17,15 @@ add_library(hsvsim_config
   run_configuration.cpp)
 target_link_libraries(hsvsim_config PUBLIC hsvsim_golden nlohmann_json::nlohmann_json)
 target_compile_definitions(hsvsim_config PRIVATE HSVSIM_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+
+# The build's identity (config/build_info.h), looked up at every build by config/build_id.cmake
+# into a generated header that changes only with the commit.
+set(build_id_header ${CMAKE_CURRENT_BINARY_DIR}/generated/config/build_id.h)
+add_custom_target(hsvsim_build_id
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${build_id_header}
+          -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/build_id.cmake
+  BYPRODUCTS ${build_id_header}
+  VERBATIM)
+add_dependencies(hsvsim_config hsvsim_build_id)
+target_include_directories(hsvsim_config PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

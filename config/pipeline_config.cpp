@@ -3,6 +3,7 @@
 #include <map>
 #include <vector>
 
+#include "config/build_info.h"
 #include "config/config_error.h"
 #include "config/parameter_table.h"
 
@@ -36,7 +37,8 @@ void readSection(const Json& object, const std::string& prefix, PipelineConfig& 
     std::string key = prefix;
     if (!key.empty()) key += '.';
     key += name;
-    if (key == "dram.preset") continue;  // read first, by loadPipelineConfig
+    if (key == "dram.preset") continue;   // read first, by loadPipelineConfig
+    if (key == kBuildStampKey) continue;  // config.json's stamp of the hsvsim that wrote it
     if (const Parameter* p = findParameter(key)) {
       if (auto problem = p->read(value, c)) read_problems[p] = std::move(*problem);
     } else if (const auto moved = movedParameter(key)) {

@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/build_info.h"
+
 namespace hsvsim::report {
 namespace {
 
@@ -129,6 +131,7 @@ nlohmann::ordered_json statisticsJson(const std::vector<RunStatistic>& statistic
 std::string formatStatsJson(const GoldenRun& run) {
   nlohmann::ordered_json j;
   j["model"] = "golden";
+  j[config::kBuildStampKey] = config::buildStamp();
   j["source"] = run.source;
   j["width"] = run.width;
   j["height"] = run.height;

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/build_info.h"
 #include "report/csv_table.h"
 #include "report/report_format.h"
 #include "report/stats_writer.h"
@@ -242,6 +243,7 @@ std::string formatTlmCsv(const TlmReportInput& in) {
 std::string formatTlmStatsJson(const TlmReportInput& in) {
   nlohmann::ordered_json j;
   j["model"] = "tlm";
+  j[config::kBuildStampKey] = config::buildStamp();
   j["source"] = in.source;
   j["width"] = in.width;
   j["height"] = in.height;

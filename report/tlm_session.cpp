@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "config/build_info.h"
 #include "config/config_error.h"
 #include "config/pipeline_config.h"
 #include "config/run_configuration.h"
@@ -405,8 +406,10 @@ int runTlmSession(const TlmSessionOptions& o) {
         stimuli::makeDirectories(o.out_dir);
         status.emplace(o.out_dir, "run");
         // The whole resolved configuration: `run --config <out>/config.json` repeats the run.
-        stimuli::writeFileAtomically(o.out_dir + "/config.json",
-                                     config::dumpPipelineConfig(p.config).dump(2) + "\n");
+        // The stamp says which hsvsim ran it; the configuration reader passes over it.
+        nlohmann::json resolved = config::dumpPipelineConfig(p.config);
+        resolved[config::kBuildStampKey] = config::buildStamp<nlohmann::json>();
+        stimuli::writeFileAtomically(o.out_dir + "/config.json", resolved.dump(2) + "\n");
       } catch (const std::exception& e) {
         throw CommandFailure{kExitOutput, e.what()};
       }

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/build_info.h"
 #include "config/input_error.h"
 #include "config/json_document.h"
 #include "config/printable_text.h"
@@ -76,8 +77,13 @@ void addDirective(std::ostringstream& s, const char* option, const std::string& 
   if (!value.empty()) s << "#SBATCH --" << option << "=" << value << "\n";
 }
 
-// The shell's fallback marker: written only when the point's process ended without its own.
-constexpr const char* kFallbackMarker = R"sh(code=$?
+// The shell's fallback marker: written only when the point's process ended without its own,
+// with the stamp of the hsvsim that wrote the script (its version and commit hold no
+// character printf or the shell's quotes would read: config/build_id.cmake).
+std::string fallbackMarker() {
+  const std::string stamp =
+      "\"" + std::string(config::kBuildStampKey) + "\": " + config::buildStamp().dump();
+  return R"sh(code=$?
 if [ ! -f "$out/point.json" ]; then
   if [ -n "$signalled" ]; then
     error="killed by signal 15 (Slurm ended the task: time limit or scancel)"; exit_code=-1
@@ -86,11 +92,13 @@ if [ ! -f "$out/point.json" ]; then
   else
     error="exited $code without a result"; exit_code=$code
   fi
-  printf '{"index": %s, "id": "%s", "status": "failed", "exit_code": %s, "error": "%s", "seconds": %s}\n' \
+  printf '{"index": %s, "id": "%s", "status": "failed", "exit_code": %s, "error": "%s", "seconds": %s, )sh" +
+         stamp + R"sh(}\n' \
     "$point" "$id" "$exit_code" "$error" "$(($(date +%s) - start))" >"$out/point.json"
 fi
 exit "$code"
 )sh";
+}
 
 }  // namespace
 
@@ -152,7 +160,7 @@ std::string slurmJobScript(const SlurmArray& a) {
     << "trap 'signalled=1' TERM\n"
     << shellQuoted(a.executable) << " sweep " << shellQuoted(a.spec) << " --out " << dir
     << " --point \"$point\" >\"$out/log.txt\" 2>&1\n"
-    << kFallbackMarker;
+    << fallbackMarker();
   return s.str();
 }
 

@@ -1,5 +1,6 @@
 #include "sweep/sweep_results.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -18,6 +19,8 @@ std::string text(const Json& v) {
 
 // The point's columns before its axes, then after them, before its statistics.
 const std::vector<std::string> kLeadColumns{"point", "id", "status", "exit_code"};
+// After the statistics: the hsvsim that ran the point, then a failed point's error.
+const std::vector<std::string> kTailColumns{"hsvsim_version", "hsvsim_commit", "error"};
 const std::vector<std::string> kRowColumns{"frames", "resolution", "timing",  "algorithm",
                                            "frame",  "bit_exact",  "bound_by"};
 
@@ -64,13 +67,14 @@ std::string formatSweepResults(const std::filesystem::path& dir, const SweepInde
   const std::vector<std::string> statistics = statisticColumns(dir, index);
   const std::set<std::string> fixed(columns.begin(), columns.end());
   for (const std::string& name : statistics) {
-    if (fixed.count(name) != 0 || name == "error") {
+    if (fixed.count(name) != 0 ||
+        std::find(kTailColumns.begin(), kTailColumns.end(), name) != kTailColumns.end()) {
       throw SweepStateError(dir.string() + ": the statistic " + name +
                             " has the name of another column of results.csv");
     }
   }
   columns.insert(columns.end(), statistics.begin(), statistics.end());
-  columns.emplace_back("error");
+  columns.insert(columns.end(), kTailColumns.begin(), kTailColumns.end());
   report::CsvTable table(std::move(columns));
 
   for (const IndexedPoint& p : index.points) {
@@ -86,7 +90,11 @@ std::string formatSweepResults(const std::filesystem::path& dir, const SweepInde
       table.set("point", std::to_string(p.index));
       table.set("id", p.id);
       table.set("status", statusName(record.state));
-      if (run) table.set("exit_code", std::to_string(record.exit_code));
+      if (run) {
+        table.set("exit_code", std::to_string(record.exit_code));
+        table.set("hsvsim_version", record.version);
+        table.set("hsvsim_commit", record.commit);
+      }
       for (const std::string& k : axis_keys) table.set(k, text(p.axes[k]));
       table.set("frames", p.frames);
       table.set("resolution", p.resolution);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "config/build_info.h"
 #include "config/input_file.h"
 #include "config/json_document.h"
 #include "config/printable_text.h"
@@ -239,6 +240,12 @@ PointRecord readPointRecord(const fs::path& dir, const IndexedPoint& point) {
     r.exit_code = code.get<int>();
     r.error = f.string(f.member(j, "", "error"), "error");
     r.seconds = f.amount(f.member(j, "", "seconds"), "seconds");
+    if (const auto stamp = j.find(config::kBuildStampKey); stamp != j.end()) {
+      const std::string at = config::kBuildStampKey;
+      f.object(*stamp, at);
+      r.version = f.string(f.member(*stamp, at, "version"), at + ".version");
+      r.commit = f.string(f.member(*stamp, at, "commit"), at + ".commit");
+    }
     if (status == "failed") {
       r.state = PointState::Failed;
       return r;
@@ -267,6 +274,7 @@ void writePointRecord(const fs::path& dir, const IndexedPoint& point, const Poin
   const fs::path out = pointDirectory(dir, point.id);
   Json j{{"index", point.index},     {"id", point.id},   {"status", stateName(r.state)},
          {"exit_code", r.exit_code}, {"error", r.error}, {"seconds", r.seconds}};
+  j[config::kBuildStampKey] = config::buildStamp<Json>();
   if (r.state == PointState::Done) {
     const auto stats = fingerprint(out / "stats.json");
     if (!stats) throw std::runtime_error((out / "stats.json").string() + ": cannot be read back");

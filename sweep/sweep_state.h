@@ -71,6 +71,9 @@ struct PointRecord {
   int exit_code = 0;
   std::string error;   // a failed point's reason; a damaged one's damage, naming the file
   double seconds = 0;  // wall-clock time of the point's run
+  // The hsvsim that ran the point (config/build_info.h); empty in markers written before
+  // points carried it.
+  std::string version, commit;
 };
 
 // The point's point.json, and for a done point its stats.json checked against the size and

@@ -79,7 +79,8 @@ hsvsim_add_test(opengl_conformance_test SOURCES golden/opengl_conformance_test.c
   LIBS hsvsim_opengl_reference TIMEOUT 600)
 
 hsvsim_add_test(cli_test SOURCES app/cli_test.cpp LIBS hsvsim_stimuli)
-target_compile_definitions(cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
+target_compile_definitions(cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
+  HSVSIM_PROJECT_VERSION="${PROJECT_VERSION}")
 add_dependencies(cli_test hsvsim)
 
 # TLM memory system

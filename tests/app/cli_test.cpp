@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -49,6 +50,30 @@ TEST(Cli, GoldenOnAStreamWritesReportsImagesAndMatches) {
             2u);
   EXPECT_EQ(stats["algorithms"]["bf"]["statistics"]["shadow_pixels_processed"]["unit"], "pixels");
   EXPECT_EQ(stats["algorithms"]["bf"]["statistics"]["mask_mismatches_vs_bf"]["total"], 0);
+}
+
+// --version names the project's version, the commit, the build type and SystemC's release;
+// every result a run leaves carries the same version and commit.
+TEST(Cli, VersionNamesTheBuildAndEveryResultCarriesIt) {
+  const hsvsim::test::CliResult v = run("--version");
+  ASSERT_EQ(v.exit_code, 0) << v.err;
+  std::smatch m;
+  ASSERT_TRUE(
+      std::regex_match(v.out, m,
+                       std::regex(R"(hsvsim (\S+) \(commit ([0-9a-f]{12}(-dirty)?|unknown), )"
+                                  R"((\S+) build, SystemC 2\.3\.\d+\S*\)\n)")))
+      << v.out;
+  EXPECT_EQ(m[1], HSVSIM_PROJECT_VERSION);
+  const fs::path dir = scratch("version");
+  const hsvsim::test::CliResult r =
+      run("golden --scene simple --frames 0 --resolution 64x48 "
+          "--algorithm bf --no-images --out " +
+          dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream js(dir / "stats.json");
+  const auto stats = nlohmann::json::parse(js);
+  EXPECT_EQ(stats["hsvsim"]["version"], m[1].str());
+  EXPECT_EQ(stats["hsvsim"]["commit"], m[2].str());
 }
 
 TEST(Cli, BadArgumentsFailWithClearErrors) {

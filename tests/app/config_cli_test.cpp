@@ -130,6 +130,8 @@ TEST(ConfigCli, RunRepeatedFromItsOwnConfigGivesIdenticalResults) {
   const nlohmann::json config = nlohmann::json::parse(slurp(first / "config.json"));
   EXPECT_EQ(config["stage2"]["pixels_per_clock"], 8);
   EXPECT_EQ(config["dram"]["preset"], "gddr3");
+  // The stamp of the hsvsim that ran it, which the configuration reader passes over.
+  EXPECT_EQ(config["hsvsim"], nlohmann::json::parse(slurp(first / "stats.json"))["hsvsim"]);
   r = runHsvsim(input + "--config " + (first / "config.json").string() + " --out " +
                 second.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;

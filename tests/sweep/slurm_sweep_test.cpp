@@ -129,6 +129,12 @@ TEST_F(SlurmSweep, ACancelledTaskIsRecordedAsFailedByItsJobScript) {
   EXPECT_EQ(marker["status"], "failed");
   EXPECT_EQ(marker["exit_code"], -1);
   EXPECT_EQ(marker["error"], "killed by signal 15 (Slurm ended the task: time limit or scancel)");
+  // The job script's marker carries the stamp of the hsvsim that wrote the script.
+  const std::string version = runHsvsim("--version").out;
+  EXPECT_NE(version.find("hsvsim " + marker["hsvsim"]["version"].get<std::string>() + " (commit " +
+                         marker["hsvsim"]["commit"].get<std::string>() + ","),
+            std::string::npos)
+      << version;
   EXPECT_EQ(runHsvsim("sweep --status " + out).exit_code, 1);
 }
 

@@ -70,14 +70,17 @@ TEST(SweepCli, EveryPointRunsInItsDirectoryAndResultsHoldEveryRow) {
   const auto rows = lines(slurp(dir / "out" / "results.csv"));
   ASSERT_EQ(rows.size(), 3u);  // header, one frame of one algorithm per point
   EXPECT_EQ(rows[0].rfind("point,id,status,exit_code,scene,cache.psv.size_bytes,frames,", 0), 0u);
+  // The hsvsim that ran the point, as its stats.json and point.json record it.
+  const fs::path first_point = dir / "out" / "points" / index["points"][0]["id"].get<std::string>();
+  const auto stats = nlohmann::ordered_json::parse(slurp(first_point / "stats.json"));
+  const std::string version = stats["hsvsim"]["version"], commit = stats["hsvsim"]["commit"];
+  EXPECT_EQ(nlohmann::json::parse(slurp(first_point / "point.json"))["hsvsim"]["commit"], commit);
   EXPECT_EQ(rows[1].rfind("0," + index["points"][0]["id"].get<std::string>() +
                               ",done,0,simple,1024,0..0,64x48,lt,h,0,1,",
                           0),
             0u)
       << rows[1];
   // What bound the run, as the point's stats.json says.
-  const auto stats = nlohmann::ordered_json::parse(
-      slurp(dir / "out" / "points" / index["points"][0]["id"].get<std::string>() / "stats.json"));
   const std::string bound = stats["algorithms"]["h"]["bound_by"].get<std::string>();
   EXPECT_FALSE(bound.empty());
   EXPECT_NE(rows[1].find(",h,0,1," + bound + ","), std::string::npos) << rows[1];
@@ -96,7 +99,10 @@ TEST(SweepCli, EveryPointRunsInItsDirectoryAndResultsHoldEveryRow) {
   const auto first = std::find(header.begin(), header.end(), "bound_by") + 1;
   EXPECT_EQ(std::vector<std::string>(first, first + static_cast<std::ptrdiff_t>(statistics.size())),
             statistics);
-  EXPECT_EQ(header.back(), "error");
+  EXPECT_EQ(std::vector<std::string>(header.end() - 3, header.end()),
+            (std::vector<std::string>{"hsvsim_version", "hsvsim_commit", "error"}));
+  EXPECT_EQ(value["hsvsim_version"], version);
+  EXPECT_EQ(value["hsvsim_commit"], commit);
   std::uint64_t sum = 0;
   for (const char* direction : {"read", "written"}) {
     for (std::size_t c = 0; c < hsvsim::mem::kTrafficClassCount; ++c) {

@@ -313,6 +313,17 @@ TEST(SweepRobustness, TimingModeOfAPointIsChecked) {
                    "timing: expected lt or at");
 }
 
+TEST(SweepRobustness, StampOfAPointIsChecked) {
+  const fs::path out = doneSweep("stamp");
+  const fs::path marker = pointDir(out, 0) / "point.json";
+  Json j = readJson(marker);
+  j["hsvsim"]["commit"] = 7;
+  writeText(marker, j.dump());
+  const CliResult status = runHsvsim("sweep --status " + out.string());
+  EXPECT_EQ(status.exit_code, 2);
+  EXPECT_NE(status.out.find("hsvsim.commit: expected a string"), std::string::npos) << status.out;
+}
+
 TEST(SweepRobustness, StateFileThatIsAFifoDoesNotHangStatus) {
   const fs::path out = doneSweep("fifo_marker");
   const fs::path marker = pointDir(out, 0) / "point.json";
