@@ -4,6 +4,7 @@ add_executable(hsvsim
   check_subcommand.cpp
   common_options.cpp
   config_subcommand.cpp
+  diff_subcommand.cpp
   golden_subcommand.cpp
   main.cpp
   run_subcommand.cpp

@@ -10,6 +10,7 @@
 
 #include "app/check_subcommand.h"
 #include "app/config_subcommand.h"
+#include "app/diff_subcommand.h"
 #include "app/golden_subcommand.h"
 #include "app/run_subcommand.h"
 #include "app/stimuli_subcommand.h"
@@ -39,6 +40,7 @@ int runCommandLine(int argc, char** argv) {
   StimuliSubcommand stimuli(app);
   SweepSubcommand sweep(app);
   VerifySubcommand verify(app);
+  DiffSubcommand diff(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -49,6 +51,7 @@ int runCommandLine(int argc, char** argv) {
   if (sweep.chosen()) return sweep.execute();
   if (verify.chosen()) return verify.execute();
   if (config.chosen()) return config.execute();
+  if (diff.chosen()) return diff.execute();
   if (golden.chosen()) return golden.execute();
   if (check.chosen()) return check.execute();
   if (!run.chosen()) run.makeDefaultRun();

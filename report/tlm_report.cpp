@@ -250,7 +250,6 @@ std::string formatTlmStatsJson(const TlmReportInput& in) {
   j["tile_size"] = in.config->frame.tile_size;
   j["frames"] = in.frame_indices;
   j["timing"] = config::timingModeName(in.config->pipeline.timing);
-  j["wall_seconds"] = in.run->wall_seconds;
   nlohmann::ordered_json algorithms = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < in.run->algorithms.size(); ++i) {
     const TlmAlgorithmRun& a = in.run->algorithms[i];

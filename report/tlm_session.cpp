@@ -261,6 +261,11 @@ void writeRunOutputs(const std::string& out_dir, const TlmReportInput& report,
     stimuli::writeFileAtomically(out_dir + "/report.txt", text);
     stimuli::writeFileAtomically(out_dir + "/report.csv", formatTlmCsv(report));
     stimuli::writeFileAtomically(out_dir + "/stats.json", formatTlmStatsJson(report));
+    // The one value that differs between two runs of the same inputs: apart, so that
+    // stats.json is the same file every time (`hsvsim diff`).
+    stimuli::writeFileAtomically(
+        out_dir + "/wall_time.json",
+        "{\"wall_seconds\": " + std::to_string(report.run->wall_seconds) + "}\n");
   } catch (const std::runtime_error& e) {
     throw CommandFailure{kExitOutput, e.what()};
   }

@@ -1,11 +1,13 @@
 # sweep/: design-space exploration: sweep specifications, point identity and content hashes,
-# the sweep directory's state files, results.csv, the child-process job pool (also verify's)
-# and the Slurm launcher.
+# the sweep directory's state files, results.csv, two runs or sweeps compared, the
+# child-process job pool (also verify's) and the Slurm launcher.
 
-# The sweep's documents (specification, point identity, state files, results.csv), without
-# SystemC: the parsers' fuzz targets and tests link these alone, not the model.
+# The sweep's documents (specification, point identity, state files, results.csv) and the
+# comparison of two results (hsvsim diff), without SystemC: the parsers' fuzz targets and
+# tests link these alone, not the model.
 add_library(hsvsim_sweep_documents
   content_hash.cpp
+  run_diff.cpp
   sweep_identity.cpp
   sweep_results.cpp
   sweep_spec.cpp

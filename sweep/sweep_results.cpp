@@ -43,18 +43,6 @@ std::vector<std::string> statisticColumns(const std::filesystem::path& dir,
 
 }  // namespace
 
-// A point's status column.
-const char* statusName(PointState s) {
-  switch (s) {
-    case PointState::Done:
-      return "done";
-    case PointState::Failed:
-      return "failed";
-    default:
-      return "not run";
-  }
-}
-
 std::string formatSweepResults(const std::filesystem::path& dir, const SweepIndex& index) {
   // Frames, resolution and algorithm have their own columns, as run, axes or not.
   std::vector<std::string> axis_keys;
@@ -89,7 +77,7 @@ std::string formatSweepResults(const std::filesystem::path& dir, const SweepInde
       table.startRow();
       table.set("point", std::to_string(p.index));
       table.set("id", p.id);
-      table.set("status", statusName(record.state));
+      table.set("status", pointStateName(record.state));
       if (run) {
         table.set("exit_code", std::to_string(record.exit_code));
         table.set("hsvsim_version", record.version);

@@ -133,10 +133,6 @@ std::optional<std::pair<std::uint64_t, std::string>> fingerprint(const fs::path&
   }
 }
 
-const char* stateName(PointState s) {
-  return s == PointState::Done ? "done" : "failed";
-}
-
 // A statistic's name is a column of results.csv: lower-case letters, digits, '_' and '.'.
 bool isStatisticName(const std::string& name) {
   return !name.empty() && name.size() <= 128 &&
@@ -220,6 +216,19 @@ SweepIndex readSweepIndex(const fs::path& file, std::optional<std::size_t> only)
   return index;
 }
 
+const char* pointStateName(PointState s) {
+  switch (s) {
+    case PointState::Done:
+      return "done";
+    case PointState::Failed:
+      return "failed";
+    case PointState::Damaged:
+      return "damaged";
+    default:
+      return "not run";
+  }
+}
+
 PointRecord readPointRecord(const fs::path& dir, const IndexedPoint& point) {
   const fs::path file = pointDirectory(dir, point.id) / "point.json";
   std::error_code error;
@@ -272,7 +281,7 @@ PointRecord readPointRecord(const fs::path& dir, const IndexedPoint& point) {
 
 void writePointRecord(const fs::path& dir, const IndexedPoint& point, const PointRecord& r) {
   const fs::path out = pointDirectory(dir, point.id);
-  Json j{{"index", point.index},     {"id", point.id},   {"status", stateName(r.state)},
+  Json j{{"index", point.index},     {"id", point.id},   {"status", pointStateName(r.state)},
          {"exit_code", r.exit_code}, {"error", r.error}, {"seconds", r.seconds}};
   j[config::kBuildStampKey] = config::buildStamp<Json>();
   if (r.state == PointState::Done) {
@@ -284,19 +293,29 @@ void writePointRecord(const fs::path& dir, const IndexedPoint& point, const Poin
   stimuli::writeFileAtomically((out / "point.json").string(), j.dump(2) + "\n");
 }
 
-nlohmann::ordered_json readPointStats(const fs::path& dir, const IndexedPoint& point) {
-  const fs::path file = pointDirectory(dir, point.id) / "stats.json";
+nlohmann::ordered_json readStatsFile(const fs::path& file) {
   nlohmann::ordered_json j = readStateJson<nlohmann::ordered_json>(file, kMaxStateFileBytes);
   const Fields f(file.string());
   f.object(j, "stats.json");
-  const std::string timing = f.string(f.member(j, "", "timing"), "timing");
-  if (!config::timingModeNamed(timing)) f.fail("timing", "expected lt or at");
+  const std::string model = f.string(f.member(j, "", "model"), "model");
+  if (model != "tlm" && model != "golden") f.fail("model", "expected tlm or golden");
+  const bool tlm = model == "tlm";
+  if (tlm) {
+    const std::string timing = f.string(f.member(j, "", "timing"), "timing");
+    if (!config::timingModeNamed(timing)) f.fail("timing", "expected lt or at");
+  }
+  const auto& frame_list = f.array(f.member(j, "", "frames"), "frames");
+  for (const auto& frame : frame_list) {
+    if (!frame.is_number_unsigned()) f.fail("frames", "expected frame indices");
+  }
   const auto& algorithms = f.object(f.member(j, "", "algorithms"), "algorithms");
   for (const auto& [name, a] : algorithms.items()) {
     const std::string at = "algorithms." + name;
     f.object(a, at);
-    f.boolean(f.member(a, at, "bit_exact"), at + ".bit_exact");
-    f.string(f.member(a, at, "bound_by"), at + ".bound_by");
+    if (tlm) {
+      f.boolean(f.member(a, at, "bit_exact"), at + ".bit_exact");
+      f.string(f.member(a, at, "bound_by"), at + ".bound_by");
+    }
     const auto& statistics = f.object(f.member(a, at, "statistics"), at + ".statistics");
     std::optional<std::size_t> frames;
     for (const auto& [stat, s] : statistics.items()) {
@@ -305,13 +324,19 @@ nlohmann::ordered_json readPointStats(const fs::path& dir, const IndexedPoint& p
         f.fail(where, "a statistic's name is lower-case letters, digits, '_' and '.'");
       }
       const std::size_t n = checkStatistic(f, s, where);
-      if (frames && n != *frames) {
-        f.fail(where + ".per_frame",
-               std::to_string(n) + " frames where the others have " + std::to_string(*frames));
+      if (n != frame_list.size()) {
+        f.fail(where + ".per_frame", std::to_string(n) + " frames where frames lists " +
+                                         std::to_string(frame_list.size()));
       }
-      frames = n;
     }
   }
+  return j;
+}
+
+nlohmann::ordered_json readPointStats(const fs::path& dir, const IndexedPoint& point) {
+  const fs::path file = pointDirectory(dir, point.id) / "stats.json";
+  nlohmann::ordered_json j = readStatsFile(file);
+  if (j["model"] != "tlm") Fields(file.string()).fail("model", "expected tlm: a point's run");
   return j;
 }
 

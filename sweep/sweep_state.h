@@ -66,6 +66,9 @@ SweepIndex readSweepIndex(const std::filesystem::path& file,
 
 enum class PointState { NotRun, Done, Failed, Damaged };
 
+// "done", "failed", "not run", "damaged": point.json's status and results.csv's.
+const char* pointStateName(PointState s);
+
 struct PointRecord {
   PointState state = PointState::NotRun;
   int exit_code = 0;
@@ -90,6 +93,11 @@ void writePointRecord(const std::filesystem::path& dir, const IndexedPoint& poin
 // with a value per frame (as many as the other statistics have) and a total, all finite
 // numbers in 0..1e18. Throws SweepStateError naming the file and the field.
 nlohmann::ordered_json readPointStats(const std::filesystem::path& dir, const IndexedPoint& point);
+
+// A stats.json of `run` or `golden` (docs/cli.md, "stats.json"), checked: its model, frames
+// and algorithms, every statistic with a value for each frame; a TLM run's timing mode,
+// verdicts and bounds. Damage is a SweepStateError naming the file and field.
+nlohmann::ordered_json readStatsFile(const std::filesystem::path& file);
 
 // A JSON file the sweep or a point wrote (status.json, slurm/job.json) when it is a readable
 // regular file holding JSON; nullopt otherwise, for files whose absence is no damage.

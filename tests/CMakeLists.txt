@@ -143,6 +143,10 @@ target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:h
 target_link_libraries(sweep_cli_test PRIVATE util)  # forkpty
 add_dependencies(sweep_cli_test hsvsim)
 hsvsim_add_test(sweep_robustness_test SOURCES sweep/sweep_robustness_test.cpp TIMEOUT 300)
+hsvsim_add_test(run_diff_test SOURCES sweep/run_diff_test.cpp LIBS hsvsim_sweep_documents
+  TIMEOUT 300)
+target_compile_definitions(run_diff_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
+add_dependencies(run_diff_test hsvsim)
 target_compile_definitions(sweep_robustness_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>"
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sweep_robustness_test hsvsim)

@@ -135,15 +135,10 @@ TEST(ConfigCli, RunRepeatedFromItsOwnConfigGivesIdenticalResults) {
   r = runHsvsim(input + "--config " + (first / "config.json").string() + " --out " +
                 second.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* f : {"report.csv", "config.json"}) {
+  // Every counter, time and statistic: the wall-clock time is apart, in wall_time.json.
+  for (const char* f : {"report.csv", "config.json", "stats.json"}) {
     EXPECT_EQ(slurp(first / f), slurp(second / f)) << f;
   }
-  // Every counter, time and statistic; only the wall-clock time may differ.
-  nlohmann::json a = nlohmann::json::parse(slurp(first / "stats.json")),
-                 b = nlohmann::json::parse(slurp(second / "stats.json"));
-  a.erase("wall_seconds");
-  b.erase("wall_seconds");
-  EXPECT_EQ(a, b);
 }
 
 }  // namespace

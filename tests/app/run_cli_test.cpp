@@ -99,14 +99,14 @@ TEST(RunCli, RunIsBitExactAndDeterministic) {
             << cells[0] << " " << ratio_col;
       }
     }
-    auto j = nlohmann::json::parse(slurp(out / "stats.json"));
+    stats[i] = slurp(out / "stats.json");
+    const auto j = nlohmann::json::parse(stats[i]);
     EXPECT_EQ(j["model"], "tlm");
     EXPECT_EQ(j["frames"].size(), 2u);
     EXPECT_EQ(j["algorithms"]["h"]["statistics"]["stage2.stencil_tiles_read"]["unit"], "tiles");
-    j.erase("wall_seconds");
-    stats[i] = j.dump();
     csv[i] = slurp(out / "report.csv");
   }
+  // The wall-clock time is apart (wall_time.json): stats.json is the same file.
   EXPECT_EQ(stats[0], stats[1]) << "two runs must give identical counters and times";
   EXPECT_EQ(csv[0], csv[1]);
 }

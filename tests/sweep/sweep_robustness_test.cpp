@@ -301,7 +301,7 @@ TEST(SweepRobustness, StatisticsThatCannotBeColumnsAreRefused) {
     lit["per_frame"].push_back(1);
   });
   expectUsageError(runHsvsim("sweep --collect " + out.string()), (point / "stats.json").string(),
-                   "per_frame: 2 frames where the others have 1");
+                   "tiles_lit.per_frame: 2 frames where frames lists 1");
   EXPECT_FALSE(fs::exists(out / "results.csv.partial"));
 }
 
