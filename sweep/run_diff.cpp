@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <system_error>
+#include <utility>
 #include <vector>
 
 #include "config/build_info.h"
@@ -45,6 +46,25 @@ std::string change(const Json& a, const Json& b) {
   return s;
 }
 
+// A thing (an algorithm, a statistic, a sweep point) only one side has: a difference.
+void onlyOneHas(const std::string& what, bool in_a, DiffResult& result) {
+  ++result.compared;
+  ++result.differing;
+  result.text += what + ": only in " + (in_a ? "A" : "B") + "\n";
+}
+
+// The positions of the frames both documents ran, paired by the frame's index.
+std::vector<std::pair<std::size_t, std::size_t>> commonFrames(const Json& fa, const Json& fb) {
+  std::map<std::uint64_t, std::size_t> at_b;
+  for (std::size_t j = 0; j < fb.size(); ++j) at_b[fb[j].get<std::uint64_t>()] = j;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < fa.size(); ++i) {
+    const auto j = at_b.find(fa[i].get<std::uint64_t>());
+    if (j != at_b.end()) pairs.emplace_back(i, j->second);
+  }
+  return pairs;
+}
+
 // The keys of two objects: a's in its order, then those only b has.
 std::vector<std::string> unionOfKeys(const Json& a, const Json& b) {
   std::vector<std::string> keys;
@@ -68,8 +88,8 @@ class StatsDiff {
   }
 
   void algorithms(const Json& a, const Json& b) {
-    const Json& fa = a["frames"];
-    const Json& fb = b["frames"];
+    frames_ = a["frames"];
+    common_ = commonFrames(a["frames"], b["frames"]);
     for (const std::string& name : unionOfKeys(a["algorithms"], b["algorithms"])) {
       if (!a["algorithms"].contains(name) || !b["algorithms"].contains(name)) {
         only("algorithm " + name, a["algorithms"].contains(name));
@@ -82,7 +102,7 @@ class StatsDiff {
           value(name + " " + key, x.value(key, Json()), y.value(key, Json()));
         }
       }
-      statistics(name, x["statistics"], y["statistics"], fa, fb);
+      statistics(name, x["statistics"], y["statistics"]);
     }
   }
 
@@ -92,45 +112,36 @@ class StatsDiff {
     result_.text += prefix_ + line + "\n";
   }
 
-  void only(const std::string& what, bool in_a) {
-    ++result_.compared;
-    difference(what + ": only in " + (in_a ? "A" : "B"));
-  }
+  void only(const std::string& what, bool in_a) { onlyOneHas(prefix_ + what, in_a, result_); }
 
   void value(const std::string& what, const Json& a, const Json& b) {
     ++result_.compared;
     if (!sameValue(a, b, options_.tolerance)) difference(what + ": " + change(a, b));
   }
 
-  void statistics(const std::string& algorithm, const Json& a, const Json& b, const Json& fa,
-                  const Json& fb) {
+  void statistics(const std::string& algorithm, const Json& a, const Json& b) {
     for (const std::string& name : unionOfKeys(a, b)) {
       const std::string what = algorithm + " " + name;
       if (!a.contains(name) || !b.contains(name)) {
         only(what, a.contains(name));
         continue;
       }
-      statistic(what + " (" + a[name].value("unit", std::string()) + ")", a[name], b[name], fa, fb);
+      statistic(what + " (" + a[name].value("unit", std::string()) + ")", a[name], b[name]);
     }
   }
 
-  // Frame by frame, frames paired by their index; then the total.
-  void statistic(const std::string& what, const Json& a, const Json& b, const Json& fa,
-                 const Json& fb) {
-    std::map<std::uint64_t, std::size_t> at_b;
-    for (std::size_t i = 0; i < fb.size(); ++i) at_b[fb[i].get<std::uint64_t>()] = i;
+  // Frame by frame, over the frames both ran; then the total.
+  void statistic(const std::string& what, const Json& a, const Json& b) {
     std::vector<std::string> frames;
     std::uint64_t differing = 0;
-    for (std::size_t i = 0; i < fa.size(); ++i) {
-      const auto j = at_b.find(fa[i].get<std::uint64_t>());
-      if (j == at_b.end()) continue;
+    for (const auto& [i, j] : common_) {
       ++result_.compared;
       const Json& x = a["per_frame"][i];
-      const Json& y = b["per_frame"][j->second];
+      const Json& y = b["per_frame"][j];
       if (sameValue(x, y, options_.tolerance)) continue;
       ++differing;
       if (frames.size() < options_.frames_shown) {
-        frames.push_back("frame " + fa[i].dump() + " " + change(x, y));
+        frames.push_back("frame " + frames_[i].dump() + " " + change(x, y));
       }
     }
     ++result_.compared;
@@ -149,6 +160,8 @@ class StatsDiff {
   std::string prefix_;
   const DiffOptions& options_;
   DiffResult& result_;
+  Json frames_;                                              // A's frame indices
+  std::vector<std::pair<std::size_t, std::size_t>> common_;  // positions in A and B
 };
 
 // A run's config.json as "key": value pairs, without the stamp of the hsvsim that wrote it.
@@ -224,19 +237,14 @@ DiffResult diffSweeps(const fs::path& a, const fs::path& b, const DiffOptions& o
   for (const IndexedPoint& pa : ia.points) {
     const auto pb = in_b.find(pa.id);
     if (pb == in_b.end()) {
-      ++result.compared;
-      ++result.differing;
-      result.text += pointLabel(pa) + ": only in A\n";
+      onlyOneHas(pointLabel(pa), true, result);
       continue;
     }
     diffPoints(a, pa, b, *pb->second, options, result);
     in_b.erase(pb);
   }
   for (const IndexedPoint& pb : ib.points) {
-    if (in_b.count(pb.id) == 0) continue;
-    ++result.compared;
-    ++result.differing;
-    result.text += pointLabel(pb) + ": only in B\n";
+    if (in_b.count(pb.id) != 0) onlyOneHas(pointLabel(pb), false, result);
   }
   return result;
 }
