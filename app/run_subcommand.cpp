@@ -1,6 +1,9 @@
 #include "app/run_subcommand.h"
 
+#include <iostream>
+
 #include "report/exit_code.h"
+#include "sweep/bottleneck_study.h"
 
 namespace hsvsim::app {
 
@@ -32,6 +35,11 @@ RunSubcommand::RunSubcommand(CLI::App& app)
                    "Run the RTL blocks with Verilator's line and toggle coverage and write it "
                    "here (verilator_coverage reads it)");
   addTraceOptions(*cmd_, o_);
+  cmd_->add_flag("--bottleneck", bottleneck_,
+                 "Rerun the frames with each resource twice as good in turn and name the one "
+                 "that speeds them up most (docs/exploration.md)");
+  jobs_option_ = cmd_->add_option("-j,--jobs", jobs_, "--bottleneck's reruns at once (default 1)")
+                     ->check(CLI::Range(1u, kMaxJobs));
 }
 
 void RunSubcommand::makeDefaultRun() {
@@ -48,6 +56,18 @@ int RunSubcommand::execute() {
   if (!parseAlgorithms(algorithms_, o_.algorithms)) return kExitUsage;
   o_.images = !no_images_;
   if (!input_.apply()) return kExitUsage;
+  if (jobs_option_->count() > 0 && !bottleneck_) {
+    std::cerr << "hsvsim: -j applies to --bottleneck's reruns\n";
+    return kExitUsage;
+  }
+  if (bottleneck_) {
+    if (!o_.inject.empty()) {
+      std::cerr << "hsvsim: --bottleneck measures the design as configured, not with --inject's "
+                   "fault\n";
+      return kExitUsage;
+    }
+    o_.bottleneck = sweep::bottleneckStudyRunner({o_.input, o_.algorithms, jobs_, o_.quiet});
+  }
   return report::runTlmSession(o_);
 }
 

@@ -28,6 +28,9 @@ class RunSubcommand {
   std::vector<std::string> algorithms_{"all"};
   std::string vcd_frames_;
   bool no_images_ = false;
+  bool bottleneck_ = false;
+  unsigned jobs_ = 1;
+  CLI::Option* jobs_option_ = nullptr;
 };
 
 }  // namespace hsvsim::app

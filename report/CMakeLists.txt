@@ -6,6 +6,7 @@ add_library(hsvsim_csv_table csv_table.cpp)
 target_link_libraries(hsvsim_csv_table PUBLIC hsvsim_options)
 
 add_library(hsvsim_report
+  bottleneck.cpp
   coverage_report.cpp
   figure1.cpp
   frame_images.cpp

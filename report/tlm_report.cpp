@@ -107,6 +107,14 @@ RunBound boundOf(const TlmReportInput& in, std::size_t index) {
   return {kind, shares};
 }
 
+RunBound reportedBound(const TlmReportInput& in, std::size_t index) {
+  const RunBound heuristic = boundOf(in, index);
+  if (in.bottleneck == nullptr) return heuristic;
+  const PerturbationBound bound =
+      perturbationBound(speedupsOf(in.run->algorithms[index], *in.bottleneck));
+  return {bound.resource, bound.detail + "; heuristic: " + heuristic.text()};
+}
+
 std::string verdictText(const AlgorithmVerdict& v, bool stencil_compared) {
   if (!v.exact()) {
     return "MISMATCH vs golden in " + std::to_string(v.frames_differing) + " of " +
@@ -173,12 +181,13 @@ std::string formatTlmReport(const TlmReportInput& in) {
   row("Delay-stream overflows (volumes)",
       [&](std::size_t i) { return std::to_string(avg[i].overflows); });
   out += "\n";
+  if (in.bottleneck != nullptr) out += formatBottleneckTable(run, *in.bottleneck) + "\n";
   for (std::size_t i = 0; i < run.algorithms.size(); ++i) {
     const AlgorithmVerdict& v = in.verdicts[i];
-    std::snprintf(line, sizeof line, "%-5s %s; bound by %s\n",
-                  std::string(golden::algorithmLabel(run.algorithms[i].algorithm)).c_str(),
-                  verdictText(v, in.stencil_compared).c_str(), boundOf(in, i).text().c_str());
-    out += line;
+    std::string label(golden::algorithmLabel(run.algorithms[i].algorithm));
+    label.resize(std::max<std::size_t>(label.size(), 5), ' ');
+    out += label + " " + verdictText(v, in.stencil_compared) + "; bound by " +
+           reportedBound(in, i).text() + "\n";
   }
   return out;
 }
@@ -257,10 +266,16 @@ std::string formatTlmStatsJson(const TlmReportInput& in) {
     alg["label"] = golden::algorithmLabel(a.algorithm);
     alg["bit_exact"] = in.verdicts[i].exact();
     if (!in.verdicts[i].exact()) alg["first_difference"] = in.verdicts[i].first_difference;
-    const RunBound bound = boundOf(in, i);
+    const RunBound bound = reportedBound(in, i);
     alg["bound_by"] = bound.kind;
     alg["bound_by_detail"] = bound.detail;
-    alg["statistics"] = statisticsJson(tlmStatistics(a));
+    alg["bound_by_heuristic"] = boundOf(in, i).kind;
+    std::vector<RunStatistic> statistics = tlmStatistics(a);
+    if (in.bottleneck != nullptr) {
+      for (RunStatistic& s : bottleneckStatistics(a, *in.bottleneck))
+        statistics.push_back(std::move(s));
+    }
+    alg["statistics"] = statisticsJson(statistics);
     algorithms[std::string(golden::algorithmKey(a.algorithm))] = std::move(alg);
   }
   j["algorithms"] = std::move(algorithms);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "config/pipeline_config.h"
+#include "report/bottleneck.h"
 #include "testbench/run_scoreboard.h"
 #include "testbench/tlm_run.h"
 
@@ -24,6 +25,8 @@ struct TlmReportInput {
   const TlmRun* run = nullptr;
   std::vector<AlgorithmVerdict> verdicts;  // by run->algorithms index
   bool stencil_compared = true;            // false: the verdicts are of the shadow mask alone
+  // The bottleneck study's reruns (report/bottleneck.h); null when none was made.
+  const std::vector<PerturbedRun>* bottleneck = nullptr;
 };
 
 // "bit-exact vs golden", "shadow mask bit-exact vs golden" or "MISMATCH vs golden in n of m
@@ -46,5 +49,8 @@ struct RunBound {
   std::string text() const { return detail.empty() ? kind : kind + " (" + detail + ")"; }
 };
 RunBound boundOf(const TlmReportInput& in, std::size_t algorithm);
+// The report's "bound by": the bottleneck study's answer with the heuristic as a detail when
+// the run has a study, the heuristic's otherwise.
+RunBound reportedBound(const TlmReportInput& in, std::size_t algorithm);
 
 }  // namespace hsvsim::report

@@ -281,6 +281,7 @@ struct PreparedRun {
   std::size_t images_at = 0;
   std::string trace_csv;  // empty: no trace
   mem::TransactionTrace trace;
+  std::optional<BottleneckStudy> bottleneck;
 };
 
 // Verilator's code coverage of the run's RTL blocks into --rtl-coverage's file; its summary
@@ -310,10 +311,39 @@ void checkRtlCoverage(const TlmSessionOptions& o, const PreparedRun& p) {
   }
 }
 
+// Whether a rerun of the bottleneck study was not bit-exact against golden.
+bool rerunMismatched(const std::optional<BottleneckStudy>& study) {
+  return study && std::any_of(study->runs.begin(), study->runs.end(),
+                              [](const PerturbedRun& r) { return r.mismatch; });
+}
+
+// The bottleneck study's reruns, from the configuration the run has written.
+BottleneckStudy studyBottleneck(const TlmSessionOptions& o, const config::PipelineConfig& config) {
+  BottleneckStudy study;
+  try {
+    study = o.bottleneck(config, o.out_dir);
+  } catch (const config::InputError& e) {
+    throw CommandFailure{kExitUsage, e.what()};
+  } catch (const std::runtime_error& e) {
+    throw CommandFailure{kExitOutput, e.what()};
+  }
+  if (study.stopped_by_signal != 0) {
+    throw CommandFailure{
+        128 + study.stopped_by_signal,
+        "the bottleneck study stopped by signal " + std::to_string(study.stopped_by_signal)};
+  }
+  for (const PerturbedRun& r : study.runs) {
+    if (r.mismatch)
+      std::cerr << "hsvsim: bottleneck " << r.resource << ": " << r.not_measured << "\n";
+  }
+  return study;
+}
+
 // The run once its inputs are read; `status` is set for `run`, empty for `check`.
 int runChecked(const TlmSessionOptions& o, PreparedRun& prepared,
                std::optional<RunStatus>& status) {
-  auto& [config, fault, waves, frames, description, images_at, trace_csv, trace] = prepared;
+  auto& [config, fault, waves, frames, description, images_at, trace_csv, trace, bottleneck] =
+      prepared;
   const modules::DebugHooks hooks{fault, trace_csv.empty() ? nullptr : &trace,
                                   !o.rtl_coverage.empty()};
   const bool keep_images = !o.check_only && o.images;
@@ -360,16 +390,22 @@ int runChecked(const TlmSessionOptions& o, PreparedRun& prepared,
   std::vector<std::uint32_t> indices;
   indices.reserve(frames.size());
   for (const golden::Frame& f : frames) indices.push_back(f.index);
-  const TlmReportInput report{
-      description, frames[0].width,       frames[0].height, indices, &config,
-      &run,        scoreboard.verdicts(), compare_stencil};
+  const TlmReportInput report{description,
+                              frames[0].width,
+                              frames[0].height,
+                              indices,
+                              &config,
+                              &run,
+                              scoreboard.verdicts(),
+                              compare_stencil,
+                              bottleneck ? &bottleneck->runs : nullptr};
   const std::string text = formatTlmReport(report);
   writeRunOutputs(o.out_dir, report, text);
   std::cout << text << "\n"
             << coverageSummaryLine(coverage)
             << (o.coverage.empty() ? "; --coverage FILE writes every bin\n" : "\n")
             << rtl_coverage_line;
-  return status->complete(exact ? kExitOk : kExitMismatch);
+  return status->complete(exact && !rerunMismatched(bottleneck) ? kExitOk : kExitMismatch);
 }
 
 }  // namespace
@@ -418,6 +454,7 @@ int runTlmSession(const TlmSessionOptions& o) {
       } catch (const std::exception& e) {
         throw CommandFailure{kExitOutput, e.what()};
       }
+      if (o.bottleneck) p.bottleneck = studyBottleneck(o, p.config);
     }
     return runChecked(o, p, status);
   } catch (const CommandFailure& f) {

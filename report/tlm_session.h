@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "golden/algorithm.h"
+#include "report/bottleneck.h"
 #include "testbench/frame_source.h"
 
 namespace hsvsim::report {
@@ -42,6 +43,9 @@ struct TlmSessionOptions {
   std::string trace_tile;     // "X,Y": trace that tile (docs/verification.md)
   std::string trace_address;  // "A..B" or "A" (decimal or 0x hex): trace those bytes
   std::string trace_csv;      // where the trace goes; empty: <out>/trace.csv (run only)
+  // When set (run only): the bottleneck study, made once the run's configuration is written
+  // and before its own frames, whose reruns the report's "bound by" then reads.
+  BottleneckStudyRunner bottleneck;
 };
 
 int runTlmSession(const TlmSessionOptions& options);

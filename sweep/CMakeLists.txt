@@ -15,7 +15,9 @@ add_library(hsvsim_sweep_documents
 target_link_libraries(hsvsim_sweep_documents PUBLIC hsvsim_frame_source hsvsim_csv_table)
 
 add_library(hsvsim_sweep
+  bottleneck_study.cpp
   child_process.cpp
+  perturbations.cpp
   point_run.cpp
   slurm_launcher.cpp
   sweep_driver.cpp)

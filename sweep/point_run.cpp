@@ -3,47 +3,21 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "config/input_error.h"
-#include "config/input_file.h"
 #include "config/pipeline_config.h"
 #include "report/exit_code.h"
 #include "report/tlm_session.h"
 #include "stimuli/output_file.h"
+#include "sweep/bottleneck_study.h"
 #include "sweep/sweep_spec.h"
 #include "sweep/sweep_state.h"
 
 namespace hsvsim::sweep {
 namespace {
 
-using Json = nlohmann::json;
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-// The run's error, from its status file, else the last "hsvsim:" line of its log.
-std::string pointError(const fs::path& dir) {
-  const std::optional<Json> status = readOptionalStateFile(dir / "status.json");
-  if (status && status->is_object() && status->contains("error") &&
-      (*status)["error"].is_string()) {
-    return (*status)["error"].get<std::string>();
-  }
-  std::string log;
-  try {
-    log = config::readInputFile((dir / "log.txt").string(), kMaxStateFileBytes);
-  } catch (const config::InputError&) {
-    return {};
-  }
-  std::istringstream in(log);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (line.rfind("hsvsim: ", 0) == 0 && line.rfind("hsvsim: warning", 0) != 0)
-      last = line.substr(8);
-  }
-  return last;
-}
 
 }  // namespace
 
@@ -66,13 +40,16 @@ int runPoint(const std::string& spec_path, const std::string& dir, std::size_t i
   run.images = false;
   run.quiet = true;
   run.config_document = point.config_document;
+  // A point is one job of the sweep's: its reruns go one at a time.
+  if (point.bottleneck)
+    run.bottleneck = bottleneckStudyRunner({point.input, point.algorithms, 1, true});
   const auto start = Clock::now();
   const int code = report::runTlmSession(run);
   std::cerr.flush();
   PointRecord record;
   record.state = code == report::kExitOk ? PointState::Done : PointState::Failed;
   record.exit_code = code;
-  record.error = code == report::kExitOk ? "" : pointError(out);
+  record.error = code == report::kExitOk ? "" : runDirectoryError(out);
   record.seconds = std::chrono::duration<double>(Clock::now() - start).count();
   stimuli::makeDirectories(out.string());
   writePointRecord(dir, p, record);

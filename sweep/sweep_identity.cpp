@@ -80,7 +80,8 @@ PointIdentity PointIdentifier::identify(const SweepPoint& p) {
        p.input.volume_order ? Json(stimuli::volumeOrderName(*p.input.volume_order)) : Json()},
       {"triangle_order",
        p.input.triangle_order ? Json(stimuli::triangleOrderName(*p.input.triangle_order)) : Json()},
-      {"algorithms", algorithms}};
+      {"algorithms", algorithms},
+      {"bottleneck", p.bottleneck}};
   identity.id = contentHash(identity.inputs.dump()).substr(0, 16);
   return identity;
 }

@@ -325,10 +325,14 @@ SweepSpec readSpec(const std::string& path, std::optional<std::size_t> only,
     throw SweepSpecError(e.what());
   }
   const SpecReader r(path, check);
-  r.checkKeys(spec, "", {"config", "set", "scenes", "algorithms", "axes"});
+  r.checkKeys(spec, "", {"config", "set", "scenes", "algorithms", "axes", "bottleneck"});
   SweepPoint base;
   base.config_document = r.baseConfig(spec);
   base.algorithms = algorithmsOf(r, spec);
+  if (spec.contains("bottleneck")) {
+    if (!spec["bottleneck"].is_boolean()) r.fail("bottleneck", "expected true or false");
+    base.bottleneck = spec["bottleneck"].get<bool>();
+  }
 
   // The scene list is the first dimension; every axis multiplies it.
   if (!spec.contains("scenes") || !spec["scenes"].is_array() || spec["scenes"].empty()) {

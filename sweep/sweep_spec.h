@@ -33,6 +33,7 @@ struct SweepPoint {
   testbench::InputOptions input;
   std::vector<golden::Algorithm> algorithms;
   nlohmann::json config_document;  // the base configuration with the point's keys applied
+  bool bottleneck = false;         // the spec's "bottleneck": the point's bottleneck study too
 
   // {"axis key": value, ...}, as the sweep's index records the point.
   nlohmann::json axes() const;

@@ -1,6 +1,7 @@
 #include "sweep/sweep_state.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "config/build_info.h"
 #include "config/input_file.h"
@@ -346,6 +347,27 @@ std::optional<Json> readOptionalStateFile(const fs::path& file) {
   } catch (const SweepStateError&) {
     return std::nullopt;
   }
+}
+
+std::string runDirectoryError(const std::filesystem::path& dir) {
+  const std::optional<Json> status = readOptionalStateFile(dir / "status.json");
+  if (status && status->is_object() && status->contains("error") &&
+      (*status)["error"].is_string()) {
+    return (*status)["error"].get<std::string>();
+  }
+  std::string log;
+  try {
+    log = config::readInputFile((dir / "log.txt").string(), kMaxStateFileBytes);
+  } catch (const config::InputError&) {
+    return {};
+  }
+  std::istringstream in(log);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (line.rfind("hsvsim: ", 0) == 0 && line.rfind("hsvsim: warning", 0) != 0)
+      last = line.substr(8);
+  }
+  return last;
 }
 
 }  // namespace hsvsim::sweep

@@ -99,6 +99,10 @@ nlohmann::ordered_json readPointStats(const std::filesystem::path& dir, const In
 // verdicts and bounds. Damage is a SweepStateError naming the file and field.
 nlohmann::ordered_json readStatsFile(const std::filesystem::path& file);
 
+// Why the run in `dir` (a sweep point's, a bottleneck rerun's) failed: its status.json's
+// error, else the last error line of its log.txt; empty when neither says.
+std::string runDirectoryError(const std::filesystem::path& dir);
+
 // A JSON file the sweep or a point wrote (status.json, slurm/job.json) when it is a readable
 // regular file holding JSON; nullopt otherwise, for files whose absence is no damage.
 std::optional<nlohmann::json> readOptionalStateFile(const std::filesystem::path& file);

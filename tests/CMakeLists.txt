@@ -142,6 +142,10 @@ target_compile_definitions(sweep_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:h
   HSVSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(sweep_cli_test PRIVATE util)  # forkpty
 add_dependencies(sweep_cli_test hsvsim)
+hsvsim_add_systemc_test(perturbations_test SOURCES sweep/perturbations_test.cpp LIBS hsvsim_sweep)
+hsvsim_add_test(bottleneck_cli_test SOURCES sweep/bottleneck_cli_test.cpp TIMEOUT 300)
+target_compile_definitions(bottleneck_cli_test PRIVATE HSVSIM_BINARY="$<TARGET_FILE:hsvsim>")
+add_dependencies(bottleneck_cli_test hsvsim)
 hsvsim_add_test(sweep_robustness_test SOURCES sweep/sweep_robustness_test.cpp TIMEOUT 300)
 hsvsim_add_test(run_diff_test SOURCES sweep/run_diff_test.cpp LIBS hsvsim_sweep_documents
   TIMEOUT 300)
@@ -183,6 +187,7 @@ target_compile_definitions(pipeline_config_test PRIVATE HSVSIM_SOURCE_DIR="${PRO
 hsvsim_add_pipeline_test(pipeline_shared_sample_test SOURCES modules/pipeline_shared_sample_test.cpp TIMEOUT 300)
 hsvsim_add_systemc_test(wave_trace_test SOURCES testbench/wave_trace_test.cpp LIBS hsvsim_testbench)
 hsvsim_add_systemc_test(bound_test SOURCES report/bound_test.cpp LIBS hsvsim_report)
+hsvsim_add_systemc_test(bottleneck_test SOURCES report/bottleneck_test.cpp LIBS hsvsim_report)
 hsvsim_add_systemc_test(timing_accuracy_test SOURCES report/timing_accuracy_test.cpp LIBS hsvsim_report)
 hsvsim_add_systemc_test(rtl_code_coverage_test SOURCES report/rtl_code_coverage_test.cpp LIBS hsvsim_report)
 hsvsim_add_test(verify_cli_test SOURCES verify/verify_cli_test.cpp TIMEOUT 300)
