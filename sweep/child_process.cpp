@@ -159,4 +159,25 @@ std::string executablePath() {
   return std::filesystem::read_symlink("/proc/self/exe").string();
 }
 
+namespace {
+
+// An argument as a POSIX shell reads it back.
+std::string shellQuoted(const std::string& arg) {
+  if (!arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                            "0123456789._=/,:+-") == std::string::npos) {
+    return arg;
+  }
+  std::string q = "'";
+  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+std::string commandLine(const std::vector<std::string>& args) {
+  std::string line;
+  for (const std::string& a : args) line += (line.empty() ? "" : " ") + shellQuoted(a);
+  return line;
+}
+
 }  // namespace hsvsim::sweep

@@ -81,4 +81,8 @@ class JobPool {
 // The path of the running executable, for starting copies of it.
 std::string executablePath();
 
+// `args` as one line a POSIX shell runs as the same arguments (each quoted where it needs
+// to be): the commands hsvsim prints for repeating something.
+std::string commandLine(const std::vector<std::string>& args);
+
 }  // namespace hsvsim::sweep

@@ -114,28 +114,46 @@ void closeRunStatus(const fs::path& point_dir, const PointRecord& r) {
                                    "\n");
 }
 
+// The command that runs one point of a sweep again, into its directory, as a new shell in
+// any directory runs it.
+std::string pointCommand(const std::string& spec, const std::string& dir, std::size_t point) {
+  return commandLine({executablePath(), "sweep", spec, "--out", fs::absolute(dir).string(),
+                      "--point", std::to_string(point)});
+}
+
 // "3 of 12 done, 2 running, 1 failed" on a terminal's progress line; elsewhere a line per
-// point as it ends.
+// point as it ends. A failed point's reason and the command that reruns it are printed
+// either way.
 class SweepProgress {
  public:
-  SweepProgress(const SweepIndex& index, std::size_t total) : index_(index), total_(total) {}
+  SweepProgress(const SweepIndex& index, std::size_t total, std::string spec, std::string dir)
+      : index_(index), total_(total), spec_(std::move(spec)), dir_(std::move(dir)) {}
 
-  void pointEnded(const IndexedPoint& point, bool done, double seconds, std::size_t running) {
+  void pointEnded(const IndexedPoint& point, const PointRecord& record, double seconds,
+                  std::size_t running) {
+    const bool done = record.state == PointState::Done;
     ++(done ? done_ : failed_);
+    if (!done || !line_.shown()) {
+      line_.breakLine();
+      std::fprintf(stderr, "hsvsim: sweep point %zu (%s) %s in %.1f s\n", point.index,
+                   pointLabel(index_, point).c_str(), done ? "done" : "FAILED", seconds);
+      if (!done) {
+        std::fprintf(stderr, "  %s\n  rerun: %s\n", config::printableText(record.error).c_str(),
+                     pointCommand(spec_, dir_, point.index).c_str());
+      }
+      std::fflush(stderr);
+    }
     if (line_.shown()) {
       line_.update("sweep " + std::to_string(done_) + " of " + std::to_string(total_) + " done, " +
                        std::to_string(running) + " running, " + std::to_string(failed_) + " failed",
                    static_cast<double>(done_ + failed_) / static_cast<double>(total_));
-      return;
     }
-    std::fprintf(stderr, "hsvsim: sweep point %zu (%s) %s in %.1f s\n", point.index,
-                 pointLabel(index_, point).c_str(), done ? "done" : "FAILED", seconds);
-    std::fflush(stderr);
   }
 
  private:
   const SweepIndex& index_;
   std::size_t total_, done_ = 0, failed_ = 0;
+  std::string spec_, dir_;
   testbench::ProgressLine line_;
 };
 
@@ -146,7 +164,7 @@ std::size_t runPoints(const SweepOptions& o, const std::string& dir, const Sweep
                       const std::vector<std::size_t>& todo, TerminationSignals& signals) {
   const std::string exe = executablePath();
   const std::string spec = fs::absolute(o.spec).string();
-  SweepProgress progress(index, todo.size());
+  SweepProgress progress(index, todo.size(), spec, dir);
   std::vector<Clock::time_point> started(todo.size());
   std::size_t failed = 0;
   JobPool pool(signals, o.jobs == 0 ? 1 : o.jobs);
@@ -173,9 +191,8 @@ std::size_t runPoints(const SweepOptions& o, const std::string& dir, const Sweep
       writePointRecord(dir, p, r);
       closeRunStatus(pointDirectory(dir, p.id), r);
     }
-    const bool done = r.state == PointState::Done;
-    failed += done ? 0 : 1;
-    progress.pointEnded(p, done, seconds, pool.running());
+    failed += r.state == PointState::Done ? 0 : 1;
+    progress.pointEnded(p, r, seconds, pool.running());
   };
   pool.run(todo.size(), start, ended, [] { return true; });
   return failed;
@@ -217,7 +234,8 @@ int sweepStatus(const std::string& dir, const SweepIndex& index) {
       case PointState::Failed:
         ++failed;
         failures += "  point " + std::to_string(p.index) + " (" + pointLabel(index, p) +
-                    "): " + config::printableText(r.error) + "\n";
+                    "): " + config::printableText(r.error) +
+                    "\n    rerun: " + pointCommand(index.spec, dir, p.index) + "\n";
         break;
       case PointState::Damaged:
         ++damaged;

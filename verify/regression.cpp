@@ -39,6 +39,7 @@ namespace hsvsim::verify {
 using report::CoverageData;
 using report::RunStatus;
 using sweep::ChildExit;
+using sweep::commandLine;
 using sweep::executablePath;
 using sweep::JobPool;
 using sweep::runChild;
@@ -62,23 +63,6 @@ struct VerifyError {
   int exit_code;
   std::string message;
 };
-
-// An argument as a POSIX shell reads it back.
-std::string shellQuoted(const std::string& arg) {
-  if (!arg.empty() && arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                            "0123456789._=/,:+-") == std::string::npos) {
-    return arg;
-  }
-  std::string q = "'";
-  for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string commandLine(const std::vector<std::string>& args) {
-  std::string line;
-  for (const std::string& a : args) line += (line.empty() ? "" : " ") + shellQuoted(a);
-  return line;
-}
 
 std::string algorithmList(const std::vector<golden::Algorithm>& algorithms) {
   std::string list;
@@ -134,15 +118,16 @@ VerifyError stoppedBy(int signal) {
 class Verification {
  public:
   Verification(const VerifyOptions& o, const VerifyWeights& weights)
-      : o_(o), weights_(weights), exe_(executablePath()), dir_(o.out_dir) {
+      : o_(o), weights_(weights), exe_(executablePath()), dir_(fs::absolute(o.out_dir)) {
     if (!o.config_file.empty()) {
       config_ = fs::absolute(config::configurationFilePath(o.config_file)).string();
     }
   }
 
-  // The command that repeats one seed of this regression.
+  // The command that repeats one seed of this regression, as a new shell in any directory
+  // runs it: this executable and every file by its absolute path.
   std::string reproduce(std::uint32_t seed) const {
-    std::vector<std::string> args{"hsvsim", "verify", "--seeds", std::to_string(seed)};
+    std::vector<std::string> args{exe_, "verify", "--seeds", std::to_string(seed)};
     if (!config_.empty()) args.insert(args.end(), {"--config", config_});
     for (const std::string& s : o_.settings) args.insert(args.end(), {"--set", s});
     if (o_.algorithms.size() != golden::kAllAlgorithms.size())
@@ -219,9 +204,8 @@ class Verification {
     fs::remove(dir / "candidate.hsvs");
     fs::remove(dir / "candidate.log");
     stimuli::writeStream((dir / "shrunk.hsvs").string(), {frame});
-    std::vector<std::string> args = checkArgs("hsvsim", dir / "shrunk.hsvs", settings, one);
-    const ChildExit e = runChild(checkArgs(exe_, dir / "shrunk.hsvs", settings, one),
-                                 (dir / "shrunk.txt").string());
+    const std::vector<std::string> args = checkArgs(exe_, dir / "shrunk.hsvs", settings, one);
+    const ChildExit e = runChild(args, (dir / "shrunk.txt").string());
     stimuli::writeFileAtomically((dir / "shrunk_command.txt").string(), commandLine(args) + "\n");
     std::size_t triangles = 0;
     for (const auto& v : frame.volumes) triangles += v.triangles.size();
@@ -345,8 +329,7 @@ class Verification {
     stimuli::writeFileAtomically(
         (dir / "reproduce.txt").string(),
         reproduce(seed) + "\n" +
-            commandLine(checkArgs("hsvsim", dir / "stream.hsvs", c.settings, o_.algorithms)) +
-            "\n");
+            commandLine(checkArgs(exe_, dir / "stream.hsvs", c.settings, o_.algorithms)) + "\n");
     progress_.breakLine();
     std::cout << "seed " << seed << ": " << failureKind(f.exit_code) << " ("
               << algorithmList(f.algorithms) << "): " << f.message

@@ -230,6 +230,16 @@ TEST(SweepCli, FailingPointIsRecordedAndTheOthersGoOn) {
                             "stage1.clear_block_pixels: must hold whole tiles"),
             std::string::npos)
       << status.out;
+  // The progress says why the point failed and how to rerun it; the command runs as printed,
+  // from any directory, and fails the same way.
+  EXPECT_NE(r.err.find("FAILED in "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("  stage1.clear_block_pixels: must hold whole tiles"), std::string::npos)
+      << r.err;
+  const std::string rerun =
+      std::string(HSVSIM_BINARY) + " sweep " + spec + " --out " + out + " --point 0";
+  EXPECT_NE(r.err.find("  rerun: " + rerun + "\n"), std::string::npos) << r.err;
+  EXPECT_NE(status.out.find("    rerun: " + rerun + "\n"), std::string::npos) << status.out;
+  EXPECT_EQ(hsvsim::test::runShell("cd / && " + rerun).exit_code, 2);
 }
 
 // Whether any process has `text` in its command line.

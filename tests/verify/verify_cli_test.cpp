@@ -27,10 +27,13 @@ Json summaryOf(const fs::path& out) {
 }
 
 // The line of a file that starts with `prefix`, with "hsvsim" replaced by the binary.
-std::string commandIn(const fs::path& file, const std::string& prefix) {
+// The line of `file` that runs `subcommand`, as printed: this build's hsvsim by its absolute
+// path, to be run from another directory.
+std::string commandIn(const fs::path& file, const std::string& subcommand) {
+  const std::string prefix = std::string(HSVSIM_BINARY) + " " + subcommand;
   std::istringstream in(slurp(file));
   for (std::string line; std::getline(in, line);) {
-    if (line.rfind(prefix, 0) == 0) return HSVSIM_BINARY + line.substr(6);
+    if (line.rfind(prefix, 0) == 0) return "cd / && " + line;
   }
   return "false";
 }
@@ -141,7 +144,7 @@ TEST_P(InjectedFault, IsCaughtWithinTheStatedSeedsAtAPixelItChanged) {
   const std::string kind = failure["kind"];
   EXPECT_TRUE(kind == "mismatch" || kind == "model stopped") << kind;
   const fs::path dir = out / "failures" / ("seed_" + failure["seed"].dump());
-  const std::string with_fault = commandIn(dir / "reproduce.txt", "hsvsim check");
+  const std::string with_fault = commandIn(dir / "reproduce.txt", "check");
   CliResult again = runShell(with_fault);
   EXPECT_EQ(again.exit_code, kind == "mismatch" ? 1 : 4) << with_fault << again.err;
   if (kind == "mismatch") {
@@ -400,23 +403,27 @@ TEST(VerifyCli, BadTraceOptionsAreUsageErrors) {
 }
 
 TEST(VerifyCli, AFailingSeedIsReproducedAndShrunk) {
+  // --out relative to the directory verify runs in: what it prints holds absolute paths.
   const fs::path out = scratch("shrink"), again = scratch("shrink_again");
   const CliResult r =
-      runHsvsim("verify --seeds 1 --inject stage2-skips-tile --out " + out.string());
+      runHsvsim("verify --seeds 1 --inject stage2-skips-tile --out " + out.filename().string(),
+                out.parent_path().string());
   ASSERT_EQ(r.exit_code, 1) << r.out << r.err;
-  const std::string reproduce = "hsvsim verify --seeds 1 --inject stage2-skips-tile";
-  EXPECT_NE(r.out.find("reproduce: " + reproduce), std::string::npos) << r.out;
+  // As printed: a new shell in another directory runs it.
+  const std::string reproduce =
+      std::string(HSVSIM_BINARY) + " verify --seeds 1 --inject stage2-skips-tile";
+  EXPECT_NE(r.out.find("reproduce: " + reproduce + "\n"), std::string::npos) << r.out;
   const fs::path dir = out / "failures" / "seed_1";
   // The printed command gives the same seed, stream for stream.
   const CliResult repeated =
-      runShell(HSVSIM_BINARY + reproduce.substr(6) + " --no-shrink --out " + again.string());
+      runShell("cd / && " + reproduce + " --no-shrink --out " + again.string());
   EXPECT_EQ(repeated.exit_code, 1) << repeated.err;
   EXPECT_EQ(slurp(again / "failures" / "seed_1" / "stream.hsvs"), slurp(dir / "stream.hsvs"));
   // Smaller, still failing with the fault, exact without it.
   ASSERT_TRUE(fs::exists(dir / "shrunk.hsvs"));
   EXPECT_LT(svLines(dir / "shrunk.hsvs"), svLines(dir / "stream.hsvs"));
   EXPECT_NE(slurp(dir / "shrunk.txt").find("differs from golden"), std::string::npos);
-  const std::string shrunk = commandIn(dir / "shrunk_command.txt", "hsvsim check");
+  const std::string shrunk = commandIn(dir / "shrunk_command.txt", "check");
   EXPECT_EQ(runShell(shrunk).exit_code, 1) << shrunk;
   EXPECT_EQ(runShell(shrunk.substr(0, shrunk.find(" --inject"))).exit_code, 0) << shrunk;
   const Json s = summaryOf(out)["failed"][0]["shrunk"];
