@@ -482,7 +482,11 @@ GltfModel GltfModel::load(const std::string& path) {
     }
     start = end + 1;
   }
-  if (missing_images > 0) {
+  // The models hsvsim ships leave their textures out on purpose, as their PROVENANCE.md
+  // says: only a model of the user's is warned of.
+  const bool shipped =
+      std::filesystem::exists(std::filesystem::path(path).parent_path() / "PROVENANCE.md");
+  if (missing_images > 0 && !shipped) {
     g.warnings_.push_back(path + ": " + std::to_string(missing_images) +
                           " texture file(s) missing, ignored (only geometry is used)");
   }

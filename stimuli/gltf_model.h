@@ -2,7 +2,8 @@
 // A glTF 2.0 model (.gltf or .glb) reduced to what shadows need: triangle geometry. The
 // node hierarchy with its transforms is applied, skinned meshes are posed by an animation
 // at a given time, TRIANGLES, TRIANGLE_STRIP and TRIANGLE_FAN primitives are turned into
-// triangles, and textures are never decoded (missing ones give one warning). Corrupt,
+// triangles, and textures are never decoded (missing ones give one warning, except for the
+// models hsvsim ships, whose PROVENANCE.md says their textures were left out). Corrupt,
 // truncated or hostile files throw GltfError naming the file.
 
 #include <array>

@@ -176,9 +176,8 @@ TEST(GltfModel, CheckedInModelsLoad) {
   const GltfModel box = GltfModel::load(root + "/Box/Box.gltf");
   EXPECT_EQ(box.pose()[0].triangles.size(), 12u);
   EXPECT_TRUE(box.warnings().empty());
-  const GltfModel duck = GltfModel::load(root + "/Duck/Duck.gltf");
-  ASSERT_EQ(duck.warnings().size(), 1u) << "one warning for the missing texture";
-  EXPECT_NE(duck.warnings()[0].find("texture"), std::string::npos);
+  // A shipped model's textures are left out on purpose (its PROVENANCE.md): no warning.
+  EXPECT_TRUE(GltfModel::load(root + "/Duck/Duck.gltf").warnings().empty());
   const GltfModel man = GltfModel::load(root + "/CesiumMan/CesiumMan.gltf");
   const auto a = man.pose(0.0), b = man.pose(man.animationDuration(0) / 2);
   float moved = 0.0f;
@@ -235,6 +234,20 @@ TEST(GltfModel, MalformedFilesGiveClearErrors) {
   wrong_type.doc["nodes"].push_back({{"mesh", 0}});
   const std::string e4 = errorOf(wrong_type.write("type"));
   EXPECT_NE(e4.find("wrong element type"), std::string::npos) << e4;
+}
+
+TEST(GltfModel, AUsersModelWithoutItsTexturesIsWarnedOfOnce) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("hsvsim_gltf_" + std::to_string(::getpid()) + "_duck");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (const char* file : {"Duck.gltf", "Duck0.bin"}) {
+    std::filesystem::copy_file(std::string(HSVSIM_MODELS_DIR) + "/Duck/" + file, dir / file);
+  }
+  const GltfModel duck = GltfModel::load((dir / "Duck.gltf").string());
+  ASSERT_EQ(duck.warnings().size(), 1u) << "one warning for the missing texture";
+  EXPECT_NE(duck.warnings()[0].find("1 texture file(s) missing"), std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
