@@ -15,7 +15,13 @@ import os
 import stat
 import sys
 
-import matplotlib
+try:
+    import matplotlib
+except ImportError:
+    print(f"plot_sweep.py: {sys.executable} has no matplotlib; Debian's python3-matplotlib "
+          "(scripts/install-deps.sh) installs it for /usr/bin/python3: run "
+          "/usr/bin/python3 scripts/plot_sweep.py ...", file=sys.stderr)
+    sys.exit(2)
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

@@ -96,7 +96,13 @@ TEST(SweepCli, EveryPointRunsInItsDirectoryAndResultsHoldEveryRow) {
     statistics.push_back(name);
   }
   EXPECT_GT(statistics.size(), 150u);
-  const auto first = std::find(header.begin(), header.end(), "bound_by") + 1;
+  // The frame's time beside its passes'.
+  const double frame_ns = std::stod(value["simulated_time.prepass"]) +
+                          std::stod(value["simulated_time.shadow"]) +
+                          std::stod(value["simulated_time.lighting"]);
+  EXPECT_GT(frame_ns, 0);
+  EXPECT_NEAR(std::stod(value["frame_ns"]), frame_ns, frame_ns * 1e-9);
+  const auto first = std::find(header.begin(), header.end(), "frame_ns") + 1;
   EXPECT_EQ(std::vector<std::string>(first, first + static_cast<std::ptrdiff_t>(statistics.size())),
             statistics);
   EXPECT_EQ(std::vector<std::string>(header.end() - 3, header.end()),

@@ -112,4 +112,15 @@ TEST(SweepPlot, MalformedResultsAreNamedWithTheirLine) {
   EXPECT_NE(fifo.err.find("fifo.csv: not a regular file"), std::string::npos) << fifo.err;
 }
 
+// A Python without matplotlib (-S leaves out the site packages that hold Debian's) is told
+// which Python has it, without a traceback.
+TEST(SweepPlot, APythonWithoutMatplotlibIsToldWhichHasIt) {
+  const CliResult r = hsvsim::test::runShell("/usr/bin/python3 -S " HSVSIM_SOURCE_DIR
+                                             "/scripts/plot_sweep.py x.csv --x x --y y");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("has no matplotlib; Debian's python3-matplotlib"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("Traceback"), std::string::npos) << r.err;
+}
+
 }  // namespace
