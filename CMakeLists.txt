@@ -46,6 +46,17 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 
+# The data hsvsim reads at run time (config/data_directory.h): in the build tree,
+# share/hsvsim links to the sources, as an installed prefix holds them in share/hsvsim.
+set(HSVSIM_DATA_LINKS configs:configs scenes:stimuli/scenes sweeps:sweeps waves:waves)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/hsvsim)
+foreach(link ${HSVSIM_DATA_LINKS})
+  string(REPLACE ":" ";" link ${link})
+  list(GET link 0 name)
+  list(GET link 1 source)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${source} ${CMAKE_BINARY_DIR}/share/hsvsim/${name} SYMBOLIC)
+endforeach()
+
 add_subdirectory(golden)
 add_subdirectory(config)
 add_subdirectory(stimuli)
@@ -68,3 +79,30 @@ endif()
 if(HSVSIM_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# cmake --install and cpack -G DEB (docs/cli.md, "Installing"): the executable in bin/, its
+# data in share/hsvsim/ (where the installed binary looks for them), the docs in
+# share/doc/hsvsim/.
+include(GNUInstallDirs)
+set(HSVSIM_INSTALL_DATA ${CMAKE_INSTALL_DATADIR}/hsvsim)
+install(TARGETS hsvsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY configs/ DESTINATION ${HSVSIM_INSTALL_DATA}/configs)
+install(DIRECTORY stimuli/scenes/ DESTINATION ${HSVSIM_INSTALL_DATA}/scenes)
+install(DIRECTORY sweeps/ DESTINATION ${HSVSIM_INSTALL_DATA}/sweeps)
+install(FILES waves/hsvsim.gtkw waves/rtl.gtkw DESTINATION ${HSVSIM_INSTALL_DATA}/waves)
+install(PROGRAMS scripts/plot_sweep.py DESTINATION ${HSVSIM_INSTALL_DATA}/scripts)
+install(FILES README.md LICENSE CHANGELOG.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME hsvsim)
+set(CPACK_PACKAGE_CONTACT "hsvsim developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "SystemC/TLM-2.0 model of hierarchical shadow volume hardware, with a golden model")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib, gtkwave")
+include(CPack)

@@ -5,6 +5,7 @@
 add_library(hsvsim_config
   build_info.cpp
   cache_config.cpp
+  data_directory.cpp
   dotted_key.cpp
   dram_config.cpp
   input_file.cpp
@@ -16,7 +17,6 @@ add_library(hsvsim_config
   printable_text.cpp
   run_configuration.cpp)
 target_link_libraries(hsvsim_config PUBLIC hsvsim_golden nlohmann_json::nlohmann_json)
-target_compile_definitions(hsvsim_config PRIVATE HSVSIM_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 # The build's identity (config/build_info.h), looked up at every build by config/build_id.cmake
 # into a generated header that changes only with the commit.

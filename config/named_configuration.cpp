@@ -4,14 +4,30 @@
 #include <filesystem>
 
 #include "config/config_error.h"
+#include "config/data_directory.h"
+#include "config/input_error.h"
 
 namespace hsvsim::config {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The named configurations' directory; a data directory not found is a configuration error
+// of the run (what asked for a named configuration).
+fs::path configurationsDirectory() {
+  try {
+    return dataDirectory() / "configs";
+  } catch (const InputError& e) {
+    throw ConfigError(e.what());
+  }
+}
+
+}  // namespace
+
 std::vector<std::string> builtInConfigurationNames() {
   std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(HSVSIM_CONFIGS_DIR)) {
+  for (const auto& e : fs::directory_iterator(configurationsDirectory())) {
     if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
   }
   std::sort(names.begin(), names.end());
@@ -25,7 +41,7 @@ std::string configurationFilePath(const std::string& file_or_name) {
   if (fs::exists(file_or_name, error) || file_or_name.find('/') != std::string::npos) {
     return file_or_name;
   }
-  std::string builtin = std::string(HSVSIM_CONFIGS_DIR) + "/" + file_or_name + ".json";
+  std::string builtin = (configurationsDirectory() / (file_or_name + ".json")).string();
   if (fs::exists(builtin, error)) return builtin;
   std::string names;
   for (const std::string& n : builtInConfigurationNames()) names += (names.empty() ? "" : ", ") + n;

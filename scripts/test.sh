@@ -7,5 +7,7 @@ scripts/install-deps.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+# The installed hsvsim away from the build tree, and its Debian package (docs/cli.md).
+scripts/install_check.sh build
 # Every fuzz target briefly, on the sanitizer build (docs/fuzzing.md).
 scripts/fuzz.sh 15

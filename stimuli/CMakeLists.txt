@@ -19,4 +19,3 @@ add_library(hsvsim_stimuli
   window_prism.cpp)
 target_link_libraries(hsvsim_stimuli PUBLIC hsvsim_config hsvsim_golden PRIVATE TinyGLTF::TinyGLTF)
 
-target_compile_definitions(hsvsim_stimuli PRIVATE HSVSIM_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")

@@ -7,6 +7,7 @@
 #include <glm/common.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "config/data_directory.h"
 #include "stimuli/box_mesh.h"
 #include "stimuli/stepped_tiers.h"
 
@@ -180,7 +181,7 @@ Value interpolate(const std::vector<Key>& path, double t, Value Key::*member) {
 }
 
 std::string scenesDirectory() {
-  return HSVSIM_SCENES_DIR;
+  return (config::dataDirectory() / "scenes").string();
 }
 
 }  // namespace

@@ -130,6 +130,32 @@ TEST(Cli, ScenesRunAndBadSceneArgumentsFailCleanly) {
   EXPECT_FALSE(fs::exists(dir / "bad5"));
 }
 
+// The data (scenes, named configurations) are found at run time (config/data_directory.h):
+// HSVSIM_DATA names them; one that holds none is refused, naming the variable, before any
+// output; this build's data are found beside it without the variable.
+// scripts/install_check.sh runs an installed hsvsim away from the build tree.
+TEST(Cli, DataAreFoundByHsvsimDataOrBesideTheBinary) {
+  const fs::path dir = scratch("data");
+  fs::create_directories(dir / "empty");
+  hsvsim::test::CliResult r =
+      hsvsim::test::runHsvsim("golden --scene simple --frames 0 --out " + (dir / "bad").string(),
+                              "", "HSVSIM_DATA=" + (dir / "empty").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(
+      r.err.find("HSVSIM_DATA=" + (dir / "empty").string() + ": not a data directory of hsvsim"),
+      std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+  r = hsvsim::test::runHsvsim(
+      "run --config paper-2004 --scene simple --frames 0 --out " + (dir / "bad").string(), "",
+      "HSVSIM_DATA=" + (dir / "empty").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not a data directory of hsvsim"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+  r = run("golden --scene simple --frames 0 --no-images --out " + (dir / "ok").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
 TEST(Cli, MalformedStreamNamesTheLine) {
   const fs::path dir = scratch("malformed");
   fs::create_directories(dir);
