@@ -16,6 +16,9 @@ GoldenSubcommand::GoldenSubcommand(CLI::App& app)
   cmd_->add_option("--depth-bounds-test", o_.depth_bounds_test,
                    "DB's depth-bounds test: tile or pixel (stage2.depth_bounds_test)");
   cmd_->add_option("--out", o_.out_dir, "Output directory");
+  cmd_->add_flag(
+      "--force", o_.force,
+      "Replace the results of another command in --out (docs/cli.md, \"Output directories\")");
   cmd_->add_flag("--no-images", no_images_, "Write no per-frame images");
   cmd_->add_flag("--quiet", o_.quiet, "No progress on stderr");
 }

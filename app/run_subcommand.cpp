@@ -18,6 +18,9 @@ RunSubcommand::RunSubcommand(CLI::App& app)
   cmd_->add_option("--set", o_.settings, "Override a configuration key: key=value");
   cmd_->add_option("--algorithm", algorithms_, "bf, db, h, hdb or all")->delimiter(',');
   cmd_->add_option("--out", o_.out_dir, "Output directory");
+  cmd_->add_flag(
+      "--force", o_.force,
+      "Replace the results of another command in --out (docs/cli.md, \"Output directories\")");
   cmd_->add_flag("--no-images", no_images_, "Write no images");
   cmd_->add_option("--images-frame", o_.images_frame,
                    "Frame whose images are written (default: the middle one)")

@@ -16,6 +16,9 @@ SweepSubcommand::SweepSubcommand(CLI::App& app)
                    "Points run at once (default 1; on Slurm the array's %M, default no limit)")
       ->check(CLI::Range(1u, kMaxJobs));
   cmd_->add_option("--out", o_.out_dir, "Sweep directory (default out/<spec's name>)");
+  cmd_->add_flag(
+      "--force", o_.force,
+      "Replace the results of another command in --out (docs/cli.md, \"Output directories\")");
   cmd_->add_flag("--resume", o_.resume, "Skip points already done with the same inputs");
   cmd_->add_option("--launcher", launcher_, "Where points run: local (default) or slurm")
       ->check(CLI::IsMember({"local", "slurm"}));

@@ -25,6 +25,9 @@ VerifySubcommand::VerifySubcommand(CLI::App& app)
   cmd_->add_option("-j,--jobs", o_.jobs, "Seeds run at once (default 1)")
       ->check(CLI::Range(1u, kMaxJobs));
   cmd_->add_option("--out", o_.out_dir, "Output directory (default out/verify)");
+  cmd_->add_flag(
+      "--force", o_.force,
+      "Replace the results of another command in --out (docs/cli.md, \"Output directories\")");
   cmd_->add_flag("--no-shrink", no_shrink_, "Do not shrink failing seeds");
   cmd_->add_option("--shrink-runs", o_.shrink_runs, "Runs each shrinking may take (default 400)");
   cmd_->add_option("--max-failures", o_.max_failures,

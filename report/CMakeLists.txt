@@ -12,6 +12,7 @@ add_library(hsvsim_report
   frame_images.cpp
   golden_session.cpp
   image_writer.cpp
+  output_directory.cpp
   rtl_code_coverage.cpp
   run_status.cpp
   stats_writer.cpp

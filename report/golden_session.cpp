@@ -8,6 +8,7 @@
 #include "golden/tile_grid.h"
 #include "report/exit_code.h"
 #include "report/frame_images.h"
+#include "report/output_directory.h"
 #include "report/run_status.h"
 #include "report/stats_writer.h"
 #include "report/table_report.h"
@@ -47,6 +48,15 @@ int runGoldenSession(const GoldenSessionOptions& o) {
   }
   // From here on the output directory says whether the run finished (run_status.h).
   std::optional<RunStatus> status;
+  try {
+    takeOutputDirectory(o.out_dir, "golden", o.force);
+  } catch (const config::InputError& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitUsage;
+  } catch (const std::runtime_error& e) {
+    std::cerr << "hsvsim: " << e.what() << "\n";
+    return kExitOutput;
+  }
   try {
     stimuli::makeDirectories(o.out_dir);
     status.emplace(o.out_dir, "golden");

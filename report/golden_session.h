@@ -21,6 +21,7 @@ struct GoldenSessionOptions {
   // The TLM model's defaults (config/pipeline_config.h), so that both models default alike.
   std::uint32_t tile_size = config::FrameParams{}.tile_size;
   double z_compression = config::ZParams{}.compression;
+  bool force = false;  // replace another command's results in out_dir (report/output_directory.h)
   std::string depth_bounds_test{
       // DB: tile or pixel
       golden::depthBoundsTestName(config::Stage2Params{}.depth_bounds_test)};

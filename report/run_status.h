@@ -3,8 +3,11 @@
 // interrupted run never looks like a finished one (docs/cli.md). It says "running" from the
 // moment the directory is taken until the run ends, then "complete" (every output written;
 // the exit code still tells whether the results were exact) or "failed" (with the exit code
-// and the error). A "running" status that no process is writing means the run died.
+// and the error). A "running" status that no process is writing means the run died. It also
+// lists the outputs the run wrote ("outputs"), which a later run in the same directory
+// replaces (report/output_directory.h).
 
+#include <filesystem>
 #include <string>
 
 namespace hsvsim::report {
@@ -28,7 +31,10 @@ class RunStatus {
  private:
   bool write(const std::string& status, int exit_code, const std::string& error);
 
-  std::string path_, command_;
+  std::string dir_, path_, command_;
+  // Outputs written from here on are the run's: a little before the run began, as the file
+  // system's clock is coarser than the system's.
+  std::filesystem::file_time_type since_;
   bool finished_ = false;
 };
 

@@ -21,6 +21,7 @@
 #include "report/coverage_report.h"
 #include "report/exit_code.h"
 #include "report/frame_images.h"
+#include "report/output_directory.h"
 #include "report/rtl_code_coverage.h"
 #include "report/run_status.h"
 #include "report/tlm_report.h"
@@ -443,6 +444,13 @@ int runTlmSession(const TlmSessionOptions& o) {
     if (!o.vcd.empty()) checkVcdWritable(o.vcd);
     // From here on the output directory says whether the run finished (run_status.h).
     if (!o.check_only) {
+      try {
+        takeOutputDirectory(o.out_dir, "run", o.force);
+      } catch (const config::InputError& e) {
+        throw CommandFailure{kExitUsage, e.what()};
+      } catch (const std::runtime_error& e) {
+        throw CommandFailure{kExitOutput, e.what()};
+      }
       try {
         stimuli::makeDirectories(o.out_dir);
         status.emplace(o.out_dir, "run");

@@ -43,6 +43,7 @@ struct TlmSessionOptions {
   std::string trace_tile;     // "X,Y": trace that tile (docs/verification.md)
   std::string trace_address;  // "A..B" or "A" (decimal or 0x hex): trace those bytes
   std::string trace_csv;      // where the trace goes; empty: <out>/trace.csv (run only)
+  bool force = false;  // replace another command's results in out_dir (report/output_directory.h)
   // When set (run only): the bottleneck study, made once the run's configuration is written
   // and before its own frames, whose reruns the report's "bound by" then reads.
   BottleneckStudyRunner bottleneck;

@@ -18,6 +18,7 @@
 #include "config/pipeline_config.h"
 #include "config/printable_text.h"
 #include "report/exit_code.h"
+#include "report/output_directory.h"
 #include "report/tlm_session.h"
 #include "stimuli/output_file.h"
 #include "sweep/child_process.h"
@@ -307,6 +308,11 @@ int drive(const SweepOptions& o) {
   const SweepIndex index = indexOf(spec, ids);
   checkDistinct(spec, index);
   const std::string dir = outDirOf(o);
+  // Another command's results are refused unless --force; an earlier sweep's points stay, named
+  // by their inputs, for --resume.
+  const std::optional<report::EarlierResult> earlier =
+      report::checkOutputDirectory(dir, "sweep", o.force);
+  if (earlier && earlier->command != "sweep") report::replaceEarlierResult(dir, *earlier);
   stimuli::makeDirectories(dir);
   // Rows of an earlier sweep in this directory, perhaps of another spec, go before any
   // point runs: results.csv is this sweep's or none.

@@ -15,6 +15,7 @@ struct SweepOptions {
   std::string out_dir;  // empty: out/<spec's name>
   unsigned jobs = 0;    // points run at once; 0: one locally, no limit on Slurm
   bool resume = false;  // skip points already done with the same inputs
+  bool force = false;   // replace another command's results in the sweep's directory
   bool slurm = false;   // submit the points as a Slurm job array instead of running them
   SlurmOptions slurm_options;
   bool has_point = false;  // run one point of the spec in this process (--point K)

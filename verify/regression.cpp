@@ -24,6 +24,7 @@
 #include "modules/rtl_mutations.h"
 #include "report/coverage_report.h"
 #include "report/exit_code.h"
+#include "report/output_directory.h"
 #include "report/rtl_code_coverage.h"
 #include "report/run_status.h"
 #include "stimuli/output_file.h"
@@ -411,6 +412,13 @@ int verify(const VerifyOptions& o, std::optional<RunStatus>& status) {
     } catch (const config::InputError& e) {
       throw VerifyError{kExitUsage, e.what()};
     }
+  }
+  try {
+    report::takeOutputDirectory(o.out_dir, "verify", o.force);
+  } catch (const config::InputError& e) {
+    throw VerifyError{kExitUsage, e.what()};
+  } catch (const std::runtime_error& e) {
+    throw VerifyError{kExitOutput, e.what()};
   }
   try {
     stimuli::makeDirectories(o.out_dir);

@@ -21,7 +21,8 @@ struct VerifyOptions {
   std::vector<golden::Algorithm> algorithms{golden::kAllAlgorithms.begin(),
                                             golden::kAllAlgorithms.end()};
   std::vector<std::string> weights;  // name=value over the default weights
-  std::string inject;                // a fault to arm in every run (docs/verification.md)
+  bool force = false;  // replace another command's results in out_dir (report/output_directory.h)
+  std::string inject;  // a fault to arm in every run (docs/verification.md)
   unsigned jobs = 1;
   std::string out_dir = "out/verify";
   bool shrink = true;

@@ -9,6 +9,7 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -143,11 +144,78 @@ TEST(OutputSafety, FinishedRunsSayCompleteWithTheirExitCode) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(runStatus(out).at("status"), "complete");
   EXPECT_EQ(runStatus(out).at("exit_code"), 0);
-  r = runHsvsim("golden --stream " + kBadInput + "/db_open_volume.hsvs --out " + out.string());
+  r = runHsvsim("golden --stream " + kBadInput + "/db_open_volume.hsvs --force --out " +
+                out.string());
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_EQ(runStatus(out).at("command"), "golden");
   EXPECT_EQ(runStatus(out).at("status"), "complete");
   EXPECT_EQ(runStatus(out).at("exit_code"), 1);
+}
+
+// A rerun replaces the earlier result whole, saying so: nothing of it is left to mix with
+// the new outputs (the images of a run with them, rerun without), and the directory's other
+// files stay.
+TEST(OutputSafety, ARerunReplacesTheEarlierResultWholeAndSaysSo) {
+  const fs::path out = scratch("rerun");
+  const std::string run = "run --scene simple --frames 0 --resolution 64x48 --algorithm h --quiet";
+  CliResult r = runHsvsim(run + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "frame_0000"));
+  const auto outputs = runStatus(out)["outputs"];
+  EXPECT_NE(std::find(outputs.begin(), outputs.end(), "frame_0000"), outputs.end()) << outputs;
+  std::ofstream(out / "notes.txt") << "mine\n";
+  r = runHsvsim(run + " --no-images --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("replacing the results of an earlier `hsvsim run` in " + out.string()),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out / "frame_0000")) << "the earlier run's images mixed with this run";
+  EXPECT_TRUE(fs::exists(out / "stats.json"));
+  EXPECT_EQ(slurp(out / "notes.txt"), "mine\n");
+}
+
+// Another command's results are refused, naming it, and left as they were, unless --force,
+// which replaces them; so is a sweep's directory, and a status.json hsvsim did not write.
+TEST(OutputSafety, AnotherCommandsResultsAreRefusedUnlessForced) {
+  const fs::path out = scratch("other");
+  const std::string scene = " --scene simple --frames 0 --resolution 64x48 --algorithm h --quiet";
+  ASSERT_EQ(runHsvsim("run" + scene + " --no-images --out " + out.string()).exit_code, 0);
+  const std::string stats = slurp(out / "stats.json");
+  for (const std::string& command : {"golden" + scene, std::string("verify --seeds 1")}) {
+    const CliResult r = runHsvsim(command + " --out " + out.string());
+    EXPECT_EQ(r.exit_code, 2) << command;
+    EXPECT_NE(r.err.find("--out " + out.string() +
+                         ": holds the results of `hsvsim run`; choose another directory, or "
+                         "--force to replace them"),
+              std::string::npos)
+        << r.err;
+    EXPECT_EQ(slurp(out / "stats.json"), stats) << command << " changed the run's results";
+  }
+  const fs::path spec = out.parent_path() / "other-spec.json";
+  std::ofstream(spec) << R"({"scenes": [{"scene": "simple", "frames": "0", "resolution": "64x48"}],
+                             "algorithms": ["h"]})";
+  EXPECT_EQ(runHsvsim("sweep " + spec.string() + " --out " + out.string()).exit_code, 2);
+
+  CliResult r = runHsvsim("golden" + scene + " --no-images --force --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(runStatus(out)["command"], "golden");
+  EXPECT_FALSE(fs::exists(out / "config.json")) << "the run's own outputs went with it";
+
+  const fs::path sweep = scratch("other-sweep");
+  ASSERT_EQ(runHsvsim("sweep " + spec.string() + " --out " + sweep.string()).exit_code, 0);
+  r = runHsvsim("run" + scene + " --out " + sweep.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("holds the results of `hsvsim sweep`"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(sweep / "results.csv"));
+
+  const fs::path foreign = scratch("foreign");
+  fs::create_directories(foreign);
+  std::ofstream(foreign / "status.json") << "not hsvsim's\n";
+  r = runHsvsim("run" + scene + " --out " + foreign.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("holds a status.json that hsvsim did not write"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(slurp(foreign / "status.json"), "not hsvsim's\n");
 }
 
 TEST(OutputSafety, StreamBreakingDbsPreconditionIsExplained) {
