@@ -10,6 +10,7 @@ point, written as PNG and SVG. Debian's python3-matplotlib: run with /usr/bin/py
 
 import argparse
 import csv
+import json
 import math
 import os
 import stat
@@ -97,6 +98,60 @@ def read_table(path, keep=None):
     return columns, rows
 
 
+# Units a column's values can be shown in, by the unit results.csv holds them in: the
+# factor that takes a value in the base unit to the shown one. kB and KiB are 1024 bytes (as
+# cache sizes are written); MB is 10^6 bytes (as the report's traffic).
+CONVERSIONS = {
+    "bytes": {"bytes": 1, "B": 1, "kB": 1 / 1024, "KiB": 1 / 1024, "MB": 1e-6,
+              "MiB": 1 / 2**20, "GB": 1e-9},
+    "ns": {"ns": 1, "us": 1e-3, "ms": 1e-6, "s": 1e-9},
+}
+MAX_COLUMNS_BYTES = 64 << 20
+
+
+def read_units(results):
+    """{column: unit} from columns.json beside results.csv (the sweep writes it), {} without."""
+    path = os.path.join(os.path.dirname(results) or ".", "columns.json")
+    try:
+        info = os.stat(path)
+    except OSError:
+        return {}
+    if not stat.S_ISREG(info.st_mode) or info.st_size > MAX_COLUMNS_BYTES:
+        fail("%s: not a regular file within %d bytes" % (path, MAX_COLUMNS_BYTES))
+    try:
+        with open(path, encoding="utf-8") as f:
+            columns = json.load(f)
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        fail("%s: not the sweep's columns.json: %s" % (path, e))
+    if not isinstance(columns, dict):
+        fail("%s: not the sweep's columns.json: expected an object" % path)
+    return {name: c["unit"] for name, c in columns.items()
+            if isinstance(c, dict) and isinstance(c.get("unit"), str)}
+
+
+def scale_for(option, columns, units, shown):
+    """The factor that shows `columns` (one unit) in `shown`; 1 without --*-unit."""
+    if shown is None:
+        return 1.0
+    have = {units.get(c) for c in columns}
+    if len(have) != 1 or None in have:
+        fail("%s %s: the unit of %s is not known (columns.json beside results.csv gives it)"
+             % (option, shown, "+".join(columns)))
+    base = have.pop()
+    if shown not in CONVERSIONS.get(base, {}):
+        fail("%s %s: %s is in %s, which shows as %s" % (
+            option, shown, "+".join(columns), base,
+            ", ".join(CONVERSIONS.get(base, {base: 1}))))
+    return CONVERSIONS[base][shown]
+
+
+def axis_label(columns, units, shown, what=""):
+    """The columns' names with their unit: `cache.psv.size_bytes (kB)`."""
+    unit = shown or (units.get(columns[0]) if len({units.get(c) for c in columns}) == 1 else None)
+    text = "+".join(columns) + what
+    return "%s (%s)" % (text, unit) if unit else text
+
+
 def read_rows(path, needed, where):
     columns, rows = read_table(path, set(needed + [w[0] for w in where] + ["status"]))
     for column in needed + [w[0] for w in where]:
@@ -138,7 +193,10 @@ def main():
     parser.add_argument("--logx", action="store_true")
     parser.add_argument("--logy", action="store_true")
     parser.add_argument("--title", default="")
-    parser.add_argument("--ylabel", help="the y axis's label (default: the metric)")
+    parser.add_argument("--ylabel", help="the y axis's label (default: the metric, its unit)")
+    parser.add_argument("--x-unit", help="show the axis in this unit: kB, KiB, MB, MiB, GB "
+                        "for bytes; us, ms, s for ns (the unit from columns.json)")
+    parser.add_argument("--y-unit", help="show the metric in this unit, as --x-unit")
     parser.add_argument("--out", help="output path without extension "
                         "(default: <results dir>/<y>-vs-<x>)")
     parser.add_argument("--print", dest="print_table", action="store_true",
@@ -154,8 +212,13 @@ def main():
     rows = read_rows(args.results, [args.x, args.by] + y_columns, where)
     if not rows:
         fail("%s: no finished rows to plot" % args.results)
+    units = read_units(args.results)
+    x_scale = scale_for("--x-unit", [args.x], units, args.x_unit)
+    y_scale = scale_for("--y-unit", y_columns, units, args.y_unit)
     series = series_points(rows, args.x, y_columns, args.by)
     numeric = all(number(xv) is not None for points in series.values() for xv, _ in points)
+    if x_scale != 1.0 and not numeric:
+        fail("--x-unit %s: %s is not a number in every row" % (args.x_unit, args.x))
 
     reproducible_svg(plt)
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
@@ -167,14 +230,14 @@ def main():
     for name, points in series.items():
         if numeric:
             points = sorted(points, key=lambda p: float(p[0]))
-            xs = [float(xv) for xv, _ in points]
+            xs = [float(xv) * x_scale for xv, _ in points]
         else:
             xs = [order.index(xv) for xv, _ in points]
-        ys = [yv for _, yv in points]
+        ys = [yv * y_scale for _, yv in points]
         ax.plot(xs, ys, marker="o", label=name)
         if args.print_table:
             for xv, yv in points:
-                print("%s,%s,%.17g" % (name, xv, yv))
+                print("%s,%s,%.17g" % (name, xv, yv * y_scale))
     if not numeric:
         ax.set_xticks(range(len(order)))
         ax.set_xticklabels(order)
@@ -182,8 +245,8 @@ def main():
         ax.set_xscale("log", base=2 if numeric else 10)
     if args.logy:
         ax.set_yscale("log")
-    ax.set_xlabel(args.x)
-    ax.set_ylabel(args.ylabel or args.y + " (mean per frame)")
+    ax.set_xlabel(axis_label([args.x], units, args.x_unit))
+    ax.set_ylabel(args.ylabel or axis_label(y_columns, units, args.y_unit, ", mean per frame"))
     if args.title:
         ax.set_title(args.title)
     ax.grid(True, which="both", alpha=0.3)

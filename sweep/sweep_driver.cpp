@@ -261,6 +261,7 @@ int sweepStatus(const std::string& dir, const SweepIndex& index) {
 int collect(const std::string& dir) {
   const SweepIndex index = sweepIndex("--collect", dir);
   stimuli::writeFileAtomically(dir + "/results.csv", formatSweepResults(dir, index));
+  stimuli::writeFileAtomically(dir + "/columns.json", formatSweepColumns(dir, index));
   const int code = sweepStatus(dir, index);
   std::cout << "results in " << dir << "/results.csv\n";
   return code;
@@ -317,6 +318,7 @@ int drive(const SweepOptions& o) {
   // Rows of an earlier sweep in this directory, perhaps of another spec, go before any
   // point runs: results.csv is this sweep's or none.
   fs::remove(fs::path(dir) / "results.csv");
+  fs::remove(fs::path(dir) / "columns.json");
   stimuli::writeFileAtomically(dir + "/sweep.json", sweepIndexJson(index).dump(2) + "\n");
   std::vector<std::size_t> todo;
   for (const IndexedPoint& p : index.points) {
@@ -334,6 +336,7 @@ int drive(const SweepOptions& o) {
   TerminationSignals signals;
   const std::size_t failed = runPoints(o, dir, index, todo, signals);
   stimuli::writeFileAtomically(dir + "/results.csv", formatSweepResults(dir, index));
+  stimuli::writeFileAtomically(dir + "/columns.json", formatSweepColumns(dir, index));
   if (const int signal = signals.received()) {
     std::cerr << "hsvsim: sweep stopped by signal " << signal
               << "; --resume runs what is not done\n";

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 
+#include "config/parameter_table.h"
 #include "report/csv_table.h"
 
 namespace hsvsim::sweep {
@@ -52,6 +53,28 @@ std::vector<std::string> statisticColumns(const std::filesystem::path& dir,
 }
 
 }  // namespace
+
+std::string formatSweepColumns(const std::filesystem::path& dir, const SweepIndex& index) {
+  Json columns = Json::object();
+  for (const std::string& k : index.axis_keys) {
+    if (const config::Parameter* p = config::findParameter(k)) {
+      columns[k] = {{"unit", p->unit}, {"description", p->description}};
+    }
+  }
+  columns["frame_ns"] = {{"unit", "ns"}, {"description", "the frame's simulated time"}};
+  for (const IndexedPoint& p : index.points) {
+    if (readPointRecord(dir, p).state != PointState::Done) continue;
+    const Json stats = readPointStats(dir, p);
+    for (const auto& [algorithm, a] : stats["algorithms"].items()) {
+      for (const auto& [name, s] : a["statistics"].items()) {
+        if (!columns.contains(name)) {
+          columns[name] = {{"unit", s["unit"]}, {"description", s["description"]}};
+        }
+      }
+    }
+  }
+  return columns.dump(1) + "\n";
+}
 
 std::string formatSweepResults(const std::filesystem::path& dir, const SweepIndex& index) {
   // Frames, resolution and algorithm have their own columns, as run, axes or not.

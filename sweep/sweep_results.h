@@ -16,4 +16,9 @@ namespace hsvsim::sweep {
 // without its rows.
 std::string formatSweepResults(const std::filesystem::path& dir, const SweepIndex& index);
 
+// columns.json beside results.csv: {"<column>": {"unit", "description"}} for each axis that
+// is a configuration key (from the parameter table), frame_ns, and each statistic (from the
+// points' stats.json), so that plots label their axes with units (scripts/plot_sweep.py).
+std::string formatSweepColumns(const std::filesystem::path& dir, const SweepIndex& index);
+
 }  // namespace hsvsim::sweep

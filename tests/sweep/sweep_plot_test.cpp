@@ -123,4 +123,36 @@ TEST(SweepPlot, APythonWithoutMatplotlibIsToldWhichHasIt) {
   EXPECT_EQ(r.err.find("Traceback"), std::string::npos) << r.err;
 }
 
+// Axes labelled with the units of columns.json beside results.csv, shown in the unit asked
+// for; a unit the column's is not convertible to is refused.
+TEST(SweepPlot, AxesCarryTheirUnitsAndShowTheUnitAskedFor) {
+  const fs::path dir = scratch("units");
+  fs::create_directories(dir);
+  std::ofstream(dir / "results.csv") << "point,id,status,cache.psv.size_bytes,algorithm,frame,"
+                                        "frame_ns\n"
+                                        "0,a,done,1024,h,0,2000000\n"
+                                        "1,b,done,4096,h,0,1500000\n";
+  std::ofstream(dir / "columns.json")
+      << R"({"cache.psv.size_bytes": {"unit": "bytes", "description": "PSV cache"},
+             "frame_ns": {"unit": "ns", "description": "frame time"}})";
+  const std::string base = (dir / "results.csv").string() +
+                           " --x cache.psv.size_bytes --y frame_ns --print --out " +
+                           (dir / "fig").string();
+  CliResult r = plot(base + " --x-unit kB --y-unit ms");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("h,1024,2\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("h,4096,1.5\n"), std::string::npos) << r.out;
+  const std::string svg = slurp(dir / "fig.svg");
+  EXPECT_NE(svg.find("cache.psv.size_bytes (kB)"), std::string::npos);
+  EXPECT_NE(svg.find("frame_ns, mean per frame (ms)"), std::string::npos);
+  r = plot(base);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(slurp(dir / "fig.svg").find("cache.psv.size_bytes (bytes)"), std::string::npos);
+  r = plot(base + " --y-unit kB");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--y-unit kB: frame_ns is in ns, which shows as ns, us, ms, s"),
+            std::string::npos)
+      << r.err;
+}
+
 }  // namespace
