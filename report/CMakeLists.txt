@@ -8,6 +8,7 @@ target_link_libraries(hsvsim_csv_table PUBLIC hsvsim_options)
 add_library(hsvsim_report
   bottleneck.cpp
   coverage_report.cpp
+  coverage_waivers.cpp
   figure1.cpp
   frame_images.cpp
   golden_session.cpp

@@ -5,6 +5,7 @@
 
 #include "config/input_error.h"
 #include "config/json_document.h"
+#include "report/coverage_waivers.h"
 
 namespace hsvsim::report {
 namespace {
@@ -29,6 +30,7 @@ Json coverageJson(const CoverageData& points) {
     for (const mem::CoverageBin& b : p.bins) {
       Json bin{{"name", b.name}, {"hits", b.hits}};
       if (b.illegal) bin["illegal"] = true;
+      if (const std::string why = waiverOf(p.name, b.name); !why.empty()) bin["waived"] = why;
       bins.push_back(bin);
     }
     list.push_back({{"name", p.name}, {"description", p.description}, {"bins", bins}});
@@ -38,6 +40,7 @@ Json coverageJson(const CoverageData& points) {
           {"version", 1},
           {"bins", s.bins},
           {"bins_hit", s.hit},
+          {"bins_waived", s.waived.size()},
           {"illegal_bins_hit", s.illegal},
           {"points", list}};
 }
@@ -78,6 +81,11 @@ CoverageSummary summarize(const CoverageData& points) {
         if (b.hits > 0) s.illegal.push_back(p.name + "/" + b.name);
         continue;
       }
+      if (!waiverOf(p.name, b.name).empty()) {
+        s.waived.push_back(p.name + "/" + b.name);
+        if (b.hits > 0) s.waived_hit.push_back(p.name + "/" + b.name);
+        continue;
+      }
       ++s.bins;
       s.hit += b.hits > 0 ? 1 : 0;
     }
@@ -89,6 +97,11 @@ std::string coverageSummaryLine(const CoverageData& points) {
   const CoverageSummary s = summarize(points);
   std::string line = "Functional coverage: " + std::to_string(s.hit) + " of " +
                      std::to_string(s.bins) + " bins hit (" + percent(s.hit, s.bins) + ")";
+  if (!s.waived.empty()) line += ", " + std::to_string(s.waived.size()) + " waived as unreachable";
+  if (!s.waived_hit.empty()) {
+    line += "; WAIVED bins hit (their waivers are wrong):";
+    for (const std::string& b : s.waived_hit) line += " " + b;
+  }
   if (s.illegal.empty()) return line + ", no illegal bin hit";
   line += "; ILLEGAL bins hit:";
   for (const std::string& b : s.illegal) line += " " + b;

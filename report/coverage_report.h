@@ -19,12 +19,15 @@ nlohmann::json coverageJson(const CoverageData& points);
 CoverageData readCoverage(const std::string& path);
 
 struct CoverageSummary {
-  std::size_t bins = 0, hit = 0;     // legal bins
-  std::vector<std::string> illegal;  // "point/bin" of every illegal bin hit
+  std::size_t bins = 0, hit = 0;  // legal bins, the waived ones apart (report/coverage_waivers.h)
+  std::vector<std::string> illegal;     // "point/bin" of every illegal bin hit
+  std::vector<std::string> waived;      // "point/bin" of every waived bin
+  std::vector<std::string> waived_hit;  // of those, the ones hit: their waivers are wrong
 };
 CoverageSummary summarize(const CoverageData& points);
 
-// "Functional coverage: 61 of 98 bins hit (62%)", with the illegal bins hit if any.
+// "Functional coverage: 61 of 98 bins hit (62%), 1 waived as unreachable", with the illegal
+// bins hit and the waived bins hit, if any.
 std::string coverageSummaryLine(const CoverageData& points);
 
 }  // namespace hsvsim::report

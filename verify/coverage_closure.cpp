@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "report/coverage_waivers.h"
+
 namespace hsvsim::verify {
 namespace {
 
@@ -46,10 +48,14 @@ std::string formatCoverageTable(const CoverageData& points) {
   out += line;
   for (const mem::CoveragePoint& p : points) {
     std::size_t legal = 0, hit = 0;
-    std::string empty;
+    std::string empty, waived;
     for (const mem::CoverageBin& b : p.bins) {
       if (b.illegal) {
         if (b.hits > 0) empty += (empty.empty() ? "" : ", ") + b.name + " (ILLEGAL, hit)";
+        continue;
+      }
+      if (const std::string why = report::waiverOf(p.name, b.name); !why.empty()) {
+        waived += "; " + b.name + (b.hits > 0 ? " (WAIVED but hit: " : " (waived, ") + why + ")";
         continue;
       }
       ++legal;
@@ -60,7 +66,7 @@ std::string formatCoverageTable(const CoverageData& points) {
       }
     }
     std::snprintf(line, sizeof line, "%-36s %4zu/%-4zu  ", p.name.c_str(), hit, legal);
-    out += line + empty + "\n";
+    out += line + empty + waived + "\n";
   }
   return out;
 }

@@ -16,7 +16,8 @@ using report::CoverageData;
 // `into` lacks are appended.
 void mergeCoverage(CoverageData& into, const CoverageData& from);
 
-// Every point: its bins hit out of its bins, and the bins it left empty.
+// Every point: its bins hit out of its bins, the bins it left empty, and its waived bins with
+// their reasons (report/coverage_waivers.h).
 std::string formatCoverageTable(const CoverageData& points);
 
 // "point/bin" of every legal bin `baseline` hit that `now` leaves at zero (or lacks).

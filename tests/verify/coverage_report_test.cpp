@@ -83,5 +83,41 @@ TEST(Coverage, FilesRoundTripMergeAndNameTheBinsLost) {
   std::filesystem::remove(path);
 }
 
+// A bin the design cannot reach (report/coverage_waivers.h) is counted apart and listed with
+// its reason, never as a hole; hit, it says its waiver is wrong.
+TEST(Coverage, AWaivedBinIsListedWithItsReasonNotAsAHole) {
+  mem::CoverageModel m;
+  mem::Coverpoint& access =
+      m.cross("cache.access", "each line access", {"z", "stencil"}, {"read_hit", "write_hit"});
+  access.sample(0, 0);
+  access.sample(1, 1);
+  CoverageData d = m.snapshot();
+  CoverageSummary s = summarize(d);
+  EXPECT_EQ(s.bins, 3u);
+  EXPECT_EQ(s.hit, 2u);
+  EXPECT_EQ(s.waived, std::vector<std::string>{"cache.access/z/write_hit"});
+  EXPECT_NE(coverageSummaryLine(d).find("2 of 3 bins hit (67%), 1 waived as unreachable, no "
+                                        "illegal bin hit"),
+            std::string::npos)
+      << coverageSummaryLine(d);
+  const std::string table = formatCoverageTable(d);
+  EXPECT_NE(table.find("2/3     stencil/read_hit; z/write_hit (waived, unreachable: the Z unit"),
+            std::string::npos)
+      << table;
+  const auto json = coverageJson(d);
+  EXPECT_EQ(json["bins_waived"], 1u);
+  EXPECT_NE(json["points"][0]["bins"][1]["waived"].get<std::string>().find("unreachable"),
+            std::string::npos);
+
+  access.sample(0, 1);
+  d = m.snapshot();
+  s = summarize(d);
+  EXPECT_EQ(s.waived_hit, std::vector<std::string>{"cache.access/z/write_hit"});
+  EXPECT_NE(coverageSummaryLine(d).find("WAIVED bins hit (their waivers are wrong): "
+                                        "cache.access/z/write_hit"),
+            std::string::npos);
+  EXPECT_NE(formatCoverageTable(d).find("z/write_hit (WAIVED but hit: "), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hsvsim::verify
