@@ -11,28 +11,15 @@ export SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
-# median_seconds CMD...: the median wall time of RUNS runs of CMD, output discarded.
-median_seconds() {
-  i=0
-  : >"$scratch/times"
-  while [ "$i" -lt "$runs" ]; do
-    rm -rf "$scratch/out"
-    start=$(date +%s.%N)
-    "$@" >/dev/null 2>&1
-    end=$(date +%s.%N)
-    awk -v a="$start" -v b="$end" 'BEGIN {print b - a}' >>"$scratch/times"
-    i=$((i + 1))
-  done
-  sort -n "$scratch/times" | awk '{t[NR] = $1} END {printf "%.2f", t[int((NR + 1) / 2)]}'
-}
+. "$(dirname "$0")/median_seconds.sh"
 
 run="$build/hsvsim run --scene knights --frames 0 --algorithm h --no-images --quiet --out $scratch/out"
 alone=$(median_seconds $run)
 echo "| knights frame 0, H, loosely timed | wall time (s) | ratio to the run alone |"
 echo "|---|---:|---:|"
-echo "| the run alone | $alone | 1.00 |"
+awk -v a="$alone" 'BEGIN {printf "| the run alone | %.2f | 1.00 |\n", a}'
 for j in 1 2; do
   t=$(median_seconds $run --bottleneck -j $j)
   awk -v j="$j" -v t="$t" -v a="$alone" 'BEGIN {
-    printf "| with --bottleneck -j %s | %s | %.2f |\n", j, t, t / a}'
+    printf "| with --bottleneck -j %s | %.2f | %.2f |\n", j, t, t / a}'
 done

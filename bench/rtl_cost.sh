@@ -11,19 +11,7 @@ export SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
-# median_seconds CMD...: the median wall time of RUNS runs of CMD, output discarded.
-median_seconds() {
-  i=0
-  : >"$scratch/times"
-  while [ "$i" -lt "$runs" ]; do
-    start=$(date +%s.%N)
-    "$@" >/dev/null 2>&1
-    end=$(date +%s.%N)
-    awk -v a="$start" -v b="$end" 'BEGIN {print b - a}' >>"$scratch/times"
-    i=$((i + 1))
-  done
-  sort -n "$scratch/times" | awk '{t[NR] = $1} END {printf "%.3f", t[int((NR + 1) / 2)]}'
-}
+. "$(dirname "$0")/median_seconds.sh"
 
 echo "| run | timing | TLM units (s) | every RTL block (s) | ratio | with --rtl-coverage (s) | ratio to RTL |"
 echo "|---|---|---:|---:|---:|---:|---:|"
