@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs the Debian packages hsvsim needs to build, test and benchmark.
+# Installs the Debian packages hsvsim needs to build, test, benchmark and package (file:
+# cpack -G DEB reads the binaries' types with it).
 # Idempotent: when every package is already installed it does nothing.
 set -euo pipefail
 
@@ -12,6 +13,7 @@ packages=(
   python3-matplotlib
   slurmctld slurmd slurm-client munge
   verilator yosys
+  file
 )
 
 missing=()
