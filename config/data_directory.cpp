@@ -19,7 +19,7 @@ bool holdsData(const fs::path& dir) {
 
 fs::path lookUp() {
   if (const char* named = std::getenv(kDataDirectoryVariable); named != nullptr && *named != 0) {
-    const fs::path dir = fs::absolute(named);
+    fs::path dir = fs::absolute(named);
     if (!holdsData(dir)) {
       throw InputError(std::string(kDataDirectoryVariable) + "=" + named +
                        ": not a data directory of hsvsim (it holds no configs/ and scenes/)");

@@ -108,7 +108,7 @@ RunBound boundOf(const TlmReportInput& in, std::size_t index) {
 }
 
 RunBound reportedBound(const TlmReportInput& in, std::size_t index) {
-  const RunBound heuristic = boundOf(in, index);
+  RunBound heuristic = boundOf(in, index);
   if (in.bottleneck == nullptr) return heuristic;
   const PerturbationBound bound =
       perturbationBound(speedupsOf(in.run->algorithms[index], *in.bottleneck));
