@@ -37,4 +37,13 @@ std::optional<Algorithm> parseAlgorithm(std::string_view key) {
   return std::nullopt;
 }
 
+std::string algorithmKeyList(const std::vector<Algorithm>& algorithms) {
+  std::string list;
+  for (Algorithm a : algorithms) {
+    if (!list.empty()) list += ',';
+    list += algorithmKey(a);
+  }
+  return list;
+}
+
 }  // namespace hsvsim::golden

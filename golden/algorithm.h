@@ -4,7 +4,9 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace hsvsim::golden {
 
@@ -24,6 +26,8 @@ std::string_view algorithmKey(Algorithm a);
 // Name as in the paper's tables: BF, DB, H, H+DB.
 std::string_view algorithmLabel(Algorithm a);
 std::optional<Algorithm> parseAlgorithm(std::string_view key);
+// The keys of `algorithms` joined by commas ("bf,h"), as --algorithm takes them.
+std::string algorithmKeyList(const std::vector<Algorithm>& algorithms);
 
 constexpr bool usesDepthBounds(Algorithm a) {
   return a == Algorithm::DepthBounds || a == Algorithm::HierarchicalBounds;

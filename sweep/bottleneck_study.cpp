@@ -38,28 +38,12 @@ std::vector<std::string> inputArguments(const testbench::InputOptions& in) {
   return args;
 }
 
-std::string algorithmList(const std::vector<golden::Algorithm>& algorithms) {
-  std::string list;
-  for (golden::Algorithm a : algorithms) {
-    if (!list.empty()) list += ',';
-    list += golden::algorithmKey(a);
-  }
-  return list;
-}
-
-// Each algorithm's frame times from a rerun's stats.json: per frame, the sum of its passes'
-// simulated times, as report/bottleneck.h adds up the run's own.
+// Each algorithm's frame times from a rerun's stats.json.
 std::map<std::string, std::vector<double>> frameTimes(const fs::path& stats) {
   const nlohmann::ordered_json j = readStatsFile(stats);
   std::map<std::string, std::vector<double>> out;
   for (const auto& [key, algorithm] : j["algorithms"].items()) {
-    std::vector<double>& ns = out[key];
-    for (const auto& [name, s] : algorithm["statistics"].items()) {
-      if (name.rfind("simulated_time.", 0) != 0) continue;
-      const auto& per_frame = s["per_frame"];
-      ns.resize(per_frame.size(), 0.0);
-      for (std::size_t f = 0; f < per_frame.size(); ++f) ns[f] += per_frame[f].get<double>();
-    }
+    out[key] = frameTimesNs(algorithm["statistics"]);
   }
   return out;
 }
@@ -101,7 +85,7 @@ report::BottleneckStudy runBottleneckStudy(const BottleneckStudyOptions& o,
                                   (fs::path(out_dir) / "config.json").string()};
   for (std::string& a : inputArguments(o.input)) common.push_back(std::move(a));
   common.insert(common.end(),
-                {"--algorithm", algorithmList(o.algorithms), "--no-images", "--quiet"});
+                {"--algorithm", golden::algorithmKeyList(o.algorithms), "--no-images", "--quiet"});
   const unsigned jobs = std::max(1u, o.jobs);
   if (!o.quiet) {
     std::cerr << "hsvsim: bottleneck: " << todo.size()

@@ -25,16 +25,6 @@ const std::vector<std::string> kTailColumns{"hsvsim_version", "hsvsim_commit", "
 const std::vector<std::string> kRowColumns{"frames", "resolution", "timing",   "algorithm",
                                            "frame",  "bit_exact",  "bound_by", "frame_ns"};
 
-// A frame's simulated time: the sum of its passes' (simulated_time.*), as report/bottleneck.h
-// adds them up.
-double frameNs(const Json& statistics, std::size_t frame) {
-  double ns = 0;
-  for (const auto& [name, s] : statistics.items()) {
-    if (name.rfind("simulated_time.", 0) == 0) ns += s["per_frame"][frame].get<double>();
-  }
-  return ns;
-}
-
 // Every statistic any done point has, in the order the points first name them.
 std::vector<std::string> statisticColumns(const std::filesystem::path& dir,
                                           const SweepIndex& index) {
@@ -130,6 +120,7 @@ std::string formatSweepResults(const std::filesystem::path& dir, const SweepInde
       const Json& values = a["statistics"];
       std::size_t frames = 0;
       for (const auto& [name, s] : values.items()) frames = s["per_frame"].size();
+      const std::vector<double> frame_ns = frameTimesNs(values);
       for (std::size_t f = 0; f < frames; ++f) {
         lead();
         table.set("timing", stats["timing"].get<std::string>());
@@ -137,7 +128,7 @@ std::string formatSweepResults(const std::filesystem::path& dir, const SweepInde
         table.set("frame", std::to_string(p.first_frame + f));
         table.set("bit_exact", a["bit_exact"].get<bool>() ? "1" : "0");
         table.set("bound_by", text(a["bound_by"]));
-        table.setNumber("frame_ns", frameNs(values, f));
+        if (f < frame_ns.size()) table.setNumber("frame_ns", frame_ns[f]);
         for (const auto& [name, s] : values.items()) table.set(name, text(s["per_frame"][f]));
       }
     }

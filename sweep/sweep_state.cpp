@@ -349,6 +349,17 @@ std::optional<Json> readOptionalStateFile(const fs::path& file) {
   }
 }
 
+std::vector<double> frameTimesNs(const nlohmann::ordered_json& statistics) {
+  std::vector<double> ns;
+  for (const auto& [name, s] : statistics.items()) {
+    if (name.rfind("simulated_time.", 0) != 0) continue;
+    const auto& per_frame = s["per_frame"];
+    ns.resize(per_frame.size(), 0.0);
+    for (std::size_t f = 0; f < per_frame.size(); ++f) ns[f] += per_frame[f].get<double>();
+  }
+  return ns;
+}
+
 std::string runDirectoryError(const std::filesystem::path& dir) {
   const std::optional<Json> status = readOptionalStateFile(dir / "status.json");
   if (status && status->is_object() && status->contains("error") &&

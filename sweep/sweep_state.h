@@ -99,6 +99,10 @@ nlohmann::ordered_json readPointStats(const std::filesystem::path& dir, const In
 // verdicts and bounds. Damage is a SweepStateError naming the file and field.
 nlohmann::ordered_json readStatsFile(const std::filesystem::path& file);
 
+// Each frame's simulated time (ns) from an algorithm's statistics in a stats.json: the sum of
+// its passes' (simulated_time.*), as report/bottleneck.h adds up a run's own.
+std::vector<double> frameTimesNs(const nlohmann::ordered_json& statistics);
+
 // Why the run in `dir` (a sweep point's, a bottleneck rerun's) failed: its status.json's
 // error, else the last error line of its log.txt; empty when neither says.
 std::string runDirectoryError(const std::filesystem::path& dir);

@@ -65,14 +65,6 @@ struct VerifyError {
   std::string message;
 };
 
-std::string algorithmList(const std::vector<golden::Algorithm>& algorithms) {
-  std::string list;
-  for (golden::Algorithm a : algorithms) {
-    list += (list.empty() ? "" : ",") + std::string(golden::algorithmKey(a));
-  }
-  return list;
-}
-
 // What a failing seed did, from its `check` log.
 struct SeedFailure {
   std::uint32_t seed = 0;
@@ -132,7 +124,7 @@ class Verification {
     if (!config_.empty()) args.insert(args.end(), {"--config", config_});
     for (const std::string& s : o_.settings) args.insert(args.end(), {"--set", s});
     if (o_.algorithms.size() != golden::kAllAlgorithms.size())
-      args.insert(args.end(), {"--algorithm", algorithmList(o_.algorithms)});
+      args.insert(args.end(), {"--algorithm", golden::algorithmKeyList(o_.algorithms)});
     for (const std::string& w : o_.weights) args.insert(args.end(), {"--weight", w});
     if (!o_.inject.empty()) args.insert(args.end(), {"--inject", o_.inject});
     return commandLine(args);
@@ -146,7 +138,7 @@ class Verification {
     if (!config_.empty()) args.insert(args.end(), {"--config", config_});
     for (const std::string& s : settings) args.insert(args.end(), {"--set", s});
     for (const std::string& s : o_.settings) args.insert(args.end(), {"--set", s});
-    args.insert(args.end(), {"--algorithm", algorithmList(algorithms)});
+    args.insert(args.end(), {"--algorithm", golden::algorithmKeyList(algorithms)});
     if (!o_.inject.empty()) args.insert(args.end(), {"--inject", o_.inject});
     return args;
   }
@@ -333,7 +325,7 @@ class Verification {
             commandLine(checkArgs(exe_, dir / "stream.hsvs", c.settings, o_.algorithms)) + "\n");
     progress_.breakLine();
     std::cout << "seed " << seed << ": " << failureKind(f.exit_code) << " ("
-              << algorithmList(f.algorithms) << "): " << f.message
+              << golden::algorithmKeyList(f.algorithms) << "): " << f.message
               << "\n  reproduce: " << reproduce(seed) << "\n";
     std::cout.flush();
     return f;
@@ -436,7 +428,7 @@ int verify(const VerifyOptions& o, std::optional<RunStatus>& status) {
   for (const SeedFailure& f : failures) {
     Json entry{{"seed", f.seed},
                {"kind", failureKind(f.exit_code)},
-               {"algorithms", algorithmList(f.algorithms)},
+               {"algorithms", golden::algorithmKeyList(f.algorithms)},
                {"message", f.message},
                {"reproduce", v.reproduce(f.seed)},
                {"stream", (v.failureDir(f.seed) / "stream.hsvs").string()}};

@@ -32,7 +32,9 @@ TEST(Perturbations, EachResourceIsTwiceAsGoodAsTheRunsOwnValue) {
   EXPECT_EQ(named(all, "dram_latency").settingsText(),
             "dram.t.tRCD=3 dram.t.tCL=3 dram.t.tRP=3 dram.t.tRAS=8 dram.t.tWR=2 dram.t.tWTR=1");
   for (const Perturbation& p : all) {
-    if (p.resource != "setup_rate") EXPECT_EQ(p.not_applicable, "") << p.resource;
+    if (p.resource != "setup_rate") {
+      EXPECT_EQ(p.not_applicable, "") << p.resource;
+    }
   }
 }
 
